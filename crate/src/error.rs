@@ -1,0 +1,96 @@
+//! The one error type of the core: every failure names the field and the allowed range.
+
+use thiserror::Error;
+
+/// Everything that can go wrong in servodyn's core. Variants carry the offending field so that
+/// the UI and the CLI can tell the user exactly what to change.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Error {
+    /// A numeric input is NaN or infinite.
+    #[error("{field} must be a finite number, got {value}")]
+    NotFinite { field: String, value: f64 },
+    /// A numeric input lies outside its allowed range.
+    #[error("{field} = {value} is outside the allowed range [{min}, {max}]")]
+    OutOfRange {
+        field: String,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
+    /// A list or matrix that must not be empty is empty.
+    #[error("{field} must not be empty")]
+    Empty { field: String },
+    /// The leading coefficient of a denominator is zero (after trimming), or all of it is zero.
+    #[error("{field}: the denominator is zero")]
+    ZeroDenominator { field: String },
+    /// The numerator degree exceeds the denominator degree.
+    #[error("{field}: improper transfer function (numerator degree {num_degree} > denominator degree {den_degree})")]
+    Improper {
+        field: String,
+        num_degree: usize,
+        den_degree: usize,
+    },
+    /// A system order past the supported maximum.
+    #[error("{field}: order {order} exceeds the maximum of {max}")]
+    OrderTooHigh {
+        field: String,
+        order: usize,
+        max: usize,
+    },
+    /// Matrix shapes that do not fit together.
+    #[error("{field}: dimension mismatch, expected {expected}, got {got}")]
+    Dimension {
+        field: String,
+        expected: String,
+        got: String,
+    },
+    /// A request that is well-formed but cannot be answered (e.g. an algebraic loop).
+    #[error("{what}")]
+    Invalid { what: String },
+    /// An ODE integration that cannot continue; says when and why.
+    #[error("simulation stopped at t = {time} s: {reason}")]
+    Simulation { time: f64, reason: String },
+    /// An iterative numerical routine that did not converge.
+    #[error("{what} did not converge")]
+    NoConvergence { what: String },
+    /// Malformed input text (JSON, CSV ...), with the position where known.
+    #[error("{what}")]
+    Parse { what: String },
+}
+
+/// Result alias used across the core.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Check that `value` is finite; the error names `field`.
+pub fn finite(field: &str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::NotFinite {
+            field: field.to_string(),
+            value,
+        })
+    }
+}
+
+/// Check that every element of `values` is finite; the error names `field[index]`.
+pub fn all_finite(field: &str, values: &[f64]) -> Result<()> {
+    for (i, v) in values.iter().enumerate() {
+        finite(&format!("{field}[{i}]"), *v)?;
+    }
+    Ok(())
+}
+
+/// Check that `value` is finite and inside `[min, max]`; the error names `field` and the range.
+pub fn in_range(field: &str, value: f64, min: f64, max: f64) -> Result<f64> {
+    finite(field, value)?;
+    if value < min || value > max {
+        return Err(Error::OutOfRange {
+            field: field.to_string(),
+            value,
+            min,
+            max,
+        });
+    }
+    Ok(value)
+}

@@ -1,0 +1,9 @@
+//! servodyn: a servo-drive dynamics lab.
+//!
+//! The core is pure Rust: linear time-invariant systems ([`lti`]), and everything built on them.
+//! The WebAssembly bindings live in `bindings` (compiled for `wasm32` only) and only convert types.
+
+pub mod error;
+pub mod lti;
+
+pub use error::{Error, Result};

@@ -1,0 +1,57 @@
+//! Rational transfer functions `G(s) = num(s)/den(s) · e^{-s·delay}`.
+
+use crate::error::{in_range, Error, Result};
+use crate::lti::{Polynomial, MAX_ORDER};
+
+/// A proper SISO transfer function with optional dead time `delay` (s).
+/// Invariant: den ≠ 0, deg num ≤ deg den ≤ [`MAX_ORDER`], delay finite and ≥ 0.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransferFunction {
+    num: Polynomial,
+    den: Polynomial,
+    delay: f64,
+}
+
+impl TransferFunction {
+    /// Build from coefficients (highest power first) and a dead time in seconds.
+    pub fn new(num: &[f64], den: &[f64], delay: f64) -> Result<Self> {
+        let num = Polynomial::new("num", num)?;
+        let den = Polynomial::new("den", den)?;
+        if den.is_zero() {
+            return Err(Error::ZeroDenominator {
+                field: "den".into(),
+            });
+        }
+        if den.degree() > MAX_ORDER {
+            return Err(Error::OrderTooHigh {
+                field: "den".into(),
+                order: den.degree(),
+                max: MAX_ORDER,
+            });
+        }
+        if !num.is_zero() && num.degree() > den.degree() {
+            return Err(Error::Improper {
+                field: "num".into(),
+                num_degree: num.degree(),
+                den_degree: den.degree(),
+            });
+        }
+        in_range("delay", delay, 0.0, f64::MAX)?;
+        Ok(Self { num, den, delay })
+    }
+
+    /// Numerator polynomial.
+    pub fn num(&self) -> &Polynomial {
+        &self.num
+    }
+
+    /// Denominator polynomial.
+    pub fn den(&self) -> &Polynomial {
+        &self.den
+    }
+
+    /// Dead time in seconds.
+    pub fn delay(&self) -> f64 {
+        self.delay
+    }
+}
