@@ -5,5 +5,6 @@
 
 pub mod error;
 pub mod lti;
+pub mod params;
 
 pub use error::{Error, Result};
