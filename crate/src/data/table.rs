@@ -1,0 +1,327 @@
+//! Streaming import of delimited text (CSV/TSV) into numeric columns.
+//!
+//! [`TableParser`] takes the file in chunks of any size (a Web Worker pushes the slices of a
+//! `File` and reports [`ParseProgress`] between them), so a million-row file never has to be
+//! held twice. The first 64 KiB (or the whole file, if shorter) are buffered to sniff the
+//! [`Dialect`]; after that only the unfinished last line of a chunk is kept. Tokenising is done
+//! by the `csv` crate. A quoted field must not contain a line break (acquisition files never
+//! have one): lines are the unit of chunking and of the line numbers in errors.
+
+use serde::Serialize;
+
+use super::dialect::{parse_number, reader, significant_len, sniff, Dialect, NumberError};
+use super::header::{split_name_unit, unit_cell};
+use crate::error::{Error, Result};
+
+/// Bytes buffered before sniffing the dialect (unless the file ends first).
+const SNIFF_BYTES: usize = 64 * 1024;
+
+/// One column of a table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Column {
+    /// Name from the header, or `column N` (1-based) when there is none.
+    pub name: String,
+    /// Unit from the header ("s", "cm/s"), if it gave one.
+    pub unit: Option<String>,
+    /// The values, one per data row.
+    pub values: Vec<f64>,
+}
+
+/// A parsed file: equal-length numeric columns.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Table {
+    /// How the file was written (sniffed or forced).
+    pub dialect: Dialect,
+    /// The columns, left to right.
+    pub columns: Vec<Column>,
+    /// The 1-based line number of each data row in the file, for messages about rows.
+    pub lines: Vec<usize>,
+}
+
+impl Table {
+    /// Number of data rows.
+    pub fn rows(&self) -> usize {
+        self.lines.len()
+    }
+}
+
+/// Choices that override sniffing; the defaults sniff everything.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ParseOptions {
+    /// Force the separator (`b','`, `b';'` or `b'\t'`).
+    pub delimiter: Option<u8>,
+    /// Force the number of header rows (0, 1 or 2).
+    pub header_rows: Option<usize>,
+}
+
+/// How far a streaming parse has got, for a progress bar.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct ParseProgress {
+    /// Bytes pushed so far.
+    pub bytes: u64,
+    /// Data rows parsed so far (rows still buffered for sniffing are not counted).
+    pub rows: usize,
+}
+
+/// Header and data accumulated once the dialect is known.
+struct Body {
+    dialect: Dialect,
+    names: Vec<(String, Option<String>)>,
+    header_seen: usize,
+    header_line: usize,
+    columns: Vec<Vec<f64>>,
+    lines: Vec<usize>,
+    scratch: Vec<u8>,
+}
+
+/// A push parser for CSV/TSV; see the module doc. After an error every later call returns it.
+pub struct TableParser {
+    options: ParseOptions,
+    pending: Vec<u8>,
+    bytes: u64,
+    lines_done: usize,
+    bom_checked: bool,
+    body: Option<Body>,
+    failed: Option<Error>,
+}
+
+impl TableParser {
+    /// A parser that sniffs what `options` leaves open.
+    pub fn new(options: ParseOptions) -> Self {
+        Self {
+            options,
+            pending: Vec::new(),
+            bytes: 0,
+            lines_done: 0,
+            bom_checked: false,
+            body: None,
+            failed: None,
+        }
+    }
+
+    /// Feed the next chunk of the file (any size, split anywhere).
+    pub fn push(&mut self, chunk: &[u8]) -> Result<ParseProgress> {
+        self.guarded(|p| {
+            p.pending.extend_from_slice(chunk);
+            p.bytes += chunk.len() as u64;
+            p.advance(false)
+        })
+    }
+
+    /// The file has ended: parse what is left and return the table.
+    pub fn finish(mut self) -> Result<Table> {
+        self.guarded(|p| p.advance(true))?;
+        let body = match self.body {
+            Some(b) if !b.lines.is_empty() => b,
+            _ => {
+                return Err(Error::Parse {
+                    what: "no data rows: the file is empty or has only header or comment lines"
+                        .to_string(),
+                })
+            }
+        };
+        let columns = body
+            .columns
+            .into_iter()
+            .zip(body.names)
+            .map(|(values, (name, unit))| Column { name, unit, values })
+            .collect();
+        Ok(Table {
+            dialect: body.dialect,
+            columns,
+            lines: body.lines,
+        })
+    }
+
+    fn guarded(
+        &mut self,
+        f: impl FnOnce(&mut Self) -> Result<ParseProgress>,
+    ) -> Result<ParseProgress> {
+        if let Some(e) = &self.failed {
+            return Err(e.clone());
+        }
+        let out = f(self);
+        if let Err(e) = &out {
+            self.failed = Some(e.clone());
+        }
+        out
+    }
+
+    fn progress(&self) -> ParseProgress {
+        ParseProgress {
+            bytes: self.bytes,
+            rows: self.body.as_ref().map_or(0, |b| b.lines.len()),
+        }
+    }
+
+    /// Parse the complete lines buffered (all of them at the end of the file).
+    fn advance(&mut self, at_end: bool) -> Result<ParseProgress> {
+        if !self.bom_checked && (self.pending.len() >= 3 || at_end) {
+            if self.pending.starts_with(b"\xEF\xBB\xBF") {
+                self.pending.drain(..3);
+            }
+            self.bom_checked = true;
+        }
+        if self.body.is_none() {
+            if self.pending.len() < SNIFF_BYTES && !at_end {
+                return Ok(self.progress());
+            }
+            let mut dialect = sniff(&self.pending, self.options.delimiter);
+            if let Some(h) = self.options.header_rows {
+                dialect.header_rows = h;
+            }
+            self.body = Some(Body::new(dialect));
+        }
+        let end = if at_end {
+            self.pending.len()
+        } else {
+            match self.pending.iter().rposition(|&b| b == b'\n') {
+                Some(i) => i + 1,
+                None => return Ok(self.progress()),
+            }
+        };
+        if let Some(body) = self.body.as_mut() {
+            body.read(&self.pending[..end], self.lines_done)?;
+        }
+        self.lines_done += self.pending[..end].iter().filter(|&&b| b == b'\n').count();
+        self.pending.drain(..end);
+        Ok(self.progress())
+    }
+}
+
+/// Parse a whole file held in memory (one push, then finish).
+pub fn parse_table(bytes: &[u8], options: ParseOptions) -> Result<Table> {
+    let mut parser = TableParser::new(options);
+    parser.push(bytes)?;
+    parser.finish()
+}
+
+/// Header text as a string: UTF-8 if it is, else Latin-1 (Windows acquisition software
+/// writes "µm" as the single byte 0xB5).
+fn text(bytes: &[u8]) -> String {
+    match std::str::from_utf8(bytes) {
+        Ok(s) => s.to_string(),
+        Err(_) => bytes.iter().map(|&b| char::from(b)).collect(),
+    }
+}
+
+/// A field quoted for an error message, cut to a readable length.
+fn shown(bytes: &[u8]) -> String {
+    let t = text(bytes);
+    if t.chars().count() > 40 {
+        format!("'{}…'", t.chars().take(40).collect::<String>())
+    } else {
+        format!("'{t}'")
+    }
+}
+
+impl Body {
+    fn new(dialect: Dialect) -> Self {
+        Self {
+            dialect,
+            names: Vec::new(),
+            header_seen: 0,
+            header_line: 0,
+            columns: Vec::new(),
+            lines: Vec::new(),
+            scratch: Vec::new(),
+        }
+    }
+
+    /// Read the records of `bytes`, whose first line is line `lines_before + 1` of the file.
+    fn read(&mut self, bytes: &[u8], lines_before: usize) -> Result<()> {
+        let mut rdr = reader(bytes, self.dialect.delimiter_byte());
+        let mut record = csv::ByteRecord::new();
+        loop {
+            let more = rdr
+                .read_byte_record(&mut record)
+                .map_err(|e| Error::Parse {
+                    what: format!("line {}: {e}", lines_before + 1),
+                })?;
+            if !more {
+                return Ok(());
+            }
+            let n = significant_len(&record);
+            if n == 0 {
+                continue; // a line of separators or whitespace only
+            }
+            let line = lines_before + record.position().map_or(1, |p| p.line() as usize);
+            if self.header_seen < self.dialect.header_rows {
+                self.header(&record, n, line)?;
+            } else {
+                self.data(&record, n, line)?;
+            }
+        }
+    }
+
+    fn header(&mut self, record: &csv::ByteRecord, n: usize, line: usize) -> Result<()> {
+        if self.header_seen == 0 {
+            self.names = (0..n).map(|i| split_name_unit(&text(&record[i]))).collect();
+            self.header_line = line;
+        } else {
+            self.check_width(n, line)?;
+            for (i, (_, unit)) in self.names.iter_mut().enumerate() {
+                *unit = unit_cell(&text(&record[i])).or(unit.take());
+            }
+        }
+        self.header_seen += 1;
+        Ok(())
+    }
+
+    fn check_width(&self, n: usize, line: usize) -> Result<()> {
+        if n == self.names.len() {
+            return Ok(());
+        }
+        let reference = if self.header_line > 0 {
+            self.header_line
+        } else {
+            self.lines.first().copied().unwrap_or(line)
+        };
+        Err(Error::Parse {
+            what: format!(
+                "line {line}: expected {} fields (as in line {reference}), found {n}",
+                self.names.len()
+            ),
+        })
+    }
+
+    fn data(&mut self, record: &csv::ByteRecord, n: usize, line: usize) -> Result<()> {
+        if self.columns.is_empty() {
+            if self.names.is_empty() {
+                self.names = (1..=n).map(|i| (format!("column {i}"), None)).collect();
+            }
+            for (i, (name, _)) in self.names.iter_mut().enumerate() {
+                if name.is_empty() {
+                    *name = format!("column {}", i + 1);
+                }
+            }
+            self.columns = vec![Vec::new(); self.names.len()];
+        }
+        self.check_width(n, line)?;
+        for (i, column) in self.columns.iter_mut().enumerate() {
+            let field = &record[i];
+            let value = parse_number(field, self.dialect.decimal_comma, &mut self.scratch)
+                .map_err(|e| {
+                    let found = match e {
+                        NumberError::Empty => "an empty field".to_string(),
+                        NumberError::NotUtf8 => "text that is not valid UTF-8".to_string(),
+                        NumberError::NotNumber | NumberError::NotFinite => shown(field),
+                    };
+                    let expected = if e == NumberError::NotFinite {
+                        "a finite number"
+                    } else {
+                        "a number"
+                    };
+                    Error::Parse {
+                        what: format!(
+                            "line {line}, column {}: expected {expected}, found {found}",
+                            i + 1
+                        ),
+                    }
+                })?;
+            column.push(value);
+        }
+        self.lines.push(line);
+        Ok(())
+    }
+}
