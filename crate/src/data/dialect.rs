@@ -79,14 +79,37 @@ pub(crate) fn parse_number(
     }
 }
 
-/// A csv tokenizer over `bytes` as servodyn reads acquisition files: no quoting surprises,
-/// `#` comment lines skipped, fields trimmed, rows of differing length allowed (checked later).
+/// The lines of `bytes` that can hold data, appended to `kept` with `\n` line ends: blank
+/// lines and comment lines (`#` after optional whitespace) are left out, and a `\r\n` end
+/// becomes `\n`. `numbers` gets the 1-based file line number of each kept line, the first
+/// line of `bytes` being line `first_line`. Done here rather than by the tokenizer so that
+/// line numbers stay exact (the tokenizer's record positions do not count skipped lines).
+pub(crate) fn data_lines(
+    bytes: &[u8],
+    first_line: usize,
+    kept: &mut Vec<u8>,
+    numbers: &mut Vec<usize>,
+) {
+    for (i, line) in bytes.split_inclusive(|&b| b == b'\n').enumerate() {
+        let body = line.strip_suffix(b"\n").unwrap_or(line);
+        let body = body.strip_suffix(b"\r").unwrap_or(body);
+        match body.iter().find(|b| !b.is_ascii_whitespace()) {
+            None | Some(b'#') => continue,
+            Some(_) => {}
+        }
+        kept.extend_from_slice(body);
+        kept.push(b'\n');
+        numbers.push(first_line + i);
+    }
+}
+
+/// A csv tokenizer over data lines (see [`data_lines`]): fields trimmed, rows of differing
+/// length allowed (their width is checked by the caller).
 pub(crate) fn reader(bytes: &[u8], delimiter: u8) -> csv::Reader<&[u8]> {
     csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
         .delimiter(delimiter)
-        .comment(Some(b'#'))
         .trim(csv::Trim::All)
         .from_reader(bytes)
 }
@@ -124,7 +147,9 @@ fn evaluate(sample: &[u8], delimiter: u8) -> Candidate {
     let decimal_comma = delimiter != b',';
     let mut scratch = Vec::new();
     let mut records = Vec::new();
-    let mut rdr = reader(sample, delimiter);
+    let (mut lines, mut numbers) = (Vec::new(), Vec::new());
+    data_lines(sample, 1, &mut lines, &mut numbers);
+    let mut rdr = reader(&lines, delimiter);
     let mut record = csv::ByteRecord::new();
     while records.len() < SNIFF_RECORDS && matches!(rdr.read_byte_record(&mut record), Ok(true)) {
         if significant_len(&record) > 0 {

@@ -9,7 +9,9 @@
 
 use serde::Serialize;
 
-use super::dialect::{parse_number, reader, significant_len, sniff, Dialect, NumberError};
+use super::dialect::{
+    data_lines, parse_number, reader, significant_len, sniff, Dialect, NumberError,
+};
 use super::header::{split_name_unit, unit_cell};
 use crate::error::{Error, Result};
 
@@ -72,6 +74,9 @@ struct Body {
     columns: Vec<Vec<f64>>,
     lines: Vec<usize>,
     scratch: Vec<u8>,
+    /// Reused buffers of `data_lines`: the data lines of a chunk and their file line numbers.
+    kept: Vec<u8>,
+    numbers: Vec<usize>,
 }
 
 /// A push parser for CSV/TSV; see the module doc. After an error every later call returns it.
@@ -225,41 +230,61 @@ impl Body {
             columns: Vec::new(),
             lines: Vec::new(),
             scratch: Vec::new(),
+            kept: Vec::new(),
+            numbers: Vec::new(),
         }
     }
 
     /// Read the records of `bytes`, whose first line is line `lines_before + 1` of the file.
     fn read(&mut self, bytes: &[u8], lines_before: usize) -> Result<()> {
-        let mut rdr = reader(bytes, self.dialect.delimiter_byte());
+        let mut kept = std::mem::take(&mut self.kept);
+        let mut numbers = std::mem::take(&mut self.numbers);
+        kept.clear();
+        numbers.clear();
+        data_lines(bytes, lines_before + 1, &mut kept, &mut numbers);
+        let result = self.read_kept(&kept, &numbers);
+        self.kept = kept;
+        self.numbers = numbers;
+        result
+    }
+
+    /// Read the records of the data lines `kept`, the k-th of which is file line `numbers[k]`.
+    fn read_kept(&mut self, kept: &[u8], numbers: &[usize]) -> Result<()> {
+        // The tokenizer numbers the kept lines 1, 2, …; map back to the file's lines.
+        let line_of = |r: &csv::ByteRecord| {
+            let k = r.position().map_or(1, |p| p.line() as usize);
+            numbers.get(k.saturating_sub(1)).copied().unwrap_or(k)
+        };
+        let mut rdr = reader(kept, self.dialect.delimiter_byte());
         let mut record = csv::ByteRecord::new();
         loop {
             let more = rdr
                 .read_byte_record(&mut record)
                 .map_err(|e| Error::Parse {
-                    what: format!("line {}: {e}", lines_before + 1),
+                    what: format!("line {}: {e}", line_of(&record)),
                 })?;
             if !more {
                 return Ok(());
             }
-            let n = significant_len(&record);
-            if n == 0 {
-                continue; // a line of separators or whitespace only
+            if significant_len(&record) == 0 {
+                continue; // a line of separators only
             }
-            let line = lines_before + record.position().map_or(1, |p| p.line() as usize);
+            let line = line_of(&record);
             if self.header_seen < self.dialect.header_rows {
-                self.header(&record, n, line)?;
+                self.header(&record, line)?;
             } else {
-                self.data(&record, n, line)?;
+                self.data(&record, line)?;
             }
         }
     }
 
-    fn header(&mut self, record: &csv::ByteRecord, n: usize, line: usize) -> Result<()> {
+    fn header(&mut self, record: &csv::ByteRecord, line: usize) -> Result<()> {
         if self.header_seen == 0 {
+            let n = significant_len(record);
             self.names = (0..n).map(|i| split_name_unit(&text(&record[i]))).collect();
             self.header_line = line;
         } else {
-            self.check_width(n, line)?;
+            self.check_width(record, line)?;
             for (i, (_, unit)) in self.names.iter_mut().enumerate() {
                 *unit = unit_cell(&text(&record[i])).or(unit.take());
             }
@@ -268,8 +293,16 @@ impl Body {
         Ok(())
     }
 
-    fn check_width(&self, n: usize, line: usize) -> Result<()> {
-        if n == self.names.len() {
+    /// A record fits when it has at least one field per column and nothing but empty fields
+    /// (trailing separators) beyond them; an empty field inside is a missing number.
+    fn check_width(&self, record: &csv::ByteRecord, line: usize) -> Result<()> {
+        let width = self.names.len();
+        let n = if record.len() < width {
+            record.len()
+        } else {
+            significant_len(record)
+        };
+        if n <= width && record.len() >= width {
             return Ok(());
         }
         let reference = if self.header_line > 0 {
@@ -285,9 +318,10 @@ impl Body {
         })
     }
 
-    fn data(&mut self, record: &csv::ByteRecord, n: usize, line: usize) -> Result<()> {
+    fn data(&mut self, record: &csv::ByteRecord, line: usize) -> Result<()> {
         if self.columns.is_empty() {
             if self.names.is_empty() {
+                let n = significant_len(record);
                 self.names = (1..=n).map(|i| (format!("column {i}"), None)).collect();
             }
             for (i, (name, _)) in self.names.iter_mut().enumerate() {
@@ -297,7 +331,7 @@ impl Body {
             }
             self.columns = vec![Vec::new(); self.names.len()];
         }
-        self.check_width(n, line)?;
+        self.check_width(record, line)?;
         for (i, column) in self.columns.iter_mut().enumerate() {
             let field = &record[i];
             let value = parse_number(field, self.dialect.decimal_comma, &mut self.scratch)
