@@ -96,6 +96,7 @@ fn the_three_separator_conventions_of_the_brief() {
         ("1,5;2,25\n3,5;4,75\n", ';'),
         ("1.5,2.25\n3.5,4.75\n", ','),
         ("1,5\t2,25\n3,5\t4,75\n", '\t'),
+        (" 1.5 , 2.25\n3.5,\t4.75 \n", ','), // spaces around fields are ignored
     ] {
         let t = parse_table(text.as_bytes(), ParseOptions::default()).unwrap();
         assert_eq!(t.dialect.delimiter, delimiter, "{text:?}");

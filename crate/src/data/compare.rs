@@ -23,7 +23,7 @@
 
 use serde::Serialize;
 
-use super::signal::{check_signal, interpolate_linear, overlap, Overlap};
+use super::signal::{check_finite, check_signal, interpolate_linear, overlap, Overlap};
 use crate::error::{Error, Result};
 
 /// The study's criterion: a model is validated when its relative modelling error is at most
@@ -81,8 +81,8 @@ pub fn error_figures(measured: &[f64], predicted: &[f64]) -> Result<ErrorFigures
             what: format!("{n} samples to compare; at least {MIN_COMPARED_SAMPLES} are needed"),
         });
     }
-    crate::error::all_finite("measured", measured)?;
-    crate::error::all_finite("predicted", predicted)?;
+    check_finite("measured", measured)?;
+    check_finite("predicted", predicted)?;
     let mean = measured.iter().sum::<f64>() / n as f64;
     let (mut sse, mut sst, mut ssy, mut emax) = (0.0, 0.0, 0.0, 0.0_f64);
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);

@@ -54,12 +54,14 @@ pub(crate) enum NumberError {
     NotFinite,
 }
 
-/// Parse one trimmed field as a finite number. `scratch` is reused to rewrite a decimal comma.
+/// Parse one field, surrounding whitespace ignored, as a finite number. `scratch` is reused
+/// to rewrite a decimal comma.
 pub(crate) fn parse_number(
     field: &[u8],
     decimal_comma: bool,
     scratch: &mut Vec<u8>,
 ) -> Result<f64, NumberError> {
+    let field = field.trim_ascii();
     if field.is_empty() {
         return Err(NumberError::Empty);
     }
@@ -103,21 +105,21 @@ pub(crate) fn data_lines(
     }
 }
 
-/// A csv tokenizer over data lines (see [`data_lines`]): fields trimmed, rows of differing
-/// length allowed (their width is checked by the caller).
+/// A csv tokenizer over data lines (see [`data_lines`]): rows of differing length allowed
+/// (their width is checked by the caller). Fields are not trimmed here (the csv crate's trim
+/// allocates per record); [`parse_number`] and the header parsing ignore surrounding spaces.
 pub(crate) fn reader(bytes: &[u8], delimiter: u8) -> csv::Reader<&[u8]> {
     csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
         .delimiter(delimiter)
-        .trim(csv::Trim::All)
         .from_reader(bytes)
 }
 
-/// The fields of a record that matter: trailing empty fields (a trailing separator) dropped.
+/// The fields of a record that matter: trailing blank fields (a trailing separator) dropped.
 pub(crate) fn significant_len(record: &csv::ByteRecord) -> usize {
     let mut n = record.len();
-    while n > 0 && record[n - 1].is_empty() {
+    while n > 0 && record[n - 1].trim_ascii().is_empty() {
         n -= 1;
     }
     n

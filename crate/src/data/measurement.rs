@@ -4,10 +4,10 @@
 use serde::Serialize;
 
 use super::header::{guess_role, seconds_per, Role};
-use super::signal::derivative;
+use super::signal::{check_finite, derivative};
 use super::step_figures::{peak_abs, step_figures, PeakAbs, StepFigures, StepOptions};
 use super::table::{Column, Table};
-use crate::error::{all_finite, finite, in_range, Error, Result};
+use crate::error::{finite, in_range, Error, Result};
 
 /// Where the time axis comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -154,7 +154,7 @@ impl Measurement {
                 .transpose()
         };
         let t = shifted[first..last].to_vec();
-        all_finite("time", &t)?;
+        check_finite("time", &t)?;
         let sampling = sampling(&t);
         if !sampling.uniform {
             notes.push(format!(

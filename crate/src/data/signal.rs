@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::error::{all_finite, Error, Result};
+use crate::error::{finite, Error, Result};
 
 /// Check a sampled signal: `t` and `y` of equal length, at least `min_points` samples, all
 /// finite, `t` strictly increasing. `field` names the signal in errors.
@@ -23,8 +23,8 @@ pub fn check_signal(field: &str, t: &[f64], y: &[f64], min_points: usize) -> Res
             ),
         });
     }
-    all_finite(&format!("{field}.t"), t)?;
-    all_finite(&format!("{field}.y"), y)?;
+    check_finite(&format!("{field}.t"), t)?;
+    check_finite(&format!("{field}.y"), y)?;
     if let Some(k) = t.windows(2).position(|w| w[1] <= w[0]) {
         return Err(Error::Invalid {
             what: format!(
@@ -36,6 +36,15 @@ pub fn check_signal(field: &str, t: &[f64], y: &[f64], min_points: usize) -> Res
         });
     }
     Ok(())
+}
+
+/// Check that every value is finite; the error names `field[index]` of the first that is not.
+/// (Unlike `error::all_finite`, no string is built per element: a record has 10⁶ of them.)
+pub fn check_finite(field: &str, values: &[f64]) -> Result<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(i) => finite(&format!("{field}[{i}]"), values[i]).map(|_| ()),
+        None => Ok(()),
+    }
 }
 
 /// Linear interpolation of the signal `(t, y)` (strictly increasing `t`, checked by the

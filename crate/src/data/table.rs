@@ -339,7 +339,9 @@ impl Body {
                     let found = match e {
                         NumberError::Empty => "an empty field".to_string(),
                         NumberError::NotUtf8 => "text that is not valid UTF-8".to_string(),
-                        NumberError::NotNumber | NumberError::NotFinite => shown(field),
+                        NumberError::NotNumber | NumberError::NotFinite => {
+                            shown(field.trim_ascii())
+                        }
                     };
                     let expected = if e == NumberError::NotFinite {
                         "a finite number"
