@@ -112,7 +112,7 @@ fn imported_csv_compared_matches_numpy() {
 fn derivative_matches_numpy_gradient() {
     let fx = fixture();
     let g = &fx["gradient"];
-    let d = derivative(&vec(g, "t"), &vec(g, "y"));
+    let d = derivative(&vec(g, "t"), &vec(g, "y")).unwrap();
     let reference = vec(g, "dy");
     assert_eq!(d.len(), reference.len());
     // Same three-point formula; divided differences over ~1e-3 s steps lose ~1e-13 relative.

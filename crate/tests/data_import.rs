@@ -155,6 +155,8 @@ fn single_column_with_a_sample_rate() {
     let mut mapping = guess_mapping(&t);
     assert_eq!(mapping.time, None, "no time column to guess");
     assert_eq!(mapping.displacement, Some(0));
+    let unnamed = parse_table(b"1.5\n2.5\n", ParseOptions::default()).unwrap();
+    assert_eq!(guess_mapping(&unnamed).displacement, Some(0));
     assert!(Measurement::from_table(&t, &mapping, &TimeWindow::default()).is_err());
     mapping.time = Some(TimeSource::SampleRate { hz: 4.0 });
     let m = Measurement::from_table(&t, &mapping, &TimeWindow::default()).unwrap();
@@ -361,4 +363,23 @@ fn a_million_rows() {
     let m = Measurement::from_table(&t, &guess_mapping(&t), &TimeWindow::default()).unwrap();
     assert!(m.sampling.uniform);
     assert_eq!(m.t.len(), N);
+}
+
+#[test]
+fn forced_options_are_checked() {
+    let bad = [
+        ParseOptions {
+            delimiter: Some(b'|'),
+            header_rows: None,
+        },
+        ParseOptions {
+            delimiter: None,
+            header_rows: Some(3),
+        },
+    ];
+    for options in bad {
+        let mut parser = TableParser::new(options);
+        assert!(parser.push(b"1,2\n").is_err(), "{options:?}");
+        assert!(parser.finish().is_err(), "the error sticks");
+    }
 }

@@ -25,9 +25,13 @@ pub enum TimeSource {
 pub struct ColumnMapping {
     /// The time axis; required by [`Measurement::from_table`].
     pub time: Option<TimeSource>,
+    /// Column of the displacement z.
     pub displacement: Option<usize>,
+    /// Column of the velocity dz/dt.
     pub velocity: Option<usize>,
+    /// Column of the acceleration d²z/dt².
     pub acceleration: Option<usize>,
+    /// Column of the drive's input (current, flow, command).
     pub input: Option<usize>,
 }
 
@@ -35,8 +39,11 @@ pub struct ColumnMapping {
 /// `start ≤ t ≤ end` are kept (both in seconds on the shifted axis; `None` = no limit).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct TimeWindow {
+    /// Subtracted from the file's time (s); e.g. the instant of the step.
     pub offset: f64,
+    /// First kept time (s) on the shifted axis.
     pub start: Option<f64>,
+    /// Last kept time (s) on the shifted axis.
     pub end: Option<f64>,
 }
 
@@ -45,8 +52,9 @@ pub struct TimeWindow {
 pub struct Sampling {
     /// Mean sample period (s).
     pub dt_mean: f64,
-    /// Smallest and largest sample period (s).
+    /// Smallest sample period (s).
     pub dt_min: f64,
+    /// Largest sample period (s).
     pub dt_max: f64,
     /// True when `dt_max − dt_min ≤ 1 % · dt_mean` (time stamps printed with few digits jitter
     /// by their rounding; a real gap or rate change is larger).
@@ -58,11 +66,15 @@ pub struct Sampling {
 pub struct Measurement {
     /// Time (s), strictly increasing, on the shifted axis of the [`TimeWindow`].
     pub t: Vec<f64>,
-    /// The mapped characteristics, each as long as `t`, in the units of the file (see `unit`).
+    /// Displacement samples at `t`, in the file's unit (see [`Column::unit`]).
     pub displacement: Option<Column>,
+    /// Velocity samples at `t`, in the file's unit.
     pub velocity: Option<Column>,
+    /// Acceleration samples at `t`, in the file's unit.
     pub acceleration: Option<Column>,
+    /// Input samples at `t`, in the file's unit.
     pub input: Option<Column>,
+    /// Spacing of `t`.
     pub sampling: Sampling,
     /// Things the user should know (non-uniform sampling, an assumed time unit, trimming).
     pub notes: Vec<String>,
@@ -71,7 +83,8 @@ pub struct Measurement {
 /// Guess a mapping from the header names and units (see [`guess_role`]): the first column of
 /// each role is taken. Without a time column by name, the first column is the time if it is
 /// strictly increasing and not claimed by another role; a file without a header then gets its
-/// second column as displacement. Columns nobody claims stay unmapped.
+/// second column as displacement (a single unnamed column is the displacement, and the user
+/// gives a sample rate). Columns nobody claims stay unmapped.
 pub fn guess_mapping(table: &Table) -> ColumnMapping {
     let roles: Vec<Option<Role>> = table
         .columns
@@ -96,6 +109,9 @@ pub fn guess_mapping(table: &Table) -> ColumnMapping {
         if table.dialect.header_rows == 0 && mapping.displacement.is_none() {
             mapping.displacement = Some(1);
         }
+    }
+    if table.columns.len() == 1 && roles[0].is_none() {
+        mapping.displacement = Some(0);
     }
     mapping
 }
@@ -200,7 +216,10 @@ fn time_axis(table: &Table, mapping: &ColumnMapping, notes: &mut Vec<String>) ->
                     notes.push(format!("time unit '{u}' not recognised; taken as seconds"));
                     1.0
                 }),
-                None => 1.0,
+                None => {
+                    notes.push("the time column has no unit; taken as seconds".to_string());
+                    1.0
+                }
             };
             let t: Vec<f64> = c.values.iter().map(|v| v * scale).collect();
             if let Some(k) = t.windows(2).position(|w| w[1] <= w[0]) {
@@ -257,6 +276,7 @@ pub struct MeasuredFigures {
     pub displacement: StepFigures,
     /// Largest |acceleration| (units of the displacement per s², when derived) and its time.
     pub max_acceleration: PeakAbs,
+    /// Which channel `max_acceleration` was computed from.
     pub acceleration_source: AccelerationSource,
 }
 
@@ -272,11 +292,11 @@ impl Measurement {
         let (a, acceleration_source) = match (&self.acceleration, &self.velocity) {
             (Some(a), _) => (a.values.clone(), AccelerationSource::Measured),
             (None, Some(v)) => (
-                derivative(&self.t, &v.values),
+                derivative(&self.t, &v.values)?,
                 AccelerationSource::FromVelocity,
             ),
             (None, None) => (
-                derivative(&self.t, &derivative(&self.t, &z.values)),
+                derivative(&self.t, &derivative(&self.t, &z.values)?)?,
                 AccelerationSource::FromDisplacement,
             ),
         };

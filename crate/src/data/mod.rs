@@ -23,6 +23,6 @@ pub use measurement::{
     guess_mapping, AccelerationSource, ColumnMapping, MeasuredFigures, Measurement, Sampling,
     TimeSource, TimeWindow,
 };
-pub use signal::{check_finite, check_signal, derivative, interpolate_linear, overlap, Overlap};
+pub use signal::{check_finite, check_signal, derivative, interpolate_linear, Overlap};
 pub use step_figures::{peak_abs, step_figures, PeakAbs, StepFigures, StepOptions};
 pub use table::{parse_table, Column, ParseOptions, ParseProgress, Table, TableParser};

@@ -47,21 +47,15 @@ pub fn check_finite(field: &str, values: &[f64]) -> Result<()> {
     }
 }
 
-/// Linear interpolation of the signal `(t, y)` (strictly increasing `t`, checked by the
-/// caller) at the times `at`, each of which must lie in `[t[0], t[last]]`.
+/// Linear interpolation of the signal `(t, y)` (checked as by [`check_signal`]) at the times
+/// `at`, each of which must lie in `[t[0], t[last]]`.
 ///
 /// Each point reuses the previous segment when it still brackets it (sorted `at`, the usual
 /// case, then costs O(1) per point) and is otherwise located by bisection. Points outside the
 /// span are an error, never extrapolated.
 pub fn interpolate_linear(t: &[f64], y: &[f64], at: &[f64]) -> Result<Vec<f64>> {
-    let (t0, t1) = match (t.first(), t.last()) {
-        (Some(&a), Some(&b)) => (a, b),
-        _ => {
-            return Err(Error::Empty {
-                field: "interpolation source".to_string(),
-            })
-        }
-    };
+    check_signal("interpolation source", t, y, 1)?;
+    let (t0, t1) = (t[0], t[t.len() - 1]);
     let mut out = Vec::with_capacity(at.len());
     let mut k = 0; // segment index: t[k] ≤ x ≤ t[k + 1]
     for &x in at {
@@ -89,11 +83,13 @@ pub fn interpolate_linear(t: &[f64], y: &[f64], at: &[f64]) -> Result<Vec<f64>> 
 /// The measured samples that lie inside the span covered by both records.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Overlap {
-    /// Start and end (s) of the common span `[max(t_m[0], t_s[0]), min(t_m[last], t_s[last])]`.
+    /// Start (s) of the common span, `max(t_m[0], t_s[0])`.
     pub start: f64,
+    /// End (s) of the common span, `min(t_m[last], t_s[last])`.
     pub end: f64,
-    /// Index of the first measured sample inside the span, and how many are inside.
+    /// Index of the first measured sample inside the span.
     pub first: usize,
+    /// Number of measured samples inside the span (the ones compared).
     pub count: usize,
     /// Number of measured samples in total (those outside the span are not compared).
     pub total: usize,
@@ -102,7 +98,7 @@ pub struct Overlap {
 /// The span shared by the measured times `t_m` and the simulated times `t_s` (both strictly
 /// increasing and non-empty, checked by the caller), with the measured samples inside it.
 /// Error if the spans do not overlap.
-pub fn overlap(t_m: &[f64], t_s: &[f64]) -> Result<Overlap> {
+pub(crate) fn overlap(t_m: &[f64], t_s: &[f64]) -> Result<Overlap> {
     let (m0, m1, s0, s1) = match (t_m.first(), t_m.last(), t_s.first(), t_s.last()) {
         (Some(&a), Some(&b), Some(&c), Some(&d)) => (a, b, c, d),
         _ => {
@@ -120,7 +116,7 @@ pub fn overlap(t_m: &[f64], t_s: &[f64]) -> Result<Overlap> {
         });
     }
     let first = t_m.partition_point(|&t| t < start);
-    let count = t_m.partition_point(|&t| t <= end) - first;
+    let count = t_m.partition_point(|&t| t <= end).saturating_sub(first);
     Ok(Overlap {
         start,
         end,
@@ -130,16 +126,14 @@ pub fn overlap(t_m: &[f64], t_s: &[f64]) -> Result<Overlap> {
     })
 }
 
-/// Derivative dy/dt of a sampled signal (strictly increasing `t`, at least 2 samples, checked
-/// by the caller): second-order central differences on the non-uniform grid inside,
-/// first-order one-sided differences at the two ends — the definition of `numpy.gradient`
-/// with `edge_order=1` (Fornberg 1988, "Generation of finite difference formulas on
-/// arbitrarily spaced grids", Math. Comp. 51).
-pub fn derivative(t: &[f64], y: &[f64]) -> Vec<f64> {
-    let n = t.len().min(y.len());
-    if n < 2 {
-        return vec![0.0; n];
-    }
+/// Derivative dy/dt of a sampled signal (checked as by [`check_signal`], at least 2 samples):
+/// second-order central differences on the non-uniform grid inside, first-order one-sided
+/// differences at the two ends — the definition of `numpy.gradient` with `edge_order=1`
+/// (Fornberg 1988, "Generation of finite difference formulas on arbitrarily spaced grids",
+/// Math. Comp. 51).
+pub fn derivative(t: &[f64], y: &[f64]) -> Result<Vec<f64>> {
+    check_signal("signal", t, y, 2)?;
+    let n = t.len();
     let mut d = Vec::with_capacity(n);
     d.push((y[1] - y[0]) / (t[1] - t[0]));
     for i in 1..n - 1 {
@@ -151,5 +145,5 @@ pub fn derivative(t: &[f64], y: &[f64]) -> Vec<f64> {
         );
     }
     d.push((y[n - 1] - y[n - 2]) / (t[n - 1] - t[n - 2]));
-    d
+    Ok(d)
 }

@@ -20,8 +20,9 @@ pub struct StepOptions {
     /// Fraction of the samples, at the end of the record, whose mean is the steady state
     /// (default 0.1, the last 10 %); in (0, 1]. At least one sample is used.
     pub steady_state_fraction: f64,
-    /// Rise-time thresholds as fractions of Δ (default 0.1 and 0.9); `0 < low < high < 1`.
+    /// Lower rise-time threshold as a fraction of Δ (default 0.1); in (0, `rise_high`).
     pub rise_low: f64,
+    /// Upper rise-time threshold as a fraction of Δ (default 0.9); in (`rise_low`, 1).
     pub rise_high: f64,
 }
 
@@ -46,16 +47,19 @@ pub struct StepFigures {
     /// Time (s) from the first crossing of `r = rise_low` to the first later crossing of
     /// `r = rise_high`.
     pub rise_time: f64,
-    /// The two crossing times (s) that bound the rise.
+    /// Time (s) of the crossing of `r = rise_low` that starts the rise.
     pub rise_start: f64,
+    /// Time (s) of the crossing of `r = rise_high` that ends the rise.
     pub rise_end: f64,
     /// Time (s) after which `|r − 1| ≤ settling_band` to the end of the record; `None` when
     /// the last sample is still outside the band.
     pub settling_time: Option<f64>,
-    /// Extreme sample in the direction of the step (the maximum for a rise, the minimum for a
-    /// fall), its time (s, at the sample) and the overshoot `100 · max(0, r_peak − 1)` (%).
+    /// Extreme sample in the direction of the step: the maximum for a rise, the minimum for a
+    /// fall (the sample itself, not interpolated).
     pub peak: f64,
+    /// Time (s) of the peak sample.
     pub peak_time: f64,
+    /// Overshoot `100 · max(0, r_peak − 1)` (%) of |Δ|.
     pub overshoot_percent: f64,
 }
 
@@ -113,7 +117,7 @@ pub fn step_figures(t: &[f64], y: &[f64], options: &StepOptions) -> Result<StepF
     let initial_value = y[0];
     let delta = steady_state - initial_value;
     let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    if delta.abs() <= 1e-9 * scale || delta == 0.0 {
+    if delta.abs() <= 1e-9 * scale {
         return Err(Error::Invalid {
             what: format!(
                 "no step: the steady state {steady_state} equals the initial value {initial_value}"

@@ -10,10 +10,10 @@
 use serde::Serialize;
 
 use super::dialect::{
-    data_lines, parse_number, reader, significant_len, sniff, Dialect, NumberError,
+    data_lines, parse_number, reader, significant_len, sniff, Dialect, NumberError, MAX_HEADER_ROWS,
 };
 use super::header::{split_name_unit, unit_cell};
-use crate::error::{Error, Result};
+use crate::error::{in_range, Error, Result};
 
 /// Bytes buffered before sniffing the dialect (unless the file ends first).
 const SNIFF_BYTES: usize = 64 * 1024;
@@ -168,6 +168,7 @@ impl TableParser {
             self.bom_checked = true;
         }
         if self.body.is_none() {
+            check_options(&self.options)?;
             if self.pending.len() < SNIFF_BYTES && !at_end {
                 return Ok(self.progress());
             }
@@ -192,6 +193,23 @@ impl TableParser {
         self.pending.drain(..end);
         Ok(self.progress())
     }
+}
+
+fn check_options(options: &ParseOptions) -> Result<()> {
+    if let Some(d) = options.delimiter {
+        if !matches!(d, b',' | b';' | b'\t') {
+            return Err(Error::Invalid {
+                what: format!(
+                    "options.delimiter must be ',', ';' or a tab, got {:?}",
+                    char::from(d)
+                ),
+            });
+        }
+    }
+    if let Some(h) = options.header_rows {
+        in_range("options.header_rows", h as f64, 0.0, MAX_HEADER_ROWS as f64)?;
+    }
+    Ok(())
 }
 
 /// Parse a whole file held in memory (one push, then finish).
