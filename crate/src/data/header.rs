@@ -1,4 +1,4 @@
-//! Column headers: splitting "t [s]", "z (cm)", "v/cm/s", "Weg in mm" into name and unit, and
+//! Column headers: splitting `t [s]`, `z (cm)`, `v/cm/s`, `Weg in mm` into name and unit, and
 //! guessing what a column measures from them.
 
 use serde::Serialize;
@@ -48,7 +48,7 @@ pub fn split_name_unit(cell: &str) -> (String, Option<String>) {
     (cell.to_string(), None)
 }
 
-/// A cell of a units row ("(s)", "[cm]", "cm/s") as a unit, without its brackets.
+/// A cell of a units row (`(s)`, `[cm]`, `cm/s`) as a unit, without its brackets.
 pub fn unit_cell(cell: &str) -> Option<String> {
     let cell = cell.trim();
     let inner = [('[', ']'), ('(', ')'), ('{', '}')]

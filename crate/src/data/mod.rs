@@ -3,7 +3,7 @@
 //!
 //! The flow the UI follows: push the file through a [`TableParser`] (or call [`parse_table`]),
 //! propose a [`ColumnMapping`] with [`guess_mapping`], let the user correct it and choose a
-//! [`TimeWindow`], build a [`Measurement`], then [`compare`] each characteristic with the
+//! [`TimeWindow`], build a [`Measurement`], then [`compare()`] each characteristic with the
 //! simulated one and show [`Measurement::figures`] beside the simulated figures.
 
 pub mod compare;
