@@ -313,6 +313,7 @@ fn forced_options_override_sniffing() {
     let options = ParseOptions {
         delimiter: Some(b';'),
         header_rows: Some(1),
+        skip_lines: 0,
     };
     let t = parse_table(text, options).unwrap();
     assert_eq!(names_units(&t), vec![nu("1", None), nu("2", None)]);
@@ -366,15 +367,33 @@ fn a_million_rows() {
 }
 
 #[test]
+fn a_preamble_can_be_skipped() {
+    let text = b"LabVIEW Measurement\nWriter_Version\t2\nChannels\t2\n***End_of_Header***\n\
+                 X_Value\tz [cm]\n0\t1\n0,1\t2,5\n";
+    assert!(parse_table(text, ParseOptions::default()).is_err());
+    let options = ParseOptions {
+        skip_lines: 4,
+        ..ParseOptions::default()
+    };
+    let t = parse_table(text, options).unwrap();
+    assert_eq!(
+        names_units(&t),
+        vec![nu("X_Value", None), nu("z", Some("cm"))]
+    );
+    assert_eq!(t.columns[1].values, vec![1.0, 2.5]);
+    assert_eq!(t.lines, vec![6, 7]);
+}
+
+#[test]
 fn forced_options_are_checked() {
     let bad = [
         ParseOptions {
             delimiter: Some(b'|'),
-            header_rows: None,
+            ..ParseOptions::default()
         },
         ParseOptions {
-            delimiter: None,
             header_rows: Some(3),
+            ..ParseOptions::default()
         },
     ];
     for options in bad {

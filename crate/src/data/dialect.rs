@@ -45,6 +45,17 @@ impl Dialect {
     }
 }
 
+/// Choices that override sniffing; the defaults sniff everything.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ParseOptions {
+    /// Force the separator (`b','`, `b';'` or `b'\t'`).
+    pub delimiter: Option<u8>,
+    /// Force the number of header rows (0, 1 or 2), counted after the skipped lines.
+    pub header_rows: Option<usize>,
+    /// Ignore the first lines of the file (a logger's preamble that is not `#`-commented).
+    pub skip_lines: usize,
+}
+
 /// Why a field is not a usable number.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum NumberError {
@@ -82,17 +93,21 @@ pub(crate) fn parse_number(
 }
 
 /// The lines of `bytes` that can hold data, appended to `kept` with `\n` line ends: blank
-/// lines and comment lines (`#` after optional whitespace) are left out, and a `\r\n` end
-/// becomes `\n`. `numbers` gets the 1-based file line number of each kept line, the first
-/// line of `bytes` being line `first_line`. Done here rather than by the tokenizer so that
+/// lines, comment lines (`#` after optional whitespace) and the file's first `skip_lines`
+/// lines are left out, and a `\r\n` end becomes `\n`. `numbers` gets the 1-based file line
+/// number of each kept line, the first line of `bytes` being line `first_line`. Done here rather than by the tokenizer so that
 /// line numbers stay exact (the tokenizer's record positions do not count skipped lines).
 pub(crate) fn data_lines(
     bytes: &[u8],
     first_line: usize,
+    skip_lines: usize,
     kept: &mut Vec<u8>,
     numbers: &mut Vec<usize>,
 ) {
     for (i, line) in bytes.split_inclusive(|&b| b == b'\n').enumerate() {
+        if first_line + i <= skip_lines {
+            continue;
+        }
         let body = line.strip_suffix(b"\n").unwrap_or(line);
         let body = body.strip_suffix(b"\r").unwrap_or(body);
         match body.iter().find(|b| !b.is_ascii_whitespace()) {
@@ -145,12 +160,12 @@ struct Candidate {
     header_rows: usize,
 }
 
-fn evaluate(sample: &[u8], delimiter: u8) -> Candidate {
+fn evaluate(sample: &[u8], delimiter: u8, skip_lines: usize) -> Candidate {
     let decimal_comma = delimiter != b',';
     let mut scratch = Vec::new();
     let mut records = Vec::new();
     let (mut lines, mut numbers) = (Vec::new(), Vec::new());
-    data_lines(sample, 1, &mut lines, &mut numbers);
+    data_lines(sample, 1, skip_lines, &mut lines, &mut numbers);
     let mut rdr = reader(&lines, delimiter);
     let mut record = csv::ByteRecord::new();
     while records.len() < SNIFF_RECORDS && matches!(rdr.read_byte_record(&mut record), Ok(true)) {
@@ -190,14 +205,26 @@ fn evaluate(sample: &[u8], delimiter: u8) -> Candidate {
 /// header rows (at most [`MAX_HEADER_ROWS`]); the separator giving the most numeric data rows
 /// of a consistent width of at least two fields wins, ties going to tab, then `;`, then `,`.
 /// If no separator yields two or more numeric fields the file is read as a single column.
-/// `delimiter` forces the separator (header rows are still sniffed).
+/// What `options` forces (separator, header rows, skipped lines) is taken as given.
 ///
 /// Sniffing never fails: a file it cannot make sense of is read with `,` and the parser then
 /// reports the first line that does not fit, with its line number.
-pub fn sniff(sample: &[u8], delimiter: Option<u8>) -> Dialect {
-    let candidates: Vec<Candidate> = match delimiter {
-        Some(d) => vec![evaluate(sample, d)],
-        None => CANDIDATES.iter().map(|&d| evaluate(sample, d)).collect(),
+pub fn sniff(sample: &[u8], options: &ParseOptions) -> Dialect {
+    let mut dialect = sniff_delimiter(sample, options);
+    if let Some(h) = options.header_rows {
+        dialect.header_rows = h;
+    }
+    dialect
+}
+
+fn sniff_delimiter(sample: &[u8], options: &ParseOptions) -> Dialect {
+    let skip = options.skip_lines;
+    let candidates: Vec<Candidate> = match options.delimiter {
+        Some(d) => vec![evaluate(sample, d, skip)],
+        None => CANDIDATES
+            .iter()
+            .map(|&d| evaluate(sample, d, skip))
+            .collect(),
     };
     let best = |min_fields: usize| {
         candidates

@@ -17,7 +17,7 @@ pub mod table;
 pub use compare::{
     compare, error_figures, Comparison, ErrorFigures, MODELLING_ERROR_LIMIT_PERCENT,
 };
-pub use dialect::{sniff, Dialect};
+pub use dialect::{sniff, Dialect, ParseOptions};
 pub use header::{guess_role, split_name_unit, Role};
 pub use measurement::{
     guess_mapping, AccelerationSource, ColumnMapping, MeasuredFigures, Measurement, Sampling,
@@ -25,4 +25,4 @@ pub use measurement::{
 };
 pub use signal::{check_finite, check_signal, derivative, interpolate_linear, Overlap};
 pub use step_figures::{peak_abs, step_figures, PeakAbs, StepFigures, StepOptions};
-pub use table::{parse_table, Column, ParseOptions, ParseProgress, Table, TableParser};
+pub use table::{parse_table, Column, ParseProgress, Table, TableParser};

@@ -10,7 +10,8 @@
 use serde::Serialize;
 
 use super::dialect::{
-    data_lines, parse_number, reader, significant_len, sniff, Dialect, NumberError, MAX_HEADER_ROWS,
+    data_lines, parse_number, reader, significant_len, sniff, Dialect, NumberError, ParseOptions,
+    MAX_HEADER_ROWS,
 };
 use super::header::{split_name_unit, unit_cell};
 use crate::error::{in_range, Error, Result};
@@ -47,15 +48,6 @@ impl Table {
     }
 }
 
-/// Choices that override sniffing; the defaults sniff everything.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct ParseOptions {
-    /// Force the separator (`b','`, `b';'` or `b'\t'`).
-    pub delimiter: Option<u8>,
-    /// Force the number of header rows (0, 1 or 2).
-    pub header_rows: Option<usize>,
-}
-
 /// How far a streaming parse has got, for a progress bar.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct ParseProgress {
@@ -73,6 +65,7 @@ struct Body {
     header_line: usize,
     columns: Vec<Vec<f64>>,
     lines: Vec<usize>,
+    skip_lines: usize,
     scratch: Vec<u8>,
     /// Reused buffers of `data_lines`: the data lines of a chunk and their file line numbers.
     kept: Vec<u8>,
@@ -172,11 +165,14 @@ impl TableParser {
             if self.pending.len() < SNIFF_BYTES && !at_end {
                 return Ok(self.progress());
             }
-            let mut dialect = sniff(&self.pending, self.options.delimiter);
-            if let Some(h) = self.options.header_rows {
-                dialect.header_rows = h;
-            }
-            self.body = Some(Body::new(dialect));
+            // The first SNIFF_BYTES, cut after a line end when there is one.
+            let cut = self.pending.len().min(SNIFF_BYTES);
+            let cut = match self.pending[..cut].iter().rposition(|&b| b == b'\n') {
+                Some(i) if !at_end || cut < self.pending.len() => i + 1,
+                _ => cut,
+            };
+            let dialect = sniff(&self.pending[..cut], &self.options);
+            self.body = Some(Body::new(dialect, self.options.skip_lines));
         }
         let end = if at_end {
             self.pending.len()
@@ -239,9 +235,10 @@ fn shown(bytes: &[u8]) -> String {
 }
 
 impl Body {
-    fn new(dialect: Dialect) -> Self {
+    fn new(dialect: Dialect, skip_lines: usize) -> Self {
         Self {
             dialect,
+            skip_lines,
             names: Vec::new(),
             header_seen: 0,
             header_line: 0,
@@ -259,7 +256,13 @@ impl Body {
         let mut numbers = std::mem::take(&mut self.numbers);
         kept.clear();
         numbers.clear();
-        data_lines(bytes, lines_before + 1, &mut kept, &mut numbers);
+        data_lines(
+            bytes,
+            lines_before + 1,
+            self.skip_lines,
+            &mut kept,
+            &mut numbers,
+        );
         let result = self.read_kept(&kept, &numbers);
         self.kept = kept;
         self.numbers = numbers;
