@@ -398,6 +398,42 @@ def validate(name, rec, dc, unstable, integrating, delay):
         assert np.all(y[:k] == 0.0), name
     ph = np.asarray(rec["bode"]["phase_deg"])
     assert -360.0 - 1e-9 <= ph[0] <= 1e-9, (name, ph[0])
+    cross_check_scipy(name, rec, delay)
+    if name.startswith("pt2_zeta_"):
+        # analytic PT2 resonance: w_r = wn sqrt(1 - 2 zeta^2), peak K/(2 zeta sqrt(1 - zeta^2))
+        den = rec["tf"]["den"]
+        wn = math.sqrt(den[2] / den[0])
+        zeta = den[1] / (2 * den[0] * wn)
+        k = rec["tf"]["num"][-1] / den[2]
+        res = rec["resonance"]
+        if zeta < 1 / math.sqrt(2):
+            assert abs(res["frequency"] - wn * math.sqrt(1 - 2 * zeta ** 2)) < 1e-6 * wn, name
+            assert abs(res["peak"] - k / (2 * zeta * math.sqrt(1 - zeta ** 2))) < 1e-9 * k, name
+        else:
+            assert res["peak"] is None, name
+
+
+def cross_check_scipy(name, rec, delay):
+    """Independent code path: scipy.signal.step / scipy.signal.impulse (scipy's own tf2ss and lsim)
+    on the same grid agree with python-control to 1e-7 of max|y| (delay shifted the same way)."""
+    import scipy.signal
+    if "tf" in rec:
+        lti = scipy.signal.lti(rec["tf"]["num"], rec["tf"]["den"])
+    else:
+        ss = rec["ss"]
+        lti = scipy.signal.lti(np.asarray(ss["a"]), np.asarray(ss["b"]), np.asarray(ss["c"]),
+                               np.asarray(ss["d"]))
+    t = np.asarray(rec["step"]["t"])
+    _, ys = scipy.signal.step(lti, T=t)
+    ys = refutil.shift(ys, t, delay)
+    y = np.asarray(rec["step"]["y"])
+    assert np.max(np.abs(ys - y)) <= 1e-7 * max(1.0, np.max(np.abs(y))), (name, np.max(np.abs(ys - y)))
+    if rec["impulse"] is not None:
+        _, yi = scipy.signal.impulse(lti, T=t)
+        yi = refutil.shift(yi, t, delay)
+        y = np.asarray(rec["impulse"]["y"])
+        assert np.max(np.abs(yi - y)) <= 1e-7 * max(1.0, np.max(np.abs(y))), \
+            (name, np.max(np.abs(yi - y)))
 
 
 def main():
