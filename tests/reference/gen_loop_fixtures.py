@@ -27,6 +27,10 @@ Per loop (what each number is, how computed):
   root_locus  gains k (multipliers of the nominal loop: roots of den_L + k num_L = poles of 1 + k L):
               "k" list, "loci" = control.root_locus_map(L, gains=k).loci (python-control's branch
               order, rows = k), "pole_sets" = the same roots sorted by (re, im) per k
+  frequency   w (the loop's automatic grid, as gen_lti_fixtures.freq_grid) and Bode mag_db/phase_deg
+              of L, S = 1/(1+L), T = L/(1+L) (frequency_views)
+parameter_loci  closed-loop poles of the P loop on the pneumatic motor against A, V and m
+              (parameter_loci)
 Run:  python3 tests/reference/gen_loop_fixtures.py
 """
 
@@ -83,6 +87,41 @@ def tfdict(g):
     return {"num": np.asarray(g.num[0][0], float), "den": np.asarray(g.den[0][0], float)}
 
 
+def frequency_views(loop, w):
+    """Bode data (refutil.bode) of the loop L, the sensitivity S = 1/(1+L) and the complementary
+    sensitivity T = L/(1+L), each evaluated exactly as a rational function at the loop's
+    frequency grid (control.feedback(1, L) and control.feedback(L, 1))."""
+    sens = control.feedback(control.tf([1.0], [1.0]), loop)
+    comp = control.feedback(loop, 1)
+    views = {}
+    for key, g in (("L", loop), ("S", sens), ("T", comp)):
+        b = refutil.bode(g, w)
+        views[key] = {"mag_db": b["mag_db"], "phase_deg": b["phase_deg"]}
+    # S + T = 1 at every frequency (1e-9)
+    gs, gt = refutil.freq_resp(sens, w), refutil.freq_resp(comp, w)
+    assert np.max(np.abs(gs + gt - 1)) < 1e-9
+    return dict(w=w, **views)
+
+
+def parameter_loci():
+    """Closed-loop poles of the P loop (Kp = 300) on the pneumatic motor (p = 6, base point) while
+    one constructive parameter moves: A over 50..80 cm^2 and V over 500..1000 cm^3 and m over
+    0.1..0.6 daN s^2/cm (31 values each, numpy.linspace); poles = control.poles(
+    control.feedback(300 * lpm_tf(...), 1)), sorted (re, im) per value."""
+    base = dict(A=60.0, V=500.0, m=0.1, b_m=1.3, a_m=0.45, chi=1.4, p=6.0)
+    out = []
+    for par, lo, hi in (("A", 50.0, 80.0), ("V", 500.0, 1000.0), ("m", 0.1, 0.6)):
+        vals = np.linspace(lo, hi, 31)
+        sets = []
+        for v in vals:
+            q = dict(base, **{par: float(v)})
+            g = lpm_tf(q["A"], q["V"], q["m"], q["b_m"], q["a_m"], q["chi"], q["p"])
+            sets.append(refutil.complex_pairs(control.poles(control.feedback(300.0 * g, 1))))
+        out.append({"parameter": par, "values": vals, "base": base, "Kp": 300.0,
+                    "pole_sets": sets})
+    return out
+
+
 def build(plant_name, kind, gains):
     name = f"{plant_name}_{kind.lower()}"
     print(name, flush=True)
@@ -136,6 +175,7 @@ def build(plant_name, kind, gains):
         "all_gain_crossovers": wc_all,
         "all_phase_crossovers": w180_all,
         "bandwidth": bandwidth(name, cl),
+        "frequency": frequency_views(loop, w),
         "root_locus": {"k": K_LIST,
                        "loci": [[[z.real, z.imag] for z in row] for row in loci],
                        "pole_sets": [refutil.complex_pairs(row) for row in loci]},
@@ -146,7 +186,7 @@ def main():
     loops = [build(*e) for e in LOOPS]
     data = {"generator": "tests/reference/gen_loop_fixtures.py", "versions": refutil.versions(),
             "plants": {k: dict(tfdict(v[0]), description=v[1]) for k, v in PLANTS.items()},
-            "loops": loops}
+            "loops": loops, "parameter_loci": parameter_loci()}
     size = refutil.write_json(OUT, data)
     print(f"wrote {len(loops)} loops, {size / 1e6:.2f} MB to {os.path.normpath(OUT)}")
 
