@@ -14,6 +14,8 @@ What each number is and how it is computed (python-control 0.10.2, scipy, numpy;
              samples (every delay is an integer multiple of the grid step)
   impulse    control.impulse_response(sys, T=t).outputs, shifted like the step; null when D != 0
              (biproper: python-control drops the Dirac at t = 0)
+  ramp,      only for the systems in FORCED (see forced_responses): unit ramp, and an arbitrary
+  forced     sampled input read as first-order hold (python-control) and zero-order hold (scipy)
   bode       |G(jw)|, 20 log10|G|, phase: see refutil.bode_phase (python-control unwrap +
              bode_plot starting-phase rule, exact -w*T for dead time)
   nyquist    Re/Im of G(jw) exp(-jwT) at the bode frequencies (no indentation)
@@ -261,6 +263,38 @@ def freq_grid(poles, zeros, delay, ov):
     return np.logspace(lo, hi, n)
 
 
+FORCED = {"pt1", "pt2_zeta_0p2", "it1", "lpm_p6", "dead_time_pt2", "hydraulic_7state",
+          "chain_of_modes_10"}
+
+
+def forced_responses(sys, t, delay):
+    """For the systems in FORCED only:
+    ramp    u(t) = t: control.forced_response(sys, T=t, U=t) (python-control integrates with the
+            input linearly interpolated between samples, which is exact for a ramp)
+    forced  u_k = sin(6 pi t_k / t_end) + 0.5 [t_k >= t_end/2] on the same grid, two readings of a
+            sampled input: y_foh = control.forced_response (first-order hold: u linear between
+            samples), y_zoh = scipy.signal.cont2discrete(method='zoh') + scipy.signal.dlsim (u held
+            constant over each step).  Dead time shifts each output by whole samples."""
+    import scipy.signal
+    ramp = refutil.shift(np.asarray(control.forced_response(sys, T=t, U=t).outputs), t, delay)
+    u = np.sin(6 * math.pi * t / t[-1]) + 0.5 * (t >= t[-1] / 2)
+    y_foh = refutil.shift(np.asarray(control.forced_response(sys, T=t, U=u).outputs), t, delay)
+    ss = control.ss(sys)
+    dt = t[1] - t[0]
+    ad, bd, cd, dd, _ = scipy.signal.cont2discrete((ss.A, ss.B, ss.C, ss.D), dt, method="zoh")
+    _, y_zoh, _ = scipy.signal.dlsim((ad, bd, cd, dd, dt), u, t=t)
+    y_zoh = np.asarray(y_zoh).reshape(-1)
+    # independent ZOH path: control.sample_system(method='zoh') + discrete forced_response, 1e-9
+    y_ctl = np.asarray(control.forced_response(control.sample_system(ss, dt, method="zoh"),
+                                               T=t, U=u).outputs)
+    assert np.max(np.abs(y_ctl - y_zoh)) < 1e-9 * max(1.0, np.max(np.abs(y_zoh)))
+    y_zoh = refutil.shift(y_zoh, t, delay)
+    # FOH and ZOH readings differ by O(dt) (the hold lags the input by about dt/2) except right
+    # after the input jump, where FOH ramps over one step: 10 % of the range
+    assert np.max(np.abs(y_foh - y_zoh)) < 1e-1 * max(1.0, np.max(np.abs(y_foh)))
+    return {"ramp": {"t": t, "y": ramp}, "forced": {"t": t, "u": u, "y_foh": y_foh, "y_zoh": y_zoh}}
+
+
 def is_biproper(sys):
     d = np.asarray(control.ss(sys).D) if isinstance(sys, control.TransferFunction) else sys.D
     return abs(float(np.asarray(d).reshape(-1)[0])) > 0
@@ -307,6 +341,9 @@ def build(entry):
     else:
         yimp = refutil.shift(np.asarray(control.impulse_response(sys, T=t).outputs), t, delay)
         rec["impulse"] = {"t": t, "y": yimp}
+
+    if name in FORCED:
+        rec.update(forced_responses(sys, t, delay))
 
     w = freq_grid(poles, zeros, delay, ov)
     rec["bode"] = refutil.bode(sys, w, delay)
