@@ -7,15 +7,29 @@
 //! - a dead time `delay` (s) belongs to the system and is applied exactly (shifts in time,
 //!   `e^{-jωT}` in frequency); it is never hidden inside the rational part.
 
+pub mod conversion;
+pub mod dc_gain;
+pub mod delay;
+pub mod discretisation;
+pub mod frequency_response;
 pub mod interconnect;
+pub mod linalg;
+pub mod margins;
+pub mod nyquist;
+pub mod poles_zeros;
 pub mod polynomial;
 pub mod state_space;
+pub mod step_metrics;
+pub mod time_grid;
+pub mod time_response;
 pub mod transfer_function;
+pub mod zpk;
 
 pub use interconnect::{feedback, parallel, series, FeedbackSign};
 pub use polynomial::Polynomial;
 pub use state_space::StateSpace;
 pub use transfer_function::TransferFunction;
+pub use zpk::{DcGain, Zpk};
 
 /// Largest number of states (or denominator degree) the core accepts.
 pub const MAX_ORDER: usize = 64;

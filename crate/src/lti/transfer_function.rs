@@ -15,6 +15,11 @@ pub struct TransferFunction {
 impl TransferFunction {
     /// Build from coefficients (highest power first) and a dead time in seconds.
     pub fn new(num: &[f64], den: &[f64], delay: f64) -> Result<Self> {
+        if den.first() == Some(&0.0) && den.iter().any(|x| *x != 0.0) {
+            return Err(Error::Invalid {
+                what: "den[0], the leading denominator coefficient, must not be zero".into(),
+            });
+        }
         let num = Polynomial::new("num", num)?;
         let den = Polynomial::new("den", den)?;
         if den.is_zero() {

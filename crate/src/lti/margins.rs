@@ -1,0 +1,265 @@
+//! Stability margins, −3 dB bandwidth and resonance peak from the exact frequency response.
+//!
+//! Every crossing is bracketed on a dense grid (200 log-spaced points per decade over the
+//! automatic range widened by a decade on each side; with a dead time `T`, also linearly spaced
+//! points `π/(8T)` apart so that phase wraps are resolved) and then refined by bisection on the
+//! exact `G(jω)` to a relative width of 10⁻¹³.
+
+use num_complex::Complex64;
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::lti::frequency_response::{auto_frequency_range, FrequencyEvaluator};
+use crate::lti::{DcGain, StateSpace};
+
+/// Grid density for bracketing crossings (points per decade).
+const POINTS_PER_DECADE: f64 = 200.0;
+/// Cap on the linear grid added for dead times.
+const MAX_DELAY_POINTS: usize = 50_000;
+
+/// One crossing of the open-loop frequency response.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Crossing {
+    /// Frequency (rad/s).
+    pub frequency: f64,
+    /// Gain margin (ratio `1/|G|`) at a phase crossover, or phase margin (degrees,
+    /// `(∠G mod 360°) − 180°`) at a gain crossover.
+    pub margin: f64,
+}
+
+/// Stability margins of the loop `G` under unit negative feedback. `None` where a margin does
+/// not exist (no crossing). The single values are the ones python-control's
+/// `stability_margins` picks: the gain margin with the smallest `|ln GM|` and the phase margin
+/// with the smallest `|PM|`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Margins {
+    /// Gain margin (ratio) `1/|G(jω₁₈₀)|`.
+    pub gain_margin: Option<f64>,
+    /// Gain margin in dB, `20·log10(gain_margin)`.
+    pub gain_margin_db: Option<f64>,
+    /// Phase margin (degrees) `(∠G(jω_c) mod 360°) − 180°`.
+    pub phase_margin: Option<f64>,
+    /// Phase-crossover frequency ω₁₈₀ (rad/s) where `G(jω)` is real and negative (ω = 0 counts
+    /// when `G(0) < 0`).
+    pub phase_crossover: Option<f64>,
+    /// Gain-crossover frequency ω_c (rad/s) where `|G(jω)| = 1`.
+    pub gain_crossover: Option<f64>,
+    /// Delay margin (s): `phase_margin·π/180 / gain_crossover` (negative when the phase margin
+    /// is negative).
+    pub delay_margin: Option<f64>,
+    /// Every phase crossover with its gain margin, ascending in frequency.
+    pub phase_crossings: Vec<Crossing>,
+    /// Every gain crossover with its phase margin, ascending in frequency.
+    pub gain_crossings: Vec<Crossing>,
+}
+
+/// Resonance: the largest |G(jω)| at an interior frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Resonance {
+    /// Peak magnitude (ratio).
+    pub peak: f64,
+    /// Peak magnitude (dB).
+    pub peak_db: f64,
+    /// Frequency of the peak (rad/s).
+    pub frequency: f64,
+}
+
+/// Dense evaluation grid shared by the margin, bandwidth and resonance searches.
+struct Scan {
+    eval: FrequencyEvaluator,
+    w: Vec<f64>,
+    g: Vec<Complex64>,
+}
+
+impl Scan {
+    fn new(sys: &StateSpace) -> Result<Self> {
+        let (lo, hi) = auto_frequency_range(&sys.zpk()?);
+        let (lo, hi) = (lo / 10.0, hi * 10.0);
+        let decades = (hi / lo).log10();
+        let n = (decades * POINTS_PER_DECADE).ceil() as usize + 1;
+        let mut w: Vec<f64> = (0..n)
+            .map(|i| lo * 10f64.powf(decades * i as f64 / (n - 1) as f64))
+            .collect();
+        if sys.delay > 0.0 {
+            let step = (std::f64::consts::PI / (8.0 * sys.delay)).max(hi / MAX_DELAY_POINTS as f64);
+            let m = (hi / step) as usize;
+            w.extend((1..=m).map(|k| k as f64 * step));
+            w.sort_by(f64::total_cmp);
+            w.dedup();
+        }
+        let eval = FrequencyEvaluator::new(sys);
+        let (w, g) = w
+            .into_iter()
+            .filter_map(|wi| eval.at(wi).map(|gi| (wi, gi)))
+            .unzip();
+        Ok(Self { eval, w, g })
+    }
+
+    /// Refine a sign change of `f(G(jω))` inside `[a, b]` by bisection in log ω.
+    fn refine(&self, f: impl Fn(Complex64) -> f64, mut a: f64, mut b: f64) -> Option<f64> {
+        let value = |w: f64| self.eval.at(w).map(&f);
+        let mut fa = value(a)?;
+        for _ in 0..200 {
+            if b - a <= 1e-13 * b {
+                break;
+            }
+            let m = (a * b).sqrt();
+            let fm = value(m)?;
+            if (fm <= 0.0) == (fa <= 0.0) {
+                a = m;
+                fa = fm;
+            } else {
+                b = m;
+            }
+        }
+        Some(0.5 * (a + b))
+    }
+
+    /// Frequencies inside grid brackets where `f` changes sign and `accept` holds at the root.
+    fn crossings(
+        &self,
+        f: impl Fn(Complex64) -> f64 + Copy,
+        accept: impl Fn(&[Complex64; 3], Complex64) -> bool,
+    ) -> Vec<(f64, Complex64)> {
+        let mut out = Vec::new();
+        for i in 0..self.w.len().saturating_sub(1) {
+            let (fa, fb) = (f(self.g[i]), f(self.g[i + 1]));
+            if fa == 0.0 || (fa < 0.0) != (fb < 0.0) && fb != 0.0 {
+                let root = if fa == 0.0 {
+                    Some(self.w[i])
+                } else {
+                    self.refine(f, self.w[i], self.w[i + 1])
+                };
+                if let Some(wr) = root {
+                    if let Some(gr) = self.eval.at(wr) {
+                        if accept(&[self.g[i], gr, self.g[i + 1]], gr) {
+                            out.push((wr, gr));
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Gain, phase and delay margins of the loop `sys` (see [`Margins`]).
+pub fn margins(sys: &StateSpace) -> Result<Margins> {
+    let scan = Scan::new(sys)?;
+    // Phase crossovers: Im G = 0 with Re G < 0. A sign change of Im G through a pole or a zero on
+    // the imaginary axis is not a crossover: the refined |G| must lie within the bracket's range.
+    let mut phase: Vec<(f64, Complex64)> = scan.crossings(
+        |g| g.im,
+        |br, g| {
+            let (m0, m1) = (
+                br[0].norm().min(br[2].norm()),
+                br[0].norm().max(br[2].norm()),
+            );
+            g.re < 0.0 && g.norm() <= 10.0 * m1 && g.norm() >= 0.1 * m0
+        },
+    );
+    if let DcGain::Finite(g0) = sys.dc_gain()? {
+        if g0 < 0.0 {
+            phase.insert(0, (0.0, Complex64::new(g0, 0.0)));
+        }
+    }
+    let phase_crossings: Vec<Crossing> = phase
+        .iter()
+        .map(|(w, g)| Crossing {
+            frequency: *w,
+            margin: 1.0 / g.norm(),
+        })
+        .collect();
+    let gain_crossings: Vec<Crossing> = scan
+        .crossings(|g| g.norm().ln(), |_, _| true)
+        .iter()
+        .map(|(w, g)| Crossing {
+            frequency: *w,
+            margin: g.arg().to_degrees().rem_euclid(360.0) - 180.0,
+        })
+        .collect();
+    let gm = phase_crossings
+        .iter()
+        .min_by(|a, b| a.margin.ln().abs().total_cmp(&b.margin.ln().abs()));
+    let pm = gain_crossings
+        .iter()
+        .min_by(|a, b| a.margin.abs().total_cmp(&b.margin.abs()));
+    Ok(Margins {
+        gain_margin: gm.map(|c| c.margin),
+        gain_margin_db: gm.map(|c| 20.0 * c.margin.log10()),
+        phase_margin: pm.map(|c| c.margin),
+        phase_crossover: gm.map(|c| c.frequency),
+        gain_crossover: pm.map(|c| c.frequency),
+        delay_margin: pm.map(|c| c.margin.to_radians() / c.frequency),
+        phase_crossings,
+        gain_crossings,
+    })
+}
+
+/// −3 dB bandwidth (rad/s) with python-control's `bandwidth` definition: the first frequency
+/// where `|G(jω)|` falls below `|G(0)|·10^{−3/20}`. `None` for an infinite or zero DC gain and
+/// when the magnitude never drops that far on the scanned range.
+pub fn bandwidth(sys: &StateSpace) -> Result<Option<f64>> {
+    let g0 = match sys.dc_gain()? {
+        DcGain::Finite(g) if g != 0.0 => g.abs(),
+        _ => return Ok(None),
+    };
+    let level = g0 * 10f64.powf(-3.0 / 20.0);
+    let scan = Scan::new(sys)?;
+    let Some(i) = scan.g.iter().position(|g| g.norm() < level) else {
+        return Ok(None);
+    };
+    if i == 0 {
+        return Ok(None);
+    }
+    Ok(scan.refine(|g| g.norm() - level, scan.w[i - 1], scan.w[i]))
+}
+
+/// Resonance peak: the global maximum of |G(jω)| on the scan grid, refined by golden-section
+/// search in log ω between its grid neighbours. `None` when the maximum sits at either end of
+/// the grid (a magnitude that only falls, or only rises, has no resonance).
+pub fn resonance(sys: &StateSpace) -> Result<Option<Resonance>> {
+    let scan = Scan::new(sys)?;
+    let Some((i, _)) = scan
+        .g
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.norm().total_cmp(&b.1.norm()))
+    else {
+        return Ok(None);
+    };
+    if i == 0 || i + 1 == scan.g.len() {
+        return Ok(None);
+    }
+    let mag = |lw: f64| scan.eval.at(lw.exp()).map_or(f64::INFINITY, |g| g.norm());
+    // Golden-section search (Kiefer 1953) on ln ω, maximising |G|.
+    let r = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut b) = (scan.w[i - 1].ln(), scan.w[i + 1].ln());
+    let mut x1 = b - r * (b - a);
+    let mut x2 = a + r * (b - a);
+    let (mut f1, mut f2) = (mag(x1), mag(x2));
+    while b - a > 1e-12 * a.abs().max(1.0) {
+        if f1 > f2 {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - r * (b - a);
+            f1 = mag(x1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + r * (b - a);
+            f2 = mag(x2);
+        }
+    }
+    let (mut w, mut peak) = ((0.5 * (a + b)).exp(), mag(0.5 * (a + b)));
+    if !(peak >= scan.g[i].norm()) {
+        (w, peak) = (scan.w[i], scan.g[i].norm());
+    }
+    Ok(Some(Resonance {
+        peak,
+        peak_db: 20.0 * peak.log10(),
+        frequency: w,
+    }))
+}

@@ -1,0 +1,103 @@
+//! Poles (eigenvalues of A) and transmission zeros (of the system pencil) of a SISO model,
+//! computed in state space so that stiff models keep their accuracy.
+
+use nalgebra::{DMatrix, DVector, RowDVector};
+use num_complex::Complex64;
+
+use crate::error::Result;
+use crate::lti::linalg::{balance, eigenvalues, sort_complex};
+use crate::lti::{StateSpace, Zpk};
+
+/// Relative size below which a reduced feed-through is taken as rounding residue (an exactly zero
+/// Markov parameter). Orthogonal reductions leave residues of order `n·ε ≈ 1e-14`; zeros whose
+/// leading coefficient is below 1e-10 of `‖b‖·‖c‖` lie beyond 10¹⁰× the system's scale and are
+/// treated as zeros at infinity.
+const FEEDTHROUGH_TOL: f64 = 1e-10;
+
+impl StateSpace {
+    /// Poles: eigenvalues of `A` (balanced, real Schur form), sorted by real then imaginary part.
+    pub fn poles(&self) -> Result<Vec<Complex64>> {
+        eigenvalues(&self.a)
+    }
+
+    /// Transmission (invariant) zeros: the finite `s` where the Rosenbrock pencil
+    /// `[[sI − A, −B], [C, D]]` loses rank, sorted by real then imaginary part.
+    /// Uncontrollable or unobservable modes appear here as zeros (as in python-control).
+    pub fn zeros(&self) -> Result<Vec<Complex64>> {
+        Ok(reduce_to_zero_dynamics(self)?.0)
+    }
+
+    /// Zero-pole-gain form `G(s) = k·∏(s − zᵢ)/∏(s − pᵢ)·e^{−s·delay}`.
+    pub fn zpk(&self) -> Result<Zpk> {
+        let (zeros, gain) = reduce_to_zero_dynamics(self)?;
+        Ok(Zpk {
+            zeros,
+            poles: self.poles()?,
+            gain,
+            delay: self.delay,
+        })
+    }
+}
+
+/// Zeros and high-frequency gain `k` (`G(s) ≈ k·s^{m−n}` as `s → ∞`) by the SISO form of the
+/// Emami-Naeini & Van Dooren reduction ("Computation of zeros of linear multivariable systems",
+/// Automatica 18 (1982) 415–430): while the feed-through vanishes, a Householder reflection
+/// rotates `C` onto the last state, whose equation becomes the output of a system one state
+/// smaller (the output derivative on the zero dynamics). Once the feed-through `d` is nonzero
+/// the zeros are `eig(A − B·C/d)`. Only orthogonal transformations of the balanced model are
+/// used, so no polynomial is ever expanded.
+fn reduce_to_zero_dynamics(sys: &StateSpace) -> Result<(Vec<Complex64>, f64)> {
+    let (mut a, scale) = balance(&sys.a);
+    let mut b = DVector::from_iterator(sys.order(), sys.b.iter().zip(&scale).map(|(x, s)| x / s));
+    let mut c =
+        RowDVector::from_iterator(sys.order(), sys.c.iter().zip(&scale).map(|(x, s)| x * s));
+    let mut d = sys.d;
+    let mut gain = 1.0;
+    let mut level = 0;
+    loop {
+        let (nb, nc) = (b.norm(), c.norm());
+        if d != 0.0 && (level == 0 || d.abs() > FEEDTHROUGH_TOL) {
+            let zeros = if a.nrows() == 0 || nb == 0.0 || nc == 0.0 {
+                Vec::new()
+            } else {
+                let mut z = eigenvalues(&(&a - &b * &c / d))?;
+                sort_complex(&mut z);
+                z
+            };
+            return Ok((zeros, gain * d));
+        }
+        if a.nrows() == 0 || nb <= FEEDTHROUGH_TOL || nc <= FEEDTHROUGH_TOL * a.norm().max(1.0) {
+            // G(s) ≡ 0: no finite zeros are defined, the gain is zero.
+            return Ok((Vec::new(), 0.0));
+        }
+        b /= nb;
+        c /= nc;
+        gain *= nb * nc;
+        let n = a.nrows();
+        let (h, gamma) = householder_onto_last(&c);
+        let ah = &h * &a * &h;
+        let bh = &h * &b;
+        gain *= gamma;
+        c = ah.row(n - 1).columns(0, n - 1).into_owned();
+        d = bh[n - 1];
+        a = ah.view((0, 0), (n - 1, n - 1)).into_owned();
+        b = bh.rows(0, n - 1).into_owned();
+        level += 1;
+    }
+}
+
+/// Householder reflector `H = I − 2vvᵀ/vᵀv` (symmetric, orthogonal) with `H·cᵀ = γ·eₙ`, for a
+/// unit row `c`; γ = ±1 is chosen with the sign that avoids cancellation.
+fn householder_onto_last(c: &RowDVector<f64>) -> (DMatrix<f64>, f64) {
+    let n = c.len();
+    let last = c[n - 1];
+    let gamma = if last > 0.0 { -1.0 } else { 1.0 };
+    let mut v = c.transpose();
+    v[n - 1] -= gamma;
+    let vv = v.dot(&v);
+    let mut h = DMatrix::identity(n, n);
+    if vv > 0.0 {
+        h -= &v * v.transpose() * (2.0 / vv);
+    }
+    (h, gamma)
+}

@@ -1,0 +1,109 @@
+//! Uniform time grids, given or chosen automatically from the system's dynamics.
+
+use serde::Serialize;
+
+use crate::error::{in_range, Error, Result};
+use crate::lti::zpk::ORIGIN_TOL;
+use crate::lti::StateSpace;
+
+/// Most samples a caller may request.
+pub const MAX_SAMPLES: usize = 1_000_000;
+/// Most samples of an automatic grid (a 10⁴ : 1 ratio of slowest to fastest dynamics still gets
+/// one sample per fastest time constant).
+pub const MAX_AUTO_SAMPLES: usize = 10_000;
+/// Fewest samples of an automatic grid.
+pub const MIN_AUTO_SAMPLES: usize = 500;
+/// Horizon (s) when the system has no non-integrating dynamics (pure gains and integrators).
+pub const DEFAULT_HORIZON: f64 = 10.0;
+
+/// The grid `t_k = k·dt`, `k = 0 … n−1`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TimeGrid {
+    /// Sample spacing (s), > 0.
+    pub dt: f64,
+    /// Number of samples, in [2, [`MAX_SAMPLES`]].
+    pub n: usize,
+}
+
+impl TimeGrid {
+    /// `n` samples from 0 to `t_end` (s) inclusive.
+    pub fn from_end(t_end: f64, n: usize) -> Result<Self> {
+        in_range("t_end", t_end, f64::MIN_POSITIVE, f64::MAX)?;
+        in_range("n", n as f64, 2.0, MAX_SAMPLES as f64)?;
+        Ok(Self {
+            dt: t_end / (n - 1) as f64,
+            n,
+        })
+    }
+
+    /// Samples every `dt` (s) from 0 up to `t_end` (the last sample is the last multiple of `dt`
+    /// not beyond `t_end`, within 10⁻⁹·dt).
+    pub fn from_step(t_end: f64, dt: f64) -> Result<Self> {
+        in_range("t_end", t_end, f64::MIN_POSITIVE, f64::MAX)?;
+        in_range("dt", dt, f64::MIN_POSITIVE, t_end)?;
+        let n = (t_end / dt + 1e-9).floor() + 1.0;
+        in_range("t_end/dt + 1", n, 2.0, MAX_SAMPLES as f64)?;
+        Ok(Self { dt, n: n as usize })
+    }
+
+    /// Check that `t` is uniform and starts at 0 (within 10⁻⁹ of its span) and return its grid.
+    pub fn from_times(t: &[f64]) -> Result<Self> {
+        crate::error::all_finite("t", t)?;
+        if t.len() < 2 {
+            return Err(Error::Invalid {
+                what: format!("t needs at least 2 samples, got {}", t.len()),
+            });
+        }
+        let span = t[t.len() - 1] - t[0];
+        let grid = Self::from_end(span, t.len())?;
+        let tol = 1e-9 * span;
+        for (k, tk) in t.iter().enumerate() {
+            if (tk - k as f64 * grid.dt).abs() > tol {
+                return Err(Error::Invalid {
+                    what: format!("t must be uniform and start at 0: t[{k}] = {tk}"),
+                });
+            }
+        }
+        Ok(grid)
+    }
+
+    /// Automatic grid. Horizon: `7/|Re p|` for the slowest non-integrating pole (e^{−7} < 0.1 %
+    /// left, past any 2 % settling band), or ten periods `20π/|Im p|` for an undamped pole
+    /// (|Re p| < 10⁻⁶·|p|), plus the dead time; poles at the origin (integrators) are left out,
+    /// so an integrating plant gets the horizon of its non-integrating part, and
+    /// [`DEFAULT_HORIZON`] when there is none. Step: `0.2/|p|max` over non-integrating poles
+    /// (≈ 30 samples per period of the fastest oscillation), the sample count clamped to
+    /// [[`MIN_AUTO_SAMPLES`], [`MAX_AUTO_SAMPLES`]].
+    pub fn auto(sys: &StateSpace) -> Result<Self> {
+        let poles = sys.poles()?;
+        let scale = poles.iter().map(|p| p.norm()).fold(1.0, f64::max);
+        let dynamic: Vec<_> = poles
+            .iter()
+            .filter(|p| p.norm() > ORIGIN_TOL * scale)
+            .collect();
+        let (horizon, dt_fast) = if dynamic.is_empty() {
+            (DEFAULT_HORIZON, DEFAULT_HORIZON)
+        } else {
+            let slow = dynamic
+                .iter()
+                .map(|p| {
+                    if p.re.abs() < 1e-6 * p.norm() {
+                        20.0 * std::f64::consts::PI / p.im.abs()
+                    } else {
+                        7.0 / p.re.abs()
+                    }
+                })
+                .fold(0.0, f64::max);
+            let fast = dynamic.iter().map(|p| p.norm()).fold(0.0, f64::max);
+            (slow, 0.2 / fast)
+        };
+        let horizon = horizon + sys.delay;
+        let n = ((horizon / dt_fast).ceil() as usize + 1).clamp(MIN_AUTO_SAMPLES, MAX_AUTO_SAMPLES);
+        Self::from_end(horizon, n)
+    }
+
+    /// The sample times `k·dt`.
+    pub fn times(&self) -> Vec<f64> {
+        (0..self.n).map(|k| k as f64 * self.dt).collect()
+    }
+}
