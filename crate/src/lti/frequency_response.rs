@@ -124,16 +124,15 @@ pub struct FrequencyResponse {
 
 /// Frequency response at the ascending frequencies `w` (rad/s, > 0).
 ///
-/// Phase: each step is unwrapped to the nearest branch (|Δφ| ≤ 180°); the branch at the first
-/// frequency is the one nearest to `−90°·k` for `k` integrators (poles at the origin minus zeros
-/// there, see [`Zpk::low_frequency`]), so that type-k loops start near −90°·k as in
-/// python-control's Bode plots. The dead time adds `−ω·T` exactly, unwrapped by construction.
+/// Phase: python-control's `bode_plot` convention. The phase at the first frequency lies in
+/// (−360°, 0°] (so k = 1, 2, 3 integrators start near −90°·k, and a phase slightly above 0°
+/// starts near −360°); each later step is unwrapped to the nearest branch (|Δφ| ≤ 180°, as
+/// numpy's `unwrap`). The dead time then adds `−ω·T` exactly, unwrapped by construction.
 /// Errors: empty, non-finite, non-positive or non-ascending `w`; a frequency on an
 /// imaginary-axis pole or zero (the magnitude in dB would be infinite).
 pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyResponse> {
     check_frequencies(w)?;
     let eval = FrequencyEvaluator::new(sys);
-    let k = sys.zpk()?.low_frequency().integrators;
     let mut g = Vec::with_capacity(w.len());
     for (i, wi) in w.iter().enumerate() {
         match eval.rational(Complex64::new(0.0, *wi)) {
@@ -148,9 +147,8 @@ pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyRespon
         }
     }
     let mut phase_deg = Vec::with_capacity(w.len());
-    let centre = -90.0 * f64::from(k);
-    let mut prev = g[0].arg().to_degrees();
-    prev += 360.0 * ((centre - prev) / 360.0).round();
+    let first = g[0].arg().to_degrees();
+    let mut prev = if first > 0.0 { first - 360.0 } else { first };
     for gi in &g {
         let raw = gi.arg().to_degrees();
         let next = raw + 360.0 * ((prev - raw) / 360.0).round();

@@ -1,7 +1,8 @@
 //! Stability margins, −3 dB bandwidth and resonance peak from the exact frequency response.
 //!
 //! Every crossing is bracketed on a dense grid (200 log-spaced points per decade over the
-//! automatic range widened by a decade on each side; with a dead time `T`, also linearly spaced
+//! automatic range, stretched to include the unit-gain frequencies of the low- and
+//! high-frequency asymptotes, and widened by a decade on each side; with a dead time `T`, also linearly spaced
 //! points `π/(8T)` apart so that phase wraps are resolved) and then refined by bisection on the
 //! exact `G(jω)` to a relative width of 10⁻¹³.
 
@@ -73,7 +74,18 @@ struct Scan {
 
 impl Scan {
     fn new(sys: &StateSpace) -> Result<Self> {
-        let (lo, hi) = auto_frequency_range(&sys.zpk()?);
+        let zpk = sys.zpk()?;
+        let (mut lo, mut hi) = auto_frequency_range(&zpk);
+        // Unit-gain frequencies of the asymptotes k0/s^k (low) and gain/s^(n−m) (high) can lie
+        // far outside the pole/zero decades (an integrator with a small gain crosses very low).
+        let lf = zpk.low_frequency();
+        if lf.integrators > 0 && lf.k0 != 0.0 {
+            lo = lo.min(lf.k0.abs().powf(1.0 / f64::from(lf.integrators)));
+        }
+        let excess = zpk.poles.len() as i32 - zpk.zeros.len() as i32;
+        if excess > 0 && zpk.gain != 0.0 {
+            hi = hi.max(zpk.gain.abs().powf(1.0 / f64::from(excess)));
+        }
         let (lo, hi) = (lo / 10.0, hi * 10.0);
         let decades = (hi / lo).log10();
         let n = (decades * POINTS_PER_DECADE).ceil() as usize + 1;
@@ -122,19 +134,23 @@ impl Scan {
         accept: impl Fn(&[Complex64; 3], Complex64) -> bool,
     ) -> Vec<(f64, Complex64)> {
         let mut out = Vec::new();
-        for i in 0..self.w.len().saturating_sub(1) {
+        let n = self.w.len();
+        for i in 0..n.saturating_sub(1) {
             let (fa, fb) = (f(self.g[i]), f(self.g[i + 1]));
-            if fa == 0.0 || (fa < 0.0) != (fb < 0.0) && fb != 0.0 {
-                let root = if fa == 0.0 {
-                    Some(self.w[i])
-                } else {
-                    self.refine(f, self.w[i], self.w[i + 1])
-                };
-                if let Some(wr) = root {
-                    if let Some(gr) = self.eval.at(wr) {
-                        if accept(&[self.g[i], gr, self.g[i + 1]], gr) {
-                            out.push((wr, gr));
-                        }
+            let root = if fa != 0.0 && fb != 0.0 && (fa < 0.0) != (fb < 0.0) {
+                self.refine(f, self.w[i], self.w[i + 1])
+            } else if fb == 0.0 && i + 2 < n {
+                // An exact hit on a grid point counts when the sign changes across it (an
+                // identically zero function, e.g. Im of 1/s², has no crossings).
+                let fc = f(self.g[i + 2]);
+                (fa != 0.0 && fc != 0.0 && (fa < 0.0) != (fc < 0.0)).then_some(self.w[i + 1])
+            } else {
+                None
+            };
+            if let Some(wr) = root {
+                if let Some(gr) = self.eval.at(wr) {
+                    if accept(&[self.g[i], gr, self.g[i + 1]], gr) {
+                        out.push((wr, gr));
                     }
                 }
             }
