@@ -12,7 +12,7 @@ pub const MAX_PADE_ORDER: usize = 10;
 /// `pade(T, n)` (Golub & Van Loan, "Matrix Computations", §11.3). `delay` in seconds (≥ 0),
 /// `order` in [1, [`MAX_PADE_ORDER`]]. A zero delay gives the constant 1.
 pub fn pade(delay: f64, order: usize) -> Result<TransferFunction> {
-    in_range("delay", delay, 0.0, f64::MAX)?;
+    in_range("delay", delay, 0.0, f64::INFINITY)?;
     in_range("order", order as f64, 1.0, MAX_PADE_ORDER as f64)?;
     if delay == 0.0 {
         return TransferFunction::new(&[1.0], &[1.0], 0.0);

@@ -176,8 +176,8 @@ pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyRespon
 
 /// `n` log-spaced frequencies (rad/s) from `w_min` to `w_max` inclusive.
 pub fn log_frequencies(w_min: f64, w_max: f64, n: usize) -> Result<Vec<f64>> {
-    in_range("w_min", w_min, f64::MIN_POSITIVE, f64::MAX)?;
-    in_range("w_max", w_max, w_min, f64::MAX)?;
+    in_range("w_min", w_min, f64::MIN_POSITIVE, f64::INFINITY)?;
+    in_range("w_max", w_max, w_min, f64::INFINITY)?;
     in_range("n_w", n as f64, 2.0, MAX_FREQUENCIES as f64)?;
     let (l0, l1) = (w_min.log10(), w_max.log10());
     Ok((0..n)
@@ -229,7 +229,7 @@ pub(crate) fn check_frequencies(w: &[f64]) -> Result<()> {
     }
     all_finite("w", w)?;
     for (i, wi) in w.iter().enumerate() {
-        in_range(&format!("w[{i}]"), *wi, f64::MIN_POSITIVE, f64::MAX)?;
+        in_range(&format!("w[{i}]"), *wi, f64::MIN_POSITIVE, f64::INFINITY)?;
         if i > 0 && *wi <= w[i - 1] {
             return Err(Error::Invalid {
                 what: format!("w must be strictly ascending: w[{i}] = {wi} ≤ w[{}]", i - 1),

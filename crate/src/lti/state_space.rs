@@ -64,7 +64,7 @@ impl StateSpace {
         all_finite("B", b.as_slice())?;
         all_finite("C", c.as_slice())?;
         all_finite("D", &[d])?;
-        crate::error::in_range("delay", delay, 0.0, f64::MAX)?;
+        crate::error::in_range("delay", delay, 0.0, f64::INFINITY)?;
         Ok(Self { a, b, c, d, delay })
     }
 

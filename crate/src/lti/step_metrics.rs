@@ -61,7 +61,7 @@ pub fn step_info(
     steady_state: f64,
     thresholds: StepThresholds,
 ) -> Result<Option<StepInfo>> {
-    in_range("steady_state", steady_state, -f64::MAX, f64::MAX)?;
+    crate::error::finite("steady_state", steady_state)?;
     in_range("settling", thresholds.settling, 0.0, 1.0)?;
     in_range("rise_low", thresholds.rise_low, 0.0, 1.0)?;
     in_range("rise_high", thresholds.rise_high, thresholds.rise_low, 1.0)?;

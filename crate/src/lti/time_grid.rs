@@ -28,7 +28,7 @@ pub struct TimeGrid {
 impl TimeGrid {
     /// `n` samples from 0 to `t_end` (s) inclusive.
     pub fn from_end(t_end: f64, n: usize) -> Result<Self> {
-        in_range("t_end", t_end, f64::MIN_POSITIVE, f64::MAX)?;
+        in_range("t_end", t_end, f64::MIN_POSITIVE, f64::INFINITY)?;
         in_range("n", n as f64, 2.0, MAX_SAMPLES as f64)?;
         Ok(Self {
             dt: t_end / (n - 1) as f64,
@@ -39,7 +39,7 @@ impl TimeGrid {
     /// Samples every `dt` (s) from 0 up to `t_end` (the last sample is the last multiple of `dt`
     /// not beyond `t_end`, within 10⁻⁹·dt).
     pub fn from_step(t_end: f64, dt: f64) -> Result<Self> {
-        in_range("t_end", t_end, f64::MIN_POSITIVE, f64::MAX)?;
+        in_range("t_end", t_end, f64::MIN_POSITIVE, f64::INFINITY)?;
         in_range("dt", dt, f64::MIN_POSITIVE, t_end)?;
         let n = (t_end / dt + 1e-9).floor() + 1.0;
         in_range("t_end/dt + 1", n, 2.0, MAX_SAMPLES as f64)?;

@@ -41,7 +41,7 @@ impl TransferFunction {
                 den_degree: den.degree(),
             });
         }
-        in_range("delay", delay, 0.0, f64::MAX)?;
+        in_range("delay", delay, 0.0, f64::INFINITY)?;
         Ok(Self { num, den, delay })
     }
 

@@ -1,0 +1,34 @@
+//! Subcommands of the `servodyn` command line. Each lives in its own module and exposes
+//! `run(args) -> Result<String, String>`: the text to print on success, or the one-line error.
+
+pub mod analyze;
+
+/// Usage text listing every subcommand.
+pub const USAGE: &str = "usage: servodyn <command> [args]\n\ncommands:\n  analyze [FILE]   analyse a JSON system description (FILE or stdin), print one JSON report";
+
+/// Dispatch `args` (without the program name) to a subcommand.
+pub fn dispatch(args: &[String]) -> Result<String, String> {
+    match args.first().map(String::as_str) {
+        Some("analyze") => analyze::run(&args[1..]),
+        Some("-h") | Some("--help") | Some("help") => Ok(USAGE.to_string()),
+        Some(other) => Err(format!("unknown command '{other}'\n{USAGE}")),
+        None => Err(USAGE.to_string()),
+    }
+}
+
+/// Read the whole input: the named file, or stdin when `path` is `None` or `-`.
+pub fn read_input(path: Option<&str>) -> Result<String, String> {
+    use std::io::Read;
+    match path {
+        Some(p) if p != "-" => {
+            std::fs::read_to_string(p).map_err(|e| format!("cannot read {p}: {e}"))
+        }
+        _ => {
+            let mut s = String::new();
+            std::io::stdin()
+                .read_to_string(&mut s)
+                .map_err(|e| format!("cannot read stdin: {e}"))?;
+            Ok(s)
+        }
+    }
+}

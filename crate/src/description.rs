@@ -1,0 +1,226 @@
+//! The JSON system description read by `servodyn analyze` (and the web front end): a system plus
+//! optional request fields choosing the time grid and the frequencies.
+//!
+//! ```json
+//! {"tf": {"num": [1], "den": [1, 2, 1], "delay": 0.0}, "t_end": 10, "n": 1001}
+//! {"ss": {"a": [[0, 1], [-2, -3]], "b": [0, 1], "c": [1, 0], "d": 0}, "w_min": 0.01, "w_max": 100}
+//! ```
+//! - `tf`: `num`, `den` coefficient lists, highest power first; `delay` (s, default 0).
+//! - `ss`: `a` (n×n rows), `b` (n numbers or an n×1 column), `c` (n numbers or a 1×n row),
+//!   `d` (a number or `[[d]]`, default 0), `delay` (s, default 0).
+//! - time grid (all optional): `t_end` (s) with either `dt` (s) or `n` (samples, default 1001);
+//!   without `t_end` the grid is automatic ([`TimeGrid::auto`]).
+//! - frequencies (all optional): an explicit ascending list `w` (rad/s), or `w_min`, `w_max`
+//!   (rad/s) and `n_w` (default 1000); without them, automatic ([`auto_frequency_range`]).
+//!
+//! The system is an enum flattened into the object: a new kind of system (e.g. a drive model,
+//! `{"model": "lpm", "params": {…}}`) is one more [`System`] variant plus its conversion in
+//! [`Description::state_space`].
+
+use nalgebra::{DMatrix, DVector, RowDVector};
+use serde::Deserialize;
+
+use crate::error::{Error, Result};
+use crate::lti::frequency_response::{auto_frequencies, log_frequencies, AUTO_FREQUENCIES};
+use crate::lti::time_grid::TimeGrid;
+use crate::lti::{StateSpace, TransferFunction};
+
+/// Samples of a requested grid when only `t_end` is given.
+pub const DEFAULT_SAMPLES: usize = 1001;
+
+/// A system and what to compute about it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct Description {
+    /// The system.
+    #[serde(flatten)]
+    pub system: System,
+    /// End of the time grid (s).
+    pub t_end: Option<f64>,
+    /// Time step (s); needs `t_end`.
+    pub dt: Option<f64>,
+    /// Number of time samples; needs `t_end`.
+    pub n: Option<usize>,
+    /// Explicit frequencies (rad/s).
+    pub w: Option<Vec<f64>>,
+    /// Lowest frequency (rad/s).
+    pub w_min: Option<f64>,
+    /// Highest frequency (rad/s).
+    pub w_max: Option<f64>,
+    /// Number of frequencies between `w_min` and `w_max`.
+    pub n_w: Option<usize>,
+}
+
+/// The kinds of system a description can hold.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub enum System {
+    /// Transfer function.
+    #[serde(rename = "tf")]
+    Tf(TfSpec),
+    /// State space.
+    #[serde(rename = "ss")]
+    Ss(SsSpec),
+}
+
+/// `{"num": [...], "den": [...], "delay": T}`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TfSpec {
+    /// Numerator coefficients, highest power first.
+    pub num: Vec<f64>,
+    /// Denominator coefficients, highest power first.
+    pub den: Vec<f64>,
+    /// Dead time (s).
+    #[serde(default)]
+    pub delay: f64,
+}
+
+/// `{"a": [[...]], "b": [...], "c": [...], "d": 0, "delay": T}`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SsSpec {
+    /// Dynamics matrix, as rows.
+    pub a: Vec<Vec<f64>>,
+    /// Input column.
+    pub b: Vector,
+    /// Output row.
+    pub c: Vector,
+    /// Feed-through.
+    #[serde(default)]
+    pub d: Scalar,
+    /// Dead time (s).
+    #[serde(default)]
+    pub delay: f64,
+}
+
+/// A vector written flat (`[1, 2]`) or as a one-column / one-row matrix (`[[1], [2]]`, `[[1, 2]]`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(
+    untagged,
+    expecting = "a list of numbers, or a single-row or single-column matrix"
+)]
+pub enum Vector {
+    /// `[x1, x2, …]`.
+    Flat(Vec<f64>),
+    /// `[[x1], [x2], …]` or `[[x1, x2, …]]`.
+    Matrix(Vec<Vec<f64>>),
+}
+
+/// A number written as `d`, `[d]` or `[[d]]`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged, expecting = "a number, [number] or [[number]]")]
+pub enum Scalar {
+    /// `d`.
+    Number(f64),
+    /// `[d]`.
+    List(Vec<f64>),
+    /// `[[d]]`.
+    Matrix(Vec<Vec<f64>>),
+}
+
+impl Default for Scalar {
+    fn default() -> Self {
+        Scalar::Number(0.0)
+    }
+}
+
+impl Vector {
+    fn values(&self, field: &str) -> Result<Vec<f64>> {
+        match self {
+            Vector::Flat(v) => Ok(v.clone()),
+            Vector::Matrix(m) if m.iter().all(|r| r.len() == 1) => {
+                Ok(m.iter().map(|r| r[0]).collect())
+            }
+            Vector::Matrix(m) if m.len() == 1 => Ok(m[0].clone()),
+            Vector::Matrix(m) => Err(Error::Dimension {
+                field: field.into(),
+                expected: "a single row or column".into(),
+                got: format!("{} rows", m.len()),
+            }),
+        }
+    }
+}
+
+impl Scalar {
+    fn value(&self) -> Result<f64> {
+        let bad = || Error::Dimension {
+            field: "d".into(),
+            expected: "1×1".into(),
+            got: "a larger matrix".into(),
+        };
+        match self {
+            Scalar::Number(d) => Ok(*d),
+            Scalar::List(v) if v.len() == 1 => Ok(v[0]),
+            Scalar::Matrix(m) if m.len() == 1 && m[0].len() == 1 => Ok(m[0][0]),
+            _ => Err(bad()),
+        }
+    }
+}
+
+impl Description {
+    /// Parse a description from JSON text; errors carry serde's line and column.
+    pub fn from_json(text: &str) -> Result<Self> {
+        serde_json::from_str(text).map_err(|e| {
+            // serde's wording for a missing system key names the Rust type; say it in JSON terms.
+            let msg = e.to_string().replace(
+                "no variant of enum System found in flattened data",
+                "the description needs a \"tf\" or \"ss\" object",
+            );
+            Error::Parse {
+                what: format!("invalid system description: {msg}"),
+            }
+        })
+    }
+
+    /// The system as a validated state-space model.
+    pub fn state_space(&self) -> Result<StateSpace> {
+        match &self.system {
+            System::Tf(tf) => TransferFunction::new(&tf.num, &tf.den, tf.delay)?.to_state_space(),
+            System::Ss(ss) => {
+                let n = ss.a.len();
+                if let Some((i, row)) = ss.a.iter().enumerate().find(|(_, r)| r.len() != n) {
+                    return Err(Error::Dimension {
+                        field: format!("a[{i}]"),
+                        expected: format!("{n} entries (A must be square)"),
+                        got: format!("{}", row.len()),
+                    });
+                }
+                let a = DMatrix::from_fn(n, n, |i, j| ss.a[i][j]);
+                let b = DVector::from_vec(ss.b.values("b")?);
+                let c = RowDVector::from_vec(ss.c.values("c")?);
+                StateSpace::new(a, b, c, ss.d.value()?, ss.delay)
+            }
+        }
+    }
+
+    /// The requested time grid, or the automatic one for `sys`.
+    pub fn time_grid(&self, sys: &StateSpace) -> Result<TimeGrid> {
+        match (self.t_end, self.dt, self.n) {
+            (Some(_), Some(_), Some(_)) => Err(Error::Invalid {
+                what: "give either dt or n with t_end, not both".into(),
+            }),
+            (Some(t), Some(dt), None) => TimeGrid::from_step(t, dt),
+            (Some(t), None, n) => TimeGrid::from_end(t, n.unwrap_or(DEFAULT_SAMPLES)),
+            (None, None, None) => TimeGrid::auto(sys),
+            (None, _, _) => Err(Error::Invalid {
+                what: "dt and n need t_end".into(),
+            }),
+        }
+    }
+
+    /// The requested frequencies (rad/s), or the automatic ones for `sys`.
+    pub fn frequencies(&self, sys: &StateSpace) -> Result<Vec<f64>> {
+        match (&self.w, self.w_min, self.w_max) {
+            (Some(_), Some(_), _) | (Some(_), _, Some(_)) => Err(Error::Invalid {
+                what: "give either w or w_min/w_max, not both".into(),
+            }),
+            (Some(w), None, None) => Ok(w.clone()),
+            (None, Some(lo), Some(hi)) => {
+                log_frequencies(lo, hi, self.n_w.unwrap_or(AUTO_FREQUENCIES))
+            }
+            (None, None, None) if self.n_w.is_none() => auto_frequencies(sys),
+            _ => Err(Error::Invalid {
+                what: "w_min, w_max and n_w go together (w_min and w_max both required)".into(),
+            }),
+        }
+    }
+}
