@@ -1,6 +1,6 @@
 //! Dense linear-algebra helpers shared by the LTI analyses: balancing and eigenvalues.
 
-use nalgebra::{DMatrix, Schur};
+use nalgebra::{DMatrix, DVector, RowDVector, Schur};
 use num_complex::Complex64;
 
 use crate::error::{Error, Result};
@@ -13,16 +13,42 @@ use crate::error::{Error, Result};
 /// Balancing matters for stiff drive models (eigenvalues from 0 to ~10⁴ rad/s): it keeps the
 /// rounding errors of the eigenvalue and zero computations relative to each eigenvalue's scale.
 pub fn balance(a: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
+    balance_leading(a.clone(), a.nrows())
+}
+
+/// Balance a SISO system: the same diagonal state scaling applied to the system matrix
+/// `[[A, B], [C, 0]]`, so that `B` and `C` are balanced against `A` as well (the idea of
+/// SLICOT's `TB01ID`). Returns `(D⁻¹AD, D⁻¹B, CD, diag D)`.
+pub fn balance_system(
+    a: &DMatrix<f64>,
+    b: &DVector<f64>,
+    c: &RowDVector<f64>,
+) -> (DMatrix<f64>, DVector<f64>, RowDVector<f64>, Vec<f64>) {
     let n = a.nrows();
-    let mut m = a.clone();
-    let mut scale = vec![1.0; n];
+    let mut m = DMatrix::zeros(n + 1, n + 1);
+    m.view_mut((0, 0), (n, n)).copy_from(a);
+    m.view_mut((0, n), (n, 1)).copy_from(b);
+    m.view_mut((n, 0), (1, n)).copy_from(c);
+    let (m, scale) = balance_leading(m, n);
+    (
+        m.view((0, 0), (n, n)).into_owned(),
+        m.view((0, n), (n, 1)).column(0).into_owned(),
+        m.row(n).columns(0, n).into_owned(),
+        scale,
+    )
+}
+
+/// Parlett–Reinsch on the leading `scaled` indices of `m` (the others keep scale 1).
+fn balance_leading(mut m: DMatrix<f64>, scaled: usize) -> (DMatrix<f64>, Vec<f64>) {
+    let n = m.nrows();
+    let mut scale = vec![1.0; scaled];
     let mut converged = false;
     // 2^10 passes is far beyond what Parlett–Reinsch needs; the cap only guards termination.
     let mut passes = 0;
     while !converged && passes < 1024 {
         converged = true;
         passes += 1;
-        for i in 0..n {
+        for i in 0..scaled {
             let mut c = 0.0;
             let mut r = 0.0;
             for j in 0..n {

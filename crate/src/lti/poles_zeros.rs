@@ -1,11 +1,11 @@
 //! Poles (eigenvalues of A) and transmission zeros (of the system pencil) of a SISO model,
 //! computed in state space so that stiff models keep their accuracy.
 
-use nalgebra::{DMatrix, DVector, RowDVector};
+use nalgebra::{DMatrix, RowDVector};
 use num_complex::Complex64;
 
 use crate::error::Result;
-use crate::lti::linalg::{balance, eigenvalues, sort_complex};
+use crate::lti::linalg::{balance_system, eigenvalues, sort_complex};
 use crate::lti::{StateSpace, Zpk};
 
 /// Relative size below which a reduced feed-through is taken as rounding residue (an exactly zero
@@ -45,29 +45,24 @@ impl StateSpace {
 /// rotates `C` onto the last state, whose equation becomes the output of a system one state
 /// smaller (the output derivative on the zero dynamics). Once the feed-through `d` is nonzero
 /// the zeros are `eig(A − B·C/d)`. Only orthogonal transformations of the balanced model are
-/// used, so no polynomial is ever expanded.
+/// used after balancing the system matrix ([`balance_system`]), so no polynomial is ever
+/// expanded and badly scaled `B`, `C` do not hide a nonzero Markov parameter.
 fn reduce_to_zero_dynamics(sys: &StateSpace) -> Result<(Vec<Complex64>, f64)> {
-    let (mut a, scale) = balance(&sys.a);
-    let mut b = DVector::from_iterator(sys.order(), sys.b.iter().zip(&scale).map(|(x, s)| x / s));
-    let mut c =
-        RowDVector::from_iterator(sys.order(), sys.c.iter().zip(&scale).map(|(x, s)| x * s));
+    let (mut a, mut b, mut c, _) = balance_system(&sys.a, &sys.b, &sys.c);
     let mut d = sys.d;
     let mut gain = 1.0;
     let mut level = 0;
     loop {
         let (nb, nc) = (b.norm(), c.norm());
         if d != 0.0 && (level == 0 || d.abs() > FEEDTHROUGH_TOL) {
-            let zeros = if a.nrows() == 0 || nb == 0.0 || nc == 0.0 {
-                Vec::new()
-            } else {
-                let mut z = eigenvalues(&(&a - &b * &c / d))?;
-                sort_complex(&mut z);
-                z
-            };
+            // With b or c zero the reduced system is the constant d and its uncontrollable or
+            // unobservable modes, eig(a), are the remaining invariant zeros.
+            let mut zeros = eigenvalues(&(&a - &b * &c / d))?;
+            sort_complex(&mut zeros);
             return Ok((zeros, gain * d));
         }
-        if a.nrows() == 0 || nb <= FEEDTHROUGH_TOL || nc <= FEEDTHROUGH_TOL * a.norm().max(1.0) {
-            // G(s) ≡ 0: no finite zeros are defined, the gain is zero.
+        if a.nrows() == 0 || nb == 0.0 || nc == 0.0 {
+            // Every Markov parameter vanished: G(s) ≡ 0, no finite zeros, zero gain.
             return Ok((Vec::new(), 0.0));
         }
         b /= nb;

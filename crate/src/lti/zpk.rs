@@ -7,7 +7,7 @@ use crate::lti::{Polynomial, TransferFunction};
 
 /// A pole or zero counts as lying at the origin when `|p| ≤ ORIGIN_TOL·max(1, ρ)`, with ρ the
 /// largest pole magnitude: eigenvalues of a singular `A` come out at ~`ε·‖A‖`, far below this.
-pub const ORIGIN_TOL: f64 = 1e-8;
+pub const ORIGIN_TOL: f64 = 1e-6;
 
 /// `G(s) = gain·∏(s − zᵢ)/∏(s − pᵢ)·e^{−s·delay}`; roots sorted by real then imaginary part.
 #[derive(Debug, Clone, PartialEq)]
