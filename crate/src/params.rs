@@ -5,9 +5,11 @@
 //! [`Quantity`] knows the exact factor from the internal unit to SI
 //! (`value_si = value_internal · si_factor`).
 
+use std::collections::BTreeMap;
+
 use serde::Serialize;
 
-use crate::error::{in_range, Result};
+use crate::error::{in_range, Error, Result};
 
 /// Whether a parameter belongs to the construction of the drive or to how it is operated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -99,28 +101,50 @@ impl Quantity {
         }
     }
 
-    /// Exact factor from the internal unit to SI: 1 daN = 10 N, 1 cm = 0.01 m, hence
+    /// Factor from the internal unit to SI: 1 daN = 10 N, 1 cm = 0.01 m, hence
     /// 1 daN·s²/cm = 1000 kg, 1 daN/cm² = 1e5 Pa, 1 cm⁵/(daN·s) = 1e-11 m⁵/(N·s).
+    /// Each factor is written as its exact decimal value, so the `f64` is the correctly rounded
+    /// factor (exact for the factors ≥ 1); a conversion is one multiplication, exact to ½ ulp.
     pub fn si_factor(self) -> f64 {
-        const DAN: f64 = 10.0;
-        const CM: f64 = 0.01;
         match self {
             Quantity::Dimensionless
             | Quantity::Gain
             | Quantity::Time
             | Quantity::Current
             | Quantity::Angle => 1.0,
-            Quantity::Length | Quantity::Velocity | Quantity::Acceleration => CM,
-            Quantity::Area => CM * CM,
-            Quantity::Volume | Quantity::Flow => CM * CM * CM,
-            Quantity::Mass => DAN / CM,
-            Quantity::Force | Quantity::ForcePerCurrent => DAN,
-            Quantity::Pressure => DAN / (CM * CM),
-            Quantity::Damping | Quantity::Stiffness => DAN / CM,
-            Quantity::FlowPerPressure => CM.powi(5) / DAN,
-            Quantity::Density => DAN / CM.powi(4),
+            Quantity::Length | Quantity::Velocity | Quantity::Acceleration => 1e-2,
+            Quantity::Area => 1e-4,
+            Quantity::Volume | Quantity::Flow => 1e-6,
+            Quantity::Mass | Quantity::Damping | Quantity::Stiffness => 1e3,
+            Quantity::Force | Quantity::ForcePerCurrent => 10.0,
+            Quantity::Pressure => 1e5,
+            Quantity::FlowPerPressure => 1e-11,
+            Quantity::Density => 1e9,
         }
     }
+
+    /// Every quantity, for building unit tables and for tests.
+    pub const ALL: [Quantity; 19] = [
+        Quantity::Dimensionless,
+        Quantity::Time,
+        Quantity::Length,
+        Quantity::Area,
+        Quantity::Volume,
+        Quantity::Velocity,
+        Quantity::Acceleration,
+        Quantity::Mass,
+        Quantity::Force,
+        Quantity::Pressure,
+        Quantity::Flow,
+        Quantity::Damping,
+        Quantity::Stiffness,
+        Quantity::FlowPerPressure,
+        Quantity::Density,
+        Quantity::Current,
+        Quantity::ForcePerCurrent,
+        Quantity::Angle,
+        Quantity::Gain,
+    ];
 }
 
 /// The two display unit systems.
@@ -188,5 +212,60 @@ impl ParamSpec {
     /// Validate `value` against this parameter's range; the error names the key and range.
     pub fn check(&self, value: f64) -> Result<f64> {
         in_range(self.key, value, self.min, self.max)
+    }
+}
+
+/// Validated parameter values of one block or model, held by key in internal units.
+///
+/// Built from the owner's [`ParamSpec`] list: every key of the list has a value (the default where
+/// none was given), every value lies inside its spec's range, and no unknown key is accepted.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ParamSet {
+    values: BTreeMap<&'static str, f64>,
+}
+
+impl ParamSet {
+    /// Every parameter at its default value.
+    pub fn defaults(specs: &[ParamSpec]) -> Self {
+        Self {
+            values: specs.iter().map(|s| (s.key, s.default)).collect(),
+        }
+    }
+
+    /// Take `given` values (internal units) over the defaults. `owner` names the block or model in
+    /// errors: an out-of-range or non-finite value gives `owner.key = value is outside [min, max]`;
+    /// an unknown key gives an error listing the allowed keys.
+    pub fn from_values(
+        owner: &str,
+        specs: &[ParamSpec],
+        given: &BTreeMap<String, f64>,
+    ) -> Result<Self> {
+        let mut set = Self::defaults(specs);
+        for (key, value) in given {
+            let spec = specs.iter().find(|s| s.key == key).ok_or_else(|| {
+                let allowed: Vec<&str> = specs.iter().map(|s| s.key).collect();
+                Error::Invalid {
+                    what: format!(
+                        "{owner}: unknown parameter \"{key}\"; allowed: {}",
+                        allowed.join(", ")
+                    ),
+                }
+            })?;
+            in_range(&format!("{owner}.{key}"), *value, spec.min, spec.max)?;
+            set.values.insert(spec.key, *value);
+        }
+        Ok(set)
+    }
+
+    /// Value of `key` in internal units; an error for a key the owner does not have.
+    pub fn get(&self, key: &str) -> Result<f64> {
+        self.values.get(key).copied().ok_or_else(|| Error::Invalid {
+            what: format!("no parameter \"{key}\" in this set"),
+        })
+    }
+
+    /// All values by key.
+    pub fn values(&self) -> &BTreeMap<&'static str, f64> {
+        &self.values
     }
 }
