@@ -6,6 +6,7 @@
 pub mod blocks;
 pub mod error;
 pub mod lti;
+pub mod models;
 pub mod params;
 
 pub use error::{Error, Result};

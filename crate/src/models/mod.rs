@@ -1,0 +1,3 @@
+//! Servo-drive models built from the study's physics.
+
+pub mod pneumatic;
