@@ -1,0 +1,172 @@
+//! Time simulation of the LPM: the free response against the python-control step samples of
+//! tests/fixtures/lpm.json, and the inelastic end stops.
+
+use serde_json::Value;
+use servodyn::models::pneumatic::Lpm;
+
+fn fixture() -> Value {
+    serde_json::from_str(include_str!("../../tests/fixtures/lpm.json")).unwrap()
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+fn model(set: &Value, force: f64) -> Lpm {
+    let p = |k: &str| set["params"][k].as_f64().unwrap();
+    Lpm {
+        area: p("A"),
+        volume: p("V"),
+        mass: p("m"),
+        damping: p("b_m"),
+        leakage: p("a_m"),
+        chi: p("chi"),
+        pressure: p("p"),
+        force,
+        stroke: 40.0,
+    }
+}
+
+fn constant(q: f64) -> impl Fn(f64) -> (f64, f64) {
+    move |_| (q, 0.0)
+}
+
+#[test]
+fn free_flow_step_matches_the_linear_step_response() {
+    // With F = 0 the piston leaves the lower stop at once and never returns within the fixture's
+    // horizon, so the run is the linear step response of z/Q, v/Q, a/Q to Q0 = 50 cm³/s.
+    for set in fixture()["sets"].as_array().unwrap() {
+        let step = &set["step"];
+        let t = floats(&step["t"]);
+        let dt = t[1] - t[0];
+        let lpm = model(set, 0.0);
+        let r = lpm
+            .simulate_piecewise(
+                &constant(step["Q0"].as_f64().unwrap()),
+                &[],
+                t[t.len() - 1],
+                dt,
+            )
+            .unwrap();
+        assert_eq!(r.t.len(), t.len());
+        for (key, got) in [("z", &r.z), ("v", &r.velocity), ("a", &r.acceleration)] {
+            let want = floats(&step[key]);
+            let scale = want.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
+            for i in 0..t.len() {
+                // RK4 at h ≤ 0.02/|λ|: observed error ≈ 2e-12 of the scale (fixture: exact ZOH).
+                assert!(
+                    (got[i] - want[i]).abs() <= 1e-9 * scale,
+                    "{} {key} at t={}: {} vs {}",
+                    set["name"],
+                    t[i],
+                    got[i],
+                    want[i]
+                );
+            }
+        }
+        assert!(r.stops.is_empty());
+    }
+}
+
+#[test]
+fn steady_velocity_and_breakaway_under_load() {
+    let lpm = Lpm {
+        force: 30.0,
+        ..Lpm::default()
+    };
+    let q = 100.0;
+    let r = lpm
+        .simulate_piecewise(&constant(q), &[], 10.0, 0.001)
+        .unwrap();
+    // Resting on the stop, c·Δp' = Q − a_m·Δp: the piston breaks away when A·Δp = F, at
+    // t* = −(c/a_m)·ln(1 − a_m·F/(A·Q)).
+    let c = lpm.capacitance();
+    let t_star = -(c / lpm.leakage) * (1.0 - lpm.leakage * lpm.force / (lpm.area * q)).ln();
+    for (i, t) in r.t.iter().enumerate() {
+        if *t <= t_star {
+            assert_eq!(
+                (r.z[i], r.velocity[i], r.acceleration[i]),
+                (0.0, 0.0, 0.0),
+                "t={t}"
+            );
+        } else if *t > t_star + 0.01 {
+            assert!(r.z[i] > 0.0, "t={t}");
+        }
+    }
+    // Free steady state: v = (Q − a_m·F/A)/(A + a_m·b_m/A).
+    let (a, am, bm) = (lpm.area, lpm.leakage, lpm.damping);
+    let v_inf = (q - am * lpm.force / a) / (a + am * bm / a);
+    let v_end = *r.velocity.last().unwrap();
+    assert!((v_end - v_inf).abs() < 1e-6 * v_inf, "{v_end} vs {v_inf}");
+}
+
+#[test]
+fn end_stops_hold_the_piston_in_the_stroke() {
+    let lpm = Lpm::default(); // stroke 30 cm, F = 10 daN
+                              // Out-stroke at 100 cm³/s for 25 s (reaches the upper stop after ≈ 18 s), then the return
+                              // at −100 cm³/s for 25 s (back on the lower stop), then rest.
+    let flow = |t: f64| {
+        let q = if t < 25.0 {
+            100.0
+        } else if t < 50.0 {
+            -100.0
+        } else {
+            0.0
+        };
+        (q, 0.0)
+    };
+    let r = lpm
+        .simulate_piecewise(&flow, &[25.0, 50.0], 60.0, 0.01)
+        .unwrap();
+    for i in 0..r.t.len() {
+        assert!(
+            (0.0..=lpm.stroke).contains(&r.z[i]),
+            "z = {} at {}",
+            r.z[i],
+            r.t[i]
+        );
+        assert!(r.pressure[i].is_finite() && r.acceleration[i].is_finite());
+    }
+    assert_eq!(r.stops.len(), 2, "{:?}", r.stops);
+    let (up, down) = (r.stops[0], r.stops[1]);
+    assert_eq!(up.position, lpm.stroke);
+    assert!(up.time > 15.0 && up.time < 25.0 && up.impact_velocity > 1.0);
+    assert_eq!(down.position, 0.0);
+    assert!(down.time > 25.0 && down.time < 50.0 && down.impact_velocity < -1.0);
+    // Resting on the upper stop between the impact and the reversal: z = stroke, ż = z̈ = 0.
+    for i in 0..r.t.len() {
+        if r.t[i] > up.time + 0.01 && r.t[i] < 25.0 {
+            assert_eq!(
+                (r.z[i], r.velocity[i], r.acceleration[i]),
+                (lpm.stroke, 0.0, 0.0)
+            );
+        }
+        if r.t[i] > down.time + 0.01 {
+            assert_eq!(r.z[i], 0.0);
+        }
+    }
+    // The chamber keeps filling on the stop: Δp tends to Q/a_m ≈ 222 daN/cm² (leakage only).
+    let k = r.t.iter().position(|t| *t >= 24.99).unwrap();
+    assert!(r.pressure[k] > 10.0);
+}
+
+#[test]
+fn bad_horizons_are_rejected() {
+    let lpm = Lpm::default();
+    let err = lpm
+        .simulate_piecewise(&constant(50.0), &[], 0.0, 0.01)
+        .unwrap_err();
+    assert!(err.to_string().contains("t_end"), "{err}");
+    let err = lpm
+        .simulate_piecewise(&constant(50.0), &[], 1.0, 2.0)
+        .unwrap_err();
+    assert!(err.to_string().contains("dt"), "{err}");
+    let err = lpm
+        .simulate_piecewise(&constant(50.0), &[], 1.0, f64::NAN)
+        .unwrap_err();
+    assert!(err.to_string().contains("dt"), "{err}");
+}
