@@ -72,7 +72,7 @@ fn phase_error_over_a_band_matches_the_dense_reference() {
 
 #[test]
 fn orders_and_bands_are_checked() {
-    assert!(pade(1.0, 0).unwrap_err().to_string().contains("pade_order"));
+    assert!(pade(1.0, 0).unwrap_err().to_string().contains("order"));
     assert!(pade(1.0, 11).is_err());
     assert!(pade(f64::NAN, 2).unwrap_err().to_string().contains("delay"));
     assert!(pade_error(1.0, 2, 10.0, 1.0)

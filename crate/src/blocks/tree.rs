@@ -10,10 +10,10 @@ use std::collections::BTreeMap;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
-use crate::blocks::pade::{horner, pade, pade_error, PadeError};
-use crate::blocks::realisation::realise;
+use crate::blocks::pade::{pade_error, PadeError};
 use crate::blocks::BlockKind;
-use crate::error::{Error, Result};
+use crate::error::{in_range, Error, Result};
+use crate::lti::delay::{pade, MAX_PADE_ORDER};
 use crate::lti::{feedback, parallel, series, FeedbackSign, StateSpace, TransferFunction};
 use crate::params::ParamSet;
 
@@ -106,7 +106,7 @@ impl Node {
 
     fn realise(&self, order: usize, approximated: &mut Vec<f64>) -> Result<StateSpace> {
         match self {
-            Node::Block(block) => realise(&block.transfer_function()?),
+            Node::Block(block) => block.transfer_function()?.to_state_space(),
             Node::Series(nodes) => {
                 let systems = realise_all(nodes, "series", order, approximated)?;
                 systems[1..]
@@ -150,8 +150,7 @@ impl Node {
         let value = match self {
             Node::Block(block) => {
                 let tf = block.transfer_function()?;
-                horner(tf.num().coeffs(), s) / horner(tf.den().coeffs(), s)
-                    * (-s * tf.delay()).exp()
+                tf.num().eval(s) / tf.den().eval(s) * (-s * tf.delay()).exp()
             }
             Node::Series(nodes) => nodes.iter().try_fold(Complex64::new(1.0, 0.0), |acc, n| {
                 Ok::<_, Error>(acc * n.frequency_response(w)?)
@@ -215,7 +214,8 @@ fn approximate_delay(
     if amount <= 0.0 {
         return Ok(g);
     }
+    in_range("pade_order", order as f64, 1.0, MAX_PADE_ORDER as f64)?;
     g.delay = keep;
     approximated.push(amount);
-    series(&g, &realise(&pade(amount, order)?)?)
+    series(&g, &pade(amount, order)?.to_state_space()?)
 }
