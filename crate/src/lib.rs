@@ -5,6 +5,8 @@
 
 pub mod error;
 pub mod lti;
+pub mod models;
+pub mod ode;
 pub mod params;
 
 pub use error::{Error, Result};

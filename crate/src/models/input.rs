@@ -1,0 +1,178 @@
+//! Test inputs for time simulation: step, ramp, pulse and the movement cycle of the study.
+//!
+//! An input is a piecewise-linear function of time `u(t)`; its unit is the driven model's
+//! (spool current in A for the hydraulic motor, flow in cm³/s for the pneumatic one). Values at
+//! an edge belong to the later piece (`u` is right-continuous). Every kink is reported by
+//! [`InputSignal::breakpoints`] so integrators can stop there instead of stepping across it.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{in_range, Result};
+
+/// Longest time (s) an input may reference.
+pub const MAX_INPUT_TIME: f64 = 1e4;
+
+/// An input signal. `base` is the value outside the active part; `amplitude` is added to it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum InputSignal {
+    /// `base` before `t_start`, `base + amplitude` from `t_start` on.
+    Step {
+        base: f64,
+        amplitude: f64,
+        t_start: f64,
+    },
+    /// `base` before `t_start`, then a straight rise to `base + amplitude` over `rise_time` s,
+    /// held afterwards.
+    Ramp {
+        base: f64,
+        amplitude: f64,
+        t_start: f64,
+        rise_time: f64,
+    },
+    /// `base + amplitude` on `[t_start, t_start + width)`, `base` elsewhere.
+    Pulse {
+        base: f64,
+        amplitude: f64,
+        t_start: f64,
+        width: f64,
+    },
+    /// The movement cycle: out-stroke `base + amplitude` for `stroke_time` s from `t_start`,
+    /// a dwell at `base` for `dwell` s, the return stroke `base − amplitude` for `return_time` s,
+    /// then `base`. `dwell = 0` is the study's cycle "without delay" (e.g. down-down without
+    /// delay up-up), `dwell > 0` the cycle with delay.
+    Cycle {
+        base: f64,
+        amplitude: f64,
+        t_start: f64,
+        stroke_time: f64,
+        dwell: f64,
+        return_time: f64,
+    },
+}
+
+impl InputSignal {
+    /// Check that every field is finite, `|base|` and `|amplitude|` are at most `max_value`
+    /// (the model's limit, in its unit) and the times lie in `[0, MAX_INPUT_TIME]` (durations
+    /// that must be positive: `rise_time`, `width`, `stroke_time`, `return_time`). Errors name
+    /// the field as `input.<field>`.
+    pub fn validate(&self, max_value: f64) -> Result<()> {
+        let value = |f: &str, v: f64| in_range(&format!("input.{f}"), v, -max_value, max_value);
+        let time = |f: &str, v: f64| in_range(&format!("input.{f}"), v, 0.0, MAX_INPUT_TIME);
+        let duration = |f: &str, v: f64| in_range(&format!("input.{f}"), v, 1e-9, MAX_INPUT_TIME);
+        let (base, amplitude, t_start) = self.levels();
+        value("base", base)?;
+        value("amplitude", amplitude)?;
+        time("t_start", t_start)?;
+        match *self {
+            InputSignal::Step { .. } => {}
+            InputSignal::Ramp { rise_time, .. } => {
+                duration("rise_time", rise_time)?;
+            }
+            InputSignal::Pulse { width, .. } => {
+                duration("width", width)?;
+            }
+            InputSignal::Cycle {
+                stroke_time,
+                dwell,
+                return_time,
+                ..
+            } => {
+                duration("stroke_time", stroke_time)?;
+                time("dwell", dwell)?;
+                duration("return_time", return_time)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn levels(&self) -> (f64, f64, f64) {
+        match *self {
+            InputSignal::Step {
+                base,
+                amplitude,
+                t_start,
+            }
+            | InputSignal::Ramp {
+                base,
+                amplitude,
+                t_start,
+                ..
+            }
+            | InputSignal::Pulse {
+                base,
+                amplitude,
+                t_start,
+                ..
+            }
+            | InputSignal::Cycle {
+                base,
+                amplitude,
+                t_start,
+                ..
+            } => (base, amplitude, t_start),
+        }
+    }
+
+    /// Value `u(t)` in the model's input unit.
+    pub fn value(&self, t: f64) -> f64 {
+        let (base, amplitude, t0) = self.levels();
+        match *self {
+            InputSignal::Step { .. } if t >= t0 => base + amplitude,
+            InputSignal::Ramp { rise_time, .. } if t >= t0 => {
+                base + amplitude * ((t - t0) / rise_time).min(1.0)
+            }
+            InputSignal::Pulse { width, .. } if t >= t0 && t < t0 + width => base + amplitude,
+            InputSignal::Cycle {
+                stroke_time,
+                dwell,
+                return_time,
+                ..
+            } => {
+                let back = t0 + stroke_time + dwell;
+                if t >= t0 && t < t0 + stroke_time {
+                    base + amplitude
+                } else if t >= back && t < back + return_time {
+                    base - amplitude
+                } else {
+                    base
+                }
+            }
+            _ => base,
+        }
+    }
+
+    /// Right derivative `du/dt` at `t` (non-zero only on a ramp's rise), unit per second.
+    pub fn slope(&self, t: f64) -> f64 {
+        match *self {
+            InputSignal::Ramp {
+                amplitude,
+                t_start,
+                rise_time,
+                ..
+            } if t >= t_start && t < t_start + rise_time => amplitude / rise_time,
+            _ => 0.0,
+        }
+    }
+
+    /// Times (s) at which `u` jumps or changes slope, in increasing order.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        let (_, _, t0) = self.levels();
+        match *self {
+            InputSignal::Step { .. } => vec![t0],
+            InputSignal::Ramp { rise_time, .. } => vec![t0, t0 + rise_time],
+            InputSignal::Pulse { width, .. } => vec![t0, t0 + width],
+            InputSignal::Cycle {
+                stroke_time,
+                dwell,
+                return_time,
+                ..
+            } => {
+                let back = t0 + stroke_time + dwell;
+                let mut v = vec![t0, t0 + stroke_time, back, back + return_time];
+                v.dedup();
+                v
+            }
+        }
+    }
+}

@@ -1,0 +1,4 @@
+//! Servo-drive models built from the study's physics, and the input signals that drive them.
+
+pub mod hydraulic;
+pub mod input;

@@ -1,0 +1,101 @@
+//! Error norm, starting step and the PI step-size controller shared by the integrators.
+
+use nalgebra::DVector;
+
+/// Weighted RMS norm of a local error estimate, HNW I eq. II.4.11:
+/// `sqrt(1/n Σ (e_i / sk_i)²)` with `sk_i = atol + rtol·max(|x_i|, |x̂_i|)`.
+/// Returns the norm and the index of the component with the largest weighted error.
+pub(crate) fn error_norm(
+    e: &DVector<f64>,
+    x: &DVector<f64>,
+    x_new: &DVector<f64>,
+    rtol: f64,
+    atol: f64,
+) -> (f64, usize) {
+    let mut sum = 0.0;
+    let mut worst = (0, -1.0);
+    for i in 0..e.len() {
+        let sk = atol + rtol * x[i].abs().max(x_new[i].abs());
+        let r = e[i] / sk;
+        let r2 = if r.is_finite() { r * r } else { f64::INFINITY };
+        if r2 > worst.1 {
+            worst = (i, r2);
+        }
+        sum += r2;
+    }
+    ((sum / e.len() as f64).sqrt(), worst.0)
+}
+
+/// Starting step size by the algorithm of HNW I §II.4 ("Starting step size", p. 169),
+/// for a method of order `order`: a step whose Euler error is about 1% of the tolerance.
+/// `f1` is `f(t0 + h0, x0 + h0 f0)` computed by the caller for the trial `h0` returned by
+/// [`trial_step`].
+/// `d1 = ‖f0‖`, `d2 = ‖f1 − f0‖/h0` (weighted norms).
+pub(crate) fn starting_step(d1: f64, d2: f64, h0: f64, order: f64, h_max: f64) -> f64 {
+    let dmax = d1.max(d2);
+    let h1 = if dmax <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / dmax).powf(1.0 / order)
+    };
+    (100.0 * h0).min(h1).min(h_max)
+}
+
+/// The trial step `h0 = 0.01·‖x0‖/‖f0‖` of the starting-step algorithm (1e-6 when either norm
+/// is negligible), capped at `h_max`.
+pub(crate) fn trial_step(d0: f64, d1: f64, h_max: f64) -> f64 {
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
+    h0.min(h_max)
+}
+
+/// Proportional–integral step-size controller (Gustafsson 1991; the form used in Hairer's
+/// DOPRI5, HNW I §IV.2 eq. 2.43c): `h_new = h · safety · err^{-(1/k − 0.75β)} · err_old^{β}`,
+/// with the factor clamped to `[fac_min, fac_max]`. `k` is the order of the error estimate
+/// plus one; `β = 0` gives the classical elementary controller.
+#[derive(Debug, Clone)]
+pub(crate) struct PiController {
+    k: f64,
+    beta: f64,
+    err_old: f64,
+}
+
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 10.0;
+
+impl PiController {
+    /// A controller for an error estimate of order `k − 1`, with integral gain `beta`.
+    pub(crate) fn new(k: f64, beta: f64) -> Self {
+        Self {
+            k,
+            beta,
+            err_old: 1e-4,
+        }
+    }
+
+    /// Next step size after an accepted step with error norm `err ≤ 1`. After a rejection
+    /// (`last_rejected`) the step is not allowed to grow (HNW I p. 168).
+    pub(crate) fn accepted(&mut self, err: f64, h: f64, last_rejected: bool) -> f64 {
+        let expo = 1.0 / self.k - 0.75 * self.beta;
+        let fac = err.max(1e-10).powf(expo) / self.err_old.powf(self.beta) / SAFETY;
+        let mut h_new = h / fac.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+        if last_rejected {
+            h_new = h_new.min(h);
+        }
+        self.err_old = err.max(1e-4);
+        h_new
+    }
+
+    /// Smaller step after a rejection with error norm `err > 1` (or not finite).
+    pub(crate) fn rejected(&self, err: f64, h: f64) -> f64 {
+        if !err.is_finite() {
+            return h * FAC_MIN;
+        }
+        let fac = err.powf(1.0 / self.k) / SAFETY;
+        h / fac.min(1.0 / FAC_MIN)
+    }
+}
