@@ -1,3 +1,5 @@
-//! Servo-drive models built from the study's physics.
+//! Servo-drive models built from the study's physics, and the input signals that drive them.
 
+pub mod hydraulic;
+pub mod input;
 pub mod pneumatic;
