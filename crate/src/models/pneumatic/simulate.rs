@@ -18,7 +18,8 @@
 use serde::Serialize;
 
 use crate::error::{in_range, Error, Result};
-use crate::models::pneumatic::Lpm;
+use crate::models::input::InputSignal;
+use crate::models::pneumatic::{Lpm, FLOW_INPUT};
 
 /// Samples of one simulation, all vectors of equal length, daN–cm–s.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -68,11 +69,18 @@ const MAX_EVENTS: usize = 100_000;
 type State = [f64; 3];
 
 impl Lpm {
-    /// Simulate from rest on the lower stop for `t_end` s, sampled every `dt` s. `input(t)`
-    /// returns the flow Q (cm³/s) and its right slope at t; the flow must be linear between
-    /// consecutive `breakpoints` (s). Errors name `t_end`/`dt` and their ranges; a state that
-    /// stops being finite ends the run with the time.
-    pub fn simulate_piecewise(
+    /// Simulate from rest on the lower stop for `t_end` s (≤ 10⁴), sampled every `dt` s, with
+    /// the flow `input` in cm³/s (its base and amplitude at most [`FLOW_INPUT`]`.max`). Errors
+    /// name the offending field (`input.amplitude`, `t_end`, `dt`) and its range.
+    pub fn simulate(&self, input: &InputSignal, t_end: f64, dt: f64) -> Result<LpmResponse> {
+        input.validate(FLOW_INPUT.max)?;
+        let flow = |t: f64| (input.value(t), input.slope(t));
+        self.simulate_piecewise(&flow, &input.breakpoints(), t_end, dt)
+    }
+
+    /// [`Self::simulate`] for any flow `input(t) = (Q, dQ/dt)` that is linear between
+    /// consecutive `breakpoints` (s).
+    fn simulate_piecewise(
         &self,
         input: &dyn Fn(f64) -> (f64, f64),
         breakpoints: &[f64],
