@@ -222,3 +222,42 @@ fn non_physical_parameters_name_the_parameter_and_range() {
         assert!(spec.min > 0.0 && spec.min <= spec.default && spec.default <= spec.max);
     }
 }
+
+#[test]
+fn state_space_step_responses_match_the_fixture() {
+    use servodyn::lti::time_grid::TimeGrid;
+    use servodyn::lti::time_response::step_response;
+    for set in fixture()["sets"].as_array().unwrap() {
+        let lpm = model(set);
+        let t = floats(&set["step"]["t"]);
+        let grid = TimeGrid::from_times(&t).unwrap();
+        let cases = [
+            (LpmInput::Flow, LpmOutput::Displacement, "step", "z", "Q0"),
+            (LpmInput::Flow, LpmOutput::Velocity, "step", "v", "Q0"),
+            (LpmInput::Flow, LpmOutput::Acceleration, "step", "a", "Q0"),
+            (
+                LpmInput::Force,
+                LpmOutput::Displacement,
+                "step_F",
+                "z",
+                "F0",
+            ),
+        ];
+        for (input, output, group, key, amplitude) in cases {
+            let ss = lpm.state_space(input, output).unwrap();
+            let y = step_response(&ss, grid).unwrap().y;
+            let k = set[group][amplitude].as_f64().unwrap();
+            let want = floats(&set[group][key]);
+            let scale = want.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            for (i, (a, b)) in y.iter().zip(&want).enumerate() {
+                // Both exact ZOH (matrix exponential) of different realisations: rounding only.
+                assert!(
+                    (k * a - b).abs() <= 1e-9 * scale,
+                    "{} {group}.{key}[{i}]: {} vs {b}",
+                    set["name"],
+                    k * a
+                );
+            }
+        }
+    }
+}
