@@ -4,10 +4,12 @@
 //! The WebAssembly bindings live in `bindings` (compiled for `wasm32` only) and only convert types.
 
 pub mod blocks;
+pub mod description;
 pub mod error;
 pub mod lti;
 pub mod models;
 pub mod ode;
 pub mod params;
+pub mod report;
 
 pub use error::{Error, Result};
