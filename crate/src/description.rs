@@ -20,10 +20,15 @@
 use nalgebra::{DMatrix, DVector, RowDVector};
 use serde::Deserialize;
 
+use crate::blocks::{Evaluated, Node};
 use crate::error::{Error, Result};
 use crate::lti::frequency_response::{auto_frequencies, log_frequencies, AUTO_FREQUENCIES};
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::{StateSpace, TransferFunction};
+use crate::models::description::DriveModel;
+
+/// Padé order of a block diagram's approximated dead times when the description gives none.
+pub const DEFAULT_PADE_ORDER: usize = 4;
 
 /// Samples of a requested grid when only `t_end` is given.
 pub const DEFAULT_SAMPLES: usize = 1001;
@@ -48,6 +53,9 @@ pub struct Description {
     pub w_max: Option<f64>,
     /// Number of frequencies between `w_min` and `w_max`.
     pub n_w: Option<usize>,
+    /// Padé order for the dead times of a block diagram that cannot stay exact (default
+    /// [`DEFAULT_PADE_ORDER`]).
+    pub pade_order: Option<usize>,
 }
 
 /// The kinds of system a description can hold.
@@ -59,6 +67,13 @@ pub enum System {
     /// State space.
     #[serde(rename = "ss")]
     Ss(SsSpec),
+    /// A block diagram `{"blocks": <tree>}` ([`Node`]); dead times that cannot stay exact use a
+    /// Padé approximation of order `pade_order`.
+    #[serde(rename = "blocks")]
+    Blocks(Node),
+    /// A drive model `{"model": "lpm" | "lhmpd", "params": {…}, …}` ([`DriveModel`]).
+    #[serde(untagged)]
+    Model(DriveModel),
 }
 
 /// `{"num": [...], "den": [...], "delay": T}`.
@@ -123,6 +138,29 @@ impl Default for Scalar {
     }
 }
 
+/// A readable reason for a failed parse. The drive-model variant is untagged inside the
+/// flattened [`System`], so serde can only say that nothing matched; re-reading the parts
+/// separately recovers the specific message (unknown model, bad field, missing `den`, …).
+fn explain(text: &str, e: &serde_json::Error) -> String {
+    let value: serde_json::Value = match serde_json::from_str(text) {
+        Ok(v) => v,
+        Err(_) => return e.to_string(),
+    };
+    let specific = |r: std::result::Result<(), serde_json::Error>| r.err().map(|e| e.to_string());
+    let detail = if value.get("model").is_some() {
+        specific(serde_json::from_value::<DriveModel>(value).map(|_| ()))
+    } else if let Some(v) = value.get("tf") {
+        specific(serde_json::from_value::<TfSpec>(v.clone()).map(|_| ()))
+    } else if let Some(v) = value.get("ss") {
+        specific(serde_json::from_value::<SsSpec>(v.clone()).map(|_| ()))
+    } else if let Some(v) = value.get("blocks") {
+        specific(serde_json::from_value::<Node>(v.clone()).map(|_| ()))
+    } else {
+        Some("the description needs a \"tf\", \"ss\", \"blocks\" or \"model\" entry".into())
+    };
+    detail.unwrap_or_else(|| e.to_string())
+}
+
 impl Vector {
     fn values(&self, field: &str) -> Result<Vec<f64>> {
         match self {
@@ -159,15 +197,8 @@ impl Scalar {
 impl Description {
     /// Parse a description from JSON text; errors carry serde's line and column.
     pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| {
-            // serde's wording for a missing system key names the Rust type; say it in JSON terms.
-            let msg = e.to_string().replace(
-                "no variant of enum System found in flattened data",
-                "the description needs a \"tf\" or \"ss\" object",
-            );
-            Error::Parse {
-                what: format!("invalid system description: {msg}"),
-            }
+        serde_json::from_str(text).map_err(|e| Error::Parse {
+            what: format!("invalid system description: {}", explain(text, &e)),
         })
     }
 
@@ -189,6 +220,22 @@ impl Description {
                 let c = RowDVector::from_vec(ss.c.values("c")?);
                 StateSpace::new(a, b, c, ss.d.value()?, ss.delay)
             }
+            System::Blocks(_) => Ok(self.evaluate()?.system),
+            System::Model(model) => model.to_state_space(),
+        }
+    }
+
+    /// The system with the Padé approximations its evaluation needed (none except for block
+    /// diagrams whose dead times cannot all stay exact).
+    pub fn evaluate(&self) -> Result<Evaluated> {
+        let pade_order = self.pade_order.unwrap_or(DEFAULT_PADE_ORDER);
+        match &self.system {
+            System::Blocks(tree) => tree.evaluate(pade_order),
+            _ => Ok(Evaluated {
+                system: self.state_space()?,
+                pade_order,
+                approximated_delays: Vec::new(),
+            }),
         }
     }
 

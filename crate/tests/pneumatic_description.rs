@@ -1,0 +1,113 @@
+//! Model descriptions (`{"model": "lpm", …}`, `{"model": "lhmpd", …}`, `{"blocks": …}`) read by
+//! `servodyn analyze` beside raw `tf`/`ss`.
+
+use servodyn::description::Description;
+use servodyn::models::pneumatic::{Lpm, LpmInput, LpmOutput};
+
+fn parse(text: &str) -> servodyn::Result<Description> {
+    Description::from_json(text)
+}
+
+#[test]
+fn lpm_description_takes_defaults_and_overrides() {
+    let d = parse(r#"{"model": "lpm", "params": {"A": 70}, "t_end": 2}"#).unwrap();
+    let want = Lpm {
+        area: 70.0,
+        ..Lpm::default()
+    }
+    .state_space(LpmInput::Flow, LpmOutput::Displacement)
+    .unwrap();
+    assert_eq!(d.state_space().unwrap(), want);
+    assert_eq!(d.t_end, Some(2.0));
+    let v = parse(r#"{"model": "lpm", "input": "force", "output": "acceleration"}"#).unwrap();
+    let want = Lpm::default()
+        .state_space(LpmInput::Force, LpmOutput::Acceleration)
+        .unwrap();
+    assert_eq!(v.state_space().unwrap(), want);
+    assert_eq!(
+        parse(r#"{"model": "lpm"}"#)
+            .unwrap()
+            .state_space()
+            .unwrap()
+            .order(),
+        3
+    );
+}
+
+#[test]
+fn lpm_description_errors_name_the_key() {
+    let err = parse(r#"{"model": "lpm", "params": {"Area": 70}}"#)
+        .unwrap()
+        .state_space()
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("\"Area\"") && err.contains("allowed: A, V, m"),
+        "{err}"
+    );
+    let err = parse(r#"{"model": "lpm", "params": {"m": 0}}"#)
+        .unwrap()
+        .state_space()
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("lpm.m") && err.contains("[0.1, 0.6]"), "{err}");
+    let err = parse(r#"{"model": "lpm", "output": "jerk"}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(!err.is_empty());
+    let err = parse(r#"{"model": "rocket"}"#).unwrap_err().to_string();
+    assert!(!err.is_empty());
+    let err = parse(r#"{"t_end": 1}"#).unwrap_err().to_string();
+    assert!(
+        err.contains("\"tf\"") && err.contains("\"blocks\""),
+        "{err}"
+    );
+}
+
+#[test]
+fn lhmpd_description_linearises_at_the_operating_current() {
+    let d = parse(r#"{"model": "lhmpd", "current": 0.06, "output": "velocity"}"#).unwrap();
+    let ss = d.state_space().unwrap();
+    assert_eq!(ss.order(), 7);
+    let err = parse(r#"{"model": "lhmpd", "params": {"nope": 1}}"#)
+        .unwrap()
+        .state_space()
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("nope") && err.contains("k_m"), "{err}");
+}
+
+#[test]
+fn block_description_uses_the_requested_pade_order() {
+    let text = r#"{"blocks": {"feedback": {
+        "forward": {"series": [{"block": {"kind": "pt1"}}, {"block": {"kind": "dead_time"}}]},
+        "feedback": {"block": {"kind": "p"}}}}, "pade_order": 3}"#;
+    let d = parse(text).unwrap();
+    let eval = d.evaluate().unwrap();
+    assert_eq!(eval.approximated_delays, vec![0.1]);
+    assert_eq!(eval.system.order(), 1 + 3);
+    // Without pade_order the default is used.
+    let d = parse(&text.replace(r#", "pade_order": 3"#, "")).unwrap();
+    assert_eq!(
+        d.evaluate().unwrap().pade_order,
+        servodyn::description::DEFAULT_PADE_ORDER
+    );
+    // Raw tf still works next to the new kinds.
+    let tf = parse(r#"{"tf": {"num": [1], "den": [1, 1]}}"#).unwrap();
+    assert_eq!(tf.state_space().unwrap().order(), 1);
+}
+
+#[test]
+fn parse_errors_stay_specific() {
+    let cases = [
+        (r#"{"model": "rocket"}"#, "rocket"),
+        (r#"{"model": "lpm", "output": "jerk"}"#, "jerk"),
+        (r#"{"tf": {"num": [1]}}"#, "den"),
+        (r#"{"blocks": {"block": {"kind": "pid"}}}"#, "pid"),
+        (r#"{"t_end": 1}"#, "\"model\""),
+    ];
+    for (text, needle) in cases {
+        let err = parse(text).unwrap_err().to_string();
+        assert!(err.contains(needle), "{text}: {err}");
+    }
+}
