@@ -111,3 +111,51 @@ fn parse_errors_stay_specific() {
         assert!(err.contains(needle), "{text}: {err}");
     }
 }
+
+#[test]
+fn simulation_requests_run_both_drives() {
+    use servodyn::models::description::{Simulation, SimulationRequest};
+    let text = r#"{"model": "lpm", "params": {"F": 20},
+        "signal": {"kind": "cycle", "base": 0, "amplitude": 100, "t_start": 0,
+                   "stroke_time": 25, "dwell": 2, "return_time": 25},
+        "t_end": 60, "dt": 0.05}"#;
+    let request: SimulationRequest = serde_json::from_str(text).unwrap();
+    let Simulation::Lpm(r) = request.run().unwrap() else {
+        panic!("expected an LPM run")
+    };
+    assert_eq!(r.t.len(), 1201);
+    assert!(r.displacement.iter().all(|z| (0.0..=30.0).contains(z)));
+    assert_eq!(r.stops.len(), 2);
+    let text = r#"{"model": "lhmpd", "signal": {"kind": "step", "base": 0, "amplitude": 0.06,
+        "t_start": 0}, "t_end": 0.2, "dt": 0.01}"#;
+    let request: SimulationRequest = serde_json::from_str(text).unwrap();
+    let Simulation::Lhmpd(r) = request.run().unwrap() else {
+        panic!("expected an LHMPD run")
+    };
+    assert_eq!(r.t.len(), 21);
+    assert!(r.displacement.last().unwrap() > &0.0);
+    // Bad flow amplitude: named with its range.
+    let bad = text.replace("\"lhmpd\"", "\"lpm\"").replace("0.06", "500");
+    let request: SimulationRequest = serde_json::from_str(&bad).unwrap();
+    let err = request.run().unwrap_err().to_string();
+    assert!(
+        err.contains("input.amplitude") && err.contains("100"),
+        "{err}"
+    );
+}
+
+#[test]
+fn the_catalogue_lists_every_block_with_metadata() {
+    let all = servodyn::blocks::catalogue();
+    assert_eq!(all.len(), servodyn::blocks::BlockKind::ALL.len());
+    let json = serde_json::to_value(&all).unwrap();
+    let pt2 = json
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|b| b["kind"] == "pt2")
+        .unwrap();
+    assert_eq!(pt2["form"], "K/(T²·s² + 2ζT·s + 1)");
+    assert_eq!(pt2["params"][2]["symbol"], "ζ");
+    assert_eq!(pt2["params"][1]["quantity"], "time");
+}

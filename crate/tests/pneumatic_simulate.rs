@@ -53,7 +53,11 @@ fn free_flow_step_matches_the_linear_step_response() {
             .simulate(&step(step_data["Q0"].as_f64().unwrap()), t[t.len() - 1], dt)
             .unwrap();
         assert_eq!(r.t.len(), t.len());
-        for (key, got) in [("z", &r.z), ("v", &r.velocity), ("a", &r.acceleration)] {
+        for (key, got) in [
+            ("z", &r.displacement),
+            ("v", &r.velocity),
+            ("a", &r.acceleration),
+        ] {
             let want = floats(&step_data[key]);
             let scale = want.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
             for i in 0..t.len() {
@@ -87,12 +91,12 @@ fn steady_velocity_and_breakaway_under_load() {
     for (i, t) in r.t.iter().enumerate() {
         if *t <= t_star {
             assert_eq!(
-                (r.z[i], r.velocity[i], r.acceleration[i]),
+                (r.displacement[i], r.velocity[i], r.acceleration[i]),
                 (0.0, 0.0, 0.0),
                 "t={t}"
             );
         } else if *t > t_star + 0.01 {
-            assert!(r.z[i] > 0.0, "t={t}");
+            assert!(r.displacement[i] > 0.0, "t={t}");
         }
     }
     // Free steady state: v = (Q − a_m·F/A)/(A + a_m·b_m/A).
@@ -118,9 +122,9 @@ fn end_stops_hold_the_piston_in_the_stroke() {
     let r = lpm.simulate(&cycle, 60.0, 0.01).unwrap();
     for i in 0..r.t.len() {
         assert!(
-            (0.0..=lpm.stroke).contains(&r.z[i]),
+            (0.0..=lpm.stroke).contains(&r.displacement[i]),
             "z = {} at {}",
-            r.z[i],
+            r.displacement[i],
             r.t[i]
         );
         assert!(r.pressure[i].is_finite() && r.acceleration[i].is_finite());
@@ -135,12 +139,12 @@ fn end_stops_hold_the_piston_in_the_stroke() {
     for i in 0..r.t.len() {
         if r.t[i] > up.time + 0.01 && r.t[i] < 25.0 {
             assert_eq!(
-                (r.z[i], r.velocity[i], r.acceleration[i]),
+                (r.displacement[i], r.velocity[i], r.acceleration[i]),
                 (lpm.stroke, 0.0, 0.0)
             );
         }
         if r.t[i] > down.time + 0.01 {
-            assert_eq!(r.z[i], 0.0);
+            assert_eq!(r.displacement[i], 0.0);
         }
     }
     // The chamber keeps filling on the stop: Δp tends to Q/a_m ≈ 222 daN/cm² (leakage only).
@@ -177,8 +181,8 @@ fn ramp_and_pulse_inputs_are_followed() {
     };
     let r = lpm.simulate(&pulse, 20.0, 0.005).unwrap();
     let at = |t: f64| r.t.iter().position(|x| *x >= t - 1e-9).unwrap();
-    assert_eq!(r.z[at(0.5)], 0.0);
-    assert!(r.z[at(2.5)] > 2.0 && r.z[at(2.5)] < 100.0 * 2.0 / lpm.area);
+    assert_eq!(r.displacement[at(0.5)], 0.0);
+    assert!(r.displacement[at(2.5)] > 2.0 && r.displacement[at(2.5)] < 100.0 * 2.0 / lpm.area);
     assert!(r.velocity[at(20.0)].abs() < 1e-3 && r.flow[at(10.0)] == 0.0);
     // A ramp to 60 cm³/s over 4 s: the velocity follows with the IT2's lag and ends at the
     // steady value Q·A/(A² + a_m·b_m).

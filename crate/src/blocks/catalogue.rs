@@ -307,3 +307,29 @@ impl BlockKind {
         }
     }
 }
+
+/// One catalogue entry as the UI and the CLI list it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BlockInfo {
+    /// Key used in descriptions (`"pt1"`, `"dead_time"`, …).
+    pub kind: BlockKind,
+    /// Display name.
+    pub name: &'static str,
+    /// The transfer function as text.
+    pub form: &'static str,
+    /// Parameter metadata.
+    pub params: &'static [ParamSpec],
+}
+
+/// Every block with its metadata, in catalogue order.
+pub fn catalogue() -> Vec<BlockInfo> {
+    BlockKind::ALL
+        .iter()
+        .map(|&kind| BlockInfo {
+            kind,
+            name: kind.name(),
+            form: kind.form(),
+            params: kind.params(),
+        })
+        .collect()
+}

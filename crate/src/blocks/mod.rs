@@ -10,6 +10,6 @@ pub mod pade;
 pub mod tree;
 
 pub use crate::lti::delay::{pade, MAX_PADE_ORDER};
-pub use catalogue::BlockKind;
+pub use catalogue::{catalogue, BlockInfo, BlockKind};
 pub use pade::{pade_error, PadeError};
 pub use tree::{Block, Evaluated, Node};

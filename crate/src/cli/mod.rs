@@ -2,14 +2,18 @@
 //! `run(args) -> Result<String, String>`: the text to print on success, or the one-line error.
 
 pub mod analyze;
+pub mod catalogue;
+pub mod simulate;
 
 /// Usage text listing every subcommand.
-pub const USAGE: &str = "usage: servodyn <command> [args]\n\ncommands:\n  analyze [FILE]   analyse a JSON system description (FILE or stdin), print one JSON report";
+pub const USAGE: &str = "usage: servodyn <command> [args]\n\ncommands:\n  analyze [FILE]   analyse a JSON system description (FILE or stdin), print one JSON report\n  simulate [FILE]  simulate a drive (JSON request, FILE or stdin), print its trajectories\n  catalogue        print the block catalogue and the models' parameter metadata as JSON";
 
 /// Dispatch `args` (without the program name) to a subcommand.
 pub fn dispatch(args: &[String]) -> Result<String, String> {
     match args.first().map(String::as_str) {
         Some("analyze") => analyze::run(&args[1..]),
+        Some("simulate") => simulate::run(&args[1..]),
+        Some("catalogue") => catalogue::run(&args[1..]),
         Some("-h") | Some("--help") | Some("help") => Ok(USAGE.to_string()),
         Some(other) => Err(format!("unknown command '{other}'\n{USAGE}")),
         None => Err(USAGE.to_string()),

@@ -13,10 +13,15 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::Result;
+use crate::error::{in_range, Result};
 use crate::lti::StateSpace;
-use crate::models::hydraulic::{linearise_at_current, HydraulicParams, LinearOutput};
-use crate::models::pneumatic::{Lpm, LpmInput, LpmOutput};
+use crate::models::hydraulic::{
+    linearise_at_current, rest_state, simulate, HydraulicParams, HydraulicResponse, Lhmpd,
+    LinearOutput, MAX_SIM_TIME,
+};
+use crate::models::input::InputSignal;
+use crate::models::pneumatic::{Lpm, LpmInput, LpmOutput, LpmResponse};
+use crate::ode::Options;
 
 /// A drive model and the channel to analyse.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -65,6 +70,71 @@ fn load_displacement() -> LinearOutput {
     LinearOutput::Displacement
 }
 
+/// A simulation request: the model (flattened), the input signal (flow in cm³/s for the LPM,
+/// spool current in A for the LHMPD), the horizon and the output step, e.g.
+/// `{"model": "lpm", "signal": {"kind": "cycle", "base": 0, "amplitude": 100, "t_start": 0,
+/// "stroke_time": 25, "dwell": 0, "return_time": 25}, "t_end": 60, "dt": 0.01}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimulationRequest {
+    /// The drive.
+    #[serde(flatten)]
+    pub model: DriveModel,
+    /// The input signal.
+    pub signal: InputSignal,
+    /// Horizon (s).
+    pub t_end: f64,
+    /// Output sample spacing (s).
+    pub dt: f64,
+}
+
+/// The trajectories of a simulation; both carry `t`, `displacement`, `velocity` and
+/// `acceleration` (the study's three characteristics) plus their model's own signals.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Simulation {
+    /// LPM run (with end stops).
+    Lpm(LpmResponse),
+    /// LHMPD run (nonlinear, adaptive integrator).
+    Lhmpd(HydraulicResponse),
+}
+
+impl SimulationRequest {
+    /// Run the simulation from rest.
+    pub fn run(&self) -> Result<Simulation> {
+        match &self.model {
+            DriveModel::Lpm { params, .. } => Ok(Simulation::Lpm(
+                Lpm::from_values(params)?.simulate(&self.signal, self.t_end, self.dt)?,
+            )),
+            DriveModel::Lhmpd { params, .. } => {
+                in_range("t_end", self.t_end, 1e-6, MAX_SIM_TIME)?;
+                in_range("dt", self.dt, self.t_end / 1e5, self.t_end)?;
+                let p = hydraulic_params(params)?;
+                let model = Lhmpd::new(p.clone(), self.signal.clone())?;
+                let options = Options {
+                    n_output: (self.t_end / self.dt).round() as usize + 1,
+                    ..Options::default()
+                };
+                Ok(Simulation::Lhmpd(simulate(
+                    &model,
+                    &rest_state(&p),
+                    self.t_end,
+                    &options,
+                )?))
+            }
+        }
+    }
+}
+
+/// Defaults overridden by `params`, checked key by key and as a whole.
+fn hydraulic_params(params: &BTreeMap<String, f64>) -> Result<HydraulicParams> {
+    let mut p = HydraulicParams::default();
+    for (key, value) in params {
+        p.set(key, *value)?;
+    }
+    p.validate()?;
+    Ok(p)
+}
+
 impl DriveModel {
     /// The model's linear state-space system for the chosen channel (LPM: the physical states
     /// `[z, ż, Δp]`; LHMPD: the linearisation's seven deviation states).
@@ -79,14 +149,7 @@ impl DriveModel {
                 params,
                 current,
                 output,
-            } => {
-                let mut p = HydraulicParams::default();
-                for (key, value) in params {
-                    p.set(key, *value)?;
-                }
-                p.validate()?;
-                Ok(linearise_at_current(&p, *current, *output)?.1)
-            }
+            } => Ok(linearise_at_current(&hydraulic_params(params)?, *current, *output)?.1),
         }
     }
 }

@@ -27,7 +27,7 @@ pub struct LpmResponse {
     /// Sample times (s), uniform from 0.
     pub t: Vec<f64>,
     /// Piston travel z (cm), always within `[0, stroke]`.
-    pub z: Vec<f64>,
+    pub displacement: Vec<f64>,
     /// ż (cm/s).
     pub velocity: Vec<f64>,
     /// z̈ (cm/s²); 0 while resting on a stop.
@@ -98,7 +98,7 @@ impl Lpm {
         }
         let mut out = LpmResponse {
             t: Vec::with_capacity(samples),
-            z: Vec::with_capacity(samples),
+            displacement: Vec::with_capacity(samples),
             velocity: Vec::with_capacity(samples),
             acceleration: Vec::with_capacity(samples),
             pressure: Vec::with_capacity(samples),
@@ -229,7 +229,7 @@ impl Lpm {
 
     fn record(&self, out: &mut LpmResponse, t: f64, x: &State, mode: Mode, q: f64) {
         out.t.push(t);
-        out.z.push(x[0]);
+        out.displacement.push(x[0]);
         out.velocity.push(x[1]);
         out.acceleration.push(self.rhs(x, mode, q)[1]);
         out.pressure.push(x[2]);
