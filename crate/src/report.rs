@@ -4,6 +4,7 @@
 use num_complex::Complex64;
 use serde::Serialize;
 
+use crate::blocks::PadeError;
 use crate::description::Description;
 use crate::error::{Error, Result};
 use crate::lti::frequency_response::frequency_response;
@@ -38,6 +39,10 @@ pub struct Report {
     pub step: TimeResponse,
     /// Bode data.
     pub bode: Bode,
+    /// Error of each Padé approximation a block diagram needed, over the Bode band; omitted
+    /// when every dead time stayed exact.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub pade: Vec<PadeError>,
 }
 
 /// Margins plus the −3 dB bandwidth (see [`Margins`] and [`bandwidth`] for the definitions).
@@ -64,7 +69,8 @@ pub struct Bode {
 /// Analyse the described system: poles, zeros, DC gain, step response and metrics, Bode data,
 /// margins, bandwidth and resonance, on the requested (or automatic) grids.
 pub fn analyze(description: &Description) -> Result<Report> {
-    let sys = description.state_space()?;
+    let evaluated = description.evaluate()?;
+    let sys = evaluated.system.clone();
     let zpk = sys.zpk()?;
     let dc = sys.dc_gain()?;
     let tol = ORIGIN_TOL * zpk.scale();
@@ -75,6 +81,10 @@ pub fn analyze(description: &Description) -> Result<Report> {
         _ => None,
     };
     let fr = frequency_response(&sys, &description.frequencies(&sys)?)?;
+    let pade = match (fr.w.first(), fr.w.last()) {
+        (Some(lo), Some(hi)) => evaluated.pade_errors(*lo, *hi)?,
+        _ => Vec::new(),
+    };
     let report = Report {
         poles: pairs(&zpk.poles),
         zeros: pairs(&zpk.zeros),
@@ -93,6 +103,7 @@ pub fn analyze(description: &Description) -> Result<Report> {
             mag_db: fr.mag_db,
             phase_deg: fr.phase_deg,
         },
+        pade,
     };
     let all = report
         .step

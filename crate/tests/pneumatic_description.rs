@@ -159,3 +159,22 @@ fn the_catalogue_lists_every_block_with_metadata() {
     assert_eq!(pt2["params"][2]["symbol"], "ζ");
     assert_eq!(pt2["params"][1]["quantity"], "time");
 }
+
+#[test]
+fn the_analyze_report_states_the_pade_error_over_its_band() {
+    let text = r#"{"blocks": {"feedback": {
+        "forward": {"series": [{"block": {"kind": "pt1"}},
+                               {"block": {"kind": "dead_time", "params": {"T_t": 0.5}}}]},
+        "feedback": {"block": {"kind": "p"}}}}, "pade_order": 3, "w_min": 0.1, "w_max": 10}"#;
+    let report = servodyn::report::analyze(&parse(text).unwrap()).unwrap();
+    let want = servodyn::blocks::pade_error(0.5, 3, 0.1, 10.0).unwrap();
+    assert_eq!(report.pade.len(), 1);
+    assert!((report.pade[0].max_phase_error_deg - want.max_phase_error_deg).abs() < 1e-9);
+    // An exact series dead time needs no approximation, so nothing is reported.
+    let exact = r#"{"blocks": {"series": [{"block": {"kind": "pt1"}},
+                                          {"block": {"kind": "dead_time"}}]}}"#;
+    assert!(servodyn::report::analyze(&parse(exact).unwrap())
+        .unwrap()
+        .pade
+        .is_empty());
+}
