@@ -219,7 +219,9 @@ fn non_physical_parameters_name_the_parameter_and_range() {
         "{msg}"
     );
     for spec in PARAMS.iter().chain([&FLOW_INPUT]) {
-        assert!(spec.min > 0.0 && spec.min <= spec.default && spec.default <= spec.max);
+        assert!(spec.min <= spec.default && spec.default <= spec.max, "{}", spec.key);
+        // Only the load may be zero; areas, volumes, masses, pressures… must be positive.
+        assert!(spec.min > 0.0 || spec.key == "F", "{}", spec.key);
     }
 }
 
@@ -260,4 +262,24 @@ fn state_space_step_responses_match_the_fixture() {
             }
         }
     }
+}
+
+#[test]
+fn hand_built_models_are_validated_too() {
+    let bad = Lpm {
+        mass: 0.0,
+        ..Lpm::default()
+    };
+    let msg = bad
+        .state_space(LpmInput::Flow, LpmOutput::Displacement)
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("lpm.m") && msg.contains("[0.1, 0.6]"), "{msg}");
+    let nan = Lpm {
+        volume: f64::NAN,
+        ..Lpm::default()
+    };
+    assert!(nan
+        .transfer_function(LpmInput::Force, LpmOutput::Velocity)
+        .is_err());
 }

@@ -41,7 +41,7 @@ use std::collections::BTreeMap;
 use nalgebra::{DMatrix, DVector, RowDVector};
 use serde::{Deserialize, Serialize};
 
-use crate::error::Result;
+use crate::error::{in_range, Result};
 use crate::lti::{StateSpace, TransferFunction};
 use crate::params::{ParamKind, ParamSet, ParamSpec, Quantity};
 
@@ -140,8 +140,8 @@ pub const PARAMS: [ParamSpec; 9] = [
         "F",
         "resisting force",
         Quantity::Force,
-        (10.0, 10.0, 30.0),
-        "constant load against +z in time simulation",
+        (10.0, 0.0, 30.0),
+        "constant load against +z in time simulation (stand: 10–30 daN; 0 = unloaded)",
         Functional,
     ),
     spec(
@@ -253,6 +253,26 @@ impl Lpm {
         })
     }
 
+    /// Check every field against [`PARAMS`] (the fields are public, so a hand-built value may
+    /// be out of range); errors name `lpm.<key>`, the value and the range.
+    pub fn validate(&self) -> Result<()> {
+        let values = [
+            self.area,
+            self.volume,
+            self.mass,
+            self.damping,
+            self.leakage,
+            self.chi,
+            self.pressure,
+            self.force,
+            self.stroke,
+        ];
+        for (spec, value) in PARAMS.iter().zip(values) {
+            in_range(&format!("lpm.{}", spec.key), value, spec.min, spec.max)?;
+        }
+        Ok(())
+    }
+
     /// Pneumatic capacitance `c = V/(χ·p)` in cm⁵/daN.
     pub fn capacitance(&self) -> f64 {
         self.volume / (self.chi * self.pressure)
@@ -289,6 +309,7 @@ impl Lpm {
         input: LpmInput,
         output: LpmOutput,
     ) -> Result<TransferFunction> {
+        self.validate()?;
         let [a2, a1, a0] = self.characteristic();
         let (c, a) = (self.capacitance(), self.area);
         // z/u numerator; z/u = num/(s·bracket).
@@ -320,6 +341,7 @@ impl Lpm {
     /// input and `[0, −1/m, 0]` for the force; `C` picks z, ż, Δp or forms
     /// `z̈ = (A·Δp − b_m·ż − F)/m` (so `D = −1/m` for acceleration per force).
     pub fn state_space(&self, input: LpmInput, output: LpmOutput) -> Result<StateSpace> {
+        self.validate()?;
         let (a_mat, b) = self.dynamics(input);
         let (m, bm, a) = (self.mass, self.damping, self.area);
         let (c, d) = match output {

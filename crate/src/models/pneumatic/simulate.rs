@@ -73,6 +73,7 @@ impl Lpm {
     /// the flow `input` in cm³/s (its base and amplitude at most [`FLOW_INPUT`]`.max`). Errors
     /// name the offending field (`input.amplitude`, `t_end`, `dt`) and its range.
     pub fn simulate(&self, input: &InputSignal, t_end: f64, dt: f64) -> Result<LpmResponse> {
+        self.validate()?;
         input.validate(FLOW_INPUT.max)?;
         let flow = |t: f64| (input.value(t), input.slope(t));
         self.simulate_piecewise(&flow, &input.breakpoints(), t_end, dt)
