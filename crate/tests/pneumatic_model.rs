@@ -219,7 +219,11 @@ fn non_physical_parameters_name_the_parameter_and_range() {
         "{msg}"
     );
     for spec in PARAMS.iter().chain([&FLOW_INPUT]) {
-        assert!(spec.min <= spec.default && spec.default <= spec.max, "{}", spec.key);
+        assert!(
+            spec.min <= spec.default && spec.default <= spec.max,
+            "{}",
+            spec.key
+        );
         // Only the load may be zero; areas, volumes, masses, pressures… must be positive.
         assert!(spec.min > 0.0 || spec.key == "F", "{}", spec.key);
     }

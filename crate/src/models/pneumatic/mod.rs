@@ -22,10 +22,12 @@
 //! (2) has `V/χ`. Only `V/(χ·p)` is dimensionally consistent (`c·s` must have the unit of a_m,
 //! cm⁵/(daN·s)), so p — the absolute working pressure of the air (adiabatic law p·V^χ = const,
 //! printed "p·V^z = ct") — is a parameter. `p = 1 daN/cm²` (atmospheric) reproduces the printed
-//! eq. (2) (ω_n ≈ 10 rad/s, ζ ≈ 0.65 at the defaults); the default `p = 6 daN/cm²` is the usual
-//! shop-air supply pressure and the one consistent with the stand's loss pressure Δp = 4–6
-//! daN/cm² (ω_n ≈ 24.6 rad/s, ζ ≈ 0.26). The printed volume ΔV is used as V, the printed F_ax
-//! and F_r are the same F, and A is the study's A₁.
+//! eq. (2) (ω_n ≈ 10 rad/s, ζ ≈ 0.65 at the other defaults) but is the capacitance of air at
+//! ambient pressure. The default `p = 6 daN/cm²` is the usual shop-air supply level and of the
+//! same size as the pressure differences of 4–6 daN/cm² the stand works with: a chamber that
+//! builds such a Δp holds air at several daN/cm², not at 1 (ω_n ≈ 24.6 rad/s, ζ ≈ 0.26). The
+//! linear model takes p as the working-point pressure, constant during a motion. The printed
+//! volume ΔV is used as V, the printed F_ax and F_r are the same F, and A is the study's A₁.
 //!
 //! **Δp is a state, not a parameter.** The study lists "Δp 4–6 daN/cm²" among the stand values;
 //! in eq. (1) Δp is the pressure difference the motor builds, so servodyn returns it as an output
