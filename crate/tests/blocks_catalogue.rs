@@ -140,3 +140,52 @@ fn json_description_round_trips() {
     assert_eq!(node, again);
     assert!(serde_json::from_str::<Node>(r#"{"block": {"kind": "pid"}}"#).is_err());
 }
+
+#[test]
+fn step_responses_follow_the_textbook_formulas() {
+    use servodyn::lti::time_grid::TimeGrid;
+    use servodyn::lti::time_response::step_response;
+    let (k, t, a) = (2.5_f64, 0.4_f64, 0.2_f64);
+    let e = |x: f64| (-x).exp();
+    // Closed-form unit-step responses h(t) of the standard forms (Lutz/Wendt, ch. 3).
+    type Formula = Box<dyn Fn(f64) -> f64>;
+    let cases: Vec<(BlockKind, Formula)> = vec![
+        (BlockKind::Pt1, Box::new(move |x| k * (1.0 - e(x / t)))),
+        (BlockKind::Dt1, Box::new(move |x| k / t * e(x / t))),
+        (
+            BlockKind::It1,
+            Box::new(move |x| k * (x - t * (1.0 - e(x / t)))),
+        ),
+        (
+            BlockKind::Pt2TwoLags,
+            Box::new(move |x| {
+                let t2 = 0.05;
+                k * (1.0 - (t * e(x / t) - t2 * e(x / t2)) / (t - t2))
+            }),
+        ),
+        (BlockKind::Pi, Box::new(move |x| k * (1.0 + x / t))),
+        (
+            BlockKind::Lead,
+            Box::new(move |x| k * (1.0 + (1.0 / a - 1.0) * e(x / (a * t)))),
+        ),
+        (
+            BlockKind::DeadTime,
+            Box::new(move |x| if x >= t { 1.0 } else { 0.0 }),
+        ),
+    ];
+    let grid = TimeGrid::from_end(2.0, 201).unwrap();
+    for (kind, h) in cases {
+        let y = step_response(&instance(kind).to_state_space(4).unwrap(), grid).unwrap();
+        for (ti, yi) in y.t.iter().zip(&y.y) {
+            // Exact discretisation (matrix exponential) against the closed form: rounding only.
+            // The dead-time step is sampled exactly at its edge t = T, where either side is right.
+            if kind == BlockKind::DeadTime && (ti - t).abs() < 1e-12 {
+                continue;
+            }
+            assert!(
+                (yi - h(*ti)).abs() < 1e-10 * (1.0 + h(*ti).abs()),
+                "{kind:?} t={ti}: {yi}"
+            );
+        }
+    }
+}
