@@ -57,7 +57,8 @@ fn reduce_to_zero_dynamics(sys: &StateSpace) -> Result<(Vec<Complex64>, f64)> {
     loop {
         let (nb, nc) = (b.norm(), c.norm());
         if d != 0.0 && (level == 0 || d.abs() > FEEDTHROUGH_TOL) {
-            let zeros = if a.nrows() == 0 || nb == 0.0 || nc == 0.0 {
+            // With b or c zero the remaining states are decoupling modes: eig(A) (b·c = 0).
+            let zeros = if a.nrows() == 0 {
                 Vec::new()
             } else {
                 let mut z = eigenvalues(&(&a - &b * &c / d))?;

@@ -1,0 +1,407 @@
+//! Dynamic figures of a drive: the numbers the study reads off its time and frequency
+//! characteristics (response time t_r, maximum acceleration a_max, resonance frequency ν_r,
+//! critical frequency ν_c, …), each with an explicit, selectable definition.
+//!
+//! The model's output is the displacement z; velocity ż = s·z and acceleration z̈ = s²·z are
+//! realised exactly ([`StateSpace::derivative`]). Every characteristic is the response to a step
+//! of `amplitude` in the model's input units. Time figures use a dense uniform grid (default
+//! 10 000 samples over the automatic horizon) with threshold crossings interpolated linearly
+//! between samples; frequency figures come from the exact frequency response with refined
+//! crossings (see [`crate::lti::margins`]). All frequencies are angular (rad/s).
+
+use serde::{Deserialize, Serialize};
+
+use crate::analysis::influence::FigureValue;
+use crate::error::{in_range, Result};
+use crate::lti::margins::{bandwidth, margins, resonance};
+use crate::lti::time_grid::TimeGrid;
+use crate::lti::time_response::{step_response, TimeResponse};
+use crate::lti::{DcGain, StateSpace};
+
+/// Which motion a characteristic describes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Characteristic {
+    /// z, the model output.
+    Displacement,
+    /// ż = s·z.
+    Velocity,
+    /// z̈ = s²·z.
+    Acceleration,
+}
+
+/// Definition of the response time t_r (the study leaves it open).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ResponseTimeDef {
+    /// Time after which the response stays within `band` (fraction, default 0.05) of its
+    /// steady state.
+    Settling { band: f64 },
+    /// Time from reaching `low` to reaching `high` of the steady state (0.1 → 0.9).
+    Rise { low: f64, high: f64 },
+    /// First time the response reaches `fraction` (0.95) of its steady state.
+    Reach { fraction: f64 },
+}
+
+/// Definition of the critical frequency ν_c.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CriticalFrequencyDef {
+    /// Phase-crossover frequency ω₁₈₀ of the displacement transfer function (∠G = −180°).
+    PhaseCrossover,
+    /// −3 dB bandwidth of the primary characteristic.
+    Bandwidth,
+}
+
+/// The definitions used for one set of figures; they travel with every result.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FigureDefinitions {
+    /// Response time t_r.
+    pub response_time: ResponseTimeDef,
+    /// Critical frequency ν_c.
+    pub critical_frequency: CriticalFrequencyDef,
+    /// Band (fraction) of the settling time t_s (0.02 = ±2 %).
+    pub settling_band: f64,
+    /// Amplitude of the input step (input units, e.g. cm³/s of flow).
+    pub amplitude: f64,
+    /// Samples of the dense time grid.
+    pub samples: usize,
+}
+
+impl Default for FigureDefinitions {
+    fn default() -> Self {
+        Self {
+            response_time: ResponseTimeDef::Settling { band: 0.05 },
+            critical_frequency: CriticalFrequencyDef::PhaseCrossover,
+            settling_band: 0.02,
+            amplitude: 1.0,
+            samples: 10_000,
+        }
+    }
+}
+
+impl FigureDefinitions {
+    /// Validate every field, naming it and its allowed range.
+    pub fn check(&self) -> Result<()> {
+        match self.response_time {
+            ResponseTimeDef::Settling { band } => {
+                in_range("response_time.band", band, 1e-6, 0.5)?;
+            }
+            ResponseTimeDef::Rise { low, high } => {
+                in_range("response_time.low", low, 0.0, 1.0)?;
+                in_range("response_time.high", high, low, 1.0)?;
+            }
+            ResponseTimeDef::Reach { fraction } => {
+                in_range("response_time.fraction", fraction, 1e-6, 1.0)?;
+            }
+        }
+        in_range("settling_band", self.settling_band, 1e-6, 0.5)?;
+        in_range("amplitude", self.amplitude, -1e12, 1e12)?;
+        if self.amplitude == 0.0 {
+            return Err(crate::Error::Invalid {
+                what: "amplitude must not be zero".into(),
+            });
+        }
+        in_range("samples", self.samples as f64, 100.0, 1_000_000.0)?;
+        Ok(())
+    }
+}
+
+/// Figures of one characteristic.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CharacteristicFigures {
+    /// Which characteristic.
+    pub characteristic: Characteristic,
+    /// Steady-state value (output units), undefined for a response that grows without bound.
+    pub steady_state: FigureValue,
+    /// Response time t_r (s) per [`FigureDefinitions::response_time`].
+    pub response_time: FigureValue,
+    /// Settling time t_s (s) into ±`settling_band`.
+    pub settling_time: FigureValue,
+    /// Overshoot (%) beyond the steady state.
+    pub overshoot: FigureValue,
+    /// Largest |y| over the horizon (output units), e.g. a_max for the acceleration.
+    pub peak: FigureValue,
+    /// Time (s) of the largest |y|.
+    pub peak_time: FigureValue,
+    /// Resonance frequency ν_r (rad/s): frequency of the resonance peak of |G(jω)|.
+    pub resonance_frequency: FigureValue,
+    /// Resonance peak |G(jν_r)|/|G(0)| (ratio) where G(0) is finite, else |G(jν_r)|.
+    pub resonance_peak: FigureValue,
+    /// −3 dB bandwidth (rad/s).
+    pub bandwidth: FigureValue,
+}
+
+/// All figures of a design, with the definitions that produced them.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Figures {
+    /// The definitions used.
+    pub definitions: FigureDefinitions,
+    /// Displacement, velocity and acceleration, in that order (a derivative that would be
+    /// improper is left out).
+    pub characteristics: Vec<CharacteristicFigures>,
+    /// The characteristic t_r, ν_r, overshoot and t_s are read from: the first one that settles
+    /// (velocity for an integrating drive such as the open-loop pneumatic motor).
+    pub primary: Characteristic,
+    /// Response time t_r (s) of the primary characteristic.
+    pub response_time: FigureValue,
+    /// Maximum |acceleration| a_max over the horizon (output units/s²).
+    pub max_acceleration: FigureValue,
+    /// Resonance frequency ν_r (rad/s) of the primary characteristic.
+    pub resonance_frequency: FigureValue,
+    /// Critical frequency ν_c (rad/s) per [`FigureDefinitions::critical_frequency`].
+    pub critical_frequency: FigureValue,
+    /// Steady-state velocity (output units/s).
+    pub steady_state_velocity: FigureValue,
+    /// Damping ratio ζ = −Re p/|p| of the dominant pole (the one nearest the imaginary axis,
+    /// origin excluded).
+    pub damping_ratio: FigureValue,
+    /// Natural frequency ω_n = |p| (rad/s) of the dominant pole.
+    pub natural_frequency: FigureValue,
+    /// Gain margin (ratio) of the displacement transfer function as a loop.
+    pub gain_margin: FigureValue,
+    /// Phase margin (degrees) of the displacement transfer function as a loop.
+    pub phase_margin: FigureValue,
+    /// True when every pole has Re p < 0 (integrators make the drive marginal, not unstable).
+    pub stable: bool,
+    /// True when a pole has Re p > 0.
+    pub unstable: bool,
+}
+
+const UNSTABLE: &str = "the system is unstable";
+
+/// Compute every figure of `sys` (input → displacement) under `defs`.
+pub fn figures(sys: &StateSpace, defs: &FigureDefinitions) -> Result<Figures> {
+    defs.check()?;
+    let poles = sys.poles()?;
+    let scale = poles.iter().map(|p| p.norm()).fold(1.0, f64::max);
+    let origin = |p: &num_complex::Complex64| p.norm() <= 1e-8 * scale;
+    let unstable = poles.iter().any(|p| p.re > 1e-9 * scale);
+    let stable = poles.iter().all(|p| p.re < -1e-9 * scale);
+    let auto = TimeGrid::auto(sys)?;
+    let t_end = auto.dt * (auto.n - 1) as f64;
+    let grid = TimeGrid::from_end(t_end, defs.samples)?;
+
+    let mut systems = vec![(Characteristic::Displacement, sys.clone())];
+    if let Ok(v) = sys.derivative() {
+        if let Ok(a) = v.derivative() {
+            systems.push((Characteristic::Velocity, v));
+            systems.push((Characteristic::Acceleration, a));
+        } else {
+            systems.push((Characteristic::Velocity, v));
+        }
+    }
+    let mut characteristics = Vec::with_capacity(systems.len());
+    for (ch, s) in &systems {
+        characteristics.push(characteristic_figures(*ch, s, grid, defs, unstable)?);
+    }
+    let primary_index = characteristics
+        .iter()
+        .position(|c| c.steady_state.value().is_some() && c.response_time.value().is_some())
+        .unwrap_or(0);
+    let primary = &characteristics[primary_index];
+    let find = |ch: Characteristic| characteristics.iter().find(|c| c.characteristic == ch);
+    let max_acceleration = find(Characteristic::Acceleration).map_or_else(
+        || undefined("the acceleration of this model is improper (feed-through)"),
+        |c| c.peak.clone(),
+    );
+    let steady_state_velocity = find(Characteristic::Velocity).map_or_else(
+        || undefined("the velocity of this model is improper (feed-through)"),
+        |c| c.steady_state.clone(),
+    );
+    let critical_frequency = match defs.critical_frequency {
+        CriticalFrequencyDef::PhaseCrossover => FigureValue::from_option(
+            margins(sys)?.phase_crossover.filter(|w| *w > 0.0),
+            "the phase never crosses −180°",
+        ),
+        CriticalFrequencyDef::Bandwidth => primary.bandwidth.clone(),
+    };
+    let loop_margins = margins(sys)?;
+    let dominant = poles
+        .iter()
+        .filter(|p| !origin(p))
+        .max_by(|a, b| a.re.total_cmp(&b.re));
+    Ok(Figures {
+        definitions: *defs,
+        primary: primary.characteristic,
+        response_time: primary.response_time.clone(),
+        resonance_frequency: primary.resonance_frequency.clone(),
+        max_acceleration,
+        critical_frequency,
+        steady_state_velocity,
+        damping_ratio: FigureValue::from_option(
+            dominant.map(|p| -p.re / p.norm()),
+            "no pole away from the origin",
+        ),
+        natural_frequency: FigureValue::from_option(
+            dominant.map(|p| p.norm()),
+            "no pole away from the origin",
+        ),
+        gain_margin: FigureValue::from_option(
+            loop_margins.gain_margin,
+            "no phase crossover (infinite gain margin)",
+        ),
+        phase_margin: FigureValue::from_option(
+            loop_margins.phase_margin,
+            "no gain crossover (|G| never equals 1)",
+        ),
+        characteristics,
+        stable,
+        unstable,
+    })
+}
+
+fn undefined(reason: &str) -> FigureValue {
+    FigureValue::Undefined {
+        reason: reason.to_string(),
+    }
+}
+
+fn characteristic_figures(
+    characteristic: Characteristic,
+    sys: &StateSpace,
+    grid: TimeGrid,
+    defs: &FigureDefinitions,
+    unstable: bool,
+) -> Result<CharacteristicFigures> {
+    let mut response = step_response(sys, grid)?;
+    response.y.iter_mut().for_each(|y| *y *= defs.amplitude);
+    let (peak, peak_time) = peak_of(&response);
+    let dc = sys.dc_gain()?;
+    let steady = match dc {
+        _ if unstable => None,
+        DcGain::Finite(g) if g != 0.0 => Some(g * defs.amplitude),
+        _ => None,
+    };
+    let no_steady = if unstable {
+        UNSTABLE
+    } else if dc == DcGain::Infinite {
+        "the response grows without bound (integrating)"
+    } else {
+        "the steady state is zero"
+    };
+    let time_figure = |f: &dyn Fn(f64) -> Option<f64>, reason: &str| match steady {
+        Some(y_inf) => FigureValue::from_option(f(y_inf), reason),
+        None => undefined(no_steady),
+    };
+    let response_time = time_figure(
+        &|y_inf| match defs.response_time {
+            ResponseTimeDef::Settling { band } => settling_time(&response, y_inf, band),
+            ResponseTimeDef::Rise { low, high } => {
+                Some(first_reach(&response, high * y_inf)? - first_reach(&response, low * y_inf)?)
+            }
+            ResponseTimeDef::Reach { fraction } => first_reach(&response, fraction * y_inf),
+        },
+        "not reached within the horizon",
+    );
+    let settling = time_figure(
+        &|y_inf| settling_time(&response, y_inf, defs.settling_band),
+        "not settled within the horizon",
+    );
+    let overshoot = time_figure(
+        &|y_inf| {
+            let s = y_inf.signum();
+            let max = response.y.iter().map(|y| s * y).fold(f64::MIN, f64::max);
+            Some((100.0 * (max - y_inf.abs()) / y_inf.abs()).max(0.0))
+        },
+        "",
+    );
+    let (resonance_frequency, resonance_peak) = if unstable {
+        (undefined(UNSTABLE), undefined(UNSTABLE))
+    } else {
+        match resonance(sys)? {
+            Some(r) => {
+                let rel = dc
+                    .value()
+                    .filter(|g| *g != 0.0)
+                    .map_or(r.peak, |g| r.peak / g.abs());
+                (
+                    FigureValue::Defined { value: r.frequency },
+                    FigureValue::Defined { value: rel },
+                )
+            }
+            None => (
+                undefined("no resonance peak (|G| has no interior maximum)"),
+                undefined("no resonance peak (|G| has no interior maximum)"),
+            ),
+        }
+    };
+    let bandwidth = FigureValue::from_option(
+        bandwidth(sys)?,
+        "no −3 dB bandwidth (infinite or zero DC gain, or never 3 dB down)",
+    );
+    Ok(CharacteristicFigures {
+        characteristic,
+        steady_state: steady.map_or_else(
+            || undefined(no_steady),
+            |v| FigureValue::Defined { value: v },
+        ),
+        response_time,
+        settling_time: settling,
+        overshoot,
+        peak: if unstable {
+            undefined(UNSTABLE)
+        } else {
+            FigureValue::from_option(Some(peak), "")
+        },
+        peak_time: if unstable {
+            undefined(UNSTABLE)
+        } else {
+            FigureValue::from_option(Some(peak_time), "")
+        },
+        resonance_frequency,
+        resonance_peak,
+        bandwidth,
+    })
+}
+
+/// Largest |y| and its (first) time.
+fn peak_of(r: &TimeResponse) -> (f64, f64) {
+    let mut best = (0.0, 0.0);
+    for (t, y) in r.t.iter().zip(&r.y) {
+        if y.abs() > best.0 {
+            best = (y.abs(), *t);
+        }
+    }
+    best
+}
+
+/// First time the response reaches `level` (moving from 0 toward it), interpolated.
+fn first_reach(r: &TimeResponse, level: f64) -> Option<f64> {
+    let s = level.signum();
+    let k = r.y.iter().position(|y| s * (y - level) >= 0.0)?;
+    if k == 0 {
+        return Some(r.t[0]);
+    }
+    Some(interpolate(r, k - 1, level))
+}
+
+/// Time after which `|y − y∞| ≤ band·|y∞|` for good, interpolated at the last exit from the
+/// band; `None` when the last sample is still outside.
+fn settling_time(r: &TimeResponse, y_inf: f64, band: f64) -> Option<f64> {
+    let tol = band * y_inf.abs();
+    let outside = |y: f64| (y - y_inf).abs() > tol;
+    let last = r.y.iter().rposition(|y| outside(*y));
+    match last {
+        None => Some(r.t[0]),
+        Some(k) if k + 1 == r.y.len() => None,
+        Some(k) => {
+            let edge = if r.y[k] > y_inf {
+                y_inf + tol
+            } else {
+                y_inf - tol
+            };
+            Some(interpolate(r, k, edge))
+        }
+    }
+}
+
+/// Time where the segment from sample `k` to `k + 1` reaches `level` (linear interpolation).
+fn interpolate(r: &TimeResponse, k: usize, level: f64) -> f64 {
+    let (y0, y1) = (r.y[k], r.y[k + 1]);
+    if y1 == y0 {
+        return r.t[k + 1];
+    }
+    let f = ((level - y0) / (y1 - y0)).clamp(0.0, 1.0);
+    r.t[k] + f * (r.t[k + 1] - r.t[k])
+}
