@@ -1,0 +1,201 @@
+//! The influence table: parameters × figures of the study's coefficients C = R_PCD/R_PCF, for the
+//! first → last value of each sweep and for each step of it, beside the local elasticity
+//! d ln(figure)/d ln(parameter) at the current design point, with the row and column maxima and
+//! a plain-language reading.
+
+use serde::{Deserialize, Serialize};
+
+use crate::analysis::figure_key::FigureKey;
+use crate::analysis::figures::{figures, FigureDefinitions, Figures};
+use crate::analysis::influence::{argmax_abs, influence_cell, FigureValue, InfluenceCell};
+use crate::error::{Error, Result};
+use crate::lti::StateSpace;
+
+/// Relative step of the central difference behind the elasticity: p·(1 ± h).
+pub const ELASTICITY_STEP: f64 = 0.01;
+
+/// One parameter to vary: its key, its current (base) value and the values of its sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ParameterSweep {
+    /// Parameter key.
+    pub key: String,
+    /// Current value (where the elasticity is taken; the other sweeps hold it).
+    pub base: f64,
+    /// Values in sweep order (first = PCF_i, last = PCF_f); at least two.
+    pub values: Vec<f64>,
+}
+
+/// One row of the table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InfluenceRow {
+    /// Parameter key.
+    pub key: String,
+    /// Sweep values.
+    pub values: Vec<f64>,
+    /// Each figure's value at each sweep value: `figure_values[figure][value]`.
+    pub figure_values: Vec<Vec<FigureValue>>,
+    /// First → last coefficients, one per figure.
+    pub overall: Vec<InfluenceCell>,
+    /// Step-by-step coefficients: `steps[k][figure]` for values k → k+1.
+    pub steps: Vec<Vec<InfluenceCell>>,
+    /// Local elasticity d ln F / d ln p at the base value, one per figure.
+    pub elasticity: Vec<FigureValue>,
+    /// Index of the figure this parameter influences most (largest |C| first → last).
+    pub row_max: Option<usize>,
+}
+
+/// The table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InfluenceTable {
+    /// The figures (columns).
+    pub figures: Vec<FigureKey>,
+    /// Column symbols, e.g. "t_r".
+    pub symbols: Vec<String>,
+    /// The definitions the figures were computed with.
+    pub definitions: FigureDefinitions,
+    /// One row per parameter.
+    pub rows: Vec<InfluenceRow>,
+    /// For each figure, the row index of the parameter that dominates it.
+    pub column_max: Vec<Option<usize>>,
+    /// Plain-language reading of the maxima.
+    pub reading: Vec<String>,
+}
+
+/// Build the table. `build(key, value)` returns the model (input → displacement) with parameter
+/// `key` set to `value` and every other parameter at its base value.
+pub fn influence_table(
+    sweeps: &[ParameterSweep],
+    keys: &[FigureKey],
+    definitions: &FigureDefinitions,
+    build: &dyn Fn(&str, f64) -> Result<StateSpace>,
+) -> Result<InfluenceTable> {
+    if sweeps.is_empty() {
+        return Err(Error::Empty {
+            field: "sweeps".into(),
+        });
+    }
+    if keys.is_empty() {
+        return Err(Error::Empty {
+            field: "figures".into(),
+        });
+    }
+    let evaluate = |key: &str, value: f64| -> Result<Figures> {
+        let sys = build(key, value).map_err(|e| Error::Invalid {
+            what: format!("{key} = {value}: {e}"),
+        })?;
+        figures(&sys, definitions)
+    };
+    let mut rows = Vec::with_capacity(sweeps.len());
+    for sweep in sweeps {
+        crate::error::all_finite(&format!("{}.values", sweep.key), &sweep.values)?;
+        crate::error::finite(&format!("{}.base", sweep.key), sweep.base)?;
+        if sweep.values.len() < 2 {
+            return Err(Error::Invalid {
+                what: format!("{}: a sweep needs at least two values", sweep.key),
+            });
+        }
+        let all: Vec<Figures> = sweep
+            .values
+            .iter()
+            .map(|v| evaluate(&sweep.key, *v))
+            .collect::<Result<_>>()?;
+        let figure_values: Vec<Vec<FigureValue>> = keys
+            .iter()
+            .map(|k| all.iter().map(|f| k.of(f)).collect())
+            .collect();
+        let cells = |i: usize, j: usize| -> Vec<InfluenceCell> {
+            figure_values
+                .iter()
+                .map(|fv| influence_cell(sweep.values[i], sweep.values[j], &fv[i], &fv[j]))
+                .collect()
+        };
+        let last = sweep.values.len() - 1;
+        let overall = cells(0, last);
+        let steps = (0..last).map(|k| cells(k, k + 1)).collect();
+        let elasticity = elasticities(sweep, keys, &evaluate)?;
+        rows.push(InfluenceRow {
+            key: sweep.key.clone(),
+            values: sweep.values.clone(),
+            row_max: argmax_abs(overall.iter()),
+            figure_values,
+            overall,
+            steps,
+            elasticity,
+        });
+    }
+    let column_max: Vec<Option<usize>> = (0..keys.len())
+        .map(|j| argmax_abs(rows.iter().map(|r| &r.overall[j])))
+        .collect();
+    let reading = reading(&rows, keys, &column_max);
+    Ok(InfluenceTable {
+        figures: keys.to_vec(),
+        symbols: keys.iter().map(|k| k.symbol().to_string()).collect(),
+        definitions: *definitions,
+        rows,
+        column_max,
+        reading,
+    })
+}
+
+/// d ln F / d ln p by a central difference at p·(1 ± [`ELASTICITY_STEP`]).
+fn elasticities(
+    sweep: &ParameterSweep,
+    keys: &[FigureKey],
+    evaluate: &dyn Fn(&str, f64) -> Result<Figures>,
+) -> Result<Vec<FigureValue>> {
+    if sweep.base == 0.0 {
+        let why = "the base value is zero (no logarithmic derivative)";
+        return Ok(keys.iter().map(|_| undefined(why)).collect());
+    }
+    let h = ELASTICITY_STEP;
+    let lo = evaluate(&sweep.key, sweep.base * (1.0 - h))?;
+    let hi = evaluate(&sweep.key, sweep.base * (1.0 + h))?;
+    let dlnp = (1.0 + h).ln() - (1.0 - h).ln();
+    Ok(keys
+        .iter()
+        .map(|k| match (k.of(&lo).value(), k.of(&hi).value()) {
+            (Some(a), Some(b)) if a != 0.0 && a.signum() == b.signum() => FigureValue::Defined {
+                value: ((b / a).ln()) / dlnp,
+            },
+            (Some(_), Some(_)) => undefined("the figure is zero or changes sign here"),
+            _ => undefined("the figure is undefined near the base value"),
+        })
+        .collect())
+}
+
+fn undefined(reason: &str) -> FigureValue {
+    FigureValue::Undefined {
+        reason: reason.to_string(),
+    }
+}
+
+/// Sentences like "increasing A raises ν_c most (C = 1.00)" and "ν_c: change A first
+/// (C = 1.00; decrease it to lower ν_c)".
+fn reading(rows: &[InfluenceRow], keys: &[FigureKey], column_max: &[Option<usize>]) -> Vec<String> {
+    let mut out = Vec::new();
+    for row in rows {
+        if let Some(j) = row.row_max {
+            if let Some(c) = row.overall[j].c {
+                let verb = if c > 0.0 { "raises" } else { "lowers" };
+                out.push(format!(
+                    "increasing {} {verb} {} most (C = {c:.3})",
+                    row.key,
+                    keys[j].symbol()
+                ));
+            }
+        }
+    }
+    for (j, best) in column_max.iter().enumerate() {
+        if let Some(i) = best {
+            if let Some(c) = rows[*i].overall[j].c {
+                let direction = if c > 0.0 { "decrease" } else { "increase" };
+                out.push(format!(
+                    "to lower {} change {} first (C = {c:.3}: {direction} it)",
+                    keys[j].symbol(),
+                    rows[*i].key
+                ));
+            }
+        }
+    }
+    out
+}

@@ -1,0 +1,177 @@
+//! Parameter sweeps: one parameter over a list or a range, the whole family of responses,
+//! frequency responses, pole sets and figures on shared grids so the UI can overlay them.
+
+use serde::{Deserialize, Serialize};
+
+use crate::analysis::figures::{figures, FigureDefinitions, Figures};
+use crate::error::{in_range, Error, Result};
+use crate::lti::frequency_response::{
+    auto_frequency_range, frequency_response, log_frequencies, FrequencyResponse,
+};
+use crate::lti::time_grid::TimeGrid;
+use crate::lti::time_response::{step_response, TimeResponse};
+use crate::lti::StateSpace;
+
+/// Most values one sweep may take.
+pub const MAX_SWEEP_VALUES: usize = 2_000;
+
+/// The values a swept parameter takes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum SweepValues {
+    /// Exactly these values, in this order.
+    List { values: Vec<f64> },
+    /// `n` evenly spaced values from `from` to `to` inclusive.
+    Linear { from: f64, to: f64, n: usize },
+    /// `n` log-spaced values from `from` to `to` inclusive (both > 0).
+    Log { from: f64, to: f64, n: usize },
+}
+
+impl SweepValues {
+    /// The values, validated: finite, 1 … [`MAX_SWEEP_VALUES`] of them.
+    pub fn values(&self) -> Result<Vec<f64>> {
+        let values = match self {
+            SweepValues::List { values } => {
+                crate::error::all_finite("values", values)?;
+                values.clone()
+            }
+            SweepValues::Linear { from, to, n } => {
+                in_range("from", *from, -f64::MAX, f64::MAX)?;
+                in_range("to", *to, -f64::MAX, f64::MAX)?;
+                in_range("n", *n as f64, 2.0, MAX_SWEEP_VALUES as f64)?;
+                (0..*n)
+                    .map(|k| from + (to - from) * k as f64 / (*n - 1) as f64)
+                    .collect()
+            }
+            SweepValues::Log { from, to, n } => {
+                in_range("from", *from, f64::MIN_POSITIVE, f64::MAX)?;
+                in_range("to", *to, f64::MIN_POSITIVE, f64::MAX)?;
+                in_range("n", *n as f64, 2.0, MAX_SWEEP_VALUES as f64)?;
+                let (a, b) = (from.ln(), to.ln());
+                (0..*n)
+                    .map(|k| (a + (b - a) * k as f64 / (*n - 1) as f64).exp())
+                    .collect()
+            }
+        };
+        if values.is_empty() {
+            return Err(Error::Empty {
+                field: "values".into(),
+            });
+        }
+        in_range(
+            "len(values)",
+            values.len() as f64,
+            1.0,
+            MAX_SWEEP_VALUES as f64,
+        )?;
+        Ok(values)
+    }
+}
+
+/// Options of a sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SweepOptions {
+    /// Definitions of the figures (and the input step amplitude).
+    pub definitions: FigureDefinitions,
+    /// Samples of the shared time grid of the overlaid responses.
+    pub time_samples: usize,
+    /// Frequencies of the shared frequency grid.
+    pub frequency_samples: usize,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        Self {
+            definitions: FigureDefinitions::default(),
+            time_samples: 1_000,
+            frequency_samples: 400,
+        }
+    }
+}
+
+/// One member of the family.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepMember {
+    /// The parameter value.
+    pub value: f64,
+    /// Displacement, velocity and acceleration for the input step (on the shared grid); a
+    /// derivative that is improper is omitted.
+    pub responses: Vec<TimeResponse>,
+    /// Frequency response of the displacement (on the shared frequencies).
+    pub frequency: FrequencyResponse,
+    /// Poles as `[re, im]`.
+    pub poles: Vec<[f64; 2]>,
+    /// Figures.
+    pub figures: Figures,
+}
+
+/// A whole sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepResult {
+    /// The swept parameter's key.
+    pub parameter: String,
+    /// The family, in the order of the values.
+    pub members: Vec<SweepMember>,
+}
+
+/// Sweep `parameter` over `values`; `build(value)` gives the model (input → displacement).
+/// All members share one time grid (the longest automatic horizon) and one frequency grid
+/// (the union of the automatic ranges), so they overlay directly.
+pub fn sweep(
+    parameter: &str,
+    values: &[f64],
+    build: &dyn Fn(f64) -> Result<StateSpace>,
+    options: &SweepOptions,
+) -> Result<SweepResult> {
+    in_range("time_samples", options.time_samples as f64, 10.0, 100_000.0)?;
+    in_range(
+        "frequency_samples",
+        options.frequency_samples as f64,
+        10.0,
+        10_000.0,
+    )?;
+    let systems: Vec<StateSpace> = values
+        .iter()
+        .map(|v| {
+            build(*v).map_err(|e| Error::Invalid {
+                what: format!("{parameter} = {v}: {e}"),
+            })
+        })
+        .collect::<Result<_>>()?;
+    let mut horizon = 0.0f64;
+    let (mut w_lo, mut w_hi) = (f64::INFINITY, 0.0f64);
+    for s in &systems {
+        let g = TimeGrid::auto(s)?;
+        horizon = horizon.max(g.dt * (g.n - 1) as f64);
+        let (lo, hi) = auto_frequency_range(&s.zpk()?);
+        w_lo = w_lo.min(lo);
+        w_hi = w_hi.max(hi);
+    }
+    let grid = TimeGrid::from_end(horizon, options.time_samples)?;
+    let w = log_frequencies(w_lo, w_hi, options.frequency_samples)?;
+    let amplitude = options.definitions.amplitude;
+    let mut members = Vec::with_capacity(values.len());
+    for (value, sys) in values.iter().zip(&systems) {
+        let mut responses = Vec::with_capacity(3);
+        let mut current = Some(sys.clone());
+        while let Some(s) = current.take() {
+            let mut r = step_response(&s, grid)?;
+            r.y.iter_mut().for_each(|y| *y *= amplitude);
+            responses.push(r);
+            if responses.len() < 3 {
+                current = s.derivative().ok();
+            }
+        }
+        members.push(SweepMember {
+            value: *value,
+            responses,
+            frequency: frequency_response(sys, &w)?,
+            poles: sys.poles()?.iter().map(|p| [p.re, p.im]).collect(),
+            figures: figures(sys, &options.definitions)?,
+        });
+    }
+    Ok(SweepResult {
+        parameter: parameter.to_string(),
+        members,
+    })
+}
