@@ -44,7 +44,7 @@ impl PrecisionField {
         in_range("zeta_min", self.zeta_min, 0.0, 1.0)?;
         in_range("sigma_min", self.sigma_min, 0.0, f64::MAX)?;
         in_range("omega_min", self.omega_min, 0.0, f64::MAX)?;
-        if !(self.omega_max == f64::INFINITY) {
+        if self.omega_max != f64::INFINITY {
             in_range("omega_max", self.omega_max, self.omega_min, f64::MAX)?;
         }
         Ok(())
@@ -95,7 +95,7 @@ pub fn field_intervals(
 ) -> Result<Vec<Interval>> {
     field.check()?;
     for (i, w) in values.windows(2).enumerate() {
-        if !(w[1] > w[0]) {
+        if w[1] <= w[0] || w[1].is_nan() || w[0].is_nan() {
             return Err(crate::Error::Invalid {
                 what: format!("values must be strictly ascending at index {}", i + 1),
             });
