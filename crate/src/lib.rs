@@ -4,8 +4,10 @@
 //! The WebAssembly bindings live in `bindings` (compiled for `wasm32` only) and only convert types.
 
 pub mod analysis;
+pub mod description;
 pub mod error;
 pub mod lti;
 pub mod params;
+pub mod report;
 
 pub use error::{Error, Result};
