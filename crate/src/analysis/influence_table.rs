@@ -137,7 +137,8 @@ pub fn influence_table(
     })
 }
 
-/// d ln F / d ln p by a central difference at p·(1 ± [`ELASTICITY_STEP`]).
+/// d ln F / d ln p by a central difference at p·(1 ± [`ELASTICITY_STEP`]); one-sided (with the
+/// base value itself) when one side lies outside the parameter's allowed range.
 fn elasticities(
     sweep: &ParameterSweep,
     keys: &[FigureKey],
@@ -148,9 +149,22 @@ fn elasticities(
         return Ok(keys.iter().map(|_| undefined(why)).collect());
     }
     let h = ELASTICITY_STEP;
-    let lo = evaluate(&sweep.key, sweep.base * (1.0 - h))?;
-    let hi = evaluate(&sweep.key, sweep.base * (1.0 + h))?;
-    let dlnp = (1.0 + h).ln() - (1.0 - h).ln();
+    let at = |factor: f64| {
+        evaluate(&sweep.key, sweep.base * factor)
+            .ok()
+            .map(|f| (factor, f))
+    };
+    let ends = match (at(1.0 - h), at(1.0 + h)) {
+        (Some(lo), Some(hi)) => Some((lo, hi)),
+        (Some(lo), None) => at(1.0).map(|base| (lo, base)),
+        (None, Some(hi)) => at(1.0).map(|base| (base, hi)),
+        (None, None) => None,
+    };
+    let Some(((f_lo, lo), (f_hi, hi))) = ends else {
+        let why = "the model cannot be evaluated next to the base value";
+        return Ok(keys.iter().map(|_| undefined(why)).collect());
+    };
+    let dlnp = f_hi.ln() - f_lo.ln();
     Ok(keys
         .iter()
         .map(|k| match (k.of(&lo).value(), k.of(&hi).value()) {

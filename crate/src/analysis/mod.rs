@@ -8,4 +8,5 @@ pub mod influence;
 pub mod influence_table;
 pub mod locus;
 pub mod precision;
+pub mod study;
 pub mod sweep;
