@@ -55,6 +55,7 @@ pub enum CriticalFrequencyDef {
 
 /// The definitions used for one set of figures; they travel with every result.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct FigureDefinitions {
     /// Response time t_r.
     pub response_time: ResponseTimeDef,

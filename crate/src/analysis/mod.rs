@@ -7,6 +7,8 @@ pub mod figures;
 pub mod influence;
 pub mod influence_table;
 pub mod locus;
+pub mod parametric;
 pub mod precision;
+pub mod requests;
 pub mod study;
 pub mod sweep;

@@ -12,6 +12,7 @@ const BOUNDARY_BISECTIONS: u32 = 40;
 
 /// A region of the root plane that poles should lie in.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct PrecisionField {
     /// Smallest damping ratio ζ = −Re p/|p| (0 … 1).
     pub zeta_min: f64,

@@ -136,6 +136,13 @@ fn hydraulic_params(params: &BTreeMap<String, f64>) -> Result<HydraulicParams> {
 }
 
 impl DriveModel {
+    /// The parameter values by key (missing keys mean defaults).
+    pub fn params_mut(&mut self) -> &mut BTreeMap<String, f64> {
+        match self {
+            DriveModel::Lpm { params, .. } | DriveModel::Lhmpd { params, .. } => params,
+        }
+    }
+
     /// The model's linear state-space system for the chosen channel (LPM: the physical states
     /// `[z, ż, Δp]`; LHMPD: the linearisation's seven deviation states).
     pub fn to_state_space(&self) -> Result<StateSpace> {
