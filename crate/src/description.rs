@@ -25,6 +25,9 @@ use crate::lti::frequency_response::{auto_frequencies, log_frequencies, AUTO_FRE
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::{StateSpace, TransferFunction};
 
+/// Every key a description may have at its top level (a new [`System`] variant adds its own).
+pub const KEYS: [&str; 9] = ["tf", "ss", "t_end", "dt", "n", "w", "w_min", "w_max", "n_w"];
+
 /// Samples of a requested grid when only `t_end` is given.
 pub const DEFAULT_SAMPLES: usize = 1001;
 
@@ -157,9 +160,10 @@ impl Scalar {
 }
 
 impl Description {
-    /// Parse a description from JSON text; errors carry serde's line and column.
+    /// Parse a description from JSON text; errors carry serde's line and column. Unknown
+    /// top-level keys (a typo such as `t_ned`) are errors too, naming the key.
     pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| {
+        let description: Self = serde_json::from_str(text).map_err(|e| {
             // serde's wording for a missing system key names the Rust type; say it in JSON terms.
             let msg = e.to_string().replace(
                 "no variant of enum System found in flattened data",
@@ -168,7 +172,20 @@ impl Description {
             Error::Parse {
                 what: format!("invalid system description: {msg}"),
             }
-        })
+        })?;
+        let keys: serde_json::Map<String, serde_json::Value> =
+            serde_json::from_str(text).map_err(|e| Error::Parse {
+                what: format!("invalid system description: {e}"),
+            })?;
+        if let Some(unknown) = keys.keys().find(|k| !KEYS.contains(&k.as_str())) {
+            return Err(Error::Parse {
+                what: format!(
+                    "invalid system description: unknown key \"{unknown}\" (expected one of {})",
+                    KEYS.join(", ")
+                ),
+            });
+        }
+        Ok(description)
     }
 
     /// The system as a validated state-space model.

@@ -270,6 +270,16 @@ fn feedback_cancellation_and_nyquist_indentation() {
     assert_eq!(reduced.poles.len(), 1);
     assert_close("remaining pole", reduced.poles[0].re, -2.0, 1e-12);
     assert_eq!(near.cancel_common(1e-9).unwrap().poles.len(), 2);
+    let minimal = tf(&[1.0, 1.0000001], &[1.0, 3.0, 2.0], 0.0)
+        .minreal(1e-6)
+        .unwrap();
+    assert_eq!(minimal.order(), 1);
+    assert_close(
+        "minreal DC gain",
+        minimal.dc_gain().unwrap().value().unwrap(),
+        0.5,
+        1e-12,
+    );
     // Nyquist of 1/(s(s+1)) starts on the quarter circle s = R·e^{jθ}, R = 1e-3.
     let sys = tf(&[1.0], &[1.0, 1.0, 0.0], 0.0);
     let ny = nyquist_response(&sys, &log_frequencies(0.1, 10.0, 20).unwrap(), 1e-3).unwrap();

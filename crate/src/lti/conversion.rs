@@ -48,6 +48,16 @@ impl StateSpace {
         self.zpk()?.to_transfer_function()
     }
 
+    /// Minimal realisation in the sense of pole/zero cancellation: the zero-pole-gain form with
+    /// common pairs cancelled ([`crate::lti::Zpk::cancel_common`], relative tolerance `tol`),
+    /// realised again in controllable canonical form. The dead time is kept.
+    pub fn minreal(&self, tol: f64) -> Result<StateSpace> {
+        self.zpk()?
+            .cancel_common(tol)?
+            .to_transfer_function()?
+            .to_state_space()
+    }
+
     /// `s·G(s)` realised exactly: the same states with `C' = C·A`, `D' = C·B` (the output
     /// derivative ẏ = C·ẋ). Requires `D = 0`, otherwise `s·G` is improper; apply it twice for
     /// `s²·G` (acceleration from displacement).

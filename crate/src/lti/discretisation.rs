@@ -49,13 +49,10 @@ impl StepMap {
     /// `out = Φ·x + Γ₀·u + Γ₁·slope`.
     pub fn apply(&self, x: &[f64], u: f64, slope: f64, out: &mut [f64]) {
         let n = self.n;
-        for i in 0..n {
+        for (i, o) in out.iter_mut().enumerate().take(n) {
             let row = &self.phi[i * n..(i + 1) * n];
-            let mut acc = self.gamma0[i] * u + self.gamma1[i] * slope;
-            for (p, xj) in row.iter().zip(x) {
-                acc += p * xj;
-            }
-            out[i] = acc;
+            let acc: f64 = row.iter().zip(x).map(|(p, xj)| p * xj).sum();
+            *o = acc + self.gamma0[i] * u + self.gamma1[i] * slope;
         }
     }
 }

@@ -1,6 +1,6 @@
 //! Frequency response `G(jω)`: magnitude (absolute and dB), unwrapped phase with exact dead time.
 
-use nalgebra::{DMatrix, Hessenberg};
+use nalgebra::Hessenberg;
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -19,7 +19,8 @@ pub const AUTO_FREQUENCIES: usize = 1000;
 /// (Laub, "Efficient multivariable frequency response computations", IEEE TAC 26 (1981)).
 #[derive(Debug, Clone)]
 pub struct FrequencyEvaluator {
-    h: DMatrix<f64>,
+    /// Hessenberg form, row-major n×n.
+    h: Vec<f64>,
     b: Vec<f64>,
     c: Vec<f64>,
     d: f64,
@@ -31,7 +32,8 @@ impl FrequencyEvaluator {
     pub fn new(sys: &StateSpace) -> Self {
         let n = sys.order();
         let (ab, scale) = balance(&sys.a);
-        let (q, h) = Hessenberg::new(ab).unpack();
+        let (q, hm) = Hessenberg::new(ab).unpack();
+        let h = (0..n * n).map(|k| hm[(k / n, k % n)]).collect();
         let bs: Vec<f64> = sys.b.iter().zip(&scale).map(|(x, s)| x / s).collect();
         let cs: Vec<f64> = sys.c.iter().zip(&scale).map(|(x, s)| x * s).collect();
         let b = (0..n)
@@ -53,46 +55,42 @@ impl FrequencyEvaluator {
     /// (s is a pole).
     pub fn rational(&self, s: Complex64) -> Option<Complex64> {
         let n = self.b.len();
-        // Row-major copy of sI − H and the right-hand side, eliminated in place.
-        let mut m: Vec<Complex64> = (0..n * n)
-            .map(|k| {
-                let (i, j) = (k / n, k % n);
-                let diag = if i == j { s } else { Complex64::new(0.0, 0.0) };
-                diag - self.h[(i, j)]
-            })
-            .collect();
+        let zero = Complex64::new(0.0, 0.0);
+        // Row-major sI − H (only the Hessenberg band is read) and the right-hand side.
+        let mut m: Vec<Complex64> = self.h.iter().map(|h| Complex64::new(-h, 0.0)).collect();
+        for k in 0..n {
+            m[k * n + k] += s;
+        }
         let mut x: Vec<Complex64> = self.b.iter().map(|v| Complex64::new(*v, 0.0)).collect();
         for k in 0..n.saturating_sub(1) {
-            if m[(k + 1) * n + k].norm_sqr() > m[k * n + k].norm_sqr() {
-                for j in k..n {
-                    m.swap(k * n + j, (k + 1) * n + j);
-                }
+            let (upper, lower) = m.split_at_mut((k + 1) * n);
+            let (rk, rk1) = (&mut upper[k * n..], &mut lower[..n]);
+            if rk1[k].norm_sqr() > rk[k].norm_sqr() {
+                rk[k..].swap_with_slice(&mut rk1[k..]);
                 x.swap(k, k + 1);
             }
-            let pivot = m[k * n + k];
-            if pivot == Complex64::new(0.0, 0.0) {
+            if rk[k] == zero || rk1[k] == zero {
                 continue;
             }
-            let l = m[(k + 1) * n + k] / pivot;
-            if l != Complex64::new(0.0, 0.0) {
-                for j in k..n {
-                    let v = m[k * n + j];
-                    m[(k + 1) * n + j] -= l * v;
-                }
-                let xk = x[k];
-                x[k + 1] -= l * xk;
+            let l = rk1[k] / rk[k];
+            for (a, b) in rk1[k..].iter_mut().zip(&rk[k..]) {
+                *a -= l * b;
             }
+            let xk = x[k];
+            x[k + 1] -= l * xk;
         }
         for k in (0..n).rev() {
-            let mut acc = x[k];
-            for j in k + 1..n {
-                acc -= m[k * n + j] * x[j];
-            }
-            let pivot = m[k * n + k];
-            if pivot == Complex64::new(0.0, 0.0) {
+            let row = &m[k * n..(k + 1) * n];
+            let acc = x[k]
+                - row[k + 1..]
+                    .iter()
+                    .zip(&x[k + 1..])
+                    .map(|(a, b)| a * b)
+                    .sum::<Complex64>();
+            if row[k] == zero {
                 return None;
             }
-            x[k] = acc / pivot;
+            x[k] = acc / row[k];
         }
         let g = self.c.iter().zip(&x).map(|(c, x)| x * c).sum::<Complex64>() + self.d;
         g.is_finite().then_some(g)

@@ -270,7 +270,7 @@ pub fn resonance(sys: &StateSpace) -> Result<Option<Resonance>> {
         }
     }
     let (mut w, mut peak) = ((0.5 * (a + b)).exp(), mag(0.5 * (a + b)));
-    if !(peak >= scan.g[i].norm()) {
+    if peak.is_nan() || peak < scan.g[i].norm() {
         (w, peak) = (scan.w[i], scan.g[i].norm());
     }
     Ok(Some(Resonance {

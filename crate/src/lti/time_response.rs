@@ -83,8 +83,9 @@ pub fn forced_response(
 
 /// Core loop: the undelayed state is advanced on the grid with one precomputed [`StepMap`]; the
 /// dead time `T = (m + f)·dt` (integer `m`, fraction `f`) shifts the output by `m` samples, and a
-/// fractional `f > 0` is applied exactly by one extra map over `(1 − f)·dt` from the previous
-/// sample (so `y(t_k) = y₀(t_k − T)` with `y₀` the continuous undelayed output).
+/// fractional `f > 0` is applied exactly through the map over `h = (1 − f)·dt` folded into the
+/// output: `y(t_{i+m+1}) = y₀(t_i + h) = C·Φ_h·x_i + (C·Γ₀,h + D)·u_i + (C·Γ₁,h + D·h)·u̇_i`,
+/// so every sample costs one state update and one dot product.
 fn simulate(
     sys: &StateSpace,
     grid: TimeGrid,
@@ -104,37 +105,45 @@ fn simulate(
         shift += 1.0;
         frac = 0.0;
     }
-    let shift = shift.min(grid.n as f64) as usize;
-    let fractional =
-        (frac > 0.0).then(|| StepMap::new(&sys.a, sys.b.as_slice(), (1.0 - frac) * dt));
-    let slope = |k: usize| match hold {
-        InputHold::Linear if k + 1 < u.len() => (u[k + 1] - u[k]) / dt,
-        _ => 0.0,
-    };
+    // Output row and input/slope weights applied to the state x_i, and the sample they land on.
     let c = sys.c.as_slice();
-    let output =
-        |x: &[f64], uk: f64| c.iter().zip(x).map(|(ci, xi)| ci * xi).sum::<f64>() + sys.d * uk;
+    let (row, e0, e1, offset) = if frac == 0.0 {
+        (c.to_vec(), sys.d, 0.0, shift)
+    } else {
+        let h = (1.0 - frac) * dt;
+        let fm = StepMap::new(&sys.a, sys.b.as_slice(), h);
+        let row = (0..n)
+            .map(|j| (0..n).map(|i| c[i] * fm.phi[i * n + j]).sum())
+            .collect();
+        let cg = |g: &[f64]| c.iter().zip(g).map(|(a, b)| a * b).sum::<f64>();
+        (
+            row,
+            cg(&fm.gamma0) + sys.d,
+            cg(&fm.gamma1) + sys.d * h,
+            shift + 1.0,
+        )
+    };
+    let offset = offset.min(grid.n as f64) as usize;
+    let slopes: Vec<f64> = match hold {
+        InputHold::Zero => vec![0.0; grid.n],
+        InputHold::Linear => (0..grid.n)
+            .map(|k| {
+                if k + 1 < grid.n {
+                    (u[k + 1] - u[k]) / dt
+                } else {
+                    0.0
+                }
+            })
+            .collect(),
+    };
     let mut y = vec![0.0; grid.n];
     let mut x: Vec<f64> = x0.map_or(vec![0.0; n], |v| v.as_slice().to_vec());
     let mut next = vec![0.0; n];
-    let mut tmp = vec![0.0; n];
-    for j in 0..grid.n - shift {
-        let k = j + shift;
-        match &fractional {
-            None => y[k] = output(&x, u[j]),
-            Some(fm) => {
-                // y(t_k) = y₀((j − f)·dt): the sample before, advanced by (1 − f)·dt.
-                if j >= 1 {
-                    let h = (1.0 - frac) * dt;
-                    let s = slope(j - 1);
-                    fm.apply(&next, u[j - 1], s, &mut tmp);
-                    y[k] = output(&tmp, u[j - 1] + s * h);
-                }
-            }
-        }
-        // `next` keeps x_j for the fractional step of the following sample.
-        next.copy_from_slice(&x);
-        map.apply(&next, u[j], slope(j), &mut x);
+    for (i, yk) in y[offset..].iter_mut().enumerate() {
+        let dot: f64 = row.iter().zip(&x).map(|(r, xi)| r * xi).sum();
+        *yk = dot + e0 * u[i] + e1 * slopes[i];
+        map.apply(&x, u[i], slopes[i], &mut next);
+        std::mem::swap(&mut x, &mut next);
     }
     if y.iter().any(|v| !v.is_finite()) {
         return Err(Error::Invalid {
