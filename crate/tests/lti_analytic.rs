@@ -359,3 +359,33 @@ fn undamped_and_unstable_systems_stay_finite() {
     let unstable = tf(&[1.0], &[1.0, -50.0], 0.0);
     assert!(step_response(&unstable, TimeGrid::from_end(100.0, 101).unwrap()).is_err());
 }
+
+#[test]
+fn static_gains_and_pure_delays_are_analysed() {
+    use servodyn::description::Description;
+    use servodyn::report::analyze;
+    for (text, dc) in [
+        (r#"{"tf": {"num": [2], "den": [1]}}"#, 2.0),
+        (r#"{"tf": {"num": [1], "den": [1], "delay": 0.5}}"#, 1.0),
+        (r#"{"ss": {"a": [], "b": [], "c": [], "d": -3}}"#, -3.0),
+    ] {
+        let report = analyze(&Description::from_json(text).unwrap()).unwrap();
+        assert_eq!(report.dcgain, Some(dc), "{text}");
+        assert!(report.poles.is_empty() && report.zeros.is_empty());
+        assert!(report.step.y.iter().all(|y| *y == 0.0 || *y == dc));
+    }
+    // e^{−0.5 s}: the phase reaches −180° at ω = π/T.
+    let delay = analyze(
+        &Description::from_json(r#"{"tf": {"num": [1], "den": [1], "delay": 0.5}}"#).unwrap(),
+    )
+    .unwrap();
+    assert_close(
+        "phase crossover",
+        delay.margins.margins.phase_crossover.unwrap(),
+        2.0 * PI,
+        1e-9,
+    );
+    // G ≡ 0 cannot be drawn in dB: an error naming the cause.
+    let zero = analyze(&Description::from_json(r#"{"tf": {"num": [0], "den": [1, 1]}}"#).unwrap());
+    assert!(matches!(zero, Err(Error::Invalid { what }) if what.contains("G ≡ 0")));
+}

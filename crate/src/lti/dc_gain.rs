@@ -12,6 +12,9 @@ impl StateSpace {
     /// origin the value comes from an LU solve with the balanced `A` (more accurate than the
     /// pole/zero product); with cancelling origin poles and zeros, from the pole/zero product.
     pub fn dc_gain(&self) -> Result<DcGain> {
+        if self.order() == 0 {
+            return Ok(DcGain::Finite(self.d));
+        }
         let zpk = self.zpk()?;
         let lf = zpk.low_frequency();
         let origin_poles = zpk

@@ -32,6 +32,15 @@ impl FrequencyEvaluator {
     pub fn new(sys: &StateSpace) -> Self {
         let n = sys.order();
         let (ab, scale) = balance(&sys.a);
+        if n == 0 {
+            return Self {
+                h: Vec::new(),
+                b: Vec::new(),
+                c: Vec::new(),
+                d: sys.d,
+                delay: sys.delay,
+            };
+        }
         let (q, hm) = Hessenberg::new(ab).unpack();
         let h = (0..n * n).map(|k| hm[(k / n, k % n)]).collect();
         let bs: Vec<f64> = sys.b.iter().zip(&scale).map(|(x, s)| x / s).collect();
@@ -138,7 +147,8 @@ pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyRespon
             _ => {
                 return Err(Error::Invalid {
                     what: format!(
-                        "w[{i}] = {wi} rad/s lies on a pole or zero of the imaginary axis"
+                        "|G(jω)| is 0 or infinite at w[{i}] = {wi} rad/s (a pole or zero on \
+                         the imaginary axis, or G ≡ 0): no Bode point there"
                     ),
                 })
             }

@@ -14,7 +14,9 @@ use crate::lti::StateSpace;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum FeedbackSign {
+    /// `G/(1 + G·H)`.
     Negative,
+    /// `G/(1 − G·H)`.
     Positive,
 }
 
