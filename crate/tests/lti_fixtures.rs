@@ -10,7 +10,9 @@ use servodyn::lti::margins::{bandwidth, margins, resonance};
 use servodyn::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
 use servodyn::lti::step_metrics::{step_info, StepThresholds};
 use servodyn::lti::time_grid::TimeGrid;
-use servodyn::lti::time_response::{impulse_response, step_response};
+use servodyn::lti::time_response::{
+    forced_response, impulse_response, ramp_response, step_response, InputHold,
+};
 use servodyn::lti::{DcGain, StateSpace, TransferFunction};
 
 fn fixtures() -> Vec<Value> {
@@ -486,4 +488,44 @@ fn step_metrics() {
             0.0,
         );
     }
+}
+
+#[test]
+fn ramp_and_sampled_inputs() {
+    let mut checked = 0;
+    for s in fixtures() {
+        let Some(forced) = s.get("forced") else {
+            continue;
+        };
+        let name = s["name"].as_str().unwrap();
+        let sys = system(&s);
+        let t = floats(&forced["t"]);
+        let u = floats(&forced["u"]);
+        // Same reason and tolerance as the step samples: exact discretisations on both sides
+        // (ramp: python-control's first-order hold is exact for u = t), 1e-8 of max |y|.
+        let check = |what: &str, mine: &[f64], reference: &[f64]| {
+            let scale = reference
+                .iter()
+                .fold(0.0f64, |m, v| m.max(v.abs()))
+                .max(1e-300);
+            for (k, (m, r)) in mine.iter().zip(reference).enumerate() {
+                assert!(
+                    (m - r).abs() <= 1e-8 * scale,
+                    "{name}: {what}[{k}] = {m}, reference {r}"
+                );
+            }
+        };
+        let grid = TimeGrid::from_times(&floats(&s["ramp"]["t"])).unwrap();
+        check(
+            "ramp",
+            &ramp_response(&sys, grid).unwrap().y,
+            &floats(&s["ramp"]["y"]),
+        );
+        let foh = forced_response(&sys, &t, &u, InputHold::Linear).unwrap();
+        check("forced FOH", &foh.y, &floats(&forced["y_foh"]));
+        let zoh = forced_response(&sys, &t, &u, InputHold::Zero).unwrap();
+        check("forced ZOH", &zoh.y, &floats(&forced["y_zoh"]));
+        checked += 1;
+    }
+    assert!(checked >= 7);
 }
