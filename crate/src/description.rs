@@ -30,6 +30,26 @@ use crate::models::description::DriveModel;
 /// Padé order of a block diagram's approximated dead times when the description gives none.
 pub const DEFAULT_PADE_ORDER: usize = 4;
 
+/// Every key a description may have at its top level (a new [`System`] variant adds its own).
+pub const KEYS: [&str; 16] = [
+    "tf",
+    "ss",
+    "blocks",
+    "model",
+    "params",
+    "input",
+    "output",
+    "current",
+    "t_end",
+    "dt",
+    "n",
+    "w",
+    "w_min",
+    "w_max",
+    "n_w",
+    "pade_order",
+];
+
 /// Samples of a requested grid when only `t_end` is given.
 pub const DEFAULT_SAMPLES: usize = 1001;
 
@@ -195,11 +215,25 @@ impl Scalar {
 }
 
 impl Description {
-    /// Parse a description from JSON text; errors carry serde's line and column.
+    /// Parse a description from JSON text; errors carry serde's line and column. Unknown
+    /// top-level keys (a typo such as `t_ned`) are errors too, naming the key.
     pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| Error::Parse {
+        let description: Self = serde_json::from_str(text).map_err(|e| Error::Parse {
             what: format!("invalid system description: {}", explain(text, &e)),
-        })
+        })?;
+        let keys: serde_json::Map<String, serde_json::Value> =
+            serde_json::from_str(text).map_err(|e| Error::Parse {
+                what: format!("invalid system description: {e}"),
+            })?;
+        if let Some(unknown) = keys.keys().find(|k| !KEYS.contains(&k.as_str())) {
+            return Err(Error::Parse {
+                what: format!(
+                    "invalid system description: unknown key \"{unknown}\" (expected one of {})",
+                    KEYS.join(", ")
+                ),
+            });
+        }
+        Ok(description)
     }
 
     /// The system as a validated state-space model.
