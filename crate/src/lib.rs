@@ -5,6 +5,7 @@
 
 pub mod error;
 pub mod lti;
+pub mod optimize;
 pub mod params;
 
 pub use error::{Error, Result};

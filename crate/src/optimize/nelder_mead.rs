@@ -1,0 +1,224 @@
+//! Bounded, optionally constrained, derivative-free minimisation by the Nelder–Mead simplex.
+//!
+//! The iteration (see `simplex.rs`) reproduces `scipy.optimize.minimize(method='Nelder-Mead',
+//! bounds=…)`: same coefficients, same initial simplex (5 % of each nonzero coordinate of `x0`,
+//! 0.00025 along zero coordinates), same clipping of trial points into the box, same `xatol` /
+//! `fatol` test. Differences, on purpose: a start outside the box is an error (scipy clips it with a
+//! warning); `iterations` counts completed iterations (scipy's `nit` is one more); failed
+//! evaluations rank last instead of raising; constraints `g_j(x) ≤ 0` are compared
+//! feasibility-first (see `merit.rs`).
+//!
+//! Multi-start: with `starts = k > 0` the search is run again from the first `k` Halton points of
+//! the box (see `multistart.rs`) after the run from `x0`, and the best result of all is returned.
+//! The iteration and evaluation limits apply to each start; the history and the progress reports
+//! run on across starts and always show the best point found so far.
+
+use serde::{Deserialize, Serialize};
+
+use super::merit::{ConstraintStatus, Evaluation};
+use super::multistart::{halton_points, MAX_DIMENSION};
+use super::simplex::{Evaluator, Run};
+use super::{Bounds, Control, Progress, Termination};
+use crate::error::{in_range, Error, Result};
+
+/// Largest number of extra starts of a multi-start run.
+pub const MAX_STARTS: usize = 1000;
+
+/// Settings of a Nelder–Mead run. Defaults are scipy's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct NelderMeadOptions {
+    /// Convergence when every vertex lies within `xatol` (units of `x`, per coordinate) of the
+    /// best one… Allowed `[0, ∞)`; default 1e-4.
+    pub xatol: f64,
+    /// … and every vertex's value lies within `fatol` of the best one (units of `f`; with
+    /// constraints, `|Δf| + |Δviolation|`). Allowed `[0, ∞)`; default 1e-4.
+    pub fatol: f64,
+    /// Iteration limit per start; `None` gives 200·n. Allowed `≥ 1`.
+    pub max_iterations: Option<usize>,
+    /// Evaluation limit per start, failed evaluations included; `None` gives 200·n.
+    /// Allowed `≥ n + 1` (the initial simplex).
+    pub max_evaluations: Option<usize>,
+    /// Extra starts from Halton points of the box (needs finite bounds and n ≤ 16);
+    /// 0 = only `x0`. Allowed `[0, 1000]`; default 0.
+    pub starts: usize,
+}
+
+impl Default for NelderMeadOptions {
+    fn default() -> Self {
+        NelderMeadOptions {
+            xatol: 1e-4,
+            fatol: 1e-4,
+            max_iterations: None,
+            max_evaluations: None,
+            starts: 0,
+        }
+    }
+}
+
+/// The result of a Nelder–Mead run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Minimum {
+    /// Best point found (feasible if any feasible point was evaluated).
+    pub x: Vec<f64>,
+    /// Objective value at `x`.
+    pub value: f64,
+    /// Each constraint `g_j` at `x` and whether it holds.
+    pub constraints: Vec<ConstraintStatus>,
+    /// Whether every constraint holds at `x`.
+    pub feasible: bool,
+    /// Iterations completed, all starts together.
+    pub iterations: usize,
+    /// Objective evaluations, all starts together, failed ones included.
+    pub evaluations: usize,
+    /// Evaluations that failed (an `Err` or a non-finite value).
+    pub failed_evaluations: usize,
+    /// Why the run stopped: that of the start that found `x`, or `Cancelled`.
+    pub termination: Termination,
+    /// Which start found `x`: 0 for `x0`, k for the k-th Halton point.
+    pub best_start: usize,
+    /// Objective value of the best point so far after each iteration (for a convergence plot).
+    pub history: Vec<f64>,
+}
+
+impl NelderMeadOptions {
+    /// Check the options for `n` parameters in `bounds`; errors name the field and its range.
+    fn validate(&self, n: usize, bounds: &Bounds) -> Result<()> {
+        in_range("xatol", self.xatol, 0.0, f64::INFINITY)?;
+        in_range("fatol", self.fatol, 0.0, f64::INFINITY)?;
+        let limit = |field: &str, v: Option<usize>, min: usize| match v {
+            Some(v) if v < min => Err(Error::OutOfRange {
+                field: field.into(),
+                value: v as f64,
+                min: min as f64,
+                max: f64::INFINITY,
+            }),
+            _ => Ok(()),
+        };
+        limit("max_iterations", self.max_iterations, 1)?;
+        limit("max_evaluations", self.max_evaluations, n + 1)?;
+        if self.starts > 0 {
+            in_range("starts", self.starts as f64, 0.0, MAX_STARTS as f64)?;
+            if !bounds.is_finite() {
+                return Err(Error::Invalid {
+                    what:
+                        "starts > 0 needs finite bounds.lower and bounds.upper on every parameter"
+                            .into(),
+                });
+            }
+            in_range(
+                "number of parameters with starts > 0",
+                n as f64,
+                1.0,
+                MAX_DIMENSION as f64,
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// Minimise `objective(x)` over the box `bounds`, starting from `x0` (inside the box).
+/// A failing objective (an `Err`, NaN or ±∞) marks that point infeasible; the search goes on.
+/// `progress` is called after each iteration and may cancel. Errors: invalid options, bounds or
+/// start (naming the field and its range), or every vertex of every initial simplex failing.
+pub fn nelder_mead<F, P>(
+    mut objective: F,
+    x0: &[f64],
+    bounds: &Bounds,
+    options: &NelderMeadOptions,
+    progress: P,
+) -> Result<Minimum>
+where
+    F: FnMut(&[f64]) -> Result<f64>,
+    P: FnMut(&Progress) -> Control,
+{
+    nelder_mead_constrained(
+        |x| objective(x).map(Evaluation::unconstrained),
+        x0,
+        bounds,
+        options,
+        progress,
+    )
+}
+
+/// Minimise `problem(x).value` subject to `problem(x).constraints[j] ≤ 0` over the box `bounds`,
+/// comparing points feasibility-first (a feasible point beats any infeasible one; infeasible
+/// points compare by total violation `Σ max(0, g_j)`). Otherwise as [`nelder_mead`]; every call
+/// must return the same number of constraint values.
+pub fn nelder_mead_constrained<F, P>(
+    problem: F,
+    x0: &[f64],
+    bounds: &Bounds,
+    options: &NelderMeadOptions,
+    progress: P,
+) -> Result<Minimum>
+where
+    F: FnMut(&[f64]) -> Result<Evaluation>,
+    P: FnMut(&Progress) -> Control,
+{
+    bounds.check_start(x0)?;
+    let n = x0.len();
+    options.validate(n, bounds)?;
+    let mut run = Run {
+        eval: Evaluator::new(problem, options.max_evaluations.unwrap_or(200 * n)),
+        progress,
+        bounds,
+        xatol: options.xatol,
+        fatol: options.fatol,
+        max_iterations: options.max_iterations.unwrap_or(200 * n),
+        iterations: 0,
+        history: Vec::new(),
+        best: None,
+    };
+    let mut starts = vec![x0.to_vec()];
+    starts.extend(halton_points(bounds, options.starts));
+    let mut found: Option<(usize, Termination)> = None;
+    let mut cancelled = false;
+    for (k, start) in starts.iter().enumerate() {
+        let before = run.best.as_ref().map(|b| b.merit);
+        let Some(local) = run.local_search(start)? else {
+            continue;
+        };
+        if before.map_or(true, |b| local.best.merit.lt(&b)) {
+            found = Some((k, local.termination));
+        }
+        if local.termination == Termination::Cancelled {
+            cancelled = true;
+            break;
+        }
+    }
+    let (Some(best), Some((best_start, termination))) = (run.best, found) else {
+        let reason = run
+            .eval
+            .last_error
+            .map_or("a non-finite value".to_string(), |e| e.to_string());
+        return Err(Error::Invalid {
+            what: format!("the objective failed at every vertex of every initial simplex (last failure: {reason})"),
+        });
+    };
+    let termination = if cancelled {
+        Termination::Cancelled
+    } else {
+        termination
+    };
+    let constraints: Vec<ConstraintStatus> = best
+        .constraints
+        .iter()
+        .map(|&g| ConstraintStatus {
+            value: g,
+            holds: g <= 0.0,
+        })
+        .collect();
+    Ok(Minimum {
+        feasible: constraints.iter().all(|c| c.holds),
+        x: best.x,
+        value: best.merit.value,
+        constraints,
+        iterations: run.iterations,
+        evaluations: run.eval.total,
+        failed_evaluations: run.eval.failures,
+        termination,
+        best_start,
+        history: run.history,
+    })
+}
