@@ -12,7 +12,7 @@ Problems and what they check:
 - A constrained problem (x + y <= 4) solved by SLSQP, the reference for the constrained
   Nelder–Mead (feasibility-first comparison) — the same optimum, reached by another method.
 - Least squares (`scipy.optimize.least_squares(method='trf')`, '2-point' Jacobian, default
-  ftol = xtol = gtol = 1e-8): an exponential-decay fit and a damped-sine (PT2 step) fit on
+  ftol = xtol = gtol = 1e-8, and again with 1e-15 for a fully converged optimum): an exponential-decay fit and a damped-sine (PT2 step) fit on
   synthetic noisy data from a fixed seed (the data are written into the fixture), the PT2 fit once
   with loose bounds and once with the damping bound active.
   Standard errors: sqrt(diag((J^T J)^-1) * s^2), s^2 = ||r||^2 / (m - n), J = res.jac at the
@@ -114,6 +114,8 @@ def pt2_step(p, t):
 
 
 MODELS = {"exp_decay": exp_decay, "pt2_step": pt2_step}
+# ftol = xtol = gtol for a second, fully converged run (scipy's smallest allowed is machine epsilon).
+TIGHT = 1e-15
 
 
 def standard_errors(jac, resid, n):
@@ -134,6 +136,10 @@ def least_squares_case(name, model, truth, t, sigma, seed, x0, lower, upper):
     fun = lambda p: MODELS[model](p, t) - y  # noqa: E731
     res = least_squares(fun, np.array(x0, dtype=float), bounds=(lower, upper), method="trf", jac="2-point")
     assert res.success, (name, res.message)
+    tight = least_squares(
+        fun, np.array(x0, dtype=float), bounds=(lower, upper), method="trf", jac="2-point",
+        ftol=TIGHT, xtol=TIGHT, gtol=TIGHT, max_nfev=1000,
+    )
     return {
         "name": name,
         "model": model,
@@ -152,6 +158,9 @@ def least_squares_case(name, model, truth, t, sigma, seed, x0, lower, upper):
         "nfev": int(res.nfev),
         "njev": int(res.njev),
         "standard_errors": standard_errors(res.jac, res.fun, len(x0)),
+        "tight_tolerance": TIGHT,
+        "x_tight": tight.x.tolist(),
+        "cost_tight": float(tight.cost),
     }
 
 
