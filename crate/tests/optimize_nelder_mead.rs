@@ -370,3 +370,68 @@ fn bad_input_names_the_field_and_the_allowed_range() {
         matches!(Bounds::new(vec![f64::NAN], vec![1.0]), Err(Error::NotFinite { field, .. }) if field == "bounds.lower[0]")
     );
 }
+
+/// min |x − (3, 2, 1)|² s.t. s·(x + y + z − 3) ≤ 0 (active) and x − y − 5 ≤ 0 (inactive) in
+/// [−5, 5]³. Analytic optimum: the projection of (3, 2, 1) on the plane, (2, 1, 0), f = 3.
+fn plane_problem(scale: f64) -> impl FnMut(&[f64]) -> Result<Evaluation> {
+    move |x: &[f64]| {
+        Ok(Evaluation {
+            value: (x[0] - 3.0).powi(2) + (x[1] - 2.0).powi(2) + (x[2] - 1.0).powi(2),
+            constraints: vec![scale * (x[0] + x[1] + x[2] - 3.0), x[0] - x[1] - 5.0],
+        })
+    }
+}
+
+#[test]
+fn constraint_units_do_not_matter() {
+    // One penalty weight per constraint, estimated from the initial simplex, so a constraint
+    // written in other units (scale 1e-4 … 1e4) gives the same path and the same optimum.
+    let b = Bounds::new(vec![-5.0; 3], vec![5.0; 3]).unwrap();
+    let o = NelderMeadOptions::default();
+    let reference =
+        nelder_mead_constrained(plane_problem(1.0), &[0.5, 0.5, 0.5], &b, &o, no_progress).unwrap();
+    for scale in [1e-4, 1e-2, 1e2, 1e4] {
+        let res =
+            nelder_mead_constrained(plane_problem(scale), &[0.5, 0.5, 0.5], &b, &o, no_progress)
+                .unwrap();
+        for (a, r) in res.x.iter().zip(&reference.x) {
+            assert!(
+                (a - r).abs() <= 1e-12,
+                "scale {scale}: {:?} vs {:?}",
+                res.x,
+                reference.x
+            );
+        }
+    }
+    // Default tolerances stop on the simplex size (xatol = 1e-4), not on the distance to the
+    // optimum; measured 4e-5 from (2, 1, 0): 5e-4 here.
+    assert!(reference.feasible && reference.constraints[0].holds && reference.constraints[1].holds);
+    assert!(
+        reference.constraints[1].value < -1.0,
+        "the second constraint is inactive"
+    );
+    for (a, e) in reference.x.iter().zip([2.0, 1.0, 0.0]) {
+        assert!((a - e).abs() < 5e-4, "{:?}", reference.x);
+    }
+    assert!((reference.value - 3.0).abs() < 1e-6);
+}
+
+#[test]
+fn penalty_weight_too_small_at_the_start_is_raised() {
+    // Started next to the unconstrained optimum, where f barely varies: the estimated weight is
+    // far below the multiplier (2), the first search ends infeasible, and the weight is raised
+    // tenfold until the result is feasible. Measured 7e-5 from (2, 1, 0): 5e-4 here.
+    let b = Bounds::new(vec![-5.0; 3], vec![5.0; 3]).unwrap();
+    let res = nelder_mead_constrained(
+        plane_problem(1.0),
+        &[2.99, 1.99, 0.99],
+        &b,
+        &NelderMeadOptions::default(),
+        no_progress,
+    )
+    .unwrap();
+    assert!(res.feasible, "{res:?}");
+    for (a, e) in res.x.iter().zip([2.0, 1.0, 0.0]) {
+        assert!((a - e).abs() < 5e-4, "{:?}", res.x);
+    }
+}

@@ -64,7 +64,8 @@ fn one_sided_step(x: f64, lo: f64, hi: f64) -> f64 {
 
 /// The m×n Jacobian `∂r_i/∂x_j` at `x` (where the residuals are `r`). Adds the residual
 /// evaluations it makes to `evaluations`. A failing residual evaluation is returned as an error
-/// naming the parameter being differenced. A parameter whose bounds are equal gets a zero column.
+/// naming the parameter being differenced, and so is a non-finite derivative (an overflow).
+/// A parameter whose bounds are equal gets a zero column.
 pub(crate) fn jacobian<R>(
     residuals: &mut R,
     x: &[f64],
@@ -108,6 +109,7 @@ where
                 jac[(i, j)] = (moved[i] - r[i]) / h;
             }
         }
+        crate::error::all_finite(&format!("jacobian column {j}"), jac.column(j).as_slice())?;
     }
     Ok(jac)
 }

@@ -19,7 +19,8 @@
 //! against: `gtol` on `‖v ⊙ Jᵀr‖_∞` with Coleman–Li's `v` (distance to the bound the gradient
 //! points to, 1 if unbounded); `ftol` when a step with `ρ > ¼` reduces the cost by less than
 //! `ftol · cost`; `xtol` when a step is shorter than `xtol · (xtol + ‖x‖)`. A residual evaluation
-//! that fails at a trial point (an `Err` or a non-finite value) rejects that step.
+//! that fails at a trial point (an `Err` or a non-finite value) rejects that step; a change in
+//! the number of residuals is an error.
 
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
@@ -140,7 +141,7 @@ where
         options.jacobian,
         &mut difference_calls,
     )?;
-    let mut cost = half_norm2(&r);
+    let mut cost = crate::error::finite("cost ½‖r‖² at x0", half_norm2(&r))?;
     let initial_cost = cost;
     let mut scale = vec![0.0; n];
     update_scale(&mut scale, &jac);
@@ -162,7 +163,10 @@ where
             let s = DVector::from_iterator(n, trial.iter().zip(&x).map(|(t, a)| t - a));
             let predicted = -(g.dot(&s) + 0.5 * (&jac * &s).norm_squared());
             evaluations += 1;
-            let trial_r = residuals_at(&mut residuals, &trial, Some(m)).ok();
+            let trial_r = match residuals_at(&mut residuals, &trial, Some(m)) {
+                Err(e @ Error::Dimension { .. }) => return Err(e),
+                r => r.ok(),
+            };
             let trial_cost = trial_r.as_deref().map_or(f64::INFINITY, half_norm2);
             let actual = cost - trial_cost;
             let ratio = if predicted > 0.0 {

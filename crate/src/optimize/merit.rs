@@ -1,11 +1,18 @@
-//! One evaluation of an objective with constraints, and the feasibility-first order on them.
+//! One evaluation of an objective with constraints, and how evaluations are ranked.
 //!
-//! Constraints are `g_j(x) ≤ 0`. Points are compared by the rules of K. Deb, "An efficient
-//! constraint handling method for genetic algorithms", Comput. Methods Appl. Mech. Eng. 186 (2000):
-//! a feasible point beats an infeasible one; two feasible points compare by objective value; two
-//! infeasible points compare by total violation `Σ_j max(0, g_j)`. This needs no penalty weight to
-//! tune, and Nelder–Mead only ever compares values, so it applies unchanged. A failed evaluation
-//! ranks below every evaluated point.
+//! Constraints are `g_j(x) ≤ 0`; a point's violation is `v = Σ_j max(0, g_j)`. Two rankings:
+//! - inside the simplex, the exact ℓ₁ penalty `P = f + Σ_j μ_j·max(0, g_j)` (S.-P. Han and
+//!   O. L. Mangasarian, "Exact penalty functions in nonlinear programming", Math. Program. 17,
+//!   1979): for weights `μ_j` above the Lagrange multipliers its minimiser is the constrained
+//!   optimum itself, and points just across a constraint stay comparable, so the simplex can
+//!   slide along an active constraint (an extreme barrier, or ranking every feasible point first,
+//!   makes it stall there). One weight per constraint, so constraints in different units are
+//!   weighed fairly; the weights are adapted by the caller (see `nelder_mead.rs`);
+//! - for the result, feasibility first (K. Deb, "An efficient constraint handling method for
+//!   genetic algorithms", Comput. Methods Appl. Mech. Eng. 186, 2000): a feasible point beats an
+//!   infeasible one, feasible points compare by `f`, infeasible ones by `v`.
+//!
+//! A failed evaluation (an `Err`, a NaN or an infinity) ranks below every evaluated point in both.
 
 use std::cmp::Ordering;
 
@@ -39,8 +46,7 @@ pub struct ConstraintStatus {
     pub holds: bool,
 }
 
-/// A point's rank under the feasibility-first order: `(violation, value)` compared
-/// lexicographically, with the value ignored between infeasible points.
+/// An evaluated point's objective value and total violation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Merit {
     /// Total violation `Σ_j max(0, g_j)`; 0 when feasible, +∞ for a failed evaluation.
@@ -73,30 +79,58 @@ impl Merit {
         self.violation == f64::INFINITY
     }
 
-    /// Total order: feasibility first, then the objective (feasible) or the violation (infeasible).
-    pub fn cmp(&self, other: &Merit) -> Ordering {
-        let (a_ok, b_ok) = (self.violation == 0.0, other.violation == 0.0);
-        match (a_ok, b_ok) {
+    /// The exact penalty `f + Σ_j μ_j·max(0, g_j)` of a point with these constraint values
+    /// (+∞ for a failure; exactly `f` when feasible).
+    pub fn penalised(&self, constraints: &[f64], weights: &[f64]) -> f64 {
+        if self.failed() {
+            f64::INFINITY
+        } else if self.violation == 0.0 {
+            self.value
+        } else {
+            self.value
+                + constraints
+                    .iter()
+                    .zip(weights)
+                    .map(|(g, w)| w * g.max(0.0))
+                    .sum::<f64>()
+        }
+    }
+
+    /// Feasibility-first order: feasible before infeasible, then by `f` (feasible) or `v`.
+    pub fn cmp_feasibility_first(&self, other: &Merit) -> Ordering {
+        match (self.violation == 0.0, other.violation == 0.0) {
             (true, true) => self.value.total_cmp(&other.value),
             (true, false) => Ordering::Less,
             (false, true) => Ordering::Greater,
             (false, false) => self.violation.total_cmp(&other.violation),
         }
     }
+}
 
-    /// `self` strictly better than `other`.
-    pub fn lt(&self, other: &Merit) -> bool {
-        self.cmp(other) == Ordering::Less
-    }
-
-    /// Distance used by the `fatol` test between a vertex and the best vertex:
-    /// `|f − f_best| + |v − v_best|`. Unconstrained, this is scipy's `|f − f_best|`.
-    pub fn spread_from(&self, best: &Merit) -> f64 {
-        if self.failed() || best.failed() {
-            return f64::INFINITY;
-        }
-        (self.value - best.value).abs() + (self.violation - best.violation).abs()
-    }
+/// Initial penalty weights from a simplex (`merits[0]`, `constraints[0]` at its centre): for
+/// each constraint the ratio of the objective's variation to that constraint's over the edges,
+/// `μ_j = Σ_k |Δf_k| / Σ_k |Δg_jk|` — the size a Lagrange multiplier has in these units — or 1
+/// where that ratio is undefined (the constraint does not vary, or evaluations failed).
+pub(crate) fn initial_weights(merits: &[Merit], constraints: &[&[f64]]) -> Vec<f64> {
+    let ok = |k: usize| !merits[k].failed() && !merits[0].failed();
+    let df: f64 = (1..merits.len())
+        .filter(|&k| ok(k))
+        .map(|k| (merits[k].value - merits[0].value).abs())
+        .sum();
+    (0..constraints[0].len())
+        .map(|j| {
+            let dg: f64 = (1..merits.len())
+                .filter(|&k| ok(k))
+                .map(|k| (constraints[k][j] - constraints[0][j]).abs())
+                .sum();
+            let w = df / dg;
+            if w.is_finite() && w > 0.0 {
+                w
+            } else {
+                1.0
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -112,11 +146,35 @@ mod tests {
 
     #[test]
     fn feasible_beats_infeasible_whatever_the_value() {
-        assert!(m(100.0, &[-1.0]).lt(&m(-100.0, &[0.1])));
-        assert!(m(1.0, &[0.0]).lt(&m(2.0, &[-5.0])));
-        assert!(m(5.0, &[0.1]).lt(&m(-5.0, &[0.2])));
-        assert!(m(1e300, &[1e300]).lt(&Merit::FAILED));
+        let lt = |a: Merit, b: Merit| a.cmp_feasibility_first(&b) == Ordering::Less;
+        assert!(lt(m(100.0, &[-1.0]), m(-100.0, &[0.1])));
+        assert!(lt(m(1.0, &[0.0]), m(2.0, &[-5.0])));
+        assert!(lt(m(5.0, &[0.1]), m(-5.0, &[0.2])));
+        assert!(lt(m(1e300, &[1e300]), Merit::FAILED));
         assert!(m(f64::NAN, &[]).failed());
         assert!(m(1.0, &[f64::NAN]).failed());
+    }
+
+    #[test]
+    fn penalty_adds_the_weighted_violations() {
+        let g = [0.5, -1.0, 0.25];
+        assert_eq!(m(2.0, &g).penalised(&g, &[4.0, 100.0, 8.0]), 6.0);
+        assert_eq!(m(2.0, &[-0.5]).penalised(&[-0.5], &[f64::INFINITY]), 2.0);
+        assert_eq!(Merit::FAILED.penalised(&[], &[]), f64::INFINITY);
+    }
+
+    #[test]
+    fn initial_weights_are_ratios_of_variations_per_constraint() {
+        // f varies by 3 + 1; g_0 by 2 + 1; g_1 (in other units) by 2000 + 1000; g_2 not at all.
+        let g: [&[f64]; 3] = [
+            &[0.0, 0.0, -1.0],
+            &[2.0, 2000.0, -1.0],
+            &[1.0, -1000.0, -1.0],
+        ];
+        let merits = [m(1.0, g[0]), m(4.0, g[1]), m(0.0, g[2])];
+        assert_eq!(
+            initial_weights(&merits, &g),
+            vec![4.0 / 3.0, 4.0 / 3000.0, 1.0]
+        );
     }
 }

@@ -17,6 +17,30 @@
 //! Everything is deterministic: the same inputs give bit-identical results. Both report progress
 //! once per iteration through a callback that may cancel the run ([`Control::Cancel`]); the best
 //! point found so far is then returned with [`Termination::Cancelled`].
+//!
+//! ```
+//! use servodyn::optimize::{
+//!     least_squares, nelder_mead_constrained, no_progress, Bounds, Evaluation,
+//!     LeastSquaresOptions, NelderMeadOptions, StandardErrors,
+//! };
+//! // Tuning: minimise (k − 3)² + (τ − 2)² subject to k + τ ≤ 4 (g = k + τ − 4 ≤ 0), in a box.
+//! let bounds = Bounds::new(vec![0.0, 0.0], vec![5.0, 5.0])?;
+//! let best = nelder_mead_constrained(
+//!     |x| Ok(Evaluation { value: (x[0] - 3.0).powi(2) + (x[1] - 2.0).powi(2),
+//!                         constraints: vec![x[0] + x[1] - 4.0] }),
+//!     &[0.5, 0.5], &bounds, &NelderMeadOptions::default(), no_progress)?;
+//! assert!(best.feasible && (best.x[0] - 2.5).abs() < 1e-3);
+//!
+//! // Identification: fit y = a·e^(−t/τ) to samples.
+//! let t: Vec<f64> = (0..20).map(|i| 0.1 * i as f64).collect();
+//! let y: Vec<f64> = t.iter().map(|t| 2.0 * (-t / 0.5).exp() + 0.01 * (7.0 * t).sin()).collect();
+//! let fit = least_squares(
+//!     |p| Ok(t.iter().zip(&y).map(|(t, y)| p[0] * (-t / p[1]).exp() - y).collect()),
+//!     &[1.0, 1.0], &Bounds::unbounded(2), &LeastSquaresOptions::default(), no_progress)?;
+//! assert!((fit.x[1] - 0.5).abs() < 0.01);
+//! assert!(matches!(fit.standard_errors, StandardErrors::Defined { .. }));
+//! # Ok::<(), servodyn::Error>(())
+//! ```
 
 pub mod bounds;
 pub mod jacobian;
@@ -45,7 +69,7 @@ pub struct Progress<'a> {
     pub best_value: f64,
     /// Size of the search region, in the units of `x`: for Nelder–Mead the simplex size
     /// `max_i ‖v_i − v_best‖_∞` (the quantity `xatol` tests), for least squares the Euclidean
-    /// norm of the last step tried.
+    /// norm of the step just accepted.
     pub size: f64,
 }
 
@@ -70,7 +94,7 @@ pub enum Termination {
     StepTolerance,
     /// Least squares: the scaled gradient `‖v ⊙ Jᵀr‖_∞` fell below `gtol`.
     GradientTolerance,
-    /// The iteration limit was reached before convergence.
+    /// Nelder–Mead: the iteration limit was reached before convergence.
     MaxIterations,
     /// The evaluation limit was reached before convergence.
     MaxEvaluations,

@@ -5,8 +5,9 @@
 //! 0.00025 along zero coordinates), same clipping of trial points into the box, same `xatol` /
 //! `fatol` test. Differences, on purpose: a start outside the box is an error (scipy clips it with a
 //! warning); `iterations` counts completed iterations (scipy's `nit` is one more); failed
-//! evaluations rank last instead of raising; constraints `g_j(x) ≤ 0` are compared
-//! feasibility-first (see `merit.rs`).
+//! evaluations rank last instead of raising; constraints `g_j(x) ≤ 0` by an adaptive exact
+//! penalty (see [`nelder_mead_constrained`] and `merit.rs`). Without constraints the penalty is
+//! zero and the path is scipy's.
 //!
 //! Multi-start: with `starts = k > 0` the search is run again from the first `k` Halton points of
 //! the box (see `multistart.rs`) after the run from `x0`, and the best result of all is returned.
@@ -17,12 +18,17 @@ use serde::{Deserialize, Serialize};
 
 use super::merit::{ConstraintStatus, Evaluation};
 use super::multistart::{halton_points, MAX_DIMENSION};
-use super::simplex::{Evaluator, Run};
+use super::simplex::{Evaluator, LocalResult, Run};
 use super::{Bounds, Control, Progress, Termination};
 use crate::error::{in_range, Error, Result};
 
 /// Largest number of extra starts of a multi-start run.
 pub const MAX_STARTS: usize = 1000;
+
+/// Local searches per start at most (the first and its penalty rounds), and the factor by which
+/// each round raises the penalty weight.
+const PENALTY_ROUNDS: usize = 8;
+const PENALTY_GROWTH: f64 = 10.0;
 
 /// Settings of a Nelder–Mead run. Defaults are scipy's.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -141,10 +147,12 @@ where
     )
 }
 
-/// Minimise `problem(x).value` subject to `problem(x).constraints[j] ≤ 0` over the box `bounds`,
-/// comparing points feasibility-first (a feasible point beats any infeasible one; infeasible
-/// points compare by total violation `Σ max(0, g_j)`). Otherwise as [`nelder_mead`]; every call
-/// must return the same number of constraint values.
+/// Minimise `problem(x).value` subject to `problem(x).constraints[j] ≤ 0` over the box `bounds`.
+/// Inside the simplex points are ranked by the exact penalty `f + μ·Σ max(0, g_j)`; a search that
+/// converges to an infeasible point (and no feasible point within `fatol` of it is known) is
+/// repeated from there with `μ` ten times larger, at most 8 times; the result is the best point
+/// evaluated, feasibility first (see `merit.rs`). Otherwise as [`nelder_mead`]; every call must
+/// return the same number of constraint values.
 pub fn nelder_mead_constrained<F, P>(
     problem: F,
     x0: &[f64],
@@ -159,31 +167,38 @@ where
     bounds.check_start(x0)?;
     let n = x0.len();
     options.validate(n, bounds)?;
-    let mut run = Run {
-        eval: Evaluator::new(problem, options.max_evaluations.unwrap_or(200 * n)),
+    let evaluator = Evaluator::new(problem, options.max_evaluations.unwrap_or(200 * n));
+    let max_iterations = options.max_iterations.unwrap_or(200 * n);
+    let mut run = Run::new(
+        evaluator,
         progress,
         bounds,
-        xatol: options.xatol,
-        fatol: options.fatol,
-        max_iterations: options.max_iterations.unwrap_or(200 * n),
-        iterations: 0,
-        history: Vec::new(),
-        best: None,
-    };
+        (options.xatol, options.fatol),
+        max_iterations,
+    );
     let mut starts = vec![x0.to_vec()];
     starts.extend(halton_points(bounds, options.starts));
     let mut found: Option<(usize, Termination)> = None;
-    let mut cancelled = false;
     for (k, start) in starts.iter().enumerate() {
         let before = run.best.as_ref().map(|b| b.merit);
-        let Some(local) = run.local_search(start)? else {
+        let Some(local) = search_from(&mut run, start)? else {
             continue;
         };
-        if before.map_or(true, |b| local.best.merit.lt(&b)) {
-            found = Some((k, local.termination));
+        let after = run.best.as_ref().map(|b| b.merit);
+        let improved = match (before, after) {
+            (Some(b), Some(a)) => a.cmp_feasibility_first(&b).is_lt(),
+            (None, a) => a.is_some(),
+            (Some(_), None) => false,
+        };
+        if improved || local.termination == Termination::Cancelled {
+            let best_start = if improved {
+                k
+            } else {
+                found.map_or(k, |f| f.0)
+            };
+            found = Some((best_start, local.termination));
         }
         if local.termination == Termination::Cancelled {
-            cancelled = true;
             break;
         }
     }
@@ -195,11 +210,6 @@ where
         return Err(Error::Invalid {
             what: format!("the objective failed at every vertex of every initial simplex (last failure: {reason})"),
         });
-    };
-    let termination = if cancelled {
-        Termination::Cancelled
-    } else {
-        termination
     };
     let constraints: Vec<ConstraintStatus> = best
         .constraints
@@ -221,4 +231,34 @@ where
         best_start,
         history: run.history,
     })
+}
+
+/// One start: a local search, then penalty rounds while it converges to an infeasible point that
+/// no known feasible point matches within `fatol` (the weight was below the multiplier).
+fn search_from<F, P>(run: &mut Run<'_, F, P>, start: &[f64]) -> Result<Option<LocalResult>>
+where
+    F: FnMut(&[f64]) -> Result<Evaluation>,
+    P: FnMut(&Progress) -> Control,
+{
+    run.begin_start();
+    let Some(mut local) = run.local_search(start, None)? else {
+        return Ok(None);
+    };
+    for _ in 1..PENALTY_ROUNDS {
+        let matched = run.best.as_ref().is_some_and(|b| {
+            b.merit.violation == 0.0 && b.merit.value <= local.best.score + run.fatol
+        });
+        if local.termination != Termination::SimplexConverged
+            || local.best.merit.violation == 0.0
+            || matched
+        {
+            break;
+        }
+        let weights = local.weights.iter().map(|w| w * PENALTY_GROWTH).collect();
+        let Some(next) = run.local_search(&local.best.x, Some(weights))? else {
+            break;
+        };
+        local = next;
+    }
+    Ok(Some(local))
 }

@@ -7,9 +7,10 @@
 //! The step order, the initial simplex and the bound handling (every trial point clipped into the
 //! box; initial vertices past an upper bound reflected inside first) follow scipy's
 //! `_minimize_neldermead` (scipy ≥ 1.7) operation by operation, so both take the same path on the
-//! same problem. Values are compared in the feasibility-first order of [`Merit`].
+//! same problem. Vertices are compared by their penalised value `f + μ·v` (`merit.rs`), which is
+//! `f` itself on a problem without constraints.
 
-use super::merit::{Evaluation, Merit};
+use super::merit::{initial_weights, Evaluation, Merit};
 use super::{Bounds, Control, Progress, Termination};
 use crate::error::{Error, Result};
 
@@ -22,12 +23,25 @@ const NONZERO_DELTA: f64 = 0.05;
 /// Absolute step of the initial simplex along a zero coordinate (scipy's `zdelt`).
 const ZERO_DELTA: f64 = 0.00025;
 
-/// A vertex of the simplex: its point, rank and constraint values.
+/// An evaluated point: where, its merit, its constraint values, and its penalised value under
+/// the weight of the local search that evaluated it.
 #[derive(Debug, Clone)]
 pub(crate) struct Vertex {
     pub x: Vec<f64>,
     pub merit: Merit,
     pub constraints: Vec<f64>,
+    pub score: f64,
+}
+
+impl Vertex {
+    fn failed(x: Vec<f64>) -> Vertex {
+        Vertex {
+            x,
+            merit: Merit::FAILED,
+            constraints: Vec::new(),
+            score: f64::INFINITY,
+        }
+    }
 }
 
 /// Counts evaluations against a budget and turns failures into [`Merit::FAILED`].
@@ -36,6 +50,7 @@ pub(crate) struct Evaluator<F> {
     /// Evaluations in the current start, and the budget for it.
     pub in_start: usize,
     pub budget: usize,
+    /// Evaluations of the whole run, and how many of them failed.
     pub total: usize,
     pub failures: usize,
     pub last_error: Option<Error>,
@@ -58,7 +73,7 @@ impl<F: FnMut(&[f64]) -> Result<Evaluation>> Evaluator<F> {
     /// Evaluate at `x`; `Ok(None)` once the budget of this start is spent. An `Err` from the
     /// objective or a non-finite value ranks as a failure; only a change in the number of
     /// constraints between calls (a programming error of the caller) is returned as an error.
-    pub fn eval(&mut self, x: Vec<f64>) -> Result<Option<Vertex>> {
+    fn eval(&mut self, x: Vec<f64>, weights: &[f64]) -> Result<Option<Vertex>> {
         if self.in_start >= self.budget {
             return Ok(None);
         }
@@ -69,11 +84,7 @@ impl<F: FnMut(&[f64]) -> Result<Evaluation>> Evaluator<F> {
             Err(err) => {
                 self.failures += 1;
                 self.last_error = Some(err);
-                return Ok(Some(Vertex {
-                    x,
-                    merit: Merit::FAILED,
-                    constraints: Vec::new(),
-                }));
+                return Ok(Some(Vertex::failed(x)));
             }
         };
         let expected = *self.n_constraints.get_or_insert(e.constraints.len());
@@ -88,18 +99,22 @@ impl<F: FnMut(&[f64]) -> Result<Evaluation>> Evaluator<F> {
         if merit.failed() {
             self.failures += 1;
         }
+        let score = merit.penalised(&e.constraints, weights);
         Ok(Some(Vertex {
             x,
             merit,
             constraints: e.constraints,
+            score,
         }))
     }
 }
 
-/// What one local search ended with.
+/// What one local search ended with: its best vertex by penalised value, why it stopped, and
+/// the penalty weights it used.
 pub(crate) struct LocalResult {
     pub best: Vertex,
     pub termination: Termination,
+    pub weights: Vec<f64>,
 }
 
 /// Shared state of a (multi-start) run: totals, history and the progress callback.
@@ -110,17 +125,49 @@ pub(crate) struct Run<'b, F, P> {
     pub xatol: f64,
     pub fatol: f64,
     pub max_iterations: usize,
+    /// Iterations of the current start (its penalty rounds included), and of the whole run.
+    pub start_iterations: usize,
     pub iterations: usize,
     pub history: Vec<f64>,
-    /// Best vertex over all starts so far.
+    /// Best point evaluated so far, feasibility first (see `merit.rs`).
     pub best: Option<Vertex>,
+    /// Penalty weights of the current local search, one per constraint.
+    weights: Vec<f64>,
 }
 
-impl<F, P> Run<'_, F, P>
+impl<'b, F, P> Run<'b, F, P>
 where
     F: FnMut(&[f64]) -> Result<Evaluation>,
     P: FnMut(&Progress) -> Control,
 {
+    pub fn new(
+        eval: Evaluator<F>,
+        progress: P,
+        bounds: &'b Bounds,
+        tolerances: (f64, f64),
+        max_iterations: usize,
+    ) -> Self {
+        Run {
+            eval,
+            progress,
+            bounds,
+            xatol: tolerances.0,
+            fatol: tolerances.1,
+            max_iterations,
+            start_iterations: 0,
+            iterations: 0,
+            history: Vec::new(),
+            best: None,
+            weights: Vec::new(),
+        }
+    }
+
+    /// Begin a new start: its evaluation and iteration counts begin again at 0.
+    pub fn begin_start(&mut self) {
+        self.eval.in_start = 0;
+        self.start_iterations = 0;
+    }
+
     /// scipy's initial simplex around `x0`, reflected below any upper bound and clipped.
     fn initial_simplex(&self, x0: &[f64]) -> Vec<Vec<f64>> {
         let mut sim = vec![x0.to_vec()];
@@ -144,75 +191,99 @@ where
         sim
     }
 
-    fn clipped(&self, mut x: Vec<f64>) -> Vec<f64> {
+    /// Evaluate `x` clipped into the box, keeping the best point seen.
+    fn evaluate(&mut self, mut x: Vec<f64>) -> Result<Option<Vertex>> {
         self.bounds.clip(&mut x);
-        x
-    }
-
-    /// A point `a·xbar + b·worst`, clipped into the box.
-    fn combine(&self, a: f64, xbar: &[f64], b: f64, worst: &[f64]) -> Vec<f64> {
-        self.clipped(xbar.iter().zip(worst).map(|(m, w)| a * m + b * w).collect())
-    }
-
-    fn record_best(&mut self, v: &Vertex) {
-        if self.best.as_ref().map_or(true, |b| v.merit.lt(&b.merit)) {
-            self.best = Some(v.clone());
-        }
-    }
-
-    /// Run Nelder–Mead from `x0` (inside the box). `Ok(None)` when every vertex of the initial
-    /// simplex failed to evaluate.
-    pub fn local_search(&mut self, x0: &[f64]) -> Result<Option<LocalResult>> {
-        let n = x0.len();
-        self.eval.in_start = 0;
-        let mut sim = Vec::with_capacity(n + 1);
-        for x in self.initial_simplex(x0) {
-            match self.eval.eval(x.clone())? {
-                Some(v) => sim.push(v),
-                None => sim.push(Vertex {
-                    x,
-                    merit: Merit::FAILED,
-                    constraints: Vec::new(),
-                }),
+        let v = self.eval.eval(x, &self.weights)?;
+        if let Some(v) = &v {
+            let better = |b: &Vertex| v.merit.cmp_feasibility_first(&b.merit).is_lt();
+            if !v.merit.failed() && self.best.as_ref().map_or(true, better) {
+                self.best = Some(v.clone());
             }
         }
-        sim.sort_by(|a, b| a.merit.cmp(&b.merit));
+        Ok(v)
+    }
+
+    /// The point `a·xbar + b·worst`, clipped and evaluated.
+    fn evaluate_combination(
+        &mut self,
+        a: f64,
+        xbar: &[f64],
+        b: f64,
+        worst: &[f64],
+    ) -> Result<Option<Vertex>> {
+        self.evaluate(xbar.iter().zip(worst).map(|(m, w)| a * m + b * w).collect())
+    }
+
+    /// Run Nelder–Mead from `x0` (inside the box) on the current start's budget, ranking by
+    /// the penalty with `weights`; with `None` they are estimated from the initial simplex
+    /// ([`initial_weights`]). `Ok(None)` when every vertex of the initial simplex failed.
+    pub fn local_search(
+        &mut self,
+        x0: &[f64],
+        weights: Option<Vec<f64>>,
+    ) -> Result<Option<LocalResult>> {
+        let n = x0.len();
+        let estimate = weights.is_none();
+        self.weights = weights.unwrap_or_default();
+        let mut sim = Vec::with_capacity(n + 1);
+        for x in self.initial_simplex(x0) {
+            let v = self.evaluate(x.clone())?;
+            sim.push(v.unwrap_or_else(|| Vertex::failed(x)));
+        }
+        if estimate {
+            if let Some(m) = sim.iter().map(|v| v.constraints.len()).max() {
+                let merits: Vec<Merit> = sim.iter().map(|v| v.merit).collect();
+                // Failed vertices carry no constraint values: give them the right length.
+                let zeros = vec![0.0; m];
+                let constraints: Vec<&[f64]> = sim
+                    .iter()
+                    .map(|v| {
+                        if v.merit.failed() {
+                            &zeros[..]
+                        } else {
+                            &v.constraints[..]
+                        }
+                    })
+                    .collect();
+                self.weights = initial_weights(&merits, &constraints);
+            }
+            let w = &self.weights;
+            sim.iter_mut()
+                .for_each(|v| v.score = v.merit.penalised(&v.constraints, w));
+        }
+        sort(&mut sim);
         if sim[0].merit.failed() {
             return Ok(None);
         }
-        self.record_best(&sim[0]);
-        let mut local_iterations = 0;
         let mut termination = Termination::MaxIterations;
-        while self.eval.in_start < self.eval.budget && local_iterations < self.max_iterations {
-            let size = simplex_size(&sim);
+        while self.eval.in_start < self.eval.budget && self.start_iterations < self.max_iterations {
             let spread = sim[1..]
                 .iter()
-                .map(|v| v.merit.spread_from(&sim[0].merit))
+                .map(|v| (v.score - sim[0].score).abs())
                 .fold(0.0, f64::max);
-            if size <= self.xatol && spread <= self.fatol {
+            if simplex_size(&sim) <= self.xatol && spread <= self.fatol {
                 termination = Termination::SimplexConverged;
                 break;
             }
             if !self.step(&mut sim)? {
                 break;
             }
-            local_iterations += 1;
+            self.start_iterations += 1;
             self.iterations += 1;
-            sim.sort_by(|a, b| a.merit.cmp(&b.merit));
-            self.record_best(&sim[0]);
+            sort(&mut sim);
             if self.report(simplex_size(&sim)) == Control::Cancel {
-                return Ok(Some(LocalResult {
-                    best: sim.swap_remove(0),
-                    termination: Termination::Cancelled,
-                }));
+                termination = Termination::Cancelled;
+                break;
             }
         }
-        if termination != Termination::SimplexConverged && self.eval.in_start >= self.eval.budget {
+        if termination == Termination::MaxIterations && self.eval.in_start >= self.eval.budget {
             termination = Termination::MaxEvaluations;
         }
         Ok(Some(LocalResult {
             best: sim.swap_remove(0),
             termination,
+            weights: self.weights.clone(),
         }))
     }
 
@@ -241,67 +312,59 @@ where
         }
         xbar.iter_mut().for_each(|s| *s /= n as f64);
         let worst = sim[n].x.clone();
-        let Some(r) = self
-            .eval
-            .eval(self.combine(1.0 + RHO, &xbar, -RHO, &worst))?
-        else {
+        let Some(r) = self.evaluate_combination(1.0 + RHO, &xbar, -RHO, &worst)? else {
             return Ok(false);
         };
-        if r.merit.lt(&sim[0].merit) {
-            let Some(e) =
-                self.eval
-                    .eval(self.combine(1.0 + RHO * CHI, &xbar, -RHO * CHI, &worst))?
+        if r.score < sim[0].score {
+            let Some(e) = self.evaluate_combination(1.0 + RHO * CHI, &xbar, -RHO * CHI, &worst)?
             else {
                 return Ok(false);
             };
-            sim[n] = if e.merit.lt(&r.merit) { e } else { r };
+            sim[n] = if e.score < r.score { e } else { r };
             return Ok(true);
         }
-        if r.merit.lt(&sim[n - 1].merit) {
+        if r.score < sim[n - 1].score {
             sim[n] = r;
             return Ok(true);
         }
-        let shrink = if r.merit.lt(&sim[n].merit) {
-            let Some(c) =
-                self.eval
-                    .eval(self.combine(1.0 + PSI * RHO, &xbar, -PSI * RHO, &worst))?
+        // Contraction: outside (toward the reflected point) if it beat the worst, else inside.
+        let (contracted, accept) = if r.score < sim[n].score {
+            let Some(c) = self.evaluate_combination(1.0 + PSI * RHO, &xbar, -PSI * RHO, &worst)?
             else {
                 return Ok(false);
             };
-            let accept = !r.merit.lt(&c.merit);
-            if accept {
-                sim[n] = c;
-            }
-            !accept
+            let accept = c.score <= r.score;
+            (c, accept)
         } else {
-            let Some(c) = self
-                .eval
-                .eval(self.combine(1.0 - PSI, &xbar, PSI, &worst))?
-            else {
+            let Some(c) = self.evaluate_combination(1.0 - PSI, &xbar, PSI, &worst)? else {
                 return Ok(false);
             };
-            let accept = c.merit.lt(&sim[n].merit);
-            if accept {
-                sim[n] = c;
-            }
-            !accept
+            let accept = c.score < sim[n].score;
+            (c, accept)
         };
-        if shrink {
-            for j in 1..=n {
-                let x = sim[0]
-                    .x
-                    .iter()
-                    .zip(&sim[j].x)
-                    .map(|(b, v)| b + SIGMA * (v - b))
-                    .collect();
-                let Some(v) = self.eval.eval(self.clipped(x))? else {
-                    return Ok(false);
-                };
-                sim[j] = v;
-            }
+        if accept {
+            sim[n] = contracted;
+            return Ok(true);
+        }
+        for j in 1..=n {
+            let x = sim[0]
+                .x
+                .iter()
+                .zip(&sim[j].x)
+                .map(|(b, v)| b + SIGMA * (v - b))
+                .collect();
+            let Some(v) = self.evaluate(x)? else {
+                return Ok(false);
+            };
+            sim[j] = v;
         }
         Ok(true)
     }
+}
+
+/// Sort best first by penalised value (stable, as numpy's sort of so few values).
+fn sort(sim: &mut [Vertex]) {
+    sim.sort_by(|a, b| a.score.total_cmp(&b.score));
 }
 
 /// `max_i ‖v_i − v_0‖_∞` over the vertices of a simplex sorted best first.
