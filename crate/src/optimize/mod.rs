@@ -8,7 +8,7 @@
 //!
 //! - [`nelder_mead`] / [`nelder_mead_constrained`]: Nelder–Mead simplex, the same iteration as
 //!   `scipy.optimize.minimize(method='Nelder-Mead')` (bounds by clipping), constraints
-//!   `g_j(x) ≤ 0` by a feasibility-first comparison, optional deterministic multi-start. Used for
+//!   `g_j(x) ≤ 0` by an adaptive exact penalty, optional deterministic multi-start. Used for
 //!   controller tuning ("minimise ITAE subject to overshoot ≤ 10 %") and on nonlinear models.
 //! - [`least_squares`]: Levenberg–Marquardt with Moré's scaling and projection onto the bounds,
 //!   stopping like `scipy.optimize.least_squares`; parameter standard errors from the Jacobian at
@@ -29,7 +29,7 @@
 //!     |x| Ok(Evaluation { value: (x[0] - 3.0).powi(2) + (x[1] - 2.0).powi(2),
 //!                         constraints: vec![x[0] + x[1] - 4.0] }),
 //!     &[0.5, 0.5], &bounds, &NelderMeadOptions::default(), no_progress)?;
-//! assert!(best.feasible && (best.x[0] - 2.5).abs() < 1e-3);
+//! assert!(best.feasible && best.constraints[0].holds && (best.x[0] - 2.5).abs() < 1e-3);
 //!
 //! // Identification: fit y = a·e^(−t/τ) to samples.
 //! let t: Vec<f64> = (0..20).map(|i| 0.1 * i as f64).collect();

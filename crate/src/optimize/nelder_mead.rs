@@ -38,7 +38,7 @@ pub struct NelderMeadOptions {
     /// best one… Allowed `[0, ∞)`; default 1e-4.
     pub xatol: f64,
     /// … and every vertex's value lies within `fatol` of the best one (units of `f`; with
-    /// constraints, `|Δf| + |Δviolation|`). Allowed `[0, ∞)`; default 1e-4.
+    /// constraints, the penalised value). Allowed `[0, ∞)`; default 1e-4.
     pub fatol: f64,
     /// Iteration limit per start; `None` gives 200·n. Allowed `≥ 1`.
     pub max_iterations: Option<usize>,
@@ -148,11 +148,14 @@ where
 }
 
 /// Minimise `problem(x).value` subject to `problem(x).constraints[j] ≤ 0` over the box `bounds`.
-/// Inside the simplex points are ranked by the exact penalty `f + μ·Σ max(0, g_j)`; a search that
-/// converges to an infeasible point (and no feasible point within `fatol` of it is known) is
-/// repeated from there with `μ` ten times larger, at most 8 times; the result is the best point
-/// evaluated, feasibility first (see `merit.rs`). Otherwise as [`nelder_mead`]; every call must
-/// return the same number of constraint values.
+/// Inside the simplex points are ranked by the exact penalty `f + Σ_j μ_j·max(0, g_j)`, with
+/// `μ_j` first estimated from the initial simplex (the variation of `f` over that of `g_j`, so
+/// the units of each `g_j` do not matter). A search that converges to an infeasible point (with
+/// no feasible point known within `fatol` of it) had weights below the multipliers: it is
+/// repeated from there with weights ten times larger, at most 7 times, within the same
+/// evaluation budget. The result is the best point evaluated, feasibility first (see
+/// `merit.rs`): feasible whenever a feasible point was found. Otherwise as [`nelder_mead`];
+/// every call must return the same number of constraint values.
 pub fn nelder_mead_constrained<F, P>(
     problem: F,
     x0: &[f64],
