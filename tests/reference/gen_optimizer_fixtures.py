@@ -10,11 +10,12 @@ Problems and what they check:
   optimum lies outside its box (one bound active at the optimum), Himmelblau from a stated start,
   and Rosenbrock 2-D in a box that cuts off (1, 1) with scipy's default tolerances.
 - A constrained problem (x + y <= 4) solved by SLSQP, the reference for the constrained
-  Nelder–Mead (feasibility-first comparison) — the same optimum, reached by another method.
+  Nelder–Mead (adaptive exact penalty) — the same optimum, reached by another method.
 - Least squares (`scipy.optimize.least_squares(method='trf')`, '2-point' Jacobian, default
-  ftol = xtol = gtol = 1e-8, and again with 1e-15 for a fully converged optimum): an exponential-decay fit and a damped-sine (PT2 step) fit on
-  synthetic noisy data from a fixed seed (the data are written into the fixture), the PT2 fit once
-  with loose bounds and once with the damping bound active.
+  ftol = xtol = gtol = 1e-8, and again with 1e-15 for a fully converged optimum): an
+  exponential-decay fit and a damped-sine (PT2 step) fit on synthetic noisy data from a fixed
+  seed (the data are written into the fixture), the PT2 fit once with loose bounds and once with
+  the damping bound active.
   Standard errors: sqrt(diag((J^T J)^-1) * s^2), s^2 = ||r||^2 / (m - n), J = res.jac at the
   optimum, (J^T J)^-1 through the SVD of J — the same definition the Rust code documents.
 """
