@@ -3,9 +3,11 @@
 //! The core is pure Rust: linear time-invariant systems ([`lti`]), and everything built on them.
 //! The WebAssembly bindings live in `bindings` (compiled for `wasm32` only) and only convert types.
 
+pub mod description;
 pub mod error;
 pub mod lti;
 pub mod optimize;
 pub mod params;
+pub mod report;
 
 pub use error::{Error, Result};
