@@ -357,5 +357,60 @@ fn bad_input_names_the_field_and_the_allowed_range() {
         &defaults,
         no_progress,
     );
-    assert!(matches!(changing, Err(Error::Invalid { what }) if what.contains("residuals")));
+    assert!(
+        matches!(changing, Err(Error::Dimension { ref field, .. }) if field == "residuals"),
+        "{changing:?}"
+    );
+}
+
+#[test]
+fn random_failures_never_panic_nor_leak_a_nan() {
+    // Residuals that fail (an Err or a NaN) at a pseudo-random quarter of the evaluations after
+    // the start and its first Jacobian (trial points and difference stencils alike), from a
+    // fixed-seed generator: every fit still ends with finite outputs, the steps into failing
+    // points being rejected.
+    let fx = fixture();
+    let v = &fx["least_squares"][1];
+    let case = Case::from(v);
+    let start_calls = 1 + case.x0.len();
+    for seed in 1..=20_u64 {
+        let (mut state, mut calls) = (seed, 0);
+        let mut fails = |p: &[f64]| -> Result<Vec<f64>> {
+            calls += 1;
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            match (calls > start_calls, state >> 61) {
+                (true, 0) => Err(Error::Simulation {
+                    time: 0.5,
+                    reason: "diverged".into(),
+                }),
+                (true, 1) => Ok(vec![f64::NAN; case.t.len()]),
+                _ => case.residuals(p),
+            }
+        };
+        let fit = least_squares(
+            &mut fails,
+            &case.x0,
+            &case.bounds,
+            &LeastSquaresOptions::default(),
+            no_progress,
+        )
+        .unwrap();
+        assert!(fit
+            .x
+            .iter()
+            .chain(&fit.history)
+            .chain(&fit.residuals)
+            .all(|v| v.is_finite()));
+        assert!(fit.cost.is_finite() && fit.jacobian.iter().all(|v| v.is_finite()));
+        assert!(defined(&fit.standard_errors)
+            .iter()
+            .all(|v| v.is_finite() && *v > 0.0));
+        assert!(
+            fit.cost < fit.initial_cost,
+            "seed {seed}: {:?}",
+            fit.termination
+        );
+    }
 }

@@ -435,3 +435,48 @@ fn penalty_weight_too_small_at_the_start_is_raised() {
         assert!((a - e).abs() < 5e-4, "{:?}", res.x);
     }
 }
+
+#[test]
+fn random_failures_never_panic_nor_leak_a_nan() {
+    // An objective that fails (an Err, a NaN or an infinity) at a pseudo-random 3/8 of the
+    // points, from a fixed-seed generator, with a constraint: every output stays finite.
+    let b = Bounds::new(vec![-2.0, -2.0], vec![2.0, 2.0]).unwrap();
+    let mut succeeded = 0;
+    for seed in 1..=20_u64 {
+        let mut state = seed;
+        let problem = |x: &[f64]| -> Result<Evaluation> {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let value = match state >> 61 {
+                0 => {
+                    return Err(Error::Simulation {
+                        time: 0.5,
+                        reason: "diverged".into(),
+                    })
+                }
+                1 => f64::NAN,
+                2 => f64::INFINITY,
+                _ => rosenbrock(x),
+            };
+            Ok(Evaluation {
+                value,
+                constraints: vec![x[0] + x[1] - 1.5],
+            })
+        };
+        let options = NelderMeadOptions {
+            starts: 2,
+            ..NelderMeadOptions::default()
+        };
+        match nelder_mead_constrained(problem, &[-1.0, 1.0], &b, &options, no_progress) {
+            Ok(m) => {
+                succeeded += 1;
+                assert!(m.x.iter().chain(&m.history).all(|v| v.is_finite()) && m.value.is_finite());
+                assert!(m.constraints.iter().all(|c| c.value.is_finite()));
+                assert!(m.failed_evaluations > 0 && m.failed_evaluations < m.evaluations);
+            }
+            Err(e) => assert!(e.to_string().contains("failed at every vertex"), "{e}"),
+        }
+    }
+    assert!(succeeded >= 10, "only {succeeded} of 20 runs succeeded");
+}

@@ -64,7 +64,8 @@ fn one_sided_step(x: f64, lo: f64, hi: f64) -> f64 {
 
 /// The m×n Jacobian `∂r_i/∂x_j` at `x` (where the residuals are `r`). Adds the residual
 /// evaluations it makes to `evaluations`. A failing residual evaluation is returned as an error
-/// naming the parameter being differenced, and so is a non-finite derivative (an overflow).
+/// naming the parameter being differenced (a change in the number of residuals as the
+/// `Dimension` error itself), and so is a non-finite derivative (an overflow).
 /// A parameter whose bounds are equal gets a zero column.
 pub(crate) fn jacobian<R>(
     residuals: &mut R,
@@ -81,8 +82,13 @@ where
     let mut jac = DMatrix::zeros(m, x.len());
     let mut at = |xp: &[f64], j: usize, evaluations: &mut usize| {
         *evaluations += 1;
-        residuals_at(residuals, xp, Some(m)).map_err(|e| Error::Invalid {
-            what: format!("residuals failed while differencing parameter {j} at x = {xp:?}: {e}"),
+        residuals_at(residuals, xp, Some(m)).map_err(|e| match e {
+            Error::Dimension { .. } => e,
+            e => Error::Invalid {
+                what: format!(
+                    "residuals failed while differencing parameter {j} at x = {xp:?}: {e}"
+                ),
+            },
         })
     };
     for j in 0..x.len() {

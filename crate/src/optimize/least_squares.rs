@@ -19,8 +19,8 @@
 //! against: `gtol` on `‖v ⊙ Jᵀr‖_∞` with Coleman–Li's `v` (distance to the bound the gradient
 //! points to, 1 if unbounded); `ftol` when a step with `ρ > ¼` reduces the cost by less than
 //! `ftol · cost`; `xtol` when a step is shorter than `xtol · (xtol + ‖x‖)`. A residual evaluation
-//! that fails at a trial point (an `Err` or a non-finite value) rejects that step; a change in
-//! the number of residuals is an error.
+//! that fails at a trial point (an `Err` or a non-finite value), or at a point of the difference
+//! stencil around it, rejects that step; a change in the number of residuals is an error.
 
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
@@ -97,9 +97,11 @@ pub struct Fit {
     pub iterations: usize,
     /// Residual evaluations at trial points, the start included (scipy's `nfev`).
     pub evaluations: usize,
-    /// Jacobians computed (scipy's `njev`); each costs n (forward) or 2n (central) more
-    /// residual evaluations.
+    /// Jacobians computed or attempted (scipy's `njev`).
     pub jacobian_evaluations: usize,
+    /// Residual evaluations spent on finite differences: n (forward) or up to 2n (central)
+    /// per Jacobian.
+    pub difference_evaluations: usize,
     /// The m×n Jacobian `∂r_i/∂x_j` at `x`.
     pub jacobian: DMatrix<f64>,
     /// Parameter standard errors from `jacobian` (see [`standard_errors`]).
@@ -113,7 +115,7 @@ pub struct Fit {
 /// Minimise `½‖residuals(x)‖²` over the box `bounds` from `x0` (inside the box).
 /// `progress` is called after each accepted step and may cancel (the current point, which is the
 /// best so far, is then returned). Errors: invalid options, bounds or start (naming the field and
-/// its range); residuals that fail at `x0`, change length, or fail while differencing.
+/// its range); residuals that fail at `x0` or around it (the first Jacobian), or change length.
 pub fn least_squares<R, P>(
     mut residuals: R,
     x0: &[f64],
@@ -174,7 +176,27 @@ where
             } else {
                 f64::NEG_INFINITY
             };
-            let accepted = actual > 0.0 && ratio > 0.0;
+            // A good step is taken only if the Jacobian can be had there too; a point whose
+            // neighbourhood fails to evaluate is rejected like a failed trial.
+            let new_jac = match &trial_r {
+                Some(tr) if actual > 0.0 && ratio > 0.0 => {
+                    jacobian_evaluations += 1;
+                    let at = jacobian(
+                        &mut residuals,
+                        &trial,
+                        tr,
+                        bounds,
+                        options.jacobian,
+                        &mut difference_calls,
+                    );
+                    match at {
+                        Err(e @ Error::Dimension { .. }) => return Err(e),
+                        j => j.ok(),
+                    }
+                }
+                _ => None,
+            };
+            let accepted = new_jac.is_some();
             if accepted {
                 mu *= (1.0 - (2.0 * ratio - 1.0).powi(3)).max(1.0 / 3.0);
                 nu = 2.0;
@@ -190,8 +212,8 @@ where
             } else {
                 None
             };
-            if let (true, Some(tr)) = (accepted, trial_r) {
-                (x, r, cost) = (trial, tr, trial_cost);
+            if let (Some(j), Some(tr)) = (new_jac, trial_r) {
+                (x, r, cost, jac) = (trial, tr, trial_cost, j);
             }
             if accepted || done.is_some() {
                 break (accepted, s.norm(), done);
@@ -199,15 +221,6 @@ where
         };
         if accepted {
             iterations += 1;
-            jacobian_evaluations += 1;
-            jac = jacobian(
-                &mut residuals,
-                &x,
-                &r,
-                bounds,
-                options.jacobian,
-                &mut difference_calls,
-            )?;
             update_scale(&mut scale, &jac);
             history.push(cost);
             let report = Progress {
@@ -235,6 +248,7 @@ where
         iterations,
         evaluations,
         jacobian_evaluations,
+        difference_evaluations: difference_calls,
         jacobian: jac,
         termination,
         history,
