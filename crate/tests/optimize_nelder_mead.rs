@@ -480,3 +480,24 @@ fn random_failures_never_panic_nor_leak_a_nan() {
     }
     assert!(succeeded >= 10, "only {succeeded} of 20 runs succeeded");
 }
+
+#[test]
+fn options_read_from_json_with_defaults() {
+    // For the CLI and the WebAssembly API: missing fields take the documented defaults.
+    let o: NelderMeadOptions = serde_json::from_str(r#"{"xatol": 1e-6, "starts": 3}"#).unwrap();
+    assert_eq!(
+        o,
+        NelderMeadOptions {
+            xatol: 1e-6,
+            starts: 3,
+            ..NelderMeadOptions::default()
+        }
+    );
+    let l: servodyn::optimize::LeastSquaresOptions =
+        serde_json::from_str(r#"{"jacobian": "central"}"#).unwrap();
+    assert_eq!(l.jacobian, servodyn::optimize::Difference::Central);
+    assert_eq!(
+        (l.ftol, l.xtol, l.gtol, l.max_evaluations),
+        (1e-8, 1e-8, 1e-8, None)
+    );
+}

@@ -6,11 +6,11 @@
 //! simulation: an `Err` or a non-finite number) is never fatal: the point is treated as infeasible
 //! (+∞) and the search goes on elsewhere.
 //!
-//! - [`nelder_mead`] / [`nelder_mead_constrained`]: Nelder–Mead simplex, the same iteration as
+//! - [`nelder_mead()`] / [`nelder_mead_constrained`]: Nelder–Mead simplex, the same iteration as
 //!   `scipy.optimize.minimize(method='Nelder-Mead')` (bounds by clipping), constraints
 //!   `g_j(x) ≤ 0` by an adaptive exact penalty, optional deterministic multi-start. Used for
 //!   controller tuning ("minimise ITAE subject to overshoot ≤ 10 %") and on nonlinear models.
-//! - [`least_squares`]: Levenberg–Marquardt with Moré's scaling and projection onto the bounds,
+//! - [`least_squares()`]: Levenberg–Marquardt with Moré's scaling and projection onto the bounds,
 //!   stopping like `scipy.optimize.least_squares`; parameter standard errors from the Jacobian at
 //!   the optimum. Used for parameter identification from measured data.
 //!
