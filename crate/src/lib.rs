@@ -10,6 +10,7 @@ pub mod error;
 pub mod lti;
 pub mod models;
 pub mod ode;
+pub mod optimize;
 pub mod params;
 pub mod report;
 
