@@ -99,3 +99,48 @@ impl PiController {
         h / fac.min(1.0 / FAC_MIN)
     }
 }
+
+/// Gustafsson's predictive step-size controller (Gustafsson 1994; HNW II §IV.8, eq. 8.21, as in
+/// Hairer's `rodas.f`): besides the elementary factor `err^{-1/k}`, predict from the last two
+/// accepted steps `h_new = h · (h/h_old) · (err_old/err²)^{1/k}` and take the smaller step.
+/// It cuts rejections when the error grows steadily, which is common for Rosenbrock methods
+/// near non-smooth parts of a model.
+#[derive(Debug, Clone)]
+pub(crate) struct PredictiveController {
+    k: f64,
+    last: Option<(f64, f64)>,
+}
+
+impl PredictiveController {
+    /// A controller for an error estimate of order `k − 1`.
+    pub(crate) fn new(k: f64) -> Self {
+        Self { k, last: None }
+    }
+
+    /// Next step size after an accepted step with error norm `err ≤ 1`.
+    pub(crate) fn accepted(&mut self, err: f64, h: f64, last_rejected: bool) -> f64 {
+        let elementary =
+            (err.max(1e-10).powf(1.0 / self.k) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+        let mut fac = elementary;
+        if let Some((h_old, err_old)) = self.last {
+            let predicted =
+                (h_old / h) * (err * err / err_old).max(1e-20).powf(1.0 / self.k) / SAFETY;
+            fac = fac.max(predicted.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN));
+        }
+        self.last = Some((h, err.max(1e-2)));
+        let h_new = h / fac;
+        if last_rejected {
+            h_new.min(h)
+        } else {
+            h_new
+        }
+    }
+
+    /// Smaller step after a rejection with error norm `err > 1` (or not finite).
+    pub(crate) fn rejected(&self, err: f64, h: f64) -> f64 {
+        if !err.is_finite() {
+            return h * FAC_MIN;
+        }
+        h / (err.powf(1.0 / self.k) / SAFETY).min(1.0 / FAC_MIN)
+    }
+}

@@ -5,7 +5,9 @@ use std::cell::Cell;
 use nalgebra::{DMatrix, DVector};
 
 use crate::error::{all_finite, in_range, Error, Result};
-use crate::ode::controller::{error_norm, starting_step, trial_step, PiController};
+use crate::ode::controller::{
+    error_norm, starting_step, trial_step, PiController, PredictiveController,
+};
 use crate::ode::dopri5::Dopri5;
 use crate::ode::rodas4::Rodas4;
 use crate::ode::{Method, OdeSystem, Options, Solution, Stats};
@@ -57,9 +59,9 @@ enum Stepper {
     Stiff(Rodas4),
 }
 
-/// Orders of the error estimates plus one (the `k` of [`PiController`]) and the integral gains:
-/// DOPRI5 uses β = 0.04 as in Hairer's code; for RODAS4 β = 0 (elementary control), as the
-/// Jacobian is refreshed every step anyway.
+/// Orders of the error estimates plus one (the `k` of the controllers): DOPRI5 uses the PI
+/// controller with β = 0.04 as in Hairer's `dopri5.f`; RODAS4 the predictive controller of
+/// Hairer's `rodas.f`.
 const DOPRI_K: f64 = 5.0;
 const DOPRI_BETA: f64 = 0.04;
 const RODAS_K: f64 = 4.0;
@@ -86,7 +88,15 @@ fn validate(n: usize, t0: f64, x0: &DVector<f64>, t_end: f64, o: &Options) -> Re
     }
     all_finite("x0", x0.as_slice())?;
     in_range("t0", t0, -1e12, 1e12)?;
-    in_range("t_end", t_end, t0 + f64::MIN_POSITIVE, 1e12)?;
+    in_range("t_end", t_end, t0, 1e12)?;
+    if t_end <= t0 {
+        return Err(Error::OutOfRange {
+            field: "t_end".into(),
+            value: t_end,
+            min: t0,
+            max: 1e12,
+        });
+    }
     in_range("rtol", o.rtol, 1e-13, 1.0)?;
     in_range("atol", o.atol, 1e-300, 1e6)?;
     in_range("h_min", o.h_min, 1e-300, t_end - t0)?;
@@ -132,7 +142,7 @@ pub fn solve<S: OdeSystem + ?Sized>(
         Method::Dopri5 | Method::Auto => Stepper::Explicit(Dopri5::new(n)),
     };
     let mut dopri_ctrl = PiController::new(DOPRI_K, DOPRI_BETA);
-    let mut rodas_ctrl = PiController::new(RODAS_K, 0.0);
+    let mut rodas_ctrl = PredictiveController::new(RODAS_K);
 
     let n_out = opts.n_output;
     let dt_out = (t_end - t0) / (n_out - 1) as f64;
@@ -188,15 +198,14 @@ pub fn solve<S: OdeSystem + ?Sized>(
                 Stepper::Explicit(s) => s.attempt(&sys, t, &x, &f, h, t_cap, tol)?,
                 Stepper::Stiff(s) => s.attempt(&sys, t, &x, &f, h, t_cap, tol)?,
             };
-            let ctrl = match stepper {
-                Stepper::Explicit(_) => &mut dopri_ctrl,
-                Stepper::Stiff(_) => &mut rodas_ctrl,
-            };
             let accepted = a.err <= 1.0; // false for NaN or ∞ too
             if !accepted {
                 stats.steps_rejected += 1;
                 last_rejected = true;
-                let h_new = ctrl.rejected(a.err, h);
+                let h_new = match stepper {
+                    Stepper::Explicit(_) => dopri_ctrl.rejected(a.err, h),
+                    Stepper::Stiff(_) => rodas_ctrl.rejected(a.err, h),
+                };
                 if h_new < opts.h_min {
                     let what = if a.err.is_finite() {
                         "has the largest error estimate"
@@ -228,7 +237,10 @@ pub fn solve<S: OdeSystem + ?Sized>(
                 out_x.push(xk);
             }
             stats.steps_accepted += 1;
-            let h_next = ctrl.accepted(a.err, h, last_rejected);
+            let h_next = match stepper {
+                Stepper::Explicit(_) => dopri_ctrl.accepted(a.err, h, last_rejected),
+                Stepper::Stiff(_) => rodas_ctrl.accepted(a.err, h, last_rejected),
+            };
             last_rejected = false;
             let switch = match &mut stepper {
                 Stepper::Explicit(s) if opts.method == Method::Auto => {

@@ -1,0 +1,282 @@
+//! LHMPD behaviour: parameters, friction regularisation, the pilot stop, linear vs nonlinear.
+
+use nalgebra::{DMatrix, DVector};
+use servodyn::error::{Error, Result};
+use servodyn::models::hydraulic::{
+    linearise_at_current, rest_state, simulate, state, HydraulicParams, Lhmpd, LinearOutput, SPECS,
+};
+use servodyn::models::input::InputSignal;
+use servodyn::ode::{solve, Method, OdeSystem, Options};
+use servodyn::params::Quantity;
+
+#[test]
+fn metadata_defaults_units_and_assumed_flags() {
+    let p = HydraulicParams::default();
+    assert_eq!(SPECS.len(), p.values().len());
+    for (spec, v) in SPECS.iter().zip(p.values()) {
+        assert_eq!(spec.default, v, "{}", spec.key);
+        assert!(
+            spec.min <= v && v <= spec.max,
+            "{} default out of range",
+            spec.key
+        );
+    }
+    let spec = |k: &str| SPECS.iter().find(|s| s.key == k).expect(k);
+    // The study's millimetre values held in cm.
+    assert_eq!(
+        (spec("d").default, spec("d").quantity),
+        (1.0, Quantity::Length)
+    );
+    assert_eq!(spec("x0").default, 0.07);
+    assert_eq!(spec("D").default, 1.6);
+    assert_eq!(spec("D_m").default, 6.3);
+    assert_eq!(spec("d_rod").default, 3.6);
+    assert_eq!(spec("phi").quantity, Quantity::Angle);
+    for k in [
+        "E", "c_d", "k", "h_s", "c_fu", "rho", "F", "d_rod", "p_r", "p_tank", "v_eps",
+    ] {
+        assert!(spec(k).assumed, "{k} must be marked assumed");
+    }
+    for k in [
+        "k_m", "d", "k_e", "x0", "m", "h", "m_s", "p0", "D", "phi", "D_m", "a_m", "b_m", "V", "M",
+    ] {
+        assert!(!spec(k).assumed, "{k} is a stand value");
+    }
+    // Masses, volumes and areas must be positive.
+    for k in ["m", "m_s", "M", "V", "D", "D_m", "d", "x0"] {
+        assert!(spec(k).min > 0.0, "{k}");
+    }
+    assert!(
+        (p.area_rod_side() - 20.99).abs() < 0.01,
+        "A2 = {}",
+        p.area_rod_side()
+    );
+}
+
+#[test]
+fn bad_parameters_name_the_field_and_range() {
+    let mut p = HydraulicParams::default();
+    match p.set("M", 0.0) {
+        Err(Error::OutOfRange { field, min, .. }) => assert_eq!((field.as_str(), min), ("M", 1e-5)),
+        other => panic!("{other:?}"),
+    }
+    assert!(
+        matches!(p.set("V", f64::NAN), Err(Error::NotFinite { ref field, .. }) if field == "V")
+    );
+    assert!(matches!(p.set("nope", 1.0), Err(Error::Invalid { ref what }) if what.contains("b_m")));
+    p.d_rod = 7.0; // wider than the 63 mm bore
+    assert!(matches!(p.validate(), Err(Error::OutOfRange { ref field, .. }) if field == "d_rod"));
+    let input = InputSignal::Step {
+        base: 0.0,
+        amplitude: 0.06,
+        t_start: 0.0,
+    };
+    assert!(Lhmpd::new(p, input).is_err());
+    let too_strong = InputSignal::Step {
+        base: 0.0,
+        amplitude: 5.0,
+        t_start: 0.0,
+    };
+    assert!(matches!(
+        Lhmpd::new(HydraulicParams::default(), too_strong),
+        Err(Error::OutOfRange { ref field, .. }) if field == "input.amplitude"
+    ));
+}
+
+fn cycle() -> InputSignal {
+    InputSignal::Cycle {
+        base: 0.0,
+        amplitude: 0.05,
+        t_start: 0.01,
+        stroke_time: 0.15,
+        dwell: 0.05,
+        return_time: 0.15,
+    }
+}
+
+#[test]
+fn friction_regularisation_does_not_chatter_at_reversals() {
+    // The cycle reverses the load, and while the valve is closed the lightly damped oil
+    // spring swings ż through zero every half period (≈ 5 ms). Each crossing passes the
+    // friction band |ż| < v_ε in ~20 µs, which the step control must resolve. Chattering would
+    // show as a step-size collapse at the crossings and as a velocity whose increments
+    // disagree with the acceleration the model reports. Bounds: at most 12 rejected steps per
+    // zero crossing of ż (observed 5.2 for DOPRI5, 7.9 for RODAS4), and on a 0.1 ms grid every velocity increment matches
+    // the trapezoidal integral of z̈ to 2 % of the largest increment.
+    let p = HydraulicParams::default();
+    let model = Lhmpd::new(p.clone(), cycle()).expect("model");
+    for method in [Method::Dopri5, Method::Rodas4, Method::Auto] {
+        let o = Options {
+            method,
+            n_output: 5001,
+            ..Options::default()
+        };
+        let r = simulate(&model, &rest_state(&p), 0.5, &o).expect("simulation");
+        let s = &r.stats;
+        let crossings = r.velocity.windows(2).filter(|w| w[0] * w[1] < 0.0).count();
+        assert!(crossings >= 2, "the cycle must reverse the load");
+        assert!(
+            s.steps_rejected <= 12 * crossings,
+            "{method:?}: {crossings} crossings, {s:?}"
+        );
+        let dt = r.t[1] - r.t[0];
+        let increments: Vec<f64> = r.velocity.windows(2).map(|w| w[1] - w[0]).collect();
+        let largest = increments.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
+        for (k, dv) in increments.iter().enumerate() {
+            let trapezoid = 0.5 * dt * (r.acceleration[k] + r.acceleration[k + 1]);
+            assert!(
+                (dv - trapezoid).abs() < 0.02 * largest,
+                "{method:?} t={}",
+                r.t[k]
+            );
+        }
+    }
+}
+
+#[test]
+fn a_sharper_friction_is_still_integrable() {
+    // v_ε = 1e-4 cm/s (100× sharper): the stiff method still finishes without chattering.
+    let mut p = HydraulicParams::default();
+    p.set("v_eps", 1e-4).expect("valid");
+    let model = Lhmpd::new(p.clone(), cycle()).expect("model");
+    let o = Options {
+        method: Method::Rodas4,
+        ..Options::default()
+    };
+    let r = simulate(&model, &rest_state(&p), 0.5, &o).expect("simulation");
+    assert!(r.stats.steps_accepted < 5000, "{:?}", r.stats);
+}
+
+#[test]
+fn pilot_stop_saturates_the_pressure_split() {
+    // Above the fold (~0.11 A) the pilot passes x₀, r clips to 1, Δp = p₀ and p₀ − p₁ = 0, so
+    // the distributor settles where k·y = p₀·πD²/4: y = 20·π·1.6²/4 / 50 = 0.80425 cm.
+    let p = HydraulicParams::default();
+    let step = InputSignal::Step {
+        base: 0.0,
+        amplitude: 0.3,
+        t_start: 0.0,
+    };
+    let model = Lhmpd::new(p.clone(), step).expect("model");
+    let r = simulate(&model, &rest_state(&p), 0.2, &Options::default()).expect("simulation");
+    let y_end = *r.spool_position.last().expect("end");
+    let expected = p.p0 * std::f64::consts::PI * p.dd * p.dd / 4.0 / p.k;
+    assert!(
+        (y_end - expected).abs() < 1e-6,
+        "y = {y_end}, expected {expected}"
+    );
+    assert!(*r.pilot_position.last().expect("end") > p.x0);
+}
+
+#[test]
+fn acceleration_output_is_the_model_rhs() {
+    let p = HydraulicParams::default();
+    let model = Lhmpd::new(p.clone(), cycle()).expect("model");
+    let r = simulate(&model, &rest_state(&p), 0.3, &Options::default()).expect("simulation");
+    let k = 120;
+    let x = [
+        r.pilot_position[k],
+        0.0,
+        r.spool_position[k],
+        0.0,
+        r.pressure[k],
+        r.displacement[k],
+        r.velocity[k],
+    ];
+    // z̈ depends only on p_s and ż, so the other (unreported) states do not matter here.
+    let expected = model.derivatives(&x, r.current[k])[state::Z_DOT];
+    assert_eq!(r.acceleration[k], expected);
+    assert!(r
+        .acceleration
+        .iter()
+        .chain(&r.velocity)
+        .all(|v| v.is_finite()));
+}
+
+#[test]
+fn failures_report_when() {
+    let p = HydraulicParams::default();
+    let model = Lhmpd::new(p.clone(), cycle()).expect("model");
+    let o = Options {
+        max_steps: 20,
+        ..Options::default()
+    };
+    match simulate(&model, &rest_state(&p), 0.5, &o) {
+        Err(Error::Simulation { time, reason }) => {
+            assert!(
+                time > 0.0 && time < 0.5 && reason.contains("max_steps"),
+                "{time} {reason}"
+            )
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(simulate(&model, &rest_state(&p), -1.0, &o).is_err());
+}
+
+/// The linear model δẋ = A δx + B δi for a constant δi.
+struct LinearModel {
+    a: DMatrix<f64>,
+    b: DVector<f64>,
+    di: f64,
+}
+
+impl OdeSystem for LinearModel {
+    fn dim(&self) -> usize {
+        self.b.len()
+    }
+    fn rhs(&self, _t: f64, x: &DVector<f64>, dx: &mut DVector<f64>) -> Result<()> {
+        dx.copy_from(&(&self.a * x + &self.b * self.di));
+        Ok(())
+    }
+    fn jacobian(&self, _t: f64, _x: &DVector<f64>, j: &mut DMatrix<f64>) -> Result<()> {
+        j.copy_from(&self.a);
+        Ok(())
+    }
+}
+
+/// Largest |δż_nonlinear − δż_linear| over 0.3 s, relative to the largest |δż_linear|, for a
+/// current step of `di` A on top of the quasi-steady motion at 0.06 A.
+fn linear_vs_nonlinear(di: f64) -> f64 {
+    let p = HydraulicParams::default();
+    let (op, ss) = linearise_at_current(&p, 0.06, LinearOutput::Velocity).expect("linearise");
+    let tight = Options {
+        method: Method::Rodas4,
+        rtol: 1e-10,
+        atol: 1e-13,
+        n_output: 301,
+        ..Options::default()
+    };
+    let step = InputSignal::Step {
+        base: 0.06,
+        amplitude: di,
+        t_start: 0.0,
+    };
+    let model = Lhmpd::new(p, step).expect("model");
+    let nl = simulate(&model, &op.state, 0.3, &tight).expect("nonlinear");
+    let lin_sys = LinearModel {
+        a: ss.a.clone(),
+        b: ss.b.clone(),
+        di,
+    };
+    let lin = solve(&lin_sys, 0.0, &DVector::zeros(7), 0.3, &tight).expect("linear");
+    let v_op = op.state[state::Z_DOT];
+    let dv_lin: Vec<f64> = lin.x.iter().map(|x| (ss.c.clone() * x)[0]).collect();
+    let scale = dv_lin.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    nl.velocity
+        .iter()
+        .zip(&dv_lin)
+        .map(|(v, dl)| ((v - v_op) - dl).abs() / scale)
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn linear_and_nonlinear_agree_for_a_small_step() {
+    // δi = 0.5 mA (0.8 % of i₀) on the quasi-steady motion at 0.06 A; velocity deviations over
+    // 0.3 s. The linearisation error is second order in δi, so relative to the response it
+    // grows like δi: observed 0.86 % at 0.5 mA, 3.5 % at 2 mA. Bound 1.5 % for the small step,
+    // and the 4× larger step must deviate at least 3× more (so the comparison can fail).
+    let small = linear_vs_nonlinear(0.0005);
+    let large = linear_vs_nonlinear(0.002);
+    assert!(small < 0.015, "relative deviation {small:e}");
+    assert!(large > 3.0 * small, "{large:e} vs {small:e}");
+}
