@@ -1,0 +1,307 @@
+//! The JSON system description read by `servodyn analyze` (and the web front end): a system plus
+//! optional request fields choosing the time grid and the frequencies.
+//!
+//! ```json
+//! {"tf": {"num": [1], "den": [1, 2, 1], "delay": 0.0}, "t_end": 10, "n": 1001}
+//! {"ss": {"a": [[0, 1], [-2, -3]], "b": [0, 1], "c": [1, 0], "d": 0}, "w_min": 0.01, "w_max": 100}
+//! ```
+//! - `tf`: `num`, `den` coefficient lists, highest power first; `delay` (s, default 0).
+//! - `ss`: `a` (n×n rows), `b` (n numbers or an n×1 column), `c` (n numbers or a 1×n row),
+//!   `d` (a number or `[[d]]`, default 0), `delay` (s, default 0).
+//! - time grid (all optional): `t_end` (s) with either `dt` (s) or `n` (samples, default 1001);
+//!   without `t_end` the grid is automatic ([`TimeGrid::auto`]).
+//! - frequencies (all optional): an explicit ascending list `w` (rad/s), or `w_min`, `w_max`
+//!   (rad/s) and `n_w` (default 1000); without them, automatic ([`auto_frequency_range`]).
+//!
+//! The system is an enum flattened into the object: a new kind of system (e.g. a drive model,
+//! `{"model": "lpm", "params": {…}}`) is one more [`System`] variant plus its conversion in
+//! [`Description::state_space`].
+
+use nalgebra::{DMatrix, DVector, RowDVector};
+use serde::Deserialize;
+
+use crate::blocks::{Evaluated, Node};
+use crate::error::{Error, Result};
+use crate::lti::frequency_response::{auto_frequencies, log_frequencies, AUTO_FREQUENCIES};
+use crate::lti::time_grid::TimeGrid;
+use crate::lti::{StateSpace, TransferFunction};
+use crate::models::description::DriveModel;
+
+/// Padé order of a block diagram's approximated dead times when the description gives none.
+pub const DEFAULT_PADE_ORDER: usize = 4;
+
+/// Every key a description may have at its top level (a new [`System`] variant adds its own).
+pub const KEYS: [&str; 16] = [
+    "tf",
+    "ss",
+    "blocks",
+    "model",
+    "params",
+    "input",
+    "output",
+    "current",
+    "t_end",
+    "dt",
+    "n",
+    "w",
+    "w_min",
+    "w_max",
+    "n_w",
+    "pade_order",
+];
+
+/// Samples of a requested grid when only `t_end` is given.
+pub const DEFAULT_SAMPLES: usize = 1001;
+
+/// A system and what to compute about it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct Description {
+    /// The system.
+    #[serde(flatten)]
+    pub system: System,
+    /// End of the time grid (s).
+    pub t_end: Option<f64>,
+    /// Time step (s); needs `t_end`.
+    pub dt: Option<f64>,
+    /// Number of time samples; needs `t_end`.
+    pub n: Option<usize>,
+    /// Explicit frequencies (rad/s).
+    pub w: Option<Vec<f64>>,
+    /// Lowest frequency (rad/s).
+    pub w_min: Option<f64>,
+    /// Highest frequency (rad/s).
+    pub w_max: Option<f64>,
+    /// Number of frequencies between `w_min` and `w_max`.
+    pub n_w: Option<usize>,
+    /// Padé order for the dead times of a block diagram that cannot stay exact (default
+    /// [`DEFAULT_PADE_ORDER`]).
+    pub pade_order: Option<usize>,
+}
+
+/// The kinds of system a description can hold.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub enum System {
+    /// Transfer function.
+    #[serde(rename = "tf")]
+    Tf(TfSpec),
+    /// State space.
+    #[serde(rename = "ss")]
+    Ss(SsSpec),
+    /// A block diagram `{"blocks": <tree>}` ([`Node`]); dead times that cannot stay exact use a
+    /// Padé approximation of order `pade_order`.
+    #[serde(rename = "blocks")]
+    Blocks(Node),
+    /// A drive model `{"model": "lpm" | "lhmpd", "params": {…}, …}` ([`DriveModel`]).
+    #[serde(untagged)]
+    Model(DriveModel),
+}
+
+/// `{"num": [...], "den": [...], "delay": T}`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TfSpec {
+    /// Numerator coefficients, highest power first.
+    pub num: Vec<f64>,
+    /// Denominator coefficients, highest power first.
+    pub den: Vec<f64>,
+    /// Dead time (s).
+    #[serde(default)]
+    pub delay: f64,
+}
+
+/// `{"a": [[...]], "b": [...], "c": [...], "d": 0, "delay": T}`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SsSpec {
+    /// Dynamics matrix, as rows.
+    pub a: Vec<Vec<f64>>,
+    /// Input column.
+    pub b: Vector,
+    /// Output row.
+    pub c: Vector,
+    /// Feed-through.
+    #[serde(default)]
+    pub d: Scalar,
+    /// Dead time (s).
+    #[serde(default)]
+    pub delay: f64,
+}
+
+/// A vector written flat (`[1, 2]`) or as a one-column / one-row matrix (`[[1], [2]]`, `[[1, 2]]`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(
+    untagged,
+    expecting = "a list of numbers, or a single-row or single-column matrix"
+)]
+pub enum Vector {
+    /// `[x1, x2, …]`.
+    Flat(Vec<f64>),
+    /// `[[x1], [x2], …]` or `[[x1, x2, …]]`.
+    Matrix(Vec<Vec<f64>>),
+}
+
+/// A number written as `d`, `[d]` or `[[d]]`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged, expecting = "a number, [number] or [[number]]")]
+pub enum Scalar {
+    /// `d`.
+    Number(f64),
+    /// `[d]`.
+    List(Vec<f64>),
+    /// `[[d]]`.
+    Matrix(Vec<Vec<f64>>),
+}
+
+impl Default for Scalar {
+    fn default() -> Self {
+        Scalar::Number(0.0)
+    }
+}
+
+/// A readable reason for a failed parse. The drive-model variant is untagged inside the
+/// flattened [`System`], so serde can only say that nothing matched; re-reading the parts
+/// separately recovers the specific message (unknown model, bad field, missing `den`, …).
+fn explain(text: &str, e: &serde_json::Error) -> String {
+    let value: serde_json::Value = match serde_json::from_str(text) {
+        Ok(v) => v,
+        Err(_) => return e.to_string(),
+    };
+    let specific = |r: std::result::Result<(), serde_json::Error>| r.err().map(|e| e.to_string());
+    let detail = if value.get("model").is_some() {
+        specific(serde_json::from_value::<DriveModel>(value).map(|_| ()))
+    } else if let Some(v) = value.get("tf") {
+        specific(serde_json::from_value::<TfSpec>(v.clone()).map(|_| ()))
+    } else if let Some(v) = value.get("ss") {
+        specific(serde_json::from_value::<SsSpec>(v.clone()).map(|_| ()))
+    } else if let Some(v) = value.get("blocks") {
+        specific(serde_json::from_value::<Node>(v.clone()).map(|_| ()))
+    } else {
+        Some("the description needs a \"tf\", \"ss\", \"blocks\" or \"model\" entry".into())
+    };
+    detail.unwrap_or_else(|| e.to_string())
+}
+
+impl Vector {
+    fn values(&self, field: &str) -> Result<Vec<f64>> {
+        match self {
+            Vector::Flat(v) => Ok(v.clone()),
+            Vector::Matrix(m) if m.iter().all(|r| r.len() == 1) => {
+                Ok(m.iter().map(|r| r[0]).collect())
+            }
+            Vector::Matrix(m) if m.len() == 1 => Ok(m[0].clone()),
+            Vector::Matrix(m) => Err(Error::Dimension {
+                field: field.into(),
+                expected: "a single row or column".into(),
+                got: format!("{} rows", m.len()),
+            }),
+        }
+    }
+}
+
+impl Scalar {
+    fn value(&self) -> Result<f64> {
+        let bad = || Error::Dimension {
+            field: "d".into(),
+            expected: "1×1".into(),
+            got: "a larger matrix".into(),
+        };
+        match self {
+            Scalar::Number(d) => Ok(*d),
+            Scalar::List(v) if v.len() == 1 => Ok(v[0]),
+            Scalar::Matrix(m) if m.len() == 1 && m[0].len() == 1 => Ok(m[0][0]),
+            _ => Err(bad()),
+        }
+    }
+}
+
+impl Description {
+    /// Parse a description from JSON text; errors carry serde's line and column. Unknown
+    /// top-level keys (a typo such as `t_ned`) are errors too, naming the key.
+    pub fn from_json(text: &str) -> Result<Self> {
+        let description: Self = serde_json::from_str(text).map_err(|e| Error::Parse {
+            what: format!("invalid system description: {}", explain(text, &e)),
+        })?;
+        let keys: serde_json::Map<String, serde_json::Value> =
+            serde_json::from_str(text).map_err(|e| Error::Parse {
+                what: format!("invalid system description: {e}"),
+            })?;
+        if let Some(unknown) = keys.keys().find(|k| !KEYS.contains(&k.as_str())) {
+            return Err(Error::Parse {
+                what: format!(
+                    "invalid system description: unknown key \"{unknown}\" (expected one of {})",
+                    KEYS.join(", ")
+                ),
+            });
+        }
+        Ok(description)
+    }
+
+    /// The system as a validated state-space model.
+    pub fn state_space(&self) -> Result<StateSpace> {
+        match &self.system {
+            System::Tf(tf) => TransferFunction::new(&tf.num, &tf.den, tf.delay)?.to_state_space(),
+            System::Ss(ss) => {
+                let n = ss.a.len();
+                if let Some((i, row)) = ss.a.iter().enumerate().find(|(_, r)| r.len() != n) {
+                    return Err(Error::Dimension {
+                        field: format!("a[{i}]"),
+                        expected: format!("{n} entries (A must be square)"),
+                        got: format!("{}", row.len()),
+                    });
+                }
+                let a = DMatrix::from_fn(n, n, |i, j| ss.a[i][j]);
+                let b = DVector::from_vec(ss.b.values("b")?);
+                let c = RowDVector::from_vec(ss.c.values("c")?);
+                StateSpace::new(a, b, c, ss.d.value()?, ss.delay)
+            }
+            System::Blocks(_) => Ok(self.evaluate()?.system),
+            System::Model(model) => model.to_state_space(),
+        }
+    }
+
+    /// The system with the Padé approximations its evaluation needed (none except for block
+    /// diagrams whose dead times cannot all stay exact).
+    pub fn evaluate(&self) -> Result<Evaluated> {
+        let pade_order = self.pade_order.unwrap_or(DEFAULT_PADE_ORDER);
+        match &self.system {
+            System::Blocks(tree) => tree.evaluate(pade_order),
+            _ => Ok(Evaluated {
+                system: self.state_space()?,
+                pade_order,
+                approximated_delays: Vec::new(),
+            }),
+        }
+    }
+
+    /// The requested time grid, or the automatic one for `sys`.
+    pub fn time_grid(&self, sys: &StateSpace) -> Result<TimeGrid> {
+        match (self.t_end, self.dt, self.n) {
+            (Some(_), Some(_), Some(_)) => Err(Error::Invalid {
+                what: "give either dt or n with t_end, not both".into(),
+            }),
+            (Some(t), Some(dt), None) => TimeGrid::from_step(t, dt),
+            (Some(t), None, n) => TimeGrid::from_end(t, n.unwrap_or(DEFAULT_SAMPLES)),
+            (None, None, None) => TimeGrid::auto(sys),
+            (None, _, _) => Err(Error::Invalid {
+                what: "dt and n need t_end".into(),
+            }),
+        }
+    }
+
+    /// The requested frequencies (rad/s), or the automatic ones for `sys`.
+    pub fn frequencies(&self, sys: &StateSpace) -> Result<Vec<f64>> {
+        match (&self.w, self.w_min, self.w_max) {
+            (Some(_), Some(_), _) | (Some(_), _, Some(_)) => Err(Error::Invalid {
+                what: "give either w or w_min/w_max, not both".into(),
+            }),
+            (Some(w), None, None) => Ok(w.clone()),
+            (None, Some(lo), Some(hi)) => {
+                log_frequencies(lo, hi, self.n_w.unwrap_or(AUTO_FREQUENCIES))
+            }
+            (None, None, None) if self.n_w.is_none() => auto_frequencies(sys),
+            _ => Err(Error::Invalid {
+                what: "w_min, w_max and n_w go together (w_min and w_max both required)".into(),
+            }),
+        }
+    }
+}
