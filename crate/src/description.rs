@@ -178,7 +178,14 @@ fn explain(text: &str, e: &serde_json::Error) -> String {
     } else {
         Some("the description needs a \"tf\", \"ss\", \"blocks\" or \"model\" entry".into())
     };
-    detail.unwrap_or_else(|| e.to_string())
+    match detail {
+        Some(d) => format!(
+            "{d} (the description ends at line {} column {})",
+            e.line(),
+            e.column()
+        ),
+        None => e.to_string(),
+    }
 }
 
 impl Vector {
