@@ -225,9 +225,6 @@ impl Description {
     /// Parse a description from JSON text; errors carry serde's line and column. Unknown
     /// top-level keys (a typo such as `t_ned`) are errors too, naming the key.
     pub fn from_json(text: &str) -> Result<Self> {
-        let description: Self = serde_json::from_str(text).map_err(|e| Error::Parse {
-            what: format!("invalid system description: {}", explain(text, &e)),
-        })?;
         let keys: serde_json::Map<String, serde_json::Value> =
             serde_json::from_str(text).map_err(|e| Error::Parse {
                 what: format!("invalid system description: {e}"),
@@ -240,6 +237,9 @@ impl Description {
                 ),
             });
         }
+        let description: Self = serde_json::from_str(text).map_err(|e| Error::Parse {
+            what: format!("invalid system description: {}", explain(text, &e)),
+        })?;
         Ok(description)
     }
 

@@ -82,7 +82,8 @@ fn bad_input_fails_with_one_line() {
         (r#"{"tf": {"num": [1], "den": [1, 1]"#, "EOF"),
         (r#"{"tf": {"num": [1, 2, 3], "den": [1, 1]}}"#, "improper"),
         (r#"{"tf": {"num": [1], "den": [0, 1]}}"#, "den[0]"),
-        (r#"{"zpk": {}}"#, r#""tf", "ss", "blocks" or "model""#),
+        (r#"{"zpk": {}}"#, r#"unknown key "zpk""#),
+        (r#"{"t_end": 1}"#, r#""tf", "ss", "blocks" or "model""#),
         (
             r#"{"ss": {"a": [[0, 1], [-2, -3]], "b": [0, 1], "c": [1, 0, 3]}}"#,
             "C",
