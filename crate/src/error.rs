@@ -75,10 +75,13 @@ pub fn finite(field: &str, value: f64) -> Result<f64> {
 
 /// Check that every element of `values` is finite; the error names `field[index]`.
 pub fn all_finite(field: &str, values: &[f64]) -> Result<()> {
-    for (i, v) in values.iter().enumerate() {
-        finite(&format!("{field}[{i}]"), *v)?;
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(i) => Err(Error::NotFinite {
+            field: format!("{field}[{i}]"),
+            value: values[i],
+        }),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 /// Check that `value` is finite and inside `[min, max]`; the error names `field` and the range.
