@@ -8,6 +8,7 @@ pub mod blocks;
 pub mod data;
 pub mod description;
 pub mod error;
+pub mod identify;
 pub mod lti;
 pub mod models;
 pub mod ode;

@@ -4,11 +4,12 @@
 pub mod analysis;
 pub mod analyze;
 pub mod catalogue;
+pub mod fit;
 pub mod json_command;
 pub mod simulate;
 
 /// Usage text listing every subcommand.
-pub const USAGE: &str = "usage: servodyn <command> [args]\n\ncommands:\n  analyze [FILE]   analyse a JSON system description (FILE or stdin), print one JSON report\n  simulate [FILE]  simulate a drive (JSON request, FILE or stdin), print its trajectories\n  catalogue        print the block catalogue and the models' parameter metadata as JSON\n  sweep [FILE]     sweep one parameter: responses, Bode, poles and figures of the family\n  influence [FILE] influence coefficients C = R_PCD/R_PCF ({\"preset\": \"table1\"} for the study's)\n  locus [FILE]     root locus against the loop gain or a parameter, precision-field intervals";
+pub const USAGE: &str = "usage: servodyn <command> [args]\n\ncommands:\n  analyze [FILE]   analyse a JSON system description (FILE or stdin), print one JSON report\n  simulate [FILE]  simulate a drive (JSON request, FILE or stdin), print its trajectories\n  catalogue        print the block catalogue and the models' parameter metadata as JSON\n  fit [FILE]       fit model parameters to a measured record (JSON request), print the fit report\n  sweep [FILE]     sweep one parameter: responses, Bode, poles and figures of the family\n  influence [FILE] influence coefficients C = R_PCD/R_PCF ({\"preset\": \"table1\"} for the study's)\n  locus [FILE]     root locus against the loop gain or a parameter, precision-field intervals";
 
 /// Dispatch `args` (without the program name) to a subcommand.
 pub fn dispatch(args: &[String]) -> Result<String, String> {
@@ -16,6 +17,7 @@ pub fn dispatch(args: &[String]) -> Result<String, String> {
         Some("analyze") => analyze::run(&args[1..]),
         Some("simulate") => simulate::run(&args[1..]),
         Some("catalogue") => catalogue::run(&args[1..]),
+        Some("fit") => fit::run(&args[1..]),
         Some("sweep") => analysis::sweep(&args[1..]),
         Some("influence") => analysis::influence(&args[1..]),
         Some("locus") => analysis::locus(&args[1..]),
