@@ -80,16 +80,24 @@ fn lpm(values: &[(&str, f64)], input: &InputSignal, t_end: f64, dt: f64) -> LpmR
 }
 
 fn write(name: &str, text: &str) {
-    let path = format!("{}/../www/public/examples/{name}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../www/public/examples/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     std::fs::write(&path, text).expect("www/public/examples/ is writable");
     println!("wrote {path}");
 }
 
 fn main() {
-    const SYNTHETIC: &str = "# SYNTHETIC data, simulated by servodyn (crate/examples/gen_examples.rs), not measured";
+    const SYNTHETIC: &str =
+        "# SYNTHETIC data, simulated by servodyn (crate/examples/gen_examples.rs), not measured";
 
     // 1. LPM flow step, comma CSV with units in the header; velocity transducer lag 3 ms.
-    let step = InputSignal::Step { base: 0.0, amplitude: 50.0, t_start: 0.1 };
+    let step = InputSignal::Step {
+        base: 0.0,
+        amplitude: 50.0,
+        t_start: 0.1,
+    };
     let r = lpm(&[("m", 0.35), ("b_m", 1.2)], &step, 1.5, 0.002);
     let mut noise = Noise(1);
     let z = noise.add(&r.displacement, 0.002);
@@ -130,7 +138,11 @@ fn main() {
     //    transducer zero offset +0.01 cm.
     let request = SimulationRequest {
         model: serde_json::from_value(serde_json::json!({"model": "lhmpd"})).expect("lhmpd"),
-        signal: InputSignal::Step { base: 0.0, amplitude: 0.06, t_start: 0.05 },
+        signal: InputSignal::Step {
+            base: 0.0,
+            amplitude: 0.06,
+            t_start: 0.05,
+        },
         t_end: 0.5,
         dt: 0.002,
     };
@@ -152,7 +164,11 @@ fn main() {
 
     // 4. One velocity column, no time stamps: 1 kHz sample rate given in the README; the ADC
     //    quantises to 0.01 cm/s.
-    let step = InputSignal::Step { base: 0.0, amplitude: 40.0, t_start: 0.0 };
+    let step = InputSignal::Step {
+        base: 0.0,
+        amplitude: 40.0,
+        t_start: 0.0,
+    };
     let r = lpm(&[("A", 70.0), ("m", 0.2), ("F", 0.0)], &step, 0.8, 0.001);
     let mut noise = Noise(4);
     let v: Vec<f64> = noise

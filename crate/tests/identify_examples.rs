@@ -2,11 +2,16 @@
 //! crate/examples/gen_examples.rs): each imports with the expected mapping, and fitting the
 //! pneumatic motor to its examples recovers the generating parameters.
 
-use servodyn::data::{guess_mapping, parse_table, ColumnMapping, Measurement, ParseOptions, TimeSource};
+use servodyn::data::{
+    guess_mapping, parse_table, ColumnMapping, Measurement, ParseOptions, TimeSource,
+};
 use servodyn::identify::FitRequest;
 
 fn example(name: &str) -> String {
-    let path = format!("{}/../www/public/examples/{name}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../www/public/examples/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
@@ -42,14 +47,26 @@ fn examples_import_with_the_expected_mapping() {
     assert!(table.dialect.decimal_comma);
     assert_eq!(table.rows(), 1001);
     assert_eq!(table.columns[0].values[3], 0.15, "decimal comma read");
-    let expected = ColumnMapping { time: column(0), displacement: Some(1), velocity: None, acceleration: None, input: Some(2) };
+    let expected = ColumnMapping {
+        time: column(0),
+        displacement: Some(1),
+        velocity: None,
+        acceleration: None,
+        input: Some(2),
+    };
     assert_eq!(mapping, expected);
 
     let (table, mapping) = import("lhmpd_current_step.tsv");
     assert_eq!(table.dialect.delimiter, '\t');
     assert_eq!(table.rows(), 251);
     assert_eq!(table.columns[2].unit.as_deref(), Some("cm/s"));
-    let expected = ColumnMapping { time: column(0), displacement: Some(1), velocity: Some(2), acceleration: None, input: Some(3) };
+    let expected = ColumnMapping {
+        time: column(0),
+        displacement: Some(1),
+        velocity: Some(2),
+        acceleration: None,
+        input: Some(3),
+    };
     assert_eq!(mapping, expected);
 
     // One velocity column: no time axis until the user gives the sample rate (README: 1 kHz).
@@ -96,7 +113,12 @@ fn fitting_the_lpm_step_example_recovers_mass_and_damping() {
     near(&report, "m", 0.35, 0.03);
     near(&report, "b_m", 1.2, 0.03);
     let c = &report.characteristics[0];
-    assert!(!c.before.passes && c.after.passes, "{:?} → {:?}", c.before, c.after);
+    assert!(
+        !c.before.passes && c.after.passes,
+        "{:?} → {:?}",
+        c.before,
+        c.after
+    );
 }
 
 #[test]

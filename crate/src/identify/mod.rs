@@ -1,5 +1,5 @@
 //! Parameter identification: fit chosen parameters of any system description to a measured
-//! record by bounded least squares ([`crate::optimize::least_squares`], Levenberg–Marquardt,
+//! record by bounded least squares ([`crate::optimize::least_squares()`], Levenberg–Marquardt,
 //! checked against `scipy.optimize.least_squares(method='trf')`).
 //!
 //! One mechanism serves every model: a [`crate::description::Description`] (a drive model, a

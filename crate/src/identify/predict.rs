@@ -76,6 +76,7 @@ pub(crate) fn predict(
     t: &[f64],
     which: &[Characteristic],
 ) -> Result<Vec<Vec<f64>>> {
+    check_displacement_output(system)?;
     if let (
         System::Model(DriveModel::Lpm {
             params,
@@ -100,7 +101,6 @@ pub(crate) fn predict(
             })
             .collect();
     }
-    check_displacement_output(system)?;
     let sys = system.evaluate()?.system;
     which
         .iter()
