@@ -13,8 +13,9 @@
 //!   the end stops and the resisting force F (nonlinear), on a uniform grid from 0.
 //!
 //! The grid spacing is the mean measured sample period; the simulated samples are linearly
-//! interpolated at the measured times (exact at the grid points, so on a uniform record that
-//! starts at 0 no interpolation error enters). The description's output is the displacement;
+//! interpolated at the measured times (exact at the grid points, so on a uniform record whose
+//! times are multiples of its period no interpolation error enters; otherwise the error is
+//! at most `dt²/8·max|ÿ|`). The description's output is the displacement;
 //! velocity and acceleration are its derivatives `C·A·x (+ C·B·u)` and `C·A²·x + C·A·B·u`, which
 //! exist as functions for a step input only when `D = 0` (and `C·B = 0` for the acceleration).
 
@@ -46,7 +47,7 @@ impl Excitation {
     /// The measured input `(t, u)` (checked by the caller) resampled at the mean sample period.
     pub(crate) fn sampled(t: &[f64], u: &[f64]) -> Result<Self> {
         let origin = t[0];
-        let grid = uniform_grid(t[t.len() - 1] - origin, t.len())?;
+        let grid = uniform_grid(t[t.len() - 1] - origin, mean_spacing(t))?;
         let at: Vec<f64> = grid
             .times()
             .iter()
@@ -60,12 +61,22 @@ impl Excitation {
     }
 }
 
-/// A uniform grid from 0 covering `span` (s) at about the spacing of `samples` points, one
-/// sample longer so that rounding never leaves the last measured time outside it.
-fn uniform_grid(span: f64, samples: usize) -> Result<TimeGrid> {
-    let dt = span / (samples.max(2) - 1) as f64;
-    let n = ((span / dt).ceil() as usize + 2).min(MAX_SAMPLES);
+/// A uniform grid from 0 at the mean spacing `dt` of the measured times (so that a uniform
+/// record's samples fall on grid points), covering `t_end` (s) with one sample to spare; past
+/// [`MAX_SAMPLES`] the spacing is widened to fit.
+fn uniform_grid(t_end: f64, dt: f64) -> Result<TimeGrid> {
+    let needed = (t_end / dt - 1e-9).ceil() + 2.0;
+    let (n, dt) = if needed <= MAX_SAMPLES as f64 {
+        (needed as usize, dt)
+    } else {
+        (MAX_SAMPLES, t_end / (MAX_SAMPLES - 2) as f64)
+    };
     TimeGrid::from_end(dt * (n - 1) as f64, n)
+}
+
+/// Mean spacing of strictly increasing times (at least 2).
+fn mean_spacing(t: &[f64]) -> f64 {
+    (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64
 }
 
 /// The characteristics `which` of `system` under `input` at the times `t` (strictly increasing,
@@ -86,7 +97,7 @@ pub(crate) fn predict(
         Excitation::Signal(signal),
     ) = (&system.system, input)
     {
-        let grid = uniform_grid(t[t.len() - 1], t.len())?;
+        let grid = uniform_grid(t[t.len() - 1], mean_spacing(t))?;
         let run =
             Lpm::from_values(params)?.simulate(signal, grid.dt * (grid.n - 1) as f64, grid.dt)?;
         return which
@@ -108,7 +119,7 @@ pub(crate) fn predict(
             let derived = derivative_system(&sys, *c)?;
             match input {
                 Excitation::Signal(signal) => {
-                    let grid = uniform_grid(t[t.len() - 1], t.len())?;
+                    let grid = uniform_grid(t[t.len() - 1], mean_spacing(t))?;
                     let y = signal_response(&derived, signal, grid)?;
                     interpolate_linear(&grid.times(), &y, t)
                 }
