@@ -7,7 +7,7 @@ use crate::data::compare::MIN_COMPARED_SAMPLES;
 use crate::data::{check_finite, error_figures, ErrorFigures, Measurement};
 use crate::description::Description;
 use crate::error::{finite, Error, Result};
-use crate::identify::predict::{predict, Excitation};
+use crate::identify::predict::{check_displacement_output, predict, Excitation};
 use crate::identify::request::{Characteristic, FitInput, FitParameter, Target, WeightedTarget};
 use crate::optimize::{
     least_squares, Bounds, Control, LeastSquaresOptions, Progress, StandardErrors, Termination,
@@ -214,6 +214,7 @@ fn with_values(problem: &FitProblem, x: &[f64]) -> Result<Description> {
 }
 
 fn prepare(problem: &FitProblem, measurement: &Measurement) -> Result<Prepared> {
+    check_displacement_output(&problem.system)?;
     check_parameters(problem)?;
     if problem.fit.is_empty() {
         return Err(Error::Empty {
@@ -238,7 +239,7 @@ fn prepare(problem: &FitProblem, measurement: &Measurement) -> Result<Prepared> 
             .any(|o| o.characteristic == t.characteristic)
         {
             return Err(Error::Invalid {
-                what: format!("fit[{i}]: {:?} is listed twice", t.characteristic).to_lowercase(),
+                what: format!("fit[{i}]: {} is listed twice", t.characteristic.name()),
             });
         }
     }
@@ -264,7 +265,7 @@ fn prepare(problem: &FitProblem, measurement: &Measurement) -> Result<Prepared> 
             Characteristic::Velocity => &measurement.velocity,
             Characteristic::Acceleration => &measurement.acceleration,
         };
-        let name = format!("{:?}", target.characteristic).to_lowercase();
+        let name = target.characteristic.name();
         let column = column.as_ref().ok_or_else(|| Error::Invalid {
             what: format!(
                 "fit[{i}]: the measurement has no {name} column (set data.mapping.{name})"

@@ -87,7 +87,6 @@ pub(crate) fn predict(
     t: &[f64],
     which: &[Characteristic],
 ) -> Result<Vec<Vec<f64>>> {
-    check_displacement_output(system)?;
     if let (
         System::Model(DriveModel::Lpm {
             params,
@@ -135,7 +134,7 @@ pub(crate) fn predict(
 }
 
 /// A drive model must observe its displacement: the fit derives the other characteristics.
-fn check_displacement_output(system: &Description) -> Result<()> {
+pub(crate) fn check_displacement_output(system: &Description) -> Result<()> {
     let displacement = match &system.system {
         System::Model(DriveModel::Lpm { output, .. }) => *output == LpmOutput::Displacement,
         System::Model(DriveModel::Lhmpd { output, .. }) => {

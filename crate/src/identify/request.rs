@@ -39,6 +39,17 @@ pub enum Characteristic {
     Acceleration,
 }
 
+impl Characteristic {
+    /// The name used in requests and messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Characteristic::Displacement => "displacement",
+            Characteristic::Velocity => "velocity",
+            Characteristic::Acceleration => "acceleration",
+        }
+    }
+}
+
 /// One characteristic to match, written `"velocity"` or
 /// `{"characteristic": "velocity", "weight": 2, "scale": 0.1}`.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
