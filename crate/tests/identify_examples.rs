@@ -155,3 +155,26 @@ fn fitting_the_cycle_example_shows_the_transducer_gain_error_in_the_area() {
     let a = report.parameters[0].value;
     assert!(a > 60.0 / 1.03 && a < 60.0 * 0.995, "A = {a}");
 }
+
+#[test]
+fn an_it1_structure_fitted_to_the_hydraulic_example_gives_its_velocity_gain() {
+    let report = fit(serde_json::json!({
+        "system": {"blocks": {"block": {"kind": "it1"}}},
+        "parameters": [{"key": "b0.K_I", "start": 50, "lower": 1, "upper": 1000},
+                       {"key": "b0.T", "start": 0.05, "lower": 0.001, "upper": 1}],
+        "data": {"csv": example("lhmpd_current_step.tsv")},
+        "input": {"measured": {}},
+        "fit": ["displacement", {"characteristic": "velocity", "weight": 0.1}]
+    }));
+    assert!(report.converged);
+    // The nonlinear model settles at ż = 6.2473 cm/s for i = 0.06 A (printed by
+    // `servodyn simulate`), so the integrator gain is ≈ 104.1 cm/(s·A); the IT1 cannot follow
+    // the hydraulic transient exactly, hence 2 %.
+    near(&report, "b0.K_I", 6.2473 / 0.06, 0.02);
+    let z = &report.characteristics[0];
+    assert!(
+        z.after.passes && z.after.fit_percent > 95.0,
+        "{:?}",
+        z.after
+    );
+}
