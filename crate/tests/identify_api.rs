@@ -167,6 +167,14 @@ fn the_progress_callback_cancels() {
     assert!(full.iterations > 1 && full.cost < report.cost);
     assert_truth(&full, &[2.0, 0.25, 0.35]);
     assert!(values(&full) != values(&report));
+    // Applying the result: the system with the fitted values reproduces the fitted curve.
+    let applied = problem.system_with(&values(&full)).unwrap();
+    let dc = applied.state_space().unwrap().dc_gain().unwrap();
+    assert!(
+        matches!(dc, servodyn::lti::DcGain::Finite(k) if (k - 2.0).abs() < 1e-6),
+        "{dc:?}"
+    );
+    assert!(problem.system_with(&[1.0]).is_err());
 }
 
 #[test]

@@ -128,7 +128,7 @@ where
     let x0: Vec<f64> = problem.parameters.iter().map(|p| p.start).collect();
     let simulate = |x: &[f64]| -> Result<Vec<Vec<f64>>> {
         predict(
-            &with_values(problem, x)?,
+            &problem.system_with(x)?,
             &prep.excitation,
             &prep.t,
             &prep.which,
@@ -204,13 +204,23 @@ where
     })
 }
 
-/// The description with the fitted parameters set to `x`.
-fn with_values(problem: &FitProblem, x: &[f64]) -> Result<Description> {
-    let mut d = problem.system.clone();
-    for (p, &v) in problem.parameters.iter().zip(x) {
-        d = with_param(&d, &p.key, v)?;
+impl FitProblem {
+    /// The system with the fitted parameters set to `values` (in the order of
+    /// [`FitProblem::parameters`]): applying a fit is `system_with(&values of the report)`.
+    pub fn system_with(&self, values: &[f64]) -> Result<Description> {
+        if values.len() != self.parameters.len() {
+            return Err(Error::Dimension {
+                field: "values".into(),
+                expected: format!("{} (one per fitted parameter)", self.parameters.len()),
+                got: values.len().to_string(),
+            });
+        }
+        let mut d = self.system.clone();
+        for (p, &v) in self.parameters.iter().zip(values) {
+            d = with_param(&d, &p.key, v)?;
+        }
+        Ok(d)
     }
-    Ok(d)
 }
 
 fn prepare(problem: &FitProblem, measurement: &Measurement) -> Result<Prepared> {
