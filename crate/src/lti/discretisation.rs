@@ -56,3 +56,71 @@ impl StepMap {
         }
     }
 }
+
+/// The output map of a time-stepping run: `y_i = row·x_i + e0·u_i + e1·u̇_i`.
+#[derive(Debug, Clone)]
+pub struct OutputMap {
+    /// Weights of the state (length n).
+    pub row: Vec<f64>,
+    /// Weight of the input sample.
+    pub e0: f64,
+    /// Weight of the input slope.
+    pub e1: f64,
+}
+
+impl StepMap {
+    /// Run from `x0` over the input samples `u` and slopes `du` (same length as `y`), writing
+    /// `y_i = out(x_i, u_i, du_i)` and then advancing `x_{i+1} = Φ·x_i + Γ₀·u_i + Γ₁·du_i`.
+    /// Orders up to 8 run on fixed-size arrays (fully unrolled: ~3× faster for the small drive
+    /// models, which matters in WebAssembly); larger ones on slices.
+    pub fn run(&self, out: &OutputMap, x0: &[f64], u: &[f64], du: &[f64], y: &mut [f64]) {
+        macro_rules! fixed {
+            ($($n:literal)*) => {
+                match self.n {
+                    $($n => return self.run_fixed::<$n>(out, x0, u, du, y),)*
+                    _ => {}
+                }
+            };
+        }
+        fixed!(1 2 3 4 5 6 7 8);
+        let mut x = x0.to_vec();
+        let mut next = vec![0.0; self.n];
+        for ((yi, ui), di) in y.iter_mut().zip(u).zip(du) {
+            *yi = out.row.iter().zip(&x).map(|(r, xi)| r * xi).sum::<f64>()
+                + out.e0 * ui
+                + out.e1 * di;
+            self.apply(&x, *ui, *di, &mut next);
+            std::mem::swap(&mut x, &mut next);
+        }
+    }
+
+    fn run_fixed<const N: usize>(
+        &self,
+        out: &OutputMap,
+        x0: &[f64],
+        u: &[f64],
+        du: &[f64],
+        y: &mut [f64],
+    ) {
+        let mut phi = [[0.0; N]; N];
+        for (i, row) in phi.iter_mut().enumerate() {
+            row.copy_from_slice(&self.phi[i * N..(i + 1) * N]);
+        }
+        let mut g0 = [0.0; N];
+        let mut g1 = [0.0; N];
+        let mut c = [0.0; N];
+        let mut x = [0.0; N];
+        g0.copy_from_slice(&self.gamma0);
+        g1.copy_from_slice(&self.gamma1);
+        c.copy_from_slice(&out.row);
+        x.copy_from_slice(x0);
+        for ((yi, ui), di) in y.iter_mut().zip(u).zip(du) {
+            *yi = out.e0 * ui + out.e1 * di + c.iter().zip(&x).map(|(a, b)| a * b).sum::<f64>();
+            let mut next = [0.0; N];
+            for ((nx, row), (a, b)) in next.iter_mut().zip(&phi).zip(g0.iter().zip(&g1)) {
+                *nx = a * ui + b * di + row.iter().zip(&x).map(|(p, xj)| p * xj).sum::<f64>();
+            }
+            x = next;
+        }
+    }
+}

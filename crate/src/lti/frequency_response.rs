@@ -63,14 +63,27 @@ impl FrequencyEvaluator {
     /// The rational part `C·(sI − A)⁻¹·B + D` at a complex `s`; `None` where `sI − A` is singular
     /// (s is a pole).
     pub fn rational(&self, s: Complex64) -> Option<Complex64> {
+        self.rational_in(s, &mut Vec::new(), &mut Vec::new())
+    }
+
+    /// [`Self::rational`] with caller-provided scratch space (reused across frequencies so that
+    /// a sweep allocates nothing per point).
+    fn rational_in(
+        &self,
+        s: Complex64,
+        m: &mut Vec<Complex64>,
+        x: &mut Vec<Complex64>,
+    ) -> Option<Complex64> {
         let n = self.b.len();
         let zero = Complex64::new(0.0, 0.0);
-        // Row-major sI − H (only the Hessenberg band is read) and the right-hand side.
-        let mut m: Vec<Complex64> = self.h.iter().map(|h| Complex64::new(-h, 0.0)).collect();
+        // Row-major sI − H and the right-hand side.
+        m.clear();
+        m.extend(self.h.iter().map(|h| Complex64::new(-h, 0.0)));
         for k in 0..n {
             m[k * n + k] += s;
         }
-        let mut x: Vec<Complex64> = self.b.iter().map(|v| Complex64::new(*v, 0.0)).collect();
+        x.clear();
+        x.extend(self.b.iter().map(|v| Complex64::new(*v, 0.0)));
         for k in 0..n.saturating_sub(1) {
             let (upper, lower) = m.split_at_mut((k + 1) * n);
             let (rk, rk1) = (&mut upper[k * n..], &mut lower[..n]);
@@ -101,7 +114,13 @@ impl FrequencyEvaluator {
             }
             x[k] = acc / row[k];
         }
-        let g = self.c.iter().zip(&x).map(|(c, x)| x * c).sum::<Complex64>() + self.d;
+        let g = self
+            .c
+            .iter()
+            .zip(x.iter())
+            .map(|(c, x)| x * c)
+            .sum::<Complex64>()
+            + self.d;
         g.is_finite().then_some(g)
     }
 
@@ -140,10 +159,11 @@ pub struct FrequencyResponse {
 pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyResponse> {
     check_frequencies(w)?;
     let eval = FrequencyEvaluator::new(sys);
+    let (mut m, mut x) = (Vec::new(), Vec::new());
     let mut g = Vec::with_capacity(w.len());
     for (i, wi) in w.iter().enumerate() {
-        match eval.rational(Complex64::new(0.0, *wi)) {
-            Some(v) if v.norm() > 0.0 => g.push(v),
+        match eval.rational_in(Complex64::new(0.0, *wi), &mut m, &mut x) {
+            Some(v) if v.norm_sqr() > 0.0 && v.norm_sqr().is_finite() => g.push(v),
             _ => {
                 return Err(Error::Invalid {
                     what: format!(
@@ -166,15 +186,20 @@ pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyRespon
     for (p, wi) in phase_deg.iter_mut().zip(w) {
         *p -= (wi * sys.delay).to_degrees();
     }
-    let mag: Vec<f64> = g.iter().map(|v| v.norm()).collect();
-    let rot: Vec<Complex64> = g
-        .iter()
-        .zip(w)
-        .map(|(v, wi)| v * Complex64::from_polar(1.0, -wi * sys.delay))
-        .collect();
+    // |G|² is finite and nonzero here (checked above), so sqrt and log10 of it are exact enough
+    // and cheaper than hypot.
+    let mag: Vec<f64> = g.iter().map(|v| v.norm_sqr().sqrt()).collect();
+    let rot: Vec<Complex64> = if sys.delay == 0.0 {
+        g
+    } else {
+        g.iter()
+            .zip(w)
+            .map(|(v, wi)| v * Complex64::from_polar(1.0, -wi * sys.delay))
+            .collect()
+    };
     Ok(FrequencyResponse {
         w: w.to_vec(),
-        mag_db: mag.iter().map(|m| 20.0 * m.log10()).collect(),
+        mag_db: rot.iter().map(|v| 10.0 * v.norm_sqr().log10()).collect(),
         mag,
         phase_deg,
         re: rot.iter().map(|v| v.re).collect(),

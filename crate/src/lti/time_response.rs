@@ -5,7 +5,7 @@ use nalgebra::{DMatrix, DVector, RowDVector};
 use serde::Serialize;
 
 use crate::error::{all_finite, Error, Result};
-use crate::lti::discretisation::StepMap;
+use crate::lti::discretisation::{OutputMap, StepMap};
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::{series, StateSpace};
 
@@ -137,14 +137,15 @@ fn simulate(
             .collect(),
     };
     let mut y = vec![0.0; grid.n];
-    let mut x: Vec<f64> = x0.map_or(vec![0.0; n], |v| v.as_slice().to_vec());
-    let mut next = vec![0.0; n];
-    for (i, yk) in y[offset..].iter_mut().enumerate() {
-        let dot: f64 = row.iter().zip(&x).map(|(r, xi)| r * xi).sum();
-        *yk = dot + e0 * u[i] + e1 * slopes[i];
-        map.apply(&x, u[i], slopes[i], &mut next);
-        std::mem::swap(&mut x, &mut next);
-    }
+    let x: Vec<f64> = x0.map_or(vec![0.0; n], |v| v.as_slice().to_vec());
+    let count = grid.n - offset;
+    map.run(
+        &OutputMap { row, e0, e1 },
+        &x,
+        &u[..count],
+        &slopes[..count],
+        &mut y[offset..],
+    );
     if y.iter().any(|v| !v.is_finite()) {
         return Err(Error::Invalid {
             what: "the response overflows on this horizon (unstable system); shorten t_end".into(),
