@@ -75,10 +75,11 @@ pub fn finite(field: &str, value: f64) -> Result<f64> {
 
 /// Check that every element of `values` is finite; the error names `field[index]`.
 pub fn all_finite(field: &str, values: &[f64]) -> Result<()> {
-    for (i, v) in values.iter().enumerate() {
-        finite(&format!("{field}[{i}]"), *v)?;
+    // The field name is formatted only on failure: this runs over 10⁴-sample signals.
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(i) => finite(&format!("{field}[{i}]"), values[i]).map(|_| ()),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 /// Check that `value` is finite and inside `[min, max]`; the error names `field` and the range.

@@ -25,7 +25,7 @@ pub struct Report {
     pub dcgain: Option<f64>,
     /// True when the DC gain is infinite (an integrating system).
     pub dcgain_infinite: bool,
-    /// True when every pole has a negative real part (|Re p| above 10⁻⁸ of the pole scale).
+    /// True when every pole has a negative real part, beyond [`ORIGIN_TOL`] of the pole scale.
     pub stable: bool,
     /// Step metrics (python-control `step_info` definitions, 10–90 % rise, 2 % settling);
     /// `null` for unstable or integrating systems, which have no steady state.

@@ -1,11 +1,11 @@
 //! Frequency response `G(jω)`: magnitude (absolute and dB), unwrapped phase with exact dead time.
 
-use nalgebra::Hessenberg;
+use nalgebra::Schur;
 use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::error::{all_finite, in_range, Error, Result};
-use crate::lti::linalg::balance;
+use crate::lti::linalg::balance_system;
 use crate::lti::{StateSpace, Zpk};
 
 /// Most frequencies a caller may request.
@@ -13,14 +13,16 @@ pub const MAX_FREQUENCIES: usize = 1_000_000;
 /// Number of automatic frequencies (python-control's `freqplot.number_of_samples`).
 pub const AUTO_FREQUENCIES: usize = 1000;
 
-/// Evaluates `G(jω) = (C·(jωI − A)⁻¹·B + D)·e^{−jωT}` in O(n²) per frequency: `A` is balanced and
-/// reduced once to upper Hessenberg form `H = Qᵀ·A·Q`, then each frequency solves the Hessenberg
-/// system `(jωI − H)·x = Qᵀ·B` by Gaussian elimination with adjacent-row pivoting
-/// (Laub, "Efficient multivariable frequency response computations", IEEE TAC 26 (1981)).
+/// Evaluates `G(jω) = (C·(jωI − A)⁻¹·B + D)·e^{−jωT}` in O(n²/2) per frequency: `A` is balanced
+/// and reduced once by an orthogonal similarity to real Schur form `T = Qᵀ·A·Q`
+/// (quasi-triangular, 2×2 blocks for complex pairs), so each frequency is one back substitution
+/// of `(jωI − T)·x = Qᵀ·B` — no elimination, half the work of Laub's Hessenberg method
+/// ("Efficient multivariable frequency response computations", IEEE TAC 26 (1981)) with the
+/// same backward stability (orthogonal reduction, Golub & Van Loan §7.6).
 #[derive(Debug, Clone)]
 pub struct FrequencyEvaluator {
-    /// Hessenberg form, row-major n×n.
-    h: Vec<f64>,
+    /// Real Schur form, row-major n×n.
+    t: Vec<f64>,
     b: Vec<f64>,
     c: Vec<f64>,
     d: f64,
@@ -28,91 +30,82 @@ pub struct FrequencyEvaluator {
 }
 
 impl FrequencyEvaluator {
-    /// Prepare the Hessenberg form of `sys`.
-    pub fn new(sys: &StateSpace) -> Self {
+    /// Prepare the Schur form of `sys`.
+    pub fn new(sys: &StateSpace) -> Result<Self> {
         let n = sys.order();
-        let (ab, scale) = balance(&sys.a);
-        if n == 0 {
-            return Self {
-                h: Vec::new(),
-                b: Vec::new(),
-                c: Vec::new(),
-                d: sys.d,
-                delay: sys.delay,
-            };
-        }
-        let (q, hm) = Hessenberg::new(ab).unpack();
-        let h = (0..n * n).map(|k| hm[(k / n, k % n)]).collect();
-        let bs: Vec<f64> = sys.b.iter().zip(&scale).map(|(x, s)| x / s).collect();
-        let cs: Vec<f64> = sys.c.iter().zip(&scale).map(|(x, s)| x * s).collect();
-        let b = (0..n)
-            .map(|j| (0..n).map(|i| q[(i, j)] * bs[i]).sum())
-            .collect();
-        let c = (0..n)
-            .map(|j| (0..n).map(|i| cs[i] * q[(i, j)]).sum())
-            .collect();
-        Self {
-            h,
-            b,
-            c,
+        let mut eval = Self {
+            t: Vec::new(),
+            b: Vec::new(),
+            c: Vec::new(),
             d: sys.d,
             delay: sys.delay,
+        };
+        if n == 0 {
+            return Ok(eval);
         }
+        let (ab, bs, cs, _) = balance_system(&sys.a, &sys.b, &sys.c);
+        let (q, t) = Schur::try_new(ab, f64::EPSILON, 1000 * n)
+            .ok_or(Error::NoConvergence {
+                what: format!("the Schur decomposition of a {n}×{n} matrix"),
+            })?
+            .unpack();
+        eval.t = (0..n * n).map(|k| t[(k / n, k % n)]).collect();
+        eval.b = (0..n)
+            .map(|j| (0..n).map(|i| q[(i, j)] * bs[i]).sum())
+            .collect();
+        eval.c = (0..n)
+            .map(|j| (0..n).map(|i| cs[i] * q[(i, j)]).sum())
+            .collect();
+        Ok(eval)
     }
 
     /// The rational part `C·(sI − A)⁻¹·B + D` at a complex `s`; `None` where `sI − A` is singular
     /// (s is a pole).
     pub fn rational(&self, s: Complex64) -> Option<Complex64> {
-        self.rational_in(s, &mut Vec::new(), &mut Vec::new())
+        self.rational_in(s, &mut Vec::new())
     }
 
     /// [`Self::rational`] with caller-provided scratch space (reused across frequencies so that
-    /// a sweep allocates nothing per point).
-    fn rational_in(
-        &self,
-        s: Complex64,
-        m: &mut Vec<Complex64>,
-        x: &mut Vec<Complex64>,
-    ) -> Option<Complex64> {
+    /// a sweep allocates nothing per point). Back substitution from the last row: a 1×1 block
+    /// gives `x_i = (b_i + Σ_{l>i} t_il·x_l)/(s − t_ii)`, a 2×2 block (nonzero subdiagonal, which
+    /// nalgebra's Schur sets exactly to zero elsewhere) is solved by Cramer's rule.
+    fn rational_in(&self, s: Complex64, x: &mut Vec<Complex64>) -> Option<Complex64> {
         let n = self.b.len();
+        let t = &self.t;
         let zero = Complex64::new(0.0, 0.0);
-        // Row-major sI − H and the right-hand side.
-        m.clear();
-        m.extend(self.h.iter().map(|h| Complex64::new(-h, 0.0)));
-        for k in 0..n {
-            m[k * n + k] += s;
-        }
         x.clear();
         x.extend(self.b.iter().map(|v| Complex64::new(*v, 0.0)));
-        for k in 0..n.saturating_sub(1) {
-            let (upper, lower) = m.split_at_mut((k + 1) * n);
-            let (rk, rk1) = (&mut upper[k * n..], &mut lower[..n]);
-            if rk1[k].norm_sqr() > rk[k].norm_sqr() {
-                rk[k..].swap_with_slice(&mut rk1[k..]);
-                x.swap(k, k + 1);
+        let tail = |i: usize, from: usize, x: &[Complex64]| -> Complex64 {
+            t[i * n + from..(i + 1) * n]
+                .iter()
+                .zip(&x[from..])
+                .map(|(a, b)| b * a)
+                .sum()
+        };
+        let mut k = n;
+        while k > 0 {
+            let i = k - 1;
+            if i > 0 && t[i * n + i - 1] != 0.0 {
+                let j = i - 1;
+                let rj = x[j] + tail(j, k, x);
+                let ri = x[i] + tail(i, k, x);
+                let (m00, m01) = (s - t[j * n + j], Complex64::new(-t[j * n + i], 0.0));
+                let (m10, m11) = (Complex64::new(-t[i * n + j], 0.0), s - t[i * n + i]);
+                let det = m00 * m11 - m01 * m10;
+                if det == zero {
+                    return None;
+                }
+                x[j] = (rj * m11 - m01 * ri) / det;
+                x[i] = (m00 * ri - m10 * rj) / det;
+                k -= 2;
+            } else {
+                let pivot = s - t[i * n + i];
+                if pivot == zero {
+                    return None;
+                }
+                x[i] = (x[i] + tail(i, k, x)) / pivot;
+                k -= 1;
             }
-            if rk[k] == zero || rk1[k] == zero {
-                continue;
-            }
-            let l = rk1[k] / rk[k];
-            for (a, b) in rk1[k..].iter_mut().zip(&rk[k..]) {
-                *a -= l * b;
-            }
-            let xk = x[k];
-            x[k + 1] -= l * xk;
-        }
-        for k in (0..n).rev() {
-            let row = &m[k * n..(k + 1) * n];
-            let acc = x[k]
-                - row[k + 1..]
-                    .iter()
-                    .zip(&x[k + 1..])
-                    .map(|(a, b)| a * b)
-                    .sum::<Complex64>();
-            if row[k] == zero {
-                return None;
-            }
-            x[k] = acc / row[k];
         }
         let g = self
             .c
@@ -158,11 +151,11 @@ pub struct FrequencyResponse {
 /// imaginary-axis pole or zero (the magnitude in dB would be infinite).
 pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyResponse> {
     check_frequencies(w)?;
-    let eval = FrequencyEvaluator::new(sys);
-    let (mut m, mut x) = (Vec::new(), Vec::new());
+    let eval = FrequencyEvaluator::new(sys)?;
+    let mut x = Vec::new();
     let mut g = Vec::with_capacity(w.len());
     for (i, wi) in w.iter().enumerate() {
-        match eval.rational_in(Complex64::new(0.0, *wi), &mut m, &mut x) {
+        match eval.rational_in(Complex64::new(0.0, *wi), &mut x) {
             Some(v) if v.norm_sqr() > 0.0 && v.norm_sqr().is_finite() => g.push(v),
             _ => {
                 return Err(Error::Invalid {
@@ -262,7 +255,9 @@ pub(crate) fn check_frequencies(w: &[f64]) -> Result<()> {
     }
     all_finite("w", w)?;
     for (i, wi) in w.iter().enumerate() {
-        in_range(&format!("w[{i}]"), *wi, f64::MIN_POSITIVE, f64::INFINITY)?;
+        if *wi <= 0.0 {
+            in_range(&format!("w[{i}]"), *wi, f64::MIN_POSITIVE, f64::INFINITY)?;
+        }
         if i > 0 && *wi <= w[i - 1] {
             return Err(Error::Invalid {
                 what: format!("w must be strictly ascending: w[{i}] = {wi} ≤ w[{}]", i - 1),

@@ -99,7 +99,7 @@ impl Scan {
             w.sort_by(f64::total_cmp);
             w.dedup();
         }
-        let eval = FrequencyEvaluator::new(sys);
+        let eval = FrequencyEvaluator::new(sys)?;
         let (w, g) = w
             .into_iter()
             .filter_map(|wi| eval.at(wi).map(|gi| (wi, gi)))

@@ -27,7 +27,7 @@ pub struct NyquistResponse {
 }
 
 /// Nyquist data along `s = jω` for the ascending frequencies `w` (rad/s, > 0). Around every pole
-/// `jω_p` on the imaginary axis (|Re p| ≤ 10⁻⁸·scale) with `ω_p ≥ 0` the contour leaves the axis
+/// `jω_p` on the imaginary axis (|Re p| ≤ [`ORIGIN_TOL`]·scale) with `ω_p ≥ 0` the contour leaves the axis
 /// on a half circle of radius `indent_radius` to the right, `jω_p + R·e^{jθ}`, θ from −90° to
 /// 90° (0° to 90° for a pole at the origin, where the contour starts at `s = R` and follows
 /// 20 log-spaced points per decade up the axis to `w[0]`). Grid points inside an indentation
@@ -83,7 +83,7 @@ pub fn nyquist_response(
             contour.push(Complex64::new(0.0, *wi));
         }
     }
-    let eval = FrequencyEvaluator::new(sys);
+    let eval = FrequencyEvaluator::new(sys)?;
     let mut re = Vec::with_capacity(contour.len());
     let mut im = Vec::with_capacity(contour.len());
     for s in &contour {

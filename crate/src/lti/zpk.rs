@@ -6,7 +6,9 @@ use crate::error::{in_range, Result};
 use crate::lti::{Polynomial, TransferFunction};
 
 /// A pole or zero counts as lying at the origin when `|p| ≤ ORIGIN_TOL·max(1, ρ)`, with ρ the
-/// largest pole magnitude: eigenvalues of a singular `A` come out at ~`ε·‖A‖`, far below this.
+/// largest pole or zero magnitude. A simple root at the origin comes out at ~`ε·ρ`, a double one
+/// (s²·G, double integrators) at ~`√ε·ρ ≈ 1.5e-8·ρ`; 1e-6 covers both, and a genuine pole below
+/// 10⁻⁶·ρ acts as an integrator over any horizon the core would choose.
 pub const ORIGIN_TOL: f64 = 1e-6;
 
 /// `G(s) = gain·∏(s − zᵢ)/∏(s − pᵢ)·e^{−s·delay}`; roots sorted by real then imaginary part.
