@@ -75,9 +75,11 @@ pub fn finite(field: &str, value: f64) -> Result<f64> {
 
 /// Check that every element of `values` is finite; the error names `field[index]`.
 pub fn all_finite(field: &str, values: &[f64]) -> Result<()> {
-    // The field name is formatted only on failure: this runs over 10⁴-sample signals.
     match values.iter().position(|v| !v.is_finite()) {
-        Some(i) => finite(&format!("{field}[{i}]"), values[i]).map(|_| ()),
+        Some(i) => Err(Error::NotFinite {
+            field: format!("{field}[{i}]"),
+            value: values[i],
+        }),
         None => Ok(()),
     }
 }

@@ -1,0 +1,162 @@
+//! Drive models described by data, for the CLI, the UI and saved files.
+//!
+//! ```json
+//! {"model": "lpm", "params": {"A": 70}, "input": "flow", "output": "velocity"}
+//! {"model": "lhmpd", "params": {"M": 0.05}, "current": 0.06, "output": "displacement"}
+//! ```
+//! Missing parameters take their defaults; an unknown parameter key is an error that lists the
+//! allowed keys. The LPM defaults to the displacement per flow (z/Q); the LHMPD is linearised at
+//! the quasi-steady motion for the spool current `current` (A, default 0.06) and defaults to the
+//! load displacement. Parameter values are in the internal daN–cm–s units.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{in_range, Result};
+use crate::lti::StateSpace;
+use crate::models::hydraulic::{
+    linearise_at_current, rest_state, simulate, HydraulicParams, HydraulicResponse, Lhmpd,
+    LinearOutput, MAX_SIM_TIME,
+};
+use crate::models::input::InputSignal;
+use crate::models::pneumatic::{Lpm, LpmInput, LpmOutput, LpmResponse};
+use crate::ode::Options;
+
+/// A drive model and the channel to analyse.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "model", rename_all = "lowercase")]
+pub enum DriveModel {
+    /// The linear pneumatic motor.
+    Lpm {
+        /// Values by key (see [`crate::models::pneumatic::PARAMS`]).
+        #[serde(default)]
+        params: BTreeMap<String, f64>,
+        /// Driving signal (default the flow Q).
+        #[serde(default = "flow")]
+        input: LpmInput,
+        /// Observed signal (default the displacement z).
+        #[serde(default = "displacement")]
+        output: LpmOutput,
+    },
+    /// The hydraulic motor with proportional distribution, linearised.
+    Lhmpd {
+        /// Values by key (see [`crate::models::hydraulic::SPECS`]).
+        #[serde(default)]
+        params: BTreeMap<String, f64>,
+        /// Spool current of the operating point (A).
+        #[serde(default = "operating_current")]
+        current: f64,
+        /// Observed signal of the linear model (default the load displacement).
+        #[serde(default = "load_displacement")]
+        output: LinearOutput,
+    },
+}
+
+fn flow() -> LpmInput {
+    LpmInput::Flow
+}
+
+fn displacement() -> LpmOutput {
+    LpmOutput::Displacement
+}
+
+/// The operating current the seed notes linearise at (A).
+fn operating_current() -> f64 {
+    0.06
+}
+
+fn load_displacement() -> LinearOutput {
+    LinearOutput::Displacement
+}
+
+/// A simulation request: the model (flattened), the input signal (flow in cm³/s for the LPM,
+/// spool current in A for the LHMPD), the horizon and the output step, e.g.
+/// `{"model": "lpm", "signal": {"kind": "cycle", "base": 0, "amplitude": 100, "t_start": 0,
+/// "stroke_time": 25, "dwell": 0, "return_time": 25}, "t_end": 60, "dt": 0.01}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimulationRequest {
+    /// The drive.
+    #[serde(flatten)]
+    pub model: DriveModel,
+    /// The input signal.
+    pub signal: InputSignal,
+    /// Horizon (s).
+    pub t_end: f64,
+    /// Output sample spacing (s).
+    pub dt: f64,
+}
+
+/// The trajectories of a simulation; both carry `t`, `displacement`, `velocity` and
+/// `acceleration` (the study's three characteristics) plus their model's own signals.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Simulation {
+    /// LPM run (with end stops).
+    Lpm(LpmResponse),
+    /// LHMPD run (nonlinear, adaptive integrator).
+    Lhmpd(HydraulicResponse),
+}
+
+impl SimulationRequest {
+    /// Run the simulation from rest.
+    pub fn run(&self) -> Result<Simulation> {
+        match &self.model {
+            DriveModel::Lpm { params, .. } => Ok(Simulation::Lpm(
+                Lpm::from_values(params)?.simulate(&self.signal, self.t_end, self.dt)?,
+            )),
+            DriveModel::Lhmpd { params, .. } => {
+                in_range("t_end", self.t_end, 1e-6, MAX_SIM_TIME)?;
+                in_range("dt", self.dt, self.t_end / 1e5, self.t_end)?;
+                let p = hydraulic_params(params)?;
+                let model = Lhmpd::new(p.clone(), self.signal.clone())?;
+                let options = Options {
+                    n_output: (self.t_end / self.dt).round() as usize + 1,
+                    ..Options::default()
+                };
+                Ok(Simulation::Lhmpd(simulate(
+                    &model,
+                    &rest_state(&p),
+                    self.t_end,
+                    &options,
+                )?))
+            }
+        }
+    }
+}
+
+/// Defaults overridden by `params`, checked key by key and as a whole.
+fn hydraulic_params(params: &BTreeMap<String, f64>) -> Result<HydraulicParams> {
+    let mut p = HydraulicParams::default();
+    for (key, value) in params {
+        p.set(key, *value)?;
+    }
+    p.validate()?;
+    Ok(p)
+}
+
+impl DriveModel {
+    /// The parameter values by key (missing keys mean defaults).
+    pub fn params_mut(&mut self) -> &mut BTreeMap<String, f64> {
+        match self {
+            DriveModel::Lpm { params, .. } | DriveModel::Lhmpd { params, .. } => params,
+        }
+    }
+
+    /// The model's linear state-space system for the chosen channel (LPM: the physical states
+    /// `[z, ż, Δp]`; LHMPD: the linearisation's seven deviation states).
+    pub fn to_state_space(&self) -> Result<StateSpace> {
+        match self {
+            DriveModel::Lpm {
+                params,
+                input,
+                output,
+            } => Lpm::from_values(params)?.state_space(*input, *output),
+            DriveModel::Lhmpd {
+                params,
+                current,
+                output,
+            } => Ok(linearise_at_current(&hydraulic_params(params)?, *current, *output)?.1),
+        }
+    }
+}
