@@ -3,6 +3,8 @@
 //! The core is pure Rust: linear time-invariant systems ([`lti`]), and everything built on them.
 //! The WebAssembly bindings live in `bindings` (compiled for `wasm32` only) and only convert types.
 
+#[cfg(target_arch = "wasm32")]
+pub mod bindings;
 pub mod error;
 pub mod lti;
 pub mod params;

@@ -1,0 +1,50 @@
+//! Frequency responses: `bode` and `nyquist`, samples as `Float64Array`s.
+
+use wasm_bindgen::prelude::*;
+
+use super::{js_error, system::state_space, time::arrays};
+use crate::lti::frequency_response::{auto_frequencies, frequency_response};
+use crate::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
+use crate::lti::StateSpace;
+
+/// Bode data at the ascending frequencies `w` (rad/s), or at the core's automatic frequencies
+/// when omitted. Returns `{ w, mag, mag_db, phase_deg, re, im }` (`Float64Array`s; phase in
+/// degrees, unwrapped, including the dead time).
+#[wasm_bindgen(js_name = bode, unchecked_return_type = "FrequencyResponse")]
+pub fn bode(
+    #[wasm_bindgen(unchecked_param_type = "LtiSystem")] system: JsValue,
+    w: Option<Vec<f64>>,
+) -> Result<JsValue, JsError> {
+    let sys = state_space(system)?;
+    let w = frequencies(&sys, w)?;
+    let r = frequency_response(&sys, &w).map_err(js_error)?;
+    arrays(&[
+        ("w", &r.w),
+        ("mag", &r.mag),
+        ("mag_db", &r.mag_db),
+        ("phase_deg", &r.phase_deg),
+        ("re", &r.re),
+        ("im", &r.im),
+    ])
+}
+
+/// Nyquist data along `s = jω` (ω ≥ 0) for the frequencies `w` (rad/s, automatic when omitted),
+/// indented around imaginary-axis poles with the core's default radius. Returns
+/// `{ s_re, s_im, re, im }` (`Float64Array`s): the contour point `s` and `G(s)`.
+#[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponse")]
+pub fn nyquist(
+    #[wasm_bindgen(unchecked_param_type = "LtiSystem")] system: JsValue,
+    w: Option<Vec<f64>>,
+) -> Result<JsValue, JsError> {
+    let sys = state_space(system)?;
+    let w = frequencies(&sys, w)?;
+    let r = nyquist_response(&sys, &w, DEFAULT_INDENT_RADIUS).map_err(js_error)?;
+    arrays(&[("s_re", &r.s_re), ("s_im", &r.s_im), ("re", &r.re), ("im", &r.im)])
+}
+
+fn frequencies(sys: &StateSpace, w: Option<Vec<f64>>) -> Result<Vec<f64>, JsError> {
+    match w {
+        Some(w) => Ok(w),
+        None => auto_frequencies(sys).map_err(js_error),
+    }
+}

@@ -1,0 +1,32 @@
+//! WebAssembly bindings: the core's analyses exported to JavaScript (compiled for `wasm32` only).
+//!
+//! This layer only converts types; every number comes from the core.
+//! - Functions have camelCase JS names (`stepInfo`, `bode`, …).
+//! - A system is passed as a plain object, `{ tf: { num, den, delay } }` or
+//!   `{ ss: { a, b, c, d, delay } }` (TypeScript type `LtiSystem`), the same shape as the CLI's
+//!   JSON description.
+//! - Bulk samples come back as `Float64Array`s inside small objects; small records (step metrics,
+//!   margins, poles) through serde, with `null` where a value does not exist. Record fields keep
+//!   the core's snake_case names, identical to the CLI's JSON output.
+//! - Every failure is a JS `Error` whose message is the core's (naming the field and the allowed
+//!   range); invalid input never panics. No panic hook is installed, so a panic — which would be
+//!   a bug — is not disguised as an ordinary error.
+//!
+//! The hand-written TypeScript types of the inputs and records are in [`typescript`].
+
+mod frequency;
+mod records;
+mod system;
+mod time;
+mod typescript;
+
+pub use frequency::{bode, nyquist};
+pub use records::{margins, poles, step_info, zeros};
+pub use time::{impulse, step};
+
+use wasm_bindgen::JsError;
+
+/// The core's error as a JS `Error` carrying its message.
+fn js_error(err: crate::Error) -> JsError {
+    JsError::new(&err.to_string())
+}

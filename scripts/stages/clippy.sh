@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Stage: clippy with warnings as errors, natively (lib, CLI, tests, benches) and for wasm32 (so
+# the bindings, compiled only there, are linted too).
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+cd "$ROOT"
+cargo clippy --all-targets -- -D warnings
+cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings

@@ -1,0 +1,149 @@
+// Smoke test of the built site (www/dist) in headless Chromium: loads the page under a sub-path
+// (proves relative URLs), fails on any console error, page error or failed request, checks that
+// the plots are drawn and the figures shown, types new transfer functions and checks the numbers,
+// checks that bad input shows the core's message and keeps the last good result. Saves
+// screenshots under tests/e2e/artifacts/. Prints `smoke: N passed, M failed`.
+import { mkdir } from 'node:fs/promises';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { serve } from '../../scripts/serve.mjs';
+import { launch } from '../../scripts/browser.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, '..', '..');
+const artifacts = join(here, 'artifacts');
+
+const results = [];
+async function check(name, fn) {
+  try {
+    await fn();
+    results.push({ name, ok: true });
+    console.log(`ok     ${name}`);
+  } catch (err) {
+    results.push({ name, ok: false });
+    console.log(`FAILED ${name}\n       ${String(err?.message ?? err).split('\n').join('\n       ')}`);
+  }
+}
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+
+/** Number of painted (non-transparent) pixels of the uPlot canvas inside `selector`. */
+async function paintedPixels(page, selector) {
+  return page.$eval(`${selector} canvas`, (canvas) => {
+    const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    let painted = 0;
+    for (let i = 3; i < data.length; i += 4) if (data[i] > 0) painted += 1;
+    return painted;
+  });
+}
+
+/** Text of the value cell in the figures row named `name`. */
+function figure(page, name) {
+  return page.locator('table.figures tr', { has: page.locator('th', { hasText: name }) }).locator('td.value').innerText();
+}
+
+async function setFields(page, fields) {
+  for (const [name, value] of Object.entries(fields)) await page.fill(`#tf-${name}`, value);
+}
+
+await mkdir(artifacts, { recursive: true });
+// Serve www/ and open www/dist/ as /dist/: an absolute URL in the build would 404 here.
+const server = await serve(join(root, 'www'));
+const browser = await launch();
+const problems = [];
+try {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
+    // Warnings are shown but do not fail (reading canvas pixels back, as this test does, warns).
+    if (msg.type() === 'warning') console.log(`       (console warning: ${msg.text()})`);
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
+  });
+
+  await check('page loads under a sub-path and the core computes', async () => {
+    await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
+    await page.waitForFunction(() => document.querySelector('table.figures td.value')?.textContent !== '—', null, {
+      timeout: 15000,
+    });
+  });
+
+  await check('step response and both Bode panels are drawn', async () => {
+    for (const selector of ['#step-plot', '#bode-magnitude', '#bode-phase']) {
+      const painted = await paintedPixels(page, selector);
+      assert(painted > 500, `${selector}: only ${painted} painted pixels`);
+    }
+  });
+
+  await check('figures of the default system are numbers', async () => {
+    for (const name of ['Rise time', 'Settling time', 'Overshoot', 'Phase margin']) {
+      const text = await figure(page, name);
+      assert(/\d/.test(text), `${name} shows "${text}"`);
+    }
+  });
+  await page.screenshot({ path: join(artifacts, 'index.png'), fullPage: true });
+
+  // python-control's step_info reports sample times: on the automatic grid of 1/(s+1)
+  // (500 samples over 7 s, dt = 0.014 s) the rise time is ln 9 = 2.197 s within one sample.
+  await check('a first-order lag 1/(s+1) gives rise time ln 9 = 2.197 s (± dt) and steady state 1', async () => {
+    const before = await figure(page, 'Rise time');
+    await setFields(page, { num: '1', den: '1 1', delay: '0' });
+    await page.waitForFunction((old) => {
+      const row = [...document.querySelectorAll('table.figures tr')].find((r) => r.textContent?.startsWith('Rise time'));
+      return row?.querySelector('td.value')?.textContent !== old;
+    }, before);
+    const rise = await figure(page, 'Rise time');
+    assert(Math.abs(Number.parseFloat(rise) - Math.log(9)) <= 7 / 499, `rise time shows "${rise}"`);
+    const steady = await figure(page, 'Steady state');
+    assert(steady === '1', `steady state shows "${steady}"`);
+  });
+
+  await check('a bad denominator shows the core message next to the field and keeps the result', async () => {
+    const rise = await figure(page, 'Rise time');
+    const pixels = await paintedPixels(page, '#step-plot');
+    await setFields(page, { den: '0 0' });
+    const error = page.locator('#tf-den-error');
+    await error.waitFor({ state: 'visible' });
+    const message = await error.innerText();
+    assert(/^den\b/.test(message) && /zero/.test(message), `den error reads "${message}"`);
+    assert((await page.getAttribute('#tf-den', 'aria-invalid')) === 'true', 'den is not marked invalid');
+    assert((await figure(page, 'Rise time')) === rise, 'figures changed on bad input');
+    assert((await paintedPixels(page, '#step-plot')) === pixels, 'step plot changed on bad input');
+    await page.screenshot({ path: join(artifacts, 'bad-input.png'), fullPage: true });
+    await setFields(page, { den: '1 1' });
+    await page.locator('#tf-den-error').waitFor({ state: 'hidden' });
+  });
+
+  await check('a non-number coefficient is reported by the core with its index', async () => {
+    await setFields(page, { num: '1 x' });
+    const error = page.locator('#tf-num-error');
+    await error.waitFor({ state: 'visible' });
+    const message = await error.innerText();
+    assert(/num\[1\]/.test(message), `num error reads "${message}"`);
+    await setFields(page, { num: '1' });
+  });
+
+  await check('the benchmark page runs and prints JSON', async () => {
+    await page.goto(`${server.url}dist/bench.html?repeat=3`, { waitUntil: 'load' });
+    await page.waitForSelector('#result[data-done]', { timeout: 60000 });
+    const result = JSON.parse(await page.innerText('#result'));
+    assert(Array.isArray(result.benchmarks) && result.benchmarks.length === 3, 'unexpected JSON');
+  });
+
+  await check('no console error, page error or failed request', async () => {
+    assert(problems.length === 0, problems.join('\n'));
+  });
+} finally {
+  await browser.close();
+  await server.close();
+}
+
+const passed = results.filter((r) => r.ok).length;
+console.log(`screenshots in ${artifacts}`);
+console.log(`smoke: ${passed} passed, ${results.length - passed} failed`);
+process.exitCode = passed === results.length ? 0 : 1;

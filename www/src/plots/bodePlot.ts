@@ -1,0 +1,47 @@
+// Bode diagram: magnitude (dB) over phase (degrees), logarithmic frequency axis shared by both,
+// cursors synchronised so a hover reads both at the same ω.
+import uPlot from 'uplot';
+
+import { autosize, widthOf } from './autosize';
+import { axis, PALETTE, PLOT_HEIGHT } from './theme';
+
+/** A live Bode diagram: call `update` with ω (rad/s), |G| in dB and ∠G in degrees. */
+export interface BodePlot {
+  update(w: Float64Array, magDb: Float64Array, phaseDeg: Float64Array): void;
+  destroy(): void;
+}
+
+let nextSyncKey = 0;
+
+/** Create the two stacked Bode panels inside `magContainer` and `phaseContainer`. */
+export function createBodePlot(magContainer: HTMLElement, phaseContainer: HTMLElement): BodePlot {
+  const sync = `bode-${nextSyncKey++}`;
+  const panel = (container: HTMLElement, label: string, yLabel: string, color: string): uPlot => {
+    const options: uPlot.Options = {
+      width: widthOf(container),
+      height: PLOT_HEIGHT,
+      scales: { x: { time: false, distr: 3, log: 10 } },
+      series: [
+        { label: 'ω (rad/s)' },
+        { label, stroke: color, width: 2, points: { show: false } },
+      ],
+      axes: [axis('angular frequency ω (rad/s)'), axis(yLabel)],
+      cursor: { sync: { key: sync } },
+    };
+    return new uPlot(options, [[], []], container);
+  };
+  const mag = panel(magContainer, '|G(jω)| (dB)', 'magnitude (dB)', PALETTE.blue);
+  const phase = panel(phaseContainer, '∠G(jω) (°)', 'phase (°)', PALETTE.vermillion);
+  const stops = [autosize(mag, magContainer), autosize(phase, phaseContainer)];
+  return {
+    update: (w, magDb, phaseDeg) => {
+      mag.setData([w, magDb]);
+      phase.setData([w, phaseDeg]);
+    },
+    destroy: () => {
+      stops.forEach((stop) => stop());
+      mag.destroy();
+      phase.destroy();
+    },
+  };
+}

@@ -1,0 +1,24 @@
+// Vite builds the static site: two pages (the instrument and the benchmark) into www/dist/.
+// `base: './'` makes every URL relative, so the folder works under any sub-path of any host.
+import { fileURLToPath } from 'node:url';
+import { defineConfig } from 'vite';
+
+const here = (path: string): string => fileURLToPath(new URL(path, import.meta.url));
+
+export default defineConfig({
+  root: here('.'),
+  base: './',
+  build: {
+    outDir: here('dist'),
+    emptyOutDir: true,
+    target: 'es2022',
+    rollupOptions: {
+      input: {
+        index: here('index.html'),
+        bench: here('bench.html'),
+      },
+    },
+  },
+  server: { host: '127.0.0.1' },
+  preview: { host: '127.0.0.1' },
+});
