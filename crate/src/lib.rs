@@ -5,8 +5,10 @@
 
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;
+pub mod description;
 pub mod error;
 pub mod lti;
 pub mod params;
+pub mod report;
 
 pub use error::{Error, Result};
