@@ -13,7 +13,7 @@ interface BenchResult {
   calls_per_batch: number;
 }
 
-/** Coefficients (highest power first) of ∏(s − r) for real roots `r`, or of the given factors. */
+/** Coefficients (highest power first) of the product of the given polynomial factors. */
 function multiply(factors: number[][]): number[] {
   return factors.reduce<number[]>(
     (acc, f) => {
@@ -47,16 +47,21 @@ function median(values: number[]): number {
   return sorted.length % 2 ? (sorted[mid] as number) : ((sorted[mid - 1] as number) + (sorted[mid] as number)) / 2;
 }
 
-/** Time `run`: calibrate a batch size that lasts ≥ 5 ms, then time `batches` batches. */
+/** Warm-up time (ms): lets the engine tier the WebAssembly up to its optimising compiler. */
+const WARM_UP_MS = 300;
+/** Target duration of one timed batch (ms), well above performance.now()'s coarse resolution. */
+const BATCH_MS = 20;
+
+/** Time `run`: warm up, size a batch to last about BATCH_MS, then time `batches` batches. */
 function bench(name: string, batches: number, run: () => unknown): BenchResult {
-  run(); // warm-up (and fail early on an error)
-  let calls = 1;
-  for (;;) {
-    const start = performance.now();
-    for (let i = 0; i < calls; i++) run();
-    if (performance.now() - start >= 5 || calls >= 1 << 20) break;
-    calls *= 2;
+  let warmCalls = 0;
+  const warmStart = performance.now();
+  while (performance.now() - warmStart < WARM_UP_MS) {
+    run();
+    warmCalls += 1;
   }
+  const estimate = (performance.now() - warmStart) / warmCalls;
+  const calls = Math.max(1, Math.ceil(BATCH_MS / estimate));
   const perCall: number[] = [];
   for (let b = 0; b < batches; b++) {
     const start = performance.now();
@@ -76,8 +81,8 @@ function bench(name: string, batches: number, run: () => unknown): BenchResult {
 function runAll(core: Core, batches: number): BenchResult[] {
   const frequencies = Float64Array.from({ length: 1000 }, (_, i) => 10 ** (-2 + (5 * i) / 999));
   return [
-    bench('step_3_states_10000_samples', batches, () => core.step(THREE_STATE, 20, 10000)),
-    bench('bode_6_state_loop_1000_frequencies', batches, () => core.bode(SIX_STATE, frequencies)),
+    bench('step_3_states_10000_samples', batches, () => core.step({ ...THREE_STATE, t_end: 20, n: 10000 })),
+    bench('bode_6_state_loop_1000_frequencies', batches, () => core.bode({ ...SIX_STATE, w: frequencies })),
     bench('poles_10_states', batches, () => core.poles(TEN_STATE)),
   ];
 }

@@ -2,21 +2,19 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, system::state_space, time::arrays};
-use crate::lti::frequency_response::{auto_frequencies, frequency_response};
+use super::{js_error, system::described, time::arrays};
+use crate::lti::frequency_response::frequency_response;
 use crate::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
-use crate::lti::StateSpace;
 
-/// Bode data at the ascending frequencies `w` (rad/s), or at the core's automatic frequencies
-/// when omitted. Returns `{ w, mag, mag_db, phase_deg, re, im }` (`Float64Array`s; phase in
-/// degrees, unwrapped, including the dead time).
+/// Bode data at the description's frequencies (`w`, or `w_min`/`w_max`/`n_w`; automatic when
+/// absent). Returns `{ w, mag, mag_db, phase_deg, re, im }` (`Float64Array`s; phase in degrees,
+/// unwrapped, including the dead time).
 #[wasm_bindgen(js_name = bode, unchecked_return_type = "FrequencyResponse")]
 pub fn bode(
-    #[wasm_bindgen(unchecked_param_type = "LtiSystem")] system: JsValue,
-    w: Option<Vec<f64>>,
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
 ) -> Result<JsValue, JsError> {
-    let sys = state_space(system)?;
-    let w = frequencies(&sys, w)?;
+    let (description, sys) = described(description)?;
+    let w = description.frequencies(&sys).map_err(js_error)?;
     let r = frequency_response(&sys, &w).map_err(js_error)?;
     arrays(&[
         ("w", &r.w),
@@ -28,23 +26,20 @@ pub fn bode(
     ])
 }
 
-/// Nyquist data along `s = jω` (ω ≥ 0) for the frequencies `w` (rad/s, automatic when omitted),
-/// indented around imaginary-axis poles with the core's default radius. Returns
-/// `{ s_re, s_im, re, im }` (`Float64Array`s): the contour point `s` and `G(s)`.
+/// Nyquist data along `s = jω` (ω ≥ 0) at the description's frequencies, indented around
+/// imaginary-axis poles with the core's default radius. Returns `{ s_re, s_im, re, im }`
+/// (`Float64Array`s): the contour point `s` and `G(s)`.
 #[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponse")]
 pub fn nyquist(
-    #[wasm_bindgen(unchecked_param_type = "LtiSystem")] system: JsValue,
-    w: Option<Vec<f64>>,
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
 ) -> Result<JsValue, JsError> {
-    let sys = state_space(system)?;
-    let w = frequencies(&sys, w)?;
+    let (description, sys) = described(description)?;
+    let w = description.frequencies(&sys).map_err(js_error)?;
     let r = nyquist_response(&sys, &w, DEFAULT_INDENT_RADIUS).map_err(js_error)?;
-    arrays(&[("s_re", &r.s_re), ("s_im", &r.s_im), ("re", &r.re), ("im", &r.im)])
-}
-
-fn frequencies(sys: &StateSpace, w: Option<Vec<f64>>) -> Result<Vec<f64>, JsError> {
-    match w {
-        Some(w) => Ok(w),
-        None => auto_frequencies(sys).map_err(js_error),
-    }
+    arrays(&[
+        ("s_re", &r.s_re),
+        ("s_im", &r.s_im),
+        ("re", &r.re),
+        ("im", &r.im),
+    ])
 }

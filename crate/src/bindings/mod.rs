@@ -2,9 +2,10 @@
 //!
 //! This layer only converts types; every number comes from the core.
 //! - Functions have camelCase JS names (`stepInfo`, `bode`, …).
-//! - A system is passed as a plain object, `{ tf: { num, den, delay } }` or
-//!   `{ ss: { a, b, c, d, delay } }` (TypeScript type `LtiSystem`), the same shape as the CLI's
-//!   JSON description.
+//! - Every function takes a description in the CLI's JSON format as a plain object (TypeScript
+//!   `SystemDescription`): `{ tf: { num, den, delay } }` or `{ ss: { a, b, c, d, delay } }`, plus
+//!   optional `t_end`, `n`, `dt` (time grid) and `w` or `w_min`, `w_max`, `n_w` (frequencies),
+//!   read by [`crate::description::Description`].
 //! - Bulk samples come back as `Float64Array`s inside small objects; small records (step metrics,
 //!   margins, poles) through serde, with `null` where a value does not exist. Record fields keep
 //!   the core's snake_case names, identical to the CLI's JSON output.
@@ -21,7 +22,7 @@ mod time;
 mod typescript;
 
 pub use frequency::{bode, nyquist};
-pub use records::{margins, poles, step_info, zeros};
+pub use records::{analyze, margins, poles, step_info, zeros};
 pub use time::{impulse, step};
 
 use wasm_bindgen::JsError;

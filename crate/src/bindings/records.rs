@@ -1,28 +1,40 @@
-//! Small records through serde: step metrics, stability margins, poles and zeros.
+//! Small records through serde: the whole `analyze` report, step metrics, stability margins,
+//! poles and zeros.
 
 use num_complex::Complex64;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, system::state_space, time::time_grid};
+use super::{js_error, system};
 use crate::error::Error;
-use crate::lti::margins::{bandwidth, margins as loop_margins, Margins};
+use crate::lti::margins::{bandwidth, margins as loop_margins};
 use crate::lti::step_metrics::{step_info as metrics, StepThresholds};
 use crate::lti::time_response::step_response;
+use crate::lti::zpk::ORIGIN_TOL;
 use crate::lti::DcGain;
+use crate::report::{analyze as report, MarginsReport};
+
+/// Every standard analysis of the description at once (the CLI's `servodyn analyze` output):
+/// poles, zeros, DC gain, stability, step response and metrics, Bode data, margins, bandwidth,
+/// resonance. Bulk samples are plain number arrays here.
+#[wasm_bindgen(js_name = analyze, unchecked_return_type = "Report")]
+pub fn analyze(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+) -> Result<JsValue, JsError> {
+    let description = system::description(description)?;
+    to_js(&report(&description).map_err(js_error)?)
+}
 
 /// Step metrics (python-control's `step_info` definitions: rise 10–90 %, settling ±2 % unless
-/// `thresholds` says otherwise) on the same grid as [`super::step`] with the same `tEnd` and
-/// `samples`, or the automatic grid. `null` when they do not exist: an infinite DC gain (integrating system), a zero
-/// steady state, or a response that never reaches the rise limits.
+/// `thresholds` says otherwise) on the same grid as [`super::step`]. `null` when they do not
+/// exist: an unstable or integrating system (no steady state), a zero steady state, or a
+/// response that never reaches the rise limits — the same rule as `analyze`.
 #[wasm_bindgen(js_name = stepInfo, unchecked_return_type = "StepInfo | null")]
 pub fn step_info(
-    #[wasm_bindgen(unchecked_param_type = "LtiSystem")] system: JsValue,
-    #[wasm_bindgen(js_name = tEnd, unchecked_optional_param_type = "number")] t_end: Option<f64>,
-    #[wasm_bindgen(unchecked_optional_param_type = "number")] samples: Option<usize>,
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "StepThresholds")] thresholds: Option<JsValue>,
 ) -> Result<JsValue, JsError> {
-    let sys = state_space(system)?;
+    let (description, sys) = system::described(description)?;
     let thresholds = match thresholds {
         None => StepThresholds::default(),
         Some(t) => serde_wasm_bindgen::from_value(t).map_err(|e| {
@@ -31,34 +43,30 @@ pub fn step_info(
             })
         })?,
     };
-    let grid = time_grid(&sys, t_end, samples).map_err(js_error)?;
+    // Stability as `report::analyze` decides it: every pole left of −10⁻⁸·(pole scale).
+    let zpk = sys.zpk().map_err(js_error)?;
+    let tol = ORIGIN_TOL * zpk.scale();
+    let stable = zpk.poles.iter().all(|p| p.re < -tol);
     let info = match sys.dc_gain().map_err(js_error)? {
-        DcGain::Finite(steady_state) => {
+        DcGain::Finite(steady_state) if stable => {
+            let grid = description.time_grid(&sys).map_err(js_error)?;
             let response = step_response(&sys, grid).map_err(js_error)?;
             metrics(&response, steady_state, thresholds).map_err(js_error)?
         }
-        DcGain::Infinite => None,
+        _ => None,
     };
     to_js(&info)
 }
 
-/// The core's margins plus the −3 dB bandwidth, as one record.
-#[derive(Serialize)]
-struct MarginsRecord {
-    #[serde(flatten)]
-    margins: Margins,
-    bandwidth: Option<f64>,
-}
-
-/// Gain, phase and delay margins of `system` taken as the open loop of a unity negative-feedback
-/// loop, every crossing, and the −3 dB bandwidth (rad/s). `null` fields where a margin does not
-/// exist.
+/// Gain, phase and delay margins of the system taken as the open loop of a unity
+/// negative-feedback loop, every crossing, and the −3 dB bandwidth (rad/s); `null` fields where
+/// a margin does not exist.
 #[wasm_bindgen(js_name = margins, unchecked_return_type = "Margins")]
 pub fn margins(
-    #[wasm_bindgen(unchecked_param_type = "LtiSystem")] system: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
 ) -> Result<JsValue, JsError> {
-    let sys = state_space(system)?;
-    to_js(&MarginsRecord {
+    let (_, sys) = system::described(description)?;
+    to_js(&MarginsReport {
         margins: loop_margins(&sys).map_err(js_error)?,
         bandwidth: bandwidth(&sys).map_err(js_error)?,
     })
@@ -68,18 +76,18 @@ pub fn margins(
 /// part.
 #[wasm_bindgen(js_name = poles, unchecked_return_type = "Complex[]")]
 pub fn poles(
-    #[wasm_bindgen(unchecked_param_type = "LtiSystem")] system: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
 ) -> Result<JsValue, JsError> {
-    let sys = state_space(system)?;
+    let (_, sys) = system::described(description)?;
     to_js(&pairs(&sys.poles().map_err(js_error)?))
 }
 
 /// Transmission zeros as `[re, im]` pairs, sorted by real then imaginary part.
 #[wasm_bindgen(js_name = zeros, unchecked_return_type = "Complex[]")]
 pub fn zeros(
-    #[wasm_bindgen(unchecked_param_type = "LtiSystem")] system: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
 ) -> Result<JsValue, JsError> {
-    let sys = state_space(system)?;
+    let (_, sys) = system::described(description)?;
     to_js(&pairs(&sys.zeros().map_err(js_error)?))
 }
 

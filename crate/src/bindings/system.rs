@@ -1,68 +1,47 @@
-//! The `LtiSystem` argument: a JS object describing a transfer function or a state-space model,
-//! validated by the core's constructors.
+//! The description argument: a JS object in the CLI's JSON description format (a system plus
+//! optional grid and frequency requests), read into the core's [`Description`].
 
-use nalgebra::{DMatrix, DVector, RowDVector};
-use serde::Deserialize;
-use wasm_bindgen::{JsError, JsValue};
+use js_sys::{Float64Array, Object, Reflect};
+use wasm_bindgen::{JsCast, JsError, JsValue};
 
 use super::js_error;
+use crate::description::Description;
 use crate::error::Error;
-use crate::lti::{StateSpace, TransferFunction};
+use crate::lti::StateSpace;
 
-/// `{ tf: { num, den, delay? } }` or `{ ss: { a, b, c, d?, delay? } }`.
-#[derive(Deserialize)]
-#[serde(rename_all = "lowercase", deny_unknown_fields)]
-enum LtiSystem {
-    Tf {
-        num: Vec<f64>,
-        den: Vec<f64>,
-        #[serde(default)]
-        delay: f64,
-    },
-    Ss {
-        a: Vec<Vec<f64>>,
-        b: Vec<f64>,
-        c: Vec<f64>,
-        #[serde(default)]
-        d: f64,
-        #[serde(default)]
-        delay: f64,
-    },
-}
-
-/// Read a JS `LtiSystem` and realise it in state space (the form every analysis works in).
-pub(super) fn state_space(system: JsValue) -> Result<StateSpace, JsError> {
-    let description: LtiSystem = serde_wasm_bindgen::from_value(system).map_err(|e| {
+/// Read a JS `SystemDescription`. Numbers cross as `f64` unchanged (NaN included), so the core's
+/// validation reports a bad coefficient by its index. A `Float64Array` of frequencies `w` is
+/// copied in one block (serde would read it element by element, a third of a 1000-point Bode).
+pub(super) fn description(value: JsValue) -> Result<Description, JsError> {
+    let w = Reflect::get(&value, &JsValue::from_str("w"))
+        .ok()
+        .and_then(|w| w.dyn_into::<Float64Array>().ok());
+    let value = match &w {
+        // A shallow copy without `w`: the caller's object is left as it was.
+        Some(_) => {
+            let copy = Object::assign(&Object::new(), value.unchecked_ref());
+            Reflect::delete_property(&copy, &JsValue::from_str("w"))
+                .map_err(|_| JsError::new("could not read the description"))?;
+            copy.into()
+        }
+        None => value,
+    };
+    let mut description: Description = serde_wasm_bindgen::from_value(value).map_err(|e| {
         js_error(Error::Parse {
-            what: format!("system: {e} (expected {{tf: {{num, den, delay}}}} or {{ss: {{a, b, c, d, delay}}}})"),
+            what: format!(
+                "invalid system description: {e} (expected {{tf: {{num, den, delay}}}} or {{ss: {{a, b, c, d, delay}}}})"
+            ),
         })
     })?;
-    let built = match description {
-        LtiSystem::Tf { num, den, delay } => {
-            TransferFunction::new(&num, &den, delay).and_then(|tf| tf.to_state_space())
-        }
-        LtiSystem::Ss { a, b, c, d, delay } => matrix("A", &a).and_then(|a| {
-            StateSpace::new(
-                a,
-                DVector::from_vec(b),
-                RowDVector::from_vec(c),
-                d,
-                delay,
-            )
-        }),
-    };
-    built.map_err(js_error)
+    if let Some(w) = w {
+        description.w = Some(w.to_vec());
+    }
+    Ok(description)
 }
 
-/// A row-major list of rows as a matrix; every row must have the same length.
-fn matrix(field: &str, rows: &[Vec<f64>]) -> crate::Result<DMatrix<f64>> {
-    let ncols = rows.first().map_or(0, Vec::len);
-    if let Some((i, row)) = rows.iter().enumerate().find(|(_, r)| r.len() != ncols) {
-        return Err(Error::Dimension {
-            field: format!("{field}[{i}]"),
-            expected: format!("{ncols} columns"),
-            got: format!("{} columns", row.len()),
-        });
-    }
-    Ok(DMatrix::from_fn(rows.len(), ncols, |i, j| rows[i][j]))
+/// Read a JS `SystemDescription` and realise its system in state space.
+pub(super) fn described(value: JsValue) -> Result<(Description, StateSpace), JsError> {
+    let description = description(value)?;
+    let sys = description.state_space().map_err(js_error)?;
+    Ok((description, sys))
 }
