@@ -12,7 +12,8 @@ export function formatNumber(value: number | null | undefined, unit = '', digits
       ? value.toExponential(digits - 1)
       : Number(value.toPrecision(digits)).toString();
   const signed = text.replace('-', '−');
-  return unit ? `${signed} ${unit}` : signed;
+  if (!unit) return signed;
+  return unit === '°' ? `${signed}°` : `${signed} ${unit}`; // SI: a space before units, none before °
 }
 
 /** Format a complex number given as `[re, im]`. */

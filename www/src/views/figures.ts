@@ -43,7 +43,7 @@ const MARGIN_ROWS: Row<Margins>[] = [
   {
     name: 'Gain margin',
     definition: '1 / |G(jω₁₈₀)| at the phase crossover ω₁₈₀ (phase −180°)',
-    value: (m) => `${formatNumber(m.gain_margin)} (${formatNumber(m.gain_margin_db, 'dB')})`,
+    value: (m) => (m.gain_margin === null ? '—' : `${formatNumber(m.gain_margin)} (${formatNumber(m.gain_margin_db, 'dB')})`),
   },
   {
     name: 'Phase crossover ω₁₈₀',
