@@ -270,6 +270,16 @@ fn feedback_cancellation_and_nyquist_indentation() {
     assert_eq!(reduced.poles.len(), 1);
     assert_close("remaining pole", reduced.poles[0].re, -2.0, 1e-12);
     assert_eq!(near.cancel_common(1e-9).unwrap().poles.len(), 2);
+    let minimal = tf(&[1.0, 1.0000001], &[1.0, 3.0, 2.0], 0.0)
+        .minreal(1e-6)
+        .unwrap();
+    assert_eq!(minimal.order(), 1);
+    assert_close(
+        "minreal DC gain",
+        minimal.dc_gain().unwrap().value().unwrap(),
+        0.5,
+        1e-12,
+    );
     // Nyquist of 1/(s(s+1)) starts on the quarter circle s = R·e^{jθ}, R = 1e-3.
     let sys = tf(&[1.0], &[1.0, 1.0, 0.0], 0.0);
     let ny = nyquist_response(&sys, &log_frequencies(0.1, 10.0, 20).unwrap(), 1e-3).unwrap();
@@ -348,4 +358,34 @@ fn undamped_and_unstable_systems_stay_finite() {
     );
     let unstable = tf(&[1.0], &[1.0, -50.0], 0.0);
     assert!(step_response(&unstable, TimeGrid::from_end(100.0, 101).unwrap()).is_err());
+}
+
+#[test]
+fn static_gains_and_pure_delays_are_analysed() {
+    use servodyn::description::Description;
+    use servodyn::report::analyze;
+    for (text, dc) in [
+        (r#"{"tf": {"num": [2], "den": [1]}}"#, 2.0),
+        (r#"{"tf": {"num": [1], "den": [1], "delay": 0.5}}"#, 1.0),
+        (r#"{"ss": {"a": [], "b": [], "c": [], "d": -3}}"#, -3.0),
+    ] {
+        let report = analyze(&Description::from_json(text).unwrap()).unwrap();
+        assert_eq!(report.dcgain, Some(dc), "{text}");
+        assert!(report.poles.is_empty() && report.zeros.is_empty());
+        assert!(report.step.y.iter().all(|y| *y == 0.0 || *y == dc));
+    }
+    // e^{−0.5 s}: the phase reaches −180° at ω = π/T.
+    let delay = analyze(
+        &Description::from_json(r#"{"tf": {"num": [1], "den": [1], "delay": 0.5}}"#).unwrap(),
+    )
+    .unwrap();
+    assert_close(
+        "phase crossover",
+        delay.margins.margins.phase_crossover.unwrap(),
+        2.0 * PI,
+        1e-9,
+    );
+    // G ≡ 0 cannot be drawn in dB: an error naming the cause.
+    let zero = analyze(&Description::from_json(r#"{"tf": {"num": [0], "den": [1, 1]}}"#).unwrap());
+    assert!(matches!(zero, Err(Error::Invalid { what }) if what.contains("G ≡ 0")));
 }
