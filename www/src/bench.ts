@@ -1,7 +1,7 @@
 // The browser benchmark (bench.html): the same work as the criterion benchmarks, timed in this
 // browser's WebAssembly. Prints JSON into #result and the console.
 import { errorMessage, loadCore } from './core';
-import type { Core, LtiSystem } from './core';
+import type { Core, SystemDescription } from './core';
 
 /** Result of one benchmark: per-call times in milliseconds. */
 interface BenchResult {
@@ -25,19 +25,21 @@ function multiply(factors: number[][]): number[] {
   );
 }
 
-/** 3 states: a real pole and a lightly damped pair, 1/((s + 1)(s² + 0.8 s + 4)). */
-const THREE_STATE: LtiSystem = { tf: { num: [4], den: multiply([[1, 1], [1, 0.8, 4]]), delay: 0 } };
-/** 6-state loop: servo-like K/(s (s + 2)(s² + 0.6 s + 9)(s² + 4 s + 100)) · (s + 1). */
-const SIX_STATE: LtiSystem = {
-  tf: { num: [900, 900], den: multiply([[1, 0], [1, 2], [1, 0.6, 9], [1, 4, 100]]), delay: 0 },
+// The systems of crate/benches/lti.rs (criterion), so that native and browser figures compare.
+/** 3 states: 60/(35.7 s³ + 464.3 s² + 3600.6 s + 100), 10,000 samples over 2 s. */
+const THREE_STATE: SystemDescription = {
+  tf: { num: [60], den: [35.7, 464.3, 3600.6, 100] },
+  t_end: 2,
+  n: 10000,
 };
-/** 10 states: five damped pairs spread over two decades. */
-const TEN_STATE: LtiSystem = {
-  tf: {
-    num: [1],
-    den: multiply([1, 3, 10, 30, 100].map((w) => [1, 0.4 * w, w * w])),
-    delay: 0,
-  },
+/** 6-state loop: PID-like (2.4 s² + 8.2 s + 4)/(0.05 s² + s) times 1/(s⁴ + 1.06 s³ + 3.8 s² +
+ *  12.2 s + 4), as one transfer function (criterion connects the two in series in state space). */
+const SIX_STATE: SystemDescription = {
+  tf: { num: [2.4, 8.2, 4], den: multiply([[0.05, 1, 0], [1, 1.06, 3.8, 12.2, 4]]) },
+};
+/** 10 states: denominator coefficients 1, 1.5, 2, …, 6. */
+const TEN_STATE: SystemDescription = {
+  tf: { num: [1], den: Array.from({ length: 11 }, (_, k) => 1 + 0.5 * k) },
 };
 
 /** Median of a non-empty list. */
@@ -81,8 +83,8 @@ function bench(name: string, batches: number, run: () => unknown): BenchResult {
 function runAll(core: Core, batches: number): BenchResult[] {
   const frequencies = Float64Array.from({ length: 1000 }, (_, i) => 10 ** (-2 + (5 * i) / 999));
   return [
-    bench('step_3_states_10000_samples', batches, () => core.step({ ...THREE_STATE, t_end: 20, n: 10000 })),
-    bench('bode_6_state_loop_1000_frequencies', batches, () => core.bode({ ...SIX_STATE, w: frequencies })),
+    bench('step_3_states_10000_samples', batches, () => core.step(THREE_STATE)),
+    bench('bode_6_states_1000_frequencies', batches, () => core.bode({ ...SIX_STATE, w: frequencies })),
     bench('poles_10_states', batches, () => core.poles(TEN_STATE)),
   ];
 }
