@@ -1,5 +1,6 @@
 // Bode diagram: magnitude (dB) over phase (degrees), logarithmic frequency axis shared by both,
-// cursors synchronised so a hover reads both at the same ω.
+// cursors synchronised so a hover reads both at the same ω. Dashed lines mark 0 dB and −180°,
+// where the gain and phase crossovers of the margins are read.
 import uPlot from 'uplot';
 
 import { autosize, widthOf } from './autosize';
@@ -16,7 +17,7 @@ let nextSyncKey = 0;
 /** Create the two stacked Bode panels inside `magContainer` and `phaseContainer`. */
 export function createBodePlot(magContainer: HTMLElement, phaseContainer: HTMLElement): BodePlot {
   const sync = `bode-${nextSyncKey++}`;
-  const panel = (container: HTMLElement, label: string, yLabel: string, color: string): uPlot => {
+  const panel = (container: HTMLElement, label: string, yLabel: string, color: string, reference: number): uPlot => {
     const options: uPlot.Options = {
       width: widthOf(container),
       height: PLOT_HEIGHT,
@@ -27,11 +28,12 @@ export function createBodePlot(magContainer: HTMLElement, phaseContainer: HTMLEl
       ],
       axes: [axis('angular frequency ω (rad/s)'), axis(yLabel)],
       cursor: { sync: { key: sync } },
+      hooks: { draw: [(u) => drawReference(u, reference)] },
     };
     return new uPlot(options, [[], []], container);
   };
-  const mag = panel(magContainer, '|G(jω)| (dB)', 'magnitude (dB)', PALETTE.blue);
-  const phase = panel(phaseContainer, '∠G(jω) (°)', 'phase (°)', PALETTE.vermillion);
+  const mag = panel(magContainer, '|G(jω)| (dB)', 'magnitude (dB)', PALETTE.blue, 0);
+  const phase = panel(phaseContainer, '∠G(jω) (°)', 'phase (°)', PALETTE.vermillion, -180);
   const stops = [autosize(mag, magContainer), autosize(phase, phaseContainer)];
   return {
     update: (w, magDb, phaseDeg) => {
@@ -44,4 +46,21 @@ export function createBodePlot(magContainer: HTMLElement, phaseContainer: HTMLEl
       phase.destroy();
     },
   };
+}
+
+/** Dashed horizontal line at `value` (y units) when it lies inside the plotted range. */
+function drawReference(u: uPlot, value: number): void {
+  const { min, max } = u.scales['y'] ?? {};
+  if (min === undefined || max === undefined || value < min || value > max) return;
+  const y = u.valToPos(value, 'y', true);
+  const { ctx, bbox } = u;
+  ctx.save();
+  ctx.strokeStyle = PALETTE.grey;
+  ctx.lineWidth = 1;
+  ctx.setLineDash([6, 4]);
+  ctx.beginPath();
+  ctx.moveTo(bbox.left, y);
+  ctx.lineTo(bbox.left + bbox.width, y);
+  ctx.stroke();
+  ctx.restore();
 }
