@@ -73,7 +73,7 @@ const MARGIN_ROWS: Row<Margins>[] = [
 ];
 
 const NO_STEP_METRICS =
-  'No step metrics: the steady state is infinite (an integrating system) or zero, or the response never rises toward it.';
+  'No step metrics: the system is unstable or integrating (no steady state), its steady state is zero, or the response never rises toward it.';
 
 /** Two tables of figures; `update` refreshes every value. */
 export interface Figures {
