@@ -128,6 +128,17 @@ try {
     await setFields(page, { num: '1' });
   });
 
+  await check('an integrating system shows no step metrics, with the reason', async () => {
+    await setFields(page, { num: '1', den: '1 1 0', delay: '0' });
+    await page.locator('.figures-panel p.note').waitFor({ state: 'visible' });
+    assert((await figure(page, 'Rise time')) === '—', 'rise time of 1/(s(s+1)) is not a dash');
+    const pm = Number.parseFloat(await figure(page, 'Phase margin'));
+    // 1/(s(s+1)): ωc² = (√5 − 1)/2, PM = 180° − 90° − atan(ωc).
+    const want = 90 - (Math.atan(Math.sqrt((Math.sqrt(5) - 1) / 2)) * 180) / Math.PI;
+    assert(Math.abs(pm - want) < 0.01, `phase margin shows ${pm}°, want ${want.toFixed(2)}°`);
+    await page.screenshot({ path: join(artifacts, 'integrator.png'), fullPage: true });
+  });
+
   await check('the benchmark page runs and prints JSON', async () => {
     await page.goto(`${server.url}dist/bench.html?repeat=3`, { waitUntil: 'load' });
     await page.waitForSelector('#result[data-done]', { timeout: 60000 });
