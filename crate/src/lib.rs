@@ -6,6 +6,8 @@
 pub mod analysis;
 pub mod blocks;
 pub mod data;
+#[cfg(target_arch = "wasm32")]
+pub mod bindings;
 pub mod description;
 pub mod error;
 pub mod lti;

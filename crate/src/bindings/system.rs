@@ -1,0 +1,47 @@
+//! The description argument: a JS object in the CLI's JSON description format (a system plus
+//! optional grid and frequency requests), read into the core's [`Description`].
+
+use js_sys::{Float64Array, Object, Reflect};
+use wasm_bindgen::{JsCast, JsError, JsValue};
+
+use super::js_error;
+use crate::description::Description;
+use crate::error::Error;
+use crate::lti::StateSpace;
+
+/// Read a JS `SystemDescription`. Numbers cross as `f64` unchanged (NaN included), so the core's
+/// validation reports a bad coefficient by its index. A `Float64Array` of frequencies `w` is
+/// copied in one block (serde would read it element by element, a third of a 1000-point Bode).
+pub(super) fn description(value: JsValue) -> Result<Description, JsError> {
+    let w = Reflect::get(&value, &JsValue::from_str("w"))
+        .ok()
+        .and_then(|w| w.dyn_into::<Float64Array>().ok());
+    let value = match &w {
+        // A shallow copy without `w`: the caller's object is left as it was.
+        Some(_) => {
+            let copy = Object::assign(&Object::new(), value.unchecked_ref());
+            Reflect::delete_property(&copy, &JsValue::from_str("w"))
+                .map_err(|_| JsError::new("could not read the description"))?;
+            copy.into()
+        }
+        None => value,
+    };
+    let mut description: Description = serde_wasm_bindgen::from_value(value).map_err(|e| {
+        js_error(Error::Parse {
+            what: format!(
+                "invalid system description: {e} (expected {{tf: {{num, den, delay}}}} or {{ss: {{a, b, c, d, delay}}}})"
+            ),
+        })
+    })?;
+    if let Some(w) = w {
+        description.w = Some(w.to_vec());
+    }
+    Ok(description)
+}
+
+/// Read a JS `SystemDescription` and realise its system in state space.
+pub(super) fn described(value: JsValue) -> Result<(Description, StateSpace), JsError> {
+    let description = description(value)?;
+    let sys = description.state_space().map_err(js_error)?;
+    Ok((description, sys))
+}
