@@ -4,10 +4,10 @@
 //! The WebAssembly bindings live in `bindings` (compiled for `wasm32` only) and only convert types.
 
 pub mod analysis;
-pub mod blocks;
-pub mod data;
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;
+pub mod blocks;
+pub mod data;
 pub mod description;
 pub mod error;
 pub mod lti;
