@@ -4,6 +4,8 @@
 //! The WebAssembly bindings live in `bindings` (compiled for `wasm32` only) and only convert types.
 
 pub mod analysis;
+#[cfg(target_arch = "wasm32")]
+pub mod bindings;
 pub mod blocks;
 pub mod data;
 pub mod description;

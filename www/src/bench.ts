@@ -1,0 +1,106 @@
+// The browser benchmark (bench.html): the same work as the criterion benchmarks, timed in this
+// browser's WebAssembly. Prints JSON into #result and the console.
+import { errorMessage, loadCore } from './core';
+import type { Core, SystemDescription } from './core';
+
+/** Result of one benchmark: per-call times in milliseconds. */
+interface BenchResult {
+  name: string;
+  median_ms: number;
+  min_ms: number;
+  max_ms: number;
+  batches: number;
+  calls_per_batch: number;
+}
+
+/** Coefficients (highest power first) of the product of the given polynomial factors. */
+function multiply(factors: number[][]): number[] {
+  return factors.reduce<number[]>(
+    (acc, f) => {
+      const out = new Array<number>(acc.length + f.length - 1).fill(0);
+      acc.forEach((a, i) => f.forEach((b, j) => (out[i + j] = (out[i + j] ?? 0) + a * b)));
+      return out;
+    },
+    [1],
+  );
+}
+
+// The systems of crate/benches/lti.rs (criterion), so that native and browser figures compare.
+/** 3 states: 60/(35.7 s³ + 464.3 s² + 3600.6 s + 100), 10,000 samples over 2 s. */
+const THREE_STATE: SystemDescription = {
+  tf: { num: [60], den: [35.7, 464.3, 3600.6, 100] },
+  t_end: 2,
+  n: 10000,
+};
+/** 6-state loop: PID-like (2.4 s² + 8.2 s + 4)/(0.05 s² + s) times 1/(s⁴ + 1.06 s³ + 3.8 s² +
+ *  12.2 s + 4), as one transfer function (criterion connects the two in series in state space). */
+const SIX_STATE: SystemDescription = {
+  tf: { num: [2.4, 8.2, 4], den: multiply([[0.05, 1, 0], [1, 1.06, 3.8, 12.2, 4]]) },
+};
+/** 10 states: denominator coefficients 1, 1.5, 2, …, 6. */
+const TEN_STATE: SystemDescription = {
+  tf: { num: [1], den: Array.from({ length: 11 }, (_, k) => 1 + 0.5 * k) },
+};
+
+/** Median of a non-empty list. */
+function median(values: number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? (sorted[mid] as number) : ((sorted[mid - 1] as number) + (sorted[mid] as number)) / 2;
+}
+
+/** Warm-up time (ms): lets the engine tier the WebAssembly up to its optimising compiler. */
+const WARM_UP_MS = 300;
+/** Target duration of one timed batch (ms), well above performance.now()'s coarse resolution. */
+const BATCH_MS = 20;
+
+/** Time `run`: warm up, size a batch to last about BATCH_MS, then time `batches` batches. */
+function bench(name: string, batches: number, run: () => unknown): BenchResult {
+  let warmCalls = 0;
+  const warmStart = performance.now();
+  while (performance.now() - warmStart < WARM_UP_MS) {
+    run();
+    warmCalls += 1;
+  }
+  const estimate = (performance.now() - warmStart) / warmCalls;
+  const calls = Math.max(1, Math.ceil(BATCH_MS / estimate));
+  const perCall: number[] = [];
+  for (let b = 0; b < batches; b++) {
+    const start = performance.now();
+    for (let i = 0; i < calls; i++) run();
+    perCall.push((performance.now() - start) / calls);
+  }
+  return {
+    name,
+    median_ms: median(perCall),
+    min_ms: Math.min(...perCall),
+    max_ms: Math.max(...perCall),
+    batches,
+    calls_per_batch: calls,
+  };
+}
+
+function runAll(core: Core, batches: number): BenchResult[] {
+  const frequencies = Float64Array.from({ length: 1000 }, (_, i) => 10 ** (-2 + (5 * i) / 999));
+  return [
+    bench('step_3_states_10000_samples', batches, () => core.step(THREE_STATE)),
+    bench('bode_6_states_1000_frequencies', batches, () => core.bode({ ...SIX_STATE, w: frequencies })),
+    bench('poles_10_states', batches, () => core.poles(TEN_STATE)),
+  ];
+}
+
+const output = document.getElementById('result');
+if (!output) throw new Error('bench.html has no #result element');
+const batches = Math.max(1, Number(new URLSearchParams(location.search).get('repeat') ?? 31) || 31);
+
+loadCore()
+  .then((core) => {
+    const json = JSON.stringify({ user_agent: navigator.userAgent, benchmarks: runAll(core, batches) }, null, 2);
+    output.textContent = json;
+    output.dataset['done'] = '';
+    console.log(json);
+  })
+  .catch((err: unknown) => {
+    output.textContent = `benchmark failed: ${errorMessage(err)}`;
+    throw err;
+  });
