@@ -47,6 +47,14 @@
 //!
 //! The answer is a [`FitReport`]: fitted values with standard errors and `at_bound`, error
 //! figures before/after per characteristic with the curves, the cost history, the termination.
+//!
+//! ## From Rust (or the bindings)
+//!
+//! [`identify`]`(&FitProblem, &Measurement, progress)` fits an already imported
+//! [`crate::data::Measurement`]; `progress` is called once per accepted step and cancels by
+//! returning [`crate::optimize::Control::Cancel`]. [`FitRequest::parts`] turns the JSON request
+//! into both, [`FitRequest::run`] runs it to the end, and [`FitProblem::system_with`] applies
+//! the fitted values to the description.
 
 pub mod fit;
 pub mod predict;
