@@ -1,6 +1,10 @@
 //! Root loci and precision-field intervals against python-control's root_locus_map
 //! (tests/fixtures/loops.json) and analytic PT2 results.
 
+mod support;
+
+use support::{floats, roots};
+
 use num_complex::Complex64;
 use serde_json::Value;
 use servodyn::analysis::locus::{gain_locus, parameter_locus, MAX_RELATIVE_MOVE};
@@ -8,24 +12,7 @@ use servodyn::analysis::precision::{field_intervals, PrecisionField};
 use servodyn::lti::TransferFunction;
 
 fn fixture() -> Value {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/loops.json");
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
-
-fn roots(v: &Value) -> Vec<Complex64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|p| Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
-        .collect()
+    support::fixture("loops.json")
 }
 
 /// Every expected root has a distinct computed root within `tol` (greedy nearest matching).

@@ -2,14 +2,15 @@
 //! same set-up (tests/reference/gen_table1_fixtures.py → tests/fixtures/table1.json), and the
 //! conclusions the engine draws from it (pinned; see docs/table1.md).
 
+mod support;
+
 use serde_json::Value;
 use servodyn::analysis::figure_key::FigureKey;
 use servodyn::analysis::figures::FigureDefinitions;
 use servodyn::analysis::study::table1;
 
 fn fixture() -> Value {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/table1.json");
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    support::fixture("table1.json")
 }
 
 #[test]

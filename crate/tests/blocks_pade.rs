@@ -1,20 +1,15 @@
 //! Padé approximations against python-control's `pade` and the phase-error scan against a dense
 //! numpy evaluation (tests/fixtures/pade.json, from tests/reference/gen_pade_fixtures.py).
 
+mod support;
+
+use support::floats;
+
 use serde_json::Value;
 use servodyn::blocks::{pade, pade_error};
 
 fn fixture() -> Value {
-    let text = include_str!("../../tests/fixtures/pade.json");
-    serde_json::from_str(text).unwrap()
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
+    support::fixture("pade.json")
 }
 
 #[test]

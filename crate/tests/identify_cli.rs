@@ -1,33 +1,11 @@
 //! `servodyn fit` end to end (the built binary): a request with `data.path`, the JSON report,
 //! and one-line errors.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod support;
+
+use support::servodyn;
 
 use serde_json::Value;
-
-fn servodyn(args: &[&str], stdin: &str) -> (i32, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
-        .args(args)
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
 
 const REQUEST: &str = r#"{
   "system": {"model": "lpm", "params": {"F": 0}},

@@ -4,25 +4,16 @@
 //! tests/reference/gen_identify_fixtures.py, which reproduces each model independently from its
 //! closed-form transfer function).
 
+mod support;
+
+use support::floats;
+
 use serde_json::Value;
 use servodyn::identify::{FitReport, FitRequest};
 use servodyn::optimize::{StandardErrors, Termination};
 
 fn fixture() -> Value {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../tests/fixtures/identify.json"
-    );
-    let text = std::fs::read_to_string(path).expect("tests/fixtures/identify.json is committed");
-    serde_json::from_str(&text).expect("valid JSON")
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|e| e.as_f64().unwrap())
-        .collect()
+    support::fixture("identify.json")
 }
 
 fn run(request: &Value) -> FitReport {

@@ -1,34 +1,13 @@
 //! `servodyn analyze` end to end: the binary reads a description from stdin or a file and prints
 //! one JSON report, or fails with one line naming the problem.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod support;
 
-fn run(args: &[&str], stdin: &str) -> (i32, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn servodyn");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+use support::servodyn;
 
 #[test]
 fn analyze_prints_one_report() {
-    let (code, out, _) = run(
+    let (code, out, _) = servodyn(
         &["analyze"],
         r#"{"tf": {"num": [1], "den": [1, 2, 1], "delay": 0.0}, "t_end": 10, "n": 101, "w": [0.1, 1, 10]}"#,
     );
@@ -61,7 +40,7 @@ fn analyze_reads_a_file_and_reports_infinite_dc_gain() {
         r#"{"ss": {"a": [[0, 1], [0, -2]], "b": [0, 1], "c": [[1, 0]], "d": 0}}"#,
     )
     .unwrap();
-    let (code, out, err) = run(&["analyze", path.to_str().unwrap()], "");
+    let (code, out, err) = servodyn(&["analyze", path.to_str().unwrap()], "");
     std::fs::remove_file(&path).ok();
     assert_eq!(code, 0, "{err}");
     let r: serde_json::Value = serde_json::from_str(&out).unwrap();
@@ -97,13 +76,13 @@ fn bad_input_fails_with_one_line() {
             "unknown key \"t_ned\"",
         ),
     ] {
-        let (code, out, err) = run(&["analyze"], input);
+        let (code, out, err) = servodyn(&["analyze"], input);
         assert_ne!(code, 0, "{input}");
         assert!(out.is_empty());
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");
         assert!(err.contains(needle), "{input}: {err}");
     }
-    let (code, _, err) = run(&["frobnicate"], "");
+    let (code, _, err) = servodyn(&["frobnicate"], "");
     assert_ne!(code, 0);
     assert!(err.contains("unknown command"));
 }

@@ -1,6 +1,10 @@
 //! The LPM's transfer functions, state space, poles and frequency response against
 //! tests/fixtures/lpm.json (python-control 0.10.2 + sympy, tests/reference/gen_lpm_fixtures.py).
 
+mod support;
+
+use support::floats;
+
 mod blocks_support;
 
 use std::collections::BTreeMap;
@@ -11,15 +15,7 @@ use serde_json::Value;
 use servodyn::models::pneumatic::{Lpm, LpmInput, LpmOutput, FLOW_INPUT, PARAMS};
 
 fn fixture() -> Value {
-    serde_json::from_str(include_str!("../../tests/fixtures/lpm.json")).unwrap()
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
+    support::fixture("lpm.json")
 }
 
 /// The model of one fixture set (keys are servodyn's, `c` is derived, not given).

@@ -1,20 +1,16 @@
 //! Time simulation of the LPM: the free response against the python-control step samples of
 //! tests/fixtures/lpm.json, and the inelastic end stops.
 
+mod support;
+
+use support::floats;
+
 use serde_json::Value;
 use servodyn::models::input::InputSignal;
 use servodyn::models::pneumatic::Lpm;
 
 fn fixture() -> Value {
-    serde_json::from_str(include_str!("../../tests/fixtures/lpm.json")).unwrap()
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
+    support::fixture("lpm.json")
 }
 
 fn model(set: &Value, force: f64) -> Lpm {
