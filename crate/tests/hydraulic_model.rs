@@ -280,3 +280,53 @@ fn linear_and_nonlinear_agree_for_a_small_step() {
     assert!(small < 0.015, "relative deviation {small:e}");
     assert!(large > 3.0 * small, "{large:e} vs {small:e}");
 }
+
+#[test]
+fn analytic_jacobian_matches_central_differences() {
+    // At states along a cycle (valve open both ways, load moving and near rest): every entry
+    // within 1e-6 of the largest entry of its row (central differences, step 6e-6 relative,
+    // are accurate to ~1e-9 here; the analytic form must agree to well within that bound).
+    use servodyn::ode::central_difference_jacobian;
+    let p = HydraulicParams::default();
+    let model = Lhmpd::new(p.clone(), cycle()).expect("model");
+    let o = Options {
+        n_output: 51,
+        ..Options::default()
+    };
+    let r = simulate(&model, &rest_state(&p), 0.5, &o).expect("simulation");
+    let scale = DVector::from_vec(vec![0.1, 10.0, 0.1, 10.0, p.p0, 1.0, 10.0]);
+    let mut checked = 0;
+    for k in (3..50).step_by(4) {
+        let x = DVector::from_vec(vec![
+            r.pilot_position[k],
+            0.01,
+            r.spool_position[k],
+            0.5,
+            r.pressure[k],
+            r.displacement[k],
+            r.velocity[k],
+        ]);
+        if x[state::Y].abs() < 1e-4 || x[state::Z_DOT].abs() < 0.05 {
+            continue; // stay clear of the kinks at y = 0 and of the friction band
+        }
+        let mut exact = DMatrix::zeros(7, 7);
+        model.jacobian(0.0, &x, &mut exact).expect("jacobian");
+        let mut fd = DMatrix::zeros(7, 7);
+        central_difference_jacobian(&model, 0.0, &x, &scale, 6e-6, &mut fd).expect("fd");
+        for i in 0..7 {
+            let row = fd.row(i).amax().max(1e-300);
+            for c in 0..7 {
+                let d = (exact[(i, c)] - fd[(i, c)]).abs() / row;
+                assert!(
+                    d < 1e-6,
+                    "t={} J[{i}][{c}]: {} vs {}",
+                    r.t[k],
+                    exact[(i, c)],
+                    fd[(i, c)]
+                );
+            }
+        }
+        checked += 1;
+    }
+    assert!(checked >= 5, "only {checked} states checked");
+}

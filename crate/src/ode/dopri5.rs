@@ -120,9 +120,9 @@ impl Dopri5 {
         })
     }
 
-    /// Continuous extension of the last accepted step (HNW I §II.6, order 4):
-    /// `x(t + θh) = x + θ(Δ + (1−θ)(hk1 − Δ + θ(Δ − hk7 − (hk1 − Δ) + (1−θ)·h Σ d_i k_i)))`
-    /// with `Δ = x̂ − x`, for `θ ∈ [0, 1]`.
+    /// Continuous extension of the last accepted step (HNW I §II.6, order 4, in the form of
+    /// `CONTD5`): with `Δ = x̂ − x`, `B = h·k1 − Δ`, `C = Δ − h·k7 − B`, `E = h·Σ dᵢkᵢ`,
+    /// `x(t + θh) = x + θ(Δ + (1−θ)(B + θ(C + (1−θ)E)))`, for `θ ∈ [0, 1]`.
     pub(crate) fn dense(
         &self,
         x: &DVector<f64>,

@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 
 use crate::error::Result;
 use crate::models::hydraulic::HydraulicParams;
@@ -120,6 +120,46 @@ impl Lhmpd {
         [v1, a1, vy, ay, dps, vz, az]
     }
 
+    /// The analytic Jacobian `∂f/∂x` (7×7) of [`Lhmpd::derivatives`], term by term. Where the
+    /// model is not differentiable the one-sided value is used: `∂r/∂x₁ = 0` at the pilot
+    /// stop, and the orifice's `d√|Δ|/dΔ` is capped at `1/(2√1e-12)` at a vanishing drop.
+    pub fn state_jacobian(&self, x: &[f64], j: &mut DMatrix<f64>) {
+        use state::*;
+        let p = &self.p;
+        let (x1, y, ps, vz) = (x[X1], x[Y], x[P_S], x[Z_DOT]);
+        let ratio = x1 / p.x0;
+        let r = ratio.clamp(-1.0, 1.0);
+        let dr_dx1 = if ratio.abs() < 1.0 { 1.0 / p.x0 } else { 0.0 };
+        let dp = p.p0 * 2.0 * r / (1.0 + r * r);
+        let ddp_dx1 = p.p0 * 2.0 * (1.0 - r * r) / (1.0 + r * r).powi(2) * dr_dx1;
+        let q1 = 0.5 * (p.p0 - dp);
+        let dq1_dx1 = -0.5 * ddp_dx1;
+        j.fill(0.0);
+        j[(X1, X1_DOT)] = 1.0;
+        j[(X1_DOT, X1)] = (-p.k_e - self.pilot_flow_force * (q1 + x1 * dq1_dx1)) / p.m;
+        j[(X1_DOT, X1_DOT)] = -p.h / p.m;
+        j[(Y, Y_DOT)] = 1.0;
+        j[(Y_DOT, X1)] = (self.spool_area * ddp_dx1 - self.spool_flow_force * y * dq1_dx1) / p.m_s;
+        j[(Y_DOT, Y)] = (-p.k - self.spool_flow_force * q1) / p.m_s;
+        j[(Y_DOT, Y_DOT)] = -p.h_s / p.m_s;
+        let (drop, ddrop_dps) = if y >= 0.0 {
+            (p.p0 - ps, -1.0)
+        } else {
+            (ps - p.p_tank, 1.0)
+        };
+        let root = drop.signum() * drop.abs().sqrt();
+        let droot = 0.5 / drop.abs().max(1e-12).sqrt();
+        j[(P_S, Y)] = self.stiffness_oil * self.orifice * 2.0 * y.abs() * root;
+        j[(P_S, P_S)] =
+            self.stiffness_oil * (self.orifice * y * y.abs() * droot * ddrop_dps - p.a_m);
+        j[(P_S, Z_DOT)] = -self.stiffness_oil * self.a1;
+        j[(Z, Z_DOT)] = 1.0;
+        let fp = self.a1 * ps - self.a2 * p.p_r;
+        let th = (vz / p.v_eps).tanh();
+        j[(Z_DOT, P_S)] = self.a1 * (1.0 - p.c_fu * th * fp.signum()) / p.mass_load;
+        j[(Z_DOT, Z_DOT)] = (-p.b_m - p.c_fu * fp.abs() * (1.0 - th * th) / p.v_eps) / p.mass_load;
+    }
+
     /// ∂f/∂i: only the pilot acceleration depends on the current, with gain k_m/m.
     pub fn input_column(&self) -> DVector<f64> {
         let mut b = DVector::zeros(N_STATES);
@@ -135,6 +175,11 @@ impl OdeSystem for Lhmpd {
 
     fn rhs(&self, t: f64, x: &DVector<f64>, dx: &mut DVector<f64>) -> Result<()> {
         dx.copy_from_slice(&self.derivatives(x.as_slice(), self.input.value(t)));
+        Ok(())
+    }
+
+    fn jacobian(&self, _t: f64, x: &DVector<f64>, j: &mut DMatrix<f64>) -> Result<()> {
+        self.state_jacobian(x.as_slice(), j);
         Ok(())
     }
 
