@@ -330,3 +330,20 @@ fn analytic_jacobian_matches_central_differences() {
     }
     assert!(checked >= 5, "only {checked} states checked");
 }
+
+#[test]
+fn no_quasi_steady_motion_past_the_pilot_fold() {
+    // Below the fold (~0.11 A) Newton finds the motion; at 0.2 A the pilot snaps to its stop
+    // and there is none: a clear error, not a bogus state.
+    let p = HydraulicParams::default();
+    let op = servodyn::models::hydraulic::operating_point(&p, 0.1).expect("below the fold");
+    assert!(op.state[state::Z_DOT] > 6.25, "faster than at 0.06 A");
+    assert!(matches!(
+        servodyn::models::hydraulic::operating_point(&p, 0.2),
+        Err(Error::NoConvergence { .. })
+    ));
+    assert!(matches!(
+        servodyn::models::hydraulic::operating_point(&p, 2.0),
+        Err(Error::OutOfRange { ref field, .. }) if field == "i0"
+    ));
+}

@@ -80,7 +80,8 @@ pub struct Stats {
     /// Rejected steps (error test failed or a stage was not finite).
     pub steps_rejected: usize,
     /// Right-hand-side evaluations made by the integrator itself (those inside a
-    /// finite-difference Jacobian are counted in `jacobian_evaluations` instead).
+    /// finite-difference Jacobian or time derivative are not counted here; see
+    /// `jacobian_evaluations`).
     pub rhs_evaluations: usize,
     /// Jacobian evaluations (analytic or finite-difference).
     pub jacobian_evaluations: usize,

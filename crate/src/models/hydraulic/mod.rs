@@ -33,6 +33,9 @@
 //! `sgn(ż)` is replaced by `tanh(ż/v_ε)`, `v_ε` = 0.01 cm/s by default (editable parameter
 //! `v_eps`): below v_ε the friction acts as a stiff viscous term `c_fu|F_p|/v_ε`, so the
 //! right-hand side stays smooth and implicit or explicit solvers do not chatter at reversals.
+//! The price is creep instead of true sticking: a load held by friction against a net force
+//! `F_n < c_fu|F_p|` drifts at `ż = v_ε·artanh(F_n / (c_fu|F_p|))` (5.5e-5 cm/s at rest with
+//! the defaults), and each velocity reversal costs a few small steps to cross the band.
 //!
 //! # Assumed values
 //! The study omits E, c_d, k, h_s, c_fu, ρ, F, the rod diameter, p_r and p_tank; the defaults
