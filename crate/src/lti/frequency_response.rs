@@ -1,0 +1,268 @@
+//! Frequency response `G(jω)`: magnitude (absolute and dB), unwrapped phase with exact dead time.
+
+use nalgebra::Schur;
+use num_complex::Complex64;
+use serde::Serialize;
+
+use crate::error::{all_finite, in_range, Error, Result};
+use crate::lti::linalg::balance_system;
+use crate::lti::{StateSpace, Zpk};
+
+/// Most frequencies a caller may request.
+pub const MAX_FREQUENCIES: usize = 1_000_000;
+/// Number of automatic frequencies (python-control's `freqplot.number_of_samples`).
+pub const AUTO_FREQUENCIES: usize = 1000;
+
+/// Evaluates `G(jω) = (C·(jωI − A)⁻¹·B + D)·e^{−jωT}` in O(n²/2) per frequency: `A` is balanced
+/// and reduced once by an orthogonal similarity to real Schur form `T = Qᵀ·A·Q`
+/// (quasi-triangular, 2×2 blocks for complex pairs), so each frequency is one back substitution
+/// of `(jωI − T)·x = Qᵀ·B` — no elimination, half the work of Laub's Hessenberg method
+/// ("Efficient multivariable frequency response computations", IEEE TAC 26 (1981)) with the
+/// same backward stability (orthogonal reduction, Golub & Van Loan §7.6).
+#[derive(Debug, Clone)]
+pub struct FrequencyEvaluator {
+    /// Real Schur form, row-major n×n.
+    t: Vec<f64>,
+    b: Vec<f64>,
+    c: Vec<f64>,
+    d: f64,
+    delay: f64,
+}
+
+impl FrequencyEvaluator {
+    /// Prepare the Schur form of `sys`.
+    pub fn new(sys: &StateSpace) -> Result<Self> {
+        let n = sys.order();
+        let mut eval = Self {
+            t: Vec::new(),
+            b: Vec::new(),
+            c: Vec::new(),
+            d: sys.d,
+            delay: sys.delay,
+        };
+        if n == 0 {
+            return Ok(eval);
+        }
+        let (ab, bs, cs, _) = balance_system(&sys.a, &sys.b, &sys.c);
+        let (q, t) = Schur::try_new(ab, f64::EPSILON, 1000 * n)
+            .ok_or(Error::NoConvergence {
+                what: format!("the Schur decomposition of a {n}×{n} matrix"),
+            })?
+            .unpack();
+        eval.t = (0..n * n).map(|k| t[(k / n, k % n)]).collect();
+        eval.b = (0..n)
+            .map(|j| (0..n).map(|i| q[(i, j)] * bs[i]).sum())
+            .collect();
+        eval.c = (0..n)
+            .map(|j| (0..n).map(|i| cs[i] * q[(i, j)]).sum())
+            .collect();
+        Ok(eval)
+    }
+
+    /// The rational part `C·(sI − A)⁻¹·B + D` at a complex `s`; `None` where `sI − A` is singular
+    /// (s is a pole).
+    pub fn rational(&self, s: Complex64) -> Option<Complex64> {
+        self.rational_in(s, &mut Vec::new())
+    }
+
+    /// [`Self::rational`] with caller-provided scratch space (reused across frequencies so that
+    /// a sweep allocates nothing per point). Back substitution from the last row: a 1×1 block
+    /// gives `x_i = (b_i + Σ_{l>i} t_il·x_l)/(s − t_ii)`, a 2×2 block (nonzero subdiagonal, which
+    /// nalgebra's Schur sets exactly to zero elsewhere) is solved by Cramer's rule.
+    fn rational_in(&self, s: Complex64, x: &mut Vec<Complex64>) -> Option<Complex64> {
+        let n = self.b.len();
+        let t = &self.t;
+        let zero = Complex64::new(0.0, 0.0);
+        x.clear();
+        x.extend(self.b.iter().map(|v| Complex64::new(*v, 0.0)));
+        let tail = |i: usize, from: usize, x: &[Complex64]| -> Complex64 {
+            t[i * n + from..(i + 1) * n]
+                .iter()
+                .zip(&x[from..])
+                .map(|(a, b)| b * a)
+                .sum()
+        };
+        let mut k = n;
+        while k > 0 {
+            let i = k - 1;
+            if i > 0 && t[i * n + i - 1] != 0.0 {
+                let j = i - 1;
+                let rj = x[j] + tail(j, k, x);
+                let ri = x[i] + tail(i, k, x);
+                let (m00, m01) = (s - t[j * n + j], Complex64::new(-t[j * n + i], 0.0));
+                let (m10, m11) = (Complex64::new(-t[i * n + j], 0.0), s - t[i * n + i]);
+                let det = m00 * m11 - m01 * m10;
+                if det == zero {
+                    return None;
+                }
+                x[j] = (rj * m11 - m01 * ri) / det;
+                x[i] = (m00 * ri - m10 * rj) / det;
+                k -= 2;
+            } else {
+                let pivot = s - t[i * n + i];
+                if pivot == zero {
+                    return None;
+                }
+                x[i] = (x[i] + tail(i, k, x)) / pivot;
+                k -= 1;
+            }
+        }
+        let g = self
+            .c
+            .iter()
+            .zip(x.iter())
+            .map(|(c, x)| x * c)
+            .sum::<Complex64>()
+            + self.d;
+        g.is_finite().then_some(g)
+    }
+
+    /// `G(jω)` including the dead time; `None` at a pole on the imaginary axis.
+    pub fn at(&self, w: f64) -> Option<Complex64> {
+        let r = self.rational(Complex64::new(0.0, w))?;
+        Some(r * Complex64::from_polar(1.0, -w * self.delay))
+    }
+}
+
+/// Bode and Nyquist data at the frequencies `w` (rad/s).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrequencyResponse {
+    /// Angular frequencies (rad/s), as given.
+    pub w: Vec<f64>,
+    /// |G(jω)| (ratio).
+    pub mag: Vec<f64>,
+    /// 20·log10|G(jω)| (dB).
+    pub mag_db: Vec<f64>,
+    /// Phase (degrees), unwrapped along `w`, including `−ω·T·180/π` of the dead time.
+    pub phase_deg: Vec<f64>,
+    /// Re G(jω).
+    pub re: Vec<f64>,
+    /// Im G(jω).
+    pub im: Vec<f64>,
+}
+
+/// Frequency response at the ascending frequencies `w` (rad/s, > 0).
+///
+/// Phase: python-control's `bode_plot` convention. The phase at the first frequency lies in
+/// (−360°, 0°] (so k = 1, 2, 3 integrators start near −90°·k, and a phase slightly above 0°
+/// starts near −360°); each later step is unwrapped to the nearest branch (|Δφ| ≤ 180°, as
+/// numpy's `unwrap`). The dead time then adds `−ω·T` exactly, unwrapped by construction.
+/// Errors: empty, non-finite, non-positive or non-ascending `w`; a frequency on an
+/// imaginary-axis pole or zero (the magnitude in dB would be infinite).
+pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyResponse> {
+    check_frequencies(w)?;
+    let eval = FrequencyEvaluator::new(sys)?;
+    let mut x = Vec::new();
+    let mut g = Vec::with_capacity(w.len());
+    for (i, wi) in w.iter().enumerate() {
+        match eval.rational_in(Complex64::new(0.0, *wi), &mut x) {
+            Some(v) if v.norm_sqr() > 0.0 && v.norm_sqr().is_finite() => g.push(v),
+            _ => {
+                return Err(Error::Invalid {
+                    what: format!(
+                        "|G(jω)| is 0 or infinite at w[{i}] = {wi} rad/s (a pole or zero on \
+                         the imaginary axis, or G ≡ 0): no Bode point there"
+                    ),
+                })
+            }
+        }
+    }
+    let mut phase_deg = Vec::with_capacity(w.len());
+    let first = g[0].arg().to_degrees();
+    let mut prev = if first > 0.0 { first - 360.0 } else { first };
+    for gi in &g {
+        let raw = gi.arg().to_degrees();
+        let next = raw + 360.0 * ((prev - raw) / 360.0).round();
+        phase_deg.push(next);
+        prev = next;
+    }
+    for (p, wi) in phase_deg.iter_mut().zip(w) {
+        *p -= (wi * sys.delay).to_degrees();
+    }
+    // |G|² is finite and nonzero here (checked above), so sqrt and log10 of it are exact enough
+    // and cheaper than hypot.
+    let mag: Vec<f64> = g.iter().map(|v| v.norm_sqr().sqrt()).collect();
+    let rot: Vec<Complex64> = if sys.delay == 0.0 {
+        g
+    } else {
+        g.iter()
+            .zip(w)
+            .map(|(v, wi)| v * Complex64::from_polar(1.0, -wi * sys.delay))
+            .collect()
+    };
+    Ok(FrequencyResponse {
+        w: w.to_vec(),
+        mag_db: rot.iter().map(|v| 10.0 * v.norm_sqr().log10()).collect(),
+        mag,
+        phase_deg,
+        re: rot.iter().map(|v| v.re).collect(),
+        im: rot.iter().map(|v| v.im).collect(),
+    })
+}
+
+/// `n` log-spaced frequencies (rad/s) from `w_min` to `w_max` inclusive.
+pub fn log_frequencies(w_min: f64, w_max: f64, n: usize) -> Result<Vec<f64>> {
+    in_range("w_min", w_min, f64::MIN_POSITIVE, f64::INFINITY)?;
+    in_range("w_max", w_max, w_min, f64::INFINITY)?;
+    in_range("n_w", n as f64, 2.0, MAX_FREQUENCIES as f64)?;
+    let (l0, l1) = (w_min.log10(), w_max.log10());
+    Ok((0..n)
+        .map(|i| 10f64.powf(l0 + (l1 - l0) * i as f64 / (n - 1) as f64))
+        .collect())
+}
+
+/// The decade range python-control's `_default_frequency_range` gives: one decade beyond the
+/// smallest and largest pole/zero magnitude (roots within 10⁻⁸ of 0 ignored), exponents rounded
+/// to integers; 0.1 … 10 rad/s without such roots. Returns `(w_min, w_max)` in rad/s.
+pub fn auto_frequency_range(zpk: &Zpk) -> (f64, f64) {
+    let logs: Vec<f64> = zpk
+        .poles
+        .iter()
+        .chain(&zpk.zeros)
+        .map(|p| p.norm())
+        .filter(|m| *m > 1e-8)
+        .map(f64::log10)
+        .collect();
+    let lo = logs.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if logs.is_empty() {
+        (0.1, 10.0)
+    } else {
+        (
+            10f64.powf((lo - 1.0).round()),
+            10f64.powf((hi + 1.0).round()),
+        )
+    }
+}
+
+/// [`AUTO_FREQUENCIES`] log-spaced frequencies over [`auto_frequency_range`].
+pub fn auto_frequencies(sys: &StateSpace) -> Result<Vec<f64>> {
+    let (lo, hi) = auto_frequency_range(&sys.zpk()?);
+    log_frequencies(lo, hi, AUTO_FREQUENCIES)
+}
+
+pub(crate) fn check_frequencies(w: &[f64]) -> Result<()> {
+    if w.is_empty() {
+        return Err(Error::Empty { field: "w".into() });
+    }
+    if w.len() > MAX_FREQUENCIES {
+        return Err(Error::OutOfRange {
+            field: "len(w)".into(),
+            value: w.len() as f64,
+            min: 1.0,
+            max: MAX_FREQUENCIES as f64,
+        });
+    }
+    all_finite("w", w)?;
+    for (i, wi) in w.iter().enumerate() {
+        if *wi <= 0.0 {
+            in_range(&format!("w[{i}]"), *wi, f64::MIN_POSITIVE, f64::INFINITY)?;
+        }
+        if i > 0 && *wi <= w[i - 1] {
+            return Err(Error::Invalid {
+                what: format!("w must be strictly ascending: w[{i}] = {wi} ≤ w[{}]", i - 1),
+            });
+        }
+    }
+    Ok(())
+}
