@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::analysis::influence::FigureValue;
 use crate::error::{in_range, Result};
-use crate::lti::margins::{bandwidth, margins, resonance};
+use crate::lti::margins::{frequency_figures, FrequencyFigures};
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{step_response, TimeResponse};
 use crate::lti::{DcGain, StateSpace};
@@ -193,9 +193,17 @@ pub fn figures(sys: &StateSpace, defs: &FigureDefinitions) -> Result<Figures> {
         }
     }
     let mut characteristics = Vec::with_capacity(systems.len());
+    let mut loop_margins = None;
     for (ch, s) in &systems {
-        characteristics.push(characteristic_figures(*ch, s, grid, defs, unstable)?);
+        let frequency = frequency_figures(s)?;
+        characteristics.push(characteristic_figures(
+            *ch, s, grid, defs, unstable, &frequency,
+        )?);
+        if *ch == Characteristic::Displacement {
+            loop_margins = Some(frequency.margins);
+        }
     }
+    let loop_margins = loop_margins.unwrap_or_default();
     let primary_index = characteristics
         .iter()
         .position(|c| c.steady_state.value().is_some() && c.response_time.value().is_some())
@@ -212,12 +220,11 @@ pub fn figures(sys: &StateSpace, defs: &FigureDefinitions) -> Result<Figures> {
     );
     let critical_frequency = match defs.critical_frequency {
         CriticalFrequencyDef::PhaseCrossover => FigureValue::from_option(
-            margins(sys)?.phase_crossover.filter(|w| *w > 0.0),
+            loop_margins.phase_crossover.filter(|w| *w > 0.0),
             "the phase never crosses −180°",
         ),
         CriticalFrequencyDef::Bandwidth => primary.bandwidth.clone(),
     };
-    let loop_margins = margins(sys)?;
     let dominant = poles
         .iter()
         .filter(|p| !origin(p))
@@ -264,6 +271,7 @@ fn characteristic_figures(
     grid: TimeGrid,
     defs: &FigureDefinitions,
     unstable: bool,
+    frequency: &FrequencyFigures,
 ) -> Result<CharacteristicFigures> {
     let mut response = step_response(sys, grid)?;
     response.y.iter_mut().for_each(|y| *y *= defs.amplitude);
@@ -310,7 +318,7 @@ fn characteristic_figures(
     let (resonance_frequency, resonance_peak) = if unstable {
         (undefined(UNSTABLE), undefined(UNSTABLE))
     } else {
-        match resonance(sys)? {
+        match frequency.resonance {
             Some(r) => {
                 let rel = dc
                     .value()
@@ -328,7 +336,7 @@ fn characteristic_figures(
         }
     };
     let bandwidth = FigureValue::from_option(
-        bandwidth(sys)?,
+        frequency.bandwidth,
         "no −3 dB bandwidth (infinite or zero DC gain, or never 3 dB down)",
     );
     Ok(CharacteristicFigures {

@@ -32,7 +32,7 @@ pub struct Crossing {
 /// not exist (no crossing). The single values are the ones python-control's
 /// `stability_margins` picks: the gain margin with the smallest `|ln GM|` and the phase margin
 /// with the smallest `|PM|`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct Margins {
     /// Gain margin (ratio) `1/|G(jω₁₈₀)|`.
     pub gain_margin: Option<f64>,
@@ -161,7 +161,32 @@ impl Scan {
 
 /// Gain, phase and delay margins of the loop `sys` (see [`Margins`]).
 pub fn margins(sys: &StateSpace) -> Result<Margins> {
+    margins_on(&Scan::new(sys)?, sys)
+}
+
+/// Margins, −3 dB bandwidth and resonance from one shared frequency scan (each as its own
+/// function computes it).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrequencyFigures {
+    /// See [`margins`].
+    pub margins: Margins,
+    /// See [`bandwidth`].
+    pub bandwidth: Option<f64>,
+    /// See [`resonance`].
+    pub resonance: Option<Resonance>,
+}
+
+/// [`margins`], [`bandwidth`] and [`resonance`] of `sys` at the cost of one scan.
+pub fn frequency_figures(sys: &StateSpace) -> Result<FrequencyFigures> {
     let scan = Scan::new(sys)?;
+    Ok(FrequencyFigures {
+        margins: margins_on(&scan, sys)?,
+        bandwidth: bandwidth_on(&scan, sys)?,
+        resonance: resonance_on(&scan),
+    })
+}
+
+fn margins_on(scan: &Scan, sys: &StateSpace) -> Result<Margins> {
     // Phase crossovers: Im G = 0 with Re G < 0. A sign change of Im G through a pole or a zero on
     // the imaginary axis is not a crossover: the refined |G| must lie within the bracket's range.
     let mut phase: Vec<(f64, Complex64)> = scan.crossings(
@@ -216,12 +241,15 @@ pub fn margins(sys: &StateSpace) -> Result<Margins> {
 /// where `|G(jω)|` falls below `|G(0)|·10^{−3/20}`. `None` for an infinite or zero DC gain and
 /// when the magnitude never drops that far on the scanned range.
 pub fn bandwidth(sys: &StateSpace) -> Result<Option<f64>> {
+    bandwidth_on(&Scan::new(sys)?, sys)
+}
+
+fn bandwidth_on(scan: &Scan, sys: &StateSpace) -> Result<Option<f64>> {
     let g0 = match sys.dc_gain()? {
         DcGain::Finite(g) if g != 0.0 => g.abs(),
         _ => return Ok(None),
     };
     let level = g0 * 10f64.powf(-3.0 / 20.0);
-    let scan = Scan::new(sys)?;
     let Some(i) = scan.g.iter().position(|g| g.norm() < level) else {
         return Ok(None);
     };
@@ -235,17 +263,20 @@ pub fn bandwidth(sys: &StateSpace) -> Result<Option<f64>> {
 /// search in log ω between its grid neighbours. `None` when the maximum sits at either end of
 /// the grid (a magnitude that only falls, or only rises, has no resonance).
 pub fn resonance(sys: &StateSpace) -> Result<Option<Resonance>> {
-    let scan = Scan::new(sys)?;
+    Ok(resonance_on(&Scan::new(sys)?))
+}
+
+fn resonance_on(scan: &Scan) -> Option<Resonance> {
     let Some((i, _)) = scan
         .g
         .iter()
         .enumerate()
         .max_by(|a, b| a.1.norm().total_cmp(&b.1.norm()))
     else {
-        return Ok(None);
+        return None;
     };
     if i == 0 || i + 1 == scan.g.len() {
-        return Ok(None);
+        return None;
     }
     let mag = |lw: f64| scan.eval.at(lw.exp()).map_or(f64::INFINITY, |g| g.norm());
     // Golden-section search (Kiefer 1953) on ln ω, maximising |G|.
@@ -273,9 +304,9 @@ pub fn resonance(sys: &StateSpace) -> Result<Option<Resonance>> {
     if peak.is_nan() || peak < scan.g[i].norm() {
         (w, peak) = (scan.w[i], scan.g[i].norm());
     }
-    Ok(Some(Resonance {
+    Some(Resonance {
         peak,
         peak_db: 20.0 * peak.log10(),
         frequency: w,
-    }))
+    })
 }
