@@ -267,14 +267,11 @@ pub fn resonance(sys: &StateSpace) -> Result<Option<Resonance>> {
 }
 
 fn resonance_on(scan: &Scan) -> Option<Resonance> {
-    let Some((i, _)) = scan
+    let (i, _) = scan
         .g
         .iter()
         .enumerate()
-        .max_by(|a, b| a.1.norm().total_cmp(&b.1.norm()))
-    else {
-        return None;
-    };
+        .max_by(|a, b| a.1.norm().total_cmp(&b.1.norm()))?;
     if i == 0 || i + 1 == scan.g.len() {
         return None;
     }
