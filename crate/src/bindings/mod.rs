@@ -15,12 +15,16 @@
 //!
 //! The hand-written TypeScript types of the inputs and records are in [`typescript`].
 
+mod data;
+mod fit;
 mod frequency;
 mod records;
 mod system;
 mod time;
 mod typescript;
 
+pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
+pub use fit::{fit, lpm_parameters, simulate_drive};
 pub use frequency::{bode, nyquist};
 pub use records::{analyze, margins, poles, step_info, zeros};
 pub use time::{impulse, step};

@@ -74,3 +74,141 @@ export interface Report {
   bode: { w: number[]; mag_db: number[]; phase_deg: number[] };
 }
 "#;
+
+/// Types of the measured-data and identification bindings (`crate::bindings::data`).
+#[wasm_bindgen(typescript_custom_section)]
+const DATA_TYPES: &str = r#"
+/** Options of `new CsvImport(options)`; absent fields are sniffed. */
+export interface ImportOptions { delimiter?: ',' | ';' | '\t'; header_rows?: 0 | 1 | 2; skip_lines?: number }
+
+/** Progress of a chunked import: bytes pushed and data rows parsed so far. */
+export interface ImportProgress { bytes: number; rows: number }
+
+/** How the file was written. */
+export interface Dialect { delimiter: string; decimal_comma: boolean; header_rows: number }
+
+/** One column: header name (or "column N"), unit from the header or null, the values. */
+export interface MeasuredColumn { name: string; unit: string | null; values: Float64Array }
+
+/** A parsed file; `lines[k]` is the 1-based file line of data row k. */
+export interface ImportedTable { dialect: Dialect; columns: MeasuredColumn[]; lines: Uint32Array }
+
+/** The time axis: a column (its unit converted to s) or equidistant samples at `hz`. */
+export type TimeSourceInput = { kind: 'column'; index: number } | { kind: 'sample_rate'; hz: number };
+
+/** Which 0-based column is which characteristic; null leaves it out. */
+export interface ColumnMapping {
+  time: TimeSourceInput | null; displacement: number | null; velocity: number | null;
+  acceleration: number | null; input: number | null;
+}
+
+/** t = t_file − offset (s), then kept on [start, end] (s; null = no limit). */
+export interface TimeWindowInput { offset?: number; start?: number | null; end?: number | null }
+
+/** Spacing of the kept samples (s); uniform when dt_max − dt_min ≤ 1 % of dt_mean. */
+export interface Sampling { dt_mean: number; dt_min: number; dt_max: number; uniform: boolean }
+
+/** A mapped, shifted, trimmed record. */
+export interface MeasuredRecord {
+  t: Float64Array; displacement: MeasuredColumn | null; velocity: MeasuredColumn | null;
+  acceleration: MeasuredColumn | null; input: MeasuredColumn | null;
+  sampling: Sampling; notes: string[];
+}
+
+/** Step-figure thresholds (fractions of the step). */
+export interface StepOptions {
+  settling_band: number; steady_state_fraction: number; rise_low: number; rise_high: number;
+}
+
+/** Step figures of a measured characteristic (times in s, overshoot in %). */
+export interface StepFigures {
+  initial_value: number; steady_state: number; rise_time: number; rise_start: number;
+  rise_end: number; settling_time: number | null; peak: number; peak_time: number;
+  overshoot_percent: number;
+}
+
+/** Largest |value| and its time (s). */
+export interface PeakAbs { value: number; time: number }
+
+/** Figures of a measured record. */
+export interface MeasuredFigures {
+  displacement: StepFigures; max_acceleration: PeakAbs;
+  acceleration_source: 'measured' | 'from_velocity' | 'from_displacement';
+}
+
+/** Error figures of one characteristic; `passes`: relative error ≤ 10 % (the study's criterion). */
+export interface ErrorFigures {
+  fit_percent: number; max_error_percent: number; rmse: number;
+  relative_error_percent: number; passes: boolean;
+}
+
+/** The common span [start, end] (s) and the measured samples first .. first+count of total in it. */
+export interface Overlap { start: number; end: number; first: number; count: number; total: number }
+
+/** Measured against simulated, at the measured times of the common span. */
+export interface Comparison {
+  overlap: Overlap; figures: ErrorFigures; t: Float64Array; measured: Float64Array;
+  simulated: Float64Array; residual: Float64Array;
+}
+
+/** A drive's input signal (flow cm³/s for the LPM, current A for the LHMPD), times in s. */
+export type DriveSignal =
+  | { kind: 'step'; base: number; amplitude: number; t_start: number }
+  | { kind: 'ramp'; base: number; amplitude: number; t_start: number; rise_time: number }
+  | { kind: 'pulse'; base: number; amplitude: number; t_start: number; width: number }
+  | { kind: 'cycle'; base: number; amplitude: number; t_start: number; stroke_time: number;
+      dwell: number; return_time: number };
+
+/** A drive simulation from rest (the CLI's `servodyn simulate` request). */
+export interface DriveSimulationRequest {
+  model: 'lpm' | 'lhmpd'; params?: Record<string, number>; signal: DriveSignal;
+  t_end: number; dt: number;
+}
+
+/** The study's three characteristics of a simulated drive (s, cm, cm/s, cm/s²). */
+export interface DriveTrajectories {
+  t: Float64Array; displacement: Float64Array; velocity: Float64Array; acceleration: Float64Array;
+}
+
+/** A model parameter's metadata (internal daN–cm–s units). */
+export interface DriveParamSpec {
+  key: string; symbol: string; name: string; quantity: string; default: number; min: number;
+  max: number; description: string; kind: string; assumed: boolean;
+}
+
+export type Characteristic = 'displacement' | 'velocity' | 'acceleration';
+
+/** A fit problem: `servodyn fit`'s request without `data`. */
+export interface FitProblemInput {
+  system: Record<string, unknown>;
+  parameters: { key: string; start: number; lower: number; upper: number }[];
+  input: { signal: DriveSignal } | { measured: { scale?: number } };
+  fit: (Characteristic | { characteristic: Characteristic; weight?: number; scale?: number })[];
+  options?: { ftol?: number; xtol?: number; gtol?: number; max_evaluations?: number | null;
+    jacobian?: 'forward' | 'central' };
+}
+
+/** Reported after every accepted step; `best_value` is the cost ½‖r‖². */
+export interface FitProgress {
+  iteration: number; evaluations: number; best_x: Float64Array; best_value: number; size: number;
+}
+
+export interface FittedParameter {
+  key: string; start: number; value: number; standard_error: number | null;
+  lower: number; upper: number; at_bound: boolean;
+}
+
+export interface CharacteristicFit {
+  characteristic: Characteristic; weight: number; before: ErrorFigures; after: ErrorFigures;
+  t: number[]; measured: number[]; initial: number[]; fitted: number[];
+}
+
+/** The outcome of a fit (`servodyn fit`'s output). */
+export interface FitReport {
+  parameters: FittedParameter[];
+  standard_errors: { status: 'defined'; values: number[] } | { status: 'undefined'; reason: string };
+  characteristics: CharacteristicFit[]; history: number[]; termination: string;
+  converged: boolean; iterations: number; evaluations: number; initial_cost: number;
+  cost: number; samples: number; notes: string[];
+}
+"#;

@@ -1,0 +1,124 @@
+//! Identification from the browser: the least-squares fit of a model's parameters to an
+//! imported record ([`crate::identify`]) with progress and cancellation, the drive simulation
+//! the record is compared with, and the pneumatic motor's parameter specs (default starts and
+//! bounds). Tables, mappings and windows are read as in [`super::data`].
+
+use js_sys::{Float64Array, Function, Object, Reflect};
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+
+use super::data::{measured, read};
+use super::js_error;
+use super::records::to_js;
+use super::time::arrays;
+use crate::description::Description;
+use crate::identify::{identify, FitInput, FitParameter, FitProblem, Target};
+use crate::models::description::{Simulation, SimulationRequest};
+use crate::models::pneumatic;
+use crate::optimize::{Control, LeastSquaresOptions};
+
+/// A fit problem ([`FitProblem`]) as JS gives it: the model, the parameters with start and
+/// bounds, the input, the characteristics, the least-squares options.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FitProblemInput {
+    system: Description,
+    parameters: Vec<FitParameter>,
+    input: FitInput,
+    fit: Vec<Target>,
+    #[serde(default)]
+    options: LeastSquaresOptions,
+}
+
+/// Fit `problem` (`{system, parameters: [{key, start, lower, upper}], input, fit, options?}`,
+/// the JSON of `servodyn fit` without `data`) to the measurement of `table` under `mapping` and
+/// `window` ([`crate::identify::identify`]). `onProgress`, if given, is called after every
+/// accepted step with `{iteration, evaluations, best_x, best_value, size}` (cost ½‖r‖²) and
+/// cancels the fit by returning `true` (the best point so far is then reported, termination
+/// `"cancelled"`); if it throws, the fit stops with that error. Returns the `FitReport`.
+#[wasm_bindgen(js_name = fit, unchecked_return_type = "FitReport")]
+pub fn fit(
+    #[wasm_bindgen(unchecked_param_type = "ImportedTable")] table: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ColumnMapping")] mapping: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "TimeWindowInput")] window: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "FitProblemInput")] problem: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "(p: FitProgress) => boolean")]
+    on_progress: Option<Function>,
+) -> Result<JsValue, JsError> {
+    let m = measured(&table, mapping, window)?;
+    let p: FitProblemInput = read(problem, "fit problem")?;
+    let problem = FitProblem {
+        system: p.system,
+        parameters: p.parameters,
+        input: p.input,
+        fit: p.fit,
+        options: p.options,
+    };
+    let mut thrown: Option<JsValue> = None;
+    let report = identify(&problem, &m, |progress| {
+        let Some(callback) = &on_progress else {
+            return Control::Continue;
+        };
+        let record = Object::new();
+        let fields: [(&str, JsValue); 5] = [
+            ("iteration", (progress.iteration as f64).into()),
+            ("evaluations", (progress.evaluations as f64).into()),
+            ("best_x", Float64Array::from(progress.best_x).into()),
+            ("best_value", progress.best_value.into()),
+            ("size", progress.size.into()),
+        ];
+        for (name, value) in fields {
+            // Setting a field of a fresh plain object cannot fail.
+            let _ = Reflect::set(&record, &JsValue::from_str(name), &value);
+        }
+        match callback.call1(&JsValue::NULL, &record) {
+            Ok(answer) if answer.is_truthy() => Control::Cancel,
+            Ok(_) => Control::Continue,
+            Err(e) => {
+                thrown = Some(e);
+                Control::Cancel
+            }
+        }
+    });
+    if let Some(e) = thrown {
+        return Err(JsError::new(&format!(
+            "the progress callback threw: {}",
+            e.as_string()
+                .or_else(|| Reflect::get(&e, &JsValue::from_str("message"))
+                    .ok()
+                    .and_then(|m| m.as_string()))
+                .unwrap_or_else(|| "an exception".into())
+        )));
+    }
+    to_js(&report.map_err(js_error)?)
+}
+
+/// Simulate a drive from rest for comparison with a record (`{model: "lpm" | "lhmpd", params,
+/// signal, t_end, dt}`, the CLI's `servodyn simulate` request; the LPM with its end stops, the
+/// LHMPD nonlinear). Returns `{t, displacement, velocity, acceleration}` as `Float64Array`s (s,
+/// cm, cm/s, cm/s²). The panel's `simulate` (branch `panel`) takes the same request and returns
+/// these fields among others; once it is on main this function should go.
+#[wasm_bindgen(js_name = simulateDrive, unchecked_return_type = "DriveTrajectories")]
+pub fn simulate_drive(
+    #[wasm_bindgen(unchecked_param_type = "DriveSimulationRequest")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    let request: SimulationRequest = read(request, "simulation request")?;
+    let (t, z, v, a) = match request.run().map_err(js_error)? {
+        Simulation::Lpm(r) => (r.t, r.displacement, r.velocity, r.acceleration),
+        Simulation::Lhmpd(r) => (r.t, r.displacement, r.velocity, r.acceleration),
+    };
+    arrays(&[
+        ("t", &t),
+        ("displacement", &z),
+        ("velocity", &v),
+        ("acceleration", &a),
+    ])
+}
+
+/// The pneumatic motor's parameter specs (`{key, symbol, name, quantity, default, min, max,
+/// description, kind, assumed}`, internal daN–cm–s units): the fit's default starts and bounds.
+/// The panel's `catalogue().lpm.params` carries the same list.
+#[wasm_bindgen(js_name = lpmParameters, unchecked_return_type = "DriveParamSpec[]")]
+pub fn lpm_parameters() -> Result<JsValue, JsError> {
+    to_js(&pneumatic::PARAMS)
+}
