@@ -15,3 +15,11 @@ loadCore().then(
     throw err;
   },
 );
+
+// Issue 7 (dataui): the measured-data view, mounted below the page until the lead wires it into
+// the panel. A core that fails to load is reported above; nothing more to do here.
+import { mountMeasuredView } from './measured/measuredView';
+loadCore().then(
+  (core) => mountMeasuredView(document.body.appendChild(Object.assign(document.createElement('section'), { id: 'measured' })), core),
+  () => undefined,
+);

@@ -1,0 +1,49 @@
+// The shipped example records (www/public/examples/, all SYNTHETIC: simulated with noise and a
+// small unmodelled effect, see their README) with the set-up each was generated from, as its
+// file header states it. Fetched with relative URLs so the site works under any sub-path.
+import type { ColumnMapping } from '../core';
+import type { SimulationSetup } from './setup';
+
+/** One example record. */
+export interface Example {
+  file: string;
+  label: string;
+  /** Mapping entries the header cannot tell (a sample rate). */
+  mapping?: Partial<ColumnMapping>;
+  setup: SimulationSetup;
+}
+
+export const EXAMPLES: readonly Example[] = [
+  {
+    file: 'lpm_flow_step.csv',
+    label: 'LPM flow step 50 cm³/s, CSV with units',
+    setup: { model: 'lpm', params: {}, signal: { kind: 'step', base: 0, amplitude: 50, t_start: 0.1 } },
+  },
+  {
+    file: 'lpm_velocity_1kHz.txt',
+    label: 'LPM velocity only, sample rate 1 kHz',
+    mapping: { time: { kind: 'sample_rate', hz: 1000 } },
+    setup: { model: 'lpm', params: { F: 0 }, signal: { kind: 'step', base: 0, amplitude: 40, t_start: 0 } },
+  },
+  {
+    file: 'lpm_cycle_semicolon.csv',
+    label: 'LPM movement cycle, semicolons and decimal comma',
+    setup: {
+      model: 'lpm',
+      params: {},
+      signal: { kind: 'cycle', base: 0, amplitude: 100, t_start: 1, stroke_time: 22, dwell: 3, return_time: 22 },
+    },
+  },
+  {
+    file: 'lhmpd_current_step.tsv',
+    label: 'LHMPD current step 0.06 A, tab-separated',
+    setup: { model: 'lhmpd', params: {}, signal: { kind: 'step', base: 0, amplitude: 0.06, t_start: 0.05 } },
+  },
+];
+
+/** Fetch an example's bytes (relative to the page). */
+export async function fetchExample(example: Example): Promise<Blob> {
+  const response = await fetch(`./examples/${example.file}`);
+  if (!response.ok) throw new Error(`could not load the example ${example.file}: HTTP ${response.status}`);
+  return response.blob();
+}
