@@ -5,7 +5,7 @@ import type { Characteristic, DriveParamSpec, FitProblemInput, FitReport } from 
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import type { FitStep } from './protocol';
-import { COST, createMultiPlot, FITTED, MEASURED, SIMULATED, type MultiPlot } from './plots';
+import { COST, createMultiPlot, FITTED, MEASURED, START, type MultiPlot } from './plots';
 import { errorHead } from './comparison';
 import type { SimulationSetup } from './setup';
 
@@ -176,7 +176,7 @@ export function createIdentifyPanel(specs: readonly DriveParamSpec[], host: Iden
     for (const c of report.characteristics) {
       const box = el('div', { class: 'plot', id: `fit-curves-${c.characteristic}` });
       result.append(el('h3', {}, `${c.characteristic}: start and fitted`), box);
-      const chart = createMultiPlot(box, 't (s)', c.characteristic, [MEASURED, SIMULATED, FITTED]);
+      const chart = createMultiPlot(box, 't (s)', c.characteristic, [MEASURED, START, FITTED]);
       chart.update(c.t, [c.measured, c.initial, c.fitted]);
       charts.push(chart);
     }

@@ -50,6 +50,7 @@ export function createMultiPlot(
 
 export const MEASURED: SeriesSpec = { label: 'measured', color: PALETTE.grey };
 export const SIMULATED: SeriesSpec = { label: 'simulated', color: PALETTE.vermillion };
+export const START: SeriesSpec = { label: 'start values', color: PALETTE.vermillion };
 export const FITTED: SeriesSpec = { label: 'fitted', color: PALETTE.green };
 export const RESIDUAL: SeriesSpec = { label: 'residual measured − simulated', color: PALETTE.blue };
 export const COST: SeriesSpec = { label: 'cost ½‖r‖²', color: PALETTE.purple };

@@ -1,0 +1,209 @@
+// End-to-end test of the measured-data view (www/src/measured/) on the built site in headless
+// Chromium: loads a SYNTHETIC example and checks the overlay, error figures with PASS/FAIL and
+// dynamic figures; imports a malformed file and checks the error names its line and the previous
+// record stays; fits m and b_m of the LPM example and applies them; cancels a fit; imports a
+// 1,000,000-row file generated in the page through the worker while checking that frames keep
+// coming (no gap of 300 ms; parsing the file on the page would block it for its whole parse, ~0.5 s)
+// and progress arrives. Fails on any console error, page error or failed request.
+// Screenshots go to tests/e2e/artifacts/. Prints `measured: N passed, M failed`.
+import { mkdir } from 'node:fs/promises';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { serve } from '../../scripts/serve.mjs';
+import { launch } from '../../scripts/browser.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, '..', '..');
+const artifacts = join(here, 'artifacts');
+
+const results = [];
+async function check(name, fn) {
+  try {
+    await fn();
+    results.push({ name, ok: true });
+    console.log(`ok     ${name}`);
+  } catch (err) {
+    results.push({ name, ok: false });
+    console.log(`FAILED ${name}\n       ${String(err?.message ?? err).split('\n').join('\n       ')}`);
+  }
+}
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+
+/** Painted (non-transparent) pixels of the uPlot canvas inside `selector`. */
+async function paintedPixels(page, selector) {
+  return page.$eval(`${selector} canvas`, (canvas) => {
+    const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    let painted = 0;
+    for (let i = 3; i < data.length; i += 4) if (data[i] > 0) painted += 1;
+    return painted;
+  });
+}
+
+/** The cells of the error-figures row of `characteristic`. */
+async function errorRow(page, characteristic) {
+  return page.$$eval(`#error-figures tr[data-characteristic="${characteristic}"] td`, (tds) => tds.map((td) => td.textContent));
+}
+
+await mkdir(artifacts, { recursive: true });
+const server = await serve(join(root, 'www'));
+const browser = await launch();
+const problems = [];
+try {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
+  });
+  await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
+  await page.waitForSelector('#example-select');
+
+  await check('an example loads: SYNTHETIC label, overlay, error figures with PASS/FAIL, dynamic figures', async () => {
+    assert(await page.isVisible('.synthetic'), 'the SYNTHETIC label is not visible');
+    await page.selectOption('#example-select', { label: 'LPM flow step 50 cm³/s, CSV with units (lpm_flow_step.csv)' });
+    await page.click('#example-load');
+    await page.waitForSelector('#error-figures tr[data-characteristic="velocity"]', { timeout: 20000 });
+    const status = await page.innerText('#import-status');
+    assert(/751 rows × 4 columns/.test(status), `import status reads "${status}"`);
+    for (const c of ['displacement', 'velocity']) {
+      const cells = await errorRow(page, c);
+      assert(cells.length === 5, `${c}: ${cells.length} cells`);
+      assert(cells.slice(0, 4).every((t) => /\d/.test(t)), `${c}: figures ${cells.join(' | ')}`);
+      assert(cells[4] === 'PASS' || cells[4] === 'FAIL', `${c}: verdict "${cells[4]}"`);
+      assert((await paintedPixels(page, `#overlay-${c}`)) > 500, `${c}: overlay not painted`);
+      assert((await paintedPixels(page, `#residual-${c}`)) > 500, `${c}: residual not painted`);
+    }
+    const rise = await page.$$eval('#dynamic-figures tbody tr', (rows) => rows[0].textContent);
+    assert(/rise time.*\d.*s.*\d.*s/.test(rise), `rise time row reads "${rise}"`);
+    await page.screenshot({ path: join(artifacts, 'measured-example.png'), fullPage: true });
+  });
+
+  await check('a malformed file shows its line number and keeps the previous record', async () => {
+    const before = await errorRow(page, 'velocity');
+    await page.setInputFiles('#measured-file', {
+      name: 'broken.csv',
+      mimeType: 'text/csv',
+      buffer: Buffer.from('t [s],z [cm]\n0,0\n0.1,0.5\n0.2,oops\n0.3,1\n'),
+    });
+    await page.waitForFunction(() => document.querySelector('#import-error')?.textContent !== '');
+    const message = await page.innerText('#import-error');
+    assert(/broken\.csv/.test(message) && /line 4/.test(message), `error reads "${message}"`);
+    assert((await errorRow(page, 'velocity')).join() === before.join(), 'the figures changed');
+    assert(/751 rows/.test(await page.getAttribute('#import-status', 'data-rows').then((r) => `${r} rows`)), 'the table changed');
+    await page.screenshot({ path: join(artifacts, 'measured-malformed.png'), fullPage: true });
+  });
+
+  await check('identify m and b_m on the LPM example: fitted values ± s.e., apply', async () => {
+    // The example was generated with m = 0.35, b_m = 1.2 and a 3 ms velocity-sensor lag; the
+    // core's test (crate/tests/identify_examples.rs) finds m ≈ 0.353, b_m ≈ 1.210 from (0.2, 1.6).
+    await page.fill('#fit-start-m', '0.2');
+    await page.fill('#fit-start-b_m', '1.6');
+    assert(await page.isChecked('#fit-use-m'), 'm not chosen');
+    assert(await page.isChecked('#fit-use-b_m'), 'b_m not chosen');
+    assert(await page.isChecked('#fit-target-velocity'), 'velocity not chosen');
+    await page.click('#fit-run');
+    await page.waitForSelector('#fit-values', { timeout: 60000 });
+    const fitted = async (key) => Number.parseFloat(await page.innerText(`#fit-values tr[data-key="${key}"] td.fitted`));
+    const m = await fitted('m');
+    const bm = await fitted('b_m');
+    assert(Math.abs(m - 0.353) < 0.005, `m = ${m}`);
+    assert(Math.abs(bm - 1.21) < 0.01, `b_m = ${bm}`);
+    assert((await paintedPixels(page, '#fit-convergence')) > 300, 'convergence plot not painted');
+    await page.screenshot({ path: join(artifacts, 'measured-fit.png'), fullPage: true });
+    await page.click('#fit-apply');
+    assert(Math.abs(Number(await page.inputValue('#param-m')) - m) < 1e-4, 'm not applied');
+    const after = await errorRow(page, 'velocity');
+    assert(after[4] === 'PASS', `velocity after applying: ${after.join(' | ')}`);
+  });
+
+  await check('a running fit can be cancelled', async () => {
+    // Run and cancel in one task: the fit of this small example may otherwise finish first.
+    await page.evaluate(() => {
+      document.querySelector('#fit-run').click();
+      document.querySelector('#fit-cancel').click();
+    });
+    await page.waitForFunction(() => /cancelled/.test(document.querySelector('#fit-status')?.textContent ?? ''));
+    assert(!(await page.isDisabled('#fit-run')), 'identify stays disabled');
+  });
+
+  await check('a 1,000,000-row file imports in the worker while the page keeps drawing frames', async () => {
+    const stats = await page.evaluate(async () => {
+      const rows = 1_000_000;
+      const parts = ['t [s],z [cm],v [cm/s]\n'];
+      for (let start = 0; start < rows; start += 10000) {
+        let chunk = '';
+        for (let k = start; k < start + 10000; k++) {
+          const t = k * 1e-4;
+          chunk += `${t.toFixed(4)},${(1 - Math.exp(-t)).toFixed(6)},${Math.exp(-t).toFixed(6)}\n`;
+        }
+        parts.push(chunk);
+      }
+      const file = new File(parts, 'million.csv', { type: 'text/csv' });
+      const progress = document.querySelector('#import-progress');
+      const status = document.querySelector('#import-status');
+      const input = document.querySelector('#measured-file');
+      let frames = 0;
+      let maxGap = 0;
+      let last = performance.now();
+      const values = new Set();
+      let importing = true;
+      const started = performance.now();
+      await new Promise((resolve) => {
+        const frame = (now) => {
+          // Count only frames while the worker imports (progress < 1): the page's own work on the
+          // finished table (plots of 10⁶ points) is not the import.
+          importing = progress.value < 1;
+          if (importing) {
+            frames += 1;
+            maxGap = Math.max(maxGap, now - last);
+            values.add(progress.value);
+          }
+          last = now;
+          if (/imported in/.test(status.textContent) || document.querySelector('#import-error').textContent) resolve();
+          else requestAnimationFrame(frame);
+        };
+        requestAnimationFrame(frame);
+        const transfer = new DataTransfer();
+        transfer.items.add(file);
+        input.files = transfer.files;
+        input.dispatchEvent(new Event('change'));
+      });
+      return {
+        frames,
+        maxGap,
+        progressValues: values.size,
+        wall: performance.now() - started,
+        workerMs: Number(status.dataset.ms),
+        rows: Number(status.dataset.rows),
+        bytes: file.size,
+        error: document.querySelector('#import-error').textContent,
+      };
+    });
+    console.log(`       1e6 rows (${(stats.bytes / 1e6).toFixed(1)} MB): worker ${stats.workerMs.toFixed(0)} ms, until shown ${stats.wall.toFixed(0)} ms, ${stats.frames} frames during import, longest frame gap ${stats.maxGap.toFixed(0)} ms, ${stats.progressValues} progress values`);
+    assert(stats.error === '', `import error: ${stats.error}`);
+    assert(stats.rows === 1_000_000, `${stats.rows} rows`);
+    assert(stats.progressValues >= 5, `only ${stats.progressValues} progress values`);
+    assert(stats.frames >= 10, `only ${stats.frames} frames during the import`);
+    assert(stats.maxGap < 300, `a frame gap of ${stats.maxGap} ms during the import`);
+    await page.waitForSelector('#error-figures tr[data-characteristic="displacement"]', { timeout: 30000 });
+    await page.screenshot({ path: join(artifacts, 'measured-million.png'), fullPage: true });
+  });
+
+  await check('no console error, page error or failed request', async () => {
+    assert(problems.length === 0, problems.join('\n'));
+  });
+} finally {
+  await browser.close();
+  await server.close();
+}
+
+const passed = results.filter((r) => r.ok).length;
+console.log(`screenshots in ${artifacts}`);
+console.log(`measured: ${passed} passed, ${results.length - passed} failed`);
+process.exitCode = passed === results.length ? 0 : 1;
