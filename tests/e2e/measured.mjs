@@ -132,6 +132,43 @@ try {
     assert(!(await page.isDisabled('#fit-run')), 'identify stays disabled');
   });
 
+  await check('time offset and trimming: the window is applied and noted', async () => {
+    await page.fill('#win-end', '1');
+    await page.dispatchEvent('#win-end', 'change');
+    await page.waitForFunction(() => /trimmed to 501 of 751 samples/.test(document.querySelector('#compare-notes')?.textContent ?? ''));
+    await page.fill('#win-offset', '2');
+    await page.dispatchEvent('#win-offset', 'change');
+    const error = await page.innerText('#compute-error');
+    assert(/before the simulation starts/.test(error), `a record before t = 0 reads "${error}"`);
+    assert((await errorRow(page, 'velocity')).length === 5, 'the last good comparison is not kept');
+    await page.fill('#win-offset', '0');
+    await page.fill('#win-end', '');
+    await page.dispatchEvent('#win-end', 'change');
+    await page.waitForFunction(() => document.querySelector('#compute-error')?.textContent === '');
+  });
+
+  await check('a dropped TSV file imports; the sample-rate and hydraulic examples compare', async () => {
+    await page.evaluate(() => {
+      const transfer = new DataTransfer();
+      transfer.items.add(new File(['time/s\tz/cm\n0\t0\n0.1\t0.5\n0.2\t0.8\n0.3\t0.9\n0.4\t0.95\n'], 'dropped.tsv'));
+      document.querySelector('#measured-drop').dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    });
+    await page.waitForFunction(() => /^dropped\.tsv: 5 rows × 2 columns, separator tab/.test(document.querySelector('#import-status')?.textContent ?? ''));
+    await page.selectOption('#example-select', { label: 'LPM velocity only, sample rate 1 kHz (lpm_velocity_1kHz.txt)' });
+    await page.click('#example-load');
+    await page.waitForFunction(() => /^lpm_velocity_1kHz\.txt: 801 rows × 1 columns/.test(document.querySelector('#import-status')?.textContent ?? ''));
+    assert((await page.inputValue('#map-time')) === 'rate' && (await page.inputValue('#map-rate')) === '1000', 'sample rate not set');
+    assert((await errorRow(page, 'velocity')).length === 5, 'velocity not compared');
+    await page.selectOption('#example-select', { label: 'LHMPD current step 0.06 A, tab-separated (lhmpd_current_step.tsv)' });
+    await page.click('#example-load');
+    await page.waitForSelector('#error-figures tr[data-characteristic="displacement"]');
+    await page.waitForFunction(() => /^lhmpd_current_step\.tsv/.test(document.querySelector('#import-status')?.textContent ?? ''));
+    const z = await errorRow(page, 'displacement');
+    assert(z[4] === 'PASS' || z[4] === 'FAIL', `LHMPD displacement: ${z.join(' | ')}`);
+    assert(await page.isDisabled('#fit-run'), 'identify is offered for the hydraulic model');
+    await page.screenshot({ path: join(artifacts, 'measured-hydraulic.png'), fullPage: true });
+  });
+
   await check('a 1,000,000-row file imports in the worker while the page keeps drawing frames', async () => {
     const stats = await page.evaluate(async () => {
       const rows = 1_000_000;
