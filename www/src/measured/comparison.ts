@@ -87,13 +87,16 @@ export function createComparisonView(core: Core): ComparisonView {
         errorHead(),
         el('tbody', {}, ...rows),
       );
-      dynamic.replaceChildren(el('caption', {}, 'Dynamic figures (displacement)'), ...dynamicRows(measuredFigures, simulatedFigures));
+      dynamic.replaceChildren(el('caption', {}, 'Dynamic figures (displacement)'), ...dynamicRows(measuredFigures, simulatedFigures, record));
       notes.replaceChildren(...messages.map((m) => el('li', {}, m)));
     },
   };
 }
 
-function dynamicRows(m: MeasuredFigures | string, s: MeasuredFigures | string): HTMLElement[] {
+function dynamicRows(m: MeasuredFigures | string, s: MeasuredFigures | string, record: MeasuredRecord): HTMLElement[] {
+  // The simulation is in cm; the figures compare like with like only when the file is too.
+  const z = record.displacement?.unit ?? '';
+  const a = record.acceleration?.unit ?? (z ? `${z}/s²` : '');
   const head = el('thead', {}, el('tr', {}, el('th', {}, 'figure'), el('th', {}, 'measured'), el('th', {}, 'simulated')));
   const value = (f: MeasuredFigures | string, read: (f: MeasuredFigures) => number | null, unit: string): string =>
     typeof f === 'string' ? '—' : formatNumber(read(f), unit);
@@ -101,9 +104,9 @@ function dynamicRows(m: MeasuredFigures | string, s: MeasuredFigures | string): 
     ['rise time t_r (10–90 %)', (f) => f.displacement.rise_time, 's'],
     ['settling time (±2 %)', (f) => f.displacement.settling_time, 's'],
     ['overshoot', (f) => f.displacement.overshoot_percent, '%'],
-    ['peak', (f) => f.displacement.peak, ''],
-    ['steady state', (f) => f.displacement.steady_state, ''],
-    ['max |acceleration| a_max', (f) => f.max_acceleration.value, ''],
+    ['peak', (f) => f.displacement.peak, z],
+    ['steady state', (f) => f.displacement.steady_state, z],
+    ['max |acceleration| a_max', (f) => f.max_acceleration.value, a],
   ];
   const body = el(
     'tbody',

@@ -99,7 +99,7 @@ export function mountMeasuredView(root: HTMLElement, core: Core): void {
       const rows = table.lines.length;
       const d = table.dialect;
       const delimiter = d.delimiter === '\t' ? 'tab' : `'${d.delimiter}'`;
-      importStatus.textContent = `${name}: ${rows} rows × ${table.columns.length} columns, separator ${delimiter}${d.decimal_comma ? ', decimal comma' : ''}, ${d.header_rows} header row(s); imported in ${formatNumber(imported.ms, 'ms', 3)}`;
+      importStatus.textContent = `${name}: ${rows} rows × ${table.columns.length} columns, separator ${delimiter}${d.decimal_comma ? ', comma read as decimal mark' : ''}, ${d.header_rows} header row(s); imported in ${formatNumber(imported.ms, 'ms', 3)}`;
       importStatus.dataset['rows'] = String(rows);
       importStatus.dataset['ms'] = String(imported.ms);
       mappingForm.show(table, { ...core.guessMapping(table), ...overrides });
