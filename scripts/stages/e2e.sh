@@ -4,8 +4,5 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 cd "$ROOT"
 [[ -f www/dist/index.html ]] || die "www/dist is not built: run npm run build first"
-# Both tests run even when the first fails (each prints its own "N passed, M failed").
-status=0
-node tests/e2e/smoke.mjs || status=$?
-node tests/e2e/measured.mjs || status=$?
-exit "$status"
+node tests/e2e/smoke.mjs
+node tests/e2e/measured.mjs

@@ -16,10 +16,7 @@ loadCore().then(
   },
 );
 
-// Issue 7 (dataui): the measured-data view, mounted below the page until the lead wires it into
-// the panel. A core that fails to load is reported above; nothing more to do here.
+// Issue 7 (dataui): the measured-data view (www/src/measured/), mounted below the page until the
+// lead wires it into the panel. It loads the core itself.
 import { mountMeasuredView } from './measured/measuredView';
-loadCore().then(
-  (core) => mountMeasuredView(document.body.appendChild(Object.assign(document.createElement('section'), { id: 'measured' })), core),
-  () => undefined,
-);
+mountMeasuredView(document.body.appendChild(Object.assign(document.createElement('section'), { id: 'measured' })));

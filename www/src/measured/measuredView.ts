@@ -5,7 +5,7 @@
 import './measured.css';
 
 import type { Characteristic, ColumnMapping, Core, ImportedTable, MeasuredFigures } from '../core';
-import { errorMessage } from '../core';
+import { errorMessage, loadCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { MeasuredWorker } from './client';
@@ -19,8 +19,18 @@ import { simulateForRecord } from './simulated';
 
 const CHARACTERISTICS: readonly Characteristic[] = ['displacement', 'velocity', 'acceleration'];
 
+/** Load the core, then mount the view into `root`; a failure to load is shown in `root`. */
+export function mountMeasuredView(root: HTMLElement): void {
+  loadCore().then(
+    (core) => mountWithCore(root, core),
+    (err: unknown) => {
+      root.textContent = `The measured-data view could not load the WebAssembly core: ${errorMessage(err)}`;
+    },
+  );
+}
+
 /** Mount the view into `root`, computing with `core` (its worker loads its own copy). */
-export function mountMeasuredView(root: HTMLElement, core: Core): void {
+export function mountWithCore(root: HTMLElement, core: Core): void {
   const worker = new MeasuredWorker();
   const specs = core.lpmParameters();
   let table: ImportedTable | null = null;
