@@ -15,3 +15,8 @@ loadCore().then(
     throw err;
   },
 );
+
+// Issue 7 (dataui): the measured-data view (www/src/measured/), mounted below the page until the
+// lead wires it into the panel. It loads the core itself.
+import { mountMeasuredView } from './measured/measuredView';
+mountMeasuredView(document.body.appendChild(Object.assign(document.createElement('section'), { id: 'measured' })));
