@@ -5,6 +5,7 @@
 
 pub mod analysis;
 pub mod blocks;
+pub mod control;
 pub mod description;
 pub mod error;
 pub mod lti;

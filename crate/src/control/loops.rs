@@ -1,0 +1,207 @@
+//! Loops around a plant: open loop, unity feedback, feedback through a PT1 transducer, with the
+//! load-force disturbance as a second input.
+//!
+//! Signals: reference r, disturbance d (load force), plant output z, measurement y = H·z,
+//! command u = C_r·r − C_y·y (a two-degree-of-freedom law, [`TwoDof`]). Realised in one state
+//! space `[x_plant, x_sensor, x_controller]`, so every channel shares the closed-loop poles:
+//!
+//! ```text
+//! closed:  z/r = P·C_r/(1 + L),   z/d = P_d/(1 + L),   L = C_y·H·P (loop broken at u)
+//!          S = 1/(1 + L),  T = L/(1 + L)
+//! open:    z/r = P·C_r,           z/d = P_d
+//! ```
+//!
+//! The controller's two paths share one observable canonical realisation (Kailath, *Linear
+//! Systems*, 1980, §2.1), so the integrator of a PI is one state, not two.
+
+use nalgebra::{DMatrix, DVector, RowDVector};
+use serde::{Deserialize, Serialize};
+
+use crate::control::laws::TwoDof;
+use crate::control::plant::Plant;
+use crate::error::{in_range, Result};
+use crate::lti::{feedback, series, FeedbackSign, StateSpace, TransferFunction};
+
+/// A first-order measuring transducer `H = K_s/(T_s·s + 1)`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sensor {
+    /// Static gain K_s (measurement units per output unit), in [1e-6, 1e6].
+    #[serde(rename = "K")]
+    pub gain: f64,
+    /// Time constant T_s (s), in [0, 1e4]; 0 is an ideal (static) sensor.
+    #[serde(rename = "T")]
+    pub time_constant: f64,
+}
+
+impl Sensor {
+    /// `H(s)` in state space (order 0 when `T_s = 0`).
+    pub fn state_space(&self) -> Result<StateSpace> {
+        in_range("sensor.K", self.gain, 1e-6, 1e6)?;
+        in_range("sensor.T", self.time_constant, 0.0, 1e4)?;
+        if self.time_constant == 0.0 {
+            return static_gain(self.gain);
+        }
+        TransferFunction::new(&[self.gain], &[self.time_constant, 1.0], 0.0)?.to_state_space()
+    }
+}
+
+/// Open or closed loop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Structure {
+    /// No feedback: the reference drives the plant through `C_r`.
+    Open,
+    /// Negative feedback of the (sensed) output.
+    Closed,
+}
+
+/// The realised loop: each channel as a SISO state space over the same closed-loop states.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoopSystems {
+    /// `z/r`.
+    pub reference: StateSpace,
+    /// `z/d` (the load force), when the plant has that input.
+    pub disturbance: Option<StateSpace>,
+    /// `u/r`, the command the drive receives for a reference step.
+    pub command: StateSpace,
+    /// The loop transfer function `L = C_y·H·P`.
+    pub loop_tf: StateSpace,
+    /// Sensitivity `S = 1/(1 + L)`.
+    pub sensitivity: StateSpace,
+    /// Complementary sensitivity `T = L/(1 + L)`.
+    pub complementary: StateSpace,
+}
+
+fn static_gain(k: f64) -> Result<StateSpace> {
+    StateSpace::new(
+        DMatrix::zeros(0, 0),
+        DVector::zeros(0),
+        RowDVector::zeros(0),
+        k,
+        0.0,
+    )
+}
+
+/// Observable canonical form of `C_r` and `C_y` over their common monic denominator:
+/// `(A, B_r, B_y, C, D_r, D_y)` with `u = C·x_c + D_r·r − D_y·y`, `ẋ_c = A·x_c + B_r·r − B_y·y`.
+struct Realisation {
+    a: DMatrix<f64>,
+    b_r: DVector<f64>,
+    b_y: DVector<f64>,
+    c: RowDVector<f64>,
+    d_r: f64,
+    d_y: f64,
+}
+
+fn realise(law: &TwoDof) -> Realisation {
+    let den = law.measurement.den().coeffs();
+    let a0 = den[0];
+    let n = den.len() - 1;
+    let column = |tf: &TransferFunction| -> (DVector<f64>, f64) {
+        let mut b = vec![0.0; n + 1];
+        let num = tf.num().coeffs();
+        if !tf.num().is_zero() {
+            b[n + 1 - num.len()..].copy_from_slice(num);
+        }
+        let d = b[0] / a0;
+        (
+            DVector::from_fn(n, |i, _| b[i + 1] / a0 - den[i + 1] / a0 * d),
+            d,
+        )
+    };
+    let mut a = DMatrix::zeros(n, n);
+    for i in 0..n {
+        a[(i, 0)] = -den[i + 1] / a0;
+        if i + 1 < n {
+            a[(i, i + 1)] = 1.0;
+        }
+    }
+    let (b_r, d_r) = column(&law.reference);
+    let (b_y, d_y) = column(&law.measurement);
+    let c = RowDVector::from_fn(n, |_, j| if j == 0 { 1.0 } else { 0.0 });
+    Realisation {
+        a,
+        b_r,
+        b_y,
+        c,
+        d_r,
+        d_y,
+    }
+}
+
+/// Realise every channel of the loop (see the module docs). `sensor = None` is unity feedback.
+pub fn build_loop(
+    plant: &Plant,
+    law: &TwoDof,
+    structure: Structure,
+    sensor: Option<&Sensor>,
+) -> Result<LoopSystems> {
+    let h = match sensor {
+        Some(s) => s.state_space()?,
+        None => static_gain(1.0)?,
+    };
+    let k = realise(law);
+    let (np, nh, nc) = (plant.order(), h.order(), k.a.nrows());
+    let closed = if structure == Structure::Closed {
+        1.0
+    } else {
+        0.0
+    };
+    let n = np + nh + nc;
+    let (ip, ih, ic) = (0, np, np + nh);
+    // y = C_h·x_h + D_h·(C_p·x_p + D_d·d): the measurement as a row over the states.
+    let mut y_row = RowDVector::zeros(n);
+    y_row.columns_mut(ih, nh).copy_from(&h.c);
+    y_row.columns_mut(ip, np).copy_from(&(&plant.c * h.d));
+    let y_d = h.d * plant.d_d;
+    // u = C_c·x_c + D_r·r − closed·D_y·y.
+    let mut u_row = RowDVector::zeros(n);
+    u_row.columns_mut(ic, nc).copy_from(&k.c);
+    let u_row = u_row - &y_row * (closed * k.d_y);
+    let (u_r, u_d) = (k.d_r, -closed * k.d_y * y_d);
+    let mut a = DMatrix::zeros(n, n);
+    a.view_mut((ip, ip), (np, np)).copy_from(&plant.a);
+    a.view_mut((ih, ih), (nh, nh)).copy_from(&h.a);
+    a.view_mut((ih, ip), (nh, np)).copy_from(&(&h.b * &plant.c));
+    a.view_mut((ic, ic), (nc, nc)).copy_from(&k.a);
+    let ctrl_y = &k.b_y * (-closed);
+    let a = a + embed(&plant.b_u, ip, n) * &u_row + embed(&ctrl_y, ic, n) * &y_row;
+    let mut b_r = embed(&plant.b_u, ip, n) * u_r;
+    b_r += embed(&k.b_r, ic, n);
+    let b_d = plant.b_d.as_ref().map(|bd| {
+        embed(bd, ip, n)
+            + embed(&plant.b_u, ip, n) * u_d
+            + embed(&h.b, ih, n) * plant.d_d
+            + embed(&ctrl_y, ic, n) * y_d
+    });
+    let mut z_row = RowDVector::zeros(n);
+    z_row.columns_mut(ip, np).copy_from(&plant.c);
+    crate::error::all_finite("closed-loop A", a.as_slice())?;
+    let reference = StateSpace::new(a.clone(), b_r.clone(), z_row.clone(), 0.0, 0.0)?;
+    let command = StateSpace::new(a.clone(), b_r, u_row, u_r, 0.0)?;
+    let disturbance = b_d
+        .map(|b| StateSpace::new(a.clone(), b, z_row, plant.d_d, 0.0))
+        .transpose()?;
+    let c_y = law.measurement.to_state_space()?;
+    // Signal order u → P → H → C_y would put the controller's large feed-through after the
+    // plant's states and cost ~1e-7 relative accuracy at high frequency; C_y → P → H keeps the
+    // exact response to ~1e-13 (same SISO product).
+    let loop_tf = series(&series(&c_y, &plant.command()?)?, &h)?;
+    let one = static_gain(1.0)?;
+    Ok(LoopSystems {
+        reference,
+        disturbance,
+        command,
+        sensitivity: feedback(&one, &loop_tf, FeedbackSign::Negative)?,
+        complementary: feedback(&loop_tf, &one, FeedbackSign::Negative)?,
+        loop_tf,
+    })
+}
+
+/// `v` placed at rows `at..at+len` of an n-vector.
+fn embed(v: &DVector<f64>, at: usize, n: usize) -> DVector<f64> {
+    let mut out = DVector::zeros(n);
+    out.rows_mut(at, v.len()).copy_from(v);
+    out
+}

@@ -1,0 +1,19 @@
+//! Corrections, control laws and closed loops (issue 5): the study's second way to optimise a
+//! drive — add an electrical or mechanical correction, a control law or another loop — and the
+//! assisted optimisation of any of their parameters.
+//!
+//! - [`laws`]: P, PI, PD, PID (parallel/standard), PD2, lead, lag, lead–lag with metadata, as
+//!   two-degree-of-freedom laws (set-point weights; derivative terms in the feedback path).
+//! - [`plant`]: a drive model (or block tree) with its command and load-force inputs.
+//! - [`damper`]: the mechanical correction (viscous, Kelvin–Voigt, Maxwell; frame or series).
+//! - [`loss_flow`]: the loss-flow-gradient correction into the precision field.
+//! - [`loops`]: open loop, unity feedback, PT1 transducer; L, S, T and the disturbance channel.
+//! - [`request`]: the JSON loop description of `servodyn loop` and its results.
+//! - [`tuning`]: a one-click PID/PD2 start from a target bandwidth and phase margin.
+//! - [`optimise`]: bounded, constrained, derivative-free tuning of any parameter set.
+//! - [`claims`]: the study's PD2 claim, checked.
+
+pub mod damper;
+pub mod laws;
+pub mod loops;
+pub mod plant;

@@ -1,0 +1,181 @@
+//! The plant of a loop: a linear model with a command input `u`, a load-force disturbance input
+//! `d` and one measured output, sharing the same states:
+//!
+//! ```text
+//! ẋ = A·x + B_u·u + B_d·d,      z = C·x + D_d·d
+//! ```
+//!
+//! From a drive model: the LPM (`u` = flow Q, `d` = resisting force F, the model's own z/Q and
+//! z/F channels on the physical states `[z, ż, Δp]`), or the linearised LHMPD (`u` = spool
+//! current δi, `d` = load force δF entering the load equation `M·z̈ = … − F` as `∂z̈/∂F = −1/M`).
+//! From a block tree: `u` only (no disturbance channel).
+
+use nalgebra::{DMatrix, DVector, RowDVector};
+use serde::Deserialize;
+
+use crate::blocks::Node;
+use crate::control::damper::Damper;
+use crate::description::DEFAULT_PADE_ORDER;
+use crate::error::{Error, Result};
+use crate::lti::StateSpace;
+use crate::models::description::DriveModel;
+use crate::models::hydraulic::{linearise_at_current, state, HydraulicParams, LinearOutput};
+use crate::models::pneumatic::{Lpm, LpmInput};
+
+/// A plant as described in a loop request: a drive model (`{"model": "lpm", …}`) or a block
+/// tree (`{"blocks": <tree>}`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum PlantDescription {
+    /// A block diagram, input → output (no disturbance channel).
+    Blocks {
+        /// The tree.
+        blocks: Node,
+    },
+    /// A drive model and its output channel.
+    Model(DriveModel),
+}
+
+/// Where the load's equation of motion sits in the state vector (for the damper).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MechanicalPort {
+    /// Index of the displacement state z.
+    pub position: usize,
+    /// Index of the velocity state ż (its row is the force balance divided by `mass`).
+    pub velocity: usize,
+    /// The moving mass of that equation (daN·s²/cm).
+    pub mass: f64,
+}
+
+/// A linear plant with command and disturbance inputs (see the module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plant {
+    /// n×n dynamics.
+    pub a: DMatrix<f64>,
+    /// Command input column.
+    pub b_u: DVector<f64>,
+    /// Disturbance (load force) column; `None` when the plant has no such input.
+    pub b_d: Option<DVector<f64>>,
+    /// Output row.
+    pub c: RowDVector<f64>,
+    /// Feed-through of the disturbance to the output (e.g. z̈ per F of the LPM).
+    pub d_d: f64,
+    /// The load's equation of motion, where known (drive models).
+    pub port: Option<MechanicalPort>,
+}
+
+impl Plant {
+    /// A plant with command input only, from a strictly proper state-space model (`D = 0`, no
+    /// dead time: the loop would otherwise be algebraic or need a Padé approximation).
+    pub fn from_state_space(sys: &StateSpace) -> Result<Self> {
+        if sys.d != 0.0 {
+            return Err(Error::Invalid {
+                what: format!(
+                    "plant: the command input has a direct feed-through D = {} (choose a \
+                     strictly proper output, e.g. displacement or velocity)",
+                    sys.d
+                ),
+            });
+        }
+        if sys.delay != 0.0 {
+            return Err(Error::Invalid {
+                what: "plant: a dead time inside the loop needs a Padé approximation (use a \
+                       block tree)"
+                    .into(),
+            });
+        }
+        Ok(Self {
+            a: sys.a.clone(),
+            b_u: sys.b.clone(),
+            b_d: None,
+            c: sys.c.clone(),
+            d_d: 0.0,
+            port: None,
+        })
+    }
+
+    /// Build from a description (block trees use the default Padé order for dead times).
+    pub fn from_description(description: &PlantDescription) -> Result<Self> {
+        match description {
+            PlantDescription::Blocks { blocks } => {
+                Self::from_state_space(&blocks.to_state_space(DEFAULT_PADE_ORDER)?)
+            }
+            PlantDescription::Model(model) => Self::from_model(model),
+        }
+    }
+
+    /// Build from a drive model (its `input` field is ignored: the loop commands the flow of
+    /// the LPM and the current of the LHMPD, and the force is the disturbance).
+    pub fn from_model(model: &DriveModel) -> Result<Self> {
+        match model {
+            DriveModel::Lpm { params, output, .. } => {
+                let lpm = Lpm::from_values(params)?;
+                let u = lpm.state_space(LpmInput::Flow, *output)?;
+                let d = lpm.state_space(LpmInput::Force, *output)?;
+                let mut plant = Self::from_state_space(&u)?;
+                plant.b_d = Some(d.b);
+                plant.d_d = d.d;
+                plant.port = Some(MechanicalPort {
+                    position: 0,
+                    velocity: 1,
+                    mass: lpm.mass,
+                });
+                Ok(plant)
+            }
+            DriveModel::Lhmpd {
+                params,
+                current,
+                output,
+            } => {
+                let mut p = HydraulicParams::default();
+                for (key, value) in params {
+                    p.set(key, *value)?;
+                }
+                p.validate()?;
+                let (_, sys) = linearise_at_current(&p, *current, *output)?;
+                let mut plant = Self::from_state_space(&sys)?;
+                let mut b_d = DVector::zeros(sys.order());
+                b_d[state::Z_DOT] = -1.0 / p.mass_load;
+                // An acceleration output z̈ = row(A)·x + ∂z̈/∂F·F carries the force through.
+                plant.d_d = if *output == LinearOutput::Acceleration {
+                    -1.0 / p.mass_load
+                } else {
+                    0.0
+                };
+                plant.b_d = Some(b_d);
+                plant.port = Some(MechanicalPort {
+                    position: state::Z,
+                    velocity: state::Z_DOT,
+                    mass: p.mass_load,
+                });
+                Ok(plant)
+            }
+        }
+    }
+
+    /// Number of states.
+    pub fn order(&self) -> usize {
+        self.a.nrows()
+    }
+
+    /// The command channel `z/u`.
+    pub fn command(&self) -> Result<StateSpace> {
+        StateSpace::new(self.a.clone(), self.b_u.clone(), self.c.clone(), 0.0, 0.0)
+    }
+
+    /// The disturbance channel `z/d`; `None` without a disturbance input.
+    pub fn disturbance(&self) -> Result<Option<StateSpace>> {
+        self.b_d
+            .as_ref()
+            .map(|b| StateSpace::new(self.a.clone(), b.clone(), self.c.clone(), self.d_d, 0.0))
+            .transpose()
+    }
+
+    /// The plant with a rheological damper added (see [`Damper`]).
+    pub fn with_damper(&self, damper: &Damper) -> Result<Self> {
+        let port = self.port.ok_or_else(|| Error::Invalid {
+            what: "damper: only a drive model has a load equation to add it to".into(),
+        })?;
+        damper.apply(self, port)
+    }
+}
