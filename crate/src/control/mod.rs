@@ -16,4 +16,6 @@
 pub mod damper;
 pub mod laws;
 pub mod loops;
+pub mod metrics;
 pub mod plant;
+pub mod request;

@@ -1,0 +1,182 @@
+//! The JSON loop description of `servodyn loop` (and the UI), and its results.
+//!
+//! ```json
+//! {"plant": {"model": "lpm", "params": {"p": 6}},
+//!  "damper": {"kind": "kelvin_voigt", "placement": "frame", "damping": 2, "stiffness": 50},
+//!  "controller": {"law": "pid", "params": {"K_P": 300, "K_I": 200, "K_D": 10}},
+//!  "placement": "feedback", "structure": "closed", "sensor": {"K": 1, "T": 0.005},
+//!  "t_end": 2, "n": 2001, "w_min": 0.1, "w_max": 1000, "n_w": 400,
+//!  "field": {"zeta_min": 0.5}}
+//! ```
+//! - `plant`: a drive model ([`DriveModel`](crate::models::description::DriveModel)) or
+//!   `{"blocks": <tree>}`; `damper` (optional) adds a [`Damper`] to a drive model.
+//! - `controller` (optional; none = unit proportional feedback, the "no controller" loop);
+//!   `placement`: `"forward"` (default: the law's own weights b, c) or `"feedback"` (the
+//!   derivative terms act on the measurement only, c = 0).
+//! - `structure`: `"closed"` (default) or `"open"`; `sensor`: a PT1 transducer (default unity).
+//! - grids: `t_end` (s) and `n` (default 2001), else automatic; `w_min`, `w_max` (rad/s) and
+//!   `n_w` (default 400), else the automatic range of L.
+//! - `field` (optional): a [`PrecisionField`] the closed-loop poles are checked against.
+
+use serde::{Deserialize, Serialize};
+
+use crate::analysis::precision::PrecisionField;
+use crate::control::damper::Damper;
+use crate::control::laws::{Controller, LawKind, TwoDof};
+use crate::control::loops::{build_loop, LoopSystems, Sensor, Structure};
+use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
+use crate::control::plant::{Plant, PlantDescription};
+use crate::error::Result;
+use crate::lti::frequency_response::{
+    auto_frequency_range, frequency_response, log_frequencies, FrequencyResponse,
+};
+use crate::lti::margins::{margins, Margins};
+use crate::lti::nyquist::{nyquist_response, NyquistResponse, DEFAULT_INDENT_RADIUS};
+use crate::lti::time_response::{step_response, TimeResponse};
+
+/// Where the derivative terms of a PID/PD/PD2 act.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Placement {
+    /// On the error (with the law's weight c).
+    #[default]
+    Forward,
+    /// On the measurement only (c = 0): no derivative kick.
+    Feedback,
+}
+
+fn closed() -> Structure {
+    Structure::Closed
+}
+
+/// A loop around a plant (see the module docs).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoopRequest {
+    /// The plant.
+    pub plant: PlantDescription,
+    /// Mechanical correction on the load.
+    pub damper: Option<Damper>,
+    /// The control law; `None` is unit proportional feedback.
+    pub controller: Option<Controller>,
+    /// Derivative placement.
+    #[serde(default)]
+    pub placement: Placement,
+    /// Open or closed.
+    #[serde(default = "closed")]
+    pub structure: Structure,
+    /// PT1 transducer in the feedback path.
+    pub sensor: Option<Sensor>,
+    /// Horizon (s).
+    pub t_end: Option<f64>,
+    /// Time samples with `t_end`.
+    pub n: Option<usize>,
+    /// Lowest frequency (rad/s).
+    pub w_min: Option<f64>,
+    /// Highest frequency (rad/s).
+    pub w_max: Option<f64>,
+    /// Number of frequencies.
+    pub n_w: Option<usize>,
+    /// Precision field for the closed-loop poles.
+    pub field: Option<PrecisionField>,
+}
+
+/// Frequency views of a loop on one grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrequencyViews {
+    /// Loop transfer function L.
+    #[serde(rename = "loop")]
+    pub loop_tf: FrequencyResponse,
+    /// Sensitivity S = 1/(1 + L).
+    pub sensitivity: FrequencyResponse,
+    /// Complementary sensitivity T = L/(1 + L).
+    pub complementary: FrequencyResponse,
+    /// Reference channel z/r (equals T for unity feedback and b = c = 1).
+    pub reference: FrequencyResponse,
+}
+
+/// Everything `servodyn loop` returns.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoopResult {
+    /// Step figures, oscillation, error integrals, bandwidth, margins, poles.
+    pub metrics: LoopMetrics,
+    /// Response z(t) to a unit reference step.
+    pub reference: TimeResponse,
+    /// Response z(t) to a unit load-force step (drive models).
+    pub disturbance: Option<TimeResponse>,
+    /// Command u(t) for the unit reference step.
+    pub command: TimeResponse,
+    /// Margins of L with every crossing.
+    pub margins: Margins,
+    /// Bode data of L, S, T and z/r.
+    pub frequency: FrequencyViews,
+    /// Nyquist data of L.
+    pub nyquist: NyquistResponse,
+}
+
+impl LoopRequest {
+    /// The plant with its corrections.
+    pub fn plant(&self) -> Result<Plant> {
+        let plant = Plant::from_description(&self.plant)?;
+        match &self.damper {
+            Some(d) => plant.with_damper(d),
+            None => Ok(plant),
+        }
+    }
+
+    /// The law's two paths after the placement.
+    pub fn law(&self) -> Result<TwoDof> {
+        let mut c = self
+            .controller
+            .clone()
+            .unwrap_or_else(|| Controller::new(LawKind::P, &[("K_P", 1.0)]));
+        if self.placement == Placement::Feedback && c.law.params().iter().any(|s| s.key == "c") {
+            c.params.insert("c".into(), 0.0);
+        }
+        c.two_dof()
+    }
+
+    /// The realised loop.
+    pub fn systems(&self) -> Result<LoopSystems> {
+        build_loop(
+            &self.plant()?,
+            &self.law()?,
+            self.structure,
+            self.sensor.as_ref(),
+        )
+    }
+
+    /// Run the request.
+    pub fn run(&self) -> Result<LoopResult> {
+        let sys = self.systems()?;
+        let grid = comparison_grid(&sys, self.t_end, self.n)?;
+        let (metrics, reference) = loop_metrics(&sys, grid, self.field.as_ref())?;
+        let disturbance = sys
+            .disturbance
+            .as_ref()
+            .map(|d| step_response(d, grid))
+            .transpose()?;
+        let command = step_response(&sys.command, grid)?;
+        let w = match (self.w_min, self.w_max) {
+            (Some(lo), Some(hi)) => log_frequencies(lo, hi, self.n_w.unwrap_or(400))?,
+            _ => {
+                let (lo, hi) = auto_frequency_range(&sys.loop_tf.zpk()?);
+                log_frequencies(lo, hi, self.n_w.unwrap_or(400))?
+            }
+        };
+        Ok(LoopResult {
+            metrics,
+            reference,
+            disturbance,
+            command,
+            margins: margins(&sys.loop_tf)?,
+            frequency: FrequencyViews {
+                loop_tf: frequency_response(&sys.loop_tf, &w)?,
+                sensitivity: frequency_response(&sys.sensitivity, &w)?,
+                complementary: frequency_response(&sys.complementary, &w)?,
+                reference: frequency_response(&sys.reference, &w)?,
+            },
+            nyquist: nyquist_response(&sys.loop_tf, &w, DEFAULT_INDENT_RADIUS)?,
+        })
+    }
+}
