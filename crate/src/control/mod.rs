@@ -16,6 +16,7 @@
 pub mod damper;
 pub mod laws;
 pub mod loops;
+pub mod loss_flow;
 pub mod metrics;
 pub mod plant;
 pub mod request;
