@@ -10,13 +10,17 @@
 //! - [`loops`]: open loop, unity feedback, PT1 transducer; L, S, T and the disturbance channel.
 //! - [`request`]: the JSON loop description of `servodyn loop` and its results.
 //! - [`tuning`]: a one-click PID/PD2 start from a target bandwidth and phase margin.
+//! - [`design`]: design parameters by key (`controller.K_P`, `plant.A`, `sensor.T`, …).
+//! - [`metrics`]: step figures, decay ratio, ISE/ITAE, bandwidth, margins of a loop.
 //! - [`optimise`]: bounded, constrained, derivative-free tuning of any parameter set.
 //! - [`claims`]: the study's PD2 claim, checked.
 
 pub mod damper;
+pub mod design;
 pub mod laws;
 pub mod loops;
 pub mod loss_flow;
 pub mod metrics;
+pub mod optimise;
 pub mod plant;
 pub mod request;

@@ -1,0 +1,369 @@
+//! Assisted optimisation of a loop: any design parameters with bounds, an objective, constraints,
+//! by the bounded, constrained Nelder–Mead of [`crate::optimize`] (derivative-free, so the same
+//! engine serves the nonlinear simulation), with progress and cancellation.
+//!
+//! ```json
+//! {"design": {"plant": {"model": "lpm", "params": {"p": 6}},
+//!             "controller": {"law": "pid", "params": {"K_P": 300, "K_I": 100, "K_D": 5}}},
+//!  "parameters": [{"key": "controller.K_P", "lower": 10, "upper": 3000},
+//!                 {"key": "controller.K_D", "lower": 0, "upper": 50}],
+//!  "objective": {"kind": "itae"},
+//!  "constraints": [{"kind": "overshoot_max", "value": 5}, {"kind": "phase_margin_min", "value": 45}],
+//!  "t_end": 3, "n": 3001, "options": {"xatol": 1e-4, "fatol": 1e-6}}
+//! ```
+//! - The start is each parameter's `start`, else its present value in the design, else the
+//!   middle of its bounds.
+//! - The horizon of the time figures and error integrals is `t_end` (s) with `n` samples (default
+//!   2001); without `t_end`, the automatic grid of the **starting** design, kept fixed so every
+//!   evaluation is scored on the same grid.
+//! - Objectives: `ise`, `itae` (see [`LoopMetrics`]), `rise_time`, `settling_time`, or
+//!   `{"kind": "target", "figure": "bandwidth", "value": 50}`: minimise `((f − v)/v)²`.
+//! - Constraints (`g ≤ 0`): `overshoot_max` (%), `phase_margin_min` (°), `gain_margin_min`
+//!   (ratio), `bandwidth_min` (rad/s), `field` (a [`PrecisionField`]: g is the largest violation
+//!   over the non-origin poles of `ζ_min − ζ`, `(Re p + σ_min)/max(|p|, 1)`,
+//!   `(ω_min − |p|)/max(ω_min, 1)`, `(|p| − ω_max)/ω_max`).
+//! - An unstable design, or a figure that does not exist there (no overshoot defined, no
+//!   crossover), is an infeasible point: the search goes on elsewhere.
+
+use serde::{Deserialize, Serialize};
+
+use crate::analysis::precision::PrecisionField;
+use crate::control::design::with_design_param;
+use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
+use crate::control::request::LoopRequest;
+use crate::error::{Error, Result};
+use crate::lti::time_grid::TimeGrid;
+use crate::lti::time_response::TimeResponse;
+use crate::optimize::{
+    nelder_mead_constrained, Bounds, ConstraintStatus, Control, Evaluation, NelderMeadOptions,
+    Progress, Termination,
+};
+
+/// One design parameter to vary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignParameter {
+    /// Key (see [`crate::control::design`]).
+    pub key: String,
+    /// Lower bound.
+    pub lower: f64,
+    /// Upper bound.
+    pub upper: f64,
+    /// Starting value (inside the bounds).
+    pub start: Option<f64>,
+}
+
+/// A figure of [`LoopMetrics`] that a target or constraint can name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Figure {
+    /// Rise time (s).
+    RiseTime,
+    /// Settling time (s).
+    SettlingTime,
+    /// Overshoot (%).
+    Overshoot,
+    /// Decay ratio.
+    DecayRatio,
+    /// Bandwidth (rad/s).
+    Bandwidth,
+    /// Phase margin (°).
+    PhaseMargin,
+    /// Gain margin (ratio).
+    GainMargin,
+    /// ISE.
+    Ise,
+    /// ITAE.
+    Itae,
+}
+
+impl Figure {
+    /// The figure's value in `m`; an error when it does not exist for this design.
+    pub fn of(self, m: &LoopMetrics) -> Result<f64> {
+        let v = match self {
+            Figure::RiseTime => m.rise_time,
+            Figure::SettlingTime => m.settling_time,
+            Figure::Overshoot => m.overshoot,
+            Figure::DecayRatio => m.decay_ratio,
+            Figure::Bandwidth => m.bandwidth,
+            Figure::PhaseMargin => m.phase_margin,
+            Figure::GainMargin => m.gain_margin,
+            Figure::Ise => Some(m.ise),
+            Figure::Itae => Some(m.itae),
+        };
+        v.filter(|v| v.is_finite()).ok_or_else(|| Error::Invalid {
+            what: format!("{self:?} is not defined for this design"),
+        })
+    }
+}
+
+/// What to minimise.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Objective {
+    /// ∫e² over the horizon.
+    Ise,
+    /// ∫t·|e| over the horizon.
+    Itae,
+    /// 10–90 % rise time.
+    RiseTime,
+    /// 2 % settling time.
+    SettlingTime,
+    /// `((figure − value)/value)²`.
+    Target {
+        /// Which figure.
+        figure: Figure,
+        /// Its target (≠ 0).
+        value: f64,
+    },
+}
+
+/// A constraint `g ≤ 0`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Constraint {
+    /// Overshoot ≤ value (%).
+    OvershootMax {
+        /// Limit.
+        value: f64,
+    },
+    /// Phase margin ≥ value (°).
+    PhaseMarginMin {
+        /// Limit.
+        value: f64,
+    },
+    /// Gain margin ≥ value (ratio).
+    GainMarginMin {
+        /// Limit.
+        value: f64,
+    },
+    /// Bandwidth ≥ value (rad/s).
+    BandwidthMin {
+        /// Limit.
+        value: f64,
+    },
+    /// Every non-origin closed-loop pole inside the field.
+    Field {
+        /// The field.
+        field: PrecisionField,
+    },
+}
+
+impl Constraint {
+    /// `g(x)` for the metrics `m` (see the module docs).
+    pub fn value(&self, m: &LoopMetrics) -> Result<f64> {
+        Ok(match self {
+            Constraint::OvershootMax { value } => Figure::Overshoot.of(m)? - value,
+            Constraint::PhaseMarginMin { value } => value - Figure::PhaseMargin.of(m)?,
+            Constraint::GainMarginMin { value } => value - Figure::GainMargin.of(m)?,
+            Constraint::BandwidthMin { value } => value - Figure::Bandwidth.of(m)?,
+            Constraint::Field { field } => field_violation(field, &m.poles),
+        })
+    }
+}
+
+fn field_violation(f: &PrecisionField, poles: &[[f64; 2]]) -> f64 {
+    let scale = poles.iter().map(|p| p[0].hypot(p[1])).fold(1.0, f64::max);
+    poles
+        .iter()
+        .filter(|p| p[0].hypot(p[1]) > 1e-8 * scale)
+        .map(|p| {
+            let r = p[0].hypot(p[1]);
+            let mut v = (f.zeta_min + p[0] / r).max((p[0] + f.sigma_min) / r.max(1.0));
+            v = v.max((f.omega_min - r) / f.omega_min.max(1.0));
+            if f.omega_max.is_finite() {
+                v = v.max((r - f.omega_max) / f.omega_max);
+            }
+            v
+        })
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// An optimisation request (see the module docs).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OptimiseRequest {
+    /// The starting design.
+    pub design: LoopRequest,
+    /// The parameters to vary.
+    pub parameters: Vec<DesignParameter>,
+    /// What to minimise.
+    pub objective: Objective,
+    /// Constraints.
+    #[serde(default)]
+    pub constraints: Vec<Constraint>,
+    /// Horizon (s).
+    pub t_end: Option<f64>,
+    /// Samples of the horizon.
+    pub n: Option<usize>,
+    /// Optimiser settings (scipy's defaults).
+    #[serde(default)]
+    pub options: NelderMeadOptions,
+}
+
+/// A design's figures and step response.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignFigures {
+    /// Parameter values, in the order of the request.
+    pub x: Vec<f64>,
+    /// Figures.
+    pub metrics: LoopMetrics,
+    /// Unit reference step response on the fixed grid.
+    pub response: TimeResponse,
+}
+
+/// The result: best point, constraint status, history, figures before and after.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OptimiseResult {
+    /// Parameter keys, in order.
+    pub keys: Vec<String>,
+    /// Best point.
+    pub x: Vec<f64>,
+    /// Objective at `x`.
+    pub value: f64,
+    /// Each constraint's `g` at `x` and whether it holds.
+    pub constraints: Vec<ConstraintStatus>,
+    /// All constraints hold.
+    pub feasible: bool,
+    /// Why the search stopped.
+    pub termination: Termination,
+    /// Iterations and evaluations.
+    pub iterations: usize,
+    /// Objective evaluations (failed ones included).
+    pub evaluations: usize,
+    /// Best objective after each iteration (convergence plot).
+    pub history: Vec<f64>,
+    /// The starting design.
+    pub before: DesignFigures,
+    /// The optimised design.
+    pub after: DesignFigures,
+}
+
+impl OptimiseRequest {
+    /// The design at `x`.
+    pub fn design_at(&self, x: &[f64]) -> Result<LoopRequest> {
+        self.parameters
+            .iter()
+            .zip(x)
+            .try_fold(self.design.clone(), |d, (p, v)| {
+                with_design_param(&d, &p.key, *v)
+            })
+    }
+
+    fn start(&self) -> Vec<f64> {
+        self.parameters
+            .iter()
+            .map(|p| {
+                p.start.unwrap_or_else(|| {
+                    present_value(&self.design, &p.key).unwrap_or(0.5 * (p.lower + p.upper))
+                })
+            })
+            .collect()
+    }
+
+    fn grid(&self) -> Result<TimeGrid> {
+        comparison_grid(
+            &self.design_at(&self.start())?.systems()?,
+            self.t_end,
+            self.n,
+        )
+    }
+
+    /// Figures of the design at `x` on `grid`.
+    pub fn figures(&self, x: &[f64], grid: TimeGrid) -> Result<DesignFigures> {
+        let (metrics, response) = loop_metrics(&self.design_at(x)?.systems()?, grid, None)?;
+        Ok(DesignFigures {
+            x: x.to_vec(),
+            metrics,
+            response,
+        })
+    }
+
+    /// Objective and constraints at `x` on `grid`.
+    pub fn evaluate(&self, x: &[f64], grid: TimeGrid) -> Result<Evaluation> {
+        let m = self.figures(x, grid)?.metrics;
+        if !m.stable {
+            return Err(Error::Invalid {
+                what: "unstable closed loop".into(),
+            });
+        }
+        let value = match self.objective {
+            Objective::Ise => m.ise,
+            Objective::Itae => m.itae,
+            Objective::RiseTime => Figure::RiseTime.of(&m)?,
+            Objective::SettlingTime => Figure::SettlingTime.of(&m)?,
+            Objective::Target { figure, value } => {
+                crate::error::finite("objective.value", value)?;
+                ((figure.of(&m)? - value) / value).powi(2)
+            }
+        };
+        let constraints = self
+            .constraints
+            .iter()
+            .map(|c| c.value(&m))
+            .collect::<Result<_>>()?;
+        Ok(Evaluation { value, constraints })
+    }
+
+    /// Run with a progress callback that may cancel.
+    pub fn run_with_progress(
+        &self,
+        progress: impl FnMut(&Progress) -> Control,
+    ) -> Result<OptimiseResult> {
+        if self.parameters.is_empty() {
+            return Err(Error::Empty {
+                field: "parameters".into(),
+            });
+        }
+        let bounds = Bounds::new(
+            self.parameters.iter().map(|p| p.lower).collect(),
+            self.parameters.iter().map(|p| p.upper).collect(),
+        )?;
+        let x0 = self.start();
+        let grid = self.grid()?;
+        let best = nelder_mead_constrained(
+            |x| self.evaluate(x, grid),
+            &x0,
+            &bounds,
+            &self.options,
+            progress,
+        )?;
+        Ok(OptimiseResult {
+            keys: self.parameters.iter().map(|p| p.key.clone()).collect(),
+            before: self.figures(&x0, grid)?,
+            after: self.figures(&best.x, grid)?,
+            x: best.x,
+            value: best.value,
+            constraints: best.constraints,
+            feasible: best.feasible,
+            termination: best.termination,
+            iterations: best.iterations,
+            evaluations: best.evaluations,
+            history: best.history,
+        })
+    }
+
+    /// Run without following progress (the CLI).
+    pub fn run(&self) -> Result<OptimiseResult> {
+        self.run_with_progress(crate::optimize::no_progress)
+    }
+}
+
+/// The present value of a `controller.*` or `plant.*` key in the design, if set there.
+fn present_value(design: &LoopRequest, key: &str) -> Option<f64> {
+    let (group, name) = key.split_once('.')?;
+    match group {
+        "controller" => design.controller.as_ref()?.params.get(name).copied(),
+        "plant" => match &design.plant {
+            crate::control::plant::PlantDescription::Model(m) => {
+                let mut m = m.clone();
+                m.params_mut().get(name).copied()
+            }
+            _ => None,
+        },
+        "sensor" => design
+            .sensor
+            .map(|s| if name == "K" { s.gain } else { s.time_constant }),
+        _ => None,
+    }
+}
