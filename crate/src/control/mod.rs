@@ -24,3 +24,4 @@ pub mod metrics;
 pub mod optimise;
 pub mod plant;
 pub mod request;
+pub mod tuning;
