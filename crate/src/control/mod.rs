@@ -15,6 +15,7 @@
 //! - [`optimise`]: bounded, constrained, derivative-free tuning of any parameter set.
 //! - [`claims`]: the study's PD2 claim, checked.
 
+pub mod claims;
 pub mod damper;
 pub mod design;
 pub mod laws;
