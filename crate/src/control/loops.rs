@@ -85,16 +85,16 @@ fn static_gain(k: f64) -> Result<StateSpace> {
 
 /// Observable canonical form of `C_r` and `C_y` over their common monic denominator:
 /// `(A, B_r, B_y, C, D_r, D_y)` with `u = C·x_c + D_r·r − D_y·y`, `ẋ_c = A·x_c + B_r·r − B_y·y`.
-struct Realisation {
-    a: DMatrix<f64>,
-    b_r: DVector<f64>,
-    b_y: DVector<f64>,
-    c: RowDVector<f64>,
-    d_r: f64,
-    d_y: f64,
+pub(crate) struct Realisation {
+    pub a: DMatrix<f64>,
+    pub b_r: DVector<f64>,
+    pub b_y: DVector<f64>,
+    pub c: RowDVector<f64>,
+    pub d_r: f64,
+    pub d_y: f64,
 }
 
-fn realise(law: &TwoDof) -> Realisation {
+pub(crate) fn realise(law: &TwoDof) -> Realisation {
     let den = law.measurement.den().coeffs();
     let a0 = den[0];
     let n = den.len() - 1;

@@ -22,6 +22,7 @@ pub mod laws;
 pub mod loops;
 pub mod loss_flow;
 pub mod metrics;
+pub mod nonlinear;
 pub mod optimise;
 pub mod plant;
 pub mod request;

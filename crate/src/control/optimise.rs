@@ -22,6 +22,8 @@
 //!   (ratio), `bandwidth_min` (rad/s), `field` (a [`PrecisionField`]: g is the largest violation
 //!   over the non-origin poles of `ζ_min − ζ`, `(Re p + σ_min)/max(|p|, 1)`,
 //!   `(ω_min − |p|)/max(ω_min, 1)`, `(|p| − ω_max)/ω_max`).
+//! - `"nonlinear": {"amplitude": 0.5}` scores every design by the nonlinear LHMPD simulation
+//!   with the controller inside the ODE (time figures only; needs `t_end`).
 //! - An unstable design, or a figure that does not exist there (no overshoot defined, no
 //!   crossover), is an infeasible point: the search goes on elsewhere.
 
@@ -30,6 +32,7 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::precision::PrecisionField;
 use crate::control::design::with_design_param;
 use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
+use crate::control::nonlinear::{simulate_loop, NonlinearSettings};
 use crate::control::request::LoopRequest;
 use crate::error::{Error, Result};
 use crate::lti::time_grid::TimeGrid;
@@ -199,6 +202,9 @@ pub struct OptimiseRequest {
     /// Optimiser settings (scipy's defaults).
     #[serde(default)]
     pub options: NelderMeadOptions,
+    /// Score each design by the nonlinear LHMPD simulation with the controller inside the ODE
+    /// ([`crate::control::nonlinear`]) instead of the linear loop; needs `t_end`.
+    pub nonlinear: Option<NonlinearSettings>,
 }
 
 /// A design's figures and step response.
@@ -262,6 +268,12 @@ impl OptimiseRequest {
     }
 
     fn grid(&self) -> Result<TimeGrid> {
+        if self.nonlinear.is_some() && self.t_end.is_none() {
+            return Err(Error::Invalid {
+                what: "t_end is required with nonlinear (no automatic grid for a simulation)"
+                    .into(),
+            });
+        }
         comparison_grid(
             &self.design_at(&self.start())?.systems()?,
             self.t_end,
@@ -271,7 +283,19 @@ impl OptimiseRequest {
 
     /// Figures of the design at `x` on `grid`.
     pub fn figures(&self, x: &[f64], grid: TimeGrid) -> Result<DesignFigures> {
-        let (metrics, response) = loop_metrics(&self.design_at(x)?.systems()?, grid, None)?;
+        let design = self.design_at(x)?;
+        let (metrics, response) = match &self.nonlinear {
+            Some(settings) => {
+                let run = simulate_loop(&design, settings, grid)?;
+                let y = run.displacement.iter().map(|z| z / settings.amplitude);
+                let response = TimeResponse {
+                    y: y.collect(),
+                    t: run.t,
+                };
+                (run.metrics, response)
+            }
+            None => loop_metrics(&design.systems()?, grid, None)?,
+        };
         Ok(DesignFigures {
             x: x.to_vec(),
             metrics,
