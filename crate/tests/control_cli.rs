@@ -1,0 +1,82 @@
+//! `servodyn loop | optimize | tune` end to end: JSON in on stdin, one JSON object out, or one
+//! line naming the problem.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+use serde_json::Value;
+
+fn run(args: &[&str], stdin: &str) -> (i32, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn servodyn");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn loop_prints_responses_and_frequency_views() {
+    let (code, out, err) = run(
+        &["loop"],
+        r#"{"plant": {"model": "lpm", "params": {"p": 6}},
+            "controller": {"law": "pid", "params": {"K_P": 300, "K_I": 200, "K_D": 10}},
+            "placement": "feedback", "sensor": {"K": 1, "T": 0.005}, "n_w": 50}"#,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert!(v["metrics"]["stable"].as_bool().unwrap());
+    for key in ["loop", "sensitivity", "complementary", "reference"] {
+        assert_eq!(
+            v["frequency"][key]["w"].as_array().unwrap().len(),
+            50,
+            "{key}"
+        );
+    }
+    assert!(v["disturbance"]["y"].is_array() && v["nyquist"]["re"].is_array());
+    assert!(v["margins"]["phase_margin"].as_f64().is_some());
+}
+
+#[test]
+fn optimize_and_tune_round_trip() {
+    let (code, out, err) = run(
+        &["tune"],
+        r#"{"plant": {"model": "lpm", "params": {"p": 6}}, "law": "pd2",
+            "crossover": 30, "phase_margin": 45}"#,
+    );
+    assert_eq!(code, 0, "{err}");
+    let tuned: Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(tuned["law"], "pd2");
+    let request = format!(
+        r#"{{"design": {{"plant": {{"model": "lpm", "params": {{"p": 6}}}}, "controller": {tuned}}},
+            "parameters": [{{"key": "controller.K_P", "lower": 100, "upper": 2000}}],
+            "objective": {{"kind": "itae"}},
+            "constraints": [{{"kind": "overshoot_max", "value": 5}}],
+            "t_end": 3, "n": 1501}}"#
+    );
+    let (code, out, err) = run(&["optimize"], &request);
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert!(v["feasible"].as_bool().unwrap(), "{v}");
+    assert!(v["history"].as_array().unwrap().len() > 1);
+    assert!(v["after"]["metrics"]["itae"].as_f64() <= v["before"]["metrics"]["itae"].as_f64());
+    let (code, _, err) = run(&["optimize"], r#"{"design": {}}"#);
+    assert_eq!(code, 1);
+    assert!(
+        err.starts_with("servodyn: invalid optimize request"),
+        "{err}"
+    );
+}
