@@ -318,3 +318,69 @@ fn forms_agree_and_errors_name_fields() {
         .to_string()
         .contains("unknown"));
 }
+
+/// Two-degree-of-freedom laws, a PT1 transducer and the load-force input against python-control
+/// block algebra on transfer functions (tests/fixtures/control.json,
+/// tests/reference/gen_control_fixtures.py): step responses z/r, u/r and z/d to 1e-7 of each
+/// response's peak (exact ZOH samples of the same systems, different realisations), loop poles to
+/// 1e-8 relative.
+#[test]
+fn two_dof_sensor_and_disturbance_channels_match_python_control() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/fixtures/control.json"
+    );
+    let fx: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    for case in fx["cases"].as_array().unwrap() {
+        let name = case["name"].as_str().unwrap();
+        let g = &case["gains"];
+        let mut law = Controller::new(
+            LawKind::Pid,
+            &[
+                ("K_P", g["K_P"].as_f64().unwrap()),
+                ("K_I", g["K_I"].as_f64().unwrap()),
+                ("K_D", g["K_D"].as_f64().unwrap()),
+                ("N", g["N"].as_f64().unwrap()),
+            ],
+        );
+        law.params.insert("b".into(), case["b"].as_f64().unwrap());
+        law.params.insert("c".into(), case["c"].as_f64().unwrap());
+        let ts = case["sensor_T"].as_f64().unwrap();
+        let sensor = (ts > 0.0).then_some(Sensor {
+            gain: 1.0,
+            time_constant: ts,
+        });
+        let model: DriveModel =
+            serde_json::from_str(r#"{"model": "lpm", "params": {"p": 6}}"#).unwrap();
+        let p = Plant::from_model(&model).unwrap();
+        let sys = build_loop(
+            &p,
+            &law.two_dof().unwrap(),
+            Structure::Closed,
+            sensor.as_ref(),
+        )
+        .unwrap();
+        assert_same_set(
+            &sys.reference.poles().unwrap(),
+            &roots(&case["loop_poles"]),
+            1e-8,
+            name,
+        );
+        let grid = TimeGrid::from_times(&floats(&case["t"])).unwrap();
+        for (key, ss) in [
+            ("z_r", &sys.reference),
+            ("u_r", &sys.command),
+            ("z_d", sys.disturbance.as_ref().unwrap()),
+        ] {
+            let expect = floats(&case[key]);
+            let got = step_response(ss, grid).unwrap().y;
+            let peak = expect.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (k, (a, b)) in got.iter().zip(&expect).enumerate() {
+                assert!(
+                    (a - b).abs() <= 1e-7 * peak,
+                    "{name} {key}[{k}]: {a} vs {b}"
+                );
+            }
+        }
+    }
+}
