@@ -72,6 +72,7 @@ fn optimize_and_tune_round_trip() {
     let v: Value = serde_json::from_str(&out).unwrap();
     assert!(v["feasible"].as_bool().unwrap(), "{v}");
     assert!(v["history"].as_array().unwrap().len() > 1);
+    assert!(v["before"]["study_figures"]["response_time"].is_object());
     assert!(v["after"]["metrics"]["itae"].as_f64() <= v["before"]["metrics"]["itae"].as_f64());
     let (code, _, err) = run(&["optimize"], r#"{"design": {}}"#);
     assert_eq!(code, 1);
@@ -79,4 +80,31 @@ fn optimize_and_tune_round_trip() {
         err.starts_with("servodyn: invalid optimize request"),
         "{err}"
     );
+}
+
+#[test]
+fn laws_compare_and_loss_flow() {
+    let (code, out, err) = run(&["laws"], "");
+    assert_eq!(code, 0, "{err}");
+    let laws: Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(laws.as_array().unwrap().len(), 9);
+    assert_eq!(laws[5]["law"], "pd2");
+    let (code, out, err) = run(
+        &["compare"],
+        r#"{"plant": {"model": "lpm", "params": {"p": 6}}, "t_end": 5, "n": 2001,
+            "designs": [{"name": "P", "controller": {"law": "p", "params": {"K_P": 600}}},
+                        {"name": "PD2", "controller": {"law": "pd2",
+                          "params": {"K_P": 600, "K_D": 20, "K_DD": 0.2, "tau": 0.002}}}]}"#,
+    );
+    assert_eq!(code, 0, "{err}");
+    let rows: Value = serde_json::from_str(&out).unwrap();
+    assert!(rows[1]["overshoot_ratio"].as_f64().unwrap() < 0.5);
+    let (code, out, err) = run(
+        &["loss-flow"],
+        r#"{"model": {"model": "lhmpd"}, "gradient": "a_m", "field": {"zeta_min": 0.3},
+            "samples": 50}"#,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert!(!v["in_field_before"].as_bool().unwrap() && v["after"].as_f64().unwrap() > 20.0);
 }

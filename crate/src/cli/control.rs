@@ -1,6 +1,11 @@
-//! `servodyn loop | optimize [FILE]`: closed loops and assisted optimisation on JSON requests
-//! (see `servodyn::control::request` and `servodyn::control::optimise` for the formats).
+//! `servodyn loop | optimize | tune | compare | loss-flow [FILE]` and `servodyn laws`: closed
+//! loops, assisted optimisation, tuning, law comparisons and the loss-flow correction on JSON
+//! requests (formats in the docs of `servodyn::control::{request, optimise, tuning, claims,
+//! loss_flow}`).
 
+use servodyn::control::claims::ComparisonRequest;
+use servodyn::control::laws::law_catalogue;
+use servodyn::control::loss_flow::LossFlowRequest;
 use servodyn::control::optimise::OptimiseRequest;
 use servodyn::control::request::LoopRequest;
 use servodyn::control::tuning::TuningRequest;
@@ -18,4 +23,22 @@ pub fn optimize(args: &[String]) -> Result<String, String> {
 /// `servodyn tune`: PID/PD2 gains for a target crossover and phase margin (a starting point).
 pub fn tune(args: &[String]) -> Result<String, String> {
     super::json_command::run("tune", args, TuningRequest::run)
+}
+
+/// `servodyn compare`: several laws on one drive, with ratios against a baseline.
+pub fn compare(args: &[String]) -> Result<String, String> {
+    super::json_command::run("compare", args, ComparisonRequest::run)
+}
+
+/// `servodyn loss-flow`: the loss-gradient value that moves the drive's poles into a field.
+pub fn loss_flow(args: &[String]) -> Result<String, String> {
+    super::json_command::run("loss-flow", args, LossFlowRequest::run)
+}
+
+/// `servodyn laws`: the control laws with their parameter metadata.
+pub fn laws(args: &[String]) -> Result<String, String> {
+    if !args.is_empty() {
+        return Err("laws takes no arguments".into());
+    }
+    serde_json::to_string(&law_catalogue()).map_err(|e| format!("cannot write the laws: {e}"))
 }

@@ -12,7 +12,10 @@ pub mod simulate;
 pub const USAGE: &str = "usage: servodyn <command> [args]\n\ncommands:\n  analyze [FILE]   analyse a JSON system description (FILE or stdin), print one JSON report\n  simulate [FILE]  simulate a drive (JSON request, FILE or stdin), print its trajectories\n  catalogue        print the block catalogue and the models' parameter metadata as JSON\n  sweep [FILE]     sweep one parameter: responses, Bode, poles and figures of the family\n  influence [FILE] influence coefficients C = R_PCD/R_PCF ({\"preset\": \"table1\"} for the study's)\n  locus [FILE]     root locus against the loop gain or a parameter, precision-field intervals
   loop [FILE]      a control loop: reference/disturbance responses, L, S, T, margins, Nyquist
   optimize [FILE]  tune controller or drive parameters: objective, bounds, constraints
-  tune [FILE]      PID or PD2 gains for a target crossover frequency and phase margin";
+  tune [FILE]      PID or PD2 gains for a target crossover frequency and phase margin
+  compare [FILE]   several control laws on one drive: overshoot, decay, times, bandwidth, margins
+  loss-flow [FILE] the loss-gradient correction that moves the poles into a precision field
+  laws             print the control laws and their parameter metadata as JSON";
 
 /// Dispatch `args` (without the program name) to a subcommand.
 pub fn dispatch(args: &[String]) -> Result<String, String> {
@@ -26,6 +29,9 @@ pub fn dispatch(args: &[String]) -> Result<String, String> {
         Some("loop") => control::run_loop(&args[1..]),
         Some("optimize") => control::optimize(&args[1..]),
         Some("tune") => control::tune(&args[1..]),
+        Some("compare") => control::compare(&args[1..]),
+        Some("loss-flow") => control::loss_flow(&args[1..]),
+        Some("laws") => control::laws(&args[1..]),
         Some("-h") | Some("--help") | Some("help") => Ok(USAGE.to_string()),
         Some(other) => Err(format!("unknown command '{other}'\n{USAGE}")),
         None => Err(USAGE.to_string()),

@@ -29,6 +29,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::analysis::figures::{figures, FigureDefinitions, Figures};
 use crate::analysis::precision::PrecisionField;
 use crate::control::design::with_design_param;
 use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
@@ -214,6 +215,9 @@ pub struct DesignFigures {
     pub x: Vec<f64>,
     /// Figures.
     pub metrics: LoopMetrics,
+    /// The study's dynamic figures (t_r, a_max, ν_r, ν_c, … with default definitions) of z/r,
+    /// for a linear design (`None` for a nonlinear run).
+    pub study_figures: Option<Figures>,
     /// Unit reference step response on the fixed grid.
     pub response: TimeResponse,
 }
@@ -281,10 +285,10 @@ impl OptimiseRequest {
         )
     }
 
-    /// Figures of the design at `x` on `grid`.
-    pub fn figures(&self, x: &[f64], grid: TimeGrid) -> Result<DesignFigures> {
+    /// Metrics and step response of the design at `x` on `grid` (what each evaluation scores).
+    fn score(&self, x: &[f64], grid: TimeGrid) -> Result<(LoopMetrics, TimeResponse)> {
         let design = self.design_at(x)?;
-        let (metrics, response) = match &self.nonlinear {
+        match &self.nonlinear {
             Some(settings) => {
                 let run = simulate_loop(&design, settings, grid)?;
                 let y = run.displacement.iter().map(|z| z / settings.amplitude);
@@ -292,20 +296,33 @@ impl OptimiseRequest {
                     y: y.collect(),
                     t: run.t,
                 };
-                (run.metrics, response)
+                Ok((run.metrics, response))
             }
-            None => loop_metrics(&design.systems()?, grid, None)?,
+            None => loop_metrics(&design.systems()?, grid, None),
+        }
+    }
+
+    /// Figures of the design at `x` on `grid`, with the study's figures for a linear design.
+    pub fn figures(&self, x: &[f64], grid: TimeGrid) -> Result<DesignFigures> {
+        let (metrics, response) = self.score(x, grid)?;
+        let study_figures = match self.nonlinear {
+            Some(_) => None,
+            None => Some(figures(
+                &self.design_at(x)?.systems()?.reference,
+                &FigureDefinitions::default(),
+            )?),
         };
         Ok(DesignFigures {
             x: x.to_vec(),
             metrics,
+            study_figures,
             response,
         })
     }
 
     /// Objective and constraints at `x` on `grid`.
     pub fn evaluate(&self, x: &[f64], grid: TimeGrid) -> Result<Evaluation> {
-        let m = self.figures(x, grid)?.metrics;
+        let m = self.score(x, grid)?.0;
         if !m.stable {
             return Err(Error::Invalid {
                 what: "unstable closed loop".into(),
