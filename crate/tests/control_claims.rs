@@ -104,3 +104,36 @@ fn lpm_pd2_halves_the_oscillation_but_does_not_double_the_bandwidth() {
         "frequency domain +100 % not reproduced"
     );
 }
+
+/// The study's own set-up, read literally: the PD2 "on the command block" in series with the
+/// LHMPD's current, no feedback, observed on the load velocity (z, which nothing reads, is left
+/// out). No controller: OS 29.4 %, decay ratio 0.74, ω_b = 703 rad/s. A PD2 whose zeros cancel
+/// the hydraulic pair (K_DD/K_P = 1/ω², K_D/K_P = 2ζ/ω at ω = 594.6 rad/s, ζ = 0.0597;
+/// τ = 0.2 ms): OS 0.015 % (−99.9 %), t_s 85 → 11.7 ms, but ω_b = 342 rad/s (−51 %). The
+/// optimiser's best bandwidth under half the overshoot (target 2·ω_b0, OS ≤ 14.7 %, K_D, K_DD, τ
+/// free from the cancelling start, `servodyn optimize`): K_D = 1.1386e-3, K_DD = 3.6241e-6,
+/// τ = 0.21293 ms, ω_b = 715 rad/s (+2 %).
+#[test]
+fn lhmpd_open_loop_command_block_reading() {
+    let r = rows(
+        r#"{"plant": {"model": "lhmpd", "output": "velocity"}, "structure": "open",
+          "t_end": 0.3, "n": 6001, "designs": [
+          {"name": "no controller", "controller": null},
+          {"name": "PD2 cancelling", "controller": {"law": "pd2",
+             "params": {"K_P": 1, "K_D": 0.000201, "K_DD": 2.84e-6, "tau": 0.0002}}},
+          {"name": "PD2 optimised", "controller": {"law": "pd2",
+             "params": {"K_P": 1, "K_D": 0.0011385526153906847,
+                        "K_DD": 3.6241456357959867e-6, "tau": 0.00021292757013631822}}}]}"#,
+    );
+    let (base, cancel, best) = (&r[0].metrics, &r[1].metrics, &r[2].metrics);
+    assert_eq!(base.poles.len(), 6, "the unread z state is left out");
+    near(base.overshoot, 29.4322, "base OS");
+    near(base.bandwidth, 702.659, "base bw");
+    near(cancel.overshoot, 0.0152564, "cancelling OS");
+    near(cancel.bandwidth, 341.957, "cancelling bw");
+    near(cancel.settling_time, 0.0117, "cancelling t_s");
+    near(best.overshoot, 14.7, "optimised OS");
+    near(best.bandwidth, 715.246, "optimised bw");
+    assert!(r[1].overshoot_ratio.unwrap() < 0.5 && r[1].bandwidth_ratio.unwrap() < 0.5);
+    assert!(r[2].overshoot_ratio.unwrap() <= 0.5 + 1e-6 && r[2].bandwidth_ratio.unwrap() < 1.05);
+}

@@ -3,7 +3,8 @@
 //! 4, figure 13) — as a reproducible comparison of control laws in closed loop on one drive.
 //!
 //! Every design is the unity-feedback position loop of the same drive model (same parameters),
-//! scored on the same time grid. Oscillation is read as the overshoot (and the decay ratio),
+//! or with `"structure": "open"` the law in series with the drive's command (observed e.g. on
+//! the velocity), scored on the same time grid. Oscillation is read as the overshoot (and the decay ratio),
 //! the frequency domain as the −3 dB bandwidth of z/r. Ratios are relative to the baseline design
 //! (`baseline`, default the first): `overshoot_ratio = OS/OS₀`, `bandwidth_ratio = ω_b/ω_b0`; the claim reads as
 //! `overshoot_ratio ≤ 0.5` and `bandwidth_ratio ≥ 2`. See docs/control.md for the outcome.
@@ -11,6 +12,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::control::laws::Controller;
+use crate::control::loops::Structure;
 use crate::control::metrics::{loop_metrics, LoopMetrics};
 use crate::control::plant::PlantDescription;
 use crate::control::request::LoopRequest;
@@ -42,6 +44,14 @@ pub struct ComparisonRequest {
     /// Index of the baseline design for the ratios (default 0).
     #[serde(default)]
     pub baseline: usize,
+    /// `"closed"` (default, unity feedback) or `"open"` (the law in series with the drive's
+    /// command, the study's "PD2 on the command block").
+    #[serde(default = "closed")]
+    pub structure: Structure,
+}
+
+fn closed() -> Structure {
+    Structure::Closed
 }
 
 /// One row of the comparison.
@@ -86,7 +96,7 @@ impl ComparisonRequest {
                 damper: None,
                 controller: d.controller.clone(),
                 placement: Default::default(),
-                structure: crate::control::loops::Structure::Closed,
+                structure: self.structure,
                 sensor: None,
                 t_end: None,
                 n: None,

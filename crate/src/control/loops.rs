@@ -12,13 +12,14 @@
 //! ```
 //!
 //! The controller's two paths share one observable canonical realisation (Kailath, *Linear
-//! Systems*, 1980, §2.1), so the integrator of a PI is one state, not two.
+//! Systems*, 1980, §2.1), so the integrator of a PI is one state, not two. States nothing reads
+//! (the position of a drive observed by its velocity) are left out of every channel.
 
 use nalgebra::{DMatrix, DVector, RowDVector};
 use serde::{Deserialize, Serialize};
 
 use crate::control::laws::TwoDof;
-use crate::control::plant::Plant;
+use crate::control::plant::{read_states, Plant};
 use crate::error::{in_range, Result};
 use crate::lti::{feedback, series, FeedbackSign, StateSpace, TransferFunction};
 
@@ -178,10 +179,13 @@ pub fn build_loop(
     let mut z_row = RowDVector::zeros(n);
     z_row.columns_mut(ip, np).copy_from(&plant.c);
     crate::error::all_finite("closed-loop A", a.as_slice())?;
-    let reference = StateSpace::new(a.clone(), b_r.clone(), z_row.clone(), 0.0, 0.0)?;
-    let command = StateSpace::new(a.clone(), b_r, u_row, u_r, 0.0)?;
+    let keep = read_states(&a, &[&z_row, &u_row]);
+    let a = a.select_rows(&keep).select_columns(&keep);
+    let (z_row, u_row) = (z_row.select_columns(&keep), u_row.select_columns(&keep));
+    let reference = StateSpace::new(a.clone(), b_r.select_rows(&keep), z_row.clone(), 0.0, 0.0)?;
+    let command = StateSpace::new(a.clone(), b_r.select_rows(&keep), u_row, u_r, 0.0)?;
     let disturbance = b_d
-        .map(|b| StateSpace::new(a.clone(), b, z_row, plant.d_d, 0.0))
+        .map(|b| StateSpace::new(a.clone(), b.select_rows(&keep), z_row, plant.d_d, 0.0))
         .transpose()?;
     let c_y = law.measurement.to_state_space()?;
     // Signal order u → P → H → C_y would put the controller's large feed-through after the

@@ -159,8 +159,16 @@ impl Plant {
     }
 
     /// The command channel `z/u`.
+    /// States nothing reads (the displacement of a velocity output, say) are left out.
     pub fn command(&self) -> Result<StateSpace> {
-        StateSpace::new(self.a.clone(), self.b_u.clone(), self.c.clone(), 0.0, 0.0)
+        let keep = read_states(&self.a, &[&self.c]);
+        StateSpace::new(
+            self.a.select_rows(&keep).select_columns(&keep),
+            self.b_u.select_rows(&keep),
+            self.c.select_columns(&keep),
+            0.0,
+            0.0,
+        )
     }
 
     /// The disturbance channel `z/d`; `None` without a disturbance input.
@@ -177,5 +185,24 @@ impl Plant {
             what: "damper: only a drive model has a load equation to add it to".into(),
         })?;
         damper.apply(self, port)
+    }
+}
+
+/// Indices of the states something reads: state j is unread when its column of `a` and its entry
+/// in every output row are zero (e.g. the position z of a drive observed by its velocity, whose
+/// pole at 0 would otherwise be an unobservable integrator); removing one can free others, so
+/// the test repeats on the remaining states.
+pub(crate) fn read_states(a: &DMatrix<f64>, rows: &[&RowDVector<f64>]) -> Vec<usize> {
+    let mut keep: Vec<usize> = (0..a.nrows()).collect();
+    loop {
+        let unread = keep.iter().position(|&j| {
+            keep.iter().all(|&i| a[(i, j)] == 0.0) && rows.iter().all(|r| r[j] == 0.0)
+        });
+        match unread {
+            Some(k) => {
+                keep.remove(k);
+            }
+            None => return keep,
+        }
     }
 }
