@@ -4,10 +4,14 @@
 //! The WebAssembly bindings live in `bindings` (compiled for `wasm32` only) and only convert types.
 
 pub mod analysis;
+#[cfg(target_arch = "wasm32")]
+pub mod bindings;
 pub mod blocks;
 pub mod control;
+pub mod data;
 pub mod description;
 pub mod error;
+pub mod identify;
 pub mod lti;
 pub mod models;
 pub mod ode;

@@ -50,7 +50,7 @@ fn damper_compliances_match_closed_forms() {
             };
             assert_eq!(plant.order(), 3 + added, "{kind:?} {placement:?} states");
             let zf = plant.disturbance().unwrap().unwrap();
-            let ev = FrequencyEvaluator::new(&zf);
+            let ev = FrequencyEvaluator::new(&zf).unwrap();
             for w in [0.5, 5.0, 25.0, 200.0] {
                 let s = Complex64::new(0.0, w);
                 let z = match kind {

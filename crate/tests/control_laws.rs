@@ -246,7 +246,9 @@ fn channels_with_sensor_match_the_block_algebra() {
         Some(&sensor),
     )
     .unwrap();
-    let ev = |ss: &servodyn::lti::StateSpace, w: f64| FrequencyEvaluator::new(ss).at(w).unwrap();
+    let ev = |ss: &servodyn::lti::StateSpace, w: f64| {
+        FrequencyEvaluator::new(ss).unwrap().at(w).unwrap()
+    };
     let pu = p.command().unwrap();
     let pd = p.disturbance().unwrap().unwrap();
     let c = law.transfer_function().unwrap();

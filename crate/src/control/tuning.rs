@@ -76,7 +76,7 @@ impl TuningRequest {
             None => plant,
         };
         let w = self.crossover;
-        let g = FrequencyEvaluator::new(&ph)
+        let g = FrequencyEvaluator::new(&ph)?
             .at(w)
             .ok_or_else(|| Error::Invalid {
                 what: format!("crossover = {w} rad/s is a pole of the plant"),

@@ -1,0 +1,103 @@
+//! Small records through serde: the whole `analyze` report, step metrics, stability margins,
+//! poles and zeros.
+
+use num_complex::Complex64;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use super::{js_error, system};
+use crate::error::Error;
+use crate::lti::margins::{bandwidth, margins as loop_margins};
+use crate::lti::step_metrics::{step_info as metrics, StepThresholds};
+use crate::lti::time_response::step_response;
+use crate::lti::zpk::ORIGIN_TOL;
+use crate::lti::DcGain;
+use crate::report::{analyze as report, MarginsReport};
+
+/// Every standard analysis of the description at once (the CLI's `servodyn analyze` output):
+/// poles, zeros, DC gain, stability, step response and metrics, Bode data, margins, bandwidth,
+/// resonance. Bulk samples are plain number arrays here.
+#[wasm_bindgen(js_name = analyze, unchecked_return_type = "Report")]
+pub fn analyze(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+) -> Result<JsValue, JsError> {
+    let description = system::description(description)?;
+    to_js(&report(&description).map_err(js_error)?)
+}
+
+/// Step metrics (python-control's `step_info` definitions: rise 10–90 %, settling ±2 % unless
+/// `thresholds` says otherwise) on the same grid as [`super::step`]. `null` when they do not
+/// exist: an unstable or integrating system (no steady state), a zero steady state, or a
+/// response that never reaches the rise limits — the same rule as `analyze`.
+#[wasm_bindgen(js_name = stepInfo, unchecked_return_type = "StepInfo | null")]
+pub fn step_info(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "StepThresholds")] thresholds: Option<JsValue>,
+) -> Result<JsValue, JsError> {
+    let (description, sys) = system::described(description)?;
+    let thresholds = match thresholds {
+        None => StepThresholds::default(),
+        Some(t) => serde_wasm_bindgen::from_value(t).map_err(|e| {
+            js_error(Error::Parse {
+                what: format!("thresholds: {e}"),
+            })
+        })?,
+    };
+    // Stability as `report::analyze` decides it: every pole left of −10⁻⁸·(pole scale).
+    let zpk = sys.zpk().map_err(js_error)?;
+    let tol = ORIGIN_TOL * zpk.scale();
+    let stable = zpk.poles.iter().all(|p| p.re < -tol);
+    let info = match sys.dc_gain().map_err(js_error)? {
+        DcGain::Finite(steady_state) if stable => {
+            let grid = description.time_grid(&sys).map_err(js_error)?;
+            let response = step_response(&sys, grid).map_err(js_error)?;
+            metrics(&response, steady_state, thresholds).map_err(js_error)?
+        }
+        _ => None,
+    };
+    to_js(&info)
+}
+
+/// Gain, phase and delay margins of the system taken as the open loop of a unity
+/// negative-feedback loop, every crossing, and the −3 dB bandwidth (rad/s); `null` fields where
+/// a margin does not exist.
+#[wasm_bindgen(js_name = margins, unchecked_return_type = "Margins")]
+pub fn margins(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+) -> Result<JsValue, JsError> {
+    let (_, sys) = system::described(description)?;
+    to_js(&MarginsReport {
+        margins: loop_margins(&sys).map_err(js_error)?,
+        bandwidth: bandwidth(&sys).map_err(js_error)?,
+    })
+}
+
+/// Poles (eigenvalues of the state matrix) as `[re, im]` pairs, sorted by real then imaginary
+/// part.
+#[wasm_bindgen(js_name = poles, unchecked_return_type = "Complex[]")]
+pub fn poles(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+) -> Result<JsValue, JsError> {
+    let (_, sys) = system::described(description)?;
+    to_js(&pairs(&sys.poles().map_err(js_error)?))
+}
+
+/// Transmission zeros as `[re, im]` pairs, sorted by real then imaginary part.
+#[wasm_bindgen(js_name = zeros, unchecked_return_type = "Complex[]")]
+pub fn zeros(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+) -> Result<JsValue, JsError> {
+    let (_, sys) = system::described(description)?;
+    to_js(&pairs(&sys.zeros().map_err(js_error)?))
+}
+
+fn pairs(values: &[Complex64]) -> Vec<[f64; 2]> {
+    values.iter().map(|z| [z.re, z.im]).collect()
+}
+
+/// Serialise as plain JS objects and arrays, `None` as `null` (JSON-compatible mode).
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&format!("could not convert the result: {e}")))
+}
