@@ -3,19 +3,20 @@
 //! the record is compared with, and the pneumatic motor's parameter specs (default starts and
 //! bounds). Tables, mappings and windows are read as in [`super::data`].
 
-use js_sys::{Float64Array, Function, Object, Reflect};
+use js_sys::Function;
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
 use super::data::{measured, read};
 use super::js_error;
+use super::progress::JsProgress;
 use super::records::to_js;
 use super::time::arrays;
 use crate::description::Description;
 use crate::identify::{identify, FitInput, FitParameter, FitProblem, Target};
 use crate::models::description::{Simulation, SimulationRequest};
 use crate::models::pneumatic;
-use crate::optimize::{Control, LeastSquaresOptions};
+use crate::optimize::LeastSquaresOptions;
 
 /// A fit problem ([`FitProblem`]) as JS gives it: the model, the parameters with start and
 /// bounds, the input, the characteristics, the least-squares options.
@@ -54,42 +55,9 @@ pub fn fit(
         fit: p.fit,
         options: p.options,
     };
-    let mut thrown: Option<JsValue> = None;
-    let report = identify(&problem, &m, |progress| {
-        let Some(callback) = &on_progress else {
-            return Control::Continue;
-        };
-        let record = Object::new();
-        let fields: [(&str, JsValue); 5] = [
-            ("iteration", (progress.iteration as f64).into()),
-            ("evaluations", (progress.evaluations as f64).into()),
-            ("best_x", Float64Array::from(progress.best_x).into()),
-            ("best_value", progress.best_value.into()),
-            ("size", progress.size.into()),
-        ];
-        for (name, value) in fields {
-            // Setting a field of a fresh plain object cannot fail.
-            let _ = Reflect::set(&record, &JsValue::from_str(name), &value);
-        }
-        match callback.call1(&JsValue::NULL, &record) {
-            Ok(answer) if answer.is_truthy() => Control::Cancel,
-            Ok(_) => Control::Continue,
-            Err(e) => {
-                thrown = Some(e);
-                Control::Cancel
-            }
-        }
-    });
-    if let Some(e) = thrown {
-        return Err(JsError::new(&format!(
-            "the progress callback threw: {}",
-            e.as_string()
-                .or_else(|| Reflect::get(&e, &JsValue::from_str("message"))
-                    .ok()
-                    .and_then(|m| m.as_string()))
-                .unwrap_or_else(|| "an exception".into())
-        )));
-    }
+    let mut progress = JsProgress::new(on_progress);
+    let report = identify(&problem, &m, |p| progress.report(p));
+    progress.finish()?;
     to_js(&report.map_err(js_error)?)
 }
 

@@ -15,14 +15,19 @@
 //!
 //! The hand-written TypeScript types of the inputs and records are in [`typescript`].
 
+mod control;
 mod data;
 mod fit;
 mod frequency;
+mod progress;
 mod records;
 mod system;
 mod time;
 mod typescript;
 
+pub use control::{
+    compare_designs, control_laws, control_loop, loss_flow, optimize_design, tune_controller,
+};
 pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
 pub use fit::{fit, lpm_parameters, simulate_drive};
 pub use frequency::{bode, nyquist};

@@ -1,0 +1,87 @@
+//! Control laws, loops, tuning, corrections and assisted optimisation from the browser: each
+//! takes the same JSON request as its CLI command (`servodyn loop | tune | compare | loss-flow |
+//! optimize | laws`, see [`crate::control`]) as a plain object and returns the core's record.
+
+use js_sys::Function;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use super::data::read;
+use super::js_error;
+use super::progress::JsProgress;
+use super::records::to_js;
+use crate::control::claims::ComparisonRequest;
+use crate::control::laws::law_catalogue;
+use crate::control::loss_flow::LossFlowRequest;
+use crate::control::optimise::OptimiseRequest;
+use crate::control::request::LoopRequest;
+use crate::control::tuning::TuningRequest;
+
+/// Read a request `Req` (named `what` in errors), run it, return its record.
+fn run<Req: DeserializeOwned, Out: Serialize>(
+    request: JsValue,
+    what: &str,
+    run: impl Fn(&Req) -> crate::Result<Out>,
+) -> Result<JsValue, JsError> {
+    let request: Req = read(request, what)?;
+    to_js(&run(&request).map_err(js_error)?)
+}
+
+/// A loop (`servodyn loop`): plant, optional damper, controller and placement, open or closed,
+/// optional sensor; returns metrics, reference/disturbance/command responses, margins, L/S/T.
+#[wasm_bindgen(js_name = controlLoop, unchecked_return_type = "object")]
+pub fn control_loop(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    run(request, "loop request", LoopRequest::run)
+}
+
+/// Loop-shaping PID/PD2 gains for a target crossover and phase margin (`servodyn tune`).
+#[wasm_bindgen(js_name = tuneController, unchecked_return_type = "object")]
+pub fn tune_controller(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    run(request, "tuning request", TuningRequest::run)
+}
+
+/// Designs compared in closed loop (`servodyn compare`): overshoot, decay ratio, bandwidth and
+/// their ratios to the baseline.
+#[wasm_bindgen(js_name = compareDesigns, unchecked_return_type = "object")]
+pub fn compare_designs(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    run(request, "comparison request", ComparisonRequest::run)
+}
+
+/// The loss-flow-gradient correction (`servodyn loss-flow`): poles before, the gradient's
+/// intervals inside the precision field, the proposed value and the poles after.
+#[wasm_bindgen(js_name = lossFlow, unchecked_return_type = "object")]
+pub fn loss_flow(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    run(request, "loss-flow request", LossFlowRequest::run)
+}
+
+/// The control laws with their parameter metadata (`servodyn laws`).
+#[wasm_bindgen(js_name = controlLaws, unchecked_return_type = "object[]")]
+pub fn control_laws() -> Result<JsValue, JsError> {
+    to_js(&law_catalogue())
+}
+
+/// Assisted optimisation (`servodyn optimize`): the best point, each constraint's status, the
+/// history and the figures before and after. `onProgress` as for `fit`: called every iteration
+/// with `{iteration, evaluations, best_x, best_value, size}`; returning `true` cancels (the best
+/// point so far is returned, termination `"cancelled"`).
+#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "object")]
+pub fn optimize_design(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "(p: FitProgress) => boolean")]
+    on_progress: Option<Function>,
+) -> Result<JsValue, JsError> {
+    let request: OptimiseRequest = read(request, "optimisation request")?;
+    let mut progress = JsProgress::new(on_progress);
+    let result = request.run_with_progress(|p| progress.report(p));
+    progress.finish()?;
+    to_js(&result.map_err(js_error)?)
+}

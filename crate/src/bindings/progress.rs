@@ -1,0 +1,66 @@
+//! A JS progress callback for the core's iterative routines (fits, optimisations): called with
+//! `{iteration, evaluations, best_x, best_value, size}` after every iteration; returning `true`
+//! cancels (the routine then returns its best point so far); a throw stops it with that error.
+
+use js_sys::{Float64Array, Function, Object, Reflect};
+use wasm_bindgen::{JsError, JsValue};
+
+use crate::optimize::{Control, Progress};
+
+/// Adapts an optional JS callback to the core's `FnMut(&Progress) -> Control`, remembering a
+/// throw so that [`JsProgress::finish`] can report it.
+pub(super) struct JsProgress {
+    callback: Option<Function>,
+    thrown: Option<JsValue>,
+}
+
+impl JsProgress {
+    pub(super) fn new(callback: Option<Function>) -> Self {
+        Self {
+            callback,
+            thrown: None,
+        }
+    }
+
+    /// Forward one progress record; cancel when the callback answers truthy or throws.
+    pub(super) fn report(&mut self, progress: &Progress) -> Control {
+        let Some(callback) = &self.callback else {
+            return Control::Continue;
+        };
+        let record = Object::new();
+        let fields: [(&str, JsValue); 5] = [
+            ("iteration", (progress.iteration as f64).into()),
+            ("evaluations", (progress.evaluations as f64).into()),
+            ("best_x", Float64Array::from(progress.best_x).into()),
+            ("best_value", progress.best_value.into()),
+            ("size", progress.size.into()),
+        ];
+        for (name, value) in fields {
+            // Setting a field of a fresh plain object cannot fail.
+            let _ = Reflect::set(&record, &JsValue::from_str(name), &value);
+        }
+        match callback.call1(&JsValue::NULL, &record) {
+            Ok(answer) if answer.is_truthy() => Control::Cancel,
+            Ok(_) => Control::Continue,
+            Err(e) => {
+                self.thrown = Some(e);
+                Control::Cancel
+            }
+        }
+    }
+
+    /// `Err` with the callback's exception if it threw.
+    pub(super) fn finish(self) -> Result<(), JsError> {
+        match self.thrown {
+            None => Ok(()),
+            Some(e) => Err(JsError::new(&format!(
+                "the progress callback threw: {}",
+                e.as_string()
+                    .or_else(|| Reflect::get(&e, &JsValue::from_str("message"))
+                        .ok()
+                        .and_then(|m| m.as_string()))
+                    .unwrap_or_else(|| "an exception".into())
+            ))),
+        }
+    }
+}
