@@ -14,6 +14,15 @@ Channels (control.feedback / series products, no reduction):
   u/r = C_r / (1 + C_y H P)       = C_r * control.feedback(1, C_y * H * P)
   z/d = Pd / (1 + C_y H P)        = Pd * control.feedback(1, C_y * H * P)
 Each: control.step_response on t = 0..t_end (n samples), and the closed-loop poles.
+Compensated loops ("compensated", in state space: control.ss of each block): prefilter F, forward correction K_f between the law and the
+plant, correction H_c on the measurement after the sensor H_s (H = H_c H_s), PID with b = c = 1:
+  L   = C_y K_f P H                  (control.series of the blocks' control.ss)
+  z/r = F C_r K_f P / (1 + L)        = F * C_r * K_f * control.feedback(P, C_y * K_f * H)
+  u/r = F C_r K_f / (1 + L)          = F * C_r * K_f * control.feedback(1, L)
+  z/d = Pd / (1 + L)                 = Pd * control.feedback(1, L)
+  poles: control.poles(control.feedback(L, 1)) and those of F; margins: control.stability_margins(L)
+  (gain margin, phase margin deg, phase and gain crossovers rad/s, via refutil.control_margins;
+  cross-checked by refutil.delay_margins to 1e-6).
 Run:  python3 tests/reference/gen_control_fixtures.py
 """
 
@@ -72,10 +81,63 @@ def build(name, gains, b, c, ts, t_end, n):
     return out
 
 
+def lead(k, t, alpha):
+    return control.tf([k * t, k], [alpha * t, 1.0])
+
+
+def pt1(k, t):
+    return control.tf([k], [t, 1.0])
+
+
+COMPENSATED = [
+    # name, PID gains, prefilter F, forward K_f, sensor T_s, measurement correction H_c (as the
+    # block trees the Rust test builds), t_end, n
+    ("pid_lead_forward_pt1_lead_feedback_pt1_prefilter",
+     {"K_P": 300.0, "K_I": 200.0, "K_D": 10.0, "N": 10.0},
+     {"pt1": [1.0, 0.1]}, {"lead": [1.0, 0.05, 0.2]}, 0.002,
+     {"pt1": [1.0, 0.005], "lead": [1.0, 0.02, 0.3]}, 10.0, 2001),
+]
+
+
+def build_compensated(name, gains, pre, fwd, ts, fb, t_end, n):
+    print(name, flush=True)
+    # State-space block algebra: the same products as transfer functions reach order 10 with
+    # no cancellation, and their conversion for step_response loses ~1e-5 of the peak.
+    cr, cy = (control.ss(g) for g in law(gains, 1.0, 1.0))
+    f = control.ss(pt1(*pre["pt1"]))
+    kf = control.ss(lead(*fwd["lead"]))
+    h = control.series(control.ss(pt1(1.0, ts)), control.ss(pt1(*fb["pt1"])),
+                       control.ss(lead(*fb["lead"])))
+    plant, plant_d = control.ss(PLANT), control.ss(PLANT_D)
+    loop = control.series(cy, kf, plant, h)
+    one = control.ss([], [], [], [[1.0]])
+    t = np.linspace(0.0, t_end, n)
+    zr = f * cr * kf * control.feedback(plant, cy * kf * h)
+    ur = f * cr * kf * control.feedback(one, loop)
+    zd = plant_d * control.feedback(one, loop)
+    out = {"name": name, "gains": gains, "prefilter": pre, "forward": fwd, "sensor_T": ts,
+           "feedback": fb, "t": t}
+    for key, g in (("z_r", zr), ("u_r", ur), ("z_d", zd)):
+        out[key] = np.asarray(control.step_response(g, T=t).outputs)
+    poles = np.concatenate([control.poles(control.feedback(loop, 1)), control.poles(f)])
+    assert np.all(np.real(poles) < 0), name
+    assert abs(out["z_r"][-1] - 1) < 1e-3, name
+    margins = refutil.control_margins(loop)
+    check = refutil.delay_margins(loop, 0.0, 1e-2, 1e5)[0]
+    for key in ("gain_margin", "phase_margin", "phase_crossover", "gain_crossover"):
+        assert abs(margins[key] - check[key]) <= 1e-6 * abs(check[key]), (name, key)
+    out["poles"] = refutil.complex_pairs(poles)
+    out["margins"] = {k: margins[k] for k in ("gain_margin", "phase_margin", "phase_crossover",
+                                              "gain_crossover")}
+    print("  margins", out["margins"], flush=True)
+    return out
+
+
 def main():
     data = {"generator": "tests/reference/gen_control_fixtures.py", "versions": refutil.versions(),
             "plant": {"A": A, "V": V, "m": M, "b_m": BM, "a_m": AM, "chi": CHI, "p": P0},
-            "cases": [build(*c) for c in CASES]}
+            "cases": [build(*c) for c in CASES],
+            "compensated": [build_compensated(*c) for c in COMPENSATED]}
     size = refutil.write_json(OUT, data)
     print(f"wrote {size / 1e6:.2f} MB to {os.path.normpath(OUT)}")
 

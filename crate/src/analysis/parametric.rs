@@ -55,7 +55,9 @@ fn index_of(key: &str, name: &str) -> Option<usize> {
         .ok()
 }
 
-fn set_block_param(tree: &mut Node, key: &str, value: f64) -> Result<()> {
+/// Set `b<k>.<param>` of a block tree (the key logic of [`with_param`] for blocks, shared with
+/// the loop's design keys); an error names the key and what is allowed.
+pub(crate) fn set_block_param(tree: &mut Node, key: &str, value: f64) -> Result<()> {
     let parsed = key
         .strip_prefix('b')
         .and_then(|rest| rest.split_once('.'))

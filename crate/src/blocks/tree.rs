@@ -104,6 +104,34 @@ impl Node {
         Ok(self.evaluate(pade_order)?.system)
     }
 
+    /// [`Node::to_state_space`] with every dead time, the exact ones too, replaced by its Padé
+    /// approximation of order `pade_order`: a realisation without delay, for a tree placed
+    /// inside a loop.
+    pub fn to_rational_state_space(&self, pade_order: usize) -> Result<StateSpace> {
+        let mut approximated = Vec::new();
+        let g = self.realise(pade_order, &mut approximated)?;
+        approximate_delay(g, 0.0, pade_order, &mut approximated)
+    }
+
+    /// The blocks in depth-first order (series and parallel children in turn, a feedback's
+    /// forward path before its return path): block `k` of this list is the `b<k>` of the
+    /// parameter keys.
+    pub fn blocks(&self) -> Vec<&Block> {
+        match self {
+            Node::Block(b) => vec![b],
+            Node::Series(children) | Node::Parallel(children) => {
+                children.iter().flat_map(Node::blocks).collect()
+            }
+            Node::Feedback {
+                forward, feedback, ..
+            } => forward
+                .blocks()
+                .into_iter()
+                .chain(feedback.blocks())
+                .collect(),
+        }
+    }
+
     fn realise(&self, order: usize, approximated: &mut Vec<f64>) -> Result<StateSpace> {
         match self {
             Node::Block(block) => block.transfer_function()?.to_state_space(),

@@ -104,6 +104,10 @@ impl ComparisonRequest {
                 w_max: None,
                 n_w: None,
                 field: None,
+                prefilter: None,
+                forward: None,
+                feedback: None,
+                pade_order: None,
             };
             scored.push((
                 d.name.clone(),

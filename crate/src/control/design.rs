@@ -3,13 +3,14 @@
 //! Keys: `controller.<key>` (a law parameter, e.g. `controller.K_P`), `plant.<key>` (a drive
 //! model's parameter, e.g. `plant.A`, `plant.a_m`; for a block tree `plant.b<k>.<param>` as in
 //! [`crate::analysis::parametric`]), `sensor.K`, `sensor.T`, `damper.damping`,
-//! `damper.stiffness`, `damper.load_mass`.
+//! `damper.stiffness`, `damper.load_mass`, and a compensator's block parameter
+//! `prefilter.b<k>.<param>`, `forward.b<k>.<param>`, `feedback.b<k>.<param>` (e.g.
+//! `forward.b0.T`, the same block keys).
 
-use crate::analysis::parametric::with_param;
+use crate::analysis::parametric::set_block_param;
 use crate::control::laws::{Controller, LawKind};
 use crate::control::plant::PlantDescription;
 use crate::control::request::LoopRequest;
-use crate::description::{Description, System};
 use crate::error::{Error, Result};
 
 fn unknown(key: &str, what: &str) -> Error {
@@ -24,7 +25,8 @@ pub fn with_design_param(design: &LoopRequest, key: &str, value: f64) -> Result<
     let (group, name) = key.split_once('.').ok_or_else(|| {
         unknown(
             key,
-            "keys are controller.<k>, plant.<k>, sensor.<K|T> or damper.<field>",
+            "keys are controller.<k>, plant.<k>, sensor.<K|T>, damper.<field> or \
+             prefilter|forward|feedback.b<k>.<param>",
         )
     })?;
     match group {
@@ -46,23 +48,22 @@ pub fn with_design_param(design: &LoopRequest, key: &str, value: f64) -> Result<
                     PlantDescription::Model(m)
                 }
                 PlantDescription::Blocks { blocks } => {
-                    let d = Description {
-                        system: System::Blocks(blocks.clone()),
-                        t_end: None,
-                        dt: None,
-                        n: None,
-                        w: None,
-                        w_min: None,
-                        w_max: None,
-                        n_w: None,
-                        pade_order: None,
-                    };
-                    match with_param(&d, name, value)?.system {
-                        System::Blocks(blocks) => PlantDescription::Blocks { blocks },
-                        _ => return Err(unknown(key, "not a block parameter")),
-                    }
+                    let mut blocks = blocks.clone();
+                    set_block_param(&mut blocks, name, value)?;
+                    PlantDescription::Blocks { blocks }
                 }
             }
+        }
+        "prefilter" | "forward" | "feedback" => {
+            let node = match group {
+                "prefilter" => &mut out.prefilter,
+                "forward" => &mut out.forward,
+                _ => &mut out.feedback,
+            };
+            let node = node
+                .as_mut()
+                .ok_or_else(|| unknown(key, &format!("the loop has no {group} compensator")))?;
+            set_block_param(node, name, value)?;
         }
         "sensor" => {
             let s = out
@@ -87,7 +88,12 @@ pub fn with_design_param(design: &LoopRequest, key: &str, value: f64) -> Result<
                 _ => return Err(unknown(key, "a damper has damping, stiffness, load_mass")),
             }
         }
-        _ => return Err(unknown(key, "groups are controller, plant, sensor, damper")),
+        _ => {
+            return Err(unknown(
+                key,
+                "groups are controller, plant, sensor, damper, prefilter, forward, feedback",
+            ))
+        }
     }
     Ok(out)
 }

@@ -1,14 +1,28 @@
 //! Loops around a plant: open loop, unity feedback, feedback through a PT1 transducer, with the
-//! load-force disturbance as a second input.
+//! load-force disturbance as a second input and electrical corrections
+//! ([`Compensators`]) anywhere in the loop.
 //!
-//! Signals: reference r, disturbance d (load force), plant output z, measurement y = H·z,
-//! command u = C_r·r − C_y·y (a two-degree-of-freedom law, [`TwoDof`]). Realised in one state
-//! space `[x_plant, x_sensor, x_controller]`, so every channel shares the closed-loop poles:
+//! Signals: reference r, disturbance d (load force), plant output z, measurement y = H·z with
+//! H = H_c·H_s (the correction on the measurement in series with the sensor), law output
+//! v = C_r·F·r − C_y·y (a two-degree-of-freedom law, [`TwoDof`], behind the prefilter F), drive
+//! command u = K_f·v (the forward correction):
 //!
 //! ```text
-//! closed:  z/r = P·C_r/(1 + L),   z/d = P_d/(1 + L),   L = C_y·H·P (loop broken at u)
+//!                         d ──► P_d ──┐
+//!  r ─► F ─► (+) ─► C ─► K_f ─u─► P ─(+)─► z
+//!             ▲−                         │
+//!             └──── H_c ◄── H_s ◄────────┘        (C: C_r on the set point, C_y on y)
+//! ```
+//!
+//! Realised in one state space `[x_plant, x_forward, x_sensor, x_feedback, x_controller]`, so
+//! every channel shares the closed-loop poles (the prefilter's poles are added to z/r and u/r
+//! only; the reported closed-loop poles are those of z/r):
+//!
+//! ```text
+//! closed:  z/r = F·P·K_f·C_r/(1 + L),   z/d = P_d/(1 + L),   u/r = F·K_f·C_r/(1 + L),
+//!          L = C_y·K_f·P·H_c·H_s (loop broken at the law's output),
 //!          S = 1/(1 + L),  T = L/(1 + L)
-//! open:    z/r = P·C_r,           z/d = P_d
+//! open:    z/r = F·P·K_f·C_r,    z/d = P_d,    u/r = F·K_f·C_r
 //! ```
 //!
 //! The controller's two paths share one observable canonical realisation (Kailath, *Linear
@@ -18,6 +32,7 @@
 use nalgebra::{DMatrix, DVector, RowDVector};
 use serde::{Deserialize, Serialize};
 
+use crate::control::compensators::Compensators;
 use crate::control::laws::TwoDof;
 use crate::control::plant::{read_states, Plant};
 use crate::error::{in_range, Result};
@@ -131,17 +146,37 @@ pub(crate) fn realise(law: &TwoDof) -> Realisation {
     }
 }
 
-/// Realise every channel of the loop (see the module docs). `sensor = None` is unity feedback.
+/// Realise every channel of the loop without compensators (see the module docs).
+/// `sensor = None` is unity feedback.
 pub fn build_loop(
     plant: &Plant,
     law: &TwoDof,
     structure: Structure,
     sensor: Option<&Sensor>,
 ) -> Result<LoopSystems> {
-    let h = match sensor {
+    build_compensated_loop(plant, law, structure, sensor, &Compensators::default())
+}
+
+/// Realise every channel of the loop with its electrical corrections (see the module docs).
+/// `sensor = None` is unity feedback; a compensator must have no dead time left (see
+/// [`crate::control::compensators::realise_compensator`]).
+pub fn build_compensated_loop(
+    plant: &Plant,
+    law: &TwoDof,
+    structure: Structure,
+    sensor: Option<&Sensor>,
+    compensators: &Compensators,
+) -> Result<LoopSystems> {
+    let mut h = match sensor {
         Some(s) => s.state_space()?,
         None => static_gain(1.0)?,
     };
+    if let Some(h_c) = &compensators.feedback {
+        h = series(&h, h_c)?;
+    }
+    let one = static_gain(1.0)?;
+    let k_f = compensators.forward.as_ref().unwrap_or(&one);
+    let plant = &with_forward(plant, k_f);
     let k = realise(law);
     let (np, nh, nc) = (plant.order(), h.order(), k.a.nrows());
     let closed = if structure == Structure::Closed {
@@ -178,12 +213,22 @@ pub fn build_loop(
     });
     let mut z_row = RowDVector::zeros(n);
     z_row.columns_mut(ip, np).copy_from(&plant.c);
+    // The drive command u = C_f·x_f + D_f·v behind the forward correction (v = the law's output).
+    let nf = k_f.order();
+    let mut cmd_row = &u_row * k_f.d;
+    let mut x_f = cmd_row.columns_mut(np - nf, nf);
+    x_f += &k_f.c;
+    let cmd_r = k_f.d * u_r;
     crate::error::all_finite("closed-loop A", a.as_slice())?;
-    let keep = read_states(&a, &[&z_row, &u_row]);
+    let keep = read_states(&a, &[&z_row, &cmd_row]);
     let a = a.select_rows(&keep).select_columns(&keep);
-    let (z_row, u_row) = (z_row.select_columns(&keep), u_row.select_columns(&keep));
+    let (z_row, cmd_row) = (z_row.select_columns(&keep), cmd_row.select_columns(&keep));
     let reference = StateSpace::new(a.clone(), b_r.select_rows(&keep), z_row.clone(), 0.0, 0.0)?;
-    let command = StateSpace::new(a.clone(), b_r.select_rows(&keep), u_row, u_r, 0.0)?;
+    let command = StateSpace::new(a.clone(), b_r.select_rows(&keep), cmd_row, cmd_r, 0.0)?;
+    let (reference, command) = match &compensators.prefilter {
+        Some(f) => (series(f, &reference)?, series(f, &command)?),
+        None => (reference, command),
+    };
     let disturbance = b_d
         .map(|b| StateSpace::new(a.clone(), b.select_rows(&keep), z_row, plant.d_d, 0.0))
         .transpose()?;
@@ -192,7 +237,6 @@ pub fn build_loop(
     // plant's states and cost ~1e-7 relative accuracy at high frequency; C_y → P → H keeps the
     // exact response to ~1e-13 (same SISO product).
     let loop_tf = series(&series(&c_y, &plant.command()?)?, &h)?;
-    let one = static_gain(1.0)?;
     Ok(LoopSystems {
         reference,
         disturbance,
@@ -201,6 +245,30 @@ pub fn build_loop(
         complementary: feedback(&loop_tf, &one, FeedbackSign::Negative)?,
         loop_tf,
     })
+}
+
+/// The plant behind the forward correction `K_f`: states `[x_plant, x_forward]`, input the
+/// law's output, the same disturbance input, output and mechanical port.
+fn with_forward(plant: &Plant, k_f: &StateSpace) -> Plant {
+    let (np, nf) = (plant.order(), k_f.order());
+    let n = np + nf;
+    let mut a = DMatrix::zeros(n, n);
+    a.view_mut((0, 0), (np, np)).copy_from(&plant.a);
+    a.view_mut((0, np), (np, nf))
+        .copy_from(&(&plant.b_u * &k_f.c));
+    a.view_mut((np, np), (nf, nf)).copy_from(&k_f.a);
+    let mut b_u = embed(&(&plant.b_u * k_f.d), 0, n);
+    b_u.rows_mut(np, nf).copy_from(&k_f.b);
+    let mut c = RowDVector::zeros(n);
+    c.columns_mut(0, np).copy_from(&plant.c);
+    Plant {
+        a,
+        b_u,
+        b_d: plant.b_d.as_ref().map(|b| embed(b, 0, n)),
+        c,
+        d_d: plant.d_d,
+        port: plant.port,
+    }
 }
 
 /// `v` placed at rows `at..at+len` of an n-vector.

@@ -8,6 +8,8 @@
 //! - [`damper`]: the mechanical correction (viscous, Kelvin–Voigt, Maxwell; frame or series).
 //! - [`loss_flow`]: the loss-flow-gradient correction into the precision field.
 //! - [`loops`]: open loop, unity feedback, PT1 transducer; L, S, T and the disturbance channel.
+//! - [`compensators`]: electrical corrections (gain, lead/lag, any law or block tree) as a
+//!   prefilter, in the forward path or on the measurement.
 //! - [`request`]: the JSON loop description of `servodyn loop` and its results.
 //! - [`tuning`]: a one-click PID/PD2 start from a target bandwidth and phase margin.
 //! - [`design`]: design parameters by key (`controller.K_P`, `plant.A`, `sensor.T`, …).
@@ -16,6 +18,7 @@
 //! - [`claims`]: the study's PD2 claim, checked.
 
 pub mod claims;
+pub mod compensators;
 pub mod damper;
 pub mod design;
 pub mod laws;

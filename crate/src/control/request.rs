@@ -17,15 +17,23 @@
 //! - grids: `t_end` (s) and `n` (default 2001), else automatic; `w_min`, `w_max` (rad/s) and
 //!   `n_w` (default 400), else the automatic range of L.
 //! - `field` (optional): a [`PrecisionField`] the closed-loop poles are checked against.
+//! - `prefilter`, `forward`, `feedback` (optional): electrical corrections as block trees (the
+//!   JSON of a `{"blocks": …}` plant), e.g. `"forward": {"block": {"kind": "lead", "params":
+//!   {"K": 1, "T": 0.05, "alpha": 0.2}}}`: F on the reference, K_f between the law and the
+//!   plant, H_c on the measurement after the sensor (see [`crate::control::loops`]).
+//!   `pade_order` (1..=10, default 4) approximates their dead times.
 
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::precision::PrecisionField;
+use crate::blocks::Node;
+use crate::control::compensators::{realise_compensator, Compensators};
 use crate::control::damper::Damper;
 use crate::control::laws::{Controller, LawKind, TwoDof};
-use crate::control::loops::{build_loop, LoopSystems, Sensor, Structure};
+use crate::control::loops::{build_compensated_loop, LoopSystems, Sensor, Structure};
 use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
 use crate::control::plant::{Plant, PlantDescription};
+use crate::description::DEFAULT_PADE_ORDER;
 use crate::error::Result;
 use crate::lti::frequency_response::{
     auto_frequency_range, frequency_response, log_frequencies, FrequencyResponse,
@@ -79,6 +87,14 @@ pub struct LoopRequest {
     pub n_w: Option<usize>,
     /// Precision field for the closed-loop poles.
     pub field: Option<PrecisionField>,
+    /// Prefilter F on the reference, before the summing point.
+    pub prefilter: Option<Node>,
+    /// Forward correction K_f between the control law and the plant.
+    pub forward: Option<Node>,
+    /// Correction H_c on the measurement, in series with the sensor.
+    pub feedback: Option<Node>,
+    /// Padé order for the compensators' dead times (1..=10; default 4).
+    pub pade_order: Option<usize>,
 }
 
 /// Frequency views of a loop on one grid.
@@ -136,13 +152,29 @@ impl LoopRequest {
         c.two_dof()
     }
 
+    /// The compensators realised without dead time (errors name e.g. `forward.b0.T`).
+    pub fn compensators(&self) -> Result<Compensators> {
+        let order = self.pade_order.unwrap_or(DEFAULT_PADE_ORDER);
+        let realise = |field: &str, node: &Option<Node>| {
+            node.as_ref()
+                .map(|n| realise_compensator(field, n, order))
+                .transpose()
+        };
+        Ok(Compensators {
+            prefilter: realise("prefilter", &self.prefilter)?,
+            forward: realise("forward", &self.forward)?,
+            feedback: realise("feedback", &self.feedback)?,
+        })
+    }
+
     /// The realised loop.
     pub fn systems(&self) -> Result<LoopSystems> {
-        build_loop(
+        build_compensated_loop(
             &self.plant()?,
             &self.law()?,
             self.structure,
             self.sensor.as_ref(),
+            &self.compensators()?,
         )
     }
 
