@@ -22,7 +22,10 @@ fn request(json: &str) -> LoopRequest {
 }
 
 fn block(kind: &str, params: &[(&str, f64)]) -> String {
-    let p: Vec<String> = params.iter().map(|(k, v)| format!("\"{k}\": {v}")).collect();
+    let p: Vec<String> = params
+        .iter()
+        .map(|(k, v)| format!("\"{k}\": {v}"))
+        .collect();
     format!(
         r#"{{"block": {{"kind": "{kind}", "params": {{{}}}}}}}"#,
         p.join(", ")
@@ -101,7 +104,10 @@ fn compensated_loop_matches_python_control() {
             let got = step_response(ss, grid).unwrap().y;
             let peak = expect.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             for (k, (a, b)) in got.iter().zip(&expect).enumerate() {
-                assert!((a - b).abs() <= 1e-7 * peak, "{name} {key}[{k}]: {a} vs {b}");
+                assert!(
+                    (a - b).abs() <= 1e-7 * peak,
+                    "{name} {key}[{k}]: {a} vs {b}"
+                );
             }
         }
         let m = margins(&sys.loop_tf).unwrap();
@@ -250,7 +256,10 @@ fn errors_name_the_field() {
     let e = servodyn::control::design::with_design_param(&design, "feedback.b0.K", 1.0)
         .unwrap_err()
         .to_string();
-    assert!(e.contains("feedback.b0.K") && e.contains("no feedback"), "{e}");
+    assert!(
+        e.contains("feedback.b0.K") && e.contains("no feedback"),
+        "{e}"
+    );
 }
 
 /// `servodyn loop` takes the compensators in its JSON and its margins are those of the library.
@@ -281,13 +290,13 @@ fn cli_round_trip_with_compensators() {
     assert!(err.contains("forward.b0.T"), "{err}");
 }
 
-/// An optimisation over the forward lead's T (`forward.b0.T`) lowers the ITAE from its start and
-/// reports the key; the optimum is interior to the bounds or on one, never outside.
+/// An optimisation over the forward lead's T (`forward.b0.T`) starts from the lead's present T
+/// (no `start` given), lowers the ITAE and reports the key; the optimum stays within the bounds.
 #[test]
 fn optimise_a_forward_lead() {
     let r: OptimiseRequest = serde_json::from_str(&format!(
         r#"{{"design": {{{LPM_PID}, "forward": {}}},
-            "parameters": [{{"key": "forward.b0.T", "lower": 0.001, "upper": 0.5, "start": 0.2}}],
+            "parameters": [{{"key": "forward.b0.T", "lower": 0.001, "upper": 0.5}}],
             "objective": {{"kind": "itae"}}, "t_end": 5, "n": 2001,
             "options": {{"xatol": 1e-6, "fatol": 1e-10}}}}"#,
         block("lead", &[("K", 1.0), ("T", 0.2), ("alpha", 0.2)])
@@ -300,10 +309,32 @@ fn optimise_a_forward_lead() {
     assert!(out.value < before, "{} !< {before}", out.value);
     assert!((out.before.x[0] - 0.2).abs() < 1e-15 && out.x[0] != 0.2);
     // The reported optimum is the ITAE of the design at x (the key really moved the lead).
-    let at = servodyn::control::design::with_design_param(&r.design, "forward.b0.T", out.x[0])
-        .unwrap();
+    let at =
+        servodyn::control::design::with_design_param(&r.design, "forward.b0.T", out.x[0]).unwrap();
     let grid = TimeGrid::from_end(5.0, 2001).unwrap();
     let (m, _) =
         servodyn::control::metrics::loop_metrics(&at.systems().unwrap(), grid, None).unwrap();
-    assert!((m.itae - out.value).abs() <= 1e-12 * out.value, "{} vs {}", m.itae, out.value);
+    assert!(
+        (m.itae - out.value).abs() <= 1e-12 * out.value,
+        "{} vs {}",
+        m.itae,
+        out.value
+    );
+}
+
+/// The nonlinear LHMPD simulation refuses compensators instead of ignoring them.
+#[test]
+fn nonlinear_simulation_refuses_compensators() {
+    let design = request(&format!(
+        r#"{{"plant": {{"model": "lhmpd"}}, "forward": {}}}"#,
+        block("p", &[("K", 2.0)])
+    ));
+    let e = servodyn::control::nonlinear::simulate_loop(
+        &design,
+        &Default::default(),
+        TimeGrid::from_end(0.1, 11).unwrap(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("compensators"), "{e}");
 }

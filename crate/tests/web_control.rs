@@ -119,4 +119,15 @@ mod browser {
         let message = field(&err, "message").as_string().expect("message");
         assert!(message.contains("T"), "{message}");
     }
+
+    /// The loop request's compensators reach the core: a bad forward lead is named by field.
+    #[wasm_bindgen_test]
+    fn bad_forward_compensator_is_named() {
+        let err: JsValue = control_loop(js(r#"{"plant": {"model": "lpm"},
+                "forward": {"block": {"kind": "lead", "params": {"T": -1}}}}"#))
+        .expect_err("negative lead time constant")
+        .into();
+        let message = field(&err, "message").as_string().expect("message");
+        assert!(message.contains("forward.b0.T"), "{message}");
+    }
 }

@@ -58,11 +58,7 @@ fn index_of(key: &str, name: &str) -> Option<usize> {
 /// Set `b<k>.<param>` of a block tree (the key logic of [`with_param`] for blocks, shared with
 /// the loop's design keys); an error names the key and what is allowed.
 pub(crate) fn set_block_param(tree: &mut Node, key: &str, value: f64) -> Result<()> {
-    let parsed = key
-        .strip_prefix('b')
-        .and_then(|rest| rest.split_once('.'))
-        .and_then(|(k, p)| Some((k.parse::<usize>().ok()?, p)));
-    let Some((index, param)) = parsed else {
+    let Some((index, param)) = parse_block_key(key) else {
         return Err(unknown(key, "b<k>.<param>, e.g. b0.K"));
     };
     let mut count = 0;
@@ -74,6 +70,19 @@ pub(crate) fn set_block_param(tree: &mut Node, key: &str, value: f64) -> Result<
     }
     block.params.insert(param.to_string(), value);
     Ok(())
+}
+
+/// `(k, param)` from `"b<k>.<param>"`.
+fn parse_block_key(key: &str) -> Option<(usize, &str)> {
+    let (k, param) = key.strip_prefix('b')?.split_once('.')?;
+    Some((k.parse().ok()?, param))
+}
+
+/// The value of `b<k>.<param>` in a block tree (the block's default when not given); `None` for
+/// a key the tree does not have.
+pub(crate) fn block_param(tree: &Node, key: &str) -> Option<f64> {
+    let (index, param) = parse_block_key(key)?;
+    tree.blocks().get(index)?.param_set().ok()?.get(param).ok()
 }
 
 /// The `index`-th block in depth-first order; `count` ends as the number of blocks visited.

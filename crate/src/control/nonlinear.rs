@@ -110,7 +110,8 @@ pub struct NonlinearRun {
     pub current: Vec<f64>,
 }
 
-/// Simulate `design` (an LHMPD plant, unity feedback, no damper) in closed loop on `grid`.
+/// Simulate `design` (an LHMPD plant, unity feedback, no damper, no compensators) in closed
+/// loop on `grid`.
 pub fn simulate_loop(
     design: &LoopRequest,
     settings: &NonlinearSettings,
@@ -131,6 +132,13 @@ pub fn simulate_loop(
     if design.sensor.is_some() || design.damper.is_some() {
         return Err(Error::Invalid {
             what: "nonlinear simulation: sensor and damper are linear-model corrections only"
+                .into(),
+        });
+    }
+    if design.prefilter.is_some() || design.forward.is_some() || design.feedback.is_some() {
+        return Err(Error::Invalid {
+            what: "nonlinear simulation: prefilter, forward and feedback compensators are \
+                   linear-model corrections only"
                 .into(),
         });
     }

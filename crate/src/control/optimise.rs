@@ -30,6 +30,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::figures::{figures, FigureDefinitions, Figures};
+use crate::analysis::parametric::block_param;
 use crate::analysis::precision::PrecisionField;
 use crate::control::design::with_design_param;
 use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
@@ -390,7 +391,8 @@ impl OptimiseRequest {
     }
 }
 
-/// The present value of a `controller.*` or `plant.*` key in the design, if set there.
+/// The present value of a key in the design, if set there (a block parameter of a block-tree
+/// plant or a compensator: its value or the block's default).
 fn present_value(design: &LoopRequest, key: &str) -> Option<f64> {
     let (group, name) = key.split_once('.')?;
     match group {
@@ -400,8 +402,11 @@ fn present_value(design: &LoopRequest, key: &str) -> Option<f64> {
                 let mut m = m.clone();
                 m.params_mut().get(name).copied()
             }
-            _ => None,
+            crate::control::plant::PlantDescription::Blocks { blocks } => block_param(blocks, name),
         },
+        "prefilter" => block_param(design.prefilter.as_ref()?, name),
+        "forward" => block_param(design.forward.as_ref()?, name),
+        "feedback" => block_param(design.feedback.as_ref()?, name),
         "sensor" => design
             .sensor
             .map(|s| if name == "K" { s.gain } else { s.time_constant }),
