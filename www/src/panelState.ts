@@ -1,0 +1,176 @@
+// The panel's whole configuration as one JSON-serialisable value, and the `Panel` interface the
+// platform layer (URL, autosave, project files, custom element) builds on. Everything here is
+// plain data: numbers in the core's internal daN–cm–s units, strings, arrays, records — no
+// functions, no class instances, no Float64Arrays — so `JSON.parse(JSON.stringify(s))` is `s`.
+//
+// Validation of a state coming from outside (URL, file) is the caller's job (the platform layer);
+// `Panel.setState` trusts its argument's shape but the core still checks every value and shows
+// its message next to the field when one is out of range.
+
+/** Which system the panel shows. */
+export type ModelKind =
+  /** The linear pneumatic motor (LPM), linear analysis and end-stop simulation. */
+  | 'lpm'
+  /** The hydraulic motor with proportional distribution, linearised at an operating current. */
+  | 'lhmpd'
+  /** The same hydraulic motor simulated nonlinearly (time plots only; runs in a worker). */
+  | 'lhmpd_nonlinear'
+  /** A chain of catalogue blocks assembled by the user. */
+  | 'blocks'
+  /** A transfer function typed as numerator and denominator coefficients. */
+  | 'tf';
+
+/** Display unit system; values in the state are always internal (daN–cm–s). */
+export type UnitSystemKey = 'dancms' | 'si';
+
+/** Where a block of the chain sits. */
+export type BlockPath = 'forward' | 'parallel' | 'feedback';
+
+/** One block of the user's chain (a catalogue `kind` such as `"pt1"`, values by key). */
+export interface BlockEntry {
+  kind: string;
+  params: Record<string, number>;
+  path: BlockPath;
+}
+
+/** The typed transfer function (coefficient text as the user typed it, highest power first). */
+export interface TfText {
+  num: string;
+  den: string;
+}
+
+/** Control law names (the `control` branch adds the laws beyond P; `'none'` = open loop). */
+export type ControlLaw = 'none' | 'p' | 'pi' | 'pd' | 'pid' | 'pd2' | 'lead' | 'lag';
+
+/** Controller and corrections. Placeholders for the laws not yet wired keep their gains. */
+export interface ControllerState {
+  law: ControlLaw;
+  /** Gains by key (e.g. `{"K_P": 1}`); unit depends on the loop. */
+  gains: Record<string, number>;
+  /** Mechanical damper correction: extra viscous damping (daN·s/cm), 0 = none. */
+  damper: number;
+  /** Loss-flow correction: extra leakage gradient (cm⁵/(daN·s)), 0 = none. */
+  lossFlow: number;
+}
+
+/** Open loop, or the unity negative feedback loop around controller · plant. */
+export type LoopMode = 'open' | 'closed';
+
+/** Command (input) signal, in the driven model's unit (LPM: flow cm³/s; LHMPD: current A). */
+export interface CommandState {
+  kind: 'step' | 'ramp' | 'pulse' | 'cycle';
+  base: number;
+  amplitude: number;
+  /** s */
+  t_start: number;
+  /** ramp, s */
+  rise_time: number;
+  /** pulse, s */
+  width: number;
+  /** cycle, s */
+  stroke_time: number;
+  /** cycle, s */
+  dwell: number;
+  /** cycle, s */
+  return_time: number;
+  /** Simulation horizon, s; 0 = automatic. */
+  t_end: number;
+}
+
+/** Plot and table views that can be shown. */
+export type ViewKey = 'time' | 'bode' | 'nyquist' | 'roots' | 'figures' | 'sweep';
+
+/** One swept parameter and its values (internal units). */
+export interface SweepEntry {
+  key: string;
+  values: number[];
+}
+
+/** The design part of a state: what a pinned reference stores. */
+export interface DesignState {
+  model: ModelKind;
+  /** Model parameters by key (internal units); missing keys take the study's values. */
+  params: Record<string, number>;
+  /** LHMPD operating spool current for the linearisation (A). */
+  current: number;
+  blocks: BlockEntry[];
+  tf: TfText;
+  controller: ControllerState;
+  loop: LoopMode;
+  command: CommandState;
+}
+
+/** The whole panel configuration. */
+export interface PanelState extends DesignState {
+  /** Schema version of this shape. */
+  version: 1;
+  units: UnitSystemKey;
+  /** Views shown, in order. */
+  views: ViewKey[];
+  /** Parameters to sweep for families and the influence table. */
+  sweep: SweepEntry[];
+  /** Whether the swept families are overlaid on the plots. */
+  sweepOn: boolean;
+  /** Pinned reference design overlaid dashed, or null. */
+  reference: DesignState | null;
+  /** Colour theme; `'auto'` follows prefers-color-scheme. */
+  theme: 'auto' | 'light' | 'dark';
+}
+
+/** The study's sweep values (A 60/70/80 cm², V 500/700/1000 cm³, m 0.1/0.35/0.6 daN·s²/cm). */
+export const STUDY_SWEEP: SweepEntry[] = [
+  { key: 'A', values: [60, 70, 80] },
+  { key: 'V', values: [500, 700, 1000] },
+  { key: 'm', values: [0.1, 0.35, 0.6] },
+];
+
+/** A fresh default state: the study's pneumatic motor, a 50 cm³/s flow step, open loop. */
+export function defaultPanelState(): PanelState {
+  return {
+    version: 1,
+    model: 'lpm',
+    params: {},
+    current: 0.06,
+    blocks: [
+      { kind: 'pt2', params: {}, path: 'forward' },
+    ],
+    tf: { num: '1', den: '1 2 1' },
+    controller: { law: 'none', gains: { K_P: 1 }, damper: 0, lossFlow: 0 },
+    loop: 'open',
+    command: {
+      kind: 'step',
+      base: 0,
+      amplitude: 50,
+      t_start: 0,
+      rise_time: 1,
+      width: 1,
+      stroke_time: 2,
+      dwell: 0,
+      return_time: 2,
+      t_end: 0,
+    },
+    units: 'dancms',
+    views: ['time', 'bode', 'nyquist', 'roots', 'figures', 'sweep'],
+    sweep: STUDY_SWEEP.map((e) => ({ key: e.key, values: [...e.values] })),
+    sweepOn: false,
+    reference: null,
+    theme: 'auto',
+  };
+}
+
+/** The mounted instrument. */
+export interface Panel {
+  /** A deep copy of the current configuration. */
+  getState(): PanelState;
+  /** Replace the configuration (already validated by the caller) and recompute. */
+  setState(s: PanelState): void;
+  /** Called after every user change (coalesced to at most one call per frame). */
+  onChange(cb: (s: PanelState) => void): void;
+}
+
+/**
+ * `mountPanel(root, initial?)` is exported by `www/src/panel.ts` with the signature below: it
+ * returns at once (the WebAssembly core loads in the background; the state is usable before the
+ * first draw), merges `initial` over `defaultPanelState()`, and renders into `root`.
+ */
+export type MountPanel = (root: HTMLElement, initial?: Partial<PanelState>) => Panel;
