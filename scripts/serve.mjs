@@ -33,6 +33,9 @@ export function serve(dir, port = 0) {
       res.writeHead(200, {
         'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream',
         'Cache-Control': 'no-cache',
+        // Like public static hosts: lets a page on another origin load the custom element's
+        // module and the WebAssembly (module scripts and fetch need CORS across origins).
+        'Access-Control-Allow-Origin': '*',
       });
       res.end(body);
     } catch (err) {

@@ -1,4 +1,5 @@
-// Vite builds the static site: two pages (the instrument and the benchmark) into www/dist/.
+// Vite builds the static site into www/dist/: the pages (the instrument, the benchmark, the
+// embed page for iframes) and the custom element's module servodyn-panel.js.
 // `base: './'` makes every URL relative, so the folder works under any sub-path of any host.
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
@@ -16,6 +17,12 @@ export default defineConfig({
       input: {
         index: here('index.html'),
         bench: here('bench.html'),
+        embed: here('embed.html'),
+        // The custom element: a fixed name at the top of dist/, for host pages to load.
+        'servodyn-panel': here('src/platform/element.ts'),
+      },
+      output: {
+        entryFileNames: (chunk) => (chunk.name === 'servodyn-panel' ? '[name].js' : 'assets/[name]-[hash].js'),
       },
     },
   },

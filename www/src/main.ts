@@ -1,17 +1,12 @@
-// Entry of index.html: load the core, mount the page; a failure to load is shown, not hidden.
+// Entry of index.html: mount the panel with the platform around it (URL state, autosave,
+// project files, sharing, service worker); a failure to load the core is shown, not hidden.
 import 'uplot/dist/uPlot.min.css';
 import './styles.css';
 
-import { errorMessage, loadCore } from './core';
-import { mountTransferFunctionPage } from './views/transferFunctionPage';
+import { startPlatform } from './platform/app';
+import { mountPanel } from './platform/mountPanel';
 
 const root = document.getElementById('app');
 if (!root) throw new Error('index.html has no #app element');
 
-loadCore().then(
-  (core) => mountTransferFunctionPage(root, core),
-  (err: unknown) => {
-    root.textContent = `The WebAssembly core could not be loaded: ${errorMessage(err)}`;
-    throw err;
-  },
-);
+startPlatform(root, mountPanel);

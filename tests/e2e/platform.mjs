@@ -1,0 +1,352 @@
+// End-to-end test of the platform layer in headless Chromium: the state in the URL (round trip
+// through a reload, Back/Forward), the autosave, project files (a corrupt one is rejected with a
+// message and the work kept), tampered links, offline use through the service worker and its
+// update notice, the single-file build from file://, and the custom element and the embed page
+// inside a page of another origin with a strict CSP. The panel's own controls are not touched:
+// states go in through project files and links and come out through "Export project", so the
+// test holds whatever the panel looks like. Prints `platform: N passed, M failed`.
+import { cp, mkdtemp, readFile, rm, writeFile, appendFile } from 'node:fs/promises';
+import { mkdir } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
+import { isDeepStrictEqual } from 'node:util';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+import { launch } from '../../scripts/browser.mjs';
+import { serve } from '../../scripts/serve.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, '..', '..');
+const artifacts = join(here, 'artifacts');
+
+const results = [];
+async function check(name, fn) {
+  try {
+    await fn();
+    results.push({ name, ok: true });
+    console.log(`ok     ${name}`);
+  } catch (err) {
+    results.push({ name, ok: false });
+    console.log(`FAILED ${name}\n       ${String(err?.stack ?? err).split('\n').slice(0, 6).join('\n       ')}`);
+  }
+}
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+function assertEqual(actual, expected, what) {
+  if (!isDeepStrictEqual(actual, expected)) {
+    throw new Error(`${what}:\n  got      ${JSON.stringify(actual)}\n  expected ${JSON.stringify(expected)}`);
+  }
+}
+
+/** Record console errors, page errors and failed requests of `page` into `problems`. */
+function watch(page, problems, label) {
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`${label}: console error: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => problems.push(`${label}: page error: ${err.message}`));
+  page.on('requestfailed', (req) => {
+    // A reload or navigation right after load aborts the browser's own favicon fetch: not an error.
+    if (req.url().endsWith('/favicon.svg') && req.failure()?.errorText === 'net::ERR_ABORTED') return;
+    problems.push(`${label}: request failed: ${req.url()} ${req.failure()?.errorText}`);
+  });
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`${label}: HTTP ${res.status()}: ${res.url()}`);
+  });
+  return page;
+}
+
+/** Wait until a plot canvas under `scope` (CSS, pierces shadow roots) has painted pixels. */
+async function drawn(target, scope = '#app') {
+  await target.waitForFunction(
+    (sel) => {
+      const find = (node) => {
+        for (const c of node.querySelectorAll('canvas')) {
+          const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+          for (let i = 3; i < data.length; i += 4) if (data[i] > 0) return true;
+        }
+        for (const n of node.querySelectorAll('*')) if (n.shadowRoot && find(n.shadowRoot)) return true;
+        return false;
+      };
+      const host = document.querySelector(sel);
+      return host ? find(host.shadowRoot ?? host) : false;
+    },
+    scope,
+    { timeout: 20000 },
+  );
+}
+
+/** The panel's state, read back through the "Export project" button (a download). */
+async function exportState(page) {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-project')]);
+  const file = JSON.parse(await readFile(await download.path(), 'utf8'));
+  assert(file.servodyn === 'project' && file.schema === 1, `export is not a schema-1 project: ${JSON.stringify(file).slice(0, 80)}`);
+  return file.state;
+}
+
+/** Open a project file with the given text through "Import project". */
+async function importText(page, name, text) {
+  await page.setInputFiles('#import-file', { name, mimeType: 'application/json', buffer: Buffer.from(text) });
+}
+const project = (state) => JSON.stringify({ servodyn: 'project', schema: 1, saved: new Date().toISOString(), state });
+
+/** The fields carried by the page's URL fragment `#v1=<base64url JSON>`. */
+async function fragmentFields(page) {
+  const hash = await page.evaluate(() => location.hash);
+  const match = /^#v1=([A-Za-z0-9_-]*)$/.exec(hash);
+  assert(match, `the URL fragment is not #v1=…: ${hash}`);
+  return JSON.parse(Buffer.from(match[1], 'base64url').toString('utf8'));
+}
+const fragmentOf = (fields) => `v1=${Buffer.from(JSON.stringify(fields)).toString('base64url')}`;
+
+/** Wait until the URL fragment carries exactly `fields` (in any key order). */
+async function waitForFragment(page, fields) {
+  const deadline = Date.now() + 5000;
+  for (;;) {
+    const got = await fragmentFields(page).catch(() => null);
+    if (isDeepStrictEqual(got, fields)) return;
+    if (Date.now() > deadline) {
+      throw new Error(`URL fragment carries ${JSON.stringify(got)}, expected ${JSON.stringify(fields)}`);
+    }
+    await page.waitForTimeout(50);
+  }
+}
+
+/** Text of the error notices, and whether anything but text nodes sits inside the messages. */
+async function errorNotice(page) {
+  const box = page.locator('.notice-error').last();
+  await box.waitFor({ state: 'visible', timeout: 5000 });
+  const text = await box.locator('.notice-text').innerText();
+  const elements = await box.locator('.notice-text *').count();
+  return { text, elements };
+}
+
+await mkdir(artifacts, { recursive: true });
+// A copy of the build, so the update test can change its sw.js without touching www/dist.
+const site = await mkdtemp(join(tmpdir(), 'servodyn-site-'));
+await cp(join(root, 'www', 'dist'), join(site, 'dist'), { recursive: true });
+const server = await serve(site);
+const app = `${server.url}dist/`;
+const browser = await launch();
+const problems = [];
+try {
+  // ── the state in the URL, the autosave and project files ─────────────────────────────────
+  const context = await browser.newContext({ viewport: { width: 1280, height: 1000 } });
+  const page = watch(await context.newPage(), problems, 'index');
+  let defaults, stateA, stateB;
+  const fieldsA = {};
+
+  let opening;
+  await check('the page opens and its URL carries its state (#v1=…)', async () => {
+    await page.goto(app, { waitUntil: 'load' });
+    await drawn(page);
+    defaults = await exportState(page);
+    opening = await fragmentFields(page);
+  });
+
+  await check('URL round trip: an opened project is in the link, and a reload shows it again', async () => {
+    stateA = {
+      ...defaults,
+      params: { A: 70 },
+      views: ['time', 'bode'],
+      tf: { num: '2', den: '1 3 2' },
+      command: { ...defaults.command, amplitude: 30 },
+    };
+    Object.assign(fieldsA, opening, { params: stateA.params, tf: stateA.tf, command: stateA.command, views: stateA.views });
+    await importText(page, 'a.json', project(stateA));
+    await waitForFragment(page, fieldsA);
+    await page.reload({ waitUntil: 'load' });
+    await drawn(page);
+    assertEqual(await exportState(page), stateA, 'state after reload');
+    await page.screenshot({ path: join(artifacts, 'platform-index.png'), fullPage: true });
+  });
+
+  await check('a change made in the panel reaches the URL and survives a reload', async () => {
+    // The first slider of the panel, or (first page) the numerator field.
+    const slider = page.locator('#app input[type=range]').first();
+    if ((await slider.count()) > 0) {
+      await slider.focus();
+      await page.keyboard.press('ArrowRight');
+    } else {
+      await page.fill('#tf-num', '3');
+    }
+    const changed = async () => !isDeepStrictEqual(await fragmentFields(page), fieldsA);
+    for (let i = 0; i < 100 && !(await changed()); i++) await page.waitForTimeout(50);
+    assert(await changed(), 'the URL did not follow the change');
+    const edited = await exportState(page);
+    await page.reload({ waitUntil: 'load' });
+    await drawn(page);
+    assertEqual(await exportState(page), edited, 'state after reload');
+    await importText(page, 'a.json', project(stateA));
+    await waitForFragment(page, fieldsA);
+  });
+
+  await check('Back and Forward step between designs', async () => {
+    stateB = { ...stateA, tf: { num: '5', den: '1 1' }, loop: 'closed' };
+    await importText(page, 'b.json', project(stateB));
+    await waitForFragment(page, { ...fieldsA, tf: stateB.tf, loop: 'closed' });
+    await page.evaluate(() => history.back());
+    await waitForFragment(page, fieldsA);
+    assertEqual(await exportState(page), stateA, 'state after Back');
+    await page.evaluate(() => history.forward());
+    await waitForFragment(page, { ...fieldsA, tf: stateB.tf, loop: 'closed' });
+    assertEqual(await exportState(page), stateB, 'state after Forward');
+  });
+
+  await check('autosave: reopening the page without a link restores the last work', async () => {
+    // The autosave is throttled (≤ 400 ms behind): wait until it holds the last state.
+    const saved = () => page.evaluate(() => JSON.parse(localStorage.getItem('servodyn.autosave') ?? 'null')?.state);
+    for (let i = 0; i < 100 && !isDeepStrictEqual(await saved(), stateB); i++) await page.waitForTimeout(50);
+    assertEqual(await saved(), stateB, 'the autosaved state');
+    const again = watch(await context.newPage(), problems, 'reopened');
+    await again.goto(app, { waitUntil: 'load' });
+    await drawn(again);
+    assertEqual(await exportState(again), stateB, 'state restored from local storage');
+    await again.close();
+  });
+
+  await check('a corrupt project file is rejected with the field named, and the work is kept', async () => {
+    const before = await page.evaluate(() => location.hash);
+    const bad = { ...stateB, command: { ...stateB.command, width: -1 } };
+    await importText(page, 'bad.json', project(bad));
+    const { text } = await errorNotice(page);
+    assert(/command\.width/.test(text) && /expected a finite number ≥ 0/.test(text) && /unchanged/.test(text), `message: ${text}`);
+    await page.screenshot({ path: join(artifacts, 'platform-corrupt-import.png'), fullPage: true });
+    assertEqual(await exportState(page), stateB, 'state after the corrupt import');
+    assert((await page.evaluate(() => location.hash)) === before, 'the URL changed after a rejected import');
+  });
+
+  await check('files that are not JSON, from a newer schema or with unknown fields are rejected', async () => {
+    const cases = [
+      ['<b>not json</b>.json', 'garbage{', /JSON/],
+      ['newer.json', JSON.stringify({ servodyn: 'project', schema: 2, state: stateB }), /newer servodyn/],
+      ['extra.json', project({ ...stateB, script: 'x' }), /script: expected no such field/],
+      ['model.json', project({ ...stateB, model: '<img src=x onerror=alert(1)>' }), /model: expected one of "lpm"/],
+    ];
+    for (const [name, text, pattern] of cases) {
+      await importText(page, name, text);
+      await page.waitForFunction((n) => document.querySelector('.notice-error .notice-text')?.textContent.includes(n), name);
+      const { text: message, elements } = await errorNotice(page);
+      assert(pattern.test(message), `${name}: message "${message}"`);
+      assert(elements === 0, `${name}: the message contains HTML elements`);
+    }
+    assertEqual(await exportState(page), stateB, 'state after the rejected files');
+  });
+
+  await check('a tampered link is reported and the work is kept (open page, and on opening)', async () => {
+    const tampered = fragmentOf({ controller: { ...stateB.controller, damper: 'lots' } });
+    await page.evaluate((f) => (location.hash = f), tampered);
+    const { text } = await errorNotice(page);
+    assert(/controller\.damper: expected a finite number ≥ 0/.test(text), `message: ${text}`);
+    assertEqual(await exportState(page), stateB, 'state after a tampered fragment');
+    const fresh = watch(await context.newPage(), problems, 'broken-link');
+    await fresh.goto(`${app}#v1=not-base64!`, { waitUntil: 'load' });
+    await drawn(fresh);
+    const opened = await errorNotice(fresh);
+    assert(/link/.test(opened.text) && /base64url/.test(opened.text), `message: ${opened.text}`);
+    assertEqual(await exportState(fresh), stateB, 'a broken link on opening falls back to the autosaved work');
+    await fresh.close();
+  });
+  await context.close();
+
+  // ── offline through the service worker, and its update notice ────────────────────────────
+  await check('offline: after one visit the site reloads with the network off', async () => {
+    const offline = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const p = watch(await offline.newPage(), problems, 'offline');
+    await p.goto(app, { waitUntil: 'load' });
+    await drawn(p);
+    await p.waitForFunction(() => navigator.serviceWorker.controller !== null, null, { timeout: 15000 });
+    await offline.setOffline(true);
+    const response = await p.reload({ waitUntil: 'load' });
+    assert(response?.fromServiceWorker(), 'the reloaded page did not come from the service worker');
+    await drawn(p);
+    await p.screenshot({ path: join(artifacts, 'platform-offline.png'), fullPage: true });
+    await p.goto(`${app}embed.html?model=lpm&views=time`, { waitUntil: 'load' });
+    await drawn(p);
+    await offline.setOffline(false);
+
+    // A new deployment (a changed sw.js) installs a waiting worker: the notice offers a reload.
+    await appendFile(join(site, 'dist', 'sw.js'), '\n// a new deployment\n');
+    await p.goto(app, { waitUntil: 'load' });
+    await drawn(p);
+    const notice = p.locator('.notice-info', { hasText: 'A new version is available — reload' });
+    await notice.waitFor({ state: 'visible', timeout: 15000 });
+    await p.screenshot({ path: join(artifacts, 'platform-update-notice.png') });
+    await Promise.all([p.waitForEvent('load'), notice.locator('button.notice-action').click()]);
+    await drawn(p);
+    const waiting = await p.evaluate(async () => (await navigator.serviceWorker.getRegistration())?.waiting ?? null);
+    assert(waiting === null, 'the new worker is still waiting after Reload');
+    await offline.close();
+  });
+
+  // ── the single file from disk ─────────────────────────────────────────────────────────────
+  await check('the standalone file works from file:// with no console error', async () => {
+    const local = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const p = watch(await local.newPage(), problems, 'standalone');
+    const file = pathToFileURL(join(root, 'www', 'dist', 'servodyn-standalone.html')).href;
+    await p.goto(file, { waitUntil: 'load' });
+    await drawn(p);
+    const requests = [];
+    p.on('request', (r) => requests.push(r.url()));
+    await importText(p, 'a.json', project(stateA));
+    await waitForFragment(p, fieldsA);
+    assertEqual(await exportState(p), stateA, 'state in the standalone file');
+    assert(requests.every((u) => u.startsWith('blob:') || u.startsWith('data:')), `fetched: ${requests.join(', ')}`);
+    await p.screenshot({ path: join(artifacts, 'platform-standalone.png'), fullPage: true });
+    await local.close();
+  });
+
+  // ── a course page on another origin ───────────────────────────────────────────────────────
+  await check('the custom element and the embed iframe render in a foreign page with a strict CSP', async () => {
+    const foreignDir = await mkdtemp(join(tmpdir(), 'servodyn-host-'));
+    const origin = server.url.replace(/\/$/, '');
+    await writeFile(
+      join(foreignDir, 'index.html'),
+      `<!doctype html><html lang="en"><head><meta charset="utf-8">
+<meta http-equiv="Content-Security-Policy" content="default-src 'none'; script-src ${origin} 'wasm-unsafe-eval'; connect-src ${origin}; frame-src ${origin}; style-src 'unsafe-inline'; img-src data:">
+<title>A course page</title>
+<script type="module" src="${app}servodyn-panel.js"></script>
+</head><body><h1>Lesson 3: the pneumatic motor</h1>
+<servodyn-panel id="good" model="lpm" params="A=70" views="time,bode"></servodyn-panel>
+<servodyn-panel id="bad" model="lpm" params="A=seventy"></servodyn-panel>
+<iframe id="frame" src="${app}embed.html?model=lpm&params=A=70&views=time,bode" width="100%" height="700" sandbox="allow-scripts allow-same-origin" title="servodyn"></iframe>
+</body></html>`,
+    );
+    const foreign = await serve(foreignDir);
+    try {
+      assert(foreign.url !== server.url, 'the host page must be on another port');
+      const host = await browser.newContext({ viewport: { width: 1280, height: 2200 } });
+      const p = watch(await host.newPage(), problems, 'foreign');
+      await p.goto(foreign.url, { waitUntil: 'load' });
+      await drawn(p, '#good');
+      const state = await p.evaluate(() => document.querySelector('#good').panel.getState());
+      assertEqual([state.model, state.params, state.views], ['lpm', { A: 70 }, ['time', 'bode']], 'element state');
+      const message = await p.locator('#bad .notice-error .notice-text').innerText();
+      assert(/params: expected KEY=NUMBER/.test(message), `bad attribute message: ${message}`);
+      const frame = p.frameLocator('#frame');
+      await frame.locator('canvas').first().waitFor({ timeout: 20000 });
+      await drawn(p.frame({ url: /embed\.html/ }));
+      await p.screenshot({ path: join(artifacts, 'platform-foreign-page.png'), fullPage: true });
+      await p.locator('#frame').scrollIntoViewIfNeeded();
+      await p.locator('#frame').screenshot({ path: join(artifacts, 'platform-embed-iframe.png') });
+      await host.close();
+    } finally {
+      await foreign.close();
+      await rm(foreignDir, { recursive: true, force: true });
+    }
+  });
+
+  await check('no console error, page error or failed request', async () => {
+    // Going offline aborts requests on purpose only after setOffline; none is expected to fail.
+    assert(problems.length === 0, problems.join('\n'));
+  });
+} finally {
+  await browser.close();
+  await server.close();
+  await rm(site, { recursive: true, force: true });
+}
+
+const passed = results.filter((r) => r.ok).length;
+console.log(`screenshots in ${artifacts}`);
+console.log(`platform: ${passed} passed, ${results.length - passed} failed`);
+process.exitCode = passed === results.length ? 0 : 1;

@@ -1,0 +1,64 @@
+// The platform around the panel on a page of its own (index.html, the standalone file): choose
+// the state to open with (the URL's, else the autosave, else the study's defaults), keep the URL
+// and the autosave in step, offer sharing and project files, register the service worker.
+import './platform.css';
+
+import { el } from '../dom';
+import type { MountPanel, Panel, PanelState } from '../panelState';
+import { createAutosaver, loadAutosave } from '../state/autosave';
+import { StateError } from '../state/check';
+import { syncUrl } from '../state/history';
+import type { ParamCatalogue } from '../state/panelSchema';
+import { decodeState } from '../state/urlCodec';
+import { createNotices } from './notice';
+import type { Notices } from './notice';
+import { registerServiceWorker } from './serviceWorker';
+import { createShareBar, unreadableMessage } from './share';
+
+/** Options of `startPlatform`. */
+export interface PlatformOptions {
+  /** The core's parameter ranges, to check states from outside against (see panelSchema.ts). */
+  catalogue?: ParamCatalogue;
+}
+
+/** Read a state from `source`, reporting a bad one on `notices` (and returning null). */
+function attempt(read: () => PanelState | null, source: string, topic: string, notices: Notices): PanelState | null {
+  try {
+    return read();
+  } catch (err) {
+    if (!(err instanceof StateError)) throw err;
+    notices.show(topic, unreadableMessage(source, err), 'error');
+    return null;
+  }
+}
+
+/**
+ * Mount the panel into `root` with `mountPanel`, the share bar and messages just above it, and
+ * connect URL, autosave and the service worker. Returns the mounted panel.
+ */
+export function startPlatform(root: HTMLElement, mountPanel: MountPanel, options: PlatformOptions = {}): Panel {
+  const { catalogue } = options;
+  const notices = createNotices();
+  const fromUrl = attempt(() => decodeState(location.hash, catalogue), 'The link', 'link', notices);
+  const initial =
+    fromUrl ?? attempt(() => loadAutosave(catalogue), 'The autosaved work', 'autosave', notices) ?? undefined;
+  const panel = mountPanel(root, initial);
+
+  const autosaver = createAutosaver();
+  // A state put in by the platform (a file, Back/Forward) is saved like a change by the user.
+  const apply = (state: PanelState): void => {
+    panel.setState(state);
+    changed(panel.getState());
+  };
+  const url = syncUrl(panel, apply, 'push', (err) => notices.show('link', unreadableMessage('The link', err), 'error'), catalogue);
+  const changed = (state: PanelState): void => {
+    autosaver.schedule(state);
+    url.changed(state);
+  };
+  panel.onChange(changed);
+
+  const bar = createShareBar(panel, apply, notices, catalogue ? { catalogue } : {});
+  root.before(el('div', { class: 'servodyn-platform' }, bar, notices.element));
+  registerServiceWorker(notices);
+  return panel;
+}

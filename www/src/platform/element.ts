@@ -1,0 +1,85 @@
+// <servodyn-panel model="lpm" params="A=70" views="time,bode">: the instrument as a custom
+// element for a course page. Built as www/dist/servodyn-panel.js (an ES module; the host page
+// loads it with <script type="module" src=".../servodyn-panel.js">). The panel lives in a shadow
+// root with its own style sheets, so the host page's CSS neither breaks it nor is broken by it;
+// the WebAssembly file is fetched relative to this module's URL, wherever the host page is.
+// Attributes: see presetQuery.ts (model, params, views, units, loop, state) and docs/embedding.md.
+import uplotCss from 'uplot/dist/uPlot.min.css?inline';
+
+import { el } from '../dom';
+import pageCss from '../styles.css?inline';
+import type { Panel, PanelState } from '../panelState';
+import { StateError } from '../state/check';
+import { PRESET_KEYS, stateFromPreset } from '../state/presetQuery';
+import type { PresetText } from '../state/presetQuery';
+import { mountPanel } from './mountPanel';
+import { createNotices } from './notice';
+import type { Notices } from './notice';
+import platformCss from './platform.css?inline';
+
+/** The element's tag name. */
+export const TAG = 'servodyn-panel';
+
+/** One constructed style sheet shared by every instance (`:root` rules apply to the host). */
+let sheet: CSSStyleSheet | undefined;
+function styles(): CSSStyleSheet {
+  if (!sheet) {
+    sheet = new CSSStyleSheet();
+    const css = [uplotCss, pageCss, platformCss].join('\n').replace(/:root\b/g, ':host');
+    sheet.replaceSync(`:host { display: block; }\n${css}`);
+  }
+  return sheet;
+}
+
+/** The instrument element; changing an attribute later re-applies the preset. */
+export class ServodynPanelElement extends HTMLElement {
+  static readonly observedAttributes = PRESET_KEYS;
+  #panel: Panel | undefined;
+  #notices: Notices | undefined;
+
+  /** The preset attributes present on the element. */
+  #preset(): PresetText {
+    const out: PresetText = {};
+    for (const key of PRESET_KEYS) {
+      const value = this.getAttribute(key);
+      if (value !== null) out[key] = value;
+    }
+    return out;
+  }
+
+  /** The preset's state, or null after reporting what is wrong with it inside the element. */
+  #read(): PanelState | null {
+    try {
+      const state = stateFromPreset(this.#preset());
+      this.#notices?.clear('preset');
+      return state;
+    } catch (err) {
+      if (!(err instanceof StateError)) throw err;
+      this.#notices?.show('preset', `<${TAG}> attribute ${err.message}.`, 'error');
+      return null;
+    }
+  }
+
+  connectedCallback(): void {
+    if (this.#panel) return;
+    const shadow = this.attachShadow({ mode: 'open' });
+    shadow.adoptedStyleSheets = [styles()];
+    this.#notices = createNotices();
+    const container = el('main', { id: 'app', class: 'servodyn-embedded' });
+    shadow.append(this.#notices.element, container);
+    this.#panel = mountPanel(container, this.#read() ?? undefined);
+  }
+
+  attributeChangedCallback(): void {
+    if (!this.#panel) return;
+    const state = this.#read();
+    if (state) this.#panel.setState(state);
+  }
+
+  /** The mounted panel (for scripts on the host page): getState, setState, onChange. */
+  get panel(): Panel | undefined {
+    return this.#panel;
+  }
+}
+
+if (!customElements.get(TAG)) customElements.define(TAG, ServodynPanelElement);

@@ -1,0 +1,135 @@
+// Sharing and keeping a design: "Copy link" (the page URL with the state in its fragment),
+// "Copy embed code" (an <iframe> of embed.html for a course page), and export/import of a
+// project file. A file that cannot be read is reported and the panel is left untouched.
+import { el } from '../dom';
+import type { Panel, PanelState } from '../panelState';
+import { StateError } from '../state/check';
+import type { ParamCatalogue } from '../state/panelSchema';
+import { presetQuery } from '../state/presetQuery';
+import { projectFile, projectFileName, readProject } from '../state/project';
+import { diffFromDefault, encodeState } from '../state/urlCodec';
+import type { Notices } from './notice';
+
+/** Fields a readable `embed.html?…` preset can carry (see presetQuery.ts). */
+const READABLE = new Set(['model', 'params', 'views']);
+
+/** Address of this page showing `state` (the fragment carries it; `page` defaults to here). */
+export function shareLink(state: PanelState, page: string = location.href): string {
+  const url = new URL(page);
+  url.hash = encodeState(state);
+  return url.href;
+}
+
+/** Address of embed.html (beside this page) showing `state`: readable when it can be. */
+export function embedLink(state: PanelState, page: string = location.href): string {
+  const url = new URL('embed.html', page);
+  const readable = Object.keys(diffFromDefault(state)).every((key) => READABLE.has(key));
+  if (readable) url.search = presetQuery(state);
+  else url.hash = encodeState(state);
+  return url.href;
+}
+
+/** Escape text for an HTML attribute value in double quotes. */
+function attribute(text: string): string {
+  return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+}
+
+/** The one-line <iframe> a course author pastes (sandbox as documented in docs/embedding.md). */
+export function embedCode(state: PanelState, page: string = location.href): string {
+  return (
+    `<iframe src="${attribute(embedLink(state, page))}" title="servodyn servo-drive instrument" ` +
+    `width="100%" height="720" loading="lazy" sandbox="allow-scripts allow-same-origin"></iframe>`
+  );
+}
+
+/** Put `text` on the clipboard; false when the browser refuses (the caller shows the text). */
+export async function copyText(text: string): Promise<boolean> {
+  try {
+    await navigator.clipboard.writeText(text);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
+/** Offer `text` as a file download named `name`. */
+function download(name: string, text: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+  const link = el('a', { href: url, download: name });
+  link.click();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/** Message for a state that could not be read from `source` (a link, a file, the autosave). */
+export function unreadableMessage(source: string, err: StateError): string {
+  return `${source} could not be read — ${err.message}. Your current work is unchanged.`;
+}
+
+/** Options of the share bar. */
+export interface ShareBarOptions {
+  catalogue?: ParamCatalogue;
+  /** Also offer export and import of a project file (default true). */
+  files?: boolean;
+}
+
+/**
+ * The bar of sharing buttons for `panel`; an opened project goes in through `apply` (which also
+ * updates the URL and the autosave); results and errors go to `notices`.
+ */
+export function createShareBar(
+  panel: Panel,
+  apply: (state: PanelState) => void,
+  notices: Notices,
+  options: ShareBarOptions = {},
+): HTMLElement {
+  const button = (id: string, label: string, title: string, run: () => void): HTMLButtonElement => {
+    const b = el('button', { type: 'button', id, title }, label);
+    b.addEventListener('click', run);
+    return b;
+  };
+  const copy = (what: string, text: string): void => {
+    void copyText(text).then((ok) =>
+      notices.show('share', ok ? `${what} copied to the clipboard.` : `Copy the ${what.toLowerCase()}: ${text}`, 'info'),
+    );
+  };
+  const bar = el(
+    'div',
+    { class: 'servodyn-share', role: 'toolbar', 'aria-label': 'Share and save' },
+    button('copy-link', 'Copy link', 'A link that opens exactly this configuration', () =>
+      copy('Link', shareLink(panel.getState())),
+    ),
+    button('copy-embed', 'Copy embed code', 'An <iframe> for a course page, showing this configuration', () =>
+      copy('Embed code', embedCode(panel.getState())),
+    ),
+  );
+  if (options.files === false) return bar;
+
+  const input = el('input', { type: 'file', accept: '.json,application/json', hidden: true, id: 'import-file' });
+  input.addEventListener('change', () => {
+    const file = input.files?.[0];
+    input.value = '';
+    if (!file) return;
+    file.text().then(
+      (text) => {
+        try {
+          apply(readProject(text, options.catalogue));
+          notices.clear('import');
+          notices.show('share', `Project “${file.name}” opened.`, 'info');
+        } catch (err) {
+          if (!(err instanceof StateError)) throw err;
+          notices.show('import', unreadableMessage(`The project file “${file.name}”`, err), 'error');
+        }
+      },
+      () => notices.show('import', `The file “${file.name}” could not be read. Your current work is unchanged.`, 'error'),
+    );
+  });
+  bar.append(
+    button('export-project', 'Export project', 'Save this configuration as a JSON project file', () => {
+      const state = panel.getState();
+      download(projectFileName(state), projectFile(state));
+    }),
+    button('import-project', 'Import project…', 'Open a project file saved earlier', () => input.click()),
+    input,
+  );
+  return bar;
+}

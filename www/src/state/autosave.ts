@@ -1,0 +1,72 @@
+// Autosave to local storage: the latest state is written at most every AUTOSAVE_MS while the user
+// works (and at once when the page is hidden), and read back when the page is reopened without
+// a state in its URL. Storage can be missing or refuse (file://, sandboxed iframes, a full
+// quota): autosave then just does nothing, the instrument keeps working.
+import type { PanelState } from '../panelState';
+import type { ParamCatalogue } from './panelSchema';
+import { readProject, projectFile } from './project';
+
+/** Local-storage key; the value is a project file, so it migrates like one. */
+export const AUTOSAVE_KEY = 'servodyn.autosave';
+/** Longest time (ms) a change waits before it is written. */
+export const AUTOSAVE_MS = 400;
+
+function storage(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null; // access denied (e.g. an opaque-origin iframe)
+  }
+}
+
+/** The autosaved state: null when there is none; throws a `StateError` when it is corrupt. */
+export function loadAutosave(catalogue?: ParamCatalogue): PanelState | null {
+  let text: string | null = null;
+  try {
+    text = storage()?.getItem(AUTOSAVE_KEY) ?? null;
+  } catch {
+    return null;
+  }
+  return text === null ? null : readProject(text, catalogue);
+}
+
+/** Write `state` now; false if storage refused. */
+export function saveNow(state: PanelState): boolean {
+  try {
+    const store = storage();
+    store?.setItem(AUTOSAVE_KEY, projectFile(state));
+    return store !== null;
+  } catch {
+    return false;
+  }
+}
+
+/** A debounced saver: `schedule(s)` after every change; `flush()` writes a pending state now. */
+export interface Autosaver {
+  schedule(state: PanelState): void;
+  flush(): void;
+}
+
+/** Start autosaving; a pending state is flushed when the page is hidden or closed. */
+export function createAutosaver(): Autosaver {
+  let pending: PanelState | null = null;
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const flush = (): void => {
+    clearTimeout(timer);
+    timer = undefined;
+    if (pending) saveNow(pending);
+    pending = null;
+  };
+  document.addEventListener('visibilitychange', () => {
+    if (document.visibilityState === 'hidden') flush();
+  });
+  window.addEventListener('pagehide', flush);
+  return {
+    schedule: (state) => {
+      // Throttled, not debounced: a long drag is still saved every AUTOSAVE_MS.
+      pending = state;
+      timer ??= setTimeout(flush, AUTOSAVE_MS);
+    },
+    flush,
+  };
+}

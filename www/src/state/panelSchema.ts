@@ -1,0 +1,179 @@
+// The check of a whole `PanelState` coming from outside: every field against the panel's types,
+// and the model, block and controller values against the ranges of the core's parameter
+// metadata where a catalogue is given. The result is built field by field, so when the panel's
+// `PanelState` type gains a field this file stops compiling instead of silently dropping it.
+import type {
+  BlockEntry,
+  CommandState,
+  ControllerState,
+  DesignState,
+  PanelState,
+  SweepEntry,
+  TfText,
+} from '../panelState';
+import {
+  boolean,
+  exactRecord,
+  join,
+  KEY_PATTERN,
+  list,
+  number,
+  numberRecord,
+  oneOf,
+  StateError,
+  string,
+} from './check';
+
+/** Range of one parameter, in internal units (from the core's `ParamSpec`). */
+export interface ParamRange {
+  key: string;
+  min: number;
+  max: number;
+}
+
+/** The core's parameter metadata, looked up by owner: a model kind (`"lpm"`) or a block kind. */
+export interface ParamCatalogue {
+  /** The parameters of `owner`, or undefined where the catalogue does not know it. */
+  params(owner: string): readonly ParamRange[] | undefined;
+}
+
+const MODELS = ['lpm', 'lhmpd', 'lhmpd_nonlinear', 'blocks', 'tf'] as const;
+const PATHS = ['forward', 'parallel', 'feedback'] as const;
+const LAWS = ['none', 'p', 'pi', 'pd', 'pid', 'pd2', 'lead', 'lag'] as const;
+const COMMANDS = ['step', 'ramp', 'pulse', 'cycle'] as const;
+/** Every view the panel knows, in its default order. */
+export const VIEWS = ['time', 'bode', 'nyquist', 'roots', 'figures', 'sweep'] as const;
+
+/** Generous limits that keep a hostile file from making the panel build thousands of nodes. */
+const MAX_BLOCKS = 16;
+const MAX_PARAMS = 64;
+const MAX_SWEEP = 8;
+const MAX_SWEEP_VALUES = 16;
+const MAX_TEXT = 400;
+/** Printable text on one line (no control characters). */
+const LINE = /^[^\u0000-\u001f\u007f]*$/;
+
+const nonNegative = { min: 0 };
+
+/** Check a parameter record against the ranges of `owner` in `catalogue` (when known). */
+function params(value: unknown, path: string, owner: string, catalogue?: ParamCatalogue): Record<string, number> {
+  const ranges = catalogue?.params(owner);
+  return numberRecord(value, path, MAX_PARAMS, (v, p, key) => {
+    if (!ranges) return number(v, p);
+    const range = ranges.find((r) => r.key === key);
+    if (!range) {
+      throw new StateError(p, `a parameter of ${owner} (known: ${ranges.map((r) => r.key).join(', ')})`, key);
+    }
+    return number(v, p, { min: range.min, max: range.max });
+  });
+}
+
+function tf(value: unknown, path: string): TfText {
+  const obj = exactRecord(value, path, ['num', 'den']);
+  return {
+    num: string(obj['num'], join(path, 'num'), MAX_TEXT, LINE, 'coefficients on one line'),
+    den: string(obj['den'], join(path, 'den'), MAX_TEXT, LINE, 'coefficients on one line'),
+  };
+}
+
+function block(value: unknown, path: string, catalogue?: ParamCatalogue): BlockEntry {
+  const obj = exactRecord(value, path, ['kind', 'params', 'path']);
+  const kind = string(obj['kind'], join(path, 'kind'), 32, KEY_PATTERN, 'a block kind');
+  if (catalogue && !catalogue.params(kind)) throw new StateError(join(path, 'kind'), 'a block of the catalogue', kind);
+  return {
+    kind,
+    params: params(obj['params'], join(path, 'params'), kind, catalogue),
+    path: oneOf(obj['path'], join(path, 'path'), PATHS),
+  };
+}
+
+function controller(value: unknown, path: string): ControllerState {
+  const obj = exactRecord(value, path, ['law', 'gains', 'damper', 'lossFlow']);
+  return {
+    law: oneOf(obj['law'], join(path, 'law'), LAWS),
+    gains: numberRecord(obj['gains'], join(path, 'gains'), MAX_PARAMS),
+    damper: number(obj['damper'], join(path, 'damper'), nonNegative),
+    lossFlow: number(obj['lossFlow'], join(path, 'lossFlow'), nonNegative),
+  };
+}
+
+function command(value: unknown, path: string): CommandState {
+  const keys = ['kind', 'base', 'amplitude', 't_start', 'rise_time', 'width', 'stroke_time', 'dwell', 'return_time', 't_end'];
+  const obj = exactRecord(value, path, keys);
+  const time = (key: string): number => number(obj[key], join(path, key), nonNegative);
+  return {
+    kind: oneOf(obj['kind'], join(path, 'kind'), COMMANDS),
+    base: number(obj['base'], join(path, 'base')),
+    amplitude: number(obj['amplitude'], join(path, 'amplitude')),
+    t_start: time('t_start'),
+    rise_time: time('rise_time'),
+    width: time('width'),
+    stroke_time: time('stroke_time'),
+    dwell: time('dwell'),
+    return_time: time('return_time'),
+    t_end: time('t_end'),
+  };
+}
+
+/** The fields of a `DesignState` (also the pinned reference's). */
+const DESIGN_KEYS = ['model', 'params', 'current', 'blocks', 'tf', 'controller', 'loop', 'command'] as const;
+/** The fields of a `PanelState`. */
+export const PANEL_KEYS = [
+  ...DESIGN_KEYS,
+  'version',
+  'units',
+  'views',
+  'sweep',
+  'sweepOn',
+  'reference',
+  'theme',
+] as const;
+
+function design(obj: Record<string, unknown>, path: string, catalogue?: ParamCatalogue): DesignState {
+  const model = oneOf(obj['model'], join(path, 'model'), MODELS);
+  // The linearised and the nonlinear hydraulic motor share one parameter set.
+  const owner = model === 'lhmpd_nonlinear' ? 'lhmpd' : model;
+  return {
+    model,
+    params: params(obj['params'], join(path, 'params'), owner, catalogue),
+    current: number(obj['current'], join(path, 'current'), nonNegative),
+    blocks: list(obj['blocks'], join(path, 'blocks'), MAX_BLOCKS, (v, p) => block(v, p, catalogue)),
+    tf: tf(obj['tf'], join(path, 'tf')),
+    controller: controller(obj['controller'], join(path, 'controller')),
+    loop: oneOf(obj['loop'], join(path, 'loop'), ['open', 'closed'] as const),
+    command: command(obj['command'], join(path, 'command')),
+  };
+}
+
+function sweepEntry(value: unknown, path: string): SweepEntry {
+  const obj = exactRecord(value, path, ['key', 'values']);
+  return {
+    key: string(obj['key'], join(path, 'key'), 32, KEY_PATTERN, 'a parameter key'),
+    values: list(obj['values'], join(path, 'values'), MAX_SWEEP_VALUES, (v, p) => number(v, p)),
+  };
+}
+
+function views(value: unknown, path: string): PanelState['views'] {
+  const out = list(value, path, VIEWS.length, (v, p) => oneOf(v, p, VIEWS));
+  const twice = out.find((v, i) => out.indexOf(v) !== i);
+  if (twice !== undefined) throw new StateError(path, 'each view at most once', `${twice} twice`);
+  return out;
+}
+
+/** Check `value` as a complete `PanelState`; throws a `StateError` naming the first bad field. */
+export function checkPanelState(value: unknown, catalogue?: ParamCatalogue): PanelState {
+  const obj = exactRecord(value, '', PANEL_KEYS);
+  if (obj['version'] !== 1) throw new StateError('version', 'the state version 1', obj['version']);
+  const reference = obj['reference'];
+  return {
+    ...design(obj, '', catalogue),
+    version: 1,
+    units: oneOf(obj['units'], 'units', ['dancms', 'si'] as const),
+    views: views(obj['views'], 'views'),
+    sweep: list(obj['sweep'], 'sweep', MAX_SWEEP, sweepEntry),
+    sweepOn: boolean(obj['sweepOn'], 'sweepOn'),
+    reference:
+      reference === null ? null : design(exactRecord(reference, 'reference', DESIGN_KEYS), 'reference', catalogue),
+    theme: oneOf(obj['theme'], 'theme', ['auto', 'light', 'dark'] as const),
+  };
+}
