@@ -307,3 +307,162 @@ fn bad_inputs_are_js_errors_naming_the_field() {
     let thresholds = error_message(bindings::step_info(js(PT1), Some(js(r#"{"settling": 2}"#))));
     assert!(thresholds.starts_with("thresholds"), "{thresholds}");
 }
+
+/// The study's LPM at its defaults (A 60 cm², V 500 cm³, m 0.1, b_m 1.3, a_m 0.45, χ 1.4, p 6):
+/// ω_n = √((A² + a_m·b_m)/(c·m)), c = V/(χ·p), the closed form of eq. (2)'s bracket.
+fn lpm_natural_frequency(area: f64) -> f64 {
+    let c = 500.0 / (1.4 * 6.0);
+    ((area * area + 0.45 * 1.3) / (c * 0.1)).sqrt()
+}
+
+fn figure(figures: &JsValue, name: &str) -> f64 {
+    let value = field(figures, name);
+    number(&value, "value").unwrap_or_else(|| panic!("{name} is undefined"))
+}
+
+#[wasm_bindgen_test]
+fn catalogue_lists_the_blocks_both_models_and_the_unit_factors() {
+    let c = bindings::catalogue().unwrap();
+    let lpm = Array::from(&field(&field(&c, "lpm"), "params"));
+    let area = lpm
+        .iter()
+        .find(|p| field(p, "key").as_string().as_deref() == Some("A"))
+        .expect("the LPM has A");
+    assert_eq!(number(&area, "default"), Some(60.0));
+    assert_eq!(
+        field(&area, "quantity").as_string().as_deref(),
+        Some("area")
+    );
+    let lhmpd = Array::from(&field(&field(&c, "lhmpd"), "params"));
+    assert!(lhmpd.length() > 20, "{} hydraulic params", lhmpd.length());
+    let blocks = Array::from(&field(&c, "blocks"));
+    assert!(blocks
+        .iter()
+        .any(|b| field(&b, "kind").as_string().as_deref() == Some("pt1")));
+    let pressure = Array::from(&field(&c, "units"))
+        .iter()
+        .find(|u| field(u, "quantity").as_string().as_deref() == Some("pressure"))
+        .expect("pressure has units");
+    assert_eq!(number(&pressure, "si_factor"), Some(1e5));
+    assert_eq!(field(&pressure, "si").as_string().as_deref(), Some("Pa"));
+}
+
+#[wasm_bindgen_test]
+fn lpm_critical_frequency_is_its_natural_frequency() {
+    // z/Q = A/(s·(bracket)): the phase is −180° exactly where the bracket's is −90°, at ω_n.
+    let f = bindings::figures(js(r#"{"model": "lpm"}"#), None).unwrap();
+    let wn = lpm_natural_frequency(60.0);
+    close(figure(&f, "critical_frequency"), wn, BISECTION * wn, "ν_c");
+    close(figure(&f, "natural_frequency"), wn, EXACT * wn, "ω_n");
+    assert_eq!(field(&f, "stable").as_bool(), Some(false), "integrator");
+    assert_eq!(field(&f, "unstable").as_bool(), Some(false));
+}
+
+#[wasm_bindgen_test]
+fn figures_take_definitions_and_report_undefined_figures_with_a_reason() {
+    let defs = js(r#"{"settling_band": 0.05, "amplitude": 2}"#);
+    let f = bindings::figures(js(PT1), Some(defs)).unwrap();
+    assert_eq!(
+        number(&field(&f, "definitions"), "settling_band"),
+        Some(0.05)
+    );
+    // A first-order lag never reaches −180°: ν_c does not exist.
+    let nu_c = field(&f, "critical_frequency");
+    assert_eq!(
+        field(&nu_c, "status").as_string().as_deref(),
+        Some("undefined")
+    );
+    assert!(field(&nu_c, "reason")
+        .as_string()
+        .unwrap()
+        .contains("−180°"));
+    let bad = bindings::figures(js(PT1), Some(js(r#"{"settling_band": 2}"#)));
+    assert!(error_message(bad).contains("settling_band"));
+}
+
+#[wasm_bindgen_test]
+fn sweep_of_the_area_gives_one_member_per_value_with_its_natural_frequency() {
+    let request = js(r#"{"system": {"model": "lpm"}, "parameter": "A",
+        "values": {"kind": "list", "values": [60, 70, 80]}}"#);
+    let r = bindings::sweep(request).unwrap();
+    let members = Array::from(&field(&r, "members"));
+    assert_eq!(members.length(), 3);
+    for (member, area) in members.iter().zip([60.0, 70.0, 80.0]) {
+        assert_eq!(number(&member, "value"), Some(area));
+        let wn = lpm_natural_frequency(area);
+        let f = field(&member, "figures");
+        close(figure(&f, "natural_frequency"), wn, EXACT * wn, "ω_n(A)");
+        assert_eq!(Array::from(&field(&member, "responses")).length(), 3);
+    }
+    let bad = js(r#"{"system": {"model": "lpm"}, "parameter": "nope",
+        "values": {"kind": "list", "values": [1]}}"#);
+    assert!(error_message(bindings::sweep(bad)).contains("nope"));
+}
+
+#[wasm_bindgen_test]
+fn influence_table_has_a_row_per_parameter_and_a_reading() {
+    let request = js(r#"{"system": {"model": "lpm"}, "sweeps": [
+        {"key": "A", "base": 60, "values": [60, 70, 80]},
+        {"key": "m", "base": 0.1, "values": [0.1, 0.35, 0.6]}]}"#);
+    let t = bindings::influence(request).unwrap();
+    assert_eq!(Array::from(&field(&t, "rows")).length(), 2);
+    assert_eq!(Array::from(&field(&t, "figures")).length(), 4);
+    assert_eq!(Array::from(&field(&t, "column_max")).length(), 4);
+    assert!(Array::from(&field(&t, "reading")).length() > 0);
+    let bad = bindings::influence(js(r#"{"preset": "table9"}"#));
+    assert!(error_message(bad).contains("table9"));
+}
+
+#[wasm_bindgen_test]
+fn gain_locus_of_a_first_order_lag_moves_its_pole_to_minus_1_minus_k() {
+    let request = js(r#"{"system": {"tf": {"num": [1], "den": [1, 1]}},
+        "gains": {"kind": "list", "values": [0, 1, 3]}}"#);
+    let r = bindings::locus(request).unwrap();
+    let locus = field(&r, "locus");
+    let branches = Array::from(&field(&locus, "branches"));
+    assert_eq!(branches.length(), 1);
+    let branch = complex_list(&branches.get(0));
+    // The tracer may insert gains between the given ones; each traced point must sit at −1 − k.
+    let gains: Vec<f64> = Array::from(&field(&locus, "values"))
+        .iter()
+        .map(|k| k.as_f64().unwrap())
+        .collect();
+    assert_eq!(gains.len(), branch.len());
+    assert!(gains.contains(&3.0));
+    for ((re, im), k) in branch.iter().zip(gains) {
+        close(*re, -1.0 - k, EXACT, "pole");
+        close(*im, 0.0, EXACT, "pole im");
+    }
+    let bad = bindings::locus(js(r#"{"system": {"tf": {"num": [1], "den": [1, 1]}}}"#));
+    assert!(error_message(bad).contains("gains"));
+}
+
+#[wasm_bindgen_test]
+fn lpm_simulation_reaches_the_steady_velocity_a_q_over_the_bracket() {
+    // Unloaded (F = 0), away from the stops: ż → A·Q/(A² + a_m·b_m); the transient decays with
+    // ζ·ω_n ≈ 6.5 1/s, so after 3 s it is below e^-19 of the steady value.
+    let request = js(r#"{"model": "lpm", "params": {"F": 0},
+        "signal": {"kind": "step", "base": 0, "amplitude": 50, "t_start": 0},
+        "t_end": 3, "dt": 0.01}"#);
+    let r = bindings::simulate(request).unwrap();
+    let v = samples(&r, "velocity");
+    assert_eq!(v.len(), samples(&r, "t").len());
+    let want = 60.0 * 50.0 / (3600.0 + 0.45 * 1.3);
+    // Integration tolerance of the simulator (relative 1e-6 of the steady value).
+    close(*v.last().unwrap(), want, 1e-6 * want, "ż(3 s)");
+    let bad = js(r#"{"model": "lpm",
+        "signal": {"kind": "step", "base": 0, "amplitude": 500, "t_start": 0},
+        "t_end": 3, "dt": 0.01}"#);
+    assert!(error_message(bindings::simulate(bad)).contains("amplitude"));
+}
+
+#[wasm_bindgen_test]
+fn motion_of_a_first_order_lag_under_a_step_of_2() {
+    let signal = js(r#"{"kind": "step", "base": 0, "amplitude": 2, "t_start": 0}"#);
+    let r = bindings::motion(js(PT1_GRID), signal).unwrap();
+    let (z, v) = (samples(&r, "displacement"), samples(&r, "velocity"));
+    close(z[200], 2.0 * (1.0 - (-1f64).exp()), EXACT, "z(T)");
+    close(v[200], (-1f64).exp(), EXACT, "ż(T) = 2/T·e^-1");
+    let bad = js(r#"{"kind": "ramp", "base": 0, "amplitude": 1, "t_start": 0, "rise_time": 0}"#);
+    assert!(error_message(bindings::motion(js(PT1_GRID), bad)).contains("rise_time"));
+}

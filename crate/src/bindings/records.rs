@@ -96,7 +96,7 @@ fn pairs(values: &[Complex64]) -> Vec<[f64; 2]> {
 }
 
 /// Serialise as plain JS objects and arrays, `None` as `null` (JSON-compatible mode).
-fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
+pub(super) fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
     value
         .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
         .map_err(|e| JsError::new(&format!("could not convert the result: {e}")))

@@ -18,8 +18,151 @@ export interface StateSpaceInput {
   d?: number | [number] | [[number]]; delay?: number;
 }
 
+/** A parameter's metadata (internal daN–cm–s units). */
+export interface ParamSpec {
+  key: string; symbol: string; name: string; quantity: string; default: number; min: number;
+  max: number; description: string; kind: 'constructive' | 'functional'; assumed: boolean;
+}
+
+/** One catalogue block: its key, name, transfer function as text, parameters. */
+export interface BlockInfo { kind: string; name: string; form: string; params: ParamSpec[] }
+
+/** A quantity's unit in both systems; value_si = value_internal · si_factor. */
+export interface UnitInfo { quantity: string; dancms: string; si: string; si_factor: number }
+
+/** Everything the panel builds its controls from. */
+export interface Catalogue {
+  blocks: BlockInfo[];
+  lpm: { params: ParamSpec[]; input: ParamSpec | null };
+  lhmpd: { params: ParamSpec[]; input: ParamSpec | null };
+  units: UnitInfo[];
+}
+
+/** A block diagram node (serde external tagging). */
+export type BlockNode =
+  | { block: { kind: string; params?: Record<string, number> } }
+  | { series: BlockNode[] }
+  | { parallel: BlockNode[] }
+  | { feedback: { forward: BlockNode; feedback: BlockNode; sign?: 'negative' | 'positive' } };
+
+/** A drive model: the pneumatic motor or the linearised hydraulic motor. */
+export type DriveModelInput =
+  | { model: 'lpm'; params?: Record<string, number>; input?: 'flow' | 'force';
+      output?: 'displacement' | 'velocity' | 'acceleration' | 'pressure' }
+  | { model: 'lhmpd'; params?: Record<string, number>; current?: number;
+      output?: string };
+
 /** A SISO linear system. */
-export type LtiSystem = { tf: TransferFunctionInput } | { ss: StateSpaceInput };
+export type LtiSystem =
+  | { tf: TransferFunctionInput } | { ss: StateSpaceInput }
+  | { blocks: BlockNode; pade_order?: number } | DriveModelInput;
+
+/** A command signal (model's input unit; times in s). */
+export type InputSignal =
+  | { kind: 'step'; base: number; amplitude: number; t_start: number }
+  | { kind: 'ramp'; base: number; amplitude: number; t_start: number; rise_time: number }
+  | { kind: 'pulse'; base: number; amplitude: number; t_start: number; width: number }
+  | { kind: 'cycle'; base: number; amplitude: number; t_start: number; stroke_time: number;
+      dwell: number; return_time: number };
+
+/** A drive simulation request (the CLI's `simulate` JSON). */
+export type SimulationRequest = DriveModelInput & { signal: InputSignal; t_end: number; dt: number };
+
+/** A drive simulation: the three characteristics and the model's own signals. */
+export interface Simulation {
+  t: Float64Array; displacement: Float64Array; velocity: Float64Array;
+  acceleration: Float64Array; [signal: string]: unknown;
+}
+
+/** Motion of a linear design under a command. */
+export interface Motion {
+  t: Float64Array; displacement: Float64Array; velocity?: Float64Array;
+  acceleration?: Float64Array;
+}
+
+/** A figure or the reason it does not exist. */
+export type FigureValue = { status: 'defined'; value: number } | { status: 'undefined'; reason: string };
+
+/** Definitions of the figures. */
+export interface FigureDefinitions {
+  response_time: { kind: 'settling'; band: number } | { kind: 'rise'; low: number; high: number }
+    | { kind: 'reach'; fraction: number };
+  critical_frequency: 'phase_crossover' | 'bandwidth';
+  settling_band: number; amplitude: number; samples: number;
+}
+
+/** Figures of one characteristic. */
+export interface CharacteristicFigures {
+  characteristic: 'displacement' | 'velocity' | 'acceleration';
+  steady_state: FigureValue; response_time: FigureValue; settling_time: FigureValue;
+  overshoot: FigureValue; peak: FigureValue; peak_time: FigureValue;
+  resonance_frequency: FigureValue; resonance_peak: FigureValue; bandwidth: FigureValue;
+}
+
+/** Every dynamic figure of a design. */
+export interface Figures {
+  definitions: FigureDefinitions; characteristics: CharacteristicFigures[];
+  primary: 'displacement' | 'velocity' | 'acceleration';
+  response_time: FigureValue; max_acceleration: FigureValue; resonance_frequency: FigureValue;
+  critical_frequency: FigureValue; steady_state_velocity: FigureValue; damping_ratio: FigureValue;
+  natural_frequency: FigureValue; gain_margin: FigureValue; phase_margin: FigureValue;
+  stable: boolean; unstable: boolean;
+}
+
+/** Sweep values. */
+export type SweepValues = { kind: 'list'; values: number[] }
+  | { kind: 'linear' | 'log'; from: number; to: number; n: number };
+
+/** A sweep request (the CLI's `sweep` JSON). */
+export interface SweepRequest {
+  system: SystemDescription; parameter: string; values: SweepValues;
+  definitions?: Partial<FigureDefinitions>; time_samples?: number; frequency_samples?: number;
+}
+
+/** One member of a family. */
+export interface SweepMember {
+  value: number; responses: { t: number[]; y: number[] }[];
+  frequency: { w: number[]; mag: number[]; mag_db: number[]; phase_deg: number[]; re: number[]; im: number[] };
+  poles: Complex[]; figures: Figures;
+}
+
+/** A family. */
+export interface SweepResult { parameter: string; members: SweepMember[] }
+
+/** An influence request (the CLI's `influence` JSON). */
+export interface InfluenceRequest {
+  preset?: 'table1'; system?: SystemDescription;
+  sweeps?: { key: string; base: number; values: number[] }[]; figures?: string[];
+  definitions?: Partial<FigureDefinitions>;
+}
+
+/** An influence cell. */
+export interface InfluenceCell { r_pcf: number; r_pcd: number | null; c: number | null; undefined_reason: string | null }
+
+/** The influence-coefficient table. */
+export interface InfluenceTable {
+  figures: string[]; symbols: string[]; definitions: FigureDefinitions;
+  rows: { key: string; values: number[]; figure_values: FigureValue[][]; overall: InfluenceCell[];
+          steps: InfluenceCell[][]; elasticity: FigureValue[]; row_max: number | null }[];
+  column_max: (number | null)[]; reading: string[];
+}
+
+/** A precision field of the root plane. */
+export interface PrecisionField {
+  zeta_min?: number; sigma_min?: number; omega_min?: number; omega_max?: number; include_origin?: boolean;
+}
+
+/** A locus request (the CLI's `locus` JSON). */
+export interface LocusRequest {
+  system: SystemDescription; gains?: SweepValues; parameter?: string; values?: SweepValues;
+  field?: PrecisionField;
+}
+
+/** A traced locus. */
+export interface LocusResult {
+  locus: { parameter: string; values: number[]; branches: Complex[][]; zeros: Complex[] };
+  intervals: { from: number; to: number }[] | null;
+}
 
 /** Optional grid requests: time `t_end` (s) with `n` samples (default 1001) or step `dt` (s);
  *  frequencies `w` (rad/s, ascending) or `w_min`, `w_max` with `n_w` (default 1000).

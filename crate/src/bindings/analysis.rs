@@ -1,0 +1,115 @@
+//! The analysis engine: dynamic figures, sweeps, influence tables and root loci, taking the
+//! same JSON documents as the CLI (`servodyn figures | sweep | influence | locus`, see
+//! [`crate::analysis::requests`]), and the motion of a linear design under a command signal.
+
+use wasm_bindgen::prelude::*;
+
+use super::records::to_js;
+use super::system::described;
+use super::time::arrays;
+use super::{from_js, js_error};
+use crate::analysis::figures::{figures as design_figures, FigureDefinitions};
+use crate::analysis::requests::{InfluenceRequest, LocusRequest, SweepRequest};
+use crate::lti::time_grid::TimeGrid;
+use crate::lti::time_response::{forced_response, InputHold};
+use crate::models::input::InputSignal;
+
+/// Samples of the motion grid when the description gives no `t_end`.
+const MOTION_SAMPLES: usize = 1001;
+
+/// Every dynamic figure of the design (input → displacement): t_r, a_max, ν_r, ν_c, ζ, ω_n,
+/// margins, the per-characteristic figures, stability, each figure either
+/// `{status: "defined", value}` or `{status: "undefined", reason}`, plus the definitions used
+/// (`definitions` overrides [`FigureDefinitions::default`] field by field).
+#[wasm_bindgen(js_name = figures, unchecked_return_type = "Figures")]
+pub fn figures(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "Partial<FigureDefinitions>")]
+    definitions: Option<JsValue>,
+) -> Result<JsValue, JsError> {
+    let (_, sys) = described(description)?;
+    let defs: FigureDefinitions = match definitions {
+        Some(d) if !d.is_undefined() && !d.is_null() => from_js(d, "figure definitions")?,
+        _ => FigureDefinitions::default(),
+    };
+    to_js(&design_figures(&sys, &defs).map_err(js_error)?)
+}
+
+/// A one-parameter family (`{system, parameter, values, definitions?, time_samples?,
+/// frequency_samples?}`): per member the value, the displacement/velocity/acceleration step
+/// responses on a shared grid, the frequency response on shared frequencies, poles and figures.
+#[wasm_bindgen(js_name = sweep, unchecked_return_type = "SweepResult")]
+pub fn sweep(
+    #[wasm_bindgen(unchecked_param_type = "SweepRequest")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    let request: SweepRequest = from_js(request, "sweep request")?;
+    to_js(&request.run().map_err(js_error)?)
+}
+
+/// The influence-coefficient table (`{system, sweeps, figures?, definitions?}` or
+/// `{preset: "table1"}`) with row and column maxima and the plain-language reading.
+#[wasm_bindgen(js_name = influence, unchecked_return_type = "InfluenceTable")]
+pub fn influence(
+    #[wasm_bindgen(unchecked_param_type = "InfluenceRequest")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    let request: InfluenceRequest = from_js(request, "influence request")?;
+    to_js(&request.run().map_err(js_error)?)
+}
+
+/// A root locus against the loop gain (`{system, gains}`) or a parameter (`{system, parameter,
+/// values, field?}`), with the precision-field intervals of a parametric locus.
+#[wasm_bindgen(js_name = locus, unchecked_return_type = "LocusResult")]
+pub fn locus(
+    #[wasm_bindgen(unchecked_param_type = "LocusRequest")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    let request: LocusRequest = from_js(request, "locus request")?;
+    to_js(&request.run().map_err(js_error)?)
+}
+
+/// Response of a linear design (input → displacement) to a command `signal`, from rest:
+/// `{t, displacement, velocity?, acceleration?}` (`Float64Array`s; a derivative that would be
+/// improper is absent). The grid is the description's (`t_end` with `n` or `dt`) or else
+/// 1001 samples over the automatic settling horizon plus the signal's last breakpoint. The
+/// command is sampled and held linearly between samples, so it is exact where its kinks fall on
+/// samples and smeared over one sample elsewhere.
+#[wasm_bindgen(js_name = motion, unchecked_return_type = "Motion")]
+pub fn motion(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "InputSignal")] signal: JsValue,
+) -> Result<JsValue, JsError> {
+    let (description, sys) = described(description)?;
+    let signal: InputSignal = from_js(signal, "input signal")?;
+    signal.validate(f64::MAX).map_err(js_error)?;
+    let grid = match description.t_end {
+        Some(_) => description.time_grid(&sys),
+        None => TimeGrid::auto(&sys).and_then(|g| {
+            let last = signal.breakpoints().into_iter().fold(0.0, f64::max);
+            TimeGrid::from_end(g.dt * (g.n - 1) as f64 + last, MOTION_SAMPLES)
+        }),
+    }
+    .map_err(js_error)?;
+    let t: Vec<f64> = (0..grid.n).map(|k| k as f64 * grid.dt).collect();
+    let u: Vec<f64> = t.iter().map(|&t| signal.value(t)).collect();
+    let respond = |s| forced_response(s, &t, &u, InputHold::Linear).map(|r| r.y);
+    let z = respond(&sys).map_err(js_error)?;
+    let velocity = sys.derivative().ok();
+    let acceleration = velocity.as_ref().and_then(|v| v.derivative().ok());
+    let v = velocity
+        .as_ref()
+        .map(respond)
+        .transpose()
+        .map_err(js_error)?;
+    let a = acceleration
+        .as_ref()
+        .map(respond)
+        .transpose()
+        .map_err(js_error)?;
+    let mut fields: Vec<(&str, &[f64])> = vec![("t", &t), ("displacement", &z)];
+    if let Some(v) = &v {
+        fields.push(("velocity", v));
+    }
+    if let Some(a) = &a {
+        fields.push(("acceleration", a));
+    }
+    arrays(&fields)
+}
