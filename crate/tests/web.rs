@@ -466,3 +466,15 @@ fn motion_of_a_first_order_lag_under_a_step_of_2() {
     let bad = js(r#"{"kind": "ramp", "base": 0, "amplitude": 1, "t_start": 0, "rise_time": 0}"#);
     assert!(error_message(bindings::motion(js(PT1_GRID), bad)).contains("rise_time"));
 }
+
+#[wasm_bindgen_test]
+fn unity_feedback_with_gain_3_around_1_over_s_plus_1_has_its_pole_at_minus_4() {
+    let closed = bindings::unity_feedback(js(PT1), 3.0).unwrap();
+    // 3/(2s + 1) closed: 3/(2s + 4), pole −2, DC gain 3/4.
+    let p = complex_list(&bindings::poles(closed.clone()).unwrap());
+    assert_eq!(p.len(), 1);
+    close(p[0].0, -2.0, EXACT, "closed-loop pole");
+    let f = bindings::figures(closed, None).unwrap();
+    let displacement = Array::from(&field(&f, "characteristics")).get(0);
+    close(figure(&displacement, "steady_state"), 0.75, 1e-9, "DC gain");
+}

@@ -2,6 +2,7 @@
 //! same JSON documents as the CLI (`servodyn figures | sweep | influence | locus`, see
 //! [`crate::analysis::requests`]), and the motion of a linear design under a command signal.
 
+use nalgebra::{DMatrix, DVector, RowDVector};
 use wasm_bindgen::prelude::*;
 
 use super::records::to_js;
@@ -12,6 +13,7 @@ use crate::analysis::figures::{figures as design_figures, FigureDefinitions};
 use crate::analysis::requests::{InfluenceRequest, LocusRequest, SweepRequest};
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{forced_response, InputHold};
+use crate::lti::{feedback, series, FeedbackSign, StateSpace};
 use crate::models::input::InputSignal;
 
 /// Samples of the motion grid when the description gives no `t_end`.
@@ -112,4 +114,47 @@ pub fn motion(
         fields.push(("acceleration", a));
     }
     arrays(&fields)
+}
+
+/// The unity negative-feedback loop around `gain · G` (a proportional controller `K_P = gain`
+/// in series with the design): `T = K·G/(1 + K·G)`, returned as a state-space description
+/// `{ss: {a, b, c, d, delay}}` that every other function accepts. Errors name the gain or the
+/// interconnection that failed (e.g. a dead time inside the loop).
+#[wasm_bindgen(js_name = unityFeedback, unchecked_return_type = "SystemDescription")]
+pub fn unity_feedback(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    gain: f64,
+) -> Result<JsValue, JsError> {
+    let (_, sys) = described(description)?;
+    crate::error::in_range("K_P", gain, -1e9, 1e9).map_err(js_error)?;
+    let controller = StateSpace::new(
+        DMatrix::zeros(0, 0),
+        DVector::zeros(0),
+        RowDVector::zeros(0),
+        gain,
+        0.0,
+    )
+    .map_err(js_error)?;
+    let unity = StateSpace::new(
+        DMatrix::zeros(0, 0),
+        DVector::zeros(0),
+        RowDVector::zeros(0),
+        1.0,
+        0.0,
+    )
+    .map_err(js_error)?;
+    let open = series(&controller, &sys).map_err(js_error)?;
+    let closed = feedback(&open, &unity, FeedbackSign::Negative).map_err(js_error)?;
+    let rows: Vec<Vec<f64>> = closed
+        .a
+        .row_iter()
+        .map(|r| r.iter().copied().collect())
+        .collect();
+    to_js(&serde_json::json!({"ss": {
+        "a": rows,
+        "b": closed.b.as_slice(),
+        "c": closed.c.iter().copied().collect::<Vec<f64>>(),
+        "d": closed.d,
+        "delay": closed.delay,
+    }}))
 }
