@@ -222,6 +222,10 @@ try {
       ['newer.json', JSON.stringify({ servodyn: 'project', schema: 2, state: stateB }), /newer servodyn/],
       ['extra.json', project({ ...stateB, script: 'x' }), /script: expected no such field/],
       ['model.json', project({ ...stateB, model: '<img src=x onerror=alert(1)>' }), /model: expected one of "lpm"/],
+      // Ranges and keys come from the core's parameter catalogue.
+      ['range.json', project({ ...stateB, params: { A: 1e9 } }), /params\.A: expected a finite number ≥ \S+ and ≤ \S+, found 1000000000/],
+      ['key.json', project({ ...stateB, params: { Zeta: 1 } }), /params\.Zeta: expected a parameter of lpm \(known: .*\bA\b/],
+      ['block.json', project({ ...stateB, blocks: [{ kind: 'warp', params: {}, path: 'forward' }] }), /blocks\[0\]\.kind: expected a block of the catalogue/],
     ];
     for (const [name, text, pattern] of cases) {
       await importText(page, name, text);
@@ -246,6 +250,22 @@ try {
     assert(/link/.test(opened.text) && /base64url/.test(opened.text), `message: ${opened.text}`);
     assertEqual(await exportState(fresh), stateB, 'a broken link on opening falls back to the autosaved work');
     await fresh.close();
+  });
+  await check('"Copy link" opens the same state; "Copy embed code" is an iframe of embed.html', async () => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: server.url });
+    await page.click('#copy-link');
+    await page.locator('.notice-info', { hasText: 'Link copied' }).waitFor();
+    const link = await page.evaluate(() => navigator.clipboard.readText());
+    const other = watch(await context.newPage(), problems, 'copied-link');
+    await other.goto(link, { waitUntil: 'load' });
+    await drawn(other);
+    assertEqual(await exportState(other), stateB, 'state opened from the copied link');
+    await other.close();
+    await page.click('#copy-embed');
+    await page.locator('.notice-info', { hasText: 'Embed code copied' }).waitFor();
+    const code = await page.evaluate(() => navigator.clipboard.readText());
+    assert(/^<iframe src="http:\/\/127\.0\.0\.1:\d+\/dist\/embed\.html[?#]/.test(code), `embed code: ${code}`);
+    assert(code.includes('sandbox="allow-scripts allow-same-origin"'), `embed code: ${code}`);
   });
   await context.close();
 

@@ -9,4 +9,4 @@ import { mountPanel } from './platform/mountPanel';
 const root = document.getElementById('app');
 if (!root) throw new Error('index.html has no #app element');
 
-startPlatform(root, mountPanel);
+void startPlatform(root, mountPanel);

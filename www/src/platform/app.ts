@@ -3,9 +3,11 @@
 // and the autosave in step, offer sharing and project files, register the service worker.
 import './platform.css';
 
+import { loadCore } from '../core';
 import { el } from '../dom';
 import type { MountPanel, Panel, PanelState } from '../panelState';
 import { createAutosaver, loadAutosave } from '../state/autosave';
+import { coreRanges } from '../state/catalogue';
 import { StateError } from '../state/check';
 import { syncUrl } from '../state/history';
 import type { ParamCatalogue } from '../state/panelSchema';
@@ -17,7 +19,7 @@ import { createShareBar, unreadableMessage } from './share';
 
 /** Options of `startPlatform`. */
 export interface PlatformOptions {
-  /** The core's parameter ranges, to check states from outside against (see panelSchema.ts). */
+  /** Parameter ranges to check states from outside against; default: the core's catalogue. */
   catalogue?: ParamCatalogue;
 }
 
@@ -33,11 +35,16 @@ function attempt(read: () => PanelState | null, source: string, topic: string, n
 }
 
 /**
- * Mount the panel into `root` with `mountPanel`, the share bar and messages just above it, and
- * connect URL, autosave and the service worker. Returns the mounted panel.
+ * Mount the panel into `root` with `mountPanel` (once the core's catalogue is at hand), the share
+ * bar and messages just above it, and connect URL, autosave and the service worker.
  */
-export function startPlatform(root: HTMLElement, mountPanel: MountPanel, options: PlatformOptions = {}): Panel {
-  const { catalogue } = options;
+export async function startPlatform(
+  root: HTMLElement,
+  mountPanel: MountPanel,
+  options: PlatformOptions = {},
+): Promise<Panel> {
+  // A core that fails to load is reported by the panel itself; states are then checked without ranges.
+  const catalogue = options.catalogue ?? (await loadCore().then(coreRanges, () => undefined));
   const notices = createNotices();
   const fromUrl = attempt(() => decodeState(location.hash, catalogue), 'The link', 'link', notices);
   const initial =

@@ -6,10 +6,13 @@
 // Attributes: see presetQuery.ts (model, params, views, units, loop, state) and docs/embedding.md.
 import uplotCss from 'uplot/dist/uPlot.min.css?inline';
 
+import { loadCore } from '../core';
 import { el } from '../dom';
 import pageCss from '../styles.css?inline';
 import type { Panel, PanelState } from '../panelState';
+import { coreRanges } from '../state/catalogue';
 import { StateError } from '../state/check';
+import type { ParamCatalogue } from '../state/panelSchema';
 import { PRESET_KEYS, stateFromPreset } from '../state/presetQuery';
 import type { PresetText } from '../state/presetQuery';
 import { mountPanel } from './mountPanel';
@@ -36,6 +39,7 @@ export class ServodynPanelElement extends HTMLElement {
   static readonly observedAttributes = PRESET_KEYS;
   #panel: Panel | undefined;
   #notices: Notices | undefined;
+  #catalogue: ParamCatalogue | undefined;
 
   /** The preset attributes present on the element. */
   #preset(): PresetText {
@@ -48,9 +52,9 @@ export class ServodynPanelElement extends HTMLElement {
   }
 
   /** The preset's state, or null after reporting what is wrong with it inside the element. */
-  #read(): PanelState | null {
+  #read(catalogue: ParamCatalogue | undefined): PanelState | null {
     try {
-      const state = stateFromPreset(this.#preset());
+      const state = stateFromPreset(this.#preset(), catalogue);
       this.#notices?.clear('preset');
       return state;
     } catch (err) {
@@ -61,18 +65,24 @@ export class ServodynPanelElement extends HTMLElement {
   }
 
   connectedCallback(): void {
-    if (this.#panel) return;
+    if (this.shadowRoot) return;
     const shadow = this.attachShadow({ mode: 'open' });
     shadow.adoptedStyleSheets = [styles()];
     this.#notices = createNotices();
     const container = el('main', { id: 'app', class: 'servodyn-embedded' });
     shadow.append(this.#notices.element, container);
-    this.#panel = mountPanel(container, this.#read() ?? undefined);
+    // A core that fails to load is reported by the panel; the preset is then checked without ranges.
+    void loadCore()
+      .then(coreRanges, () => undefined)
+      .then((catalogue) => {
+        this.#catalogue = catalogue;
+        this.#panel = mountPanel(container, this.#read(catalogue) ?? undefined);
+      });
   }
 
   attributeChangedCallback(): void {
     if (!this.#panel) return;
-    const state = this.#read();
+    const state = this.#read(this.#catalogue);
     if (state) this.#panel.setState(state);
   }
 

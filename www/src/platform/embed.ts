@@ -7,8 +7,10 @@ import 'uplot/dist/uPlot.min.css';
 import '../styles.css';
 import './platform.css';
 
+import { loadCore } from '../core';
 import { el } from '../dom';
 import type { PanelState } from '../panelState';
+import { coreRanges } from '../state/catalogue';
 import { StateError } from '../state/check';
 import { syncUrl } from '../state/history';
 import { presetFromQuery, stateFromPreset } from '../state/presetQuery';
@@ -22,9 +24,10 @@ const root = document.getElementById('app');
 if (!root) throw new Error('embed.html has no #app element');
 
 const notices = createNotices();
+const catalogue = await loadCore().then(coreRanges, () => undefined);
 let initial: PanelState | null = null;
 try {
-  initial = decodeState(location.hash) ?? stateFromPreset(presetFromQuery(location.search));
+  initial = decodeState(location.hash, catalogue) ?? stateFromPreset(presetFromQuery(location.search), catalogue);
 } catch (err) {
   if (!(err instanceof StateError)) throw err;
   notices.show('link', unreadableMessage('The embedded preset', err), 'error');
@@ -42,8 +45,12 @@ const apply = (state: PanelState): void => {
   panel.setState(state);
   refresh(state);
 };
-const url = syncUrl(panel, apply, 'replace', (err) =>
-  notices.show('link', unreadableMessage('The link', err), 'error'),
+const url = syncUrl(
+  panel,
+  apply,
+  'replace',
+  (err) => notices.show('link', unreadableMessage('The link', err), 'error'),
+  catalogue,
 );
 panel.onChange((state) => {
   url.changed(state);

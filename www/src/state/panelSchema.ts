@@ -31,10 +31,12 @@ export interface ParamRange {
   max: number;
 }
 
-/** The core's parameter metadata, looked up by owner: a model kind (`"lpm"`) or a block kind. */
+/** The core's parameter metadata (see catalogue.ts). */
 export interface ParamCatalogue {
-  /** The parameters of `owner`, or undefined where the catalogue does not know it. */
-  params(owner: string): readonly ParamRange[] | undefined;
+  /** The parameters of model `kind` (`"lpm"`, `"lhmpd"`), or undefined where it has none. */
+  model(kind: string): readonly ParamRange[] | undefined;
+  /** The parameters of catalogue block `kind`, or undefined where there is no such block. */
+  block(kind: string): readonly ParamRange[] | undefined;
 }
 
 const MODELS = ['lpm', 'lhmpd', 'lhmpd_nonlinear', 'blocks', 'tf'] as const;
@@ -55,9 +57,13 @@ const LINE = /^[^\u0000-\u001f\u007f]*$/;
 
 const nonNegative = { min: 0 };
 
-/** Check a parameter record against the ranges of `owner` in `catalogue` (when known). */
-function params(value: unknown, path: string, owner: string, catalogue?: ParamCatalogue): Record<string, number> {
-  const ranges = catalogue?.params(owner);
+/** Check a parameter record against `ranges` (when known) of `owner`. */
+function params(
+  value: unknown,
+  path: string,
+  owner: string,
+  ranges: readonly ParamRange[] | undefined,
+): Record<string, number> {
   return numberRecord(value, path, MAX_PARAMS, (v, p, key) => {
     if (!ranges) return number(v, p);
     const range = ranges.find((r) => r.key === key);
@@ -79,10 +85,11 @@ function tf(value: unknown, path: string): TfText {
 function block(value: unknown, path: string, catalogue?: ParamCatalogue): BlockEntry {
   const obj = exactRecord(value, path, ['kind', 'params', 'path']);
   const kind = string(obj['kind'], join(path, 'kind'), 32, KEY_PATTERN, 'a block kind');
-  if (catalogue && !catalogue.params(kind)) throw new StateError(join(path, 'kind'), 'a block of the catalogue', kind);
+  const ranges = catalogue?.block(kind);
+  if (catalogue && !ranges) throw new StateError(join(path, 'kind'), 'a block of the catalogue', kind);
   return {
     kind,
-    params: params(obj['params'], join(path, 'params'), kind, catalogue),
+    params: params(obj['params'], join(path, 'params'), kind, ranges),
     path: oneOf(obj['path'], join(path, 'path'), PATHS),
   };
 }
@@ -135,7 +142,7 @@ function design(obj: Record<string, unknown>, path: string, catalogue?: ParamCat
   const owner = model === 'lhmpd_nonlinear' ? 'lhmpd' : model;
   return {
     model,
-    params: params(obj['params'], join(path, 'params'), owner, catalogue),
+    params: params(obj['params'], join(path, 'params'), owner, catalogue?.model(owner)),
     current: number(obj['current'], join(path, 'current'), nonNegative),
     blocks: list(obj['blocks'], join(path, 'blocks'), MAX_BLOCKS, (v, p) => block(v, p, catalogue)),
     tf: tf(obj['tf'], join(path, 'tf')),
