@@ -8,7 +8,6 @@ import uplotCss from 'uplot/dist/uPlot.min.css?inline';
 
 import { loadCore } from '../core';
 import { el } from '../dom';
-import pageCss from '../styles.css?inline';
 import type { Panel, PanelState } from '../panelState';
 import { coreRanges } from '../state/catalogue';
 import { StateError } from '../state/check';
@@ -18,17 +17,22 @@ import type { PresetText } from '../state/presetQuery';
 import { mountPanel } from './mountPanel';
 import { createNotices } from './notice';
 import type { Notices } from './notice';
-import platformCss from './platform.css?inline';
 
 /** The element's tag name. */
 export const TAG = 'servodyn-panel';
+
+/** Every style sheet of the UI (the panel's own and this layer's), as text, in path order. */
+const uiCss = import.meta.glob<string>('../**/*.css', { query: '?inline', import: 'default', eager: true });
 
 /** One constructed style sheet shared by every instance (`:root` rules apply to the host). */
 let sheet: CSSStyleSheet | undefined;
 function styles(): CSSStyleSheet {
   if (!sheet) {
     sheet = new CSSStyleSheet();
-    const css = [uplotCss, pageCss, platformCss].join('\n').replace(/:root\b/g, ':host');
+    const own = Object.keys(uiCss)
+      .sort()
+      .map((path) => uiCss[path] ?? '');
+    const css = [uplotCss, ...own].join('\n').replace(/:root\b/g, ':host');
     sheet.replaceSync(`:host { display: block; }\n${css}`);
   }
   return sheet;

@@ -27,12 +27,21 @@ function fromBase64Url(text: string): Uint8Array | null {
   return Uint8Array.from(binary, (c) => c.charCodeAt(0));
 }
 
+/** JSON text of `value` with object keys sorted, so equal data compares equal in any key order. */
+function canonical(value: unknown): string {
+  return JSON.stringify(value, (_key, v: unknown) =>
+    typeof v === 'object' && v !== null && !Array.isArray(v)
+      ? Object.fromEntries(Object.entries(v).sort(([a], [b]) => (a < b ? -1 : a > b ? 1 : 0)))
+      : v,
+  );
+}
+
 /** The top-level fields of `state` that differ from the defaults. */
 export function diffFromDefault(state: PanelState): Partial<PanelState> {
   const base = defaultPanelState() as unknown as Record<string, unknown>;
   const out: Record<string, unknown> = {};
   for (const [key, value] of Object.entries(state)) {
-    if (JSON.stringify(value) !== JSON.stringify(base[key])) out[key] = value;
+    if (canonical(value) !== canonical(base[key])) out[key] = value;
   }
   return out as Partial<PanelState>;
 }
