@@ -304,14 +304,16 @@ try {
     const local = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     const p = watch(await local.newPage(), problems, 'standalone');
     const file = pathToFileURL(join(root, 'www', 'dist', 'servodyn-standalone.html')).href;
-    await p.goto(file, { waitUntil: 'load' });
-    await drawn(p);
     const requests = [];
     p.on('request', (r) => requests.push(r.url()));
+    await p.goto(file, { waitUntil: 'load' });
+    await drawn(p);
     await importText(p, 'a.json', project(stateA));
     await waitForFragment(p, fieldsA);
     assertEqual(await exportState(p), stateA, 'state in the standalone file');
-    assert(requests.every((u) => u.startsWith('blob:') || u.startsWith('data:')), `fetched: ${requests.join(', ')}`);
+    // Nothing but the file itself (and the icon and the export download, both inline URLs).
+    const others = requests.filter((u) => u !== file && !u.startsWith('blob:') && !u.startsWith('data:'));
+    assert(others.length === 0, `fetched: ${others.join(', ')}`);
     await p.screenshot({ path: join(artifacts, 'platform-standalone.png'), fullPage: true });
     await local.close();
   });

@@ -6,7 +6,7 @@ import type { Panel, PanelState } from '../panelState';
 import { StateError } from '../state/check';
 import type { ParamCatalogue } from '../state/panelSchema';
 import { presetQuery } from '../state/presetQuery';
-import { projectFile, projectFileName, readProject } from '../state/project';
+import { MAX_PROJECT_BYTES, projectFile, projectFileName, readProject } from '../state/project';
 import { diffFromDefault, encodeState } from '../state/urlCodec';
 import type { Notices } from './notice';
 
@@ -109,6 +109,11 @@ export function createShareBar(
     const file = input.files?.[0];
     input.value = '';
     if (!file) return;
+    if (file.size > MAX_PROJECT_BYTES) {
+      const err = new StateError('file', `a project file of at most ${MAX_PROJECT_BYTES} bytes`, `${file.size} bytes`);
+      notices.show('import', unreadableMessage(`The project file “${file.name}”`, err), 'error');
+      return;
+    }
     file.text().then(
       (text) => {
         try {
