@@ -98,10 +98,15 @@ export function createShareBar(
     button('copy-link', 'Copy link', 'A link that opens exactly this configuration', () =>
       copy('Link', shareLink(panel.getState())),
     ),
-    button('copy-embed', 'Copy embed code', 'An <iframe> for a course page, showing this configuration', () =>
-      copy('Embed code', embedCode(panel.getState())),
-    ),
   );
+  // The standalone file (file://) has no embed.html beside it to point an iframe at.
+  if (location.protocol !== 'file:') {
+    bar.append(
+      button('copy-embed', 'Copy embed code', 'An <iframe> for a course page, showing this configuration', () =>
+        copy('Embed code', embedCode(panel.getState())),
+      ),
+    );
+  }
   if (options.files === false) return bar;
 
   const input = el('input', { type: 'file', accept: '.json,application/json', hidden: true, id: 'import-file' });
