@@ -127,6 +127,7 @@ export function createShareBar(
           notices.show('share', `Project “${file.name}” opened.`, 'info');
         } catch (err) {
           if (!(err instanceof StateError)) throw err;
+          notices.clear('share');
           notices.show('import', unreadableMessage(`The project file “${file.name}”`, err), 'error');
         }
       },
