@@ -37,8 +37,9 @@ export interface UrlSync {
 }
 
 /**
- * Mirror `panel` into the URL and back (a state read from the URL goes in through `apply`). The current entry is first replaced by the panel's
- * present state, so that Back to it restores exactly what was shown when the page opened.
+ * Mirror `panel` into the URL and back (a state read from the URL goes in through `apply`).
+ * The current entry is first replaced by the panel's present state, so that Back to it restores
+ * exactly what was shown when the page opened.
  */
 export function syncUrl(
   panel: Pick<Panel, 'getState'>,
