@@ -19,6 +19,8 @@ export default defineConfig({
       },
     },
   },
+  // The panel's Web Worker is an ES module (it imports the WebAssembly glue).
+  worker: { format: 'es' },
   server: { host: '127.0.0.1' },
   preview: { host: '127.0.0.1' },
 });

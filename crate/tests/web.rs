@@ -478,3 +478,21 @@ fn unity_feedback_with_gain_3_around_1_over_s_plus_1_has_its_pole_at_minus_4() {
     let displacement = Array::from(&field(&f, "characteristics")).get(0);
     close(figure(&displacement, "steady_state"), 0.75, 1e-9, "DC gain");
 }
+
+#[wasm_bindgen_test]
+fn transfer_function_of_a_pt1_block_chain_is_k_over_ts_plus_1() {
+    let chain =
+        js(r#"{"blocks": {"series": [{"block": {"kind": "pt1", "params": {"K": 2, "T": 0.5}}}]}}"#);
+    let tf = bindings::transfer_function(chain).unwrap();
+    let coeffs = |name| -> Vec<f64> {
+        Array::from(&field(&tf, name))
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect()
+    };
+    let (num, den) = (coeffs("num"), coeffs("den"));
+    // Normalised either way: num/den = 2/(0.5 s + 1) = 4/(s + 2).
+    let scale = den[den.len() - 1];
+    close(num[num.len() - 1] / scale, 2.0, EXACT, "K");
+    close(den[0] / scale, 0.5, EXACT, "T");
+}

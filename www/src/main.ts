@@ -1,17 +1,9 @@
-// Entry of index.html: load the core, mount the page; a failure to load is shown, not hidden.
+// Entry of index.html: mount the instrument into #app.
 import 'uplot/dist/uPlot.min.css';
 import './styles.css';
 
-import { errorMessage, loadCore } from './core';
-import { mountTransferFunctionPage } from './views/transferFunctionPage';
+import { mountPanel } from './panel';
 
 const root = document.getElementById('app');
 if (!root) throw new Error('index.html has no #app element');
-
-loadCore().then(
-  (core) => mountTransferFunctionPage(root, core),
-  (err: unknown) => {
-    root.textContent = `The WebAssembly core could not be loaded: ${errorMessage(err)}`;
-    throw err;
-  },
-);
+mountPanel(root);

@@ -158,3 +158,18 @@ pub fn unity_feedback(
         "delay": closed.delay,
     }}))
 }
+
+/// The design's transfer function `{num, den, delay}` (coefficients highest power first, delay
+/// in s), converted from its state-space realisation, for typesetting the result of a chain.
+#[wasm_bindgen(js_name = transferFunction, unchecked_return_type = "TransferFunctionInput")]
+pub fn transfer_function(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+) -> Result<JsValue, JsError> {
+    let (_, sys) = described(description)?;
+    let tf = sys.to_transfer_function().map_err(js_error)?;
+    to_js(&serde_json::json!({
+        "num": tf.num().coeffs(),
+        "den": tf.den().coeffs(),
+        "delay": tf.delay(),
+    }))
+}

@@ -23,7 +23,7 @@ mod system;
 mod time;
 mod typescript;
 
-pub use analysis::{figures, influence, locus, motion, sweep, unity_feedback};
+pub use analysis::{figures, influence, locus, motion, sweep, transfer_function, unity_feedback};
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};
 pub use records::{analyze, margins, poles, step_info, zeros};

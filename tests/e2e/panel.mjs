@@ -1,0 +1,201 @@
+// End-to-end test of the instrument (www/dist) in headless Chromium: loads with no console
+// error; moving a slider changes the plotted curve and the figures; switching the model; a
+// sweep draws its family and the influence table; the live frame rate while a slider is
+// dragged for ~2 s (printed as `fps: …`, target ≥ 30). Screenshots of each view go to
+// tests/e2e/artifacts/panel-*.png. Prints `panel: N passed, M failed`.
+import { mkdir } from 'node:fs/promises';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { serve } from '../../scripts/serve.mjs';
+import { launch } from '../../scripts/browser.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, '..', '..');
+const artifacts = join(here, 'artifacts');
+/** Lowest acceptable frame rate while dragging a slider of a linear model (issue 6). */
+const MIN_FPS = 30;
+
+const results = [];
+async function check(name, fn) {
+  try {
+    await fn();
+    results.push({ name, ok: true });
+    console.log(`ok     ${name}`);
+  } catch (err) {
+    results.push({ name, ok: false });
+    console.log(`FAILED ${name}\n       ${String(err?.message ?? err).split('\n').join('\n       ')}`);
+  }
+}
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+
+/** Hash of the pixels of the first canvas inside `selector` (changes when the curve does). */
+function canvasHash(page, selector) {
+  return page.$eval(`${selector} canvas`, (canvas) => {
+    const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    let h = 0;
+    let painted = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3] > 0) painted += 1;
+      h = (h * 31 + data[i] + 7 * data[i + 1] + 13 * data[i + 2] + data[i + 3]) >>> 0;
+    }
+    return { h, painted };
+  });
+}
+
+/** Text of the value cell of the figure row `key` (t_r, ν_c, …). */
+function figure(page, key) {
+  return page.locator(`table.fig-table tr[data-figure="${key}"] td.value`).innerText();
+}
+
+await mkdir(artifacts, { recursive: true });
+const server = await serve(join(root, 'www'));
+const browser = await launch();
+const problems = [];
+try {
+  const page = await browser.newPage({ viewport: { width: 1366, height: 1000 } });
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
+  });
+
+  await check('the instrument loads with the pneumatic motor and its figures', async () => {
+    await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
+    await page.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''), null, { timeout: 15000 });
+    // ν_c of the LPM at the study's values is its natural frequency √((A² + a_m·b_m)/(c·m)).
+    const c = 500 / (1.4 * 6);
+    const wn = Math.sqrt((60 * 60 + 0.45 * 1.3) / (c * 0.1));
+    const nu = Number.parseFloat(await figure(page, 'ν_c'));
+    assert(Math.abs(nu - wn) < 1e-3 * wn, `ν_c shows ${nu}, want ${wn.toFixed(3)}`);
+    for (const name of ['displacement', 'velocity', 'acceleration', 'bode-magnitude', 'bode-phase']) {
+      const { painted } = await canvasHash(page, `[data-chart="${name}"]`);
+      assert(painted > 500, `${name}: only ${painted} painted pixels`);
+    }
+  });
+  await page.screenshot({ path: join(artifacts, 'panel-lpm.png'), fullPage: true });
+
+  await check('moving the area slider changes the curve and the figures', async () => {
+    const before = await canvasHash(page, '[data-chart="velocity"]');
+    const nuBefore = await figure(page, 'ν_c');
+    const slider = page.locator('#p-A');
+    await slider.focus();
+    for (let i = 0; i < 40; i++) await page.keyboard.press('ArrowRight');
+    await page.waitForFunction((old) => document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent !== old, nuBefore);
+    const after = await canvasHash(page, '[data-chart="velocity"]');
+    assert(after.h !== before.h, 'the velocity plot did not change');
+    const area = Number(await page.inputValue('#p-A-value'));
+    assert(area > 60, `A field shows ${area}`);
+  });
+
+  await check('the frame rate while dragging a slider is at least 30 fps', async () => {
+    const box = await page.locator('#p-m').boundingBox();
+    assert(box, 'no m slider');
+    const y = box.y + box.height / 2;
+    await page.evaluate(() => {
+      window.__frames = [];
+      const tick = (t) => {
+        window.__frames.push(t);
+        if (window.__frames.length < 100000 && !window.__stop) requestAnimationFrame(tick);
+      };
+      window.__stop = false;
+      requestAnimationFrame(tick);
+    });
+    await page.mouse.move(box.x + 4, y);
+    await page.mouse.down();
+    const start = Date.now();
+    let k = 0;
+    while (Date.now() - start < 2000) {
+      const f = (Math.sin(k / 15) + 1) / 2;
+      await page.mouse.move(box.x + 4 + f * (box.width - 8), y);
+      k += 1;
+    }
+    await page.mouse.up();
+    const frames = await page.evaluate(() => {
+      window.__stop = true;
+      return window.__frames;
+    });
+    const span = (frames[frames.length - 1] - frames[0]) / 1000;
+    const fps = (frames.length - 1) / span;
+    const gaps = frames.slice(1).map((t, i) => t - frames[i]).sort((a, b) => a - b);
+    const p95 = gaps[Math.floor(gaps.length * 0.95)] ?? 0;
+    console.log(`       fps: ${fps.toFixed(1)} over ${span.toFixed(2)} s (${frames.length} frames, ${k} mouse moves, 95th percentile frame ${p95.toFixed(1)} ms)`);
+    assert(fps >= MIN_FPS, `${fps.toFixed(1)} fps < ${MIN_FPS}`);
+  });
+
+  await check('a sweep draws its family in the plots and the influence table', async () => {
+    await page.check('#sweep-on');
+    await page.waitForSelector('table.influence-table td.row-max', { timeout: 30000 });
+    const rows = await page.locator('table.influence-table tbody tr').count();
+    assert(rows === 3, `${rows} influence rows, want 3 (A, V, m)`);
+    await page.waitForFunction(() => document.querySelectorAll('[data-chart="displacement"] .u-legend .u-series').length >= 5, null, { timeout: 30000 });
+    const legend = await page.locator('[data-chart="displacement"] .u-legend').innerText();
+    assert(/A = 60/.test(legend) && /A = 80/.test(legend), `legend reads "${legend}"`);
+    const reading = await page.locator('ul.reading li').count();
+    assert(reading > 0, 'no plain-language reading');
+  });
+  await page.locator('#view-time').screenshot({ path: join(artifacts, 'panel-time-family.png') });
+  await page.locator('#view-bode').screenshot({ path: join(artifacts, 'panel-bode.png') });
+  await page.locator('#view-nyquist').screenshot({ path: join(artifacts, 'panel-nyquist.png') });
+  await page.locator('#view-roots').screenshot({ path: join(artifacts, 'panel-roots.png') });
+  await page.locator('#view-figures').screenshot({ path: join(artifacts, 'panel-figures.png') });
+  await page.locator('#view-sweep').screenshot({ path: join(artifacts, 'panel-sweep.png') });
+
+  await check('pinning a reference overlays it dashed', async () => {
+    await page.click('#pin');
+    await page.locator('#p-V').focus();
+    for (let i = 0; i < 30; i++) await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => /reference/.test(document.querySelector('[data-chart="displacement"] .u-legend')?.textContent ?? ''));
+  });
+
+  await check('switching to the linearised hydraulic motor rebuilds sliders and figures', async () => {
+    const nuBefore = await figure(page, 'ν_c');
+    await page.selectOption('#model', 'lhmpd');
+    await page.waitForSelector('#p-D_m');
+    await page.waitForFunction((old) => document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent !== old, nuBefore);
+    assert((await page.locator('.slider .assumed').count()) > 0, 'no "assumed" marker on the hydraulic parameters');
+  });
+  await page.screenshot({ path: join(artifacts, 'panel-lhmpd.png'), fullPage: true });
+
+  await check('the nonlinear hydraulic simulation runs in the worker and draws', async () => {
+    await page.selectOption('#model', 'lhmpd_nonlinear');
+    await page.waitForFunction(() => document.querySelector('[data-chart="displacement"] .u-legend')?.textContent?.includes('z'), null, { timeout: 30000 });
+    const { painted } = await canvasHash(page, '[data-chart="displacement"]');
+    assert(painted > 500, `displacement: ${painted} painted pixels`);
+  });
+
+  await check('a block chain typesets its transfer function', async () => {
+    await page.selectOption('#model', 'blocks');
+    await page.selectOption('#chain-kind', 'i');
+    await page.click('#chain-add');
+    const text = await page.locator('.chain-formula').innerText();
+    assert(/G = PT2·I/.test(text) && /G\(s\) =/.test(text), `formula reads "${text}"`);
+  });
+  await page.screenshot({ path: join(artifacts, 'panel-blocks.png'), fullPage: true });
+
+  await check('dark theme and tablet width', async () => {
+    await page.selectOption('#model', 'lpm');
+    await page.click('#theme');
+    await page.setViewportSize({ width: 820, height: 1100 });
+    await page.waitForTimeout(300);
+    assert((await page.evaluate(() => document.documentElement.dataset.theme)) === 'dark', 'theme not dark');
+  });
+  await page.screenshot({ path: join(artifacts, 'panel-dark-tablet.png'), fullPage: false });
+
+  await check('no console error, page error or failed request', async () => {
+    assert(problems.length === 0, problems.join('\n'));
+  });
+} finally {
+  await browser.close();
+  await server.close();
+}
+
+const passed = results.filter((r) => r.ok).length;
+console.log(`screenshots in ${artifacts}`);
+console.log(`panel: ${passed} passed, ${results.length - passed} failed`);
+process.exitCode = passed === results.length ? 0 : 1;

@@ -1,0 +1,94 @@
+// The block-chain builder: add catalogue blocks, remove and reorder them, choose their path
+// (forward series, parallel branch, feedback path), set their parameters, and see the resulting
+// transfer function: the structure with each block's form, and the core's polynomial G(s).
+import { polynomialText } from '../coefficients';
+import type { Catalogue, Core, UnitInfo } from '../core';
+import { errorMessage } from '../core';
+import { el } from '../dom';
+import type { BlockEntry, BlockPath, UnitSystemKey } from '../panelState';
+import { blockTree } from './design';
+import { paramSlider } from './slider';
+
+const PATHS: { path: BlockPath; label: string }[] = [
+  { path: 'forward', label: 'forward (series)' },
+  { path: 'parallel', label: 'parallel branch' },
+  { path: 'feedback', label: 'feedback path' },
+];
+
+/** Build the editor for `blocks` (edited in place); `changed(structural)` after each edit. */
+export function chainEditor(
+  core: Core,
+  catalogue: Catalogue,
+  blocks: BlockEntry[],
+  units: readonly UnitInfo[],
+  system: UnitSystemKey,
+  changed: (structural: boolean) => void,
+): { element: HTMLElement; refresh(): void } {
+  const formula = el('div', { class: 'chain-formula', 'aria-live': 'polite' });
+  const list = el('ol', { class: 'chain' });
+  const kind = el('select', { id: 'chain-kind', 'aria-label': 'Block to add' },
+    ...catalogue.blocks.map((b) => el('option', { value: b.kind }, `${b.name}: ${b.form}`)));
+  const path = el('select', { id: 'chain-path', 'aria-label': 'Where to add it' },
+    ...PATHS.map((p) => el('option', { value: p.path }, p.label)));
+  const add = el('button', { type: 'button', id: 'chain-add' }, 'Add block');
+  add.addEventListener('click', () => {
+    blocks.push({ kind: kind.value, params: {}, path: path.value as BlockPath });
+    render();
+    changed(true);
+  });
+
+  const refresh = (): void => {
+    const part = (p: BlockPath): string =>
+      blocks.filter((b) => b.path === p).map((b) => catalogue.blocks.find((c) => c.kind === b.kind)?.name ?? b.kind).join('·');
+    const fwd = part('forward') || '1';
+    const par = part('parallel');
+    const fb = part('feedback');
+    const open = par ? `(${fwd} + ${par})` : fwd;
+    const structure = fb ? `G = ${open} / (1 + ${open}·${fb})` : `G = ${open}`;
+    let poly: Node = document.createTextNode('');
+    try {
+      const tf = core.transferFunction({ blocks: blockTree(blocks) });
+      const dead = tf.delay && tf.delay > 0 ? ` · e^(−${tf.delay}s)` : '';
+      poly = el('span', { class: 'formula' }, 'G(s) = ',
+        el('span', { class: 'fraction' }, el('span', { class: 'numerator' }, polynomialText(tf.num)), el('span', { class: 'denominator' }, polynomialText(tf.den))), dead);
+    } catch (err) {
+      poly = el('span', { class: 'field-error' }, errorMessage(err));
+    }
+    formula.replaceChildren(el('p', { class: 'structure' }, structure), poly);
+  };
+
+  const render = (): void => {
+    list.replaceChildren(
+      ...blocks.map((b, i) => {
+        const info = catalogue.blocks.find((c) => c.kind === b.kind);
+        const move = (delta: number): void => {
+          const j = i + delta;
+          if (j < 0 || j >= blocks.length) return;
+          const [item] = blocks.splice(i, 1);
+          if (item) blocks.splice(j, 0, item);
+          render();
+          changed(true);
+        };
+        const up = el('button', { type: 'button', class: 'small', 'aria-label': `Move block ${i + 1} up` }, '↑');
+        const down = el('button', { type: 'button', class: 'small', 'aria-label': `Move block ${i + 1} down` }, '↓');
+        const remove = el('button', { type: 'button', class: 'small', 'aria-label': `Remove block ${i + 1}` }, '✕');
+        const where = el('select', { 'aria-label': `Path of block ${i + 1}` }, ...PATHS.map((p) => el('option', { value: p.path, selected: p.path === b.path }, p.label)));
+        up.addEventListener('click', () => move(-1));
+        down.addEventListener('click', () => move(1));
+        remove.addEventListener('click', () => { blocks.splice(i, 1); render(); changed(true); });
+        where.addEventListener('change', () => { b.path = where.value as BlockPath; render(); changed(true); });
+        return el('li', { class: 'chain-block' },
+          el('div', { class: 'chain-head' }, el('strong', {}, info?.name ?? b.kind), el('code', {}, info?.form ?? ''), where, up, down, remove),
+          ...(info?.params ?? []).map((spec) =>
+            paramSlider(`b${i}`, spec, b.params[spec.key] ?? spec.default, units, system, (v) => { b.params[spec.key] = v; refresh(); changed(false); })),
+        );
+      }),
+    );
+    refresh();
+  };
+  render();
+  return {
+    element: el('div', { class: 'chain-editor' }, formula, list, el('div', { class: 'chain-add' }, kind, path, add)),
+    refresh,
+  };
+}

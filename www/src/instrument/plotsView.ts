@@ -1,0 +1,148 @@
+// The plots of the instrument: displacement, velocity and acceleration stacked on a shared time
+// axis; Bode magnitude and phase on a shared log-frequency axis; Nyquist; the root plane with
+// the stability field, the precision field and traced locus branches. Each plot overlays the
+// live design, the swept family and the pinned reference (dashed).
+import type { Complex, FrequencyResponse, LocusResult, NyquistResponse, SweepResult } from '../core';
+import { el } from '../dom';
+import { createLineChart, type Curve } from '../plots/lineChart';
+import { PALETTE } from '../plots/theme';
+import { createXyPlot, type Background, type XySeries } from '../plots/xyPlot';
+
+/** Okabe–Ito colours for family members, in order. */
+export const FAMILY = ['#E69F00', '#009E73', '#CC79A7', '#56B4E9', '#D55E00', '#F0E442', '#7f7f7f'] as const;
+const LIVE = PALETTE.blue;
+const REFERENCE = '#7f7f7f';
+
+/** Time samples of the three characteristics (display units). */
+export interface MotionCurves {
+  t: ArrayLike<number>;
+  z: ArrayLike<number>;
+  v?: ArrayLike<number> | undefined;
+  a?: ArrayLike<number> | undefined;
+}
+
+/** Everything drawn for one design. */
+export interface DesignCurves {
+  motion: MotionCurves | null;
+  bode: FrequencyResponse | null;
+  nyquist: NyquistResponse | null;
+  poles: Complex[];
+  zeros: Complex[];
+}
+
+/** A family to overlay, with its display factor for the time characteristics. */
+export interface Family {
+  result: SweepResult;
+  factor: number;
+}
+
+const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${Number(v.toPrecision(4))}`;
+
+/** Build every plot; `draw` updates them (cheap: setData on unchanged curve sets). */
+export function plotsView(): {
+  time: HTMLElement; bode: HTMLElement; nyquist: HTMLElement; roots: HTMLElement; intervals: HTMLElement;
+  draw(live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void;
+} {
+  const z = createLineChart({ name: 'displacement', xLabel: 't (s)', yLabel: 'z (cm)', sync: 'time', height: 200 });
+  const v = createLineChart({ name: 'velocity', xLabel: 't (s)', yLabel: 'ż (cm/s)', sync: 'time', height: 200 });
+  const a = createLineChart({ name: 'acceleration', xLabel: 't (s)', yLabel: 'z̈ (cm/s²)', sync: 'time', height: 200 });
+  const mag = createLineChart({ name: 'bode-magnitude', xLabel: 'ω (rad/s)', yLabel: '|G| (dB)', logX: true, sync: 'bode', reference: 0 });
+  const phase = createLineChart({ name: 'bode-phase', xLabel: 'ω (rad/s)', yLabel: '∠G (°)', logX: true, sync: 'bode', reference: -180 });
+  const nyq = createXyPlot('nyquist', 'Re G(jω)', 'Im G(jω)');
+  const roots = createXyPlot('root-plane', 'Re s (1/s)', 'Im s (rad/s)');
+  const intervals = el('p', { class: 'note', 'aria-live': 'polite' });
+  let unit = 'cm';
+
+  const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void => {
+    if (lengthUnit !== unit) {
+      unit = lengthUnit;
+      z.setLabels('t (s)', `z (${unit})`);
+      v.setLabels('t (s)', `ż (${unit}/s)`);
+      a.setLabels('t (s)', `z̈ (${unit}/s²)`);
+    }
+    const time = (pick: (m: MotionCurves) => ArrayLike<number> | undefined, k: number, label: string): Curve[] => {
+      const curves: Curve[] = [];
+      const m = live.motion;
+      const y = m ? pick(m) : undefined;
+      if (m && y) curves.push({ label, x: m.t, y, color: LIVE });
+      family?.result.members.forEach((member, i) => {
+        const r = member.responses[k];
+        if (r) curves.push({ label: familyLabel(family.result, member.value), x: r.t, y: family.factor === 1 ? r.y : r.y.map((q) => q * family.factor), color: FAMILY[i % FAMILY.length] ?? LIVE, width: 1.5 });
+      });
+      const rm = reference?.motion;
+      const ry = rm ? pick(rm) : undefined;
+      if (rm && ry) curves.push({ label: `${label} reference`, x: rm.t, y: ry, color: REFERENCE, dashed: true });
+      return curves;
+    };
+    z.setCurves(time((m) => m.z, 0, 'z'));
+    v.setCurves(time((m) => m.v, 1, 'ż'));
+    a.setCurves(time((m) => m.a, 2, 'z̈'));
+
+    const freq = (pick: (f: { w: ArrayLike<number>; mag_db: ArrayLike<number>; phase_deg: ArrayLike<number> }) => ArrayLike<number>, label: string): Curve[] => {
+      const curves: Curve[] = [];
+      if (live.bode) curves.push({ label, x: live.bode.w, y: pick(live.bode), color: LIVE });
+      family?.result.members.forEach((member, i) =>
+        curves.push({ label: familyLabel(family.result, member.value), x: member.frequency.w, y: pick(member.frequency), color: FAMILY[i % FAMILY.length] ?? LIVE, width: 1.5 }));
+      if (reference?.bode) curves.push({ label: `${label} reference`, x: reference.bode.w, y: pick(reference.bode), color: REFERENCE, dashed: true });
+      return curves;
+    };
+    mag.setCurves(freq((f) => f.mag_db, '|G| dB'));
+    phase.setCurves(freq((f) => f.phase_deg, '∠G °'));
+
+    const nyqSeries: XySeries[] = [];
+    if (live.nyquist) nyqSeries.push({ label: 'G(jω)', x: live.nyquist.re, y: live.nyquist.im, color: LIVE, style: 'line' });
+    family?.result.members.forEach((member, i) =>
+      nyqSeries.push({ label: familyLabel(family.result, member.value), x: member.frequency.re, y: member.frequency.im, color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
+    if (reference?.nyquist) nyqSeries.push({ label: 'reference', x: reference.nyquist.re, y: reference.nyquist.im, color: REFERENCE, style: 'line', dashed: true });
+    nyqSeries.push({ label: '−1', x: [-1], y: [0], color: PALETTE.vermillion, style: 'cross' });
+    nyq.setSeries(nyqSeries);
+
+    const rootSeries: XySeries[] = [];
+    locus?.locus.branches.forEach((branch, i) =>
+      rootSeries.push({ label: `branch ${i + 1} (${locus.locus.parameter})`, x: branch.map((p) => p[0]), y: branch.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
+    family?.result.members.forEach((member, i) =>
+      rootSeries.push({ label: `poles ${familyLabel(family.result, member.value)}`, x: member.poles.map((p) => p[0]), y: member.poles.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'cross' }));
+    if (reference) rootSeries.push({ label: 'reference poles', x: reference.poles.map((p) => p[0]), y: reference.poles.map((p) => p[1]), color: REFERENCE, style: 'cross' });
+    rootSeries.push({ label: 'poles', x: live.poles.map((p) => p[0]), y: live.poles.map((p) => p[1]), color: LIVE, style: 'cross' });
+    if (live.zeros.length > 0) rootSeries.push({ label: 'zeros', x: live.zeros.map((p) => p[0]), y: live.zeros.map((p) => p[1]), color: LIVE, style: 'circle' });
+    roots.setSeries(rootSeries, fields(0.5));
+    intervals.textContent = locus?.intervals
+      ? locus.intervals.length === 0
+        ? `No value of ${locus.locus.parameter} in the swept range keeps every pole in the precision field (ζ ≥ 0.5).`
+        : `${locus.locus.parameter} keeps every pole in the precision field (ζ ≥ 0.5) on: ${locus.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ')}.`
+      : '';
+  };
+
+  return {
+    time: el('div', { class: 'stack' }, z.element, v.element, a.element),
+    bode: el('div', { class: 'stack' }, mag.element, phase.element),
+    nyquist: nyq.element,
+    roots: roots.element,
+    intervals,
+    draw,
+  };
+}
+
+/** Shades the stability field (Re s < 0) and the precision field (damping ζ ≥ ζ_min: the
+ *  sector within ±acos ζ_min of the negative real axis). */
+function fields(zetaMin: number): Background {
+  return (ctx, box, toPx) => {
+    const [x0, y0] = toPx(Math.min(box.x0, 0), box.y1);
+    const [x1, y1] = toPx(Math.min(0, box.x1), box.y0);
+    ctx.fillStyle = 'rgba(0,158,115,0.08)';
+    ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
+    // Sector: the rays at angle π ± acos ζ from the origin, drawn to far beyond the view.
+    const far = 10 * Math.max(Math.abs(box.x0), Math.abs(box.x1), Math.abs(box.y0), Math.abs(box.y1), 1);
+    const slope = Math.tan(Math.acos(zetaMin));
+    const [ox, oy] = toPx(0, 0);
+    const [ax, ay] = toPx(-far, far * slope);
+    const [bx, by] = toPx(-far, -far * slope);
+    ctx.fillStyle = 'rgba(0,114,178,0.10)';
+    ctx.beginPath();
+    ctx.moveTo(ox, oy);
+    ctx.lineTo(ax, ay);
+    ctx.lineTo(bx, by);
+    ctx.closePath();
+    ctx.fill();
+  };
+}

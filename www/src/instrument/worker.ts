@@ -1,0 +1,33 @@
+// The Web Worker for work that cannot fit a frame: nonlinear simulation, sweeps, influence
+// tables and parametric loci. It loads the same WebAssembly core; each message carries a
+// request id that the reply echoes, so the page can drop stale answers.
+import { errorMessage, loadCore } from '../core';
+import type { Job, JobReply } from './jobs';
+
+const ready = loadCore();
+
+self.addEventListener('message', (event: MessageEvent<Job>) => {
+  const job = event.data;
+  void ready.then((core) => {
+    let reply: JobReply;
+    try {
+      switch (job.kind) {
+        case 'simulate':
+          reply = { id: job.id, kind: job.kind, ok: true, result: core.simulate(job.request) };
+          break;
+        case 'sweep':
+          reply = { id: job.id, kind: job.kind, ok: true, result: core.sweep(job.request) };
+          break;
+        case 'influence':
+          reply = { id: job.id, kind: job.kind, ok: true, result: core.influence(job.request) };
+          break;
+        case 'locus':
+          reply = { id: job.id, kind: job.kind, ok: true, result: core.locus(job.request) };
+          break;
+      }
+    } catch (err) {
+      reply = { id: job.id, kind: job.kind, ok: false, error: errorMessage(err) };
+    }
+    (self as unknown as Worker).postMessage(reply);
+  });
+});

@@ -1,0 +1,144 @@
+// A line chart on uPlot for time and frequency plots: several curves (the live design, a
+// swept family, a dashed pinned reference), hover read-out in the legend, click-to-toggle
+// legend entries, drag-zoom with a reset button (double-click resets too), PNG and CSV export.
+// The chart is rebuilt only when the set of curves changes; a frame only calls setData.
+import uPlot from 'uplot';
+
+import { el } from '../dom';
+import { widthOf } from './autosize';
+import { csv, downloadPng, downloadText } from './export';
+import { axis, PLOT_HEIGHT } from './theme';
+
+/** One curve: samples `y` at `x`, its label, colour and style. */
+export interface Curve {
+  label: string;
+  x: ArrayLike<number>;
+  y: ArrayLike<number>;
+  color: string;
+  dashed?: boolean;
+  width?: number;
+}
+
+/** Options of a chart. */
+export interface ChartOptions {
+  /** File-name stem of exports. */
+  name: string;
+  xLabel: string;
+  yLabel: string;
+  logX?: boolean;
+  /** Cursor sync key shared by stacked charts. */
+  sync?: string;
+  height?: number;
+  /** Horizontal reference line (e.g. 0 dB, −180°). */
+  reference?: number;
+}
+
+/** A mounted chart. */
+export interface LineChart {
+  readonly element: HTMLElement;
+  setCurves(curves: readonly Curve[]): void;
+  setLabels(xLabel: string, yLabel: string): void;
+}
+
+const GRID = 'rgba(128,128,128,0.25)';
+
+/** Create a chart (toolbar + plot) whose element the caller places. */
+export function createLineChart(options: ChartOptions): LineChart {
+  const box = el('div', { class: 'plot', role: 'img', 'aria-label': `${options.yLabel} against ${options.xLabel}` });
+  const reset = el('button', { type: 'button', class: 'small', title: 'Reset the zoom (or double-click the plot)' }, 'Reset zoom');
+  const png = el('button', { type: 'button', class: 'small' }, 'PNG');
+  const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
+  const element = el('div', { class: 'chart', 'data-chart': options.name }, el('div', { class: 'chart-tools' }, reset, png, csvButton), box);
+  let chart: uPlot | undefined;
+  let signature = '';
+  let labels = { x: options.xLabel, y: options.yLabel };
+  let current: readonly Curve[] = [];
+  let data: uPlot.AlignedData = [[]];
+
+  const build = (curves: readonly Curve[]): void => {
+    chart?.destroy();
+    const series: uPlot.Series[] = [
+      { label: labels.x },
+      ...curves.map((c) => ({
+        label: c.label,
+        stroke: c.color,
+        width: c.width ?? (c.dashed ? 1.5 : 2),
+        ...(c.dashed ? { dash: [6, 4] } : {}),
+        points: { show: false },
+        spanGaps: true,
+      })),
+    ];
+    const opts: uPlot.Options = {
+      width: widthOf(box),
+      height: options.height ?? PLOT_HEIGHT,
+      scales: { x: options.logX ? { time: false, distr: 3, log: 10 } : { time: false } },
+      series,
+      axes: [
+        axis(labels.x, { grid: { stroke: GRID, width: 1 }, stroke: 'currentColor' }),
+        axis(labels.y, { grid: { stroke: GRID, width: 1 }, stroke: 'currentColor' }),
+      ],
+      cursor: { drag: { x: true, y: false }, ...(options.sync ? { sync: { key: options.sync } } : {}) },
+      legend: { show: true, live: true },
+      ...(options.reference !== undefined ? { hooks: { draw: [(u: uPlot) => drawReference(u, options.reference ?? 0)] } } : {}),
+    };
+    chart = new uPlot(opts, data, box);
+  };
+
+  const setCurves = (curves: readonly Curve[]): void => {
+    current = curves;
+    const sig = curves.map((c) => `${c.label}|${c.color}|${c.dashed ? 1 : 0}`).join(';') + `|${labels.x}|${labels.y}`;
+    const first = curves[0];
+    const shared = first !== undefined && curves.every((c) => c.x === first.x);
+    data = shared
+      ? [first.x as uPlot.AlignedData[0], ...curves.map((c) => c.y as uPlot.AlignedData[1])]
+      : uPlot.join(curves.map((c) => [c.x as number[], c.y as number[]] as uPlot.AlignedData));
+    if (curves.length === 0) data = [[]];
+    if (sig !== signature || chart === undefined) {
+      signature = sig;
+      build(curves);
+    } else {
+      chart.setData(data);
+    }
+  };
+
+  reset.addEventListener('click', () => chart?.setData(data, true));
+  png.addEventListener('click', () => {
+    const canvas = box.querySelector('canvas');
+    if (canvas) downloadPng(`${options.name}.png`, canvas);
+  });
+  csvButton.addEventListener('click', () => {
+    const x = data[0] as ArrayLike<number>;
+    const rows = Array.from({ length: x.length }, (_, i) => data.map((col) => (col as ArrayLike<number | null>)[i] ?? null));
+    downloadText(`${options.name}.csv`, csv([labels.x, ...current.map((c) => c.label)], rows), 'text/csv');
+  });
+  new ResizeObserver(() => {
+    if (chart && widthOf(box) !== chart.width) chart.setSize({ width: widthOf(box), height: chart.height });
+  }).observe(box);
+
+  return {
+    element,
+    setCurves,
+    setLabels: (x, y) => {
+      labels = { x, y };
+      box.setAttribute('aria-label', `${y} against ${x}`);
+      setCurves(current);
+    },
+  };
+}
+
+/** Dashed horizontal line at `value` when it lies inside the plotted range. */
+function drawReference(u: uPlot, value: number): void {
+  const { min, max } = u.scales['y'] ?? {};
+  if (min === undefined || max === undefined || value < min || value > max) return;
+  const y = u.valToPos(value, 'y', true);
+  const { ctx, bbox } = u;
+  ctx.save();
+  ctx.strokeStyle = '#7f7f7f';
+  ctx.lineWidth = 1;
+  ctx.setLineDash([6, 4]);
+  ctx.beginPath();
+  ctx.moveTo(bbox.left, y);
+  ctx.lineTo(bbox.left + bbox.width, y);
+  ctx.stroke();
+  ctx.restore();
+}
