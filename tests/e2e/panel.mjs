@@ -124,7 +124,41 @@ try {
     const fps = (frames.length - 1) / span;
     const gaps = frames.slice(1).map((t, i) => t - frames[i]).sort((a, b) => a - b);
     const p95 = gaps[Math.floor(gaps.length * 0.95)] ?? 0;
-    console.log(`       fps: ${fps.toFixed(1)} over ${span.toFixed(2)} s (${frames.length} frames, ${k} mouse moves, 95th percentile frame ${p95.toFixed(1)} ms)`);
+    console.log(`       fps (mouse drag): ${fps.toFixed(1)} over ${span.toFixed(2)} s (${frames.length} frames, ${k} mouse moves, 95th percentile frame ${p95.toFixed(1)} ms)`);
+    assert(fps >= MIN_FPS, `${fps.toFixed(1)} fps < ${MIN_FPS}`);
+  });
+
+  // The mouse above moves ~25 times a second (one Playwright round trip each); here the page
+  // itself moves the slider in every animation frame for 2 s, so every frame recomputes and
+  // redraws (motion, Bode, Nyquist, poles, figures), and the frame rate is the panel's own.
+  await check('the frame rate with a slider input event in every frame is at least 30 fps', async () => {
+    const r = await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          const slider = document.querySelector('#p-m');
+          const frames = [];
+          let figureChanges = 0;
+          let last = document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent;
+          const tick = (t) => {
+            frames.push(t);
+            const now = document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent;
+            if (now !== last) figureChanges += 1;
+            last = now;
+            if (t - frames[0] > 2000) return resolve({ frames, figureChanges });
+            slider.value = String(500 + 450 * Math.sin(frames.length / 20));
+            slider.dispatchEvent(new Event('input', { bubbles: true }));
+            requestAnimationFrame(tick);
+          };
+          requestAnimationFrame(tick);
+        }),
+    );
+    const { frames, figureChanges } = r;
+    const span = (frames[frames.length - 1] - frames[0]) / 1000;
+    const fps = (frames.length - 1) / span;
+    const gaps = frames.slice(1).map((t, i) => t - frames[i]).sort((a, b) => a - b);
+    const p95 = gaps[Math.floor(gaps.length * 0.95)] ?? 0;
+    console.log(`       fps (input every frame): ${fps.toFixed(1)} over ${span.toFixed(2)} s (${frames.length} frames, ν_c changed in ${figureChanges}, 95th percentile frame ${p95.toFixed(1)} ms)`);
+    assert(figureChanges > frames.length / 2, `the figures changed in only ${figureChanges} of ${frames.length} frames`);
     assert(fps >= MIN_FPS, `${fps.toFixed(1)} fps < ${MIN_FPS}`);
   });
 

@@ -68,6 +68,8 @@ try {
 
   await check('page loads under a sub-path and the core computes', async () => {
     await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
+    // The instrument opens on the pneumatic motor; the typed transfer function is one model choice.
+    await page.selectOption('#model', 'tf');
     await page.waitForFunction(() => document.querySelector('table.figures td.value')?.textContent !== '—', null, {
       timeout: 15000,
     });

@@ -3,7 +3,7 @@
 // moves (input events are coalesced with requestAnimationFrame; charts are reused via setData);
 // the nonlinear simulation, sweeps, the influence table and the locus run in a Web Worker and
 // stale answers are dropped by request id. Every number comes from the WebAssembly core.
-import type { Catalogue, Core, LocusResult, ParamSpec, SweepResult } from './core';
+import type { Catalogue, Core, LocusResult, ParamSpec, SweepResult, SystemDescription } from './core';
 import { errorMessage, loadCore } from './core';
 import { el } from './dom';
 import { analysedSystem, designDescription, inputSignal, simulationHorizon } from './instrument/design';
@@ -74,7 +74,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
     const lengthFactor = (): { unit: string; factor: number } => unitOf(catalogue.units, 'length', state.units);
 
     /** The curves of a design (linear part live, the nonlinear time part comes from the worker). */
-    const curvesOf = (d: DesignState): { curves: DesignCurves; figures: ReturnType<Core['figures']> } => {
+    const curvesOf = (d: DesignState): { curves: DesignCurves; system: SystemDescription } => {
       const sys = analysedSystem(core, d);
       const { factor } = lengthFactor();
       const scale = (a: Float64Array | undefined): Float64Array | undefined => (a && factor !== 1 ? a.map((x) => x * factor) : a);
@@ -87,11 +87,12 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
           poles: core.poles(sys),
           zeros: core.zeros(sys),
         },
-        figures: core.figures(sys, { amplitude: d.command.amplitude || 1 }),
+        system: sys,
       };
     };
 
     const redraw = (): void => {
+      if (state.model === 'tf') return; // the classic page draws itself; late worker answers are ignored
       plots.draw(live, reference, familyBox.on && family ? { result: family, factor: lengthFactor().factor } : null, locus, lengthFactor().unit);
     };
 
@@ -99,13 +100,19 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       frame = 0;
       if (state.model === 'tf') return;
       try {
-        const { curves, figures: f } = curvesOf(state);
+        const { curves, system } = curvesOf(state);
         live = curves;
         status.textContent = '';
-        figures.update(f);
         redraw();
-        window.clearTimeout(announceTimer);
-        announceTimer = window.setTimeout(() => { announce.textContent = `Figures: ${figures.summary(f)}`; }, 600);
+        // The figures (dense grids, ≈ 11 ms) come from the worker a frame later; stale ones are dropped.
+        jobs.run('figures', { system, definitions: { amplitude: state.command.amplitude || 1 } }).then(
+          (f) => {
+            figures.update(f);
+            window.clearTimeout(announceTimer);
+            announceTimer = window.setTimeout(() => { announce.textContent = `Figures: ${figures.summary(f)}`; }, 600);
+          },
+          (err: unknown) => { status.textContent = `Figures: ${errorMessage(err)}`; },
+        );
       } catch (err) {
         status.textContent = errorMessage(err);
       }

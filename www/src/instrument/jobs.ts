@@ -1,7 +1,7 @@
 // Messages between the page and the worker, and the page-side client that drops stale replies:
 // each kind of job keeps only its latest request id, and an older reply is ignored.
 import type {
-  InfluenceRequest, InfluenceTable, LocusRequest, LocusResult, SimulationRequest, Simulation,
+  FigureDefinitions, Figures, SystemDescription, InfluenceRequest, InfluenceTable, LocusRequest, LocusResult, SimulationRequest, Simulation,
   SweepRequest, SweepResult,
 } from '../core';
 
@@ -10,13 +10,15 @@ export type Job =
   | { id: number; kind: 'simulate'; request: SimulationRequest }
   | { id: number; kind: 'sweep'; request: SweepRequest }
   | { id: number; kind: 'influence'; request: InfluenceRequest }
-  | { id: number; kind: 'locus'; request: LocusRequest };
+  | { id: number; kind: 'locus'; request: LocusRequest }
+  | { id: number; kind: 'figures'; request: { system: SystemDescription; definitions: Partial<FigureDefinitions> } };
 
 interface Results {
   simulate: Simulation;
   sweep: SweepResult;
   influence: InfluenceTable;
   locus: LocusResult;
+  figures: Figures;
 }
 
 /** The worker's answer. */

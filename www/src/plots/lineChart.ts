@@ -89,10 +89,12 @@ export function createLineChart(options: ChartOptions): LineChart {
     const sig = curves.map((c) => `${c.label}|${c.color}|${c.dashed ? 1 : 0}`).join(';') + `|${labels.x}|${labels.y}`;
     const first = curves[0];
     const shared = first !== undefined && curves.every((c) => c.x === first.x);
-    data = shared
-      ? [first.x as uPlot.AlignedData[0], ...curves.map((c) => c.y as uPlot.AlignedData[1])]
-      : uPlot.join(curves.map((c) => [c.x as number[], c.y as number[]] as uPlot.AlignedData));
-    if (curves.length === 0) data = [[]];
+    data =
+      first === undefined
+        ? [[]]
+        : shared
+          ? [first.x as uPlot.AlignedData[0], ...curves.map((c) => c.y as uPlot.AlignedData[1])]
+          : uPlot.join(curves.map((c) => [c.x as number[], c.y as number[]] as uPlot.AlignedData));
     if (sig !== signature || chart === undefined) {
       signature = sig;
       build(curves);
