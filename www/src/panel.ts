@@ -107,7 +107,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         // The figures (dense grids, ≈ 11 ms) come from the worker a frame later; stale ones are dropped.
         jobs.run('figures', { system, definitions: { amplitude: state.command.amplitude || 1 } }).then(
           (f) => {
-            figures.update(f);
+            figures.update(f, lengthFactor());
             window.clearTimeout(announceTimer);
             announceTimer = window.setTimeout(() => { announce.textContent = `Figures: ${figures.summary(f)}`; }, 600);
           },

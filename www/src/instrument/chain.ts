@@ -9,6 +9,13 @@ import type { BlockEntry, BlockPath, UnitSystemKey } from '../panelState';
 import { blockTree } from './design';
 import { paramSlider } from './slider';
 
+/** Coefficients as typeset: 4 significant digits; a coefficient below 10⁻¹² of the polynomial's
+ *  largest is the round-off of the state-space → transfer-function conversion and shown as 0. */
+function typeset(coeffs: readonly number[]): string {
+  const largest = Math.max(...coeffs.map(Math.abs));
+  return polynomialText(coeffs.map((c) => (Math.abs(c) < 1e-12 * largest ? 0 : Number(c.toPrecision(4)))));
+}
+
 const PATHS: { path: BlockPath; label: string }[] = [
   { path: 'forward', label: 'forward (series)' },
   { path: 'parallel', label: 'parallel branch' },
@@ -50,7 +57,7 @@ export function chainEditor(
       const tf = core.transferFunction({ blocks: blockTree(blocks) });
       const dead = tf.delay && tf.delay > 0 ? ` · e^(−${tf.delay}s)` : '';
       poly = el('span', { class: 'formula' }, 'G(s) = ',
-        el('span', { class: 'fraction' }, el('span', { class: 'numerator' }, polynomialText(tf.num)), el('span', { class: 'denominator' }, polynomialText(tf.den))), dead);
+        el('span', { class: 'fraction' }, el('span', { class: 'numerator' }, typeset(tf.num)), el('span', { class: 'denominator' }, typeset(tf.den))), dead);
     } catch (err) {
       poly = el('span', { class: 'field-error' }, errorMessage(err));
     }

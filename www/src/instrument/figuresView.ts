@@ -7,9 +7,16 @@ import { formatNumber } from '../format';
 
 interface Row {
   name: string;
+  /** Unit; `L` stands for the display length unit (cm or m), whose factor then scales the value. */
   unit: string;
   value: (f: Figures) => FigureValue;
   definition: (d: FigureDefinitions) => string;
+}
+
+/** The display length unit and its factor from cm. */
+export interface Length {
+  unit: string;
+  factor: number;
 }
 
 const pct = (x: number): string => `${formatNumber(x * 100)} %`;
@@ -32,8 +39,8 @@ const ROWS: Row[] = [
   { name: 't_r response time', unit: 's', value: (f) => f.response_time, definition: responseTimeDefinition },
   { name: 't_s settling time', unit: 's', value: (f) => primary(f, (c) => c.settling_time), definition: (d) => `time after which the primary characteristic stays within ±${pct(d.settling_band)} band` },
   { name: 'overshoot', unit: '%', value: (f) => primary(f, (c) => c.overshoot), definition: () => 'peak beyond the steady state of the primary characteristic, in % of it' },
-  { name: 'a_max maximum acceleration', unit: 'cm/s²', value: (f) => f.max_acceleration, definition: (d) => `largest |z̈| after an input step of ${formatNumber(d.amplitude)} (input units)` },
-  { name: 'v_ss steady velocity', unit: 'cm/s', value: (f) => f.steady_state_velocity, definition: (d) => `final ż after the step of ${formatNumber(d.amplitude)}` },
+  { name: 'a_max maximum acceleration', unit: 'L/s²', value: (f) => f.max_acceleration, definition: (d) => `largest |z̈| after an input step of ${formatNumber(d.amplitude)} (input units)` },
+  { name: 'v_ss steady velocity', unit: 'L/s', value: (f) => f.steady_state_velocity, definition: (d) => `final ż after the step of ${formatNumber(d.amplitude)}` },
   { name: 'ν_r resonance frequency', unit: 'rad/s', value: (f) => f.resonance_frequency, definition: () => 'frequency of the peak of |G(jω)| of the primary characteristic' },
   { name: 'ν_c critical frequency', unit: 'rad/s', value: (f) => f.critical_frequency, definition: (d) => (d.critical_frequency === 'phase_crossover' ? 'phase crossover ω₁₈₀ of z (∠G = −180°)' : '−3 dB bandwidth of the primary characteristic') },
   { name: 'ζ damping ratio', unit: '', value: (f) => f.damping_ratio, definition: () => '−Re p/|p| of the dominant pole (nearest the imaginary axis, origin excluded)' },
@@ -43,7 +50,10 @@ const ROWS: Row[] = [
 ];
 
 /** The figures table; `update` refreshes it, `error` shows a failure keeping the last values. */
-export function figuresView(): { element: HTMLElement; update(f: Figures): void; summary(f: Figures): string } {
+export function figuresView(): { element: HTMLElement; update(f: Figures, length: Length): void; summary(f: Figures): string } {
+  let length: Length = { unit: 'cm', factor: 1 };
+  const shown = (r: Row, v: number): string =>
+    r.unit.startsWith('L') ? formatNumber(v * length.factor, length.unit + r.unit.slice(1)) : formatNumber(v, r.unit);
   const cells = ROWS.map(() => el('td', { class: 'value' }, '—'));
   const defs = ROWS.map(() => el('td', { class: 'definition' }));
   const warning = el('p', { class: 'warning', role: 'status', hidden: true });
@@ -53,16 +63,17 @@ export function figuresView(): { element: HTMLElement; update(f: Figures): void;
   const summary = (f: Figures): string =>
     ROWS.slice(0, 7).map((r) => {
       const v = r.value(f);
-      return `${r.name.split(' ')[0]} ${v.status === 'defined' ? formatNumber(v.value, r.unit) : 'undefined'}`;
+      return `${r.name.split(' ')[0]} ${v.status === 'defined' ? shown(r, v.value) : 'undefined'}`;
     }).join(', ');
   return {
     element: el('div', { class: 'figures-view' }, warning, table),
     summary,
-    update: (f) => {
+    update: (f, l) => {
+      length = l;
       ROWS.forEach((r, i) => {
         const v = r.value(f);
         const cell = cells[i] as HTMLElement;
-        cell.textContent = v.status === 'defined' ? formatNumber(v.value, r.unit) : '—';
+        cell.textContent = v.status === 'defined' ? shown(r, v.value) : '—';
         cell.title = v.status === 'defined' ? '' : v.reason;
         (defs[i] as HTMLElement).textContent = r.definition(f.definitions) + (v.status === 'undefined' ? ` — undefined: ${v.reason}` : '');
         cell.parentElement?.classList.toggle('undefined', v.status === 'undefined');

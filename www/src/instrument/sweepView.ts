@@ -86,7 +86,7 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
 
   return {
     element: el('div', { class: 'sweep-view' },
-      el('div', { class: 'field' }, el('label', { for: 'sweep-on' }, toggle, ' Overlay the family of the selected parameter in every plot')),
+      el('div', { class: 'inline-field' }, toggle, el('label', { for: 'sweep-on' }, 'Overlay the family of the selected parameter in every plot')),
       rows, addButton,
       el('p', { class: 'hint' }, 'Keys as the core names them: A, V, m, b_m … for the motors; b0.K (block 0, parameter K) for a chain. Values in internal units.'),
       error, status, el('h3', {}, 'Influence coefficients C = R_PCD / R_PCF'), exports, table, reading),
