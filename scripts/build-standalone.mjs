@@ -2,8 +2,9 @@
 // inlined bundle of www/vite.standalone.config.ts (JS with the WebAssembly as base64, and CSS),
 // so the one file works opened straight from disk (file://). Inline script is unavoidable here,
 // so the file carries its own Content-Security-Policy that allows exactly this script by its
-// SHA-256 hash (CSP Level 2 hash source), plus 'wasm-unsafe-eval' to compile the core; nothing
-// is fetched (default-src 'none'). Node built-ins only.
+// SHA-256 hash (CSP Level 2 hash source), plus 'wasm-unsafe-eval' to compile the core and
+// worker-src blob: for the inlined Web Worker; nothing is fetched (default-src 'none').
+// Node built-ins only.
 //
 //   node scripts/build-standalone.mjs      (after `vite build --config www/vite.standalone.config.ts`)
 import { createHash } from 'node:crypto';
@@ -26,7 +27,7 @@ const script = js.replace(/<\/(script)/gi, '<\\/$1').replace(/<!--/g, '<\\!--');
 const style = css.replace(/<\/(style)/gi, '<\\/$1');
 const hash = createHash('sha256').update(script, 'utf8').digest('base64');
 const csp =
-  `default-src 'none'; script-src 'sha256-${hash}' 'wasm-unsafe-eval'; ` +
+  `default-src 'none'; script-src 'sha256-${hash}' 'wasm-unsafe-eval'; worker-src blob:; ` +
   `style-src 'unsafe-inline'; img-src data: blob:; base-uri 'none'; form-action 'none'`;
 
 let html = await readFile(join(www, 'index.html'), 'utf8');

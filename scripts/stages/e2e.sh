@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Stage: Playwright smoke test of the built site (www/dist) in the system Chromium, then the
-# platform test (tests/e2e/platform.mjs).
+# Stage: the Playwright tests of the built site (www/dist) in the system Chromium: the smoke
+# test, the panel test and the platform test (URL, autosave, files, offline, standalone,
+# embedding). Each runs even when an earlier one failed.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 cd "$ROOT"
 [[ -f www/dist/index.html ]] || die "www/dist is not built: run npm run build first"
 status=0
 node tests/e2e/smoke.mjs || status=1
-node tests/e2e/platform.mjs || status=1 # URL, autosave, project files, offline, standalone, embedding
+node tests/e2e/panel.mjs || status=1
+node tests/e2e/platform.mjs || status=1
 exit "$status"

@@ -14,6 +14,7 @@ import { StateError } from '../state/check';
 import type { ParamCatalogue } from '../state/panelSchema';
 import { PRESET_KEYS, stateFromPreset } from '../state/presetQuery';
 import type { PresetText } from '../state/presetQuery';
+import { allowCrossOriginModuleWorkers } from './crossOriginWorker';
 import { mountPanel } from './mountPanel';
 import { createNotices } from './notice';
 import type { Notices } from './notice';
@@ -96,4 +97,5 @@ export class ServodynPanelElement extends HTMLElement {
   }
 }
 
+allowCrossOriginModuleWorkers();
 if (!customElements.get(TAG)) customElements.define(TAG, ServodynPanelElement);
