@@ -33,7 +33,10 @@ function styles(): CSSStyleSheet {
     const own = Object.keys(uiCss)
       .sort()
       .map((path) => uiCss[path] ?? '');
-    const css = [uplotCss, ...own].join('\n').replace(/:root\b/g, ':host');
+    // `:root`, `:root[a]`, `:root:not(b)` → `:host`, `:host([a])`, `:host(:not(b))`.
+    const css = [uplotCss, ...own]
+      .join('\n')
+      .replace(/:root((?:\[[^\]]*\]|:not\([^)]*\))*)/g, (_m, rest: string) => (rest ? `:host(${rest})` : ':host'));
     sheet.replaceSync(`:host { display: block; }\n${css}`);
   }
   return sheet;
