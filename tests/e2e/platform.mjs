@@ -152,8 +152,18 @@ try {
       views: ['time', 'bode'],
       tf: { num: '2', den: '1 3 2' },
       command: { ...defaults.command, amplitude: 30 },
+      // A pinned reference: the opening design.
+      reference: Object.fromEntries(
+        ['model', 'params', 'current', 'blocks', 'tf', 'controller', 'loop', 'command'].map((k) => [k, defaults[k]]),
+      ),
     };
-    Object.assign(fieldsA, opening, { params: stateA.params, tf: stateA.tf, command: stateA.command, views: stateA.views });
+    Object.assign(fieldsA, opening, {
+      params: stateA.params,
+      tf: stateA.tf,
+      command: stateA.command,
+      views: stateA.views,
+      reference: stateA.reference,
+    });
     await importText(page, 'a.json', project(stateA));
     await waitForFragment(page, fieldsA);
     await page.reload({ waitUntil: 'load' });

@@ -155,7 +155,8 @@ function design(obj: Record<string, unknown>, path: string, catalogue?: ParamCat
 function sweepEntry(value: unknown, path: string): SweepEntry {
   const obj = exactRecord(value, path, ['key', 'values']);
   return {
-    key: string(obj['key'], join(path, 'key'), 32, KEY_PATTERN, 'a parameter key'),
+    // Typed by the user in the sweep table (checked by the core when the sweep runs).
+    key: string(obj['key'], join(path, 'key'), 32, LINE, 'a parameter key on one line'),
     values: list(obj['values'], join(path, 'values'), MAX_SWEEP_VALUES, (v, p) => number(v, p)),
   };
 }
