@@ -180,6 +180,26 @@ try {
   await page.locator('#view-figures').screenshot({ path: join(artifacts, 'panel-figures.png') });
   await page.locator('#view-sweep').screenshot({ path: join(artifacts, 'panel-sweep.png') });
 
+  await check('changing the t_r definition updates the figure and its definition', async () => {
+    const before = await figure(page, 't_r');
+    await page.selectOption('#def-tr', 'rise');
+    await page.waitForFunction((old) => document.querySelector('tr[data-figure="t_r"] td.value')?.textContent !== old, before);
+    const definition = await page.locator('tr[data-figure="t_r"] td.definition').innerText();
+    assert(/10 % to 90 %/.test(definition), `definition reads "${definition}"`);
+  });
+
+  await check('the SI switch converts the displayed values only', async () => {
+    const area = Number(await page.inputValue('#p-A-value'));
+    await page.selectOption('#units', 'si');
+    const si = Number(await page.inputValue('#p-A-value'));
+    assert(Math.abs(si - area * 1e-4) < 1e-9, `A shows ${si} m², want ${area * 1e-4}`);
+    const label = await page.locator('#p-A').evaluate((e) => e.closest('.slider').querySelector('.unit').textContent);
+    assert(label === 'm²', `unit reads ${label}`);
+    await page.waitForFunction(() => /m\/s²/.test(document.querySelector('tr[data-figure="a_max"] td.value')?.textContent ?? ''));
+    await page.selectOption('#units', 'dancms');
+    assert(Number(await page.inputValue('#p-A-value')) === area, 'A changed through the unit round trip');
+  });
+
   await check('pinning a reference overlays it dashed', async () => {
     await page.click('#pin');
     await page.locator('#p-V').focus();

@@ -8,7 +8,7 @@ import { errorMessage, loadCore } from './core';
 import { el } from './dom';
 import { analysedSystem, designDescription, inputSignal, simulationHorizon } from './instrument/design';
 import { chainEditor } from './instrument/chain';
-import { figuresView } from './instrument/figuresView';
+import { definitionsForm, definitionsOf, figuresView } from './instrument/figuresView';
 import { createJobClient, type JobClient } from './instrument/jobs';
 import { plotsView, type DesignCurves } from './instrument/plotsView';
 import { paramSlider, unitOf } from './instrument/slider';
@@ -105,7 +105,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         status.textContent = '';
         redraw();
         // The figures (dense grids, ≈ 11 ms) come from the worker a frame later; stale ones are dropped.
-        jobs.run('figures', { system, definitions: { amplitude: state.command.amplitude || 1 } }).then(
+        jobs.run('figures', { system, definitions: definitionsOf(state.definitions, state.command.amplitude || 1) }).then(
           (f) => {
             figures.update(f, lengthFactor());
             window.clearTimeout(announceTimer);
@@ -142,7 +142,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         const first = entries[0];
         if (!wantSweep || !first) return;
         const system = designDescription(state);
-        const definitions = { amplitude: state.command.amplitude || 1 };
+        const definitions = definitionsOf(state.definitions, state.command.amplitude || 1);
         jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions }).then(
           (r) => { family = r; redraw(); },
           (err: unknown) => { family = null; sweeps?.showError(`Sweep: ${errorMessage(err)}`); redraw(); },
@@ -285,7 +285,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         bode: el('div', {}, plots.bode),
         nyquist: el('div', {}, plots.nyquist),
         roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue sector: precision field ζ ≥ 0.5. Lines: locus branches of the first swept parameter.')),
-        figures: figures.element,
+        figures: el('div', {}, definitionsForm(state.definitions ??= { responseTime: 'settling', responseBand: 0.05, settlingBand: 0.02, criticalFrequency: 'phase_crossover' }, () => changed()), figures.element),
         sweep: sweeps.element,
       };
       const toggles = el('fieldset', { class: 'view-toggles' }, el('legend', {}, 'Views'),

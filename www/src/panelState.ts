@@ -115,6 +115,20 @@ export interface PanelState extends DesignState {
   reference: DesignState | null;
   /** Colour theme; `'auto'` follows prefers-color-scheme. */
   theme: 'auto' | 'light' | 'dark';
+  /** Figure definitions chosen on the panel (optional: absent means the core's defaults). */
+  definitions?: FigureChoice;
+}
+
+/** The figure definitions a user can choose (fractions, not %). */
+export interface FigureChoice {
+  /** t_r: settling into ±band, rise from 10 % to 90 %, or first reach of 95 %. */
+  responseTime: 'settling' | 'rise' | 'reach';
+  /** Band of the settling-based t_r (fraction, default 0.05). */
+  responseBand: number;
+  /** Band of the settling time t_s (fraction, default 0.02). */
+  settlingBand: number;
+  /** ν_c: phase crossover (−180°) or −3 dB bandwidth. */
+  criticalFrequency: 'phase_crossover' | 'bandwidth';
 }
 
 /** The study's sweep values (A 60/70/80 cm², V 500/700/1000 cm³, m 0.1/0.35/0.6 daN·s²/cm). */

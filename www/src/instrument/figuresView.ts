@@ -2,6 +2,7 @@
 // unstable, the reason where a figure is undefined, and a polite announcement of the main
 // figures once the user pauses (so a screen reader is not flooded while a slider moves).
 import type { FigureDefinitions, Figures, FigureValue } from '../core';
+import type { FigureChoice } from '../panelState';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 
@@ -48,6 +49,36 @@ const ROWS: Row[] = [
   { name: 'gain margin', unit: '', value: (f) => f.gain_margin, definition: () => '1/|G(jω₁₈₀)| of z/input taken as a unity-feedback loop' },
   { name: 'phase margin', unit: '°', value: (f) => f.phase_margin, definition: () => '180° + ∠G(jω_c) where |G(jω_c)| = 1' },
 ];
+
+/** The core's definitions for a panel choice (only the fields the user chose; the rest default). */
+export function definitionsOf(choice: FigureChoice | undefined, amplitude: number): Partial<FigureDefinitions> {
+  if (!choice) return { amplitude };
+  const response_time: FigureDefinitions['response_time'] =
+    choice.responseTime === 'settling' ? { kind: 'settling', band: choice.responseBand }
+      : choice.responseTime === 'rise' ? { kind: 'rise', low: 0.1, high: 0.9 } : { kind: 'reach', fraction: 0.95 };
+  return { amplitude, response_time, settling_band: choice.settlingBand, critical_frequency: choice.criticalFrequency };
+}
+
+/** Controls for the definitions; `changed` after each edit of `choice` (edited in place). */
+export function definitionsForm(choice: FigureChoice, changed: () => void): HTMLElement {
+  const rt = el('select', { id: 'def-tr' },
+    el('option', { value: 'settling', selected: choice.responseTime === 'settling' }, 'settling into a band'),
+    el('option', { value: 'rise', selected: choice.responseTime === 'rise' }, 'rise 10 % → 90 %'),
+    el('option', { value: 'reach', selected: choice.responseTime === 'reach' }, 'first reach of 95 %'));
+  const band = el('input', { type: 'number', id: 'def-tr-band', value: choice.responseBand * 100, step: 'any', min: 0.01, max: 50, class: 'num' });
+  const ts = el('input', { type: 'number', id: 'def-ts-band', value: choice.settlingBand * 100, step: 'any', min: 0.01, max: 50, class: 'num' });
+  const nu = el('select', { id: 'def-nuc' },
+    el('option', { value: 'phase_crossover', selected: choice.criticalFrequency === 'phase_crossover' }, 'phase crossover (−180°)'),
+    el('option', { value: 'bandwidth', selected: choice.criticalFrequency === 'bandwidth' }, '−3 dB bandwidth'));
+  rt.addEventListener('change', () => { choice.responseTime = rt.value as FigureChoice['responseTime']; changed(); });
+  nu.addEventListener('change', () => { choice.criticalFrequency = nu.value as FigureChoice['criticalFrequency']; changed(); });
+  band.addEventListener('input', () => { if (Number(band.value) > 0) { choice.responseBand = Number(band.value) / 100; changed(); } });
+  ts.addEventListener('input', () => { if (Number(ts.value) > 0) { choice.settlingBand = Number(ts.value) / 100; changed(); } });
+  return el('fieldset', { class: 'definitions' }, el('legend', {}, 'Definitions'),
+    el('div', { class: 'inline-field' }, el('label', { for: 'def-tr' }, 't_r'), rt, el('label', { for: 'def-tr-band' }, 'band'), band, el('span', { class: 'unit' }, '%')),
+    el('div', { class: 'inline-field' }, el('label', { for: 'def-ts-band' }, 't_s band ±'), ts, el('span', { class: 'unit' }, '%')),
+    el('div', { class: 'inline-field' }, el('label', { for: 'def-nuc' }, 'ν_c'), nu));
+}
 
 /** The figures table; `update` refreshes it, `error` shows a failure keeping the last values. */
 export function figuresView(): { element: HTMLElement; update(f: Figures, length: Length): void; summary(f: Figures): string } {
