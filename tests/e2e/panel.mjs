@@ -135,6 +135,7 @@ try {
     const r = await page.evaluate(
       () =>
         new Promise((resolve) => {
+          performance.clearMeasures('panel-frame');
           const slider = document.querySelector('#p-m');
           const frames = [];
           let figureChanges = 0;
@@ -144,7 +145,10 @@ try {
             const now = document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent;
             if (now !== last) figureChanges += 1;
             last = now;
-            if (t - frames[0] > 2000) return resolve({ frames, figureChanges });
+            if (t - frames[0] > 2000) {
+              const work = performance.getEntriesByName('panel-frame').map((m) => m.duration).sort((a, b) => a - b);
+              return resolve({ frames, figureChanges, work });
+            }
             slider.value = String(500 + 450 * Math.sin(frames.length / 20));
             slider.dispatchEvent(new Event('input', { bubbles: true }));
             requestAnimationFrame(tick);
@@ -152,7 +156,9 @@ try {
           requestAnimationFrame(tick);
         }),
     );
-    const { frames, figureChanges } = r;
+    const { frames, figureChanges, work } = r;
+    const median = work[Math.floor(work.length / 2)] ?? 0;
+    console.log(`       recompute + redraw per frame: median ${median.toFixed(1)} ms, max ${(work[work.length - 1] ?? 0).toFixed(1)} ms over ${work.length} frames`);
     const span = (frames[frames.length - 1] - frames[0]) / 1000;
     const fps = (frames.length - 1) / span;
     const gaps = frames.slice(1).map((t, i) => t - frames[i]).sort((a, b) => a - b);

@@ -99,6 +99,8 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
     const compute = (): void => {
       frame = 0;
       if (state.model === 'tf') return;
+      // Marked for the e2e frame-time report (performance.getEntriesByName('panel-frame')).
+      const started = performance.now();
       try {
         const { curves, system } = curvesOf(state);
         live = curves;
@@ -116,6 +118,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       } catch (err) {
         status.textContent = errorMessage(err);
       }
+      performance.measure('panel-frame', { start: started });
       const snapshot = getState();
       listeners.forEach((cb) => cb(snapshot));
     };
