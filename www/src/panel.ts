@@ -197,7 +197,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       });
       const unitsSelect = el('select', { id: 'units' }, el('option', { value: 'dancms', selected: state.units === 'dancms' }, 'daN–cm–s (the study)'), el('option', { value: 'si', selected: state.units === 'si' }, 'SI (N–m–s)'));
       unitsSelect.addEventListener('change', () => { state.units = unitsSelect.value as PanelState['units']; buildAll(); changed(); });
-      const theme = el('button', { type: 'button', id: 'theme', 'aria-label': 'Colour theme' }, `Theme: ${state.theme}`);
+      const theme = el('button', { type: 'button', id: 'theme', title: 'Colour theme: auto (follows the system), dark, light' }, `Theme: ${state.theme}`);
       theme.addEventListener('click', () => {
         state.theme = state.theme === 'auto' ? 'dark' : state.theme === 'dark' ? 'light' : 'auto';
         theme.textContent = `Theme: ${state.theme}`;

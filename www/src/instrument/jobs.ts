@@ -40,6 +40,13 @@ export function createJobClient(onBusy: (busy: number) => void): JobClient {
   let nextId = 1;
   const latest = new Map<string, number>();
   const waiting = new Map<number, { resolve: (r: unknown) => void; reject: (e: Error) => void }>();
+  // A worker that cannot start (e.g. blocked by a host page's CSP) fails every waiting job.
+  worker.addEventListener('error', (event) => {
+    const message = `the background worker failed: ${event.message || 'it could not be loaded'}`;
+    waiting.forEach((h) => h.reject(new Error(message)));
+    waiting.clear();
+    onBusy(0);
+  });
   worker.addEventListener('message', (event: MessageEvent<JobReply>) => {
     const reply = event.data;
     const handlers = waiting.get(reply.id);

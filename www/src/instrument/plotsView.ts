@@ -61,10 +61,10 @@ export function plotsView(): {
       a.setLabels('t (s)', `z̈ (${unit}/s²)`);
     }
     const time = (pick: (m: MotionCurves) => ArrayLike<number> | undefined, k: number, label: string): Curve[] => {
+      // Family, then reference, then the live design last, so it is drawn on top.
       const curves: Curve[] = [];
       const m = live.motion;
       const y = m ? pick(m) : undefined;
-      if (m && y) curves.push({ label, x: m.t, y, color: LIVE });
       family?.result.members.forEach((member, i) => {
         const r = member.responses[k];
         if (r) curves.push({ label: familyLabel(family.result, member.value), x: r.t, y: family.factor === 1 ? r.y : r.y.map((q) => q * family.factor), color: FAMILY[i % FAMILY.length] ?? LIVE, width: 1.5 });
@@ -72,6 +72,7 @@ export function plotsView(): {
       const rm = reference?.motion;
       const ry = rm ? pick(rm) : undefined;
       if (rm && ry) curves.push({ label: `${label} reference`, x: rm.t, y: ry, color: REFERENCE, dashed: true });
+      if (m && y) curves.push({ label, x: m.t, y, color: LIVE });
       return curves;
     };
     z.setCurves(time((m) => m.z, 0, 'z'));
@@ -80,20 +81,20 @@ export function plotsView(): {
 
     const freq = (pick: (f: { w: ArrayLike<number>; mag_db: ArrayLike<number>; phase_deg: ArrayLike<number> }) => ArrayLike<number>, label: string): Curve[] => {
       const curves: Curve[] = [];
-      if (live.bode) curves.push({ label, x: live.bode.w, y: pick(live.bode), color: LIVE });
       family?.result.members.forEach((member, i) =>
         curves.push({ label: familyLabel(family.result, member.value), x: member.frequency.w, y: pick(member.frequency), color: FAMILY[i % FAMILY.length] ?? LIVE, width: 1.5 }));
       if (reference?.bode) curves.push({ label: `${label} reference`, x: reference.bode.w, y: pick(reference.bode), color: REFERENCE, dashed: true });
+      if (live.bode) curves.push({ label, x: live.bode.w, y: pick(live.bode), color: LIVE });
       return curves;
     };
     mag.setCurves(freq((f) => f.mag_db, '|G| dB'));
     phase.setCurves(freq((f) => f.phase_deg, '∠G °'));
 
     const nyqSeries: XySeries[] = [];
-    if (live.nyquist) nyqSeries.push({ label: 'G(jω)', x: live.nyquist.re, y: live.nyquist.im, color: LIVE, style: 'line' });
     family?.result.members.forEach((member, i) =>
       nyqSeries.push({ label: familyLabel(family.result, member.value), x: member.frequency.re, y: member.frequency.im, color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
     if (reference?.nyquist) nyqSeries.push({ label: 'reference', x: reference.nyquist.re, y: reference.nyquist.im, color: REFERENCE, style: 'line', dashed: true });
+    if (live.nyquist) nyqSeries.push({ label: 'G(jω)', x: live.nyquist.re, y: live.nyquist.im, color: LIVE, style: 'line' });
     nyqSeries.push({ label: '−1', x: [-1], y: [0], color: PALETTE.vermillion, style: 'cross' });
     nyq.setSeries(nyqSeries);
 

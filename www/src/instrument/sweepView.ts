@@ -89,7 +89,9 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
       el('div', { class: 'inline-field' }, toggle, el('label', { for: 'sweep-on' }, 'Overlay the family of the selected parameter in every plot')),
       rows, addButton,
       el('p', { class: 'hint' }, 'Keys as the core names them: A, V, m, b_m … for the motors; b0.K (block 0, parameter K) for a chain. Values in internal units.'),
-      error, status, el('h3', {}, 'Influence coefficients C = R_PCD / R_PCF'), exports, table, reading),
+      error, status, el('h3', {}, 'Influence coefficients C = R_PCD / R_PCF'),
+      el('p', { class: 'hint' }, 'Relative change of the figure over relative change of the parameter, first to last value. Shaded: the largest |C| of a row (the figure the parameter moves most); outlined: the largest of a column (the parameter that moves the figure most).'),
+      exports, table, reading),
     showTable: (t) => {
       last = t;
       error.textContent = '';

@@ -57,6 +57,9 @@ export function createLineChart(options: ChartOptions): LineChart {
 
   const build = (curves: readonly Curve[]): void => {
     chart?.destroy();
+    // Canvas text cannot use CSS variables: read the theme's ink colour at build time (a theme
+    // change alters the signature below, so the chart is rebuilt in the new colours).
+    const ink = getComputedStyle(element).color || '#1b1b1b';
     const series: uPlot.Series[] = [
       { label: labels.x },
       ...curves.map((c) => ({
@@ -74,8 +77,8 @@ export function createLineChart(options: ChartOptions): LineChart {
       scales: { x: options.logX ? { time: false, distr: 3, log: 10 } : { time: false } },
       series,
       axes: [
-        axis(labels.x, { grid: { stroke: GRID, width: 1 }, stroke: 'currentColor' }),
-        axis(labels.y, { grid: { stroke: GRID, width: 1 }, stroke: 'currentColor' }),
+        axis(labels.x, { grid: { stroke: GRID, width: 1 }, stroke: ink }),
+        axis(labels.y, { grid: { stroke: GRID, width: 1 }, stroke: ink }),
       ],
       cursor: { drag: { x: true, y: false }, ...(options.sync ? { sync: { key: options.sync } } : {}) },
       legend: { show: true, live: true },
@@ -86,7 +89,7 @@ export function createLineChart(options: ChartOptions): LineChart {
 
   const setCurves = (curves: readonly Curve[]): void => {
     current = curves;
-    const sig = curves.map((c) => `${c.label}|${c.color}|${c.dashed ? 1 : 0}`).join(';') + `|${labels.x}|${labels.y}`;
+    const sig = curves.map((c) => `${c.label}|${c.color}|${c.dashed ? 1 : 0}`).join(';') + `|${labels.x}|${labels.y}|${document.documentElement.dataset['theme'] ?? 'auto'}`;
     const first = curves[0];
     const shared = first !== undefined && curves.every((c) => c.x === first.x);
     data =
