@@ -237,6 +237,8 @@ try {
     assert(painted > 500, `displacement: ${painted} painted pixels`);
   });
 
+  await page.locator('#view-time').screenshot({ path: join(artifacts, 'panel-lhmpd-nonlinear-time.png') });
+
   await check('a block chain typesets its transfer function', async () => {
     await page.selectOption('#model', 'blocks');
     await page.selectOption('#chain-kind', 'i');

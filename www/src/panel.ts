@@ -32,7 +32,8 @@ const VIEWS: { key: ViewKey; label: string }[] = [
 /** Command amplitude that suits each model's input (LPM flow cm³/s, LHMPD current A). */
 function defaultAmplitude(model: ModelKind, catalogue: Catalogue): number {
   if (model === 'lpm') return catalogue.lpm.input?.default ?? 50;
-  if (model === 'lhmpd' || model === 'lhmpd_nonlinear') return 0.01;
+  if (model === 'lhmpd') return 0.01; // a deviation from the operating current
+  if (model === 'lhmpd_nonlinear') return 0.06; // the spool current the study steps to
   return 1;
 }
 
@@ -219,8 +220,11 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         const sliders = specs().map((spec) =>
           paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; changed(); }));
         const extra: HTMLElement[] = [];
-        if (state.model === 'lhmpd') {
+        if (state.model === 'lhmpd' || state.model === 'lhmpd_nonlinear') {
           extra.push(numberField('current', 'Operating current', state.current, 'A', (v) => { state.current = v; }));
+        }
+        if (state.model === 'lhmpd_nonlinear') {
+          extra.push(el('p', { class: 'hint' }, 'Time plots: the nonlinear model simulated from rest (in the background). Frequency plots, root plane and figures: its linearisation at the operating current.'));
         }
         groups.push(section('Parameters', ...extra, ...sliders));
       }
