@@ -8,7 +8,7 @@ import { errorMessage, loadCore } from './core';
 import { el } from './dom';
 import { analysedSystem, designDescription, inputSignal, simulationHorizon } from './instrument/design';
 import { chainEditor } from './instrument/chain';
-import { figuresView } from './instrument/figuresView';
+import { definitionsForm, definitionsOf, figuresView } from './instrument/figuresView';
 import { createJobClient, type JobClient } from './instrument/jobs';
 import { plotsView, type DesignCurves } from './instrument/plotsView';
 import { paramSlider, unitOf } from './instrument/slider';
@@ -32,7 +32,8 @@ const VIEWS: { key: ViewKey; label: string }[] = [
 /** Command amplitude that suits each model's input (LPM flow cm³/s, LHMPD current A). */
 function defaultAmplitude(model: ModelKind, catalogue: Catalogue): number {
   if (model === 'lpm') return catalogue.lpm.input?.default ?? 50;
-  if (model === 'lhmpd' || model === 'lhmpd_nonlinear') return 0.01;
+  if (model === 'lhmpd') return 0.01; // a deviation from the operating current
+  if (model === 'lhmpd_nonlinear') return 0.06; // the spool current the study steps to
   return 1;
 }
 
@@ -99,13 +100,15 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
     const compute = (): void => {
       frame = 0;
       if (state.model === 'tf') return;
+      // Marked for the e2e frame-time report (performance.getEntriesByName('panel-frame')).
+      const started = performance.now();
       try {
         const { curves, system } = curvesOf(state);
         live = curves;
         status.textContent = '';
         redraw();
         // The figures (dense grids, ≈ 11 ms) come from the worker a frame later; stale ones are dropped.
-        jobs.run('figures', { system, definitions: { amplitude: state.command.amplitude || 1 } }).then(
+        jobs.run('figures', { system, definitions: definitionsOf(state.definitions, state.command.amplitude || 1) }).then(
           (f) => {
             figures.update(f, lengthFactor());
             window.clearTimeout(announceTimer);
@@ -116,6 +119,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       } catch (err) {
         status.textContent = errorMessage(err);
       }
+      performance.measure('panel-frame', { start: started });
       const snapshot = getState();
       listeners.forEach((cb) => cb(snapshot));
     };
@@ -142,7 +146,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         const first = entries[0];
         if (!wantSweep || !first) return;
         const system = designDescription(state);
-        const definitions = { amplitude: state.command.amplitude || 1 };
+        const definitions = definitionsOf(state.definitions, state.command.amplitude || 1);
         jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions }).then(
           (r) => { family = r; redraw(); },
           (err: unknown) => { family = null; sweeps?.showError(`Sweep: ${errorMessage(err)}`); redraw(); },
@@ -194,7 +198,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       });
       const unitsSelect = el('select', { id: 'units' }, el('option', { value: 'dancms', selected: state.units === 'dancms' }, 'daN–cm–s (the study)'), el('option', { value: 'si', selected: state.units === 'si' }, 'SI (N–m–s)'));
       unitsSelect.addEventListener('change', () => { state.units = unitsSelect.value as PanelState['units']; buildAll(); changed(); });
-      const theme = el('button', { type: 'button', id: 'theme', 'aria-label': 'Colour theme' }, `Theme: ${state.theme}`);
+      const theme = el('button', { type: 'button', id: 'theme', title: 'Colour theme: auto (follows the system), dark, light' }, `Theme: ${state.theme}`);
       theme.addEventListener('click', () => {
         state.theme = state.theme === 'auto' ? 'dark' : state.theme === 'dark' ? 'light' : 'auto';
         theme.textContent = `Theme: ${state.theme}`;
@@ -216,8 +220,11 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         const sliders = specs().map((spec) =>
           paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; changed(); }));
         const extra: HTMLElement[] = [];
-        if (state.model === 'lhmpd') {
+        if (state.model === 'lhmpd' || state.model === 'lhmpd_nonlinear') {
           extra.push(numberField('current', 'Operating current', state.current, 'A', (v) => { state.current = v; }));
+        }
+        if (state.model === 'lhmpd_nonlinear') {
+          extra.push(el('p', { class: 'hint' }, 'Time plots: the nonlinear model simulated from rest (in the background). Frequency plots, root plane and figures: its linearisation at the operating current.'));
         }
         groups.push(section('Parameters', ...extra, ...sliders));
       }
@@ -285,7 +292,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         bode: el('div', {}, plots.bode),
         nyquist: el('div', {}, plots.nyquist),
         roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue sector: precision field ζ ≥ 0.5. Lines: locus branches of the first swept parameter.')),
-        figures: figures.element,
+        figures: el('div', {}, definitionsForm(state.definitions ??= { responseTime: 'settling', responseBand: 0.05, settlingBand: 0.02, criticalFrequency: 'phase_crossover' }, () => changed()), figures.element),
         sweep: sweeps.element,
       };
       const toggles = el('fieldset', { class: 'view-toggles' }, el('legend', {}, 'Views'),
