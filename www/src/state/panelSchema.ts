@@ -7,6 +7,7 @@ import type {
   CommandState,
   ControllerState,
   DesignState,
+  FigureChoice,
   PanelState,
   SweepEntry,
   TfText,
@@ -134,7 +135,12 @@ export const PANEL_KEYS = [
   'sweepOn',
   'reference',
   'theme',
+  'definitions',
 ] as const;
+
+/** Compile-time guard: a field added to `PanelState` must be added (and checked) here too. */
+type Never<T extends never> = T;
+export type EveryPanelFieldIsChecked = Never<Exclude<keyof PanelState, (typeof PANEL_KEYS)[number]>>;
 
 function design(obj: Record<string, unknown>, path: string, catalogue?: ParamCatalogue): DesignState {
   const model = oneOf(obj['model'], join(path, 'model'), MODELS);
@@ -168,12 +174,29 @@ function views(value: unknown, path: string): PanelState['views'] {
   return out;
 }
 
+function definitions(value: unknown, path: string): FigureChoice {
+  const obj = exactRecord(value, path, ['responseTime', 'responseBand', 'settlingBand', 'criticalFrequency']);
+  const band = { min: 0, minExclusive: true, max: 1 };
+  return {
+    responseTime: oneOf(obj['responseTime'], join(path, 'responseTime'), ['settling', 'rise', 'reach'] as const),
+    responseBand: number(obj['responseBand'], join(path, 'responseBand'), band),
+    settlingBand: number(obj['settlingBand'], join(path, 'settlingBand'), band),
+    criticalFrequency: oneOf(obj['criticalFrequency'], join(path, 'criticalFrequency'), [
+      'phase_crossover',
+      'bandwidth',
+    ] as const),
+  };
+}
+
 /** Check `value` as a complete `PanelState`; throws a `StateError` naming the first bad field. */
 export function checkPanelState(value: unknown, catalogue?: ParamCatalogue): PanelState {
   const obj = exactRecord(value, '', PANEL_KEYS);
   if (obj['version'] !== 1) throw new StateError('version', 'the state version 1', obj['version']);
   const reference = obj['reference'];
+  // Optional: absent means the core's default definitions.
+  const chosen = obj['definitions'] === undefined ? {} : { definitions: definitions(obj['definitions'], 'definitions') };
   return {
+    ...chosen,
     ...design(obj, '', catalogue),
     version: 1,
     units: oneOf(obj['units'], 'units', ['dancms', 'si'] as const),
