@@ -6,3 +6,4 @@ cd "$ROOT"
 [[ -f www/dist/index.html ]] || die "www/dist is not built: run npm run build first"
 node tests/e2e/smoke.mjs
 node tests/e2e/panel.mjs
+node tests/e2e/measured.mjs

@@ -221,7 +221,24 @@ try {
     await page.waitForFunction(() => /reference/.test(document.querySelector('[data-chart="displacement"] .u-legend')?.textContent ?? ''));
   });
 
+  await check('a PID law closes the loop: its sliders appear and the figures change', async () => {
+    await page.click('#unpin');
+    // The open drive's t_r is read from its velocity (z integrates); the loop's from z itself.
+    const before = await figure(page, 't_r');
+    await page.selectOption('#control-law', 'pid');
+    await page.waitForSelector('#c-K_P');
+    await page.waitForFunction((old) => document.querySelector('tr[data-figure="t_r"] td.value')?.textContent !== old, before, { timeout: 10000 })
+      .catch(() => { throw new Error(`t_r stayed ${before}`); });
+    const tr = await figure(page, 't_r');
+    await page.fill('#c-K_P-value', '20');
+    await page.waitForFunction((old) => document.querySelector('tr[data-figure="t_r"] td.value')?.textContent !== old, tr, { timeout: 10000 })
+      .catch(async () => { throw new Error(`t_r stayed ${tr}; status "${await page.locator('#status').innerText()}"`); });
+    assert((await page.locator('#status').innerText()) === '', `status reads "${await page.locator('#status').innerText()}"`);
+  });
+  await page.screenshot({ path: join(artifacts, 'panel-pid.png'), fullPage: true });
+
   await check('switching to the linearised hydraulic motor rebuilds sliders and figures', async () => {
+    await page.selectOption('#control-law', 'none');
     const nuBefore = await figure(page, 'ν_c');
     await page.selectOption('#model', 'lhmpd');
     await page.waitForSelector('#p-D_m');
@@ -232,9 +249,13 @@ try {
 
   await check('the nonlinear hydraulic simulation runs in the worker and draws', async () => {
     await page.selectOption('#model', 'lhmpd_nonlinear');
-    await page.waitForFunction(() => document.querySelector('[data-chart="displacement"] .u-legend')?.textContent?.includes('z'), null, { timeout: 30000 });
-    const { painted } = await canvasHash(page, '[data-chart="displacement"]');
-    assert(painted > 500, `displacement: ${painted} painted pixels`);
+    // The time plots stay empty until the worker's simulation arrives.
+    let painted = 0;
+    for (let i = 0; i < 60 && painted <= 500; i++) {
+      await page.waitForTimeout(500);
+      painted = (await canvasHash(page, '[data-chart="displacement"]')).painted;
+    }
+    assert(painted > 500, `displacement: ${painted} painted pixels; status "${await page.locator('#status').innerText()}"`);
   });
 
   await page.locator('#view-time').screenshot({ path: join(artifacts, 'panel-lhmpd-nonlinear-time.png') });

@@ -39,18 +39,20 @@ export interface TfText {
   den: string;
 }
 
-/** Control law names (the `control` branch adds the laws beyond P; `'none'` = open loop). */
-export type ControlLaw = 'none' | 'p' | 'pi' | 'pd' | 'pid' | 'pd2' | 'lead' | 'lag';
+/** Control law names: the core's `LawKind` keys (see `catalogue().laws`), or `'none'`. */
+export type ControlLaw = 'none' | 'p' | 'pi' | 'pd' | 'pid' | 'pid_standard' | 'pd2' | 'lead' | 'lag' | 'lead_lag';
 
-/** Controller and corrections. Placeholders for the laws not yet wired keep their gains. */
+/** Controller and corrections (the core's `LoopRequest`); gains by the law's parameter keys. */
 export interface ControllerState {
   law: ControlLaw;
   /** Gains by key (e.g. `{"K_P": 1}`); unit depends on the loop. */
   gains: Record<string, number>;
-  /** Mechanical damper correction: extra viscous damping (daN·s/cm), 0 = none. */
+  /** Mechanical damper correction: a viscous damper to the frame (daN·s/cm), 0 = none. */
   damper: number;
   /** Loss-flow correction: extra leakage gradient (cm⁵/(daN·s)), 0 = none. */
   lossFlow: number;
+  /** Where the derivative terms act (default `'forward'`, on the error). */
+  placement?: 'forward' | 'feedback';
 }
 
 /** Open loop, or the unity negative feedback loop around controller · plant. */

@@ -8,6 +8,7 @@ use super::records::to_js;
 use super::time::arrays;
 use super::{from_js, js_error};
 use crate::blocks::{catalogue as blocks, BlockInfo};
+use crate::control::laws::{law_catalogue, LawInfo};
 use crate::models::description::{Simulation, SimulationRequest};
 use crate::models::{hydraulic, pneumatic};
 use crate::params::{ParamSpec, Quantity};
@@ -33,19 +34,21 @@ struct ModelInfo {
 #[derive(Serialize)]
 struct Catalogue {
     blocks: Vec<BlockInfo>,
+    laws: Vec<LawInfo>,
     lpm: ModelInfo,
     lhmpd: ModelInfo,
     units: Vec<UnitInfo>,
 }
 
 /// Everything the panel builds its controls from: the elementary blocks (kind, name, form,
-/// parameter specs), the pneumatic (`lpm`) and hydraulic (`lhmpd`) models' parameter specs
+/// parameter specs), the control laws (law, name, form, parameter specs), the pneumatic (`lpm`) and hydraulic (`lhmpd`) models' parameter specs
 /// (internal daN–cm–s units, study defaults, ranges, descriptions, `assumed` flags) and, for
 /// every quantity, its unit in both systems with the SI factor.
 #[wasm_bindgen(js_name = catalogue, unchecked_return_type = "Catalogue")]
 pub fn catalogue() -> Result<JsValue, JsError> {
     to_js(&Catalogue {
         blocks: blocks(),
+        laws: law_catalogue(),
         lpm: ModelInfo {
             params: &pneumatic::PARAMS,
             input: Some(pneumatic::FLOW_INPUT),
