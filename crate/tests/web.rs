@@ -485,13 +485,15 @@ fn p_loop_with_gain_3_around_a_pt1_block_has_its_pole_at_minus_2() {
     let f = bindings::figures(closed, None).unwrap();
     let displacement = Array::from(&field(&f, "characteristics")).get(0);
     close(figure(&displacement, "steady_state"), 0.75, 1e-9, "DC gain");
-    // L = 3/(2s + 1): |L(j0)| = 3.
-    let l = bindings::bode(field(&systems, "loop")).unwrap();
+    // L = 3/(2s + 1): |L(j0.5)| = 3/√2 at the corner.
+    let l = field(&systems, "loop");
+    Reflect::set(&l, &JsValue::from_str("w"), &js("[0.5]")).unwrap();
+    let bode = bindings::bode(l).unwrap();
     close(
-        samples(&l, "mag")[0],
-        3.0,
-        1e-3,
-        "|L| at the lowest frequency",
+        samples(&bode, "mag")[0],
+        3.0 / 2f64.sqrt(),
+        EXACT,
+        "|L(j/T)|",
     );
     let bad =
         js(r#"{"plant": {"model": "lpm"}, "controller": {"law": "p", "params": {"K_P": -1e30}}}"#);
