@@ -27,14 +27,26 @@ export function paramSlider(
   onInput: (value: number) => void,
 ): HTMLElement {
   const { unit, factor } = unitOf(units, spec.quantity, system);
-  // Wide positive ranges move logarithmically so every decade gets its share of the track.
+  // Wide positive ranges move logarithmically so every decade gets its share of the track; wide
+  // ranges around zero (gains of ±10⁶) move as a signed logarithm from ±0.001·|typical| outwards,
+  // zero at the middle. The track is only a way to pick a value: the field holds the exact one.
   const log = spec.min > 0 && spec.max / spec.min > 100;
-  const toPos = (v: number): number =>
-    log
-      ? (Math.log(v / spec.min) / Math.log(spec.max / spec.min)) * STEPS
-      : ((v - spec.min) / (spec.max - spec.min || 1)) * STEPS;
-  const fromPos = (p: number): number =>
-    log ? spec.min * (spec.max / spec.min) ** (p / STEPS) : spec.min + (p / STEPS) * (spec.max - spec.min);
+  const scale = 1e-3 * Math.max(Math.abs(spec.default), 1);
+  const signedLog = spec.min < 0 && spec.max > 0 && Math.max(-spec.min, spec.max) / scale > 1e5;
+  const decades = Math.log10(Math.max(-spec.min, spec.max) / scale + 1);
+  const toPos = (v: number): number => {
+    if (log) return (Math.log(v / spec.min) / Math.log(spec.max / spec.min)) * STEPS;
+    if (signedLog) return ((Math.sign(v) * Math.log10(Math.abs(v) / scale + 1)) / decades + 1) * (STEPS / 2);
+    return ((v - spec.min) / (spec.max - spec.min || 1)) * STEPS;
+  };
+  const fromPos = (p: number): number => {
+    if (log) return spec.min * (spec.max / spec.min) ** (p / STEPS);
+    if (signedLog) {
+      const u = p / (STEPS / 2) - 1;
+      return Math.min(spec.max, Math.max(spec.min, Math.sign(u) * scale * (10 ** (Math.abs(u) * decades) - 1)));
+    }
+    return spec.min + (p / STEPS) * (spec.max - spec.min);
+  };
   const id = `${idPrefix}-${spec.key}`;
   const range = el('input', {
     type: 'range', id, min: 0, max: STEPS, step: 'any', value: toPos(value),
