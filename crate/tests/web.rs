@@ -335,6 +335,9 @@ fn catalogue_lists_the_blocks_both_models_and_the_unit_factors() {
     );
     let lhmpd = Array::from(&field(&field(&c, "lhmpd"), "params"));
     assert!(lhmpd.length() > 20, "{} hydraulic params", lhmpd.length());
+    assert!(Array::from(&field(&c, "laws"))
+        .iter()
+        .any(|l| field(&l, "law").as_string().as_deref() == Some("pd2")));
     let blocks = Array::from(&field(&c, "blocks"));
     assert!(blocks
         .iter()
@@ -468,15 +471,33 @@ fn motion_of_a_first_order_lag_under_a_step_of_2() {
 }
 
 #[wasm_bindgen_test]
-fn unity_feedback_with_gain_3_around_1_over_s_plus_1_has_its_pole_at_minus_4() {
-    let closed = bindings::unity_feedback(js(PT1), 3.0).unwrap();
-    // 3/(2s + 1) closed: 3/(2s + 4), pole −2, DC gain 3/4.
+fn p_loop_with_gain_3_around_a_pt1_block_has_its_pole_at_minus_2() {
+    // 1/(2s + 1) under K_P = 3, unity feedback: 3/(2s + 4), pole −2, DC gain 3/4.
+    let request = js(
+        r#"{"plant": {"blocks": {"block": {"kind": "pt1", "params": {"T": 2}}}},
+        "controller": {"law": "p", "params": {"K_P": 3}}}"#,
+    );
+    let systems = bindings::loop_systems(request).unwrap();
+    let closed = field(&systems, "reference");
     let p = complex_list(&bindings::poles(closed.clone()).unwrap());
     assert_eq!(p.len(), 1);
     close(p[0].0, -2.0, EXACT, "closed-loop pole");
     let f = bindings::figures(closed, None).unwrap();
     let displacement = Array::from(&field(&f, "characteristics")).get(0);
     close(figure(&displacement, "steady_state"), 0.75, 1e-9, "DC gain");
+    // L = 3/(2s + 1): |L(j0.5)| = 3/√2 at the corner.
+    let l = field(&systems, "loop");
+    Reflect::set(&l, &JsValue::from_str("w"), &js("[0.5]")).unwrap();
+    let bode = bindings::bode(l).unwrap();
+    close(
+        samples(&bode, "mag")[0],
+        3.0 / 2f64.sqrt(),
+        EXACT,
+        "|L(j/T)|",
+    );
+    let bad =
+        js(r#"{"plant": {"model": "lpm"}, "controller": {"law": "p", "params": {"K_P": -1e30}}}"#);
+    assert!(error_message(bindings::loop_systems(bad)).contains("K_P"));
 }
 
 #[wasm_bindgen_test]

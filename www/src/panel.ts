@@ -76,7 +76,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
 
     /** The curves of a design (linear part live, the nonlinear time part comes from the worker). */
     const curvesOf = (d: DesignState): { curves: DesignCurves; system: SystemDescription } => {
-      const sys = analysedSystem(core, d);
+      const { system: sys, loop } = analysedSystem(core, d);
       const { factor } = lengthFactor();
       const scale = (a: Float64Array | undefined): Float64Array | undefined => (a && factor !== 1 ? a.map((x) => x * factor) : a);
       const motion = d.model === 'lhmpd_nonlinear' ? null : core.motion(sys, inputSignal(d.command));
@@ -84,7 +84,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         curves: {
           motion: motion ? { t: motion.t, z: scale(motion.displacement) ?? motion.displacement, v: scale(motion.velocity), a: scale(motion.acceleration) } : live.motion,
           bode: core.bode(sys),
-          nyquist: core.nyquist(sys),
+          nyquist: core.nyquist(loop ?? sys),
           poles: core.poles(sys),
           zeros: core.zeros(sys),
         },
@@ -250,13 +250,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         numberField('cmd-amplitude', 'amplitude', c.amplitude, inputUnit, (v) => { c.amplitude = v; }),
         numberField('cmd-base', 'base', c.base, inputUnit, (v) => { c.base = v; }),
         timing));
-      // Control (P only until the control branch lands; marked as such).
-      const law = el('select', { id: 'control-law' }, el('option', { value: 'none', selected: state.controller.law === 'none' }, 'none (open loop)'), el('option', { value: 'p', selected: state.controller.law === 'p' }, 'P, unity feedback'));
-      const gain = numberField('control-kp', 'K_P', state.controller.gains['K_P'] ?? 1, '', (v) => { state.controller.gains['K_P'] = v; });
-      law.addEventListener('change', () => { state.controller.law = law.value as 'none' | 'p'; state.loop = law.value === 'none' ? 'open' : 'closed'; changed(); });
-      groups.push(section('Control',
-        el('div', { class: 'inline-field' }, el('label', { for: 'control-law' }, 'law'), law), gain,
-        el('p', { class: 'hint' }, 'Closed loop: T = K_P·G/(1 + K_P·G) around the design. PI, PD, PID, PD2, lead/lag, the damper and the loss-flow correction come with the control module (not yet on main).')));
+      groups.push(section('Control & corrections', controlForm()));
       // Comparison.
       const pin = el('button', { type: 'button', id: 'pin' }, 'Pin as reference');
       const unpin = el('button', { type: 'button', id: 'unpin', disabled: state.reference === null }, 'Clear reference');
@@ -264,6 +258,42 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       unpin.addEventListener('click', () => { state.reference = null; reference = null; unpin.disabled = true; changed(false); });
       groups.push(section('Comparison', pin, ' ', unpin, el('p', { class: 'hint' }, 'The pinned design is overlaid dashed in every plot.')));
       controls.replaceChildren(...groups);
+    };
+
+    /** Law (from the core's catalogue), its parameter sliders, placement, open/closed loop and
+     *  the viscous damper correction. */
+    const controlForm = (): HTMLElement => {
+      const ctl = state.controller;
+      const law = el('select', { id: 'control-law' }, el('option', { value: 'none', selected: ctl.law === 'none' }, 'none (the drive alone)'),
+        ...catalogue.laws.map((l) => el('option', { value: l.law, selected: l.law === ctl.law }, `${l.name}: ${l.form}`)));
+      const info = catalogue.laws.find((l) => l.law === ctl.law);
+      const gains = (info?.params ?? []).map((spec) =>
+        paramSlider('c', spec, ctl.gains[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { ctl.gains[spec.key] = v; changed(); }));
+      law.addEventListener('change', () => {
+        ctl.law = law.value as typeof ctl.law;
+        ctl.gains = {};
+        if (ctl.law !== 'none') state.loop = 'closed';
+        buildControls();
+        changed();
+      });
+      const loop = el('select', { id: 'control-loop', disabled: ctl.law === 'none' },
+        el('option', { value: 'closed', selected: state.loop === 'closed' }, 'closed (negative feedback)'),
+        el('option', { value: 'open', selected: state.loop === 'open' }, 'open (law in series)'));
+      loop.addEventListener('change', () => { state.loop = loop.value as PanelState['loop']; changed(); });
+      const placement = el('select', { id: 'control-placement', disabled: ctl.law === 'none' },
+        el('option', { value: 'forward', selected: (ctl.placement ?? 'forward') === 'forward' }, 'on the error'),
+        el('option', { value: 'feedback', selected: ctl.placement === 'feedback' }, 'on the measurement'));
+      placement.addEventListener('change', () => { ctl.placement = placement.value as 'forward' | 'feedback'; changed(); });
+      const damperAllowed = state.model !== 'blocks';
+      return el('div', {},
+        el('div', { class: 'inline-field' }, el('label', { for: 'control-law' }, 'law'), law),
+        el('div', { class: 'inline-field' }, el('label', { for: 'control-loop' }, 'loop'), loop),
+        el('div', { class: 'inline-field' }, el('label', { for: 'control-placement' }, 'derivative'), placement),
+        ...gains,
+        damperAllowed
+          ? numberField('control-damper', 'damper c', ctl.damper, 'daN·s/cm', (v) => { ctl.damper = Math.max(0, v); })
+          : el('p', { class: 'hint' }, 'The mechanical damper acts on a drive model, not on a block chain.'),
+        el('p', { class: 'hint' }, 'The loop and laws are the core\'s (servodyn loop): time, Bode, roots and figures show z/r; Nyquist shows the loop L. Damper: viscous, to the frame (0 = none). Sweeps vary the drive alone.'));
     };
 
     const designOf = (s: PanelState): DesignState => clone({

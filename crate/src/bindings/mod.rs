@@ -16,6 +16,9 @@
 //! The hand-written TypeScript types of the inputs and records are in [`typescript`].
 
 mod analysis;
+mod control;
+mod data;
+mod fit;
 mod frequency;
 mod models;
 mod records;
@@ -23,7 +26,10 @@ mod system;
 mod time;
 mod typescript;
 
-pub use analysis::{figures, influence, locus, motion, sweep, transfer_function, unity_feedback};
+pub use analysis::{figures, influence, locus, motion, sweep, transfer_function};
+pub use control::loop_systems;
+pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
+pub use fit::{fit, lpm_parameters, simulate_drive};
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};
 pub use records::{analyze, margins, poles, step_info, zeros};

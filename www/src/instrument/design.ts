@@ -1,7 +1,7 @@
 // From the panel state to the core's JSON documents: the system description of the design
 // (open loop, or the unity loop with a P gain), the command signal and the block tree. Only
 // data is assembled here; every number is computed by the core.
-import type { BlockNode, Core, InputSignal, SystemDescription } from '../core';
+import type { BlockNode, Core, InputSignal, LoopRequest, SystemDescription } from '../core';
 import { parseCoefficients } from '../coefficients';
 import type { BlockEntry, CommandState, DesignState } from '../panelState';
 
@@ -34,13 +34,23 @@ export function designDescription(d: DesignState): SystemDescription {
   }
 }
 
-/** The analysed system: the design, or the unity negative-feedback loop around K_P · design. */
-export function analysedSystem(core: Core, d: DesignState): SystemDescription {
+/** The analysed system: the design alone, or the core's loop (`LoopRequest`: law, placement,
+ *  open/closed structure, viscous damper) around it, with its loop transfer function L. */
+export function analysedSystem(core: Core, d: DesignState): { system: SystemDescription; loop: SystemDescription | null } {
   const open = designDescription(d);
-  if (d.loop === 'closed' && d.controller.law !== 'none') {
-    return core.unityFeedback(open, d.controller.gains['K_P'] ?? 1);
-  }
-  return open;
+  const { law, gains, damper, placement } = d.controller;
+  if (law === 'none' && !(damper > 0)) return { system: open, loop: null };
+  if (d.model === 'tf') throw new Error('a typed transfer function takes no controller here: build it as a block chain');
+  const plant: LoopRequest['plant'] = 'blocks' in open ? { blocks: open.blocks } : (open as LoopRequest['plant']);
+  const request: LoopRequest = {
+    plant,
+    structure: law === 'none' ? 'open' : d.loop,
+    placement: placement ?? 'forward',
+    ...(law === 'none' ? {} : { controller: { law, params: { ...gains } } }),
+    ...(damper > 0 ? { damper: { kind: 'viscous' as const, placement: 'frame' as const, damping: damper } } : {}),
+  };
+  const systems = core.loopSystems(request);
+  return { system: systems.reference, loop: law === 'none' || d.loop === 'open' ? null : systems.loop };
 }
 
 /** The command as the core's input signal. */
