@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# Stage: Playwright smoke test of the built site (www/dist) in the system Chromium.
+# Stage: the Playwright tests of the built site (www/dist) in the system Chromium: the smoke
+# test, the panel test, the measured-data test and the platform test (URL, autosave, files,
+# offline, standalone, embedding). Each runs even when an earlier one failed.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 cd "$ROOT"
 [[ -f www/dist/index.html ]] || die "www/dist is not built: run npm run build first"
-node tests/e2e/smoke.mjs
-node tests/e2e/measured.mjs
+status=0
+node tests/e2e/smoke.mjs || status=1
+node tests/e2e/panel.mjs || status=1
+node tests/e2e/measured.mjs || status=1
+node tests/e2e/platform.mjs || status=1
+exit "$status"

@@ -1,13 +1,15 @@
 //! Control laws, loops, tuning, corrections and assisted optimisation from the browser: each
 //! takes the same JSON request as its CLI command (`servodyn loop | tune | compare | loss-flow |
-//! optimize | laws`, see [`crate::control`]) as a plain object and returns the core's record.
+//! optimize | laws`, see [`crate::control`]) as a plain object and returns the core's record;
+//! `loopSystems` gives a loop's channels as state-space descriptions every other binding accepts.
 
 use js_sys::Function;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
+use serde_json::{json, Value};
 use wasm_bindgen::prelude::*;
 
-use super::data::read;
+use super::from_js;
 use super::js_error;
 use super::progress::JsProgress;
 use super::records::to_js;
@@ -17,6 +19,7 @@ use crate::control::loss_flow::LossFlowRequest;
 use crate::control::optimise::OptimiseRequest;
 use crate::control::request::LoopRequest;
 use crate::control::tuning::TuningRequest;
+use crate::lti::StateSpace;
 
 /// Read a request `Req` (named `what` in errors), run it, return its record.
 fn run<Req: DeserializeOwned, Out: Serialize>(
@@ -24,7 +27,7 @@ fn run<Req: DeserializeOwned, Out: Serialize>(
     what: &str,
     run: impl Fn(&Req) -> crate::Result<Out>,
 ) -> Result<JsValue, JsError> {
-    let request: Req = read(request, what)?;
+    let request: Req = from_js(request, what)?;
     to_js(&run(&request).map_err(js_error)?)
 }
 
@@ -79,9 +82,40 @@ pub fn optimize_design(
     #[wasm_bindgen(unchecked_optional_param_type = "(p: FitProgress) => boolean")]
     on_progress: Option<Function>,
 ) -> Result<JsValue, JsError> {
-    let request: OptimiseRequest = read(request, "optimisation request")?;
+    let request: OptimiseRequest = from_js(request, "optimisation request")?;
     let mut progress = JsProgress::new(on_progress);
     let result = request.run_with_progress(|p| progress.report(p));
     progress.finish()?;
     to_js(&result.map_err(js_error)?)
+}
+
+/// A state space as the description `{ss: {a, b, c, d, delay}}`.
+fn ss_description(sys: &StateSpace) -> Value {
+    let rows: Vec<Vec<f64>> = sys
+        .a
+        .row_iter()
+        .map(|r| r.iter().copied().collect())
+        .collect();
+    json!({"ss": {
+        "a": rows,
+        "b": sys.b.as_slice(),
+        "c": sys.c.iter().copied().collect::<Vec<f64>>(),
+        "d": sys.d,
+        "delay": sys.delay,
+    }})
+}
+
+/// The loop of a request as descriptions: `reference` (z/r, the command-to-displacement
+/// channel with the law, corrections and structure) and `loop` (L = C_y·H·P, for Nyquist and
+/// margins). Errors are the core's (a law parameter out of range names `law.key`).
+#[wasm_bindgen(js_name = loopSystems, unchecked_return_type = "LoopSystems")]
+pub fn loop_systems(
+    #[wasm_bindgen(unchecked_param_type = "LoopRequest")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    let request: LoopRequest = from_js(request, "loop request")?;
+    let sys = request.systems().map_err(js_error)?;
+    to_js(&json!({
+        "reference": ss_description(&sys.reference),
+        "loop": ss_description(&sys.loop_tf),
+    }))
 }

@@ -13,9 +13,9 @@ use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
-use super::js_error;
 use super::records::to_js;
 use super::time::arrays;
+use super::{from_js, js_error};
 use crate::data::{
     compare as compare_series, guess_mapping as guess, Column, ColumnMapping, Dialect, Measurement,
     ParseOptions, StepOptions, Table, TableParser, TimeSource, TimeWindow,
@@ -51,7 +51,7 @@ impl CsvImport {
         #[wasm_bindgen(unchecked_optional_param_type = "ImportOptions")] options: Option<JsValue>,
     ) -> Result<CsvImport, JsError> {
         let options: ImportOptions = match options {
-            Some(v) if !v.is_undefined() && !v.is_null() => read(v, "import options")?,
+            Some(v) if !v.is_undefined() && !v.is_null() => from_js(v, "import options")?,
             _ => ImportOptions::default(),
         };
         let delimiter = match options.delimiter.as_deref() {
@@ -147,7 +147,7 @@ pub fn measured_figures(
     let m = measured(&table, mapping, window)?;
     let mut o = StepOptions::default();
     if let Some(v) = options.filter(|v| !v.is_undefined() && !v.is_null()) {
-        let given: StepOptionsInput = read(v, "step options")?;
+        let given: StepOptionsInput = from_js(v, "step options")?;
         o.settling_band = given.settling_band.unwrap_or(o.settling_band);
         o.steady_state_fraction = given
             .steady_state_fraction
@@ -227,8 +227,8 @@ pub(super) fn measured(
     window: JsValue,
 ) -> Result<Measurement, JsError> {
     let table = table_from_js(table)?;
-    let m: MappingInput = read(mapping, "column mapping")?;
-    let w: WindowInput = read(window, "time window")?;
+    let m: MappingInput = from_js(mapping, "column mapping")?;
+    let w: WindowInput = from_js(window, "time window")?;
     let mapping = ColumnMapping {
         time: m.time.map(|t| match t {
             TimeInput::Column { index } => TimeSource::Column { index },
@@ -284,7 +284,7 @@ fn table_from_js(value: &JsValue) -> Result<Table, JsError> {
             what: format!("table: {what}"),
         })
     };
-    let d: DialectInput = read(get(value, "dialect")?, "table.dialect")?;
+    let d: DialectInput = from_js(get(value, "dialect")?, "table.dialect")?;
     let columns_js = get(value, "columns")?;
     if !Array::is_array(&columns_js) {
         return Err(bad("columns must be an array"));
@@ -330,15 +330,6 @@ fn table_from_js(value: &JsValue) -> Result<Table, JsError> {
         dialect,
         columns,
         lines,
-    })
-}
-
-/// Read a plain JS object into a mirror type; a shape error names `what` and serde's reason.
-pub(super) fn read<T: for<'de> Deserialize<'de>>(value: JsValue, what: &str) -> Result<T, JsError> {
-    serde_wasm_bindgen::from_value(value).map_err(|e| {
-        js_error(Error::Parse {
-            what: format!("invalid {what}: {e}"),
-        })
     })
 }
 

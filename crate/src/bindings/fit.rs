@@ -7,7 +7,8 @@ use js_sys::Function;
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
-use super::data::{measured, read};
+use super::data::measured;
+use super::from_js;
 use super::js_error;
 use super::progress::JsProgress;
 use super::records::to_js;
@@ -47,7 +48,7 @@ pub fn fit(
     on_progress: Option<Function>,
 ) -> Result<JsValue, JsError> {
     let m = measured(&table, mapping, window)?;
-    let p: FitProblemInput = read(problem, "fit problem")?;
+    let p: FitProblemInput = from_js(problem, "fit problem")?;
     let problem = FitProblem {
         system: p.system,
         parameters: p.parameters,
@@ -70,7 +71,7 @@ pub fn fit(
 pub fn simulate_drive(
     #[wasm_bindgen(unchecked_param_type = "DriveSimulationRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
-    let request: SimulationRequest = read(request, "simulation request")?;
+    let request: SimulationRequest = from_js(request, "simulation request")?;
     let (t, z, v, a) = match request.run().map_err(js_error)? {
         Simulation::Lpm(r) => (r.t, r.displacement, r.velocity, r.acceleration),
         Simulation::Lhmpd(r) => (r.t, r.displacement, r.velocity, r.acceleration),

@@ -15,28 +15,43 @@
 //!
 //! The hand-written TypeScript types of the inputs and records are in [`typescript`].
 
+mod analysis;
 mod control;
 mod data;
 mod fit;
 mod frequency;
+mod models;
 mod progress;
 mod records;
 mod system;
 mod time;
 mod typescript;
 
+pub use analysis::{figures, influence, locus, motion, sweep, transfer_function};
 pub use control::{
-    compare_designs, control_laws, control_loop, loss_flow, optimize_design, tune_controller,
+    compare_designs, control_laws, control_loop, loop_systems, loss_flow, optimize_design,
+    tune_controller,
 };
 pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
 pub use fit::{fit, lpm_parameters, simulate_drive};
 pub use frequency::{bode, nyquist};
+pub use models::{catalogue, simulate};
 pub use records::{analyze, margins, poles, step_info, zeros};
 pub use time::{impulse, step};
 
-use wasm_bindgen::JsError;
+use serde::de::DeserializeOwned;
+use wasm_bindgen::{JsError, JsValue};
 
 /// The core's error as a JS `Error` carrying its message.
 fn js_error(err: crate::Error) -> JsError {
     JsError::new(&err.to_string())
+}
+
+/// Read a JS object into a core request type; a shape error names `what` and serde's reason.
+fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| {
+        js_error(crate::Error::Parse {
+            what: format!("invalid {what}: {e}"),
+        })
+    })
 }
