@@ -145,7 +145,14 @@ try {
     await page.goto(`${server.url}dist/bench.html?repeat=3`, { waitUntil: 'load' });
     await page.waitForSelector('#result[data-done]', { timeout: 60000 });
     const result = JSON.parse(await page.innerText('#result'));
-    assert(Array.isArray(result.benchmarks) && result.benchmarks.length === 3, 'unexpected JSON');
+    const names = (result.benchmarks ?? []).map((b) => b.name);
+    const expected = ['step_3_states_10000_samples', 'bode_6_states_1000_frequencies', 'poles_10_states',
+      'influence_table_lpm_3x3', 'parametric_locus_500_steps'];
+    assert(JSON.stringify(names) === JSON.stringify(expected), `unexpected benchmarks ${names}`);
+    for (const b of result.benchmarks) {
+      assert(Number.isFinite(b.median_ms) && b.median_ms > 0, `${b.name}: median ${b.median_ms}`);
+      console.log(`       ${b.name}: median ${b.median_ms.toFixed(3)} ms`);
+    }
   });
 
   await check('no console error, page error or failed request', async () => {

@@ -1,7 +1,7 @@
 // The browser benchmark (bench.html): the same work as the criterion benchmarks, timed in this
 // browser's WebAssembly. Prints JSON into #result and the console.
 import { errorMessage, loadCore } from './core';
-import type { Core, SystemDescription } from './core';
+import type { Core, LocusRequest, SystemDescription } from './core';
 
 /** Result of one benchmark: per-call times in milliseconds. */
 interface BenchResult {
@@ -40,6 +40,28 @@ const SIX_STATE: SystemDescription = {
 /** 10 states: denominator coefficients 1, 1.5, 2, …, 6. */
 const TEN_STATE: SystemDescription = {
   tf: { num: [1], den: Array.from({ length: 11 }, (_, k) => 1 + 0.5 * k) },
+};
+
+// The workloads of crate/benches/analysis.rs (target: each < 20 ms, so the panel can recompute
+// them while a slider moves).
+/** The pneumatic motor under a proportional position loop (block diagram), poles against the
+ *  IT2's time constant over 500 values. */
+const P_LOOP_LOCUS: LocusRequest = {
+  system: {
+    blocks: {
+      feedback: {
+        forward: {
+          series: [
+            { block: { kind: 'p', params: { K: 300 } } },
+            { block: { kind: 'it2', params: { K_I: 0.01667, T: 0.0407, zeta: 0.26 } } },
+          ],
+        },
+        feedback: { block: { kind: 'p', params: { K: 1 } } },
+      },
+    },
+  } as SystemDescription,
+  parameter: 'b1.T',
+  values: { kind: 'linear', from: 0.01, to: 0.1, n: 500 },
 };
 
 /** Median of a non-empty list. */
@@ -86,6 +108,8 @@ function runAll(core: Core, batches: number): BenchResult[] {
     bench('step_3_states_10000_samples', batches, () => core.step(THREE_STATE)),
     bench('bode_6_states_1000_frequencies', batches, () => core.bode({ ...SIX_STATE, w: frequencies })),
     bench('poles_10_states', batches, () => core.poles(TEN_STATE)),
+    bench('influence_table_lpm_3x3', Math.min(batches, 11), () => core.influence({ preset: 'table1' })),
+    bench('parametric_locus_500_steps', Math.min(batches, 11), () => core.locus(P_LOOP_LOCUS)),
   ];
 }
 
