@@ -517,3 +517,26 @@ fn transfer_function_of_a_pt1_block_chain_is_k_over_ts_plus_1() {
     close(num[num.len() - 1] / scale, 2.0, EXACT, "K");
     close(den[0] / scale, 0.5, EXACT, "T");
 }
+
+#[wasm_bindgen_test]
+fn loss_flow_correction_proposes_a_b_m_whose_poles_lie_in_the_field() {
+    // The LPM's ζ ≈ b_m·√c/(2A·√m) is 0.26 at b_m = 1.3 and ≈ 0.37 at its maximum 1.8, so
+    // ζ ≥ 0.3 is reached inside the range (a_m barely moves ζ: m·a_m ≪ c·b_m).
+    let request =
+        js(r#"{"model": {"model": "lpm"}, "gradient": "b_m", "field": {"zeta_min": 0.3}}"#);
+    let r = bindings::loss_flow(request).unwrap();
+    assert_eq!(number(&r, "before"), Some(1.3));
+    assert_eq!(field(&r, "in_field_before").as_bool(), Some(false));
+    let after = number(&r, "after").expect("the field is reachable with b_m");
+    assert!(after > 1.3 && after <= 1.8, "b_m after = {after}");
+    // Every pole at `after` (the integrator at the origin left out) has ζ = −Re p/|p| ≥ 0.3.
+    for (re, im) in complex_list(&field(&r, "poles_after")) {
+        let norm = re.hypot(im);
+        assert!(
+            norm < 1e-9 || -re / norm >= 0.3 - 1e-9,
+            "pole {re} + {im}j at b_m = {after}"
+        );
+    }
+    let bad = js(r#"{"model": {"model": "lpm"}, "gradient": "a_x", "field": {}}"#);
+    assert!(error_message(bindings::loss_flow(bad)).contains("a_x"));
+}

@@ -221,6 +221,19 @@ try {
     await page.waitForFunction(() => /reference/.test(document.querySelector('[data-chart="displacement"] .u-legend')?.textContent ?? ''));
   });
 
+  await check('the loss-flow correction proposes b_m into the precision field and applies it', async () => {
+    const before = Number(await page.inputValue('#p-b_m-value'));
+    // The sliders moved above (larger A, V, m) left ζ ≈ b_m·√c/(2A·√m) below 0.2; b_m up to its
+    // maximum 1.8 reaches it.
+    await page.fill('#lossflow-zeta', '0.2');
+    await page.click('#lossflow-propose');
+    const text = await page.locator('#lossflow-result').innerText();
+    assert(/^b_m: .* → /.test(text), `proposal reads "${text}"`);
+    await page.click('#lossflow-apply');
+    const after = Number(await page.inputValue('#p-b_m-value'));
+    assert(after !== before, `b_m stayed ${before}`);
+  });
+
   await check('a PID law closes the loop: its sliders appear and the figures change', async () => {
     await page.click('#unpin');
     // The open drive's t_r is read from its velocity (z integrates); the loop's from z itself.

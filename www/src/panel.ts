@@ -285,6 +285,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         el('option', { value: 'feedback', selected: ctl.placement === 'feedback' }, 'on the measurement'));
       placement.addEventListener('change', () => { ctl.placement = placement.value as 'forward' | 'feedback'; changed(); });
       const damperAllowed = state.model !== 'blocks';
+      const lossFlow = damperAllowed ? lossFlowForm() : el('span', {});
       return el('div', {},
         el('div', { class: 'inline-field' }, el('label', { for: 'control-law' }, 'law'), law),
         el('div', { class: 'inline-field' }, el('label', { for: 'control-loop' }, 'loop'), loop),
@@ -293,7 +294,50 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         damperAllowed
           ? numberField('control-damper', 'damper c', ctl.damper, 'daN·s/cm', (v) => { ctl.damper = Math.max(0, v); })
           : el('p', { class: 'hint' }, 'The mechanical damper acts on a drive model, not on a block chain.'),
-        el('p', { class: 'hint' }, 'The loop and laws are the core\'s (servodyn loop): time, Bode, roots and figures show z/r; Nyquist shows the loop L. Damper: viscous, to the frame (0 = none). Sweeps vary the drive alone.'));
+        lossFlow,
+        el('p', { class: 'hint' }, 'The loop and laws are the core\'s (servodyn loop): time, Bode, roots and figures show z/r; Nyquist shows the loop L. Damper: viscous, to the frame (0 = none). Loss flow: the core proposes the gradient that moves the drive\'s poles into the precision field. Sweeps vary the drive alone.'));
+    };
+
+    /** The loss-flow correction: the core proposes the a_m or b_m nearest the present value
+     *  that puts every pole of the drive into the precision field ζ ≥ ζ_min; "Apply" sets it. */
+    const lossFlowForm = (): HTMLElement => {
+      const ctl = state.controller;
+      const gradient = el('select', { id: 'lossflow-gradient' },
+        el('option', { value: 'a_m' }, 'a_m (leakage flow)'),
+        ...(state.model === 'lpm' ? [el('option', { value: 'b_m', selected: true }, 'b_m (loss force)')] : []));
+      const zeta = el('input', { type: 'number', id: 'lossflow-zeta', value: ctl.lossFlow > 0 ? ctl.lossFlow : 0.3, step: 0.05, min: 0, max: 1, class: 'num' });
+      const propose = el('button', { type: 'button', id: 'lossflow-propose' }, 'Propose');
+      const apply = el('button', { type: 'button', id: 'lossflow-apply', disabled: true }, 'Apply');
+      const result = el('p', { class: 'hint', id: 'lossflow-result', 'aria-live': 'polite' });
+      let proposal: { key: string; value: number } | null = null;
+      propose.addEventListener('click', () => {
+        ctl.lossFlow = Number(zeta.value);
+        const model = designDescription(state);
+        try {
+          if (!('model' in model) || model.model === undefined) throw new Error('the loss-flow correction needs a drive model');
+          const r = core.lossFlow({ model: model as Extract<typeof model, { model: string }>, gradient: gradient.value as 'a_m' | 'b_m', field: { zeta_min: ctl.lossFlow } });
+          const ranges = r.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ');
+          proposal = r.after === null ? null : { key: r.key, value: r.after };
+          result.textContent = r.after === null
+            ? `No ${r.key} in its range puts every pole into ζ ≥ ${ctl.lossFlow}.`
+            : `${r.key}: ${Number(r.before.toPrecision(4))} → ${Number(r.after.toPrecision(4))} (in the field on ${ranges}${r.in_field_before ? '; already inside' : ''}).`;
+        } catch (err) {
+          proposal = null;
+          result.textContent = errorMessage(err);
+        }
+        apply.disabled = proposal === null;
+        changed(false);
+      });
+      apply.addEventListener('click', () => {
+        if (!proposal) return;
+        state.params[proposal.key] = proposal.value;
+        buildControls();
+        changed();
+      });
+      return el('div', { class: 'lossflow' },
+        el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-gradient' }, 'loss flow'), gradient),
+        el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-zeta' }, 'field ζ ≥'), zeta, propose, apply),
+        result);
     };
 
     const designOf = (s: PanelState): DesignState => clone({

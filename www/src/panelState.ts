@@ -49,7 +49,8 @@ export interface ControllerState {
   gains: Record<string, number>;
   /** Mechanical damper correction: a viscous damper to the frame (daN·s/cm), 0 = none. */
   damper: number;
-  /** Loss-flow correction: extra leakage gradient (cm⁵/(daN·s)), 0 = none. */
+  /** Loss-flow correction: the smallest damping ratio ζ_min of the precision field the
+   *  correction of a_m / b_m aims at (0 = the panel's default 0.3). */
   lossFlow: number;
   /** Where the derivative terms act (default `'forward'`, on the error). */
   placement?: 'forward' | 'feedback';

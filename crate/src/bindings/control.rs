@@ -1,12 +1,13 @@
 //! Control loops: the loop description of `servodyn loop` ([`LoopRequest`]: plant, damper,
 //! control law, placement, open/closed structure, sensor) realised as state-space descriptions
-//! that every other binding accepts.
+//! that every other binding accepts; the loss-flow correction.
 
 use serde_json::{json, Value};
 use wasm_bindgen::prelude::*;
 
 use super::records::to_js;
 use super::{from_js, js_error};
+use crate::control::loss_flow::LossFlowRequest;
 use crate::control::request::LoopRequest;
 use crate::lti::StateSpace;
 
@@ -39,4 +40,15 @@ pub fn loop_systems(
         "reference": ss_description(&sys.reference),
         "loop": ss_description(&sys.loop_tf),
     }))
+}
+
+/// The loss-flow-gradient correction (`{model, gradient: "a_m" | "b_m", field, samples?}`): the
+/// gradient's present value and poles, the ranges with every pole in the precision field, and
+/// the in-field value nearest the present one (`after`, `null` when out of reach).
+#[wasm_bindgen(js_name = lossFlow, unchecked_return_type = "LossFlowCorrection")]
+pub fn loss_flow(
+    #[wasm_bindgen(unchecked_param_type = "LossFlowRequest")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    let request: LossFlowRequest = from_js(request, "loss-flow request")?;
+    to_js(&request.run().map_err(js_error)?)
 }

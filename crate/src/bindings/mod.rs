@@ -27,7 +27,7 @@ mod time;
 mod typescript;
 
 pub use analysis::{figures, influence, locus, motion, sweep, transfer_function};
-pub use control::loop_systems;
+pub use control::{loop_systems, loss_flow};
 pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
 pub use fit::{fit, lpm_parameters, simulate_drive};
 pub use frequency::{bode, nyquist};

@@ -164,6 +164,17 @@ export interface LoopRequest {
 /** A loop realised as descriptions: z/r and the loop transfer function L. */
 export interface LoopSystems { reference: SystemDescription; loop: SystemDescription }
 
+/** A loss-flow correction request. */
+export interface LossFlowRequest {
+  model: DriveModelInput; gradient: 'a_m' | 'b_m'; field: PrecisionField; samples?: number;
+}
+
+/** The loss-flow correction: before/after values and poles, in-field ranges. */
+export interface LossFlowCorrection {
+  key: string; before: number; poles_before: Complex[]; in_field_before: boolean;
+  intervals: { from: number; to: number }[]; after: number | null; poles_after: Complex[] | null;
+}
+
 /** A precision field of the root plane. */
 export interface PrecisionField {
   zeta_min?: number; sigma_min?: number; omega_min?: number; omega_max?: number; include_origin?: boolean;
