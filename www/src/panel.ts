@@ -8,6 +8,7 @@ import { errorMessage, loadCore } from './core';
 import { el } from './dom';
 import { analysedSystem, designDescription, inputSignal, simulationHorizon } from './instrument/design';
 import { chainEditor } from './instrument/chain';
+import { controlForm, numberField } from './instrument/controlForm';
 import { definitionsForm, definitionsOf, figuresView } from './instrument/figuresView';
 import { createJobClient, type JobClient } from './instrument/jobs';
 import { plotsView, type DesignCurves } from './instrument/plotsView';
@@ -175,15 +176,6 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
     const section = (title: string, ...children: (Node | string)[]): HTMLElement =>
       el('section', { class: 'group', 'aria-label': title }, el('h2', {}, title), ...children);
 
-    const numberField = (id: string, label: string, value: number, unit: string, set: (v: number) => void): HTMLElement => {
-      const input = el('input', { type: 'number', id, value, step: 'any', class: 'num' });
-      input.addEventListener('input', () => {
-        const v = Number(input.value);
-        if (input.value.trim() !== '' && Number.isFinite(v)) { set(v); changed(); }
-      });
-      return el('div', { class: 'inline-field' }, el('label', { for: id }, label), input, el('span', { class: 'unit' }, unit));
-    };
-
     const buildControls = (): void => {
       const model = el('select', { id: 'model' }, ...MODELS.map((m) => el('option', { value: m.kind, selected: m.kind === state.model }, m.label)));
       model.addEventListener('change', () => {
@@ -221,7 +213,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
           paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; changed(); }));
         const extra: HTMLElement[] = [];
         if (state.model === 'lhmpd' || state.model === 'lhmpd_nonlinear') {
-          extra.push(numberField('current', 'Operating current', state.current, 'A', (v) => { state.current = v; }));
+          extra.push(numberField(changed, 'current', 'Operating current', state.current, 'A', (v) => { state.current = v; }));
         }
         if (state.model === 'lhmpd_nonlinear') {
           extra.push(el('p', { class: 'hint' }, 'Time plots: the nonlinear model simulated from rest (in the background). Frequency plots, root plane and figures: its linearisation at the operating current.'));
@@ -234,23 +226,23 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       const kind = el('select', { id: 'command-kind' }, ...(['step', 'ramp', 'pulse', 'cycle'] as const).map((k) => el('option', { value: k, selected: k === c.kind }, k === 'cycle' ? 'movement cycle' : k)));
       const timing = el('div', { class: 'timing' });
       const buildTiming = (): void => {
-        const fields: HTMLElement[] = [numberField('cmd-t0', 'start', c.t_start, 's', (v) => { c.t_start = v; })];
-        if (c.kind === 'ramp') fields.push(numberField('cmd-rise', 'rise time', c.rise_time, 's', (v) => { c.rise_time = v; }));
-        if (c.kind === 'pulse') fields.push(numberField('cmd-width', 'width', c.width, 's', (v) => { c.width = v; }));
+        const fields: HTMLElement[] = [numberField(changed, 'cmd-t0', 'start', c.t_start, 's', (v) => { c.t_start = v; })];
+        if (c.kind === 'ramp') fields.push(numberField(changed, 'cmd-rise', 'rise time', c.rise_time, 's', (v) => { c.rise_time = v; }));
+        if (c.kind === 'pulse') fields.push(numberField(changed, 'cmd-width', 'width', c.width, 's', (v) => { c.width = v; }));
         if (c.kind === 'cycle') fields.push(
-          numberField('cmd-stroke', 'out-stroke', c.stroke_time, 's', (v) => { c.stroke_time = v; }),
-          numberField('cmd-dwell', 'dwell', c.dwell, 's', (v) => { c.dwell = v; }),
-          numberField('cmd-return', 'return', c.return_time, 's', (v) => { c.return_time = v; }));
+          numberField(changed, 'cmd-stroke', 'out-stroke', c.stroke_time, 's', (v) => { c.stroke_time = v; }),
+          numberField(changed, 'cmd-dwell', 'dwell', c.dwell, 's', (v) => { c.dwell = v; }),
+          numberField(changed, 'cmd-return', 'return', c.return_time, 's', (v) => { c.return_time = v; }));
         timing.replaceChildren(...fields);
       };
       buildTiming();
       kind.addEventListener('change', () => { c.kind = kind.value as typeof c.kind; buildTiming(); changed(); });
       groups.push(section('Command',
         el('div', { class: 'inline-field' }, el('label', { for: 'command-kind' }, 'signal'), kind),
-        numberField('cmd-amplitude', 'amplitude', c.amplitude, inputUnit, (v) => { c.amplitude = v; }),
-        numberField('cmd-base', 'base', c.base, inputUnit, (v) => { c.base = v; }),
+        numberField(changed, 'cmd-amplitude', 'amplitude', c.amplitude, inputUnit, (v) => { c.amplitude = v; }),
+        numberField(changed, 'cmd-base', 'base', c.base, inputUnit, (v) => { c.base = v; }),
         timing));
-      groups.push(section('Control & corrections', controlForm()));
+      groups.push(section('Control & corrections', controlForm({ core, catalogue, state, changed, rebuild: buildControls })));
       // Comparison.
       const pin = el('button', { type: 'button', id: 'pin' }, 'Pin as reference');
       const unpin = el('button', { type: 'button', id: 'unpin', disabled: state.reference === null }, 'Clear reference');
@@ -258,86 +250,6 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       unpin.addEventListener('click', () => { state.reference = null; reference = null; unpin.disabled = true; changed(false); });
       groups.push(section('Comparison', pin, ' ', unpin, el('p', { class: 'hint' }, 'The pinned design is overlaid dashed in every plot.')));
       controls.replaceChildren(...groups);
-    };
-
-    /** Law (from the core's catalogue), its parameter sliders, placement, open/closed loop and
-     *  the viscous damper correction. */
-    const controlForm = (): HTMLElement => {
-      const ctl = state.controller;
-      const law = el('select', { id: 'control-law' }, el('option', { value: 'none', selected: ctl.law === 'none' }, 'none (the drive alone)'),
-        ...catalogue.laws.map((l) => el('option', { value: l.law, selected: l.law === ctl.law }, `${l.name}: ${l.form}`)));
-      const info = catalogue.laws.find((l) => l.law === ctl.law);
-      const gains = (info?.params ?? []).map((spec) =>
-        paramSlider('c', spec, ctl.gains[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { ctl.gains[spec.key] = v; changed(); }));
-      law.addEventListener('change', () => {
-        ctl.law = law.value as typeof ctl.law;
-        ctl.gains = {};
-        if (ctl.law !== 'none') state.loop = 'closed';
-        buildControls();
-        changed();
-      });
-      const loop = el('select', { id: 'control-loop', disabled: ctl.law === 'none' },
-        el('option', { value: 'closed', selected: state.loop === 'closed' }, 'closed (negative feedback)'),
-        el('option', { value: 'open', selected: state.loop === 'open' }, 'open (law in series)'));
-      loop.addEventListener('change', () => { state.loop = loop.value as PanelState['loop']; changed(); });
-      const placement = el('select', { id: 'control-placement', disabled: ctl.law === 'none' },
-        el('option', { value: 'forward', selected: (ctl.placement ?? 'forward') === 'forward' }, 'on the error'),
-        el('option', { value: 'feedback', selected: ctl.placement === 'feedback' }, 'on the measurement'));
-      placement.addEventListener('change', () => { ctl.placement = placement.value as 'forward' | 'feedback'; changed(); });
-      const damperAllowed = state.model !== 'blocks';
-      const lossFlow = damperAllowed ? lossFlowForm() : el('span', {});
-      return el('div', {},
-        el('div', { class: 'inline-field' }, el('label', { for: 'control-law' }, 'law'), law),
-        el('div', { class: 'inline-field' }, el('label', { for: 'control-loop' }, 'loop'), loop),
-        el('div', { class: 'inline-field' }, el('label', { for: 'control-placement' }, 'derivative'), placement),
-        ...gains,
-        damperAllowed
-          ? numberField('control-damper', 'damper c', ctl.damper, 'daN·s/cm', (v) => { ctl.damper = Math.max(0, v); })
-          : el('p', { class: 'hint' }, 'The mechanical damper acts on a drive model, not on a block chain.'),
-        lossFlow,
-        el('p', { class: 'hint' }, 'The loop and laws are the core\'s (servodyn loop): time, Bode, roots and figures show z/r; Nyquist shows the loop L. Damper: viscous, to the frame (0 = none). Loss flow: the core proposes the gradient that moves the drive\'s poles into the precision field. Sweeps vary the drive alone.'));
-    };
-
-    /** The loss-flow correction: the core proposes the a_m or b_m nearest the present value
-     *  that puts every pole of the drive into the precision field ζ ≥ ζ_min; "Apply" sets it. */
-    const lossFlowForm = (): HTMLElement => {
-      const ctl = state.controller;
-      const gradient = el('select', { id: 'lossflow-gradient' },
-        el('option', { value: 'a_m' }, 'a_m (leakage flow)'),
-        ...(state.model === 'lpm' ? [el('option', { value: 'b_m', selected: true }, 'b_m (loss force)')] : []));
-      const zeta = el('input', { type: 'number', id: 'lossflow-zeta', value: ctl.lossFlow > 0 ? ctl.lossFlow : 0.3, step: 0.05, min: 0, max: 1, class: 'num' });
-      const propose = el('button', { type: 'button', id: 'lossflow-propose' }, 'Propose');
-      const apply = el('button', { type: 'button', id: 'lossflow-apply', disabled: true }, 'Apply');
-      const result = el('p', { class: 'hint', id: 'lossflow-result', 'aria-live': 'polite' });
-      let proposal: { key: string; value: number } | null = null;
-      propose.addEventListener('click', () => {
-        ctl.lossFlow = Number(zeta.value);
-        const model = designDescription(state);
-        try {
-          if (!('model' in model) || model.model === undefined) throw new Error('the loss-flow correction needs a drive model');
-          const r = core.lossFlow({ model: model as Extract<typeof model, { model: string }>, gradient: gradient.value as 'a_m' | 'b_m', field: { zeta_min: ctl.lossFlow } });
-          const ranges = r.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ');
-          proposal = r.after === null ? null : { key: r.key, value: r.after };
-          result.textContent = r.after === null
-            ? `No ${r.key} in its range puts every pole into ζ ≥ ${ctl.lossFlow}.`
-            : `${r.key}: ${Number(r.before.toPrecision(4))} → ${Number(r.after.toPrecision(4))} (in the field on ${ranges}${r.in_field_before ? '; already inside' : ''}).`;
-        } catch (err) {
-          proposal = null;
-          result.textContent = errorMessage(err);
-        }
-        apply.disabled = proposal === null;
-        changed(false);
-      });
-      apply.addEventListener('click', () => {
-        if (!proposal) return;
-        state.params[proposal.key] = proposal.value;
-        buildControls();
-        changed();
-      });
-      return el('div', { class: 'lossflow' },
-        el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-gradient' }, 'loss flow'), gradient),
-        el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-zeta' }, 'field ζ ≥'), zeta, propose, apply),
-        result);
     };
 
     const designOf = (s: PanelState): DesignState => clone({

@@ -1,0 +1,114 @@
+// The control section of the panel: the law from the core's catalogue with its parameter
+// sliders, open or closed loop, derivative placement, the viscous damper and the loss-flow
+// correction (the core proposes the gradient that moves the drive's poles into the precision
+// field). Everything is computed by the core (`loopSystems`, `lossFlow`).
+import type { Catalogue, Core } from '../core';
+import { errorMessage } from '../core';
+import { el } from '../dom';
+import type { PanelState } from '../panelState';
+import { designDescription } from './design';
+import { paramSlider } from './slider';
+
+/** What the section needs from the panel. */
+export interface ControlContext {
+  core: Core;
+  catalogue: Catalogue;
+  /** The live state (edited in place). */
+  state: PanelState;
+  /** Schedule a recompute (`heavy`: background work too). */
+  changed: (heavy?: boolean) => void;
+  /** Rebuild the controls (after a change of law or applied correction). */
+  rebuild: () => void;
+}
+
+/** A labelled numeric field; `set(v)` then `changed()` on every valid edit. */
+export function numberField(changed: () => void, id: string, label: string, value: number, unit: string, set: (v: number) => void): HTMLElement {
+  const input = el('input', { type: 'number', id, value, step: 'any', class: 'num' });
+  input.addEventListener('input', () => {
+    const v = Number(input.value);
+    if (input.value.trim() !== '' && Number.isFinite(v)) { set(v); changed(); }
+  });
+  return el('div', { class: 'inline-field' }, el('label', { for: id }, label), input, el('span', { class: 'unit' }, unit));
+}
+
+/** Law (from the core's catalogue), its parameter sliders, placement, open/closed loop and
+ *  the viscous damper correction. */
+export function controlForm(ctx: ControlContext): HTMLElement {
+  const { catalogue, state, changed, rebuild } = ctx;
+  const ctl = state.controller;
+  const law = el('select', { id: 'control-law' }, el('option', { value: 'none', selected: ctl.law === 'none' }, 'none (the drive alone)'),
+    ...catalogue.laws.map((l) => el('option', { value: l.law, selected: l.law === ctl.law }, `${l.name}: ${l.form}`)));
+  const info = catalogue.laws.find((l) => l.law === ctl.law);
+  const gains = (info?.params ?? []).map((spec) =>
+    paramSlider('c', spec, ctl.gains[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { ctl.gains[spec.key] = v; changed(); }));
+  law.addEventListener('change', () => {
+    ctl.law = law.value as typeof ctl.law;
+    ctl.gains = {};
+    if (ctl.law !== 'none') state.loop = 'closed';
+    rebuild();
+    changed();
+  });
+  const loop = el('select', { id: 'control-loop', disabled: ctl.law === 'none' },
+    el('option', { value: 'closed', selected: state.loop === 'closed' }, 'closed (negative feedback)'),
+    el('option', { value: 'open', selected: state.loop === 'open' }, 'open (law in series)'));
+  loop.addEventListener('change', () => { state.loop = loop.value as PanelState['loop']; changed(); });
+  const placement = el('select', { id: 'control-placement', disabled: ctl.law === 'none' },
+    el('option', { value: 'forward', selected: (ctl.placement ?? 'forward') === 'forward' }, 'on the error'),
+    el('option', { value: 'feedback', selected: ctl.placement === 'feedback' }, 'on the measurement'));
+  placement.addEventListener('change', () => { ctl.placement = placement.value as 'forward' | 'feedback'; changed(); });
+  const damperAllowed = state.model !== 'blocks';
+  const lossFlow = damperAllowed ? lossFlowForm(ctx) : el('span', {});
+  return el('div', {},
+    el('div', { class: 'inline-field' }, el('label', { for: 'control-law' }, 'law'), law),
+    el('div', { class: 'inline-field' }, el('label', { for: 'control-loop' }, 'loop'), loop),
+    el('div', { class: 'inline-field' }, el('label', { for: 'control-placement' }, 'derivative'), placement),
+    ...gains,
+    damperAllowed
+      ? numberField(changed, 'control-damper', 'damper c', ctl.damper, 'daN·s/cm', (v) => { ctl.damper = Math.max(0, v); })
+      : el('p', { class: 'hint' }, 'The mechanical damper acts on a drive model, not on a block chain.'),
+    lossFlow,
+    el('p', { class: 'hint' }, 'The loop and laws are the core\'s (servodyn loop): time, Bode, roots and figures show z/r; Nyquist shows the loop L. Damper: viscous, to the frame (0 = none). Loss flow: the core proposes the gradient that moves the drive\'s poles into the precision field. Sweeps vary the drive alone.'));
+}
+
+/** The loss-flow correction: the core proposes the a_m or b_m nearest the present value
+ *  that puts every pole of the drive into the precision field ζ ≥ ζ_min; "Apply" sets it. */
+function lossFlowForm(ctx: ControlContext): HTMLElement {
+  const { core, state, changed, rebuild } = ctx;
+  const ctl = state.controller;
+  const gradient = el('select', { id: 'lossflow-gradient' },
+    el('option', { value: 'a_m' }, 'a_m (leakage flow)'),
+    ...(state.model === 'lpm' ? [el('option', { value: 'b_m', selected: true }, 'b_m (loss force)')] : []));
+  const zeta = el('input', { type: 'number', id: 'lossflow-zeta', value: ctl.lossFlow > 0 ? ctl.lossFlow : 0.3, step: 0.05, min: 0, max: 1, class: 'num' });
+  const propose = el('button', { type: 'button', id: 'lossflow-propose' }, 'Propose');
+  const apply = el('button', { type: 'button', id: 'lossflow-apply', disabled: true }, 'Apply');
+  const result = el('p', { class: 'hint', id: 'lossflow-result', 'aria-live': 'polite' });
+  let proposal: { key: string; value: number } | null = null;
+  propose.addEventListener('click', () => {
+    ctl.lossFlow = Number(zeta.value);
+    const model = designDescription(state);
+    try {
+      if (!('model' in model) || model.model === undefined) throw new Error('the loss-flow correction needs a drive model');
+      const r = core.lossFlow({ model: model as Extract<typeof model, { model: string }>, gradient: gradient.value as 'a_m' | 'b_m', field: { zeta_min: ctl.lossFlow } });
+      const ranges = r.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ');
+      proposal = r.after === null ? null : { key: r.key, value: r.after };
+      result.textContent = r.after === null
+        ? `No ${r.key} in its range puts every pole into ζ ≥ ${ctl.lossFlow}.`
+        : `${r.key}: ${Number(r.before.toPrecision(4))} → ${Number(r.after.toPrecision(4))} (in the field on ${ranges}${r.in_field_before ? '; already inside' : ''}).`;
+    } catch (err) {
+      proposal = null;
+      result.textContent = errorMessage(err);
+    }
+    apply.disabled = proposal === null;
+    changed(false);
+  });
+  apply.addEventListener('click', () => {
+    if (!proposal) return;
+    state.params[proposal.key] = proposal.value;
+    rebuild();
+    changed();
+  });
+  return el('div', { class: 'lossflow' },
+    el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-gradient' }, 'loss flow'), gradient),
+    el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-zeta' }, 'field ζ ≥'), zeta, propose, apply),
+    result);
+}
