@@ -1,24 +1,100 @@
-//! Control loops: the loop description of `servodyn loop` ([`LoopRequest`]: plant, damper,
-//! control law, placement, open/closed structure, sensor) realised as state-space descriptions
-//! that every other binding accepts; the loss-flow correction.
+//! Control laws, loops, tuning, corrections and assisted optimisation from the browser: each
+//! takes the same JSON request as its CLI command (`servodyn loop | tune | compare | loss-flow |
+//! optimize | laws`, see [`crate::control`]) as a plain object and returns the core's record.
 
-use serde_json::{json, Value};
+use js_sys::Function;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+use super::data::read;
+use super::js_error;
+use super::progress::JsProgress;
 use super::records::to_js;
-use super::{from_js, js_error};
+use crate::control::claims::ComparisonRequest;
+use crate::control::laws::law_catalogue;
 use crate::control::loss_flow::LossFlowRequest;
+use crate::control::optimise::OptimiseRequest;
 use crate::control::request::LoopRequest;
+use crate::control::tuning::TuningRequest;
 use crate::lti::StateSpace;
 
+/// Read a request `Req` (named `what` in errors), run it, return its record.
+fn run<Req: DeserializeOwned, Out: Serialize>(
+    request: JsValue,
+    what: &str,
+    run: impl Fn(&Req) -> crate::Result<Out>,
+) -> Result<JsValue, JsError> {
+    let request: Req = read(request, what)?;
+    to_js(&run(&request).map_err(js_error)?)
+}
+
+/// A loop (`servodyn loop`): plant, optional damper, controller and placement, open or closed,
+/// optional sensor; returns metrics, reference/disturbance/command responses, margins, L/S/T.
+#[wasm_bindgen(js_name = controlLoop, unchecked_return_type = "object")]
+pub fn control_loop(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    run(request, "loop request", LoopRequest::run)
+}
+
+/// Loop-shaping PID/PD2 gains for a target crossover and phase margin (`servodyn tune`).
+#[wasm_bindgen(js_name = tuneController, unchecked_return_type = "object")]
+pub fn tune_controller(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    run(request, "tuning request", TuningRequest::run)
+}
+
+/// Designs compared in closed loop (`servodyn compare`): overshoot, decay ratio, bandwidth and
+/// their ratios to the baseline.
+#[wasm_bindgen(js_name = compareDesigns, unchecked_return_type = "object")]
+pub fn compare_designs(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    run(request, "comparison request", ComparisonRequest::run)
+}
+
+/// The loss-flow-gradient correction (`servodyn loss-flow`): poles before, the gradient's
+/// intervals inside the precision field, the proposed value and the poles after.
+#[wasm_bindgen(js_name = lossFlow, unchecked_return_type = "object")]
+pub fn loss_flow(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    run(request, "loss-flow request", LossFlowRequest::run)
+}
+
+/// The control laws with their parameter metadata (`servodyn laws`).
+#[wasm_bindgen(js_name = controlLaws, unchecked_return_type = "object[]")]
+pub fn control_laws() -> Result<JsValue, JsError> {
+    to_js(&law_catalogue())
+}
+
+/// Assisted optimisation (`servodyn optimize`): the best point, each constraint's status, the
+/// history and the figures before and after. `onProgress` as for `fit`: called every iteration
+/// with `{iteration, evaluations, best_x, best_value, size}`; returning `true` cancels (the best
+/// point so far is returned, termination `"cancelled"`).
+#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "object")]
+pub fn optimize_design(
+    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "(p: FitProgress) => boolean")]
+    on_progress: Option<Function>,
+) -> Result<JsValue, JsError> {
+    let request: OptimiseRequest = read(request, "optimisation request")?;
+    let mut progress = JsProgress::new(on_progress);
+    let result = request.run_with_progress(|p| progress.report(p));
+    progress.finish()?;
+    to_js(&result.map_err(js_error)?)
+}
+
 /// A state space as the description `{ss: {a, b, c, d, delay}}`.
-fn ss_description(sys: &StateSpace) -> Value {
+fn ss_description(sys: &StateSpace) -> serde_json::Value {
     let rows: Vec<Vec<f64>> = sys
         .a
         .row_iter()
         .map(|r| r.iter().copied().collect())
         .collect();
-    json!({"ss": {
+    serde_json::json!({"ss": {
         "a": rows,
         "b": sys.b.as_slice(),
         "c": sys.c.iter().copied().collect::<Vec<f64>>(),
@@ -27,28 +103,18 @@ fn ss_description(sys: &StateSpace) -> Value {
     }})
 }
 
-/// The loop of a request as descriptions: `reference` (z/r, the command-to-displacement
-/// channel with the law, corrections and structure) and `loop` (L = C_y·H·P, for Nyquist and
-/// margins). Errors are the core's (a law parameter out of range names `law.key`).
+/// The loop of a `servodyn loop` request realised as descriptions every other binding accepts
+/// (the panel analyses them like any design): `reference` (z/r, with the law, corrections and
+/// structure) and `loop` (L = C_y·H·P, for Nyquist and margins). Errors are the core's (a law
+/// parameter out of range names `law.key`).
 #[wasm_bindgen(js_name = loopSystems, unchecked_return_type = "LoopSystems")]
 pub fn loop_systems(
     #[wasm_bindgen(unchecked_param_type = "LoopRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
-    let request: LoopRequest = from_js(request, "loop request")?;
+    let request: LoopRequest = read(request, "loop request")?;
     let sys = request.systems().map_err(js_error)?;
-    to_js(&json!({
+    to_js(&serde_json::json!({
         "reference": ss_description(&sys.reference),
         "loop": ss_description(&sys.loop_tf),
     }))
-}
-
-/// The loss-flow-gradient correction (`{model, gradient: "a_m" | "b_m", field, samples?}`): the
-/// gradient's present value and poles, the ranges with every pole in the precision field, and
-/// the in-field value nearest the present one (`after`, `null` when out of reach).
-#[wasm_bindgen(js_name = lossFlow, unchecked_return_type = "LossFlowCorrection")]
-pub fn loss_flow(
-    #[wasm_bindgen(unchecked_param_type = "LossFlowRequest")] request: JsValue,
-) -> Result<JsValue, JsError> {
-    let request: LossFlowRequest = from_js(request, "loss-flow request")?;
-    to_js(&request.run().map_err(js_error)?)
 }

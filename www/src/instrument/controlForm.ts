@@ -2,7 +2,7 @@
 // sliders, open or closed loop, derivative placement, the viscous damper and the loss-flow
 // correction (the core proposes the gradient that moves the drive's poles into the precision
 // field). Everything is computed by the core (`loopSystems`, `lossFlow`).
-import type { Catalogue, Core } from '../core';
+import type { Catalogue, Core, LossFlowCorrection, LossFlowRequest } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import type { PanelState } from '../panelState';
@@ -88,7 +88,9 @@ function lossFlowForm(ctx: ControlContext): HTMLElement {
     const model = designDescription(state);
     try {
       if (!('model' in model) || model.model === undefined) throw new Error('the loss-flow correction needs a drive model');
-      const r = core.lossFlow({ model: model as Extract<typeof model, { model: string }>, gradient: gradient.value as 'a_m' | 'b_m', field: { zeta_min: ctl.lossFlow } });
+      const request: LossFlowRequest = { model: model as Extract<typeof model, { model: string }>, gradient: gradient.value as 'a_m' | 'b_m', field: { zeta_min: ctl.lossFlow } };
+      // The core's lossFlow is typed `object` in its .d.ts; its record is LossFlowCorrection.
+      const r = core.lossFlow(request) as LossFlowCorrection;
       const ranges = r.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ');
       proposal = r.after === null ? null : { key: r.key, value: r.after };
       result.textContent = r.after === null
