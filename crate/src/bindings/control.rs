@@ -90,13 +90,13 @@ pub fn optimize_design(
 }
 
 /// A state space as the description `{ss: {a, b, c, d, delay}}`.
-fn ss_description(sys: &StateSpace) -> Value {
+fn ss_description(sys: &StateSpace) -> serde_json::Value {
     let rows: Vec<Vec<f64>> = sys
         .a
         .row_iter()
         .map(|r| r.iter().copied().collect())
         .collect();
-    json!({"ss": {
+    serde_json::json!({"ss": {
         "a": rows,
         "b": sys.b.as_slice(),
         "c": sys.c.iter().copied().collect::<Vec<f64>>(),
@@ -105,16 +105,17 @@ fn ss_description(sys: &StateSpace) -> Value {
     }})
 }
 
-/// The loop of a request as descriptions: `reference` (z/r, the command-to-displacement
-/// channel with the law, corrections and structure) and `loop` (L = C_y·H·P, for Nyquist and
-/// margins). Errors are the core's (a law parameter out of range names `law.key`).
+/// The loop of a `servodyn loop` request realised as descriptions every other binding accepts
+/// (the panel analyses them like any design): `reference` (z/r, with the law, corrections and
+/// structure) and `loop` (L = C_y·H·P, for Nyquist and margins). Errors are the core's (a law
+/// parameter out of range names `law.key`).
 #[wasm_bindgen(js_name = loopSystems, unchecked_return_type = "LoopSystems")]
 pub fn loop_systems(
     #[wasm_bindgen(unchecked_param_type = "LoopRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
-    let request: LoopRequest = from_js(request, "loop request")?;
+    let request: LoopRequest = read(request, "loop request")?;
     let sys = request.systems().map_err(js_error)?;
-    to_js(&json!({
+    to_js(&serde_json::json!({
         "reference": ss_description(&sys.reference),
         "loop": ss_description(&sys.loop_tf),
     }))

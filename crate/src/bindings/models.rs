@@ -4,9 +4,10 @@
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+use super::data::read;
+use super::js_error;
 use super::records::to_js;
 use super::time::arrays;
-use super::{from_js, js_error};
 use crate::blocks::{catalogue as blocks, BlockInfo};
 use crate::control::laws::{law_catalogue, LawInfo};
 use crate::models::description::{Simulation, SimulationRequest};
@@ -78,7 +79,7 @@ pub fn catalogue() -> Result<JsValue, JsError> {
 pub fn simulate(
     #[wasm_bindgen(unchecked_param_type = "SimulationRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
-    let request: SimulationRequest = from_js(request, "simulation request")?;
+    let request: SimulationRequest = read(request, "simulation request")?;
     let (object, extra) = match request.run().map_err(js_error)? {
         Simulation::Lpm(r) => (
             arrays(&[
