@@ -4,7 +4,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::data::read;
+use super::from_js;
 use super::js_error;
 use super::records::to_js;
 use super::system::described;
@@ -30,7 +30,7 @@ pub fn figures(
 ) -> Result<JsValue, JsError> {
     let (_, sys) = described(description)?;
     let defs: FigureDefinitions = match definitions {
-        Some(d) if !d.is_undefined() && !d.is_null() => read(d, "figure definitions")?,
+        Some(d) if !d.is_undefined() && !d.is_null() => from_js(d, "figure definitions")?,
         _ => FigureDefinitions::default(),
     };
     to_js(&design_figures(&sys, &defs).map_err(js_error)?)
@@ -43,7 +43,7 @@ pub fn figures(
 pub fn sweep(
     #[wasm_bindgen(unchecked_param_type = "SweepRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
-    let request: SweepRequest = read(request, "sweep request")?;
+    let request: SweepRequest = from_js(request, "sweep request")?;
     to_js(&request.run().map_err(js_error)?)
 }
 
@@ -53,7 +53,7 @@ pub fn sweep(
 pub fn influence(
     #[wasm_bindgen(unchecked_param_type = "InfluenceRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
-    let request: InfluenceRequest = read(request, "influence request")?;
+    let request: InfluenceRequest = from_js(request, "influence request")?;
     to_js(&request.run().map_err(js_error)?)
 }
 
@@ -63,7 +63,7 @@ pub fn influence(
 pub fn locus(
     #[wasm_bindgen(unchecked_param_type = "LocusRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
-    let request: LocusRequest = read(request, "locus request")?;
+    let request: LocusRequest = from_js(request, "locus request")?;
     to_js(&request.run().map_err(js_error)?)
 }
 
@@ -79,7 +79,7 @@ pub fn motion(
     #[wasm_bindgen(unchecked_param_type = "InputSignal")] signal: JsValue,
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
-    let signal: InputSignal = read(signal, "input signal")?;
+    let signal: InputSignal = from_js(signal, "input signal")?;
     signal.validate(f64::MAX).map_err(js_error)?;
     let grid = match description.t_end {
         Some(_) => description.time_grid(&sys),

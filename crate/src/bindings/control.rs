@@ -6,7 +6,6 @@
 use js_sys::Function;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
-use serde_json::{json, Value};
 use wasm_bindgen::prelude::*;
 
 use super::from_js;
@@ -113,7 +112,7 @@ fn ss_description(sys: &StateSpace) -> serde_json::Value {
 pub fn loop_systems(
     #[wasm_bindgen(unchecked_param_type = "LoopRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
-    let request: LoopRequest = read(request, "loop request")?;
+    let request: LoopRequest = from_js(request, "loop request")?;
     let sys = request.systems().map_err(js_error)?;
     to_js(&serde_json::json!({
         "reference": ss_description(&sys.reference),

@@ -39,9 +39,19 @@ pub use models::{catalogue, simulate};
 pub use records::{analyze, margins, poles, step_info, zeros};
 pub use time::{impulse, step};
 
-use wasm_bindgen::JsError;
+use serde::de::DeserializeOwned;
+use wasm_bindgen::{JsError, JsValue};
 
 /// The core's error as a JS `Error` carrying its message.
 fn js_error(err: crate::Error) -> JsError {
     JsError::new(&err.to_string())
+}
+
+/// Read a JS object into a core request type; a shape error names `what` and serde's reason.
+fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| {
+        js_error(crate::Error::Parse {
+            what: format!("invalid {what}: {e}"),
+        })
+    })
 }

@@ -4,7 +4,7 @@
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use super::data::read;
+use super::from_js;
 use super::js_error;
 use super::records::to_js;
 use super::time::arrays;
@@ -79,7 +79,7 @@ pub fn catalogue() -> Result<JsValue, JsError> {
 pub fn simulate(
     #[wasm_bindgen(unchecked_param_type = "SimulationRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
-    let request: SimulationRequest = read(request, "simulation request")?;
+    let request: SimulationRequest = from_js(request, "simulation request")?;
     let (object, extra) = match request.run().map_err(js_error)? {
         Simulation::Lpm(r) => (
             arrays(&[
