@@ -209,6 +209,30 @@ pub struct ParamSpec {
 }
 
 impl ParamSpec {
+    /// A parameter the study gives (`assumed: false`); `(default, min, max)` in internal units.
+    pub const fn new(
+        key: &'static str,
+        symbol: &'static str,
+        name: &'static str,
+        quantity: Quantity,
+        (default, min, max): (f64, f64, f64),
+        description: &'static str,
+        kind: ParamKind,
+    ) -> Self {
+        Self {
+            key,
+            symbol,
+            name,
+            quantity,
+            default,
+            min,
+            max,
+            description,
+            kind,
+            assumed: false,
+        }
+    }
+
     /// Validate `value` against this parameter's range; the error names the key and range.
     pub fn check(&self, value: f64) -> Result<f64> {
         in_range(self.key, value, self.min, self.max)

@@ -58,21 +58,18 @@ const fn spec(
     symbol: &'static str,
     name: &'static str,
     quantity: Quantity,
-    (default, min, max): (f64, f64, f64),
+    range: (f64, f64, f64),
     description: &'static str,
 ) -> ParamSpec {
-    ParamSpec {
+    ParamSpec::new(
         key,
         symbol,
         name,
         quantity,
-        default,
-        min,
-        max,
+        range,
         description,
-        kind: ParamKind::Functional,
-        assumed: false,
-    }
+        ParamKind::Functional,
+    )
 }
 
 /// Gains may be negative; times are strictly positive unless a zero is meaningful.

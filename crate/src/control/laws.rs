@@ -57,21 +57,18 @@ const fn spec(
     symbol: &'static str,
     name: &'static str,
     quantity: Quantity,
-    (default, min, max): (f64, f64, f64),
+    range: (f64, f64, f64),
     description: &'static str,
 ) -> ParamSpec {
-    ParamSpec {
+    ParamSpec::new(
         key,
         symbol,
         name,
         quantity,
-        default,
-        min,
-        max,
+        range,
         description,
-        kind: ParamKind::Functional,
-        assumed: false,
-    }
+        ParamKind::Functional,
+    )
 }
 
 const GAIN: (f64, f64, f64) = (1.0, -1e6, 1e6);

@@ -47,34 +47,11 @@ use crate::error::{in_range, Result};
 use crate::lti::{StateSpace, TransferFunction};
 use crate::params::{ParamKind, ParamSet, ParamSpec, Quantity};
 
-const fn spec(
-    key: &'static str,
-    symbol: &'static str,
-    name: &'static str,
-    quantity: Quantity,
-    (default, min, max): (f64, f64, f64),
-    description: &'static str,
-    kind: ParamKind,
-) -> ParamSpec {
-    ParamSpec {
-        key,
-        symbol,
-        name,
-        quantity,
-        default,
-        min,
-        max,
-        description,
-        kind,
-        assumed: false,
-    }
-}
-
 use ParamKind::{Constructive, Functional};
 
 /// The LPM's parameters with the study's stand ranges (daN–cm–s).
 pub const PARAMS: [ParamSpec; 9] = [
-    spec(
+    ParamSpec::new(
         "A",
         "A",
         "active piston area",
@@ -83,7 +60,7 @@ pub const PARAMS: [ParamSpec; 9] = [
         "piston area the pressure difference acts on (study A₁)",
         Constructive,
     ),
-    spec(
+    ParamSpec::new(
         "V",
         "V",
         "air volume",
@@ -92,7 +69,7 @@ pub const PARAMS: [ParamSpec; 9] = [
         "air volume of the motor chamber (study ΔV)",
         Constructive,
     ),
-    spec(
+    ParamSpec::new(
         "m",
         "m",
         "reduced mass",
@@ -101,7 +78,7 @@ pub const PARAMS: [ParamSpec; 9] = [
         "mass reduced to the motor axis",
         Constructive,
     ),
-    spec(
+    ParamSpec::new(
         "b_m",
         "b_m",
         "viscous loss gradient",
@@ -110,7 +87,7 @@ pub const PARAMS: [ParamSpec; 9] = [
         "loss force per unit velocity",
         Constructive,
     ),
-    spec(
+    ParamSpec::new(
         "a_m",
         "a_m",
         "leakage gradient",
@@ -119,7 +96,7 @@ pub const PARAMS: [ParamSpec; 9] = [
         "loss flow per unit pressure difference",
         Constructive,
     ),
-    spec(
+    ParamSpec::new(
         "chi",
         "χ",
         "adiabatic exponent",
@@ -128,7 +105,7 @@ pub const PARAMS: [ParamSpec; 9] = [
         "polytropic exponent of the air (1 isothermal, 1.4 adiabatic)",
         Functional,
     ),
-    spec(
+    ParamSpec::new(
         "p",
         "p",
         "working pressure",
@@ -137,7 +114,7 @@ pub const PARAMS: [ParamSpec; 9] = [
         "absolute air pressure in the capacitance V/(χp); 1 reproduces the printed eq. (2)",
         Functional,
     ),
-    spec(
+    ParamSpec::new(
         "F",
         "F",
         "resisting force",
@@ -146,7 +123,7 @@ pub const PARAMS: [ParamSpec; 9] = [
         "constant load against +z in time simulation (stand: 10–30 daN; 0 = unloaded)",
         Functional,
     ),
-    spec(
+    ParamSpec::new(
         "stroke",
         "z_max",
         "stroke",
@@ -159,7 +136,7 @@ pub const PARAMS: [ParamSpec; 9] = [
 
 /// Metadata of the flow input's amplitude (the study's Q 20–100 cm³/s): the UI builds the input
 /// slider from it and simulations reject flows beyond `max`.
-pub const FLOW_INPUT: ParamSpec = spec(
+pub const FLOW_INPUT: ParamSpec = ParamSpec::new(
     "Q",
     "Q",
     "air flow",
