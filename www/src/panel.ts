@@ -12,6 +12,7 @@ import { controlForm, numberField } from './instrument/controlForm';
 import { definitionsForm, definitionsOf, figuresView } from './instrument/figuresView';
 import { createJobClient, type JobClient } from './instrument/jobs';
 import { plotsView, type DesignCurves } from './instrument/plotsView';
+import { optimiseView } from './instrument/optimiseView';
 import { paramSlider, unitOf } from './instrument/slider';
 import { sweepView } from './instrument/sweepView';
 import { defaultPanelState, type DesignState, type ModelKind, type Panel, type PanelState, type ViewKey } from './panelState';
@@ -74,6 +75,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
     const specs = (): ParamSpec[] =>
       state.model === 'lpm' ? catalogue.lpm.params : state.model === 'lhmpd' || state.model === 'lhmpd_nonlinear' ? catalogue.lhmpd.params : [];
     const lengthFactor = (): { unit: string; factor: number } => unitOf(catalogue.units, 'length', state.units);
+    const optimise = optimiseView({ core, catalogue, state: () => state, modelSpecs: specs, applied: () => { buildControls(); changed(); } });
 
     /** The curves of a design (linear part live, the nonlinear time part comes from the worker). */
     const curvesOf = (d: DesignState): { curves: DesignCurves; system: SystemDescription } => {
@@ -243,6 +245,8 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         numberField(changed, 'cmd-base', 'base', c.base, inputUnit, (v) => { c.base = v; }),
         timing));
       groups.push(section('Control & corrections', controlForm({ core, catalogue, state, changed, rebuild: buildControls })));
+      optimise.refresh();
+      groups.push(section('Optimise', optimise.element));
       // Comparison.
       const pin = el('button', { type: 'button', id: 'pin' }, 'Pin as reference');
       const unpin = el('button', { type: 'button', id: 'unpin', disabled: state.reference === null }, 'Clear reference');

@@ -34,22 +34,28 @@ export function designDescription(d: DesignState): SystemDescription {
   }
 }
 
-/** The analysed system: the design alone, or the core's loop (`LoopRequest`: law, placement,
- *  open/closed structure, viscous damper) around it, with its loop transfer function L. */
-export function analysedSystem(core: Core, d: DesignState): { system: SystemDescription; loop: SystemDescription | null } {
+/** The design as the core's loop request (`LoopRequest`: law, placement, open/closed
+ *  structure, viscous damper around the drive or chain); a typed transfer function has none. */
+export function loopRequest(d: DesignState): LoopRequest {
   const open = designDescription(d);
   const { law, gains, damper, placement } = d.controller;
-  if (law === 'none' && !(damper > 0)) return { system: open, loop: null };
   if (d.model === 'tf') throw new Error('a typed transfer function takes no controller here: build it as a block chain');
   const plant: LoopRequest['plant'] = 'blocks' in open ? { blocks: open.blocks } : (open as LoopRequest['plant']);
-  const request: LoopRequest = {
+  return {
     plant,
     structure: law === 'none' ? 'open' : d.loop,
     placement: placement ?? 'forward',
     ...(law === 'none' ? {} : { controller: { law, params: { ...gains } } }),
     ...(damper > 0 ? { damper: { kind: 'viscous' as const, placement: 'frame' as const, damping: damper } } : {}),
   };
-  const systems = core.loopSystems(request);
+}
+
+/** The analysed system: the design alone, or the core's loop (`loopRequest`) around it, with
+ *  its loop transfer function L. */
+export function analysedSystem(core: Core, d: DesignState): { system: SystemDescription; loop: SystemDescription | null } {
+  const { law, damper } = d.controller;
+  if (law === 'none' && !(damper > 0)) return { system: designDescription(d), loop: null };
+  const systems = core.loopSystems(loopRequest(d));
   return { system: systems.reference, loop: law === 'none' || d.loop === 'open' ? null : systems.loop };
 }
 

@@ -1,0 +1,120 @@
+// End-to-end test of the panel's Optimise section (www/dist) in headless Chromium: PID on the
+// pneumatic motor, K_P and K_D chosen, ITAE with overshoot ≤ 10 %, run: the progress bar moves,
+// the convergence plot is drawn, the result table lists the constraint as held; Apply writes the
+// gains into the sliders and the figures change; Cancel on a second run reports "cancelled";
+// Tune fills the PID gains; no console error. Screenshot: tests/e2e/artifacts/optimise.png.
+// Prints `optimise: N passed, M failed`.
+import { mkdir } from 'node:fs/promises';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { serve } from '../../scripts/serve.mjs';
+import { launch } from '../../scripts/browser.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, '..', '..');
+const artifacts = join(here, 'artifacts');
+
+const results = [];
+async function check(name, fn) {
+  try {
+    await fn();
+    results.push({ name, ok: true });
+    console.log(`ok     ${name}`);
+  } catch (err) {
+    results.push({ name, ok: false });
+    console.log(`FAILED ${name}\n       ${String(err?.message ?? err).split('\n').join('\n       ')}`);
+  }
+}
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+const figure = (page, key) => page.locator(`table.fig-table tr[data-figure="${key}"] td.value`).first().innerText();
+
+await mkdir(artifacts, { recursive: true });
+const server = await serve(join(root, 'www'));
+const browser = await launch();
+const problems = [];
+try {
+  const page = await browser.newPage({ viewport: { width: 1366, height: 1000 } });
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+
+  await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
+  await page.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''), null, { timeout: 15000 });
+
+  await check('PID on the pneumatic motor lists its gains and the constructive parameters', async () => {
+    await page.selectOption('#control-law', 'pid');
+    await page.waitForSelector('#opt-p-controller-K_P');
+    for (const id of ['#opt-p-controller-K_D', '#opt-p-plant-A', '#opt-p-plant-m']) assert(await page.locator(id).count() === 1, `${id} missing`);
+    assert(await page.inputValue('#opt-p-controller-K_P-upper') === '1000000', 'K_P upper bound not from the metadata');
+  });
+
+  let ncBefore = '';
+  await check('ITAE with overshoot ≤ 10 %: progress, convergence plot, constraint held', async () => {
+    await page.check('#opt-p-controller-K_P');
+    await page.check('#opt-p-controller-K_D');
+    await page.selectOption('#opt-objective', 'itae');
+    await page.check('#opt-c-overshoot_max');
+    await page.fill('#opt-c-overshoot_max-value', '10');
+    await page.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''));
+    ncBefore = await figure(page, 't_r');
+    await page.click('#opt-run');
+    await page.waitForSelector('#opt-result tr[data-row="objective"]', { timeout: 30000 });
+    const progress = await page.$eval('#opt-progress', (p) => ({ value: p.value, max: p.max }));
+    assert(progress.value === progress.max && progress.max === 100, `progress ${progress.value}/${progress.max}`);
+    const painted = await page.$eval('#opt-convergence canvas', (canvas) => {
+      const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      let n = 0;
+      for (let i = 3; i < d.length; i += 4) if (d[i] > 0) n += 1;
+      return n;
+    });
+    assert(painted > 500, `convergence plot: ${painted} painted pixels`);
+    const holds = await page.getAttribute('#opt-result tr[data-row="constraint"]', 'data-holds');
+    assert(holds === 'true', `overshoot constraint holds = ${holds}`);
+    const status = await page.textContent('#opt-status');
+    assert(/iterations/.test(status ?? ''), `status: ${status}`);
+  });
+  await page.locator('#optimise').screenshot({ path: join(artifacts, 'optimise.png') });
+
+  await check('Apply writes the optimised K_P into its slider and the figures change', async () => {
+    const kp = Number.parseFloat(await page.innerText('#opt-result tr[data-key="controller.K_P"] td.value'));
+    await page.click('#opt-apply');
+    await page.waitForFunction((old) => document.querySelector('tr[data-figure="t_r"] td.value')?.textContent !== old, ncBefore, { timeout: 10000 });
+    const field = Number(await page.inputValue('#c-K_P-value'));
+    assert(Math.abs(field - kp) <= 1e-3 * Math.abs(kp), `K_P field ${field}, result ${kp}`);
+    assert(field !== 1, 'K_P still at its default');
+  });
+
+  await check('Cancel on a second run reports cancelled and the panel keeps working', async () => {
+    await page.check('#opt-p-controller-K_P');
+    await page.check('#opt-p-controller-K_D');
+    await page.evaluate(() => {
+      document.querySelector('#opt-run').click();
+      document.querySelector('#opt-cancel').click();
+    });
+    await page.waitForFunction(() => document.querySelector('#opt-status')?.textContent === 'cancelled');
+    assert(await page.isDisabled('#opt-apply'), 'Apply enabled after a cancel');
+    await page.click('#opt-run');
+    await page.waitForSelector('#opt-result tr[data-row="objective"]', { timeout: 30000 });
+  });
+
+  await check('Tune fills the PID gains from the crossover and phase margin', async () => {
+    await page.click('#opt-tune');
+    await page.waitForFunction(() => /Tuned/.test(document.querySelector('#tune-status')?.textContent ?? ''));
+    const ki = Number(await page.inputValue('#c-K_I-value'));
+    assert(ki > 0, `K_I after tuning: ${ki}`);
+  });
+
+  await check('no console or page error', async () => {
+    assert(problems.length === 0, problems.join('\n'));
+  });
+} finally {
+  await browser.close();
+  await server.close();
+}
+const passed = results.filter((r) => r.ok).length;
+console.log(`optimise: ${passed} passed, ${results.length - passed} failed`);
+process.exitCode = passed === results.length ? 0 : 1;

@@ -1,0 +1,237 @@
+// The "Optimise" section of the control column: pick the law's gains and the model's
+// constructive parameters (bounds pre-filled from the core's metadata ranges), an objective and
+// constraints, run the core's optimiser in a worker with a progress bar, a live best value, a
+// Cancel button and a convergence plot (log y), then read the result table and Apply or
+// Discard. "Tune" asks the core for a PID/PD2 start from a crossover and a phase margin.
+import uPlot from 'uplot';
+
+import type { Catalogue, Core, ParamSpec } from '../core';
+import { errorMessage } from '../core';
+import { el } from '../dom';
+import { formatNumber } from '../format';
+import type { PanelState } from '../panelState';
+import { axis, PALETTE } from '../plots/theme';
+import { loopRequest } from './design';
+import { Cancelled, Optimiser, type Constraint, type LoopMetrics, type OptimiseRequest, type OptimiseResult } from './optimise';
+
+/** What the section needs from the panel. */
+export interface OptimiseContext {
+  core: Core;
+  catalogue: Catalogue;
+  /** The live state (edited in place on Apply or Tune). */
+  state: () => PanelState;
+  /** The model's parameter metadata. */
+  modelSpecs: () => ParamSpec[];
+  /** Rebuild the controls and recompute after values were written. */
+  applied: () => void;
+}
+
+/** The section: `refresh()` re-lists the parameters after a change of model or law. */
+export interface OptimiseView {
+  readonly element: HTMLElement;
+  refresh(): void;
+}
+
+const OBJECTIVES = [['itae', 'ITAE ∫t·|e|'], ['ise', 'ISE ∫e²'], ['rise_time', 'rise time'], ['settling_time', 'settling time']] as const;
+
+/** The constraint rows: id, label, unit, default limit, the figure each one bounds. */
+const CONSTRAINTS = [
+  { kind: 'overshoot_max', label: 'overshoot ≤', unit: '%', value: 10, figure: 'overshoot' },
+  { kind: 'phase_margin_min', label: 'phase margin ≥', unit: '°', value: 45, figure: 'phase_margin' },
+  { kind: 'gain_margin_min', label: 'gain margin ≥', unit: '', value: 2, figure: 'gain_margin' },
+  { kind: 'bandwidth_min', label: 'bandwidth ≥', unit: 'rad/s', value: 10, figure: 'bandwidth' },
+  { kind: 'field', label: 'poles in field ζ ≥', unit: '', value: 0.5, figure: 'in_field' },
+] as const;
+
+const fmt = (v: number | null | boolean | undefined): string =>
+  typeof v === 'boolean' ? (v ? 'yes' : 'no') : v === null || v === undefined || !Number.isFinite(v) ? '—' : formatNumber(v);
+
+/** Mount the section. */
+export function optimiseView(ctx: OptimiseContext): OptimiseView {
+  const optimiser = new Optimiser();
+  const paramList = el('div', { class: 'opt-params', id: 'opt-params' });
+  const objective = el('select', { id: 'opt-objective' }, ...OBJECTIVES.map(([k, l]) => el('option', { value: k }, l)));
+  const maxIter = el('input', { type: 'number', id: 'opt-max-iter', value: 100, min: 1, step: 1, class: 'num' });
+  const constraintRows = CONSTRAINTS.map((c) => {
+    const on = el('input', { type: 'checkbox', id: `opt-c-${c.kind}` });
+    const value = el('input', { type: 'number', id: `opt-c-${c.kind}-value`, value: c.value, step: 'any', class: 'num' });
+    return { spec: c, on, value, row: el('div', { class: 'inline-field' }, on, el('label', { for: `opt-c-${c.kind}` }, ` ${c.label}`), value, el('span', { class: 'unit' }, c.unit)) };
+  });
+  const run = el('button', { type: 'button', id: 'opt-run' }, 'Run');
+  const cancel = el('button', { type: 'button', id: 'opt-cancel', disabled: true }, 'Cancel');
+  const progress = el('progress', { id: 'opt-progress', max: 100, value: 0 });
+  const live = el('p', { class: 'hint', id: 'opt-status', 'aria-live': 'polite' });
+  const plotBox = el('div', { class: 'plot opt-plot', id: 'opt-convergence', role: 'img', 'aria-label': 'Best objective against iteration (log scale)' });
+  const table = el('table', { class: 'fig-table', id: 'opt-result' });
+  const apply = el('button', { type: 'button', id: 'opt-apply', disabled: true }, 'Apply');
+  const discard = el('button', { type: 'button', id: 'opt-discard', disabled: true }, 'Discard');
+  const crossover = el('input', { type: 'number', id: 'tune-crossover', value: 20, step: 'any', class: 'num' });
+  const margin = el('input', { type: 'number', id: 'tune-margin', value: 50, step: 'any', class: 'num' });
+  const tune = el('button', { type: 'button', id: 'opt-tune' }, 'Tune');
+  const tuneStatus = el('p', { class: 'hint', id: 'tune-status', 'aria-live': 'polite' });
+  let chart: uPlot | undefined;
+  let result: OptimiseResult | null = null;
+  let boxes: { key: string; on: HTMLInputElement; lower: HTMLInputElement; upper: HTMLInputElement; start: number }[] = [];
+
+  const refresh = (): void => {
+    const s = ctx.state();
+    const law = ctx.catalogue.laws.find((l) => l.law === s.controller.law);
+    const gains = (law?.params ?? []).map((spec) => ({ key: `controller.${spec.key}`, spec, start: s.controller.gains[spec.key] ?? spec.default }));
+    const plant = ctx.modelSpecs().filter((spec) => spec.kind === 'constructive')
+      .map((spec) => ({ key: `plant.${spec.key}`, spec, start: s.params[spec.key] ?? spec.default }));
+    boxes = [...gains, ...plant].map(({ key, spec, start }) => {
+      const id = `opt-p-${key.replace('.', '-')}`;
+      // Gains with a positive typical value are searched from 0 up: negative gains destabilise.
+      const low = key.startsWith('controller.') && spec.min < 0 && spec.default >= 0 ? 0 : spec.min;
+      return {
+        key, start,
+        on: el('input', { type: 'checkbox', id }),
+        lower: el('input', { type: 'number', id: `${id}-lower`, value: low, step: 'any', class: 'num', 'aria-label': `${key} lower bound` }),
+        upper: el('input', { type: 'number', id: `${id}-upper`, value: spec.max, step: 'any', class: 'num', 'aria-label': `${key} upper bound` }),
+      };
+    });
+    paramList.replaceChildren(...(boxes.length === 0
+      ? [el('p', { class: 'hint' }, 'Choose a control law (or a drive model) to have parameters to optimise.')]
+      : boxes.map((b) => el('div', { class: 'inline-field opt-param' }, b.on, el('label', { for: b.on.id }, ` ${b.key}`), b.lower, el('span', {}, '…'), b.upper))));
+    const tunable = s.controller.law === 'pid' || s.controller.law === 'pd2';
+    tune.disabled = !tunable;
+    tune.title = tunable ? 'A PID/PD2 start from the crossover and phase margin (core: tuneController)' : 'Tuning needs the PID or PD2 law';
+  };
+
+  const drawHistory = (history: readonly number[]): void => {
+    const x = history.map((_, i) => i + 1);
+    const y = history.map((v) => (v > 0 && Number.isFinite(v) ? v : null));
+    if (!chart) {
+      const ink = getComputedStyle(plotBox).color || '#1b1b1b';
+      chart = new uPlot({
+        width: Math.max(plotBox.clientWidth, 240), height: 180,
+        scales: { x: { time: false }, y: { distr: 3, log: 10 } },
+        series: [{ label: 'iteration' }, { label: 'best objective', stroke: PALETTE.blue, width: 2, points: { show: false } }],
+        axes: [axis('iteration', { stroke: ink }), axis('best (log)', { stroke: ink })],
+        legend: { show: true },
+      }, [x, y], plotBox);
+    } else {
+      chart.setData([x, y]);
+    }
+  };
+
+  const objectiveOf = (m: LoopMetrics): number | null => {
+    const k = objective.value as (typeof OBJECTIVES)[number][0];
+    return m[k];
+  };
+
+  const showResult = (r: OptimiseResult): void => {
+    const head = el('tr', {}, el('th', {}, ''), el('th', {}, 'before'), el('th', {}, 'after'), el('th', {}, ''));
+    const params = r.keys.map((k, i) => el('tr', { 'data-key': k }, el('td', {}, k), el('td', {}, fmt(r.before.x[i])), el('td', { class: 'value' }, fmt(r.x[i])), el('td', {}, '')));
+    const obj = el('tr', { 'data-row': 'objective' }, el('td', {}, `objective (${objective.value})`),
+      el('td', {}, fmt(objectiveOf(r.before.metrics))), el('td', { class: 'value' }, fmt(objectiveOf(r.after.metrics))), el('td', {}, ''));
+    const used = constraintRows.filter((c) => c.on.checked);
+    const cons = r.constraints.map((c, i) => {
+      const row = used[i];
+      const figure = row?.spec.figure ?? 'overshoot';
+      return el('tr', { 'data-row': 'constraint', 'data-holds': String(c.holds) },
+        el('td', {}, row ? `${row.spec.label} ${row.value.value} ${row.spec.unit}` : `constraint ${i + 1}`),
+        el('td', {}, fmt(r.before.metrics[figure])), el('td', { class: 'value' }, fmt(r.after.metrics[figure])),
+        el('td', { class: c.holds ? 'holds' : 'violated' }, c.holds ? '✓' : '✗'));
+    });
+    table.replaceChildren(head, ...params, obj, ...cons);
+    live.textContent = `${r.termination.replace(/_/g, ' ')} after ${r.iterations} iterations, ${r.evaluations} evaluations; ${r.feasible ? 'every constraint holds' : 'a constraint is violated'}.`;
+    drawHistory(r.history);
+  };
+
+  const finish = (): void => {
+    run.disabled = false;
+    cancel.disabled = true;
+    apply.disabled = result === null;
+    discard.disabled = result === null;
+  };
+
+  run.addEventListener('click', () => {
+    const chosen = boxes.filter((b) => b.on.checked);
+    if (chosen.length === 0) { live.textContent = 'Tick at least one parameter.'; return; }
+    let request: OptimiseRequest;
+    try {
+      const constraints: Constraint[] = constraintRows.filter((c) => c.on.checked).map((c) =>
+        c.spec.kind === 'field' ? { kind: 'field', field: { zeta_min: Number(c.value.value) } } : { kind: c.spec.kind, value: Number(c.value.value) });
+      const iterations = Math.max(1, Math.round(Number(maxIter.value) || 100));
+      request = {
+        design: { ...loopRequest(ctx.state()), structure: 'closed' },
+        parameters: chosen.map((b) => {
+          const lower = Number(b.lower.value);
+          const upper = Number(b.upper.value);
+          return { key: b.key, lower, upper, start: Math.min(Math.max(b.start, lower), upper) };
+        }),
+        objective: { kind: objective.value as OptimiseRequest['objective']['kind'] },
+        constraints,
+        options: { max_iterations: iterations },
+      };
+      progress.max = iterations;
+    } catch (err) {
+      live.textContent = errorMessage(err);
+      return;
+    }
+    result = null;
+    table.replaceChildren();
+    progress.value = 0;
+    run.disabled = true;
+    cancel.disabled = false;
+    apply.disabled = true;
+    discard.disabled = true;
+    live.textContent = 'Running…';
+    const history: number[] = [];
+    drawHistory(history);
+    optimiser.run(request, (step) => {
+      progress.value = Math.min(step.iteration, progress.max);
+      history.push(step.best_value);
+      drawHistory(history);
+      live.textContent = `iteration ${step.iteration} / ${progress.max}, ${step.evaluations} evaluations, best ${fmt(step.best_value)}`;
+    }).then(
+      (r) => { result = r; progress.value = progress.max; showResult(r); finish(); },
+      (err: unknown) => { live.textContent = err instanceof Cancelled ? 'cancelled' : `Optimisation: ${errorMessage(err)}`; finish(); },
+    );
+  });
+  cancel.addEventListener('click', () => optimiser.cancel());
+  apply.addEventListener('click', () => {
+    if (!result) return;
+    const s = ctx.state();
+    result.keys.forEach((key, i) => {
+      const v = result?.x[i];
+      if (v === undefined) return;
+      const [group, name] = key.split('.') as [string, string];
+      if (group === 'controller') s.controller.gains[name] = v;
+      else s.params[name] = v;
+    });
+    s.loop = 'closed';
+    live.textContent = 'Applied.';
+    result = null;
+    finish();
+    ctx.applied();
+  });
+  discard.addEventListener('click', () => { result = null; table.replaceChildren(); live.textContent = 'Discarded.'; finish(); });
+  tune.addEventListener('click', () => {
+    const s = ctx.state();
+    try {
+      const plant = loopRequest(s).plant;
+      const c = ctx.core.tuneController({ plant, law: s.controller.law, crossover: Number(crossover.value), phase_margin: Number(margin.value) }) as { law: string; params: Record<string, number> };
+      s.controller.gains = { ...c.params };
+      s.loop = 'closed';
+      tuneStatus.textContent = `Tuned: ${Object.entries(c.params).map(([k, v]) => `${k} = ${fmt(v)}`).join(', ')}`;
+      ctx.applied();
+    } catch (err) {
+      tuneStatus.textContent = `Tune: ${errorMessage(err)}`;
+    }
+  });
+
+  refresh();
+  const element = el('div', { class: 'optimise', id: 'optimise' },
+    el('div', { class: 'inline-field' }, el('label', { for: 'tune-crossover' }, 'crossover ω_c'), crossover, el('span', { class: 'unit' }, 'rad/s')),
+    el('div', { class: 'inline-field' }, el('label', { for: 'tune-margin' }, 'phase margin'), margin, el('span', { class: 'unit' }, '°'), tune),
+    tuneStatus,
+    el('h3', {}, 'Parameters (bounds)'), paramList,
+    el('div', { class: 'inline-field' }, el('label', { for: 'opt-objective' }, 'minimise'), objective),
+    el('h3', {}, 'Constraints'), ...constraintRows.map((c) => c.row),
+    el('div', { class: 'inline-field' }, el('label', { for: 'opt-max-iter' }, 'max iterations'), maxIter),
+    el('div', {}, run, ' ', cancel), progress, live, plotBox, table, el('div', {}, apply, ' ', discard),
+    el('p', { class: 'hint' }, 'The core\'s Nelder–Mead search (servodyn optimize) of the closed loop\'s unit step response, in a background worker; Cancel stops it. Apply writes the values into the sliders.'));
+  return { element, refresh };
+}
