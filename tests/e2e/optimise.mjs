@@ -2,7 +2,8 @@
 // pneumatic motor, K_P and K_D chosen, ITAE with overshoot ≤ 10 %, run: the progress bar moves,
 // the convergence plot is drawn, the result table lists the constraint as held; Apply writes the
 // gains into the sliders and the figures change; Cancel on a second run reports "cancelled";
-// Tune fills the PID gains; no console error. Screenshot: tests/e2e/artifacts/optimise.png.
+// Tune fills the PID gains; a Shift-drag pans a plot and Reset zoom restores it; no console
+// error. Screenshot: tests/e2e/artifacts/optimise.png.
 // Prints `optimise: N passed, M failed`.
 import { mkdir } from 'node:fs/promises';
 import { dirname, join } from 'node:path';
@@ -106,6 +107,38 @@ try {
     await page.waitForFunction(() => /Tuned/.test(document.querySelector('#tune-status')?.textContent ?? ''));
     const ki = Number(await page.inputValue('#c-K_I-value'));
     assert(ki > 0, `K_I after tuning: ${ki}`);
+  });
+
+  await check('Shift-drag pans the displacement plot; Reset zoom restores it', async () => {
+    const chart = '[data-chart="displacement"]';
+    const hash = () => page.$eval(`${chart} canvas`, (canvas) => {
+      const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      let h = 0;
+      for (let i = 0; i < d.length; i += 4) h = (h * 31 + d[i] + 7 * d[i + 1] + d[i + 3]) >>> 0;
+      return h;
+    });
+    await page.locator(chart).scrollIntoViewIfNeeded();
+    await page.waitForTimeout(300);
+    const before = await hash();
+    const b = await page.locator(`${chart} .u-over`).boundingBox();
+    assert(b, 'no plot area');
+    await page.keyboard.down('Shift');
+    await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(b.x + b.width / 2 + 150, b.y + b.height / 2, { steps: 5 });
+    await page.mouse.up();
+    await page.keyboard.up('Shift');
+    await page.mouse.move(0, 0);
+    const panned = await hash();
+    assert(panned !== before, 'the plot did not move');
+    await page.click(`${chart} .chart-tools button:has-text("Reset zoom")`);
+    await page.waitForFunction(([sel, h]) => {
+      const canvas = document.querySelector(`${sel} canvas`);
+      const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      let x = 0;
+      for (let i = 0; i < d.length; i += 4) x = (x * 31 + d[i] + 7 * d[i + 1] + d[i + 3]) >>> 0;
+      return x === h;
+    }, [chart, before], { timeout: 3000 });
   });
 
   await check('no console or page error', async () => {

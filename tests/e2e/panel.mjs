@@ -223,9 +223,9 @@ try {
 
   await check('the loss-flow correction proposes b_m into the precision field and applies it', async () => {
     const before = Number(await page.inputValue('#p-b_m-value'));
-    // The sliders moved above (larger A, V, m) left ζ ≈ b_m·√c/(2A·√m) below 0.2; b_m up to its
-    // maximum 1.8 reaches it.
-    await page.fill('#lossflow-zeta', '0.2');
+    // The sliders moved above (larger A, V, m) leave ζ ≈ b_m·√c/(2A·√m) at about 0.2 (inside
+    // ζ ≥ 0.2 from b_m ≈ 1.295 on); b_m up to its maximum 1.8 reaches ζ ≥ 0.25.
+    await page.fill('#lossflow-zeta', '0.25');
     await page.click('#lossflow-propose');
     const text = await page.locator('#lossflow-result').innerText();
     assert(/^b_m: .* → /.test(text), `proposal reads "${text}"`);

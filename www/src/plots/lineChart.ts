@@ -1,6 +1,7 @@
 // A line chart on uPlot for time and frequency plots: several curves (the live design, a
 // swept family, a dashed pinned reference), hover read-out in the legend, click-to-toggle
-// legend entries, drag-zoom with a reset button (double-click resets too), PNG and CSV export.
+// legend entries, drag-zoom and Shift-drag pan of the x axis with a reset button (double-click
+// resets too), PNG and CSV export.
 // The chart is rebuilt only when the set of curves changes; a frame only calls setData.
 import uPlot from 'uplot';
 
@@ -107,6 +108,31 @@ export function createLineChart(options: ChartOptions): LineChart {
   };
 
   reset.addEventListener('click', () => chart?.setData(data, true));
+  // Shift-drag pans the x axis (in decades on a log axis); the capture listener on the box keeps
+  // the drag from reaching uPlot's zoom selection.
+  box.title = 'Drag to zoom, Shift-drag to pan, double-click to reset';
+  box.addEventListener('mousedown', (e) => {
+    const u = chart;
+    const scale = u?.scales['x'];
+    if (!e.shiftKey || !u || scale?.min === undefined || scale.max === undefined || scale.min === null || scale.max === null) return;
+    e.stopPropagation();
+    e.preventDefault();
+    const log = options.logX === true;
+    const to = (v: number): number => (log ? Math.log10(v) : v);
+    const from = (v: number): number => (log ? 10 ** v : v);
+    const [lo, hi] = [to(scale.min), to(scale.max)];
+    const startX = e.clientX;
+    const move = (m: MouseEvent): void => {
+      const shift = ((m.clientX - startX) / Math.max(u.over.clientWidth, 1)) * (hi - lo);
+      u.setScale('x', { min: from(lo - shift), max: from(hi - shift) });
+    };
+    const up = (): void => {
+      window.removeEventListener('mousemove', move);
+      window.removeEventListener('mouseup', up);
+    };
+    window.addEventListener('mousemove', move);
+    window.addEventListener('mouseup', up);
+  }, { capture: true });
   png.addEventListener('click', () => {
     const canvas = box.querySelector('canvas');
     if (canvas) downloadPng(`${options.name}.png`, canvas);

@@ -1,6 +1,6 @@
 // An x–y plot on a plain canvas for the Nyquist diagram and the root plane, where curves are
 // not functions of x: polylines and markers, an optional background painter (stability and
-// precision fields), hover read-out of the nearest point, drag-to-zoom with a reset, legend
+// precision fields), hover read-out of the nearest point, drag-to-zoom, Shift-drag to pan, with a reset, legend
 // toggles, PNG and CSV export. Only drawing is done here; every plotted number is the core's.
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -58,6 +58,8 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
   const hidden = new Set<string>();
   let zoom: Box | null = null;
   let drag: { x: number; y: number; x2: number; y2: number } | null = null;
+  /** A Shift-drag pan: the view box and the pointer where it started. */
+  let pan: { box: Box; x: number; y: number } | null = null;
 
   const auto = (): Box => {
     let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
@@ -181,9 +183,18 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
   };
 
   canvas.addEventListener('mousedown', (e) => {
-    drag = { x: e.offsetX, y: e.offsetY, x2: e.offsetX, y2: e.offsetY };
+    if (e.shiftKey) pan = { box: zoom ?? auto(), x: e.offsetX, y: e.offsetY };
+    else drag = { x: e.offsetX, y: e.offsetY, x2: e.offsetX, y2: e.offsetY };
   });
   canvas.addEventListener('mousemove', (e) => {
+    if (pan) {
+      const { box } = pan;
+      const dx = ((e.offsetX - pan.x) / (canvas.clientWidth - PAD.left - PAD.right)) * (box.x1 - box.x0);
+      const dy = ((e.offsetY - pan.y) / (height - PAD.top - PAD.bottom)) * (box.y1 - box.y0);
+      zoom = { x0: box.x0 - dx, x1: box.x1 - dx, y0: box.y0 + dy, y1: box.y1 + dy };
+      draw();
+      return;
+    }
     if (drag) {
       drag.x2 = e.offsetX;
       drag.y2 = e.offsetY;
@@ -210,6 +221,7 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
     readout.textContent = best && best.d < 400 ? best.text : `(${formatNumber(cx, '', 3)}, ${formatNumber(cy, '', 3)})`;
   });
   const finish = (): void => {
+    pan = null;
     if (!drag) return;
     const { x, y, x2, y2 } = drag;
     drag = null;
