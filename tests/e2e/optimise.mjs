@@ -109,37 +109,39 @@ try {
     assert(ki > 0, `K_I after tuning: ${ki}`);
   });
 
-  await check('Shift-drag pans the displacement plot; Reset zoom restores it', async () => {
-    const chart = '[data-chart="displacement"]';
-    const hash = () => page.$eval(`${chart} canvas`, (canvas) => {
-      const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-      let h = 0;
-      for (let i = 0; i < d.length; i += 4) h = (h * 31 + d[i] + 7 * d[i + 1] + d[i + 3]) >>> 0;
-      return h;
+  // The uPlot line chart pans along x; the canvas xy plot (Nyquist) pans both ways.
+  for (const [name, area] of [['displacement', '.u-over'], ['nyquist', 'canvas']]) {
+    await check(`Shift-drag pans the ${name} plot; Reset zoom restores it`, async () => {
+      const chart = `[data-chart="${name}"]`;
+      const hash = (sel) => {
+        const canvas = document.querySelector(`${sel} canvas`);
+        const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+        let h = 0;
+        for (let i = 0; i < d.length; i += 4) h = (h * 31 + d[i] + 7 * d[i + 1] + d[i + 3]) >>> 0;
+        return h;
+      };
+      await page.locator(chart).scrollIntoViewIfNeeded();
+      await page.waitForTimeout(300);
+      const before = await page.evaluate(hash, chart);
+      const b = await page.locator(`${chart} ${area}`).first().boundingBox();
+      assert(b, 'no plot area');
+      await page.keyboard.down('Shift');
+      await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(b.x + b.width / 2 + 150, b.y + b.height / 2 + 20, { steps: 5 });
+      await page.mouse.up();
+      await page.keyboard.up('Shift');
+      await page.mouse.move(0, 0);
+      assert((await page.evaluate(hash, chart)) !== before, 'the plot did not move');
+      await page.click(`${chart} .chart-tools button:has-text("Reset zoom")`);
+      let restored = false;
+      for (let i = 0; i < 30 && !restored; i++) {
+        restored = (await page.evaluate(hash, chart)) === before;
+        if (!restored) await page.waitForTimeout(100);
+      }
+      assert(restored, 'Reset zoom did not restore the view');
     });
-    await page.locator(chart).scrollIntoViewIfNeeded();
-    await page.waitForTimeout(300);
-    const before = await hash();
-    const b = await page.locator(`${chart} .u-over`).boundingBox();
-    assert(b, 'no plot area');
-    await page.keyboard.down('Shift');
-    await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
-    await page.mouse.down();
-    await page.mouse.move(b.x + b.width / 2 + 150, b.y + b.height / 2, { steps: 5 });
-    await page.mouse.up();
-    await page.keyboard.up('Shift');
-    await page.mouse.move(0, 0);
-    const panned = await hash();
-    assert(panned !== before, 'the plot did not move');
-    await page.click(`${chart} .chart-tools button:has-text("Reset zoom")`);
-    await page.waitForFunction(([sel, h]) => {
-      const canvas = document.querySelector(`${sel} canvas`);
-      const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-      let x = 0;
-      for (let i = 0; i < d.length; i += 4) x = (x * 31 + d[i] + 7 * d[i + 1] + d[i + 3]) >>> 0;
-      return x === h;
-    }, [chart, before], { timeout: 3000 });
-  });
+  }
 
   await check('no console or page error', async () => {
     assert(problems.length === 0, problems.join('\n'));

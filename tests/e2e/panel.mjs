@@ -222,10 +222,12 @@ try {
   });
 
   await check('the loss-flow correction proposes b_m into the precision field and applies it', async () => {
+    // The sliders moved above (larger A, V, m; the drag ends wherever the mouse was) leave
+    // ζ ≈ b_m·√c/(2A·√m) near 0.2 at b_m = 1.3: from b_m at its minimum 0.8 (ζ ≈ 0.12) the
+    // core has to raise it towards its maximum 1.8 (ζ ≈ 0.27) to reach ζ ≥ 0.2.
+    await page.fill('#p-b_m-value', '0.8');
     const before = Number(await page.inputValue('#p-b_m-value'));
-    // The sliders moved above (larger A, V, m) leave ζ ≈ b_m·√c/(2A·√m) at about 0.2 (inside
-    // ζ ≥ 0.2 from b_m ≈ 1.295 on); b_m up to its maximum 1.8 reaches ζ ≥ 0.25.
-    await page.fill('#lossflow-zeta', '0.25');
+    await page.fill('#lossflow-zeta', '0.2');
     await page.click('#lossflow-propose');
     const text = await page.locator('#lossflow-result').innerText();
     assert(/^b_m: .* → /.test(text), `proposal reads "${text}"`);
