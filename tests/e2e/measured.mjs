@@ -7,40 +7,14 @@
 // and progress arrives. Fails on any console error, page error or failed request.
 // Screenshots go to tests/e2e/artifacts/. Prints `measured: N passed, M failed`.
 import { mkdir } from 'node:fs/promises';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
 
 import { serve } from '../../scripts/serve.mjs';
 import { launch } from '../../scripts/browser.mjs';
+import { artifacts, assert, check, finish, paintedPixels, root } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const root = join(here, '..', '..');
-const artifacts = join(here, 'artifacts');
 
-const results = [];
-async function check(name, fn) {
-  try {
-    await fn();
-    results.push({ name, ok: true });
-    console.log(`ok     ${name}`);
-  } catch (err) {
-    results.push({ name, ok: false });
-    console.log(`FAILED ${name}\n       ${String(err?.message ?? err).split('\n').join('\n       ')}`);
-  }
-}
-function assert(condition, message) {
-  if (!condition) throw new Error(message);
-}
 
-/** Painted (non-transparent) pixels of the uPlot canvas inside `selector`. */
-async function paintedPixels(page, selector) {
-  return page.$eval(`${selector} canvas`, (canvas) => {
-    const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-    let painted = 0;
-    for (let i = 3; i < data.length; i += 4) if (data[i] > 0) painted += 1;
-    return painted;
-  });
-}
 
 /** The cells of the error-figures row of `characteristic`. */
 async function errorRow(page, characteristic) {
@@ -240,7 +214,4 @@ try {
   await server.close();
 }
 
-const passed = results.filter((r) => r.ok).length;
-console.log(`screenshots in ${artifacts}`);
-console.log(`measured: ${passed} passed, ${results.length - passed} failed`);
-process.exitCode = passed === results.length ? 0 : 1;
+finish('measured');

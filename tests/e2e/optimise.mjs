@@ -6,30 +6,13 @@
 // error. Screenshot: tests/e2e/artifacts/optimise.png.
 // Prints `optimise: N passed, M failed`.
 import { mkdir } from 'node:fs/promises';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
 
 import { serve } from '../../scripts/serve.mjs';
 import { launch } from '../../scripts/browser.mjs';
+import { artifacts, assert, check, finish, root } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const root = join(here, '..', '..');
-const artifacts = join(here, 'artifacts');
 
-const results = [];
-async function check(name, fn) {
-  try {
-    await fn();
-    results.push({ name, ok: true });
-    console.log(`ok     ${name}`);
-  } catch (err) {
-    results.push({ name, ok: false });
-    console.log(`FAILED ${name}\n       ${String(err?.message ?? err).split('\n').join('\n       ')}`);
-  }
-}
-function assert(condition, message) {
-  if (!condition) throw new Error(message);
-}
 const figure = (page, key) => page.locator(`table.fig-table tr[data-figure="${key}"] td.value`).first().innerText();
 
 await mkdir(artifacts, { recursive: true });
@@ -150,6 +133,4 @@ try {
   await browser.close();
   await server.close();
 }
-const passed = results.filter((r) => r.ok).length;
-console.log(`optimise: ${passed} passed, ${results.length - passed} failed`);
-process.exitCode = passed === results.length ? 0 : 1;
+finish('optimise');

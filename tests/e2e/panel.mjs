@@ -4,32 +4,15 @@
 // dragged for ~2 s (printed as `fps: …`, target ≥ 30). Screenshots of each view go to
 // tests/e2e/artifacts/panel-*.png. Prints `panel: N passed, M failed`.
 import { mkdir } from 'node:fs/promises';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
 
 import { serve } from '../../scripts/serve.mjs';
 import { launch } from '../../scripts/browser.mjs';
+import { artifacts, assert, check, finish, root } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const root = join(here, '..', '..');
-const artifacts = join(here, 'artifacts');
 /** Lowest acceptable frame rate while dragging a slider of a linear model (issue 6). */
 const MIN_FPS = 30;
 
-const results = [];
-async function check(name, fn) {
-  try {
-    await fn();
-    results.push({ name, ok: true });
-    console.log(`ok     ${name}`);
-  } catch (err) {
-    results.push({ name, ok: false });
-    console.log(`FAILED ${name}\n       ${String(err?.message ?? err).split('\n').join('\n       ')}`);
-  }
-}
-function assert(condition, message) {
-  if (!condition) throw new Error(message);
-}
 
 /** Hash of the pixels of the first canvas inside `selector` (changes when the curve does). */
 function canvasHash(page, selector) {
@@ -303,7 +286,4 @@ try {
   await server.close();
 }
 
-const passed = results.filter((r) => r.ok).length;
-console.log(`screenshots in ${artifacts}`);
-console.log(`panel: ${passed} passed, ${results.length - passed} failed`);
-process.exitCode = passed === results.length ? 0 : 1;
+finish('panel');

@@ -8,31 +8,15 @@
 import { cp, mkdtemp, readFile, rm, writeFile, appendFile } from 'node:fs/promises';
 import { mkdir } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
-import { dirname, join } from 'node:path';
+import { join } from 'node:path';
 import { isDeepStrictEqual } from 'node:util';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { pathToFileURL } from 'node:url';
 
 import { launch } from '../../scripts/browser.mjs';
+import { artifacts, assert, check, finish, root } from './harness.mjs';
 import { serve } from '../../scripts/serve.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const root = join(here, '..', '..');
-const artifacts = join(here, 'artifacts');
 
-const results = [];
-async function check(name, fn) {
-  try {
-    await fn();
-    results.push({ name, ok: true });
-    console.log(`ok     ${name}`);
-  } catch (err) {
-    results.push({ name, ok: false });
-    console.log(`FAILED ${name}\n       ${String(err?.stack ?? err).split('\n').slice(0, 6).join('\n       ')}`);
-  }
-}
-function assert(condition, message) {
-  if (!condition) throw new Error(message);
-}
 function assertEqual(actual, expected, what) {
   if (!isDeepStrictEqual(actual, expected)) {
     throw new Error(`${what}:\n  got      ${JSON.stringify(actual)}\n  expected ${JSON.stringify(expected)}`);
@@ -378,7 +362,4 @@ try {
   await rm(site, { recursive: true, force: true });
 }
 
-const passed = results.filter((r) => r.ok).length;
-console.log(`screenshots in ${artifacts}`);
-console.log(`platform: ${passed} passed, ${results.length - passed} failed`);
-process.exitCode = passed === results.length ? 0 : 1;
+finish('platform');

@@ -4,40 +4,14 @@
 // checks that bad input shows the core's message and keeps the last good result. Saves
 // screenshots under tests/e2e/artifacts/. Prints `smoke: N passed, M failed`.
 import { mkdir } from 'node:fs/promises';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
 
 import { serve } from '../../scripts/serve.mjs';
 import { launch } from '../../scripts/browser.mjs';
+import { artifacts, assert, check, finish, paintedPixels, root } from './harness.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const root = join(here, '..', '..');
-const artifacts = join(here, 'artifacts');
 
-const results = [];
-async function check(name, fn) {
-  try {
-    await fn();
-    results.push({ name, ok: true });
-    console.log(`ok     ${name}`);
-  } catch (err) {
-    results.push({ name, ok: false });
-    console.log(`FAILED ${name}\n       ${String(err?.message ?? err).split('\n').join('\n       ')}`);
-  }
-}
-function assert(condition, message) {
-  if (!condition) throw new Error(message);
-}
 
-/** Number of painted (non-transparent) pixels of the uPlot canvas inside `selector`. */
-async function paintedPixels(page, selector) {
-  return page.$eval(`${selector} canvas`, (canvas) => {
-    const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-    let painted = 0;
-    for (let i = 3; i < data.length; i += 4) if (data[i] > 0) painted += 1;
-    return painted;
-  });
-}
 
 /** Text of the value cell in the figures row named `name`. */
 function figure(page, name) {
@@ -163,7 +137,4 @@ try {
   await server.close();
 }
 
-const passed = results.filter((r) => r.ok).length;
-console.log(`screenshots in ${artifacts}`);
-console.log(`smoke: ${passed} passed, ${results.length - passed} failed`);
-process.exitCode = passed === results.length ? 0 : 1;
+finish('smoke');
