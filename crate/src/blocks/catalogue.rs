@@ -53,7 +53,7 @@ pub enum BlockKind {
     DeadTime,
 }
 
-const fn spec(
+pub(crate) const fn spec(
     key: &'static str,
     symbol: &'static str,
     name: &'static str,
@@ -73,10 +73,10 @@ const fn spec(
 }
 
 /// Gains may be negative; times are strictly positive unless a zero is meaningful.
-const GAIN: (f64, f64, f64) = (1.0, -1e6, 1e6);
+pub(crate) const GAIN: (f64, f64, f64) = (1.0, -1e6, 1e6);
 const TIME: (f64, f64, f64) = (1.0, 1e-6, 1e4);
 
-const K: ParamSpec = spec("K", "K", "gain", Quantity::Gain, GAIN, "static gain");
+pub(crate) const K: ParamSpec = spec("K", "K", "gain", Quantity::Gain, GAIN, "static gain");
 const K_P: ParamSpec = spec(
     "K_P",
     "K_P",
@@ -157,7 +157,7 @@ const T_N: ParamSpec = spec(
     TIME,
     "integral (reset) time of the PI",
 );
-const ALPHA: ParamSpec = spec(
+pub(crate) const ALPHA: ParamSpec = spec(
     "alpha",
     "α",
     "lead ratio",
@@ -165,7 +165,7 @@ const ALPHA: ParamSpec = spec(
     (0.1, 1e-3, 1.0),
     "pole/zero time-constant ratio of the lead (≤ 1)",
 );
-const BETA: ParamSpec = spec(
+pub(crate) const BETA: ParamSpec = spec(
     "beta",
     "β",
     "lag ratio",

@@ -23,10 +23,11 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use crate::blocks::catalogue::{spec, ALPHA, BETA, GAIN, K};
 use crate::blocks::BlockKind;
 use crate::error::{Error, Result};
 use crate::lti::{Polynomial, TransferFunction};
-use crate::params::{ParamKind, ParamSet, ParamSpec, Quantity};
+use crate::params::{ParamSet, ParamSpec, Quantity};
 
 /// One kind of control law.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -52,26 +53,6 @@ pub enum LawKind {
     LeadLag,
 }
 
-const fn spec(
-    key: &'static str,
-    symbol: &'static str,
-    name: &'static str,
-    quantity: Quantity,
-    range: (f64, f64, f64),
-    description: &'static str,
-) -> ParamSpec {
-    ParamSpec::new(
-        key,
-        symbol,
-        name,
-        quantity,
-        range,
-        description,
-        ParamKind::Functional,
-    )
-}
-
-const GAIN: (f64, f64, f64) = (1.0, -1e6, 1e6);
 const K_P: ParamSpec = spec(
     "K_P",
     "K_P",
@@ -152,7 +133,6 @@ const C: ParamSpec = spec(
     (1.0, 0.0, 1.0),
     "fraction of the reference in the derivative terms (0: derivative in the feedback path)",
 );
-const K: ParamSpec = spec("K", "K", "gain", Quantity::Gain, GAIN, "static gain");
 const T: ParamSpec = spec(
     "T",
     "T",
@@ -177,23 +157,6 @@ const T2: ParamSpec = spec(
     (1.0, 1e-6, 1e4),
     "zero of the lag part",
 );
-const ALPHA: ParamSpec = spec(
-    "alpha",
-    "α",
-    "lead ratio",
-    Quantity::Dimensionless,
-    (0.1, 1e-3, 1.0),
-    "pole/zero time-constant ratio of the lead (≤ 1)",
-);
-const BETA: ParamSpec = spec(
-    "beta",
-    "β",
-    "lag ratio",
-    Quantity::Dimensionless,
-    (10.0, 1.0, 1e3),
-    "pole/zero time-constant ratio of the lag (≥ 1)",
-);
-
 impl LawKind {
     /// Every law, in catalogue order.
     pub const ALL: [LawKind; 9] = [
