@@ -14,6 +14,7 @@ use crate::error::{in_range, Error, Result};
 /// Whether a parameter belongs to the construction of the drive or to how it is operated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum ParamKind {
     /// Geometry, masses, volumes: fixed when the drive is built.
     Constructive,
@@ -24,6 +25,7 @@ pub enum ParamKind {
 /// Physical quantity of a parameter, which fixes its units in both systems.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum Quantity {
     Dimensionless,
     Time,
@@ -150,6 +152,7 @@ impl Quantity {
 /// The two display unit systems.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum UnitSystem {
     /// The study's daN–cm–s system (internal and display default).
     Dancms,
@@ -185,6 +188,7 @@ impl UnitSystem {
 
 /// Everything the UI needs to build a slider for one parameter, in internal units.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ParamSpec {
     /// Stable key used in descriptions, URLs and saved files (e.g. `"A"`, `"b_m"`).
     pub key: &'static str,
@@ -244,6 +248,7 @@ impl ParamSpec {
 /// Built from the owner's [`ParamSpec`] list: every key of the list has a value (the default where
 /// none was given), every value lies inside its spec's range, and no unknown key is accepted.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ParamSet {
     values: BTreeMap<&'static str, f64>,
 }

@@ -2,6 +2,7 @@
 //! time simulation of a drive (`SimulationRequest`, the CLI's `servodyn simulate` JSON).
 
 use serde::Serialize;
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
 use super::from_js;
@@ -15,7 +16,7 @@ use crate::models::{hydraulic, pneumatic};
 use crate::params::{ParamSpec, Quantity};
 
 /// Units of one quantity in both systems and the factor between them.
-#[derive(Serialize)]
+#[derive(Serialize, Tsify)]
 struct UnitInfo {
     quantity: Quantity,
     dancms: &'static str,
@@ -25,14 +26,15 @@ struct UnitInfo {
 }
 
 /// One drive model's metadata.
-#[derive(Serialize)]
+#[derive(Serialize, Tsify)]
 struct ModelInfo {
     params: &'static [ParamSpec],
     /// The input amplitude's metadata (LPM flow Q); `null` where the input has no spec.
     input: Option<ParamSpec>,
 }
 
-#[derive(Serialize)]
+/// Everything the panel builds its controls from.
+#[derive(Serialize, Tsify)]
 struct Catalogue {
     blocks: Vec<BlockInfo>,
     laws: Vec<LawInfo>,

@@ -1,6 +1,19 @@
-//! Hand-written TypeScript for the objects crossing the boundary, emitted into the generated
-//! `.d.ts` (the functions' parameters and results refer to these names). They mirror
-//! `crate::description` (inputs) and the core's serialised records (outputs).
+//! TypeScript of the objects crossing the boundary that are not (yet) Rust types.
+//!
+//! Every core request and record declares its TypeScript by deriving `tsify::Tsify` beside its
+//! serde derives, on the wasm32 target only:
+//!
+//! ```ignore
+//! #[derive(Serialize, Deserialize)]
+//! #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+//! pub struct Controller { … }
+//! ```
+//!
+//! wasm-bindgen then writes `export interface Controller { … }` (with the `///` docs as TSDoc)
+//! into `www/pkg/servodyn.d.ts`, and a binding names it in `unchecked_param_type` /
+//! `unchecked_return_type`. Serde attributes are followed (`default` or
+//! `skip_serializing_if` make a field optional, `Option` is `T | null`, maps are `Record`).
+//! What is still written by hand below is being moved to Rust types; add nothing here.
 
 use wasm_bindgen::prelude::*;
 
@@ -16,30 +29,6 @@ export interface TransferFunctionInput { num: number[]; den: number[]; delay?: n
 export interface StateSpaceInput {
   a: number[][]; b: number[] | number[][]; c: number[] | number[][];
   d?: number | [number] | [[number]]; delay?: number;
-}
-
-/** A parameter's metadata (internal daN–cm–s units). */
-export interface ParamSpec {
-  key: string; symbol: string; name: string; quantity: string; default: number; min: number;
-  max: number; description: string; kind: 'constructive' | 'functional'; assumed: boolean;
-}
-
-/** One catalogue block: its key, name, transfer function as text, parameters. */
-export interface BlockInfo { kind: string; name: string; form: string; params: ParamSpec[] }
-
-/** A quantity's unit in both systems; value_si = value_internal · si_factor. */
-export interface UnitInfo { quantity: string; dancms: string; si: string; si_factor: number }
-
-/** One control law: its key, name, form, parameters. */
-export interface LawInfo { law: string; name: string; form: string; params: ParamSpec[] }
-
-/** Everything the panel builds its controls from. */
-export interface Catalogue {
-  blocks: BlockInfo[];
-  laws: LawInfo[];
-  lpm: { params: ParamSpec[]; input: ParamSpec | null };
-  lhmpd: { params: ParamSpec[]; input: ParamSpec | null };
-  units: UnitInfo[];
 }
 
 /** A block diagram node (serde external tagging). */

@@ -15,6 +15,7 @@ use crate::params::{ParamKind, ParamSet, ParamSpec, Quantity};
 /// One kind of elementary block. `s` is the Laplace variable; times in s.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum BlockKind {
     /// Proportional: `G = K`.
     P,
@@ -307,6 +308,7 @@ impl BlockKind {
 
 /// One catalogue entry as the UI and the CLI list it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct BlockInfo {
     /// Key used in descriptions (`"pt1"`, `"dead_time"`, …).
     pub kind: BlockKind,

@@ -32,6 +32,7 @@ use crate::params::{ParamSet, ParamSpec, Quantity};
 /// One kind of control law.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum LawKind {
     /// `K_P·(b·r − y)`.
     P,
@@ -222,6 +223,7 @@ impl LawKind {
 /// A control law with its values (by key, internal units; missing keys take the defaults).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Controller {
     /// Which law.
     pub law: LawKind,
@@ -377,6 +379,7 @@ fn pid_paths(kp: f64, ki: f64, kd: f64, n: f64, b: f64, c: f64) -> Result<TwoDof
 
 /// One catalogue entry as the UI and the CLI list it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct LawInfo {
     /// Key used in descriptions (`"pid"`, `"pd2"`, …).
     pub law: LawKind,

@@ -11,6 +11,7 @@ macro_rules! hydraulic_params {
         /// Values of every LHMPD parameter, in the internal daN–cm–s system (lengths in cm,
         /// angle in degrees). Field docs give the key, quantity and default of [`SPECS`].
         #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+        #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
         #[serde(default)]
         pub struct HydraulicParams {
             $( #[doc = concat!("`", $key, "`: ", $desc)] pub $field: f64, )*
