@@ -18,7 +18,7 @@
 //! [`Description::state_space`].
 
 use nalgebra::{DMatrix, DVector, RowDVector};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::blocks::{Evaluated, Node};
 use crate::error::{Error, Result};
@@ -55,31 +55,49 @@ pub const DEFAULT_SAMPLES: usize = 1001;
 
 /// A system and what to compute about it.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Description {
     /// The system.
     #[serde(flatten)]
+    // A union: intersected, not extended (tsify extends a plain reference).
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "System"))]
     pub system: System,
     /// End of the time grid (s).
+    #[serde(default)]
     pub t_end: Option<f64>,
     /// Time step (s); needs `t_end`.
+    #[serde(default)]
     pub dt: Option<f64>,
     /// Number of time samples; needs `t_end`.
+    #[serde(default)]
     pub n: Option<usize>,
-    /// Explicit frequencies (rad/s).
+    /// Explicit frequencies (rad/s); the bindings also take a `Float64Array`.
+    #[serde(default)]
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "number[] | Float64Array | null"))]
     pub w: Option<Vec<f64>>,
     /// Lowest frequency (rad/s).
+    #[serde(default)]
     pub w_min: Option<f64>,
     /// Highest frequency (rad/s).
+    #[serde(default)]
     pub w_max: Option<f64>,
     /// Number of frequencies between `w_min` and `w_max`.
+    #[serde(default)]
     pub n_w: Option<usize>,
     /// Padé order for the dead times of a block diagram that cannot stay exact (default
     /// [`DEFAULT_PADE_ORDER`]).
+    #[serde(default)]
     pub pade_order: Option<usize>,
 }
 
 /// The kinds of system a description can hold.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+// tsify would write the untagged variant as `{ Model: DriveModel }`; serde reads it bare.
+#[cfg_attr(
+    target_arch = "wasm32",
+    tsify(type = "{ tf: TfSpec } | { ss: SsSpec } | { blocks: Node } | DriveModel")
+)]
 pub enum System {
     /// Transfer function.
     #[serde(rename = "tf")]
@@ -97,7 +115,8 @@ pub enum System {
 }
 
 /// `{"num": [...], "den": [...], "delay": T}`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct TfSpec {
     /// Numerator coefficients, highest power first.
@@ -110,7 +129,8 @@ pub struct TfSpec {
 }
 
 /// `{"a": [[...]], "b": [...], "c": [...], "d": 0, "delay": T}`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct SsSpec {
     /// Dynamics matrix, as rows.
@@ -128,7 +148,8 @@ pub struct SsSpec {
 }
 
 /// A vector written flat (`[1, 2]`) or as a one-column / one-row matrix (`[[1], [2]]`, `[[1, 2]]`).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(
     untagged,
     expecting = "a list of numbers, or a single-row or single-column matrix"
@@ -141,7 +162,8 @@ pub enum Vector {
 }
 
 /// A number written as `d`, `[d]` or `[[d]]`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(untagged, expecting = "a number, [number] or [[number]]")]
 pub enum Scalar {
     /// `d`.

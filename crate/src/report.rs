@@ -12,16 +12,18 @@ use crate::lti::margins::{bandwidth, margins, resonance, Margins, Resonance};
 use crate::lti::step_metrics::{step_info, StepInfo, StepThresholds};
 use crate::lti::time_response::{step_response, TimeResponse};
 use crate::lti::zpk::ORIGIN_TOL;
+use crate::lti::ComplexPair;
 use crate::lti::DcGain;
 
 /// Everything `analyze` computes. Complex numbers are `[re, im]`; `null` (None) where a value
 /// does not exist.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Report {
     /// Poles `[re, im]` (rad/s), sorted by real then imaginary part.
-    pub poles: Vec<[f64; 2]>,
+    pub poles: Vec<ComplexPair>,
     /// Transmission zeros `[re, im]` (rad/s), sorted likewise.
-    pub zeros: Vec<[f64; 2]>,
+    pub zeros: Vec<ComplexPair>,
     /// DC gain `G(0)`; `null` when infinite.
     pub dcgain: Option<f64>,
     /// True when the DC gain is infinite (an integrating system).
@@ -47,6 +49,7 @@ pub struct Report {
 
 /// Margins plus the −3 dB bandwidth (see [`Margins`] and [`bandwidth`] for the definitions).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct MarginsReport {
     /// Gain, phase and delay margins with their crossovers.
     #[serde(flatten)]
@@ -57,6 +60,7 @@ pub struct MarginsReport {
 
 /// Bode magnitude and phase at the requested frequencies.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Bode {
     /// Frequencies (rad/s).
     pub w: Vec<f64>,

@@ -338,6 +338,24 @@ fn catalogue_lists_the_blocks_both_models_and_the_unit_factors() {
     assert!(Array::from(&field(&c, "laws"))
         .iter()
         .any(|l| field(&l, "law").as_string().as_deref() == Some("pd2")));
+    // Every law of the core, the two the panel's schema once lacked included.
+    for law in ["pid_standard", "lead_lag"] {
+        assert!(Array::from(&field(&c, "laws"))
+            .iter()
+            .any(|l| field(&l, "law").as_string().as_deref() == Some(law)));
+    }
+    let placements: Vec<String> = Array::from(&field(&c, "placements"))
+        .iter()
+        .filter_map(|p| p.as_string())
+        .collect();
+    assert_eq!(placements, ["forward", "feedback"]);
+    let models = Array::from(&field(&c, "models"));
+    assert_eq!(models.length(), 5);
+    let cycle = Array::from(&field(&c, "signals"))
+        .iter()
+        .find(|s| field(s, "kind").as_string().as_deref() == Some("cycle"))
+        .expect("the movement cycle is a signal");
+    assert_eq!(Array::from(&field(&cycle, "params")).length(), 4);
     let blocks = Array::from(&field(&c, "blocks"));
     assert!(blocks
         .iter()

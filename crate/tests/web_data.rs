@@ -27,7 +27,7 @@ mod native {
 mod browser {
     use js_sys::{Array, Float64Array, Function, Reflect, Uint32Array, JSON};
     use servodyn::bindings::{
-        compare, fit, guess_mapping, lpm_parameters, measured_figures, measurement, simulate_drive,
+        compare, fit, guess_mapping, lpm_parameters, measured_figures, measurement, simulate,
         CsvImport,
     };
     use wasm_bindgen::{JsCast, JsValue};
@@ -270,18 +270,18 @@ mod browser {
 
     /// The LPM from rest under a flow step: grid of t_end/dt + 1 samples from 0, at rest at 0.
     #[wasm_bindgen_test]
-    fn simulate_drive_returns_the_three_characteristics() {
+    fn simulate_returns_the_three_characteristics() {
         let request = js(r#"{"model": "lpm", "params": {"F": 0},
             "signal": {"kind": "step", "base": 0, "amplitude": 50, "t_start": 0},
             "t_end": 1, "dt": 0.01}"#);
-        let r = simulate_drive(request).unwrap();
+        let r = simulate(request).unwrap();
         let t = samples(&r, "t");
         assert_eq!(t.len(), 101);
         assert!((t[100] - 1.0).abs() < 1e-12);
         assert_eq!(samples(&r, "displacement")[0], 0.0);
         assert!(samples(&r, "velocity")[100] > 0.0);
         assert_eq!(samples(&r, "acceleration").len(), 101);
-        let message = error_message(simulate_drive(js(r#"{"model": "lpm", "params": {"m": -1},
+        let message = error_message(simulate(js(r#"{"model": "lpm", "params": {"m": -1},
             "signal": {"kind": "step", "base": 0, "amplitude": 50, "t_start": 0},
             "t_end": 1, "dt": 0.01}"#)));
         assert!(message.contains('m'), "{message}");

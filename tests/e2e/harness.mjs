@@ -39,6 +39,36 @@ export async function paintedPixels(page, selector) {
   });
 }
 
+/**
+ * Record the console errors, page errors, failed requests and HTTP errors of `page` into
+ * `problems` (each prefixed with `label`, when given); returns `page`. A request aborted by a
+ * reload or navigation is the test moving on, not a failure of the site. `warnings: true` prints
+ * console warnings without failing (reading canvas pixels back warns).
+ */
+export function watch(page, problems, { label = '', warnings = false } = {}) {
+  const tag = label ? `${label}: ` : '';
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`${tag}console error: ${msg.text()}`);
+    if (warnings && msg.type() === 'warning') console.log(`       (console warning: ${msg.text()})`);
+  });
+  page.on('pageerror', (err) => problems.push(`${tag}page error: ${err.message}`));
+  page.on('requestfailed', (req) => {
+    if (req.failure()?.errorText === 'net::ERR_ABORTED') return;
+    problems.push(`${tag}request failed: ${req.url()} ${req.failure()?.errorText}`);
+  });
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`${tag}HTTP ${res.status()}: ${res.url()}`);
+  });
+  return page;
+}
+
+/** The closing check of a script: nothing went wrong on any watched page. */
+export async function noProblems(problems) {
+  await check('no console error, page error or failed request', async () => {
+    assert(problems.length === 0, problems.join('\n'));
+  });
+}
+
 /** Print the summary line of `suite` and set the exit code. */
 export function finish(suite) {
   const passed = results.filter((r) => r.ok).length;

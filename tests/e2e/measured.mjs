@@ -11,7 +11,7 @@ import { join } from 'node:path';
 
 import { serve } from '../../scripts/serve.mjs';
 import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, paintedPixels, root } from './harness.mjs';
+import { artifacts, assert, check, finish, paintedPixels, noProblems, root, watch } from './harness.mjs';
 
 
 
@@ -27,14 +27,7 @@ const browser = await launch();
 const problems = [];
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
+  watch(page, problems);
   await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
   await page.waitForSelector('#example-select');
 
@@ -206,9 +199,7 @@ try {
     await page.screenshot({ path: join(artifacts, 'measured-million.png'), fullPage: true });
   });
 
-  await check('no console error, page error or failed request', async () => {
-    assert(problems.length === 0, problems.join('\n'));
-  });
+  await noProblems(problems);
 } finally {
   await browser.close();
   await server.close();

@@ -10,7 +10,7 @@ import { join } from 'node:path';
 
 import { serve } from '../../scripts/serve.mjs';
 import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, root } from './harness.mjs';
+import { artifacts, assert, check, finish, noProblems, root, watch } from './harness.mjs';
 
 
 const figure = (page, key) => page.locator(`table.fig-table tr[data-figure="${key}"] td.value`).first().innerText();
@@ -21,10 +21,7 @@ const browser = await launch();
 const problems = [];
 try {
   const page = await browser.newPage({ viewport: { width: 1366, height: 1000 } });
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  watch(page, problems);
 
   await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
   await page.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''), null, { timeout: 15000 });
@@ -126,9 +123,7 @@ try {
     });
   }
 
-  await check('no console or page error', async () => {
-    assert(problems.length === 0, problems.join('\n'));
-  });
+  await noProblems(problems);
 } finally {
   await browser.close();
   await server.close();

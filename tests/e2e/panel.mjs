@@ -8,7 +8,7 @@ import { join } from 'node:path';
 
 import { serve } from '../../scripts/serve.mjs';
 import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, root } from './harness.mjs';
+import { artifacts, assert, check, finish, noProblems, root, watch } from './harness.mjs';
 
 /** Lowest acceptable frame rate while dragging a slider of a linear model (issue 6). */
 const MIN_FPS = 30;
@@ -39,14 +39,7 @@ const browser = await launch();
 const problems = [];
 try {
   const page = await browser.newPage({ viewport: { width: 1366, height: 1000 } });
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
+  watch(page, problems);
 
   await check('the instrument loads with the pneumatic motor and its figures', async () => {
     await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
@@ -278,9 +271,7 @@ try {
   await page.locator('#view-time').screenshot({ path: join(artifacts, 'panel-dark-time.png') });
   await page.locator('#view-roots').screenshot({ path: join(artifacts, 'panel-dark-roots.png') });
 
-  await check('no console error, page error or failed request', async () => {
-    assert(problems.length === 0, problems.join('\n'));
-  });
+  await noProblems(problems);
 } finally {
   await browser.close();
   await server.close();

@@ -13,7 +13,7 @@ import { isDeepStrictEqual } from 'node:util';
 import { pathToFileURL } from 'node:url';
 
 import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, root } from './harness.mjs';
+import { artifacts, assert, check, finish, noProblems, root, watch } from './harness.mjs';
 import { serve } from '../../scripts/serve.mjs';
 
 
@@ -21,24 +21,6 @@ function assertEqual(actual, expected, what) {
   if (!isDeepStrictEqual(actual, expected)) {
     throw new Error(`${what}:\n  got      ${JSON.stringify(actual)}\n  expected ${JSON.stringify(expected)}`);
   }
-}
-
-/** Record console errors, page errors and failed requests of `page` into `problems`. */
-function watch(page, problems, label) {
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`${label}: console error: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`${label}: page error: ${err.message}`));
-  page.on('requestfailed', (req) => {
-    // A reload or navigation cancels what is still loading (the icon, the worker's core): that
-    // is the test moving on, not a failure of the site.
-    if (req.failure()?.errorText === 'net::ERR_ABORTED') return;
-    problems.push(`${label}: request failed: ${req.url()} ${req.failure()?.errorText}`);
-  });
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`${label}: HTTP ${res.status()}: ${res.url()}`);
-  });
-  return page;
 }
 
 /** Wait until a plot canvas under `scope` (CSS, pierces shadow roots) has painted pixels. */
@@ -117,7 +99,7 @@ const problems = [];
 try {
   // ── the state in the URL, the autosave and project files ─────────────────────────────────
   const context = await browser.newContext({ viewport: { width: 1280, height: 1000 } });
-  const page = watch(await context.newPage(), problems, 'index');
+  const page = watch(await context.newPage(), problems, { label: 'index' });
   let defaults, stateA, stateB;
   const fieldsA = {};
 
@@ -193,7 +175,7 @@ try {
     const saved = () => page.evaluate(() => JSON.parse(localStorage.getItem('servodyn.autosave') ?? 'null')?.state);
     for (let i = 0; i < 100 && !isDeepStrictEqual(await saved(), stateB); i++) await page.waitForTimeout(50);
     assertEqual(await saved(), stateB, 'the autosaved state');
-    const again = watch(await context.newPage(), problems, 'reopened');
+    const again = watch(await context.newPage(), problems, { label: 'reopened' });
     await again.goto(app, { waitUntil: 'load' });
     await drawn(again);
     assertEqual(await exportState(again), stateB, 'state restored from local storage');
@@ -205,7 +187,7 @@ try {
     const bad = { ...stateB, command: { ...stateB.command, width: -1 } };
     await importText(page, 'bad.json', project(bad));
     const { text } = await errorNotice(page);
-    assert(/command\.width/.test(text) && /expected a finite number ≥ 0/.test(text) && /unchanged/.test(text), `message: ${text}`);
+    assert(/command\.width/.test(text) && /expected a finite number ≥ 1e-9 and ≤ 10000/.test(text) && /unchanged/.test(text), `message: ${text}`);
     await page.screenshot({ path: join(artifacts, 'platform-corrupt-import.png'), fullPage: true });
     assertEqual(await exportState(page), stateB, 'state after the corrupt import');
     assert((await page.evaluate(() => location.hash)) === before, 'the URL changed after a rejected import');
@@ -220,7 +202,7 @@ try {
       // Ranges and keys come from the core's parameter catalogue.
       ['range.json', project({ ...stateB, params: { A: 1e9 } }), /params\.A: expected a finite number ≥ \S+ and ≤ \S+, found 1000000000/],
       ['key.json', project({ ...stateB, params: { Zeta: 1 } }), /params\.Zeta: expected a parameter of lpm \(known: .*\bA\b/],
-      ['block.json', project({ ...stateB, blocks: [{ kind: 'warp', params: {}, path: 'forward' }] }), /blocks\[0\]\.kind: expected a block of the catalogue/],
+      ['block.json', project({ ...stateB, blocks: [{ kind: 'warp', params: {}, path: 'forward' }] }), /blocks\[0\]\.kind: expected one of "p", .*"dead_time", found the text "warp"/],
     ];
     for (const [name, text, pattern] of cases) {
       await importText(page, name, text);
@@ -238,7 +220,7 @@ try {
     const { text } = await errorNotice(page);
     assert(/controller\.damper: expected a finite number ≥ 0/.test(text), `message: ${text}`);
     assertEqual(await exportState(page), stateB, 'state after a tampered fragment');
-    const fresh = watch(await context.newPage(), problems, 'broken-link');
+    const fresh = watch(await context.newPage(), problems, { label: 'broken-link' });
     await fresh.goto(`${app}#v1=not-base64!`, { waitUntil: 'load' });
     await drawn(fresh);
     const opened = await errorNotice(fresh);
@@ -251,7 +233,7 @@ try {
     await page.click('#copy-link');
     await page.locator('.notice-info', { hasText: 'Link copied' }).waitFor();
     const link = await page.evaluate(() => navigator.clipboard.readText());
-    const other = watch(await context.newPage(), problems, 'copied-link');
+    const other = watch(await context.newPage(), problems, { label: 'copied-link' });
     await other.goto(link, { waitUntil: 'load' });
     await drawn(other);
     assertEqual(await exportState(other), stateB, 'state opened from the copied link');
@@ -267,7 +249,7 @@ try {
   // ── offline through the service worker, and its update notice ────────────────────────────
   await check('offline: after one visit the site reloads with the network off', async () => {
     const offline = await browser.newContext({ viewport: { width: 1280, height: 900 } });
-    const p = watch(await offline.newPage(), problems, 'offline');
+    const p = watch(await offline.newPage(), problems, { label: 'offline' });
     await p.goto(app, { waitUntil: 'load' });
     await drawn(p);
     await p.waitForFunction(() => navigator.serviceWorker.controller !== null, null, { timeout: 15000 });
@@ -297,7 +279,7 @@ try {
   // ── the single file from disk ─────────────────────────────────────────────────────────────
   await check('the standalone file works from file:// with no console error', async () => {
     const local = await browser.newContext({ viewport: { width: 1280, height: 900 } });
-    const p = watch(await local.newPage(), problems, 'standalone');
+    const p = watch(await local.newPage(), problems, { label: 'standalone' });
     const file = pathToFileURL(join(root, 'www', 'dist', 'servodyn-standalone.html')).href;
     const requests = [];
     p.on('request', (r) => requests.push(r.url()));
@@ -333,7 +315,7 @@ try {
     try {
       assert(foreign.url !== server.url, 'the host page must be on another port');
       const host = await browser.newContext({ viewport: { width: 1280, height: 2200 } });
-      const p = watch(await host.newPage(), problems, 'foreign');
+      const p = watch(await host.newPage(), problems, { label: 'foreign' });
       await p.goto(foreign.url, { waitUntil: 'load' });
       await drawn(p, '#good');
       await p.screenshot({ path: join(artifacts, 'platform-foreign-page.png'), fullPage: true });
@@ -352,10 +334,8 @@ try {
     }
   });
 
-  await check('no console error, page error or failed request', async () => {
-    // Going offline aborts requests on purpose only after setOffline; none is expected to fail.
-    assert(problems.length === 0, problems.join('\n'));
-  });
+  // Going offline aborts requests on purpose only after setOffline; none is expected to fail.
+  await noProblems(problems);
 } finally {
   await browser.close();
   await server.close();

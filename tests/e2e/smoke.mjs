@@ -8,7 +8,7 @@ import { join } from 'node:path';
 
 import { serve } from '../../scripts/serve.mjs';
 import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, paintedPixels, root } from './harness.mjs';
+import { artifacts, assert, check, finish, paintedPixels, noProblems, root, watch } from './harness.mjs';
 
 
 
@@ -29,16 +29,7 @@ const browser = await launch();
 const problems = [];
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-    // Warnings are shown but do not fail (reading canvas pixels back, as this test does, warns).
-    if (msg.type() === 'warning') console.log(`       (console warning: ${msg.text()})`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
+  watch(page, problems, { warnings: true });
 
   await check('page loads under a sub-path and the core computes', async () => {
     await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
@@ -129,9 +120,7 @@ try {
     }
   });
 
-  await check('no console error, page error or failed request', async () => {
-    assert(problems.length === 0, problems.join('\n'));
-  });
+  await noProblems(problems);
 } finally {
   await browser.close();
   await server.close();

@@ -1,7 +1,7 @@
 // The browser benchmark (bench.html): the same work as the criterion benchmarks, timed in this
 // browser's WebAssembly. Prints JSON into #result and the console.
 import { errorMessage, loadCore } from './core';
-import type { Core, LocusRequest, SystemDescription } from './core';
+import type { Core, LocusRequest, Description } from './core';
 
 /** Result of one benchmark: per-call times in milliseconds. */
 interface BenchResult {
@@ -27,18 +27,18 @@ function multiply(factors: number[][]): number[] {
 
 // The systems of crate/benches/lti.rs (criterion), so that native and browser figures compare.
 /** 3 states: 60/(35.7 s³ + 464.3 s² + 3600.6 s + 100), 10,000 samples over 2 s. */
-const THREE_STATE: SystemDescription = {
+const THREE_STATE: Description = {
   tf: { num: [60], den: [35.7, 464.3, 3600.6, 100] },
   t_end: 2,
   n: 10000,
 };
 /** 6-state loop: PID-like (2.4 s² + 8.2 s + 4)/(0.05 s² + s) times 1/(s⁴ + 1.06 s³ + 3.8 s² +
  *  12.2 s + 4), as one transfer function (criterion connects the two in series in state space). */
-const SIX_STATE: SystemDescription = {
+const SIX_STATE: Description = {
   tf: { num: [2.4, 8.2, 4], den: multiply([[0.05, 1, 0], [1, 1.06, 3.8, 12.2, 4]]) },
 };
 /** 10 states: denominator coefficients 1, 1.5, 2, …, 6. */
-const TEN_STATE: SystemDescription = {
+const TEN_STATE: Description = {
   tf: { num: [1], den: Array.from({ length: 11 }, (_, k) => 1 + 0.5 * k) },
 };
 
@@ -59,7 +59,7 @@ const P_LOOP_LOCUS: LocusRequest = {
         feedback: { block: { kind: 'p', params: { K: 1 } } },
       },
     },
-  } as SystemDescription,
+  } as Description,
   parameter: 'b1.T',
   values: { kind: 'linear', from: 0.01, to: 0.1, n: 500 },
 };

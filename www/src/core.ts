@@ -1,6 +1,6 @@
 // The one door from the UI to the Rust core: loads the WebAssembly module once and hands out its
 // exported functions. The types (Catalogue, ParamSpec, LawKind, ...) are generated from the Rust
-// types by tsify (see crate/src/bindings/typescript.rs) and emitted by wasm-bindgen into
+// types by tsify (see crate/src/bindings/mod.rs) and emitted by wasm-bindgen into
 // www/pkg/servodyn.d.ts; import them from here, never from ../pkg.
 import init, * as wasm from '../pkg/servodyn.js';
 

@@ -3,7 +3,7 @@
 // moves (input events are coalesced with requestAnimationFrame; charts are reused via setData);
 // the nonlinear simulation, sweeps, the influence table and the locus run in a Web Worker and
 // stale answers are dropped by request id. Every number comes from the WebAssembly core.
-import type { Catalogue, Core, LocusResult, ParamSpec, SweepResult, SystemDescription } from './core';
+import type { Catalogue, Core, LocusResult, ParamSpec, SweepResult, Description } from './core';
 import { errorMessage, loadCore } from './core';
 import { el } from './dom';
 import { analysedSystem, designDescription, inputSignal, simulationHorizon } from './instrument/design';
@@ -78,14 +78,14 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
     const optimise = optimiseView({ core, catalogue, state: () => state, modelSpecs: specs, applied: () => { buildControls(); changed(); } });
 
     /** The curves of a design (linear part live, the nonlinear time part comes from the worker). */
-    const curvesOf = (d: DesignState): { curves: DesignCurves; system: SystemDescription } => {
+    const curvesOf = (d: DesignState): { curves: DesignCurves; system: Description } => {
       const { system: sys, loop } = analysedSystem(core, d);
       const { factor } = lengthFactor();
       const scale = (a: Float64Array | undefined): Float64Array | undefined => (a && factor !== 1 ? a.map((x) => x * factor) : a);
       const motion = d.model === 'lhmpd_nonlinear' ? null : core.motion(sys, inputSignal(d.command));
       return {
         curves: {
-          motion: motion ? { t: motion.t, z: scale(motion.displacement) ?? motion.displacement, v: scale(motion.velocity), a: scale(motion.acceleration) } : live.motion,
+          motion: motion ? { t: motion.t, z: scale(motion.displacement) ?? motion.displacement, v: scale(motion.velocity ?? undefined), a: scale(motion.acceleration ?? undefined) } : live.motion,
           bode: core.bode(sys),
           nyquist: core.nyquist(loop ?? sys),
           poles: core.poles(sys),

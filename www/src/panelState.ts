@@ -6,29 +6,33 @@
 // Validation of a state coming from outside (URL, file) is the caller's job (the platform layer);
 // `Panel.setState` trusts its argument's shape but the core still checks every value and shows
 // its message next to the field when one is out of range.
+import type {
+  BlockKind,
+  CriticalFrequencyDef,
+  LawKind,
+  ModelKind as CoreModelKind,
+  Placement,
+  ResponseTimeDef,
+  SignalKind,
+  Structure,
+  UnitSystem,
+} from './core';
 
-/** Which system the panel shows. */
-export type ModelKind =
-  /** The linear pneumatic motor (LPM), linear analysis and end-stop simulation. */
-  | 'lpm'
-  /** The hydraulic motor with proportional distribution, linearised at an operating current. */
-  | 'lhmpd'
-  /** The same hydraulic motor simulated nonlinearly (time plots only; runs in a worker). */
-  | 'lhmpd_nonlinear'
-  /** A chain of catalogue blocks assembled by the user. */
-  | 'blocks'
-  /** A transfer function typed as numerator and denominator coefficients. */
-  | 'tf';
+// Every choice below is the core's vocabulary (generated from crate/src/catalogue.rs and the
+// enums it lists); panelSchema.ts checks states against the same catalogue at run time.
+
+/** Which system the panel shows (`catalogue().models`). */
+export type ModelKind = CoreModelKind;
 
 /** Display unit system; values in the state are always internal (daN–cm–s). */
-export type UnitSystemKey = 'dancms' | 'si';
+export type UnitSystemKey = UnitSystem;
 
 /** Where a block of the chain sits. */
 export type BlockPath = 'forward' | 'parallel' | 'feedback';
 
 /** One block of the user's chain (a catalogue `kind` such as `"pt1"`, values by key). */
 export interface BlockEntry {
-  kind: string;
+  kind: BlockKind;
   params: Record<string, number>;
   path: BlockPath;
 }
@@ -40,7 +44,7 @@ export interface TfText {
 }
 
 /** Control law names: the core's `LawKind` keys (see `catalogue().laws`), or `'none'`. */
-export type ControlLaw = 'none' | 'p' | 'pi' | 'pd' | 'pid' | 'pid_standard' | 'pd2' | 'lead' | 'lag' | 'lead_lag';
+export type ControlLaw = 'none' | LawKind;
 
 /** Controller and corrections (the core's `LoopRequest`); gains by the law's parameter keys. */
 export interface ControllerState {
@@ -53,15 +57,15 @@ export interface ControllerState {
    *  correction of a_m / b_m aims at (0 = the panel's default 0.3). */
   lossFlow: number;
   /** Where the derivative terms act (default `'forward'`, on the error). */
-  placement?: 'forward' | 'feedback';
+  placement?: Placement;
 }
 
 /** Open loop, or the unity negative feedback loop around controller · plant. */
-export type LoopMode = 'open' | 'closed';
+export type LoopMode = Structure;
 
 /** Command (input) signal, in the driven model's unit (LPM: flow cm³/s; LHMPD: current A). */
 export interface CommandState {
-  kind: 'step' | 'ramp' | 'pulse' | 'cycle';
+  kind: SignalKind;
   base: number;
   amplitude: number;
   /** s */
@@ -125,13 +129,13 @@ export interface PanelState extends DesignState {
 /** The figure definitions a user can choose (fractions, not %). */
 export interface FigureChoice {
   /** t_r: settling into ±band, rise from 10 % to 90 %, or first reach of 95 %. */
-  responseTime: 'settling' | 'rise' | 'reach';
+  responseTime: ResponseTimeDef['kind'];
   /** Band of the settling-based t_r (fraction, default 0.05). */
   responseBand: number;
   /** Band of the settling time t_s (fraction, default 0.02). */
   settlingBand: number;
   /** ν_c: phase crossover (−180°) or −3 dB bandwidth. */
-  criticalFrequency: 'phase_crossover' | 'bandwidth';
+  criticalFrequency: CriticalFrequencyDef;
 }
 
 /** The study's sweep values (A 60/70/80 cm², V 500/700/1000 cm³, m 0.1/0.35/0.6 daN·s²/cm). */

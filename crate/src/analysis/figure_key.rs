@@ -7,6 +7,7 @@ use crate::analysis::influence::FigureValue;
 
 /// One scalar figure of [`Figures`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum FigureKey {
     /// t_r (s).

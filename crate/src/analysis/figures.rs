@@ -12,14 +12,17 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::influence::FigureValue;
+use crate::blocks::catalogue::spec;
 use crate::error::{in_range, Result};
 use crate::lti::margins::{frequency_figures, FrequencyFigures};
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{step_response, TimeResponse};
 use crate::lti::{DcGain, StateSpace};
+use crate::params::{ParamSpec, Quantity};
 
 /// Which motion a characteristic describes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "lowercase")]
 pub enum Characteristic {
     /// z, the model output.
@@ -30,8 +33,20 @@ pub enum Characteristic {
     Acceleration,
 }
 
+impl Characteristic {
+    /// The name used in requests and messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Characteristic::Displacement => "displacement",
+            Characteristic::Velocity => "velocity",
+            Characteristic::Acceleration => "acceleration",
+        }
+    }
+}
+
 /// Definition of the response time t_r (the study leaves it open).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum ResponseTimeDef {
     /// Time after which the response stays within `band` (fraction, default 0.05) of its
@@ -43,8 +58,55 @@ pub enum ResponseTimeDef {
     Reach { fraction: f64 },
 }
 
+/// A fraction of the steady state a definition uses.
+const fn fraction(
+    key: &'static str,
+    name: &'static str,
+    range: (f64, f64, f64),
+    description: &'static str,
+) -> ParamSpec {
+    spec(key, key, name, Quantity::Dimensionless, range, description)
+}
+
+/// Band of the settling-based response time (`ResponseTimeDef::Settling::band`).
+pub const RESPONSE_BAND: ParamSpec = fraction(
+    "band",
+    "response-time band",
+    (0.05, 1e-6, 0.5),
+    "t_r is the time after which the response stays within ± band of its steady state.",
+);
+/// Lower level of the rise-based response time.
+pub const RISE_LOW: ParamSpec = fraction(
+    "low",
+    "rise start level",
+    (0.1, 0.0, 1.0),
+    "t_r starts when the response first reaches low · steady state.",
+);
+/// Upper level of the rise-based response time (at least `low`).
+pub const RISE_HIGH: ParamSpec = fraction(
+    "high",
+    "rise end level",
+    (0.9, 0.0, 1.0),
+    "t_r ends when the response first reaches high · steady state (high ≥ low).",
+);
+/// Level of the reach-based response time.
+pub const REACH_FRACTION: ParamSpec = fraction(
+    "fraction",
+    "reach level",
+    (0.95, 1e-6, 1.0),
+    "t_r is the first time the response reaches fraction · steady state.",
+);
+/// Band of the settling time t_s.
+pub const SETTLING_BAND: ParamSpec = fraction(
+    "settling_band",
+    "settling band",
+    (0.02, 1e-6, 0.5),
+    "t_s is the time after which the response stays within ± band of its steady state.",
+);
+
 /// Definition of the critical frequency ν_c.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum CriticalFrequencyDef {
     /// Phase-crossover frequency ω₁₈₀ of the displacement transfer function (∠G = −180°).
@@ -55,6 +117,7 @@ pub enum CriticalFrequencyDef {
 
 /// The definitions used for one set of figures; they travel with every result.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default, deny_unknown_fields)]
 pub struct FigureDefinitions {
     /// Response time t_r.
@@ -86,17 +149,17 @@ impl FigureDefinitions {
     pub fn check(&self) -> Result<()> {
         match self.response_time {
             ResponseTimeDef::Settling { band } => {
-                in_range("response_time.band", band, 1e-6, 0.5)?;
+                check("response_time.band", &RESPONSE_BAND, band)?;
             }
             ResponseTimeDef::Rise { low, high } => {
-                in_range("response_time.low", low, 0.0, 1.0)?;
-                in_range("response_time.high", high, low, 1.0)?;
+                check("response_time.low", &RISE_LOW, low)?;
+                in_range("response_time.high", high, low, RISE_HIGH.max)?;
             }
             ResponseTimeDef::Reach { fraction } => {
-                in_range("response_time.fraction", fraction, 1e-6, 1.0)?;
+                check("response_time.fraction", &REACH_FRACTION, fraction)?;
             }
         }
-        in_range("settling_band", self.settling_band, 1e-6, 0.5)?;
+        SETTLING_BAND.check(self.settling_band)?;
         in_range("amplitude", self.amplitude, -1e12, 1e12)?;
         if self.amplitude == 0.0 {
             return Err(crate::Error::Invalid {
@@ -110,6 +173,7 @@ impl FigureDefinitions {
 
 /// Figures of one characteristic.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct CharacteristicFigures {
     /// Which characteristic.
     pub characteristic: Characteristic,
@@ -135,8 +199,10 @@ pub struct CharacteristicFigures {
 
 /// All figures of a design, with the definitions that produced them.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Figures {
     /// The definitions used.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "Required<FigureDefinitions>"))]
     pub definitions: FigureDefinitions,
     /// Displacement, velocity and acceleration, in that order (a derivative that would be
     /// improper is left out).
@@ -413,4 +479,9 @@ fn interpolate(r: &TimeResponse, k: usize, level: f64) -> f64 {
     }
     let f = ((level - y0) / (y1 - y0)).clamp(0.0, 1.0);
     r.t[k] + f * (r.t[k + 1] - r.t[k])
+}
+
+/// `spec`'s range check with the error naming `field` (a nested key such as `response_time.band`).
+fn check(field: &str, spec: &ParamSpec, value: f64) -> Result<f64> {
+    in_range(field, value, spec.min, spec.max)
 }

@@ -10,6 +10,7 @@ use serde::Serialize;
 
 /// A dynamic figure's value, or the reason it does not exist at this design point.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "status", rename_all = "lowercase")]
 pub enum FigureValue {
     /// The figure exists and has this (finite) value.
@@ -40,6 +41,7 @@ impl FigureValue {
 
 /// One cell of the influence table: a parameter step against one figure.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct InfluenceCell {
     /// `R_PCF` of the parameter step (dimensionless).
     pub r_pcf: f64,

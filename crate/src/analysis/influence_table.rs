@@ -16,6 +16,7 @@ pub const ELASTICITY_STEP: f64 = 0.01;
 
 /// One parameter to vary: its key, its current (base) value and the values of its sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ParameterSweep {
     /// Parameter key.
     pub key: String,
@@ -27,6 +28,7 @@ pub struct ParameterSweep {
 
 /// One row of the table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct InfluenceRow {
     /// Parameter key.
     pub key: String,
@@ -46,12 +48,14 @@ pub struct InfluenceRow {
 
 /// The table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct InfluenceTable {
     /// The figures (columns).
     pub figures: Vec<FigureKey>,
     /// Column symbols, e.g. "t_r".
     pub symbols: Vec<String>,
     /// The definitions the figures were computed with.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "Required<FigureDefinitions>"))]
     pub definitions: FigureDefinitions,
     /// One row per parameter.
     pub rows: Vec<InfluenceRow>,

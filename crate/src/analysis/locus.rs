@@ -7,6 +7,7 @@ use serde::Serialize;
 use crate::analysis::assignment::assign;
 use crate::error::{in_range, Error, Result};
 use crate::lti::linalg::eigenvalues;
+use crate::lti::ComplexPair;
 use crate::lti::StateSpace;
 
 /// A step is refined when some pole moves farther than this fraction of the pole scale.
@@ -18,15 +19,16 @@ pub const MAX_LOCUS_POINTS: usize = 20_000;
 
 /// A traced locus: `branches[b][k]` is branch b at `values[k]`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Locus {
     /// Name of the varied quantity ("k" for the loop gain, else a parameter key).
     pub parameter: String,
     /// Parameter values after refinement (ascending along the trace).
     pub values: Vec<f64>,
     /// One `[re, im]` per value, per branch.
-    pub branches: Vec<Vec<[f64; 2]>>,
+    pub branches: Vec<Vec<ComplexPair>>,
     /// Open-loop zeros (where gain-locus branches end), `[re, im]`; empty for parameter loci.
-    pub zeros: Vec<[f64; 2]>,
+    pub zeros: Vec<ComplexPair>,
 }
 
 /// Closed-loop poles of `1 + k·L(s) = 0` (unity negative feedback of `k·L`), for each gain:

@@ -6,12 +6,25 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{in_range, Result};
 use crate::lti::StateSpace;
+use crate::params::{ParamKind, ParamSpec, Quantity};
 
 /// Bisection steps that refine each interval end (2⁻⁴⁰ of the sweep step).
 const BOUNDARY_BISECTIONS: u32 = 40;
 
+/// The smallest damping ratio ζ_min of a field (the study's precision field takes 0.5).
+pub const ZETA_MIN: ParamSpec = ParamSpec::new(
+    "zeta_min",
+    "ζ_min",
+    "smallest damping ratio",
+    Quantity::Dimensionless,
+    (0.5, 0.0, 1.0),
+    "Every pole p must have a damping ratio −Re p/|p| of at least ζ_min.",
+    ParamKind::Functional,
+);
+
 /// A region of the root plane that poles should lie in.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default, deny_unknown_fields)]
 pub struct PrecisionField {
     /// Smallest damping ratio ζ = −Re p/|p| (0 … 1).
@@ -42,7 +55,7 @@ impl Default for PrecisionField {
 impl PrecisionField {
     /// Validate the bounds, naming the field.
     pub fn check(&self) -> Result<()> {
-        in_range("zeta_min", self.zeta_min, 0.0, 1.0)?;
+        ZETA_MIN.check(self.zeta_min)?;
         in_range("sigma_min", self.sigma_min, 0.0, f64::MAX)?;
         in_range("omega_min", self.omega_min, 0.0, f64::MAX)?;
         if self.omega_max != f64::INFINITY {
@@ -78,6 +91,7 @@ pub fn is_stable(poles: &[Complex64]) -> bool {
 
 /// A closed parameter interval `[from, to]` where all poles lie in the precision field.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Interval {
     /// Lower end (parameter units).
     pub from: f64,

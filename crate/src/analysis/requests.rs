@@ -26,6 +26,7 @@ use crate::error::{Error, Result};
 
 /// A one-parameter sweep of any description.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct SweepRequest {
     /// The system (input → displacement).
@@ -38,8 +39,10 @@ pub struct SweepRequest {
     #[serde(default)]
     pub definitions: FigureDefinitions,
     /// Samples of the shared time grid (default 1000).
+    #[serde(default)]
     pub time_samples: Option<usize>,
     /// Frequencies of the shared grid (default 400).
+    #[serde(default)]
     pub frequency_samples: Option<usize>,
 }
 
@@ -59,17 +62,21 @@ impl SweepRequest {
 
 /// An influence table of any description, or the study's Table 1 preset.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct InfluenceRequest {
     /// `"table1"`: the study's pneumatic-motor set-up ([`crate::analysis::study`]); then
     /// `system` and `sweeps` must be absent.
+    #[serde(default)]
     pub preset: Option<String>,
     /// The system (input → displacement).
+    #[serde(default)]
     pub system: Option<Description>,
     /// The parameters to vary, one at a time.
     #[serde(default)]
     pub sweeps: Vec<ParameterSweep>,
     /// The figures (default: the study's t_r, a_max, ν_r, ν_c).
+    #[serde(default)]
     pub figures: Option<Vec<FigureKey>>,
     /// Figure definitions.
     #[serde(default)]
@@ -105,22 +112,28 @@ impl InfluenceRequest {
 /// A root locus against the loop gain (`gains`) or a parameter (`parameter` + `values`), with
 /// the precision-field intervals of a parametric locus when `field` is given.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct LocusRequest {
     /// The open loop (gain locus: poles of 1 + k·L) or the design (parametric locus).
     pub system: Description,
     /// Loop gains k.
+    #[serde(default)]
     pub gains: Option<SweepValues>,
     /// Parameter key of a parametric locus.
+    #[serde(default)]
     pub parameter: Option<String>,
     /// Its values (ascending for intervals).
+    #[serde(default)]
     pub values: Option<SweepValues>,
     /// Precision field whose parameter intervals to report.
+    #[serde(default)]
     pub field: Option<PrecisionField>,
 }
 
 /// A traced locus and, for a parametric locus with a field, the intervals inside it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct LocusResult {
     /// The branches.
     pub locus: Locus,

@@ -10,6 +10,7 @@ use crate::lti::frequency_response::{
 };
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{step_response, TimeResponse};
+use crate::lti::ComplexPair;
 use crate::lti::StateSpace;
 
 /// Most values one sweep may take.
@@ -17,6 +18,7 @@ pub const MAX_SWEEP_VALUES: usize = 2_000;
 
 /// The values a swept parameter takes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "kind", rename_all = "lowercase")]
 pub enum SweepValues {
     /// Exactly these values, in this order.
@@ -70,6 +72,7 @@ impl SweepValues {
 
 /// Options of a sweep.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct SweepOptions {
     /// Definitions of the figures (and the input step amplitude).
     pub definitions: FigureDefinitions,
@@ -91,6 +94,7 @@ impl Default for SweepOptions {
 
 /// One member of the family.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct SweepMember {
     /// The parameter value.
     pub value: f64,
@@ -100,13 +104,14 @@ pub struct SweepMember {
     /// Frequency response of the displacement (on the shared frequencies).
     pub frequency: FrequencyResponse,
     /// Poles as `[re, im]`.
-    pub poles: Vec<[f64; 2]>,
+    pub poles: Vec<ComplexPair>,
     /// Figures.
     pub figures: Figures,
 }
 
 /// A whole sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct SweepResult {
     /// The swept parameter's key.
     pub parameter: String,

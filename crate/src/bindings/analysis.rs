@@ -4,13 +4,14 @@
 
 use wasm_bindgen::prelude::*;
 
+use super::arrays::MotionArrays;
 use super::from_js;
 use super::js_error;
 use super::records::to_js;
 use super::system::described;
-use super::time::arrays;
 use crate::analysis::figures::{figures as design_figures, FigureDefinitions};
 use crate::analysis::requests::{InfluenceRequest, LocusRequest, SweepRequest};
+use crate::description::TfSpec;
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{forced_response, InputHold};
 use crate::models::input::InputSignal;
@@ -24,9 +25,10 @@ const MOTION_SAMPLES: usize = 1001;
 /// (`definitions` overrides [`FigureDefinitions::default`] field by field).
 #[wasm_bindgen(js_name = figures, unchecked_return_type = "Figures")]
 pub fn figures(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Partial<FigureDefinitions>")]
-    definitions: Option<JsValue>,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "FigureDefinitions")] definitions: Option<
+        JsValue,
+    >,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = described(description)?;
     let defs: FigureDefinitions = match definitions {
@@ -73,9 +75,9 @@ pub fn locus(
 /// 1001 samples over the automatic settling horizon plus the signal's last breakpoint. The
 /// command is sampled and held linearly between samples, so it is exact where its kinks fall on
 /// samples and smeared over one sample elsewhere.
-#[wasm_bindgen(js_name = motion, unchecked_return_type = "Motion")]
+#[wasm_bindgen(js_name = motion, unchecked_return_type = "MotionArrays")]
 pub fn motion(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
     #[wasm_bindgen(unchecked_param_type = "InputSignal")] signal: JsValue,
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
@@ -105,27 +107,25 @@ pub fn motion(
         .map(respond)
         .transpose()
         .map_err(js_error)?;
-    let mut fields: Vec<(&str, &[f64])> = vec![("t", &t), ("displacement", &z)];
-    if let Some(v) = &v {
-        fields.push(("velocity", v));
-    }
-    if let Some(a) = &a {
-        fields.push(("acceleration", a));
-    }
-    arrays(&fields)
+    to_js(&MotionArrays {
+        t: (&t).into(),
+        displacement: (&z).into(),
+        velocity: v.as_ref().map(Into::into),
+        acceleration: a.as_ref().map(Into::into),
+    })
 }
 
 /// The design's transfer function `{num, den, delay}` (coefficients highest power first, delay
 /// in s), converted from its state-space realisation, for typesetting the result of a chain.
-#[wasm_bindgen(js_name = transferFunction, unchecked_return_type = "TransferFunctionInput")]
+#[wasm_bindgen(js_name = transferFunction, unchecked_return_type = "TfSpec")]
 pub fn transfer_function(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = described(description)?;
     let tf = sys.to_transfer_function().map_err(js_error)?;
-    to_js(&serde_json::json!({
-        "num": tf.num().coeffs(),
-        "den": tf.den().coeffs(),
-        "delay": tf.delay(),
-    }))
+    to_js(&TfSpec {
+        num: tf.num().coeffs().to_vec(),
+        den: tf.den().coeffs().to_vec(),
+        delay: tf.delay(),
+    })
 }

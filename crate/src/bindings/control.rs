@@ -6,6 +6,7 @@
 use js_sys::Function;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
 use super::from_js;
@@ -18,6 +19,7 @@ use crate::control::loss_flow::LossFlowRequest;
 use crate::control::optimise::OptimiseRequest;
 use crate::control::request::LoopRequest;
 use crate::control::tuning::TuningRequest;
+use crate::description::{Scalar, SsSpec, Vector};
 use crate::lti::StateSpace;
 
 /// Read a request `Req` (named `what` in errors), run it, return its record.
@@ -32,41 +34,41 @@ fn run<Req: DeserializeOwned, Out: Serialize>(
 
 /// A loop (`servodyn loop`): plant, optional damper, controller and placement, open or closed,
 /// optional sensor; returns metrics, reference/disturbance/command responses, margins, L/S/T.
-#[wasm_bindgen(js_name = controlLoop, unchecked_return_type = "object")]
+#[wasm_bindgen(js_name = controlLoop, unchecked_return_type = "LoopResult")]
 pub fn control_loop(
-    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "LoopRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
     run(request, "loop request", LoopRequest::run)
 }
 
 /// Loop-shaping PID/PD2 gains for a target crossover and phase margin (`servodyn tune`).
-#[wasm_bindgen(js_name = tuneController, unchecked_return_type = "object")]
+#[wasm_bindgen(js_name = tuneController, unchecked_return_type = "Controller")]
 pub fn tune_controller(
-    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "TuningRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
     run(request, "tuning request", TuningRequest::run)
 }
 
 /// Designs compared in closed loop (`servodyn compare`): overshoot, decay ratio, bandwidth and
 /// their ratios to the baseline.
-#[wasm_bindgen(js_name = compareDesigns, unchecked_return_type = "object")]
+#[wasm_bindgen(js_name = compareDesigns, unchecked_return_type = "ComparisonRow[]")]
 pub fn compare_designs(
-    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ComparisonRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
     run(request, "comparison request", ComparisonRequest::run)
 }
 
 /// The loss-flow-gradient correction (`servodyn loss-flow`): poles before, the gradient's
 /// intervals inside the precision field, the proposed value and the poles after.
-#[wasm_bindgen(js_name = lossFlow, unchecked_return_type = "object")]
+#[wasm_bindgen(js_name = lossFlow, unchecked_return_type = "LossFlowCorrection")]
 pub fn loss_flow(
-    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "LossFlowRequest")] request: JsValue,
 ) -> Result<JsValue, JsError> {
     run(request, "loss-flow request", LossFlowRequest::run)
 }
 
 /// The control laws with their parameter metadata (`servodyn laws`).
-#[wasm_bindgen(js_name = controlLaws, unchecked_return_type = "object[]")]
+#[wasm_bindgen(js_name = controlLaws, unchecked_return_type = "LawInfo[]")]
 pub fn control_laws() -> Result<JsValue, JsError> {
     to_js(&law_catalogue())
 }
@@ -75,9 +77,9 @@ pub fn control_laws() -> Result<JsValue, JsError> {
 /// history and the figures before and after. `onProgress` as for `fit`: called every iteration
 /// with `{iteration, evaluations, best_x, best_value, size}`; returning `true` cancels (the best
 /// point so far is returned, termination `"cancelled"`).
-#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "object")]
+#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "OptimiseResult")]
 pub fn optimize_design(
-    #[wasm_bindgen(unchecked_param_type = "object")] request: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "OptimiseRequest")] request: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "(p: FitProgress) => boolean")]
     on_progress: Option<Function>,
 ) -> Result<JsValue, JsError> {
@@ -89,19 +91,39 @@ pub fn optimize_design(
 }
 
 /// A state space as the description `{ss: {a, b, c, d, delay}}`.
-fn ss_description(sys: &StateSpace) -> serde_json::Value {
-    let rows: Vec<Vec<f64>> = sys
-        .a
-        .row_iter()
-        .map(|r| r.iter().copied().collect())
-        .collect();
-    serde_json::json!({"ss": {
-        "a": rows,
-        "b": sys.b.as_slice(),
-        "c": sys.c.iter().copied().collect::<Vec<f64>>(),
-        "d": sys.d,
-        "delay": sys.delay,
-    }})
+#[derive(Serialize, Tsify)]
+pub struct SsDescription {
+    /// The realisation.
+    ss: SsSpec,
+}
+
+impl From<&StateSpace> for SsDescription {
+    fn from(sys: &StateSpace) -> Self {
+        let a = sys
+            .a
+            .row_iter()
+            .map(|r| r.iter().copied().collect())
+            .collect();
+        SsDescription {
+            ss: SsSpec {
+                a,
+                b: Vector::Flat(sys.b.iter().copied().collect()),
+                c: Vector::Flat(sys.c.iter().copied().collect()),
+                d: Scalar::Number(sys.d),
+                delay: sys.delay,
+            },
+        }
+    }
+}
+
+/// A loop realised as descriptions: `reference` (z/r) and `loop` (L = C_y·H·P).
+#[derive(Serialize, Tsify)]
+pub struct LoopSystems {
+    /// z/r with the law, corrections and structure.
+    reference: SsDescription,
+    /// The loop transfer function, for Nyquist and margins.
+    #[serde(rename = "loop")]
+    loop_tf: SsDescription,
 }
 
 /// The loop of a `servodyn loop` request realised as descriptions every other binding accepts
@@ -114,8 +136,8 @@ pub fn loop_systems(
 ) -> Result<JsValue, JsError> {
     let request: LoopRequest = from_js(request, "loop request")?;
     let sys = request.systems().map_err(js_error)?;
-    to_js(&serde_json::json!({
-        "reference": ss_description(&sys.reference),
-        "loop": ss_description(&sys.loop_tf),
-    }))
+    to_js(&LoopSystems {
+        reference: (&sys.reference).into(),
+        loop_tf: (&sys.loop_tf).into(),
+    })
 }

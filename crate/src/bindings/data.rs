@@ -6,19 +6,18 @@
 //! lines}`, values as `Float64Array`, the file line of each row as `Uint32Array`) and is given
 //! back as is to [`guess_mapping`], [`measurement`], [`measured_figures`] and [`fit`], so that a
 //! worker can import a file and hand the table to the page (every array is transferable).
-//! Mappings, windows and fit problems are plain objects read by serde (mirrors of the core's
-//! types, with the same field names as the core's serialised records).
+//! Mappings, windows, step options and fit problems are the core's own types read by serde.
 
-use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array};
 use serde::Deserialize;
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
+use super::arrays::{ComparisonArrays, ImportedTable, MeasuredRecord};
 use super::records::to_js;
-use super::time::arrays;
 use super::{from_js, js_error};
 use crate::data::{
-    compare as compare_series, guess_mapping as guess, Column, ColumnMapping, Dialect, Measurement,
-    ParseOptions, StepOptions, Table, TableParser, TimeSource, TimeWindow,
+    compare as compare_series, guess_mapping as guess, ColumnMapping, Measurement, ParseOptions,
+    StepOptions, Table, TableParser, TimeWindow,
 };
 use crate::error::Error;
 
@@ -31,12 +30,15 @@ pub struct CsvImport {
 }
 
 /// Options of an import; every field optional (sniffed when absent).
-#[derive(Deserialize, Default)]
+#[derive(Deserialize, Default, Tsify)]
 #[serde(deny_unknown_fields)]
-struct ImportOptions {
+pub struct ImportOptions {
     /// `","`, `";"` or `"\t"`.
+    #[serde(default)]
+    #[tsify(type = "',' | ';' | '\\t'")]
     delimiter: Option<String>,
     /// 0, 1 or 2 header rows after the skipped lines.
+    #[serde(default)]
     header_rows: Option<usize>,
     /// Lines to ignore at the start.
     #[serde(default)]
@@ -76,7 +78,7 @@ impl CsvImport {
 
     /// Feed the next chunk; returns `{bytes, rows}` so far (rows buffered for sniffing are not
     /// counted yet). Throws on the first line that does not fit, naming its line number.
-    #[wasm_bindgen(unchecked_return_type = "ImportProgress")]
+    #[wasm_bindgen(unchecked_return_type = "ParseProgress")]
     pub fn push(&mut self, chunk: &[u8]) -> Result<JsValue, JsError> {
         let parser = self.parser.as_mut().ok_or_else(spent)?;
         to_js(&parser.push(chunk).map_err(js_error)?)
@@ -86,7 +88,7 @@ impl CsvImport {
     #[wasm_bindgen(unchecked_return_type = "ImportedTable")]
     pub fn finish(&mut self) -> Result<JsValue, JsError> {
         let parser = self.parser.take().ok_or_else(spent)?;
-        table_to_js(&parser.finish().map_err(js_error)?)
+        to_js(&ImportedTable::from(&parser.finish().map_err(js_error)?))
     }
 }
 
@@ -101,7 +103,7 @@ fn spent() -> JsError {
 pub fn guess_mapping(
     #[wasm_bindgen(unchecked_param_type = "ImportedTable")] table: JsValue,
 ) -> Result<JsValue, JsError> {
-    to_js(&guess(&table_from_js(&table)?))
+    to_js(&guess(&table_from_js(table)?))
 }
 
 /// The measured record ([`Measurement::from_table`]): `t` (s, shifted by `window.offset`,
@@ -111,25 +113,9 @@ pub fn guess_mapping(
 pub fn measurement(
     #[wasm_bindgen(unchecked_param_type = "ImportedTable")] table: JsValue,
     #[wasm_bindgen(unchecked_param_type = "ColumnMapping")] mapping: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "TimeWindowInput")] window: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "TimeWindow")] window: JsValue,
 ) -> Result<JsValue, JsError> {
-    let m = measured(&table, mapping, window)?;
-    let object = arrays(&[("t", &m.t)])?;
-    for (name, channel) in [
-        ("displacement", &m.displacement),
-        ("velocity", &m.velocity),
-        ("acceleration", &m.acceleration),
-        ("input", &m.input),
-    ] {
-        let value = match channel {
-            Some(c) => column_to_js(c)?,
-            None => JsValue::NULL,
-        };
-        set(&object, name, &value)?;
-    }
-    set(&object, "sampling", &to_js(&m.sampling)?)?;
-    set(&object, "notes", &to_js(&m.notes)?)?;
-    Ok(object)
+    to_js(&MeasuredRecord::from(&measured(table, mapping, window)?))
 }
 
 /// The dynamic figures of the measured record ([`Measurement::figures`]): step figures of the
@@ -139,22 +125,14 @@ pub fn measurement(
 pub fn measured_figures(
     #[wasm_bindgen(unchecked_param_type = "ImportedTable")] table: JsValue,
     #[wasm_bindgen(unchecked_param_type = "ColumnMapping")] mapping: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "TimeWindowInput")] window: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Partial<StepOptions>")] options: Option<
-        JsValue,
-    >,
+    #[wasm_bindgen(unchecked_param_type = "TimeWindow")] window: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "StepOptions")] options: Option<JsValue>,
 ) -> Result<JsValue, JsError> {
-    let m = measured(&table, mapping, window)?;
-    let mut o = StepOptions::default();
-    if let Some(v) = options.filter(|v| !v.is_undefined() && !v.is_null()) {
-        let given: StepOptionsInput = from_js(v, "step options")?;
-        o.settling_band = given.settling_band.unwrap_or(o.settling_band);
-        o.steady_state_fraction = given
-            .steady_state_fraction
-            .unwrap_or(o.steady_state_fraction);
-        o.rise_low = given.rise_low.unwrap_or(o.rise_low);
-        o.rise_high = given.rise_high.unwrap_or(o.rise_high);
-    }
+    let m = measured(table, mapping, window)?;
+    let o: StepOptions = match options.filter(|v| !v.is_undefined() && !v.is_null()) {
+        Some(v) => from_js(v, "step options")?,
+        None => StepOptions::default(),
+    };
     to_js(&m.figures(&o).map_err(js_error)?)
 }
 
@@ -162,7 +140,7 @@ pub fn measured_figures(
 /// the simulation interpolated at the measured times of the common span; returns `{overlap,
 /// figures, t, measured, simulated, residual}` (NRMSE fit %, maximum error %, RMSE, the study's
 /// relative modelling error % and `passes` its 10 % criterion; samples as `Float64Array`s).
-#[wasm_bindgen(js_name = compare, unchecked_return_type = "Comparison")]
+#[wasm_bindgen(js_name = compare, unchecked_return_type = "ComparisonArrays")]
 pub fn compare(
     t_measured: &[f64],
     y_measured: &[f64],
@@ -170,176 +148,27 @@ pub fn compare(
     y_sim: &[f64],
 ) -> Result<JsValue, JsError> {
     let c = compare_series(t_measured, y_measured, t_sim, y_sim).map_err(js_error)?;
-    let object = arrays(&[
-        ("t", &c.t),
-        ("measured", &c.measured),
-        ("simulated", &c.simulated),
-        ("residual", &c.residual),
-    ])?;
-    set(&object, "overlap", &to_js(&c.overlap)?)?;
-    set(&object, "figures", &to_js(&c.figures)?)?;
-    Ok(object)
-}
-
-/// Mirror of [`StepOptions`], every field optional.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct StepOptionsInput {
-    settling_band: Option<f64>,
-    steady_state_fraction: Option<f64>,
-    rise_low: Option<f64>,
-    rise_high: Option<f64>,
-}
-
-/// Mirror of [`ColumnMapping`] (the shape `guessMapping` returns).
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct MappingInput {
-    time: Option<TimeInput>,
-    displacement: Option<usize>,
-    velocity: Option<usize>,
-    acceleration: Option<usize>,
-    input: Option<usize>,
-}
-
-/// Mirror of [`TimeSource`].
-#[derive(Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-enum TimeInput {
-    Column { index: usize },
-    SampleRate { hz: f64 },
-}
-
-/// Mirror of [`TimeWindow`]: `offset` (default 0), `start`, `end` (s, `null` = no limit).
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct WindowInput {
-    #[serde(default)]
-    offset: f64,
-    start: Option<f64>,
-    end: Option<f64>,
+    to_js(&ComparisonArrays::from(&c))
 }
 
 /// The measurement of a JS table under a JS mapping and window.
 pub(super) fn measured(
-    table: &JsValue,
+    table: JsValue,
     mapping: JsValue,
     window: JsValue,
 ) -> Result<Measurement, JsError> {
     let table = table_from_js(table)?;
-    let m: MappingInput = from_js(mapping, "column mapping")?;
-    let w: WindowInput = from_js(window, "time window")?;
-    let mapping = ColumnMapping {
-        time: m.time.map(|t| match t {
-            TimeInput::Column { index } => TimeSource::Column { index },
-            TimeInput::SampleRate { hz } => TimeSource::SampleRate { hz },
-        }),
-        displacement: m.displacement,
-        velocity: m.velocity,
-        acceleration: m.acceleration,
-        input: m.input,
-    };
-    let window = TimeWindow {
-        offset: w.offset,
-        start: w.start,
-        end: w.end,
-    };
+    let mapping: ColumnMapping = from_js(mapping, "column mapping")?;
+    let window: TimeWindow = from_js(window, "time window")?;
     Measurement::from_table(&table, &mapping, &window).map_err(js_error)
 }
 
-fn table_to_js(table: &Table) -> Result<JsValue, JsError> {
-    let object = Object::new();
-    let columns = Array::new();
-    for c in &table.columns {
-        columns.push(&column_to_js(c)?);
-    }
-    let lines: Vec<u32> = table.lines.iter().map(|&l| l as u32).collect();
-    set(&object, "dialect", &to_js(&table.dialect)?)?;
-    set(&object, "columns", &columns)?;
-    set(&object, "lines", &Uint32Array::from(lines.as_slice()))?;
-    Ok(object.into())
-}
-
-fn column_to_js(c: &Column) -> Result<JsValue, JsError> {
-    let object = arrays(&[("values", &c.values)])?;
-    set(&object, "name", &JsValue::from_str(&c.name))?;
-    let unit = c.unit.as_deref().map_or(JsValue::NULL, JsValue::from_str);
-    set(&object, "unit", &unit)?;
-    Ok(object)
-}
-
-/// Mirror of [`Dialect`] as `table_to_js` writes it.
-#[derive(Deserialize)]
-struct DialectInput {
-    delimiter: char,
-    decimal_comma: bool,
-    header_rows: usize,
-}
-
-/// Read an `ImportedTable` back; the columns must be `Float64Array`s of one length and `lines`
-/// (optional; rows numbered from 1 without it) must have that length too.
-fn table_from_js(value: &JsValue) -> Result<Table, JsError> {
-    let bad = |what: &str| {
+/// Read an `ImportedTable` back into the core's table.
+fn table_from_js(value: JsValue) -> Result<Table, JsError> {
+    let table: ImportedTable = from_js(value, "table")?;
+    table.to_table().map_err(|what| {
         js_error(Error::Invalid {
             what: format!("table: {what}"),
         })
-    };
-    let d: DialectInput = from_js(get(value, "dialect")?, "table.dialect")?;
-    let columns_js = get(value, "columns")?;
-    if !Array::is_array(&columns_js) {
-        return Err(bad("columns must be an array"));
-    }
-    let mut columns = Vec::new();
-    for (i, c) in Array::from(&columns_js).iter().enumerate() {
-        let values = get(&c, "values")?
-            .dyn_into::<Float64Array>()
-            .map_err(|_| bad(&format!("columns[{i}].values must be a Float64Array")))?
-            .to_vec();
-        columns.push(Column {
-            name: get(&c, "name")?.as_string().unwrap_or_default(),
-            unit: get(&c, "unit")?.as_string(),
-            values,
-        });
-    }
-    let rows = columns.first().map_or(0, |c| c.values.len());
-    if columns.is_empty() || columns.iter().any(|c| c.values.len() != rows) {
-        return Err(bad("needs at least one column, all of the same length"));
-    }
-    let lines_js = get(value, "lines")?;
-    let lines = if lines_js.is_undefined() || lines_js.is_null() {
-        (1..=rows).collect()
-    } else {
-        let lines: Vec<usize> = lines_js
-            .dyn_into::<Uint32Array>()
-            .map_err(|_| bad("lines must be a Uint32Array"))?
-            .to_vec()
-            .into_iter()
-            .map(|l| l as usize)
-            .collect();
-        if lines.len() != rows {
-            return Err(bad("lines must have one entry per row"));
-        }
-        lines
-    };
-    if ![',', ';', '\t'].contains(&d.delimiter) {
-        return Err(bad("dialect.delimiter must be ',', ';' or a tab"));
-    }
-    let mut dialect = Dialect::with_delimiter(d.delimiter as u8, d.header_rows);
-    dialect.decimal_comma = d.decimal_comma;
-    Ok(Table {
-        dialect,
-        columns,
-        lines,
     })
-}
-
-fn get(object: &JsValue, name: &str) -> Result<JsValue, JsError> {
-    Reflect::get(object, &JsValue::from_str(name))
-        .map_err(|_| JsError::new(&format!("could not read the field {name}")))
-}
-
-fn set(object: &JsValue, name: &str, value: &JsValue) -> Result<(), JsError> {
-    Reflect::set(object, &JsValue::from_str(name), value)
-        .map(|_| ())
-        .map_err(|_| JsError::new("could not build the result object"))
 }

@@ -2,44 +2,34 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, system::described, time::arrays};
+use super::arrays::{FrequencyResponseArrays, NyquistResponseArrays};
+use super::records::to_js;
+use super::{js_error, system::described};
 use crate::lti::frequency_response::frequency_response;
 use crate::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
 
 /// Bode data at the description's frequencies (`w`, or `w_min`/`w_max`/`n_w`; automatic when
 /// absent). Returns `{ w, mag, mag_db, phase_deg, re, im }` (`Float64Array`s; phase in degrees,
 /// unwrapped, including the dead time).
-#[wasm_bindgen(js_name = bode, unchecked_return_type = "FrequencyResponse")]
+#[wasm_bindgen(js_name = bode, unchecked_return_type = "FrequencyResponseArrays")]
 pub fn bode(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
     let w = description.frequencies(&sys).map_err(js_error)?;
     let r = frequency_response(&sys, &w).map_err(js_error)?;
-    arrays(&[
-        ("w", &r.w),
-        ("mag", &r.mag),
-        ("mag_db", &r.mag_db),
-        ("phase_deg", &r.phase_deg),
-        ("re", &r.re),
-        ("im", &r.im),
-    ])
+    to_js(&FrequencyResponseArrays::from(&r))
 }
 
 /// Nyquist data along `s = jω` (ω ≥ 0) at the description's frequencies, indented around
 /// imaginary-axis poles with the core's default radius. Returns `{ s_re, s_im, re, im }`
 /// (`Float64Array`s): the contour point `s` and `G(s)`.
-#[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponse")]
+#[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponseArrays")]
 pub fn nyquist(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
     let w = description.frequencies(&sys).map_err(js_error)?;
     let r = nyquist_response(&sys, &w, DEFAULT_INDENT_RADIUS).map_err(js_error)?;
-    arrays(&[
-        ("s_re", &r.s_re),
-        ("s_im", &r.s_im),
-        ("re", &r.re),
-        ("im", &r.im),
-    ])
+    to_js(&NyquistResponseArrays::from(&r))
 }

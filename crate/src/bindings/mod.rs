@@ -3,7 +3,7 @@
 //! This layer only converts types; every number comes from the core.
 //! - Functions have camelCase JS names (`stepInfo`, `bode`, …).
 //! - Every function takes a description in the CLI's JSON format as a plain object (TypeScript
-//!   `SystemDescription`): `{ tf: { num, den, delay } }` or `{ ss: { a, b, c, d, delay } }`, plus
+//!   `Description`): `{ tf: { num, den, delay } }` or `{ ss: { a, b, c, d, delay } }`, plus
 //!   optional `t_end`, `n`, `dt` (time grid) and `w` or `w_min`, `w_max`, `n_w` (frequencies),
 //!   read by [`crate::description::Description`].
 //! - Bulk samples come back as `Float64Array`s inside small objects; small records (step metrics,
@@ -13,9 +13,24 @@
 //!   range); invalid input never panics. No panic hook is installed, so a panic — which would be
 //!   a bug — is not disguised as an ordinary error.
 //!
-//! The hand-written TypeScript types of the inputs and records are in [`typescript`].
+//! TypeScript: every request and record is a Rust type whose declaration is generated from its
+//! serde derives by tsify, on the wasm32 target only, and written by wasm-bindgen into
+//! `www/pkg/servodyn.d.ts`:
+//!
+//! ```ignore
+//! #[derive(Serialize, Deserialize)]
+//! #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+//! pub struct Controller { … }
+//! ```
+//!
+//! gives `export interface Controller { … }` with the `///` docs as TSDoc; a binding names the
+//! type in `unchecked_param_type` / `unchecked_return_type`. Serde attributes are followed:
+//! `default` or `skip_serializing_if` make a field optional, `Option` is `T | null`, maps are
+//! `Record`. Records whose series cross as `Float64Array`s have a wire form in [`arrays`].
+//! No TypeScript is written by hand.
 
 mod analysis;
+mod arrays;
 mod control;
 mod data;
 mod fit;
@@ -25,7 +40,6 @@ mod progress;
 mod records;
 mod system;
 mod time;
-mod typescript;
 
 pub use analysis::{figures, influence, locus, motion, sweep, transfer_function};
 pub use control::{
@@ -33,7 +47,7 @@ pub use control::{
     tune_controller,
 };
 pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
-pub use fit::{fit, lpm_parameters, simulate_drive};
+pub use fit::{fit, lpm_parameters};
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};
 pub use records::{analyze, margins, poles, step_info, zeros};

@@ -2,9 +2,11 @@
 //! `{iteration, evaluations, best_x, best_value, size}` after every iteration; returning `true`
 //! cancels (the routine then returns its best point so far); a throw stops it with that error.
 
-use js_sys::{Float64Array, Function, Object, Reflect};
+use js_sys::{Function, Reflect};
 use wasm_bindgen::{JsError, JsValue};
 
+use super::arrays::FitProgress;
+use super::records::to_js;
 use crate::optimize::{Control, Progress};
 
 /// Adapts an optional JS callback to the core's `FnMut(&Progress) -> Control`, remembering a
@@ -27,18 +29,13 @@ impl JsProgress {
         let Some(callback) = &self.callback else {
             return Control::Continue;
         };
-        let record = Object::new();
-        let fields: [(&str, JsValue); 5] = [
-            ("iteration", (progress.iteration as f64).into()),
-            ("evaluations", (progress.evaluations as f64).into()),
-            ("best_x", Float64Array::from(progress.best_x).into()),
-            ("best_value", progress.best_value.into()),
-            ("size", progress.size.into()),
-        ];
-        for (name, value) in fields {
-            // Setting a field of a fresh plain object cannot fail.
-            let _ = Reflect::set(&record, &JsValue::from_str(name), &value);
-        }
+        let record = match to_js(&FitProgress::from(progress)) {
+            Ok(record) => record,
+            Err(e) => {
+                self.thrown = Some(e.into());
+                return Control::Cancel;
+            }
+        };
         match callback.call1(&JsValue::NULL, &record) {
             Ok(answer) if answer.is_truthy() => Control::Cancel,
             Ok(_) => Control::Continue,

@@ -19,7 +19,7 @@ use crate::report::{analyze as report, MarginsReport};
 /// resonance. Bulk samples are plain number arrays here.
 #[wasm_bindgen(js_name = analyze, unchecked_return_type = "Report")]
 pub fn analyze(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let description = system::description(description)?;
     to_js(&report(&description).map_err(js_error)?)
@@ -31,7 +31,7 @@ pub fn analyze(
 /// response that never reaches the rise limits — the same rule as `analyze`.
 #[wasm_bindgen(js_name = stepInfo, unchecked_return_type = "StepInfo | null")]
 pub fn step_info(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "StepThresholds")] thresholds: Option<JsValue>,
 ) -> Result<JsValue, JsError> {
     let (description, sys) = system::described(description)?;
@@ -61,9 +61,9 @@ pub fn step_info(
 /// Gain, phase and delay margins of the system taken as the open loop of a unity
 /// negative-feedback loop, every crossing, and the −3 dB bandwidth (rad/s); `null` fields where
 /// a margin does not exist.
-#[wasm_bindgen(js_name = margins, unchecked_return_type = "Margins")]
+#[wasm_bindgen(js_name = margins, unchecked_return_type = "MarginsReport")]
 pub fn margins(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = system::described(description)?;
     to_js(&MarginsReport {
@@ -74,18 +74,18 @@ pub fn margins(
 
 /// Poles (eigenvalues of the state matrix) as `[re, im]` pairs, sorted by real then imaginary
 /// part.
-#[wasm_bindgen(js_name = poles, unchecked_return_type = "Complex[]")]
+#[wasm_bindgen(js_name = poles, unchecked_return_type = "ComplexPair[]")]
 pub fn poles(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = system::described(description)?;
     to_js(&pairs(&sys.poles().map_err(js_error)?))
 }
 
 /// Transmission zeros as `[re, im]` pairs, sorted by real then imaginary part.
-#[wasm_bindgen(js_name = zeros, unchecked_return_type = "Complex[]")]
+#[wasm_bindgen(js_name = zeros, unchecked_return_type = "ComplexPair[]")]
 pub fn zeros(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = system::described(description)?;
     to_js(&pairs(&sys.zeros().map_err(js_error)?))

@@ -9,7 +9,7 @@ use crate::description::Description;
 use crate::error::Error;
 use crate::lti::StateSpace;
 
-/// Read a JS `SystemDescription`. Numbers cross as `f64` unchanged (NaN included), so the core's
+/// Read a JS `Description`. Numbers cross as `f64` unchanged (NaN included), so the core's
 /// validation reports a bad coefficient by its index. A `Float64Array` of frequencies `w` is
 /// copied in one block (serde would read it element by element, a third of a 1000-point Bode).
 pub(super) fn description(value: JsValue) -> Result<Description, JsError> {
@@ -39,7 +39,7 @@ pub(super) fn description(value: JsValue) -> Result<Description, JsError> {
     Ok(description)
 }
 
-/// Read a JS `SystemDescription` and realise its system in state space.
+/// Read a JS `Description` and realise its system in state space.
 pub(super) fn described(value: JsValue) -> Result<(Description, StateSpace), JsError> {
     let description = description(value)?;
     let sys = description.state_space().map_err(js_error)?;

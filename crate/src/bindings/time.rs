@@ -1,8 +1,9 @@
 //! Time responses: `step` and `impulse`, samples as `Float64Array`s.
 
-use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
+use super::arrays::TimeResponseArrays;
+use super::records::to_js;
 use super::{js_error, system::described};
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{impulse_response, step_response, TimeResponse};
@@ -10,18 +11,18 @@ use crate::lti::StateSpace;
 
 /// Unit-step response on the description's grid (`t_end` with `n` or `dt`; automatic when
 /// absent). Returns `{ t, y }` (`Float64Array`s, t in s).
-#[wasm_bindgen(js_name = step, unchecked_return_type = "TimeResponse")]
+#[wasm_bindgen(js_name = step, unchecked_return_type = "TimeResponseArrays")]
 pub fn step(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     respond(description, step_response)
 }
 
 /// Unit-impulse response (the Dirac part of a feed-through left out), grid as for [`step`].
 /// Returns `{ t, y }`.
-#[wasm_bindgen(js_name = impulse, unchecked_return_type = "TimeResponse")]
+#[wasm_bindgen(js_name = impulse, unchecked_return_type = "TimeResponseArrays")]
 pub fn impulse(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     respond(description, impulse_response)
 }
@@ -33,19 +34,5 @@ fn respond(
     let (description, sys) = described(description)?;
     let grid = description.time_grid(&sys).map_err(js_error)?;
     let r = response(&sys, grid).map_err(js_error)?;
-    arrays(&[("t", &r.t), ("y", &r.y)])
-}
-
-/// A plain JS object whose fields are `Float64Array` copies of the given slices.
-pub(super) fn arrays(fields: &[(&str, &[f64])]) -> Result<JsValue, JsError> {
-    let object = Object::new();
-    for (name, values) in fields {
-        Reflect::set(
-            &object,
-            &JsValue::from_str(name),
-            &Float64Array::from(*values),
-        )
-        .map_err(|_| JsError::new("could not build the result object"))?;
-    }
-    Ok(object.into())
+    to_js(&TimeResponseArrays::from(&r))
 }

@@ -12,6 +12,7 @@ use crate::lti::delay::pade;
 
 /// Worst deviation of a Padé approximation from the exact dead time over a band.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PadeError {
     /// Dead time approximated (s).
     pub delay: f64,

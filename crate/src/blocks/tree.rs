@@ -19,6 +19,7 @@ use crate::params::ParamSet;
 
 /// One elementary block with its parameter values (internal units, by key).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct Block {
     /// Which element.
@@ -46,6 +47,7 @@ fn negative() -> FeedbackSign {
 
 /// A node of a block diagram.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Node {
     /// A single block.

@@ -21,6 +21,7 @@ use crate::lti::time_grid::TimeGrid;
 
 /// One design of a comparison.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct Design {
     /// Label ("no controller", "PID", "PD2", …).
@@ -31,6 +32,7 @@ pub struct Design {
 
 /// A comparison request: a plant, designs, the baseline's index, a horizon.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct ComparisonRequest {
     /// The drive.
@@ -40,6 +42,7 @@ pub struct ComparisonRequest {
     /// Horizon (s).
     pub t_end: f64,
     /// Samples (default 20 001).
+    #[serde(default)]
     pub n: Option<usize>,
     /// Index of the baseline design for the ratios (default 0).
     #[serde(default)]
@@ -56,6 +59,7 @@ fn closed() -> Structure {
 
 /// One row of the comparison.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ComparisonRow {
     /// Label.
     pub name: String,

@@ -30,9 +30,33 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::plant::{MechanicalPort, Plant};
 use crate::error::{in_range, Result};
+use crate::params::{ParamKind, ParamSpec, Quantity};
+
+/// The dashpot coefficient c (the error names it `damper.damping`).
+pub const DAMPING: ParamSpec = ParamSpec::new(
+    "damping",
+    "c",
+    "damper coefficient",
+    Quantity::Damping,
+    (1.0, 1e-9, 1e4),
+    "Force per velocity of the dashpot.",
+    ParamKind::Constructive,
+);
+
+/// The spring stiffness k of a Kelvin–Voigt or Maxwell element (`damper.stiffness`).
+pub const STIFFNESS: ParamSpec = ParamSpec::new(
+    "stiffness",
+    "k",
+    "damper spring stiffness",
+    Quantity::Stiffness,
+    (100.0, 1e-9, 1e6),
+    "Force per length of the element's spring.",
+    ParamKind::Constructive,
+);
 
 /// The rheological element.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum DamperKind {
     /// Dashpot only.
@@ -45,6 +69,7 @@ pub enum DamperKind {
 
 /// Where the element sits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum DamperPlacement {
     /// Between the load and the frame.
@@ -55,15 +80,16 @@ pub enum DamperPlacement {
 
 /// A damper: kind, placement and values (daN–cm–s).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct Damper {
     /// Element.
     pub kind: DamperKind,
     /// Placement.
     pub placement: DamperPlacement,
-    /// Dashpot coefficient c (daN·s/cm), in (0, 1e4].
+    /// Dashpot coefficient c (daN·s/cm), in [`DAMPING`]'s range.
     pub damping: f64,
-    /// Spring stiffness k (daN/cm), in (0, 1e6]; ignored by the viscous element.
+    /// Spring stiffness k (daN/cm), in [`STIFFNESS`]'s range; ignored by the viscous element.
     #[serde(default)]
     pub stiffness: f64,
     /// Series placement: the load's share m_L of the moving mass (daN·s²/cm), in (0, m).
@@ -74,9 +100,14 @@ pub struct Damper {
 impl Damper {
     /// The plant with this damper on its load equation `port` (see the module docs).
     pub fn apply(&self, plant: &Plant, port: MechanicalPort) -> Result<Plant> {
-        in_range("damper.damping", self.damping, 1e-9, 1e4)?;
+        in_range("damper.damping", self.damping, DAMPING.min, DAMPING.max)?;
         if self.kind != DamperKind::Viscous {
-            in_range("damper.stiffness", self.stiffness, 1e-9, 1e6)?;
+            in_range(
+                "damper.stiffness",
+                self.stiffness,
+                STIFFNESS.min,
+                STIFFNESS.max,
+            )?;
         }
         let n = plant.order();
         let maxwell = self.kind == DamperKind::Maxwell;

@@ -40,6 +40,7 @@ use crate::lti::{feedback, series, FeedbackSign, StateSpace, TransferFunction};
 
 /// A first-order measuring transducer `H = K_s/(T_s·s + 1)`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct Sensor {
     /// Static gain K_s (measurement units per output unit), in [1e-6, 1e6].
@@ -64,6 +65,7 @@ impl Sensor {
 
 /// Open or closed loop.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Structure {
     /// No feedback: the reference drives the plant through `C_r`.

@@ -13,12 +13,14 @@ use serde::{Deserialize, Serialize};
 
 use crate::analysis::precision::{field_intervals, Interval, PrecisionField};
 use crate::error::{in_range, Error, Result};
+use crate::lti::ComplexPair;
 use crate::models::description::DriveModel;
 use crate::models::hydraulic::SPECS;
 use crate::models::pneumatic::PARAMS;
 
 /// Which loss gradient to correct.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum LossGradient {
     /// a_m: leakage (loss) flow per unit pressure.
     #[serde(rename = "a_m")]
@@ -39,6 +41,7 @@ impl LossGradient {
 
 /// A correction request: the drive, the gradient, the field and the sweep density.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct LossFlowRequest {
     /// The drive (its params give the present value of the gradient).
@@ -48,18 +51,20 @@ pub struct LossFlowRequest {
     /// The target field.
     pub field: PrecisionField,
     /// Sweep values over the allowed range (default 200, in [3, 10 000]).
+    #[serde(default)]
     pub samples: Option<usize>,
 }
 
 /// The poles before and after, and where the field is reached.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct LossFlowCorrection {
     /// Gradient key.
     pub key: &'static str,
     /// Present value.
     pub before: f64,
     /// Poles at the present value `[re, im]`.
-    pub poles_before: Vec<[f64; 2]>,
+    pub poles_before: Vec<ComplexPair>,
     /// Whether they lie in the field.
     pub in_field_before: bool,
     /// Ranges of the gradient with every pole in the field.
@@ -67,7 +72,7 @@ pub struct LossFlowCorrection {
     /// The in-field value nearest the present one (`None`: the field is out of reach).
     pub after: Option<f64>,
     /// Poles at `after`.
-    pub poles_after: Option<Vec<[f64; 2]>>,
+    pub poles_after: Option<Vec<ComplexPair>>,
 }
 
 fn poles_at(model: &DriveModel, key: &str, value: f64) -> Result<Vec<num_complex::Complex64>> {

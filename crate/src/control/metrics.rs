@@ -10,13 +10,15 @@ use crate::lti::margins::{bandwidth, margins};
 use crate::lti::step_metrics::{step_info, StepThresholds};
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{step_response, TimeResponse};
+use crate::lti::ComplexPair;
 use crate::lti::DcGain;
 
 /// Figures of a loop for a unit reference step on a fixed grid (definitions on each field).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct LoopMetrics {
     /// Closed-loop poles `[re, im]`.
-    pub poles: Vec<[f64; 2]>,
+    pub poles: Vec<ComplexPair>,
     /// Every pole has Re p < 0.
     pub stable: bool,
     /// Every pole lies in the precision field given (true when none was given).

@@ -30,6 +30,7 @@ use crate::ode::{solve, OdeSystem, Options};
 
 /// Settings of a nonlinear closed-loop run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default, deny_unknown_fields)]
 pub struct NonlinearSettings {
     /// Reference step (cm), in [1e-6, 100]; default 1.
@@ -99,6 +100,7 @@ impl OdeSystem for ClosedLoop {
 
 /// A nonlinear closed-loop run on `grid`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct NonlinearRun {
     /// Figures of z/amplitude as a unit step (frequency figures undefined).
     pub metrics: LoopMetrics,

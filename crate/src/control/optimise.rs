@@ -46,6 +46,7 @@ use crate::optimize::{
 
 /// One design parameter to vary.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct DesignParameter {
     /// Key (see [`crate::control::design`]).
@@ -60,6 +61,7 @@ pub struct DesignParameter {
 
 /// A figure of [`LoopMetrics`] that a target or constraint can name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Figure {
     /// Rise time (s).
@@ -104,6 +106,7 @@ impl Figure {
 
 /// What to minimise.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Objective {
     /// ∫e² over the horizon.
@@ -125,6 +128,7 @@ pub enum Objective {
 
 /// A constraint `g ≤ 0`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Constraint {
     /// Overshoot ≤ value (%).
@@ -186,6 +190,7 @@ fn field_violation(f: &PrecisionField, poles: &[[f64; 2]]) -> f64 {
 
 /// An optimisation request (see the module docs).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct OptimiseRequest {
     /// The starting design.
@@ -198,19 +203,23 @@ pub struct OptimiseRequest {
     #[serde(default)]
     pub constraints: Vec<Constraint>,
     /// Horizon (s).
+    #[serde(default)]
     pub t_end: Option<f64>,
     /// Samples of the horizon.
+    #[serde(default)]
     pub n: Option<usize>,
     /// Optimiser settings (scipy's defaults).
     #[serde(default)]
     pub options: NelderMeadOptions,
     /// Score each design by the nonlinear LHMPD simulation with the controller inside the ODE
     /// ([`crate::control::nonlinear`]) instead of the linear loop; needs `t_end`.
+    #[serde(default)]
     pub nonlinear: Option<NonlinearSettings>,
 }
 
 /// A design's figures and step response.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct DesignFigures {
     /// Parameter values, in the order of the request.
     pub x: Vec<f64>,
@@ -225,6 +234,7 @@ pub struct DesignFigures {
 
 /// The result: best point, constraint status, history, figures before and after.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct OptimiseResult {
     /// Parameter keys, in order.
     pub keys: Vec<String>,

@@ -25,6 +25,7 @@ use crate::models::pneumatic::{Lpm, LpmInput};
 /// A plant as described in a loop request: a drive model (`{"model": "lpm", …}`) or a block
 /// tree (`{"blocks": <tree>}`).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(untagged)]
 pub enum PlantDescription {
     /// A block diagram, input → output (no disturbance channel).

@@ -44,6 +44,7 @@ use crate::lti::time_response::{step_response, TimeResponse};
 
 /// Where the derivative terms of a PID/PD/PD2 act.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Placement {
     /// On the error (with the law's weight c).
@@ -59,13 +60,16 @@ fn closed() -> Structure {
 
 /// A loop around a plant (see the module docs).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct LoopRequest {
     /// The plant.
     pub plant: PlantDescription,
     /// Mechanical correction on the load.
+    #[serde(default)]
     pub damper: Option<Damper>,
     /// The control law; `None` is unit proportional feedback.
+    #[serde(default)]
     pub controller: Option<Controller>,
     /// Derivative placement.
     #[serde(default)]
@@ -74,31 +78,43 @@ pub struct LoopRequest {
     #[serde(default = "closed")]
     pub structure: Structure,
     /// PT1 transducer in the feedback path.
+    #[serde(default)]
     pub sensor: Option<Sensor>,
     /// Horizon (s).
+    #[serde(default)]
     pub t_end: Option<f64>,
     /// Time samples with `t_end`.
+    #[serde(default)]
     pub n: Option<usize>,
     /// Lowest frequency (rad/s).
+    #[serde(default)]
     pub w_min: Option<f64>,
     /// Highest frequency (rad/s).
+    #[serde(default)]
     pub w_max: Option<f64>,
     /// Number of frequencies.
+    #[serde(default)]
     pub n_w: Option<usize>,
     /// Precision field for the closed-loop poles.
+    #[serde(default)]
     pub field: Option<PrecisionField>,
     /// Prefilter F on the reference, before the summing point.
+    #[serde(default)]
     pub prefilter: Option<Node>,
     /// Forward correction K_f between the control law and the plant.
+    #[serde(default)]
     pub forward: Option<Node>,
     /// Correction H_c on the measurement, in series with the sensor.
+    #[serde(default)]
     pub feedback: Option<Node>,
     /// Padé order for the compensators' dead times (1..=10; default 4).
+    #[serde(default)]
     pub pade_order: Option<usize>,
 }
 
 /// Frequency views of a loop on one grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FrequencyViews {
     /// Loop transfer function L.
     #[serde(rename = "loop")]
@@ -113,6 +129,7 @@ pub struct FrequencyViews {
 
 /// Everything `servodyn loop` returns.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct LoopResult {
     /// Step figures, oscillation, error integrals, bandwidth, margins, poles.
     pub metrics: LoopMetrics,

@@ -28,6 +28,7 @@ const ALPHA: f64 = 4.0;
 
 /// Which law to tune.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum TunedLaw {
     /// Parallel PID with filter N.
@@ -38,11 +39,13 @@ pub enum TunedLaw {
 
 /// A tuning request.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct TuningRequest {
     /// The plant.
     pub plant: PlantDescription,
     /// The transducer, if any.
+    #[serde(default)]
     pub sensor: Option<Sensor>,
     /// PID or PD2.
     pub law: TunedLaw,
@@ -51,6 +54,7 @@ pub struct TuningRequest {
     /// Target phase margin φ_m (degrees, 1–89).
     pub phase_margin: f64,
     /// Filter ratio N (default 10).
+    #[serde(default)]
     pub n: Option<f64>,
 }
 

@@ -35,6 +35,7 @@ pub const MIN_COMPARED_SAMPLES: usize = 3;
 
 /// Error figures of one characteristic; see the module doc for the definitions.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ErrorFigures {
     /// NRMSE fit (%), 100 = perfect.
     pub fit_percent: f64,

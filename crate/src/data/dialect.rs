@@ -4,7 +4,7 @@
 //! (`1,5`) is only possible when the separator is not a comma, so with `;` or tab separators a
 //! `,` inside a number is read as the decimal mark; with `,` separators it never is.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The separators tried when sniffing, in order of preference: a file whose first lines split
 /// consistently on tab wins over `;`, which wins over `,` (a decimal-comma file "1,5;2,25"
@@ -18,7 +18,8 @@ pub const MAX_HEADER_ROWS: usize = 2;
 const SNIFF_RECORDS: usize = 64;
 
 /// The dialect of a delimited file.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Dialect {
     /// Field separator: `,`, `;` or `\t`.
     pub delimiter: char,

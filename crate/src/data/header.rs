@@ -5,6 +5,7 @@ use serde::Serialize;
 
 /// What a measured column is, for mapping it onto a model's characteristics.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "lowercase")]
 pub enum Role {
     /// Time stamps.

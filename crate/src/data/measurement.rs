@@ -1,7 +1,7 @@
 //! A measured record: a parsed [`Table`] mapped onto time, displacement, velocity,
 //! acceleration and input, shifted and trimmed in time.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::header::{guess_role, seconds_per, Role};
 use super::signal::{check_finite, derivative};
@@ -10,8 +10,9 @@ use super::table::{Column, Table};
 use crate::error::{finite, in_range, Error, Result};
 
 /// Where the time axis comes from.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(rename_all = "snake_case", tag = "kind")]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[serde(rename_all = "snake_case", tag = "kind", deny_unknown_fields)]
 pub enum TimeSource {
     /// A column of time stamps (0-based index); its unit (s, ms, µs, ns, min, h) is converted to
     /// seconds, and a missing or unknown unit is taken as seconds (with a note).
@@ -21,7 +22,9 @@ pub enum TimeSource {
 }
 
 /// Which column (0-based) is which characteristic. `None` leaves a characteristic out.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[serde(deny_unknown_fields)]
 pub struct ColumnMapping {
     /// The time axis; required by [`Measurement::from_table`].
     pub time: Option<TimeSource>,
@@ -37,7 +40,9 @@ pub struct ColumnMapping {
 
 /// Shift and trim of the time axis: `t = t_file − offset`, then only samples with
 /// `start ≤ t ≤ end` are kept (both in seconds on the shifted axis; `None` = no limit).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[serde(default, deny_unknown_fields)]
 pub struct TimeWindow {
     /// Subtracted from the file's time (s); e.g. the instant of the step.
     pub offset: f64,
@@ -49,6 +54,7 @@ pub struct TimeWindow {
 
 /// How the kept samples are spaced in time.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Sampling {
     /// Mean sample period (s).
     pub dt_mean: f64,
@@ -258,6 +264,7 @@ fn sampling(t: &[f64]) -> Sampling {
 
 /// Where a record's maximum acceleration comes from, best first.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum AccelerationSource {
     /// The measured acceleration channel.
@@ -271,6 +278,7 @@ pub enum AccelerationSource {
 
 /// The dynamic figures of a measured record, to set beside the simulated ones.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct MeasuredFigures {
     /// Step figures of the displacement.
     pub displacement: StepFigures,

@@ -82,6 +82,7 @@ pub fn interpolate_linear(t: &[f64], y: &[f64], at: &[f64]) -> Result<Vec<f64>> 
 
 /// The measured samples that lie inside the span covered by both records.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Overlap {
     /// Start (s) of the common span, `max(t_m[0], t_s[0])`.
     pub start: f64,

@@ -7,13 +7,15 @@
 //! response `r = (y − y₀)/Δ`, which goes from 0 to 1 whether the step is up or down. Threshold
 //! crossings are located by linear interpolation between the two samples that bracket them.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::signal::check_signal;
 use crate::error::{in_range, Error, Result};
 
 /// Choices behind the figures.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[serde(default, deny_unknown_fields)]
 pub struct StepOptions {
     /// Settling band as a fraction of |Δ| (default 0.02, the 2 % band); in (0, 1).
     pub settling_band: f64,
@@ -39,6 +41,7 @@ impl Default for StepOptions {
 
 /// Figures of a step-like response; see the module doc for `r`, `Δ` and the time origin.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct StepFigures {
     /// Value before the step, `y[0]`.
     pub initial_value: f64,
@@ -65,6 +68,7 @@ pub struct StepFigures {
 
 /// The largest magnitude of a signal and when it occurs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PeakAbs {
     /// `max |y|` over the samples.
     pub value: f64,

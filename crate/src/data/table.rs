@@ -50,6 +50,7 @@ impl Table {
 
 /// How far a streaming parse has got, for a progress bar.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ParseProgress {
     /// Bytes pushed so far.
     pub bytes: u64,

@@ -1,6 +1,6 @@
 //! The fit: checks, residuals, the least-squares run and its report.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::analysis::parametric::with_param;
 use crate::data::compare::MIN_COMPARED_SAMPLES;
@@ -13,8 +13,11 @@ use crate::optimize::{
     least_squares, Bounds, Control, LeastSquaresOptions, Progress, StandardErrors, Termination,
 };
 
-/// What to fit: the model, its free parameters, the input and the characteristics.
-#[derive(Debug, Clone, PartialEq)]
+/// What to fit: the model, its free parameters, the input and the characteristics (the JSON of
+/// `servodyn fit` without `data`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[serde(deny_unknown_fields)]
 pub struct FitProblem {
     /// The model with the values of every parameter that is not fitted.
     pub system: Description,
@@ -25,11 +28,13 @@ pub struct FitProblem {
     /// The characteristics to match (at least one, distinct).
     pub fit: Vec<Target>,
     /// Least-squares settings (scipy's defaults).
+    #[serde(default)]
     pub options: LeastSquaresOptions,
 }
 
 /// One fitted parameter.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FittedParameter {
     /// Parameter key.
     pub key: String,
@@ -50,6 +55,7 @@ pub struct FittedParameter {
 
 /// One characteristic before and after the fit, on the fitted samples.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct CharacteristicFit {
     /// Which characteristic.
     pub characteristic: Characteristic,
@@ -71,6 +77,7 @@ pub struct CharacteristicFit {
 
 /// The outcome of a fit.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FitReport {
     /// Fitted parameters, in the order requested.
     pub parameters: Vec<FittedParameter>,

@@ -14,6 +14,7 @@ use crate::models::input::InputSignal;
 /// `"m"`, `"b0.K"`, `"den[1]"`), the start value and the box `[lower, upper]`, in the
 /// parameter's own unit.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct FitParameter {
     /// Parameter key.
@@ -26,33 +27,13 @@ pub struct FitParameter {
     pub upper: f64,
 }
 
-/// A characteristic of the drive: the description's output is the displacement; velocity and
-/// acceleration are its first and second time derivatives.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Characteristic {
-    /// z.
-    Displacement,
-    /// dz/dt.
-    Velocity,
-    /// d²z/dt².
-    Acceleration,
-}
-
-impl Characteristic {
-    /// The name used in requests and messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            Characteristic::Displacement => "displacement",
-            Characteristic::Velocity => "velocity",
-            Characteristic::Acceleration => "acceleration",
-        }
-    }
-}
+/// A characteristic of the drive (the study's displacement, velocity, acceleration).
+pub use crate::analysis::figures::Characteristic;
 
 /// One characteristic to match, written `"velocity"` or
 /// `{"characteristic": "velocity", "weight": 2, "scale": 0.1}`.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(
     untagged,
     expecting = "a characteristic name or {\"characteristic\": …, \"weight\": …}"
@@ -67,6 +48,7 @@ pub enum Target {
 /// A characteristic with its residual weight and the factor that brings the measured column into
 /// the model's units.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct WeightedTarget {
     /// Which characteristic.
@@ -101,6 +83,7 @@ impl Target {
 
 /// The input that drove the measured record.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum FitInput {
     /// A known test signal in the model's input unit, on the measurement's time axis (the model
@@ -114,6 +97,7 @@ pub enum FitInput {
 
 /// Options of [`FitInput::Measured`].
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct MeasuredInput {
     /// Factor to the model's input unit (default 1).
@@ -123,6 +107,7 @@ pub struct MeasuredInput {
 
 /// Where a column is: its 0-based index or its header name (as parsed, without the unit).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(untagged, expecting = "a column index or a column name")]
 pub enum ColumnRef {
     /// 0-based index.
@@ -133,6 +118,7 @@ pub enum ColumnRef {
 
 /// The time axis: a column, or `{"sample_rate": hz}`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(
     untagged,
     expecting = "a column index, a column name or {\"sample_rate\": hz}"
@@ -149,23 +135,30 @@ pub enum TimeRef {
 
 /// Column choices; an entry left out is guessed from the header ([`guess_mapping`]).
 #[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct MappingSpec {
     /// Time column or sample rate.
+    #[serde(default)]
     pub time: Option<TimeRef>,
     /// Displacement column.
+    #[serde(default)]
     pub displacement: Option<ColumnRef>,
     /// Velocity column.
+    #[serde(default)]
     pub velocity: Option<ColumnRef>,
     /// Acceleration column.
+    #[serde(default)]
     pub acceleration: Option<ColumnRef>,
     /// Input column.
+    #[serde(default)]
     pub input: Option<ColumnRef>,
 }
 
 /// The measured record: the file's text, the mapping and the time window
 /// (`t = t_file − offset`, kept on `[start, end]`).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct DataSpec {
     /// CSV/TSV text as acquisition software writes it (see [`crate::data::table`]).
@@ -177,8 +170,10 @@ pub struct DataSpec {
     #[serde(default)]
     pub offset: f64,
     /// First kept time (s, shifted axis).
+    #[serde(default)]
     pub start: Option<f64>,
     /// Last kept time (s, shifted axis).
+    #[serde(default)]
     pub end: Option<f64>,
 }
 
@@ -254,6 +249,7 @@ impl MappingSpec {
 /// A whole fit as JSON (the `servodyn fit` request; see the module docs of
 /// [`crate::identify`]).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct FitRequest {
     /// The model with the values of the parameters that are not fitted.

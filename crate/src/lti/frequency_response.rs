@@ -126,6 +126,7 @@ impl FrequencyEvaluator {
 
 /// Bode and Nyquist data at the frequencies `w` (rad/s).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FrequencyResponse {
     /// Angular frequencies (rad/s), as given.
     pub w: Vec<f64>,

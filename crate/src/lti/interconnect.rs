@@ -12,6 +12,7 @@ use crate::lti::StateSpace;
 
 /// Sign of the fed-back signal: `Negative` gives `G/(1 + G·H)`, `Positive` gives `G/(1 − G·H)`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "lowercase")]
 pub enum FeedbackSign {
     /// `G/(1 + G·H)`.

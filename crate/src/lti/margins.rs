@@ -20,6 +20,7 @@ const MAX_DELAY_POINTS: usize = 50_000;
 
 /// One crossing of the open-loop frequency response.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Crossing {
     /// Frequency (rad/s).
     pub frequency: f64,
@@ -33,6 +34,7 @@ pub struct Crossing {
 /// `stability_margins` picks: the gain margin with the smallest `|ln GM|` and the phase margin
 /// with the smallest `|PM|`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Margins {
     /// Gain margin (ratio) `1/|G(jω₁₈₀)|`.
     pub gain_margin: Option<f64>,
@@ -56,6 +58,7 @@ pub struct Margins {
 
 /// Resonance: the largest |G(jω)| at an interior frequency.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Resonance {
     /// Peak magnitude (ratio).
     pub peak: f64,
@@ -167,6 +170,7 @@ pub fn margins(sys: &StateSpace) -> Result<Margins> {
 /// Margins, −3 dB bandwidth and resonance from one shared frequency scan (each as its own
 /// function computes it).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FrequencyFigures {
     /// See [`margins`].
     pub margins: Margins,

@@ -31,5 +31,9 @@ pub use state_space::StateSpace;
 pub use transfer_function::TransferFunction;
 pub use zpk::{DcGain, Zpk};
 
+/// A complex number as it crosses into JSON and JavaScript: `[re, im]` (poles, zeros, loci).
+#[cfg_attr(target_arch = "wasm32", tsify::declare)]
+pub type ComplexPair = [f64; 2];
+
 /// Largest number of states (or denominator degree) the core accepts.
 pub const MAX_ORDER: usize = 64;

@@ -15,6 +15,7 @@ const ARC_POINTS: usize = 50;
 
 /// The Nyquist contour `s` (half for ω ≥ 0; the other half is its mirror image) and `G(s)`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct NyquistResponse {
     /// Re s of each contour point (0 on the axis, > 0 on an indentation).
     pub s_re: Vec<f64>,

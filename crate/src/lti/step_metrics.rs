@@ -7,6 +7,7 @@ use crate::lti::time_response::TimeResponse;
 
 /// Thresholds of the step metrics (python-control's defaults: 2 % settling, 10–90 % rise).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct StepThresholds {
     /// Settling band as a fraction of the steady state (0.02 = ±2 %).
     pub settling: f64,
@@ -30,6 +31,7 @@ impl Default for StepThresholds {
 /// gain). As in python-control 0.10 `step_info`, all times are sample times of the grid
 /// (no interpolation between samples), and with `σ = sign(y∞)`:
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct StepInfo {
     /// Rise time (s): from the first sample with `σ·(y − rise_low·y∞) ≥ 0` to the first sample
     /// with `σ·(y − rise_high·y∞) ≥ 0`.

@@ -18,6 +18,7 @@ pub const DEFAULT_HORIZON: f64 = 10.0;
 
 /// The grid `t_k = k·dt`, `k = 0 … n−1`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct TimeGrid {
     /// Sample spacing (s), > 0.
     pub dt: f64,

@@ -11,6 +11,7 @@ use crate::lti::{series, StateSpace};
 
 /// Output samples `y` (output units) at times `t` (s).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct TimeResponse {
     /// Sample times (s), uniform from 0.
     pub t: Vec<f64>,
@@ -20,6 +21,7 @@ pub struct TimeResponse {
 
 /// How a sampled input continues between its samples.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "lowercase")]
 pub enum InputHold {
     /// Zero-order hold: `u(t) = u_k` on `[t_k, t_{k+1})`.

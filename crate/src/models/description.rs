@@ -25,6 +25,7 @@ use crate::ode::Options;
 
 /// A drive model and the channel to analyse.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "model", rename_all = "lowercase")]
 pub enum DriveModel {
     /// The linear pneumatic motor.
@@ -63,7 +64,7 @@ fn displacement() -> LpmOutput {
 
 /// The operating current the seed notes linearise at (A).
 fn operating_current() -> f64 {
-    0.06
+    crate::models::hydraulic::OPERATING_CURRENT.default
 }
 
 fn load_displacement() -> LinearOutput {
@@ -75,9 +76,12 @@ fn load_displacement() -> LinearOutput {
 /// `{"model": "lpm", "signal": {"kind": "cycle", "base": 0, "amplitude": 100, "t_start": 0,
 /// "stroke_time": 25, "dwell": 0, "return_time": 25}, "t_end": 60, "dt": 0.01}`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct SimulationRequest {
     /// The drive.
     #[serde(flatten)]
+    // A union: intersected, not extended (tsify extends a plain reference).
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "DriveModel"))]
     pub model: DriveModel,
     /// The input signal.
     pub signal: InputSignal,

@@ -7,13 +7,121 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::blocks::catalogue::spec;
 use crate::error::{in_range, Result};
+use crate::params::{ParamSpec, Quantity};
 
 /// Longest time (s) an input may reference.
 pub const MAX_INPUT_TIME: f64 = 1e4;
 
+/// A time field of a signal.
+const fn time_spec(
+    key: &'static str,
+    name: &'static str,
+    (default, min): (f64, f64),
+    description: &'static str,
+) -> ParamSpec {
+    spec(
+        key,
+        key,
+        name,
+        Quantity::Time,
+        (default, min, MAX_INPUT_TIME),
+        description,
+    )
+}
+
+/// When the active part starts (s).
+pub const T_START: ParamSpec = time_spec(
+    "t_start",
+    "start time",
+    (0.0, 0.0),
+    "Start of the active part.",
+);
+/// Ramp duration (s).
+pub const RISE_TIME: ParamSpec = time_spec(
+    "rise_time",
+    "rise time",
+    (1.0, 1e-9),
+    "Duration of the ramp.",
+);
+/// Pulse width (s).
+pub const WIDTH: ParamSpec = time_spec(
+    "width",
+    "pulse width",
+    (1.0, 1e-9),
+    "Duration of the pulse.",
+);
+/// Cycle out-stroke duration (s).
+pub const STROKE_TIME: ParamSpec = time_spec(
+    "stroke_time",
+    "stroke time",
+    (2.0, 1e-9),
+    "Duration of the out-stroke command.",
+);
+/// Cycle dwell between the strokes (s; 0 = the cycle without delay).
+pub const DWELL: ParamSpec = time_spec(
+    "dwell",
+    "dwell",
+    (0.0, 0.0),
+    "Rest between the out-stroke and the return stroke.",
+);
+/// Cycle return-stroke duration (s).
+pub const RETURN_TIME: ParamSpec = time_spec(
+    "return_time",
+    "return time",
+    (2.0, 1e-9),
+    "Duration of the return-stroke command.",
+);
+
+/// The kinds of [`InputSignal`] (its serde tag).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[serde(rename_all = "snake_case")]
+pub enum SignalKind {
+    /// [`InputSignal::Step`].
+    Step,
+    /// [`InputSignal::Ramp`].
+    Ramp,
+    /// [`InputSignal::Pulse`].
+    Pulse,
+    /// [`InputSignal::Cycle`].
+    Cycle,
+}
+
+impl SignalKind {
+    /// Every kind, in the order a front end lists them.
+    pub const ALL: [SignalKind; 4] = [
+        SignalKind::Step,
+        SignalKind::Ramp,
+        SignalKind::Pulse,
+        SignalKind::Cycle,
+    ];
+
+    /// Display name.
+    pub fn name(self) -> &'static str {
+        match self {
+            SignalKind::Step => "step",
+            SignalKind::Ramp => "ramp",
+            SignalKind::Pulse => "pulse",
+            SignalKind::Cycle => "movement cycle",
+        }
+    }
+
+    /// The time fields of this kind (besides the levels `base` and `amplitude`).
+    pub fn params(self) -> &'static [ParamSpec] {
+        match self {
+            SignalKind::Step => &[T_START],
+            SignalKind::Ramp => &[T_START, RISE_TIME],
+            SignalKind::Pulse => &[T_START, WIDTH],
+            SignalKind::Cycle => &[T_START, STROKE_TIME, DWELL, RETURN_TIME],
+        }
+    }
+}
+
 /// An input signal. `base` is the value outside the active part; `amplitude` is added to it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum InputSignal {
     /// `base` before `t_start`, `base + amplitude` from `t_start` on.
@@ -58,32 +166,41 @@ impl InputSignal {
     /// the field as `input.<field>`.
     pub fn validate(&self, max_value: f64) -> Result<()> {
         let value = |f: &str, v: f64| in_range(&format!("input.{f}"), v, -max_value, max_value);
-        let time = |f: &str, v: f64| in_range(&format!("input.{f}"), v, 0.0, MAX_INPUT_TIME);
-        let duration = |f: &str, v: f64| in_range(&format!("input.{f}"), v, 1e-9, MAX_INPUT_TIME);
-        let (base, amplitude, t_start) = self.levels();
+        let (base, amplitude, _) = self.levels();
         value("base", base)?;
         value("amplitude", amplitude)?;
-        time("t_start", t_start)?;
+        for (spec, v) in self.kind().params().iter().zip(self.times()) {
+            in_range(&format!("input.{}", spec.key), v, spec.min, spec.max)?;
+        }
+        Ok(())
+    }
+
+    /// The kind of this signal.
+    pub fn kind(&self) -> SignalKind {
+        match self {
+            InputSignal::Step { .. } => SignalKind::Step,
+            InputSignal::Ramp { .. } => SignalKind::Ramp,
+            InputSignal::Pulse { .. } => SignalKind::Pulse,
+            InputSignal::Cycle { .. } => SignalKind::Cycle,
+        }
+    }
+
+    /// The time fields, in the order of [`SignalKind::params`].
+    fn times(&self) -> Vec<f64> {
         match *self {
-            InputSignal::Step { .. } => {}
-            InputSignal::Ramp { rise_time, .. } => {
-                duration("rise_time", rise_time)?;
-            }
-            InputSignal::Pulse { width, .. } => {
-                duration("width", width)?;
-            }
+            InputSignal::Step { t_start, .. } => vec![t_start],
+            InputSignal::Ramp {
+                t_start, rise_time, ..
+            } => vec![t_start, rise_time],
+            InputSignal::Pulse { t_start, width, .. } => vec![t_start, width],
             InputSignal::Cycle {
+                t_start,
                 stroke_time,
                 dwell,
                 return_time,
                 ..
-            } => {
-                duration("stroke_time", stroke_time)?;
-                time("dwell", dwell)?;
-                duration("return_time", return_time)?;
-            }
+            } => vec![t_start, stroke_time, dwell, return_time],
         }
-        Ok(())
     }
 
     fn levels(&self) -> (f64, f64, f64) {

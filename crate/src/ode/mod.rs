@@ -21,6 +21,7 @@ pub use system::OdeSystem;
 
 /// Which integration method to use.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
     /// Dormand–Prince 5(4) explicit Runge–Kutta pair (HNW I, §II.5, Table 5.2) with PI step
@@ -37,6 +38,7 @@ pub enum Method {
 
 /// Solver settings. Tolerances apply to every state component.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Options {
     /// The method (default [`Method::Auto`]).
     pub method: Method,
@@ -74,6 +76,7 @@ impl Default for Options {
 
 /// Work done by a run.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Stats {
     /// Accepted steps.
     pub steps_accepted: usize,

@@ -15,6 +15,7 @@ use crate::error::{Error, Result};
 
 /// Finite-difference scheme for the Jacobian.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "lowercase")]
 pub enum Difference {
     /// One extra residual evaluation per parameter, error O(h) (scipy's '2-point').
@@ -122,6 +123,7 @@ where
 
 /// Standard errors of fitted parameters, or why they cannot be given.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "status", rename_all = "lowercase")]
 pub enum StandardErrors {
     /// `σ_j = √(s² · [(JᵀJ)⁻¹]_jj)`, in the unit of parameter `j`.

@@ -36,6 +36,7 @@ const GOOD_RATIO: f64 = 0.25;
 
 /// Settings of a least-squares fit. Defaults are scipy's.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct LeastSquaresOptions {
     /// Relative cost reduction below which a good step ends the fit. Allowed `[0, ∞)`; 1e-8.

@@ -39,6 +39,7 @@ impl Evaluation {
 
 /// Whether one constraint holds at the result.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ConstraintStatus {
     /// `g_j(x)` at the result.
     pub value: f64,

@@ -84,6 +84,7 @@ pub enum Control {
 
 /// Why an optimiser stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Termination {
     /// Nelder–Mead: the simplex is smaller than `xatol` and its values spread less than `fatol`.

@@ -32,6 +32,7 @@ const PENALTY_GROWTH: f64 = 10.0;
 
 /// Settings of a Nelder–Mead run. Defaults are scipy's.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct NelderMeadOptions {
     /// Convergence when every vertex lies within `xatol` (units of `x`, per coordinate) of the
@@ -64,6 +65,7 @@ impl Default for NelderMeadOptions {
 
 /// The result of a Nelder–Mead run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Minimum {
     /// Best point found (feasible if any feasible point was evaluated).
     pub x: Vec<f64>,

@@ -2,7 +2,7 @@
 // (forward series, parallel branch, feedback path), set their parameters, and see the resulting
 // transfer function: the structure with each block's form, and the core's polynomial G(s).
 import { polynomialText } from '../coefficients';
-import type { Catalogue, Core, UnitInfo } from '../core';
+import type { BlockKind, Catalogue, Core, UnitInfo } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import type { BlockEntry, BlockPath, UnitSystemKey } from '../panelState';
@@ -39,7 +39,7 @@ export function chainEditor(
     ...PATHS.map((p) => el('option', { value: p.path }, p.label)));
   const add = el('button', { type: 'button', id: 'chain-add' }, 'Add block');
   add.addEventListener('click', () => {
-    blocks.push({ kind: kind.value, params: {}, path: path.value as BlockPath });
+    blocks.push({ kind: kind.value as BlockKind, params: {}, path: path.value as BlockPath });
     render();
     changed(true);
   });

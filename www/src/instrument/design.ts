@@ -1,26 +1,26 @@
 // From the panel state to the core's JSON documents: the system description of the design
 // (open loop, or the unity loop with a P gain), the command signal and the block tree. Only
 // data is assembled here; every number is computed by the core.
-import type { BlockNode, Core, InputSignal, LoopRequest, SystemDescription } from '../core';
+import type { Node, Core, InputSignal, LoopRequest, Description } from '../core';
 import { parseCoefficients } from '../coefficients';
 import type { BlockEntry, CommandState, DesignState } from '../panelState';
 
 /** The block tree of a chain: forward blocks in series, the parallel branch added to them,
  *  the feedback blocks in a negative loop around the result. */
-export function blockTree(blocks: readonly BlockEntry[]): BlockNode {
-  const nodes = (path: BlockEntry['path']): BlockNode[] =>
+export function blockTree(blocks: readonly BlockEntry[]): Node {
+  const nodes = (path: BlockEntry['path']): Node[] =>
     blocks.filter((b) => b.path === path).map((b) => ({ block: { kind: b.kind, params: { ...b.params } } }));
   const forward = nodes('forward');
   const parallel = nodes('parallel');
   const feedback = nodes('feedback');
-  let node: BlockNode = { series: forward.length > 0 ? forward : [{ block: { kind: 'p', params: { K: 1 } } }] };
+  let node: Node = { series: forward.length > 0 ? forward : [{ block: { kind: 'p', params: { K: 1 } } }] };
   if (parallel.length > 0) node = { parallel: [node, { series: parallel }] };
   if (feedback.length > 0) node = { feedback: { forward: node, feedback: { series: feedback } } };
   return node;
 }
 
 /** The open-loop design as a description (what sweeps and parameter keys refer to). */
-export function designDescription(d: DesignState): SystemDescription {
+export function designDescription(d: DesignState): Description {
   switch (d.model) {
     case 'lpm':
       return { model: 'lpm', params: { ...d.params } };
@@ -52,7 +52,7 @@ export function loopRequest(d: DesignState): LoopRequest {
 
 /** The analysed system: the design alone, or the core's loop (`loopRequest`) around it, with
  *  its loop transfer function L. */
-export function analysedSystem(core: Core, d: DesignState): { system: SystemDescription; loop: SystemDescription | null } {
+export function analysedSystem(core: Core, d: DesignState): { system: Description; loop: Description | null } {
   const { law, damper } = d.controller;
   if (law === 'none' && !(damper > 0)) return { system: designDescription(d), loop: null };
   const systems = core.loopSystems(loopRequest(d));

@@ -6,12 +6,15 @@ import type { FigureChoice } from '../panelState';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 
+/** The definitions a figures record carries (every field present). */
+type Definitions = Figures['definitions'];
+
 interface Row {
   name: string;
   /** Unit; `L` stands for the display length unit (cm or m), whose factor then scales the value. */
   unit: string;
   value: (f: Figures) => FigureValue;
-  definition: (d: FigureDefinitions) => string;
+  definition: (d: Definitions) => string;
 }
 
 /** The display length unit and its factor from cm. */
@@ -22,7 +25,7 @@ export interface Length {
 
 const pct = (x: number): string => `${formatNumber(x * 100)} %`;
 
-function responseTimeDefinition(d: FigureDefinitions): string {
+function responseTimeDefinition(d: Definitions): string {
   const r = d.response_time;
   switch (r.kind) {
     case 'settling': return `time after which the primary characteristic stays within ±${pct(r.band)} of its steady state`;
@@ -53,7 +56,7 @@ const ROWS: Row[] = [
 /** The core's definitions for a panel choice (only the fields the user chose; the rest default). */
 export function definitionsOf(choice: FigureChoice | undefined, amplitude: number): Partial<FigureDefinitions> {
   if (!choice) return { amplitude };
-  const response_time: FigureDefinitions['response_time'] =
+  const response_time: Definitions['response_time'] =
     choice.responseTime === 'settling' ? { kind: 'settling', band: choice.responseBand }
       : choice.responseTime === 'rise' ? { kind: 'rise', low: 0.1, high: 0.9 } : { kind: 'reach', fraction: 0.95 };
   return { amplitude, response_time, settling_band: choice.settlingBand, critical_frequency: choice.criticalFrequency };

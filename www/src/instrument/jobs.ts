@@ -1,7 +1,7 @@
 // Messages between the page and the worker, and the page-side client that drops stale replies:
 // each kind of job keeps only its latest request id, and an older reply is ignored.
 import type {
-  FigureDefinitions, Figures, SystemDescription, InfluenceRequest, InfluenceTable, LocusRequest, LocusResult, SimulationRequest, Simulation,
+  FigureDefinitions, Figures, Description, InfluenceRequest, InfluenceTable, LocusRequest, LocusResult, SimulationRequest, DriveTrajectories,
   SweepRequest, SweepResult,
 } from '../core';
 
@@ -11,10 +11,10 @@ export type Job =
   | { id: number; kind: 'sweep'; request: SweepRequest }
   | { id: number; kind: 'influence'; request: InfluenceRequest }
   | { id: number; kind: 'locus'; request: LocusRequest }
-  | { id: number; kind: 'figures'; request: { system: SystemDescription; definitions: Partial<FigureDefinitions> } };
+  | { id: number; kind: 'figures'; request: { system: Description; definitions: Partial<FigureDefinitions> } };
 
 interface Results {
-  simulate: Simulation;
+  simulate: DriveTrajectories;
   sweep: SweepResult;
   influence: InfluenceTable;
   locus: LocusResult;

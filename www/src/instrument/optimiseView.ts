@@ -5,7 +5,7 @@
 // Discard. "Tune" asks the core for a PID/PD2 start from a crossover and a phase margin.
 import uPlot from 'uplot';
 
-import type { Catalogue, Core, ParamSpec } from '../core';
+import type { Catalogue, Core, Objective, ParamSpec, TuningRequest } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -161,7 +161,7 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
           const upper = Number(b.upper.value);
           return { key: b.key, lower, upper, start: Math.min(Math.max(b.start, lower), upper) };
         }),
-        objective: { kind: objective.value as OptimiseRequest['objective']['kind'] },
+        objective: { kind: objective.value as Exclude<Objective, { kind: 'target' }>['kind'] },
         constraints,
         options: { max_iterations: iterations },
       };
@@ -212,10 +212,12 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
     const s = ctx.state();
     try {
       const plant = loopRequest(s).plant;
-      const c = ctx.core.tuneController({ plant, law: s.controller.law, crossover: Number(crossover.value), phase_margin: Number(margin.value) }) as { law: string; params: Record<string, number> };
-      s.controller.gains = { ...c.params };
+      // A law the tuning rule does not cover is answered by the core's message.
+      const c = ctx.core.tuneController({ plant, law: s.controller.law as TuningRequest['law'], crossover: Number(crossover.value), phase_margin: Number(margin.value) });
+      const gains = c.params ?? {};
+      s.controller.gains = { ...gains };
       s.loop = 'closed';
-      tuneStatus.textContent = `Tuned: ${Object.entries(c.params).map(([k, v]) => `${k} = ${fmt(v)}`).join(', ')}`;
+      tuneStatus.textContent = `Tuned: ${Object.entries(gains).map(([k, v]) => `${k} = ${fmt(v)}`).join(', ')}`;
       ctx.applied();
     } catch (err) {
       tuneStatus.textContent = `Tune: ${errorMessage(err)}`;

@@ -2,7 +2,7 @@
 // each iteration's best value. Cancelling terminates this worker (a running optimisation
 // cannot read messages), so the progress callback never asks the core to stop.
 import { errorMessage, loadCore } from '../core';
-import type { OptimiseJob, OptimiseReply, OptimiseResult } from './optimise';
+import type { OptimiseJob, OptimiseReply } from './optimise';
 
 const ready = loadCore();
 const post = (reply: OptimiseReply): void => (self as unknown as Worker).postMessage(reply);
@@ -14,7 +14,7 @@ self.addEventListener('message', (event: MessageEvent<OptimiseJob>) => {
       const result = core.optimizeDesign(request, (p) => {
         post({ id, kind: 'progress', step: { iteration: p.iteration, evaluations: p.evaluations, best_value: p.best_value } });
         return false;
-      }) as OptimiseResult;
+      });
       post({ id, kind: 'done', result });
     } catch (err) {
       post({ id, kind: 'error', message: errorMessage(err) });

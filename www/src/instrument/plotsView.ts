@@ -2,7 +2,7 @@
 // axis; Bode magnitude and phase on a shared log-frequency axis; Nyquist; the root plane with
 // the stability field, the precision field and traced locus branches. Each plot overlays the
 // live design, the swept family and the pinned reference (dashed).
-import type { Complex, FrequencyResponse, LocusResult, NyquistResponse, SweepResult } from '../core';
+import type { ComplexPair, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, SweepResult } from '../core';
 import { el } from '../dom';
 import { createLineChart, type Curve } from '../plots/lineChart';
 import { PALETTE } from '../plots/theme';
@@ -24,10 +24,10 @@ export interface MotionCurves {
 /** Everything drawn for one design. */
 export interface DesignCurves {
   motion: MotionCurves | null;
-  bode: FrequencyResponse | null;
-  nyquist: NyquistResponse | null;
-  poles: Complex[];
-  zeros: Complex[];
+  bode: FrequencyResponseArrays | null;
+  nyquist: NyquistResponseArrays | null;
+  poles: ComplexPair[];
+  zeros: ComplexPair[];
 }
 
 /** A family to overlay, with its display factor for the time characteristics. */

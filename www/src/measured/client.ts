@@ -1,7 +1,7 @@
 // The page's side of the worker: one request at a time, answered by a promise; progress goes to
 // a callback. Cancelling terminates the worker (a fit running inside it cannot read messages)
 // and starts a fresh one for the next request.
-import type { ColumnMapping, FitProblemInput, FitReport, ImportedTable, ImportOptions, TimeWindowInput } from '../core';
+import type { ColumnMapping, FitProblem, FitReport, ImportedTable, ImportOptions, TimeWindow } from '../core';
 import type { FitStep, Reply, Request } from './protocol';
 
 /** An import's progress: bytes read of `total`, rows parsed. */
@@ -52,8 +52,8 @@ export class MeasuredWorker {
   fit(
     table: ImportedTable,
     mapping: ColumnMapping,
-    window: TimeWindowInput,
-    problem: FitProblemInput,
+    window: TimeWindow,
+    problem: FitProblem,
     onProgress: (step: FitStep) => void,
   ): Promise<FitReport> {
     return this.send<FitReport>({ id: 0, kind: 'fit', table, mapping, window, problem }, (reply) => {

@@ -1,7 +1,7 @@
 // Measured against simulated: per characteristic an overlay and a residual plot, the error
 // figures with the study's 10 % criterion as PASS/FAIL, and the dynamic figures of the measured
 // record beside the same figures of the simulation. Every number comes from the core.
-import type { Characteristic, Comparison, Core, DriveTrajectories, ErrorFigures, MeasuredFigures, MeasuredRecord } from '../core';
+import type { Characteristic, ComparisonArrays, Core, DriveTrajectories, ErrorFigures, MeasuredFigures, MeasuredRecord } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -64,7 +64,7 @@ export function createComparisonView(core: Core): ComparisonView {
       for (const c of CHARACTERISTICS) {
         const channel = record[c];
         if (!channel) continue;
-        let comparison: Comparison;
+        let comparison: ComparisonArrays;
         try {
           comparison = core.compare(record.t, channel.values, sim.t, sim[c]);
         } catch (err) {

@@ -1,7 +1,7 @@
 // "Identify": choose LPM parameters with start and bounds and the characteristics to match,
 // run the least-squares fit in the worker (progress bar, cancel), then show the convergence of
 // the cost, the fitted values ± standard errors and the figures before/after; apply or discard.
-import type { Characteristic, DriveParamSpec, FitProblemInput, FitReport } from '../core';
+import type { Characteristic, ParamSpec, FitProblem, FitReport } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import type { FitStep } from './protocol';
@@ -17,7 +17,7 @@ export interface IdentifyHost {
   /** The current setup and the characteristics the record has, or why a fit cannot run. */
   current(): { setup: SimulationSetup; characteristics: Characteristic[] } | string;
   /** Run the fit in the worker. */
-  run(problem: FitProblemInput, onProgress: (step: FitStep) => void): Promise<FitReport>;
+  run(problem: FitProblem, onProgress: (step: FitStep) => void): Promise<FitReport>;
   cancel(): void;
   /** Set the fitted values into the setup and recompute. */
   apply(values: Record<string, number>): void;
@@ -31,7 +31,7 @@ export interface IdentifyPanel {
 }
 
 /** Create the panel for the LPM specs (starts default to the current values, bounds to the ranges). */
-export function createIdentifyPanel(specs: readonly DriveParamSpec[], host: IdentifyHost): IdentifyPanel {
+export function createIdentifyPanel(specs: readonly ParamSpec[], host: IdentifyHost): IdentifyPanel {
   const fittable = specs.filter((s) => FITTABLE.includes(s.key));
   const rows = fittable.map((s) => ({
     spec: s,
@@ -83,7 +83,7 @@ export function createIdentifyPanel(specs: readonly DriveParamSpec[], host: Iden
     const chosen = rows.filter((r) => r.use.checked);
     const fit = current.characteristics.filter((c) => (targets.querySelector(`#fit-target-${c}`) as HTMLInputElement | null)?.checked);
     const parameters = chosen.map((r) => ({ key: r.spec.key, start: Number(r.start.value), lower: Number(r.lower.value), upper: Number(r.upper.value) }));
-    const problem: FitProblemInput = {
+    const problem: FitProblem = {
       system: { model: 'lpm', params: current.setup.params },
       parameters,
       input: { signal: current.setup.signal },

@@ -1,7 +1,7 @@
 // Column mapping and time window of an imported table: which column is the time (or a sample
 // rate), displacement, velocity, acceleration and input; the time offset and the trimming.
 // Column names come from the file and are inserted as text only (el() builds text nodes).
-import type { ColumnMapping, ImportedTable, TimeWindowInput } from '../core';
+import type { ColumnMapping, ImportedTable, TimeWindow } from '../core';
 import { el } from '../dom';
 
 type Channel = 'displacement' | 'velocity' | 'acceleration' | 'input';
@@ -13,7 +13,7 @@ export interface MappingForm {
   /** Show the columns of `table` with `mapping` selected and the window cleared. */
   show(table: ImportedTable, mapping: ColumnMapping): void;
   mapping(): ColumnMapping;
-  window(): TimeWindowInput;
+  window(): TimeWindow;
 }
 
 const columnLabel = (table: ImportedTable, k: number): string => {

@@ -1,6 +1,6 @@
 // Messages between the measured-data view and its worker (worker.ts). The worker owns the slow
 // work: streaming a file through the core's CsvImport, and least-squares fits.
-import type { ColumnMapping, FitProblemInput, FitReport, ImportedTable, ImportOptions, TimeWindowInput } from '../core';
+import type { ColumnMapping, FitProblem, FitReport, ImportedTable, ImportOptions, TimeWindow } from '../core';
 
 /** Page → worker. `id` pairs a request with its answers. */
 export type Request =
@@ -10,8 +10,8 @@ export type Request =
       kind: 'fit';
       table: ImportedTable;
       mapping: ColumnMapping;
-      window: TimeWindowInput;
-      problem: FitProblemInput;
+      window: TimeWindow;
+      problem: FitProblem;
     };
 
 /** A fit's progress as it crosses (best_x as a plain array). */

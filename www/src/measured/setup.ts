@@ -1,6 +1,6 @@
 // What the record is compared with: a drive model with parameter values and the input signal
 // that drove the record. Plain data, edited by the view, applied to by a fit.
-import type { DriveSignal } from '../core';
+import type { InputSignal } from '../core';
 
 /** The simulated side of a comparison. */
 export interface SimulationSetup {
@@ -8,7 +8,7 @@ export interface SimulationSetup {
   /** Parameter values by key (internal daN–cm–s units); absent keys take the model's defaults. */
   params: Record<string, number>;
   /** The input (LPM flow cm³/s, LHMPD current A), times on the record's shifted axis. */
-  signal: DriveSignal;
+  signal: InputSignal;
 }
 
 /** A plain setup for a file of unknown origin: the LPM with defaults, a flow step at t = 0. */

@@ -1,6 +1,6 @@
 // The simulated side's controls: the drive's parameter values (LPM: every spec of the core,
 // with its default and range as hints) and the input signal that drove the record.
-import type { DriveParamSpec, DriveSignal } from '../core';
+import type { ParamSpec, InputSignal } from '../core';
 import { el } from '../dom';
 import type { SimulationSetup } from './setup';
 
@@ -11,7 +11,7 @@ export interface SetupForm {
   setup(): SimulationSetup;
 }
 
-const SIGNAL_FIELDS: Record<DriveSignal['kind'], readonly string[]> = {
+const SIGNAL_FIELDS: Record<InputSignal['kind'], readonly string[]> = {
   step: ['base', 'amplitude', 't_start'],
   ramp: ['base', 'amplitude', 't_start', 'rise_time'],
   pulse: ['base', 'amplitude', 't_start', 'width'],
@@ -20,7 +20,7 @@ const SIGNAL_FIELDS: Record<DriveSignal['kind'], readonly string[]> = {
 const ALL_SIGNAL_FIELDS = ['base', 'amplitude', 't_start', 'rise_time', 'width', 'stroke_time', 'dwell', 'return_time'];
 
 /** Create the form for the LPM specs `lpm`; `onChange` runs after every edit. */
-export function createSetupForm(lpm: readonly DriveParamSpec[], onChange: () => void): SetupForm {
+export function createSetupForm(lpm: readonly ParamSpec[], onChange: () => void): SetupForm {
   let model: SimulationSetup['model'] = 'lpm';
   const modelName = el('p', { class: 'hint', id: 'sim-model' });
   const params = new Map<string, HTMLInputElement>(
@@ -39,7 +39,7 @@ export function createSetupForm(lpm: readonly DriveParamSpec[], onChange: () => 
     ALL_SIGNAL_FIELDS.map((f) => [f, el('label', { for: `signal-${f}` }, f, fields.get(f) as HTMLInputElement)]),
   );
   const syncKind = (): void => {
-    const shown = SIGNAL_FIELDS[kind.value as DriveSignal['kind']];
+    const shown = SIGNAL_FIELDS[kind.value as InputSignal['kind']];
     for (const [f, label] of labels) label.hidden = !shown.includes(f);
   };
   kind.addEventListener('change', syncKind);
@@ -69,10 +69,10 @@ export function createSetupForm(lpm: readonly DriveParamSpec[], onChange: () => 
     },
     setup() {
       const signal: Record<string, number | string> = { kind: kind.value };
-      for (const f of SIGNAL_FIELDS[kind.value as DriveSignal['kind']]) signal[f] = Number((fields.get(f) as HTMLInputElement).value);
+      for (const f of SIGNAL_FIELDS[kind.value as InputSignal['kind']]) signal[f] = Number((fields.get(f) as HTMLInputElement).value);
       const values: Record<string, number> = {};
       if (model === 'lpm') for (const [key, input] of params) values[key] = Number(input.value);
-      return { model, params: values, signal: signal as unknown as DriveSignal };
+      return { model, params: values, signal: signal as unknown as InputSignal };
     },
   };
 }

@@ -13,5 +13,5 @@ export function simulateForRecord(core: Core, setup: SimulationSetup, record: Me
     throw new Error(`the record ends at t = ${tEnd} s, before the simulation starts from rest at t = 0; reduce the time offset`);
   }
   const dt = Math.max(record.sampling.dt_mean, tEnd / MAX_SIMULATED_SAMPLES);
-  return core.simulateDrive({ model: setup.model, params: setup.params, signal: setup.signal, t_end: tEnd, dt });
+  return core.simulate({ model: setup.model, params: setup.params, signal: setup.signal, t_end: tEnd, dt });
 }

@@ -7,10 +7,10 @@ import { loadCore } from '../core';
 import { el } from '../dom';
 import type { MountPanel, Panel, PanelState } from '../panelState';
 import { createAutosaver, loadAutosave } from '../state/autosave';
-import { coreRanges } from '../state/catalogue';
+import { coreVocabulary } from '../state/catalogue';
 import { StateError } from '../state/check';
 import { syncUrl } from '../state/history';
-import type { ParamCatalogue } from '../state/panelSchema';
+import type { Vocabulary } from '../state/panelSchema';
 import { decodeState } from '../state/urlCodec';
 import { createNotices } from './notice';
 import type { Notices } from './notice';
@@ -20,7 +20,7 @@ import { createShareBar, unreadableMessage } from './share';
 /** Options of `startPlatform`. */
 export interface PlatformOptions {
   /** Parameter ranges to check states from outside against; default: the core's catalogue. */
-  catalogue?: ParamCatalogue;
+  catalogue?: Vocabulary;
 }
 
 /** Read a state from `source`, reporting a bad one on `notices` (and returning null). */
@@ -44,7 +44,7 @@ export async function startPlatform(
   options: PlatformOptions = {},
 ): Promise<Panel> {
   // A core that fails to load is reported by the panel itself; states are then checked without ranges.
-  const catalogue = options.catalogue ?? (await loadCore().then(coreRanges, () => undefined));
+  const catalogue = options.catalogue ?? (await loadCore().then(coreVocabulary, () => undefined));
   const notices = createNotices();
   const fromUrl = attempt(() => decodeState(location.hash, catalogue), 'The link', 'link', notices);
   const initial =

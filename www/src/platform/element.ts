@@ -9,9 +9,9 @@ import uplotCss from 'uplot/dist/uPlot.min.css?inline';
 import { loadCore } from '../core';
 import { el } from '../dom';
 import type { Panel, PanelState } from '../panelState';
-import { coreRanges } from '../state/catalogue';
+import { coreVocabulary } from '../state/catalogue';
 import { StateError } from '../state/check';
-import type { ParamCatalogue } from '../state/panelSchema';
+import type { Vocabulary } from '../state/panelSchema';
 import { PRESET_KEYS, stateFromPreset } from '../state/presetQuery';
 import type { PresetText } from '../state/presetQuery';
 import { allowCrossOriginModuleWorkers } from './crossOriginWorker';
@@ -47,7 +47,7 @@ export class ServodynPanelElement extends HTMLElement {
   static readonly observedAttributes = PRESET_KEYS;
   #panel: Panel | undefined;
   #notices: Notices | undefined;
-  #catalogue: ParamCatalogue | undefined;
+  #catalogue: Vocabulary | undefined;
 
   /** The preset attributes present on the element. */
   #preset(): PresetText {
@@ -60,7 +60,7 @@ export class ServodynPanelElement extends HTMLElement {
   }
 
   /** The preset's state, or null after reporting what is wrong with it inside the element. */
-  #read(catalogue: ParamCatalogue | undefined): PanelState | null {
+  #read(catalogue: Vocabulary | undefined): PanelState | null {
     try {
       const state = stateFromPreset(this.#preset(), catalogue);
       this.#notices?.clear('preset');
@@ -81,7 +81,7 @@ export class ServodynPanelElement extends HTMLElement {
     shadow.append(this.#notices.element, container);
     // A core that fails to load is reported by the panel; the preset is then checked without ranges.
     void loadCore()
-      .then(coreRanges, () => undefined)
+      .then(coreVocabulary, () => undefined)
       .then((catalogue) => {
         this.#catalogue = catalogue;
         this.#panel = mountPanel(container, this.#read(catalogue) ?? undefined);

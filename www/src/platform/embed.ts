@@ -10,7 +10,7 @@ import './platform.css';
 import { loadCore } from '../core';
 import { el } from '../dom';
 import type { PanelState } from '../panelState';
-import { coreRanges } from '../state/catalogue';
+import { coreVocabulary } from '../state/catalogue';
 import { StateError } from '../state/check';
 import { syncUrl } from '../state/history';
 import { presetFromQuery, stateFromPreset } from '../state/presetQuery';
@@ -24,7 +24,7 @@ const root = document.getElementById('app');
 if (!root) throw new Error('embed.html has no #app element');
 
 const notices = createNotices();
-const catalogue = await loadCore().then(coreRanges, () => undefined);
+const catalogue = await loadCore().then(coreVocabulary, () => undefined);
 let initial: PanelState | null = null;
 try {
   initial = decodeState(location.hash, catalogue) ?? stateFromPreset(presetFromQuery(location.search), catalogue);

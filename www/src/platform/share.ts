@@ -4,7 +4,7 @@
 import { el } from '../dom';
 import type { Panel, PanelState } from '../panelState';
 import { StateError } from '../state/check';
-import type { ParamCatalogue } from '../state/panelSchema';
+import type { Vocabulary } from '../state/panelSchema';
 import { presetQuery } from '../state/presetQuery';
 import { MAX_PROJECT_BYTES, projectFile, projectFileName, readProject } from '../state/project';
 import { diffFromDefault, encodeState } from '../state/urlCodec';
@@ -67,7 +67,7 @@ export function unreadableMessage(source: string, err: StateError): string {
 
 /** Options of the share bar. */
 export interface ShareBarOptions {
-  catalogue?: ParamCatalogue;
+  catalogue?: Vocabulary;
   /** Also offer export and import of a project file (default true). */
   files?: boolean;
 }

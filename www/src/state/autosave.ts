@@ -3,7 +3,7 @@
 // a state in its URL. Storage can be missing or refuse (file://, sandboxed iframes, a full
 // quota): autosave then just does nothing, the instrument keeps working.
 import type { PanelState } from '../panelState';
-import type { ParamCatalogue } from './panelSchema';
+import type { Vocabulary } from './panelSchema';
 import { readProject, projectFile } from './project';
 
 /** Local-storage key; the value is a project file, so it migrates like one. */
@@ -20,7 +20,7 @@ function storage(): Storage | null {
 }
 
 /** The autosaved state: null when there is none; throws a `StateError` when it is corrupt. */
-export function loadAutosave(catalogue?: ParamCatalogue): PanelState | null {
+export function loadAutosave(catalogue?: Vocabulary): PanelState | null {
   let text: string | null = null;
   try {
     text = storage()?.getItem(AUTOSAVE_KEY) ?? null;

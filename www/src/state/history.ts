@@ -4,7 +4,7 @@
 // (and a fragment edited by hand) put the entry's state back into the panel, after checking it.
 import type { Panel, PanelState } from '../panelState';
 import { StateError } from './check';
-import type { ParamCatalogue } from './panelSchema';
+import type { Vocabulary } from './panelSchema';
 import { decodeState, encodeState } from './urlCodec';
 
 /** Quiet time (ms) after the last change before the URL is written. */
@@ -46,7 +46,7 @@ export function syncUrl(
   apply: (state: PanelState) => void,
   mode: HistoryMode,
   onError: UrlErrorHandler,
-  catalogue?: ParamCatalogue,
+  catalogue?: Vocabulary,
 ): UrlSync {
   let shown = encodeState(panel.getState());
   history.replaceState({ servodyn: shown } satisfies Entry, '', withFragment(shown));

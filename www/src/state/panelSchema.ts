@@ -1,7 +1,11 @@
-// The check of a whole `PanelState` coming from outside: every field against the panel's types,
-// and the model, block and controller values against the ranges of the core's parameter
-// metadata where a catalogue is given. The result is built field by field, so when the panel's
-// `PanelState` type gains a field this file stops compiling instead of silently dropping it.
+// The check of a whole `PanelState` coming from outside (link, autosave, project file, preset):
+// every field against the panel's types, and every choice (model, block, law, placement, loop,
+// signal, unit system, figure definition) and every value with a range against the core's
+// vocabulary (`catalogue()`, crate/src/catalogue.rs): adding a law or a field in Rust is the only
+// edit. The result is built field by field, so when `PanelState` gains a field this file stops
+// compiling instead of silently dropping it. Without a vocabulary (the core failed to load)
+// choices are checked as keys and values as finite numbers; the core checks them again.
+import type { Catalogue, ParamSpec } from '../core';
 import type {
   BlockEntry,
   CommandState,
@@ -25,27 +29,21 @@ import {
   string,
 } from './check';
 
-/** Range of one parameter, in internal units (from the core's `ParamSpec`). */
-export interface ParamRange {
-  key: string;
-  min: number;
-  max: number;
-}
+/** What a state is checked against: the core's catalogue. */
+export type Vocabulary = Pick<
+  Catalogue,
+  'models' | 'blocks' | 'laws' | 'placements' | 'structures' | 'dampers' | 'zeta_min' | 'signals' | 'figures' | 'unit_systems'
+>;
 
-/** The core's parameter metadata (see catalogue.ts). */
-export interface ParamCatalogue {
-  /** The parameters of model `kind` (`"lpm"`, `"lhmpd"`), or undefined where it has none. */
-  model(kind: string): readonly ParamRange[] | undefined;
-  /** The parameters of catalogue block `kind`, or undefined where there is no such block. */
-  block(kind: string): readonly ParamRange[] | undefined;
-}
+/** Range of one value, in internal units (from the core's `ParamSpec`). */
+export type ParamRange = Pick<ParamSpec, 'key' | 'min' | 'max'>;
 
-const MODELS = ['lpm', 'lhmpd', 'lhmpd_nonlinear', 'blocks', 'tf'] as const;
+/** The panel's own choices (layout, not physics). */
 const PATHS = ['forward', 'parallel', 'feedback'] as const;
-const LAWS = ['none', 'p', 'pi', 'pd', 'pid', 'pd2', 'lead', 'lag'] as const;
-const COMMANDS = ['step', 'ramp', 'pulse', 'cycle'] as const;
 /** Every view the panel knows, in its default order. */
 export const VIEWS = ['time', 'bode', 'nyquist', 'roots', 'figures', 'sweep'] as const;
+/** The law key of "no controller" (the core's laws are the others). */
+export const NO_LAW = 'none';
 
 /** Generous limits that keep a hostile file from making the panel build thousands of nodes. */
 const MAX_BLOCKS = 16;
@@ -58,20 +56,37 @@ const LINE = /^[^\u0000-\u001f\u007f]*$/;
 
 const nonNegative = { min: 0 };
 
-/** Check a parameter record against `ranges` (when known) of `owner`. */
+/** One of `choices` when the vocabulary is known, else any key (checked later by the core). */
+function choice<T extends string>(value: unknown, path: string, choices: readonly T[] | undefined): T {
+  if (choices) return oneOf(value, path, choices);
+  return string(value, path, 32, KEY_PATTERN, 'a key') as T;
+}
+
+/** A number inside `range` (when known). */
+function inRange(value: unknown, path: string, range: ParamRange | undefined): number {
+  return number(value, path, range ? { min: range.min, max: range.max } : {});
+}
+
+/** A number in [0, range.max]: 0 switches the correction off. */
+function offOrInRange(value: unknown, path: string, range: ParamRange | undefined): number {
+  return number(value, path, range ? { min: 0, max: range.max } : nonNegative);
+}
+
+/** Check a parameter record against `ranges` (when known) of `owner`; with `strict`, a key
+ *  outside `ranges` is an error, else it is kept as a plain number (gains of another law). */
 function params(
   value: unknown,
   path: string,
   owner: string,
   ranges: readonly ParamRange[] | undefined,
+  strict = true,
 ): Record<string, number> {
   return numberRecord(value, path, MAX_PARAMS, (v, p, key) => {
-    if (!ranges) return number(v, p);
-    const range = ranges.find((r) => r.key === key);
-    if (!range) {
+    const range = ranges?.find((r) => r.key === key);
+    if (ranges && !range && strict) {
       throw new StateError(p, `a parameter of ${owner} (known: ${ranges.map((r) => r.key).join(', ')})`, key);
     }
-    return number(v, p, { min: range.min, max: range.max });
+    return inRange(v, p, range);
   });
 }
 
@@ -83,34 +98,45 @@ function tf(value: unknown, path: string): TfText {
   };
 }
 
-function block(value: unknown, path: string, catalogue?: ParamCatalogue): BlockEntry {
+function block(value: unknown, path: string, vocabulary?: Vocabulary): BlockEntry {
   const obj = exactRecord(value, path, ['kind', 'params', 'path']);
-  const kind = string(obj['kind'], join(path, 'kind'), 32, KEY_PATTERN, 'a block kind');
-  const ranges = catalogue?.block(kind);
-  if (catalogue && !ranges) throw new StateError(join(path, 'kind'), 'a block of the catalogue', kind);
+  const kind = choice(obj['kind'], join(path, 'kind'), vocabulary?.blocks.map((b) => b.kind));
   return {
     kind,
-    params: params(obj['params'], join(path, 'params'), kind, ranges),
+    params: params(obj['params'], join(path, 'params'), kind, vocabulary?.blocks.find((b) => b.kind === kind)?.params),
     path: oneOf(obj['path'], join(path, 'path'), PATHS),
   };
 }
 
-function controller(value: unknown, path: string): ControllerState {
-  const obj = exactRecord(value, path, ['law', 'gains', 'damper', 'lossFlow']);
+function controller(value: unknown, path: string, vocabulary?: Vocabulary): ControllerState {
+  const obj = exactRecord(value, path, ['law', 'gains', 'damper', 'lossFlow', 'placement']);
+  const laws = vocabulary && [NO_LAW, ...vocabulary.laws.map((l) => l.law)] as const;
+  const law = choice(obj['law'], join(path, 'law'), laws);
+  const ranges = law === NO_LAW ? [] : vocabulary?.laws.find((l) => l.law === law)?.params;
+  const damping = vocabulary?.dampers.params.find((p) => p.key === 'damping');
+  const placement =
+    obj['placement'] === undefined ? {} : { placement: choice(obj['placement'], join(path, 'placement'), vocabulary?.placements) };
   return {
-    law: oneOf(obj['law'], join(path, 'law'), LAWS),
-    gains: numberRecord(obj['gains'], join(path, 'gains'), MAX_PARAMS),
-    damper: number(obj['damper'], join(path, 'damper'), nonNegative),
-    lossFlow: number(obj['lossFlow'], join(path, 'lossFlow'), nonNegative),
+    law,
+    // Gains of the other laws stay (a switch back restores them); the law's own are range-checked.
+    gains: params(obj['gains'], join(path, 'gains'), law, ranges, false),
+    damper: offOrInRange(obj['damper'], join(path, 'damper'), damping),
+    lossFlow: offOrInRange(obj['lossFlow'], join(path, 'lossFlow'), vocabulary?.zeta_min),
+    ...placement,
   };
 }
 
-function command(value: unknown, path: string): CommandState {
-  const keys = ['kind', 'base', 'amplitude', 't_start', 'rise_time', 'width', 'stroke_time', 'dwell', 'return_time', 't_end'];
+/** The time fields of a command and their ranges: each signal's own, over every signal. */
+const TIME_FIELDS = ['t_start', 'rise_time', 'width', 'stroke_time', 'dwell', 'return_time'] as const;
+
+function command(value: unknown, path: string, vocabulary?: Vocabulary): CommandState {
+  const keys = ['kind', 'base', 'amplitude', ...TIME_FIELDS, 't_end'];
   const obj = exactRecord(value, path, keys);
-  const time = (key: string): number => number(obj[key], join(path, key), nonNegative);
+  const specs = vocabulary?.signals.flatMap((s) => s.params);
+  const time = (key: (typeof TIME_FIELDS)[number]): number =>
+    specs ? inRange(obj[key], join(path, key), specs.find((s) => s.key === key)) : number(obj[key], join(path, key), nonNegative);
   return {
-    kind: oneOf(obj['kind'], join(path, 'kind'), COMMANDS),
+    kind: choice(obj['kind'], join(path, 'kind'), vocabulary?.signals.map((s) => s.kind)),
     base: number(obj['base'], join(path, 'base')),
     amplitude: number(obj['amplitude'], join(path, 'amplitude')),
     t_start: time('t_start'),
@@ -119,7 +145,8 @@ function command(value: unknown, path: string): CommandState {
     stroke_time: time('stroke_time'),
     dwell: time('dwell'),
     return_time: time('return_time'),
-    t_end: time('t_end'),
+    // 0 = the core's automatic horizon.
+    t_end: number(obj['t_end'], join(path, 't_end'), nonNegative),
   };
 }
 
@@ -142,19 +169,19 @@ export const PANEL_KEYS = [
 type Never<T extends never> = T;
 export type EveryPanelFieldIsChecked = Never<Exclude<keyof PanelState, (typeof PANEL_KEYS)[number]>>;
 
-function design(obj: Record<string, unknown>, path: string, catalogue?: ParamCatalogue): DesignState {
-  const model = oneOf(obj['model'], join(path, 'model'), MODELS);
-  // The linearised and the nonlinear hydraulic motor share one parameter set.
-  const owner = model === 'lhmpd_nonlinear' ? 'lhmpd' : model;
+function design(obj: Record<string, unknown>, path: string, vocabulary?: Vocabulary): DesignState {
+  const model = choice(obj['model'], join(path, 'model'), vocabulary?.models.map((m) => m.model));
+  const entry = vocabulary?.models.find((m) => m.model === model);
+  const operatingPoint = vocabulary?.models.find((m) => m.operating_point)?.operating_point ?? undefined;
   return {
     model,
-    params: params(obj['params'], join(path, 'params'), owner, catalogue?.model(owner)),
-    current: number(obj['current'], join(path, 'current'), nonNegative),
-    blocks: list(obj['blocks'], join(path, 'blocks'), MAX_BLOCKS, (v, p) => block(v, p, catalogue)),
+    params: params(obj['params'], join(path, 'params'), model, entry?.params),
+    current: inRange(obj['current'], join(path, 'current'), operatingPoint),
+    blocks: list(obj['blocks'], join(path, 'blocks'), MAX_BLOCKS, (v, p) => block(v, p, vocabulary)),
     tf: tf(obj['tf'], join(path, 'tf')),
-    controller: controller(obj['controller'], join(path, 'controller')),
-    loop: oneOf(obj['loop'], join(path, 'loop'), ['open', 'closed'] as const),
-    command: command(obj['command'], join(path, 'command')),
+    controller: controller(obj['controller'], join(path, 'controller'), vocabulary),
+    loop: choice(obj['loop'], join(path, 'loop'), vocabulary?.structures),
+    command: command(obj['command'], join(path, 'command'), vocabulary),
   };
 }
 
@@ -174,37 +201,38 @@ function views(value: unknown, path: string): PanelState['views'] {
   return out;
 }
 
-function definitions(value: unknown, path: string): FigureChoice {
+function definitions(value: unknown, path: string, vocabulary?: Vocabulary): FigureChoice {
   const obj = exactRecord(value, path, ['responseTime', 'responseBand', 'settlingBand', 'criticalFrequency']);
   const band = { min: 0, minExclusive: true, max: 1 };
+  const fraction = (key: string, range: ParamRange | undefined): number =>
+    range ? inRange(obj[key], join(path, key), range) : number(obj[key], join(path, key), band);
+  const figures = vocabulary?.figures;
   return {
-    responseTime: oneOf(obj['responseTime'], join(path, 'responseTime'), ['settling', 'rise', 'reach'] as const),
-    responseBand: number(obj['responseBand'], join(path, 'responseBand'), band),
-    settlingBand: number(obj['settlingBand'], join(path, 'settlingBand'), band),
-    criticalFrequency: oneOf(obj['criticalFrequency'], join(path, 'criticalFrequency'), [
-      'phase_crossover',
-      'bandwidth',
-    ] as const),
+    responseTime: choice(obj['responseTime'], join(path, 'responseTime'), figures?.response_time.map((r) => r.kind)),
+    responseBand: fraction('responseBand', figures?.response_time.flatMap((r) => r.params).find((p) => p.key === 'band')),
+    settlingBand: fraction('settlingBand', figures?.settling_band),
+    criticalFrequency: choice(obj['criticalFrequency'], join(path, 'criticalFrequency'), figures?.critical_frequency),
   };
 }
 
 /** Check `value` as a complete `PanelState`; throws a `StateError` naming the first bad field. */
-export function checkPanelState(value: unknown, catalogue?: ParamCatalogue): PanelState {
+export function checkPanelState(value: unknown, vocabulary?: Vocabulary): PanelState {
   const obj = exactRecord(value, '', PANEL_KEYS);
   if (obj['version'] !== 1) throw new StateError('version', 'the state version 1', obj['version']);
   const reference = obj['reference'];
   // Optional: absent means the core's default definitions.
-  const chosen = obj['definitions'] === undefined ? {} : { definitions: definitions(obj['definitions'], 'definitions') };
+  const chosen =
+    obj['definitions'] === undefined ? {} : { definitions: definitions(obj['definitions'], 'definitions', vocabulary) };
   return {
     ...chosen,
-    ...design(obj, '', catalogue),
+    ...design(obj, '', vocabulary),
     version: 1,
-    units: oneOf(obj['units'], 'units', ['dancms', 'si'] as const),
+    units: choice(obj['units'], 'units', vocabulary?.unit_systems),
     views: views(obj['views'], 'views'),
     sweep: list(obj['sweep'], 'sweep', MAX_SWEEP, sweepEntry),
     sweepOn: boolean(obj['sweepOn'], 'sweepOn'),
     reference:
-      reference === null ? null : design(exactRecord(reference, 'reference', DESIGN_KEYS), 'reference', catalogue),
+      reference === null ? null : design(exactRecord(reference, 'reference', DESIGN_KEYS), 'reference', vocabulary),
     theme: oneOf(obj['theme'], 'theme', ['auto', 'light', 'dark'] as const),
   };
 }

@@ -3,7 +3,7 @@
 // course authors, so every mistake is reported with the attribute's name.
 import type { PanelState } from '../panelState';
 import { StateError } from './check';
-import type { ParamCatalogue } from './panelSchema';
+import type { Vocabulary } from './panelSchema';
 import { completeState, decodeState } from './urlCodec';
 
 /** The attributes / query parameters a course author may set (all optional). */
@@ -35,7 +35,7 @@ function paramList(text: string): Record<string, number> {
  * The state a preset describes: `state` (a `v1=…` string, as in a shared link) first, then the
  * readable keys over it. Throws a `StateError` whose path is the attribute that is wrong.
  */
-export function stateFromPreset(preset: PresetText, catalogue?: ParamCatalogue): PanelState | null {
+export function stateFromPreset(preset: PresetText, catalogue?: Vocabulary): PanelState | null {
   if (PRESET_KEYS.every((key) => preset[key] === undefined)) return null;
   const base = preset.state !== undefined ? decodeState(preset.state, catalogue) : null;
   const fields: Record<string, unknown> = { ...(base ?? {}) };

@@ -3,7 +3,7 @@
 // chain of MIGRATIONS before it is checked, a newer one is refused with a clear message.
 import type { PanelState } from '../panelState';
 import { exactRecord, number, StateError } from './check';
-import type { ParamCatalogue } from './panelSchema';
+import type { Vocabulary } from './panelSchema';
 import { checkPanelState } from './panelSchema';
 
 /** The schema this build writes. */
@@ -29,7 +29,7 @@ export function projectFileName(state: PanelState, saved = new Date()): string {
 }
 
 /** Read a project file's text; throws a `StateError` naming what is wrong (path `file` or a field). */
-export function readProject(text: string, catalogue?: ParamCatalogue): PanelState {
+export function readProject(text: string, catalogue?: Vocabulary): PanelState {
   if (text.length > MAX_PROJECT_BYTES) {
     throw new StateError('file', `a project file of at most ${MAX_PROJECT_BYTES} bytes`, `${text.length} bytes`);
   }

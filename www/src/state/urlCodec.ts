@@ -5,7 +5,7 @@
 import { defaultPanelState } from '../panelState';
 import type { PanelState } from '../panelState';
 import { record, StateError } from './check';
-import type { ParamCatalogue } from './panelSchema';
+import type { Vocabulary } from './panelSchema';
 import { checkPanelState } from './panelSchema';
 
 /** Key of the fragment parameter that carries the state. */
@@ -53,7 +53,7 @@ export function encodeState(state: PanelState): string {
 }
 
 /** Merge fields over the defaults and check the result as a complete state. */
-export function completeState(fields: unknown, path: string, catalogue?: ParamCatalogue): PanelState {
+export function completeState(fields: unknown, path: string, catalogue?: Vocabulary): PanelState {
   const obj = record(fields, path);
   return checkPanelState({ ...defaultPanelState(), ...obj }, catalogue);
 }
@@ -62,7 +62,7 @@ export function completeState(fields: unknown, path: string, catalogue?: ParamCa
  * Read a fragment (with or without `#`): null when it carries no state (empty, or other
  * parameters only); a checked state; or a thrown `StateError` saying what is wrong with it.
  */
-export function decodeState(fragment: string, catalogue?: ParamCatalogue): PanelState | null {
+export function decodeState(fragment: string, catalogue?: Vocabulary): PanelState | null {
   const text = fragment.startsWith('#') ? fragment.slice(1) : fragment;
   if (text === '') return null;
   if (text.length > MAX_FRAGMENT) {

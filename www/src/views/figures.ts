@@ -1,5 +1,5 @@
 // The dynamic figures as numbers, each with its definition: step metrics and stability margins.
-import type { Margins, StepInfo } from '../core';
+import type { MarginsReport, StepInfo } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 
@@ -39,7 +39,7 @@ const STEP_ROWS: Row<StepInfo>[] = [
   },
 ];
 
-const MARGIN_ROWS: Row<Margins>[] = [
+const MARGIN_ROWS: Row<MarginsReport>[] = [
   {
     name: 'Gain margin',
     definition: '1 / |G(jω₁₈₀)| at the phase crossover ω₁₈₀ (phase −180°)',
@@ -79,7 +79,7 @@ const NO_STEP_METRICS =
 export interface Figures {
   readonly element: HTMLElement;
   /** Refresh; `stepInfo` is null where the core finds no step metrics. */
-  update(stepInfo: StepInfo | null, margins: Margins): void;
+  update(stepInfo: StepInfo | null, margins: MarginsReport): void;
 }
 
 function table<T>(caption: string, note: string, rows: Row<T>[]): { element: HTMLElement; update(r: T | null): void } {

@@ -1,7 +1,7 @@
 // The transfer-function entry: numerator, denominator (coefficients, highest power first) and
 // dead time, with the typeset G(s) and an error line under each field.
 import { parseCoefficients, polynomialText } from '../coefficients';
-import type { LtiSystem, TransferFunctionInput } from '../core';
+import type { System, TfSpec } from '../core';
 import { el } from '../dom';
 
 /** Field names as the core spells them in its error messages. */
@@ -11,7 +11,7 @@ type Field = 'num' | 'den' | 'delay';
 export interface TransferFunctionForm {
   readonly element: HTMLElement;
   /** The description currently typed. */
-  value(): { tf: Required<TransferFunctionInput> };
+  value(): { tf: Required<TfSpec> };
   /** Show the core's message next to the field it names (or under the form). */
   showError(message: string): void;
   clearError(): void;
@@ -33,7 +33,7 @@ const LABELS: Record<Field, { label: string; hint: string }> = {
 /** Build the form; `onChange` runs after every edit. */
 export function createTransferFunctionForm(
   defaults: FormDefaults,
-  onChange: (system: LtiSystem) => void,
+  onChange: (system: System) => void,
 ): TransferFunctionForm {
   const inputs = {} as Record<Field, HTMLInputElement>;
   const errors = {} as Record<Field, HTMLElement>;
@@ -62,7 +62,7 @@ export function createTransferFunctionForm(
   const general = el('p', { class: 'field-error', role: 'alert' });
   const element = el('form', { class: 'tf-form', 'aria-label': 'Transfer function' }, ...fields, formula, general);
 
-  const value = (): { tf: Required<TransferFunctionInput> } => ({
+  const value = (): { tf: Required<TfSpec> } => ({
     tf: {
       num: parseCoefficients(inputs.num.value),
       den: parseCoefficients(inputs.den.value),

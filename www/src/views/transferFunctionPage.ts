@@ -1,6 +1,6 @@
 // The first page: a transfer function typed in, its step response, Bode diagram, figures and
 // poles. Every number comes from the core; on bad input the last good result stays on screen.
-import type { Core, LtiSystem } from '../core';
+import type { Core, System } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatComplex } from '../format';
@@ -20,7 +20,7 @@ export function mountTransferFunctionPage(root: HTMLElement, core: Core): void {
   const magBox = el('div', { class: 'plot', id: 'bode-magnitude' });
   const phaseBox = el('div', { class: 'plot', id: 'bode-phase' });
 
-  const compute = (system: LtiSystem): void => {
+  const compute = (system: System): void => {
     try {
       // Compute everything first: a failure anywhere leaves the previous result untouched.
       const step = core.step(system);

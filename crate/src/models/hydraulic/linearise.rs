@@ -17,9 +17,11 @@ use crate::models::hydraulic::rhs::{state, Lhmpd, MAX_CURRENT, N_STATES};
 use crate::models::hydraulic::HydraulicParams;
 use crate::models::input::InputSignal;
 use crate::ode::central_difference_jacobian;
+use crate::params::{ParamKind, ParamSpec, Quantity};
 
 /// Output of the linearised model (a deviation from the operating point).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum LinearOutput {
     /// Load displacement δz (cm).
@@ -44,6 +46,17 @@ pub struct OperatingPoint {
     /// State x* (z = 0).
     pub state: DVector<f64>,
 }
+
+/// The spool current the motor is linearised at (A; the seed notes' 0.06 A by default).
+pub const OPERATING_CURRENT: ParamSpec = ParamSpec::new(
+    "current",
+    "i₀",
+    "operating current",
+    Quantity::Current,
+    (0.06, -MAX_CURRENT, MAX_CURRENT),
+    "Constant spool current of the operating point the motor is linearised at.",
+    ParamKind::Functional,
+);
 
 /// Relative central-difference step, ≈ ε^{1/3} (balances O(δ²) truncation with round-off).
 const REL_STEP: f64 = 6e-6;

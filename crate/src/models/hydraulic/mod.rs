@@ -50,6 +50,7 @@ mod simulate;
 
 pub use linearise::{
     linearise, linearise_at_current, operating_point, LinearOutput, OperatingPoint,
+    OPERATING_CURRENT,
 };
 pub use params::{HydraulicParams, SPECS};
 pub use rhs::{state, Lhmpd, MAX_CURRENT, N_STATES, STATE_NAMES};

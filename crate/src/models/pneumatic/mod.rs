@@ -148,6 +148,7 @@ pub const FLOW_INPUT: ParamSpec = ParamSpec::new(
 
 /// Which signal drives the motor.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum LpmInput {
     /// Air flow Q (cm³/s).
@@ -158,6 +159,7 @@ pub enum LpmInput {
 
 /// Which signal is observed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum LpmOutput {
     /// Piston travel z (cm).
@@ -172,6 +174,7 @@ pub enum LpmOutput {
 
 /// A validated LPM (all values in daN–cm–s).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Lpm {
     /// A, cm².
     pub area: f64,

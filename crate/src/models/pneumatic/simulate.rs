@@ -42,6 +42,7 @@ pub struct LpmResponse {
 
 /// One impact on an end stop.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct LpmStop {
     /// Time of contact (s).
     pub time: f64,

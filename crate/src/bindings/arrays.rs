@@ -1,0 +1,409 @@
+//! The sampled records as they cross into JavaScript: the core's `Vec<f64>` series become
+//! `Float64Array`s (one copy each, transferable to and from a worker), everything else goes
+//! through serde as in the CLI's JSON. Each type here is the wire form of one core record, built
+//! from it by `From`, and its TypeScript is generated like every other record's.
+
+use js_sys::{Float64Array, Uint32Array};
+use serde::{Deserialize, Serialize};
+use tsify::Tsify;
+
+use crate::data::{
+    Column, Comparison, Dialect, ErrorFigures, Measurement, Overlap, Sampling, Table,
+};
+use crate::lti::frequency_response::FrequencyResponse;
+use crate::lti::nyquist::NyquistResponse;
+use crate::lti::time_response::TimeResponse;
+use crate::models::hydraulic::HydraulicResponse;
+use crate::models::pneumatic::{LpmResponse, LpmStop};
+use crate::ode::Stats;
+use crate::optimize::Progress;
+
+/// One series of samples as a `Float64Array`.
+#[derive(Serialize, Deserialize, Tsify)]
+#[serde(transparent)]
+pub struct Samples(
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    #[tsify(type = "Float64Array")]
+    Float64Array,
+);
+
+impl From<&[f64]> for Samples {
+    fn from(values: &[f64]) -> Self {
+        Samples(Float64Array::from(values))
+    }
+}
+
+impl From<&Vec<f64>> for Samples {
+    fn from(values: &Vec<f64>) -> Self {
+        Samples::from(values.as_slice())
+    }
+}
+
+impl Samples {
+    /// The samples copied back into Rust.
+    pub fn to_vec(&self) -> Vec<f64> {
+        self.0.to_vec()
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.0.length() as usize
+    }
+}
+
+/// Output samples `y` at the uniform times `t` (s), starting at 0 ([`TimeResponse`]).
+#[derive(Serialize, Tsify)]
+pub struct TimeResponseArrays {
+    /// Times (s).
+    pub t: Samples,
+    /// Output.
+    pub y: Samples,
+}
+
+impl From<&TimeResponse> for TimeResponseArrays {
+    fn from(r: &TimeResponse) -> Self {
+        Self {
+            t: (&r.t).into(),
+            y: (&r.y).into(),
+        }
+    }
+}
+
+/// Frequency response at `w` (rad/s): |G| (ratio and dB), unwrapped phase (°), Re and Im of G
+/// ([`FrequencyResponse`]).
+#[derive(Serialize, Tsify)]
+pub struct FrequencyResponseArrays {
+    /// Frequencies (rad/s).
+    pub w: Samples,
+    /// |G(jω)|.
+    pub mag: Samples,
+    /// 20·log10 |G(jω)| (dB).
+    pub mag_db: Samples,
+    /// Unwrapped phase (°), dead time included.
+    pub phase_deg: Samples,
+    /// Re G(jω).
+    pub re: Samples,
+    /// Im G(jω).
+    pub im: Samples,
+}
+
+impl From<&FrequencyResponse> for FrequencyResponseArrays {
+    fn from(r: &FrequencyResponse) -> Self {
+        Self {
+            w: (&r.w).into(),
+            mag: (&r.mag).into(),
+            mag_db: (&r.mag_db).into(),
+            phase_deg: (&r.phase_deg).into(),
+            re: (&r.re).into(),
+            im: (&r.im).into(),
+        }
+    }
+}
+
+/// Nyquist contour points `s = s_re + j·s_im` (ω ≥ 0, indented around axis poles) and `G(s)`
+/// ([`NyquistResponse`]).
+#[derive(Serialize, Tsify)]
+pub struct NyquistResponseArrays {
+    /// Re s.
+    pub s_re: Samples,
+    /// Im s.
+    pub s_im: Samples,
+    /// Re G(s).
+    pub re: Samples,
+    /// Im G(s).
+    pub im: Samples,
+}
+
+impl From<&NyquistResponse> for NyquistResponseArrays {
+    fn from(r: &NyquistResponse) -> Self {
+        Self {
+            s_re: (&r.s_re).into(),
+            s_im: (&r.s_im).into(),
+            re: (&r.re).into(),
+            im: (&r.im).into(),
+        }
+    }
+}
+
+/// Motion of a linear design under a command: displacement, and velocity and acceleration where
+/// the derivative is proper (`null` otherwise).
+#[derive(Serialize, Tsify)]
+pub struct MotionArrays {
+    /// Times (s).
+    pub t: Samples,
+    /// z (cm).
+    pub displacement: Samples,
+    /// ż (cm/s), or `null`.
+    pub velocity: Option<Samples>,
+    /// z̈ (cm/s²), or `null`.
+    pub acceleration: Option<Samples>,
+}
+
+/// A simulated pneumatic motor ([`LpmResponse`]), with its end-stop impacts.
+#[derive(Serialize, Tsify)]
+pub struct LpmTrajectories {
+    /// Times (s).
+    pub t: Samples,
+    /// z (cm).
+    pub displacement: Samples,
+    /// ż (cm/s).
+    pub velocity: Samples,
+    /// z̈ (cm/s²).
+    pub acceleration: Samples,
+    /// Chamber pressure (daN/cm²).
+    pub pressure: Samples,
+    /// Supplied flow (cm³/s).
+    pub flow: Samples,
+    /// End-stop impacts.
+    pub stops: Vec<LpmStop>,
+}
+
+impl From<&LpmResponse> for LpmTrajectories {
+    fn from(r: &LpmResponse) -> Self {
+        Self {
+            t: (&r.t).into(),
+            displacement: (&r.displacement).into(),
+            velocity: (&r.velocity).into(),
+            acceleration: (&r.acceleration).into(),
+            pressure: (&r.pressure).into(),
+            flow: (&r.flow).into(),
+            stops: r.stops.clone(),
+        }
+    }
+}
+
+/// A simulated nonlinear hydraulic motor ([`HydraulicResponse`]), with the integrator's
+/// statistics.
+#[derive(Serialize, Tsify)]
+pub struct HydraulicTrajectories {
+    /// Times (s).
+    pub t: Samples,
+    /// z (cm).
+    pub displacement: Samples,
+    /// ż (cm/s).
+    pub velocity: Samples,
+    /// z̈ (cm/s²).
+    pub acceleration: Samples,
+    /// Solenoid current (A).
+    pub current: Samples,
+    /// Pilot position (cm).
+    pub pilot_position: Samples,
+    /// Spool position (cm).
+    pub spool_position: Samples,
+    /// Load pressure (daN/cm²).
+    pub pressure: Samples,
+    /// Integrator statistics.
+    pub stats: Stats,
+}
+
+impl From<&HydraulicResponse> for HydraulicTrajectories {
+    fn from(r: &HydraulicResponse) -> Self {
+        Self {
+            t: (&r.t).into(),
+            displacement: (&r.displacement).into(),
+            velocity: (&r.velocity).into(),
+            acceleration: (&r.acceleration).into(),
+            current: (&r.current).into(),
+            pilot_position: (&r.pilot_position).into(),
+            spool_position: (&r.spool_position).into(),
+            pressure: (&r.pressure).into(),
+            stats: r.stats.clone(),
+        }
+    }
+}
+
+/// A drive simulation: the pneumatic motor's or the hydraulic motor's trajectories.
+#[derive(Serialize, Tsify)]
+#[serde(untagged)]
+pub enum DriveTrajectories {
+    /// Pneumatic motor.
+    Lpm(LpmTrajectories),
+    /// Hydraulic motor.
+    Lhmpd(HydraulicTrajectories),
+}
+
+/// One column of an imported file: header name (or "column N"), unit or `null`, the values.
+#[derive(Serialize, Deserialize, Tsify)]
+pub struct MeasuredColumn {
+    /// Header name.
+    pub name: String,
+    /// Unit from the header, or `null`.
+    pub unit: Option<String>,
+    /// The values.
+    pub values: Samples,
+}
+
+impl From<&Column> for MeasuredColumn {
+    fn from(c: &Column) -> Self {
+        Self {
+            name: c.name.clone(),
+            unit: c.unit.clone(),
+            values: (&c.values).into(),
+        }
+    }
+}
+
+impl From<&MeasuredColumn> for Column {
+    fn from(c: &MeasuredColumn) -> Self {
+        Column {
+            name: c.name.clone(),
+            unit: c.unit.clone(),
+            values: c.values.to_vec(),
+        }
+    }
+}
+
+/// The 1-based file line of each data row.
+#[derive(Serialize, Deserialize, Tsify)]
+#[serde(transparent)]
+pub struct Lines(
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    #[tsify(type = "Uint32Array")]
+    Uint32Array,
+);
+
+/// A parsed file ([`Table`]); `lines[k]` is the file line of data row k. Handed back as is to `guessMapping`, `measurement`, `measuredFigures`, `fit`.
+#[derive(Serialize, Deserialize, Tsify)]
+pub struct ImportedTable {
+    /// How the file was written.
+    pub dialect: Dialect,
+    /// The columns, all of one length.
+    pub columns: Vec<MeasuredColumn>,
+    /// File line of each row.
+    pub lines: Lines,
+}
+
+impl From<&Table> for ImportedTable {
+    fn from(table: &Table) -> Self {
+        let lines: Vec<u32> = table.lines.iter().map(|&l| l as u32).collect();
+        Self {
+            dialect: table.dialect,
+            columns: table.columns.iter().map(MeasuredColumn::from).collect(),
+            lines: Lines(Uint32Array::from(lines.as_slice())),
+        }
+    }
+}
+
+impl ImportedTable {
+    /// The core's table; the error names what does not fit (columns of unequal length, a line
+    /// list of another length).
+    pub fn to_table(&self) -> Result<Table, String> {
+        let columns: Vec<Column> = self.columns.iter().map(Column::from).collect();
+        let rows = columns.first().map_or(0, |c| c.values.len());
+        if columns.is_empty() || columns.iter().any(|c| c.values.len() != rows) {
+            return Err("needs at least one column, all of the same length".into());
+        }
+        let lines: Vec<usize> = self
+            .lines
+            .0
+            .to_vec()
+            .into_iter()
+            .map(|l| l as usize)
+            .collect();
+        if lines.len() != rows {
+            return Err("lines must have one entry per row".into());
+        }
+        if ![',', ';', '\t'].contains(&self.dialect.delimiter) {
+            return Err("dialect.delimiter must be ',', ';' or a tab".into());
+        }
+        let mut dialect =
+            Dialect::with_delimiter(self.dialect.delimiter as u8, self.dialect.header_rows);
+        dialect.decimal_comma = self.dialect.decimal_comma;
+        Ok(Table {
+            dialect,
+            columns,
+            lines,
+        })
+    }
+}
+
+/// A mapped, shifted, trimmed record ([`Measurement`]).
+#[derive(Serialize, Tsify)]
+pub struct MeasuredRecord {
+    /// Times (s).
+    pub t: Samples,
+    /// z, or `null`.
+    pub displacement: Option<MeasuredColumn>,
+    /// ż, or `null`.
+    pub velocity: Option<MeasuredColumn>,
+    /// z̈, or `null`.
+    pub acceleration: Option<MeasuredColumn>,
+    /// The input, or `null`.
+    pub input: Option<MeasuredColumn>,
+    /// Spacing of the kept samples.
+    pub sampling: Sampling,
+    /// What was assumed or dropped.
+    pub notes: Vec<String>,
+}
+
+impl From<&Measurement> for MeasuredRecord {
+    fn from(m: &Measurement) -> Self {
+        Self {
+            t: (&m.t).into(),
+            displacement: m.displacement.as_ref().map(MeasuredColumn::from),
+            velocity: m.velocity.as_ref().map(MeasuredColumn::from),
+            acceleration: m.acceleration.as_ref().map(MeasuredColumn::from),
+            input: m.input.as_ref().map(MeasuredColumn::from),
+            sampling: m.sampling,
+            notes: m.notes.clone(),
+        }
+    }
+}
+
+/// Measured against simulated at the measured times of the common span ([`Comparison`]).
+#[derive(Serialize, Tsify)]
+pub struct ComparisonArrays {
+    /// The common span.
+    pub overlap: Overlap,
+    /// Error figures.
+    pub figures: ErrorFigures,
+    /// Times (s).
+    pub t: Samples,
+    /// Measured values.
+    pub measured: Samples,
+    /// Simulated values interpolated at `t`.
+    pub simulated: Samples,
+    /// measured − simulated.
+    pub residual: Samples,
+}
+
+impl From<&Comparison> for ComparisonArrays {
+    fn from(c: &Comparison) -> Self {
+        Self {
+            overlap: c.overlap,
+            figures: c.figures,
+            t: (&c.t).into(),
+            measured: (&c.measured).into(),
+            simulated: (&c.simulated).into(),
+            residual: (&c.residual).into(),
+        }
+    }
+}
+
+/// Reported after every iteration of a fit or an optimisation ([`Progress`]); `best_value` is
+/// the objective at `best_x` (for least squares the cost ½‖r‖²).
+#[derive(Serialize, Tsify)]
+pub struct FitProgress {
+    /// Iterations completed so far.
+    pub iteration: usize,
+    /// Objective evaluations so far.
+    pub evaluations: usize,
+    /// Best point found so far.
+    pub best_x: Samples,
+    /// Objective value at `best_x`.
+    pub best_value: f64,
+    /// Size of the search region, in the units of `x`.
+    pub size: f64,
+}
+
+impl From<&Progress<'_>> for FitProgress {
+    fn from(p: &Progress<'_>) -> Self {
+        Self {
+            iteration: p.iteration,
+            evaluations: p.evaluations,
+            best_x: p.best_x.into(),
+            best_value: p.best_value,
+            size: p.size,
+        }
+    }
+}
