@@ -11,8 +11,8 @@ use crate::lti::frequency_response::frequency_response;
 use crate::lti::margins::{bandwidth, margins, resonance, Margins, Resonance};
 use crate::lti::step_metrics::{step_info, StepInfo, StepThresholds};
 use crate::lti::time_response::{step_response, TimeResponse};
-use crate::lti::zpk::ORIGIN_TOL;
 use crate::lti::DcGain;
+use crate::lti::Stability;
 
 /// Everything `analyze` computes. Complex numbers are `[re, im]`; `null` (None) where a value
 /// does not exist.
@@ -26,7 +26,7 @@ pub struct Report {
     pub dcgain: Option<f64>,
     /// True when the DC gain is infinite (an integrating system).
     pub dcgain_infinite: bool,
-    /// True when every pole has a negative real part, beyond [`ORIGIN_TOL`] of the pole scale.
+    /// True when every pole has a negative real part, by the core's one rule ([`Stability`]).
     pub stable: bool,
     /// Step metrics (python-control `step_info` definitions, 10–90 % rise, 2 % settling);
     /// `null` for unstable or integrating systems, which have no steady state.
@@ -73,8 +73,7 @@ pub fn analyze(description: &Description) -> Result<Report> {
     let sys = evaluated.system.clone();
     let zpk = sys.zpk()?;
     let dc = sys.dc_gain()?;
-    let tol = ORIGIN_TOL * zpk.scale();
-    let stable = zpk.poles.iter().all(|p| p.re < -tol);
+    let stable = Stability::of(&zpk.poles, zpk.scale()).is_stable();
     let step = step_response(&sys, description.time_grid(&sys)?)?;
     let info = match dc {
         DcGain::Finite(g) if stable => step_info(&step, g, StepThresholds::default())?,

@@ -16,7 +16,7 @@ use crate::error::{in_range, Result};
 use crate::lti::margins::{frequency_figures, FrequencyFigures};
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{step_response, TimeResponse};
-use crate::lti::{DcGain, StateSpace};
+use crate::lti::{DcGain, Stability, StateSpace};
 
 /// Which motion a characteristic describes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -177,8 +177,9 @@ pub fn figures(sys: &StateSpace, defs: &FigureDefinitions) -> Result<Figures> {
     let poles = sys.poles()?;
     let scale = poles.iter().map(|p| p.norm()).fold(1.0, f64::max);
     let origin = |p: &num_complex::Complex64| p.norm() <= 1e-8 * scale;
-    let unstable = poles.iter().any(|p| p.re > 1e-9 * scale);
-    let stable = poles.iter().all(|p| p.re < -1e-9 * scale);
+    let stability = Stability::of(&poles, scale);
+    let unstable = stability == Stability::Unstable;
+    let stable = stability.is_stable();
     let auto = TimeGrid::auto(sys)?;
     let t_end = auto.dt * (auto.n - 1) as f64;
     let grid = TimeGrid::from_end(t_end, defs.samples)?;

@@ -7,6 +7,7 @@ pub mod figures;
 pub mod influence;
 pub mod influence_table;
 pub mod locus;
+pub mod motion;
 pub mod parametric;
 pub mod precision;
 pub mod requests;

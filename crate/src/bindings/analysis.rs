@@ -8,15 +8,11 @@ use super::from_js;
 use super::js_error;
 use super::records::to_js;
 use super::system::described;
-use super::time::arrays;
+use super::time::present_arrays;
 use crate::analysis::figures::{figures as design_figures, FigureDefinitions};
+use crate::analysis::motion::{commanded_motion, motion_grid, Motion};
 use crate::analysis::requests::{InfluenceRequest, LocusRequest, SweepRequest};
-use crate::lti::time_grid::TimeGrid;
-use crate::lti::time_response::{forced_response, InputHold};
 use crate::models::input::InputSignal;
-
-/// Samples of the motion grid when the description gives no `t_end`.
-const MOTION_SAMPLES: usize = 1001;
 
 /// Every dynamic figure of the design (input → displacement): t_r, a_max, ν_r, ν_c, ζ, ω_n,
 /// margins, the per-characteristic figures, stability, each figure either
@@ -69,10 +65,8 @@ pub fn locus(
 
 /// Response of a linear design (input → displacement) to a command `signal`, from rest:
 /// `{t, displacement, velocity?, acceleration?}` (`Float64Array`s; a derivative that would be
-/// improper is absent). The grid is the description's (`t_end` with `n` or `dt`) or else
-/// 1001 samples over the automatic settling horizon plus the signal's last breakpoint. The
-/// command is sampled and held linearly between samples, so it is exact where its kinks fall on
-/// samples and smeared over one sample elsewhere.
+/// improper is absent), computed by [`commanded_motion`] on the description's grid (`t_end`
+/// with `n` or `dt`) or else on the core's [`motion_grid`].
 #[wasm_bindgen(js_name = motion, unchecked_return_type = "Motion")]
 pub fn motion(
     #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
@@ -80,39 +74,22 @@ pub fn motion(
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
     let signal: InputSignal = from_js(signal, "input signal")?;
-    signal.validate(f64::MAX).map_err(js_error)?;
     let grid = match description.t_end {
         Some(_) => description.time_grid(&sys),
-        None => TimeGrid::auto(&sys).and_then(|g| {
-            let last = signal.breakpoints().into_iter().fold(0.0, f64::max);
-            TimeGrid::from_end(g.dt * (g.n - 1) as f64 + last, MOTION_SAMPLES)
-        }),
+        None => motion_grid(&sys, &signal, None),
     }
     .map_err(js_error)?;
-    let t: Vec<f64> = (0..grid.n).map(|k| k as f64 * grid.dt).collect();
-    let u: Vec<f64> = t.iter().map(|&t| signal.value(t)).collect();
-    let respond = |s| forced_response(s, &t, &u, InputHold::Linear).map(|r| r.y);
-    let z = respond(&sys).map_err(js_error)?;
-    let velocity = sys.derivative().ok();
-    let acceleration = velocity.as_ref().and_then(|v| v.derivative().ok());
-    let v = velocity
-        .as_ref()
-        .map(respond)
-        .transpose()
-        .map_err(js_error)?;
-    let a = acceleration
-        .as_ref()
-        .map(respond)
-        .transpose()
-        .map_err(js_error)?;
-    let mut fields: Vec<(&str, &[f64])> = vec![("t", &t), ("displacement", &z)];
-    if let Some(v) = &v {
-        fields.push(("velocity", v));
-    }
-    if let Some(a) = &a {
-        fields.push(("acceleration", a));
-    }
-    arrays(&fields)
+    motion_arrays(&commanded_motion(&sys, &signal, grid).map_err(js_error)?)
+}
+
+/// A motion as `{t, displacement, velocity?, acceleration?}` (`Float64Array`s).
+fn motion_arrays(m: &Motion) -> Result<JsValue, JsError> {
+    present_arrays(&[
+        ("t", Some(&m.t)),
+        ("displacement", Some(&m.displacement)),
+        ("velocity", m.velocity.as_deref()),
+        ("acceleration", m.acceleration.as_deref()),
+    ])
 }
 
 /// The design's transfer function `{num, den, delay}` (coefficients highest power first, delay

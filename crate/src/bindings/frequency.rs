@@ -3,8 +3,8 @@
 use wasm_bindgen::prelude::*;
 
 use super::{js_error, system::described, time::arrays};
-use crate::lti::frequency_response::frequency_response;
-use crate::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
+use crate::lti::frequency_response::{frequency_response, FrequencyResponse};
+use crate::lti::nyquist::{nyquist_response, NyquistResponse, DEFAULT_INDENT_RADIUS};
 
 /// Bode data at the description's frequencies (`w`, or `w_min`/`w_max`/`n_w`; automatic when
 /// absent). Returns `{ w, mag, mag_db, phase_deg, re, im }` (`Float64Array`s; phase in degrees,
@@ -15,7 +15,11 @@ pub fn bode(
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
     let w = description.frequencies(&sys).map_err(js_error)?;
-    let r = frequency_response(&sys, &w).map_err(js_error)?;
+    frequency_arrays(&frequency_response(&sys, &w).map_err(js_error)?)
+}
+
+/// A frequency response as `{ w, mag, mag_db, phase_deg, re, im }` (`Float64Array`s).
+pub(super) fn frequency_arrays(r: &FrequencyResponse) -> Result<JsValue, JsError> {
     arrays(&[
         ("w", &r.w),
         ("mag", &r.mag),
@@ -35,7 +39,11 @@ pub fn nyquist(
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
     let w = description.frequencies(&sys).map_err(js_error)?;
-    let r = nyquist_response(&sys, &w, DEFAULT_INDENT_RADIUS).map_err(js_error)?;
+    nyquist_arrays(&nyquist_response(&sys, &w, DEFAULT_INDENT_RADIUS).map_err(js_error)?)
+}
+
+/// A Nyquist contour as `{ s_re, s_im, re, im }` (`Float64Array`s).
+pub(super) fn nyquist_arrays(r: &NyquistResponse) -> Result<JsValue, JsError> {
     arrays(&[
         ("s_re", &r.s_re),
         ("s_im", &r.s_im),

@@ -19,6 +19,7 @@ mod analysis;
 mod control;
 mod data;
 mod fit;
+mod frame;
 mod frequency;
 mod models;
 mod progress;
@@ -34,6 +35,7 @@ pub use control::{
 };
 pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
 pub use fit::{fit, lpm_parameters, simulate_drive};
+pub use frame::frame;
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};
 pub use records::{analyze, margins, poles, step_info, zeros};

@@ -10,8 +10,7 @@ use crate::error::Error;
 use crate::lti::margins::{bandwidth, margins as loop_margins};
 use crate::lti::step_metrics::{step_info as metrics, StepThresholds};
 use crate::lti::time_response::step_response;
-use crate::lti::zpk::ORIGIN_TOL;
-use crate::lti::DcGain;
+use crate::lti::{DcGain, Stability};
 use crate::report::{analyze as report, MarginsReport};
 
 /// Every standard analysis of the description at once (the CLI's `servodyn analyze` output):
@@ -43,10 +42,8 @@ pub fn step_info(
             })
         })?,
     };
-    // Stability as `report::analyze` decides it: every pole left of −10⁻⁸·(pole scale).
     let zpk = sys.zpk().map_err(js_error)?;
-    let tol = ORIGIN_TOL * zpk.scale();
-    let stable = zpk.poles.iter().all(|p| p.re < -tol);
+    let stable = Stability::of(&zpk.poles, zpk.scale()).is_stable();
     let info = match sys.dc_gain().map_err(js_error)? {
         DcGain::Finite(steady_state) if stable => {
             let grid = description.time_grid(&sys).map_err(js_error)?;

@@ -49,3 +49,12 @@ pub(super) fn arrays(fields: &[(&str, &[f64])]) -> Result<JsValue, JsError> {
     }
     Ok(object.into())
 }
+
+/// Like [`arrays`], leaving out the fields that are `None` (e.g. an improper derivative).
+pub(super) fn present_arrays(fields: &[(&str, Option<&[f64]>)]) -> Result<JsValue, JsError> {
+    let present: Vec<(&str, &[f64])> = fields
+        .iter()
+        .filter_map(|(name, values)| values.map(|v| (*name, v)))
+        .collect();
+    arrays(&present)
+}

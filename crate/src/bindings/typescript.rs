@@ -84,6 +84,70 @@ export interface Motion {
   acceleration?: Float64Array;
 }
 
+/** A view a frame can fill. */
+export type FrameView = 'time' | 'bode' | 'nyquist' | 'roots' | 'figures';
+
+/** One frame's question (`servodyn frame`): the whole design, the command, units, views. */
+export interface FrameRequest {
+  /** The design as a loop request; without controller, damper, sensor or corrections and with
+   *  structure 'open' it is the plant alone. */
+  design: LoopRequest;
+  /** The command (the plant's input unit), or the reference of a loop. */
+  command: InputSignal;
+  /** Horizon of the time view (s); absent: chosen by the core. */
+  t_end?: number;
+  /** Simulate the drive's nonlinear model for the time view (LHMPD; LPM with end stops). */
+  nonlinear?: boolean;
+  units?: 'dancms' | 'si';
+  /** Default: every view. */
+  views?: FrameView[];
+  /** Over the defaults field by field; the amplitude is always the command's. */
+  definitions?: Partial<FigureDefinitions>;
+  /** Leave views too heavy for an animation frame to a worker (listed in `deferred`). */
+  interactive?: boolean;
+}
+
+/** Display units of a frame and the factors from the internal daN–cm–s values. */
+export interface DisplayUnits {
+  system: 'dancms' | 'si'; length: string; velocity: string; acceleration: string;
+  pressure: string; length_factor: number; pressure_factor: number;
+}
+
+/** z, ż, z̈ (and a simulated drive's pressure) in display units, on the core's horizon. */
+export interface TimeView {
+  source: 'linear' | 'nonlinear'; t_end: number; dt: number;
+  t: Float64Array; displacement: Float64Array; velocity?: Float64Array;
+  acceleration?: Float64Array; pressure?: Float64Array;
+}
+
+/** A figure's key (the core's `FigureKey`). */
+export type FigureKey = 'response_time' | 'max_acceleration' | 'resonance_frequency'
+  | 'critical_frequency' | 'overshoot' | 'settling_time' | 'peak_time' | 'steady_state_velocity'
+  | 'damping_ratio' | 'natural_frequency' | 'gain_margin' | 'phase_margin' | 'bandwidth';
+
+/** One row of the figures table, in display units, with its definition in words. */
+export interface FigureRow {
+  key: FigureKey; symbol: string; name: string; unit: string; value: FigureValue; definition: string;
+}
+
+/** The figures table and the core's record (internal units). */
+export interface FigureTable { rows: FigureRow[]; figures: Figures }
+
+/** Where the poles lie, by the core's one rule. */
+export type Stability = 'stable' | 'marginal' | 'unstable';
+
+/** Everything one frame draws; a view not asked for, or deferred, is null. */
+export interface Frame {
+  units: DisplayUnits;
+  time: TimeView | null;
+  bode: FrequencyResponse | null;
+  nyquist: { of: 'loop' | 'system'; response: NyquistResponse } | null;
+  roots: { poles: Complex[]; zeros: Complex[]; zeta_min: number } | null;
+  figures: FigureTable | null;
+  stability: Stability;
+  deferred: FrameView[];
+}
+
 /** A figure or the reason it does not exist. */
 export type FigureValue = { status: 'defined'; value: number } | { status: 'undefined'; reason: string };
 
@@ -159,6 +223,8 @@ export interface LoopRequest {
   controller?: { law: string; params?: Record<string, number> };
   placement?: 'forward' | 'feedback'; structure?: 'open' | 'closed';
   sensor?: { K: number; T: number };
+  /** Corrections as block trees: F on the reference, K_f after the law, H_c on the measurement. */
+  prefilter?: BlockNode; forward?: BlockNode; feedback?: BlockNode; pade_order?: number;
 }
 
 /** A loop realised as descriptions: z/r and the loop transfer function L. */

@@ -6,11 +6,13 @@ pub mod analyze;
 pub mod catalogue;
 pub mod control;
 pub mod fit;
+pub mod frame;
 pub mod json_command;
 pub mod simulate;
 
 /// Usage text listing every subcommand.
 pub const USAGE: &str = "usage: servodyn <command> [args]\n\ncommands:\n  analyze [FILE]   analyse a JSON system description (FILE or stdin), print one JSON report\n  simulate [FILE]  simulate a drive (JSON request, FILE or stdin), print its trajectories\n  catalogue        print the block catalogue and the models' parameter metadata as JSON\n  fit [FILE]       fit model parameters to a measured record (JSON request), print the fit report\n  sweep [FILE]     sweep one parameter: responses, Bode, poles and figures of the family\n  influence [FILE] influence coefficients C = R_PCD/R_PCF ({\"preset\": \"table1\"} for the study's)\n  locus [FILE]     root locus against the loop gain or a parameter, precision-field intervals
+  frame [FILE]     one frame of the instrument: the whole design in; time, Bode, Nyquist, roots, figures out
   loop [FILE]      a control loop: reference/disturbance responses, L, S, T, margins, Nyquist
   optimize [FILE]  tune controller or drive parameters: objective, bounds, constraints
   tune [FILE]      PID or PD2 gains for a target crossover frequency and phase margin
@@ -28,6 +30,7 @@ pub fn dispatch(args: &[String]) -> Result<String, String> {
         Some("sweep") => analysis::sweep(&args[1..]),
         Some("influence") => analysis::influence(&args[1..]),
         Some("locus") => analysis::locus(&args[1..]),
+        Some("frame") => frame::run(&args[1..]),
         Some("loop") => control::run_loop(&args[1..]),
         Some("optimize") => control::optimize(&args[1..]),
         Some("tune") => control::tune(&args[1..]),

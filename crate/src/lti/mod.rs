@@ -18,6 +18,7 @@ pub mod margins;
 pub mod nyquist;
 pub mod poles_zeros;
 pub mod polynomial;
+pub mod stability;
 pub mod state_space;
 pub mod step_metrics;
 pub mod time_grid;
@@ -27,6 +28,7 @@ pub mod zpk;
 
 pub use interconnect::{feedback, parallel, series, FeedbackSign};
 pub use polynomial::Polynomial;
+pub use stability::Stability;
 pub use state_space::StateSpace;
 pub use transfer_function::TransferFunction;
 pub use zpk::{DcGain, Zpk};

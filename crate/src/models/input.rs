@@ -86,6 +86,11 @@ impl InputSignal {
         Ok(())
     }
 
+    /// The amplitude added to `base` (the model's input unit).
+    pub fn amplitude(&self) -> f64 {
+        self.levels().1
+    }
+
     fn levels(&self) -> (f64, f64, f64) {
         match *self {
             InputSignal::Step {

@@ -1,0 +1,63 @@
+//! The motion of a linear design under a command signal: displacement z, velocity ż and
+//! acceleration z̈ from rest, on a horizon the core chooses from the design and the command.
+
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::lti::time_grid::TimeGrid;
+use crate::lti::time_response::{forced_response, InputHold};
+use crate::lti::StateSpace;
+use crate::models::input::InputSignal;
+
+/// Samples of the motion grid when the horizon is chosen automatically.
+pub const MOTION_SAMPLES: usize = 1001;
+
+/// Trajectories of a linear design (output units of the design, internally daN–cm–s: cm, cm/s,
+/// cm/s²); a derivative that would be improper (feed-through) is `None`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Motion {
+    /// Times (s), uniform from 0.
+    pub t: Vec<f64>,
+    /// z(t).
+    pub displacement: Vec<f64>,
+    /// ż(t) = s·z.
+    pub velocity: Option<Vec<f64>>,
+    /// z̈(t) = s²·z.
+    pub acceleration: Option<Vec<f64>>,
+}
+
+/// The grid of a commanded motion: `t_end` (s) with [`MOTION_SAMPLES`] samples when given, else
+/// the automatic settling horizon of `sys` ([`TimeGrid::auto`]) plus the command's last
+/// breakpoint, so every edge of the command is followed by the design's whole transient.
+pub fn motion_grid(sys: &StateSpace, signal: &InputSignal, t_end: Option<f64>) -> Result<TimeGrid> {
+    match t_end {
+        Some(t_end) => TimeGrid::from_end(t_end, MOTION_SAMPLES),
+        None => {
+            let auto = TimeGrid::auto(sys)?;
+            let last = signal.breakpoints().into_iter().fold(0.0, f64::max);
+            TimeGrid::from_end(auto.dt * (auto.n - 1) as f64 + last, MOTION_SAMPLES)
+        }
+    }
+}
+
+/// Response of `sys` (input → displacement) to `signal` from rest on `grid`. The command is
+/// sampled and held linearly between samples (first-order hold), so it is exact where its kinks
+/// fall on samples and smeared over one sample elsewhere. The signal is validated first (its
+/// errors name `input.<field>`).
+pub fn commanded_motion(sys: &StateSpace, signal: &InputSignal, grid: TimeGrid) -> Result<Motion> {
+    signal.validate(f64::MAX)?;
+    let t: Vec<f64> = (0..grid.n).map(|k| k as f64 * grid.dt).collect();
+    let u: Vec<f64> = t.iter().map(|&t| signal.value(t)).collect();
+    let respond = |s: &StateSpace| forced_response(s, &t, &u, InputHold::Linear).map(|r| r.y);
+    let displacement = respond(sys)?;
+    let velocity_system = sys.derivative().ok();
+    let acceleration_system = velocity_system.as_ref().and_then(|v| v.derivative().ok());
+    let velocity = velocity_system.as_ref().map(respond).transpose()?;
+    let acceleration = acceleration_system.as_ref().map(respond).transpose()?;
+    Ok(Motion {
+        t,
+        displacement,
+        velocity,
+        acceleration,
+    })
+}

@@ -1,0 +1,206 @@
+//! One frame of the instrument: the panel's whole design in, everything one frame draws out.
+//!
+//! A [`FrameRequest`] holds the design (drive or block chain, damper, law, placement, open or
+//! closed loop, corrections: a `servodyn loop` request), the command signal, the display units,
+//! the views wanted and the figure definitions. [`FrameRequest::run`] parses nothing twice and
+//! builds the model once, then answers a [`Frame`]: z, ż, z̈ (and pressures where a simulated
+//! model has them) in display units, Bode, Nyquist, poles and zeros, the figures with their
+//! definitions, and the stability by the core's one rule. The core chooses every horizon, grid
+//! and default, and says what it chose (`time.t_end`, `time.dt`, `roots.zeta_min`).
+//!
+//! ```json
+//! {"design": {"plant": {"model": "lpm"}, "structure": "closed",
+//!             "controller": {"law": "pid", "params": {"K_P": 2, "K_I": 1, "K_D": 0.1}}},
+//!  "command": {"kind": "step", "base": 0, "amplitude": 50, "t_start": 0},
+//!  "units": "si", "views": ["time", "bode", "nyquist", "roots", "figures"],
+//!  "definitions": {"settling_band": 0.05}, "interactive": true}
+//! ```
+//! With `interactive: true` the views too heavy for an animation frame (the figures on their
+//! dense grids, a nonlinear simulation) are left out and listed in `deferred`: the panel sends
+//! the same request with `views: deferred` to its worker. The CLI's `servodyn frame` and the
+//! browser's `frame` take this request unchanged.
+
+mod figure_table;
+mod request;
+mod time;
+
+pub use figure_table::{figure_table, FigureRow, FigureTable};
+pub use request::{FrameRequest, View};
+pub use time::{nonlinear_horizon, DisplayUnits, TimeSource, TimeView, NONLINEAR_SETTLE};
+
+use serde::Serialize;
+
+use crate::analysis::figures::figures;
+use crate::analysis::precision::PrecisionField;
+use crate::control::loops::Structure;
+use crate::control::plant::PlantDescription;
+use crate::description::DEFAULT_PADE_ORDER;
+use crate::error::Result;
+use crate::lti::frequency_response::{auto_frequencies, frequency_response, FrequencyResponse};
+use crate::lti::nyquist::{nyquist_response, NyquistResponse, DEFAULT_INDENT_RADIUS};
+use crate::lti::{Stability, StateSpace};
+
+/// Which system the Nyquist view shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NyquistOf {
+    /// The loop transfer function L of a closed loop (its −1 point decides closed-loop stability).
+    Loop,
+    /// The analysed system itself (open loop or the plant alone).
+    System,
+}
+
+/// The Nyquist view: the contour image and what it is the image of.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NyquistView {
+    /// `loop` or `system`.
+    pub of: NyquistOf,
+    /// Contour points and G(s) there ([`nyquist_response`]).
+    pub response: NyquistResponse,
+}
+
+/// The root plane: poles and zeros of the analysed system and the precision field drawn there.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RootsView {
+    /// Poles as `[re, im]` (1/s, rad/s).
+    pub poles: Vec<[f64; 2]>,
+    /// Transmission zeros as `[re, im]`.
+    pub zeros: Vec<[f64; 2]>,
+    /// Damping ratio bounding the precision field shaded on the plane (the study's ζ ≥ 0.5).
+    pub zeta_min: f64,
+}
+
+/// Everything one frame draws (see the module docs); a view not asked for, or deferred, is
+/// `null`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Frame {
+    /// Display units of the plotted and tabulated quantities.
+    pub units: DisplayUnits,
+    /// z, ż, z̈ under the command, in display units.
+    pub time: Option<TimeView>,
+    /// Frequency response of the analysed system (z/r for a loop) at automatic frequencies.
+    pub bode: Option<FrequencyResponse>,
+    /// Nyquist contour of L (closed loop) or of the system.
+    pub nyquist: Option<NyquistView>,
+    /// Poles, zeros and the precision field.
+    pub roots: Option<RootsView>,
+    /// The dynamic figures with their definitions, in display units.
+    pub figures: Option<FigureTable>,
+    /// Stability of the analysed system by the core's one rule.
+    pub stability: Stability,
+    /// Views asked for but left to a worker (`interactive` requests only).
+    pub deferred: Vec<View>,
+}
+
+/// The analysed system of a design and the loop transfer function of a closed loop.
+struct Analysed {
+    system: StateSpace,
+    loop_tf: Option<StateSpace>,
+}
+
+impl FrameRequest {
+    /// The design alone when it has no loop, damper, sensor or correction; else the core's loop
+    /// (`z/r` and L). Built once per frame.
+    fn analysed(&self) -> Result<Analysed> {
+        let d = &self.design;
+        let bare = d.controller.is_none()
+            && d.damper.is_none()
+            && d.sensor.is_none()
+            && d.prefilter.is_none()
+            && d.forward.is_none()
+            && d.feedback.is_none()
+            && d.structure == Structure::Open;
+        if bare {
+            let system = match &d.plant {
+                PlantDescription::Model(model) => model.to_state_space()?,
+                PlantDescription::Blocks { blocks } => {
+                    blocks
+                        .evaluate(d.pade_order.unwrap_or(DEFAULT_PADE_ORDER))?
+                        .system
+                }
+            };
+            return Ok(Analysed {
+                system,
+                loop_tf: None,
+            });
+        }
+        let systems = d.systems()?;
+        Ok(Analysed {
+            loop_tf: (d.structure == Structure::Closed).then_some(systems.loop_tf),
+            system: systems.reference,
+        })
+    }
+
+    /// Answer the frame (see the module docs).
+    pub fn run(&self) -> Result<Frame> {
+        self.command.validate(f64::MAX)?;
+        let analysed = self.analysed()?;
+        let sys = &analysed.system;
+        let units = DisplayUnits::of(self.units, &self.design.plant);
+        let mut deferred = Vec::new();
+        let mut wants = |view: View, heavy: bool| {
+            let asked = self.views.contains(&view);
+            if asked && heavy && self.interactive {
+                deferred.push(view);
+            }
+            asked && !(heavy && self.interactive)
+        };
+        let time = if wants(View::Time, self.nonlinear) {
+            Some(time::time_view(self, sys, &units)?)
+        } else {
+            None
+        };
+        let bode = if wants(View::Bode, false) {
+            Some(frequency_response(sys, &auto_frequencies(sys)?)?)
+        } else {
+            None
+        };
+        let nyquist = if wants(View::Nyquist, false) {
+            let (of, l) = match &analysed.loop_tf {
+                Some(l) => (NyquistOf::Loop, l),
+                None => (NyquistOf::System, sys),
+            };
+            let response = nyquist_response(l, &auto_frequencies(l)?, DEFAULT_INDENT_RADIUS)?;
+            Some(NyquistView { of, response })
+        } else {
+            None
+        };
+        let poles = sys.poles()?;
+        let roots = if wants(View::Roots, false) {
+            let pairs = |v: &[num_complex::Complex64]| v.iter().map(|z| [z.re, z.im]).collect();
+            Some(RootsView {
+                poles: pairs(&poles),
+                zeros: pairs(&sys.zeros()?),
+                zeta_min: PrecisionField::default().zeta_min,
+            })
+        } else {
+            None
+        };
+        let figures = if wants(View::Figures, true) {
+            let mut defs = self.definitions;
+            defs.amplitude = self.command_amplitude();
+            Some(figure_table(figures(sys, &defs)?, &units))
+        } else {
+            None
+        };
+        Ok(Frame {
+            units,
+            time,
+            bode,
+            nyquist,
+            roots,
+            figures,
+            stability: Stability::of_poles(&poles),
+            deferred,
+        })
+    }
+
+    /// The step amplitude of the figures: the command's amplitude, or 1 when it is 0 (input
+    /// units).
+    fn command_amplitude(&self) -> f64 {
+        match self.command.amplitude() {
+            a if a != 0.0 => a,
+            _ => 1.0,
+        }
+    }
+}

@@ -1,0 +1,307 @@
+//! The frame request (`servodyn::frame`): one call answers what the per-analysis calls answer
+//! separately — the same motion, Bode, Nyquist, poles, zeros and figures — in display units,
+//! with the horizon the core chooses; and `servodyn frame` prints the same record.
+
+mod support;
+
+use servodyn::analysis::figure_key::FigureKey;
+use servodyn::analysis::figures::{figures, FigureDefinitions};
+use servodyn::analysis::motion::{commanded_motion, motion_grid};
+use servodyn::control::request::LoopRequest;
+use servodyn::description::Description;
+use servodyn::frame::{Frame, FrameRequest, NyquistOf, TimeSource, View, NONLINEAR_SETTLE};
+use servodyn::lti::frequency_response::{auto_frequencies, frequency_response};
+use servodyn::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
+use servodyn::lti::{Stability, StateSpace};
+use servodyn::models::description::{Simulation, SimulationRequest};
+use servodyn::models::input::InputSignal;
+use support::servodyn;
+
+/// The same arithmetic in the same order gives the same bits; a frame must not differ from
+/// the per-call analyses by more than round-off of a re-ordered sum.
+const SAME: f64 = 1e-12;
+
+const PID_LOOP: &str = r#"{"plant": {"model": "lpm"}, "structure": "closed",
+    "controller": {"law": "pid", "params": {"K_P": 2, "K_I": 1, "K_D": 0.1}}}"#;
+const STEP_50: &str = r#"{"kind": "step", "base": 0, "amplitude": 50, "t_start": 0.5}"#;
+
+fn request(design: &str, command: &str, extra: &str) -> FrameRequest {
+    let text = format!(r#"{{"design": {design}, "command": {command}{extra}}}"#);
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{text}: {e}"))
+}
+
+fn frame(design: &str, command: &str, extra: &str) -> Frame {
+    request(design, command, extra)
+        .run()
+        .expect("the frame runs")
+}
+
+fn same(got: &[f64], want: &[f64], scale: f64, what: &str) {
+    assert_eq!(got.len(), want.len(), "{what}: lengths");
+    for (k, (g, w)) in got.iter().zip(want).enumerate() {
+        let tol = SAME * w.abs().max(1.0);
+        assert!(
+            (g - w * scale).abs() <= tol * scale.max(1.0),
+            "{what}[{k}]: {g} vs {w}·{scale}"
+        );
+    }
+}
+
+fn signal(text: &str) -> InputSignal {
+    serde_json::from_str(text).unwrap()
+}
+
+fn lpm() -> StateSpace {
+    Description::from_json(r#"{"model": "lpm"}"#)
+        .unwrap()
+        .state_space()
+        .unwrap()
+}
+
+#[test]
+fn an_open_drive_frame_equals_the_per_call_analyses() {
+    let f = frame(
+        r#"{"plant": {"model": "lpm"}, "structure": "open"}"#,
+        STEP_50,
+        "",
+    );
+    let sys = lpm();
+    let command = signal(STEP_50);
+    let grid = motion_grid(&sys, &command, None).unwrap();
+    let motion = commanded_motion(&sys, &command, grid).unwrap();
+    let time = f.time.as_ref().expect("time view");
+    assert_eq!(time.source, TimeSource::Linear);
+    same(&time.t, &motion.t, 1.0, "t");
+    same(&time.displacement, &motion.displacement, 1.0, "z");
+    same(
+        time.acceleration.as_ref().unwrap(),
+        motion.acceleration.as_ref().unwrap(),
+        1.0,
+        "z̈",
+    );
+    let bode = frequency_response(&sys, &auto_frequencies(&sys).unwrap()).unwrap();
+    let fb = f.bode.as_ref().unwrap();
+    same(&fb.mag_db, &bode.mag_db, 1.0, "|G| dB");
+    same(&fb.phase_deg, &bode.phase_deg, 1.0, "∠G");
+    let nyquist = f.nyquist.as_ref().unwrap();
+    assert_eq!(nyquist.of, NyquistOf::System);
+    let roots = f.roots.as_ref().unwrap();
+    let poles: Vec<f64> = sys
+        .poles()
+        .unwrap()
+        .iter()
+        .flat_map(|p| [p.re, p.im])
+        .collect();
+    let got: Vec<f64> = roots.poles.iter().flatten().copied().collect();
+    same(&got, &poles, 1.0, "poles");
+    // The drive's integrator makes it marginal by the one rule, as `analyze` and the figures say.
+    assert_eq!(f.stability, Stability::Marginal);
+    let table = f.figures.as_ref().unwrap();
+    let defs = FigureDefinitions {
+        amplitude: 50.0,
+        ..FigureDefinitions::default()
+    };
+    assert_eq!(table.figures, figures(&sys, &defs).unwrap());
+    assert!(!table.figures.stable && !table.figures.unstable);
+    assert_eq!((f.units.length, f.units.length_factor), ("cm", 1.0));
+    assert!(f.deferred.is_empty());
+}
+
+#[test]
+fn a_pid_loop_frame_shows_z_over_r_and_the_nyquist_contour_of_l() {
+    let f = frame(PID_LOOP, STEP_50, "");
+    let systems = serde_json::from_str::<LoopRequest>(PID_LOOP)
+        .unwrap()
+        .systems()
+        .unwrap();
+    let r = &systems.reference;
+    let bode = frequency_response(r, &auto_frequencies(r).unwrap()).unwrap();
+    same(
+        &f.bode.as_ref().unwrap().mag_db,
+        &bode.mag_db,
+        1.0,
+        "|z/r| dB",
+    );
+    let l = &systems.loop_tf;
+    let contour =
+        nyquist_response(l, &auto_frequencies(l).unwrap(), DEFAULT_INDENT_RADIUS).unwrap();
+    let nyquist = f.nyquist.as_ref().unwrap();
+    assert_eq!(nyquist.of, NyquistOf::Loop);
+    same(&nyquist.response.re, &contour.re, 1.0, "Re L");
+    same(&nyquist.response.im, &contour.im, 1.0, "Im L");
+    let command = signal(STEP_50);
+    let motion = commanded_motion(r, &command, motion_grid(r, &command, None).unwrap()).unwrap();
+    same(
+        &f.time.as_ref().unwrap().displacement,
+        &motion.displacement,
+        1.0,
+        "z under the loop",
+    );
+    assert_eq!(f.stability, Stability::of_poles(&r.poles().unwrap()));
+    assert_eq!(f.stability, Stability::Stable, "this PID loop is stable");
+}
+
+#[test]
+fn si_units_scale_lengths_and_the_figures_that_carry_them() {
+    let cm = frame(
+        r#"{"plant": {"model": "lpm"}, "structure": "open"}"#,
+        STEP_50,
+        "",
+    );
+    let m = frame(
+        r#"{"plant": {"model": "lpm"}, "structure": "open"}"#,
+        STEP_50,
+        r#", "units": "si""#,
+    );
+    assert_eq!((m.units.length, m.units.acceleration), ("m", "m/s²"));
+    let (tc, tm) = (cm.time.as_ref().unwrap(), m.time.as_ref().unwrap());
+    same(&tm.displacement, &tc.displacement, 0.01, "z in m");
+    same(
+        tm.velocity.as_ref().unwrap(),
+        tc.velocity.as_ref().unwrap(),
+        0.01,
+        "ż in m/s",
+    );
+    let row = |f: &Frame, key: FigureKey| {
+        let row = f
+            .figures
+            .as_ref()
+            .unwrap()
+            .rows
+            .iter()
+            .find(|r| r.key == key)
+            .unwrap()
+            .clone();
+        (row.unit, row.value.value().unwrap())
+    };
+    let (unit_cm, a_cm) = row(&cm, FigureKey::MaxAcceleration);
+    let (unit_m, a_m) = row(&m, FigureKey::MaxAcceleration);
+    assert_eq!((unit_cm, unit_m), ("cm/s²", "m/s²"));
+    same(&[a_m], &[a_cm], 0.01, "a_max");
+    // Frequencies do not change with the length unit.
+    assert_eq!(
+        row(&cm, FigureKey::CriticalFrequency),
+        row(&m, FigureKey::CriticalFrequency)
+    );
+}
+
+#[test]
+fn the_figure_rows_state_the_definitions_in_force() {
+    let f = frame(
+        r#"{"plant": {"model": "lpm"}, "structure": "open"}"#,
+        STEP_50,
+        r#", "definitions": {"response_time": {"kind": "rise", "low": 0.1, "high": 0.9}}"#,
+    );
+    let rows = &f.figures.as_ref().unwrap().rows;
+    let tr = rows.iter().find(|r| r.symbol == "t_r").unwrap();
+    assert_eq!(tr.definition, "time from 10 % to 90 % of the steady state");
+    assert!(rows
+        .iter()
+        .find(|r| r.symbol == "a_max")
+        .unwrap()
+        .definition
+        .contains("step of 50"));
+}
+
+#[test]
+fn an_interactive_frame_defers_the_heavy_views_to_the_same_request_in_a_worker() {
+    let live = frame(PID_LOOP, STEP_50, r#", "interactive": true"#);
+    assert!(live.figures.is_none() && live.time.is_some());
+    assert_eq!(live.deferred, vec![View::Figures]);
+    let worker = frame(PID_LOOP, STEP_50, r#", "views": ["figures"]"#);
+    assert!(worker.figures.is_some() && worker.time.is_none() && worker.bode.is_none());
+    assert!(worker.deferred.is_empty());
+}
+
+#[test]
+fn a_nonlinear_drive_is_simulated_on_the_cores_horizon() {
+    let design = r#"{"plant": {"model": "lhmpd", "current": 0.06}, "structure": "open"}"#;
+    let command = r#"{"kind": "pulse", "base": 0, "amplitude": 0.06, "t_start": 0.2, "width": 1}"#;
+    let live = frame(
+        design,
+        command,
+        r#", "nonlinear": true, "interactive": true"#,
+    );
+    assert!(live.time.is_none() && live.bode.is_some());
+    assert_eq!(live.deferred, vec![View::Time, View::Figures]);
+    let worker = frame(design, command, r#", "nonlinear": true, "views": ["time"]"#);
+    let time = worker.time.unwrap();
+    assert_eq!(time.source, TimeSource::Nonlinear);
+    let t_end = 0.2 + 1.0 + NONLINEAR_SETTLE;
+    assert_eq!((time.t_end, time.dt), (t_end, t_end / 1000.0));
+    let sim = SimulationRequest {
+        model: serde_json::from_str(r#"{"model": "lhmpd", "current": 0.06}"#).unwrap(),
+        signal: signal(command),
+        t_end,
+        dt: t_end / 1000.0,
+    }
+    .run()
+    .unwrap();
+    let Simulation::Lhmpd(sim) = sim else {
+        panic!("an LHMPD run")
+    };
+    same(&time.displacement, &sim.displacement, 1.0, "z");
+    same(
+        time.pressure.as_ref().unwrap(),
+        &sim.pressure,
+        1.0,
+        "pressure",
+    );
+}
+
+#[test]
+fn a_block_chain_output_has_no_length_unit() {
+    // PT1 K/(Ts + 1) under K_P = 3, unity feedback: pole −(1 + 3K)/T = −2 for K = 1, T = 2.
+    let design = r#"{"plant": {"blocks": {"block": {"kind": "pt1", "params": {"K": 1, "T": 2}}}},
+        "structure": "closed", "controller": {"law": "p", "params": {"K_P": 3}}}"#;
+    let f = frame(
+        design,
+        r#"{"kind": "step", "base": 0, "amplitude": 1, "t_start": 0}"#,
+        "",
+    );
+    assert_eq!((f.units.length, f.units.length_factor), ("", 1.0));
+    let pole = f.roots.unwrap().poles[0];
+    assert!((pole[0] + 2.0).abs() < 1e-12 && pole[1] == 0.0, "{pole:?}");
+    let z = f.time.unwrap().displacement;
+    assert!(
+        (z.last().unwrap() - 0.75).abs() < 1e-3,
+        "steady state 3/4: {:?}",
+        z.last()
+    );
+}
+
+#[test]
+fn a_bad_frame_is_one_line_naming_the_field() {
+    let ramp = r#"{"kind": "ramp", "base": 0, "amplitude": 1, "t_start": 0, "rise_time": 0}"#;
+    let err = request(PID_LOOP, ramp, "").run().unwrap_err().to_string();
+    assert!(err.contains("input.rise_time"), "{err}");
+    let chain = r#"{"plant": {"blocks": {"block": {"kind": "pt1"}}}, "structure": "open"}"#;
+    let err = request(chain, STEP_50, r#", "nonlinear": true"#)
+        .run()
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("nonlinear"), "{err}");
+    let gain =
+        r#"{"plant": {"model": "lpm"}, "controller": {"law": "p", "params": {"K_P": 1e300}}}"#;
+    let err = request(gain, STEP_50, "").run().unwrap_err().to_string();
+    assert!(err.contains("K_P") && !err.contains('\n'), "{err}");
+}
+
+#[test]
+fn servodyn_frame_prints_the_frame_and_rejects_a_bad_view() {
+    let text = format!(r#"{{"design": {PID_LOOP}, "command": {STEP_50}, "interactive": true}}"#);
+    let (code, out, err) = servodyn(&["frame"], &text);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["deferred"][0], "figures");
+    assert_eq!(v["stability"], "stable");
+    let t = v["time"]["t"].as_array().unwrap();
+    assert_eq!(t.len(), 1001);
+    let text = format!(r#"{{"design": {PID_LOOP}, "command": {STEP_50}, "views": ["pictures"]}}"#);
+    let (code, _, err) = servodyn(&["frame"], &text);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("pictures") && err.trim().lines().count() == 1,
+        "{err}"
+    );
+}
