@@ -2,6 +2,7 @@
 // browser's WebAssembly. Prints JSON into #result and the console.
 import { errorMessage, loadCore } from './core';
 import type { Core, LocusRequest, SystemDescription } from './core';
+import { benchPanelFrame } from './benchPanel';
 
 /** Result of one benchmark: per-call times in milliseconds. */
 interface BenchResult {
@@ -13,18 +14,6 @@ interface BenchResult {
   calls_per_batch: number;
 }
 
-/** Coefficients (highest power first) of the product of the given polynomial factors. */
-function multiply(factors: number[][]): number[] {
-  return factors.reduce<number[]>(
-    (acc, f) => {
-      const out = new Array<number>(acc.length + f.length - 1).fill(0);
-      acc.forEach((a, i) => f.forEach((b, j) => (out[i + j] = (out[i + j] ?? 0) + a * b)));
-      return out;
-    },
-    [1],
-  );
-}
-
 // The systems of crate/benches/lti.rs (criterion), so that native and browser figures compare.
 /** 3 states: 60/(35.7 s³ + 464.3 s² + 3600.6 s + 100), 10,000 samples over 2 s. */
 const THREE_STATE: SystemDescription = {
@@ -33,9 +22,10 @@ const THREE_STATE: SystemDescription = {
   n: 10000,
 };
 /** 6-state loop: PID-like (2.4 s² + 8.2 s + 4)/(0.05 s² + s) times 1/(s⁴ + 1.06 s³ + 3.8 s² +
- *  12.2 s + 4), as one transfer function (criterion connects the two in series in state space). */
+ *  12.2 s + 4), as one transfer function whose denominator is the product of the two, written
+ *  out (criterion connects the two in series in state space). */
 const SIX_STATE: SystemDescription = {
-  tf: { num: [2.4, 8.2, 4], den: multiply([[0.05, 1, 0], [1, 1.06, 3.8, 12.2, 4]]) },
+  tf: { num: [2.4, 8.2, 4], den: [0.05, 1.053, 1.25, 4.41, 12.4, 4, 0] },
 };
 /** 10 states: denominator coefficients 1, 1.5, 2, …, 6. */
 const TEN_STATE: SystemDescription = {
@@ -118,8 +108,10 @@ if (!output) throw new Error('bench.html has no #result element');
 const batches = Math.max(1, Number(new URLSearchParams(location.search).get('repeat') ?? 31) || 31);
 
 loadCore()
-  .then((core) => {
-    const json = JSON.stringify({ user_agent: navigator.userAgent, benchmarks: runAll(core, batches) }, null, 2);
+  .then(async (core) => {
+    const benchmarks = runAll(core, batches);
+    const frame = await benchPanelFrame(Math.max(30, 4 * batches));
+    const json = JSON.stringify({ user_agent: navigator.userAgent, benchmarks, frame }, null, 2);
     output.textContent = json;
     output.dataset['done'] = '';
     console.log(json);

@@ -1,6 +1,8 @@
 // The one door from the UI to the Rust core: loads the WebAssembly module once and hands out its
 // exported functions. The types (LtiSystem, TimeResponse, StepInfo, ...) are the hand-written
 // TypeScript of crate/src/bindings, emitted by wasm-bindgen into www/pkg/servodyn.d.ts.
+// Every call through the door is counted (`coreCalls`), so the benchmark page can show that an
+// animation frame crosses into WebAssembly once.
 import init, * as wasm from '../pkg/servodyn.js';
 
 export type * from '../pkg/servodyn.js';
@@ -9,10 +11,30 @@ export type * from '../pkg/servodyn.js';
 export type Core = Omit<typeof wasm, 'default' | 'initSync'>;
 
 let loading: Promise<Core> | undefined;
+let calls = 0;
+
+/** Calls into the WebAssembly module made through this door on this thread so far. */
+export function coreCalls(): number {
+  return calls;
+}
+
+/** The module's exports with every plain function counted (classes pass through unchanged:
+ *  wrapping them would break `new`). */
+function counted(module: typeof wasm): Core {
+  const door: Record<string, unknown> = {};
+  for (const [name, value] of Object.entries(module)) {
+    if (name === 'default' || name === 'initSync') continue;
+    const isClass = typeof value === 'function' && Function.prototype.toString.call(value).startsWith('class');
+    door[name] = typeof value === 'function' && !isClass
+      ? (...args: unknown[]): unknown => { calls += 1; return (value as (...a: unknown[]) => unknown)(...args); }
+      : value;
+  }
+  return door as Core;
+}
 
 /** Fetch and instantiate the WebAssembly module (once); resolves to its functions. */
 export function loadCore(): Promise<Core> {
-  loading ??= init().then(() => wasm);
+  loading ??= init().then(() => counted(wasm));
   return loading;
 }
 

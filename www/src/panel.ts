@@ -3,17 +3,17 @@
 // moves (input events are coalesced with requestAnimationFrame; charts are reused via setData);
 // the nonlinear simulation, sweeps, the influence table and the locus run in a Web Worker and
 // stale answers are dropped by request id. Every number comes from the WebAssembly core.
-import type { Catalogue, Core, LocusResult, ParamSpec, SweepResult, SystemDescription } from './core';
+import type { Catalogue, Core, DisplayUnits, Frame, FrameRequest, FrameView, LocusResult, ParamSpec, SweepResult } from './core';
 import { errorMessage, loadCore } from './core';
 import { el } from './dom';
-import { analysedSystem, designDescription, inputSignal, simulationHorizon } from './instrument/design';
+import { designDescription, frameRequest } from './instrument/design';
 import { chainEditor } from './instrument/chain';
 import { controlForm, numberField } from './instrument/controlForm';
 import { definitionsForm, definitionsOf, figuresView } from './instrument/figuresView';
 import { createJobClient, type JobClient } from './instrument/jobs';
-import { plotsView, type DesignCurves } from './instrument/plotsView';
+import { plotsView, type DesignCurves, type MotionCurves } from './instrument/plotsView';
 import { optimiseView } from './instrument/optimiseView';
-import { paramSlider, unitOf } from './instrument/slider';
+import { paramSlider } from './instrument/slider';
 import { sweepView } from './instrument/sweepView';
 import { defaultPanelState, type DesignState, type ModelKind, type Panel, type PanelState, type ViewKey } from './panelState';
 import { mountTransferFunctionPage } from './views/transferFunctionPage';
@@ -41,6 +41,25 @@ function defaultAmplitude(model: ModelKind, catalogue: Catalogue): number {
 
 const clone = <T>(value: T): T => JSON.parse(JSON.stringify(value)) as T;
 
+/** The views a frame draws (the sweep view is the worker's families, not part of a frame). */
+const FRAME_VIEWS: FrameView[] = ['time', 'bode', 'nyquist', 'roots', 'figures'];
+
+/** The curves a frame draws; a time view the core deferred keeps `previous` (the last
+ *  nonlinear simulation) until the worker answers. */
+function curvesOf(f: Frame, previous: MotionCurves | null): DesignCurves {
+  return {
+    motion: f.time ? motionOf(f.time) : previous,
+    bode: f.bode,
+    nyquist: f.nyquist?.response ?? null,
+    poles: f.roots?.poles ?? [],
+    zeros: f.roots?.zeros ?? [],
+    zetaMin: f.roots?.zeta_min ?? null,
+  };
+}
+
+const motionOf = (t: NonNullable<Frame['time']>): MotionCurves => ({ t: t.t, z: t.displacement, v: t.velocity, a: t.acceleration });
+const NO_CURVES: DesignCurves = { motion: null, bode: null, nyquist: null, poles: [], zeros: [], zetaMin: null };
+
 /** Mount the panel into `root`; returns at once, drawing once the core has loaded. */
 export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {}): Panel {
   let state: PanelState = { ...defaultPanelState(), ...clone(initial) };
@@ -65,7 +84,10 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
     let sweeps: ReturnType<typeof sweepView> | undefined;
     let family: SweepResult | null = null;
     let locus: LocusResult | null = null;
-    let live: DesignCurves = { motion: null, bode: null, nyquist: null, poles: [], zeros: [] };
+    let live: DesignCurves = NO_CURVES;
+    let units: DisplayUnits | null = null;
+    /** The last frame's request and the views the core left to the worker. */
+    let asked: { request: FrameRequest; deferred: FrameView[] } | null = null;
     let reference: DesignCurves | null = null;
     let frame = 0;
     let announceTimer = 0;
@@ -74,30 +96,18 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
 
     const specs = (): ParamSpec[] =>
       state.model === 'lpm' ? catalogue.lpm.params : state.model === 'lhmpd' || state.model === 'lhmpd_nonlinear' ? catalogue.lhmpd.params : [];
-    const lengthFactor = (): { unit: string; factor: number } => unitOf(catalogue.units, 'length', state.units);
     const optimise = optimiseView({ core, catalogue, state: () => state, modelSpecs: specs, applied: () => { buildControls(); changed(); } });
 
-    /** The curves of a design (linear part live, the nonlinear time part comes from the worker). */
-    const curvesOf = (d: DesignState): { curves: DesignCurves; system: SystemDescription } => {
-      const { system: sys, loop } = analysedSystem(core, d);
-      const { factor } = lengthFactor();
-      const scale = (a: Float64Array | undefined): Float64Array | undefined => (a && factor !== 1 ? a.map((x) => x * factor) : a);
-      const motion = d.model === 'lhmpd_nonlinear' ? null : core.motion(sys, inputSignal(d.command));
-      return {
-        curves: {
-          motion: motion ? { t: motion.t, z: scale(motion.displacement) ?? motion.displacement, v: scale(motion.velocity), a: scale(motion.acceleration) } : live.motion,
-          bode: core.bode(sys),
-          nyquist: core.nyquist(loop ?? sys),
-          poles: core.poles(sys),
-          zeros: core.zeros(sys),
-        },
-        system: sys,
-      };
+    /** The core's frame of a design: one call into WebAssembly. */
+    const frameOf = (d: DesignState, views: FrameView[], interactive: boolean): { request: FrameRequest; frame: Frame } => {
+      const request = frameRequest(d, { units: state.units, views, definitions: definitionsOf(state.definitions), interactive });
+      return { request, frame: core.frame(request) };
     };
 
     const redraw = (): void => {
       if (state.model === 'tf') return; // the classic page draws itself; late worker answers are ignored
-      plots.draw(live, reference, familyBox.on && family ? { result: family, factor: lengthFactor().factor } : null, locus, lengthFactor().unit);
+      const factor = units?.length_factor ?? 1;
+      plots.draw(live, reference, familyBox.on && family ? { result: family, factor } : null, locus, units?.length ?? '');
     };
 
     const compute = (): void => {
@@ -106,19 +116,27 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       // Marked for the e2e frame-time report (performance.getEntriesByName('panel-frame')).
       const started = performance.now();
       try {
-        const { curves, system } = curvesOf(state);
-        live = curves;
+        const { request, frame: f } = frameOf(state, FRAME_VIEWS, true);
+        asked = { request, deferred: f.deferred };
+        units = f.units;
+        live = curvesOf(f, state.model === 'lhmpd_nonlinear' ? live.motion : null);
         status.textContent = '';
         redraw();
-        // The figures (dense grids, ≈ 11 ms) come from the worker a frame later; stale ones are dropped.
-        jobs.run('figures', { system, definitions: definitionsOf(state.definitions, state.command.amplitude || 1) }).then(
-          (f) => {
-            figures.update(f, lengthFactor());
-            window.clearTimeout(announceTimer);
-            announceTimer = window.setTimeout(() => { announce.textContent = `Figures: ${figures.summary(f)}`; }, 600);
-          },
-          (err: unknown) => { status.textContent = `Figures: ${errorMessage(err)}`; },
-        );
+        // The deferred figures (dense grids, ≈ 11 ms) come from the worker a frame later, for
+        // the same request; stale ones are dropped. A deferred simulation waits for a pause.
+        const views = f.deferred.filter((v) => v !== 'time');
+        if (views.length > 0) {
+          jobs.run('figures', { ...request, views, interactive: false }).then(
+            (w) => {
+              if (!w.figures) return;
+              const table = w.figures;
+              figures.update(table);
+              window.clearTimeout(announceTimer);
+              announceTimer = window.setTimeout(() => { announce.textContent = `Figures: ${figures.summary(table)}`; }, 600);
+            },
+            (err: unknown) => { status.textContent = `Figures: ${errorMessage(err)}`; },
+          );
+        }
       } catch (err) {
         status.textContent = errorMessage(err);
       }
@@ -131,14 +149,11 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       window.clearTimeout(jobTimer);
       jobTimer = window.setTimeout(() => {
         if (state.model === 'tf') return;
-        if (state.model === 'lhmpd_nonlinear') {
-          const c = state.command;
-          const t_end = simulationHorizon(c);
-          jobs.run('simulate', { model: 'lhmpd', params: { ...state.params }, signal: inputSignal(c), t_end, dt: t_end / 1000 }).then(
-            (r) => {
-              const { factor } = lengthFactor();
-              const s = (a: Float64Array): Float64Array => (factor === 1 ? a : a.map((x) => x * factor));
-              live = { ...live, motion: { t: r.t, z: s(r.displacement), v: s(r.velocity), a: s(r.acceleration) } };
+        if (asked?.deferred.includes('time')) {
+          jobs.run('simulate', { ...asked.request, views: ['time'], interactive: false }).then(
+            (w) => {
+              if (!w.time) return;
+              live = { ...live, motion: motionOf(w.time) };
               redraw();
             },
             (err: unknown) => { status.textContent = `Simulation: ${errorMessage(err)}`; },
@@ -161,7 +176,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         const lo = Math.min(...first.values);
         const hi = Math.max(...first.values);
         if (hi > lo) {
-          jobs.run('locus', { system, parameter: first.key, values: { kind: 'linear', from: lo, to: hi, n: 80 }, field: { zeta_min: 0.5 } }).then(
+          jobs.run('locus', { system, parameter: first.key, values: { kind: 'linear', from: lo, to: hi, n: 80 }, ...(live.zetaMin === null ? {} : { field: { zeta_min: live.zetaMin } }) }).then(
             (l) => { locus = l; redraw(); },
             (err: unknown) => { locus = null; sweeps?.showError(`Locus: ${errorMessage(err)}`); redraw(); },
           );
@@ -186,7 +201,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         state.command.amplitude = defaultAmplitude(state.model, catalogue);
         family = null;
         locus = null;
-        live = { motion: null, bode: null, nyquist: null, poles: [], zeros: [] };
+        live = NO_CURVES;
         buildAll();
         changed();
       });
@@ -262,7 +277,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
     });
     const computeReference = (): void => {
       try {
-        reference = state.reference ? curvesOf(state.reference).curves : null;
+        reference = state.reference ? curvesOf(frameOf(state.reference, ['time', 'bode', 'nyquist', 'roots'], true).frame, null) : null;
       } catch (err) {
         reference = null;
         status.textContent = `Reference: ${errorMessage(err)}`;
@@ -281,7 +296,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         time: el('div', {}, plots.time),
         bode: el('div', {}, plots.bode),
         nyquist: el('div', {}, plots.nyquist),
-        roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue sector: precision field ζ ≥ 0.5. Lines: locus branches of the first swept parameter.')),
+        roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue sector: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.')),
         figures: el('div', {}, definitionsForm(state.definitions ??= { responseTime: 'settling', responseBand: 0.05, settlingBand: 0.02, criticalFrequency: 'phase_crossover' }, () => changed()), figures.element),
         sweep: sweeps.element,
       };

@@ -1,9 +1,10 @@
-// From the panel state to the core's JSON documents: the system description of the design
-// (open loop, or the unity loop with a P gain), the command signal and the block tree. Only
-// data is assembled here; every number is computed by the core.
-import type { BlockNode, Core, InputSignal, LoopRequest, SystemDescription } from '../core';
+// From the panel state to the core's JSON documents: the frame request (the whole design, its
+// command, units and views), the system description of the open design (what sweeps refer to),
+// the loop request and the block tree. Only data is assembled here; every number — horizons,
+// grids, unit factors — is chosen by the core.
+import type { BlockNode, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, SystemDescription } from '../core';
 import { parseCoefficients } from '../coefficients';
-import type { BlockEntry, CommandState, DesignState } from '../panelState';
+import type { BlockEntry, CommandState, DesignState, UnitSystemKey } from '../panelState';
 
 /** The block tree of a chain: forward blocks in series, the parallel branch added to them,
  *  the feedback blocks in a negative loop around the result. */
@@ -50,13 +51,24 @@ export function loopRequest(d: DesignState): LoopRequest {
   };
 }
 
-/** The analysed system: the design alone, or the core's loop (`loopRequest`) around it, with
- *  its loop transfer function L. */
-export function analysedSystem(core: Core, d: DesignState): { system: SystemDescription; loop: SystemDescription | null } {
-  const { law, damper } = d.controller;
-  if (law === 'none' && !(damper > 0)) return { system: designDescription(d), loop: null };
-  const systems = core.loopSystems(loopRequest(d));
-  return { system: systems.reference, loop: law === 'none' || d.loop === 'open' ? null : systems.loop };
+/** What a frame asks for besides the design. */
+export interface FrameOptions {
+  units: UnitSystemKey;
+  views: FrameView[];
+  definitions: Partial<FigureDefinitions>;
+  /** Leave the heavy views to the worker (the core lists them in `deferred`). */
+  interactive: boolean;
+}
+
+/** The design as the core's frame request: one call answers everything a frame draws. */
+export function frameRequest(d: DesignState, o: FrameOptions): FrameRequest {
+  return {
+    design: loopRequest(d),
+    command: inputSignal(d.command),
+    ...(d.command.t_end > 0 ? { t_end: d.command.t_end } : {}),
+    nonlinear: d.model === 'lhmpd_nonlinear',
+    ...o,
+  };
 }
 
 /** The command as the core's input signal. */
@@ -75,16 +87,4 @@ export function inputSignal(c: CommandState): InputSignal {
         stroke_time: c.stroke_time, dwell: c.dwell, return_time: c.return_time,
       };
   }
-}
-
-/** Horizon of a nonlinear simulation (s): the command's own, or its last edge plus 5 s. */
-export function simulationHorizon(c: CommandState): number {
-  if (c.t_end > 0) return c.t_end;
-  const edges: Record<CommandState['kind'], number> = {
-    step: c.t_start,
-    ramp: c.t_start + c.rise_time,
-    pulse: c.t_start + c.width,
-    cycle: c.t_start + c.stroke_time + c.dwell + c.return_time,
-  };
-  return edges[c.kind] + 5;
 }

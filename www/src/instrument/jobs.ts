@@ -1,24 +1,25 @@
 // Messages between the page and the worker, and the page-side client that drops stale replies:
 // each kind of job keeps only its latest request id, and an older reply is ignored.
 import type {
-  FigureDefinitions, Figures, SystemDescription, InfluenceRequest, InfluenceTable, LocusRequest, LocusResult, SimulationRequest, Simulation,
-  SweepRequest, SweepResult,
+  Frame, FrameRequest, InfluenceRequest, InfluenceTable, LocusRequest, LocusResult, SweepRequest, SweepResult,
 } from '../core';
 
-/** A job for the worker. */
+/** A job for the worker. `figures` and `simulate` are the views of a frame the core deferred
+ *  (the same frame request, `views` set to them): two kinds, so a slow nonlinear simulation
+ *  never holds back the figures of the latest frame. */
 export type Job =
-  | { id: number; kind: 'simulate'; request: SimulationRequest }
+  | { id: number; kind: 'simulate'; request: FrameRequest }
   | { id: number; kind: 'sweep'; request: SweepRequest }
   | { id: number; kind: 'influence'; request: InfluenceRequest }
   | { id: number; kind: 'locus'; request: LocusRequest }
-  | { id: number; kind: 'figures'; request: { system: SystemDescription; definitions: Partial<FigureDefinitions> } };
+  | { id: number; kind: 'figures'; request: FrameRequest };
 
 interface Results {
-  simulate: Simulation;
+  simulate: Frame;
   sweep: SweepResult;
   influence: InfluenceTable;
   locus: LocusResult;
-  figures: Figures;
+  figures: Frame;
 }
 
 /** The worker's answer. */

@@ -28,6 +28,8 @@ export interface DesignCurves {
   nyquist: NyquistResponse | null;
   poles: Complex[];
   zeros: Complex[];
+  /** ζ_min of the precision field the core draws on the root plane (null: none). */
+  zetaMin: number | null;
 }
 
 /** A family to overlay, with its display factor for the time characteristics. */
@@ -56,9 +58,10 @@ export function plotsView(): {
   const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void => {
     if (lengthUnit !== unit) {
       unit = lengthUnit;
-      z.setLabels('t (s)', `z (${unit})`);
-      v.setLabels('t (s)', `ż (${unit}/s)`);
-      a.setLabels('t (s)', `z̈ (${unit}/s²)`);
+      const label = (symbol: string, suffix: string): string => (unit ? `${symbol} (${unit}${suffix})` : symbol);
+      z.setLabels('t (s)', label('z', ''));
+      v.setLabels('t (s)', label('ż', '/s'));
+      a.setLabels('t (s)', label('z̈', '/s²'));
     }
     const time = (pick: (m: MotionCurves) => ArrayLike<number> | undefined, k: number, label: string): Curve[] => {
       // Family, then reference, then the live design last, so it is drawn on top.
@@ -106,11 +109,12 @@ export function plotsView(): {
     if (reference) rootSeries.push({ label: 'reference poles', x: reference.poles.map((p) => p[0]), y: reference.poles.map((p) => p[1]), color: REFERENCE, style: 'cross' });
     rootSeries.push({ label: 'poles', x: live.poles.map((p) => p[0]), y: live.poles.map((p) => p[1]), color: LIVE, style: 'cross' });
     if (live.zeros.length > 0) rootSeries.push({ label: 'zeros', x: live.zeros.map((p) => p[0]), y: live.zeros.map((p) => p[1]), color: LIVE, style: 'circle' });
-    roots.setSeries(rootSeries, fields(0.5));
+    const zeta = live.zetaMin;
+    roots.setSeries(rootSeries, fields(zeta));
     intervals.textContent = locus?.intervals
       ? locus.intervals.length === 0
-        ? `No value of ${locus.locus.parameter} in the swept range keeps every pole in the precision field (ζ ≥ 0.5).`
-        : `${locus.locus.parameter} keeps every pole in the precision field (ζ ≥ 0.5) on: ${locus.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ')}.`
+        ? `No value of ${locus.locus.parameter} in the swept range keeps every pole in the precision field (ζ ≥ ${zeta ?? '—'}).`
+        : `${locus.locus.parameter} keeps every pole in the precision field (ζ ≥ ${zeta ?? '—'}) on: ${locus.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ')}.`
       : '';
   };
 
@@ -125,13 +129,14 @@ export function plotsView(): {
 }
 
 /** Shades the stability field (Re s < 0) and the precision field (damping ζ ≥ ζ_min: the
- *  sector within ±acos ζ_min of the negative real axis). */
-function fields(zetaMin: number): Background {
+ *  sector within ±acos ζ_min of the negative real axis; ζ_min from the core's frame). */
+function fields(zetaMin: number | null): Background {
   return (ctx, box, toPx) => {
     const [x0, y0] = toPx(Math.min(box.x0, 0), box.y1);
     const [x1, y1] = toPx(Math.min(0, box.x1), box.y0);
     ctx.fillStyle = 'rgba(0,158,115,0.08)';
     ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
+    if (zetaMin === null) return;
     // Sector: the rays at angle π ± acos ζ from the origin, drawn to far beyond the view.
     const far = 10 * Math.max(Math.abs(box.x0), Math.abs(box.x1), Math.abs(box.y0), Math.abs(box.y1), 1);
     const slope = Math.tan(Math.acos(zetaMin));

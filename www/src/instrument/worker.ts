@@ -1,5 +1,5 @@
-// The Web Worker for work that cannot fit a frame: the dynamic figures (dense 10 000-sample
-// characteristics, ≈ 11 ms), nonlinear simulation, sweeps, influence tables and parametric loci. It loads the same WebAssembly core; each message carries a
+// The Web Worker for work that cannot fit a frame: the views of a frame the core deferred (the
+// dynamic figures on dense 10 000-sample characteristics, ≈ 11 ms; a nonlinear simulation), sweeps, influence tables and parametric loci. It loads the same WebAssembly core; each message carries a
 // request id that the reply echoes, so the page can drop stale answers.
 import { errorMessage, loadCore } from '../core';
 import type { Job, JobReply } from './jobs';
@@ -13,16 +13,14 @@ self.addEventListener('message', (event: MessageEvent<Job>) => {
     try {
       switch (job.kind) {
         case 'simulate':
-          reply = { id: job.id, kind: job.kind, ok: true, result: core.simulate(job.request) };
+        case 'figures':
+          reply = { id: job.id, kind: job.kind, ok: true, result: core.frame(job.request) };
           break;
         case 'sweep':
           reply = { id: job.id, kind: job.kind, ok: true, result: core.sweep(job.request) };
           break;
         case 'influence':
           reply = { id: job.id, kind: job.kind, ok: true, result: core.influence(job.request) };
-          break;
-        case 'figures':
-          reply = { id: job.id, kind: job.kind, ok: true, result: core.figures(job.request.system, job.request.definitions) };
           break;
         case 'locus':
           reply = { id: job.id, kind: job.kind, ok: true, result: core.locus(job.request) };

@@ -1,0 +1,69 @@
+// The instrument's frame on the benchmark page: the panel is mounted on the pneumatic motor
+// under a PID loop, a parameter slider moves by one input event per animation frame, and each
+// frame's recompute + redraw (the panel's `panel-frame` measure) and its calls into WebAssembly
+// (`coreCalls`) are recorded. Target: one call per frame, median ≤ 1.0 ms.
+import { coreCalls } from './core';
+import { mountPanel } from './panel';
+
+/** Recompute + redraw of one frame while a slider moves. */
+export interface PanelFrameResult {
+  name: string;
+  /** Median, smallest and largest recompute + redraw (ms). */
+  median_ms: number;
+  min_ms: number;
+  max_ms: number;
+  frames: number;
+  /** Calls into WebAssembly per frame (median and largest over the frames). */
+  wasm_calls_per_frame: number;
+  max_wasm_calls_per_frame: number;
+}
+
+const nextFrame = (): Promise<number> => new Promise((resolve) => requestAnimationFrame(resolve));
+
+function median(values: number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? (sorted[mid] as number) : ((sorted[mid - 1] as number) + (sorted[mid] as number)) / 2;
+}
+
+/** Mount the panel off-screen, wait for its first frame, then drag the area slider over
+ *  `frames` animation frames. */
+export async function benchPanelFrame(frames: number): Promise<PanelFrameResult> {
+  const root = document.createElement('div');
+  root.style.cssText = 'position:absolute;left:-10000px;top:0;width:1200px';
+  document.body.append(root);
+  mountPanel(root, {
+    model: 'lpm',
+    controller: { law: 'pid', gains: {}, damper: 0, lossFlow: 0 },
+    loop: 'closed',
+  });
+  let slider: HTMLInputElement | null = null;
+  while (!slider || performance.getEntriesByName('panel-frame').length === 0) {
+    await nextFrame();
+    slider = root.querySelector<HTMLInputElement>('input[type="range"][data-key="A"]');
+  }
+  const times: number[] = [];
+  const calls: number[] = [];
+  for (let k = 0; k < frames; k++) {
+    performance.clearMeasures('panel-frame');
+    slider.value = String(300 + 400 * Math.abs(Math.sin(k / 10)));
+    slider.dispatchEvent(new Event('input'));
+    const before = coreCalls();
+    await nextFrame();
+    // The panel recomputes in the animation frame after the input; the measure is there now.
+    const measured = performance.getEntriesByName('panel-frame');
+    calls.push(coreCalls() - before);
+    const last = measured[measured.length - 1];
+    if (last) times.push(last.duration);
+  }
+  root.remove();
+  return {
+    name: 'panel_frame_lpm_pid_slider',
+    median_ms: median(times),
+    min_ms: Math.min(...times),
+    max_ms: Math.max(...times),
+    frames: times.length,
+    wasm_calls_per_frame: median(calls),
+    max_wasm_calls_per_frame: Math.max(...calls),
+  };
+}
