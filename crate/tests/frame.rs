@@ -9,8 +9,12 @@ use servodyn::analysis::figures::{figures, FigureDefinitions};
 use servodyn::analysis::motion::{commanded_motion, motion_grid};
 use servodyn::control::request::LoopRequest;
 use servodyn::description::Description;
-use servodyn::frame::{Frame, FrameRequest, NyquistOf, TimeSource, View, NONLINEAR_SETTLE};
-use servodyn::lti::frequency_response::{auto_frequencies, frequency_response};
+use servodyn::frame::{
+    Frame, FrameRequest, NyquistOf, TimeSource, View, FRAME_FREQUENCIES, NONLINEAR_SETTLE,
+};
+use servodyn::lti::frequency_response::{
+    auto_frequency_range, frequency_response, log_frequencies,
+};
 use servodyn::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
 use servodyn::lti::{Stability, StateSpace};
 use servodyn::models::description::{Simulation, SimulationRequest};
@@ -47,6 +51,12 @@ fn same(got: &[f64], want: &[f64], scale: f64, what: &str) {
     }
 }
 
+/// The per-call frequencies a frame uses: the automatic range of `sys`, FRAME_FREQUENCIES points.
+fn auto_frequencies(sys: &StateSpace) -> Vec<f64> {
+    let (lo, hi) = auto_frequency_range(&sys.zpk().unwrap());
+    log_frequencies(lo, hi, FRAME_FREQUENCIES).unwrap()
+}
+
 fn signal(text: &str) -> InputSignal {
     serde_json::from_str(text).unwrap()
 }
@@ -79,7 +89,7 @@ fn an_open_drive_frame_equals_the_per_call_analyses() {
         1.0,
         "z̈",
     );
-    let bode = frequency_response(&sys, &auto_frequencies(&sys).unwrap()).unwrap();
+    let bode = frequency_response(&sys, &auto_frequencies(&sys)).unwrap();
     let fb = f.bode.as_ref().unwrap();
     same(&fb.mag_db, &bode.mag_db, 1.0, "|G| dB");
     same(&fb.phase_deg, &bode.phase_deg, 1.0, "∠G");
@@ -115,7 +125,7 @@ fn a_pid_loop_frame_shows_z_over_r_and_the_nyquist_contour_of_l() {
         .systems()
         .unwrap();
     let r = &systems.reference;
-    let bode = frequency_response(r, &auto_frequencies(r).unwrap()).unwrap();
+    let bode = frequency_response(r, &auto_frequencies(r)).unwrap();
     same(
         &f.bode.as_ref().unwrap().mag_db,
         &bode.mag_db,
@@ -123,8 +133,7 @@ fn a_pid_loop_frame_shows_z_over_r_and_the_nyquist_contour_of_l() {
         "|z/r| dB",
     );
     let l = &systems.loop_tf;
-    let contour =
-        nyquist_response(l, &auto_frequencies(l).unwrap(), DEFAULT_INDENT_RADIUS).unwrap();
+    let contour = nyquist_response(l, &auto_frequencies(l), DEFAULT_INDENT_RADIUS).unwrap();
     let nyquist = f.nyquist.as_ref().unwrap();
     assert_eq!(nyquist.of, NyquistOf::Loop);
     same(&nyquist.response.re, &contour.re, 1.0, "Re L");

@@ -51,15 +51,19 @@ fn frame(extra: &str) -> JsValue {
 fn a_frame_equals_loop_systems_then_bode_nyquist_poles_and_motion() {
     let f = frame(r#", "interactive": true"#);
     let systems = bindings::loop_systems(js(PID_LOOP)).unwrap();
+    // The per-call bindings at the frequencies the frame chose.
     let reference = field(&systems, "reference");
+    Reflect::set(&reference, &"w".into(), &field(&field(&f, "bode"), "w")).unwrap();
     let bode = bindings::bode(reference.clone()).unwrap();
     same(
         &samples(&field(&f, "bode"), "mag_db"),
         &samples(&bode, "mag_db"),
         "|z/r|",
     );
-    let nyquist = bindings::nyquist(field(&systems, "loop")).unwrap();
     let fn_ = field(&f, "nyquist");
+    let l = field(&systems, "loop");
+    Reflect::set(&l, &"w".into(), &field(&fn_, "w")).unwrap();
+    let nyquist = bindings::nyquist(l).unwrap();
     assert_eq!(field(&fn_, "of").as_string().unwrap(), "loop");
     same(
         &samples(&field(&fn_, "response"), "im"),

@@ -1,7 +1,7 @@
 //! One frame of the instrument from the browser: the `servodyn frame` request in, the core's
 //! [`Frame`] out, its samples as `Float64Array`s and its small records through serde.
 
-use js_sys::{Object, Reflect};
+use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
 use super::frequency::{frequency_arrays, nyquist_arrays};
@@ -55,6 +55,7 @@ fn frame_js(f: Frame) -> Result<JsValue, JsError> {
     let nyquist = f.nyquist.as_ref().map(|n| {
         let object = Object::new();
         set(&object, "of", to_js(&n.of)?)?;
+        set(&object, "w", Float64Array::from(n.w.as_slice()).into())?;
         set(&object, "response", nyquist_arrays(&n.response)?)?;
         Ok(object.into())
     });

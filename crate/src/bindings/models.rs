@@ -10,6 +10,7 @@ use super::records::to_js;
 use super::time::arrays;
 use crate::blocks::{catalogue as blocks, BlockInfo};
 use crate::control::laws::{law_catalogue, LawInfo};
+use crate::frame::{model_profiles, ModelProfile};
 use crate::models::description::{Simulation, SimulationRequest};
 use crate::models::{hydraulic, pneumatic};
 use crate::params::{ParamSpec, Quantity};
@@ -34,6 +35,8 @@ struct ModelInfo {
 
 #[derive(Serialize)]
 struct Catalogue {
+    /// The panel's model profiles (menu, sliders, input, which corrections apply).
+    models: Vec<ModelProfile>,
     blocks: Vec<BlockInfo>,
     laws: Vec<LawInfo>,
     lpm: ModelInfo,
@@ -41,13 +44,14 @@ struct Catalogue {
     units: Vec<UnitInfo>,
 }
 
-/// Everything the panel builds its controls from: the elementary blocks (kind, name, form,
+/// Everything the panel builds its controls from: the model profiles, the elementary blocks (kind, name, form,
 /// parameter specs), the control laws (law, name, form, parameter specs), the pneumatic (`lpm`) and hydraulic (`lhmpd`) models' parameter specs
 /// (internal daN–cm–s units, study defaults, ranges, descriptions, `assumed` flags) and, for
 /// every quantity, its unit in both systems with the SI factor.
 #[wasm_bindgen(js_name = catalogue, unchecked_return_type = "Catalogue")]
 pub fn catalogue() -> Result<JsValue, JsError> {
     to_js(&Catalogue {
+        models: model_profiles(),
         blocks: blocks(),
         laws: law_catalogue(),
         lpm: ModelInfo {

@@ -33,8 +33,18 @@ export interface UnitInfo { quantity: string; dancms: string; si: string; si_fac
 /** One control law: its key, name, form, parameters. */
 export interface LawInfo { law: string; name: string; form: string; params: ParamSpec[] }
 
+/** One kind of design on the panel: what it is built from and which controls apply. */
+export interface ModelProfile {
+  kind: 'lpm' | 'lhmpd' | 'lhmpd_nonlinear' | 'blocks' | 'tf'; label: string;
+  drive: 'lpm' | 'lhmpd' | null; params: ParamSpec[];
+  input: { name: string; quantity: string; amplitude: number };
+  operating_current: number | null; nonlinear: boolean; blocks: boolean; typed: boolean;
+  damper: boolean; loss_flow: ('a_m' | 'b_m')[]; hint: string | null;
+}
+
 /** Everything the panel builds its controls from. */
 export interface Catalogue {
+  models: ModelProfile[];
   blocks: BlockInfo[];
   laws: LawInfo[];
   lpm: { params: ParamSpec[]; input: ParamSpec | null };
@@ -141,7 +151,7 @@ export interface Frame {
   units: DisplayUnits;
   time: TimeView | null;
   bode: FrequencyResponse | null;
-  nyquist: { of: 'loop' | 'system'; response: NyquistResponse } | null;
+  nyquist: { of: 'loop' | 'system'; w: Float64Array; response: NyquistResponse } | null;
   roots: { poles: Complex[]; zeros: Complex[]; zeta_min: number } | null;
   figures: FigureTable | null;
   stability: Stability;

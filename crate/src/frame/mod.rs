@@ -21,10 +21,12 @@
 //! browser's `frame` take this request unchanged.
 
 mod figure_table;
+mod profiles;
 mod request;
 mod time;
 
 pub use figure_table::{figure_table, FigureRow, FigureTable};
+pub use profiles::{model_profiles, InputProfile, ModelProfile};
 pub use request::{FrameRequest, View};
 pub use time::{nonlinear_horizon, DisplayUnits, TimeSource, TimeView, NONLINEAR_SETTLE};
 
@@ -36,9 +38,22 @@ use crate::control::loops::Structure;
 use crate::control::plant::PlantDescription;
 use crate::description::DEFAULT_PADE_ORDER;
 use crate::error::Result;
-use crate::lti::frequency_response::{auto_frequencies, frequency_response, FrequencyResponse};
+use crate::lti::frequency_response::{
+    auto_frequency_range, frequency_response, log_frequencies, FrequencyResponse,
+};
 use crate::lti::nyquist::{nyquist_response, NyquistResponse, DEFAULT_INDENT_RADIUS};
 use crate::lti::{Stability, StateSpace};
+
+/// Frequencies of a frame's Bode and Nyquist views, log-spaced over the automatic range of the
+/// system shown ([`auto_frequency_range`]): about 70 per decade over the usual 7 decades, smooth
+/// on any plot width while a slider moves; the figures use their own refined crossings.
+pub const FRAME_FREQUENCIES: usize = 500;
+
+/// The frame's frequencies for `sys`.
+fn frame_frequencies(sys: &StateSpace) -> Result<Vec<f64>> {
+    let (lo, hi) = auto_frequency_range(&sys.zpk()?);
+    log_frequencies(lo, hi, FRAME_FREQUENCIES)
+}
 
 /// Which system the Nyquist view shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -55,6 +70,8 @@ pub enum NyquistOf {
 pub struct NyquistView {
     /// `loop` or `system`.
     pub of: NyquistOf,
+    /// The frequencies (rad/s) the contour was evaluated at.
+    pub w: Vec<f64>,
     /// Contour points and G(s) there ([`nyquist_response`]).
     pub response: NyquistResponse,
 }
@@ -78,7 +95,8 @@ pub struct Frame {
     pub units: DisplayUnits,
     /// z, ż, z̈ under the command, in display units.
     pub time: Option<TimeView>,
-    /// Frequency response of the analysed system (z/r for a loop) at automatic frequencies.
+    /// Frequency response of the analysed system (z/r for a loop) at [`FRAME_FREQUENCIES`]
+    /// frequencies over its automatic range.
     pub bode: Option<FrequencyResponse>,
     /// Nyquist contour of L (closed loop) or of the system.
     pub nyquist: Option<NyquistView>,
@@ -151,7 +169,7 @@ impl FrameRequest {
             None
         };
         let bode = if wants(View::Bode, false) {
-            Some(frequency_response(sys, &auto_frequencies(sys)?)?)
+            Some(frequency_response(sys, &frame_frequencies(sys)?)?)
         } else {
             None
         };
@@ -160,8 +178,9 @@ impl FrameRequest {
                 Some(l) => (NyquistOf::Loop, l),
                 None => (NyquistOf::System, sys),
             };
-            let response = nyquist_response(l, &auto_frequencies(l)?, DEFAULT_INDENT_RADIUS)?;
-            Some(NyquistView { of, response })
+            let w = frame_frequencies(l)?;
+            let response = nyquist_response(l, &w, DEFAULT_INDENT_RADIUS)?;
+            Some(NyquistView { of, w, response })
         } else {
             None
         };

@@ -61,9 +61,12 @@ fn displacement() -> LpmOutput {
     LpmOutput::Displacement
 }
 
-/// The operating current the seed notes linearise at (A).
+/// The operating current the seed notes linearise at, and the spool current the study steps
+/// the nonlinear motor to (A).
+pub const OPERATING_CURRENT: f64 = 0.06;
+
 fn operating_current() -> f64 {
-    0.06
+    OPERATING_CURRENT
 }
 
 fn load_displacement() -> LinearOutput {
