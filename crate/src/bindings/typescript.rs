@@ -1,6 +1,19 @@
-//! Hand-written TypeScript for the objects crossing the boundary, emitted into the generated
-//! `.d.ts` (the functions' parameters and results refer to these names). They mirror
-//! `crate::description` (inputs) and the core's serialised records (outputs).
+//! TypeScript of the objects crossing the boundary that are not (yet) Rust types.
+//!
+//! Every core request and record declares its TypeScript by deriving `tsify::Tsify` beside its
+//! serde derives, on the wasm32 target only:
+//!
+//! ```ignore
+//! #[derive(Serialize, Deserialize)]
+//! #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+//! pub struct Controller { … }
+//! ```
+//!
+//! wasm-bindgen then writes `export interface Controller { … }` (with the `///` docs as TSDoc)
+//! into `www/pkg/servodyn.d.ts`, and a binding names it in `unchecked_param_type` /
+//! `unchecked_return_type`. Serde attributes are followed (`default` or
+//! `skip_serializing_if` make a field optional, `Option` is `T | null`, maps are `Record`).
+//! What is still written by hand below is being moved to Rust types; add nothing here.
 
 use wasm_bindgen::prelude::*;
 
@@ -16,40 +29,6 @@ export interface TransferFunctionInput { num: number[]; den: number[]; delay?: n
 export interface StateSpaceInput {
   a: number[][]; b: number[] | number[][]; c: number[] | number[][];
   d?: number | [number] | [[number]]; delay?: number;
-}
-
-/** A parameter's metadata (internal daN–cm–s units). */
-export interface ParamSpec {
-  key: string; symbol: string; name: string; quantity: string; default: number; min: number;
-  max: number; description: string; kind: 'constructive' | 'functional'; assumed: boolean;
-}
-
-/** One catalogue block: its key, name, transfer function as text, parameters. */
-export interface BlockInfo { kind: string; name: string; form: string; params: ParamSpec[] }
-
-/** A quantity's unit in both systems; value_si = value_internal · si_factor. */
-export interface UnitInfo { quantity: string; dancms: string; si: string; si_factor: number }
-
-/** One control law: its key, name, form, parameters. */
-export interface LawInfo { law: string; name: string; form: string; params: ParamSpec[] }
-
-/** One kind of design on the panel: what it is built from and which controls apply. */
-export interface ModelProfile {
-  kind: 'lpm' | 'lhmpd' | 'lhmpd_nonlinear' | 'blocks' | 'tf'; label: string;
-  drive: 'lpm' | 'lhmpd' | null; params: ParamSpec[];
-  input: { name: string; quantity: string; amplitude: number };
-  operating_current: number | null; nonlinear: boolean; blocks: boolean; typed: boolean;
-  damper: boolean; loss_flow: ('a_m' | 'b_m')[]; hint: string | null;
-}
-
-/** Everything the panel builds its controls from. */
-export interface Catalogue {
-  models: ModelProfile[];
-  blocks: BlockInfo[];
-  laws: LawInfo[];
-  lpm: { params: ParamSpec[]; input: ParamSpec | null };
-  lhmpd: { params: ParamSpec[]; input: ParamSpec | null };
-  units: UnitInfo[];
 }
 
 /** A block diagram node (serde external tagging). */

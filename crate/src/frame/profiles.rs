@@ -10,6 +10,7 @@ use crate::params::{ParamSpec, Quantity};
 
 /// The command input of a profile.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct InputProfile {
     /// What drives the design (e.g. `"air flow Q"`).
     pub name: &'static str,
@@ -21,6 +22,7 @@ pub struct InputProfile {
 
 /// One kind of design on the panel.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ModelProfile {
     /// The panel's key (`lpm`, `lhmpd`, `lhmpd_nonlinear`, `blocks`, `tf`).
     pub kind: &'static str,
