@@ -10,7 +10,7 @@ use servodyn::analysis::motion::{commanded_motion, motion_grid};
 use servodyn::control::request::LoopRequest;
 use servodyn::description::Description;
 use servodyn::frame::{
-    Frame, FrameRequest, NyquistOf, TimeSource, View, FRAME_FREQUENCIES, NONLINEAR_SETTLE,
+    Frame, FrameRequest, FrameView, NyquistOf, TimeSource, FRAME_FREQUENCIES, NONLINEAR_SETTLE,
 };
 use servodyn::lti::frequency_response::{
     auto_frequency_range, frequency_response, log_frequencies,
@@ -216,7 +216,7 @@ fn the_figure_rows_state_the_definitions_in_force() {
 fn an_interactive_frame_defers_the_heavy_views_to_the_same_request_in_a_worker() {
     let live = frame(PID_LOOP, STEP_50, r#", "interactive": true"#);
     assert!(live.figures.is_none() && live.time.is_some());
-    assert_eq!(live.deferred, vec![View::Figures]);
+    assert_eq!(live.deferred, vec![FrameView::Figures]);
     let worker = frame(PID_LOOP, STEP_50, r#", "views": ["figures"]"#);
     assert!(worker.figures.is_some() && worker.time.is_none() && worker.bode.is_none());
     assert!(worker.deferred.is_empty());
@@ -232,7 +232,7 @@ fn a_nonlinear_drive_is_simulated_on_the_cores_horizon() {
         r#", "nonlinear": true, "interactive": true"#,
     );
     assert!(live.time.is_none() && live.bode.is_some());
-    assert_eq!(live.deferred, vec![View::Time, View::Figures]);
+    assert_eq!(live.deferred, vec![FrameView::Time, FrameView::Figures]);
     let worker = frame(design, command, r#", "nonlinear": true, "views": ["time"]"#);
     let time = worker.time.unwrap();
     assert_eq!(time.source, TimeSource::Nonlinear);

@@ -127,6 +127,10 @@ try {
       assert(Number.isFinite(b.median_ms) && b.median_ms > 0, `${b.name}: median ${b.median_ms}`);
       console.log(`       ${b.name}: median ${b.median_ms.toFixed(3)} ms`);
     }
+    const frame = result.frame;
+    assert(frame && Number.isFinite(frame.median_ms) && frame.median_ms > 0, `panel frame: ${JSON.stringify(frame)}`);
+    assert(frame.max_wasm_calls_per_frame === 1, `calls into WebAssembly per frame: ${frame.max_wasm_calls_per_frame} (want 1)`);
+    console.log(`       ${frame.name}: median ${frame.median_ms.toFixed(3)} ms, ${frame.wasm_calls_per_frame} call into WebAssembly per frame`);
   });
 
   await check('no console error, page error or failed request', async () => {

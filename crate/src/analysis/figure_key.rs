@@ -8,6 +8,7 @@ use crate::analysis::influence::FigureValue;
 /// One scalar figure of [`Figures`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum FigureKey {
     /// t_r (s).
     ResponseTime,

@@ -27,6 +27,7 @@ pub const TABLE: [FigureKey; 11] = [
 
 /// One row of the figures table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FigureRow {
     /// Which figure.
     pub key: FigureKey,
@@ -37,6 +38,7 @@ pub struct FigureRow {
     /// Display unit (empty for a ratio).
     pub unit: &'static str,
     /// Value in display units, or the reason it does not exist.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "FigureValue"))]
     pub value: FigureValue,
     /// What the figure is, under the definitions in force.
     pub definition: String,
@@ -44,10 +46,12 @@ pub struct FigureRow {
 
 /// The figures with their definitions (`figures` keeps the core's record in internal units).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FigureTable {
     /// The table, in display units.
     pub rows: Vec<FigureRow>,
     /// Every figure, internal units, with the definitions used.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "Figures"))]
     pub figures: Figures,
 }
 

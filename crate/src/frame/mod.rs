@@ -27,7 +27,7 @@ mod time;
 
 pub use figure_table::{figure_table, FigureRow, FigureTable};
 pub use profiles::{model_profiles, InputProfile, ModelProfile};
-pub use request::{FrameRequest, View};
+pub use request::{FrameRequest, FrameView};
 pub use time::{nonlinear_horizon, DisplayUnits, TimeSource, TimeView, NONLINEAR_SETTLE};
 
 use serde::Serialize;
@@ -58,6 +58,7 @@ fn frame_frequencies(sys: &StateSpace) -> Result<Vec<f64>> {
 /// Which system the Nyquist view shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum NyquistOf {
     /// The loop transfer function L of a closed loop (its −1 point decides closed-loop stability).
     Loop,
@@ -67,17 +68,21 @@ pub enum NyquistOf {
 
 /// The Nyquist view: the contour image and what it is the image of.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct NyquistView {
     /// `loop` or `system`.
     pub of: NyquistOf,
     /// The frequencies (rad/s) the contour was evaluated at.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "Float64Array"))]
     pub w: Vec<f64>,
     /// Contour points and G(s) there ([`nyquist_response`]).
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "NyquistResponse"))]
     pub response: NyquistResponse,
 }
 
 /// The root plane: poles and zeros of the analysed system and the precision field drawn there.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct RootsView {
     /// Poles as `[re, im]` (1/s, rad/s).
     pub poles: Vec<[f64; 2]>,
@@ -90,6 +95,7 @@ pub struct RootsView {
 /// Everything one frame draws (see the module docs); a view not asked for, or deferred, is
 /// `null`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Frame {
     /// Display units of the plotted and tabulated quantities.
     pub units: DisplayUnits,
@@ -97,6 +103,7 @@ pub struct Frame {
     pub time: Option<TimeView>,
     /// Frequency response of the analysed system (z/r for a loop) at [`FRAME_FREQUENCIES`]
     /// frequencies over its automatic range.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "FrequencyResponse | null"))]
     pub bode: Option<FrequencyResponse>,
     /// Nyquist contour of L (closed loop) or of the system.
     pub nyquist: Option<NyquistView>,
@@ -107,7 +114,7 @@ pub struct Frame {
     /// Stability of the analysed system by the core's one rule.
     pub stability: Stability,
     /// Views asked for but left to a worker (`interactive` requests only).
-    pub deferred: Vec<View>,
+    pub deferred: Vec<FrameView>,
 }
 
 /// The analysed system of a design and the loop transfer function of a closed loop.
@@ -156,24 +163,24 @@ impl FrameRequest {
         let sys = &analysed.system;
         let units = DisplayUnits::of(self.units, &self.design.plant);
         let mut deferred = Vec::new();
-        let mut wants = |view: View, heavy: bool| {
+        let mut wants = |view: FrameView, heavy: bool| {
             let asked = self.views.contains(&view);
             if asked && heavy && self.interactive {
                 deferred.push(view);
             }
             asked && !(heavy && self.interactive)
         };
-        let time = if wants(View::Time, self.nonlinear) {
+        let time = if wants(FrameView::Time, self.nonlinear) {
             Some(time::time_view(self, sys, &units)?)
         } else {
             None
         };
-        let bode = if wants(View::Bode, false) {
+        let bode = if wants(FrameView::Bode, false) {
             Some(frequency_response(sys, &frame_frequencies(sys)?)?)
         } else {
             None
         };
-        let nyquist = if wants(View::Nyquist, false) {
+        let nyquist = if wants(FrameView::Nyquist, false) {
             let (of, l) = match &analysed.loop_tf {
                 Some(l) => (NyquistOf::Loop, l),
                 None => (NyquistOf::System, sys),
@@ -185,7 +192,7 @@ impl FrameRequest {
             None
         };
         let poles = sys.poles()?;
-        let roots = if wants(View::Roots, false) {
+        let roots = if wants(FrameView::Roots, false) {
             let pairs = |v: &[num_complex::Complex64]| v.iter().map(|z| [z.re, z.im]).collect();
             Some(RootsView {
                 poles: pairs(&poles),
@@ -195,7 +202,7 @@ impl FrameRequest {
         } else {
             None
         };
-        let figures = if wants(View::Figures, true) {
+        let figures = if wants(FrameView::Figures, true) {
             let mut defs = self.definitions;
             defs.amplitude = self.command_amplitude();
             Some(figure_table(figures(sys, &defs)?, &units))

@@ -23,6 +23,7 @@ pub const NONLINEAR_STEPS: f64 = 1000.0;
 
 /// Display units of a frame's quantities, and the factors from the internal daN–cm–s values.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct DisplayUnits {
     /// The unit system shown.
     pub system: UnitSystem,
@@ -75,6 +76,7 @@ impl DisplayUnits {
 /// Where the time samples come from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum TimeSource {
     /// The linear design (loop included) under the command, from rest.
     Linear,
@@ -85,6 +87,7 @@ pub enum TimeSource {
 /// z, ż, z̈ (and the pressure of a simulated drive) in display units, with the horizon and step
 /// the core chose.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct TimeView {
     /// Linear response or nonlinear simulation.
     pub source: TimeSource,
@@ -94,14 +97,19 @@ pub struct TimeView {
     /// Sample spacing (s).
     pub dt: f64,
     /// Times (s).
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "Float64Array"))]
     pub t: Vec<f64>,
     /// z.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "Float64Array"))]
     pub displacement: Vec<f64>,
     /// ż (absent where improper).
+    #[cfg_attr(target_arch = "wasm32", tsify(optional, type = "Float64Array"))]
     pub velocity: Option<Vec<f64>>,
     /// z̈ (absent where improper).
+    #[cfg_attr(target_arch = "wasm32", tsify(optional, type = "Float64Array"))]
     pub acceleration: Option<Vec<f64>>,
     /// Pressure of a simulated drive (the LPM's Δp, the LHMPD's load pressure), display units.
+    #[cfg_attr(target_arch = "wasm32", tsify(optional, type = "Float64Array"))]
     pub pressure: Option<Vec<f64>>,
 }
 

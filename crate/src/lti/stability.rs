@@ -11,6 +11,7 @@ use crate::lti::zpk::ORIGIN_TOL;
 /// whether a pole is an integrator, so a drive's integrator is marginal, never unstable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum Stability {
     /// Every pole has `Re p < −ORIGIN_TOL·ρ`.
     Stable,

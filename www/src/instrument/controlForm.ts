@@ -2,7 +2,7 @@
 // sliders, open or closed loop, derivative placement, the viscous damper and the loss-flow
 // correction (the core proposes the gradient that moves the drive's poles into the precision
 // field). Everything is computed by the core (`loopSystems`, `lossFlow`).
-import type { Catalogue, Core, LossFlowCorrection, LossFlowRequest } from '../core';
+import type { Catalogue, Core, LossFlowCorrection, LossFlowRequest, ModelProfile } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import type { PanelState } from '../panelState';
@@ -15,6 +15,8 @@ export interface ControlContext {
   catalogue: Catalogue;
   /** The live state (edited in place). */
   state: PanelState;
+  /** The design's model profile (which corrections apply). */
+  profile: ModelProfile;
   /** Schedule a recompute (`heavy`: background work too). */
   changed: (heavy?: boolean) => void;
   /** Rebuild the controls (after a change of law or applied correction). */
@@ -56,7 +58,7 @@ export function controlForm(ctx: ControlContext): HTMLElement {
     el('option', { value: 'forward', selected: (ctl.placement ?? 'forward') === 'forward' }, 'on the error'),
     el('option', { value: 'feedback', selected: ctl.placement === 'feedback' }, 'on the measurement'));
   placement.addEventListener('change', () => { ctl.placement = placement.value as 'forward' | 'feedback'; changed(); });
-  const damperAllowed = state.model !== 'blocks';
+  const damperAllowed = ctx.profile.damper;
   const lossFlow = damperAllowed ? lossFlowForm(ctx) : el('span', {});
   return el('div', {},
     el('div', { class: 'inline-field' }, el('label', { for: 'control-law' }, 'law'), law),
@@ -75,9 +77,10 @@ export function controlForm(ctx: ControlContext): HTMLElement {
 function lossFlowForm(ctx: ControlContext): HTMLElement {
   const { core, state, changed, rebuild } = ctx;
   const ctl = state.controller;
+  const gradients = ctx.profile.loss_flow;
+  const label: Record<string, string> = { a_m: 'a_m (leakage flow)', b_m: 'b_m (loss force)' };
   const gradient = el('select', { id: 'lossflow-gradient' },
-    el('option', { value: 'a_m' }, 'a_m (leakage flow)'),
-    ...(state.model === 'lpm' ? [el('option', { value: 'b_m', selected: true }, 'b_m (loss force)')] : []));
+    ...gradients.map((g, i) => el('option', { value: g, selected: i === gradients.length - 1 }, label[g] ?? g)));
   const zeta = el('input', { type: 'number', id: 'lossflow-zeta', value: ctl.lossFlow > 0 ? ctl.lossFlow : 0.3, step: 0.05, min: 0, max: 1, class: 'num' });
   const propose = el('button', { type: 'button', id: 'lossflow-propose' }, 'Propose');
   const apply = el('button', { type: 'button', id: 'lossflow-apply', disabled: true }, 'Apply');
@@ -85,7 +88,7 @@ function lossFlowForm(ctx: ControlContext): HTMLElement {
   let proposal: { key: string; value: number } | null = null;
   propose.addEventListener('click', () => {
     ctl.lossFlow = Number(zeta.value);
-    const model = designDescription(state);
+    const model = designDescription(state, ctx.profile);
     try {
       if (!('model' in model) || model.model === undefined) throw new Error('the loss-flow correction needs a drive model');
       const request: LossFlowRequest = { model: model as Extract<typeof model, { model: string }>, gradient: gradient.value as 'a_m' | 'b_m', field: { zeta_min: ctl.lossFlow } };

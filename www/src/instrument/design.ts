@@ -2,7 +2,7 @@
 // command, units and views), the system description of the open design (what sweeps refer to),
 // the loop request and the block tree. Only data is assembled here; every number — horizons,
 // grids, unit factors — is chosen by the core.
-import type { BlockNode, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, SystemDescription } from '../core';
+import type { BlockNode, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, ModelProfile, SystemDescription } from '../core';
 import { parseCoefficients } from '../coefficients';
 import type { BlockEntry, CommandState, DesignState, UnitSystemKey } from '../panelState';
 
@@ -20,27 +20,21 @@ export function blockTree(blocks: readonly BlockEntry[]): BlockNode {
   return node;
 }
 
-/** The open-loop design as a description (what sweeps and parameter keys refer to). */
-export function designDescription(d: DesignState): SystemDescription {
-  switch (d.model) {
-    case 'lpm':
-      return { model: 'lpm', params: { ...d.params } };
-    case 'lhmpd':
-    case 'lhmpd_nonlinear':
-      return { model: 'lhmpd', params: { ...d.params }, current: d.current };
-    case 'blocks':
-      return { blocks: blockTree(d.blocks) };
-    case 'tf':
-      return { tf: { num: parseCoefficients(d.tf.num), den: parseCoefficients(d.tf.den), delay: 0 } };
-  }
+/** The open-loop design as a description (what sweeps and parameter keys refer to), built as
+ *  its model profile says: a drive model, a block tree or typed coefficients. */
+export function designDescription(d: DesignState, profile: ModelProfile): SystemDescription {
+  if (profile.drive === 'lpm') return { model: 'lpm', params: { ...d.params } };
+  if (profile.drive === 'lhmpd') return { model: 'lhmpd', params: { ...d.params }, current: d.current };
+  if (profile.blocks) return { blocks: blockTree(d.blocks) };
+  return { tf: { num: parseCoefficients(d.tf.num), den: parseCoefficients(d.tf.den), delay: 0 } };
 }
 
 /** The design as the core's loop request (`LoopRequest`: law, placement, open/closed
  *  structure, viscous damper around the drive or chain); a typed transfer function has none. */
-export function loopRequest(d: DesignState): LoopRequest {
-  const open = designDescription(d);
+export function loopRequest(d: DesignState, profile: ModelProfile): LoopRequest {
+  const open = designDescription(d, profile);
   const { law, gains, damper, placement } = d.controller;
-  if (d.model === 'tf') throw new Error('a typed transfer function takes no controller here: build it as a block chain');
+  if (profile.typed) throw new Error('a typed transfer function takes no controller here: build it as a block chain');
   const plant: LoopRequest['plant'] = 'blocks' in open ? { blocks: open.blocks } : (open as LoopRequest['plant']);
   return {
     plant,
@@ -61,12 +55,12 @@ export interface FrameOptions {
 }
 
 /** The design as the core's frame request: one call answers everything a frame draws. */
-export function frameRequest(d: DesignState, o: FrameOptions): FrameRequest {
+export function frameRequest(d: DesignState, profile: ModelProfile, o: FrameOptions): FrameRequest {
   return {
-    design: loopRequest(d),
+    design: loopRequest(d, profile),
+    nonlinear: profile.nonlinear,
     command: inputSignal(d.command),
     ...(d.command.t_end > 0 ? { t_end: d.command.t_end } : {}),
-    nonlinear: d.model === 'lhmpd_nonlinear',
     ...o,
   };
 }

@@ -12,6 +12,7 @@ import { formatNumber } from '../format';
 import type { PanelState } from '../panelState';
 import { axis, PALETTE } from '../plots/theme';
 import { loopRequest } from './design';
+import { profileOf } from './profiles';
 import { Cancelled, Optimiser, type Constraint, type LoopMetrics, type OptimiseRequest, type OptimiseResult } from './optimise';
 
 /** What the section needs from the panel. */
@@ -155,7 +156,7 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
         c.spec.kind === 'field' ? { kind: 'field', field: { zeta_min: Number(c.value.value) } } : { kind: c.spec.kind, value: Number(c.value.value) });
       const iterations = Math.max(1, Math.round(Number(maxIter.value) || 100));
       request = {
-        design: { ...loopRequest(ctx.state()), structure: 'closed' },
+        design: { ...loopRequest(ctx.state(), profileOf(ctx.catalogue, ctx.state().model)), structure: 'closed' },
         parameters: chosen.map((b) => {
           const lower = Number(b.lower.value);
           const upper = Number(b.upper.value);
@@ -211,7 +212,7 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
   tune.addEventListener('click', () => {
     const s = ctx.state();
     try {
-      const plant = loopRequest(s).plant;
+      const plant = loopRequest(s, profileOf(ctx.catalogue, s.model)).plant;
       const c = ctx.core.tuneController({ plant, law: s.controller.law, crossover: Number(crossover.value), phase_margin: Number(margin.value) }) as { law: string; params: Record<string, number> };
       s.controller.gains = { ...c.params };
       s.loop = 'closed';

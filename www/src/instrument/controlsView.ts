@@ -1,0 +1,141 @@
+// The controls column of the instrument: model, units and theme; the design (parameter sliders
+// or block chain, from the model's profile); the command; control and corrections; optimisation;
+// the pinned comparison. Each section edits the live state in place and tells the controller.
+import type { Catalogue, Core, ModelProfile } from '../core';
+import { el } from '../dom';
+import type { DesignState, ModelKind, PanelState } from '../panelState';
+import { chainEditor } from './chain';
+import { controlForm, numberField } from './controlForm';
+import type { FrameLoop } from './frameLoop';
+import type { OptimiseView } from './optimiseView';
+import { profileOf } from './profiles';
+import { paramSlider, unitOf } from './slider';
+
+/** What the controls need from the panel. */
+export interface ControlsContext {
+  core: Core;
+  catalogue: Catalogue;
+  /** The live state (edited in place). */
+  state: () => PanelState;
+  loop: FrameLoop;
+  optimise: OptimiseView;
+  /** Rebuild the controls only (law changed, correction applied). */
+  rebuildControls: () => void;
+  /** Rebuild controls and views (model or units changed). */
+  rebuildAll: () => void;
+  applyTheme: () => void;
+}
+
+const clone = <T>(value: T): T => JSON.parse(JSON.stringify(value)) as T;
+
+const section = (title: string, ...children: (Node | string)[]): HTMLElement =>
+  el('section', { class: 'group', 'aria-label': title }, el('h2', {}, title), ...children);
+
+/** The design part of a state (what a pinned reference stores). */
+function designOf(s: PanelState): DesignState {
+  return clone({
+    model: s.model, params: s.params, current: s.current, blocks: s.blocks, tf: s.tf,
+    controller: s.controller, loop: s.loop, command: s.command,
+  });
+}
+
+/** Model (from the core's profiles), units and theme. */
+function modelSection(ctx: ControlsContext): HTMLElement {
+  const state = ctx.state();
+  const model = el('select', { id: 'model' },
+    ...ctx.catalogue.models.map((m) => el('option', { value: m.kind, selected: m.kind === state.model }, m.label)));
+  model.addEventListener('change', () => {
+    state.model = model.value as ModelKind;
+    state.params = {};
+    state.command.amplitude = profileOf(ctx.catalogue, state.model).input.amplitude;
+    ctx.loop.reset();
+    ctx.rebuildAll();
+    ctx.loop.changed();
+  });
+  const units = el('select', { id: 'units' },
+    el('option', { value: 'dancms', selected: state.units === 'dancms' }, 'daN–cm–s (the study)'),
+    el('option', { value: 'si', selected: state.units === 'si' }, 'SI (N–m–s)'));
+  units.addEventListener('change', () => { state.units = units.value as PanelState['units']; ctx.rebuildAll(); ctx.loop.changed(); });
+  const theme = el('button', { type: 'button', id: 'theme', title: 'Colour theme: auto (follows the system), dark, light' }, `Theme: ${state.theme}`);
+  theme.addEventListener('click', () => {
+    state.theme = state.theme === 'auto' ? 'dark' : state.theme === 'dark' ? 'light' : 'auto';
+    theme.textContent = `Theme: ${state.theme}`;
+    ctx.applyTheme();
+    ctx.loop.changed(false);
+  });
+  return section('Model', el('label', { for: 'model', class: 'visually-hidden' }, 'Model'), model,
+    el('div', { class: 'inline-field' }, el('label', { for: 'units' }, 'Units'), units), theme);
+}
+
+/** The design's own controls: the block chain, or the drive's sliders and operating current. */
+function designSection(ctx: ControlsContext, profile: ModelProfile): HTMLElement {
+  const { core, catalogue, loop } = ctx;
+  const state = ctx.state();
+  if (profile.blocks) {
+    return section('Block chain', chainEditor(core, catalogue, state.blocks, catalogue.units, state.units, () => loop.changed()).element);
+  }
+  const sliders = profile.params.map((spec) =>
+    paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; loop.changed(); }));
+  const extra: HTMLElement[] = [];
+  if (profile.operating_current !== null) {
+    extra.push(numberField(() => loop.changed(), 'current', 'Operating current', state.current, 'A', (v) => { state.current = v; }));
+  }
+  if (profile.hint) extra.push(el('p', { class: 'hint' }, profile.hint));
+  return section('Parameters', ...extra, ...sliders);
+}
+
+/** The command signal, in the profile's input unit. */
+function commandSection(ctx: ControlsContext, profile: ModelProfile): HTMLElement {
+  const c = ctx.state().command;
+  const changed = (): void => ctx.loop.changed();
+  const unit = unitOf(ctx.catalogue.units, profile.input.quantity, 'dancms').unit;
+  const kind = el('select', { id: 'command-kind' },
+    ...(['step', 'ramp', 'pulse', 'cycle'] as const).map((k) => el('option', { value: k, selected: k === c.kind }, k === 'cycle' ? 'movement cycle' : k)));
+  const timing = el('div', { class: 'timing' });
+  const buildTiming = (): void => {
+    const fields: HTMLElement[] = [numberField(changed, 'cmd-t0', 'start', c.t_start, 's', (v) => { c.t_start = v; })];
+    if (c.kind === 'ramp') fields.push(numberField(changed, 'cmd-rise', 'rise time', c.rise_time, 's', (v) => { c.rise_time = v; }));
+    if (c.kind === 'pulse') fields.push(numberField(changed, 'cmd-width', 'width', c.width, 's', (v) => { c.width = v; }));
+    if (c.kind === 'cycle') fields.push(
+      numberField(changed, 'cmd-stroke', 'out-stroke', c.stroke_time, 's', (v) => { c.stroke_time = v; }),
+      numberField(changed, 'cmd-dwell', 'dwell', c.dwell, 's', (v) => { c.dwell = v; }),
+      numberField(changed, 'cmd-return', 'return', c.return_time, 's', (v) => { c.return_time = v; }));
+    timing.replaceChildren(...fields);
+  };
+  buildTiming();
+  kind.addEventListener('change', () => { c.kind = kind.value as typeof c.kind; buildTiming(); changed(); });
+  return section('Command',
+    el('div', { class: 'inline-field' }, el('label', { for: 'command-kind' }, 'signal'), kind),
+    numberField(changed, 'cmd-amplitude', 'amplitude', c.amplitude, unit, (v) => { c.amplitude = v; }),
+    numberField(changed, 'cmd-base', 'base', c.base, unit, (v) => { c.base = v; }),
+    timing);
+}
+
+/** Pin the present design as the dashed reference, or clear it. */
+function comparisonSection(ctx: ControlsContext): HTMLElement {
+  const state = ctx.state();
+  const pin = el('button', { type: 'button', id: 'pin' }, 'Pin as reference');
+  const unpin = el('button', { type: 'button', id: 'unpin', disabled: state.reference === null }, 'Clear reference');
+  pin.addEventListener('click', () => { state.reference = designOf(state); ctx.loop.reference(); unpin.disabled = false; ctx.loop.changed(false); });
+  unpin.addEventListener('click', () => { state.reference = null; ctx.loop.reference(); unpin.disabled = true; ctx.loop.changed(false); });
+  return section('Comparison', pin, ' ', unpin, el('p', { class: 'hint' }, 'The pinned design is overlaid dashed in every plot.'));
+}
+
+/** Every section of the controls column for the present state. */
+export function controlSections(ctx: ControlsContext): HTMLElement[] {
+  const state = ctx.state();
+  const profile = profileOf(ctx.catalogue, state.model);
+  const sections = [modelSection(ctx)];
+  if (profile.typed) return sections;
+  ctx.optimise.refresh();
+  sections.push(
+    designSection(ctx, profile),
+    commandSection(ctx, profile),
+    section('Control & corrections', controlForm({
+      core: ctx.core, catalogue: ctx.catalogue, state, profile, changed: (heavy) => ctx.loop.changed(heavy), rebuild: ctx.rebuildControls,
+    })),
+    section('Optimise', ctx.optimise.element),
+    comparisonSection(ctx),
+  );
+  return sections;
+}

@@ -1,0 +1,197 @@
+// The instrument's controller: one frame request per animation frame (`core.frame`, the only
+// call into WebAssembly while a slider moves), the views the core defers sent to the worker with
+// the same request, the background families (sweep, influence, locus) after a pause, and the
+// pinned reference. It owns what is drawn; the views only draw it.
+import type { Catalogue, Core, DisplayUnits, FigureTable, Frame, FrameRequest, FrameView, LocusResult, SweepResult } from '../core';
+import { errorMessage } from '../core';
+import type { DesignState, PanelState } from '../panelState';
+import { designDescription, frameRequest } from './design';
+import { definitionsOf, type figuresView } from './figuresView';
+import type { JobClient } from './jobs';
+import type { DesignCurves, MotionCurves, plotsView } from './plotsView';
+import { profileOf } from './profiles';
+import type { SweepView } from './sweepView';
+
+/** The views a frame draws (the sweep view is the worker's families, not part of a frame). */
+const FRAME_VIEWS: FrameView[] = ['time', 'bode', 'nyquist', 'roots', 'figures'];
+/** A pinned reference is drawn, not tabulated. */
+const REFERENCE_VIEWS: FrameView[] = ['time', 'bode', 'nyquist', 'roots'];
+/** Pause (ms) after the last edit before the background families run. */
+const PAUSE_MS = 120;
+/** Delay (ms) before the figures are announced to a screen reader. */
+const ANNOUNCE_MS = 600;
+
+const motionOf = (t: NonNullable<Frame['time']>): MotionCurves => ({ t: t.t, z: t.displacement, v: t.velocity, a: t.acceleration });
+const NO_CURVES: DesignCurves = { motion: null, bode: null, nyquist: null, poles: [], zeros: [], zetaMin: null };
+
+/** The curves of a frame; a time view the core deferred keeps `previous` (the last nonlinear
+ *  simulation) until the worker answers. */
+function curvesOf(f: Frame, previous: MotionCurves | null): DesignCurves {
+  return {
+    motion: f.time ? motionOf(f.time) : previous,
+    bode: f.bode,
+    nyquist: f.nyquist?.response ?? null,
+    poles: f.roots?.poles ?? [],
+    zeros: f.roots?.zeros ?? [],
+    zetaMin: f.roots?.zeta_min ?? null,
+  };
+}
+
+/** What the controller needs from the panel. */
+export interface FrameLoopContext {
+  core: Core;
+  catalogue: Catalogue;
+  jobs: JobClient;
+  state: () => PanelState;
+  plots: ReturnType<typeof plotsView>;
+  figures: ReturnType<typeof figuresView>;
+  status: HTMLElement;
+  announce: HTMLElement;
+  sweeps: () => SweepView | undefined;
+  /** Whether the swept family is overlaid. */
+  familyOn: () => boolean;
+  /** After every frame (the panel's change listeners). */
+  notify: () => void;
+}
+
+/** The controller's entry points. */
+export interface FrameLoop {
+  /** After every user edit: a frame in the next animation frame; background work after a pause. */
+  changed(heavy?: boolean): void;
+  /** Recompute the pinned reference (or drop it). */
+  reference(): void;
+  /** Forget what the previous design drew (model switch, new state). */
+  reset(): void;
+}
+
+/** Start the controller. */
+export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
+  const { core, catalogue, jobs, plots, figures, status } = ctx;
+  let live: DesignCurves = NO_CURVES;
+  let reference: DesignCurves | null = null;
+  let family: SweepResult | null = null;
+  let locus: LocusResult | null = null;
+  let units: DisplayUnits | null = null;
+  /** The last frame's request and the views the core left to the worker. */
+  let asked: { request: FrameRequest; deferred: FrameView[] } | null = null;
+  let frame = 0;
+  let announceTimer = 0;
+  let jobTimer = 0;
+  const typed = (): boolean => profileOf(catalogue, ctx.state().model).typed;
+
+  /** The core's frame of a design: one call into WebAssembly. */
+  const frameOf = (d: DesignState, views: FrameView[]): { request: FrameRequest; frame: Frame } => {
+    const s = ctx.state();
+    const request = frameRequest(d, profileOf(catalogue, d.model), {
+      units: s.units, views, definitions: definitionsOf(s.definitions), interactive: true,
+    });
+    return { request, frame: core.frame(request) };
+  };
+
+  const redraw = (): void => {
+    if (typed()) return; // the typed page draws itself; late worker answers are ignored
+    const overlay = ctx.familyOn() && family ? { result: family, factor: units?.length_factor ?? 1 } : null;
+    plots.draw(live, reference, overlay, locus, units?.length ?? '');
+  };
+
+  const showFigures = (table: FigureTable): void => {
+    figures.update(table);
+    window.clearTimeout(announceTimer);
+    announceTimer = window.setTimeout(() => { ctx.announce.textContent = `Figures: ${figures.summary(table)}`; }, ANNOUNCE_MS);
+  };
+
+  const compute = (): void => {
+    frame = 0;
+    if (typed()) return;
+    // Marked for the e2e and benchmark frame-time reports (performance.getEntriesByName('panel-frame')).
+    const started = performance.now();
+    try {
+      const { request, frame: f } = frameOf(ctx.state(), FRAME_VIEWS);
+      asked = { request, deferred: f.deferred };
+      units = f.units;
+      live = curvesOf(f, profileOf(catalogue, ctx.state().model).nonlinear ? live.motion : null);
+      status.textContent = '';
+      redraw();
+      // The deferred figures (dense grids, ≈ 11 ms) come from the worker a frame later, for the
+      // same request; stale ones are dropped. A deferred simulation waits for a pause.
+      const views = f.deferred.filter((v) => v !== 'time');
+      if (views.length > 0) {
+        jobs.run('figures', { ...request, views, interactive: false }).then(
+          (w) => { if (w.figures) showFigures(w.figures); },
+          (err: unknown) => { status.textContent = `Figures: ${errorMessage(err)}`; },
+        );
+      }
+    } catch (err) {
+      status.textContent = errorMessage(err);
+    }
+    performance.measure('panel-frame', { start: started });
+    ctx.notify();
+  };
+
+  /** The nonlinear simulation the core deferred, for the last frame's request. */
+  const simulate = (): void => {
+    if (!asked?.deferred.includes('time')) return;
+    jobs.run('simulate', { ...asked.request, views: ['time'], interactive: false }).then(
+      (w) => {
+        if (!w.time) return;
+        live = { ...live, motion: motionOf(w.time) };
+        redraw();
+      },
+      (err: unknown) => { status.textContent = `Simulation: ${errorMessage(err)}`; },
+    );
+  };
+
+  /** Sweep family, influence table and parametric locus of the first swept parameter. */
+  const families = (): void => {
+    const s = ctx.state();
+    const sweeps = ctx.sweeps();
+    const entries = s.sweep.filter((e) => e.key !== '' && e.values.length > 0);
+    const first = entries[0];
+    if (!(s.views.includes('sweep') || ctx.familyOn()) || !first) return;
+    const system = designDescription(s, profileOf(catalogue, s.model));
+    const definitions = definitionsOf(s.definitions, s.command.amplitude || 1);
+    jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions }).then(
+      (r) => { family = r; redraw(); },
+      (err: unknown) => { family = null; sweeps?.showError(`Sweep: ${errorMessage(err)}`); redraw(); },
+    );
+    jobs.run('influence', { system, sweeps: entries.map((e) => ({ key: e.key, base: e.values[0] ?? 0, values: e.values })), definitions }).then(
+      (t) => sweeps?.showTable(t),
+      (err: unknown) => sweeps?.showError(`Influence: ${errorMessage(err)}`),
+    );
+    const lo = Math.min(...first.values);
+    const hi = Math.max(...first.values);
+    if (hi <= lo) return;
+    const field = live.zetaMin === null ? {} : { field: { zeta_min: live.zetaMin } };
+    jobs.run('locus', { system, parameter: first.key, values: { kind: 'linear', from: lo, to: hi, n: 80 }, ...field }).then(
+      (l) => { locus = l; redraw(); },
+      (err: unknown) => { locus = null; sweeps?.showError(`Locus: ${errorMessage(err)}`); redraw(); },
+    );
+  };
+
+  return {
+    changed: (heavy = true) => {
+      if (frame === 0) frame = requestAnimationFrame(compute);
+      if (!heavy) return;
+      window.clearTimeout(jobTimer);
+      jobTimer = window.setTimeout(() => {
+        if (typed()) return;
+        simulate();
+        families();
+      }, PAUSE_MS);
+    },
+    reference: () => {
+      const pinned = ctx.state().reference;
+      try {
+        reference = pinned ? curvesOf(frameOf(pinned, REFERENCE_VIEWS).frame, null) : null;
+      } catch (err) {
+        reference = null;
+        status.textContent = `Reference: ${errorMessage(err)}`;
+      }
+    },
+    reset: () => {
+      live = NO_CURVES;
+      family = null;
+      locus = null;
+    },
+  };
+}
