@@ -18,6 +18,9 @@ export interface PanelFrameResult {
   max_wasm_calls_per_frame: number;
 }
 
+/** Frames moved before the measured ones. */
+const WARM_UP_FRAMES = 30;
+
 const nextFrame = (): Promise<number> => new Promise((resolve) => requestAnimationFrame(resolve));
 
 function median(values: number[]): number {
@@ -44,7 +47,9 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
   }
   const times: number[] = [];
   const calls: number[] = [];
-  for (let k = 0; k < frames; k++) {
+  // The first frames warm the engine up (tiering the WebAssembly and the drawing code); they
+  // are not counted.
+  for (let k = -WARM_UP_FRAMES; k < frames; k++) {
     performance.clearMeasures('panel-frame');
     slider.value = String(300 + 400 * Math.abs(Math.sin(k / 10)));
     slider.dispatchEvent(new Event('input'));
@@ -52,9 +57,9 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     await nextFrame();
     // The panel recomputes in the animation frame after the input; the measure is there now.
     const measured = performance.getEntriesByName('panel-frame');
-    calls.push(coreCalls() - before);
+    if (k >= 0) calls.push(coreCalls() - before);
     const last = measured[measured.length - 1];
-    if (last) times.push(last.duration);
+    if (k >= 0 && last) times.push(last.duration);
   }
   root.remove();
   return {
