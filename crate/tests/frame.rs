@@ -314,3 +314,27 @@ fn servodyn_frame_prints_the_frame_and_rejects_a_bad_view() {
         "{err}"
     );
 }
+
+#[test]
+fn servodyn_catalogue_is_the_browsers_catalogue_with_the_model_profiles() {
+    let (code, out, err) = servodyn(&["catalogue"], "");
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let expected = serde_json::to_value(servodyn::catalogue::catalogue()).unwrap();
+    assert_eq!(v, expected);
+    let kinds: Vec<&str> = v["models"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["kind"].as_str().unwrap())
+        .collect();
+    assert_eq!(kinds, ["lpm", "lhmpd", "lhmpd_nonlinear", "blocks", "tf"]);
+    // A profile's sliders are its drive's parameter table; its amplitude the input's default.
+    assert_eq!(v["models"][0]["params"], v["lpm"]["params"]);
+    assert_eq!(
+        v["models"][0]["input"]["amplitude"],
+        v["lpm"]["input"]["default"]
+    );
+    assert_eq!(v["models"][2]["params"], v["lhmpd"]["params"]);
+    assert_eq!(v["models"][2]["nonlinear"], true);
+}

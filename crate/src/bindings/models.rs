@@ -1,79 +1,21 @@
 //! The drive models and the block catalogue: parameter metadata for building sliders, and the
 //! time simulation of a drive (`SimulationRequest`, the CLI's `servodyn simulate` JSON).
 
-use serde::Serialize;
-use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
 use super::from_js;
 use super::js_error;
 use super::records::to_js;
 use super::time::arrays;
-use crate::blocks::{catalogue as blocks, BlockInfo};
-use crate::control::laws::{law_catalogue, LawInfo};
-use crate::frame::{model_profiles, ModelProfile};
 use crate::models::description::{Simulation, SimulationRequest};
-use crate::models::{hydraulic, pneumatic};
-use crate::params::{ParamSpec, Quantity};
 
-/// Units of one quantity in both systems and the factor between them.
-#[derive(Serialize, Tsify)]
-struct UnitInfo {
-    quantity: Quantity,
-    dancms: &'static str,
-    si: &'static str,
-    /// `value_si = value_internal · si_factor`.
-    si_factor: f64,
-}
-
-/// One drive model's metadata.
-#[derive(Serialize, Tsify)]
-struct ModelInfo {
-    params: &'static [ParamSpec],
-    /// The input amplitude's metadata (LPM flow Q); `null` where the input has no spec.
-    input: Option<ParamSpec>,
-}
-
-/// Everything the panel builds its controls from.
-#[derive(Serialize, Tsify)]
-struct Catalogue {
-    /// The panel's model profiles (menu, sliders, input, which corrections apply).
-    models: Vec<ModelProfile>,
-    blocks: Vec<BlockInfo>,
-    laws: Vec<LawInfo>,
-    lpm: ModelInfo,
-    lhmpd: ModelInfo,
-    units: Vec<UnitInfo>,
-}
-
-/// Everything the panel builds its controls from: the model profiles, the elementary blocks (kind, name, form,
-/// parameter specs), the control laws (law, name, form, parameter specs), the pneumatic (`lpm`) and hydraulic (`lhmpd`) models' parameter specs
-/// (internal daN–cm–s units, study defaults, ranges, descriptions, `assumed` flags) and, for
-/// every quantity, its unit in both systems with the SI factor.
+/// Everything the panel builds its controls from ([`crate::catalogue`], the CLI's `servodyn
+/// catalogue`): the model profiles, the elementary blocks, the control laws, both drive models'
+/// parameter specs (internal daN–cm–s units, study defaults, ranges, descriptions, `assumed`
+/// flags) and, for every quantity, its unit in both systems with the SI factor.
 #[wasm_bindgen(js_name = catalogue, unchecked_return_type = "Catalogue")]
 pub fn catalogue() -> Result<JsValue, JsError> {
-    to_js(&Catalogue {
-        models: model_profiles(),
-        blocks: blocks(),
-        laws: law_catalogue(),
-        lpm: ModelInfo {
-            params: &pneumatic::PARAMS,
-            input: Some(pneumatic::FLOW_INPUT),
-        },
-        lhmpd: ModelInfo {
-            params: hydraulic::SPECS,
-            input: None,
-        },
-        units: Quantity::ALL
-            .iter()
-            .map(|&quantity| UnitInfo {
-                quantity,
-                dancms: quantity.unit_dancms(),
-                si: quantity.unit_si(),
-                si_factor: quantity.si_factor(),
-            })
-            .collect(),
-    })
+    to_js(&crate::catalogue::catalogue())
 }
 
 /// Simulate a drive from rest (`{model: "lpm" | "lhmpd", params, signal, t_end, dt}`; the LPM
