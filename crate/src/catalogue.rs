@@ -1,5 +1,6 @@
-//! The instrument's vocabulary: every system, block, control law, placement, damper, command
-//! signal and figure definition a front end may offer, each field with its range and unit.
+//! The instrument's vocabulary, in one shape for the CLI (`servodyn catalogue`) and the browser
+//! (`catalogue()`): the model profiles, blocks, control laws, placements, dampers, command
+//! signals and figure definitions a front end may offer, each field with its range and unit.
 //!
 //! `servodyn catalogue` prints it and the web panel builds its controls from it and checks every
 //! state it reads (links, autosave, project files) against it, so a law, a block or a field
@@ -18,91 +19,11 @@ use crate::control::damper::{DamperKind, DamperPlacement, DAMPING, STIFFNESS};
 use crate::control::laws::{law_catalogue, LawInfo};
 use crate::control::loops::Structure;
 use crate::control::request::Placement;
-use crate::models::hydraulic::{self, OPERATING_CURRENT};
+use crate::frame::{model_profiles, ModelProfile};
+use crate::models::hydraulic::{self, OPERATING_CURRENT_SPEC};
 use crate::models::input::SignalKind;
 use crate::models::pneumatic;
 use crate::params::{ParamSpec, Quantity, UnitSystem};
-
-/// The systems the instrument can hold.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-#[serde(rename_all = "snake_case")]
-pub enum ModelKind {
-    /// The linear pneumatic motor (LPM).
-    Lpm,
-    /// The hydraulic motor with proportional distribution, linearised at an operating current.
-    Lhmpd,
-    /// The same hydraulic motor simulated nonlinearly.
-    LhmpdNonlinear,
-    /// A chain of catalogue blocks.
-    Blocks,
-    /// A transfer function typed as coefficients.
-    Tf,
-}
-
-impl ModelKind {
-    /// Every system, in the order a front end lists them.
-    pub const ALL: [ModelKind; 5] = [
-        ModelKind::Lpm,
-        ModelKind::Lhmpd,
-        ModelKind::LhmpdNonlinear,
-        ModelKind::Blocks,
-        ModelKind::Tf,
-    ];
-
-    /// Display name.
-    pub fn name(self) -> &'static str {
-        match self {
-            ModelKind::Lpm => "Pneumatic motor (LPM)",
-            ModelKind::Lhmpd => "Hydraulic motor, linearised (LHMPD)",
-            ModelKind::LhmpdNonlinear => "Hydraulic motor, nonlinear simulation",
-            ModelKind::Blocks => "Chain of elementary blocks",
-            ModelKind::Tf => "Transfer function (typed)",
-        }
-    }
-
-    /// The model's own parameters (empty for a block chain or a typed transfer function, whose
-    /// values live in their blocks or coefficients).
-    pub fn params(self) -> &'static [ParamSpec] {
-        match self {
-            ModelKind::Lpm => &pneumatic::PARAMS,
-            ModelKind::Lhmpd | ModelKind::LhmpdNonlinear => hydraulic::SPECS,
-            ModelKind::Blocks | ModelKind::Tf => &[],
-        }
-    }
-
-    /// The metadata of the command's amplitude, where the model's input has one (LPM flow Q).
-    pub fn input(self) -> Option<ParamSpec> {
-        match self {
-            ModelKind::Lpm => Some(pneumatic::FLOW_INPUT),
-            _ => None,
-        }
-    }
-
-    /// The operating point the model is linearised at, where it has one (LHMPD current i₀).
-    pub fn operating_point(self) -> Option<ParamSpec> {
-        match self {
-            ModelKind::Lhmpd | ModelKind::LhmpdNonlinear => Some(OPERATING_CURRENT),
-            _ => None,
-        }
-    }
-}
-
-/// One system the instrument can hold.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-pub struct ModelEntry {
-    /// Key used in states and links.
-    pub model: ModelKind,
-    /// Display name.
-    pub name: &'static str,
-    /// The model's parameters (internal units).
-    pub params: &'static [ParamSpec],
-    /// The command amplitude's metadata, or `null`.
-    pub input: Option<ParamSpec>,
-    /// The operating point's metadata (LHMPD current), or `null`.
-    pub operating_point: Option<ParamSpec>,
-}
 
 /// One drive model's parameters as the panel reads them by model key.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -182,8 +103,8 @@ pub struct UnitInfo {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Catalogue {
-    /// The systems.
-    pub models: Vec<ModelEntry>,
+    /// The panel's model profiles (menu, sliders, input, which corrections apply).
+    pub models: Vec<ModelProfile>,
     /// The elementary blocks.
     pub blocks: Vec<BlockInfo>,
     /// The control laws.
@@ -194,6 +115,8 @@ pub struct Catalogue {
     pub structures: Vec<Structure>,
     /// The damper correction.
     pub dampers: DamperCatalogue,
+    /// The operating current a hydraulic design is linearised at (A).
+    pub operating_current: ParamSpec,
     /// The smallest damping ratio ζ_min of a precision field (the loss-flow correction's aim).
     pub zeta_min: ParamSpec,
     /// The command signals.
@@ -212,21 +135,8 @@ pub struct Catalogue {
 
 /// The whole vocabulary.
 pub fn catalogue() -> Catalogue {
-    let drive = |kind: ModelKind| ModelInfo {
-        params: kind.params(),
-        input: kind.input(),
-    };
     Catalogue {
-        models: ModelKind::ALL
-            .iter()
-            .map(|&model| ModelEntry {
-                model,
-                name: model.name(),
-                params: model.params(),
-                input: model.input(),
-                operating_point: model.operating_point(),
-            })
-            .collect(),
+        models: model_profiles(),
         blocks: block_catalogue(),
         laws: law_catalogue(),
         placements: vec![Placement::Forward, Placement::Feedback],
@@ -240,6 +150,7 @@ pub fn catalogue() -> Catalogue {
             placements: vec![DamperPlacement::Frame, DamperPlacement::Series],
             params: vec![DAMPING, STIFFNESS],
         },
+        operating_current: OPERATING_CURRENT_SPEC,
         zeta_min: ZETA_MIN,
         signals: SignalKind::ALL
             .iter()
@@ -283,8 +194,14 @@ pub fn catalogue() -> Catalogue {
                 si_factor: quantity.si_factor(),
             })
             .collect(),
-        lpm: drive(ModelKind::Lpm),
-        lhmpd: drive(ModelKind::Lhmpd),
+        lpm: ModelInfo {
+            params: &pneumatic::PARAMS,
+            input: Some(pneumatic::FLOW_INPUT),
+        },
+        lhmpd: ModelInfo {
+            params: hydraulic::SPECS,
+            input: None,
+        },
     }
 }
 
@@ -319,7 +236,8 @@ mod tests {
         let specs = c
             .models
             .iter()
-            .flat_map(|m| m.params.iter().chain(&m.input).chain(&m.operating_point))
+            .flat_map(|m| m.params.iter())
+            .chain(std::iter::once(&c.operating_current))
             .chain(c.laws.iter().flat_map(|l| l.params))
             .chain(&c.dampers.params)
             .chain(std::iter::once(&c.zeta_min))

@@ -1,8 +1,12 @@
 // What every end-to-end script shares: the repository paths, named checks that record their
 // outcome and keep going, and the closing `<suite>: N passed, M failed` line that the test runner
 // counts (with the exit code set accordingly).
+import { mkdir } from 'node:fs/promises';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+
+import { launch } from '../../scripts/browser.mjs';
+import { serve } from '../../scripts/serve.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 /** Repository root. */
@@ -60,6 +64,23 @@ export function watch(page, problems, { label = '', warnings = false } = {}) {
     if (res.status() >= 400) problems.push(`${tag}HTTP ${res.status()}: ${res.url()}`);
   });
   return page;
+}
+
+/**
+ * Serve `www/` (the site is at `${server.url}dist/`), launch the system Chromium and open one
+ * watched page of `viewport`; `close()` ends all three. `warnings` as for `watch`.
+ */
+export async function openSite({ viewport, warnings = false }) {
+  await mkdir(artifacts, { recursive: true });
+  const server = await serve(join(root, 'www'));
+  const browser = await launch();
+  const problems = [];
+  const page = watch(await browser.newPage({ viewport }), problems, { warnings });
+  const close = async () => {
+    await browser.close();
+    await server.close();
+  };
+  return { server, browser, page, problems, close };
 }
 
 /** The closing check of a script: nothing went wrong on any watched page. */

@@ -5,23 +5,14 @@
 // Tune fills the PID gains; a Shift-drag pans a plot and Reset zoom restores it; no console
 // error. Screenshot: tests/e2e/artifacts/optimise.png.
 // Prints `optimise: N passed, M failed`.
-import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
-import { serve } from '../../scripts/serve.mjs';
-import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, noProblems, root, watch } from './harness.mjs';
-
+import { artifacts, assert, check, finish, noProblems, openSite } from './harness.mjs';
 
 const figure = (page, key) => page.locator(`table.fig-table tr[data-figure="${key}"] td.value`).first().innerText();
 
-await mkdir(artifacts, { recursive: true });
-const server = await serve(join(root, 'www'));
-const browser = await launch();
-const problems = [];
+const { server, page, problems, close } = await openSite({ viewport: { width: 1366, height: 1000 } });
 try {
-  const page = await browser.newPage({ viewport: { width: 1366, height: 1000 } });
-  watch(page, problems);
 
   await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
   await page.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''), null, { timeout: 15000 });
@@ -125,7 +116,6 @@ try {
 
   await noProblems(problems);
 } finally {
-  await browser.close();
-  await server.close();
+  await close();
 }
 finish('optimise');

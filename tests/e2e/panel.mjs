@@ -3,16 +3,12 @@
 // sweep draws its family and the influence table; the live frame rate while a slider is
 // dragged for ~2 s (printed as `fps: …`, target ≥ 30). Screenshots of each view go to
 // tests/e2e/artifacts/panel-*.png. Prints `panel: N passed, M failed`.
-import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
-import { serve } from '../../scripts/serve.mjs';
-import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, noProblems, root, watch } from './harness.mjs';
+import { artifacts, assert, check, finish, noProblems, openSite } from './harness.mjs';
 
 /** Lowest acceptable frame rate while dragging a slider of a linear model (issue 6). */
 const MIN_FPS = 30;
-
 
 /** Hash of the pixels of the first canvas inside `selector` (changes when the curve does). */
 function canvasHash(page, selector) {
@@ -33,13 +29,8 @@ function figure(page, key) {
   return page.locator(`table.fig-table tr[data-figure="${key}"] td.value`).innerText();
 }
 
-await mkdir(artifacts, { recursive: true });
-const server = await serve(join(root, 'www'));
-const browser = await launch();
-const problems = [];
+const { server, page, problems, close } = await openSite({ viewport: { width: 1366, height: 1000 } });
 try {
-  const page = await browser.newPage({ viewport: { width: 1366, height: 1000 } });
-  watch(page, problems);
 
   await check('the instrument loads with the pneumatic motor and its figures', async () => {
     await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
@@ -273,8 +264,7 @@ try {
 
   await noProblems(problems);
 } finally {
-  await browser.close();
-  await server.close();
+  await close();
 }
 
 finish('panel');

@@ -67,7 +67,7 @@ function statesInPage({ seed, count }) {
   };
   const values = (specs) => Object.fromEntries(specs.filter(() => rand() < 0.5).map((p) => [p.key, within(p)]));
   const damping = c.dampers.params.find((p) => p.key === 'damping');
-  const current = c.models.find((m) => m.operating_point).operating_point;
+  const current = c.operating_current;
   const laws = ['none', ...c.laws.map((l) => l.law)];
   const gainsOf = (law) => (law === 'none' ? {} : values(c.laws.find((l) => l.law === law).params));
 
@@ -79,7 +79,7 @@ function statesInPage({ seed, count }) {
           for (const lossFlow of [0, c.zeta_min.default]) {
             product.push({
               ...base,
-              model: m.model,
+              model: m.kind,
               controller: { law, gains: { ...base.controller.gains }, damper, lossFlow, placement },
               loop: law === 'none' ? 'open' : 'closed',
             });
@@ -107,7 +107,7 @@ function statesInPage({ seed, count }) {
     };
     if (rand() < 0.7) controller.placement = pick(c.placements);
     return {
-      model: m.model,
+      model: m.kind,
       params: values(m.params),
       current: within(current),
       blocks: Array.from({ length: Math.floor(rand() * 4) }, () => {

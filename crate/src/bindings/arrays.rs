@@ -7,6 +7,7 @@ use js_sys::{Float64Array, Uint32Array};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 
+use crate::analysis::motion::Motion;
 use crate::data::{
     Column, Comparison, Dialect, ErrorFigures, Measurement, Overlap, Sampling, Table,
 };
@@ -137,6 +138,17 @@ pub struct MotionArrays {
     pub velocity: Option<Samples>,
     /// z̈ (cm/s²), or `null`.
     pub acceleration: Option<Samples>,
+}
+
+impl From<&Motion> for MotionArrays {
+    fn from(m: &Motion) -> Self {
+        Self {
+            t: (&m.t).into(),
+            displacement: (&m.displacement).into(),
+            velocity: m.velocity.as_ref().map(Into::into),
+            acceleration: m.acceleration.as_ref().map(Into::into),
+        }
+    }
 }
 
 /// A simulated pneumatic motor ([`LpmResponse`]), with its end-stop impacts.

@@ -34,6 +34,7 @@ mod arrays;
 mod control;
 mod data;
 mod fit;
+mod frame;
 mod frequency;
 mod models;
 mod progress;
@@ -48,6 +49,7 @@ pub use control::{
 };
 pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
 pub use fit::{fit, lpm_parameters};
+pub use frame::frame;
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};
 pub use records::{analyze, margins, poles, step_info, zeros};

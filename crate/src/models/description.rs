@@ -62,9 +62,12 @@ fn displacement() -> LpmOutput {
     LpmOutput::Displacement
 }
 
-/// The operating current the seed notes linearise at (A).
+/// The operating current the seed notes linearise at, and the spool current the study steps
+/// the nonlinear motor to (A).
+pub const OPERATING_CURRENT: f64 = crate::models::hydraulic::OPERATING_CURRENT_SPEC.default;
+
 fn operating_current() -> f64 {
-    crate::models::hydraulic::OPERATING_CURRENT.default
+    OPERATING_CURRENT
 }
 
 fn load_displacement() -> LinearOutput {

@@ -32,7 +32,17 @@ import {
 /** What a state is checked against: the core's catalogue. */
 export type Vocabulary = Pick<
   Catalogue,
-  'models' | 'blocks' | 'laws' | 'placements' | 'structures' | 'dampers' | 'zeta_min' | 'signals' | 'figures' | 'unit_systems'
+  | 'models'
+  | 'blocks'
+  | 'laws'
+  | 'placements'
+  | 'structures'
+  | 'dampers'
+  | 'operating_current'
+  | 'zeta_min'
+  | 'signals'
+  | 'figures'
+  | 'unit_systems'
 >;
 
 /** Range of one value, in internal units (from the core's `ParamSpec`). */
@@ -170,13 +180,12 @@ type Never<T extends never> = T;
 export type EveryPanelFieldIsChecked = Never<Exclude<keyof PanelState, (typeof PANEL_KEYS)[number]>>;
 
 function design(obj: Record<string, unknown>, path: string, vocabulary?: Vocabulary): DesignState {
-  const model = choice(obj['model'], join(path, 'model'), vocabulary?.models.map((m) => m.model));
-  const entry = vocabulary?.models.find((m) => m.model === model);
-  const operatingPoint = vocabulary?.models.find((m) => m.operating_point)?.operating_point ?? undefined;
+  const model = choice(obj['model'], join(path, 'model'), vocabulary?.models.map((m) => m.kind));
+  const entry = vocabulary?.models.find((m) => m.kind === model);
   return {
     model,
     params: params(obj['params'], join(path, 'params'), model, entry?.params),
-    current: inRange(obj['current'], join(path, 'current'), operatingPoint),
+    current: inRange(obj['current'], join(path, 'current'), vocabulary?.operating_current),
     blocks: list(obj['blocks'], join(path, 'blocks'), MAX_BLOCKS, (v, p) => block(v, p, vocabulary)),
     tf: tf(obj['tf'], join(path, 'tf')),
     controller: controller(obj['controller'], join(path, 'controller'), vocabulary),

@@ -48,7 +48,7 @@ pub struct OperatingPoint {
 }
 
 /// The spool current the motor is linearised at (A; the seed notes' 0.06 A by default).
-pub const OPERATING_CURRENT: ParamSpec = ParamSpec::new(
+pub const OPERATING_CURRENT_SPEC: ParamSpec = ParamSpec::new(
     "current",
     "i₀",
     "operating current",
