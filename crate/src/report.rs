@@ -9,7 +9,7 @@ use crate::description::Description;
 use crate::error::{Error, Result};
 use crate::lti::frequency_response::frequency_response;
 use crate::lti::margins::{bandwidth, margins, resonance, Margins, Resonance};
-use crate::lti::step_metrics::{step_info, StepInfo, StepThresholds};
+use crate::lti::step_metrics::{exact_step_info, StepInfo, StepThresholds};
 use crate::lti::time_response::{step_response, TimeResponse};
 use crate::lti::zpk::ORIGIN_TOL;
 use crate::lti::DcGain;
@@ -28,8 +28,9 @@ pub struct Report {
     pub dcgain_infinite: bool,
     /// True when every pole has a negative real part, beyond [`ORIGIN_TOL`] of the pole scale.
     pub stable: bool,
-    /// Step metrics (python-control `step_info` definitions, 10–90 % rise, 2 % settling);
-    /// `null` for unstable or integrating systems, which have no steady state.
+    /// Step metrics (python-control `step_info` definitions, 10–90 % rise, 2 % settling) of the
+    /// exact response, independent of the `step` grid ([`exact_step_info`]); `null` for unstable
+    /// or integrating systems, which have no steady state.
     pub step_info: Option<StepInfo>,
     /// Stability margins of `G` as an open loop under unit negative feedback, and bandwidth.
     pub margins: MarginsReport,
@@ -77,7 +78,7 @@ pub fn analyze(description: &Description) -> Result<Report> {
     let stable = zpk.poles.iter().all(|p| p.re < -tol);
     let step = step_response(&sys, description.time_grid(&sys)?)?;
     let info = match dc {
-        DcGain::Finite(g) if stable => step_info(&step, g, StepThresholds::default())?,
+        DcGain::Finite(g) if stable => exact_step_info(&sys, g, StepThresholds::default())?,
         _ => None,
     };
     let fr = frequency_response(&sys, &description.frequencies(&sys)?)?;

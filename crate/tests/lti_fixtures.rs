@@ -422,7 +422,7 @@ fn step_metrics() {
         close(
             name,
             "peak_time",
-            m.peak_time,
+            m.peak_time.expect("a sampled response attains its peak"),
             info["PeakTime"].as_f64().unwrap(),
             0.0,
             dt,

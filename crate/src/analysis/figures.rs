@@ -4,18 +4,21 @@
 //!
 //! The model's output is the displacement z; velocity ż = s·z and acceleration z̈ = s²·z are
 //! realised exactly ([`StateSpace::derivative`]). Every characteristic is the response to a step
-//! of `amplitude` in the model's input units. Time figures use a dense uniform grid (default
-//! 10 000 samples over the automatic horizon) with threshold crossings interpolated linearly
-//! between samples; frequency figures come from the exact frequency response with refined
-//! crossings (see [`crate::lti::margins`]). All frequencies are angular (rad/s).
+//! of `amplitude` in the model's input units. Time figures are read off the exact response
+//! ([`crate::lti::exact_step`]): crossings and extrema bracketed on the core's own grid and
+//! refined on the closed form (relative error ≲ 10⁻¹², whatever any plot's grid), over a horizon
+//! extended until every characteristic that settles has settled; frequency figures come from the
+//! exact frequency response with refined crossings (see [`crate::lti::margins`]). All
+//! frequencies are angular (rad/s).
 
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::influence::FigureValue;
 use crate::error::{in_range, Result};
+use crate::lti::exact_step::StepTrajectory;
+use crate::lti::horizon::{dynamic_poles, modal_horizon};
 use crate::lti::margins::{frequency_figures, FrequencyFigures};
-use crate::lti::time_grid::TimeGrid;
-use crate::lti::time_response::{step_response, TimeResponse};
+use crate::lti::step_metrics::Extremes;
 use crate::lti::{DcGain, StateSpace};
 
 /// Which motion a characteristic describes.
@@ -65,7 +68,8 @@ pub struct FigureDefinitions {
     pub settling_band: f64,
     /// Amplitude of the input step (input units, e.g. cm³/s of flow).
     pub amplitude: f64,
-    /// Samples of the dense time grid.
+    /// Samples of a dense time grid, in [100, 10⁶]. Accepted for the requests that set it; the
+    /// time figures no longer depend on any grid (they are refined on the exact response).
     pub samples: usize,
 }
 
@@ -106,6 +110,22 @@ impl FigureDefinitions {
         in_range("samples", self.samples as f64, 100.0, 1_000_000.0)?;
         Ok(())
     }
+
+    /// The narrowest band (fraction of the steady state) a time figure needs the response to
+    /// have settled into: the settling band, the t_r band, or `1 − ` the highest level t_r must
+    /// reach (when below 1).
+    pub fn narrowest_band(&self) -> f64 {
+        let level = match self.response_time {
+            ResponseTimeDef::Settling { band } => band,
+            ResponseTimeDef::Rise { high, .. } => 1.0 - high,
+            ResponseTimeDef::Reach { fraction } => 1.0 - fraction,
+        };
+        if level > 0.0 {
+            level.min(self.settling_band)
+        } else {
+            self.settling_band
+        }
+    }
 }
 
 /// Figures of one characteristic.
@@ -119,11 +139,14 @@ pub struct CharacteristicFigures {
     pub response_time: FigureValue,
     /// Settling time t_s (s) into ±`settling_band`.
     pub settling_time: FigureValue,
-    /// Overshoot (%) beyond the steady state.
+    /// Overshoot (%) beyond the steady state: `100·(max σy − |y∞|)/|y∞|`, 0 when never beyond.
     pub overshoot: FigureValue,
-    /// Largest |y| over the horizon (output units), e.g. a_max for the acceleration.
+    /// Undershoot (%) the other way: `−100·y_u/y∞` with `y_u` minimising `σ·y`, when `σ·y_u < 0`.
+    pub undershoot: FigureValue,
+    /// Largest |y| (output units), e.g. a_max for the acceleration: the supremum over t ≥ 0 of a
+    /// response that settles (|y∞| when it only tends to it), over the horizon otherwise.
     pub peak: FigureValue,
-    /// Time (s) of the largest |y|.
+    /// First time (s) of the largest |y|.
     pub peak_time: FigureValue,
     /// Resonance frequency ν_r (rad/s): frequency of the resonance peak of |G(jω)|.
     pub resonance_frequency: FigureValue,
@@ -179,10 +202,6 @@ pub fn figures(sys: &StateSpace, defs: &FigureDefinitions) -> Result<Figures> {
     let origin = |p: &num_complex::Complex64| p.norm() <= 1e-8 * scale;
     let unstable = poles.iter().any(|p| p.re > 1e-9 * scale);
     let stable = poles.iter().all(|p| p.re < -1e-9 * scale);
-    let auto = TimeGrid::auto(sys)?;
-    let t_end = auto.dt * (auto.n - 1) as f64;
-    let grid = TimeGrid::from_end(t_end, defs.samples)?;
-
     let mut systems = vec![(Characteristic::Displacement, sys.clone())];
     if let Ok(v) = sys.derivative() {
         if let Ok(a) = v.derivative() {
@@ -192,12 +211,28 @@ pub fn figures(sys: &StateSpace, defs: &FigureDefinitions) -> Result<Figures> {
             systems.push((Characteristic::Velocity, v));
         }
     }
+    // One state trajectory serves every characteristic (they share A and B); its horizon
+    // grows until each characteristic that settles has settled into the narrowest band asked.
+    let mut traj = StepTrajectory::new(sys, modal_horizon(&dynamic_poles(&poles)))?;
+    let band = defs.narrowest_band();
+    let steady: Vec<Option<f64>> = systems
+        .iter()
+        .map(|(_, s)| match s.dc_gain()? {
+            DcGain::Finite(g) if !unstable && g != 0.0 => Ok(Some(g)),
+            _ => Ok(None),
+        })
+        .collect::<Result<_>>()?;
+    for ((_, s), g) in systems.iter().zip(&steady) {
+        if let Some(g) = g {
+            traj.extend_until_settled(s.c.as_slice(), s.d, *g, band)?;
+        }
+    }
     let mut characteristics = Vec::with_capacity(systems.len());
     let mut loop_margins = None;
     for (ch, s) in &systems {
         let frequency = frequency_figures(s)?;
         characteristics.push(characteristic_figures(
-            *ch, s, grid, defs, unstable, &frequency,
+            *ch, s, &traj, defs, unstable, &frequency,
         )?);
         if *ch == Characteristic::Displacement {
             loop_margins = Some(frequency.margins);
@@ -268,20 +303,22 @@ fn undefined(reason: &str) -> FigureValue {
 fn characteristic_figures(
     characteristic: Characteristic,
     sys: &StateSpace,
-    grid: TimeGrid,
+    traj: &StepTrajectory,
     defs: &FigureDefinitions,
     unstable: bool,
     frequency: &FrequencyFigures,
 ) -> Result<CharacteristicFigures> {
-    let mut response = step_response(sys, grid)?;
-    response.y.iter_mut().for_each(|y| *y *= defs.amplitude);
-    let (peak, peak_time) = peak_of(&response);
+    let amplitude = defs.amplitude;
+    let c: Vec<f64> = sys.c.iter().map(|c| c * amplitude).collect();
+    let response = traj.output(&c, sys.d * amplitude);
     let dc = sys.dc_gain()?;
     let steady = match dc {
         _ if unstable => None,
-        DcGain::Finite(g) if g != 0.0 => Some(g * defs.amplitude),
+        DcGain::Finite(g) if g != 0.0 => Some(g * amplitude),
         _ => None,
     };
+    let extrema = response.extrema();
+    let ext = Extremes::of(&response, &extrema, steady);
     let no_steady = if unstable {
         UNSTABLE
     } else if dc == DcGain::Infinite {
@@ -293,28 +330,25 @@ fn characteristic_figures(
         Some(y_inf) => FigureValue::from_option(f(y_inf), reason),
         None => undefined(no_steady),
     };
+    let reach = |y_inf: f64, fraction: f64| response.first_reach(fraction * y_inf, y_inf.signum());
+    let settle = |y_inf: f64, band: f64| response.last_exit(y_inf, band * y_inf.abs());
     let response_time = time_figure(
         &|y_inf| match defs.response_time {
-            ResponseTimeDef::Settling { band } => settling_time(&response, y_inf, band),
-            ResponseTimeDef::Rise { low, high } => {
-                Some(first_reach(&response, high * y_inf)? - first_reach(&response, low * y_inf)?)
-            }
-            ResponseTimeDef::Reach { fraction } => first_reach(&response, fraction * y_inf),
+            ResponseTimeDef::Settling { band } => settle(y_inf, band),
+            ResponseTimeDef::Rise { low, high } => Some(reach(y_inf, high)? - reach(y_inf, low)?),
+            ResponseTimeDef::Reach { fraction } => reach(y_inf, fraction),
         },
         "not reached within the horizon",
     );
     let settling = time_figure(
-        &|y_inf| settling_time(&response, y_inf, defs.settling_band),
+        &|y_inf| settle(y_inf, defs.settling_band),
         "not settled within the horizon",
     );
     let overshoot = time_figure(
-        &|y_inf| {
-            let s = y_inf.signum();
-            let max = response.y.iter().map(|y| s * y).fold(f64::MIN, f64::max);
-            Some((100.0 * (max - y_inf.abs()) / y_inf.abs()).max(0.0))
-        },
+        &|y_inf| Some((100.0 * (ext.max_signed - y_inf.abs()) / y_inf.abs()).max(0.0)),
         "",
     );
+    let undershoot = time_figure(&|y_inf| Some((-100.0 * ext.min_value / y_inf).max(0.0)), "");
     let (resonance_frequency, resonance_peak) = if unstable {
         (undefined(UNSTABLE), undefined(UNSTABLE))
     } else {
@@ -348,69 +382,22 @@ fn characteristic_figures(
         response_time,
         settling_time: settling,
         overshoot,
+        undershoot,
         peak: if unstable {
             undefined(UNSTABLE)
         } else {
-            FigureValue::from_option(Some(peak), "")
+            FigureValue::from_option(Some(ext.peak.0), "")
         },
         peak_time: if unstable {
             undefined(UNSTABLE)
         } else {
-            FigureValue::from_option(Some(peak_time), "")
+            FigureValue::from_option(
+                ext.peak.1,
+                "the response only tends to its largest value |y∞| (no peak at a finite time)",
+            )
         },
         resonance_frequency,
         resonance_peak,
         bandwidth,
     })
-}
-
-/// Largest |y| and its (first) time.
-fn peak_of(r: &TimeResponse) -> (f64, f64) {
-    let mut best = (0.0, 0.0);
-    for (t, y) in r.t.iter().zip(&r.y) {
-        if y.abs() > best.0 {
-            best = (y.abs(), *t);
-        }
-    }
-    best
-}
-
-/// First time the response reaches `level` (moving from 0 toward it), interpolated.
-fn first_reach(r: &TimeResponse, level: f64) -> Option<f64> {
-    let s = level.signum();
-    let k = r.y.iter().position(|y| s * (y - level) >= 0.0)?;
-    if k == 0 {
-        return Some(r.t[0]);
-    }
-    Some(interpolate(r, k - 1, level))
-}
-
-/// Time after which `|y − y∞| ≤ band·|y∞|` for good, interpolated at the last exit from the
-/// band; `None` when the last sample is still outside.
-fn settling_time(r: &TimeResponse, y_inf: f64, band: f64) -> Option<f64> {
-    let tol = band * y_inf.abs();
-    let outside = |y: f64| (y - y_inf).abs() > tol;
-    let last = r.y.iter().rposition(|y| outside(*y));
-    match last {
-        None => Some(r.t[0]),
-        Some(k) if k + 1 == r.y.len() => None,
-        Some(k) => {
-            let edge = if r.y[k] > y_inf {
-                y_inf + tol
-            } else {
-                y_inf - tol
-            };
-            Some(interpolate(r, k, edge))
-        }
-    }
-}
-
-/// Time where the segment from sample `k` to `k + 1` reaches `level` (linear interpolation).
-fn interpolate(r: &TimeResponse, k: usize, level: f64) -> f64 {
-    let (y0, y1) = (r.y[k], r.y[k + 1]);
-    if y1 == y0 {
-        return r.t[k + 1];
-    }
-    let f = ((level - y0) / (y1 - y0)).clamp(0.0, 1.0);
-    r.t[k] + f * (r.t[k + 1] - r.t[k])
 }

@@ -8,8 +8,7 @@ use wasm_bindgen::prelude::*;
 use super::{js_error, system};
 use crate::error::Error;
 use crate::lti::margins::{bandwidth, margins as loop_margins};
-use crate::lti::step_metrics::{step_info as metrics, StepThresholds};
-use crate::lti::time_response::step_response;
+use crate::lti::step_metrics::{exact_step_info, StepThresholds};
 use crate::lti::zpk::ORIGIN_TOL;
 use crate::lti::DcGain;
 use crate::report::{analyze as report, MarginsReport};
@@ -26,7 +25,7 @@ pub fn analyze(
 }
 
 /// Step metrics (python-control's `step_info` definitions: rise 10–90 %, settling ±2 % unless
-/// `thresholds` says otherwise) on the same grid as [`super::step`]. `null` when they do not
+/// `thresholds` says otherwise) of the exact response, independent of any grid. `null` when they do not
 /// exist: an unstable or integrating system (no steady state), a zero steady state, or a
 /// response that never reaches the rise limits — the same rule as `analyze`.
 #[wasm_bindgen(js_name = stepInfo, unchecked_return_type = "StepInfo | null")]
@@ -34,7 +33,7 @@ pub fn step_info(
     #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "StepThresholds")] thresholds: Option<JsValue>,
 ) -> Result<JsValue, JsError> {
-    let (description, sys) = system::described(description)?;
+    let (_, sys) = system::described(description)?;
     let thresholds = match thresholds {
         None => StepThresholds::default(),
         Some(t) => serde_wasm_bindgen::from_value(t).map_err(|e| {
@@ -49,9 +48,7 @@ pub fn step_info(
     let stable = zpk.poles.iter().all(|p| p.re < -tol);
     let info = match sys.dc_gain().map_err(js_error)? {
         DcGain::Finite(steady_state) if stable => {
-            let grid = description.time_grid(&sys).map_err(js_error)?;
-            let response = step_response(&sys, grid).map_err(js_error)?;
-            metrics(&response, steady_state, thresholds).map_err(js_error)?
+            exact_step_info(&sys, steady_state, thresholds).map_err(js_error)?
         }
         _ => None,
     };

@@ -99,7 +99,7 @@ export interface FigureDefinitions {
 export interface CharacteristicFigures {
   characteristic: 'displacement' | 'velocity' | 'acceleration';
   steady_state: FigureValue; response_time: FigureValue; settling_time: FigureValue;
-  overshoot: FigureValue; peak: FigureValue; peak_time: FigureValue;
+  overshoot: FigureValue; undershoot: FigureValue; peak: FigureValue; peak_time: FigureValue;
   resonance_frequency: FigureValue; resonance_peak: FigureValue; bandwidth: FigureValue;
 }
 
@@ -221,7 +221,7 @@ export interface StepThresholds { settling: number; rise_low: number; rise_high:
 /** Step metrics (python-control's step_info definitions); times in s, over/undershoot in %. */
 export interface StepInfo {
   rise_time: number; settling_time: number | null; settling_min: number; settling_max: number;
-  overshoot: number; undershoot: number; peak: number; peak_time: number; steady_state: number;
+  overshoot: number; undershoot: number; peak: number; peak_time: number | null; steady_state: number;
 }
 
 /** One crossing: its frequency (rad/s) and the margin there (gain ratio, or phase in °). */

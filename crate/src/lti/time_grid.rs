@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use crate::error::{in_range, Error, Result};
-use crate::lti::zpk::ORIGIN_TOL;
+use crate::lti::horizon::{dynamic_poles, settling_horizon, PLOT_BAND};
 use crate::lti::StateSpace;
 
 /// Most samples a caller may request.
@@ -13,8 +13,6 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 pub const MAX_AUTO_SAMPLES: usize = 10_000;
 /// Fewest samples of an automatic grid.
 pub const MIN_AUTO_SAMPLES: usize = 500;
-/// Horizon (s) when the system has no non-integrating dynamics (pure gains and integrators).
-pub const DEFAULT_HORIZON: f64 = 10.0;
 
 /// The grid `t_k = k·dt`, `k = 0 … n−1`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -67,37 +65,17 @@ impl TimeGrid {
         Ok(grid)
     }
 
-    /// Automatic grid. Horizon: `7/|Re p|` for the slowest non-integrating pole (e^{−7} < 0.1 %
-    /// left, past any 2 % settling band), or ten periods `20π/|Im p|` for an undamped pole
-    /// (|Re p| < 10⁻⁶·|p|), plus the dead time; poles at the origin (integrators) are left out,
-    /// so an integrating plant gets the horizon of its non-integrating part, and
-    /// [`DEFAULT_HORIZON`] when there is none. Step: `0.2/|p|max` over non-integrating poles
-    /// (≈ 30 samples per period of the fastest oscillation), the sample count clamped to
-    /// [[`MIN_AUTO_SAMPLES`], [`MAX_AUTO_SAMPLES`]].
+    /// Automatic grid. Horizon: [`settling_horizon`] into ±[`PLOT_BAND`] (the slowest mode's
+    /// `7/|Re p|`, extended until the exact response has settled, so a stable system's ±2 %
+    /// settling is always on the plot; integrators are left out, so an integrating plant gets the
+    /// horizon of its non-integrating part), plus the dead time. Step: `0.2/|p|max` over
+    /// non-integrating poles (≈ 30 samples per period of the fastest oscillation), the sample
+    /// count clamped to [[`MIN_AUTO_SAMPLES`], [`MAX_AUTO_SAMPLES`]].
     pub fn auto(sys: &StateSpace) -> Result<Self> {
-        let poles = sys.poles()?;
-        let scale = poles.iter().map(|p| p.norm()).fold(1.0, f64::max);
-        let dynamic: Vec<_> = poles
-            .iter()
-            .filter(|p| p.norm() > ORIGIN_TOL * scale)
-            .collect();
-        let (horizon, dt_fast) = if dynamic.is_empty() {
-            (DEFAULT_HORIZON, DEFAULT_HORIZON)
-        } else {
-            let slow = dynamic
-                .iter()
-                .map(|p| {
-                    if p.re.abs() < 1e-6 * p.norm() {
-                        20.0 * std::f64::consts::PI / p.im.abs()
-                    } else {
-                        7.0 / p.re.abs()
-                    }
-                })
-                .fold(0.0, f64::max);
-            let fast = dynamic.iter().map(|p| p.norm()).fold(0.0, f64::max);
-            (slow, 0.2 / fast)
-        };
-        let horizon = horizon + sys.delay;
+        let dynamic = dynamic_poles(&sys.poles()?);
+        let horizon = settling_horizon(sys, PLOT_BAND)? + sys.delay;
+        let fast = dynamic.iter().map(|p| p.norm()).fold(0.0, f64::max);
+        let dt_fast = if fast > 0.0 { 0.2 / fast } else { horizon };
         let n = ((horizon / dt_fast).ceil() as usize + 1).clamp(MIN_AUTO_SAMPLES, MAX_AUTO_SAMPLES);
         Self::from_end(horizon, n)
     }
