@@ -14,6 +14,9 @@ use crate::lti::StateSpace;
 /// Relative step of the central difference behind the elasticity: p·(1 ± h).
 pub const ELASTICITY_STEP: f64 = 0.01;
 
+/// Parameter values to set on a model, in order: `(key, value)`.
+pub type Assignment = [(String, f64)];
+
 /// One parameter to vary: its key, its current (base) value and the values of its sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ParameterSweep {
@@ -61,13 +64,15 @@ pub struct InfluenceTable {
     pub reading: Vec<String>,
 }
 
-/// Build the table. `build(key, value)` returns the model (input → displacement) with parameter
-/// `key` set to `value` and every other parameter at its base value.
+/// Build the table. `build(assignment)` returns the model (input → displacement) with each
+/// `(key, value)` of `assignment` set, in order; the table passes every swept parameter, each at
+/// its `base` except the one being varied, so every row and every elasticity is taken with the
+/// other sweeps' parameters held at their base values.
 pub fn influence_table(
     sweeps: &[ParameterSweep],
     keys: &[FigureKey],
     definitions: &FigureDefinitions,
-    build: &dyn Fn(&str, f64) -> Result<StateSpace>,
+    build: &dyn Fn(&Assignment) -> Result<StateSpace>,
 ) -> Result<InfluenceTable> {
     if sweeps.is_empty() {
         return Err(Error::Empty {
@@ -80,7 +85,13 @@ pub fn influence_table(
         });
     }
     let evaluate = |key: &str, value: f64| -> Result<Figures> {
-        let sys = build(key, value).map_err(|e| Error::Invalid {
+        let assignment: Vec<(String, f64)> = sweeps
+            .iter()
+            .filter(|s| s.key != key)
+            .map(|s| (s.key.clone(), s.base))
+            .chain(std::iter::once((key.to_string(), value)))
+            .collect();
+        let sys = build(&assignment).map_err(|e| Error::Invalid {
             what: format!("{key} = {value}: {e}"),
         })?;
         figures(&sys, definitions)

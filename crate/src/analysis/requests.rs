@@ -95,7 +95,13 @@ impl InfluenceRequest {
                     .figures
                     .clone()
                     .unwrap_or_else(|| FigureKey::STUDY.to_vec());
-                let build = |key: &str, v: f64| with_param(system, key, v)?.state_space();
+                let build = |assignment: &[(String, f64)]| {
+                    let mut d = system.clone();
+                    for (key, v) in assignment {
+                        d = with_param(&d, key, *v)?;
+                    }
+                    d.state_space()
+                };
                 influence_table(&self.sweeps, &keys, &self.definitions, &build)
             }
         }

@@ -41,9 +41,9 @@ pub fn table1(definitions: &FigureDefinitions) -> Result<InfluenceTable> {
         amplitude: TABLE1_FLOW,
         ..*definitions
     };
-    let build = |key: &str, value: f64| {
+    let build = |assignment: &[(String, f64)]| {
         let mut values = BTreeMap::from([("p".to_string(), TABLE1_PRESSURE)]);
-        values.insert(key.to_string(), value);
+        values.extend(assignment.iter().cloned());
         Lpm::from_values(&values)?.state_space(LpmInput::Flow, LpmOutput::Displacement)
     };
     influence_table(&table1_sweeps(), &FigureKey::STUDY, &defs, &build)
