@@ -289,6 +289,25 @@ fn feedback_cancellation_and_nyquist_indentation() {
     assert!(ny.re.iter().chain(&ny.im).all(|v| v.is_finite()));
 }
 
+/// Nyquist's criterion Z = N + P on loops whose closed-loop poles are known: N (the count)
+/// must be Z − P.
+#[test]
+fn nyquist_encirclements_follow_the_criterion() {
+    let w = log_frequencies(1e-3, 1e3, 600).unwrap();
+    let count = |num: &[f64], den: &[f64]| {
+        nyquist_response(&tf(num, den, 0.0), &w, 1e-4)
+            .unwrap()
+            .encirclements()
+    };
+    // 1 + 10/(s+1)³: s³ + 3s² + 3s + 11 has two right-half-plane roots (the GM of 1/(s+1)³ is 8).
+    assert_eq!(count(&[10.0], &[1.0, 3.0, 3.0, 1.0]), 2);
+    assert_eq!(count(&[4.0], &[1.0, 3.0, 3.0, 1.0]), 0);
+    // 2/(s − 1): P = 1, closed loop s + 1 stable, so one counter-clockwise encirclement.
+    assert_eq!(count(&[2.0], &[1.0, -1.0]), -1);
+    // 1/(s(s+1)) with the indentation at the origin: stable closed loop, no encirclement.
+    assert_eq!(count(&[1.0], &[1.0, 1.0, 0.0]), 0);
+}
+
 #[test]
 fn bad_input_gives_errors_not_panics() {
     assert!(matches!(

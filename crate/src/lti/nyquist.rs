@@ -26,6 +26,32 @@ pub struct NyquistResponse {
     pub im: Vec<f64>,
 }
 
+impl NyquistResponse {
+    /// Net clockwise encirclements of the critical point −1 by the whole Nyquist contour (this
+    /// half and its mirror image), python-control's `count`: the change of arg(1 + G(s)) along
+    /// the half contour, each step between neighbouring points taken on its nearest branch
+    /// (|Δ| ≤ π, as numpy's `unwrap`), negated, divided by π and rounded. With P open-loop poles
+    /// in the right half plane the closed loop has `count + P` of them (Nyquist's criterion), so
+    /// it is reliable only when the contour is fine enough that 1 + G turns by less than π per step
+    /// and it ends where |G| is small. 0 for a contour of fewer than two points.
+    pub fn encirclements(&self) -> i64 {
+        let arg: Vec<f64> = self
+            .re
+            .iter()
+            .zip(&self.im)
+            .map(|(re, im)| im.atan2(1.0 + re))
+            .collect();
+        let turn: f64 = arg
+            .windows(2)
+            .map(|w| {
+                let d = w[1] - w[0];
+                d - std::f64::consts::TAU * (d / std::f64::consts::TAU).round()
+            })
+            .sum();
+        (-turn / std::f64::consts::PI).round() as i64
+    }
+}
+
 /// Nyquist data along `s = jω` for the ascending frequencies `w` (rad/s, > 0). Around every pole
 /// `jω_p` on the imaginary axis (|Re p| ≤ [`ORIGIN_TOL`]·scale) with `ω_p ≥ 0` the contour leaves the axis
 /// on a half circle of radius `indent_radius` to the right, `jω_p + R·e^{jθ}`, θ from −90° to
