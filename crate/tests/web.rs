@@ -143,6 +143,11 @@ fn nyquist_of_a_first_order_lag_at_the_corner_is_half_minus_half_j() {
     close(samples(&r, "re")[0], 0.5, EXACT, "Re G");
     close(samples(&r, "im")[0], -0.5, EXACT, "Im G");
     close(samples(&r, "s_im")[0], 0.5, EXACT, "contour on the axis");
+    assert_eq!(
+        number(&r, "encirclements"),
+        Some(0.0),
+        "a stable lag encircles nothing"
+    );
 }
 
 #[wasm_bindgen_test]

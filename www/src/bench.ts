@@ -1,5 +1,6 @@
 // The browser benchmark (bench.html): the same work as the criterion benchmarks, timed in this
 // browser's WebAssembly. Prints JSON into #result and the console.
+import { runPeer } from './bench/peer';
 import { errorMessage, loadCore } from './core';
 import type { Core, LocusRequest, SystemDescription } from './core';
 
@@ -115,11 +116,17 @@ function runAll(core: Core, batches: number): BenchResult[] {
 
 const output = document.getElementById('result');
 if (!output) throw new Error('bench.html has no #result element');
-const batches = Math.max(1, Number(new URLSearchParams(location.search).get('repeat') ?? 31) || 31);
+const query = new URLSearchParams(location.search);
+const batches = Math.max(1, Number(query.get('repeat') ?? 31) || 31);
+// `?peer` (`&quick` for a smoke run): the peer benchmark's W1–W8 instead (src/bench/peer.ts).
+const peer = query.has('peer');
 
 loadCore()
   .then((core) => {
-    const json = JSON.stringify({ user_agent: navigator.userAgent, benchmarks: runAll(core, batches) }, null, 2);
+    const result = peer
+      ? runPeer(core, query.has('quick'))
+      : { user_agent: navigator.userAgent, benchmarks: runAll(core, batches) };
+    const json = JSON.stringify(result, null, 2);
     output.textContent = json;
     output.dataset['done'] = '';
     console.log(json);

@@ -28,7 +28,8 @@ pub fn bode(
 
 /// Nyquist data along `s = jω` (ω ≥ 0) at the description's frequencies, indented around
 /// imaginary-axis poles with the core's default radius. Returns `{ s_re, s_im, re, im }`
-/// (`Float64Array`s): the contour point `s` and `G(s)`.
+/// (`Float64Array`s): the contour point `s` and `G(s)`, and `encirclements`, the net clockwise
+/// encirclements of −1 ([`crate::lti::nyquist::NyquistResponse::encirclements`]).
 #[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponse")]
 pub fn nyquist(
     #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
@@ -36,10 +37,17 @@ pub fn nyquist(
     let (description, sys) = described(description)?;
     let w = description.frequencies(&sys).map_err(js_error)?;
     let r = nyquist_response(&sys, &w, DEFAULT_INDENT_RADIUS).map_err(js_error)?;
-    arrays(&[
+    let object = arrays(&[
         ("s_re", &r.s_re),
         ("s_im", &r.s_im),
         ("re", &r.re),
         ("im", &r.im),
-    ])
+    ])?;
+    js_sys::Reflect::set(
+        &object,
+        &JsValue::from_str("encirclements"),
+        &JsValue::from_f64(r.encirclements() as f64),
+    )
+    .map_err(|_| JsError::new("could not build the result object"))?;
+    Ok(object)
 }

@@ -212,8 +212,11 @@ export interface FrequencyResponse {
   re: Float64Array; im: Float64Array;
 }
 
-/** Nyquist contour points s = s_re + j·s_im (ω ≥ 0, indented around axis poles) and G(s). */
-export interface NyquistResponse { s_re: Float64Array; s_im: Float64Array; re: Float64Array; im: Float64Array }
+/** Nyquist contour points s = s_re + j·s_im (ω ≥ 0, indented around axis poles) and G(s), and
+ *  the net clockwise encirclements of −1 by the whole contour (python-control's `count`). */
+export interface NyquistResponse {
+  s_re: Float64Array; s_im: Float64Array; re: Float64Array; im: Float64Array; encirclements: number;
+}
 
 /** Step-metric thresholds as fractions of the steady state (defaults 0.02, 0.1, 0.9). */
 export interface StepThresholds { settling: number; rise_low: number; rise_high: number }
