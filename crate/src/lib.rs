@@ -11,6 +11,7 @@ pub mod control;
 pub mod data;
 pub mod description;
 pub mod error;
+pub mod exercise;
 pub mod identify;
 pub mod lti;
 pub mod models;

@@ -5,6 +5,7 @@ pub mod analysis;
 pub mod analyze;
 pub mod catalogue;
 pub mod control;
+pub mod exercise;
 pub mod fit;
 pub mod json_command;
 pub mod simulate;
@@ -16,7 +17,10 @@ pub const USAGE: &str = "usage: servodyn <command> [args]\n\ncommands:\n  analyz
   tune [FILE]      PID or PD2 gains for a target crossover frequency and phase margin
   compare [FILE]   several control laws on one drive: overshoot, decay, times, bandwidth, margins
   loss-flow [FILE] the loss-gradient correction that moves the poles into a precision field
-  laws             print the control laws and their parameter metadata as JSON";
+  laws             print the control laws and their parameter metadata as JSON
+  exercise check|evaluate|attain [FILE]
+                   check an exercise document, evaluate a design against it, or check that
+                   its goals are attainable within the free ranges";
 
 /// Dispatch `args` (without the program name) to a subcommand.
 pub fn dispatch(args: &[String]) -> Result<String, String> {
@@ -34,6 +38,7 @@ pub fn dispatch(args: &[String]) -> Result<String, String> {
         Some("compare") => control::compare(&args[1..]),
         Some("loss-flow") => control::loss_flow(&args[1..]),
         Some("laws") => control::laws(&args[1..]),
+        Some("exercise") => exercise::run(&args[1..]),
         Some("-h") | Some("--help") | Some("help") => Ok(USAGE.to_string()),
         Some(other) => Err(format!("unknown command '{other}'\n{USAGE}")),
         None => Err(USAGE.to_string()),

@@ -7,11 +7,16 @@
 //! `prefilter.b<k>.<param>`, `forward.b<k>.<param>`, `feedback.b<k>.<param>` (e.g.
 //! `forward.b0.T`, the same block keys).
 
-use crate::analysis::parametric::set_block_param;
+use crate::analysis::parametric::{block_param, set_block_param};
+use crate::blocks::Node;
 use crate::control::laws::{Controller, LawKind};
 use crate::control::plant::PlantDescription;
 use crate::control::request::LoopRequest;
 use crate::error::{Error, Result};
+use crate::models::description::DriveModel;
+use crate::models::hydraulic::SPECS;
+use crate::models::pneumatic::PARAMS;
+use crate::params::ParamSpec;
 
 fn unknown(key: &str, what: &str) -> Error {
     Error::Invalid {
@@ -96,4 +101,142 @@ pub fn with_design_param(design: &LoopRequest, key: &str, value: f64) -> Result<
         }
     }
     Ok(out)
+}
+
+/// The present value of a key in the design, if set there (a block parameter of a block-tree
+/// plant or a compensator: its value or the block's default).
+pub fn present_value(design: &LoopRequest, key: &str) -> Option<f64> {
+    let (group, name) = key.split_once('.')?;
+    match group {
+        "controller" => design.controller.as_ref()?.params.get(name).copied(),
+        "plant" => match &design.plant {
+            PlantDescription::Model(m) => {
+                let mut m = m.clone();
+                m.params_mut().get(name).copied()
+            }
+            PlantDescription::Blocks { blocks } => block_param(blocks, name),
+        },
+        "prefilter" => block_param(design.prefilter.as_ref()?, name),
+        "forward" => block_param(design.forward.as_ref()?, name),
+        "feedback" => block_param(design.feedback.as_ref()?, name),
+        "sensor" => design
+            .sensor
+            .map(|s| if name == "K" { s.gain } else { s.time_constant }),
+        "damper" => design.damper.map(|d| match name {
+            "stiffness" => d.stiffness,
+            "load_mass" => d.load_mass,
+            _ => d.damping,
+        }),
+        _ => None,
+    }
+}
+
+/// The value `key` takes in `design`: its [`present_value`], else the default of its law,
+/// model or block; `None` for a key the design does not have.
+pub fn effective_value(design: &LoopRequest, key: &str) -> Option<f64> {
+    present_value(design, key).or_else(|| Some(design_param_spec(design, key).ok()?.default))
+}
+
+/// The catalogue's metadata (symbol, unit, range, default) of parameter `key` of `design`:
+/// a law parameter, a drive model's parameter or a block's (plant or compensator). Sensor and
+/// damper values have no catalogue entry and are refused here.
+pub fn design_param_spec(design: &LoopRequest, key: &str) -> Result<&'static ParamSpec> {
+    let (group, name) = key
+        .split_once('.')
+        .ok_or_else(|| unknown(key, "keys with metadata are controller.<k>, plant.<k>, prefilter|forward|feedback.b<k>.<param>"))?;
+    let in_specs = |specs: &'static [ParamSpec], owner: &str| {
+        specs.iter().find(|s| s.key == name).ok_or_else(|| {
+            let keys: Vec<&str> = specs.iter().map(|s| s.key).collect();
+            unknown(key, &format!("{owner} has {}", keys.join(", ")))
+        })
+    };
+    let in_tree = |tree: &Node| -> Result<&'static ParamSpec> {
+        let (index, param) = name
+            .strip_prefix('b')
+            .and_then(|k| k.split_once('.'))
+            .and_then(|(i, p)| Some((i.parse::<usize>().ok()?, p)))
+            .ok_or_else(|| unknown(key, "block keys are b<k>.<param>, e.g. b0.K"))?;
+        let blocks = tree.blocks();
+        let block = blocks
+            .get(index)
+            .ok_or_else(|| unknown(key, &format!("block indices 0..{}", blocks.len())))?;
+        block
+            .kind
+            .params()
+            .iter()
+            .find(|s| s.key == param)
+            .ok_or_else(|| {
+                let keys: Vec<&str> = block.kind.params().iter().map(|s| s.key).collect();
+                unknown(key, &format!("the block has {}", keys.join(", ")))
+            })
+    };
+    match group {
+        "controller" => {
+            let law = design.controller.as_ref().map_or(LawKind::P, |c| c.law);
+            in_specs(law.params(), "the law")
+        }
+        "plant" => match &design.plant {
+            PlantDescription::Model(DriveModel::Lpm { .. }) => in_specs(&PARAMS, "the LPM"),
+            PlantDescription::Model(DriveModel::Lhmpd { .. }) => in_specs(SPECS, "the LHMPD"),
+            PlantDescription::Blocks { blocks } => in_tree(blocks),
+        },
+        "prefilter" | "forward" | "feedback" => {
+            let node = match group {
+                "prefilter" => &design.prefilter,
+                "forward" => &design.forward,
+                _ => &design.feedback,
+            };
+            let node = node
+                .as_ref()
+                .ok_or_else(|| unknown(key, &format!("the loop has no {group} compensator")))?;
+            in_tree(node)
+        }
+        _ => Err(unknown(
+            key,
+            "only law, model and block parameters carry catalogue ranges",
+        )),
+    }
+}
+
+/// Every parameter key of `design` that has catalogue metadata ([`design_param_spec`]), in a
+/// fixed order: the law's, the plant's, then the compensators' blocks.
+pub fn design_keys(design: &LoopRequest) -> Vec<String> {
+    let mut keys = Vec::new();
+    if let Some(c) = &design.controller {
+        keys.extend(
+            c.law
+                .params()
+                .iter()
+                .map(|s| format!("controller.{}", s.key)),
+        );
+    }
+    let tree_keys = |group: &str, tree: &Node, keys: &mut Vec<String>| {
+        for (i, b) in tree.blocks().iter().enumerate() {
+            keys.extend(
+                b.kind
+                    .params()
+                    .iter()
+                    .map(|s| format!("{group}.b{i}.{}", s.key)),
+            );
+        }
+    };
+    match &design.plant {
+        PlantDescription::Model(DriveModel::Lpm { .. }) => {
+            keys.extend(PARAMS.iter().map(|s| format!("plant.{}", s.key)));
+        }
+        PlantDescription::Model(DriveModel::Lhmpd { .. }) => {
+            keys.extend(SPECS.iter().map(|s| format!("plant.{}", s.key)));
+        }
+        PlantDescription::Blocks { blocks } => tree_keys("plant", blocks, &mut keys),
+    }
+    for (group, node) in [
+        ("prefilter", &design.prefilter),
+        ("forward", &design.forward),
+        ("feedback", &design.feedback),
+    ] {
+        if let Some(node) = node {
+            tree_keys(group, node, &mut keys);
+        }
+    }
+    keys
 }

@@ -30,9 +30,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::figures::{figures, FigureDefinitions, Figures};
-use crate::analysis::parametric::block_param;
 use crate::analysis::precision::PrecisionField;
-use crate::control::design::with_design_param;
+use crate::control::design::{present_value, with_design_param};
 use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
 use crate::control::nonlinear::{simulate_loop, NonlinearSettings};
 use crate::control::request::LoopRequest;
@@ -123,6 +122,22 @@ pub enum Objective {
     },
 }
 
+impl Objective {
+    /// The objective's value for the metrics `m` (an error when its figure does not exist).
+    pub fn value(&self, m: &LoopMetrics) -> Result<f64> {
+        Ok(match *self {
+            Objective::Ise => m.ise,
+            Objective::Itae => m.itae,
+            Objective::RiseTime => Figure::RiseTime.of(m)?,
+            Objective::SettlingTime => Figure::SettlingTime.of(m)?,
+            Objective::Target { figure, value } => {
+                crate::error::finite("objective.value", value)?;
+                ((figure.of(m)? - value) / value).powi(2)
+            }
+        })
+    }
+}
+
 /// A constraint `g ≤ 0`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
@@ -167,7 +182,9 @@ impl Constraint {
     }
 }
 
-fn field_violation(f: &PrecisionField, poles: &[[f64; 2]]) -> f64 {
+/// The largest violation of `f` over the non-origin poles (see the module docs; ≤ 0 inside,
+/// −∞ without such poles).
+pub(crate) fn field_violation(f: &PrecisionField, poles: &[[f64; 2]]) -> f64 {
     let scale = poles.iter().map(|p| p[0].hypot(p[1])).fold(1.0, f64::max);
     poles
         .iter()
@@ -329,16 +346,7 @@ impl OptimiseRequest {
                 what: "unstable closed loop".into(),
             });
         }
-        let value = match self.objective {
-            Objective::Ise => m.ise,
-            Objective::Itae => m.itae,
-            Objective::RiseTime => Figure::RiseTime.of(&m)?,
-            Objective::SettlingTime => Figure::SettlingTime.of(&m)?,
-            Objective::Target { figure, value } => {
-                crate::error::finite("objective.value", value)?;
-                ((figure.of(&m)? - value) / value).powi(2)
-            }
-        };
+        let value = self.objective.value(&m)?;
         let constraints = self
             .constraints
             .iter()
@@ -388,28 +396,5 @@ impl OptimiseRequest {
     /// Run without following progress (the CLI).
     pub fn run(&self) -> Result<OptimiseResult> {
         self.run_with_progress(crate::optimize::no_progress)
-    }
-}
-
-/// The present value of a key in the design, if set there (a block parameter of a block-tree
-/// plant or a compensator: its value or the block's default).
-fn present_value(design: &LoopRequest, key: &str) -> Option<f64> {
-    let (group, name) = key.split_once('.')?;
-    match group {
-        "controller" => design.controller.as_ref()?.params.get(name).copied(),
-        "plant" => match &design.plant {
-            crate::control::plant::PlantDescription::Model(m) => {
-                let mut m = m.clone();
-                m.params_mut().get(name).copied()
-            }
-            crate::control::plant::PlantDescription::Blocks { blocks } => block_param(blocks, name),
-        },
-        "prefilter" => block_param(design.prefilter.as_ref()?, name),
-        "forward" => block_param(design.forward.as_ref()?, name),
-        "feedback" => block_param(design.feedback.as_ref()?, name),
-        "sensor" => design
-            .sensor
-            .map(|s| if name == "K" { s.gain } else { s.time_constant }),
-        _ => None,
     }
 }
