@@ -368,7 +368,7 @@ impl InfluenceRow {
             s.settling_time,
             Some(s.overshoot),
             Some(s.peak),
-            Some(s.peak_time),
+            s.peak_time,
             m.gain_margin,
             m.phase_crossover,
             m.gain_crossover,
