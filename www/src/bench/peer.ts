@@ -131,7 +131,7 @@ function w5(core: Core) {
       core.bode({ ...s.gz, w: W_BODE });
       const m = core.margins(s.gz);
       if (!info) throw new Error('W5: no step metrics');
-      return [info.rise_time, info.settling_time ?? NaN, info.overshoot, info.peak, info.peak_time,
+      return [info.rise_time, info.settling_time ?? NaN, info.overshoot, info.peak, info.peak_time ?? NaN,
         m.gain_margin ?? NaN, m.phase_crossover ?? NaN, m.gain_crossover ?? NaN];
     });
     const [r0 = [], r1 = [], r2 = []] = rows;
