@@ -205,10 +205,12 @@ try {
   });
 
   await check('the loss-flow correction proposes b_m into the precision field and applies it', async () => {
-    // The sliders moved above (larger A, V, m; the drag ends wherever the mouse was) leave
-    // ζ ≈ b_m·√c/(2A·√m) near 0.2 at b_m = 1.3: from b_m at its minimum 0.8 (ζ ≈ 0.12) the
-    // core has to raise it towards its maximum 1.8 (ζ ≈ 0.27) to reach ζ ≥ 0.2.
-    await page.fill('#p-b_m-value', '0.8');
+    // Start from a known design, whatever the drags above left: the defaults A = 60, V = 500,
+    // m = 0.1 (p = 6) with b_m at its minimum 0.8 give ζ ≈ 0.16; ζ ≥ 0.2 needs a larger b_m
+    // (ζ ≈ 0.37 at its maximum 1.8), so the core must propose a value inside the range (≈ 0.98).
+    for (const [key, value] of [['A', '60'], ['V', '500'], ['m', '0.1'], ['b_m', '0.8']]) {
+      await page.fill(`#p-${key}-value`, value);
+    }
     const before = Number(await page.inputValue('#p-b_m-value'));
     await page.fill('#lossflow-zeta', '0.2');
     await page.click('#lossflow-propose');
