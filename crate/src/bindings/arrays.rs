@@ -113,6 +113,8 @@ pub struct NyquistResponseArrays {
     pub re: Samples,
     /// Im G(s).
     pub im: Samples,
+    /// Net clockwise encirclements of −1 by the whole contour (python-control's `count`).
+    pub encirclements: i64,
 }
 
 impl From<&NyquistResponse> for NyquistResponseArrays {
@@ -122,6 +124,7 @@ impl From<&NyquistResponse> for NyquistResponseArrays {
             s_im: (&r.s_im).into(),
             re: (&r.re).into(),
             im: (&r.im).into(),
+            encirclements: r.encirclements(),
         }
     }
 }

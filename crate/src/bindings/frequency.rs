@@ -23,7 +23,8 @@ pub fn bode(
 
 /// Nyquist data along `s = jω` (ω ≥ 0) at the description's frequencies, indented around
 /// imaginary-axis poles with the core's default radius. Returns `{ s_re, s_im, re, im }`
-/// (`Float64Array`s): the contour point `s` and `G(s)`.
+/// (`Float64Array`s): the contour point `s` and `G(s)`, and `encirclements`, the net clockwise
+/// encirclements of −1 ([`crate::lti::nyquist::NyquistResponse::encirclements`]).
 #[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponseArrays")]
 pub fn nyquist(
     #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
