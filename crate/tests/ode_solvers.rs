@@ -312,3 +312,43 @@ fn bad_options_name_the_field() {
         Err(Error::OutOfRange { ref field, .. }) if field == "t_end"
     ));
 }
+
+/// Per-state absolute tolerances: equal entries reproduce the scalar `atol` exactly, a looser
+/// tolerance on a state lets the solver take fewer steps, and a list of the wrong length or with
+/// a bad entry is an error naming `state_atol`.
+#[test]
+fn per_state_absolute_tolerances() {
+    let w = 2.0 * std::f64::consts::PI;
+    let sys = Linear {
+        a: DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -w * w, 0.0]),
+    };
+    let x0 = DVector::from_vec(vec![1.0, 0.0]);
+    for m in METHODS {
+        let scalar = solve(&sys, 0.0, &x0, 2.0, &opts(m, 1e-3, 1e-9, 41)).expect("scalar");
+        let same = Options {
+            state_atol: vec![1e-9, 1e-9],
+            ..opts(m, 1e-3, 1.0, 41)
+        };
+        let listed = solve(&sys, 0.0, &x0, 2.0, &same).expect("listed");
+        assert_eq!(scalar.x, listed.x, "{m:?}");
+        let loose = Options {
+            state_atol: vec![1e-9, 1e3],
+            ..same.clone()
+        };
+        let loose = solve(&sys, 0.0, &x0, 2.0, &loose).expect("loose");
+        assert!(
+            loose.stats.steps_accepted < listed.stats.steps_accepted,
+            "{m:?}: {} vs {}",
+            loose.stats.steps_accepted,
+            listed.stats.steps_accepted
+        );
+    }
+    for bad in [vec![1e-9], vec![1e-9, 0.0]] {
+        let o = Options {
+            state_atol: bad,
+            ..Options::default()
+        };
+        let message = solve(&sys, 0.0, &x0, 1.0, &o).expect_err("bad").to_string();
+        assert!(message.contains("state_atol"), "{message}");
+    }
+}

@@ -315,14 +315,13 @@ impl Hydraulic {
     }
 }
 
-/// W4: 0 … 0.5 s with `method`, rtol 1e-6, output at 2001 uniform times. The core's tolerance
-/// is one absolute value for every state; the peer's per-state `W4_ATOL` is replaced by its
-/// smallest entry, 1e-8 (at least as strict for every state).
+/// W4: 0 … 0.5 s with `method`, rtol 1e-6, the peer's per-state [`W4_ATOL`], output at 2001
+/// uniform times.
 pub fn w4(h: &Hydraulic, method: Method) -> Result<HydraulicResponse> {
     let options = Options {
         method,
         rtol: 1e-6,
-        atol: W4_ATOL.iter().copied().fold(f64::INFINITY, f64::min),
+        state_atol: W4_ATOL.to_vec(),
         n_output: 2001,
         ..Options::default()
     };

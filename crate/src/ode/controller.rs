@@ -2,20 +2,40 @@
 
 use nalgebra::DVector;
 
+/// The tolerances of a run: one relative tolerance and an absolute one per state.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Tolerance {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance of each state (state units).
+    pub atol: Vec<f64>,
+}
+
+impl Tolerance {
+    /// From the options: `state_atol` when given, else `atol` for each of the `n` states.
+    pub(crate) fn new(o: &super::Options, n: usize) -> Self {
+        let atol = if o.state_atol.is_empty() {
+            vec![o.atol; n]
+        } else {
+            o.state_atol.clone()
+        };
+        Self { rtol: o.rtol, atol }
+    }
+}
+
 /// Weighted RMS norm of a local error estimate, HNW I eq. II.4.11:
-/// `sqrt(1/n Σ (e_i / sk_i)²)` with `sk_i = atol + rtol·max(|x_i|, |x̂_i|)`.
+/// `sqrt(1/n Σ (e_i / sk_i)²)` with `sk_i = atol_i + rtol·max(|x_i|, |x̂_i|)`.
 /// Returns the norm and the index of the component with the largest weighted error.
 pub(crate) fn error_norm(
     e: &DVector<f64>,
     x: &DVector<f64>,
     x_new: &DVector<f64>,
-    rtol: f64,
-    atol: f64,
+    tol: &Tolerance,
 ) -> (f64, usize) {
     let mut sum = 0.0;
     let mut worst = (0, -1.0);
     for i in 0..e.len() {
-        let sk = atol + rtol * x[i].abs().max(x_new[i].abs());
+        let sk = tol.atol[i] + tol.rtol * x[i].abs().max(x_new[i].abs());
         let r = e[i] / sk;
         let r2 = if r.is_finite() { r * r } else { f64::INFINITY };
         if r2 > worst.1 {

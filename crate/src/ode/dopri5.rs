@@ -7,7 +7,7 @@
 use nalgebra::DVector;
 
 use crate::error::Result;
-use crate::ode::controller::error_norm;
+use crate::ode::controller::{error_norm, Tolerance};
 use crate::ode::driver::{Attempt, Counted};
 use crate::ode::OdeSystem;
 
@@ -89,7 +89,7 @@ impl Dopri5 {
         f0: &DVector<f64>,
         h: f64,
         t_cap: f64,
-        tol: (f64, f64),
+        tol: &Tolerance,
     ) -> Result<Attempt> {
         let ts = |c: f64| (t + c * h).min(t_cap);
         let [k1, k2, k3, k4, k5, k6, k7] = &mut self.k;
@@ -111,7 +111,7 @@ impl Dopri5 {
         let x_new = x + h * (A71 * &*k1 + A73 * &*k3 + A74 * &*k4 + A75 * &*k5 + A76 * &*k6);
         sys.rhs(ts(1.0), &x_new, k7)?;
         let e = h * (E1 * &*k1 + E3 * &*k3 + E4 * &*k4 + E5 * &*k5 + E6 * &*k6 + E7 * &*k7);
-        let (err, worst) = error_norm(&e, x, &x_new, tol.0, tol.1);
+        let (err, worst) = error_norm(&e, x, &x_new, tol);
         Ok(Attempt {
             f_new: k7.clone(),
             x_new,

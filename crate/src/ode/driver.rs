@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::error::{all_finite, in_range, Error, Result};
 use crate::ode::controller::{
-    error_norm, starting_step, trial_step, PiController, PredictiveController,
+    error_norm, starting_step, trial_step, PiController, PredictiveController, Tolerance,
 };
 use crate::ode::dopri5::Dopri5;
 use crate::ode::rodas4::Rodas4;
@@ -99,6 +99,18 @@ fn validate(n: usize, t0: f64, x0: &DVector<f64>, t_end: f64, o: &Options) -> Re
     }
     in_range("rtol", o.rtol, 1e-13, 1.0)?;
     in_range("atol", o.atol, 1e-300, 1e6)?;
+    if !o.state_atol.is_empty() {
+        if o.state_atol.len() != n {
+            return Err(Error::Dimension {
+                field: "state_atol".into(),
+                expected: format!("{n} (one per state)"),
+                got: format!("{}", o.state_atol.len()),
+            });
+        }
+        for (i, a) in o.state_atol.iter().enumerate() {
+            in_range(&format!("state_atol[{i}]"), *a, 1e-300, 1e6)?;
+        }
+    }
     in_range("h_min", o.h_min, 1e-300, t_end - t0)?;
     if o.h_max.is_nan() || o.h_max < o.h_min {
         return Err(Error::OutOfRange {
@@ -132,7 +144,7 @@ pub fn solve<S: OdeSystem + ?Sized>(
         jac: Cell::new(0),
         lu: Cell::new(0),
     };
-    let tol = (opts.rtol, opts.atol);
+    let tol = Tolerance::new(opts, n);
     let mut stats = Stats {
         method_used: opts.method,
         ..Stats::default()
@@ -176,7 +188,7 @@ pub fn solve<S: OdeSystem + ?Sized>(
     } else {
         5.0
     };
-    let mut h = initial_step(&sys, t, &x, &f, order, opts)?;
+    let mut h = initial_step(&sys, t, &x, &f, order, opts, &tol)?;
     let mut last_rejected = false;
     let mut attempts = 0usize;
 
@@ -195,8 +207,8 @@ pub fn solve<S: OdeSystem + ?Sized>(
                 h = stop - t;
             }
             let a = match &mut stepper {
-                Stepper::Explicit(s) => s.attempt(&sys, t, &x, &f, h, t_cap, tol)?,
-                Stepper::Stiff(s) => s.attempt(&sys, t, &x, &f, h, t_cap, tol)?,
+                Stepper::Explicit(s) => s.attempt(&sys, t, &x, &f, h, t_cap, &tol)?,
+                Stepper::Stiff(s) => s.attempt(&sys, t, &x, &f, h, t_cap, &tol)?,
             };
             let accepted = a.err <= 1.0; // false for NaN or ∞ too
             if !accepted {
@@ -281,14 +293,15 @@ fn initial_step<S: OdeSystem + ?Sized>(
     f: &DVector<f64>,
     order: f64,
     o: &Options,
+    tol: &Tolerance,
 ) -> Result<f64> {
-    let (d0, _) = error_norm(x, x, x, o.rtol, o.atol);
-    let (d1, _) = error_norm(f, x, x, o.rtol, o.atol);
+    let (d0, _) = error_norm(x, x, x, tol);
+    let (d1, _) = error_norm(f, x, x, tol);
     let h0 = trial_step(d0, d1, o.h_max);
     let x1 = x + h0 * f;
     let mut f1 = DVector::zeros(x.len());
     sys.rhs(t + h0, &x1, &mut f1)?;
-    let (d2, _) = error_norm(&((&f1 - f) / h0), x, x, o.rtol, o.atol);
+    let (d2, _) = error_norm(&((&f1 - f) / h0), x, x, tol);
     let h = starting_step(
         d1,
         if d2.is_finite() { d2 } else { 1e15 },

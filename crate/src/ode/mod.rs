@@ -35,7 +35,7 @@ pub enum Method {
     Auto,
 }
 
-/// Solver settings. Tolerances apply to every state component.
+/// Solver settings.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Options {
     /// The method (default [`Method::Auto`]).
@@ -44,6 +44,11 @@ pub struct Options {
     pub rtol: f64,
     /// Absolute tolerance in state units (default 1e-9), allowed range [1e-300, 1e6].
     pub atol: f64,
+    /// Absolute tolerance of each state (state units), replacing `atol` when not empty (default
+    /// empty): one per state, each in [1e-300, 1e6], for states of very different scales (e.g.
+    /// positions in cm next to pressures in daN/cm²).
+    #[serde(default)]
+    pub state_atol: Vec<f64>,
     /// Largest number of attempted steps (accepted + rejected) before giving up (default 100 000).
     pub max_steps: usize,
     /// Smallest step size in s; a step that must shrink below it stops the run (default 1e-14).
@@ -63,6 +68,7 @@ impl Default for Options {
             method: Method::Auto,
             rtol: 1e-6,
             atol: 1e-9,
+            state_atol: Vec::new(),
             max_steps: 100_000,
             h_min: 1e-14,
             h_max: f64::INFINITY,

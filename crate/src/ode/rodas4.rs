@@ -10,7 +10,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use crate::error::Result;
-use crate::ode::controller::error_norm;
+use crate::ode::controller::{error_norm, Tolerance};
 use crate::ode::driver::{Attempt, Counted};
 use crate::ode::OdeSystem;
 
@@ -92,7 +92,7 @@ impl Rodas4 {
         f0: &DVector<f64>,
         h: f64,
         t_cap: f64,
-        tol: (f64, f64),
+        tol: &Tolerance,
     ) -> Result<Attempt> {
         if self.jac_time != Some(t) {
             sys.jacobian(t, x, &mut self.jac)?;
@@ -134,7 +134,7 @@ impl Rodas4 {
         sys.rhs(ts(1.0), &y6, &mut f)?;
         let k6 = solve!(&f + (C61 * &k1 + C62 * &k2 + C63 * &k3 + C64 * &k4 + C65 * &k5) / h);
         let x_new = y6 + &k6;
-        let (err, worst) = error_norm(&k6, x, &x_new, tol.0, tol.1);
+        let (err, worst) = error_norm(&k6, x, &x_new, tol);
         let mut f_new = DVector::zeros(n);
         if err <= 1.0 {
             sys.rhs(ts(1.0), &x_new, &mut f_new)?;
