@@ -144,6 +144,61 @@ fn simulation_requests_run_both_drives() {
     );
 }
 
+/// The LHMPD's integrator settings and start state reach the solver: the request gives what a
+/// direct call with the same options gives; misplaced or misspelt settings are named.
+#[test]
+fn simulation_requests_take_solver_settings_and_a_start_state() {
+    use servodyn::models::description::{Simulation, SimulationRequest};
+    use servodyn::models::hydraulic::{simulate, HydraulicParams, Lhmpd};
+    use servodyn::models::input::InputSignal;
+    use servodyn::ode::{Method, Options};
+    let text = r#"{"model": "lhmpd", "signal": {"kind": "step", "base": 0, "amplitude": 0.06,
+        "t_start": 0}, "t_end": 0.1, "dt": 0.01, "x0": [0, 0, 0, 0, 0.99, 0, 0],
+        "solver": {"method": "dopri5", "rtol": 1e-5, "state_atol": [1e-8, 1e-5, 1e-8, 1e-5, 1e-5, 1e-6, 1e-5]}}"#;
+    let request: SimulationRequest = serde_json::from_str(text).unwrap();
+    let Simulation::Lhmpd(r) = request.run().unwrap() else {
+        panic!("expected an LHMPD run")
+    };
+    let step = InputSignal::Step {
+        base: 0.0,
+        amplitude: 0.06,
+        t_start: 0.0,
+    };
+    let model = Lhmpd::new(HydraulicParams::default(), step).unwrap();
+    let mut x0 = nalgebra::DVector::zeros(7);
+    x0[4] = 0.99;
+    let options = Options {
+        method: Method::Dopri5,
+        rtol: 1e-5,
+        state_atol: vec![1e-8, 1e-5, 1e-8, 1e-5, 1e-5, 1e-6, 1e-5],
+        n_output: 11,
+        ..Options::default()
+    };
+    let direct = simulate(&model, &x0, 0.1, &options).unwrap();
+    assert_eq!(r.displacement, direct.displacement);
+    assert_eq!(r.stats, direct.stats);
+    assert_eq!(r.pressure[0], 0.99);
+    let lpm = text.replace("\"lhmpd\"", "\"lpm\"").replace("0.06", "50");
+    let err = serde_json::from_str::<SimulationRequest>(&lpm)
+        .unwrap()
+        .run()
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("solver and x0"), "{err}");
+    let misspelt = text.replace("\"rtol\"", "\"rtoll\"");
+    let err = serde_json::from_str::<SimulationRequest>(&misspelt)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("rtoll"), "{err}");
+    let short = text.replace("0.99, 0, 0]", "0.99]");
+    let err = serde_json::from_str::<SimulationRequest>(&short)
+        .unwrap()
+        .run()
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("x0"), "{err}");
+}
+
 #[test]
 fn the_catalogue_lists_every_block_with_metadata() {
     let all = servodyn::blocks::catalogue();

@@ -13,7 +13,9 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{in_range, Result};
+use nalgebra::DVector;
+
+use crate::error::{in_range, Error, Result};
 use crate::lti::StateSpace;
 use crate::models::hydraulic::{
     linearise_at_current, rest_state, simulate, HydraulicParams, HydraulicResponse, Lhmpd,
@@ -21,7 +23,7 @@ use crate::models::hydraulic::{
 };
 use crate::models::input::InputSignal;
 use crate::models::pneumatic::{Lpm, LpmInput, LpmOutput, LpmResponse};
-use crate::ode::Options;
+use crate::ode::{Method, Options};
 
 /// A drive model and the channel to analyse.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -85,6 +87,44 @@ pub struct SimulationRequest {
     pub t_end: f64,
     /// Output sample spacing (s).
     pub dt: f64,
+    /// Integrator settings of the LHMPD (absent: [`Options`]' defaults); not for the LPM, whose
+    /// simulation is exact.
+    #[serde(default)]
+    pub solver: Option<SolverSettings>,
+    /// Start state of the LHMPD, its seven states in [`crate::models::hydraulic::STATE_NAMES`]
+    /// order and units (absent: [`rest_state`]); not for the LPM, which starts at rest.
+    #[serde(default)]
+    pub x0: Option<Vec<f64>>,
+}
+
+/// The integrator settings a simulation request may change; each absent field keeps the
+/// default of [`Options`] (method `auto`, rtol 1e-6, atol 1e-9, no per-state tolerances).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverSettings {
+    /// `dopri5`, `rodas4` or `auto`.
+    pub method: Option<Method>,
+    /// Relative tolerance, in [1e-13, 1].
+    pub rtol: Option<f64>,
+    /// Absolute tolerance (state units), in [1e-300, 1e6].
+    pub atol: Option<f64>,
+    /// One absolute tolerance per state, replacing `atol` ([`Options::state_atol`]).
+    pub state_atol: Option<Vec<f64>>,
+}
+
+impl SolverSettings {
+    /// These settings over the defaults, with `n_output` samples.
+    fn options(&self, n_output: usize) -> Options {
+        let d = Options::default();
+        Options {
+            method: self.method.unwrap_or(d.method),
+            rtol: self.rtol.unwrap_or(d.rtol),
+            atol: self.atol.unwrap_or(d.atol),
+            state_atol: self.state_atol.clone().unwrap_or_default(),
+            n_output,
+            ..d
+        }
+    }
 }
 
 /// The trajectories of a simulation; both carry `t`, `displacement`, `velocity` and
@@ -102,23 +142,31 @@ impl SimulationRequest {
     /// Run the simulation from rest.
     pub fn run(&self) -> Result<Simulation> {
         match &self.model {
-            DriveModel::Lpm { params, .. } => Ok(Simulation::Lpm(
-                Lpm::from_values(params)?.simulate(&self.signal, self.t_end, self.dt)?,
-            )),
+            DriveModel::Lpm { params, .. } => {
+                if self.solver.is_some() || self.x0.is_some() {
+                    return Err(Error::Invalid {
+                        what: "solver and x0 apply to the lhmpd model only (the lpm simulation is exact and starts at rest)".into(),
+                    });
+                }
+                Ok(Simulation::Lpm(Lpm::from_values(params)?.simulate(
+                    &self.signal,
+                    self.t_end,
+                    self.dt,
+                )?))
+            }
             DriveModel::Lhmpd { params, .. } => {
                 in_range("t_end", self.t_end, 1e-6, MAX_SIM_TIME)?;
                 in_range("dt", self.dt, self.t_end / 1e5, self.t_end)?;
                 let p = hydraulic_params(params)?;
                 let model = Lhmpd::new(p.clone(), self.signal.clone())?;
-                let options = Options {
-                    n_output: (self.t_end / self.dt).round() as usize + 1,
-                    ..Options::default()
+                let n_output = (self.t_end / self.dt).round() as usize + 1;
+                let options = self.solver.clone().unwrap_or_default().options(n_output);
+                let x0 = match &self.x0 {
+                    Some(x) => DVector::from_column_slice(x),
+                    None => rest_state(&p),
                 };
                 Ok(Simulation::Lhmpd(simulate(
-                    &model,
-                    &rest_state(&p),
-                    self.t_end,
-                    &options,
+                    &model, &x0, self.t_end, &options,
                 )?))
             }
         }

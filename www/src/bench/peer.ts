@@ -144,6 +144,27 @@ function w5(core: Core) {
   return { firstRow, coefficients };
 }
 
+/** W4: the LHMPD under 0.06 A from t = 0, 0.5 s, rtol 1e-6 and the peer's per-state atol
+ *  (lhmpd.ATOL), output every 0.25 ms (2001 points), from lhmpd.x_init: spools centred, the
+ *  chamber pressure balancing the load, p_s0 = (F + A2 p_r)/A1 with the model's F = 10 daN,
+ *  p_r = 1 daN/cm², D_m = 6.3 cm and d_rod = 3.6 cm (the core's own rest state has p_s = p_r). */
+const A1 = (Math.PI / 4) * 6.3 ** 2;
+const A2 = A1 - (Math.PI / 4) * 3.6 ** 2;
+const W4_REQUEST = {
+  model: 'lhmpd' as const,
+  signal: { kind: 'step' as const, base: 0, amplitude: 0.06, t_start: 0 },
+  t_end: 0.5,
+  dt: 0.5 / 2000,
+  x0: [0, 0, 0, 0, (10 + A2 * 1) / A1, 0, 0],
+  solver: { rtol: 1e-6, state_atol: [1e-8, 1e-5, 1e-8, 1e-5, 1e-5, 1e-6, 1e-5] },
+};
+/** The core's solvers standing in for scipy's RK45, Radau and LSODA (peer key, method, what). */
+const W4_METHODS = [
+  ['RK45', 'dopri5', 'Dormand–Prince 5(4), the tableau of RK45'],
+  ['Radau', 'rodas4', "RODAS4, servodyn's stiff method"],
+  ['LSODA', 'auto', 'Dopri5 switching to RODAS4 on stiffness'],
+] as const;
+
 const W6_AREAS = Array.from({ length: 500 }, (_, k) => 40 + (60 * k) / 499);
 
 /** W6: poles of feedback(300·Gz(A), 1) for 500 areas (the closed loop as python-control's
@@ -258,17 +279,13 @@ export function runPeer(core: Core, quick: boolean): Record<string, unknown> {
     const d = W3_SYSTEMS[k] as SystemDescription;
     time(key, `poles and zeros of ${key.slice(3)}`, () => poleZero(core, d));
   });
-  const hydraulic = {
-    model: 'lhmpd' as const,
-    signal: { kind: 'step' as const, base: 0, amplitude: 0.06, t_start: 0 },
-    t_end: 0.5,
-    dt: 0.5 / 2000,
-  };
-  time('W4.LSODA', "simulate door: automatic Dopri5/RODAS4, the core's defaults (rtol 1e-6, atol 1e-9, rest p_s = p_r)",
-    () => core.simulate(hydraulic), () => {
-      const r = core.simulate(hydraulic);
+  for (const [key, method, what] of W4_METHODS) {
+    const request = { ...W4_REQUEST, solver: { ...W4_REQUEST.solver, method } };
+    time(`W4.${key}`, `simulate door, ${what}`, () => core.simulate(request), () => {
+      const r = core.simulate(request);
       return { z_end: r.displacement[2000], n: r.t.length };
     });
+  }
   time('W5', 'influence table, 9 systems (stepInfo, bode, margins)', () => w5(core), () => w5(core));
   time('W6', 'poles of feedback(300 Gz(A), 1), 500 areas', () => w6(core), () => ({ max_real_part: w6(core) }));
   time('W8', 'front-panel refresh: build, W1, W2, poles/zeros of Gv, Gz, T', () => w8(core, BASE), () => {
