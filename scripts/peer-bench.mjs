@@ -4,6 +4,7 @@
 // in headless Chromium). Reads /proc/loadavg and /proc/stat around each run, then prints (and
 // writes to OUTDIR/peer-bench.md) the medians, the ratios t_peer/t_servodyn and the load.
 //   node scripts/peer-bench.mjs PYTHON OUTDIR        (PEER_QUICK=1: smoke run)
+//   node scripts/peer-bench.mjs --report OUTDIR      (the tables again from OUTDIR's files)
 import { spawnSync } from 'node:child_process';
 import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { cpus, tmpdir } from 'node:os';
@@ -16,7 +17,8 @@ import { serve } from './serve.mjs';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const [python, out] = process.argv.slice(2);
 if (!python || !out) throw new Error('usage: node scripts/peer-bench.mjs PYTHON OUTDIR');
-const quick = Boolean(process.env.PEER_QUICK);
+const reportOnly = python === '--report';
+let quick = Boolean(process.env.PEER_QUICK);
 
 /** Wall clock (s), the 1-minute load average and the machine's busy CPU-seconds. */
 function snapshot() {
@@ -54,37 +56,44 @@ const peerJson = join(out, 'peer.json');
 const nativeJson = join(out, 'native.json');
 const wasmJson = join(out, 'wasm.json');
 
-await measured('peer (python-control / scipy)', () => {
-  const copy = mkdtempSync(join(tmpdir(), 'servodyn-peer-'));
-  try {
-    cpSync(join(root, 'tests', 'fixtures', 'peer'), copy, { recursive: true });
-    run(python, [join(copy, 'peer_bench.py'), '--out', peerJson, ...(quick ? ['--quick'] : [])]);
-  } finally {
-    rmSync(copy, { recursive: true, force: true });
-  }
-});
-await measured('servodyn native', () =>
-  run('cargo', ['bench', '-q', '-p', 'servodyn', '--bench', 'peer'], {
-    SERVODYN_PEER_JSON: nativeJson,
-    ...(quick ? { SERVODYN_PEER_QUICK: '1' } : {}),
-  }),
-);
-await measured('servodyn WebAssembly (Chromium)', async () => {
-  const server = await serve(join(root, 'www', 'dist'));
-  const browser = await launch();
-  try {
-    const page = await browser.newPage();
-    const errors = [];
-    page.on('pageerror', (err) => errors.push(err.message));
-    await page.goto(`${server.url}bench.html?peer${quick ? '&quick' : ''}`);
-    await page.waitForSelector('#result[data-done]', { timeout: 900000 });
-    if (errors.length) throw new Error(`bench page errors:\n${errors.join('\n')}`);
-    writeFileSync(wasmJson, (await page.innerText('#result')) + '\n');
-  } finally {
-    await browser.close();
-    await server.close();
-  }
-});
+if (!reportOnly) {
+  await measured('peer (python-control / scipy)', () => {
+    const copy = mkdtempSync(join(tmpdir(), 'servodyn-peer-'));
+    try {
+      cpSync(join(root, 'tests', 'fixtures', 'peer'), copy, { recursive: true });
+      run(python, [join(copy, 'peer_bench.py'), '--out', peerJson, ...(quick ? ['--quick'] : [])]);
+    } finally {
+      rmSync(copy, { recursive: true, force: true });
+    }
+  });
+  await measured('servodyn native', () =>
+    run('cargo', ['bench', '-q', '-p', 'servodyn', '--bench', 'peer'], {
+      SERVODYN_PEER_JSON: nativeJson,
+      ...(quick ? { SERVODYN_PEER_QUICK: '1' } : {}),
+    }),
+  );
+  await measured('servodyn WebAssembly (Chromium)', async () => {
+    const server = await serve(join(root, 'www', 'dist'));
+    const browser = await launch();
+    try {
+      const page = await browser.newPage();
+      const errors = [];
+      page.on('pageerror', (err) => errors.push(err.message));
+      await page.goto(`${server.url}bench.html?peer${quick ? '&quick' : ''}`);
+      await page.waitForSelector('#result[data-done]', { timeout: 900000 });
+      if (errors.length) throw new Error(`bench page errors:\n${errors.join('\n')}`);
+      writeFileSync(wasmJson, (await page.innerText('#result')) + '\n');
+    } finally {
+      await browser.close();
+      await server.close();
+    }
+  });
+  writeFileSync(join(out, 'load.json'), JSON.stringify({ quick, runs }, null, 1) + '\n');
+} else {
+  const saved = JSON.parse(readFileSync(join(out, 'load.json'), 'utf8'));
+  quick = saved.quick;
+  runs.push(...saved.runs);
+}
 
 const peer = JSON.parse(readFileSync(peerJson, 'utf8'));
 const native = JSON.parse(readFileSync(nativeJson, 'utf8'));
@@ -115,14 +124,19 @@ const cpu = cpus()[0]?.model ?? 'unknown CPU';
 lines.push(`Machine: ${cpu}, ${cpus().length} logical CPUs; ${peer._meta?.date ?? new Date().toISOString()}${quick ? ' (QUICK smoke run: not for reporting)' : ''}.`);
 lines.push(`Peer: CPython ${peer._meta?.python}, numpy ${peer._meta?.numpy}, scipy ${peer._meta?.scipy}, python-control ${peer._meta?.control}, BLAS threads ${peer._meta?.blas_env?.OPENBLAS_NUM_THREADS ?? 'as found'}. WebAssembly: ${wasm._meta?.user_agent?.match(/(Headless)?Chrome\/[\d.]+/)?.[0] ?? 'Chromium'}.`);
 lines.push('');
-lines.push('| workload | peer median ms | native median ms | wasm median ms | peer/native | peer/wasm | peer/native (min) | peer/wasm (min) |');
-lines.push('|---|---:|---:|---:|---:|---:|---:|---:|');
+lines.push('| workload | peer median ms | native median ms | wasm median ms | peer/native | peer/wasm | peer/native (min) | peer/wasm (min) | peer/native (CPU time) |');
+lines.push('|---|---:|---:|---:|---:|---:|---:|---:|---:|');
+/** CPU-seconds per call: the process's CPU time over the timed repeats divided by their number. */
+const cpuPerCall = (e) => {
+  const c = e?.cpu_during_timing;
+  return typeof c?.self_cores === 'number' ? (c.self_cores * c.wall_s) / e.repeats : undefined;
+};
 for (const [key, p] of Object.entries(peer)) {
   if (key.startsWith('_') || (!native[key] && !wasm[key])) continue;
   const n = native[key];
   const w = wasm[key];
   lines.push(
-    `| ${key} | ${ms(p.median_s)} | ${ms(n?.median_s)} | ${ms(w?.median_s)} | ${ratio(p.median_s, n?.median_s)} | ${ratio(p.median_s, w?.median_s)} | ${ratio(p.min_s, n?.min_s)} | ${ratio(p.min_s, w?.min_s)} |`,
+    `| ${key} | ${ms(p.median_s)} | ${ms(n?.median_s)} | ${ms(w?.median_s)} | ${ratio(p.median_s, n?.median_s)} | ${ratio(p.median_s, w?.median_s)} | ${ratio(p.min_s, n?.min_s)} | ${ratio(p.min_s, w?.min_s)} | ${ratio(cpuPerCall(p), cpuPerCall(n))} |`,
   );
 }
 const w7 = native.W7;
@@ -131,17 +145,20 @@ if (w7 && peer.W7) {
   lines.push(`W7 per residual call: peer ${ms(peer.W7.time_per_residual_call_s)} ms (${peer.W7.check?.residual_calls_total} calls), native ${ms(w7.time_per_residual_call_s)} ms (${w7.check?.residual_calls_total} calls).`);
 }
 lines.push('');
-lines.push('Load during each run (busy = CPU-seconds of the whole machine per second, this run included; the peer and native runs use one core):');
+lines.push('Load during each run (busy = CPU-seconds of the whole machine per wall second, this run included; own = CPU-seconds of the timed process per wall second, 1.00 when it had a core to itself; the browser does not report its own):');
 lines.push('');
-lines.push('| run | wall s | busy cores | load avg (1 min) before → after | other cores during timing (max over workloads) |');
-lines.push('|---|---:|---:|---|---:|');
-const otherMax = (json) => {
-  const v = Object.values(json).map((e) => e?.cpu_during_timing?.other_cores).filter((x) => typeof x === 'number');
-  return v.length ? Math.max(...v).toFixed(2) : '–';
+lines.push('| run | wall s | busy cores | load avg (1 min) before → after | own cores while timed (median) | other cores while timed (median) |');
+lines.push('|---|---:|---:|---|---:|---:|');
+/** Median over the workloads of one `cpu_during_timing` field. */
+const cores = (json, field) => {
+  const v = Object.values(json).map((e) => e?.cpu_during_timing?.[field]).filter((x) => typeof x === 'number');
+  v.sort((a, b) => a - b);
+  return v.length ? (v[v.length >> 1] ?? 0).toFixed(2) : '–';
 };
-const others = [otherMax(peer), otherMax(native), '–'];
+const timed = [peer, native, {}];
 runs.forEach((r, k) => {
-  lines.push(`| ${r.name} | ${r.wall.toFixed(1)} | ${r.busy.toFixed(2)} | ${r.before.toFixed(2)} → ${r.after.toFixed(2)} | ${others[k]} |`);
+  const t = timed[k] ?? {};
+  lines.push(`| ${r.name} | ${r.wall.toFixed(1)} | ${r.busy.toFixed(2)} | ${r.before.toFixed(2)} → ${r.after.toFixed(2)} | ${cores(t, 'self_cores')} | ${cores(t, 'other_cores')} |`);
 });
 lines.push('');
 const failed = checks.filter((c) => !c.ok);
