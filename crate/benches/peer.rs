@@ -193,11 +193,15 @@ fn entry<'a>(key: &str, what: &str, f: impl Fn() + 'a) -> Workload<'a> {
     (key.to_string(), what.to_string(), Box::new(f))
 }
 
-/// Criterion statistics of every workload (the slow ones with fewer samples).
+/// Criterion statistics of every workload.
 fn criterion_benches(c: &mut Criterion) {
     let inputs = Inputs::new();
     let mut group = c.benchmark_group("peer");
-    group.sample_size(20);
+    // 18 workloads: 1 s warm-up and 2 s of samples each keep `npm run bench` near a minute here.
+    group
+        .sample_size(20)
+        .warm_up_time(std::time::Duration::from_secs(1))
+        .measurement_time(std::time::Duration::from_secs(2));
     for (key, _, run) in workloads(&inputs) {
         group.bench_function(key, |b| b.iter(&run));
     }
