@@ -113,34 +113,14 @@ fn w2_frequency_analysis_matches_the_peer() {
         );
     }
     let (m, want) = (&out.margins, &check["margins"]);
-    close(
-        "GM",
-        m.gain_margin.unwrap(),
-        num(&want["gain_margin"]),
-        1e-7,
-        0.0,
-    );
-    close(
-        "PM",
-        m.phase_margin.unwrap(),
-        num(&want["phase_margin_deg"]),
-        0.0,
-        1e-6,
-    );
-    close(
-        "w_pc",
-        m.phase_crossover.unwrap(),
-        num(&want["w_phase_crossover"]),
-        1e-7,
-        0.0,
-    );
-    close(
-        "w_gc",
-        m.gain_crossover.unwrap(),
-        num(&want["w_gain_crossover"]),
-        1e-7,
-        0.0,
-    );
+    for (what, got, key, rel, abs) in [
+        ("GM", m.gain_margin, "gain_margin", 1e-7, 0.0),
+        ("PM", m.phase_margin, "phase_margin_deg", 0.0, 1e-6),
+        ("w_pc", m.phase_crossover, "w_phase_crossover", 1e-7, 0.0),
+        ("w_gc", m.gain_crossover, "w_gain_crossover", 1e-7, 0.0),
+    ] {
+        close(what, got.unwrap(), num(&want[key]), rel, abs);
+    }
     assert_eq!(out.encirclements, check["nyquist_count"].as_i64().unwrap());
     // The contour starts at s = 1e-4, as the peer's indented ω = 0 point does.
     assert_eq!((out.nyquist.s_re[0], out.nyquist.s_im[0]), (1e-4, 0.0));

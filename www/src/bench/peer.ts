@@ -8,7 +8,7 @@
 // polynomial products, built inside the timed call wherever the peer builds them too). Every
 // response, figure, pole and zero is computed by the core.
 // W7 is not run here: the fit door keeps each parameter inside the drive model's stand range
-// (m ≥ 0.1 cm), and W7 starts at m = 0.08 with bounds (1e-6, ∞).
+// (m ≥ 0.1 daN·s²/cm), and W7 starts at m = 0.08 with bounds (1e-6, ∞).
 import type { Core, SystemDescription } from '../core';
 import w3Text from '../../../tests/fixtures/peer/data/w3_systems.json?raw';
 
