@@ -145,6 +145,8 @@ fn main() {
         },
         t_end: 0.5,
         dt: 0.002,
+        solver: None,
+        x0: None,
     };
     let Ok(Simulation::Lhmpd(h)) = request.run() else {
         panic!("the LHMPD example simulates");
