@@ -58,11 +58,6 @@ export type InputSignal =
   | { kind: 'cycle'; base: number; amplitude: number; t_start: number; stroke_time: number;
       dwell: number; return_time: number };
 
-/** Integrator settings of an LHMPD simulation (absent fields: the core's defaults). */
-export interface SolverSettings {
-  method?: 'dopri5' | 'rodas4' | 'auto'; rtol?: number; atol?: number; state_atol?: number[];
-}
-
 /** A drive simulation request (the CLI's `simulate` JSON); `solver` and `x0` (the seven start
  *  states) for the LHMPD only. */
 export type SimulationRequest = DriveModelInput & {

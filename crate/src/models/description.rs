@@ -100,7 +100,8 @@ pub struct SimulationRequest {
 /// The integrator settings a simulation request may change; each absent field keeps the
 /// default of [`Options`] (method `auto`, rtol 1e-6, atol 1e-9, no per-state tolerances).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct SolverSettings {
     /// `dopri5`, `rodas4` or `auto`.
     pub method: Option<Method>,

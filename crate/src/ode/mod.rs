@@ -22,6 +22,7 @@ pub use system::OdeSystem;
 /// Which integration method to use.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub enum Method {
     /// Dormand–Prince 5(4) explicit Runge–Kutta pair (HNW I, §II.5, Table 5.2) with PI step
     /// control and Hairer's stiffness test; best for non-stiff problems.

@@ -115,7 +115,9 @@ function poleZero(core: Core, d: SystemDescription) {
   return [core.poles(d), core.zeros(d)];
 }
 
-/** W5: step + metrics of Gv, Bode and margins of Gz for 9 systems; then the coefficients. */
+/** W5: step + metrics of Gv, Bode and margins of Gz for 9 systems; then the coefficients. The
+ *  stepInfo door gives the core's exact figures (crossings and extrema refined on the
+ *  closed-form response), which differ from the peer's sample times by less than a sample. */
 function w5(core: Core) {
   const sweeps: [keyof Pneumatic, number[]][] = [
     ['A', [60, 70, 80]],
@@ -127,7 +129,8 @@ function w5(core: Core) {
   for (const [key, values] of sweeps) {
     const rows = values.map((v) => {
       const s = systems({ ...BASE, [key]: v });
-      const info = core.stepInfo({ ...s.gv, ...STEP_GRID });
+      core.step({ ...s.gv, ...STEP_GRID });
+      const info = core.stepInfo(s.gv);
       core.bode({ ...s.gz, w: W_BODE });
       const m = core.margins(s.gz);
       if (!info) throw new Error('W5: no step metrics');
@@ -286,7 +289,7 @@ export function runPeer(core: Core, quick: boolean): Record<string, unknown> {
       return { z_end: r.displacement[2000], n: r.t.length };
     });
   }
-  time('W5', 'influence table, 9 systems (stepInfo, bode, margins)', () => w5(core), () => w5(core));
+  time('W5', 'influence table, 9 systems (step, exact stepInfo, bode, margins)', () => w5(core), () => w5(core));
   time('W6', 'poles of feedback(300 Gz(A), 1), 500 areas', () => w6(core), () => ({ max_real_part: w6(core) }));
   time('W8', 'front-panel refresh: build, W1, W2, poles/zeros of Gv, Gz, T', () => w8(core, BASE), () => {
     const r = w8(core, BASE);
