@@ -122,7 +122,9 @@ fn w2_frequency_analysis_matches_the_peer() {
         close(what, got.unwrap(), num(&want[key]), rel, abs);
     }
     assert_eq!(out.encirclements, check["nyquist_count"].as_i64().unwrap());
-    // The contour starts at s = 1e-4, as the peer's indented ω = 0 point does.
+    // The contour starts at s = 1e-4, as the peer's indented ω = 0 point does: 50 points on the
+    // quarter circle, 39 up the axis to ω = 0.01, then the 999 frequencies (README: 1088).
+    assert_eq!(out.nyquist.s_re.len(), 1088);
     assert_eq!((out.nyquist.s_re[0], out.nyquist.s_im[0]), (1e-4, 0.0));
     same_roots(
         "T poles",
