@@ -140,7 +140,8 @@ pub enum Simulation {
 }
 
 impl SimulationRequest {
-    /// Run the simulation from rest.
+    /// Run the simulation from rest (the LHMPD from `x0` when given), with the LHMPD's `solver`
+    /// settings; `solver` or `x0` on an LPM request is an error naming both.
     pub fn run(&self) -> Result<Simulation> {
         match &self.model {
             DriveModel::Lpm { params, .. } => {
