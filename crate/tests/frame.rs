@@ -243,6 +243,8 @@ fn a_nonlinear_drive_is_simulated_on_the_cores_horizon() {
         signal: signal(command),
         t_end,
         dt: t_end / 1000.0,
+        solver: None,
+        x0: None,
     }
     .run()
     .unwrap();

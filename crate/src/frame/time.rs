@@ -165,6 +165,8 @@ fn simulated(request: &FrameRequest, units: &DisplayUnits) -> Result<TimeView> {
         signal: request.command.clone(),
         t_end,
         dt,
+        solver: None,
+        x0: None,
     }
     .run()?;
     let (t, z, v, a, p) = match run {
