@@ -235,3 +235,25 @@ fn measured_figures_take_acceleration_from_the_best_channel() {
         Err(Error::Invalid { .. })
     ));
 }
+
+#[test]
+fn a_simulated_trajectory_has_the_measured_definitions_figures() {
+    // z = 1 − e^(−t), z̈ = −e^(−t): rise 10 → 90 % in ln 9 s within one sample (crossings
+    // interpolated, the steady state read from the record's tail), |z̈| largest (1) at t = 0.
+    let dt = 1e-3;
+    let t = grid(12.0, dt);
+    let z: Vec<f64> = t.iter().map(|t| 1.0 - (-t).exp()).collect();
+    let a: Vec<f64> = t.iter().map(|t| -(-t).exp()).collect();
+    let f = servodyn::data::measurement::trajectory_figures(&t, &z, &a, &StepOptions::default())
+        .unwrap();
+    assert!(
+        (f.displacement.rise_time - 9f64.ln()).abs() < dt,
+        "{}",
+        f.displacement.rise_time
+    );
+    assert_eq!(
+        (f.max_acceleration.value, f.max_acceleration.time),
+        (1.0, 0.0)
+    );
+    assert_eq!(f.acceleration_source, AccelerationSource::Simulated);
+}

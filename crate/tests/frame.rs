@@ -16,6 +16,7 @@ use servodyn::lti::frequency_response::{
     auto_frequency_range, frequency_response, log_frequencies,
 };
 use servodyn::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
+use servodyn::lti::time_response::{forced_response, InputHold};
 use servodyn::lti::{Stability, StateSpace};
 use servodyn::models::description::{Simulation, SimulationRequest};
 use servodyn::models::input::InputSignal;
@@ -89,6 +90,16 @@ fn an_open_drive_frame_equals_the_per_call_analyses() {
         1.0,
         "z̈",
     );
+    // ż and z̈ from one shared state propagation equal the responses of s·G and s²·G alone.
+    let v = sys.derivative().unwrap();
+    let u: Vec<f64> = motion.t.iter().map(|&t| command.value(t)).collect();
+    for (system, got, what) in [
+        (&v, &time.velocity, "ż"),
+        (&v.derivative().unwrap(), &time.acceleration, "z̈"),
+    ] {
+        let alone = forced_response(system, &motion.t, &u, InputHold::Linear).unwrap();
+        same(got.as_ref().unwrap(), &alone.y, 1.0, what);
+    }
     let bode = frequency_response(&sys, &auto_frequencies(&sys)).unwrap();
     let fb = f.bode.as_ref().unwrap();
     same(&fb.mag_db, &bode.mag_db, 1.0, "|G| dB");

@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::lti::time_grid::TimeGrid;
-use crate::lti::time_response::{forced_response, InputHold};
+use crate::lti::time_response::{forced_outputs, InputHold};
 use crate::lti::StateSpace;
 use crate::models::input::InputSignal;
 
@@ -48,16 +48,22 @@ pub fn commanded_motion(sys: &StateSpace, signal: &InputSignal, grid: TimeGrid) 
     signal.validate(f64::MAX)?;
     let t: Vec<f64> = (0..grid.n).map(|k| k as f64 * grid.dt).collect();
     let u: Vec<f64> = t.iter().map(|&t| signal.value(t)).collect();
-    let respond = |s: &StateSpace| forced_response(s, &t, &u, InputHold::Linear).map(|r| r.y);
-    let displacement = respond(sys)?;
+    // ż and z̈ share the states of z (only their output rows differ: C·A, C·A²), so one state
+    // propagation gives all three.
     let velocity_system = sys.derivative().ok();
     let acceleration_system = velocity_system.as_ref().and_then(|v| v.derivative().ok());
-    let velocity = velocity_system.as_ref().map(respond).transpose()?;
-    let acceleration = acceleration_system.as_ref().map(respond).transpose()?;
+    let mut outputs = vec![(&sys.c, sys.d)];
+    outputs.extend(
+        velocity_system
+            .iter()
+            .chain(&acceleration_system)
+            .map(|s| (&s.c, s.d)),
+    );
+    let mut ys = forced_outputs(sys, &outputs, &t, &u, InputHold::Linear)?.into_iter();
     Ok(Motion {
         t,
-        displacement,
-        velocity,
-        acceleration,
+        displacement: ys.next().unwrap_or_default(),
+        velocity: ys.next(),
+        acceleration: ys.next(),
     })
 }

@@ -16,6 +16,7 @@ use wasm_bindgen::prelude::*;
 use super::records::to_js;
 use super::time::arrays;
 use super::{from_js, js_error};
+use crate::data::measurement::trajectory_figures;
 use crate::data::{
     compare as compare_series, guess_mapping as guess, Column, ColumnMapping, Dialect, Measurement,
     ParseOptions, StepOptions, Table, TableParser, TimeSource, TimeWindow,
@@ -156,6 +157,13 @@ pub fn measured_figures(
         o.rise_high = given.rise_high.unwrap_or(o.rise_high);
     }
     to_js(&m.figures(&o).map_err(js_error)?)
+}
+
+/// The figures of a simulated trajectory `(t, z, a)` by the measured record's definitions
+/// ([`trajectory_figures`], default step thresholds), to set beside [`measured_figures`].
+#[wasm_bindgen(js_name = simulatedFigures, unchecked_return_type = "MeasuredFigures")]
+pub fn simulated_figures(t: &[f64], z: &[f64], a: &[f64]) -> Result<JsValue, JsError> {
+    to_js(&trajectory_figures(t, z, a, &StepOptions::default()).map_err(js_error)?)
 }
 
 /// Measured `(tMeasured, yMeasured)` against simulated `(tSim, ySim)` ([`crate::data::compare()`]):

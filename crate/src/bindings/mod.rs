@@ -33,7 +33,9 @@ pub use control::{
     compare_designs, control_laws, control_loop, loop_systems, loss_flow, optimize_design,
     tune_controller,
 };
-pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
+pub use data::{
+    compare, guess_mapping, measured_figures, measurement, simulated_figures, CsvImport,
+};
 pub use fit::{fit, lpm_parameters, simulate_drive};
 pub use frame::frame;
 pub use frequency::{bode, nyquist};

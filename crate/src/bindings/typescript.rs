@@ -295,7 +295,7 @@ export interface PeakAbs { value: number; time: number }
 /** Figures of a measured record. */
 export interface MeasuredFigures {
   displacement: StepFigures; max_acceleration: PeakAbs;
-  acceleration_source: 'measured' | 'from_velocity' | 'from_displacement';
+  acceleration_source: 'measured' | 'from_velocity' | 'from_displacement' | 'simulated';
 }
 
 /** Error figures of one characteristic; `passes`: relative error ≤ 10 % (the study's criterion). */

@@ -267,6 +267,23 @@ pub enum AccelerationSource {
     /// The second derivative of the measured displacement. Differentiating amplifies noise
     /// (by about 1/dt per derivative): on noisy data this over-states a_max.
     FromDisplacement,
+    /// A simulated trajectory's own acceleration (see [`trajectory_figures`]).
+    Simulated,
+}
+
+/// The figures of a simulated trajectory (`t` s, `z` and `a` in its units) by the same
+/// definitions as a measured record's, so the two can be set side by side.
+pub fn trajectory_figures(
+    t: &[f64],
+    z: &[f64],
+    a: &[f64],
+    options: &StepOptions,
+) -> Result<MeasuredFigures> {
+    Ok(MeasuredFigures {
+        displacement: step_figures(t, z, options)?,
+        max_acceleration: peak_abs(t, a)?,
+        acceleration_source: AccelerationSource::Simulated,
+    })
 }
 
 /// The dynamic figures of a measured record, to set beside the simulated ones.

@@ -68,16 +68,23 @@ pub struct OutputMap {
     pub e1: f64,
 }
 
+impl OutputMap {
+    fn at(&self, x: &[f64], u: f64, du: f64) -> f64 {
+        self.e0 * u + self.e1 * du + self.row.iter().zip(x).map(|(r, xi)| r * xi).sum::<f64>()
+    }
+}
+
 impl StepMap {
-    /// Run from `x0` over the input samples `u` and slopes `du` (same length as `y`), writing
-    /// `y_i = out(x_i, u_i, du_i)` and then advancing `x_{i+1} = Φ·x_i + Γ₀·u_i + Γ₁·du_i`.
-    /// Orders up to 8 run on fixed-size arrays (fully unrolled: ~3× faster for the small drive
-    /// models, which matters in WebAssembly); larger ones on slices.
-    pub fn run(&self, out: &OutputMap, x0: &[f64], u: &[f64], du: &[f64], y: &mut [f64]) {
+    /// Run from `x0` over the input samples `u` and slopes `du` (same length as every `y`),
+    /// writing `y[k]_i = outs[k](x_i, u_i, du_i)` for every output and then advancing
+    /// `x_{i+1} = Φ·x_i + Γ₀·u_i + Γ₁·du_i` once for all of them. Orders up to 8 run on
+    /// fixed-size arrays (fully unrolled: ~3× faster for the small drive models, which matters
+    /// in WebAssembly); larger ones on slices.
+    pub fn run(&self, outs: &[OutputMap], x0: &[f64], u: &[f64], du: &[f64], y: &mut [&mut [f64]]) {
         macro_rules! fixed {
             ($($n:literal)*) => {
                 match self.n {
-                    $($n => return self.run_fixed::<$n>(out, x0, u, du, y),)*
+                    $($n => return self.run_fixed::<$n>(outs, x0, u, du, y),)*
                     _ => {}
                 }
             };
@@ -85,10 +92,10 @@ impl StepMap {
         fixed!(1 2 3 4 5 6 7 8);
         let mut x = x0.to_vec();
         let mut next = vec![0.0; self.n];
-        for ((yi, ui), di) in y.iter_mut().zip(u).zip(du) {
-            *yi = out.row.iter().zip(&x).map(|(r, xi)| r * xi).sum::<f64>()
-                + out.e0 * ui
-                + out.e1 * di;
+        for (i, (ui, di)) in u.iter().zip(du).enumerate() {
+            for (out, yk) in outs.iter().zip(y.iter_mut()) {
+                yk[i] = out.at(&x, *ui, *di);
+            }
             self.apply(&x, *ui, *di, &mut next);
             std::mem::swap(&mut x, &mut next);
         }
@@ -96,11 +103,11 @@ impl StepMap {
 
     fn run_fixed<const N: usize>(
         &self,
-        out: &OutputMap,
+        outs: &[OutputMap],
         x0: &[f64],
         u: &[f64],
         du: &[f64],
-        y: &mut [f64],
+        y: &mut [&mut [f64]],
     ) {
         let mut phi = [[0.0; N]; N];
         for (i, row) in phi.iter_mut().enumerate() {
@@ -108,14 +115,14 @@ impl StepMap {
         }
         let mut g0 = [0.0; N];
         let mut g1 = [0.0; N];
-        let mut c = [0.0; N];
         let mut x = [0.0; N];
         g0.copy_from_slice(&self.gamma0);
         g1.copy_from_slice(&self.gamma1);
-        c.copy_from_slice(&out.row);
         x.copy_from_slice(x0);
-        for ((yi, ui), di) in y.iter_mut().zip(u).zip(du) {
-            *yi = out.e0 * ui + out.e1 * di + c.iter().zip(&x).map(|(a, b)| a * b).sum::<f64>();
+        for (i, (ui, di)) in u.iter().zip(du).enumerate() {
+            for (out, yk) in outs.iter().zip(y.iter_mut()) {
+                yk[i] = out.at(&x, *ui, *di);
+            }
             let mut next = [0.0; N];
             for ((nx, row), (a, b)) in next.iter_mut().zip(&phi).zip(g0.iter().zip(&g1)) {
                 *nx = a * ui + b * di + row.iter().zip(&x).map(|(p, xj)| p * xj).sum::<f64>();

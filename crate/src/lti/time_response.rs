@@ -69,6 +69,23 @@ pub fn forced_response(
     u: &[f64],
     hold: InputHold,
 ) -> Result<TimeResponse> {
+    let y = forced_outputs(sys, &[(&sys.c, sys.d)], t, u, hold)?.remove(0);
+    Ok(TimeResponse {
+        t: TimeGrid::from_times(t)?.times(),
+        y,
+    })
+}
+
+/// [`forced_response`] of several outputs `y_k = c_k·x + d_k·u` of the state equation of `sys`
+/// (its `A`, `B` and dead time): one state propagation for all of them, e.g. z, ż = C·A·x +
+/// C·B·u and z̈ of a drive.
+pub fn forced_outputs(
+    sys: &StateSpace,
+    outputs: &[(&RowDVector<f64>, f64)],
+    t: &[f64],
+    u: &[f64],
+    hold: InputHold,
+) -> Result<Vec<Vec<f64>>> {
     let grid = TimeGrid::from_times(t)?;
     if u.len() != t.len() {
         return Err(Error::Dimension {
@@ -78,14 +95,10 @@ pub fn forced_response(
         });
     }
     all_finite("u", u)?;
-    simulate(sys, grid, None, u, hold)
+    simulate_outputs(sys, outputs, grid, None, u, hold)
 }
 
-/// Core loop: the undelayed state is advanced on the grid with one precomputed [`StepMap`]; the
-/// dead time `T = (m + f)·dt` (integer `m`, fraction `f`) shifts the output by `m` samples, and a
-/// fractional `f > 0` is applied exactly through the map over `h = (1 − f)·dt` folded into the
-/// output: `y(t_{i+m+1}) = y₀(t_i + h) = C·Φ_h·x_i + (C·Γ₀,h + D)·u_i + (C·Γ₁,h + D·h)·u̇_i`,
-/// so every sample costs one state update and one dot product.
+/// The response of `sys` itself (its `C` and `D`) on `grid`.
 fn simulate(
     sys: &StateSpace,
     grid: TimeGrid,
@@ -93,6 +106,23 @@ fn simulate(
     u: &[f64],
     hold: InputHold,
 ) -> Result<TimeResponse> {
+    let y = simulate_outputs(sys, &[(&sys.c, sys.d)], grid, x0, u, hold)?.remove(0);
+    Ok(TimeResponse { t: grid.times(), y })
+}
+
+/// Core loop: the undelayed state is advanced on the grid with one precomputed [`StepMap`]; the
+/// dead time `T = (m + f)·dt` (integer `m`, fraction `f`) shifts the output by `m` samples, and a
+/// fractional `f > 0` is applied exactly through the map over `h = (1 − f)·dt` folded into the
+/// output: `y(t_{i+m+1}) = y₀(t_i + h) = C·Φ_h·x_i + (C·Γ₀,h + D)·u_i + (C·Γ₁,h + D·h)·u̇_i`,
+/// so every sample costs one state update and one dot product per output.
+fn simulate_outputs(
+    sys: &StateSpace,
+    outputs: &[(&RowDVector<f64>, f64)],
+    grid: TimeGrid,
+    x0: Option<&DVector<f64>>,
+    u: &[f64],
+    hold: InputHold,
+) -> Result<Vec<Vec<f64>>> {
     let n = sys.order();
     let dt = grid.dt;
     let map = StepMap::new(&sys.a, sys.b.as_slice(), dt);
@@ -105,24 +135,35 @@ fn simulate(
         shift += 1.0;
         frac = 0.0;
     }
-    // Output row and input/slope weights applied to the state x_i, and the sample they land on.
-    let c = sys.c.as_slice();
-    let (row, e0, e1, offset) = if frac == 0.0 {
-        (c.to_vec(), sys.d, 0.0, shift)
-    } else {
+    // Output rows and input/slope weights applied to the state x_i, and the sample they land on.
+    let fractional = (frac > 0.0).then(|| {
         let h = (1.0 - frac) * dt;
-        let fm = StepMap::new(&sys.a, sys.b.as_slice(), h);
-        let row = (0..n)
-            .map(|j| (0..n).map(|i| c[i] * fm.phi[i * n + j]).sum())
-            .collect();
-        let cg = |g: &[f64]| c.iter().zip(g).map(|(a, b)| a * b).sum::<f64>();
-        (
-            row,
-            cg(&fm.gamma0) + sys.d,
-            cg(&fm.gamma1) + sys.d * h,
-            shift + 1.0,
-        )
-    };
+        (h, StepMap::new(&sys.a, sys.b.as_slice(), h))
+    });
+    let maps: Vec<OutputMap> = outputs
+        .iter()
+        .map(|(c, d)| {
+            let c = c.as_slice();
+            match &fractional {
+                None => OutputMap {
+                    row: c.to_vec(),
+                    e0: *d,
+                    e1: 0.0,
+                },
+                Some((h, fm)) => {
+                    let cg = |g: &[f64]| c.iter().zip(g).map(|(a, b)| a * b).sum::<f64>();
+                    OutputMap {
+                        row: (0..n)
+                            .map(|j| (0..n).map(|i| c[i] * fm.phi[i * n + j]).sum())
+                            .collect(),
+                        e0: cg(&fm.gamma0) + d,
+                        e1: cg(&fm.gamma1) + d * h,
+                    }
+                }
+            }
+        })
+        .collect();
+    let offset = if frac == 0.0 { shift } else { shift + 1.0 };
     let offset = offset.min(grid.n as f64) as usize;
     let slopes: Vec<f64> = match hold {
         InputHold::Zero => vec![0.0; grid.n],
@@ -136,20 +177,15 @@ fn simulate(
             })
             .collect(),
     };
-    let mut y = vec![0.0; grid.n];
+    let mut ys = vec![vec![0.0; grid.n]; outputs.len()];
     let x: Vec<f64> = x0.map_or(vec![0.0; n], |v| v.as_slice().to_vec());
     let count = grid.n - offset;
-    map.run(
-        &OutputMap { row, e0, e1 },
-        &x,
-        &u[..count],
-        &slopes[..count],
-        &mut y[offset..],
-    );
-    if y.iter().any(|v| !v.is_finite()) {
+    let mut views: Vec<&mut [f64]> = ys.iter_mut().map(|y| &mut y[offset..]).collect();
+    map.run(&maps, &x, &u[..count], &slopes[..count], &mut views);
+    if ys.iter().flatten().any(|v| !v.is_finite()) {
         return Err(Error::Invalid {
             what: "the response overflows on this horizon (unstable system); shorten t_end".into(),
         });
     }
-    Ok(TimeResponse { t: grid.times(), y })
+    Ok(ys)
 }

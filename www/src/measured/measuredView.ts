@@ -65,7 +65,7 @@ export function mountWithCore(root: HTMLElement, core: Core): void {
         }
       };
       const measuredFigures = figures(() => core.measuredFigures(table as ImportedTable, mapping, window));
-      const simulatedFigures = figures(() => core.measuredFigures(simulatedTable(sim.t, sim.displacement, sim.acceleration), SIMULATED_MAPPING, {}));
+      const simulatedFigures = figures(() => core.simulatedFigures(sim.t, sim.displacement, sim.acceleration));
       comparison.update(record, sim, measuredFigures, simulatedFigures);
       computeError.textContent = '';
       identify.reset(CHARACTERISTICS.filter((c) => record[c] !== null), setup);
@@ -181,15 +181,4 @@ export function mountWithCore(root: HTMLElement, core: Core): void {
   );
 }
 
-/** The simulated displacement and acceleration as a table, so that the core computes the
- *  simulated figures with the same definitions as the measured ones. */
-function simulatedTable(t: Float64Array, z: Float64Array, a: Float64Array): ImportedTable {
-  const column = (name: string, unit: string, values: Float64Array) => ({ name, unit, values });
-  return {
-    dialect: { delimiter: ',', decimal_comma: false, header_rows: 1 },
-    columns: [column('t', 's', t), column('z', 'cm', z), column('a', 'cm/s²', a)],
-    lines: Uint32Array.from({ length: t.length }, (_, k) => k + 2),
-  };
-}
 
-const SIMULATED_MAPPING: ColumnMapping = { time: { kind: 'column', index: 0 }, displacement: 1, velocity: null, acceleration: 2, input: null };
