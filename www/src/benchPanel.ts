@@ -2,7 +2,13 @@
 // under a PID loop, a parameter slider moves by one input event per animation frame, and each
 // frame's recompute + redraw (the panel's `panel-frame` measure) and its calls into WebAssembly
 // (`coreCalls`) are recorded. Target: one call per frame, median ≤ 1.0 ms.
-import { coreCalls } from './core';
+// The app's styles, so the panel lays out and draws as it does on the instrument's page.
+import 'uplot/dist/uPlot.min.css';
+import './styles.css';
+import { coreCalls, loadCore } from './core';
+import { frameRequest } from './instrument/design';
+import { definitionsOf } from './instrument/figuresView';
+import { profileOf } from './instrument/profiles';
 import { mountPanel } from './panel';
 
 /** Recompute + redraw of one frame while a slider moves. */
@@ -16,6 +22,8 @@ export interface PanelFrameResult {
   /** Calls into WebAssembly per frame (median and largest over the frames). */
   wasm_calls_per_frame: number;
   max_wasm_calls_per_frame: number;
+  /** Median of the frame's one core call alone (ms): the recompute part of `median_ms`. */
+  core_median_ms: number;
 }
 
 /** Frames moved before the measured ones. */
@@ -29,13 +37,13 @@ function median(values: number[]): number {
   return sorted.length % 2 ? (sorted[mid] as number) : ((sorted[mid - 1] as number) + (sorted[mid] as number)) / 2;
 }
 
-/** Mount the panel off-screen, wait for its first frame, then drag the area slider over
- *  `frames` animation frames. */
+/** Mount the panel below the results at a desktop width, wait for its first frame, then drag
+ *  the area slider over `frames` animation frames. */
 export async function benchPanelFrame(frames: number): Promise<PanelFrameResult> {
   const root = document.createElement('div');
-  root.style.cssText = 'position:absolute;left:-10000px;top:0;width:1200px';
+  root.style.cssText = 'width:1280px';
   document.body.append(root);
-  mountPanel(root, {
+  const panel = mountPanel(root, {
     model: 'lpm',
     controller: { law: 'pid', gains: {}, damper: 0, lossFlow: 0 },
     loop: 'closed',
@@ -61,6 +69,16 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     const last = measured[measured.length - 1];
     if (k >= 0 && last) times.push(last.duration);
   }
+  const core = await loadCore();
+  const state = panel.getState();
+  const request = frameRequest(state, profileOf(core.catalogue(), state.model), {
+    units: state.units, views: ['time', 'bode', 'nyquist', 'roots', 'figures'], definitions: definitionsOf(state.definitions), interactive: true,
+  });
+  const alone = times.map(() => {
+    const start = performance.now();
+    core.frame(request);
+    return performance.now() - start;
+  });
   root.remove();
   return {
     name: 'panel_frame_lpm_pid_slider',
@@ -70,5 +88,6 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     frames: times.length,
     wasm_calls_per_frame: median(calls),
     max_wasm_calls_per_frame: Math.max(...calls),
+    core_median_ms: median(alone),
   };
 }
