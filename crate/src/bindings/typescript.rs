@@ -88,7 +88,7 @@ export interface FigureDefinitions {
 export interface CharacteristicFigures {
   characteristic: 'displacement' | 'velocity' | 'acceleration';
   steady_state: FigureValue; response_time: FigureValue; settling_time: FigureValue;
-  overshoot: FigureValue; peak: FigureValue; peak_time: FigureValue;
+  overshoot: FigureValue; undershoot: FigureValue; peak: FigureValue; peak_time: FigureValue;
   resonance_frequency: FigureValue; resonance_peak: FigureValue; bandwidth: FigureValue;
 }
 
@@ -203,8 +203,11 @@ export interface FrequencyResponse {
   re: Float64Array; im: Float64Array;
 }
 
-/** Nyquist contour points s = s_re + j·s_im (ω ≥ 0, indented around axis poles) and G(s). */
-export interface NyquistResponse { s_re: Float64Array; s_im: Float64Array; re: Float64Array; im: Float64Array }
+/** Nyquist contour points s = s_re + j·s_im (ω ≥ 0, indented around axis poles) and G(s), and
+ *  the net clockwise encirclements of −1 by the whole contour (python-control's `count`). */
+export interface NyquistResponse {
+  s_re: Float64Array; s_im: Float64Array; re: Float64Array; im: Float64Array; encirclements: number;
+}
 
 /** Step-metric thresholds as fractions of the steady state (defaults 0.02, 0.1, 0.9). */
 export interface StepThresholds { settling: number; rise_low: number; rise_high: number }
@@ -212,7 +215,7 @@ export interface StepThresholds { settling: number; rise_low: number; rise_high:
 /** Step metrics (python-control's step_info definitions); times in s, over/undershoot in %. */
 export interface StepInfo {
   rise_time: number; settling_time: number | null; settling_min: number; settling_max: number;
-  overshoot: number; undershoot: number; peak: number; peak_time: number; steady_state: number;
+  overshoot: number; undershoot: number; peak: number; peak_time: number | null; steady_state: number;
 }
 
 /** One crossing: its frequency (rad/s) and the margin there (gain ratio, or phase in °). */
