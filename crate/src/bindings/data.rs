@@ -15,6 +15,7 @@ use wasm_bindgen::prelude::*;
 use super::arrays::{ComparisonArrays, ImportedTable, MeasuredRecord};
 use super::records::to_js;
 use super::{from_js, js_error};
+use crate::data::measurement::trajectory_figures;
 use crate::data::{
     compare as compare_series, guess_mapping as guess, ColumnMapping, Measurement, ParseOptions,
     StepOptions, Table, TableParser, TimeWindow,
@@ -134,6 +135,13 @@ pub fn measured_figures(
         None => StepOptions::default(),
     };
     to_js(&m.figures(&o).map_err(js_error)?)
+}
+
+/// The figures of a simulated trajectory `(t, z, a)` by the measured record's definitions
+/// ([`trajectory_figures`], default step thresholds), to set beside [`measured_figures`].
+#[wasm_bindgen(js_name = simulatedFigures, unchecked_return_type = "MeasuredFigures")]
+pub fn simulated_figures(t: &[f64], z: &[f64], a: &[f64]) -> Result<JsValue, JsError> {
+    to_js(&trajectory_figures(t, z, a, &StepOptions::default()).map_err(js_error)?)
 }
 
 /// Measured `(tMeasured, yMeasured)` against simulated `(tSim, ySim)` ([`crate::data::compare()`]):
