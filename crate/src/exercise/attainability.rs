@@ -27,10 +27,10 @@ use crate::error::Result;
 use crate::optimize::{nelder_mead, Bounds, Control, NelderMeadOptions, Progress};
 
 /// Extra starts from Halton points of the box after the exercise's own design.
-const EXTRA_STARTS: usize = 4;
+const EXTRA_STARTS: usize = 2;
 
 /// Objective evaluations per parameter and start.
-const EVALUATIONS_PER_PARAMETER: usize = 150;
+const EVALUATIONS_PER_PARAMETER: usize = 100;
 
 /// The outcome of the check.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
