@@ -18,6 +18,7 @@
 mod analysis;
 mod control;
 mod data;
+mod exercise;
 mod fit;
 mod frequency;
 mod models;
@@ -33,6 +34,7 @@ pub use control::{
     tune_controller,
 };
 pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
+pub use exercise::JsExercise;
 pub use fit::{fit, lpm_parameters, simulate_drive};
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};
