@@ -18,6 +18,8 @@ export default defineConfig({
         index: here('index.html'),
         bench: here('bench.html'),
         embed: here('embed.html'),
+        exercise: here('exercise.html'),
+        course: here('course.html'),
         // The custom element: a fixed name at the top of dist/, for host pages to load.
         'servodyn-panel': here('src/platform/element.ts'),
       },

@@ -12,4 +12,5 @@ node tests/e2e/panel.mjs || status=1
 node tests/e2e/optimise.mjs || status=1
 node tests/e2e/measured.mjs || status=1
 node tests/e2e/platform.mjs || status=1
+node tests/e2e/exercise.mjs || status=1
 exit "$status"

@@ -16,6 +16,7 @@ import { createNotices } from './notice';
 import type { Notices } from './notice';
 import { registerServiceWorker } from './serviceWorker';
 import { createShareBar, unreadableMessage } from './share';
+import { authorView } from '../exercise/author';
 
 /** Options of `startPlatform`. */
 export interface PlatformOptions {
@@ -65,7 +66,10 @@ export async function startPlatform(
   panel.onChange(changed);
 
   const bar = createShareBar(panel, apply, notices, catalogue ? { catalogue } : {});
-  root.before(el('div', { class: 'servodyn-platform' }, bar, notices.element));
+  const platform = el('div', { class: 'servodyn-platform' }, bar, notices.element);
+  root.before(platform);
+  // The teacher's "Make an exercise from this design" (www/src/exercise/author.ts).
+  void loadCore().then((core) => platform.append(authorView(core, panel)), () => undefined);
   registerServiceWorker(notices);
   return panel;
 }

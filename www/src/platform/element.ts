@@ -3,7 +3,9 @@
 // loads it with <script type="module" src=".../servodyn-panel.js">). The panel lives in a shadow
 // root with its own style sheets, so the host page's CSS neither breaks it nor is broken by it;
 // the WebAssembly file is fetched relative to this module's URL, wherever the host page is.
-// Attributes: see presetQuery.ts (model, params, views, units, loop, state) and docs/embedding.md.
+// Attributes: see presetQuery.ts (model, params, views, units, loop, state) and docs/embedding.md;
+// `exercise="URL"` shows that exercise instead (www/src/exercise/, docs/exercises.md), and the
+// element fires `servodyn-attempt` / `servodyn-solved` events.
 import uplotCss from 'uplot/dist/uPlot.min.css?inline';
 
 import { loadCore } from '../core';
@@ -18,6 +20,8 @@ import { allowCrossOriginModuleWorkers } from './crossOriginWorker';
 import { mountPanel } from './mountPanel';
 import { createNotices } from './notice';
 import type { Notices } from './notice';
+import { mountExercise } from '../exercise/student';
+import { domReporter } from '../exercise/report';
 
 /** The element's tag name. */
 export const TAG = 'servodyn-panel';
@@ -48,6 +52,7 @@ export class ServodynPanelElement extends HTMLElement {
   #panel: Panel | undefined;
   #notices: Notices | undefined;
   #catalogue: ParamCatalogue | undefined;
+  #exercise: { readonly panel: Panel | null } | undefined;
 
   /** The preset attributes present on the element. */
   #preset(): PresetText {
@@ -79,6 +84,13 @@ export class ServodynPanelElement extends HTMLElement {
     this.#notices = createNotices();
     const container = el('main', { id: 'app', class: 'servodyn-embedded' });
     shadow.append(this.#notices.element, container);
+    const exercise = this.getAttribute('exercise');
+    if (exercise !== null) {
+      // Relative to the host page, like any URL in its HTML.
+      this.#panel = undefined;
+      this.#exercise = mountExercise(container, { url: new URL(exercise, document.baseURI).href }, [domReporter(this)]);
+      return;
+    }
     // A core that fails to load is reported by the panel; the preset is then checked without ranges.
     void loadCore()
       .then(coreRanges, () => undefined)
@@ -96,7 +108,7 @@ export class ServodynPanelElement extends HTMLElement {
 
   /** The mounted panel (for scripts on the host page): getState, setState, onChange. */
   get panel(): Panel | undefined {
-    return this.#panel;
+    return this.#panel ?? this.#exercise?.panel ?? undefined;
   }
 }
 

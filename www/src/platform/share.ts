@@ -53,7 +53,7 @@ export async function copyText(text: string): Promise<boolean> {
 }
 
 /** Offer `text` as a file download named `name`. */
-function download(name: string, text: string): void {
+export function download(name: string, text: string): void {
   const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
   const link = el('a', { href: url, download: name });
   link.click();

@@ -1,0 +1,34 @@
+// From an exercise's starting design (the core's `LoopRequest`, as written in the document) to
+// the panel's state, so that the instrument opens on it; the panel's state goes back to the core
+// through instrument/design.ts's `loopRequest`, and the core decides whether it is still the
+// exercise's design. Only data is moved here: no number is computed.
+import type { BlockNode, LoopRequest } from '../core';
+import type { BlockEntry, ModelKind, PanelState, ViewKey } from '../panelState';
+
+/** The blocks of a plant tree the panel's chain editor can hold (forward blocks in series). */
+function chainOf(node: BlockNode): BlockEntry[] {
+  const blocks = 'series' in node ? node.series : [node];
+  return blocks.flatMap((b) =>
+    'block' in b ? [{ kind: b.block.kind, params: { ...(b.block.params ?? {}) }, path: 'forward' as const }] : []);
+}
+
+/** The panel state that shows `design` with `views`. */
+export function panelStateOf(design: LoopRequest, views: readonly ViewKey[]): Partial<PanelState> {
+  const plant = design.plant;
+  const law = design.controller?.law ?? 'none';
+  const base: Partial<PanelState> = {
+    views: [...views],
+    loop: design.structure ?? 'closed',
+    controller: {
+      law: law as PanelState['controller']['law'],
+      gains: { ...(design.controller?.params ?? {}) },
+      damper: design.damper?.damping ?? 0,
+      lossFlow: 0,
+      placement: design.placement ?? 'forward',
+    },
+  };
+  if ('blocks' in plant) return { ...base, model: 'blocks', blocks: chainOf(plant.blocks), params: {} };
+  const model: ModelKind = plant.model === 'lhmpd' ? 'lhmpd' : 'lpm';
+  const current = 'current' in plant && typeof plant.current === 'number' ? { current: plant.current } : {};
+  return { ...base, model, params: { ...(plant.params ?? {}) }, ...current };
+}

@@ -1,0 +1,141 @@
+// The student's view of an exercise: the title and statement, the instrument restricted as the
+// exercise says, a live checklist of the goals updated every frame (one core call), "Check" to
+// record an attempt, hints that unlock after attempts or time, the solved state with the
+// design's figures, and the progress autosaved per exercise. Attempts and solutions are
+// reported to the host page (report.ts).
+import type { Core, ExerciseSummary, LoopRequest } from '../core';
+import { errorMessage, loadCore } from '../core';
+import { el } from '../dom';
+import { formatNumber } from '../format';
+import { loopRequest } from '../instrument/design';
+import { mountPanel } from '../panel';
+import { defaultPanelState, type Panel, type PanelState, type ViewKey } from '../panelState';
+import { checklistView } from './checklist';
+import { panelStateOf } from './design';
+import { loadProgress, saveProgress } from './progress';
+import { reportOf, type Reporter } from './report';
+import { restrict } from './restrictions';
+
+/** The mounted exercise. */
+export interface ExerciseView {
+  /** The panel inside (for scripts: getState, setState, onChange). */
+  readonly panel: Panel | null;
+}
+
+/** The free parameters' values of a design, by key (what a report carries). */
+function freeValues(summary: ExerciseSummary, design: LoopRequest): Record<string, number> {
+  const out: Record<string, number> = {};
+  for (const p of summary.parameters) {
+    const [group, ...rest] = p.key.split('.');
+    const name = rest.join('.');
+    let v: number | undefined;
+    if (group === 'controller') v = design.controller?.params?.[name];
+    else if ('model' in design.plant) v = design.plant.params?.[name];
+    out[p.key] = v ?? p.start;
+  }
+  return out;
+}
+
+/** Mount the exercise whose document is at `url` (or the text itself) into `root`. Errors
+ *  (unreachable file, tampered document) are shown in `root` as one line. */
+export function mountExercise(root: HTMLElement, source: { url: string } | { text: string }, reporters: Reporter[]): ExerciseView {
+  const view: { panel: Panel | null } = { panel: null };
+  root.replaceChildren(el('p', {}, 'Loading the exercise…'));
+  const text = 'text' in source ? Promise.resolve(source.text) : fetch(source.url).then((r) => {
+    if (!r.ok) throw new Error(`the exercise ${source.url} could not be loaded (HTTP ${r.status})`);
+    return r.text();
+  });
+  Promise.all([loadCore(), text]).then(
+    ([core, doc]) => { view.panel = start(core, doc, root, reporters); },
+    (err: unknown) => { root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' }, `Exercise: ${errorMessage(err)}`)); },
+  );
+  return view;
+}
+
+function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]): Panel | null {
+  let exercise: InstanceType<Core['Exercise']>;
+  try {
+    exercise = new core.Exercise(doc);
+  } catch (err) {
+    root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' }, `This exercise cannot be used: ${errorMessage(err)}`));
+    return null;
+  }
+  const summary = exercise.summary();
+  const design = (JSON.parse(doc) as { design: LoopRequest }).design;
+  const progress = loadProgress(summary.id, summary.fingerprint);
+  const checklist = checklistView();
+  const hints = el('ul', { class: 'exercise-hints', 'aria-live': 'polite' });
+  const solved = el('div', { class: 'exercise-solved', role: 'status', hidden: true });
+  const check = el('button', { type: 'button', class: 'exercise-check' }, 'Check');
+  const attempts = el('span', { class: 'exercise-attempts' });
+  const reset = el('button', { type: 'button', class: 'small exercise-reset' }, 'Start again');
+  const panelRoot = el('div', { class: 'exercise-instrument' });
+  root.replaceChildren(el('article', { class: 'exercise', 'data-exercise': summary.id },
+    el('header', {}, el('h2', { class: 'exercise-title' }, summary.title),
+      ...summary.statement.split('\n').filter((p) => p.trim() !== '').map((p) => el('p', { class: 'exercise-statement' }, p))),
+    el('section', { class: 'exercise-goals-box', 'aria-label': 'Goals' }, el('h3', {}, 'Goals'), checklist.element,
+      el('div', { class: 'exercise-actions' }, check, ' ', attempts, ' ', reset), solved, hints),
+    panelRoot));
+
+  const views = summary.views as ViewKey[];
+  const initial: PanelState = { ...defaultPanelState(), ...panelStateOf(design, views) };
+  const panel = mountPanel(panelRoot, progress.state ? { ...progress.state, views } : initial);
+  new MutationObserver(() => restrict(panelRoot, summary)).observe(panelRoot, { childList: true, subtree: true });
+
+  let current: LoopRequest | null = null;
+  let last: ReturnType<typeof exercise.evaluate> | null = null;
+  const showHints = (): void => {
+    const unlocked = exercise.unlockedHints(progress.attempts, progress.seconds);
+    if (unlocked.length !== hints.childElementCount) hints.replaceChildren(...unlocked.map((h) => el('li', { class: 'hint' }, `Hint: ${h.text}`)));
+  };
+  const showAttempts = (): void => { attempts.textContent = progress.attempts === 1 ? '1 check' : `${progress.attempts} checks`; };
+  const showSolved = (): void => {
+    solved.hidden = !progress.solved;
+    if (!progress.solved || !last) return;
+    solved.replaceChildren(el('strong', {}, 'Solved.'), ' This design: ',
+      ...last.goals.map((g) => el('span', { class: 'solved-figure' }, `${g.symbol} = ${formatNumber(g.value, g.unit)}; `)));
+  };
+  const evaluate = (state: PanelState): void => {
+    try {
+      current = loopRequest(state);
+      last = exercise.evaluate(current);
+      checklist.update(last);
+      if (progress.solved) showSolved();
+    } catch (err) {
+      current = null;
+      last = null;
+      checklist.refuse(errorMessage(err));
+    }
+    progress.state = state;
+    saveProgress(summary.id, progress);
+  };
+  panel.onChange(evaluate);
+  check.addEventListener('click', () => {
+    progress.attempts += 1;
+    showAttempts();
+    if (last && current) {
+      const values = freeValues(summary, current);
+      reporters.forEach((r) => r(reportOf('servodyn-attempt', last as NonNullable<typeof last>, progress.attempts, values)));
+      if (last.solved) {
+        const first = !progress.solved;
+        progress.solved = true;
+        if (first) reporters.forEach((r) => r(reportOf('servodyn-solved', last as NonNullable<typeof last>, progress.attempts, values)));
+      }
+    }
+    saveProgress(summary.id, progress);
+    showHints();
+    showSolved();
+  });
+  reset.addEventListener('click', () => {
+    progress.state = null;
+    panel.setState(initial);
+  });
+  const tick = window.setInterval(() => {
+    if (!root.isConnected) { window.clearInterval(tick); return; }
+    if (document.visibilityState === 'visible') { progress.seconds += 1; showHints(); }
+  }, 1000);
+  showAttempts();
+  showHints();
+  showSolved();
+  return panel;
+}
