@@ -13,18 +13,7 @@ import { join } from 'node:path';
 
 import { launch } from '../../scripts/browser.mjs';
 import { serve } from '../../scripts/serve.mjs';
-import { artifacts, assert, check, finish, root } from './harness.mjs';
-
-/** Record console errors, page errors and failed requests of `page` into `problems`. */
-function watch(page, problems, label) {
-  page.on('console', (msg) => {
-    if (msg.type() === 'error' && !msg.location().url.endsWith('/favicon.ico')) problems.push(`${label}: console error: ${msg.text()} (${msg.location().url})`);
-  });
-  page.on('pageerror', (err) => problems.push(`${label}: page error: ${err.message}`));
-  // The test's own bare host pages have no icon: the browser's /favicon.ico request is theirs.
-  page.on('response', (res) => { if (res.status() >= 400 && !res.url().endsWith('/favicon.ico')) problems.push(`${label}: HTTP ${res.status()}: ${res.url()}`); });
-  return page;
-}
+import { artifacts, assert, check, finish, root, watch } from './harness.mjs';
 
 /** The checklist of the exercise under `scope` (a frame or page locator root). */
 async function goals(scope) {

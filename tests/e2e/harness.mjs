@@ -39,6 +39,20 @@ export async function paintedPixels(page, selector) {
   });
 }
 
+/** Record console errors, page errors and HTTP errors of `page` into `problems` (labelled), except
+ *  the `/favicon.ico` a bare test host page makes the browser ask for. */
+export function watch(page, problems, label) {
+  const icon = (url) => url.endsWith('/favicon.ico');
+  page.on('console', (msg) => {
+    if (msg.type() === 'error' && !icon(msg.location().url)) problems.push(`${label}: console error: ${msg.text()} (${msg.location().url})`);
+  });
+  page.on('pageerror', (err) => problems.push(`${label}: page error: ${err.message}`));
+  page.on('response', (res) => {
+    if (res.status() >= 400 && !icon(res.url())) problems.push(`${label}: HTTP ${res.status()}: ${res.url()}`);
+  });
+  return page;
+}
+
 /** Print the summary line of `suite` and set the exit code. */
 export function finish(suite) {
   const passed = results.filter((r) => r.ok).length;

@@ -13,7 +13,7 @@ import { el } from '../dom';
 import { formatNumber } from '../format';
 import { loopRequest } from '../instrument/design';
 import type { Panel, PanelState } from '../panelState';
-import { download } from '../platform/share';
+import { attribute, download } from '../platform/share';
 import { fromBase64Url, toBase64Url } from '../state/urlCodec';
 import { mountExercise } from './student';
 
@@ -55,11 +55,6 @@ function designParams(state: PanelState, catalogue: Catalogue): { key: string; s
     });
   }
   return out;
-}
-
-/** Escape text for an HTML attribute value in double quotes. */
-function attribute(text: string): string {
-  return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
 }
 
 /** The "Make an exercise" button and its form. */

@@ -21,7 +21,9 @@ function lock(node: Element): void {
 }
 
 function hide(node: Element | null | undefined): void {
-  if (node instanceof HTMLElement) node.hidden = true;
+  if (!(node instanceof HTMLElement)) return;
+  node.hidden = true;
+  node.style.display = 'none'; // some of the panel's blocks set their own display
 }
 
 /** Apply a control's access to the field holding `selector`. */

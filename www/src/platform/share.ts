@@ -30,7 +30,7 @@ export function embedLink(state: PanelState, page: string = location.href): stri
 }
 
 /** Escape text for an HTML attribute value in double quotes. */
-function attribute(text: string): string {
+export function attribute(text: string): string {
   return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
 }
 
