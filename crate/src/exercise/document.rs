@@ -522,8 +522,9 @@ impl Exercise {
             .collect()
     }
 
-    /// The exercise's range of `key` in a design with law `law`: the listed one, else (for the
-    /// parameters of a law other than the start's) the catalogue's; `None` for a locked key.
+    /// The exercise's range of parameter `key`: the listed one for a free parameter; unbounded
+    /// here (the catalogue checks it when the loop is built) for a parameter of a law other than
+    /// the start's (`law_switched`); `None` for a locked parameter.
     pub fn range_of(&self, key: &str, law_switched: bool) -> Option<(f64, f64)> {
         if let Some(f) = self.free.iter().find(|f| f.key == key) {
             return Some((f.lower, f.upper));

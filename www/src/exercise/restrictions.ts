@@ -54,7 +54,9 @@ export function restrict(root: ParentNode, exercise: ExerciseSummary): void {
       slider.append(note);
     }
   });
+  // The drive is the exercise's: the model and the LHMPD's operating current are part of it.
   root.querySelector('#model')?.setAttribute('disabled', '');
+  root.querySelector('#current')?.setAttribute('disabled', '');
   const law = root.querySelector<HTMLSelectElement>('#control-law');
   if (law && exercise.controls.law === 'free' && exercise.controls.laws.length > 0) {
     for (const option of law.options) option.hidden = !exercise.controls.laws.includes(option.value);

@@ -40,6 +40,7 @@ function freeValues(summary: ExerciseSummary, design: LoopRequest): Record<strin
  *  (unreachable file, tampered document) are shown in `root` as one line. */
 export function mountExercise(root: HTMLElement, source: { url: string } | { text: string }, reporters: Reporter[]): ExerciseView {
   const view: { panel: Panel | null } = { panel: null };
+  root.classList.add('exercise-host');
   root.replaceChildren(el('p', {}, 'Loading the exercise…'));
   const text = 'text' in source ? Promise.resolve(source.text) : fetch(source.url).then((r) => {
     if (!r.ok) throw new Error(`the exercise ${source.url} could not be loaded (HTTP ${r.status})`);
