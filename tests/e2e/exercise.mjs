@@ -143,6 +143,19 @@ try {
     assert(await locus.locator('.exercise-solved').isVisible(), 'the solved state is shown');
   });
 
+  await check('a tampered saved progress is dropped with a message, the exercise still runs', async () => {
+    const entry = await page.evaluate(() => window.localStorage.getItem('servodyn-exercise:root-locus-gain'));
+    const saved = JSON.parse(entry);
+    saved.state.blocks = 'not a chain';
+    await page.evaluate((t) => window.localStorage.setItem('servodyn-exercise:root-locus-gain', t), JSON.stringify(saved));
+    await page.reload({ waitUntil: 'load' });
+    await page.locator('#ex-root-locus .exercise-goals li').first().waitFor({ timeout: 30000 });
+    const text = await locus.locator('.exercise-notice').innerText();
+    assert(text.startsWith('The saved progress could not be read'), `notice: ${text}`);
+    const start = await goals(locus);
+    assert(start.length === 2 && !start[1].met, `back at the start: ${JSON.stringify(start)}`);
+  });
+
   await check('the core refuses a design outside the exercise with one line', async () => {
     await enter(locus, 'c-K_P', 7);
     const message = locus.locator('.exercise-refusal');

@@ -24,7 +24,8 @@ export function panelStateOf(design: LoopRequest, views: readonly ViewKey[]): Pa
       gains: { ...(design.controller?.params ?? {}) },
       damper: design.damper?.damping ?? 0,
       lossFlow: 0,
-      placement: design.placement ?? 'forward',
+      // Only when the design sets it: the panel's state omits the default placement.
+      ...(design.placement ? { placement: design.placement } : {}),
     },
   };
   if ('blocks' in plant) return { ...base, model: 'blocks', blocks: chainOf(plant.blocks), params: {} };

@@ -10,6 +10,9 @@ import { formatNumber } from '../format';
 import { loopRequest } from '../instrument/design';
 import { mountPanel } from '../panel';
 import { defaultPanelState, type Panel, type PanelState, type ViewKey } from '../panelState';
+import { coreRanges } from '../state/catalogue';
+import { StateError } from '../state/check';
+import { completeState } from '../state/urlCodec';
 import { checklistView } from './checklist';
 import { panelStateOf } from './design';
 import { loadProgress, saveProgress } from './progress';
@@ -71,16 +74,26 @@ function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]
   const attempts = el('span', { class: 'exercise-attempts' });
   const reset = el('button', { type: 'button', class: 'small exercise-reset' }, 'Start again');
   const panelRoot = el('div', { class: 'exercise-instrument' });
+  const notice = el('p', { class: 'field-error exercise-notice', role: 'alert' });
   root.replaceChildren(el('article', { class: 'exercise', 'data-exercise': summary.id },
     el('header', {}, el('h2', { class: 'exercise-title' }, summary.title),
       ...summary.statement.split('\n').filter((p) => p.trim() !== '').map((p) => el('p', { class: 'exercise-statement' }, p))),
     el('section', { class: 'exercise-goals-box', 'aria-label': 'Goals' }, el('h3', {}, 'Goals'), checklist.element,
-      el('div', { class: 'exercise-actions' }, check, ' ', attempts, ' ', reset), solved, hints),
+      el('div', { class: 'exercise-actions' }, check, ' ', attempts, ' ', reset), solved, hints, notice),
     panelRoot));
 
   const views = summary.views as ViewKey[];
   const initial: PanelState = { ...defaultPanelState(), ...panelStateOf(design, views) };
-  const panel = mountPanel(panelRoot, progress.state ? { ...progress.state, views } : initial);
+  // A saved design is checked like any state from outside; an unreadable one is dropped.
+  let restored: PanelState | null = null;
+  try {
+    restored = progress.state ? { ...completeState(progress.state, 'saved progress', coreRanges(core)), views } : null;
+  } catch (err) {
+    if (!(err instanceof StateError)) throw err;
+    notice.textContent = `The saved progress could not be read (${err.message}); the exercise starts from its design.`;
+    progress.state = null;
+  }
+  const panel = mountPanel(panelRoot, restored ?? initial);
   new MutationObserver(() => restrict(panelRoot, summary)).observe(panelRoot, { childList: true, subtree: true });
 
   let current: LoopRequest | null = null;
