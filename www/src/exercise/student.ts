@@ -1,9 +1,10 @@
 // The student's view of an exercise: the title and statement, the instrument restricted as the
 // exercise says, a live checklist of the goals updated every frame (one core call), "Check" to
 // record an attempt, hints that unlock after attempts or time, the solved state with the
-// design's figures, and the progress autosaved per exercise. Attempts and solutions are
+// design's figures, and the progress autosaved per exercise. The checklist is scored in the
+// exercise's worker (scorer.ts), one answer per frame for the newest design. Attempts and solutions are
 // reported to the host page (report.ts).
-import type { Core, ExerciseSummary, LoopRequest } from '../core';
+import type { Core, ExerciseChecklist, ExerciseSummary, LoopRequest } from '../core';
 import { errorMessage, loadCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -18,6 +19,7 @@ import { panelStateOf } from './design';
 import { loadProgress, saveProgress } from './progress';
 import { reportOf, type Reporter } from './report';
 import { restrict } from './restrictions';
+import { createScorer } from './scorer';
 
 /** The mounted exercise. */
 export interface ExerciseView {
@@ -97,7 +99,10 @@ function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]
   new MutationObserver(() => restrict(panelRoot, summary)).observe(panelRoot, { childList: true, subtree: true });
 
   let current: LoopRequest | null = null;
-  let last: ReturnType<typeof exercise.evaluate> | null = null;
+  let last: ExerciseChecklist | null = null;
+  let scored: LoopRequest | null = null;
+  let checkWaiting = false;
+  const same = (a: LoopRequest | null, b: LoopRequest | null): boolean => a !== null && JSON.stringify(a) === JSON.stringify(b);
   const showHints = (): void => {
     const unlocked = exercise.unlockedHints(progress.attempts, progress.seconds);
     if (unlocked.length !== hints.childElementCount) hints.replaceChildren(...unlocked.map((h) => el('li', { class: 'hint' }, `Hint: ${h.text}`)));
@@ -109,12 +114,40 @@ function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]
     solved.replaceChildren(el('strong', {}, 'Solved.'), ' This design: ',
       ...last.goals.map((g) => el('span', { class: 'solved-figure' }, `${g.symbol} = ${formatNumber(g.value, g.unit)}; `)));
   };
+  /** Record an attempt on the checklist of the design on screen. */
+  const record = (): void => {
+    progress.attempts += 1;
+    showAttempts();
+    if (last && scored && same(scored, current)) {
+      const list = last;
+      const values = freeValues(summary, scored);
+      reporters.forEach((r) => r(reportOf('servodyn-attempt', list, progress.attempts, values)));
+      if (list.solved) {
+        const first = !progress.solved;
+        progress.solved = true;
+        if (first) reporters.forEach((r) => r(reportOf('servodyn-solved', list, progress.attempts, values)));
+      }
+    }
+    saveProgress(summary.id, progress);
+    showHints();
+    showSolved();
+  };
+  const scorer = createScorer(exercise, doc, (s) => {
+    scored = s.design;
+    if ('checklist' in s) {
+      last = s.checklist;
+      checklist.update(last);
+      if (progress.solved) showSolved();
+    } else {
+      last = null;
+      checklist.refuse(s.error);
+    }
+    if (checkWaiting && same(scored, current)) { checkWaiting = false; record(); }
+  });
   const evaluate = (state: PanelState): void => {
     try {
       current = loopRequest(state);
-      last = exercise.evaluate(current);
-      checklist.update(last);
-      if (progress.solved) showSolved();
+      scorer.score(current);
     } catch (err) {
       current = null;
       last = null;
@@ -124,21 +157,10 @@ function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]
     saveProgress(summary.id, progress);
   };
   panel.onChange(evaluate);
+  // The checklist of the design on screen may still be on its way from the worker.
   check.addEventListener('click', () => {
-    progress.attempts += 1;
-    showAttempts();
-    if (last && current) {
-      const values = freeValues(summary, current);
-      reporters.forEach((r) => r(reportOf('servodyn-attempt', last as NonNullable<typeof last>, progress.attempts, values)));
-      if (last.solved) {
-        const first = !progress.solved;
-        progress.solved = true;
-        if (first) reporters.forEach((r) => r(reportOf('servodyn-solved', last as NonNullable<typeof last>, progress.attempts, values)));
-      }
-    }
-    saveProgress(summary.id, progress);
-    showHints();
-    showSolved();
+    if (current && !same(scored, current)) checkWaiting = true;
+    else record();
   });
   reset.addEventListener('click', () => {
     progress.state = null;
