@@ -99,6 +99,35 @@ try {
     assert(start.length === 2 && !start[1].met, `root locus at the start: ${JSON.stringify(start)}`);
   });
 
+  await check('the checklist follows a slider moved every frame (study-figure goals, scored in the worker)', async () => {
+    const r = await page.evaluate(async () => {
+      const host = document.querySelector('#ex-response-time').shadowRoot;
+      const range = host.querySelector('#p-m');
+      const list = host.querySelector('.exercise-goals');
+      const seen = new Set();
+      const observer = new MutationObserver(() => seen.add(list.querySelector('.goal-value')?.textContent));
+      observer.observe(list, { childList: true, subtree: true });
+      const t0 = performance.now();
+      let frames = 0;
+      await new Promise((done) => {
+        const step = () => {
+          frames += 1;
+          range.value = String(200 + ((frames * 7) % 600));
+          range.dispatchEvent(new Event('input', { bubbles: true }));
+          if (performance.now() - t0 < 2000) requestAnimationFrame(step);
+          else done();
+        };
+        requestAnimationFrame(step);
+      });
+      await new Promise((done) => setTimeout(done, 300));
+      observer.disconnect();
+      return { fps: frames / ((performance.now() - 300 - t0) / 1000), values: seen.size, frames };
+    });
+    console.log(`       checklist while dragging: ${r.values} distinct t_r values over ${r.frames} frames, ${r.fps.toFixed(1)} fps`);
+    assert(r.fps >= 20, `the slider must stay interactive: ${r.fps.toFixed(1)} fps`);
+    assert(r.values >= 10, `the checklist must follow the slider: ${r.values} values`);
+  });
+
   await check('locked parameters are disabled and the model is fixed', async () => {
     assert(await locus.locator('#b0-K_I').isDisabled(), 'the plant block K_I is locked');
     assert(await locus.locator('#model').isDisabled(), 'the model select is locked');
