@@ -15,4 +15,5 @@ node tests/e2e/optimise.mjs || status=1
 node tests/e2e/measured.mjs || status=1
 node tests/e2e/platform.mjs || status=1
 node tests/e2e/roundtrip.mjs || status=1
+node tests/e2e/exercise.mjs || status=1
 exit "$status"

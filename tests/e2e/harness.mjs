@@ -47,21 +47,23 @@ export async function paintedPixels(page, selector) {
  * Record the console errors, page errors, failed requests and HTTP errors of `page` into
  * `problems` (each prefixed with `label`, when given); returns `page`. A request aborted by a
  * reload or navigation is the test moving on, not a failure of the site. `warnings: true` prints
- * console warnings without failing (reading canvas pixels back warns).
+ * console warnings without failing (reading canvas pixels back warns). The `/favicon.ico` a bare
+ * test host page makes the browser ask for is not the site's.
  */
 export function watch(page, problems, { label = '', warnings = false } = {}) {
   const tag = label ? `${label}: ` : '';
+  const icon = (url) => url.endsWith('/favicon.ico');
   page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`${tag}console error: ${msg.text()}`);
+    if (msg.type() === 'error' && !icon(msg.location().url)) problems.push(`${tag}console error: ${msg.text()}`);
     if (warnings && msg.type() === 'warning') console.log(`       (console warning: ${msg.text()})`);
   });
   page.on('pageerror', (err) => problems.push(`${tag}page error: ${err.message}`));
   page.on('requestfailed', (req) => {
-    if (req.failure()?.errorText === 'net::ERR_ABORTED') return;
+    if (req.failure()?.errorText === 'net::ERR_ABORTED' || icon(req.url())) return;
     problems.push(`${tag}request failed: ${req.url()} ${req.failure()?.errorText}`);
   });
   page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`${tag}HTTP ${res.status()}: ${res.url()}`);
+    if (res.status() >= 400 && !icon(res.url())) problems.push(`${tag}HTTP ${res.status()}: ${res.url()}`);
   });
   return page;
 }

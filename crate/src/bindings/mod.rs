@@ -33,6 +33,7 @@ mod analysis;
 mod arrays;
 mod control;
 mod data;
+mod exercise;
 mod fit;
 mod frame;
 mod frequency;
@@ -51,6 +52,7 @@ pub use data::{
     compare, guess_mapping, measured_figures, measurement, simulated_figures, CsvImport,
 };
 pub use fit::{fit, lpm_parameters};
+pub use exercise::JsExercise;
 pub use frame::frame;
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};

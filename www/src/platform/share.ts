@@ -30,7 +30,7 @@ export function embedLink(state: PanelState, page: string = location.href): stri
 }
 
 /** Escape text for an HTML attribute value in double quotes. */
-function attribute(text: string): string {
+export function attribute(text: string): string {
   return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
 }
 
@@ -53,7 +53,7 @@ export async function copyText(text: string): Promise<boolean> {
 }
 
 /** Offer `text` as a file download named `name`. */
-function download(name: string, text: string): void {
+export function download(name: string, text: string): void {
   const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
   const link = el('a', { href: url, download: name });
   link.click();
