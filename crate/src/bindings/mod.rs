@@ -51,8 +51,8 @@ pub use control::{
 pub use data::{
     compare, guess_mapping, measured_figures, measurement, simulated_figures, CsvImport,
 };
-pub use fit::{fit, lpm_parameters};
 pub use exercise::JsExercise;
+pub use fit::{fit, lpm_parameters};
 pub use frame::frame;
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};
