@@ -10,7 +10,7 @@ use servodyn::analysis::motion::{commanded_motion, motion_grid};
 use servodyn::control::request::LoopRequest;
 use servodyn::description::Description;
 use servodyn::frame::{
-    Frame, FrameRequest, FrameView, NyquistOf, TimeSource, FRAME_FREQUENCIES, NONLINEAR_SETTLE,
+    Frame, FrameRequest, FrameView, NyquistOf, ResponseSource, FRAME_FREQUENCIES, NONLINEAR_SETTLE,
 };
 use servodyn::lti::frequency_response::{
     auto_frequency_range, frequency_response, log_frequencies,
@@ -81,7 +81,7 @@ fn an_open_drive_frame_equals_the_per_call_analyses() {
     let grid = motion_grid(&sys, &command, None).unwrap();
     let motion = commanded_motion(&sys, &command, grid).unwrap();
     let time = f.time.as_ref().expect("time view");
-    assert_eq!(time.source, TimeSource::Linear);
+    assert_eq!(time.source, ResponseSource::Linear);
     same(&time.t, &motion.t, 1.0, "t");
     same(&time.displacement, &motion.displacement, 1.0, "z");
     same(
@@ -246,7 +246,7 @@ fn a_nonlinear_drive_is_simulated_on_the_cores_horizon() {
     assert_eq!(live.deferred, vec![FrameView::Time, FrameView::Figures]);
     let worker = frame(design, command, r#", "nonlinear": true, "views": ["time"]"#);
     let time = worker.time.unwrap();
-    assert_eq!(time.source, TimeSource::Nonlinear);
+    assert_eq!(time.source, ResponseSource::Nonlinear);
     let t_end = 0.2 + 1.0 + NONLINEAR_SETTLE;
     assert_eq!((time.t_end, time.dt), (t_end, t_end / 1000.0));
     let sim = SimulationRequest {

@@ -5,26 +5,14 @@
 // Tune fills the PID gains; a Shift-drag pans a plot and Reset zoom restores it; no console
 // error. Screenshot: tests/e2e/artifacts/optimise.png.
 // Prints `optimise: N passed, M failed`.
-import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
-import { serve } from '../../scripts/serve.mjs';
-import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, root } from './harness.mjs';
-
+import { artifacts, assert, check, finish, noProblems, openSite } from './harness.mjs';
 
 const figure = (page, key) => page.locator(`table.fig-table tr[data-figure="${key}"] td.value`).first().innerText();
 
-await mkdir(artifacts, { recursive: true });
-const server = await serve(join(root, 'www'));
-const browser = await launch();
-const problems = [];
+const { server, page, problems, close } = await openSite({ viewport: { width: 1366, height: 1000 } });
 try {
-  const page = await browser.newPage({ viewport: { width: 1366, height: 1000 } });
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
 
   await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
   await page.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''), null, { timeout: 15000 });
@@ -126,11 +114,8 @@ try {
     });
   }
 
-  await check('no console or page error', async () => {
-    assert(problems.length === 0, problems.join('\n'));
-  });
+  await noProblems(problems);
 } finally {
-  await browser.close();
-  await server.close();
+  await close();
 }
 finish('optimise');

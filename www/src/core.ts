@@ -1,6 +1,6 @@
 // The one door from the UI to the Rust core: loads the WebAssembly module once and hands out its
 // exported functions. The types (Catalogue, ParamSpec, LawKind, ...) are generated from the Rust
-// types by tsify (see crate/src/bindings/typescript.rs) and emitted by wasm-bindgen into
+// types by tsify (see crate/src/bindings/mod.rs) and emitted by wasm-bindgen into
 // www/pkg/servodyn.d.ts; import them from here, never from ../pkg.
 // Every call through the door is counted (`coreCalls`), so the benchmark page can show that an
 // animation frame crosses into WebAssembly once.

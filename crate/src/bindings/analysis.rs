@@ -4,14 +4,15 @@
 
 use wasm_bindgen::prelude::*;
 
+use super::arrays::MotionArrays;
 use super::from_js;
 use super::js_error;
 use super::records::to_js;
 use super::system::described;
-use super::time::present_arrays;
 use crate::analysis::figures::{figures as design_figures, FigureDefinitions};
-use crate::analysis::motion::{commanded_motion, motion_grid, Motion};
+use crate::analysis::motion::{commanded_motion, motion_grid};
 use crate::analysis::requests::{InfluenceRequest, LocusRequest, SweepRequest};
+use crate::description::TfSpec;
 use crate::models::input::InputSignal;
 
 /// Every dynamic figure of the design (input → displacement): t_r, a_max, ν_r, ν_c, ζ, ω_n,
@@ -20,9 +21,10 @@ use crate::models::input::InputSignal;
 /// (`definitions` overrides [`FigureDefinitions::default`] field by field).
 #[wasm_bindgen(js_name = figures, unchecked_return_type = "Figures")]
 pub fn figures(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Partial<FigureDefinitions>")]
-    definitions: Option<JsValue>,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "FigureDefinitions")] definitions: Option<
+        JsValue,
+    >,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = described(description)?;
     let defs: FigureDefinitions = match definitions {
@@ -65,11 +67,11 @@ pub fn locus(
 
 /// Response of a linear design (input → displacement) to a command `signal`, from rest:
 /// `{t, displacement, velocity?, acceleration?}` (`Float64Array`s; a derivative that would be
-/// improper is absent), computed by [`commanded_motion`] on the description's grid (`t_end`
+/// improper is `null`), computed by [`commanded_motion`] on the description's grid (`t_end`
 /// with `n` or `dt`) or else on the core's [`motion_grid`].
-#[wasm_bindgen(js_name = motion, unchecked_return_type = "Motion")]
+#[wasm_bindgen(js_name = motion, unchecked_return_type = "MotionArrays")]
 pub fn motion(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
     #[wasm_bindgen(unchecked_param_type = "InputSignal")] signal: JsValue,
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
@@ -79,30 +81,22 @@ pub fn motion(
         None => motion_grid(&sys, &signal, None),
     }
     .map_err(js_error)?;
-    motion_arrays(&commanded_motion(&sys, &signal, grid).map_err(js_error)?)
-}
-
-/// A motion as `{t, displacement, velocity?, acceleration?}` (`Float64Array`s).
-fn motion_arrays(m: &Motion) -> Result<JsValue, JsError> {
-    present_arrays(&[
-        ("t", Some(&m.t)),
-        ("displacement", Some(&m.displacement)),
-        ("velocity", m.velocity.as_deref()),
-        ("acceleration", m.acceleration.as_deref()),
-    ])
+    to_js(&MotionArrays::from(
+        &commanded_motion(&sys, &signal, grid).map_err(js_error)?,
+    ))
 }
 
 /// The design's transfer function `{num, den, delay}` (coefficients highest power first, delay
 /// in s), converted from its state-space realisation, for typesetting the result of a chain.
-#[wasm_bindgen(js_name = transferFunction, unchecked_return_type = "TransferFunctionInput")]
+#[wasm_bindgen(js_name = transferFunction, unchecked_return_type = "TfSpec")]
 pub fn transfer_function(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = described(description)?;
     let tf = sys.to_transfer_function().map_err(js_error)?;
-    to_js(&serde_json::json!({
-        "num": tf.num().coeffs(),
-        "den": tf.den().coeffs(),
-        "delay": tf.delay(),
-    }))
+    to_js(&TfSpec {
+        num: tf.num().coeffs().to_vec(),
+        den: tf.den().coeffs().to_vec(),
+        delay: tf.delay(),
+    })
 }

@@ -4,7 +4,7 @@
 use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
-use super::frequency::{frequency_arrays, nyquist_arrays};
+use super::arrays::{FrequencyResponseArrays, NyquistResponseArrays};
 use super::records::to_js;
 use super::time::present_arrays;
 use super::{from_js, js_error};
@@ -50,13 +50,21 @@ fn frame_js(f: Frame) -> Result<JsValue, JsError> {
     set(
         &object,
         "bode",
-        or_null(f.bode.as_ref().map(frequency_arrays))?,
+        or_null(
+            f.bode
+                .as_ref()
+                .map(|r| to_js(&FrequencyResponseArrays::from(r))),
+        )?,
     )?;
     let nyquist = f.nyquist.as_ref().map(|n| {
         let object = Object::new();
         set(&object, "of", to_js(&n.of)?)?;
         set(&object, "w", Float64Array::from(n.w.as_slice()).into())?;
-        set(&object, "response", nyquist_arrays(&n.response)?)?;
+        set(
+            &object,
+            "response",
+            to_js(&NyquistResponseArrays::from(&n.response))?,
+        )?;
         Ok(object.into())
     });
     set(&object, "nyquist", or_null(nyquist)?)?;

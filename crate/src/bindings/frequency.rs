@@ -2,61 +2,35 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, system::described, time::arrays};
-use crate::lti::frequency_response::{frequency_response, FrequencyResponse};
-use crate::lti::nyquist::{nyquist_response, NyquistResponse, DEFAULT_INDENT_RADIUS};
+use super::arrays::{FrequencyResponseArrays, NyquistResponseArrays};
+use super::records::to_js;
+use super::{js_error, system::described};
+use crate::lti::frequency_response::frequency_response;
+use crate::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
 
 /// Bode data at the description's frequencies (`w`, or `w_min`/`w_max`/`n_w`; automatic when
 /// absent). Returns `{ w, mag, mag_db, phase_deg, re, im }` (`Float64Array`s; phase in degrees,
 /// unwrapped, including the dead time).
-#[wasm_bindgen(js_name = bode, unchecked_return_type = "FrequencyResponse")]
+#[wasm_bindgen(js_name = bode, unchecked_return_type = "FrequencyResponseArrays")]
 pub fn bode(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
     let w = description.frequencies(&sys).map_err(js_error)?;
-    frequency_arrays(&frequency_response(&sys, &w).map_err(js_error)?)
-}
-
-/// A frequency response as `{ w, mag, mag_db, phase_deg, re, im }` (`Float64Array`s).
-pub(super) fn frequency_arrays(r: &FrequencyResponse) -> Result<JsValue, JsError> {
-    arrays(&[
-        ("w", &r.w),
-        ("mag", &r.mag),
-        ("mag_db", &r.mag_db),
-        ("phase_deg", &r.phase_deg),
-        ("re", &r.re),
-        ("im", &r.im),
-    ])
+    let r = frequency_response(&sys, &w).map_err(js_error)?;
+    to_js(&FrequencyResponseArrays::from(&r))
 }
 
 /// Nyquist data along `s = jω` (ω ≥ 0) at the description's frequencies, indented around
 /// imaginary-axis poles with the core's default radius. Returns `{ s_re, s_im, re, im }`
 /// (`Float64Array`s): the contour point `s` and `G(s)`, and `encirclements`, the net clockwise
 /// encirclements of −1 ([`crate::lti::nyquist::NyquistResponse::encirclements`]).
-#[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponse")]
+#[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponseArrays")]
 pub fn nyquist(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
     let w = description.frequencies(&sys).map_err(js_error)?;
-    nyquist_arrays(&nyquist_response(&sys, &w, DEFAULT_INDENT_RADIUS).map_err(js_error)?)
-}
-
-/// A Nyquist contour as `{ s_re, s_im, re, im, encirclements }` (`Float64Array`s and the net
-/// clockwise encirclements of −1).
-pub(super) fn nyquist_arrays(r: &NyquistResponse) -> Result<JsValue, JsError> {
-    let object = arrays(&[
-        ("s_re", &r.s_re),
-        ("s_im", &r.s_im),
-        ("re", &r.re),
-        ("im", &r.im),
-    ])?;
-    js_sys::Reflect::set(
-        &object,
-        &JsValue::from_str("encirclements"),
-        &JsValue::from_f64(r.encirclements() as f64),
-    )
-    .map_err(|_| JsError::new("could not build the result object"))?;
-    Ok(object)
+    let r = nyquist_response(&sys, &w, DEFAULT_INDENT_RADIUS).map_err(js_error)?;
+    to_js(&NyquistResponseArrays::from(&r))
 }

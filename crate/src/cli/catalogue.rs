@@ -1,5 +1,6 @@
-//! `servodyn catalogue`: print the catalogue the browser's panel is built from (model profiles,
-//! blocks, control laws, both drive models' parameter metadata, units) as one JSON object.
+//! `servodyn catalogue`: print the instrument's vocabulary ([`servodyn::catalogue`]): systems,
+//! blocks, control laws, placements, dampers, command signals and figure definitions, each
+//! parameter with its symbol, name, quantity, default, range and description, as one JSON object.
 
 use servodyn::catalogue::catalogue;
 

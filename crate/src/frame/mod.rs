@@ -26,9 +26,9 @@ mod request;
 mod time;
 
 pub use figure_table::{figure_table, FigureRow, FigureTable};
-pub use profiles::{model_profiles, InputProfile, ModelProfile};
+pub use profiles::{model_profiles, InputProfile, ModelKind, ModelProfile};
 pub use request::{FrameRequest, FrameView};
-pub use time::{nonlinear_horizon, DisplayUnits, TimeSource, TimeView, NONLINEAR_SETTLE};
+pub use time::{nonlinear_horizon, DisplayUnits, ResponseSource, TimeView, NONLINEAR_SETTLE};
 
 use serde::Serialize;
 
@@ -76,7 +76,7 @@ pub struct NyquistView {
     #[cfg_attr(target_arch = "wasm32", tsify(type = "Float64Array"))]
     pub w: Vec<f64>,
     /// Contour points and G(s) there ([`nyquist_response`]).
-    #[cfg_attr(target_arch = "wasm32", tsify(type = "NyquistResponse"))]
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "NyquistResponseArrays"))]
     pub response: NyquistResponse,
 }
 
@@ -103,7 +103,7 @@ pub struct Frame {
     pub time: Option<TimeView>,
     /// Frequency response of the analysed system (z/r for a loop) at [`FRAME_FREQUENCIES`]
     /// frequencies over its automatic range.
-    #[cfg_attr(target_arch = "wasm32", tsify(type = "FrequencyResponse | null"))]
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "FrequencyResponseArrays | null"))]
     pub bode: Option<FrequencyResponse>,
     /// Nyquist contour of L (closed loop) or of the system.
     pub nyquist: Option<NyquistView>,

@@ -20,12 +20,29 @@ pub struct InputProfile {
     pub amplitude: f64,
 }
 
+/// The kinds of design the instrument can hold (the panel's model menu).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[serde(rename_all = "snake_case")]
+pub enum ModelKind {
+    /// The linear pneumatic motor (LPM).
+    Lpm,
+    /// The hydraulic motor with proportional distribution, linearised at an operating current.
+    Lhmpd,
+    /// The same hydraulic motor simulated nonlinearly.
+    LhmpdNonlinear,
+    /// A chain of catalogue blocks.
+    Blocks,
+    /// A transfer function typed as coefficients.
+    Tf,
+}
+
 /// One kind of design on the panel.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ModelProfile {
     /// The panel's key (`lpm`, `lhmpd`, `lhmpd_nonlinear`, `blocks`, `tf`).
-    pub kind: &'static str,
+    pub kind: ModelKind,
     /// Label of the model menu.
     pub label: &'static str,
     /// The drive model a frame request names (`lpm`, `lhmpd`), or `null` for a block chain or a
@@ -66,7 +83,7 @@ pub fn model_profiles() -> Vec<ModelProfile> {
     };
     vec![
         ModelProfile {
-            kind: "lpm",
+            kind: ModelKind::Lpm,
             label: "Pneumatic motor (LPM)",
             drive: Some("lpm"),
             params: &pneumatic::PARAMS,
@@ -84,7 +101,7 @@ pub fn model_profiles() -> Vec<ModelProfile> {
             hint: None,
         },
         ModelProfile {
-            kind: "lhmpd",
+            kind: ModelKind::Lhmpd,
             label: "Hydraulic motor, linearised (LHMPD)",
             drive: Some("lhmpd"),
             params: hydraulic::SPECS,
@@ -99,7 +116,7 @@ pub fn model_profiles() -> Vec<ModelProfile> {
             hint: None,
         },
         ModelProfile {
-            kind: "lhmpd_nonlinear",
+            kind: ModelKind::LhmpdNonlinear,
             label: "Hydraulic motor, nonlinear simulation",
             drive: Some("lhmpd"),
             params: hydraulic::SPECS,
@@ -117,7 +134,7 @@ pub fn model_profiles() -> Vec<ModelProfile> {
             ),
         },
         ModelProfile {
-            kind: "blocks",
+            kind: ModelKind::Blocks,
             label: "Chain of elementary blocks",
             drive: None,
             params: &[],
@@ -131,7 +148,7 @@ pub fn model_profiles() -> Vec<ModelProfile> {
             hint: None,
         },
         ModelProfile {
-            kind: "tf",
+            kind: ModelKind::Tf,
             label: "Transfer function (typed)",
             drive: None,
             params: &[],

@@ -77,7 +77,7 @@ impl DisplayUnits {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-pub enum TimeSource {
+pub enum ResponseSource {
     /// The linear design (loop included) under the command, from rest.
     Linear,
     /// The drive's nonlinear model simulated from rest (open loop).
@@ -90,7 +90,7 @@ pub enum TimeSource {
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct TimeView {
     /// Linear response or nonlinear simulation.
-    pub source: TimeSource,
+    pub source: ResponseSource,
     /// Horizon (s): the request's `t_end`; else, linear: the design's settling horizon plus the
     /// command's last edge; nonlinear: the last edge plus [`NONLINEAR_SETTLE`].
     pub t_end: f64,
@@ -140,7 +140,7 @@ pub(super) fn time_view(
     let grid = motion_grid(sys, &request.command, request.t_end)?;
     let m = commanded_motion(sys, &request.command, grid)?;
     Ok(TimeView {
-        source: TimeSource::Linear,
+        source: ResponseSource::Linear,
         t_end: grid.dt * (grid.n - 1) as f64,
         dt: grid.dt,
         t: m.t,
@@ -173,7 +173,7 @@ fn simulated(request: &FrameRequest, units: &DisplayUnits) -> Result<TimeView> {
     };
     let k = units.length_factor;
     Ok(TimeView {
-        source: TimeSource::Nonlinear,
+        source: ResponseSource::Nonlinear,
         t_end,
         dt,
         t,

@@ -9,7 +9,7 @@
 // response, figure, pole and zero is computed by the core.
 // W7 is not run here: the fit door keeps each parameter inside the drive model's stand range
 // (m ≥ 0.1 cm), and W7 starts at m = 0.08 with bounds (1e-6, ∞).
-import type { Core, SystemDescription } from '../core';
+import type { Core, Description } from '../core';
 import w3Text from '../../../tests/fixtures/peer/data/w3_systems.json?raw';
 
 /** Timing of one workload in the peer's JSON layout (seconds). */
@@ -70,10 +70,10 @@ const W_BODE = logspace(-2, 3, 1000);
 const W_NYQ = logspace(-2, 3, 999);
 
 interface Systems {
-  gv: SystemDescription;
-  gz: SystemDescription;
-  open: SystemDescription;
-  closed: SystemDescription;
+  gv: Description;
+  gz: Description;
+  open: Description;
+  closed: Description;
 }
 
 /** Gv, Gz, L = C·Gz and T = feedback(L, 1) as transfer functions. */
@@ -102,16 +102,16 @@ function w2(core: Core, s: Systems) {
 }
 
 const W3 = JSON.parse(w3Text) as Record<'tf10' | 'ss10' | 'lhmpd7', Record<string, number[] | number[][]>>;
-const ss = (v: Record<string, number[] | number[][]>): SystemDescription => ({
+const ss = (v: Record<string, number[] | number[][]>): Description => ({
   ss: { a: v['A'] as number[][], b: v['B'] as number[][], c: v['C'] as number[][], d: 0 },
 });
-const W3_SYSTEMS: SystemDescription[] = [
+const W3_SYSTEMS: Description[] = [
   { tf: { num: W3.tf10['num'] as number[], den: W3.tf10['den'] as number[] } },
   ss(W3.ss10),
   ss(W3.lhmpd7),
 ];
 
-function poleZero(core: Core, d: SystemDescription) {
+function poleZero(core: Core, d: Description) {
   return [core.poles(d), core.zeros(d)];
 }
 
@@ -255,7 +255,7 @@ export function runPeer(core: Core, quick: boolean): Record<string, unknown> {
     zeros: W3_SYSTEMS.map((d) => core.zeros(d).length),
   }));
   ['W3.tf10', 'W3.ss10', 'W3.lhmpd7'].forEach((key, k) => {
-    const d = W3_SYSTEMS[k] as SystemDescription;
+    const d = W3_SYSTEMS[k] as Description;
     time(key, `poles and zeros of ${key.slice(3)}`, () => poleZero(core, d));
   });
   const hydraulic = {

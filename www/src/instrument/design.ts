@@ -2,19 +2,19 @@
 // command, units and views), the system description of the open design (what sweeps refer to),
 // the loop request and the block tree. Only data is assembled here; every number — horizons,
 // grids, unit factors — is chosen by the core.
-import type { BlockNode, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, ModelProfile, SystemDescription } from '../core';
+import type { Node, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, ModelProfile, Description } from '../core';
 import { parseCoefficients } from '../coefficients';
 import type { BlockEntry, CommandState, DesignState, UnitSystemKey } from '../panelState';
 
 /** The block tree of a chain: forward blocks in series, the parallel branch added to them,
  *  the feedback blocks in a negative loop around the result. */
-export function blockTree(blocks: readonly BlockEntry[]): BlockNode {
-  const nodes = (path: BlockEntry['path']): BlockNode[] =>
+export function blockTree(blocks: readonly BlockEntry[]): Node {
+  const nodes = (path: BlockEntry['path']): Node[] =>
     blocks.filter((b) => b.path === path).map((b) => ({ block: { kind: b.kind, params: { ...b.params } } }));
   const forward = nodes('forward');
   const parallel = nodes('parallel');
   const feedback = nodes('feedback');
-  let node: BlockNode = { series: forward.length > 0 ? forward : [{ block: { kind: 'p', params: { K: 1 } } }] };
+  let node: Node = { series: forward.length > 0 ? forward : [{ block: { kind: 'p', params: { K: 1 } } }] };
   if (parallel.length > 0) node = { parallel: [node, { series: parallel }] };
   if (feedback.length > 0) node = { feedback: { forward: node, feedback: { series: feedback } } };
   return node;
@@ -22,7 +22,7 @@ export function blockTree(blocks: readonly BlockEntry[]): BlockNode {
 
 /** The open-loop design as a description (what sweeps and parameter keys refer to), built as
  *  its model profile says: a drive model, a block tree or typed coefficients. */
-export function designDescription(d: DesignState, profile: ModelProfile): SystemDescription {
+export function designDescription(d: DesignState, profile: ModelProfile): Description {
   if (profile.drive === 'lpm') return { model: 'lpm', params: { ...d.params } };
   if (profile.drive === 'lhmpd') return { model: 'lhmpd', params: { ...d.params }, current: d.current };
   if (profile.blocks) return { blocks: blockTree(d.blocks) };
