@@ -34,12 +34,15 @@ export interface ViewsContext {
 function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTMLElement> {
   const { plots, state } = ctx;
   const s = state();
+  // The form edits a copy; the state holds definitions only once the user chose some (absent:
+  // the core's defaults), so an untouched design's link and autosave stay as they were.
+  const choice = { ...(s.definitions ?? { responseTime: 'settling', responseBand: 0.05, settlingBand: 0.02, criticalFrequency: 'phase_crossover' }) };
   return {
     time: el('div', {}, plots.time),
     bode: el('div', {}, plots.bode),
     nyquist: el('div', {}, plots.nyquist),
     roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue sector: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.')),
-    figures: el('div', {}, definitionsForm(s.definitions ??= { responseTime: 'settling', responseBand: 0.05, settlingBand: 0.02, criticalFrequency: 'phase_crossover' }, () => ctx.loop.changed()), ctx.figures.element),
+    figures: el('div', {}, definitionsForm(choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
     sweep: sweeps.element,
   };
 }
