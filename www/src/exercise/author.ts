@@ -12,6 +12,7 @@ import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { loopRequest } from '../instrument/design';
+import { profileOf } from '../instrument/profiles';
 import type { Panel, PanelState } from '../panelState';
 import { attribute, download } from '../platform/share';
 import { fromBase64Url, toBase64Url } from '../state/urlCodec';
@@ -85,7 +86,7 @@ export function authorView(core: Core, panel: Panel): HTMLElement {
     const verdict = el('p', { id: 'author-verdict', role: 'status' });
     const output = el('textarea', { id: 'author-output', rows: 3, cols: 90, readonly: true, 'aria-label': 'Copied text' });
     const preview = el('div', { class: 'exercise-preview', id: 'author-preview' });
-    const design = loopRequest(state);
+    const design = loopRequest(state, profileOf(catalogue, state.model));
 
     const documentOf = (extraGoals: object[] = goals): object => ({
       version: 1, id: id.value, title: title.value, statement: statement.value, design,

@@ -2,7 +2,7 @@
 // the panel's state, so that the instrument opens on it; the panel's state goes back to the core
 // through instrument/design.ts's `loopRequest`, and the core decides whether it is still the
 // exercise's design. Only data is moved here: no number is computed.
-import type { BlockNode, LoopRequest } from '../core';
+import type { LoopRequest, Node as BlockNode } from '../core';
 import type { BlockEntry, ModelKind, PanelState, ViewKey } from '../panelState';
 
 /** The blocks of a plant tree the panel's chain editor can hold (forward blocks in series). */

@@ -9,9 +9,10 @@ import { errorMessage, loadCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { loopRequest } from '../instrument/design';
+import { profileOf } from '../instrument/profiles';
 import { mountPanel } from '../panel';
 import { defaultPanelState, type Panel, type PanelState, type ViewKey } from '../panelState';
-import { coreRanges } from '../state/catalogue';
+import { coreVocabulary } from '../state/catalogue';
 import { StateError } from '../state/check';
 import { completeState } from '../state/urlCodec';
 import { checklistView } from './checklist';
@@ -66,6 +67,7 @@ function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]
     root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' }, `This exercise cannot be used: ${errorMessage(err)}`));
     return null;
   }
+  const catalogue = core.catalogue();
   const summary = exercise.summary();
   const design = (JSON.parse(doc) as { design: LoopRequest }).design;
   const progress = loadProgress(summary.id, summary.fingerprint);
@@ -89,7 +91,7 @@ function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]
   // A saved design is checked like any state from outside; an unreadable one is dropped.
   let restored: PanelState | null = null;
   try {
-    restored = progress.state ? { ...completeState(progress.state, 'saved progress', coreRanges(core)), views } : null;
+    restored = progress.state ? { ...completeState(progress.state, 'saved progress', coreVocabulary(core)), views } : null;
   } catch (err) {
     if (!(err instanceof StateError)) throw err;
     notice.textContent = `The saved progress could not be read (${err.message}); the exercise starts from its design.`;
@@ -146,7 +148,7 @@ function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]
   });
   const evaluate = (state: PanelState): void => {
     try {
-      current = loopRequest(state);
+      current = loopRequest(state, profileOf(catalogue, state.model));
       scorer.score(current);
     } catch (err) {
       current = null;
