@@ -6,8 +6,8 @@ import { chromium } from 'playwright-core';
 /** Path of the system Chromium (override with CHROMIUM=/path/to/chromium). */
 export const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 
-/** Start headless Chromium with the flags this sandboxed, offline machine needs. */
-export async function launch() {
+/** Start headless Chromium with the flags this sandboxed, offline machine needs (and `extraArgs`). */
+export async function launch(extraArgs = []) {
   if (!existsSync(CHROMIUM)) {
     throw new Error(`Chromium not found at ${CHROMIUM}: run scripts/setup.sh --with-browser`);
   }
@@ -22,6 +22,7 @@ export async function launch() {
       '--disable-component-update',
       '--disable-sync',
       '--no-first-run',
+      ...extraArgs,
     ],
   });
 }

@@ -1,9 +1,13 @@
 // A tiny static file server for www/dist (Node built-ins only). Used by `npm start`, the e2e
-// smoke test and the browser benchmark. Binds to 127.0.0.1 only.
+// smoke test and the browser benchmark. Binds to 127.0.0.1 only. Like common static hosts it
+// compresses text and WebAssembly with gzip when the browser accepts it and answers a
+// revalidation of an unchanged file with 304 (ETag), so byte counts measured against it are
+// what a visitor of such a host transfers.
 //
 //   node scripts/serve.mjs [DIR] [PORT]     (PORT 0 picks a free port; default 8080)
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
+import { gzipSync } from 'node:zlib';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -20,8 +24,12 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8',
 };
 
-/** Serve `dir` on 127.0.0.1:`port`; resolves to `{ url, close }` once listening. */
-export function serve(dir, port = 0) {
+/** Types worth compressing (images other than SVG are compressed already). */
+const COMPRESSIBLE = /^(text\/|application\/(json|wasm)|image\/svg)/;
+
+/** Serve `dir` on 127.0.0.1:`port` (with `extraHeaders` on every answer, e.g. the
+ *  cross-origin isolation the memory benchmark needs); resolves to `{ url, close }` once listening. */
+export function serve(dir, port = 0, extraHeaders = {}) {
   const root = resolve(dir);
   const server = createServer(async (req, res) => {
     try {
@@ -29,14 +37,30 @@ export function serve(dir, port = 0) {
       let file = normalize(join(root, path));
       if (file !== root && !file.startsWith(root + sep)) throw Object.assign(new Error(), { code: 'ENOENT' });
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
-      const body = await readFile(file);
-      res.writeHead(200, {
-        'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream',
+      const info = await stat(file);
+      const type = TYPES[extname(file)] ?? 'application/octet-stream';
+      const etag = `"${info.size.toString(36)}-${Math.floor(info.mtimeMs).toString(36)}"`;
+      const headers = {
+        'Content-Type': type,
         'Cache-Control': 'no-cache',
+        ETag: etag,
+        Vary: 'Accept-Encoding',
         // Like public static hosts: lets a page on another origin load the custom element's
         // module and the WebAssembly (module scripts and fetch need CORS across origins).
         'Access-Control-Allow-Origin': '*',
-      });
+        ...extraHeaders,
+      };
+      if (req.headers['if-none-match'] === etag) {
+        res.writeHead(304, headers);
+        res.end();
+        return;
+      }
+      let body = await readFile(file);
+      if (COMPRESSIBLE.test(type) && /\bgzip\b/.test(req.headers['accept-encoding'] ?? '')) {
+        body = gzipSync(body);
+        headers['Content-Encoding'] = 'gzip';
+      }
+      res.writeHead(200, { ...headers, 'Content-Length': body.length });
       res.end(body);
     } catch (err) {
       const missing = err.code === 'ENOENT' || err.code === 'ENOTDIR';

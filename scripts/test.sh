@@ -10,7 +10,7 @@ cd "$ROOT"
 
 bash scripts/setup.sh --with-browser || die "set-up failed (see above)"
 
-stages=(fmt clippy cargo-test wasm-test typecheck build e2e)
+stages=(fmt clippy cargo-test wasm-test typecheck build size e2e)
 logdir="$(mktemp -d)"
 trap 'rm -rf "$logdir"' EXIT
 total_passed=0 total_failed=0 any_failed=0

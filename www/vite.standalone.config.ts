@@ -2,37 +2,46 @@
 // into www/dist/servodyn-standalone.html): one ES module with every import inlined, plus one CSS
 // file. From file:// nothing can be fetched, so two things that the ordinary build loads by URL
 // are put inside the code here:
-// - the WebAssembly core: the wasm-bindgen glue's default `new URL('servodyn_bg.wasm',
-//   import.meta.url)` becomes the module's bytes, decoded from base64 (virtual:servodyn-wasm);
+// - the WebAssembly core, once: src/coreModule.ts (which downloads and compiles it) becomes a
+//   module that holds the core gzip-compressed as base64 and compiles it after decompressing it
+//   with the browser's DecompressionStream; the workers are sent the compiled module (core.ts),
+//   so their bundles carry no copy; the wasm-bindgen glue's own default URL is cut out;
 // - Web Workers: Vite's documented `new Worker(new URL('./x.ts', import.meta.url), {...})`
-//   becomes Vite's inline worker (`./x.ts?worker&inline`, started from a blob: URL), whose
-//   bundle gets the same wasm treatment.
+//   becomes Vite's inline worker (`./x.ts?worker&inline`, started from a blob: URL).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
 import { defineConfig } from 'vite';
 import type { Plugin } from 'vite';
 
 const here = (path: string): string => fileURLToPath(new URL(path, import.meta.url));
 
-const WASM_ID = 'virtual:servodyn-wasm';
 /** The glue's default location of the module (wasm-bindgen 0.2.130, pinned in crate/Cargo.toml). */
 const GLUE_DEFAULT = "new URL('servodyn_bg.wasm', import.meta.url)";
 
-/** The core inside the bundle: `virtual:servodyn-wasm` exports its bytes; the glue uses them. */
-function inlineWasm(): Plugin {
+/** src/coreModule.ts with the core inside (gzip, base64), and the glue without its default URL. */
+function inlineCore(): Plugin {
+  const source = here('src/coreModule.ts');
   return {
-    name: 'servodyn-inline-wasm',
+    name: 'servodyn-inline-core',
     enforce: 'pre',
-    resolveId: (source) => (source === WASM_ID ? `\0${WASM_ID}` : null),
     load(id) {
-      if (id !== `\0${WASM_ID}`) return null;
-      const base64 = readFileSync(here('pkg/servodyn_bg.wasm')).toString('base64');
-      return `export const wasmBytes = () => Uint8Array.from(atob(${JSON.stringify(base64)}), (c) => c.charCodeAt(0));`;
+      if (id !== source) return null;
+      const base64 = gzipSync(readFileSync(here('pkg/servodyn_bg.wasm')), { level: 9 }).toString('base64');
+      return `/** The core, gzip-compressed, as base64 (inlined by www/vite.standalone.config.ts). */
+const CORE_GZIP_BASE64 = ${JSON.stringify(base64)};
+/** Decompress and compile the core; nothing is fetched. */
+export async function compileCoreModule() {
+  const gzip = Uint8Array.from(atob(CORE_GZIP_BASE64), (c) => c.charCodeAt(0));
+  const bytes = await new Response(new Blob([gzip]).stream().pipeThrough(new DecompressionStream('gzip'))).arrayBuffer();
+  return WebAssembly.compile(bytes);
+}
+`;
     },
     transform(code, id) {
       if (!id.endsWith('/pkg/servodyn.js')) return null;
       if (!code.includes(GLUE_DEFAULT)) throw new Error(`${id}: the wasm-bindgen glue no longer contains ${GLUE_DEFAULT}`);
-      return `import { wasmBytes } from '${WASM_ID}';\n${code.replace(GLUE_DEFAULT, 'wasmBytes()')}`;
+      return code.replace(GLUE_DEFAULT, "(() => { throw new Error('servodyn: the core starts from its compiled module'); })()");
     },
   };
 }
@@ -60,8 +69,8 @@ export default defineConfig({
   root: here('.'),
   base: './',
   publicDir: false,
-  plugins: [inlineWasm(), inlineWorkers()],
-  worker: { format: 'es', plugins: () => [inlineWasm()] },
+  plugins: [inlineCore(), inlineWorkers()],
+  worker: { format: 'es', plugins: () => [inlineCore()] },
   build: {
     outDir: here('dist-standalone'),
     emptyOutDir: true,

@@ -1,19 +1,38 @@
-// The one door from the UI to the Rust core: loads the WebAssembly module once and hands out its
-// exported functions. The types (LtiSystem, TimeResponse, StepInfo, ...) are the hand-written
-// TypeScript of crate/src/bindings, emitted by wasm-bindgen into www/pkg/servodyn.d.ts.
+// The one door from the UI to the Rust core: compiles the WebAssembly module once per page and
+// hands out its exported functions. The types (LtiSystem, TimeResponse, StepInfo, ...) are the
+// hand-written TypeScript of crate/src/bindings, emitted by wasm-bindgen into www/pkg/servodyn.d.ts.
+//
+// Loading: the page compiles the module while it downloads (coreModule.ts, streaming
+// compilation) and instantiates it; the Web Workers (instrument/jobs.ts) are sent that compiled
+// `WebAssembly.Module` and only instantiate it (`startCore`), so the module's bytes cross the
+// network and the compiler once, however many workers run.
 import init, * as wasm from '../pkg/servodyn.js';
+
+import { compileCoreModule } from './coreModule';
 
 export type * from '../pkg/servodyn.js';
 
 /** The core's exported functions (everything but the loader). */
 export type Core = Omit<typeof wasm, 'default' | 'initSync'>;
 
-let loading: Promise<Core> | undefined;
+let compiling: Promise<WebAssembly.Module> | undefined;
+let instantiating: Promise<Core> | undefined;
 
-/** Fetch and instantiate the WebAssembly module (once); resolves to its functions. */
+/** The compiled WebAssembly module (compiled once per page; what the workers are started with). */
+export function compiledCore(): Promise<WebAssembly.Module> {
+  compiling ??= compileCoreModule();
+  return compiling;
+}
+
+/** Instantiate the core from an already compiled `module` (once per realm; used by workers). */
+export function startCore(module: WebAssembly.Module): Promise<Core> {
+  instantiating ??= init({ module_or_path: module }).then(() => wasm);
+  return instantiating;
+}
+
+/** Compile (once) and instantiate (once) the core on the page; resolves to its functions. */
 export function loadCore(): Promise<Core> {
-  loading ??= init().then(() => wasm);
-  return loading;
+  return instantiating ?? compiledCore().then(startCore);
 }
 
 /** The message of an error thrown by the core (a JS `Error` carrying the core's text). */

@@ -16,6 +16,7 @@ import { optimiseView } from './instrument/optimiseView';
 import { paramSlider, unitOf } from './instrument/slider';
 import { sweepView } from './instrument/sweepView';
 import { defaultPanelState, type DesignState, type ModelKind, type Panel, type PanelState, type ViewKey } from './panelState';
+import { markFirstFigures } from './platform/firstFigures';
 import { mountTransferFunctionPage } from './views/transferFunctionPage';
 
 const MODELS: { kind: ModelKind; label: string }[] = [
@@ -114,6 +115,7 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
         jobs.run('figures', { system, definitions: definitionsOf(state.definitions, state.command.amplitude || 1) }).then(
           (f) => {
             figures.update(f, lengthFactor());
+            markFirstFigures();
             window.clearTimeout(announceTimer);
             announceTimer = window.setTimeout(() => { announce.textContent = `Figures: ${figures.summary(f)}`; }, 600);
           },

@@ -1,70 +1,136 @@
-// Messages between the page and the worker, and the page-side client that drops stale replies:
-// each kind of job keeps only its latest request id, and an older reply is ignored.
+// The one client of the one Web Worker (worker.ts): the page's side of every job that cannot fit
+// a frame (figures, nonlinear simulation, sweeps, influence, loci, optimisation, CSV import,
+// identification). Each worker is started with the WebAssembly module the page compiled (see
+// core.ts), so the module is downloaded and compiled once per page. A client owns one worker,
+// started on its first job; each kind of job keeps only its latest request, an older reply is
+// ignored (its promise never settles), and `cancel` terminates the worker (a running optimisation
+// or fit cannot read messages) so that everything waiting rejects with `Cancelled`.
 import type {
-  FigureDefinitions, Figures, SystemDescription, InfluenceRequest, InfluenceTable, LocusRequest, LocusResult, SimulationRequest, Simulation,
-  SweepRequest, SweepResult,
+  ColumnMapping, FigureDefinitions, Figures, FitProblemInput, FitReport, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
+  LocusRequest, LocusResult, Simulation, SimulationRequest, SweepRequest, SweepResult, SystemDescription, TimeWindowInput,
 } from '../core';
+import { compiledCore, errorMessage } from '../core';
+import type { OptimiseRequest, OptimiseResult, OptimiseStep } from './optimise';
 
-/** A job for the worker. */
-export type Job =
-  | { id: number; kind: 'simulate'; request: SimulationRequest }
-  | { id: number; kind: 'sweep'; request: SweepRequest }
-  | { id: number; kind: 'influence'; request: InfluenceRequest }
-  | { id: number; kind: 'locus'; request: LocusRequest }
-  | { id: number; kind: 'figures'; request: { system: SystemDescription; definitions: Partial<FigureDefinitions> } };
+/** An import's progress: bytes read of `total`, rows parsed. */
+export interface ImportProgress { bytes: number; total: number; rows: number }
 
-interface Results {
-  simulate: Simulation;
-  sweep: SweepResult;
-  influence: InfluenceTable;
-  locus: LocusResult;
-  figures: Figures;
+/** An imported table with the bytes read and the time the worker took (ms). */
+export interface Imported { table: ImportedTable; bytes: number; ms: number }
+
+/** A fit's progress as it crosses (best_x as a plain array). */
+export interface FitStep { iteration: number; evaluations: number; best_x: number[]; best_value: number }
+
+/** What each kind of job sends, answers and reports on the way (`never`: no progress). */
+export interface Jobs {
+  simulate: { request: SimulationRequest; result: Simulation; progress: never };
+  sweep: { request: SweepRequest; result: SweepResult; progress: never };
+  influence: { request: InfluenceRequest; result: InfluenceTable; progress: never };
+  locus: { request: LocusRequest; result: LocusResult; progress: never };
+  figures: { request: { system: SystemDescription; definitions: Partial<FigureDefinitions> }; result: Figures; progress: never };
+  optimise: { request: OptimiseRequest; result: OptimiseResult; progress: OptimiseStep };
+  import: { request: { file: Blob; options: ImportOptions }; result: Imported; progress: ImportProgress };
+  fit: {
+    request: { table: ImportedTable; mapping: ColumnMapping; window: TimeWindowInput; problem: FitProblemInput };
+    result: FitReport;
+    progress: FitStep;
+  };
 }
 
-/** The worker's answer. */
-export type JobReply =
-  | { [K in keyof Results]: { id: number; kind: K; ok: true; result: Results[K] } }[keyof Results]
-  | { id: number; kind: Job['kind']; ok: false; error: string };
+/** A kind of job. */
+export type JobKind = keyof Jobs;
 
-/** Runs jobs in the worker; `run` resolves with the latest job's result or rejects with the
- *  core's message; a superseded job's promise never settles. */
+/** Page → worker: first the compiled core, then jobs. */
+export type ToWorker =
+  | { kind: 'core'; module: WebAssembly.Module }
+  | { [K in JobKind]: { id: number; kind: K; request: Jobs[K]['request'] } }[JobKind];
+
+/** Worker → page: progress, then one result or one error per job. */
+export type FromWorker =
+  | { [K in JobKind]: { id: number; kind: K; state: 'progress'; progress: Jobs[K]['progress'] } }[JobKind]
+  | { [K in JobKind]: { id: number; kind: K; state: 'done'; result: Jobs[K]['result'] } }[JobKind]
+  | { id: number; kind: JobKind; state: 'error'; error: string };
+
+/** Rejection of the jobs that `cancel` stopped. */
+export class Cancelled extends Error {
+  constructor() {
+    super('cancelled');
+  }
+}
+
+/** Runs jobs in its worker. */
 export interface JobClient {
-  run<K extends keyof Results>(kind: K, request: Extract<Job, { kind: K }>['request']): Promise<Results[K]>;
+  /** Run a job; resolves with its result or rejects with the core's message. A newer job of the
+   *  same kind supersedes it (its promise then never settles). */
+  run<K extends JobKind>(kind: K, request: Jobs[K]['request'], onProgress?: (p: Jobs[K]['progress']) => void): Promise<Jobs[K]['result']>;
+  /** Stop everything: waiting jobs reject with `Cancelled`; the next job starts a fresh worker. */
+  cancel(): void;
   /** Jobs sent and not yet answered (for a busy indicator). */
   pending(): number;
 }
 
-/** Start the worker. */
-export function createJobClient(onBusy: (busy: number) => void): JobClient {
-  const worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+interface Waiting {
+  kind: JobKind;
+  resolve: (result: unknown) => void;
+  reject: (err: Error) => void;
+  progress?: ((p: unknown) => void) | undefined;
+}
+
+/** A client whose worker starts on the first job; `onBusy` hears the number of pending jobs. */
+export function createJobClient(onBusy: (busy: number) => void = () => undefined): JobClient {
+  let worker: Promise<Worker> | undefined;
   let nextId = 1;
-  const latest = new Map<string, number>();
-  const waiting = new Map<number, { resolve: (r: unknown) => void; reject: (e: Error) => void }>();
-  // A worker that cannot start (e.g. blocked by a host page's CSP) fails every waiting job.
-  worker.addEventListener('error', (event) => {
-    const message = `the background worker failed: ${event.message || 'it could not be loaded'}`;
-    waiting.forEach((h) => h.reject(new Error(message)));
+  const latest = new Map<JobKind, number>();
+  const waiting = new Map<number, Waiting>();
+
+  const failAll = (err: Error): void => {
+    waiting.forEach((w) => w.reject(err));
     waiting.clear();
     onBusy(0);
-  });
-  worker.addEventListener('message', (event: MessageEvent<JobReply>) => {
+  };
+  const receive = (event: MessageEvent<FromWorker>): void => {
     const reply = event.data;
-    const handlers = waiting.get(reply.id);
+    const w = waiting.get(reply.id);
+    if (!w) return;
+    if (reply.state === 'progress') {
+      if (latest.get(reply.kind) === reply.id) w.progress?.(reply.progress);
+      return;
+    }
     waiting.delete(reply.id);
     onBusy(waiting.size);
-    if (!handlers || latest.get(reply.kind) !== reply.id) return; // stale: dropped
-    if (reply.ok) handlers.resolve(reply.result);
-    else handlers.reject(new Error(reply.error));
-  });
+    if (latest.get(reply.kind) !== reply.id) return; // stale: dropped
+    if (reply.state === 'done') w.resolve(reply.result);
+    else w.reject(new Error(reply.error));
+  };
+  const spawn = async (): Promise<Worker> => {
+    const module = await compiledCore();
+    const w = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+    // A worker that cannot start (e.g. blocked by a host page's CSP) fails every waiting job.
+    w.addEventListener('error', (event) => failAll(new Error(`the background worker failed: ${event.message || 'it could not be loaded'}`)));
+    w.addEventListener('message', receive);
+    w.postMessage({ kind: 'core', module } satisfies ToWorker);
+    return w;
+  };
+
   return {
-    run: (kind, request) =>
+    run: (kind, request, onProgress) =>
       new Promise((resolve, reject) => {
         const id = nextId++;
         latest.set(kind, id);
-        waiting.set(id, { resolve: resolve as (r: unknown) => void, reject });
+        waiting.set(id, { kind, resolve: resolve as (r: unknown) => void, reject, progress: onProgress as ((p: unknown) => void) | undefined });
         onBusy(waiting.size);
-        worker.postMessage({ id, kind, request } as Job);
+        worker ??= spawn();
+        worker.then(
+          (w) => w.postMessage({ id, kind, request } as ToWorker),
+          (err: unknown) => failAll(new Error(`the background worker could not start: ${errorMessage(err)}`)),
+        );
       }),
+    cancel: () => {
+      // Jobs already handed to this worker were posted before it ends; their promises reject here.
+      void worker?.then((w) => w.terminate(), () => undefined);
+      worker = undefined;
+      failAll(new Cancelled());
+    },
     pending: () => waiting.size,
   };
 }

@@ -12,7 +12,8 @@ import { formatNumber } from '../format';
 import type { PanelState } from '../panelState';
 import { axis, PALETTE } from '../plots/theme';
 import { loopRequest } from './design';
-import { Cancelled, Optimiser, type Constraint, type LoopMetrics, type OptimiseRequest, type OptimiseResult } from './optimise';
+import { Cancelled, createJobClient } from './jobs';
+import type { Constraint, LoopMetrics, OptimiseRequest, OptimiseResult } from './optimise';
 
 /** What the section needs from the panel. */
 export interface OptimiseContext {
@@ -48,7 +49,7 @@ const fmt = (v: number | null | boolean | undefined): string =>
 
 /** Mount the section. */
 export function optimiseView(ctx: OptimiseContext): OptimiseView {
-  const optimiser = new Optimiser();
+  const optimiser = createJobClient();
   const paramList = el('div', { class: 'opt-params', id: 'opt-params' });
   const objective = el('select', { id: 'opt-objective' }, ...OBJECTIVES.map(([k, l]) => el('option', { value: k }, l)));
   const maxIter = el('input', { type: 'number', id: 'opt-max-iter', value: 100, min: 1, step: 1, class: 'num' });
@@ -180,7 +181,7 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
     live.textContent = 'Running…';
     const history: number[] = [];
     drawHistory(history);
-    optimiser.run(request, (step) => {
+    optimiser.run('optimise', request, (step) => {
       progress.value = Math.min(step.iteration, progress.max);
       history.push(step.best_value);
       drawHistory(history);

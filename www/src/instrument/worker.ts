@@ -1,36 +1,91 @@
-// The Web Worker for work that cannot fit a frame: the dynamic figures (dense 10 000-sample
-// characteristics, ≈ 11 ms), nonlinear simulation, sweeps, influence tables and parametric loci. It loads the same WebAssembly core; each message carries a
-// request id that the reply echoes, so the page can drop stale answers.
-import { errorMessage, loadCore } from '../core';
-import type { Job, JobReply } from './jobs';
+// The one Web Worker, for work that cannot fit a frame: the dynamic figures (dense 10 000-sample
+// characteristics, ≈ 11 ms), nonlinear simulation, sweeps, influence tables, parametric loci, the
+// assisted optimisation, CSV import (a File's byte stream pushed chunk by chunk through the core's
+// CsvImport) and identification. Its first message is the WebAssembly module the page compiled
+// (core.ts), so nothing is downloaded or compiled again here. Each job's replies echo its id, so
+// the client (jobs.ts) can drop stale answers.
+import type { Core } from '../core';
+import { errorMessage, startCore } from '../core';
+import type { FromWorker, JobKind, Jobs, ToWorker } from './jobs';
 
-const ready = loadCore();
+/** Fewest milliseconds between two progress messages of one import. */
+const PROGRESS_INTERVAL_MS = 30;
 
-self.addEventListener('message', (event: MessageEvent<Job>) => {
-  const job = event.data;
-  void ready.then((core) => {
-    let reply: JobReply;
-    try {
-      switch (job.kind) {
-        case 'simulate':
-          reply = { id: job.id, kind: job.kind, ok: true, result: core.simulate(job.request) };
-          break;
-        case 'sweep':
-          reply = { id: job.id, kind: job.kind, ok: true, result: core.sweep(job.request) };
-          break;
-        case 'influence':
-          reply = { id: job.id, kind: job.kind, ok: true, result: core.influence(job.request) };
-          break;
-        case 'figures':
-          reply = { id: job.id, kind: job.kind, ok: true, result: core.figures(job.request.system, job.request.definitions) };
-          break;
-        case 'locus':
-          reply = { id: job.id, kind: job.kind, ok: true, result: core.locus(job.request) };
-          break;
+type Handler<K extends JobKind> = (core: Core, request: Jobs[K]['request'], progress: (p: Jobs[K]['progress']) => void) => Jobs[K]['result'] | Promise<Jobs[K]['result']>;
+
+const post = (reply: FromWorker, transfer: Transferable[] = []): void => (self as unknown as Worker).postMessage(reply, transfer);
+
+/** Stream `file` through the core's CsvImport; progress at most every PROGRESS_INTERVAL_MS. */
+const importFile: Handler<'import'> = async (core, { file, options }, progress) => {
+  const started = performance.now();
+  const parser = new core.CsvImport(options);
+  const reader = file.stream().getReader();
+  let last = 0;
+  try {
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      const read = parser.push(value);
+      const now = performance.now();
+      if (now - last >= PROGRESS_INTERVAL_MS) {
+        last = now;
+        progress({ bytes: read.bytes, rows: read.rows, total: file.size });
       }
-    } catch (err) {
-      reply = { id: job.id, kind: job.kind, ok: false, error: errorMessage(err) };
     }
-    (self as unknown as Worker).postMessage(reply);
-  });
+    return { table: parser.finish(), bytes: file.size, ms: performance.now() - started };
+  } finally {
+    parser.free();
+    reader.releaseLock();
+  }
+};
+
+// A running optimisation or fit cannot read messages: cancelling terminates this worker, so the
+// progress callbacks never ask the core to stop (they return false).
+const HANDLERS: { [K in JobKind]: Handler<K> } = {
+  simulate: (core, request) => core.simulate(request),
+  sweep: (core, request) => core.sweep(request),
+  influence: (core, request) => core.influence(request),
+  locus: (core, request) => core.locus(request),
+  figures: (core, { system, definitions }) => core.figures(system, definitions),
+  optimise: (core, request, progress) =>
+    core.optimizeDesign(request, (p) => {
+      progress({ iteration: p.iteration, evaluations: p.evaluations, best_value: p.best_value });
+      return false;
+    }) as Jobs['optimise']['result'],
+  import: importFile,
+  fit: (core, { table, mapping, window, problem }, progress) =>
+    core.fit(table, mapping, window, problem, (p) => {
+      progress({ iteration: p.iteration, evaluations: p.evaluations, best_x: Array.from(p.best_x), best_value: p.best_value });
+      return false;
+    }),
+};
+
+/** The buffers of an imported table, moved rather than copied to the page. */
+function transfers(reply: FromWorker): Transferable[] {
+  if (reply.state !== 'done' || reply.kind !== 'import') return [];
+  const { table } = reply.result;
+  return [...table.columns.map((c) => c.values.buffer), table.lines.buffer];
+}
+
+let ready: Promise<Core> = Promise.reject(new Error('the worker was sent a job before the core'));
+ready.catch(() => undefined);
+
+async function perform<K extends JobKind>(job: { id: number; kind: K; request: Jobs[K]['request'] }): Promise<void> {
+  const { id, kind } = job;
+  let reply: FromWorker;
+  try {
+    const core = await ready;
+    const progress = (p: Jobs[K]['progress']): void => post({ id, kind, state: 'progress', progress: p } as FromWorker);
+    const result = await HANDLERS[kind](core, job.request, progress);
+    reply = { id, kind, state: 'done', result } as FromWorker;
+  } catch (err) {
+    reply = { id, kind, state: 'error', error: errorMessage(err) };
+  }
+  post(reply, transfers(reply));
+}
+
+self.addEventListener('message', (event: MessageEvent<ToWorker>) => {
+  const message = event.data;
+  if (message.kind === 'core') ready = startCore(message.module);
+  else void perform(message);
 });

@@ -4,7 +4,7 @@
 import type { Characteristic, DriveParamSpec, FitProblemInput, FitReport } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
-import type { FitStep } from './protocol';
+import type { FitStep } from '../instrument/jobs';
 import { COST, createMultiPlot, FITTED, MEASURED, START, type MultiPlot } from './plots';
 import { errorHead } from './comparison';
 import type { SimulationSetup } from './setup';

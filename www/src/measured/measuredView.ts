@@ -8,7 +8,7 @@ import type { Characteristic, ColumnMapping, Core, ImportedTable, MeasuredFigure
 import { errorMessage, loadCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
-import { MeasuredWorker } from './client';
+import { createJobClient } from '../instrument/jobs';
 import { createComparisonView } from './comparison';
 import { EXAMPLES, fetchExample } from './examples';
 import { createIdentifyPanel } from './identifyPanel';
@@ -29,9 +29,9 @@ export function mountMeasuredView(root: HTMLElement): void {
   );
 }
 
-/** Mount the view into `root`, computing with `core` (its worker loads its own copy). */
+/** Mount the view into `root`, computing with `core` (imports and fits run in a worker). */
 export function mountWithCore(root: HTMLElement, core: Core): void {
-  const worker = new MeasuredWorker();
+  const worker = createJobClient();
   const specs = core.lpmParameters();
   let table: ImportedTable | null = null;
   let setup: SimulationSetup = defaultSetup();
@@ -86,7 +86,7 @@ export function mountWithCore(root: HTMLElement, core: Core): void {
     },
     run: (problem, onProgress) => {
       if (!table) return Promise.reject(new Error('import a record first'));
-      return worker.fit(table, mappingForm.mapping(), mappingForm.window(), problem, onProgress);
+      return worker.run('fit', { table, mapping: mappingForm.mapping(), window: mappingForm.window(), problem }, onProgress);
     },
     cancel: () => worker.cancel(),
     apply: (values) => {
@@ -100,7 +100,7 @@ export function mountWithCore(root: HTMLElement, core: Core): void {
     importStatus.textContent = `importing ${name}…`;
     importProgress.value = 0;
     try {
-      const imported = await worker.importFile(file, {}, (p) => {
+      const imported = await worker.run('import', { file, options: {} }, (p) => {
         importProgress.value = p.total > 0 ? p.bytes / p.total : 0;
         importStatus.textContent = `importing ${name}: ${formatNumber(p.bytes / 1e6, 'MB', 3)} of ${formatNumber(p.total / 1e6, 'MB', 3)}, ${p.rows} rows`;
       });

@@ -2,6 +2,10 @@
 // scripts/build-sw.mjs) and the update notice. The browser checks sw.js on every visit; a changed
 // file installs a new worker that waits, and the notice offers to switch to it and reload.
 // Not registered on file:// (no service workers there) nor by Vite's dev server (no sw.js).
+// Registered only once the first figures are on screen and the page is idle: installing the
+// worker caches the app shell (files the page has just loaded, revalidated), which must not
+// compete with the first visit's own downloads.
+import { afterFirstFigures } from './firstFigures';
 import type { Notices } from './notice';
 
 /** Text of the update notice. */
@@ -25,6 +29,11 @@ export function registerServiceWorker(notices: Notices): void {
   navigator.serviceWorker.addEventListener('controllerchange', () => {
     if (reloadRequested) location.reload();
   });
+  afterFirstFigures(() => register(offer));
+}
+
+/** Register the worker; `offer` a waiting update. */
+function register(offer: (worker: ServiceWorker) => void): void {
   navigator.serviceWorker.register('./sw.js', { scope: './' }).then(
     (registration) => {
       if (registration.waiting && navigator.serviceWorker.controller) offer(registration.waiting);

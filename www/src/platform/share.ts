@@ -10,6 +10,9 @@ import { MAX_PROJECT_BYTES, projectFile, projectFileName, readProject } from '..
 import { diffFromDefault, encodeState } from '../state/urlCodec';
 import type { Notices } from './notice';
 
+/** The single-file build beside the page (scripts/build-standalone.mjs). */
+const STANDALONE = 'servodyn-standalone.html';
+
 /** Fields a readable `embed.html?…` preset can carry (see presetQuery.ts). */
 const READABLE = new Set(['model', 'params', 'views']);
 
@@ -99,11 +102,18 @@ export function createShareBar(
       copy('Link', shareLink(panel.getState())),
     ),
   );
-  // The standalone file (file://) has no embed.html beside it to point an iframe at.
+  // The standalone file (file://) has no embed.html beside it to point an iframe at, and is
+  // itself what the download link offers (the service worker never caches it: it is 1 MB that
+  // most visitors never need).
   if (location.protocol !== 'file:') {
     bar.append(
       button('copy-embed', 'Copy embed code', 'An <iframe> for a course page, showing this configuration', () =>
         copy('Embed code', embedCode(panel.getState())),
+      ),
+      el(
+        'a',
+        { id: 'download-standalone', href: STANDALONE, download: STANDALONE, title: 'The whole instrument as one HTML file that works from disk, offline' },
+        'Download for offline use',
       ),
     );
   }

@@ -1,0 +1,146 @@
+// Load benchmark of the built site (part of `npm run bench`): navigation → first plots and
+// figures (the page's `performance.mark('servodyn:first-figures')`, whose startTime is measured
+// from the navigation's start) in headless Chromium from the local server (scripts/serve.mjs,
+// gzip like a static host), the median of N loads:
+// - cold: each load in a fresh browser context (empty HTTP cache, no service worker);
+// - warm: reloads of a page whose service worker has installed (answers from its cache).
+// For the cold loads it also reports the bytes transferred (encoded bodies + headers, from the
+// browser's own accounting, page, workers and service worker together) until the first figures
+// and until the page went idle (service-worker install included), the requests made, and how
+// many times the WebAssembly module was fetched and compiled (the page's WebAssembly.compile*,
+// instantiate* calls, counted by an init script; workers receive the compiled module).
+// Prints JSON.
+//
+//   node scripts/bench-load.mjs [LOADS=10]
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+import { launch } from './browser.mjs';
+import { serve } from './serve.mjs';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const loads = Number(process.argv[2] ?? 10);
+const MARK = 'servodyn:first-figures';
+/** Quiet time after which a page counts as idle (no request in flight), ms. */
+const IDLE_MS = 1500;
+
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  const mid = s.length >> 1;
+  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
+};
+const round = (x, digits = 1) => Number(x.toFixed(digits));
+
+/** Counts the page's compilations and instantiations of WebAssembly (runs before any script). */
+function countCompiles() {
+  const counts = { compile: 0, instantiate: 0 };
+  Object.defineProperty(window, '__servodynWasmCounts', { value: counts });
+  for (const name of ['compile', 'compileStreaming', 'instantiate', 'instantiateStreaming']) {
+    const original = WebAssembly[name];
+    WebAssembly[name] = function (...args) {
+      if (name.startsWith('compile') || !(args[0] instanceof WebAssembly.Module)) counts.compile += 1;
+      else counts.instantiate += 1;
+      return original.apply(this, args);
+    };
+  }
+}
+
+/** Milliseconds from navigation start to the mark (waits for it). */
+async function firstFigures(page) {
+  await page.waitForFunction((m) => performance.getEntriesByName(m).length > 0, MARK, { timeout: 30000, polling: 10 });
+  return page.evaluate((m) => performance.getEntriesByName(m)[0].startTime, MARK);
+}
+
+/** Record every finished request of `context` with its transferred bytes and the time it ended. */
+function recordRequests(context) {
+  const done = [];
+  let inFlight = 0;
+  let lastChange = Date.now();
+  context.on('request', () => {
+    inFlight += 1;
+    lastChange = Date.now();
+  });
+  const finished = async (request, failed) => {
+    const at = Date.now();
+    const sizes = failed ? { responseBodySize: 0, responseHeadersSize: 0 } : await request.sizes().catch(() => ({ responseBodySize: 0, responseHeadersSize: 0 }));
+    done.push({ url: request.url(), at, bytes: Math.max(0, sizes.responseBodySize) + Math.max(0, sizes.responseHeadersSize), sw: Boolean(request.serviceWorker()) });
+    inFlight -= 1;
+    lastChange = Date.now();
+  };
+  context.on('requestfinished', (r) => void finished(r, false));
+  context.on('requestfailed', (r) => void finished(r, true));
+  const idle = async () => {
+    while (inFlight > 0 || Date.now() - lastChange < IDLE_MS) await new Promise((ok) => setTimeout(ok, 100));
+  };
+  return { done, idle };
+}
+
+const server = await serve(join(root, 'www', 'dist'));
+const browser = await launch();
+const app = `${server.url}index.html`;
+try {
+  const cold = [];
+  let visit = null;
+  for (let k = 0; k < loads; k++) {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    await context.addInitScript(countCompiles);
+    const requests = recordRequests(context);
+    const page = await context.newPage();
+    const started = Date.now();
+    await page.goto(app);
+    const ms = await firstFigures(page);
+    const markedAt = started + ms;
+    await requests.idle();
+    cold.push(ms);
+    if (k === 0) {
+      // The first cold visit's bytes (every visit transfers the same files).
+      const sum = (list) => list.reduce((a, r) => a + r.bytes, 0);
+      const before = requests.done.filter((r) => r.at <= markedAt + 50);
+      visit = {
+        bytes_until_first_figures: sum(before),
+        bytes_until_idle: sum(requests.done),
+        bytes_service_worker_install: sum(requests.done.filter((r) => r.sw)),
+        requests_until_first_figures: before.length,
+        requests_until_idle: requests.done.length,
+        wasm_downloads: requests.done.filter((r) => r.url.endsWith('.wasm') && !r.sw).length,
+        page_wasm_compiles: (await page.evaluate(() => window.__servodynWasmCounts)).compile,
+        files: requests.done.map((r) => `${r.sw ? 'sw ' : ''}${r.url.slice(server.url.length)} ${r.bytes}`),
+      };
+    }
+    await context.close();
+  }
+
+  // Warm: install the service worker once, then reload from its cache.
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
+  await page.goto(app);
+  await firstFigures(page);
+  await page.waitForFunction(() => navigator.serviceWorker.controller !== null, null, { timeout: 30000 });
+  const warm = [];
+  let fromWorker = 0;
+  for (let k = 0; k < loads; k++) {
+    const response = await page.reload();
+    if (response?.fromServiceWorker()) fromWorker += 1;
+    warm.push(await firstFigures(page));
+  }
+  await context.close();
+
+  console.log(
+    JSON.stringify(
+      {
+        method:
+          `headless Chromium, ${server.url} (scripts/serve.mjs, gzip), navigation start → performance.mark('${MARK}'), ` +
+          `median of ${loads} loads; cold = fresh context each load, warm = reloads served by the service worker; ` +
+          'bytes = encoded body + headers of every request (page, workers, service worker)',
+        cold_ms: { median: round(median(cold)), min: round(Math.min(...cold)), max: round(Math.max(...cold)) },
+        warm_ms: { median: round(median(warm)), min: round(Math.min(...warm)), max: round(Math.max(...warm)), from_service_worker: `${fromWorker}/${loads}` },
+        first_visit: visit,
+      },
+      null,
+      2,
+    ),
+  );
+} finally {
+  await browser.close();
+  await server.close();
+}

@@ -1,0 +1,87 @@
+// The size budgets of issue 13, checked on the built site (www/dist): what the first screen of
+// index.html and of embed.html downloads (scripts/first-screen.mjs), gzip-compressed as a static
+// host serves it (zlib's default level 6), the WebAssembly module(s), and the single file
+// servodyn-standalone.html, which must carry the core exactly once. Sizes are deterministic, so
+// this is a test: it prints one line per check, a table of the first screen's files, and
+// `size: N passed, M failed` (exit code 1 on a failure). `--json` prints the figures as JSON
+// instead (for `npm run bench`). Node built-ins only.
+//
+//   node scripts/size-check.mjs [DIST] [--json]
+import { readdir, readFile } from 'node:fs/promises';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+
+import { firstScreen } from './first-screen.mjs';
+
+/** Budgets in bytes (1 kB = 1000 bytes). */
+export const BUDGETS = {
+  /** Everything the first screen of a page downloads, gzip. */
+  firstScreen: 300_000,
+  /** The single file on disk. */
+  standalone: 1_500_000,
+};
+
+const root = join(fileURLToPath(import.meta.url), '..', '..');
+
+/** Gzip size of a file of `dist` as a static host serves it. */
+async function gzipSize(dist, path) {
+  return gzipSync(await readFile(join(dist, path))).length;
+}
+
+/** The figures: first screens (per file), modules, standalone file. */
+export async function sizes(dist = join(root, 'www', 'dist')) {
+  const pages = {};
+  for (const page of ['index.html', 'embed.html']) {
+    const files = await firstScreen(dist, page);
+    const perFile = {};
+    for (const file of files) perFile[file] = await gzipSize(dist, file);
+    pages[page] = { gzip: Object.values(perFile).reduce((a, b) => a + b, 0), files: perFile };
+  }
+  const modules = {};
+  for (const name of await readdir(join(dist, 'assets'))) {
+    if (!name.endsWith('.wasm')) continue;
+    const bytes = await readFile(join(dist, 'assets', name));
+    modules[`assets/${name}`] = { bytes: bytes.length, gzip: gzipSync(bytes).length };
+  }
+  const html = await readFile(join(dist, 'servodyn-standalone.html'));
+  const text = html.toString('utf8');
+  const standalone = {
+    bytes: html.length,
+    gzip: gzipSync(html).length,
+    // A WebAssembly module starts with "\0asm", "AGFzbQ" in base64, and a gzip stream with
+    // 1f 8b 08, "H4sI" in base64 (how the core is inlined): count the strings that start so.
+    wasmCopies: (text.match(/["'`](AGFzbQ|H4sI)/g) ?? []).length,
+  };
+  return { pages, modules, standalone };
+}
+
+const kB = (n) => `${(n / 1000).toFixed(1)} kB`;
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const dist = process.argv.slice(2).find((a) => !a.startsWith('--')) ?? join(root, 'www', 'dist');
+  const figures = await sizes(dist);
+  if (process.argv.includes('--json')) {
+    console.log(JSON.stringify(figures, null, 2));
+  } else {
+    const results = [];
+    const check = (ok, line) => {
+      results.push(ok);
+      console.log(`${ok ? 'ok    ' : 'FAILED'} ${line}`);
+    };
+    for (const [page, { gzip, files }] of Object.entries(figures.pages)) {
+      for (const [file, size] of Object.entries(files)) console.log(`         ${kB(size).padStart(9)}  ${file}`);
+      check(gzip <= BUDGETS.firstScreen, `first screen of ${page}: ${kB(gzip)} gzip (budget ${kB(BUDGETS.firstScreen)}, ${Object.keys(files).length} files)`);
+    }
+    const wasm = Object.entries(figures.modules);
+    check(wasm.length >= 1, `WebAssembly module(s): ${wasm.map(([f, m]) => `${f} ${kB(m.bytes)}, ${kB(m.gzip)} gzip`).join('; ') || 'none'}`);
+    const shellWasm = Object.keys(figures.pages['index.html'].files).filter((f) => f.endsWith('.wasm'));
+    check(shellWasm.length === 1, `the first screen downloads one module (${shellWasm.join(', ') || 'none'})`);
+    const s = figures.standalone;
+    check(s.bytes <= BUDGETS.standalone, `servodyn-standalone.html: ${kB(s.bytes)} (budget ${kB(BUDGETS.standalone)}), ${kB(s.gzip)} gzip`);
+    check(s.wasmCopies === 1, `servodyn-standalone.html carries the core once (${s.wasmCopies} copies)`);
+    const passed = results.filter(Boolean).length;
+    console.log(`size: ${passed} passed, ${results.length - passed} failed`);
+    process.exitCode = passed === results.length ? 0 : 1;
+  }
+}
