@@ -8,7 +8,8 @@
 // browser's own accounting, page, workers and service worker together) until the first figures
 // and until the page went idle (service-worker install included), the requests made, and how
 // many times the WebAssembly module was fetched and compiled (the page's WebAssembly.compile*,
-// instantiate* calls, counted by an init script; workers receive the compiled module).
+// instantiate* calls, counted by an init script; workers receive the compiled module), and the
+// recompute + redraw time per frame while a slider moves (median of 60 frames).
 // Prints JSON.
 //
 //   node scripts/bench-load.mjs [LOADS=10]
@@ -21,6 +22,8 @@ import { serve } from './serve.mjs';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const loads = Number(process.argv[2] ?? 10);
 const MARK = 'servodyn:first-figures';
+/** Slider steps timed for the per-frame figure. */
+const FRAMES = 60;
 /** Quiet time after which a page counts as idle (no request in flight), ms. */
 const IDLE_MS = 1500;
 
@@ -123,6 +126,15 @@ try {
     if (response?.fromServiceWorker()) fromWorker += 1;
     warm.push(await firstFigures(page));
   }
+  // Recompute + redraw per frame while a slider moves (the panel's `panel-frame` measure).
+  await page.evaluate(() => performance.clearMeasures('panel-frame'));
+  const slider = page.locator('#app input[type=range]').first();
+  await slider.focus();
+  for (let k = 0; k < FRAMES; k++) {
+    await page.keyboard.press(k % 2 ? 'ArrowLeft' : 'ArrowRight');
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+  }
+  const frames = await page.evaluate(() => performance.getEntriesByName('panel-frame').map((m) => m.duration));
   await context.close();
 
   console.log(
@@ -134,6 +146,7 @@ try {
           'bytes = encoded body + headers of every request (page, workers, service worker)',
         cold_ms: { median: round(median(cold)), min: round(Math.min(...cold)), max: round(Math.max(...cold)) },
         warm_ms: { median: round(median(warm)), min: round(Math.min(...warm)), max: round(Math.max(...warm)), from_service_worker: `${fromWorker}/${loads}` },
+        frame_ms: { median: round(median(frames), 2), frames: frames.length, what: 'recompute + redraw of the pneumatic motor while a slider moves (performance measure panel-frame)' },
         first_visit: visit,
       },
       null,

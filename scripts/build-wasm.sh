@@ -1,9 +1,25 @@
 #!/usr/bin/env bash
-# Build the WebAssembly module (release) into www/pkg/ with its JS glue and .d.ts.
-# wasm-opt -O3 (crate/Cargo.toml's wasm-pack metadata) comes from the npm package binaryen.
+# Build the two WebAssembly modules with their JS glue and .d.ts (README, "Weight and load time"):
+# - www/pkg/: the first screen's module, without the `lab` feature (no CSV import, fit or
+#   optimiser), Cargo profile `web-small` (opt-level "s"), then wasm-opt -Oz;
+# - www/pkg-lab/: the full module, fetched on first use by the workers that import, fit and
+#   optimise, profile `release` (opt-level 3), then wasm-opt -O3.
+# wasm-opt comes from the npm package binaryen.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$ROOT"
 command -v wasm-opt >/dev/null || die "wasm-opt is missing: run scripts/setup.sh (npm package binaryen)"
-wasm-pack --log-level warn build crate --release --target web --no-pack \
-  --out-dir ../www/pkg --out-name servodyn
+# What rustc's wasm32 target emits (wasm-bindgen drops the section that would let wasm-opt detect it).
+FEATURES=(--enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals
+  --enable-reference-types --enable-multivalue)
+
+# build OUT_DIR PROFILE WASM_OPT_LEVEL [CARGO_ARGS...]
+build() {
+  local out="$1" profile="$2" level="$3"
+  shift 3
+  wasm-pack --log-level warn build crate --profile "$profile" --no-opt --target web --no-pack \
+    --out-dir "../$out" --out-name servodyn -- "$@"
+  wasm-opt "$level" "${FEATURES[@]}" "$out/servodyn_bg.wasm" -o "$out/servodyn_bg.wasm"
+}
+build www/pkg web-small -Oz --no-default-features
+build www/pkg-lab release -O3

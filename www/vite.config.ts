@@ -3,12 +3,36 @@
 // `base: './'` makes every URL relative, so the folder works under any sub-path of any host.
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import type { Plugin } from 'vite';
+
+import { glueWithoutDefaultUrl } from './vite.glue';
 
 const here = (path: string): string => fileURLToPath(new URL(path, import.meta.url));
+
+/** `<link rel="preload">` of the first screen's WebAssembly module in every page, so that its
+ *  download starts with the scripts' instead of after they have run (src/coreModule.ts then
+ *  compiles the preloaded response as it streams in). */
+function preloadCore(): Plugin {
+  return {
+    name: 'servodyn-preload-core',
+    transformIndexHtml: {
+      order: 'post',
+      handler(_html, ctx) {
+        const asset = Object.values(ctx.bundle ?? {}).find(
+          (file) => file.type === 'asset' && file.originalFileNames.some((name) => name.endsWith('pkg/servodyn_bg.wasm')),
+        );
+        if (!asset) return [];
+        const href = `./${asset.fileName}`;
+        return [{ tag: 'link', attrs: { rel: 'preload', href, as: 'fetch', type: 'application/wasm', crossorigin: '' }, injectTo: 'head' }];
+      },
+    },
+  };
+}
 
 export default defineConfig({
   root: here('.'),
   base: './',
+  plugins: [glueWithoutDefaultUrl(), preloadCore()],
   build: {
     outDir: here('dist'),
     emptyOutDir: true,
@@ -27,7 +51,7 @@ export default defineConfig({
     },
   },
   // The panel's Web Worker is an ES module (it imports the WebAssembly glue).
-  worker: { format: 'es' },
+  worker: { format: 'es', plugins: () => [glueWithoutDefaultUrl()] },
   server: { host: '127.0.0.1' },
   preview: { host: '127.0.0.1' },
 });

@@ -2,10 +2,11 @@
 // into www/dist/servodyn-standalone.html): one ES module with every import inlined, plus one CSS
 // file. From file:// nothing can be fetched, so two things that the ordinary build loads by URL
 // are put inside the code here:
-// - the WebAssembly core, once: src/coreModule.ts (which downloads and compiles it) becomes a
-//   module that holds the core gzip-compressed as base64 and compiles it after decompressing it
-//   with the browser's DecompressionStream; the workers are sent the compiled module (core.ts),
-//   so their bundles carry no copy; the wasm-bindgen glue's own default URL is cut out;
+// - the WebAssembly core, once: the full module (www/pkg-lab) serves as both of the site's
+//   modules (its glue stands in for www/pkg's); src/coreModule.ts becomes a module that holds it
+//   gzip-compressed as base64 and compiles it once, after decompressing it with the browser's
+//   DecompressionStream; the workers are sent the compiled module (src/core.ts), so their
+//   bundles carry no copy;
 // - Web Workers: Vite's documented `new Worker(new URL('./x.ts', import.meta.url), {...})`
 //   becomes Vite's inline worker (`./x.ts?worker&inline`, started from a blob: URL).
 import { readFileSync } from 'node:fs';
@@ -14,12 +15,11 @@ import { gzipSync } from 'node:zlib';
 import { defineConfig } from 'vite';
 import type { Plugin } from 'vite';
 
+import { glueWithoutDefaultUrl } from './vite.glue';
+
 const here = (path: string): string => fileURLToPath(new URL(path, import.meta.url));
 
-/** The glue's default location of the module (wasm-bindgen 0.2.130, pinned in crate/Cargo.toml). */
-const GLUE_DEFAULT = "new URL('servodyn_bg.wasm', import.meta.url)";
-
-/** src/coreModule.ts with the core inside (gzip, base64), and the glue without its default URL. */
+/** src/coreModule.ts with the full module inside (gzip, base64), compiled once for both kinds. */
 function inlineCore(): Plugin {
   const source = here('src/coreModule.ts');
   return {
@@ -27,21 +27,32 @@ function inlineCore(): Plugin {
     enforce: 'pre',
     load(id) {
       if (id !== source) return null;
-      const base64 = gzipSync(readFileSync(here('pkg/servodyn_bg.wasm')), { level: 9 }).toString('base64');
-      return `/** The core, gzip-compressed, as base64 (inlined by www/vite.standalone.config.ts). */
+      const base64 = gzipSync(readFileSync(here('pkg-lab/servodyn_bg.wasm')), { level: 9 }).toString('base64');
+      return `/** The full core, gzip-compressed, as base64 (inlined by www/vite.standalone.config.ts). */
 const CORE_GZIP_BASE64 = ${JSON.stringify(base64)};
-/** Decompress and compile the core; nothing is fetched. */
-export async function compileCoreModule() {
-  const gzip = Uint8Array.from(atob(CORE_GZIP_BASE64), (c) => c.charCodeAt(0));
-  const bytes = await new Response(new Blob([gzip]).stream().pipeThrough(new DecompressionStream('gzip'))).arrayBuffer();
-  return WebAssembly.compile(bytes);
+let compiled;
+/** Decompress and compile the core (once: it serves as both modules); nothing is fetched. */
+export function compileCoreModule() {
+  compiled ??= (async () => {
+    const gzip = Uint8Array.from(atob(CORE_GZIP_BASE64), (c) => c.charCodeAt(0));
+    const bytes = await new Response(new Blob([gzip]).stream().pipeThrough(new DecompressionStream('gzip'))).arrayBuffer();
+    return WebAssembly.compile(bytes);
+  })();
+  return compiled;
 }
 `;
     },
-    transform(code, id) {
-      if (!id.endsWith('/pkg/servodyn.js')) return null;
-      if (!code.includes(GLUE_DEFAULT)) throw new Error(`${id}: the wasm-bindgen glue no longer contains ${GLUE_DEFAULT}`);
-      return code.replace(GLUE_DEFAULT, "(() => { throw new Error('servodyn: the core starts from its compiled module'); })()");
+  };
+}
+
+/** The first screen's glue (www/pkg/servodyn.js) → the full module's (www/pkg-lab/servodyn.js). */
+function fullGlueEverywhere(): Plugin {
+  return {
+    name: 'servodyn-full-glue-everywhere',
+    enforce: 'pre',
+    async resolveId(source, importer) {
+      if (!/\/pkg\/servodyn\.js$/.test(source)) return null;
+      return this.resolve(source.replace(/\/pkg\/servodyn\.js$/, '/pkg-lab/servodyn.js'), importer, { skipSelf: true });
     },
   };
 }
@@ -69,8 +80,13 @@ export default defineConfig({
   root: here('.'),
   base: './',
   publicDir: false,
-  plugins: [inlineCore(), inlineWorkers()],
-  worker: { format: 'es', plugins: () => [inlineCore()] },
+  plugins: [fullGlueEverywhere(), glueWithoutDefaultUrl(), inlineCore(), inlineWorkers()],
+  worker: {
+    format: 'es',
+    plugins: () => [fullGlueEverywhere(), glueWithoutDefaultUrl(), inlineCore()],
+    // A blob: worker cannot fetch chunks: the lab glue it imports on demand goes inside it.
+    rollupOptions: { output: { codeSplitting: false } },
+  },
   build: {
     outDir: here('dist-standalone'),
     emptyOutDir: true,

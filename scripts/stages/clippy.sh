@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Stage: clippy with warnings as errors, natively (lib, CLI, tests, benches) and for wasm32 (so
-# the bindings, compiled only there, are linted too).
+# the bindings, compiled only there, are linted too), with and without the `lab` feature (the
+# web page's two modules, scripts/build-wasm.sh).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 cd "$ROOT"
 cargo clippy --all-targets -- -D warnings
 cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings
+cargo clippy --target wasm32-unknown-unknown --lib --no-default-features -- -D warnings

@@ -5,23 +5,30 @@
 // Loading: the page compiles the module while it downloads (coreModule.ts, streaming
 // compilation) and instantiates it; the Web Workers (instrument/jobs.ts) are sent that compiled
 // `WebAssembly.Module` and only instantiate it (`startCore`), so the module's bytes cross the
-// network and the compiler once, however many workers run.
+// network and the compiler once, however many workers run. The second, full module (`lab`:
+// CSV import, fit, optimiser) is compiled the same way, once, when a worker first needs it.
 import init, * as wasm from '../pkg/servodyn.js';
 
-import { compileCoreModule } from './coreModule';
+import { compileCoreModule, type CoreKind } from './coreModule';
 
 export type * from '../pkg/servodyn.js';
 
 /** The core's exported functions (everything but the loader). */
 export type Core = Omit<typeof wasm, 'default' | 'initSync'>;
 
-let compiling: Promise<WebAssembly.Module> | undefined;
+export type { CoreKind } from './coreModule';
+
+const compiling = new Map<CoreKind, Promise<WebAssembly.Module>>();
 let instantiating: Promise<Core> | undefined;
 
-/** The compiled WebAssembly module (compiled once per page; what the workers are started with). */
-export function compiledCore(): Promise<WebAssembly.Module> {
-  compiling ??= compileCoreModule();
-  return compiling;
+/** A compiled WebAssembly module (each compiled once per page; what the workers are started with). */
+export function compiledCore(kind: CoreKind = 'core'): Promise<WebAssembly.Module> {
+  let module = compiling.get(kind);
+  if (!module) {
+    module = compileCoreModule(kind);
+    compiling.set(kind, module);
+  }
+  return module;
 }
 
 /** Instantiate the core from an already compiled `module` (once per realm; used by workers). */
@@ -32,7 +39,7 @@ export function startCore(module: WebAssembly.Module): Promise<Core> {
 
 /** Compile (once) and instantiate (once) the core on the page; resolves to its functions. */
 export function loadCore(): Promise<Core> {
-  return instantiating ?? compiledCore().then(startCore);
+  return instantiating ?? compiledCore('core').then(startCore);
 }
 
 /** The message of an error thrown by the core (a JS `Error` carrying the core's text). */

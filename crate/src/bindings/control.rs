@@ -3,6 +3,7 @@
 //! optimize | laws`, see [`crate::control`]) as a plain object and returns the core's record;
 //! `loopSystems` gives a loop's channels as state-space descriptions every other binding accepts.
 
+#[cfg(feature = "lab")]
 use js_sys::Function;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -10,11 +11,13 @@ use wasm_bindgen::prelude::*;
 
 use super::from_js;
 use super::js_error;
+#[cfg(feature = "lab")]
 use super::progress::JsProgress;
 use super::records::to_js;
 use crate::control::claims::ComparisonRequest;
 use crate::control::laws::law_catalogue;
 use crate::control::loss_flow::LossFlowRequest;
+#[cfg(feature = "lab")]
 use crate::control::optimise::OptimiseRequest;
 use crate::control::request::LoopRequest;
 use crate::control::tuning::TuningRequest;
@@ -71,6 +74,7 @@ pub fn control_laws() -> Result<JsValue, JsError> {
     to_js(&law_catalogue())
 }
 
+#[cfg(feature = "lab")]
 /// Assisted optimisation (`servodyn optimize`): the best point, each constraint's status, the
 /// history and the figures before and after. `onProgress` as for `fit`: called every iteration
 /// with `{iteration, evaluations, best_x, best_value, size}`; returning `true` cancels (the best

@@ -21,6 +21,7 @@ mod data;
 mod fit;
 mod frequency;
 mod models;
+#[cfg(feature = "lab")]
 mod progress;
 mod records;
 mod system;
@@ -29,11 +30,18 @@ mod typescript;
 
 pub use analysis::{figures, influence, locus, motion, sweep, transfer_function};
 pub use control::{
-    compare_designs, control_laws, control_loop, loop_systems, loss_flow, optimize_design,
-    tune_controller,
+    compare_designs, control_laws, control_loop, loop_systems, loss_flow, tune_controller,
 };
-pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
-pub use fit::{fit, lpm_parameters, simulate_drive};
+pub use data::{compare, guess_mapping, measured_figures, measurement};
+pub use fit::{lpm_parameters, simulate_drive};
+// The capabilities the web page's first screen does not use (feature `lab`, on by default; the
+// page's first module is built without it, see scripts/build-wasm.sh).
+#[cfg(feature = "lab")]
+pub use control::optimize_design;
+#[cfg(feature = "lab")]
+pub use data::CsvImport;
+#[cfg(feature = "lab")]
+pub use fit::fit;
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};
 pub use records::{analyze, margins, poles, step_info, zeros};

@@ -1,12 +1,14 @@
 // The one client of the one Web Worker (worker.ts): the page's side of every job that cannot fit
 // a frame (figures, nonlinear simulation, sweeps, influence, loci, optimisation, CSV import,
-// identification). Each worker is started with the WebAssembly module the page compiled (see
-// core.ts), so the module is downloaded and compiled once per page. A client owns one worker,
-// started on its first job; each kind of job keeps only its latest request, an older reply is
-// ignored (its promise never settles), and `cancel` terminates the worker (a running optimisation
-// or fit cannot read messages) so that everything waiting rejects with `Cancelled`.
+// identification). Each worker is started with a WebAssembly module the page compiled (see
+// core.ts), so each module is downloaded and compiled once per page: the first screen's
+// (`core`), or for the optimiser, CSV import and the fit the full one (`lab`, fetched on first
+// use). A client owns one worker, started on its first job; each kind of job keeps only its
+// latest request, an older reply is ignored (its promise never settles), and `cancel`
+// terminates the worker (a running optimisation or fit cannot read messages) so that everything
+// waiting rejects with `Cancelled`.
 import type {
-  ColumnMapping, FigureDefinitions, Figures, FitProblemInput, FitReport, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
+  ColumnMapping, CoreKind, FigureDefinitions, Figures, FitProblemInput, FitReport, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
   LocusRequest, LocusResult, Simulation, SimulationRequest, SweepRequest, SweepResult, SystemDescription, TimeWindowInput,
 } from '../core';
 import { compiledCore, errorMessage } from '../core';
@@ -40,9 +42,9 @@ export interface Jobs {
 /** A kind of job. */
 export type JobKind = keyof Jobs;
 
-/** Page → worker: first the compiled core, then jobs. */
+/** Page → worker: first the compiled core (which of the two modules), then jobs. */
 export type ToWorker =
-  | { kind: 'core'; module: WebAssembly.Module }
+  | { kind: 'core'; module: WebAssembly.Module; variant: CoreKind }
   | { [K in JobKind]: { id: number; kind: K; request: Jobs[K]['request'] } }[JobKind];
 
 /** Worker → page: progress, then one result or one error per job. */
@@ -76,8 +78,9 @@ interface Waiting {
   progress?: ((p: unknown) => void) | undefined;
 }
 
-/** A client whose worker starts on the first job; `onBusy` hears the number of pending jobs. */
-export function createJobClient(onBusy: (busy: number) => void = () => undefined): JobClient {
+/** A client whose worker starts on the first job with module `variant` (`lab` for the jobs of
+ *  LAB_JOBS); `onBusy` hears the number of pending jobs. */
+export function createJobClient(onBusy: (busy: number) => void = () => undefined, variant: CoreKind = 'core'): JobClient {
   let worker: Promise<Worker> | undefined;
   let nextId = 1;
   const latest = new Map<JobKind, number>();
@@ -103,12 +106,12 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
     else w.reject(new Error(reply.error));
   };
   const spawn = async (): Promise<Worker> => {
-    const module = await compiledCore();
+    const module = await compiledCore(variant);
     const w = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
     // A worker that cannot start (e.g. blocked by a host page's CSP) fails every waiting job.
     w.addEventListener('error', (event) => failAll(new Error(`the background worker failed: ${event.message || 'it could not be loaded'}`)));
     w.addEventListener('message', receive);
-    w.postMessage({ kind: 'core', module } satisfies ToWorker);
+    w.postMessage({ kind: 'core', module, variant } satisfies ToWorker);
     return w;
   };
 

@@ -49,7 +49,7 @@ const fmt = (v: number | null | boolean | undefined): string =>
 
 /** Mount the section. */
 export function optimiseView(ctx: OptimiseContext): OptimiseView {
-  const optimiser = createJobClient();
+  const optimiser = createJobClient(undefined, 'lab');
   const paramList = el('div', { class: 'opt-params', id: 'opt-params' });
   const objective = el('select', { id: 'opt-objective' }, ...OBJECTIVES.map(([k, l]) => el('option', { value: k }, l)));
   const maxIter = el('input', { type: 'number', id: 'opt-max-iter', value: 100, min: 1, step: 1, class: 'num' });

@@ -2,16 +2,24 @@
 // characteristics, ≈ 11 ms), nonlinear simulation, sweeps, influence tables, parametric loci, the
 // assisted optimisation, CSV import (a File's byte stream pushed chunk by chunk through the core's
 // CsvImport) and identification. Its first message is the WebAssembly module the page compiled
-// (core.ts), so nothing is downloaded or compiled again here. Each job's replies echo its id, so
-// the client (jobs.ts) can drop stale answers.
+// (core.ts): the first screen's, or the full one (`lab`) for the optimiser, CSV import and the
+// fit, whose glue is loaded only then. Nothing is downloaded or compiled again here. Each job's
+// replies echo its id, so the client (jobs.ts) can drop stale answers.
 import type { Core } from '../core';
 import { errorMessage, startCore } from '../core';
+import type { LabCore } from '../labCore';
 import type { FromWorker, JobKind, Jobs, ToWorker } from './jobs';
+
+/** The jobs that need the full module (`lab`). */
+const LAB_JOBS: readonly JobKind[] = ['optimise', 'import', 'fit'];
 
 /** Fewest milliseconds between two progress messages of one import. */
 const PROGRESS_INTERVAL_MS = 30;
 
-type Handler<K extends JobKind> = (core: Core, request: Jobs[K]['request'], progress: (p: Jobs[K]['progress']) => void) => Jobs[K]['result'] | Promise<Jobs[K]['result']>;
+/** The instance this worker runs; `lab` only when it was started with the full module. */
+interface Instance { core: Core; lab: LabCore | null }
+
+type Handler<K extends JobKind> = (core: LabCore, request: Jobs[K]['request'], progress: (p: Jobs[K]['progress']) => void) => Jobs[K]['result'] | Promise<Jobs[K]['result']>;
 
 const post = (reply: FromWorker, transfer: Transferable[] = []): void => (self as unknown as Worker).postMessage(reply, transfer);
 
@@ -67,16 +75,25 @@ function transfers(reply: FromWorker): Transferable[] {
   return [...table.columns.map((c) => c.values.buffer), table.lines.buffer];
 }
 
-let ready: Promise<Core> = Promise.reject(new Error('the worker was sent a job before the core'));
+let ready: Promise<Instance> = Promise.reject(new Error('the worker was sent a job before the core'));
 ready.catch(() => undefined);
+
+/** Start the instance from the page's compiled module. */
+async function start(module: WebAssembly.Module, variant: 'core' | 'lab'): Promise<Instance> {
+  if (variant === 'core') return { core: await startCore(module), lab: null };
+  const lab = await (await import('../labCore')).startLabCore(module);
+  return { core: lab, lab };
+}
 
 async function perform<K extends JobKind>(job: { id: number; kind: K; request: Jobs[K]['request'] }): Promise<void> {
   const { id, kind } = job;
   let reply: FromWorker;
   try {
-    const core = await ready;
+    const { core, lab } = await ready;
+    if (LAB_JOBS.includes(kind) && !lab) throw new Error(`${kind} runs on the full module: this worker was started with the first screen's`);
     const progress = (p: Jobs[K]['progress']): void => post({ id, kind, state: 'progress', progress: p } as FromWorker);
-    const result = await HANDLERS[kind](core, job.request, progress);
+    // The first screen's core has every function the other jobs call (LabCore only adds some).
+    const result = await HANDLERS[kind](lab ?? (core as LabCore), job.request, progress);
     reply = { id, kind, state: 'done', result } as FromWorker;
   } catch (err) {
     reply = { id, kind, state: 'error', error: errorMessage(err) };
@@ -86,6 +103,6 @@ async function perform<K extends JobKind>(job: { id: number; kind: K; request: J
 
 self.addEventListener('message', (event: MessageEvent<ToWorker>) => {
   const message = event.data;
-  if (message.kind === 'core') ready = startCore(message.module);
+  if (message.kind === 'core') ready = start(message.module, message.variant);
   else void perform(message);
 });

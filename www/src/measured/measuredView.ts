@@ -31,7 +31,7 @@ export function mountMeasuredView(root: HTMLElement): void {
 
 /** Mount the view into `root`, computing with `core` (imports and fits run in a worker). */
 export function mountWithCore(root: HTMLElement, core: Core): void {
-  const worker = createJobClient();
+  const worker = createJobClient(undefined, 'lab');
   const specs = core.lpmParameters();
   let table: ImportedTable | null = null;
   let setup: SimulationSetup = defaultSetup();

@@ -1,0 +1,15 @@
+// The full core for the Web Worker jobs the first screen does not need (CSV import, the fit,
+// the optimiser): the same functions as core.ts's plus those, from the second module
+// (scripts/build-wasm.sh), instantiated from the module the page compiled (core.ts).
+import init, * as lab from '../pkg-lab/servodyn.js';
+
+/** The full module's exported functions. */
+export type LabCore = Omit<typeof lab, 'default' | 'initSync'>;
+
+let instantiating: Promise<LabCore> | undefined;
+
+/** Instantiate the full core from the compiled `module` (once per realm). */
+export function startLabCore(module: WebAssembly.Module): Promise<LabCore> {
+  instantiating ??= init({ module_or_path: module }).then(() => lab);
+  return instantiating;
+}
