@@ -1,8 +1,9 @@
-// Write www/dist/sw.js: the service-worker template www/sw.js with the app shell (what
-// index.html and embed.html load for their first screen, scripts/first-screen.mjs, relative
-// paths, sorted) and a version (SHA-256 over every file's path and bytes, so any change to the
-// deployment changes sw.js and triggers the update notice). Everything else is cached when first
-// fetched; the standalone file never. Node built-ins only.
+// Write www/dist/sw.js: the service-worker template www/sw.js with the app shell (everything
+// index.html and embed.html can load: their first screen and what they fetch on first use or
+// when idle, scripts/first-screen.mjs, relative paths, sorted) and a version (SHA-256 over every
+// file's path and bytes, so any change to the deployment changes sw.js and triggers the update
+// notice). Everything else (the benchmark page, the examples, the custom element's module) is
+// cached when first fetched; the standalone file never. Node built-ins only.
 //
 //   node scripts/build-sw.mjs [DIST]
 import { createHash } from 'node:crypto';
@@ -38,7 +39,7 @@ const hash = createHash('sha256');
 for (const file of files) hash.update(file).update('\0').update(await readFile(join(dist, file)));
 const version = hash.digest('hex').slice(0, 16);
 
-const shell = [...new Set((await Promise.all(PAGES.map((page) => firstScreen(dist, page)))).flat())].sort();
+const shell = [...new Set((await Promise.all(PAGES.map((page) => firstScreen(dist, page, { lazy: true })))).flat())].sort();
 const missing = shell.filter((file) => !files.includes(file));
 if (missing.length) throw new Error(`the app shell names files that were not built: ${missing.join(', ')}`);
 

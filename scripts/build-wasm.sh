@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Build the two WebAssembly modules with their JS glue and .d.ts (README, "Weight and load time"):
 # - www/pkg/: the first screen's module, without the `lab` feature (no CSV import, fit or
-#   optimiser), Cargo profile `web-small` (opt-level "s"), then wasm-opt -Oz;
-# - www/pkg-lab/: the full module, fetched on first use by the workers that import, fit and
-#   optimise, profile `release` (opt-level 3), then wasm-opt -O3.
+#   optimiser, measured data), Cargo profile `web-small` (opt-level "z"), then wasm-opt -Oz;
+# - www/pkg-lab/: the full module, fetched on first use (the optimiser's worker) or once the
+#   first figures are on screen and the page is idle (the measured-data view and its worker),
+#   profile `release` (opt-level 3), then wasm-opt -O3.
+# Both without names, producers or feature sections (what a browser never reads).
 # wasm-opt comes from the npm package binaryen.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -19,7 +21,8 @@ build() {
   shift 3
   wasm-pack --log-level warn build crate --profile "$profile" --no-opt --target web --no-pack \
     --out-dir "../$out" --out-name servodyn -- "$@"
-  wasm-opt "$level" "${FEATURES[@]}" "$out/servodyn_bg.wasm" -o "$out/servodyn_bg.wasm"
+  wasm-opt "$level" "${FEATURES[@]}" --strip-debug --strip-producers --strip-target-features \
+    "$out/servodyn_bg.wasm" -o "$out/servodyn_bg.wasm"
 }
 build www/pkg web-small -Oz --no-default-features
 build www/pkg-lab release -O3

@@ -1,18 +1,20 @@
 // servodyn's service worker (template). scripts/build-sw.mjs writes www/dist/sw.js from this
 // file, replacing the marker line below with `VERSION` (a hash of every built file), `SHELL`
-// (what index.html and embed.html load for their first screen, relative to this worker) and
+// (everything index.html and embed.html can load, relative to this worker) and
 // `NEVER_CACHED`. A new deployment therefore changes sw.js, the browser installs the new worker
 // beside the old one, and the page shows an update notice; the new worker takes over when the
 // page asks (message "skip-waiting").
 //
 // Strategy: at install (which the page starts only once its first figures are on screen and it
-// is idle), cache the app shell, the files the page has just loaded (a revalidation each, 304
-// from any ordinary host); answer cache-first; anything else (the benchmark page, the example
-// records, the custom element's module) is cached the first time it is fetched. The standalone
-// file is offered as a download and never cached. Offline, a page that is not cached falls back
-// to the cached index.html. Query strings are ignored when matching (embed.html?model=lpm is
-// embed.html). Only GETs under this worker's scope are handled; URLs are relative to the scope,
-// so any sub-path works.
+// is idle), cache the app shell: everything index.html and embed.html can load, their first
+// screen and what they fetch on first use or when idle (the second WebAssembly module, the
+// measured-data view); the page has just downloaded most of it, so an ordinary host answers
+// 304. Answer cache-first; anything else (the benchmark page, the example records, the custom
+// element's module) is cached the first time it is fetched. The standalone file is offered as
+// a download and never cached. Offline, a page that is not cached falls back to the cached
+// index.html. Query strings are ignored when matching (embed.html?model=lpm is embed.html).
+// Only GETs under this worker's scope are handled; URLs are relative to the scope, so any
+// sub-path works.
 /* global self, caches, VERSION, SHELL, NEVER_CACHED */
 
 /* servodyn:precache */

@@ -10,6 +10,7 @@
 import init, * as wasm from '../pkg/servodyn.js';
 
 import { compileCoreModule, type CoreKind } from './coreModule';
+import type { LabCore } from './labCore';
 
 export type * from '../pkg/servodyn.js';
 
@@ -40,6 +41,13 @@ export function startCore(module: WebAssembly.Module): Promise<Core> {
 /** Compile (once) and instantiate (once) the core on the page; resolves to its functions. */
 export function loadCore(): Promise<Core> {
   return instantiating ?? compiledCore('core').then(startCore);
+}
+
+/** Compile (once) and instantiate (once) the full core on the page, its glue fetched only now:
+ *  for the measured-data view, mounted once the first figures are on screen. */
+export async function loadLabCore(): Promise<LabCore> {
+  const [{ startLabCore }, module] = await Promise.all([import('./labCore'), compiledCore('lab')]);
+  return startLabCore(module);
 }
 
 /** The message of an error thrown by the core (a JS `Error` carrying the core's text). */

@@ -1,6 +1,7 @@
-// The full core for the Web Worker jobs the first screen does not need (CSV import, the fit,
-// the optimiser): the same functions as core.ts's plus those, from the second module
-// (scripts/build-wasm.sh), instantiated from the module the page compiled (core.ts).
+// The full core, for what the first screen does not need (CSV import, measured data and the
+// fit, the optimiser): the same functions as core.ts's plus those, from the second module
+// (scripts/build-wasm.sh), compiled once per page (core.ts) and instantiated where it is used:
+// the workers that run those jobs, and the page's measured-data view (core.ts's loadLabCore).
 import init, * as lab from '../pkg-lab/servodyn.js';
 
 /** The full module's exported functions. */
@@ -13,3 +14,4 @@ export function startLabCore(module: WebAssembly.Module): Promise<LabCore> {
   instantiating ??= init({ module_or_path: module }).then(() => lab);
   return instantiating;
 }
+

@@ -3,13 +3,15 @@
 import 'uplot/dist/uPlot.min.css';
 import './styles.css';
 
-// Issue 7 (dataui): the measured-data view (www/src/measured/), mounted below the panel until the
-// lead wires it into the panel. It loads the core itself.
-import { mountMeasuredView } from './measured/measuredView';
 import { mountPanel } from './panel';
 import { startPlatform } from './platform/app';
+import { afterFirstFigures } from './platform/firstFigures';
 
 const root = document.getElementById('app');
 if (!root) throw new Error('index.html has no #app element');
 void startPlatform(root, mountPanel);
-mountMeasuredView(document.body.appendChild(Object.assign(document.createElement('section'), { id: 'measured' })));
+// Issue 7 (dataui): the measured-data view (www/src/measured/), mounted below the panel until the
+// lead wires it into the panel. It needs the full core, so its code and the second module are
+// fetched once the first figures are on screen and the page is idle.
+const measured = document.body.appendChild(Object.assign(document.createElement('section'), { id: 'measured' }));
+afterFirstFigures(() => void import('./measured/measuredView').then((view) => view.mountMeasuredView(measured)));

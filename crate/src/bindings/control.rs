@@ -14,7 +14,9 @@ use super::js_error;
 #[cfg(feature = "lab")]
 use super::progress::JsProgress;
 use super::records::to_js;
+#[cfg(feature = "lab")]
 use crate::control::claims::ComparisonRequest;
+#[cfg(feature = "lab")]
 use crate::control::laws::law_catalogue;
 use crate::control::loss_flow::LossFlowRequest;
 #[cfg(feature = "lab")]
@@ -33,6 +35,7 @@ fn run<Req: DeserializeOwned, Out: Serialize>(
     to_js(&run(&request).map_err(js_error)?)
 }
 
+#[cfg(feature = "lab")]
 /// A loop (`servodyn loop`): plant, optional damper, controller and placement, open or closed,
 /// optional sensor; returns metrics, reference/disturbance/command responses, margins, L/S/T.
 #[wasm_bindgen(js_name = controlLoop, unchecked_return_type = "object")]
@@ -50,6 +53,7 @@ pub fn tune_controller(
     run(request, "tuning request", TuningRequest::run)
 }
 
+#[cfg(feature = "lab")]
 /// Designs compared in closed loop (`servodyn compare`): overshoot, decay ratio, bandwidth and
 /// their ratios to the baseline.
 #[wasm_bindgen(js_name = compareDesigns, unchecked_return_type = "object")]
@@ -68,6 +72,7 @@ pub fn loss_flow(
     run(request, "loss-flow request", LossFlowRequest::run)
 }
 
+#[cfg(feature = "lab")]
 /// The control laws with their parameter metadata (`servodyn laws`).
 #[wasm_bindgen(js_name = controlLaws, unchecked_return_type = "object[]")]
 pub fn control_laws() -> Result<JsValue, JsError> {

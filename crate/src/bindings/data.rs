@@ -9,9 +9,7 @@
 //! Mappings, windows and fit problems are plain objects read by serde (mirrors of the core's
 //! types, with the same field names as the core's serialised records).
 
-#[cfg(feature = "lab")]
-use js_sys::Object;
-use js_sys::{Array, Float64Array, Reflect, Uint32Array};
+use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
@@ -20,13 +18,10 @@ use super::time::arrays;
 use super::{from_js, js_error};
 use crate::data::{
     compare as compare_series, guess_mapping as guess, Column, ColumnMapping, Dialect, Measurement,
-    StepOptions, Table, TimeSource, TimeWindow,
+    ParseOptions, StepOptions, Table, TableParser, TimeSource, TimeWindow,
 };
-#[cfg(feature = "lab")]
-use crate::data::{ParseOptions, TableParser};
 use crate::error::Error;
 
-#[cfg(feature = "lab")]
 /// A streaming CSV/TSV import ([`TableParser`]): `new CsvImport(options?)`, then `push` each
 /// chunk of the file's bytes (any size, split anywhere), then `finish`. After an error every
 /// later call throws the same error; after `finish` the object is spent.
@@ -35,7 +30,6 @@ pub struct CsvImport {
     parser: Option<TableParser>,
 }
 
-#[cfg(feature = "lab")]
 /// Options of an import; every field optional (sniffed when absent).
 #[derive(Deserialize, Default)]
 #[serde(deny_unknown_fields)]
@@ -49,7 +43,6 @@ struct ImportOptions {
     skip_lines: usize,
 }
 
-#[cfg(feature = "lab")]
 #[wasm_bindgen(js_class = CsvImport)]
 impl CsvImport {
     /// A parser; `options` (`{delimiter?, header_rows?, skip_lines?}`) forces what it gives.
@@ -97,7 +90,6 @@ impl CsvImport {
     }
 }
 
-#[cfg(feature = "lab")]
 fn spent() -> JsError {
     JsError::new("this CsvImport has finished; create a new one for another file")
 }
@@ -255,7 +247,6 @@ pub(super) fn measured(
     Measurement::from_table(&table, &mapping, &window).map_err(js_error)
 }
 
-#[cfg(feature = "lab")]
 fn table_to_js(table: &Table) -> Result<JsValue, JsError> {
     let object = Object::new();
     let columns = Array::new();

@@ -3,30 +3,22 @@
 //! the record is compared with, and the pneumatic motor's parameter specs (default starts and
 //! bounds). Tables, mappings and windows are read as in [`super::data`].
 
-#[cfg(feature = "lab")]
 use js_sys::Function;
-#[cfg(feature = "lab")]
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
-#[cfg(feature = "lab")]
 use super::data::measured;
 use super::from_js;
 use super::js_error;
-#[cfg(feature = "lab")]
 use super::progress::JsProgress;
 use super::records::to_js;
 use super::time::arrays;
-#[cfg(feature = "lab")]
 use crate::description::Description;
-#[cfg(feature = "lab")]
 use crate::identify::{identify, FitInput, FitParameter, FitProblem, Target};
 use crate::models::description::{Simulation, SimulationRequest};
 use crate::models::pneumatic;
-#[cfg(feature = "lab")]
 use crate::optimize::LeastSquaresOptions;
 
-#[cfg(feature = "lab")]
 /// A fit problem ([`FitProblem`]) as JS gives it: the model, the parameters with start and
 /// bounds, the input, the characteristics, the least-squares options.
 #[derive(Deserialize)]
@@ -40,7 +32,6 @@ struct FitProblemInput {
     options: LeastSquaresOptions,
 }
 
-#[cfg(feature = "lab")]
 /// Fit `problem` (`{system, parameters: [{key, start, lower, upper}], input, fit, options?}`,
 /// the JSON of `servodyn fit` without `data`) to the measurement of `table` under `mapping` and
 /// `window` ([`crate::identify::identify`]). `onProgress`, if given, is called after every

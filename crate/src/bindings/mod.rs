@@ -17,7 +17,9 @@
 
 mod analysis;
 mod control;
+#[cfg(feature = "lab")]
 mod data;
+#[cfg(feature = "lab")]
 mod fit;
 mod frequency;
 mod models;
@@ -29,23 +31,24 @@ mod time;
 mod typescript;
 
 pub use analysis::{figures, influence, locus, motion, sweep, transfer_function};
-pub use control::{
-    compare_designs, control_laws, control_loop, loop_systems, loss_flow, tune_controller,
-};
-pub use data::{compare, guess_mapping, measured_figures, measurement};
-pub use fit::{lpm_parameters, simulate_drive};
-// The capabilities the web page's first screen does not use (feature `lab`, on by default; the
-// page's first module is built without it, see scripts/build-wasm.sh).
-#[cfg(feature = "lab")]
-pub use control::optimize_design;
-#[cfg(feature = "lab")]
-pub use data::CsvImport;
-#[cfg(feature = "lab")]
-pub use fit::fit;
+pub use control::{loop_systems, loss_flow, tune_controller};
 pub use frequency::{bode, nyquist};
 pub use models::{catalogue, simulate};
-pub use records::{analyze, margins, poles, step_info, zeros};
-pub use time::{impulse, step};
+pub use records::{margins, poles, step_info, zeros};
+pub use time::step;
+// What the web page's first screen does not use (feature `lab`, on by default): measured data
+// and identification, the optimiser, and the calls that mirror whole CLI commands. The page's
+// first module is built without it; the full module has everything (scripts/build-wasm.sh).
+#[cfg(feature = "lab")]
+pub use control::{compare_designs, control_laws, control_loop, optimize_design};
+#[cfg(feature = "lab")]
+pub use data::{compare, guess_mapping, measured_figures, measurement, CsvImport};
+#[cfg(feature = "lab")]
+pub use fit::{fit, lpm_parameters, simulate_drive};
+#[cfg(feature = "lab")]
+pub use records::analyze;
+#[cfg(feature = "lab")]
+pub use time::impulse;
 
 use serde::de::DeserializeOwned;
 use wasm_bindgen::{JsError, JsValue};

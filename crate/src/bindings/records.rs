@@ -12,8 +12,11 @@ use crate::lti::step_metrics::{step_info as metrics, StepThresholds};
 use crate::lti::time_response::step_response;
 use crate::lti::zpk::ORIGIN_TOL;
 use crate::lti::DcGain;
-use crate::report::{analyze as report, MarginsReport};
+#[cfg(feature = "lab")]
+use crate::report::analyze as report;
+use crate::report::MarginsReport;
 
+#[cfg(feature = "lab")]
 /// Every standard analysis of the description at once (the CLI's `servodyn analyze` output):
 /// poles, zeros, DC gain, stability, step response and metrics, Bode data, margins, bandwidth,
 /// resonance. Bulk samples are plain number arrays here.

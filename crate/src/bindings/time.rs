@@ -5,7 +5,9 @@ use wasm_bindgen::prelude::*;
 
 use super::{js_error, system::described};
 use crate::lti::time_grid::TimeGrid;
-use crate::lti::time_response::{impulse_response, step_response, TimeResponse};
+#[cfg(feature = "lab")]
+use crate::lti::time_response::impulse_response;
+use crate::lti::time_response::{step_response, TimeResponse};
 use crate::lti::StateSpace;
 
 /// Unit-step response on the description's grid (`t_end` with `n` or `dt`; automatic when
@@ -17,6 +19,7 @@ pub fn step(
     respond(description, step_response)
 }
 
+#[cfg(feature = "lab")]
 /// Unit-impulse response (the Dirac part of a feed-through left out), grid as for [`step`].
 /// Returns `{ t, y }`.
 #[wasm_bindgen(js_name = impulse, unchecked_return_type = "TimeResponse")]

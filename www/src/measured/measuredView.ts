@@ -4,11 +4,12 @@
 // computation shows the core's message and leaves everything the user had in place.
 import './measured.css';
 
-import type { Characteristic, ColumnMapping, Core, ImportedTable, MeasuredFigures } from '../core';
-import { errorMessage, loadCore } from '../core';
+import type { Characteristic, ColumnMapping, ImportedTable, MeasuredFigures } from '../core';
+import { errorMessage, loadLabCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { createJobClient } from '../instrument/jobs';
+import type { LabCore } from '../labCore';
 import { createComparisonView } from './comparison';
 import { EXAMPLES, fetchExample } from './examples';
 import { createIdentifyPanel } from './identifyPanel';
@@ -19,9 +20,10 @@ import { simulateForRecord } from './simulated';
 
 const CHARACTERISTICS: readonly Characteristic[] = ['displacement', 'velocity', 'acceleration'];
 
-/** Load the core, then mount the view into `root`; a failure to load is shown in `root`. */
+/** Load the full core (measured data is not in the first screen's module), then mount the view
+ *  into `root`; a failure to load is shown in `root`. */
 export function mountMeasuredView(root: HTMLElement): void {
-  loadCore().then(
+  loadLabCore().then(
     (core) => mountWithCore(root, core),
     (err: unknown) => {
       root.textContent = `The measured-data view could not load the WebAssembly core: ${errorMessage(err)}`;
@@ -30,7 +32,7 @@ export function mountMeasuredView(root: HTMLElement): void {
 }
 
 /** Mount the view into `root`, computing with `core` (imports and fits run in a worker). */
-export function mountWithCore(root: HTMLElement, core: Core): void {
+export function mountWithCore(root: HTMLElement, core: LabCore): void {
   const worker = createJobClient(undefined, 'lab');
   const specs = core.lpmParameters();
   let table: ImportedTable | null = null;
