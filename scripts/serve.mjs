@@ -27,6 +27,9 @@ const TYPES = {
 /** Types worth compressing (images other than SVG are compressed already). */
 const COMPRESSIBLE = /^(text\/|application\/(json|wasm)|image\/svg)/;
 
+/** Compressed bodies by file and ETag: compressed once, as hosts do. */
+const gzipped = new Map();
+
 /** Serve `dir` on 127.0.0.1:`port` (with `extraHeaders` on every answer, e.g. the
  *  cross-origin isolation the memory benchmark needs); resolves to `{ url, close }` once listening. */
 export function serve(dir, port = 0, extraHeaders = {}) {
@@ -57,7 +60,9 @@ export function serve(dir, port = 0, extraHeaders = {}) {
       }
       let body = await readFile(file);
       if (COMPRESSIBLE.test(type) && /\bgzip\b/.test(req.headers['accept-encoding'] ?? '')) {
-        body = gzipSync(body);
+        const key = `${file}\0${etag}`;
+        if (!gzipped.has(key)) gzipped.set(key, gzipSync(body));
+        body = gzipped.get(key);
         headers['Content-Encoding'] = 'gzip';
       }
       res.writeHead(200, { ...headers, 'Content-Length': body.length });

@@ -53,6 +53,11 @@ export type FromWorker =
   | { [K in JobKind]: { id: number; kind: K; state: 'done'; result: Jobs[K]['result'] } }[JobKind]
   | { id: number; kind: JobKind; state: 'error'; error: string };
 
+/** Jobs after which an idle worker is retired: a WebAssembly memory never shrinks, and these
+ *  grow it by the size of a file or a table (import, fit) or run once in a while (optimise).
+ *  The next job starts a fresh worker from the same compiled module (no download, no compile). */
+const RETIRE_AFTER: ReadonlySet<JobKind> = new Set<JobKind>(['import', 'fit', 'optimise']);
+
 /** Rejection of the jobs that `cancel` stopped. */
 export class Cancelled extends Error {
   constructor() {
@@ -78,8 +83,10 @@ interface Waiting {
   progress?: ((p: unknown) => void) | undefined;
 }
 
-/** A client whose worker starts on the first job with module `variant` (`lab` for the jobs of
- *  LAB_JOBS); `onBusy` hears the number of pending jobs. */
+/** A client whose worker runs module `variant` (`lab` for import, fit and optimise); `onBusy`
+ *  hears the number of pending jobs. A client of the first screen's module starts its worker at
+ *  once, so that the worker loads while the page draws its first frame (whose figures are its
+ *  first job); a client of the full module starts it on its first job. */
 export function createJobClient(onBusy: (busy: number) => void = () => undefined, variant: CoreKind = 'core'): JobClient {
   let worker: Promise<Worker> | undefined;
   let nextId = 1;
@@ -101,9 +108,15 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
     }
     waiting.delete(reply.id);
     onBusy(waiting.size);
+    if (RETIRE_AFTER.has(reply.kind) && waiting.size === 0) retire();
     if (latest.get(reply.kind) !== reply.id) return; // stale: dropped
     if (reply.state === 'done') w.resolve(reply.result);
     else w.reject(new Error(reply.error));
+  };
+  const retire = (): void => {
+    // Jobs already handed to this worker were posted before it ends.
+    void worker?.then((w) => w.terminate(), () => undefined);
+    worker = undefined;
   };
   const spawn = async (): Promise<Worker> => {
     const module = await compiledCore(variant);
@@ -115,6 +128,7 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
     return w;
   };
 
+  if (variant === 'core') worker = spawn();
   return {
     run: (kind, request, onProgress) =>
       new Promise((resolve, reject) => {
@@ -129,10 +143,8 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
         );
       }),
     cancel: () => {
-      // Jobs already handed to this worker were posted before it ends; their promises reject here.
-      void worker?.then((w) => w.terminate(), () => undefined);
-      worker = undefined;
-      failAll(new Cancelled());
+      retire();
+      failAll(new Cancelled()); // the jobs it was running
     },
     pending: () => waiting.size,
   };
