@@ -26,7 +26,11 @@ let instantiating: Promise<Core> | undefined;
 export function compiledCore(kind: CoreKind = 'core'): Promise<WebAssembly.Module> {
   let module = compiling.get(kind);
   if (!module) {
-    module = compileCoreModule(kind);
+    // A failed download is not kept: the next call tries again (say, once the network is back).
+    module = compileCoreModule(kind).catch((err: unknown) => {
+      compiling.delete(kind);
+      throw err;
+    });
     compiling.set(kind, module);
   }
   return module;

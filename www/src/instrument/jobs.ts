@@ -121,14 +121,21 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
   const spawn = async (): Promise<Worker> => {
     const module = await compiledCore(variant);
     const w = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
-    // A worker that cannot start (e.g. blocked by a host page's CSP) fails every waiting job.
-    w.addEventListener('error', (event) => failAll(new Error(`the background worker failed: ${event.message || 'it could not be loaded'}`)));
+    // A worker that cannot start (e.g. blocked by a host page's CSP) fails every waiting job; the
+    // next job tries a fresh one.
+    w.addEventListener('error', (event) => {
+      retire();
+      failAll(new Error(`the background worker failed: ${event.message || 'it could not be loaded'}`));
+    });
     w.addEventListener('message', receive);
     w.postMessage({ kind: 'core', module, variant } satisfies ToWorker);
     return w;
   };
 
-  if (variant === 'core') worker = spawn();
+  if (variant === 'core') {
+    worker = spawn();
+    worker.catch(() => undefined); // reported to the first job
+  }
   return {
     run: (kind, request, onProgress) =>
       new Promise((resolve, reject) => {
@@ -136,10 +143,14 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
         latest.set(kind, id);
         waiting.set(id, { kind, resolve: resolve as (r: unknown) => void, reject, progress: onProgress as ((p: unknown) => void) | undefined });
         onBusy(waiting.size);
-        worker ??= spawn();
-        worker.then(
+        const starting = (worker ??= spawn());
+        starting.then(
           (w) => w.postMessage({ id, kind, request } as ToWorker),
-          (err: unknown) => failAll(new Error(`the background worker could not start: ${errorMessage(err)}`)),
+          (err: unknown) => {
+            // E.g. the module could not be downloaded: the next job tries again.
+            if (worker === starting) worker = undefined;
+            failAll(new Error(`the background worker could not start: ${errorMessage(err)}`));
+          },
         );
       }),
     cancel: () => {
