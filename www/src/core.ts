@@ -12,6 +12,8 @@ import init, * as wasm from '../pkg/servodyn.js';
 import { compileCoreModule, type CoreKind } from './coreModule';
 import type { LabCore } from './labCore';
 
+export type { LabCore } from './labCore';
+
 export type * from '../pkg/servodyn.js';
 
 /** The core's exported functions (everything but the loader). */
@@ -50,8 +52,13 @@ export function loadCore(): Promise<Core> {
 /** Compile (once) and instantiate (once) the full core on the page, its glue fetched only now:
  *  for the measured-data view, mounted once the first figures are on screen. */
 export async function loadLabCore(): Promise<LabCore> {
-  const [{ startLabCore }, module] = await Promise.all([import('./labCore'), compiledCore('lab')]);
-  return startLabCore(module);
+  return startLabCore(await compiledCore('lab'));
+}
+
+/** Instantiate the full core from an already compiled `module` (once per realm; its glue,
+ *  labCore.ts, is fetched only now). */
+export async function startLabCore(module: WebAssembly.Module): Promise<LabCore> {
+  return (await import('./labCore')).startLabCore(module);
 }
 
 /** The message of an error thrown by the core (a JS `Error` carrying the core's text). */

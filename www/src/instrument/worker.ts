@@ -5,9 +5,8 @@
 // (core.ts): the first screen's, or the full one (`lab`) for the optimiser, CSV import and the
 // fit, whose glue is loaded only then. Nothing is downloaded or compiled again here. Each job's
 // replies echo its id, so the client (jobs.ts) can drop stale answers.
-import type { Core, CoreKind } from '../core';
-import { errorMessage, startCore } from '../core';
-import type { LabCore } from '../labCore';
+import type { Core, CoreKind, LabCore } from '../core';
+import { errorMessage, startCore, startLabCore } from '../core';
 import type { FromWorker, JobKind, Jobs, ToWorker } from './jobs';
 
 /** The jobs that need the full module (`lab`). */
@@ -81,7 +80,7 @@ ready.catch(() => undefined);
 /** Start the instance from the page's compiled module. */
 async function start(module: WebAssembly.Module, variant: CoreKind): Promise<Instance> {
   if (variant === 'core') return { core: await startCore(module), lab: null };
-  const lab = await (await import('../labCore')).startLabCore(module);
+  const lab = await startLabCore(module);
   return { core: lab, lab };
 }
 

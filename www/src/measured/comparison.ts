@@ -1,9 +1,8 @@
 // Measured against simulated: per characteristic an overlay and a residual plot, the error
 // figures with the study's 10 % criterion as PASS/FAIL, and the dynamic figures of the measured
 // record beside the same figures of the simulation. Every number comes from the core.
-import type { Characteristic, Comparison, DriveTrajectories, ErrorFigures, MeasuredFigures, MeasuredRecord } from '../core';
+import type { Characteristic, Comparison, DriveTrajectories, ErrorFigures, LabCore, MeasuredFigures, MeasuredRecord } from '../core';
 import { errorMessage } from '../core';
-import type { LabCore } from '../labCore';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { createMultiPlot, MEASURED, RESIDUAL, SIMULATED, type MultiPlot } from './plots';

@@ -4,12 +4,11 @@
 // computation shows the core's message and leaves everything the user had in place.
 import './measured.css';
 
-import type { Characteristic, ColumnMapping, ImportedTable, MeasuredFigures } from '../core';
+import type { Characteristic, ColumnMapping, ImportedTable, LabCore, MeasuredFigures } from '../core';
 import { errorMessage, loadLabCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { createJobClient } from '../instrument/jobs';
-import type { LabCore } from '../labCore';
 import { createComparisonView } from './comparison';
 import { EXAMPLES, fetchExample } from './examples';
 import { createIdentifyPanel } from './identifyPanel';

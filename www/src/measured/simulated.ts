@@ -1,7 +1,6 @@
 // The simulated side of a comparison, behind one function so the panel's current model can
 // replace it later: the drive of `setup` simulated from rest over the record's span.
-import type { DriveTrajectories, MeasuredRecord } from '../core';
-import type { LabCore } from '../labCore';
+import type { DriveTrajectories, LabCore, MeasuredRecord } from '../core';
 import type { SimulationSetup } from './setup';
 
 /** At most this many simulated samples; longer records are simulated at a wider step. */
