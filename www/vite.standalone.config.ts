@@ -82,9 +82,11 @@ export default defineConfig({
   publicDir: false,
   plugins: [fullGlueEverywhere(), glueWithoutDefaultUrl(), inlineCore(), inlineWorkers()],
   worker: {
-    format: 'es',
+    // Classic, not module, workers: Chromium refuses a module worker from a blob: URL of a
+    // file:// page (an opaque origin), and a blob: worker could not fetch chunks anyway, so
+    // everything it imports, the full module's glue included, goes inside it.
+    format: 'iife',
     plugins: () => [fullGlueEverywhere(), glueWithoutDefaultUrl(), inlineCore()],
-    // A blob: worker cannot fetch chunks: the lab glue it imports on demand goes inside it.
     rollupOptions: { output: { codeSplitting: false } },
   },
   build: {

@@ -303,6 +303,8 @@ try {
     p.on('request', (r) => requests.push(r.url()));
     await p.goto(file, { waitUntil: 'load' });
     await drawn(p);
+    // The figures come from the Web Worker (started from a blob: URL inside the file).
+    await p.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''), null, { timeout: 20000 });
     await importText(p, 'a.json', project(stateA));
     await waitForFragment(p, fieldsA);
     assertEqual(await exportState(p), stateA, 'state in the standalone file');
