@@ -1,6 +1,7 @@
-// The one door from the UI to the Rust core: compiles the WebAssembly module once per page and
-// hands out its exported functions. The types (LtiSystem, TimeResponse, StepInfo, ...) are the
-// hand-written TypeScript of crate/src/bindings, emitted by wasm-bindgen into www/pkg/servodyn.d.ts.
+// The one door from the UI to the Rust core: compiles the WebAssembly modules once per page and
+// hands out their exported functions. The types (Catalogue, ParamSpec, LawKind, ...) are
+// generated from the Rust types by tsify (see crate/src/bindings/typescript.rs) and emitted by
+// wasm-bindgen into www/pkg/servodyn.d.ts; import them from here, never from ../pkg.
 //
 // Loading: the page compiles the module while it downloads (coreModule.ts, streaming
 // compilation) and instantiates it; the Web Workers (instrument/jobs.ts) are sent that compiled
