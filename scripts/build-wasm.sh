@@ -21,7 +21,11 @@ build() {
   shift 3
   wasm-pack --log-level warn build crate --profile "$profile" --no-opt --target web --no-pack \
     --out-dir "../$out" --out-name servodyn -- "$@"
-  wasm-opt "$level" "${FEATURES[@]}" --strip-debug --strip-producers --strip-target-features \
+  # --low-memory-unused: Rust's data starts above the stack, so addresses below 1 KiB are never
+  # used; --zero-filled-memory: the module's own memory starts zeroed. Both let wasm-opt fold
+  # constant addresses and drop zero data (≈ 1.5 kB gzip on the first module).
+  wasm-opt "$level" "${FEATURES[@]}" --low-memory-unused --zero-filled-memory \
+    --strip-debug --strip-producers --strip-target-features \
     "$out/servodyn_bg.wasm" -o "$out/servodyn_bg.wasm"
 }
 build www/pkg web-small -Oz --no-default-features

@@ -37,6 +37,8 @@ export default defineConfig({
     outDir: here('dist'),
     emptyOutDir: true,
     target: 'es2022',
+    // Every browser that runs this build (ES2022, module workers) supports <link rel=modulepreload>.
+    modulePreload: { polyfill: false },
     rollupOptions: {
       input: {
         index: here('index.html'),

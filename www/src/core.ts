@@ -39,9 +39,22 @@ export function compiledCore(kind: CoreKind = 'core'): Promise<WebAssembly.Modul
   return module;
 }
 
-/** Instantiate the core from an already compiled `module` (once per realm; used by workers). */
+let instantiated: Promise<unknown> | undefined;
+
+/** Instantiate the core from an already compiled `module` (once per realm), without handing out
+ *  its functions: the worker imports the few it calls by name (below), so that its bundle keeps
+ *  only their glue. */
+export function instantiateCore(module: WebAssembly.Module): Promise<void> {
+  instantiated ??= init({ module_or_path: module });
+  return instantiated.then(() => undefined);
+}
+
+/** The functions the worker calls on the first screen's core (after `instantiateCore`). */
+export { figures, influence, locus, simulate, sweep } from '../pkg/servodyn.js';
+
+/** Instantiate the core from an already compiled `module` (once per realm). */
 export function startCore(module: WebAssembly.Module): Promise<Core> {
-  instantiating ??= init({ module_or_path: module }).then(() => wasm);
+  instantiating ??= instantiateCore(module).then(() => wasm);
   return instantiating;
 }
 

@@ -5,27 +5,29 @@
 // (core.ts): the first screen's, or the full one (`lab`) for the optimiser, CSV import and the
 // fit, whose glue is loaded only then. Nothing is downloaded or compiled again here. Each job's
 // replies echo its id, so the client (jobs.ts) can drop stale answers.
-import type { Core, CoreKind, LabCore } from '../core';
-import { errorMessage, startCore, startLabCore } from '../core';
+import type { CoreKind, LabCore } from '../core';
+import { errorMessage, figures, influence, instantiateCore, locus, simulate, startLabCore, sweep } from '../core';
 import type { FromWorker, JobKind, Jobs, ToWorker } from './jobs';
 
-/** The jobs that need the full module (`lab`). */
-const LAB_JOBS: readonly JobKind[] = ['optimise', 'import', 'fit'];
+/** Why a job of the full module fails on a worker of the first screen's. */
+const FULL_ONLY = 'this job runs on the full module: this worker was started with the first screen\'s';
 
 /** Fewest milliseconds between two progress messages of one import. */
 const PROGRESS_INTERVAL_MS = 30;
 
-/** The instance this worker runs; `lab` only when it was started with the full module. */
-interface Instance { core: Core; lab: LabCore | null }
+/** The full core when this worker was started with it; null with the first screen's, whose
+ *  functions the handlers import by name (core.ts), so the bundle keeps only their glue. */
+type Instance = LabCore | null;
 
-type Handler<K extends JobKind> = (core: LabCore, request: Jobs[K]['request'], progress: (p: Jobs[K]['progress']) => void) => Jobs[K]['result'] | Promise<Jobs[K]['result']>;
+type Handler<K extends JobKind> = (lab: Instance, request: Jobs[K]['request'], progress: (p: Jobs[K]['progress']) => void) => Jobs[K]['result'] | Promise<Jobs[K]['result']>;
 
 const post = (reply: FromWorker, transfer: Transferable[] = []): void => (self as unknown as Worker).postMessage(reply, transfer);
 
 /** Stream `file` through the core's CsvImport; progress at most every PROGRESS_INTERVAL_MS. */
-const importFile: Handler<'import'> = async (core, { file, options }, progress) => {
+const importFile: Handler<'import'> = async (lab, { file, options }, progress) => {
+  if (!lab) throw new Error(FULL_ONLY);
   const started = performance.now();
-  const parser = new core.CsvImport(options);
+  const parser = new lab.CsvImport(options);
   const reader = file.stream().getReader();
   let last = 0;
   try {
@@ -49,22 +51,26 @@ const importFile: Handler<'import'> = async (core, { file, options }, progress) 
 // A running optimisation or fit cannot read messages: cancelling terminates this worker, so the
 // progress callbacks never ask the core to stop (they return false).
 const HANDLERS: { [K in JobKind]: Handler<K> } = {
-  simulate: (core, request) => core.simulate(request),
-  sweep: (core, request) => core.sweep(request),
-  influence: (core, request) => core.influence(request),
-  locus: (core, request) => core.locus(request),
-  figures: (core, { system, definitions }) => core.figures(system, definitions),
-  optimise: (core, request, progress) =>
-    core.optimizeDesign(request, (p) => {
+  simulate: (lab, request) => (lab ?? { simulate }).simulate(request),
+  sweep: (lab, request) => (lab ?? { sweep }).sweep(request),
+  influence: (lab, request) => (lab ?? { influence }).influence(request),
+  locus: (lab, request) => (lab ?? { locus }).locus(request),
+  figures: (lab, { system, definitions }) => (lab ?? { figures }).figures(system, definitions),
+  optimise: (lab, request, progress) => {
+    if (!lab) throw new Error(FULL_ONLY);
+    return lab.optimizeDesign(request, (p) => {
       progress({ iteration: p.iteration, evaluations: p.evaluations, best_value: p.best_value });
       return false;
-    }) as Jobs['optimise']['result'],
+    }) as Jobs['optimise']['result'];
+  },
   import: importFile,
-  fit: (core, { table, mapping, window, problem }, progress) =>
-    core.fit(table, mapping, window, problem, (p) => {
+  fit: (lab, { table, mapping, window, problem }, progress) => {
+    if (!lab) throw new Error(FULL_ONLY);
+    return lab.fit(table, mapping, window, problem, (p) => {
       progress({ iteration: p.iteration, evaluations: p.evaluations, best_x: Array.from(p.best_x), best_value: p.best_value });
       return false;
-    }),
+    });
+  },
 };
 
 /** The buffers of an imported table, moved rather than copied to the page. */
@@ -79,20 +85,18 @@ ready.catch(() => undefined);
 
 /** Start the instance from the page's compiled module. */
 async function start(module: WebAssembly.Module, variant: CoreKind): Promise<Instance> {
-  if (variant === 'core') return { core: await startCore(module), lab: null };
-  const lab = await startLabCore(module);
-  return { core: lab, lab };
+  if (variant === 'lab') return startLabCore(module);
+  await instantiateCore(module);
+  return null;
 }
 
 async function perform<K extends JobKind>(job: { id: number; kind: K; request: Jobs[K]['request'] }): Promise<void> {
   const { id, kind } = job;
   let reply: FromWorker;
   try {
-    const { core, lab } = await ready;
-    if (LAB_JOBS.includes(kind) && !lab) throw new Error(`${kind} runs on the full module: this worker was started with the first screen's`);
+    const lab = await ready;
     const progress = (p: Jobs[K]['progress']): void => post({ id, kind, state: 'progress', progress: p } as FromWorker);
-    // The first screen's core has every function the other jobs call (LabCore only adds some).
-    const result = await HANDLERS[kind](lab ?? (core as LabCore), job.request, progress);
+    const result = await HANDLERS[kind](lab, job.request, progress);
     reply = { id, kind, state: 'done', result } as FromWorker;
   } catch (err) {
     reply = { id, kind, state: 'error', error: errorMessage(err) };
