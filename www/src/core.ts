@@ -1,29 +1,52 @@
 // The one door from the UI to the Rust core: compiles the WebAssembly modules once per page and
 // hands out their exported functions. The types (Catalogue, ParamSpec, LawKind, ...) are
-// generated from the Rust types by tsify (see crate/src/bindings/typescript.rs) and emitted by
+// generated from the Rust types by tsify (see crate/src/bindings/mod.rs) and emitted by
 // wasm-bindgen into www/pkg/servodyn.d.ts; import them from here, never from ../pkg.
+// Every call through the door is counted (`coreCalls`), so the benchmark page can show that an
+// animation frame crosses into WebAssembly once.
 //
 // Loading: the page compiles the module while it downloads (coreModule.ts, streaming
 // compilation) and instantiates it; the Web Workers (instrument/jobs.ts) are sent that compiled
-// `WebAssembly.Module` and only instantiate it (`startCore`), so the module's bytes cross the
-// network and the compiler once, however many workers run. The second, full module (`lab`:
-// CSV import, fit, optimiser) is compiled the same way, once, when a worker first needs it.
+// `WebAssembly.Module` and only instantiate it (`instantiateCore`), so the module's bytes cross
+// the network and the compiler once, however many workers run. The second, full module (`lab`:
+// CSV import, measured data, fit, optimiser) is compiled the same way, once, when it is first
+// needed.
 import init, * as wasm from '../pkg/servodyn.js';
 
 import { compileCoreModule, type CoreKind } from './coreModule';
 import type { LabCore } from './labCore';
 
-export type { LabCore } from './labCore';
+export type { ImportOptions, LabCore } from './labCore';
+export type { CoreKind } from './coreModule';
 
 export type * from '../pkg/servodyn.js';
 
 /** The core's exported functions (everything but the loader). */
 export type Core = Omit<typeof wasm, 'default' | 'initSync'>;
 
-export type { CoreKind } from './coreModule';
-
 const compiling = new Map<CoreKind, Promise<WebAssembly.Module>>();
+let instantiated: Promise<unknown> | undefined;
 let instantiating: Promise<Core> | undefined;
+let calls = 0;
+
+/** Calls into the WebAssembly module made through this door on this thread so far. */
+export function coreCalls(): number {
+  return calls;
+}
+
+/** The module's exports with every plain function counted (classes pass through unchanged:
+ *  wrapping them would break `new`). */
+function counted(module: typeof wasm): Core {
+  const door: Record<string, unknown> = {};
+  for (const [name, value] of Object.entries(module)) {
+    if (name === 'default' || name === 'initSync') continue;
+    const isClass = typeof value === 'function' && Function.prototype.toString.call(value).startsWith('class');
+    door[name] = typeof value === 'function' && !isClass
+      ? (...args: unknown[]): unknown => { calls += 1; return (value as (...a: unknown[]) => unknown)(...args); }
+      : value;
+  }
+  return door as Core;
+}
 
 /** A compiled WebAssembly module (each compiled once per page; what the workers are started with). */
 export function compiledCore(kind: CoreKind = 'core'): Promise<WebAssembly.Module> {
@@ -39,8 +62,6 @@ export function compiledCore(kind: CoreKind = 'core'): Promise<WebAssembly.Modul
   return module;
 }
 
-let instantiated: Promise<unknown> | undefined;
-
 /** Instantiate the core from an already compiled `module` (once per realm), without handing out
  *  its functions: the worker imports the few it calls by name (below), so that its bundle keeps
  *  only their glue. */
@@ -50,11 +71,11 @@ export function instantiateCore(module: WebAssembly.Module): Promise<void> {
 }
 
 /** The functions the worker calls on the first screen's core (after `instantiateCore`). */
-export { figures, influence, locus, simulate, sweep } from '../pkg/servodyn.js';
+export { frame, influence, locus, sweep } from '../pkg/servodyn.js';
 
-/** Instantiate the core from an already compiled `module` (once per realm). */
+/** Instantiate the core from an already compiled `module` (once per realm); its functions, counted. */
 export function startCore(module: WebAssembly.Module): Promise<Core> {
-  instantiating ??= instantiateCore(module).then(() => wasm);
+  instantiating ??= instantiateCore(module).then(() => counted(wasm));
   return instantiating;
 }
 

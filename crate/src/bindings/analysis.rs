@@ -4,19 +4,16 @@
 
 use wasm_bindgen::prelude::*;
 
+use super::arrays::MotionArrays;
 use super::from_js;
 use super::js_error;
 use super::records::to_js;
 use super::system::described;
-use super::time::arrays;
 use crate::analysis::figures::{figures as design_figures, FigureDefinitions};
+use crate::analysis::motion::{commanded_motion, motion_grid};
 use crate::analysis::requests::{InfluenceRequest, LocusRequest, SweepRequest};
-use crate::lti::time_grid::TimeGrid;
-use crate::lti::time_response::{forced_response, InputHold};
+use crate::description::TfSpec;
 use crate::models::input::InputSignal;
-
-/// Samples of the motion grid when the description gives no `t_end`.
-const MOTION_SAMPLES: usize = 1001;
 
 /// Every dynamic figure of the design (input → displacement): t_r, a_max, ν_r, ν_c, ζ, ω_n,
 /// margins, the per-characteristic figures, stability, each figure either
@@ -24,9 +21,10 @@ const MOTION_SAMPLES: usize = 1001;
 /// (`definitions` overrides [`FigureDefinitions::default`] field by field).
 #[wasm_bindgen(js_name = figures, unchecked_return_type = "Figures")]
 pub fn figures(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Partial<FigureDefinitions>")]
-    definitions: Option<JsValue>,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "FigureDefinitions")] definitions: Option<
+        JsValue,
+    >,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = described(description)?;
     let defs: FigureDefinitions = match definitions {
@@ -69,63 +67,36 @@ pub fn locus(
 
 /// Response of a linear design (input → displacement) to a command `signal`, from rest:
 /// `{t, displacement, velocity?, acceleration?}` (`Float64Array`s; a derivative that would be
-/// improper is absent). The grid is the description's (`t_end` with `n` or `dt`) or else
-/// 1001 samples over the automatic settling horizon plus the signal's last breakpoint. The
-/// command is sampled and held linearly between samples, so it is exact where its kinks fall on
-/// samples and smeared over one sample elsewhere.
-#[wasm_bindgen(js_name = motion, unchecked_return_type = "Motion")]
+/// improper is `null`), computed by [`commanded_motion`] on the description's grid (`t_end`
+/// with `n` or `dt`) or else on the core's [`motion_grid`].
+#[wasm_bindgen(js_name = motion, unchecked_return_type = "MotionArrays")]
 pub fn motion(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
     #[wasm_bindgen(unchecked_param_type = "InputSignal")] signal: JsValue,
 ) -> Result<JsValue, JsError> {
     let (description, sys) = described(description)?;
     let signal: InputSignal = from_js(signal, "input signal")?;
-    signal.validate(f64::MAX).map_err(js_error)?;
     let grid = match description.t_end {
         Some(_) => description.time_grid(&sys),
-        None => TimeGrid::auto(&sys).and_then(|g| {
-            let last = signal.breakpoints().into_iter().fold(0.0, f64::max);
-            TimeGrid::from_end(g.dt * (g.n - 1) as f64 + last, MOTION_SAMPLES)
-        }),
+        None => motion_grid(&sys, &signal, None),
     }
     .map_err(js_error)?;
-    let t: Vec<f64> = (0..grid.n).map(|k| k as f64 * grid.dt).collect();
-    let u: Vec<f64> = t.iter().map(|&t| signal.value(t)).collect();
-    let respond = |s| forced_response(s, &t, &u, InputHold::Linear).map(|r| r.y);
-    let z = respond(&sys).map_err(js_error)?;
-    let velocity = sys.derivative().ok();
-    let acceleration = velocity.as_ref().and_then(|v| v.derivative().ok());
-    let v = velocity
-        .as_ref()
-        .map(respond)
-        .transpose()
-        .map_err(js_error)?;
-    let a = acceleration
-        .as_ref()
-        .map(respond)
-        .transpose()
-        .map_err(js_error)?;
-    let mut fields: Vec<(&str, &[f64])> = vec![("t", &t), ("displacement", &z)];
-    if let Some(v) = &v {
-        fields.push(("velocity", v));
-    }
-    if let Some(a) = &a {
-        fields.push(("acceleration", a));
-    }
-    arrays(&fields)
+    to_js(&MotionArrays::from(
+        &commanded_motion(&sys, &signal, grid).map_err(js_error)?,
+    ))
 }
 
 /// The design's transfer function `{num, den, delay}` (coefficients highest power first, delay
 /// in s), converted from its state-space realisation, for typesetting the result of a chain.
-#[wasm_bindgen(js_name = transferFunction, unchecked_return_type = "TransferFunctionInput")]
+#[wasm_bindgen(js_name = transferFunction, unchecked_return_type = "TfSpec")]
 pub fn transfer_function(
-    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = described(description)?;
     let tf = sys.to_transfer_function().map_err(js_error)?;
-    to_js(&serde_json::json!({
-        "num": tf.num().coeffs(),
-        "den": tf.den().coeffs(),
-        "delay": tf.delay(),
-    }))
+    to_js(&TfSpec {
+        num: tf.num().coeffs().to_vec(),
+        den: tf.den().coeffs().to_vec(),
+        delay: tf.delay(),
+    })
 }

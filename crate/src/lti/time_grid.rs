@@ -16,6 +16,7 @@ pub const MIN_AUTO_SAMPLES: usize = 500;
 
 /// The grid `t_k = k·dt`, `k = 0 … n−1`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct TimeGrid {
     /// Sample spacing (s), > 0.
     pub dt: f64,

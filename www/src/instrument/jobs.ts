@@ -8,8 +8,8 @@
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
 import type {
-  ColumnMapping, CoreKind, FigureDefinitions, Figures, FitProblemInput, FitReport, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
-  LocusRequest, LocusResult, Simulation, SimulationRequest, SweepRequest, SweepResult, SystemDescription, TimeWindowInput,
+  ColumnMapping, CoreKind, FitProblem, FitReport, Frame, FrameRequest, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
+  LocusRequest, LocusResult, SweepRequest, SweepResult, TimeWindow,
 } from '../core';
 import { compiledCore, errorMessage } from '../core';
 import type { OptimiseRequest, OptimiseResult, OptimiseStep } from './optimise';
@@ -23,17 +23,20 @@ export interface Imported { table: ImportedTable; bytes: number; ms: number }
 /** A fit's progress as it crosses (best_x as a plain array). */
 export interface FitStep { iteration: number; evaluations: number; best_x: number[]; best_value: number }
 
-/** What each kind of job sends, answers and reports on the way (`never`: no progress). */
+/** What each kind of job sends, answers and reports on the way (`never`: no progress).
+ *  `figures` and `simulate` are the views of a frame the core deferred (the same frame request,
+ *  `views` set to them): two kinds, so a slow nonlinear simulation never holds back the figures
+ *  of the latest frame. */
 export interface Jobs {
-  simulate: { request: SimulationRequest; result: Simulation; progress: never };
+  simulate: { request: FrameRequest; result: Frame; progress: never };
   sweep: { request: SweepRequest; result: SweepResult; progress: never };
   influence: { request: InfluenceRequest; result: InfluenceTable; progress: never };
   locus: { request: LocusRequest; result: LocusResult; progress: never };
-  figures: { request: { system: SystemDescription; definitions: Partial<FigureDefinitions> }; result: Figures; progress: never };
+  figures: { request: FrameRequest; result: Frame; progress: never };
   optimise: { request: OptimiseRequest; result: OptimiseResult; progress: OptimiseStep };
   import: { request: { file: Blob; options: ImportOptions }; result: Imported; progress: ImportProgress };
   fit: {
-    request: { table: ImportedTable; mapping: ColumnMapping; window: TimeWindowInput; problem: FitProblemInput };
+    request: { table: ImportedTable; mapping: ColumnMapping; window: TimeWindow; problem: FitProblem };
     result: FitReport;
     progress: FitStep;
   };

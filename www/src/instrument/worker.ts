@@ -1,12 +1,12 @@
-// The one Web Worker, for work that cannot fit a frame: the dynamic figures (dense 10 000-sample
-// characteristics, ≈ 11 ms), nonlinear simulation, sweeps, influence tables, parametric loci, the
+// The one Web Worker, for work that cannot fit a frame: the views of a frame the core deferred
+// (the dynamic figures on dense 10 000-sample characteristics, ≈ 11 ms; a nonlinear simulation), sweeps, influence tables, parametric loci, the
 // assisted optimisation, CSV import (a File's byte stream pushed chunk by chunk through the core's
 // CsvImport) and identification. Its first message is the WebAssembly module the page compiled
 // (core.ts): the first screen's, or the full one (`lab`) for the optimiser, CSV import and the
 // fit, whose glue is loaded only then. Nothing is downloaded or compiled again here. Each job's
 // replies echo its id, so the client (jobs.ts) can drop stale answers.
 import type { CoreKind, LabCore } from '../core';
-import { errorMessage, figures, influence, instantiateCore, locus, simulate, startLabCore, sweep } from '../core';
+import { errorMessage, frame, influence, instantiateCore, locus, startLabCore, sweep } from '../core';
 import type { FromWorker, JobKind, Jobs, ToWorker } from './jobs';
 
 /** Why a job of the full module fails on a worker of the first screen's. */
@@ -51,11 +51,11 @@ const importFile: Handler<'import'> = async (lab, { file, options }, progress) =
 // A running optimisation or fit cannot read messages: cancelling terminates this worker, so the
 // progress callbacks never ask the core to stop (they return false).
 const HANDLERS: { [K in JobKind]: Handler<K> } = {
-  simulate: (lab, request) => (lab ?? { simulate }).simulate(request),
+  simulate: (lab, request) => (lab ?? { frame }).frame(request),
   sweep: (lab, request) => (lab ?? { sweep }).sweep(request),
   influence: (lab, request) => (lab ?? { influence }).influence(request),
   locus: (lab, request) => (lab ?? { locus }).locus(request),
-  figures: (lab, { system, definitions }) => (lab ?? { figures }).figures(system, definitions),
+  figures: (lab, request) => (lab ?? { frame }).frame(request),
   optimise: (lab, request, progress) => {
     if (!lab) throw new Error(FULL_ONLY);
     return lab.optimizeDesign(request, (p) => {
