@@ -1,17 +1,32 @@
-// The one door from the UI to the Rust core: loads the WebAssembly module once and hands out its
-// exported functions. The types (Catalogue, ParamSpec, LawKind, ...) are generated from the Rust
-// types by tsify (see crate/src/bindings/mod.rs) and emitted by wasm-bindgen into
-// www/pkg/servodyn.d.ts; import them from here, never from ../pkg.
+// The one door from the UI to the Rust core: compiles the WebAssembly modules once per page and
+// hands out their exported functions. The types (Catalogue, ParamSpec, LawKind, ...) are
+// generated from the Rust types by tsify (see crate/src/bindings/mod.rs) and emitted by
+// wasm-bindgen into www/pkg/servodyn.d.ts; import them from here, never from ../pkg.
 // Every call through the door is counted (`coreCalls`), so the benchmark page can show that an
 // animation frame crosses into WebAssembly once.
+//
+// Loading: the page compiles the module while it downloads (coreModule.ts, streaming
+// compilation) and instantiates it; the Web Workers (instrument/jobs.ts) are sent that compiled
+// `WebAssembly.Module` and only instantiate it (`instantiateCore`), so the module's bytes cross
+// the network and the compiler once, however many workers run. The second, full module (`lab`:
+// CSV import, measured data, fit, optimiser) is compiled the same way, once, when it is first
+// needed.
 import init, * as wasm from '../pkg/servodyn.js';
+
+import { compileCoreModule, type CoreKind } from './coreModule';
+import type { LabCore } from './labCore';
+
+export type { ImportOptions, LabCore } from './labCore';
+export type { CoreKind } from './coreModule';
 
 export type * from '../pkg/servodyn.js';
 
 /** The core's exported functions (everything but the loader). */
 export type Core = Omit<typeof wasm, 'default' | 'initSync'>;
 
-let loading: Promise<Core> | undefined;
+const compiling = new Map<CoreKind, Promise<WebAssembly.Module>>();
+let instantiated: Promise<unknown> | undefined;
+let instantiating: Promise<Core> | undefined;
 let calls = 0;
 
 /** Calls into the WebAssembly module made through this door on this thread so far. */
@@ -33,10 +48,52 @@ function counted(module: typeof wasm): Core {
   return door as Core;
 }
 
-/** Fetch and instantiate the WebAssembly module (once); resolves to its functions. */
+/** A compiled WebAssembly module (each compiled once per page; what the workers are started with). */
+export function compiledCore(kind: CoreKind = 'core'): Promise<WebAssembly.Module> {
+  let module = compiling.get(kind);
+  if (!module) {
+    // A failed download is not kept: the next call tries again (say, once the network is back).
+    module = compileCoreModule(kind).catch((err: unknown) => {
+      compiling.delete(kind);
+      throw err;
+    });
+    compiling.set(kind, module);
+  }
+  return module;
+}
+
+/** Instantiate the core from an already compiled `module` (once per realm), without handing out
+ *  its functions: the worker imports the few it calls by name (below), so that its bundle keeps
+ *  only their glue. */
+export function instantiateCore(module: WebAssembly.Module): Promise<void> {
+  instantiated ??= init({ module_or_path: module });
+  return instantiated.then(() => undefined);
+}
+
+/** The functions the worker calls on the first screen's core (after `instantiateCore`). */
+export { frame, influence, locus, sweep } from '../pkg/servodyn.js';
+
+/** Instantiate the core from an already compiled `module` (once per realm); its functions, counted. */
+export function startCore(module: WebAssembly.Module): Promise<Core> {
+  instantiating ??= instantiateCore(module).then(() => counted(wasm));
+  return instantiating;
+}
+
+/** Compile (once) and instantiate (once) the core on the page; resolves to its functions. */
 export function loadCore(): Promise<Core> {
-  loading ??= init().then(() => counted(wasm));
-  return loading;
+  return instantiating ?? compiledCore('core').then(startCore);
+}
+
+/** Compile (once) and instantiate (once) the full core on the page, its glue fetched only now:
+ *  for the measured-data view, mounted once the first figures are on screen. */
+export async function loadLabCore(): Promise<LabCore> {
+  return startLabCore(await compiledCore('lab'));
+}
+
+/** Instantiate the full core from an already compiled `module` (once per realm; its glue,
+ *  labCore.ts, is fetched only now). */
+export async function startLabCore(module: WebAssembly.Module): Promise<LabCore> {
+  return (await import('./labCore')).startLabCore(module);
 }
 
 /** The message of an error thrown by the core (a JS `Error` carrying the core's text). */

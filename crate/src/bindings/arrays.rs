@@ -2,6 +2,9 @@
 //! `Float64Array`s (one copy each, transferable to and from a worker), everything else goes
 //! through serde as in the CLI's JSON. Each type here is the wire form of one core record, built
 //! from it by `From`, and its TypeScript is generated like every other record's.
+// Without the `lab` feature (the web page's first module) the measured-data forms below are
+// not built by any binding, but their TypeScript declarations are still emitted for the UI.
+#![cfg_attr(not(feature = "lab"), allow(dead_code))]
 
 use js_sys::{Float64Array, Uint32Array};
 use serde::{Deserialize, Serialize};

@@ -3,6 +3,7 @@
 //! optimize | laws`, see [`crate::control`]) as a plain object and returns the core's record;
 //! `loopSystems` gives a loop's channels as state-space descriptions every other binding accepts.
 
+#[cfg(feature = "lab")]
 use js_sys::Function;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -11,11 +12,15 @@ use wasm_bindgen::prelude::*;
 
 use super::from_js;
 use super::js_error;
+#[cfg(feature = "lab")]
 use super::progress::JsProgress;
 use super::records::to_js;
+#[cfg(feature = "lab")]
 use crate::control::claims::ComparisonRequest;
+#[cfg(feature = "lab")]
 use crate::control::laws::law_catalogue;
 use crate::control::loss_flow::LossFlowRequest;
+#[cfg(feature = "lab")]
 use crate::control::optimise::OptimiseRequest;
 use crate::control::request::LoopRequest;
 use crate::control::tuning::TuningRequest;
@@ -32,6 +37,7 @@ fn run<Req: DeserializeOwned, Out: Serialize>(
     to_js(&run(&request).map_err(js_error)?)
 }
 
+#[cfg(feature = "lab")]
 /// A loop (`servodyn loop`): plant, optional damper, controller and placement, open or closed,
 /// optional sensor; returns metrics, reference/disturbance/command responses, margins, L/S/T.
 #[wasm_bindgen(js_name = controlLoop, unchecked_return_type = "LoopResult")]
@@ -49,6 +55,7 @@ pub fn tune_controller(
     run(request, "tuning request", TuningRequest::run)
 }
 
+#[cfg(feature = "lab")]
 /// Designs compared in closed loop (`servodyn compare`): overshoot, decay ratio, bandwidth and
 /// their ratios to the baseline.
 #[wasm_bindgen(js_name = compareDesigns, unchecked_return_type = "ComparisonRow[]")]
@@ -67,12 +74,14 @@ pub fn loss_flow(
     run(request, "loss-flow request", LossFlowRequest::run)
 }
 
+#[cfg(feature = "lab")]
 /// The control laws with their parameter metadata (`servodyn laws`).
 #[wasm_bindgen(js_name = controlLaws, unchecked_return_type = "LawInfo[]")]
 pub fn control_laws() -> Result<JsValue, JsError> {
     to_js(&law_catalogue())
 }
 
+#[cfg(feature = "lab")]
 /// Assisted optimisation (`servodyn optimize`): the best point, each constraint's status, the
 /// history and the figures before and after. `onProgress` as for `fit`: called every iteration
 /// with `{iteration, evaluations, best_x, best_value, size}`; returning `true` cancels (the best

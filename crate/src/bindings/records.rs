@@ -10,8 +10,11 @@ use crate::error::Error;
 use crate::lti::margins::{bandwidth, margins as loop_margins};
 use crate::lti::step_metrics::{exact_step_info, StepThresholds};
 use crate::lti::{DcGain, Stability};
-use crate::report::{analyze as report, MarginsReport};
+#[cfg(feature = "lab")]
+use crate::report::analyze as report;
+use crate::report::MarginsReport;
 
+#[cfg(feature = "lab")]
 /// Every standard analysis of the description at once (the CLI's `servodyn analyze` output):
 /// poles, zeros, DC gain, stability, step response and metrics, Bode data, margins, bandwidth,
 /// resonance. Bulk samples are plain number arrays here.

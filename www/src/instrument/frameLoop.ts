@@ -5,6 +5,7 @@
 import type { Catalogue, Core, DisplayUnits, FigureTable, Frame, FrameRequest, FrameView, LocusResult, SweepResult } from '../core';
 import { errorMessage } from '../core';
 import type { DesignState, PanelState } from '../panelState';
+import { markFirstFigures } from '../platform/firstFigures';
 import { designDescription, frameRequest } from './design';
 import { definitionsOf, type figuresView } from './figuresView';
 import type { JobClient } from './jobs';
@@ -96,6 +97,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
 
   const showFigures = (table: FigureTable): void => {
     figures.update(table);
+    markFirstFigures();
     window.clearTimeout(announceTimer);
     announceTimer = window.setTimeout(() => { ctx.announce.textContent = `Figures: ${figures.summary(table)}`; }, ANNOUNCE_MS);
   };

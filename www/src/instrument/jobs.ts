@@ -1,71 +1,165 @@
-// Messages between the page and the worker, and the page-side client that drops stale replies:
-// each kind of job keeps only its latest request id, and an older reply is ignored.
+// The one client of the one Web Worker (worker.ts): the page's side of every job that cannot fit
+// a frame (figures, nonlinear simulation, sweeps, influence, loci, optimisation, CSV import,
+// identification). Each worker is started with a WebAssembly module the page compiled (see
+// core.ts), so each module is downloaded and compiled once per page: the first screen's
+// (`core`), or for the optimiser, CSV import and the fit the full one (`lab`, fetched on first
+// use). A client owns one worker, started on its first job; each kind of job keeps only its
+// latest request, an older reply is ignored (its promise never settles), and `cancel`
+// terminates the worker (a running optimisation or fit cannot read messages) so that everything
+// waiting rejects with `Cancelled`.
 import type {
-  Frame, FrameRequest, InfluenceRequest, InfluenceTable, LocusRequest, LocusResult, SweepRequest, SweepResult,
+  ColumnMapping, CoreKind, FitProblem, FitReport, Frame, FrameRequest, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
+  LocusRequest, LocusResult, SweepRequest, SweepResult, TimeWindow,
 } from '../core';
+import { compiledCore, errorMessage } from '../core';
+import type { OptimiseRequest, OptimiseResult, OptimiseStep } from './optimise';
 
-/** A job for the worker. `figures` and `simulate` are the views of a frame the core deferred
- *  (the same frame request, `views` set to them): two kinds, so a slow nonlinear simulation
- *  never holds back the figures of the latest frame. */
-export type Job =
-  | { id: number; kind: 'simulate'; request: FrameRequest }
-  | { id: number; kind: 'sweep'; request: SweepRequest }
-  | { id: number; kind: 'influence'; request: InfluenceRequest }
-  | { id: number; kind: 'locus'; request: LocusRequest }
-  | { id: number; kind: 'figures'; request: FrameRequest };
+/** An import's progress: bytes read of `total`, rows parsed. */
+export interface ImportProgress { bytes: number; total: number; rows: number }
 
-interface Results {
-  simulate: Frame;
-  sweep: SweepResult;
-  influence: InfluenceTable;
-  locus: LocusResult;
-  figures: Frame;
+/** An imported table with the bytes read and the time the worker took (ms). */
+export interface Imported { table: ImportedTable; bytes: number; ms: number }
+
+/** A fit's progress as it crosses (best_x as a plain array). */
+export interface FitStep { iteration: number; evaluations: number; best_x: number[]; best_value: number }
+
+/** What each kind of job sends, answers and reports on the way (`never`: no progress).
+ *  `figures` and `simulate` are the views of a frame the core deferred (the same frame request,
+ *  `views` set to them): two kinds, so a slow nonlinear simulation never holds back the figures
+ *  of the latest frame. */
+export interface Jobs {
+  simulate: { request: FrameRequest; result: Frame; progress: never };
+  sweep: { request: SweepRequest; result: SweepResult; progress: never };
+  influence: { request: InfluenceRequest; result: InfluenceTable; progress: never };
+  locus: { request: LocusRequest; result: LocusResult; progress: never };
+  figures: { request: FrameRequest; result: Frame; progress: never };
+  optimise: { request: OptimiseRequest; result: OptimiseResult; progress: OptimiseStep };
+  import: { request: { file: Blob; options: ImportOptions }; result: Imported; progress: ImportProgress };
+  fit: {
+    request: { table: ImportedTable; mapping: ColumnMapping; window: TimeWindow; problem: FitProblem };
+    result: FitReport;
+    progress: FitStep;
+  };
 }
 
-/** The worker's answer. */
-export type JobReply =
-  | { [K in keyof Results]: { id: number; kind: K; ok: true; result: Results[K] } }[keyof Results]
-  | { id: number; kind: Job['kind']; ok: false; error: string };
+/** A kind of job. */
+export type JobKind = keyof Jobs;
 
-/** Runs jobs in the worker; `run` resolves with the latest job's result or rejects with the
- *  core's message; a superseded job's promise never settles. */
+/** Page → worker: first the compiled core (which of the two modules), then jobs. */
+export type ToWorker =
+  | { kind: 'core'; module: WebAssembly.Module; variant: CoreKind }
+  | { [K in JobKind]: { id: number; kind: K; request: Jobs[K]['request'] } }[JobKind];
+
+/** Worker → page: progress, then one result or one error per job. */
+export type FromWorker =
+  | { [K in JobKind]: { id: number; kind: K; state: 'progress'; progress: Jobs[K]['progress'] } }[JobKind]
+  | { [K in JobKind]: { id: number; kind: K; state: 'done'; result: Jobs[K]['result'] } }[JobKind]
+  | { id: number; kind: JobKind; state: 'error'; error: string };
+
+/** Jobs after which an idle worker is retired: a WebAssembly memory never shrinks, and these
+ *  grow it by the size of a file or a table (import, fit) or run once in a while (optimise).
+ *  The next job starts a fresh worker from the same compiled module (no download, no compile). */
+const RETIRE_AFTER: ReadonlySet<JobKind> = new Set<JobKind>(['import', 'fit', 'optimise']);
+
+/** Rejection of the jobs that `cancel` stopped. */
+export class Cancelled extends Error {
+  constructor() {
+    super('cancelled');
+  }
+}
+
+/** Runs jobs in its worker. */
 export interface JobClient {
-  run<K extends keyof Results>(kind: K, request: Extract<Job, { kind: K }>['request']): Promise<Results[K]>;
+  /** Run a job; resolves with its result or rejects with the core's message. A newer job of the
+   *  same kind supersedes it (its promise then never settles). */
+  run<K extends JobKind>(kind: K, request: Jobs[K]['request'], onProgress?: (p: Jobs[K]['progress']) => void): Promise<Jobs[K]['result']>;
+  /** Stop everything: waiting jobs reject with `Cancelled`; the next job starts a fresh worker. */
+  cancel(): void;
   /** Jobs sent and not yet answered (for a busy indicator). */
   pending(): number;
 }
 
-/** Start the worker. */
-export function createJobClient(onBusy: (busy: number) => void): JobClient {
-  const worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+interface Waiting {
+  kind: JobKind;
+  resolve: (result: unknown) => void;
+  reject: (err: Error) => void;
+  progress?: ((p: unknown) => void) | undefined;
+}
+
+/** A client whose worker runs module `variant` (`lab` for import, fit and optimise); `onBusy`
+ *  hears the number of pending jobs. A client of the first screen's module starts its worker at
+ *  once, so that the worker loads while the page draws its first frame (whose figures are its
+ *  first job); a client of the full module starts it on its first job. */
+export function createJobClient(onBusy: (busy: number) => void = () => undefined, variant: CoreKind = 'core'): JobClient {
+  let worker: Promise<Worker> | undefined;
   let nextId = 1;
-  const latest = new Map<string, number>();
-  const waiting = new Map<number, { resolve: (r: unknown) => void; reject: (e: Error) => void }>();
-  // A worker that cannot start (e.g. blocked by a host page's CSP) fails every waiting job.
-  worker.addEventListener('error', (event) => {
-    const message = `the background worker failed: ${event.message || 'it could not be loaded'}`;
-    waiting.forEach((h) => h.reject(new Error(message)));
+  const latest = new Map<JobKind, number>();
+  const waiting = new Map<number, Waiting>();
+
+  const failAll = (err: Error): void => {
+    waiting.forEach((w) => w.reject(err));
     waiting.clear();
     onBusy(0);
-  });
-  worker.addEventListener('message', (event: MessageEvent<JobReply>) => {
+  };
+  const receive = (event: MessageEvent<FromWorker>): void => {
     const reply = event.data;
-    const handlers = waiting.get(reply.id);
+    const w = waiting.get(reply.id);
+    if (!w) return;
+    if (reply.state === 'progress') {
+      if (latest.get(reply.kind) === reply.id) w.progress?.(reply.progress);
+      return;
+    }
     waiting.delete(reply.id);
     onBusy(waiting.size);
-    if (!handlers || latest.get(reply.kind) !== reply.id) return; // stale: dropped
-    if (reply.ok) handlers.resolve(reply.result);
-    else handlers.reject(new Error(reply.error));
-  });
+    if (RETIRE_AFTER.has(reply.kind) && waiting.size === 0) retire();
+    if (latest.get(reply.kind) !== reply.id) return; // stale: dropped
+    if (reply.state === 'done') w.resolve(reply.result);
+    else w.reject(new Error(reply.error));
+  };
+  const retire = (): void => {
+    // Jobs already handed to this worker were posted before it ends.
+    void worker?.then((w) => w.terminate(), () => undefined);
+    worker = undefined;
+  };
+  const spawn = async (): Promise<Worker> => {
+    const module = await compiledCore(variant);
+    const w = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+    // A worker that cannot start (e.g. blocked by a host page's CSP) fails every waiting job; the
+    // next job tries a fresh one.
+    w.addEventListener('error', (event) => {
+      retire();
+      failAll(new Error(`the background worker failed: ${event.message || 'it could not be loaded'}`));
+    });
+    w.addEventListener('message', receive);
+    w.postMessage({ kind: 'core', module, variant } satisfies ToWorker);
+    return w;
+  };
+
+  if (variant === 'core') {
+    worker = spawn();
+    worker.catch(() => undefined); // reported to the first job
+  }
   return {
-    run: (kind, request) =>
+    run: (kind, request, onProgress) =>
       new Promise((resolve, reject) => {
         const id = nextId++;
         latest.set(kind, id);
-        waiting.set(id, { resolve: resolve as (r: unknown) => void, reject });
+        waiting.set(id, { kind, resolve: resolve as (r: unknown) => void, reject, progress: onProgress as ((p: unknown) => void) | undefined });
         onBusy(waiting.size);
-        worker.postMessage({ id, kind, request } as Job);
+        const starting = (worker ??= spawn());
+        starting.then(
+          (w) => w.postMessage({ id, kind, request } as ToWorker),
+          (err: unknown) => {
+            // E.g. the module could not be downloaded: the next job tries again.
+            if (worker === starting) worker = undefined;
+            failAll(new Error(`the background worker could not start: ${errorMessage(err)}`));
+          },
+        );
       }),
+    cancel: () => {
+      retire();
+      failAll(new Cancelled()); // the jobs it was running
+    },
     pending: () => waiting.size,
   };
 }

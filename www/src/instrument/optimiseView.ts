@@ -12,8 +12,9 @@ import { formatNumber } from '../format';
 import type { PanelState } from '../panelState';
 import { axis, PALETTE } from '../plots/theme';
 import { loopRequest } from './design';
+import { Cancelled, createJobClient } from './jobs';
+import type { Constraint, LoopMetrics, OptimiseRequest, OptimiseResult } from './optimise';
 import { profileOf } from './profiles';
-import { Cancelled, Optimiser, type Constraint, type LoopMetrics, type OptimiseRequest, type OptimiseResult } from './optimise';
 
 /** What the section needs from the panel. */
 export interface OptimiseContext {
@@ -49,7 +50,7 @@ const fmt = (v: number | null | boolean | undefined): string =>
 
 /** Mount the section. */
 export function optimiseView(ctx: OptimiseContext): OptimiseView {
-  const optimiser = new Optimiser();
+  const optimiser = createJobClient(undefined, 'lab');
   const paramList = el('div', { class: 'opt-params', id: 'opt-params' });
   const objective = el('select', { id: 'opt-objective' }, ...OBJECTIVES.map(([k, l]) => el('option', { value: k }, l)));
   const maxIter = el('input', { type: 'number', id: 'opt-max-iter', value: 100, min: 1, step: 1, class: 'num' });
@@ -181,7 +182,7 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
     live.textContent = 'Running…';
     const history: number[] = [];
     drawHistory(history);
-    optimiser.run(request, (step) => {
+    optimiser.run('optimise', request, (step) => {
       progress.value = Math.min(step.iteration, progress.max);
       history.push(step.best_value);
       drawHistory(history);

@@ -4,11 +4,11 @@
 // computation shows the core's message and leaves everything the user had in place.
 import './measured.css';
 
-import type { Characteristic, ColumnMapping, Core, ImportedTable, MeasuredFigures } from '../core';
-import { errorMessage, loadCore } from '../core';
+import type { Characteristic, ColumnMapping, ImportedTable, LabCore, MeasuredFigures } from '../core';
+import { errorMessage, loadLabCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
-import { MeasuredWorker } from './client';
+import { createJobClient } from '../instrument/jobs';
 import { createComparisonView } from './comparison';
 import { EXAMPLES, fetchExample } from './examples';
 import { createIdentifyPanel } from './identifyPanel';
@@ -19,9 +19,10 @@ import { simulateForRecord } from './simulated';
 
 const CHARACTERISTICS: readonly Characteristic[] = ['displacement', 'velocity', 'acceleration'];
 
-/** Load the core, then mount the view into `root`; a failure to load is shown in `root`. */
+/** Load the full core (measured data is not in the first screen's module), then mount the view
+ *  into `root`; a failure to load is shown in `root`. */
 export function mountMeasuredView(root: HTMLElement): void {
-  loadCore().then(
+  loadLabCore().then(
     (core) => mountWithCore(root, core),
     (err: unknown) => {
       root.textContent = `The measured-data view could not load the WebAssembly core: ${errorMessage(err)}`;
@@ -29,9 +30,9 @@ export function mountMeasuredView(root: HTMLElement): void {
   );
 }
 
-/** Mount the view into `root`, computing with `core` (its worker loads its own copy). */
-export function mountWithCore(root: HTMLElement, core: Core): void {
-  const worker = new MeasuredWorker();
+/** Mount the view into `root`, computing with `core` (imports and fits run in a worker). */
+export function mountWithCore(root: HTMLElement, core: LabCore): void {
+  const worker = createJobClient(undefined, 'lab');
   const specs = core.lpmParameters();
   let table: ImportedTable | null = null;
   let setup: SimulationSetup = defaultSetup();
@@ -86,7 +87,7 @@ export function mountWithCore(root: HTMLElement, core: Core): void {
     },
     run: (problem, onProgress) => {
       if (!table) return Promise.reject(new Error('import a record first'));
-      return worker.fit(table, mappingForm.mapping(), mappingForm.window(), problem, onProgress);
+      return worker.run('fit', { table, mapping: mappingForm.mapping(), window: mappingForm.window(), problem }, onProgress);
     },
     cancel: () => worker.cancel(),
     apply: (values) => {
@@ -100,7 +101,7 @@ export function mountWithCore(root: HTMLElement, core: Core): void {
     importStatus.textContent = `importing ${name}…`;
     importProgress.value = 0;
     try {
-      const imported = await worker.importFile(file, {}, (p) => {
+      const imported = await worker.run('import', { file, options: {} }, (p) => {
         importProgress.value = p.total > 0 ? p.bytes / p.total : 0;
         importStatus.textContent = `importing ${name}: ${formatNumber(p.bytes / 1e6, 'MB', 3)} of ${formatNumber(p.total / 1e6, 'MB', 3)}, ${p.rows} rows`;
       });
