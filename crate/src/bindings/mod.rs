@@ -40,7 +40,6 @@ mod fit;
 mod frame;
 mod frequency;
 mod models;
-#[cfg(feature = "lab")]
 mod progress;
 mod records;
 mod system;
