@@ -2,7 +2,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, system::described, time::arrays};
+use super::{js_error, records::to_js, system::described, time::arrays};
 use crate::lti::frequency_response::frequency_response;
 use crate::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
 
@@ -29,7 +29,8 @@ pub fn bode(
 /// Nyquist data along `s = jω` (ω ≥ 0) at the description's frequencies, indented around
 /// imaginary-axis poles with the core's default radius. Returns `{ s_re, s_im, re, im }`
 /// (`Float64Array`s): the contour point `s` and `G(s)`, and `encirclements`, the net clockwise
-/// encirclements of −1 ([`crate::lti::nyquist::NyquistResponse::encirclements`]).
+/// encirclements of −1 ([`crate::lti::nyquist::NyquistResponse::encirclements`]), the
+/// criterion's verdict `criterion` and the compressed `curve` to draw.
 #[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponse")]
 pub fn nyquist(
     #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
@@ -43,11 +44,15 @@ pub fn nyquist(
         ("re", &r.re),
         ("im", &r.im),
     ])?;
-    js_sys::Reflect::set(
-        &object,
-        &JsValue::from_str("encirclements"),
-        &JsValue::from_f64(r.encirclements() as f64),
-    )
-    .map_err(|_| JsError::new("could not build the result object"))?;
+    let set = |key: &str, value: JsValue| {
+        js_sys::Reflect::set(&object, &JsValue::from_str(key), &value)
+            .map_err(|_| JsError::new("could not build the result object"))
+    };
+    set(
+        "encirclements",
+        JsValue::from_f64(r.criterion.encirclements as f64),
+    )?;
+    set("criterion", to_js(&r.criterion)?)?;
+    set("curve", to_js(&r.curve)?)?;
     Ok(object)
 }

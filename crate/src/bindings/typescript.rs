@@ -205,7 +205,14 @@ export interface FrequencyResponse {
  *  the net clockwise encirclements of −1 by the whole contour (python-control's `count`). */
 export interface NyquistResponse {
   s_re: Float64Array; s_im: Float64Array; re: Float64Array; im: Float64Array; encirclements: number;
+  criterion: NyquistCriterion; curve: NyquistCurve;
 }
+
+/** Nyquist's criterion: N encirclements, P open-loop and Z = N + P closed-loop RHP poles. */
+export interface NyquistCriterion { encirclements: number; open_loop_rhp_poles: number; closed_loop_rhp_poles: number }
+
+/** The Nyquist curve as drawn: compressed onto radius `max_magnitude` beyond it (dashed there). */
+export interface NyquistCurve { max_magnitude: number; re: number[]; im: number[]; compressed: boolean[] }
 
 /** Step-metric thresholds as fractions of the steady state (defaults 0.02, 0.1, 0.9). */
 export interface StepThresholds { settling: number; rise_low: number; rise_high: number }

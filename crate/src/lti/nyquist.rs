@@ -1,4 +1,6 @@
-//! Nyquist data: `G(s)` along the positive imaginary axis, indented around imaginary-axis poles.
+//! Nyquist data: `G(s)` along the positive imaginary axis, indented around imaginary-axis poles,
+//! the criterion's verdict (encirclements N, open-loop right-half-plane poles P, closed-loop
+//! Z = N + P) and the image compressed for drawing (python-control 0.10.2's `nyquist_plot`).
 
 use num_complex::Complex64;
 use serde::Serialize;
@@ -12,6 +14,43 @@ use crate::lti::StateSpace;
 pub const DEFAULT_INDENT_RADIUS: f64 = 1e-4;
 /// Points on each indentation arc.
 const ARC_POINTS: usize = 50;
+/// Largest radius of the drawn curve, python-control's `nyquist.max_curve_magnitude` (0.10.2).
+pub const MAX_CURVE_MAGNITUDE: f64 = 15.0;
+/// Smallest radius of the drawn curve: the unit circle and −1 keep a margin of 2× around them.
+pub const MIN_CURVE_MAGNITUDE: f64 = 2.0;
+/// Fraction of the drawn radius over which large magnitudes are blended onto it,
+/// python-control's `nyquist.blend_fraction`.
+pub const BLEND_FRACTION: f64 = 0.15;
+
+/// Nyquist's criterion for the loop `G` under unit negative feedback.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct NyquistCriterion {
+    /// N: net clockwise encirclements of −1 ([`NyquistResponse::encirclements`]).
+    pub encirclements: i64,
+    /// P: open-loop poles with Re p > 0 (poles on the imaginary axis are indented to the right,
+    /// so they count as stable here).
+    pub open_loop_rhp_poles: usize,
+    /// Z = N + P: closed-loop poles in the right half plane by the criterion (0: stable).
+    pub closed_loop_rhp_poles: i64,
+}
+
+/// The image drawn on a Nyquist plot whose large magnitudes are compressed, python-control
+/// 0.10.2's `nyquist_plot` convention: a point with `|G| > b`, `b = (1 − BLEND_FRACTION)·M`,
+/// keeps its phase and gets the magnitude `b + (M − b)(|G| − b)/(|G| + M − 2b)` (which tends to
+/// M as |G| → ∞), and is drawn dashed, as is every point on an indentation arc.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NyquistCurve {
+    /// M: the radius the curve is compressed into. The core picks it so that the circle holds −1
+    /// and every crossing of the negative real axis with a margin of 2× (the crossings decide
+    /// the encirclements), within [[`MIN_CURVE_MAGNITUDE`], [`MAX_CURVE_MAGNITUDE`]].
+    pub max_magnitude: f64,
+    /// Re of the drawn point (equal to Re G where not compressed).
+    pub re: Vec<f64>,
+    /// Im of the drawn point.
+    pub im: Vec<f64>,
+    /// Whether the point is compressed or on an indentation arc (drawn dashed).
+    pub compressed: Vec<bool>,
+}
 
 /// The Nyquist contour `s` (half for ω ≥ 0; the other half is its mirror image) and `G(s)`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -24,6 +63,10 @@ pub struct NyquistResponse {
     pub re: Vec<f64>,
     /// Im G(s).
     pub im: Vec<f64>,
+    /// The criterion's verdict N, P, Z.
+    pub criterion: NyquistCriterion,
+    /// The curve as drawn, with large magnitudes compressed.
+    pub curve: NyquistCurve,
 }
 
 impl NyquistResponse {
@@ -35,21 +78,88 @@ impl NyquistResponse {
     /// it is reliable only when the contour is fine enough that 1 + G turns by less than π per step
     /// and it ends where |G| is small. 0 for a contour of fewer than two points.
     pub fn encirclements(&self) -> i64 {
-        let arg: Vec<f64> = self
-            .re
-            .iter()
-            .zip(&self.im)
-            .map(|(re, im)| im.atan2(1.0 + re))
-            .collect();
-        let turn: f64 = arg
-            .windows(2)
-            .map(|w| {
-                let d = w[1] - w[0];
-                d - std::f64::consts::TAU * (d / std::f64::consts::TAU).round()
-            })
-            .sum();
-        (-turn / std::f64::consts::PI).round() as i64
+        encirclements(&self.re, &self.im)
     }
+}
+
+/// [`NyquistResponse::encirclements`] of the samples `re + j·im`.
+fn encirclements(re: &[f64], im: &[f64]) -> i64 {
+    let arg: Vec<f64> = re
+        .iter()
+        .zip(im)
+        .map(|(re, im)| im.atan2(1.0 + re))
+        .collect();
+    let turn: f64 = arg
+        .windows(2)
+        .map(|w| {
+            let d = w[1] - w[0];
+            d - std::f64::consts::TAU * (d / std::f64::consts::TAU).round()
+        })
+        .sum();
+    (-turn / std::f64::consts::PI).round() as i64
+}
+
+/// |G| at the crossings of the negative real axis by the whole contour: between the samples
+/// whose Im G changes sign (linear interpolation), at samples on it, and at the ends of the half
+/// contour that lie on the imaginary axis (where it joins its mirror image on the real axis).
+fn negative_real_crossings<'a>(
+    s_re: &'a [f64],
+    re: &'a [f64],
+    im: &'a [f64],
+) -> impl Iterator<Item = f64> + 'a {
+    let ends = [0, re.len().saturating_sub(1)]
+        .into_iter()
+        .filter(|k| s_re.get(*k) == Some(&0.0))
+        .map(|k| re[k]);
+    let exact = re
+        .iter()
+        .zip(im)
+        .filter(|(_, i)| **i == 0.0)
+        .map(|(r, _)| *r)
+        .chain(ends)
+        .filter(|r| *r < 0.0)
+        .map(f64::abs);
+    let between = (1..re.len()).filter_map(move |k| {
+        let (i0, i1) = (im[k - 1], im[k]);
+        if i0 * i1 >= 0.0 || re[k - 1] + (re[k] - re[k - 1]) * i0 / (i0 - i1) >= 0.0 {
+            return None;
+        }
+        // ln|G| interpolated linearly in the phase (taken in (0, 2π) around π): exact for
+        // G ∝ e^{c·θ}, the local shape of a smooth curve, where a chord cuts the corner.
+        let phase = |k: usize| im[k].atan2(re[k]).rem_euclid(std::f64::consts::TAU);
+        let (a0, a1) = (phase(k - 1), phase(k));
+        let (l0, l1) = (re[k - 1].hypot(i0).ln(), re[k].hypot(i1).ln());
+        Some((l0 + (l1 - l0) * (std::f64::consts::PI - a0) / (a1 - a0)).exp())
+    });
+    exact.chain(between)
+}
+
+/// The compressed image of `G(s)` along the contour (see [`NyquistCurve`]).
+fn compressed_curve(s_re: &[f64], re: &[f64], im: &[f64]) -> NyquistCurve {
+    let reach = negative_real_crossings(s_re, re, im)
+        .filter(|m| m.is_finite())
+        .fold(1.0, f64::max);
+    let m = (2.0 * reach).clamp(MIN_CURVE_MAGNITUDE, MAX_CURVE_MAGNITUDE);
+    let b = (1.0 - BLEND_FRACTION) * m;
+    let mut curve = NyquistCurve {
+        max_magnitude: m,
+        re: Vec::with_capacity(re.len()),
+        im: Vec::with_capacity(re.len()),
+        compressed: Vec::with_capacity(re.len()),
+    };
+    for ((x, y), sr) in re.iter().zip(im).zip(s_re) {
+        let g = Complex64::new(*x, *y);
+        let mag = g.norm();
+        let drawn = if mag > b {
+            g / mag * (b + (m - b) * (mag - b) / (mag + m - 2.0 * b))
+        } else {
+            g
+        };
+        curve.re.push(drawn.re);
+        curve.im.push(drawn.im);
+        curve.compressed.push(mag > b || *sr != 0.0);
+    }
+    curve
 }
 
 /// Nyquist data along `s = jω` for the ascending frequencies `w` (rad/s, > 0). Around every pole
@@ -122,10 +232,23 @@ pub fn nyquist_response(
         re.push(g.re);
         im.push(g.im);
     }
+    let s_re: Vec<f64> = contour.iter().map(|s| s.re).collect();
+    let n = encirclements(&re, &im);
+    let p = zpk
+        .poles
+        .iter()
+        .filter(|p| p.re > ORIGIN_TOL * scale)
+        .count();
     Ok(NyquistResponse {
-        s_re: contour.iter().map(|s| s.re).collect(),
+        curve: compressed_curve(&s_re, &re, &im),
         s_im: contour.iter().map(|s| s.im).collect(),
+        s_re,
         re,
         im,
+        criterion: NyquistCriterion {
+            encirclements: n,
+            open_loop_rhp_poles: p,
+            closed_loop_rhp_poles: n + p as i64,
+        },
     })
 }
