@@ -156,3 +156,17 @@ fn drawn_curve_holds_minus_one_and_the_crossings() {
         }
     }
 }
+
+/// The nearest approach to −1 is the modulus margin min |1 + L(jω)|: for L = k/(s + 1),
+/// |1 + L|² = ((1 + k)² + ω²)/(1 + ω²) decreases towards 1 as ω → ∞, so on a grid ending at
+/// ω_max it is at the last sample.
+#[test]
+fn closest_approach_is_the_modulus_margin() {
+    let w = servodyn::lti::frequency_response::log_frequencies(1e-2, 1e2, 401).unwrap();
+    let r = nyquist_response(&tf(&[3.0], &[1.0, 1.0]), &w, DEFAULT_INDENT_RADIUS).unwrap();
+    let c = r.closest.unwrap();
+    assert_eq!(c.index, w.len() - 1);
+    let wm = w[w.len() - 1];
+    let exact = ((16.0 + wm * wm) / (1.0 + wm * wm)).sqrt();
+    assert!((c.distance - exact).abs() < 1e-12 && c.frequency == wm);
+}

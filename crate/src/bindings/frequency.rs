@@ -54,5 +54,6 @@ pub fn nyquist(
     )?;
     set("criterion", to_js(&r.criterion)?)?;
     set("curve", to_js(&r.curve)?)?;
+    set("closest", to_js(&r.closest)?)?;
     Ok(object)
 }

@@ -205,8 +205,11 @@ export interface FrequencyResponse {
  *  the net clockwise encirclements of −1 by the whole contour (python-control's `count`). */
 export interface NyquistResponse {
   s_re: Float64Array; s_im: Float64Array; re: Float64Array; im: Float64Array; encirclements: number;
-  criterion: NyquistCriterion; curve: NyquistCurve;
+  criterion: NyquistCriterion; curve: NyquistCurve; closest: ClosestApproach | null;
 }
+
+/** The contour sample nearest to −1: its index, ω (rad/s) and |1 + G| (the modulus margin). */
+export interface ClosestApproach { index: number; frequency: number; distance: number }
 
 /** Nyquist's criterion: N encirclements, P open-loop and Z = N + P closed-loop RHP poles. */
 export interface NyquistCriterion { encirclements: number; open_loop_rhp_poles: number; closed_loop_rhp_poles: number }

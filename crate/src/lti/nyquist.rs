@@ -34,6 +34,18 @@ pub struct NyquistCriterion {
     pub closed_loop_rhp_poles: i64,
 }
 
+/// The contour sample whose image lies nearest to −1: `distance = min |1 + G(s)|`, the modulus
+/// (stability) margin `1/‖S‖∞` read on the samples.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ClosestApproach {
+    /// Index of the sample in the contour (and in the drawn curve).
+    pub index: usize,
+    /// Im s of that sample (rad/s; the frequency ω on the imaginary axis).
+    pub frequency: f64,
+    /// |1 + G(s)| there.
+    pub distance: f64,
+}
+
 /// The image drawn on a Nyquist plot whose large magnitudes are compressed, python-control
 /// 0.10.2's `nyquist_plot` convention: a point with `|G| > b`, `b = (1 − BLEND_FRACTION)·M`,
 /// keeps its phase and gets the magnitude `b + (M − b)(|G| − b)/(|G| + M − 2b)` (which tends to
@@ -67,6 +79,8 @@ pub struct NyquistResponse {
     pub criterion: NyquistCriterion,
     /// The curve as drawn, with large magnitudes compressed.
     pub curve: NyquistCurve,
+    /// Nearest approach to −1 (`None` for an empty contour).
+    pub closest: Option<ClosestApproach>,
 }
 
 impl NyquistResponse {
@@ -234,6 +248,15 @@ pub fn nyquist_response(
     }
     let s_re: Vec<f64> = contour.iter().map(|s| s.re).collect();
     let n = encirclements(&re, &im);
+    let closest = (0..re.len())
+        .map(|k| (k, (1.0 + re[k]).hypot(im[k])))
+        .filter(|(_, d)| d.is_finite())
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(index, distance)| ClosestApproach {
+            index,
+            frequency: contour[index].im,
+            distance,
+        });
     let p = zpk
         .poles
         .iter()
@@ -250,5 +273,6 @@ pub fn nyquist_response(
             open_loop_rhp_poles: p,
             closed_loop_rhp_poles: n + p as i64,
         },
+        closest,
     })
 }
