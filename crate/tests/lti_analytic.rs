@@ -408,3 +408,23 @@ fn static_gains_and_pure_delays_are_analysed() {
     let zero = analyze(&Description::from_json(r#"{"tf": {"num": [0], "den": [1, 1]}}"#).unwrap());
     assert!(matches!(zero, Err(Error::Invalid { what }) if what.contains("G ≡ 0")));
 }
+
+/// The modes of 1/(s² + 2ζω s + ω²) with ζ = 0.3, ω = 5 rad/s: both poles have that ζ and ω_n
+/// and τ = 1/(ζω); an unstable pole has no time constant and a negative ζ (MATLAB's `damp`).
+#[test]
+fn pole_modes_are_damping_natural_frequency_and_time_constant() {
+    use servodyn::lti::modes::PoleMode;
+    let (zeta, wn) = (0.3, 5.0);
+    let sys = tf(&[1.0], &[1.0, 2.0 * zeta * wn, wn * wn], 0.0);
+    for p in sys.poles().unwrap() {
+        let m = PoleMode::of(p);
+        assert_close("ζ", m.damping_ratio, zeta, 1e-12);
+        assert_close("ω_n", m.natural_frequency, wn, 1e-12);
+        assert_close("τ", m.time_constant.unwrap(), 1.0 / (zeta * wn), 1e-12);
+    }
+    let unstable = PoleMode::of(num_complex::Complex64::new(2.0, 0.0));
+    assert_eq!(
+        (unstable.damping_ratio, unstable.time_constant),
+        (-1.0, None)
+    );
+}

@@ -69,6 +69,16 @@ pub fn margins(
     })
 }
 
+/// Margins, −3 dB bandwidth and resonance from one frequency scan
+/// ([`crate::lti::margins::frequency_figures`]): what a Bode plot marks.
+#[wasm_bindgen(js_name = frequencyFigures, unchecked_return_type = "FrequencyFigures")]
+pub fn frequency_figures(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+) -> Result<JsValue, JsError> {
+    let (_, sys) = system::described(description)?;
+    to_js(&crate::lti::margins::frequency_figures(&sys).map_err(js_error)?)
+}
+
 /// Poles (eigenvalues of the state matrix) as `[re, im]` pairs, sorted by real then imaginary
 /// part.
 #[wasm_bindgen(js_name = poles, unchecked_return_type = "Complex[]")]
@@ -77,6 +87,22 @@ pub fn poles(
 ) -> Result<JsValue, JsError> {
     let (_, sys) = system::described(description)?;
     to_js(&pairs(&sys.poles().map_err(js_error)?))
+}
+
+/// The poles with their modes (ζ, ω_n, τ: [`crate::lti::modes::PoleMode`]), in the order of
+/// `poles`.
+#[wasm_bindgen(js_name = poleModes, unchecked_return_type = "PoleMode[]")]
+pub fn pole_modes(
+    #[wasm_bindgen(unchecked_param_type = "SystemDescription")] description: JsValue,
+) -> Result<JsValue, JsError> {
+    let (_, sys) = system::described(description)?;
+    let poles = sys.poles().map_err(js_error)?;
+    to_js(
+        &poles
+            .into_iter()
+            .map(crate::lti::modes::PoleMode::of)
+            .collect::<Vec<_>>(),
+    )
 }
 
 /// Transmission zeros as `[re, im]` pairs, sorted by real then imaginary part.

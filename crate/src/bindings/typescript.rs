@@ -211,6 +211,9 @@ export interface NyquistResponse {
 /** The contour sample nearest to −1: its index, ω (rad/s) and |1 + G| (the modulus margin). */
 export interface ClosestApproach { index: number; frequency: number; distance: number }
 
+/** A pole and its mode: ζ = −Re p/|p|, ω_n = |p| (rad/s), τ = −1/Re p (s; null if Re p ≥ 0). */
+export interface PoleMode { re: number; im: number; damping_ratio: number; natural_frequency: number; time_constant: number | null }
+
 /** Nyquist's criterion: N encirclements, P open-loop and Z = N + P closed-loop RHP poles. */
 export interface NyquistCriterion { encirclements: number; open_loop_rhp_poles: number; closed_loop_rhp_poles: number }
 
@@ -238,6 +241,9 @@ export interface Margins {
 
 /** Resonance peak: largest |G(jω)| at an interior frequency. */
 export interface Resonance { peak: number; peak_db: number; frequency: number }
+
+/** Margins, −3 dB bandwidth (rad/s) and resonance of one system from one frequency scan. */
+export interface FrequencyFigures { margins: Omit<Margins, 'bandwidth'>; bandwidth: number | null; resonance: Resonance | null }
 
 /** Everything `analyze` computes (the CLI's output); samples as plain arrays here. */
 export interface Report {

@@ -17,6 +17,7 @@ pub mod horizon;
 pub mod interconnect;
 pub mod linalg;
 pub mod margins;
+pub mod modes;
 pub mod nyquist;
 pub mod poles_zeros;
 pub mod polynomial;
