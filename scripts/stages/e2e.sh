@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Stage: the Playwright tests of the built site (www/dist) in the system Chromium: the smoke
 # test, the panel test, the optimisation test, the measured-data test and the platform test
-# (URL, autosave, files, offline, standalone, embedding). Each runs even when an earlier one failed.
+# (URL, autosave, files, offline, standalone, embedding) and the plots test (Nyquist verdict and
+# scale, root plane, Bode marks, plot menus). Each runs even when an earlier one failed.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 cd "$ROOT"
@@ -12,4 +13,5 @@ node tests/e2e/panel.mjs || status=1
 node tests/e2e/optimise.mjs || status=1
 node tests/e2e/measured.mjs || status=1
 node tests/e2e/platform.mjs || status=1
+node tests/e2e/plots.mjs || status=1
 exit "$status"

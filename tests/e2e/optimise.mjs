@@ -116,6 +116,7 @@ try {
       await page.keyboard.up('Shift');
       await page.mouse.move(0, 0);
       assert((await page.evaluate(hash, chart)) !== before, 'the plot did not move');
+      await page.click(`${chart} .chart-menu > summary`);
       await page.click(`${chart} .chart-tools button:has-text("Reset zoom")`);
       let restored = false;
       for (let i = 0; i < 30 && !restored; i++) {

@@ -2,9 +2,13 @@
 // axis; Bode magnitude and phase on a shared log-frequency axis; Nyquist; the root plane with
 // the stability field, the precision field and traced locus branches. Each plot overlays the
 // live design, the swept family and the pinned reference (dashed).
-import type { Complex, FrequencyResponse, LocusResult, NyquistResponse, SweepResult } from '../core';
+import type { Complex, FrequencyFigures, FrequencyResponse, LocusResult, NyquistResponse, PoleMode, SweepResult } from '../core';
 import { el } from '../dom';
+import { formatNumber } from '../format';
+import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../plots/bodeMarks';
 import { createLineChart, type Curve } from '../plots/lineChart';
+import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
+import { poleReadout, sgrid, sgridToggle } from '../plots/rootPlane';
 import { PALETTE } from '../plots/theme';
 import { createXyPlot, type Background, type XySeries } from '../plots/xyPlot';
 
@@ -28,6 +32,13 @@ export interface DesignCurves {
   nyquist: NyquistResponse | null;
   poles: Complex[];
   zeros: Complex[];
+  /** The modes of `poles` (ζ, ω_n, τ), read out on hover; absent: coordinates only. */
+  modes?: PoleMode[];
+  /** Margins, bandwidth and resonance of the system the Bode plot shows (marked on it). */
+  frequency?: FrequencyFigures | null;
+  /** Those of the loop transfer function L when the Bode plot shows a closed loop: L's margins
+   *  are stated under the plot (they belong to L's curve, not to the one drawn). */
+  loopFrequency?: FrequencyFigures | null;
 }
 
 /** A family to overlay, with its display factor for the time characteristics. */
@@ -48,9 +59,11 @@ export function plotsView(): {
   const a = createLineChart({ name: 'acceleration', xLabel: 't (s)', yLabel: 'z̈ (cm/s²)', sync: 'time', height: 200 });
   const mag = createLineChart({ name: 'bode-magnitude', xLabel: 'ω (rad/s)', yLabel: '|G| (dB)', logX: true, sync: 'bode', reference: 0 });
   const phase = createLineChart({ name: 'bode-phase', xLabel: 'ω (rad/s)', yLabel: '∠G (°)', logX: true, sync: 'bode', reference: -180 });
-  const nyq = createXyPlot('nyquist', 'Re G(jω)', 'Im G(jω)');
-  const roots = createXyPlot('root-plane', 'Re s (1/s)', 'Im s (rad/s)');
+  const nyq = createXyPlot('nyquist', 'Re L(jω)', 'Im L(jω)', 320, { equalAspect: true });
+  const grid = sgridToggle(() => roots.redraw());
+  const roots = createXyPlot('root-plane', 'Re s (1/s)', 'Im s (rad/s)', 320, { equalAspect: true, tools: [grid.element] });
   const intervals = el('p', { class: 'note', 'aria-live': 'polite' });
+  const bodeCaption = el('p', { class: 'chart-caption', 'data-caption': 'bode' });
   let unit = 'cm';
 
   const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void => {
@@ -87,16 +100,26 @@ export function plotsView(): {
       if (live.bode) curves.push({ label, x: live.bode.w, y: pick(live.bode), color: LIVE });
       return curves;
     };
+    const marks = live.frequency;
+    const shownIsLoop = live.loopFrequency === undefined || live.loopFrequency === null;
+    mag.setOverlay(marks ? magnitudeMarks(marks, shownIsLoop) : null);
+    phase.setOverlay(marks && shownIsLoop ? phaseMarks(marks) : null);
+    const loopText = live.loopFrequency
+      ? `margins of L: gain ${formatNumber(live.loopFrequency.margins.gain_margin_db, 'dB', 3)}, phase ${formatNumber(live.loopFrequency.margins.phase_margin, '°', 3)} (see the Nyquist view)`
+      : null;
+    bodeCaption.textContent = marks ? bodeCaptionText(marks, shownIsLoop, loopText) : '';
     mag.setCurves(freq((f) => f.mag_db, '|G| dB'));
     phase.setCurves(freq((f) => f.phase_deg, '∠G °'));
 
     const nyqSeries: XySeries[] = [];
     family?.result.members.forEach((member, i) =>
       nyqSeries.push({ label: familyLabel(family.result, member.value), x: member.frequency.re, y: member.frequency.im, color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
-    if (reference?.nyquist) nyqSeries.push({ label: 'reference', x: reference.nyquist.re, y: reference.nyquist.im, color: REFERENCE, style: 'line', dashed: true });
-    if (live.nyquist) nyqSeries.push({ label: 'G(jω)', x: live.nyquist.re, y: live.nyquist.im, color: LIVE, style: 'line' });
+    if (reference?.nyquist) nyqSeries.push(...nyquistSeries(reference.nyquist, 'reference', REFERENCE, true));
+    if (live.nyquist) nyqSeries.push(...nyquistSeries(live.nyquist, 'L(jω)', LIVE));
     nyqSeries.push({ label: '−1', x: [-1], y: [0], color: PALETTE.vermillion, style: 'cross' });
-    nyq.setSeries(nyqSeries);
+    const ink = getComputedStyle(nyq.element).color || '#1b1b1b';
+    nyq.setSeries(nyqSeries, undefined, live.nyquist ? { view: nyquistView(live.nyquist), foreground: nyquistMarks(live.nyquist, ink), caption: nyquistVerdict(live.nyquist) } : {});
+    if (live.nyquist) nyq.element.dataset['nyquist'] = nyquistSummary(live.nyquist);
 
     const rootSeries: XySeries[] = [];
     locus?.locus.branches.forEach((branch, i) =>
@@ -104,9 +127,14 @@ export function plotsView(): {
     family?.result.members.forEach((member, i) =>
       rootSeries.push({ label: `poles ${familyLabel(family.result, member.value)}`, x: member.poles.map((p) => p[0]), y: member.poles.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'cross' }));
     if (reference) rootSeries.push({ label: 'reference poles', x: reference.poles.map((p) => p[0]), y: reference.poles.map((p) => p[1]), color: REFERENCE, style: 'cross' });
-    rootSeries.push({ label: 'poles', x: live.poles.map((p) => p[0]), y: live.poles.map((p) => p[1]), color: LIVE, style: 'cross' });
+    const modes = live.modes;
+    rootSeries.push({ label: 'poles', x: live.poles.map((p) => p[0]), y: live.poles.map((p) => p[1]), color: LIVE, style: 'cross', ...(modes ? { info: (i: number) => poleReadout(modes[i]) } : {}) });
     if (live.zeros.length > 0) rootSeries.push({ label: 'zeros', x: live.zeros.map((p) => p[0]), y: live.zeros.map((p) => p[1]), color: LIVE, style: 'circle' });
-    roots.setSeries(rootSeries, fields(0.5));
+    const field = fields(0.5);
+    roots.setSeries(rootSeries, (ctx, box, toPx) => {
+      field(ctx, box, toPx);
+      if (grid.on()) sgrid(ctx, box, toPx);
+    });
     intervals.textContent = locus?.intervals
       ? locus.intervals.length === 0
         ? `No value of ${locus.locus.parameter} in the swept range keeps every pole in the precision field (ζ ≥ 0.5).`
@@ -116,7 +144,7 @@ export function plotsView(): {
 
   return {
     time: el('div', { class: 'stack' }, z.element, v.element, a.element),
-    bode: el('div', { class: 'stack' }, mag.element, phase.element),
+    bode: el('div', { class: 'stack' }, mag.element, phase.element, bodeCaption),
     nyquist: nyq.element,
     roots: roots.element,
     intervals,

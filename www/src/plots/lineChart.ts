@@ -1,13 +1,14 @@
 // A line chart on uPlot for time and frequency plots: several curves (the live design, a
 // swept family, a dashed pinned reference), hover read-out in the legend, click-to-toggle
-// legend entries, drag-zoom and Shift-drag pan of the x axis with a reset button (double-click
-// resets too), PNG and CSV export.
+// legend entries, drag-zoom and Shift-drag pan of the x axis with a reset (double-click resets
+// too), PNG and CSV export in a small menu per plot.
 // The chart is rebuilt only when the set of curves changes; a frame only calls setData.
 import uPlot from 'uplot';
 
 import { el } from '../dom';
 import { widthOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
+import { plotMenu } from './menu';
 import { axis, PLOT_HEIGHT } from './theme';
 
 /** One curve: samples `y` at `x`, its label, colour and style. */
@@ -39,7 +40,12 @@ export interface LineChart {
   readonly element: HTMLElement;
   setCurves(curves: readonly Curve[]): void;
   setLabels(xLabel: string, yLabel: string): void;
+  /** Paint `overlay` over the curves on every draw (marks such as margins); null: none. */
+  setOverlay(overlay: Overlay | null): void;
 }
+
+/** Paints on a drawn uPlot chart (canvas pixels, via `u.valToPos(…, true)`). */
+export type Overlay = (u: uPlot) => void;
 
 const GRID = 'rgba(128,128,128,0.25)';
 
@@ -49,12 +55,13 @@ export function createLineChart(options: ChartOptions): LineChart {
   const reset = el('button', { type: 'button', class: 'small', title: 'Reset the zoom (or double-click the plot)' }, 'Reset zoom');
   const png = el('button', { type: 'button', class: 'small' }, 'PNG');
   const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
-  const element = el('div', { class: 'chart', 'data-chart': options.name }, el('div', { class: 'chart-tools' }, reset, png, csvButton), box);
+  const element = el('div', { class: 'chart', 'data-chart': options.name }, plotMenu(options.name, reset, png, csvButton), box);
   let chart: uPlot | undefined;
   let signature = '';
   let labels = { x: options.xLabel, y: options.yLabel };
   let current: readonly Curve[] = [];
   let data: uPlot.AlignedData = [[]];
+  let overlay: Overlay | null = null;
 
   const build = (curves: readonly Curve[]): void => {
     chart?.destroy();
@@ -83,7 +90,14 @@ export function createLineChart(options: ChartOptions): LineChart {
       ],
       cursor: { drag: { x: true, y: false }, ...(options.sync ? { sync: { key: options.sync } } : {}) },
       legend: { show: true, live: true },
-      ...(options.reference !== undefined ? { hooks: { draw: [(u: uPlot) => drawReference(u, options.reference ?? 0)] } } : {}),
+      hooks: {
+        draw: [
+          (u: uPlot) => {
+            if (options.reference !== undefined) drawReference(u, options.reference);
+            overlay?.(u);
+          },
+        ],
+      },
     };
     chart = new uPlot(opts, data, box);
   };
@@ -149,6 +163,9 @@ export function createLineChart(options: ChartOptions): LineChart {
   return {
     element,
     setCurves,
+    setOverlay: (next) => {
+      overlay = next;
+    },
     setLabels: (x, y) => {
       labels = { x, y };
       box.setAttribute('aria-label', `${y} against ${x}`);

@@ -1,10 +1,13 @@
 // An x–y plot on a plain canvas for the Nyquist diagram and the root plane, where curves are
-// not functions of x: polylines and markers, an optional background painter (stability and
-// precision fields), hover read-out of the nearest point, drag-to-zoom, Shift-drag to pan, with a reset, legend
-// toggles, PNG and CSV export. Only drawing is done here; every plotted number is the core's.
+// not functions of x: polylines (dashed in parts, with arrows for the direction of travel) and
+// markers, background and foreground painters (stability and precision fields, grids, labels),
+// an optional equal scale on both axes (angles true), hover read-out of the nearest point (or
+// the series' own text for it), drag-to-zoom, Shift-drag to pan, and a small menu with reset,
+// PNG and CSV export. Only drawing is done here; every plotted number is the core's.
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { csv, downloadPng, downloadText } from './export';
+import { plotMenu } from './menu';
 
 /** One polyline or marker set. */
 export interface XySeries {
@@ -15,6 +18,12 @@ export interface XySeries {
   /** `line` joins the points; `cross` and `circle` mark them (poles, zeros). */
   style: 'line' | 'cross' | 'circle';
   dashed?: boolean;
+  /** Per point: the segments touching a `true` point are dashed (e.g. compressed magnitudes). */
+  dashedAt?: ArrayLike<boolean>;
+  /** Arrowheads at this many equal arc-length steps along a line, pointing along travel. */
+  arrows?: number;
+  /** Hover text of point `i` (replaces the plain coordinates). */
+  info?: (i: number) => string;
 }
 
 /** The plot's view box in data units. */
@@ -28,10 +37,30 @@ export interface Box {
 /** Paints behind the series (in data coordinates via `toPx`). */
 export type Background = (ctx: CanvasRenderingContext2D, box: Box, toPx: (x: number, y: number) => [number, number]) => void;
 
-/** A mounted x–y plot. */
+/** What a frame adds to its series: the core's default view, a painter on top, a caption. */
+export interface XyExtras {
+  /** Default view box (data units) instead of the one fitted to the series. */
+  view?: Box;
+  /** Paints over the series (labels, markers). */
+  foreground?: Background;
+  /** A line of text under the plot (also the end of the canvas' text alternative). */
+  caption?: string;
+}
+
+/** Options of an x–y plot. */
+export interface XyOptions {
+  /** Same data units per pixel on both axes (circles round, angles true). */
+  equalAspect?: boolean;
+  /** Extra items of the plot menu (e.g. a labelled checkbox for a grid). */
+  tools?: HTMLElement[];
+}
+
+/** A mounted x–y plot. `element.dataset.view` holds the drawn box and plot-area size (px). */
 export interface XyPlot {
   readonly element: HTMLElement;
-  setSeries(series: readonly XySeries[], background?: Background): void;
+  setSeries(series: readonly XySeries[], background?: Background, extras?: XyExtras): void;
+  /** Draw again (after a view toggle). */
+  redraw(): void;
 }
 
 const PAD = { left: 58, right: 12, top: 10, bottom: 40 };
@@ -45,16 +74,19 @@ function tickStep(span: number): number {
 }
 
 /** Create an x–y plot with axis labels. */
-export function createXyPlot(name: string, xLabel: string, yLabel: string, height = 320): XyPlot {
-  const canvas = el('canvas', { class: 'xy-canvas', role: 'img', 'aria-label': `${yLabel} against ${xLabel}` });
+export function createXyPlot(name: string, xLabel: string, yLabel: string, height = 320, options: XyOptions = {}): XyPlot {
+  const alt = `${yLabel} against ${xLabel}`;
+  const canvas = el('canvas', { class: 'xy-canvas', role: 'img', 'aria-label': alt });
+  const caption = el('p', { class: 'chart-caption', 'aria-live': 'polite' });
   const readout = el('output', { class: 'readout', 'aria-live': 'off' }, ' ');
   const legend = el('div', { class: 'legend' });
   const reset = el('button', { type: 'button', class: 'small' }, 'Reset zoom');
   const png = el('button', { type: 'button', class: 'small' }, 'PNG');
   const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
-  const element = el('div', { class: 'chart', 'data-chart': name }, el('div', { class: 'chart-tools' }, reset, png, csvButton), canvas, legend, readout);
+  const element = el('div', { class: 'chart', 'data-chart': name }, plotMenu(name, reset, png, csvButton, ...(options.tools ?? [])), canvas, caption, legend, readout);
   let series: readonly XySeries[] = [];
   let paintBackground: Background | undefined;
+  let extras: XyExtras = {};
   const hidden = new Set<string>();
   let zoom: Box | null = null;
   let drag: { x: number; y: number; x2: number; y2: number } | null = null;
@@ -78,6 +110,21 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
     return { x0: x0 - px, x1: x1 + px, y0: y0 - py, y1: y1 + py };
   };
 
+  const area = (): { w: number; h: number } => ({
+    w: Math.max(240, Math.floor(element.clientWidth || 480)) - PAD.left - PAD.right,
+    h: height - PAD.top - PAD.bottom,
+  });
+  /** The drawn box: the zoom, else the core's view, else the fitted one; with an equal scale the
+   *  axis with fewer units per pixel is widened about its centre. */
+  const viewBox = (): Box => {
+    const box = zoom ?? extras.view ?? auto();
+    if (!options.equalAspect) return box;
+    const { w, h } = area();
+    const u = Math.max((box.x1 - box.x0) / w, (box.y1 - box.y0) / h);
+    const [cx, cy] = [(box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2];
+    return { x0: cx - (u * w) / 2, x1: cx + (u * w) / 2, y0: cy - (u * h) / 2, y1: cy + (u * h) / 2 };
+  };
+
   const draw = (): void => {
     const width = Math.max(240, Math.floor(element.clientWidth || 480));
     const ratio = window.devicePixelRatio || 1;
@@ -92,9 +139,10 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
     ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
     const ink = getComputedStyle(element).color || '#1b1b1b';
     ctx.clearRect(0, 0, width, height);
-    const box = zoom ?? auto();
+    const box = viewBox();
     const w = width - PAD.left - PAD.right;
     const h = height - PAD.top - PAD.bottom;
+    element.dataset['view'] = JSON.stringify({ ...box, width: w, height: h });
     const toPx = (x: number, y: number): [number, number] => [
       PAD.left + ((x - box.x0) / (box.x1 - box.x0)) * w,
       PAD.top + (1 - (y - box.y0) / (box.y1 - box.y0)) * h,
@@ -126,17 +174,7 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
       ctx.lineWidth = s.style === 'line' ? 2 : 1.8;
       ctx.setLineDash(s.dashed ? [6, 4] : []);
       if (s.style === 'line') {
-        ctx.beginPath();
-        let pen = false;
-        for (let i = 0; i < s.x.length; i++) {
-          const x = s.x[i] ?? NaN;
-          const y = s.y[i] ?? NaN;
-          if (!Number.isFinite(x) || !Number.isFinite(y)) { pen = false; continue; }
-          const [px, py] = toPx(x, y);
-          if (pen) ctx.lineTo(px, py); else ctx.moveTo(px, py);
-          pen = true;
-        }
-        ctx.stroke();
+        drawLine(ctx, s, toPx);
       } else {
         ctx.setLineDash([]);
         for (let i = 0; i < s.x.length; i++) {
@@ -151,6 +189,7 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
         }
       }
     }
+    extras.foreground?.(ctx, box, toPx);
     ctx.restore();
     if (drag) {
       ctx.fillStyle = 'rgba(0,114,178,0.15)';
@@ -175,15 +214,13 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
   };
 
   const fromPx = (px: number, py: number): [number, number] => {
-    const box = zoom ?? auto();
-    const width = canvas.clientWidth;
-    const w = width - PAD.left - PAD.right;
-    const h = height - PAD.top - PAD.bottom;
+    const box = viewBox();
+    const { w, h } = area();
     return [box.x0 + ((px - PAD.left) / w) * (box.x1 - box.x0), box.y0 + (1 - (py - PAD.top) / h) * (box.y1 - box.y0)];
   };
 
   canvas.addEventListener('mousedown', (e) => {
-    if (e.shiftKey) pan = { box: zoom ?? auto(), x: e.offsetX, y: e.offsetY };
+    if (e.shiftKey) pan = { box: viewBox(), x: e.offsetX, y: e.offsetY };
     else drag = { x: e.offsetX, y: e.offsetY, x2: e.offsetX, y2: e.offsetY };
   });
   canvas.addEventListener('mousemove', (e) => {
@@ -203,7 +240,7 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
     }
     const [mx, my] = [e.offsetX, e.offsetY];
     let best: { d: number; text: string } | null = null;
-    const box = zoom ?? auto();
+    const box = viewBox();
     const sxPx = (canvas.clientWidth - PAD.left - PAD.right) / (box.x1 - box.x0);
     const syPx = (height - PAD.top - PAD.bottom) / (box.y1 - box.y0);
     const [cx, cy] = fromPx(mx, my);
@@ -214,7 +251,7 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
         const dy = ((s.y[i] ?? NaN) - cy) * syPx;
         const d = dx * dx + dy * dy;
         if (Number.isFinite(d) && (best === null || d < best.d)) {
-          best = { d, text: `${s.label}: (${formatNumber(s.x[i] ?? NaN)}, ${formatNumber(s.y[i] ?? NaN)})` };
+          best = { d, text: s.info ? s.info(i) : `${s.label}: (${formatNumber(s.x[i] ?? NaN)}, ${formatNumber(s.y[i] ?? NaN)})` };
         }
       }
     }
@@ -264,11 +301,70 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
 
   return {
     element,
-    setSeries: (next, background) => {
+    setSeries: (next, background, more = {}) => {
       series = next;
       paintBackground = background;
+      extras = more;
+      caption.textContent = more.caption ?? '';
+      canvas.setAttribute('aria-label', more.caption ? `${alt}. ${more.caption}` : alt);
       renderLegend();
       draw();
     },
+    redraw: () => draw(),
   };
+}
+
+/** Stroke a polyline: gaps at non-finite points, dashed segments where `dashedAt` says, and
+ *  `arrows` arrowheads at equal steps of its length on screen. */
+function drawLine(ctx: CanvasRenderingContext2D, s: XySeries, toPx: (x: number, y: number) => [number, number]): void {
+  const pts: ([number, number] | null)[] = [];
+  for (let i = 0; i < s.x.length; i++) {
+    const x = s.x[i] ?? NaN;
+    const y = s.y[i] ?? NaN;
+    pts.push(Number.isFinite(x) && Number.isFinite(y) ? toPx(x, y) : null);
+  }
+  const dashedSegment = (i: number): boolean => s.dashed === true || s.dashedAt?.[i] === true || s.dashedAt?.[i - 1] === true;
+  // Runs of segments with the same dash, each stroked once.
+  let i = 1;
+  while (i < pts.length) {
+    const a = pts[i - 1];
+    if (!a || !pts[i]) { i++; continue; }
+    const dashed = dashedSegment(i);
+    ctx.setLineDash(dashed ? [6, 4] : []);
+    ctx.beginPath();
+    ctx.moveTo(a[0], a[1]);
+    while (i < pts.length && pts[i] && pts[i - 1] && dashedSegment(i) === dashed) {
+      const p = pts[i] as [number, number];
+      ctx.lineTo(p[0], p[1]);
+      i++;
+    }
+    ctx.stroke();
+  }
+  ctx.setLineDash([]);
+  const n = s.arrows ?? 0;
+  if (n <= 0) return;
+  const lengths = [0];
+  for (let k = 1; k < pts.length; k++) {
+    const [a, b] = [pts[k - 1], pts[k]];
+    lengths.push((lengths[k - 1] ?? 0) + (a && b ? Math.hypot(b[0] - a[0], b[1] - a[1]) : 0));
+  }
+  const total = lengths[lengths.length - 1] ?? 0;
+  if (total < 40) return;
+  ctx.fillStyle = s.color;
+  let k = 1;
+  for (let j = 1; j <= n; j++) {
+    const at = (total * j) / (n + 1);
+    while (k < pts.length - 1 && (lengths[k] ?? 0) < at) k++;
+    const [a, b] = [pts[k - 1], pts[k]];
+    if (!a || !b || (b[0] === a[0] && b[1] === a[1])) continue;
+    const angle = Math.atan2(b[1] - a[1], b[0] - a[0]);
+    const t = (at - (lengths[k - 1] ?? 0)) / Math.max((lengths[k] ?? 0) - (lengths[k - 1] ?? 0), 1e-9);
+    const [px, py] = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+    ctx.beginPath();
+    ctx.moveTo(px + 7 * Math.cos(angle), py + 7 * Math.sin(angle));
+    ctx.lineTo(px - 5 * Math.cos(angle) - 5 * Math.sin(angle), py - 5 * Math.sin(angle) + 5 * Math.cos(angle));
+    ctx.lineTo(px - 5 * Math.cos(angle) + 5 * Math.sin(angle), py - 5 * Math.sin(angle) - 5 * Math.cos(angle));
+    ctx.closePath();
+    ctx.fill();
+  }
 }

@@ -1,0 +1,138 @@
+// End-to-end test of the plots that must tell the truth (issue 11), in headless Chromium on the
+// built site: the Nyquist view of the pneumatic motor under a P loop shows −1 and the curve's
+// nearest approach to it inside the plot area at a readable scale, and its verdict Z = N + P
+// matches the closed-loop poles of the root plane (read from the root plane's CSV export) for a
+// stable and an unstable gain; the root plane has equal scales; the Bode view states margins,
+// bandwidth and resonance; the plot menus hold reset/PNG/CSV. Screenshots go to
+// tests/e2e/artifacts/plots-*.png. Prints `plots: N passed, M failed`.
+import { mkdir } from 'node:fs/promises';
+import { readFile } from 'node:fs/promises';
+import { join } from 'node:path';
+
+import { serve } from '../../scripts/serve.mjs';
+import { launch } from '../../scripts/browser.mjs';
+import { artifacts, assert, check, finish, root } from './harness.mjs';
+
+/** Smallest scale at which the −1 neighbourhood counts as readable (pixels per unit of L). */
+const MIN_PX_PER_UNIT = 40;
+
+/** The drawn view box and plot-area size of the x–y plot `name`. */
+async function view(page, name) {
+  return JSON.parse(await page.locator(`[data-chart="${name}"]`).getAttribute('data-view'));
+}
+
+/** Closed-loop poles from the root plane's CSV export (rows `poles,re,im`). */
+async function exportedPoles(page) {
+  await page.click('[data-chart="root-plane"] .chart-menu > summary');
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.click('[data-chart="root-plane"] .chart-tools button:has-text("CSV")'),
+  ]);
+  const text = await readFile(await download.path(), 'utf8');
+  return text.trim().split('\n').slice(1).map((l) => l.split(',')).filter((c) => c[0] === 'poles').map((c) => [Number(c[1]), Number(c[2])]);
+}
+
+await mkdir(artifacts, { recursive: true });
+const server = await serve(join(root, 'www'));
+const browser = await launch();
+const problems = [];
+try {
+  const context = await browser.newContext({ viewport: { width: 1366, height: 1000 }, acceptDownloads: true });
+  const page = await context.newPage();
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
+  await page.waitForSelector('[data-chart="nyquist"][data-view]', { timeout: 20000 });
+  await page.selectOption('#control-law', 'p');
+  await page.waitForSelector('#c-K_P-value');
+
+  const verdictFor = async (gain) => {
+    const old = await page.locator('[data-chart="nyquist"]').getAttribute('data-nyquist');
+    await page.fill('#c-K_P-value', String(gain));
+    await page.waitForFunction((o) => document.querySelector('[data-chart="nyquist"]')?.getAttribute('data-nyquist') !== o, old, { timeout: 10000 }).catch(() => {});
+    return JSON.parse(await page.locator('[data-chart="nyquist"]').getAttribute('data-nyquist'));
+  };
+  // The gain that leaves a 6 dB gain margin (the curve crosses the negative real axis at −0.5)
+  // and four times it (crossing at −2, unstable), from the core's margins of L under the Bode plot.
+  const base = Number(await page.inputValue('#c-K_P-value'));
+  await page.waitForFunction(() => /margins of L: gain \S+ dB/.test(document.querySelector('[data-caption="bode"]')?.textContent ?? ''));
+  const bodeText = await page.locator('[data-caption="bode"]').innerText();
+  const gmDb = Number(/margins of L: gain (\S+) dB/.exec(bodeText)[1].replace('−', '-'));
+  const k0 = Number((base * 10 ** ((gmDb - 6) / 20)).toPrecision(6));
+
+  await check('Nyquist (pneumatic motor, P loop): −1 and the nearest approach are inside the plot at a readable scale', async () => {
+    const ny = await verdictFor(k0);
+    const v = await view(page, 'nyquist');
+    const inside = (x, y, margin) => x > v.x0 + margin && x < v.x1 - margin && y > v.y0 + margin && y < v.y1 - margin;
+    const pxPerUnit = v.width / (v.x1 - v.x0);
+    const yPerUnit = v.height / (v.y1 - v.y0);
+    console.log(`       K_P = ${k0}: view [${v.x0.toFixed(2)}, ${v.x1.toFixed(2)}] × [${v.y0.toFixed(2)}, ${v.y1.toFixed(2)}], ${pxPerUnit.toFixed(1)} px per unit, nearest approach (${ny.closest.re.toFixed(3)}, ${ny.closest.im.toFixed(3)}) |1 + L| = ${ny.closest.distance.toFixed(3)}, N = ${ny.criterion.encirclements}, P = ${ny.criterion.open_loop_rhp_poles}, Z = ${ny.criterion.closed_loop_rhp_poles}`);
+    assert(Math.abs(pxPerUnit - yPerUnit) < 1e-6 * pxPerUnit, `unequal scales: ${pxPerUnit} vs ${yPerUnit} px per unit`);
+    assert(pxPerUnit >= MIN_PX_PER_UNIT, `${pxPerUnit.toFixed(1)} px per unit < ${MIN_PX_PER_UNIT}`);
+    const margin = 10 / pxPerUnit;
+    assert(inside(-1, 0, margin), '−1 is not inside the plot area');
+    assert(inside(ny.closest.re, ny.closest.im, margin), 'the nearest approach is not inside the plot area');
+    const caption = await page.locator('[data-chart="nyquist"] .chart-caption').innerText();
+    assert(/N = -?\d+/.test(caption) && /P = \d+/.test(caption) && /Z = N \+ P = \d+/.test(caption), `caption reads "${caption}"`);
+  });
+  await page.locator('[data-chart="nyquist"]').screenshot({ path: join(artifacts, 'plots-nyquist-stable.png') });
+
+  await check('the Nyquist verdict matches the closed-loop poles, for a stable and an unstable gain', async () => {
+    const seen = new Set();
+    for (const factor of [1, 4]) {
+      const ny = await verdictFor(k0 * factor);
+      const poles = await exportedPoles(page);
+      const rhp = poles.filter(([re]) => re > 0).length;
+      console.log(`       K_P = ${k0 * factor}: Z = ${ny.criterion.closed_loop_rhp_poles}, closed-loop poles in the RHP: ${rhp} of ${poles.length}`);
+      assert(poles.length > 0, 'no poles in the CSV export');
+      assert(ny.criterion.closed_loop_rhp_poles === rhp, `Z = ${ny.criterion.closed_loop_rhp_poles} but ${rhp} closed-loop poles have Re > 0`);
+      seen.add(rhp === 0 ? 'stable' : 'unstable');
+      if (seen.size === 2) break;
+    }
+    assert(seen.size === 2, `only ${[...seen].join(', ')} loops were tried`);
+  });
+  await page.locator('[data-chart="nyquist"]').screenshot({ path: join(artifacts, 'plots-nyquist-unstable.png') });
+  await verdictFor(k0);
+
+  await check('the root plane has equal scales and its ζ, ω_n grid toggles from the menu', async () => {
+    const v = await view(page, 'root-plane');
+    const sx = v.width / (v.x1 - v.x0);
+    const sy = v.height / (v.y1 - v.y0);
+    assert(Math.abs(sx - sy) < 1e-6 * sx, `unequal scales: ${sx} vs ${sy} px per unit`);
+    await page.click('[data-chart="root-plane"] .chart-menu > summary');
+    await page.check('[data-chart="root-plane"] .sgrid-toggle');
+    await page.click('[data-chart="root-plane"] .chart-menu > summary');
+  });
+  await page.locator('[data-chart="root-plane"]').screenshot({ path: join(artifacts, 'plots-roots.png') });
+
+  await check('the Bode view states the bandwidth and resonance, and the loop margins', async () => {
+    const caption = await page.locator('[data-caption="bode"]').innerText();
+    assert(/bandwidth ω_b = \d/.test(caption), `caption reads "${caption}"`);
+    assert(/margins of L: gain/.test(caption), `caption reads "${caption}"`);
+  });
+  await page.locator('#view-bode').screenshot({ path: join(artifacts, 'plots-bode-loop.png') });
+
+  await check('without a controller the Bode plot marks the margins of the drive itself', async () => {
+    await page.selectOption('#control-law', 'none');
+    await page.waitForFunction(() => /gain margin/.test(document.querySelector('[data-caption="bode"]')?.textContent ?? ''), null, { timeout: 10000 });
+  });
+  await page.locator('#view-bode').screenshot({ path: join(artifacts, 'plots-bode.png') });
+
+  await check('each plot keeps reset, PNG and CSV in its menu', async () => {
+    for (const name of ['displacement', 'bode-magnitude', 'nyquist', 'root-plane']) {
+      const labels = await page.locator(`[data-chart="${name}"] .chart-menu .chart-tools button`).allTextContents();
+      assert(['Reset zoom', 'PNG', 'CSV'].every((l) => labels.includes(l)), `${name}: menu holds ${labels.join(', ')}`);
+      assert(!(await page.locator(`[data-chart="${name}"] .chart-menu .chart-tools`).isVisible()), `${name}: the menu is open before a click`);
+    }
+  });
+
+  await check('no console or page error', async () => {
+    assert(problems.length === 0, problems.join('\n'));
+  });
+} finally {
+  await browser.close();
+  await server.close();
+}
+finish('plots');

@@ -1,0 +1,108 @@
+// How a Nyquist response is drawn (python-control's nyquist_plot conventions): the core's
+// compressed curve, solid where it is G itself and dashed where large magnitudes are blended
+// onto the circle of radius M or the contour runs on an indentation; the mirror image (ω < 0)
+// lighter; arrows for the direction of travel; −1, the unit circle, the nearest approach to −1
+// and the criterion's verdict N, P, Z = N + P. Every number is the core's.
+import type { NyquistResponse } from '../core';
+import { formatNumber } from '../format';
+import type { Background, Box, XySeries } from './xyPlot';
+
+/** Arrowheads on each half of the curve. */
+const ARROWS = 3;
+
+/** The curve for ω ≥ 0 and its mirror image for ω ≤ 0, as the core compressed them. */
+export function nyquistSeries(r: NyquistResponse, label: string, color: string, reference = false): XySeries[] {
+  const { re, im, compressed } = r.curve;
+  const n = re.length;
+  const back = (k: number): number => n - 1 - k;
+  const info = (k: number): string =>
+    `${label} at s = ${formatNumber(r.s_re[k] ?? NaN, '', 3)} + ${formatNumber(r.s_im[k] ?? NaN, '', 4)}j: ` +
+    `${formatNumber(r.re[k] ?? NaN)} ${(r.im[k] ?? 0) < 0 ? '−' : '+'} ${formatNumber(Math.abs(r.im[k] ?? 0))}j${compressed[k] ? ' (drawn compressed)' : ''}`;
+  return [
+    { label, x: re, y: im, color, style: 'line', dashedAt: compressed, arrows: ARROWS, info, ...(reference ? { dashed: true } : {}) },
+    {
+      label: `${label} (ω < 0)`,
+      x: Array.from({ length: n }, (_, k) => re[back(k)] ?? NaN),
+      y: Array.from({ length: n }, (_, k) => -(im[back(k)] ?? NaN)),
+      color: `${color}99`,
+      style: 'line',
+      dashedAt: Array.from({ length: n }, (_, k) => compressed[back(k)] ?? false),
+      arrows: reference ? 0 : ARROWS,
+      ...(reference ? { dashed: true } : {}),
+    },
+  ];
+}
+
+/** The default view: the circle of radius M the core compressed the curve into. */
+export function nyquistView(r: NyquistResponse): Box {
+  const m = 1.08 * r.curve.max_magnitude;
+  return { x0: -m, x1: m, y0: -m, y1: m };
+}
+
+/** The criterion in one sentence, for the loop `L` under unit negative feedback. */
+export function nyquistVerdict(r: NyquistResponse, of = 'L'): string {
+  const { encirclements: n, open_loop_rhp_poles: p, closed_loop_rhp_poles: z } = r.criterion;
+  const verdict = z === 0 ? 'the closed loop is stable' : `the closed loop has ${z} pole${z === 1 ? '' : 's'} in the right half plane (unstable)`;
+  const closest = r.closest ? `; nearest approach to −1: |1 + ${of}| = ${formatNumber(r.closest.distance, '', 3)} at ω = ${formatNumber(r.closest.frequency, 'rad/s', 3)}` : '';
+  return `Nyquist: N = ${n} clockwise encirclement${Math.abs(n) === 1 ? '' : 's'} of −1, P = ${p} open-loop pole${p === 1 ? '' : 's'} in the right half plane, Z = N + P = ${z}: ${verdict}${closest}. Dashed: |${of}| compressed beyond ${formatNumber(0.85 * r.curve.max_magnitude, '', 3)} onto radius ${formatNumber(r.curve.max_magnitude, '', 3)}.`;
+}
+
+/** Painted over the curves: the unit circle, the compression circle, and the nearest approach
+ *  to −1 as a segment from −1 with its distance. */
+export function nyquistMarks(r: NyquistResponse, ink: string): Background {
+  return (ctx, box, toPx) => {
+    const [ox, oy] = toPx(0, 0);
+    const [ux] = toPx(1, 0);
+    const [mx] = toPx(r.curve.max_magnitude, 0);
+    ctx.save();
+    ctx.lineWidth = 1;
+    ctx.strokeStyle = 'rgba(128,128,128,0.7)';
+    ctx.setLineDash([3, 3]);
+    ctx.beginPath();
+    ctx.arc(ox, oy, Math.abs(ux - ox), 0, 2 * Math.PI);
+    ctx.stroke();
+    ctx.strokeStyle = 'rgba(128,128,128,0.35)';
+    ctx.beginPath();
+    ctx.arc(ox, oy, Math.abs(mx - ox), 0, 2 * Math.PI);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    const c = r.closest;
+    const [cx, cy] = c ? toPx(r.curve.re[c.index] ?? NaN, r.curve.im[c.index] ?? NaN) : [NaN, NaN];
+    const [qx, qy] = toPx(-1, 0);
+    if (c && Number.isFinite(cx) && Number.isFinite(cy)) {
+      ctx.strokeStyle = ink;
+      ctx.beginPath();
+      ctx.moveTo(qx, qy);
+      ctx.lineTo(cx, cy);
+      ctx.stroke();
+      ctx.beginPath();
+      ctx.arc(cx, cy, 3.5, 0, 2 * Math.PI);
+      ctx.fillStyle = ink;
+      ctx.fill();
+      ctx.font = '12px system-ui, sans-serif';
+      ctx.textAlign = 'left';
+      ctx.fillText(`min |1 + L| = ${formatNumber(c.distance, '', 3)}`, (qx + cx) / 2 + 6, (qy + cy) / 2 - 6);
+    }
+    ctx.fillStyle = ink;
+    ctx.font = '12px system-ui, sans-serif';
+    ctx.textAlign = 'right';
+    ctx.fillText('−1', qx - 7, qy - 7);
+    const { encirclements: n, open_loop_rhp_poles: p, closed_loop_rhp_poles: z } = r.criterion;
+    ctx.textAlign = 'left';
+    ctx.font = 'bold 12px system-ui, sans-serif';
+    const [left, top] = toPx(box.x0, box.y1);
+    ctx.fillText(`N = ${n}, P = ${p}, Z = N + P = ${z}: ${z === 0 ? 'stable' : 'unstable'}`, left + 8, top + 18);
+    ctx.restore();
+  };
+}
+
+/** The verdict and the drawn nearest approach as JSON, kept on the plot element
+ *  (`data-nyquist`) for tests and assistive tools. */
+export function nyquistSummary(r: NyquistResponse): string {
+  const c = r.closest;
+  return JSON.stringify({
+    criterion: r.criterion,
+    max_magnitude: r.curve.max_magnitude,
+    closest: c ? { re: r.curve.re[c.index], im: r.curve.im[c.index], distance: c.distance, frequency: c.frequency } : null,
+  });
+}
