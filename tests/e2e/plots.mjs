@@ -107,6 +107,21 @@ try {
   });
   await page.locator('[data-chart="root-plane"]').screenshot({ path: join(artifacts, 'plots-roots.png') });
 
+  await check('hovering a pole reads out its ζ, ω_n and τ', async () => {
+    const [[re, im]] = (await exportedPoles(page)).sort((a, b) => b[1] - a[1]);
+    const v = await view(page, 'root-plane');
+    const box = await page.locator('[data-chart="root-plane"] canvas').boundingBox();
+    // The plot area starts 58 px from the canvas' left edge and 10 px from its top (xyPlot PAD).
+    const x = box.x + 58 + ((re - v.x0) / (v.x1 - v.x0)) * v.width;
+    const y = box.y + 10 + (1 - (im - v.y0) / (v.y1 - v.y0)) * v.height;
+    await page.mouse.move(x, y);
+    const text = await page.locator('[data-chart="root-plane"] .readout').innerText();
+    const zeta = -re / Math.hypot(re, im);
+    const shown = Number(/ζ = (\S+),/.exec(text)?.[1]?.replace('−', '-'));
+    assert(/ω_n = \S+ rad\/s/.test(text) && /τ = \S+ s/.test(text), `read-out "${text}"`);
+    assert(Math.abs(shown - zeta) < 2e-3, `ζ reads ${shown}, the pole ${re} + ${im}j has ζ = ${zeta.toFixed(4)}`);
+  });
+
   await check('the Bode view states the bandwidth and resonance, and the loop margins', async () => {
     const caption = await page.locator('[data-caption="bode"]').innerText();
     assert(/bandwidth ω_b = \d/.test(caption), `caption reads "${caption}"`);
