@@ -3,15 +3,9 @@
 // the plots are drawn and the figures shown, types new transfer functions and checks the numbers,
 // checks that bad input shows the core's message and keeps the last good result. Saves
 // screenshots under tests/e2e/artifacts/. Prints `smoke: N passed, M failed`.
-import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
-import { serve } from '../../scripts/serve.mjs';
-import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, paintedPixels, root } from './harness.mjs';
-
-
-
+import { artifacts, assert, check, finish, noProblems, openSite, paintedPixels } from './harness.mjs';
 
 /** Text of the value cell in the figures row named `name`. */
 function figure(page, name) {
@@ -22,23 +16,9 @@ async function setFields(page, fields) {
   for (const [name, value] of Object.entries(fields)) await page.fill(`#tf-${name}`, value);
 }
 
-await mkdir(artifacts, { recursive: true });
 // Serve www/ and open www/dist/ as /dist/: an absolute URL in the build would 404 here.
-const server = await serve(join(root, 'www'));
-const browser = await launch();
-const problems = [];
+const { server, page, problems, close } = await openSite({ viewport: { width: 1280, height: 1000 }, warnings: true });
 try {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-    // Warnings are shown but do not fail (reading canvas pixels back, as this test does, warns).
-    if (msg.type() === 'warning') console.log(`       (console warning: ${msg.text()})`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
 
   await check('page loads under a sub-path and the core computes', async () => {
     await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
@@ -127,14 +107,15 @@ try {
       assert(Number.isFinite(b.median_ms) && b.median_ms > 0, `${b.name}: median ${b.median_ms}`);
       console.log(`       ${b.name}: median ${b.median_ms.toFixed(3)} ms`);
     }
+    const frame = result.frame;
+    assert(frame && Number.isFinite(frame.median_ms) && frame.median_ms > 0, `panel frame: ${JSON.stringify(frame)}`);
+    assert(frame.max_wasm_calls_per_frame === 1, `calls into WebAssembly per frame: ${frame.max_wasm_calls_per_frame} (want 1)`);
+    console.log(`       ${frame.name}: median ${frame.median_ms.toFixed(3)} ms, ${frame.wasm_calls_per_frame} call into WebAssembly per frame`);
   });
 
-  await check('no console error, page error or failed request', async () => {
-    assert(problems.length === 0, problems.join('\n'));
-  });
+  await noProblems(problems);
 } finally {
-  await browser.close();
-  await server.close();
+  await close();
 }
 
 finish('smoke');

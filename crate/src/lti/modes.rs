@@ -6,6 +6,7 @@ use serde::Serialize;
 
 /// One pole and the mode it stands for.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PoleMode {
     /// Re p (1/s).
     pub re: f64,

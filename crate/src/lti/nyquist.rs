@@ -24,6 +24,7 @@ pub const BLEND_FRACTION: f64 = 0.15;
 
 /// Nyquist's criterion for the loop `G` under unit negative feedback.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct NyquistCriterion {
     /// N: net clockwise encirclements of −1 ([`NyquistResponse::encirclements`]).
     pub encirclements: i64,
@@ -37,6 +38,7 @@ pub struct NyquistCriterion {
 /// The contour sample whose image lies nearest to −1: `distance = min |1 + G(s)|`, the modulus
 /// (stability) margin `1/‖S‖∞` read on the samples.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ClosestApproach {
     /// Index of the sample in the contour (and in the drawn curve).
     pub index: usize,
@@ -51,6 +53,7 @@ pub struct ClosestApproach {
 /// keeps its phase and gets the magnitude `b + (M − b)(|G| − b)/(|G| + M − 2b)` (which tends to
 /// M as |G| → ∞), and is drawn dashed, as is every point on an indentation arc.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct NyquistCurve {
     /// M: the radius the curve is compressed into. The core picks it so that the circle holds −1
     /// and every crossing of the negative real axis with a margin of 2× (the crossings decide
@@ -66,6 +69,7 @@ pub struct NyquistCurve {
 
 /// The Nyquist contour `s` (half for ω ≥ 0; the other half is its mirror image) and `G(s)`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct NyquistResponse {
     /// Re s of each contour point (0 on the axis, > 0 on an indentation).
     pub s_re: Vec<f64>,

@@ -12,6 +12,7 @@ use crate::lti::StateSpace;
 
 /// Thresholds of the step metrics (python-control's defaults: 2 % settling, 10–90 % rise).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct StepThresholds {
     /// Settling band as a fraction of the steady state (0.02 = ±2 %).
     pub settling: f64,
@@ -37,6 +38,7 @@ impl Default for StepThresholds {
 /// "instant"; from [`step_info`], as in python-control 0.10 `step_info`, all times are sample
 /// times of the grid (no interpolation between samples):
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct StepInfo {
     /// Rise time (s): from the first sample with `σ·(y − rise_low·y∞) ≥ 0` to the first sample
     /// with `σ·(y − rise_high·y∞) ≥ 0`.

@@ -2,7 +2,7 @@
 // axis; Bode magnitude and phase on a shared log-frequency axis; Nyquist; the root plane with
 // the stability field, the precision field and traced locus branches. Each plot overlays the
 // live design, the swept family and the pinned reference (dashed).
-import type { Complex, FrequencyFigures, FrequencyResponse, LocusResult, NyquistResponse, PoleMode, SweepResult } from '../core';
+import type { ComplexPair, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../plots/bodeMarks';
@@ -28,10 +28,12 @@ export interface MotionCurves {
 /** Everything drawn for one design. */
 export interface DesignCurves {
   motion: MotionCurves | null;
-  bode: FrequencyResponse | null;
-  nyquist: NyquistResponse | null;
-  poles: Complex[];
-  zeros: Complex[];
+  bode: FrequencyResponseArrays | null;
+  nyquist: NyquistResponseArrays | null;
+  poles: ComplexPair[];
+  zeros: ComplexPair[];
+  /** ζ_min of the precision field the core draws on the root plane (null: none). */
+  zetaMin: number | null;
   /** The modes of `poles` (ζ, ω_n, τ), read out on hover; absent: coordinates only. */
   modes?: PoleMode[];
   /** Margins, bandwidth and resonance of the system the Bode plot shows (marked on it). */
@@ -69,9 +71,10 @@ export function plotsView(): {
   const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void => {
     if (lengthUnit !== unit) {
       unit = lengthUnit;
-      z.setLabels('t (s)', `z (${unit})`);
-      v.setLabels('t (s)', `ż (${unit}/s)`);
-      a.setLabels('t (s)', `z̈ (${unit}/s²)`);
+      const label = (symbol: string, suffix: string): string => (unit ? `${symbol} (${unit}${suffix})` : symbol);
+      z.setLabels('t (s)', label('z', ''));
+      v.setLabels('t (s)', label('ż', '/s'));
+      a.setLabels('t (s)', label('z̈', '/s²'));
     }
     const time = (pick: (m: MotionCurves) => ArrayLike<number> | undefined, k: number, label: string): Curve[] => {
       // Family, then reference, then the live design last, so it is drawn on top.
@@ -130,15 +133,16 @@ export function plotsView(): {
     const modes = live.modes;
     rootSeries.push({ label: 'poles', x: live.poles.map((p) => p[0]), y: live.poles.map((p) => p[1]), color: LIVE, style: 'cross', ...(modes ? { info: (i: number) => poleReadout(modes[i]) } : {}) });
     if (live.zeros.length > 0) rootSeries.push({ label: 'zeros', x: live.zeros.map((p) => p[0]), y: live.zeros.map((p) => p[1]), color: LIVE, style: 'circle' });
-    const field = fields(0.5);
+    const zeta = live.zetaMin;
+    const field = fields(zeta);
     roots.setSeries(rootSeries, (ctx, box, toPx) => {
       field(ctx, box, toPx);
       if (grid.on()) sgrid(ctx, box, toPx);
     });
     intervals.textContent = locus?.intervals
       ? locus.intervals.length === 0
-        ? `No value of ${locus.locus.parameter} in the swept range keeps every pole in the precision field (ζ ≥ 0.5).`
-        : `${locus.locus.parameter} keeps every pole in the precision field (ζ ≥ 0.5) on: ${locus.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ')}.`
+        ? `No value of ${locus.locus.parameter} in the swept range keeps every pole in the precision field (ζ ≥ ${zeta ?? '—'}).`
+        : `${locus.locus.parameter} keeps every pole in the precision field (ζ ≥ ${zeta ?? '—'}) on: ${locus.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ')}.`
       : '';
   };
 
@@ -153,13 +157,14 @@ export function plotsView(): {
 }
 
 /** Shades the stability field (Re s < 0) and the precision field (damping ζ ≥ ζ_min: the
- *  sector within ±acos ζ_min of the negative real axis). */
-function fields(zetaMin: number): Background {
+ *  sector within ±acos ζ_min of the negative real axis; ζ_min from the core's frame). */
+function fields(zetaMin: number | null): Background {
   return (ctx, box, toPx) => {
     const [x0, y0] = toPx(Math.min(box.x0, 0), box.y1);
     const [x1, y1] = toPx(Math.min(0, box.x1), box.y0);
     ctx.fillStyle = 'rgba(0,158,115,0.08)';
     ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
+    if (zetaMin === null) return;
     // Sector: the rays at angle π ± acos ζ from the origin, drawn to far beyond the view.
     const far = 10 * Math.max(Math.abs(box.x0), Math.abs(box.x1), Math.abs(box.y0), Math.abs(box.y1), 1);
     const slope = Math.tan(Math.acos(zetaMin));

@@ -3,7 +3,7 @@
 // onto the circle of radius M or the contour runs on an indentation; the mirror image (ω < 0)
 // lighter; arrows for the direction of travel; −1, the unit circle, the nearest approach to −1
 // and the criterion's verdict N, P, Z = N + P. Every number is the core's.
-import type { NyquistResponse } from '../core';
+import type { NyquistResponseArrays as NyquistResponse } from '../core';
 import { formatNumber } from '../format';
 import type { Background, Box, XySeries } from './xyPlot';
 
