@@ -15,6 +15,7 @@ use servodyn::frame::{
 use servodyn::lti::frequency_response::{
     auto_frequency_range, frequency_response, log_frequencies,
 };
+use servodyn::lti::margins::frequency_figures;
 use servodyn::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
 use servodyn::lti::time_response::{forced_response, InputHold};
 use servodyn::lti::{Stability, StateSpace};
@@ -159,6 +160,34 @@ fn a_pid_loop_frame_shows_z_over_r_and_the_nyquist_contour_of_l() {
     );
     assert_eq!(f.stability, Stability::of_poles(&r.poles().unwrap()));
     assert_eq!(f.stability, Stability::Stable, "this PID loop is stable");
+}
+
+/// The Bode view's marks are the margins, bandwidth and resonance of z/r and of L, and the root
+/// plane's modes are those of its poles, in their order.
+#[test]
+fn a_loop_frame_marks_the_margins_of_l_and_the_modes_of_its_poles() {
+    let f = frame(PID_LOOP, STEP_50, "");
+    let systems = serde_json::from_str::<LoopRequest>(PID_LOOP)
+        .unwrap()
+        .systems()
+        .unwrap();
+    let marks = f.bode_marks.as_ref().unwrap();
+    assert_eq!(marks.shown, frequency_figures(&systems.reference).unwrap());
+    assert_eq!(
+        marks.loop_tf.as_ref().unwrap(),
+        &frequency_figures(&systems.loop_tf).unwrap()
+    );
+    let roots = f.roots.as_ref().unwrap();
+    assert_eq!(roots.modes.len(), roots.poles.len());
+    for (m, p) in roots.modes.iter().zip(&roots.poles) {
+        assert_eq!([m.re, m.im], *p);
+    }
+    let open = frame(
+        r#"{"plant": {"model": "lpm"}, "structure": "open"}"#,
+        STEP_50,
+        "",
+    );
+    assert!(open.bode_marks.unwrap().loop_tf.is_none(), "no loop, no L");
 }
 
 #[test]
