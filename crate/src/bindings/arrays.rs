@@ -15,7 +15,7 @@ use crate::data::{
     Column, Comparison, Dialect, ErrorFigures, Measurement, Overlap, Sampling, Table,
 };
 use crate::lti::frequency_response::FrequencyResponse;
-use crate::lti::nyquist::NyquistResponse;
+use crate::lti::nyquist::{ClosestApproach, NyquistCriterion, NyquistCurve, NyquistResponse};
 use crate::lti::time_response::TimeResponse;
 use crate::models::hydraulic::HydraulicResponse;
 use crate::models::pneumatic::{LpmResponse, LpmStop};
@@ -118,6 +118,12 @@ pub struct NyquistResponseArrays {
     pub im: Samples,
     /// Net clockwise encirclements of −1 by the whole contour (python-control's `count`).
     pub encirclements: i64,
+    /// The criterion's verdict N, P, Z = N + P.
+    pub criterion: NyquistCriterion,
+    /// The curve as drawn, large magnitudes compressed.
+    pub curve: NyquistCurve,
+    /// Nearest approach to −1.
+    pub closest: Option<ClosestApproach>,
 }
 
 impl From<&NyquistResponse> for NyquistResponseArrays {
@@ -127,7 +133,10 @@ impl From<&NyquistResponse> for NyquistResponseArrays {
             s_im: (&r.s_im).into(),
             re: (&r.re).into(),
             im: (&r.im).into(),
-            encirclements: r.encirclements(),
+            encirclements: r.criterion.encirclements,
+            criterion: r.criterion,
+            curve: r.curve.clone(),
+            closest: r.closest,
         }
     }
 }

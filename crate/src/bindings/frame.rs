@@ -67,6 +67,7 @@ fn frame_js(f: Frame) -> Result<JsValue, JsError> {
         )?;
         Ok(object.into())
     });
+    set(&object, "bode_marks", to_js(&f.bode_marks)?)?;
     set(&object, "nyquist", or_null(nyquist)?)?;
     set(&object, "roots", to_js(&f.roots)?)?;
     set(&object, "figures", to_js(&f.figures)?)?;

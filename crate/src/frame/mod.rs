@@ -41,6 +41,8 @@ use crate::error::Result;
 use crate::lti::frequency_response::{
     auto_frequency_range, frequency_response, log_frequencies, FrequencyResponse,
 };
+use crate::lti::margins::{frequency_figures, FrequencyFigures};
+use crate::lti::modes::PoleMode;
 use crate::lti::nyquist::{nyquist_response, NyquistResponse, DEFAULT_INDENT_RADIUS};
 use crate::lti::{Stability, StateSpace};
 
@@ -90,6 +92,19 @@ pub struct RootsView {
     pub zeros: Vec<[f64; 2]>,
     /// Damping ratio bounding the precision field shaded on the plane (the study's ζ ≥ 0.5).
     pub zeta_min: f64,
+    /// Each pole's ζ, ω_n and τ, in the order of `poles` (read out on the plane).
+    pub modes: Vec<PoleMode>,
+}
+
+/// What the Bode view marks (MATLAB's `margin` plot, plus bandwidth and resonance).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub struct BodeMarks {
+    /// Margins, bandwidth and resonance of the system the Bode view shows.
+    pub shown: FrequencyFigures,
+    /// Those of the loop transfer function L of a closed loop (`null` without a loop): the
+    /// margins that decide closed-loop stability belong to L, not to the curve shown.
+    pub loop_tf: Option<FrequencyFigures>,
 }
 
 /// Everything one frame draws (see the module docs); a view not asked for, or deferred, is
@@ -105,6 +120,8 @@ pub struct Frame {
     /// frequencies over its automatic range.
     #[cfg_attr(target_arch = "wasm32", tsify(type = "FrequencyResponseArrays | null"))]
     pub bode: Option<FrequencyResponse>,
+    /// Margins, bandwidth and resonance marked on the Bode view (with it).
+    pub bode_marks: Option<BodeMarks>,
     /// Nyquist contour of L (closed loop) or of the system.
     pub nyquist: Option<NyquistView>,
     /// Poles, zeros and the precision field.
@@ -175,10 +192,21 @@ impl FrameRequest {
         } else {
             None
         };
-        let bode = if wants(FrameView::Bode, false) {
-            Some(frequency_response(sys, &frame_frequencies(sys)?)?)
+        let (bode, bode_marks) = if wants(FrameView::Bode, false) {
+            let marks = BodeMarks {
+                shown: frequency_figures(sys)?,
+                loop_tf: analysed
+                    .loop_tf
+                    .as_ref()
+                    .map(frequency_figures)
+                    .transpose()?,
+            };
+            (
+                Some(frequency_response(sys, &frame_frequencies(sys)?)?),
+                Some(marks),
+            )
         } else {
-            None
+            (None, None)
         };
         let nyquist = if wants(FrameView::Nyquist, false) {
             let (of, l) = match &analysed.loop_tf {
@@ -198,6 +226,7 @@ impl FrameRequest {
                 poles: pairs(&poles),
                 zeros: pairs(&sys.zeros()?),
                 zeta_min: PrecisionField::default().zeta_min,
+                modes: poles.iter().copied().map(PoleMode::of).collect(),
             })
         } else {
             None
@@ -213,6 +242,7 @@ impl FrameRequest {
             units,
             time,
             bode,
+            bode_marks,
             nyquist,
             roots,
             figures,

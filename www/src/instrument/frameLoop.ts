@@ -35,6 +35,9 @@ function curvesOf(f: Frame, previous: MotionCurves | null): DesignCurves {
     poles: f.roots?.poles ?? [],
     zeros: f.roots?.zeros ?? [],
     zetaMin: f.roots?.zeta_min ?? null,
+    modes: f.roots?.modes ?? [],
+    frequency: f.bode_marks?.shown ?? null,
+    loopFrequency: f.bode_marks?.loop_tf ?? null,
   };
 }
 
