@@ -4,7 +4,7 @@
 //! margins, resonance and bandwidth; plus the elasticities) and a 500-step parametric root locus.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use servodyn::analysis::figures::FigureDefinitions;
+use servodyn::analysis::figures::{figures, FigureDefinitions};
 use servodyn::analysis::locus::parameter_locus;
 use servodyn::analysis::parametric::with_param;
 use servodyn::analysis::study::table1;
@@ -12,6 +12,14 @@ use servodyn::description::Description;
 
 fn benches(c: &mut Criterion) {
     let defs = FigureDefinitions::default();
+    // One frame of the instrument: every dynamic figure of the pneumatic motor (Table 1 point).
+    let lpm = Description::from_json(r#"{"model": "lpm", "params": {"p": 6}}"#)
+        .expect("lpm")
+        .state_space()
+        .expect("lpm state space");
+    c.bench_function("figures_lpm", |b| {
+        b.iter(|| figures(black_box(&lpm), &defs).expect("figures"))
+    });
     c.bench_function("influence_table_lpm_3x3", |b| {
         b.iter(|| table1(black_box(&defs)).expect("table"))
     });

@@ -35,7 +35,10 @@ fn rise_time_is_smooth_in_a() {
         let cubic = (-tr[k - 2] + 4.0 * tr[k - 1] + 4.0 * tr[k + 1] - tr[k + 2]) / 6.0;
         worst = worst.max((tr[k] - cubic).abs() / tr[k]);
     }
-    assert!(worst < 1e-8, "largest gap to the local cubic: {worst:e} of t_r");
+    assert!(
+        worst < 1e-8,
+        "largest gap to the local cubic: {worst:e} of t_r"
+    );
     // And the curve does move: the figure is not constant over the range.
     assert!((tr[0] - tr[300]).abs() > 1e-3 * tr[0]);
 }

@@ -61,3 +61,36 @@ fn dead_time_shifts_every_instant() {
     assert!((b.settling_time.unwrap() - a.settling_time.unwrap() - 0.37).abs() < 1e-12);
     assert!((b.peak_time.unwrap() - a.peak_time.unwrap() - 0.37).abs() < 1e-12);
 }
+
+#[test]
+fn frequency_figures_to_1e_10() {
+    use servodyn::lti::margins::frequency_figures;
+    // PT2: resonance at ω_n·√(1 − 2ζ²), peak 1/(2ζ√(1 − ζ²)).
+    for (wn, z) in [(4.0f64, 0.2f64), (1.0, 0.01), (3e3, 0.5)] {
+        let f = frequency_figures(&tf(&[wn * wn], &[1.0, 2.0 * z * wn, wn * wn], 0.0)).unwrap();
+        let r = f.resonance.unwrap();
+        let wr = wn * (1.0 - 2.0 * z * z).sqrt();
+        assert!(
+            (r.frequency - wr).abs() <= 1e-10 * wr,
+            "{} vs {wr}",
+            r.frequency
+        );
+        let peak = 1.0 / (2.0 * z * (1.0 - z * z).sqrt());
+        assert!((r.peak - peak).abs() <= 1e-12 * peak);
+    }
+    // 1/(s(s+1)): |G(jω)| = 1 at ω_c² = (√5 − 1)/2; PM = 180° − 90° − atan(ω_c).
+    let f = frequency_figures(&tf(&[1.0], &[1.0, 1.0, 0.0], 0.0)).unwrap();
+    let wc = ((5f64.sqrt() - 1.0) / 2.0).sqrt();
+    let m = f.margins;
+    assert!((m.gain_crossover.unwrap() - wc).abs() <= 1e-10 * wc);
+    let pm = 90.0 - wc.atan().to_degrees();
+    assert!((m.phase_margin.unwrap() - pm).abs() <= 1e-10 * pm);
+    // PT1 with dead time: −3 dB at √(10^0.3 − 1)/T; 1/(s+1)³: phase crossover at √3, GM 8.
+    let t = 0.5;
+    let f = frequency_figures(&tf(&[1.0], &[t, 1.0], 0.2)).unwrap();
+    let bw = (10f64.powf(0.3) - 1.0).sqrt() / t;
+    assert!((f.bandwidth.unwrap() - bw).abs() <= 1e-10 * bw);
+    let f = frequency_figures(&tf(&[1.0], &[1.0, 3.0, 3.0, 1.0], 0.0)).unwrap();
+    assert!((f.margins.phase_crossover.unwrap() - 3f64.sqrt()).abs() <= 1e-10 * 3f64.sqrt());
+    assert!((f.margins.gain_margin.unwrap() - 8.0).abs() <= 1e-10 * 8.0);
+}

@@ -70,11 +70,39 @@ impl FrequencyEvaluator {
     /// gives `x_i = (b_i + Σ_{l>i} t_il·x_l)/(s − t_ii)`, a 2×2 block (nonzero subdiagonal, which
     /// nalgebra's Schur sets exactly to zero elsewhere) is solved by Cramer's rule.
     fn rational_in(&self, s: Complex64, x: &mut Vec<Complex64>) -> Option<Complex64> {
+        x.clear();
+        x.extend(self.b.iter().map(|v| Complex64::new(*v, 0.0)));
+        self.solve_in(s, x)?;
+        let g = self.output(x) + self.d;
+        g.is_finite().then_some(g)
+    }
+
+    /// `c·x`.
+    fn output(&self, x: &[Complex64]) -> Complex64 {
+        self.c.iter().zip(x).map(|(c, x)| x * c).sum()
+    }
+
+    /// `G(jω)` and its derivative `dG/dω` (both including the dead time); `None` at a pole.
+    /// `dR/ds = −C·(sI − A)⁻²·B` takes a second back substitution, so
+    /// `dG/dω = j·(dR/ds − T·R)·e^{−jωT}`.
+    pub fn slope(&self, w: f64) -> Option<(Complex64, Complex64)> {
+        let s = Complex64::new(0.0, w);
+        let mut x: Vec<Complex64> = self.b.iter().map(|v| Complex64::new(*v, 0.0)).collect();
+        self.solve_in(s, &mut x)?;
+        let r = self.output(&x) + self.d;
+        self.solve_in(s, &mut x)?;
+        let dr = -self.output(&x);
+        let e = Complex64::from_polar(1.0, -w * self.delay);
+        let j = Complex64::new(0.0, 1.0);
+        let (g, dg) = (r * e, j * (dr - self.delay * r) * e);
+        (g.is_finite() && dg.is_finite()).then_some((g, dg))
+    }
+
+    /// Overwrite `x` with `(sI − T)⁻¹·x`; `None` where `sI − T` is singular.
+    fn solve_in(&self, s: Complex64, x: &mut [Complex64]) -> Option<()> {
         let n = self.b.len();
         let t = &self.t;
         let zero = Complex64::new(0.0, 0.0);
-        x.clear();
-        x.extend(self.b.iter().map(|v| Complex64::new(*v, 0.0)));
         let tail = |i: usize, from: usize, x: &[Complex64]| -> Complex64 {
             t[i * n + from..(i + 1) * n]
                 .iter()
@@ -107,14 +135,7 @@ impl FrequencyEvaluator {
                 k -= 1;
             }
         }
-        let g = self
-            .c
-            .iter()
-            .zip(x.iter())
-            .map(|(c, x)| x * c)
-            .sum::<Complex64>()
-            + self.d;
-        g.is_finite().then_some(g)
+        Some(())
     }
 
     /// `G(jω)` including the dead time; `None` at a pole on the imaginary axis.

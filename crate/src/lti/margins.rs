@@ -259,8 +259,11 @@ fn bandwidth_on(scan: &Scan, sys: &StateSpace) -> Result<Option<f64>> {
     Ok(scan.refine(|g| g.norm() - level, scan.w[i - 1], scan.w[i]))
 }
 
-/// Resonance peak: the global maximum of |G(jω)| on the scan grid, refined by golden-section
-/// search in log ω between its grid neighbours. `None` when the maximum sits at either end of
+/// Resonance peak: the global maximum of |G(jω)| on the scan grid, refined between its grid
+/// neighbours on the root of `d|G|²/dω = 2·Re(conj G·dG/dω)` (bisection in log ω to 10⁻¹⁵
+/// relative: the slope changes sign at the peak, so the frequency is found to rounding, where a
+/// search on |G| itself stops at √ε ≈ 10⁻⁸); by golden-section search when the slope does not
+/// bracket it. `None` when the maximum sits at either end of
 /// the grid (a magnitude that only falls, or only rises, has no resonance).
 pub fn resonance(sys: &StateSpace) -> Result<Option<Resonance>> {
     Ok(resonance_on(&Scan::new(sys)?))
@@ -275,8 +278,12 @@ fn resonance_on(scan: &Scan) -> Option<Resonance> {
     if i == 0 || i + 1 == scan.g.len() {
         return None;
     }
+    if let Some(r) = peak_by_slope(scan, scan.w[i - 1], scan.w[i + 1]) {
+        return Some(r);
+    }
     let mag = |lw: f64| scan.eval.at(lw.exp()).map_or(f64::INFINITY, |g| g.norm());
-    // Golden-section search (Kiefer 1953) on ln ω, maximising |G|.
+    // Golden-section search (Kiefer 1953) on ln ω, maximising |G|, where the slope does not
+    // bracket the peak (a flat top).
     let r = 0.5 * (5f64.sqrt() - 1.0);
     let (mut a, mut b) = (scan.w[i - 1].ln(), scan.w[i + 1].ln());
     let mut x1 = b - r * (b - a);
@@ -305,5 +312,31 @@ fn resonance_on(scan: &Scan) -> Option<Resonance> {
         peak,
         peak_db: 20.0 * peak.log10(),
         frequency: w,
+    })
+}
+
+/// The peak of |G| inside `[a, b]` where `d|G|²/dω` goes from positive to negative.
+fn peak_by_slope(scan: &Scan, mut a: f64, mut b: f64) -> Option<Resonance> {
+    let slope = |w: f64| scan.eval.slope(w).map(|(g, dg)| (g.conj() * dg).re);
+    if !(slope(a)? > 0.0 && slope(b)? < 0.0) {
+        return None;
+    }
+    for _ in 0..200 {
+        if b - a <= 1e-15 * b {
+            break;
+        }
+        let m = (a * b).sqrt();
+        if slope(m)? > 0.0 {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    let frequency = 0.5 * (a + b);
+    let peak = scan.eval.at(frequency)?.norm();
+    Some(Resonance {
+        peak,
+        peak_db: 20.0 * peak.log10(),
+        frequency,
     })
 }
