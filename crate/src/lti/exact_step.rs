@@ -2,8 +2,8 @@
 //!
 //! The state of `ẋ = A x + B` from rest is propagated exactly ([`StepMap`]) on a bracketing grid
 //! the core chooses from the poles, not from any plot: piecewise uniform, with steps of
-//! `0.15/|p|` (≈ 40 samples per period) for as long as a pole's mode is alive (`36/|Re p|`,
-//! e^{−36} ≈ 2·10⁻¹⁶), at least [`MIN_SAMPLES`] over the horizon. Between two samples the
+//! `0.3/|p|` (≈ 21 samples per period, so an interval holds at most one extremum of that
+//! mode) for as long as a pole's mode is alive (`30/|Re p|`, e^{−30} ≈ 10⁻¹³), at least [`MIN_SAMPLES`] over the horizon. Between two samples the
 //! state is the closed form `x(t_k + h) = x_k + ∫₀ʰ e^{Aτ} dτ·ẋ_k`, `ẋ(t_k + h) = e^{Ah}·ẋ_k`
 //! (a Taylor series when `‖A‖₁·h ≤ 1/2`, the matrix exponential otherwise), so `y`, `ẏ` and
 //! `ÿ` are exact at any `t`. Crossings `y(t) = L` are bracketed on the samples and refined by
@@ -25,9 +25,9 @@ pub const MIN_SAMPLES: usize = 400;
 /// Most samples of the bracketing grid (steps are widened in proportion beyond it).
 pub const MAX_SAMPLES: usize = 200_000;
 /// Step of the bracketing grid per pole, as a fraction of `1/|p|`.
-const STEP_PER_POLE: f64 = 0.15;
-/// A pole's mode is followed on its fine step for `LIFETIME/|Re p|` (e^{−36} ≈ 2·10⁻¹⁶).
-const LIFETIME: f64 = 36.0;
+const STEP_PER_POLE: f64 = 0.3;
+/// A pole's mode is followed on its fine step for `LIFETIME/|Re p|` (e^{−30} ≈ 10⁻¹³).
+const LIFETIME: f64 = 30.0;
 /// Largest `‖A‖₁·h` evaluated by the Taylor series (16 terms reach 10⁻¹⁸).
 const TAYLOR_RADIUS: f64 = 0.5;
 /// Terms of the Taylor series.
