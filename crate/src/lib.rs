@@ -7,10 +7,13 @@ pub mod analysis;
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;
 pub mod blocks;
+pub mod catalogue;
 pub mod control;
 pub mod data;
 pub mod description;
 pub mod error;
+pub mod exercise;
+pub mod frame;
 pub mod identify;
 pub mod lti;
 pub mod models;

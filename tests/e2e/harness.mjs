@@ -1,8 +1,12 @@
 // What every end-to-end script shares: the repository paths, named checks that record their
 // outcome and keep going, and the closing `<suite>: N passed, M failed` line that the test runner
 // counts (with the exit code set accordingly).
+import { mkdir } from 'node:fs/promises';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+
+import { launch } from '../../scripts/browser.mjs';
+import { serve } from '../../scripts/serve.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 /** Repository root. */
@@ -36,6 +40,53 @@ export async function paintedPixels(page, selector) {
     let painted = 0;
     for (let i = 3; i < data.length; i += 4) if (data[i] > 0) painted += 1;
     return painted;
+  });
+}
+
+/**
+ * Record the console errors, page errors, failed requests and HTTP errors of `page` into
+ * `problems` (each prefixed with `label`, when given); returns `page`. A request aborted by a
+ * reload or navigation is the test moving on, not a failure of the site. `warnings: true` prints
+ * console warnings without failing (reading canvas pixels back warns).
+ */
+export function watch(page, problems, { label = '', warnings = false } = {}) {
+  const tag = label ? `${label}: ` : '';
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`${tag}console error: ${msg.text()}`);
+    if (warnings && msg.type() === 'warning') console.log(`       (console warning: ${msg.text()})`);
+  });
+  page.on('pageerror', (err) => problems.push(`${tag}page error: ${err.message}`));
+  page.on('requestfailed', (req) => {
+    if (req.failure()?.errorText === 'net::ERR_ABORTED') return;
+    problems.push(`${tag}request failed: ${req.url()} ${req.failure()?.errorText}`);
+  });
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`${tag}HTTP ${res.status()}: ${res.url()}`);
+  });
+  return page;
+}
+
+/**
+ * Serve `www/` (the site is at `${server.url}dist/`), launch the system Chromium and open one
+ * watched page of `viewport`; `close()` ends all three. `warnings` as for `watch`.
+ */
+export async function openSite({ viewport, warnings = false }) {
+  await mkdir(artifacts, { recursive: true });
+  const server = await serve(join(root, 'www'));
+  const browser = await launch();
+  const problems = [];
+  const page = watch(await browser.newPage({ viewport }), problems, { warnings });
+  const close = async () => {
+    await browser.close();
+    await server.close();
+  };
+  return { server, browser, page, problems, close };
+}
+
+/** The closing check of a script: nothing went wrong on any watched page. */
+export async function noProblems(problems) {
+  await check('no console error, page error or failed request', async () => {
+    assert(problems.length === 0, problems.join('\n'));
   });
 }
 

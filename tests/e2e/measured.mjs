@@ -6,35 +6,17 @@
 // coming (no gap of 300 ms; parsing the file on the page would block it for its whole parse, ~0.5 s)
 // and progress arrives. Fails on any console error, page error or failed request.
 // Screenshots go to tests/e2e/artifacts/. Prints `measured: N passed, M failed`.
-import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
-import { serve } from '../../scripts/serve.mjs';
-import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, paintedPixels, root } from './harness.mjs';
-
-
-
+import { artifacts, assert, check, finish, noProblems, openSite, paintedPixels } from './harness.mjs';
 
 /** The cells of the error-figures row of `characteristic`. */
 async function errorRow(page, characteristic) {
   return page.$$eval(`#error-figures tr[data-characteristic="${characteristic}"] td`, (tds) => tds.map((td) => td.textContent));
 }
 
-await mkdir(artifacts, { recursive: true });
-const server = await serve(join(root, 'www'));
-const browser = await launch();
-const problems = [];
+const { server, page, problems, close } = await openSite({ viewport: { width: 1280, height: 1000 } });
 try {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
   await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
   await page.waitForSelector('#example-select');
 
@@ -206,12 +188,9 @@ try {
     await page.screenshot({ path: join(artifacts, 'measured-million.png'), fullPage: true });
   });
 
-  await check('no console error, page error or failed request', async () => {
-    assert(problems.length === 0, problems.join('\n'));
-  });
+  await noProblems(problems);
 } finally {
-  await browser.close();
-  await server.close();
+  await close();
 }
 
 finish('measured');

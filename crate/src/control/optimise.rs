@@ -30,9 +30,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::figures::{figures, FigureDefinitions, Figures};
-use crate::analysis::parametric::block_param;
 use crate::analysis::precision::PrecisionField;
-use crate::control::design::with_design_param;
+use crate::control::design::{present_value, with_design_param};
 use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
 use crate::control::nonlinear::{simulate_loop, NonlinearSettings};
 use crate::control::request::LoopRequest;
@@ -46,6 +45,7 @@ use crate::optimize::{
 
 /// One design parameter to vary.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct DesignParameter {
     /// Key (see [`crate::control::design`]).
@@ -60,6 +60,7 @@ pub struct DesignParameter {
 
 /// A figure of [`LoopMetrics`] that a target or constraint can name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Figure {
     /// Rise time (s).
@@ -104,6 +105,7 @@ impl Figure {
 
 /// What to minimise.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Objective {
     /// ∫e² over the horizon.
@@ -123,8 +125,25 @@ pub enum Objective {
     },
 }
 
+impl Objective {
+    /// The objective's value for the metrics `m` (an error when its figure does not exist).
+    pub fn value(&self, m: &LoopMetrics) -> Result<f64> {
+        Ok(match *self {
+            Objective::Ise => m.ise,
+            Objective::Itae => m.itae,
+            Objective::RiseTime => Figure::RiseTime.of(m)?,
+            Objective::SettlingTime => Figure::SettlingTime.of(m)?,
+            Objective::Target { figure, value } => {
+                crate::error::finite("objective.value", value)?;
+                ((figure.of(m)? - value) / value).powi(2)
+            }
+        })
+    }
+}
+
 /// A constraint `g ≤ 0`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Constraint {
     /// Overshoot ≤ value (%).
@@ -167,7 +186,9 @@ impl Constraint {
     }
 }
 
-fn field_violation(f: &PrecisionField, poles: &[[f64; 2]]) -> f64 {
+/// The largest violation of `f` over the non-origin poles (see the module docs; ≤ 0 inside,
+/// −∞ without such poles).
+pub(crate) fn field_violation(f: &PrecisionField, poles: &[[f64; 2]]) -> f64 {
     let scale = poles.iter().map(|p| p[0].hypot(p[1])).fold(1.0, f64::max);
     poles
         .iter()
@@ -186,6 +207,7 @@ fn field_violation(f: &PrecisionField, poles: &[[f64; 2]]) -> f64 {
 
 /// An optimisation request (see the module docs).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct OptimiseRequest {
     /// The starting design.
@@ -198,19 +220,23 @@ pub struct OptimiseRequest {
     #[serde(default)]
     pub constraints: Vec<Constraint>,
     /// Horizon (s).
+    #[serde(default)]
     pub t_end: Option<f64>,
     /// Samples of the horizon.
+    #[serde(default)]
     pub n: Option<usize>,
     /// Optimiser settings (scipy's defaults).
     #[serde(default)]
     pub options: NelderMeadOptions,
     /// Score each design by the nonlinear LHMPD simulation with the controller inside the ODE
     /// ([`crate::control::nonlinear`]) instead of the linear loop; needs `t_end`.
+    #[serde(default)]
     pub nonlinear: Option<NonlinearSettings>,
 }
 
 /// A design's figures and step response.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct DesignFigures {
     /// Parameter values, in the order of the request.
     pub x: Vec<f64>,
@@ -225,6 +251,7 @@ pub struct DesignFigures {
 
 /// The result: best point, constraint status, history, figures before and after.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct OptimiseResult {
     /// Parameter keys, in order.
     pub keys: Vec<String>,
@@ -329,16 +356,7 @@ impl OptimiseRequest {
                 what: "unstable closed loop".into(),
             });
         }
-        let value = match self.objective {
-            Objective::Ise => m.ise,
-            Objective::Itae => m.itae,
-            Objective::RiseTime => Figure::RiseTime.of(&m)?,
-            Objective::SettlingTime => Figure::SettlingTime.of(&m)?,
-            Objective::Target { figure, value } => {
-                crate::error::finite("objective.value", value)?;
-                ((figure.of(&m)? - value) / value).powi(2)
-            }
-        };
+        let value = self.objective.value(&m)?;
         let constraints = self
             .constraints
             .iter()
@@ -388,28 +406,5 @@ impl OptimiseRequest {
     /// Run without following progress (the CLI).
     pub fn run(&self) -> Result<OptimiseResult> {
         self.run_with_progress(crate::optimize::no_progress)
-    }
-}
-
-/// The present value of a key in the design, if set there (a block parameter of a block-tree
-/// plant or a compensator: its value or the block's default).
-fn present_value(design: &LoopRequest, key: &str) -> Option<f64> {
-    let (group, name) = key.split_once('.')?;
-    match group {
-        "controller" => design.controller.as_ref()?.params.get(name).copied(),
-        "plant" => match &design.plant {
-            crate::control::plant::PlantDescription::Model(m) => {
-                let mut m = m.clone();
-                m.params_mut().get(name).copied()
-            }
-            crate::control::plant::PlantDescription::Blocks { blocks } => block_param(blocks, name),
-        },
-        "prefilter" => block_param(design.prefilter.as_ref()?, name),
-        "forward" => block_param(design.forward.as_ref()?, name),
-        "feedback" => block_param(design.feedback.as_ref()?, name),
-        "sensor" => design
-            .sensor
-            .map(|s| if name == "K" { s.gain } else { s.time_constant }),
-        _ => None,
     }
 }

@@ -20,6 +20,7 @@ pub mod margins;
 pub mod nyquist;
 pub mod poles_zeros;
 pub mod polynomial;
+pub mod stability;
 pub mod state_space;
 pub mod step_metrics;
 pub mod time_grid;
@@ -29,9 +30,14 @@ pub mod zpk;
 
 pub use interconnect::{feedback, parallel, series, FeedbackSign};
 pub use polynomial::Polynomial;
+pub use stability::Stability;
 pub use state_space::StateSpace;
 pub use transfer_function::TransferFunction;
 pub use zpk::{DcGain, Zpk};
+
+/// A complex number as it crosses into JSON and JavaScript: `[re, im]` (poles, zeros, loci).
+#[cfg_attr(target_arch = "wasm32", tsify::declare)]
+pub type ComplexPair = [f64; 2];
 
 /// Largest number of states (or denominator degree) the core accepts.
 pub const MAX_ORDER: usize = 64;

@@ -1,45 +1,40 @@
-// From the panel state to the core's JSON documents: the system description of the design
-// (open loop, or the unity loop with a P gain), the command signal and the block tree. Only
-// data is assembled here; every number is computed by the core.
-import type { BlockNode, Core, InputSignal, LoopRequest, SystemDescription } from '../core';
+// From the panel state to the core's JSON documents: the frame request (the whole design, its
+// command, units and views), the system description of the open design (what sweeps refer to),
+// the loop request and the block tree. Only data is assembled here; every number — horizons,
+// grids, unit factors — is chosen by the core.
+import type { Node, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, ModelProfile, Description } from '../core';
 import { parseCoefficients } from '../coefficients';
-import type { BlockEntry, CommandState, DesignState } from '../panelState';
+import type { BlockEntry, CommandState, DesignState, UnitSystemKey } from '../panelState';
 
 /** The block tree of a chain: forward blocks in series, the parallel branch added to them,
  *  the feedback blocks in a negative loop around the result. */
-export function blockTree(blocks: readonly BlockEntry[]): BlockNode {
-  const nodes = (path: BlockEntry['path']): BlockNode[] =>
+export function blockTree(blocks: readonly BlockEntry[]): Node {
+  const nodes = (path: BlockEntry['path']): Node[] =>
     blocks.filter((b) => b.path === path).map((b) => ({ block: { kind: b.kind, params: { ...b.params } } }));
   const forward = nodes('forward');
   const parallel = nodes('parallel');
   const feedback = nodes('feedback');
-  let node: BlockNode = { series: forward.length > 0 ? forward : [{ block: { kind: 'p', params: { K: 1 } } }] };
+  let node: Node = { series: forward.length > 0 ? forward : [{ block: { kind: 'p', params: { K: 1 } } }] };
   if (parallel.length > 0) node = { parallel: [node, { series: parallel }] };
   if (feedback.length > 0) node = { feedback: { forward: node, feedback: { series: feedback } } };
   return node;
 }
 
-/** The open-loop design as a description (what sweeps and parameter keys refer to). */
-export function designDescription(d: DesignState): SystemDescription {
-  switch (d.model) {
-    case 'lpm':
-      return { model: 'lpm', params: { ...d.params } };
-    case 'lhmpd':
-    case 'lhmpd_nonlinear':
-      return { model: 'lhmpd', params: { ...d.params }, current: d.current };
-    case 'blocks':
-      return { blocks: blockTree(d.blocks) };
-    case 'tf':
-      return { tf: { num: parseCoefficients(d.tf.num), den: parseCoefficients(d.tf.den), delay: 0 } };
-  }
+/** The open-loop design as a description (what sweeps and parameter keys refer to), built as
+ *  its model profile says: a drive model, a block tree or typed coefficients. */
+export function designDescription(d: DesignState, profile: ModelProfile): Description {
+  if (profile.drive === 'lpm') return { model: 'lpm', params: { ...d.params } };
+  if (profile.drive === 'lhmpd') return { model: 'lhmpd', params: { ...d.params }, current: d.current };
+  if (profile.blocks) return { blocks: blockTree(d.blocks) };
+  return { tf: { num: parseCoefficients(d.tf.num), den: parseCoefficients(d.tf.den), delay: 0 } };
 }
 
 /** The design as the core's loop request (`LoopRequest`: law, placement, open/closed
  *  structure, viscous damper around the drive or chain); a typed transfer function has none. */
-export function loopRequest(d: DesignState): LoopRequest {
-  const open = designDescription(d);
+export function loopRequest(d: DesignState, profile: ModelProfile): LoopRequest {
+  const open = designDescription(d, profile);
   const { law, gains, damper, placement } = d.controller;
-  if (d.model === 'tf') throw new Error('a typed transfer function takes no controller here: build it as a block chain');
+  if (profile.typed) throw new Error('a typed transfer function takes no controller here: build it as a block chain');
   const plant: LoopRequest['plant'] = 'blocks' in open ? { blocks: open.blocks } : (open as LoopRequest['plant']);
   return {
     plant,
@@ -50,13 +45,24 @@ export function loopRequest(d: DesignState): LoopRequest {
   };
 }
 
-/** The analysed system: the design alone, or the core's loop (`loopRequest`) around it, with
- *  its loop transfer function L. */
-export function analysedSystem(core: Core, d: DesignState): { system: SystemDescription; loop: SystemDescription | null } {
-  const { law, damper } = d.controller;
-  if (law === 'none' && !(damper > 0)) return { system: designDescription(d), loop: null };
-  const systems = core.loopSystems(loopRequest(d));
-  return { system: systems.reference, loop: law === 'none' || d.loop === 'open' ? null : systems.loop };
+/** What a frame asks for besides the design. */
+export interface FrameOptions {
+  units: UnitSystemKey;
+  views: FrameView[];
+  definitions: Partial<FigureDefinitions>;
+  /** Leave the heavy views to the worker (the core lists them in `deferred`). */
+  interactive: boolean;
+}
+
+/** The design as the core's frame request: one call answers everything a frame draws. */
+export function frameRequest(d: DesignState, profile: ModelProfile, o: FrameOptions): FrameRequest {
+  return {
+    design: loopRequest(d, profile),
+    nonlinear: profile.nonlinear,
+    command: inputSignal(d.command),
+    ...(d.command.t_end > 0 ? { t_end: d.command.t_end } : {}),
+    ...o,
+  };
 }
 
 /** The command as the core's input signal. */
@@ -75,16 +81,4 @@ export function inputSignal(c: CommandState): InputSignal {
         stroke_time: c.stroke_time, dwell: c.dwell, return_time: c.return_time,
       };
   }
-}
-
-/** Horizon of a nonlinear simulation (s): the command's own, or its last edge plus 5 s. */
-export function simulationHorizon(c: CommandState): number {
-  if (c.t_end > 0) return c.t_end;
-  const edges: Record<CommandState['kind'], number> = {
-    step: c.t_start,
-    ramp: c.t_start + c.rise_time,
-    pulse: c.t_start + c.width,
-    cycle: c.t_start + c.stroke_time + c.dwell + c.return_time,
-  };
-  return edges[c.kind] + 5;
 }

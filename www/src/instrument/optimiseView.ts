@@ -5,13 +5,14 @@
 // Discard. "Tune" asks the core for a PID/PD2 start from a crossover and a phase margin.
 import uPlot from 'uplot';
 
-import type { Catalogue, Core, ParamSpec } from '../core';
+import type { Catalogue, Core, Objective, ParamSpec, TuningRequest } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import type { PanelState } from '../panelState';
 import { axis, PALETTE } from '../plots/theme';
 import { loopRequest } from './design';
+import { profileOf } from './profiles';
 import { Cancelled, Optimiser, type Constraint, type LoopMetrics, type OptimiseRequest, type OptimiseResult } from './optimise';
 
 /** What the section needs from the panel. */
@@ -155,13 +156,13 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
         c.spec.kind === 'field' ? { kind: 'field', field: { zeta_min: Number(c.value.value) } } : { kind: c.spec.kind, value: Number(c.value.value) });
       const iterations = Math.max(1, Math.round(Number(maxIter.value) || 100));
       request = {
-        design: { ...loopRequest(ctx.state()), structure: 'closed' },
+        design: { ...loopRequest(ctx.state(), profileOf(ctx.catalogue, ctx.state().model)), structure: 'closed' },
         parameters: chosen.map((b) => {
           const lower = Number(b.lower.value);
           const upper = Number(b.upper.value);
           return { key: b.key, lower, upper, start: Math.min(Math.max(b.start, lower), upper) };
         }),
-        objective: { kind: objective.value as OptimiseRequest['objective']['kind'] },
+        objective: { kind: objective.value as Exclude<Objective, { kind: 'target' }>['kind'] },
         constraints,
         options: { max_iterations: iterations },
       };
@@ -211,11 +212,13 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
   tune.addEventListener('click', () => {
     const s = ctx.state();
     try {
-      const plant = loopRequest(s).plant;
-      const c = ctx.core.tuneController({ plant, law: s.controller.law, crossover: Number(crossover.value), phase_margin: Number(margin.value) }) as { law: string; params: Record<string, number> };
-      s.controller.gains = { ...c.params };
+      const plant = loopRequest(s, profileOf(ctx.catalogue, s.model)).plant;
+      // A law the tuning rule does not cover is answered by the core's message.
+      const c = ctx.core.tuneController({ plant, law: s.controller.law as TuningRequest['law'], crossover: Number(crossover.value), phase_margin: Number(margin.value) });
+      const gains = c.params ?? {};
+      s.controller.gains = { ...gains };
       s.loop = 'closed';
-      tuneStatus.textContent = `Tuned: ${Object.entries(c.params).map(([k, v]) => `${k} = ${fmt(v)}`).join(', ')}`;
+      tuneStatus.textContent = `Tuned: ${Object.entries(gains).map(([k, v]) => `${k} = ${fmt(v)}`).join(', ')}`;
       ctx.applied();
     } catch (err) {
       tuneStatus.textContent = `Tune: ${errorMessage(err)}`;
