@@ -15,7 +15,7 @@
 //!
 //! Every system's 10–90 % / ±2 % metrics are checked; the 5–95 % / ±5 % metrics and the dynamic
 //! figures (t_r, t_s, a_max through `figures`) on every system in an optimised build
-//! (`cargo test --release`) and on every third one in a debug build (time budget of `npm test`).
+//! (`cargo test --release`) and on every sixth one in a debug build (time budget of `npm test`).
 //!
 //! Figures the generator marks ill-posed (an extremum within 1e-9 of the level or band edge that
 //! decides them, or two peaks equal within 1e-9) are skipped and counted.
@@ -121,7 +121,7 @@ fn exact_figures_agree_with_scipy() {
     // classification of issue 15, not a figure): their dynamic figures are not compared.
     let mut misread_dc = Vec::new();
     assert!(systems.len() >= 200);
-    let stride = if cfg!(debug_assertions) { 3 } else { 1 };
+    let stride = if cfg!(debug_assertions) { 6 } else { 1 };
     for (k, s) in systems.iter().enumerate() {
         let name = s["name"].as_str().unwrap();
         let all = k % stride == 0;
