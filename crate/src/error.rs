@@ -7,10 +7,15 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum Error {
     /// A numeric input is NaN or infinite.
-    #[error("{field} must be a finite number, got {value}")]
+    #[error("{field} must be a finite number, got {}", short(*.value))]
     NotFinite { field: String, value: f64 },
     /// A numeric input lies outside its allowed range.
-    #[error("{field} = {value} is outside the allowed range [{min}, {max}]")]
+    #[error(
+        "{field} = {} is outside the allowed range [{}, {}]",
+        short(*.value),
+        short(*.min),
+        short(*.max)
+    )]
     OutOfRange {
         field: String,
         value: f64,
@@ -48,7 +53,7 @@ pub enum Error {
     #[error("{what}")]
     Invalid { what: String },
     /// An ODE integration that cannot continue; says when and why.
-    #[error("simulation stopped at t = {time} s: {reason}")]
+    #[error("simulation stopped at t = {} s: {reason}", short(*.time))]
     Simulation { time: f64, reason: String },
     /// An iterative numerical routine that did not converge.
     #[error("{what} did not converge")]
@@ -60,6 +65,18 @@ pub enum Error {
 
 /// Result alias used across the core.
 pub type Result<T> = std::result::Result<T, Error>;
+
+/// A number as messages print it: the shortest text that reads back as the same `f64`, in
+/// exponent form outside `[1e-4, 1e15)` (so `1e308` and `5e-324` stay short, not 300 digits).
+/// Every message of the core formats its numbers through this one function.
+pub fn short(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() || (1e-4..1e15).contains(&magnitude) {
+        format!("{}", value + 0.0)
+    } else {
+        format!("{value:e}")
+    }
+}
 
 /// Check that `value` is finite; the error names `field`.
 pub fn finite(field: &str, value: f64) -> Result<f64> {

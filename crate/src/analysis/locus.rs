@@ -141,7 +141,8 @@ fn refine(
 /// swept logarithmically), arithmetic otherwise.
 fn midpoint(a: f64, b: f64) -> f64 {
     if a > 0.0 && b > 0.0 || a < 0.0 && b < 0.0 {
-        a.signum() * (a.abs() * b.abs()).sqrt()
+        // √a·√b, not √(a·b): the product of 1e-300 and 1e-20 underflows to 0.
+        a.signum() * a.abs().sqrt() * b.abs().sqrt()
     } else {
         0.5 * (a + b)
     }

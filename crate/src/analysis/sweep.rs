@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::figures::{figures, FigureDefinitions, Figures};
 use crate::error::{in_range, Error, Result};
 use crate::lti::frequency_response::{
-    auto_frequency_range, frequency_response, log_frequencies, FrequencyResponse,
+    auto_frequency_range, frequency_response, log_frequencies, log_grid, FrequencyResponse,
 };
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{step_response, TimeResponse};
@@ -39,18 +39,23 @@ impl SweepValues {
                 in_range("from", *from, -f64::MAX, f64::MAX)?;
                 in_range("to", *to, -f64::MAX, f64::MAX)?;
                 in_range("n", *n as f64, 2.0, MAX_SWEEP_VALUES as f64)?;
+                // Convex combination (no overflow of `to − from`), exact end points.
                 (0..*n)
-                    .map(|k| from + (to - from) * k as f64 / (*n - 1) as f64)
+                    .map(|k| match k {
+                        0 => *from,
+                        _ if k == *n - 1 => *to,
+                        _ => {
+                            let t = k as f64 / (*n - 1) as f64;
+                            from * (1.0 - t) + to * t
+                        }
+                    })
                     .collect()
             }
             SweepValues::Log { from, to, n } => {
                 in_range("from", *from, f64::MIN_POSITIVE, f64::MAX)?;
                 in_range("to", *to, f64::MIN_POSITIVE, f64::MAX)?;
                 in_range("n", *n as f64, 2.0, MAX_SWEEP_VALUES as f64)?;
-                let (a, b) = (from.ln(), to.ln());
-                (0..*n)
-                    .map(|k| (a + (b - a) * k as f64 / (*n - 1) as f64).exp())
-                    .collect()
+                log_grid(*from, *to, *n)
             }
         };
         if values.is_empty() {

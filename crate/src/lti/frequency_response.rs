@@ -1,15 +1,18 @@
 //! Frequency response `G(jω)`: magnitude (absolute and dB), unwrapped phase with exact dead time.
 
-use nalgebra::Schur;
 use num_complex::Complex64;
 use serde::Serialize;
 
-use crate::error::{all_finite, in_range, Error, Result};
-use crate::lti::linalg::balance_system;
+use crate::error::{all_finite, in_range, short, Error, Result};
+use crate::lti::linalg::{balance_system, real_schur};
 use crate::lti::{StateSpace, Zpk};
 
 /// Most frequencies a caller may request.
 pub const MAX_FREQUENCIES: usize = 1_000_000;
+/// Highest frequency (rad/s) an analysis accepts: far beyond any physical system, and low enough
+/// that `ω²`-sized intermediate terms (a contour around an integrator, a delay phase `ω·T`)
+/// cannot overflow.
+pub const MAX_FREQUENCY: f64 = 1e300;
 /// Number of automatic frequencies (python-control's `freqplot.number_of_samples`).
 pub const AUTO_FREQUENCIES: usize = 1000;
 
@@ -44,11 +47,7 @@ impl FrequencyEvaluator {
             return Ok(eval);
         }
         let (ab, bs, cs, _) = balance_system(&sys.a, &sys.b, &sys.c);
-        let (q, t) = Schur::try_new(ab, f64::EPSILON, 1000 * n)
-            .ok_or(Error::NoConvergence {
-                what: format!("the Schur decomposition of a {n}×{n} matrix"),
-            })?
-            .unpack();
+        let (q, t) = real_schur(&ab)?;
         eval.t = (0..n * n).map(|k| t[(k / n, k % n)]).collect();
         eval.b = (0..n)
             .map(|j| (0..n).map(|i| q[(i, j)] * bs[i]).sum())
@@ -156,12 +155,13 @@ pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyRespon
     let mut g = Vec::with_capacity(w.len());
     for (i, wi) in w.iter().enumerate() {
         match eval.rational_in(Complex64::new(0.0, *wi), &mut x) {
-            Some(v) if v.norm_sqr() > 0.0 && v.norm_sqr().is_finite() => g.push(v),
+            Some(v) if v.norm() > 0.0 && v.norm().is_finite() => g.push(v),
             _ => {
                 return Err(Error::Invalid {
                     what: format!(
-                        "|G(jω)| is 0 or infinite at w[{i}] = {wi} rad/s (a pole or zero on \
-                         the imaginary axis, or G ≡ 0): no Bode point there"
+                        "|G(jω)| is 0 or infinite at w[{i}] = {} rad/s (a pole or zero on \
+                         the imaginary axis, or G ≡ 0): no Bode point there",
+                        short(*wi)
                     ),
                 })
             }
@@ -179,9 +179,17 @@ pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyRespon
     for (p, wi) in phase_deg.iter_mut().zip(w) {
         *p -= (wi * sys.delay).to_degrees();
     }
-    // |G|² is finite and nonzero here (checked above), so sqrt and log10 of it are exact enough
-    // and cheaper than hypot.
-    let mag: Vec<f64> = g.iter().map(|v| v.norm_sqr().sqrt()).collect();
+    // |G| is finite and nonzero here (checked above); |G|² (cheaper than hypot) unless it
+    // under- or overflows, for magnitudes beyond about 1e±154.
+    let magnitude = |v: &Complex64| {
+        let squared = v.norm_sqr();
+        if squared.is_normal() {
+            squared.sqrt()
+        } else {
+            v.norm()
+        }
+    };
+    let mag: Vec<f64> = g.iter().map(magnitude).collect();
     let rot: Vec<Complex64> = if sys.delay == 0.0 {
         g
     } else {
@@ -192,7 +200,7 @@ pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyRespon
     };
     Ok(FrequencyResponse {
         w: w.to_vec(),
-        mag_db: rot.iter().map(|v| 10.0 * v.norm_sqr().log10()).collect(),
+        mag_db: mag.iter().map(|m| 20.0 * m.log10()).collect(),
         mag,
         phase_deg,
         re: rot.iter().map(|v| v.re).collect(),
@@ -202,13 +210,29 @@ pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyRespon
 
 /// `n` log-spaced frequencies (rad/s) from `w_min` to `w_max` inclusive.
 pub fn log_frequencies(w_min: f64, w_max: f64, n: usize) -> Result<Vec<f64>> {
-    in_range("w_min", w_min, f64::MIN_POSITIVE, f64::INFINITY)?;
-    in_range("w_max", w_max, w_min, f64::INFINITY)?;
+    in_range("w_min", w_min, f64::MIN_POSITIVE, MAX_FREQUENCY)?;
+    in_range("w_max", w_max, w_min, MAX_FREQUENCY)?;
+    if w_max == w_min {
+        return Err(Error::Invalid {
+            what: format!("w_max = {} must be greater than w_min", short(w_max)),
+        });
+    }
     in_range("n_w", n as f64, 2.0, MAX_FREQUENCIES as f64)?;
-    let (l0, l1) = (w_min.log10(), w_max.log10());
-    Ok((0..n)
-        .map(|i| 10f64.powf(l0 + (l1 - l0) * i as f64 / (n - 1) as f64))
-        .collect())
+    Ok(log_grid(w_min, w_max, n))
+}
+
+/// `n ≥ 2` log-spaced values from `lo` to `hi` (both > 0); the end points are `lo` and `hi`
+/// exactly (`10^log10(x)` may differ from `x` in the last bit, which would put a grid that spans
+/// a parameter's whole range just outside it).
+pub fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let (l0, l1) = (lo.log10(), hi.log10());
+    (0..n)
+        .map(|i| match i {
+            0 => lo,
+            _ if i == n - 1 => hi,
+            _ => 10f64.powf(l0 + (l1 - l0) * i as f64 / (n - 1) as f64),
+        })
+        .collect()
 }
 
 /// The decade range python-control's `_default_frequency_range` gives: one decade beyond the
@@ -228,9 +252,11 @@ pub fn auto_frequency_range(zpk: &Zpk) -> (f64, f64) {
     if logs.is_empty() {
         (0.1, 10.0)
     } else {
+        // Clamped to the accepted band for roots near the ends of the floating-point range.
+        let top = MAX_FREQUENCY.log10();
         (
-            10f64.powf((lo - 1.0).round()),
-            10f64.powf((hi + 1.0).round()),
+            10f64.powf((lo - 1.0).round().min(top - 1.0)),
+            10f64.powf((hi + 1.0).round().min(top)),
         )
     }
 }
@@ -256,11 +282,16 @@ pub(crate) fn check_frequencies(w: &[f64]) -> Result<()> {
     all_finite("w", w)?;
     for (i, wi) in w.iter().enumerate() {
         if *wi <= 0.0 {
-            in_range(&format!("w[{i}]"), *wi, f64::MIN_POSITIVE, f64::INFINITY)?;
+            in_range(&format!("w[{i}]"), *wi, f64::MIN_POSITIVE, MAX_FREQUENCY)?;
         }
+        in_range(&format!("w[{i}]"), *wi, 0.0, MAX_FREQUENCY)?;
         if i > 0 && *wi <= w[i - 1] {
             return Err(Error::Invalid {
-                what: format!("w must be strictly ascending: w[{i}] = {wi} ≤ w[{}]", i - 1),
+                what: format!(
+                    "w must be strictly ascending: w[{i}] = {} ≤ w[{}]",
+                    short(*wi),
+                    i - 1
+                ),
             });
         }
     }

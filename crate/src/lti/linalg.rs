@@ -1,6 +1,6 @@
 //! Dense linear-algebra helpers shared by the LTI analyses: balancing and eigenvalues.
 
-use nalgebra::{DMatrix, DVector, RowDVector, Schur};
+use nalgebra::{DMatrix, DVector, Dyn, RowDVector, Schur};
 use num_complex::Complex64;
 
 use crate::error::{Error, Result};
@@ -57,7 +57,9 @@ fn balance_leading(mut m: DMatrix<f64>, scaled: usize) -> (DMatrix<f64>, Vec<f64
                     r += m[(i, j)].abs();
                 }
             }
-            if c == 0.0 || r == 0.0 {
+            // A zero sum leaves nothing to balance; an overflowed one (entries near f64::MAX)
+            // cannot be compared, and halving infinity never ends, so such a row is left as is.
+            if c == 0.0 || r == 0.0 || !(c + r).is_finite() {
                 continue;
             }
             let s = c + r;
@@ -86,20 +88,133 @@ fn balance_leading(mut m: DMatrix<f64>, scaled: usize) -> (DMatrix<f64>, Vec<f64
     (m, scale)
 }
 
-/// Eigenvalues of a real square matrix (balanced first), sorted by real then imaginary part.
-/// Uses nalgebra's real Schur decomposition (Francis double-shift QR).
+/// Eigenvalues of a real square matrix, sorted by real then imaginary part.
+///
+/// 1. Exactly isolated eigenvalues are deflated first (the permutation step of LAPACK `dgebal`):
+///    a row or column whose off-diagonal entries are all zero holds an eigenvalue on its diagonal
+///    and is removed. This solves integrator chains (`1/s³`, companion matrices with trailing zero
+///    coefficients) exactly, where QR iterations stall on a nilpotent block.
+/// 2. The rest is balanced ([`balance`]), scaled by a power of two so that its largest entry is
+///    about 1 (exact; avoids overflow inside the iteration for coefficients near `f64::MAX`) and
+///    reduced to real Schur form (nalgebra, Francis double-shift QR).
+/// 3. nalgebra's QR has no exceptional shifts and can cycle on highly repeated roots such as
+///    (s² + 1)⁵; then the eigenvalues of `A + σI` are computed instead, for a few shifts σ of the
+///    order of ‖A‖ (a shift changes the QR iteration but not the eigenvectors; the rounding it
+///    adds is of order ε·‖A‖, the backward error of the Schur form itself).
+///
+/// A matrix with a non-finite entry, or eigenvalues that overflow when scaled back, is refused.
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
     let n = a.nrows();
-    if n == 0 {
-        return Ok(Vec::new());
+    if let Some(x) = a.iter().find(|x| !x.is_finite()) {
+        return Err(Error::Invalid {
+            what: format!(
+                "the {n}×{n} system matrix has an entry {x} (its coefficients span more than the \
+                 range of floating-point numbers): rescale the system"
+            ),
+        });
     }
-    let (balanced, _) = balance(a);
-    let schur = Schur::try_new(balanced, f64::EPSILON, 1000 * n).ok_or(Error::NoConvergence {
-        what: format!("the eigenvalue iteration (Schur decomposition) of a {n}×{n} matrix"),
-    })?;
-    let mut eig: Vec<Complex64> = schur.complex_eigenvalues().iter().copied().collect();
+    let (mut eig, rest) = deflate_isolated(a);
+    if rest.nrows() > 0 {
+        eig.extend(schur_eigenvalues(&rest)?);
+    }
+    if eig.iter().any(|z| !z.re.is_finite() || !z.im.is_finite()) {
+        return Err(Error::Invalid {
+            what: format!(
+                "the eigenvalues of the {n}×{n} system matrix overflow the range of \
+                 floating-point numbers: rescale the system"
+            ),
+        });
+    }
+    // An exact zero eigenvalue may come out as −0.0; print it as 0.
+    for z in &mut eig {
+        *z += Complex64::new(0.0, 0.0);
+    }
     sort_complex(&mut eig);
     Ok(eig)
+}
+
+/// Shifts tried, as multiples of the largest entry, when the QR iteration does not converge.
+const FALLBACK_SHIFTS: [f64; 4] = [0.375, -0.625, 1.25, -2.5];
+
+/// A real Schur decomposition of `unit·(A/unit + σI)`: `a = unit·(Q·T·Qᵀ − σ·I)`.
+struct ShiftedSchur {
+    schur: Schur<f64, Dyn>,
+    sigma: f64,
+    unit: f64,
+}
+
+/// Real Schur form (nalgebra, Francis double-shift QR) of `a` scaled by a power of two `unit`
+/// to a largest entry near 1 (exact, and no overflow inside the iteration), retried on
+/// `a/unit + σI` for the [`FALLBACK_SHIFTS`] when the iteration does not converge.
+fn shifted_schur(a: &DMatrix<f64>) -> Result<ShiftedSchur> {
+    let n = a.nrows();
+    let amax = a.amax();
+    let unit = if amax > 0.0 {
+        2f64.powi(amax.log2().round() as i32)
+    } else {
+        1.0
+    };
+    let scaled = a / unit;
+    std::iter::once(0.0)
+        .chain(FALLBACK_SHIFTS.iter().map(|f| f * scaled.amax()))
+        .find_map(|sigma| {
+            let shifted = &scaled + DMatrix::identity(n, n) * sigma;
+            Schur::try_new(shifted, f64::EPSILON, 1000 * n).map(|schur| ShiftedSchur {
+                schur,
+                sigma,
+                unit,
+            })
+        })
+        .ok_or(Error::NoConvergence {
+            what: format!("the eigenvalue iteration (Schur decomposition) of a {n}×{n} matrix"),
+        })
+}
+
+/// Real Schur form `A = Q·T·Qᵀ` (Q orthogonal, T quasi-upper-triangular with 2×2 blocks for
+/// complex pairs), robust as [`eigenvalues`] is: scaled, and shifted when QR cycles.
+pub fn real_schur(a: &DMatrix<f64>) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+    let ShiftedSchur { schur, sigma, unit } = shifted_schur(a)?;
+    let (q, mut t) = schur.unpack();
+    for i in 0..t.nrows() {
+        t[(i, i)] -= sigma;
+    }
+    Ok((q, t * unit))
+}
+
+/// Eigenvalues of the balanced matrix through [`shifted_schur`].
+fn schur_eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
+    let (balanced, _) = balance(a);
+    let ShiftedSchur { schur, sigma, unit } = shifted_schur(&balanced)?;
+    Ok(schur
+        .complex_eigenvalues()
+        .iter()
+        .map(|z| (z - sigma) * unit)
+        .collect())
+}
+
+/// Split off the eigenvalues that a symmetric permutation isolates exactly: repeatedly, a row
+/// (or column) whose off-diagonal entries are zero within the remaining indices gives its
+/// diagonal entry as an eigenvalue and is removed. Returns those eigenvalues and the remaining
+/// principal submatrix (whose eigenvalues are the others).
+fn deflate_isolated(a: &DMatrix<f64>) -> (Vec<Complex64>, DMatrix<f64>) {
+    let mut keep: Vec<usize> = (0..a.nrows()).collect();
+    let mut isolated = Vec::new();
+    loop {
+        let zero_off = |i: usize, row: bool| {
+            keep.iter()
+                .all(|&j| j == i || (if row { a[(i, j)] } else { a[(j, i)] }) == 0.0)
+        };
+        let Some(pos) = keep
+            .iter()
+            .position(|&i| zero_off(i, true) || zero_off(i, false))
+        else {
+            break;
+        };
+        let i = keep.remove(pos);
+        isolated.push(Complex64::new(a[(i, i)], 0.0));
+    }
+    let rest = DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]);
+    (isolated, rest)
 }
 
 /// Sort complex numbers by real part, then imaginary part (the fixtures' order).

@@ -1,6 +1,6 @@
 //! Rational transfer functions `G(s) = num(s)/den(s) · e^{-s·delay}`.
 
-use crate::error::{in_range, Error, Result};
+use crate::error::{in_range, short, Error, Result};
 use crate::lti::{Polynomial, MAX_ORDER};
 
 /// A proper SISO transfer function with optional dead time `delay` (s).
@@ -42,6 +42,7 @@ impl TransferFunction {
             });
         }
         in_range("delay", delay, 0.0, f64::INFINITY)?;
+        check_ratios(&num, &den)?;
         Ok(Self { num, den, delay })
     }
 
@@ -59,4 +60,25 @@ impl TransferFunction {
     pub fn delay(&self) -> f64 {
         self.delay
     }
+}
+
+/// The realisation divides every coefficient by `den[0]`: refuse coefficient lists whose ratios
+/// to it overflow (e.g. `den = [1e-310, 1, 1]`, a pole beyond 1e308), naming the coefficient.
+fn check_ratios(num: &Polynomial, den: &Polynomial) -> Result<()> {
+    let lead = den.coeffs()[0];
+    let overflow =
+        |name: &str, coeffs: &[f64]| match coeffs.iter().position(|c| !(c / lead).is_finite()) {
+            Some(i) => Err(Error::Invalid {
+                what: format!(
+                "{name}[{i}]/den[0] = {}/{} overflows: the coefficients' ratios to the leading \
+                 denominator coefficient must stay within ±{}",
+                short(coeffs[i]),
+                short(lead),
+                short(f64::MAX)
+            ),
+            }),
+            None => Ok(()),
+        };
+    overflow("den", den.coeffs())?;
+    overflow("num", num.coeffs())
 }

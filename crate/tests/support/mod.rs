@@ -60,3 +60,82 @@ pub fn servodyn(args: &[&str], stdin: &str) -> (i32, String, String) {
         String::from_utf8(out.stderr).expect("utf-8 stderr"),
     )
 }
+
+/// What one `servodyn` run answered: the parsed JSON result, or the one-line refusal.
+pub type Answer = Result<Value, String>;
+
+/// Run `servodyn <command>` on `request` with a wall-clock limit of `limit`; a run still going
+/// then is killed and reported as a hang (`Err("hang: …")`). Panics (exit 101, "panicked" on
+/// stderr) are reported as `Err("panic: …")`, a refusal as `Err(line)` without the
+/// `servodyn: ` prefix.
+pub fn answer(command: &str, request: &str, limit: std::time::Duration) -> Answer {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
+        .arg(command)
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn servodyn");
+    let mut stdin = child.stdin.take().expect("stdin");
+    let body = request.to_string();
+    // Pipes are written and drained from threads: a request or an answer larger than the pipe
+    // buffer must not block the timer.
+    let writer = std::thread::spawn(move || {
+        let _ = stdin.write_all(body.as_bytes());
+    });
+    let drain = |mut pipe: Box<dyn std::io::Read + Send>| {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            let _ = pipe.read_to_end(&mut bytes);
+            String::from_utf8_lossy(&bytes).into_owned()
+        })
+    };
+    let stdout = drain(Box::new(child.stdout.take().expect("stdout")));
+    let stderr = drain(Box::new(child.stderr.take().expect("stderr")));
+    let start = std::time::Instant::now();
+    let status = loop {
+        match child.try_wait().expect("wait for servodyn") {
+            Some(status) => break status,
+            None if start.elapsed() > limit => {
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(format!("hang: {command} ran longer than {limit:?}"));
+            }
+            None => std::thread::sleep(std::time::Duration::from_millis(2)),
+        }
+    };
+    let _ = writer.join();
+    let stdout = stdout.join().expect("stdout reader");
+    let stderr = stderr.join().expect("stderr reader");
+    match status.code() {
+        Some(0) => serde_json::from_str(&stdout).map_err(|e| format!("bad JSON output: {e}")),
+        Some(1) => Err(stderr
+            .trim_end_matches('\n')
+            .strip_prefix("servodyn: ")
+            .unwrap_or(&stderr)
+            .to_string()),
+        code => Err(format!("panic: exit {code:?}: {stderr}")),
+    }
+}
+
+/// The first non-finite number (JSON `null` where a number was expected is how serde_json
+/// prints NaN and ±∞) inside arrays of `v`, as a JSON path, if any.
+pub fn null_in_numbers(v: &Value, path: &str) -> Option<String> {
+    match v {
+        Value::Array(items) => {
+            let numeric = items.iter().any(Value::is_number);
+            items.iter().enumerate().find_map(|(i, x)| {
+                if numeric && x.is_null() {
+                    Some(format!("{path}[{i}]"))
+                } else {
+                    null_in_numbers(x, &format!("{path}[{i}]"))
+                }
+            })
+        }
+        Value::Object(map) => map
+            .iter()
+            .find_map(|(k, x)| null_in_numbers(x, &format!("{path}.{k}"))),
+        _ => None,
+    }
+}

@@ -1,0 +1,202 @@
+//! Issue 15, case by case: each request the hostile-user fuzzing found hanging, refused although
+//! valid, accepted although invalid, or refused without naming its field, run through the
+//! `servodyn` binary with a time limit. A refusal must be one line naming the field.
+
+mod support;
+
+use std::time::Duration;
+
+use num_complex::Complex64;
+use serde_json::Value;
+use support::{answer, null_in_numbers, roots, Answer};
+
+/// Far above any of these requests' run time (tens of ms in release), far below a hang.
+const LIMIT: Duration = Duration::from_secs(20);
+
+fn run(command: &str, request: &str) -> Answer {
+    answer(command, request, LIMIT)
+}
+
+/// The request is answered, with no NaN or infinity (printed as null) among its numbers.
+fn ok(command: &str, request: &str) -> Value {
+    let v = run(command, request).unwrap_or_else(|e| panic!("{command} {request}: {e}"));
+    assert_eq!(null_in_numbers(&v, ""), None, "{command} {request}");
+    v
+}
+
+/// The request is refused with one line containing each of `words`.
+fn refused(command: &str, request: &str, words: &[&str]) -> String {
+    let e = run(command, request).expect_err(request);
+    assert!(
+        !e.starts_with("hang") && !e.starts_with("panic"),
+        "{request}: {e}"
+    );
+    assert!(!e.contains('\n'), "{request}: more than one line: {e}");
+    for w in words {
+        assert!(e.contains(w), "{request}: «{e}» should mention «{w}»");
+    }
+    e
+}
+
+// --- Hangs ------------------------------------------------------------------------------------
+
+#[test]
+fn coefficients_beyond_the_float_range_are_refused_not_balanced_forever() {
+    for den in ["[1e-310,1,1]", "[5e-324,0.4,4]"] {
+        let e = refused(
+            "analyze",
+            &format!(r#"{{"tf":{{"num":[1],"den":{den}}}}}"#),
+            &["den[1]/den[0]"],
+        );
+        assert!(e.len() < 200, "short numbers: {e}");
+    }
+}
+
+#[test]
+fn overflowing_balancing_sums_end() {
+    // Poles −1e308 and the roots of s² + s + 1 (the 1e308 terms dominate): finite and answered,
+    // or refused in one line; never a hang.
+    match run(
+        "analyze",
+        r#"{"tf":{"num":[1],"den":[1,1e308,1e308,1e308]}}"#,
+    ) {
+        Ok(v) => assert_eq!(null_in_numbers(&v, ""), None),
+        Err(e) => assert!(
+            !e.starts_with("hang") && !e.contains('\n') && e.len() < 200,
+            "{e}"
+        ),
+    }
+    let v = ok(
+        "locus",
+        r#"{"system":{"tf":{"num":[1],"den":[1,3,2]}},"parameter":"den[0]","values":{"kind":"list","values":[1,-1e308]}}"#,
+    );
+    assert!(v["locus"]["values"].as_array().unwrap().len() >= 2);
+}
+
+// --- Valid requests ---------------------------------------------------------------------------
+
+#[test]
+fn a_log_sweep_over_the_whole_range_keeps_its_end_points() {
+    for p in ["A", "p", "V"] {
+        let meta = ok("catalogue", "");
+        let spec = meta["models"]["lpm"]["params"]
+            .as_array()
+            .and_then(|a| a.iter().find(|s| s["key"] == p))
+            .cloned()
+            .unwrap_or_else(|| panic!("lpm.{p} in the catalogue: {meta:.200}"));
+        let (lo, hi) = (spec["min"].as_f64().unwrap(), spec["max"].as_f64().unwrap());
+        let v = ok(
+            "sweep",
+            &format!(
+                r#"{{"system":{{"model":"lpm"}},"parameter":"{p}","values":{{"kind":"log","from":{lo},"to":{hi},"n":5}}}}"#
+            ),
+        );
+        let members = v["members"].as_array().unwrap();
+        assert_eq!(members[0]["value"].as_f64(), Some(lo));
+        assert_eq!(members[4]["value"].as_f64(), Some(hi));
+    }
+}
+
+/// The closed-form roots, matched in any order within `tol`.
+fn assert_roots(got: &[Complex64], want: &[Complex64], tol: f64) {
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    let mut left = want.to_vec();
+    for g in got {
+        let i = (0..left.len())
+            .min_by(|&i, &j| (left[i] - g).norm().total_cmp(&(left[j] - g).norm()))
+            .unwrap();
+        assert!((left[i] - g).norm() <= tol, "{g} vs {:?}", left[i]);
+        left.remove(i);
+    }
+}
+
+#[test]
+fn repeated_roots_have_eigenvalues() {
+    let zero = Complex64::new(0.0, 0.0);
+    let v = ok("analyze", r#"{"tf":{"num":[1],"den":[1,0,0,0]}}"#);
+    // Deflated exactly: three poles at 0.
+    assert_roots(&roots(&v["poles"]), &[zero; 3], 0.0);
+    let v = ok(
+        "analyze",
+        r#"{"blocks":{"series":[{"block":{"kind":"i"}},{"block":{"kind":"i"}},{"block":{"kind":"i"}}]}}"#,
+    );
+    assert_roots(&roots(&v["poles"]), &[zero; 3], 1e-12);
+    // (s² + 1)^k: ±j each k times. A k-fold root is determined to about ε^(1/k) only.
+    for (k, tol) in [(5, 1e-2), (10, 1e-1)] {
+        let mut den = vec![1.0];
+        for _ in 0..k {
+            let mut next = vec![0.0; den.len() + 2];
+            for (i, c) in den.iter().enumerate() {
+                next[i] += c;
+                next[i + 2] += c;
+            }
+            den = next;
+        }
+        // The locus at the single gain 0 is the open-loop poles, without analyze's margins
+        // (slow in a debug build).
+        let v = ok(
+            "locus",
+            &format!(
+                r#"{{"system":{{"tf":{{"num":[1],"den":{den:?}}}}},"gains":{{"kind":"list","values":[0]}}}}"#
+            ),
+        );
+        let poles: Vec<Complex64> = v["locus"]["branches"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| Complex64::new(b[0][0].as_f64().unwrap(), b[0][1].as_f64().unwrap()))
+            .collect();
+        let j = Complex64::new(0.0, 1.0);
+        let want: Vec<Complex64> = (0..2 * k)
+            .map(|i| if i % 2 == 0 { j } else { -j })
+            .collect();
+        assert_roots(&poles, &want, tol);
+    }
+}
+
+// --- Invalid requests, wrong answers ----------------------------------------------------------
+
+#[test]
+fn a_locus_down_to_a_tiny_leading_coefficient_has_no_nan() {
+    let v = ok(
+        "locus",
+        r#"{"system":{"tf":{"num":[1],"den":[1,1,1]}},"parameter":"den[0]","values":{"kind":"list","values":[1,1e-300]}}"#,
+    );
+    // At den[0] = 1e-300: poles −1 and −1e300 (1e-300·s² + s + 1 = 0), to rounding.
+    let branches = v["locus"]["branches"].as_array().unwrap();
+    let last: Vec<Complex64> = branches
+        .iter()
+        .map(|b| {
+            let p = b.as_array().unwrap().last().unwrap();
+            Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap())
+        })
+        .collect();
+    let slow = last
+        .iter()
+        .map(|p| (p + 1.0).norm())
+        .fold(f64::MAX, f64::min);
+    let fast = last.iter().map(|p| p.norm()).fold(0.0, f64::max);
+    assert!(slow < 1e-9, "{last:?}");
+    assert!((fast / 1e300 - 1.0).abs() < 1e-9, "{last:?}");
+}
+
+// --- Messages ---------------------------------------------------------------------------------
+
+#[test]
+fn equal_frequency_bounds_name_w_max() {
+    refused(
+        "analyze",
+        r#"{"tf":{"num":[1],"den":[1,1]},"w_min":1,"w_max":1}"#,
+        &["w_max = 1 must be greater than w_min"],
+    );
+}
+
+#[test]
+fn numbers_in_messages_are_short() {
+    let e = refused(
+        "analyze",
+        r#"{"tf":{"num":[1],"den":[1,1]},"w_min":1e-300,"w_max":1e308}"#,
+        &["w_max = 1e308", "[1e-300, 1e300]"],
+    );
+    assert!(e.len() < 120, "{e}");
+}
