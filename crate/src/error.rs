@@ -67,11 +67,11 @@ pub enum Error {
 pub type Result<T> = std::result::Result<T, Error>;
 
 /// A number as messages print it: the shortest text that reads back as the same `f64`, in
-/// exponent form outside `[1e-4, 1e15)` (so `1e308` and `5e-324` stay short, not 300 digits).
+/// exponent form outside `[1e-4, 1e7)` (so `1e308` and `5e-324` stay short, not 300 digits).
 /// Every message of the core formats its numbers through this one function.
 pub fn short(value: f64) -> String {
     let magnitude = value.abs();
-    if value == 0.0 || !value.is_finite() || (1e-4..1e15).contains(&magnitude) {
+    if value == 0.0 || !value.is_finite() || (1e-4..1e7).contains(&magnitude) {
         format!("{}", value + 0.0)
     } else {
         format!("{value:e}")

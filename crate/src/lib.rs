@@ -7,6 +7,7 @@ pub mod analysis;
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;
 pub mod blocks;
+pub mod budget;
 pub mod control;
 pub mod data;
 pub mod description;

@@ -73,6 +73,48 @@ fn overflowing_balancing_sums_end() {
     assert!(v["locus"]["values"].as_array().unwrap().len() >= 2);
 }
 
+/// The optimisation of docs/control.md with `starts` extra starts.
+fn optimize_request(starts: usize) -> String {
+    format!(
+        r#"{{"design": {{"plant": {{"model": "lpm", "params": {{"p": 6}}}},
+            "controller": {{"law": "pid", "params": {{"K_P": 300, "K_I": 100, "K_D": 5}}}}}},
+          "parameters": [{{"key": "controller.K_P", "lower": 10, "upper": 3000}},
+                         {{"key": "controller.K_D", "lower": 0, "upper": 50}}],
+          "objective": {{"kind": "itae"}},
+          "constraints": [{{"kind": "overshoot_max", "value": 5}}, {{"kind": "phase_margin_min", "value": 45}}],
+          "t_end": 3, "n": 3001, "options": {{"xatol": 1e-4, "fatol": 1e-6, "starts": {starts}}}}}"#
+    )
+}
+
+#[test]
+fn work_beyond_the_budget_is_refused_naming_the_product() {
+    refused(
+        "sweep",
+        r#"{"system":{"model":"lpm"},"parameter":"A","values":{"kind":"linear","from":50,"to":80,"n":2000},"definitions":{"samples":1000000}}"#,
+        &[
+            "sweep: values × (definitions.samples",
+            "2000 × 1001400 × 3",
+            "work budget of 1e8",
+        ],
+    );
+    let values: Vec<String> = (0..100_000)
+        .map(|i| format!("{}", 50.0 + 30.0 * f64::from(i) / 99_999.0))
+        .collect();
+    refused(
+        "influence",
+        &format!(
+            r#"{{"system":{{"model":"lpm"}},"sweeps":[{{"key":"A","base":60,"values":[{}]}}]}}"#,
+            values.join(",")
+        ),
+        &["influence: values × definitions.samples × order = 100003 × 10000 × 3"],
+    );
+    refused(
+        "optimize",
+        &optimize_request(1000),
+        &["optimize: (options.starts + 1) × evaluations per start × time samples = 1001 × 400 × 3001"],
+    );
+}
+
 // --- Valid requests ---------------------------------------------------------------------------
 
 #[test]
@@ -178,6 +220,15 @@ fn a_locus_down_to_a_tiny_leading_coefficient_has_no_nan() {
     let fast = last.iter().map(|p| p.norm()).fold(0.0, f64::max);
     assert!(slow < 1e-9, "{last:?}");
     assert!((fast / 1e300 - 1.0).abs() < 1e-9, "{last:?}");
+}
+
+#[test]
+fn an_influence_base_outside_its_range_is_refused() {
+    refused(
+        "influence",
+        r#"{"system":{"model":"lpm"},"sweeps":[{"key":"A","base":1000,"values":[60,70,80]}]}"#,
+        &["A.base", "1000", "[50, 80]"],
+    );
 }
 
 // --- Messages ---------------------------------------------------------------------------------

@@ -81,10 +81,31 @@ pub fn influence_table(
     }
     let evaluate = |key: &str, value: f64| -> Result<Figures> {
         let sys = build(key, value).map_err(|e| Error::Invalid {
-            what: format!("{key} = {value}: {e}"),
+            what: format!("{key} = {}: {e}", crate::error::short(value)),
         })?;
         figures(&sys, definitions)
     };
+    // Every base must be a valid value of its parameter (the elasticity is taken there); the
+    // base system's order sizes the work budget.
+    let mut order = 0;
+    for sweep in sweeps {
+        crate::error::finite(&format!("{}.base", sweep.key), sweep.base)?;
+        let sys = build(&sweep.key, sweep.base).map_err(|e| Error::Invalid {
+            what: format!("{}.base: {e}", sweep.key),
+        })?;
+        order = order.max(sys.order());
+    }
+    // Each sweep also evaluates its base and two elasticity neighbours.
+    let evaluations: usize = sweeps.iter().map(|s| s.values.len() + 3).sum();
+    crate::budget::check(
+        "influence",
+        &[
+            ("values", evaluations as f64),
+            ("definitions.samples", definitions.samples as f64),
+            ("order", order.max(1) as f64),
+        ],
+        crate::budget::INFLUENCE_BUDGET,
+    )?;
     let mut rows = Vec::with_capacity(sweeps.len());
     for sweep in sweeps {
         crate::error::all_finite(&format!("{}.values", sweep.key), &sweep.values)?;

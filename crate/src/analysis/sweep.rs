@@ -139,10 +139,24 @@ pub fn sweep(
         .iter()
         .map(|v| {
             build(*v).map_err(|e| Error::Invalid {
-                what: format!("{parameter} = {v}: {e}"),
+                what: format!("{parameter} = {}: {e}", crate::error::short(*v)),
             })
         })
         .collect::<Result<_>>()?;
+    let order = systems.iter().map(StateSpace::order).max().unwrap_or(0);
+    crate::budget::check(
+        "sweep",
+        &[
+            ("values", values.len() as f64),
+            (
+                "(definitions.samples + time_samples + frequency_samples)",
+                (options.definitions.samples + options.time_samples + options.frequency_samples)
+                    as f64,
+            ),
+            ("order", order.max(1) as f64),
+        ],
+        crate::budget::SWEEP_BUDGET,
+    )?;
     let mut horizon = 0.0f64;
     let (mut w_lo, mut w_hi) = (f64::INFINITY, 0.0f64);
     for s in &systems {

@@ -363,6 +363,19 @@ impl OptimiseRequest {
         )?;
         let x0 = self.start();
         let grid = self.grid()?;
+        let n = self.parameters.len();
+        crate::budget::check(
+            "optimize",
+            &[
+                ("(options.starts + 1)", (self.options.starts + 1) as f64),
+                (
+                    "evaluations per start",
+                    self.options.max_evaluations.unwrap_or(200 * n) as f64,
+                ),
+                ("time samples", grid.n as f64),
+            ],
+            crate::budget::OPTIMIZE_BUDGET,
+        )?;
         let best = nelder_mead_constrained(
             |x| self.evaluate(x, grid),
             &x0,
