@@ -78,22 +78,53 @@ pub struct Description {
     pub pade_order: Option<usize>,
 }
 
-/// The kinds of system a description can hold.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+/// The kinds of system a description can hold, chosen by key (`tf`, `ss`, `blocks` or
+/// `model`); what is wrong inside the chosen one is reported with its path.
+#[derive(Debug, Clone, PartialEq)]
 pub enum System {
-    /// Transfer function.
-    #[serde(rename = "tf")]
+    /// Transfer function `{"tf": …}`.
     Tf(TfSpec),
-    /// State space.
-    #[serde(rename = "ss")]
+    /// State space `{"ss": …}`.
     Ss(SsSpec),
     /// A block diagram `{"blocks": <tree>}` ([`Node`]); dead times that cannot stay exact use a
     /// Padé approximation of order `pade_order`.
-    #[serde(rename = "blocks")]
     Blocks(Node),
     /// A drive model `{"model": "lpm" | "lhmpd", "params": {…}, …}` ([`DriveModel`]).
-    #[serde(untagged)]
     Model(DriveModel),
+}
+
+/// The keys that choose a [`System`].
+const SYSTEM_KEYS: [&str; 4] = ["tf", "ss", "blocks", "model"];
+
+impl<'de> Deserialize<'de> for System {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        use serde::de::Error as _;
+        let mut map = crate::parse::object(d, "a system description")?;
+        let chosen: Vec<&str> = SYSTEM_KEYS
+            .into_iter()
+            .filter(|k| map.contains_key(*k))
+            .collect();
+        let take = |map: &mut serde_json::Map<String, serde_json::Value>, k: &str| {
+            map.remove(k).unwrap_or_default()
+        };
+        match chosen.as_slice() {
+            ["tf"] => crate::parse::by_key(Some("tf"), take(&mut map, "tf")).map(System::Tf),
+            ["ss"] => crate::parse::by_key(Some("ss"), take(&mut map, "ss")).map(System::Ss),
+            ["blocks"] => {
+                crate::parse::by_key(Some("blocks"), take(&mut map, "blocks")).map(System::Blocks)
+            }
+            ["model"] => {
+                crate::parse::by_key(None, serde_json::Value::Object(map)).map(System::Model)
+            }
+            [] => Err(D::Error::custom(
+                "the description needs a \"tf\", \"ss\", \"blocks\" or \"model\" entry",
+            )),
+            several => Err(D::Error::custom(format!(
+                "give one system, not several: {}",
+                several.join(", ")
+            ))),
+        }
+    }
 }
 
 /// `{"num": [...], "den": [...], "delay": T}`.
@@ -158,36 +189,6 @@ impl Default for Scalar {
     }
 }
 
-/// A readable reason for a failed parse. The drive-model variant is untagged inside the
-/// flattened [`System`], so serde can only say that nothing matched; re-reading the parts
-/// separately recovers the specific message (unknown model, bad field, missing `den`, …).
-fn explain(text: &str, e: &serde_json::Error) -> String {
-    let value: serde_json::Value = match serde_json::from_str(text) {
-        Ok(v) => v,
-        Err(_) => return e.to_string(),
-    };
-    let specific = |r: std::result::Result<(), serde_json::Error>| r.err().map(|e| e.to_string());
-    let detail = if value.get("model").is_some() {
-        specific(serde_json::from_value::<DriveModel>(value).map(|_| ()))
-    } else if let Some(v) = value.get("tf") {
-        specific(serde_json::from_value::<TfSpec>(v.clone()).map(|_| ()))
-    } else if let Some(v) = value.get("ss") {
-        specific(serde_json::from_value::<SsSpec>(v.clone()).map(|_| ()))
-    } else if let Some(v) = value.get("blocks") {
-        specific(serde_json::from_value::<Node>(v.clone()).map(|_| ()))
-    } else {
-        Some("the description needs a \"tf\", \"ss\", \"blocks\" or \"model\" entry".into())
-    };
-    match detail {
-        Some(d) => format!(
-            "{d} (the description ends at line {} column {})",
-            e.line(),
-            e.column()
-        ),
-        None => e.to_string(),
-    }
-}
-
 impl Vector {
     fn values(&self, field: &str) -> Result<Vec<f64>> {
         match self {
@@ -237,9 +238,7 @@ impl Description {
                 ),
             });
         }
-        let description: Self = serde_json::from_str(text).map_err(|e| Error::Parse {
-            what: format!("invalid system description: {}", explain(text, &e)),
-        })?;
+        let description: Self = crate::parse::from_json("system description", text)?;
         Ok(description)
     }
 

@@ -18,6 +18,7 @@ pub mod models;
 pub mod ode;
 pub mod optimize;
 pub mod params;
+pub mod parse;
 pub mod report;
 
 pub use error::{Error, Result};

@@ -97,7 +97,7 @@ fn catalogue_metadata_is_complete_and_defaults_are_valid() {
 #[test]
 fn bad_values_name_block_parameter_value_and_range() {
     let cases = [
-        (BlockKind::Pt1, "T", 0.0, "PT1.T", "[0.000001, 10000]"),
+        (BlockKind::Pt1, "T", 0.0, "PT1.T", "[1e-6, 10000]"),
         (BlockKind::Pt2, "zeta", -0.5, "PT2.zeta", "[0, 100]"),
         (BlockKind::Lead, "alpha", 2.0, "lead.alpha", "[0.001, 1]"),
         (

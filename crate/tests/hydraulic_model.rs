@@ -344,6 +344,6 @@ fn no_quasi_steady_motion_past_the_pilot_fold() {
     ));
     assert!(matches!(
         servodyn::models::hydraulic::operating_point(&p, 2.0),
-        Err(Error::OutOfRange { ref field, .. }) if field == "i0"
+        Err(Error::OutOfRange { ref field, .. }) if field == "current"
     ));
 }

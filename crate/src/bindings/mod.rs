@@ -20,6 +20,7 @@ mod control;
 mod data;
 mod fit;
 mod frequency;
+mod guard;
 mod models;
 mod progress;
 mod records;
@@ -47,11 +48,9 @@ fn js_error(err: crate::Error) -> JsError {
     JsError::new(&err.to_string())
 }
 
-/// Read a JS object into a core request type; a shape error names `what` and serde's reason.
+/// Read a JS object into a core request type, after [`guard::check`]; a shape error names
+/// `what` and the field's path (`plant.params.A`).
 fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
-    serde_wasm_bindgen::from_value(value).map_err(|e| {
-        js_error(crate::Error::Parse {
-            what: format!("invalid {what}: {e}"),
-        })
-    })
+    guard::check(&value, what)?;
+    crate::parse::deserialize(what, serde_wasm_bindgen::Deserializer::from(value)).map_err(js_error)
 }

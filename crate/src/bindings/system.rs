@@ -6,13 +6,13 @@ use wasm_bindgen::{JsCast, JsError, JsValue};
 
 use super::js_error;
 use crate::description::Description;
-use crate::error::Error;
 use crate::lti::StateSpace;
 
 /// Read a JS `SystemDescription`. Numbers cross as `f64` unchanged (NaN included), so the core's
 /// validation reports a bad coefficient by its index. A `Float64Array` of frequencies `w` is
 /// copied in one block (serde would read it element by element, a third of a 1000-point Bode).
 pub(super) fn description(value: JsValue) -> Result<Description, JsError> {
+    super::guard::check(&value, "system description")?;
     let w = Reflect::get(&value, &JsValue::from_str("w"))
         .ok()
         .and_then(|w| w.dyn_into::<Float64Array>().ok());
@@ -26,13 +26,7 @@ pub(super) fn description(value: JsValue) -> Result<Description, JsError> {
         }
         None => value,
     };
-    let mut description: Description = serde_wasm_bindgen::from_value(value).map_err(|e| {
-        js_error(Error::Parse {
-            what: format!(
-                "invalid system description: {e} (expected {{tf: {{num, den, delay}}}} or {{ss: {{a, b, c, d, delay}}}})"
-            ),
-        })
-    })?;
+    let mut description: Description = super::from_js(value, "system description")?;
     if let Some(w) = w {
         description.w = Some(w.to_vec());
     }

@@ -27,7 +27,7 @@ pub fn run(args: &[String]) -> Result<String, String> {
         }
     }
     let request: FitRequest =
-        serde_json::from_value(value).map_err(|e| format!("invalid fit request: {e}"))?;
+        servodyn::parse::deserialize("fit request", value).map_err(|e| e.to_string())?;
     let report = request.run().map_err(|e| e.to_string())?;
     serde_json::to_string(&report).map_err(|e| format!("cannot write the result: {e}"))
 }

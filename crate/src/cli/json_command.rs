@@ -20,7 +20,7 @@ where
     }
     let text = super::read_input(args.first().map(String::as_str))?;
     let request: Req =
-        serde_json::from_str(&text).map_err(|e| format!("invalid {name} request: {e}"))?;
+        servodyn::parse::from_json(&format!("{name} request"), &text).map_err(|e| e.to_string())?;
     let result = run(&request).map_err(|e| e.to_string())?;
     serde_json::to_string(&result).map_err(|e| format!("cannot write the result: {e}"))
 }

@@ -11,7 +11,6 @@
 //! From a block tree: `u` only (no disturbance channel).
 
 use nalgebra::{DMatrix, DVector, RowDVector};
-use serde::Deserialize;
 
 use crate::blocks::Node;
 use crate::control::damper::Damper;
@@ -24,8 +23,7 @@ use crate::models::pneumatic::{Lpm, LpmInput};
 
 /// A plant as described in a loop request: a drive model (`{"model": "lpm", …}`) or a block
 /// tree (`{"blocks": <tree>}`).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum PlantDescription {
     /// A block diagram, input → output (no disturbance channel).
     Blocks {
@@ -34,6 +32,32 @@ pub enum PlantDescription {
     },
     /// A drive model and its output channel.
     Model(DriveModel),
+}
+
+/// Chosen by key: `"blocks"` or `"model"`; a mistake inside is reported with its path.
+impl<'de> serde::Deserialize<'de> for PlantDescription {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        use serde::de::Error as _;
+        let mut map = crate::parse::object(d, "a {\"model\": …} or {\"blocks\": …} plant")?;
+        match (map.contains_key("blocks"), map.contains_key("model")) {
+            (true, false) if map.len() == 1 => {
+                let tree = map.remove("blocks").unwrap_or_default();
+                crate::parse::by_key(Some("blocks"), tree)
+                    .map(|blocks| PlantDescription::Blocks { blocks })
+            }
+            (true, false) => Err(D::Error::custom(
+                "a {\"blocks\": …} plant has no other keys",
+            )),
+            (false, true) => crate::parse::by_key(None, serde_json::Value::Object(map))
+                .map(PlantDescription::Model),
+            (true, true) => Err(D::Error::custom(
+                "give either \"model\" or \"blocks\", not both",
+            )),
+            (false, false) => Err(D::Error::custom(
+                "a plant needs a \"model\" (lpm, lhmpd) or a \"blocks\" entry",
+            )),
+        }
+    }
 }
 
 /// Where the load's equation of motion sits in the state vector (for the damper).

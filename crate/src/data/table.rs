@@ -224,9 +224,32 @@ fn text(bytes: &[u8]) -> String {
     }
 }
 
-/// A field quoted for an error message, cut to a readable length.
+/// A field holding a line break can only come from a quote: one left open (which swallows
+/// the rows after it into one field) or a quoted line break. Neither is a number or a column
+/// name; the message names the quote, in one line.
+fn check_quotes(record: &csv::ByteRecord, line: usize) -> Result<()> {
+    match record
+        .iter()
+        .position(|f| f.contains(&b'\n') || f.contains(&b'\r'))
+    {
+        Some(i) => Err(Error::Parse {
+            what: format!(
+                "line {line}, column {}: a quote (\") opens a field that runs past the end of \
+                 the line: close the quote on the same line (a quote left open swallows the \
+                 rows after it; line breaks inside a quoted field are not allowed)",
+                i + 1
+            ),
+        }),
+        None => Ok(()),
+    }
+}
+
+/// A field quoted for an error message, cut to a readable length, on one line.
 fn shown(bytes: &[u8]) -> String {
-    let t = text(bytes);
+    let t: String = text(bytes)
+        .chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect();
     if t.chars().count() > 40 {
         format!("'{}…'", t.chars().take(40).collect::<String>())
     } else {
@@ -291,6 +314,7 @@ impl Body {
                 continue; // a line of separators only
             }
             let line = line_of(&record);
+            check_quotes(&record, line)?;
             if self.header_seen < self.dialect.header_rows {
                 self.header(&record, line)?;
             } else {

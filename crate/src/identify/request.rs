@@ -167,6 +167,9 @@ pub struct MappingSpec {
 /// (`t = t_file − offset`, kept on `[start, end]`).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(
+    expecting = "an object with the record: {\"csv\": …} (or {\"path\": …} on the command line)"
+)]
 pub struct DataSpec {
     /// CSV/TSV text as acquisition software writes it (see [`crate::data::table`]).
     pub csv: String,

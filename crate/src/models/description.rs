@@ -24,8 +24,12 @@ use crate::models::pneumatic::{Lpm, LpmInput, LpmOutput, LpmResponse};
 use crate::ode::Options;
 
 /// A drive model and the channel to analyse.
+///
+/// The serde derives are generated as inherent functions (`remote = "Self"`) and wrapped by the
+/// trait impls below: serde reads an internally tagged enum's tag as a variant *index* too, so
+/// `{"model": 0}` would be the LPM. The wrapper insists on the name.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "model", rename_all = "lowercase")]
+#[serde(remote = "Self", tag = "model", rename_all = "lowercase")]
 pub enum DriveModel {
     /// The linear pneumatic motor.
     Lpm {
@@ -51,6 +55,54 @@ pub enum DriveModel {
         #[serde(default = "load_displacement")]
         output: LinearOutput,
     },
+}
+
+/// The model names, as `"model"` takes them.
+pub const MODEL_NAMES: [&str; 2] = ["lpm", "lhmpd"];
+
+impl Serialize for DriveModel {
+    fn serialize<S: serde::Serializer>(
+        &self,
+        serializer: S,
+    ) -> std::result::Result<S::Ok, S::Error> {
+        DriveModel::serialize(self, serializer)
+    }
+}
+
+impl<'de> Deserialize<'de> for DriveModel {
+    fn deserialize<D: serde::Deserializer<'de>>(
+        deserializer: D,
+    ) -> std::result::Result<Self, D::Error> {
+        use serde::de::Error as _;
+        let value = serde_json::Value::deserialize(deserializer)?;
+        match value.get("model") {
+            Some(serde_json::Value::String(name)) if MODEL_NAMES.contains(&name.as_str()) => {}
+            Some(other) => {
+                let reason = format!(
+                    "{other} is not a model name (allowed: \"{}\")",
+                    MODEL_NAMES.join("\", \"")
+                );
+                return Err(crate::parse::error_at("model", &reason));
+            }
+            None => return Err(D::Error::custom("missing field `model`")),
+        }
+        // The derived reader of an internally tagged enum buffers the object and loses the
+        // path inside it: the numeric fields are checked here first, by name.
+        let numbers = value
+            .get("params")
+            .and_then(|p| p.as_object())
+            .into_iter()
+            .flatten()
+            .map(|(k, v)| (format!("params.{k}"), v))
+            .chain(value.get("current").map(|v| ("current".to_string(), v)));
+        for (field, v) in numbers {
+            if !v.is_number() {
+                let reason = format!("expected a number, got {}", crate::parse::kind(v));
+                return Err(crate::parse::error_at(&field, &reason));
+            }
+        }
+        crate::parse::by_key_with(None, value, |d| DriveModel::deserialize(d))
+    }
 }
 
 fn flow() -> LpmInput {

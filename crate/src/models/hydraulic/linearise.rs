@@ -54,7 +54,7 @@ fn state_scales(p: &HydraulicParams) -> DVector<f64> {
 }
 
 fn constant_current(p: &HydraulicParams, i0: f64) -> Result<Lhmpd> {
-    in_range("i0", i0, -MAX_CURRENT, MAX_CURRENT)?;
+    in_range("current", i0, -MAX_CURRENT, MAX_CURRENT)?;
     let input = InputSignal::Step {
         base: i0,
         amplitude: 0.0,
@@ -91,7 +91,10 @@ pub fn operating_point(p: &HydraulicParams, i0: f64) -> Result<OperatingPoint> {
             jac.set_column(c, &((residual(&xp) - residual(&xm)) / (2.0 * delta)));
         }
         let step = jac.lu().solve(&(-&r)).ok_or_else(|| Error::NoConvergence {
-            what: format!("LHMPD operating point at i0 = {i0} A (singular Jacobian)"),
+            what: format!(
+                "LHMPD operating point at current = {} A (singular Jacobian)",
+                crate::error::short(i0)
+            ),
         })?;
         let mut lambda = 1.0;
         let r0 = r.norm();
@@ -118,7 +121,10 @@ pub fn operating_point(p: &HydraulicParams, i0: f64) -> Result<OperatingPoint> {
         }
     }
     Err(Error::NoConvergence {
-        what: format!("LHMPD operating point at i0 = {i0} A"),
+        what: format!(
+            "LHMPD operating point at current = {} A",
+            crate::error::short(i0)
+        ),
     })
 }
 

@@ -1,0 +1,170 @@
+//! Reading requests. Every command's request — JSON text from the CLI, a JS object in the
+//! browser — is deserialised through here, so that a refusal names the field by its path
+//! (`plant.params.A`, `tf.den[1]`, `sweeps[0].values[2]`) whatever the front door.
+//!
+//! Choices that serde could only try one after the other ("data did not match any variant of
+//! untagged enum") are made by their key instead ([`by_key`]): the variant the key names is
+//! read, and what is wrong inside it is reported with its path.
+
+use serde::de::{DeserializeOwned, Error as _};
+use serde::{Deserialize, Deserializer};
+use serde_json::Value;
+
+use crate::error::{Error, Result};
+
+/// Marks a message that carries the path of a nested deserialisation (made by [`by_key`]), so
+/// that [`message`] can join it to the outer path: `NESTED path NESTED reason`.
+const NESTED: char = '\u{1}';
+
+/// Parse JSON `text` as a `T` for a request called `what` ("loop request", "system
+/// description"). Errors: `invalid {what}: {path}: {reason}`, with serde_json's line and column.
+pub fn from_json<T: DeserializeOwned>(what: &str, text: &str) -> Result<T> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let value = serde_path_to_error::deserialize(&mut de)
+        .map_err(|e| parse_error(what, &e.path().to_string(), &e.inner().to_string()))?;
+    de.end()
+        .map_err(|e| parse_error(what, "", &e.to_string()))?;
+    Ok(value)
+}
+
+/// Deserialise a `T` from any deserializer (the browser's JS objects), errors as [`from_json`].
+pub fn deserialize<'de, D, T>(what: &str, deserializer: D) -> Result<T>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    serde_path_to_error::deserialize(deserializer)
+        .map_err(|e| parse_error(what, &e.path().to_string(), &e.inner().to_string()))
+}
+
+fn parse_error(what: &str, path: &str, reason: &str) -> Error {
+    Error::Parse {
+        what: format!("invalid {what}: {}", message(path, reason)),
+    }
+}
+
+/// `path: reason`, with a nested path (from [`by_key`]) appended to the outer one.
+fn message(outer: &str, reason: &str) -> String {
+    let (inner, reason) = split(reason);
+    match join(outer, inner) {
+        path if path.is_empty() => reason.to_string(),
+        path => format!("{path}: {reason}"),
+    }
+}
+
+/// A reason's nested path and the reason itself (`""` and the whole text when not nested).
+fn split(reason: &str) -> (&str, &str) {
+    reason
+        .strip_prefix(NESTED)
+        .and_then(|r| r.split_once(NESTED))
+        .unwrap_or(("", reason))
+}
+
+/// Two paths as one: `plant` + `params.A` → `plant.params.A`, `a` + `[0]` → `a[0]`; the root
+/// `.` and segments serde cannot name (`?`, inside a flattened map) are dropped.
+fn join(outer: &str, inner: &str) -> String {
+    let path: Vec<&str> = [outer, inner]
+        .iter()
+        .flat_map(|p| p.split('.'))
+        .filter(|s| !s.is_empty() && *s != "?")
+        .collect();
+    path.join(".").replace(".[", "[")
+}
+
+/// Read `value` as the variant `T` that its key chose; `key` is the path prefix of the variant's
+/// content (`Some("blocks")` when the content is under that key, `None` when the variant is
+/// the object itself). An error keeps the path inside the variant.
+pub fn by_key<T: DeserializeOwned, E: serde::de::Error>(
+    key: Option<&str>,
+    value: Value,
+) -> std::result::Result<T, E> {
+    by_key_with(key, value, |d| T::deserialize(d))
+}
+
+/// [`by_key`] with the deserialising function given (for a type whose `Deserialize` impl is the
+/// caller itself, e.g. serde's `remote = "Self"` functions).
+pub fn by_key_with<T, E: serde::de::Error>(
+    key: Option<&str>,
+    value: Value,
+    read: impl FnOnce(
+        serde_path_to_error::Deserializer<Value>,
+    ) -> std::result::Result<T, serde_json::Error>,
+) -> std::result::Result<T, E> {
+    let mut track = serde_path_to_error::Track::new();
+    read(serde_path_to_error::Deserializer::new(value, &mut track)).map_err(|e| {
+        let text = e.to_string();
+        let (nested, reason) = split(&text);
+        let path = join(&join(key.unwrap_or(""), &track.path().to_string()), nested);
+        error_at(&path, reason)
+    })
+}
+
+/// An error at `path` inside the value being read (joined to the outer path like [`by_key`]'s).
+pub fn error_at<E: serde::de::Error>(path: &str, reason: &str) -> E {
+    E::custom(format!("{NESTED}{path}{NESTED}{reason}"))
+}
+
+/// The object a choice is made in, or an error saying what was expected instead.
+pub fn object<'de, D: Deserializer<'de>>(
+    deserializer: D,
+    expected: &str,
+) -> std::result::Result<serde_json::Map<String, Value>, D::Error> {
+    match Value::deserialize(deserializer)? {
+        Value::Object(map) => Ok(map),
+        other => Err(D::Error::custom(format!(
+            "expected {expected}, got {}",
+            kind(&other)
+        ))),
+    }
+}
+
+/// The JSON kind of a value, for messages.
+pub fn kind(value: &Value) -> &'static str {
+    match value {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "a list",
+        Value::Object(_) => "an object",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, Deserialize)]
+    #[allow(dead_code)]
+    struct Outer {
+        plant: Inner,
+    }
+
+    #[derive(Debug)]
+    #[allow(dead_code)]
+    struct Inner(Vec<f64>);
+
+    impl<'de> Deserialize<'de> for Inner {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+            let mut map = object(d, "an object with \"den\"")?;
+            let den = map.remove("den").unwrap_or(Value::Null);
+            by_key(Some("den"), den).map(Inner)
+        }
+    }
+
+    #[test]
+    fn nested_paths_join_the_outer_path() {
+        let e = from_json::<Outer>("loop request", r#"{"plant": {"den": [1, "x"]}}"#).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid loop request: plant.den[1]: invalid type: string \"x\", expected f64 at line 1 column 28"
+        );
+        let e = from_json::<Outer>("loop request", r#"{"plant": 3}"#).unwrap_err();
+        assert!(
+            e.to_string().starts_with(
+                "invalid loop request: plant: expected an object with \"den\", got a number"
+            ),
+            "{e}"
+        );
+    }
+}
