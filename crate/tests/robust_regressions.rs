@@ -251,3 +251,105 @@ fn numbers_in_messages_are_short() {
     );
     assert!(e.len() < 120, "{e}");
 }
+
+#[test]
+fn a_model_index_is_not_a_model_name() {
+    let cases = [
+        ("analyze", r#"{"model":0}"#, "model"),
+        ("analyze", r#"{"model":1}"#, "model"),
+        (
+            "simulate",
+            r#"{"model":0,"signal":{"kind":"step","base":0,"amplitude":1,"t_start":0},"t_end":1,"dt":0.01}"#,
+            "model",
+        ),
+        ("loop", r#"{"plant":{"model":0}}"#, "plant.model"),
+        (
+            "tune",
+            r#"{"plant":{"model":1},"law":"pd2","crossover":30,"phase_margin":45}"#,
+            "plant.model",
+        ),
+        (
+            "loss-flow",
+            r#"{"model":{"model":0},"gradient":"a_m","field":{"zeta_min":0.3}}"#,
+            "model.model",
+        ),
+    ];
+    for (command, request, field) in cases {
+        refused(
+            command,
+            request,
+            &[&format!("{field}: "), "is not a model name", "\"lpm\""],
+        );
+    }
+}
+
+#[test]
+fn a_malformed_plant_or_system_names_the_key_and_the_path() {
+    let cases = [
+        (
+            "loop",
+            r#"{"plant":{"model":"lpm","params":{"A":"x"}}}"#,
+            "plant.params.A: expected a number, got a string",
+        ),
+        (
+            "loop",
+            r#"{"plant":{"blocks":{"series":[{"block":{"kind":"qq"}}]}}}"#,
+            "plant.blocks.series[0].block.kind: unknown variant `qq`",
+        ),
+        (
+            "compare",
+            r#"{"plant":{"nothing":1},"designs":[]}"#,
+            "plant: a plant needs a \"model\" (lpm, lhmpd) or a \"blocks\" entry",
+        ),
+        (
+            "sweep",
+            r#"{"system":{"tf":{"num":[1],"den":"x"}},"parameter":"den[0]","values":{"kind":"list","values":[1]}}"#,
+            "system.tf.den: invalid type: string \"x\", expected a sequence",
+        ),
+        (
+            "locus",
+            r#"{"system":{"ss":{"a":[[1]],"b":[1]}},"gains":{"kind":"list","values":[1]}}"#,
+            "system.ss: missing field `c`",
+        ),
+        (
+            "analyze",
+            r#"{"tf":{"num":[1],"den":[1,"x"]}}"#,
+            "tf.den[1]: invalid type: string \"x\", expected f64",
+        ),
+        (
+            "fit",
+            r#"{"system":{"model":"lpm"},"parameters":[],"data":null}"#,
+            "data: invalid type: null, expected an object with the record",
+        ),
+    ];
+    for (command, request, words) in cases {
+        let e = refused(command, request, &[words]);
+        assert!(!e.contains("untagged") && !e.contains("struct "), "{e}");
+    }
+}
+
+#[test]
+fn the_operating_current_is_called_current() {
+    refused(
+        "analyze",
+        r#"{"model":"lhmpd","current":5}"#,
+        &["current = 5 is outside the allowed range [-1, 1]"],
+    );
+}
+
+#[test]
+fn an_unterminated_quote_in_a_csv_is_one_line_naming_the_quote() {
+    for csv in [
+        "t,v\n0,1\n0.001,\"2\n0.002,3\n0.003,4\n",
+        "t,v\n0,\"1\n2\"\n0.001,3\n",
+    ] {
+        let request = serde_json::json!({
+            "system": {"model": "lpm"},
+            "parameters": [{"key": "m", "start": 0.2, "lower": 0.1, "upper": 0.6}],
+            "data": {"csv": csv, "mapping": {"time": "t", "velocity": "v"}},
+            "input": {"signal": {"kind": "step", "base": 0, "amplitude": 40, "t_start": 0}},
+            "fit": ["velocity"]
+        });
+        refused("fit", &request.to_string(), &["column 2", "quote"]);
+    }
+}

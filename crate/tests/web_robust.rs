@@ -1,0 +1,118 @@
+//! Issue 15 at the browser's doors (`wasm-pack test --headless --chrome crate --test
+//! web_robust`): hostile arguments — nested 1000 deep, throwing getters and Proxies, detached
+//! typed arrays, NaN inside arrays, frequencies near f64::MAX, a variant index for a model —
+//! each end in a JS `Error` with a one-line message, and the instance keeps working: every bad
+//! call is followed by a good one whose answer is checked.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{Array, Function, Reflect, JSON};
+use servodyn::bindings;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn js(json: &str) -> JsValue {
+    JSON::parse(json).expect("test JSON is valid")
+}
+
+/// The value a JS expression builds (for getters, Proxies and transferred buffers).
+fn eval(expression: &str) -> JsValue {
+    Function::new_no_args(&format!("return ({expression});"))
+        .call0(&JsValue::NULL)
+        .expect("the test expression runs")
+}
+
+/// The call failed with a JS `Error` whose one-line message contains `words`.
+fn refused(result: Result<JsValue, wasm_bindgen::JsError>, words: &[&str]) {
+    let err = JsValue::from(result.expect_err("the call must fail"));
+    let err = err.dyn_into::<js_sys::Error>().expect("a JS Error");
+    let message = String::from(err.message());
+    assert!(!message.contains('\n'), "one line: {message}");
+    for w in words {
+        assert!(message.contains(w), "«{message}» should mention «{w}»");
+    }
+}
+
+/// The instance still works: the pole of 1/(2s + 1) is −0.5.
+fn still_works() {
+    let poles = bindings::poles(js(r#"{"tf": {"num": [1], "den": [2, 1]}}"#)).expect("poles");
+    let pole = Array::from(&Array::from(&poles).get(0));
+    assert_eq!(pole.get(0).as_f64(), Some(-0.5));
+    assert_eq!(pole.get(1).as_f64(), Some(0.0));
+}
+
+#[wasm_bindgen_test]
+fn a_block_tree_nested_1000_deep_is_refused_before_conversion() {
+    let mut tree = String::from(r#"{"block": {"kind": "p"}}"#);
+    for _ in 0..1000 {
+        tree = format!(r#"{{"series": [{tree}]}}"#);
+    }
+    // JSON.parse has no depth limit of its own worth noting; the guard has.
+    let deep = js(&format!(r#"{{"blocks": {tree}}}"#));
+    for _ in 0..20 {
+        refused(
+            bindings::poles(deep.clone()),
+            &["nested deeper than 64 levels"],
+        );
+        still_works();
+    }
+}
+
+#[wasm_bindgen_test]
+fn throwing_getters_and_proxies_are_refused() {
+    let getter = eval(r#"{ get tf() { throw new Error("boom"); } }"#);
+    refused(bindings::poles(getter), &["tf", "threw"]);
+    still_works();
+    let proxy = eval(r#"new Proxy({}, { ownKeys() { throw new Error("trap"); } })"#);
+    refused(bindings::bode(proxy), &["threw"]);
+    still_works();
+    let revoked = eval(
+        r#"(() => { const r = Proxy.revocable([], {}); r.revoke(); return { tf: { num: r.proxy, den: [1, 1] } }; })()"#,
+    );
+    refused(bindings::poles(revoked), &["tf.num"]);
+    still_works();
+}
+
+#[wasm_bindgen_test]
+fn a_detached_frequency_array_is_refused() {
+    let detached = eval(
+        r#"(() => { const w = new Float64Array([1, 2]); structuredClone(w.buffer, { transfer: [w.buffer] }); return { tf: { num: [1], den: [1, 1] }, w }; })()"#,
+    );
+    refused(bindings::bode(detached), &["w", "detached"]);
+    still_works();
+}
+
+#[wasm_bindgen_test]
+fn nan_inside_arrays_and_model_indices_are_js_errors() {
+    let nan = eval(r#"{ tf: { num: [1], den: [1, NaN] } }"#);
+    refused(bindings::poles(nan), &["den[1]", "finite"]);
+    still_works();
+    refused(bindings::analyze(js(r#"{"model": 0}"#)), &["model", "lpm"]);
+    still_works();
+}
+
+#[wasm_bindgen_test]
+fn a_huge_frequency_with_an_integrator_does_not_trap() {
+    let integrator = r#"{"tf": {"num": [1], "den": [1, 0]}, "w": [1e308]}"#;
+    refused(bindings::nyquist(js(integrator)), &["w[0]", "1e300"]);
+    still_works();
+    refused(bindings::bode(js(integrator)), &["w[0]"]);
+    still_works();
+    let ok = bindings::nyquist(js(r#"{"tf": {"num": [1], "den": [1, 0]}, "w": [1e299]}"#));
+    assert!(ok.is_ok());
+}
+
+#[wasm_bindgen_test]
+fn the_balancing_loop_of_a_subnormal_leading_coefficient_ends() {
+    refused(
+        bindings::poles(js(r#"{"tf": {"num": [1], "den": [1e-310, 1, 1]}}"#)),
+        &["den[1]/den[0]"],
+    );
+    still_works();
+    // d = 5e-324 is a valid (tiny) feed-through: answered or refused, it must end.
+    let _ = bindings::zeros(js(
+        r#"{"ss": {"a": [[0, 1], [-2, -3]], "b": [0, 1], "c": [1, 0], "d": 5e-324}}"#,
+    ));
+    still_works();
+}
