@@ -39,8 +39,56 @@ where
 
 fn parse_error(what: &str, path: &str, reason: &str) -> Error {
     Error::Parse {
-        what: format!("invalid {what}: {}", message(path, reason)),
+        what: format!(
+            "invalid {what}: {}",
+            one_line(&plain(&message(path, reason)))
+        ),
     }
+}
+
+/// Control characters the user's strings brought in (serde echoes an unknown name) escaped,
+/// so that the message stays one line.
+fn one_line(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    for c in message.chars() {
+        match c {
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            c if c.is_control() => out.push(' '),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// serde names the Rust type it expected ("expected struct DesignParameter"); the user wrote
+/// JSON, so say what JSON was expected.
+fn plain(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(i) = rest
+        .find("expected struct ")
+        .or_else(|| rest.find("expected enum "))
+    {
+        let (head, tail) = rest.split_at(i);
+        out.push_str(head);
+        let kind_len = if tail.starts_with("expected struct ") {
+            16
+        } else {
+            14
+        };
+        let name_len = tail[kind_len..]
+            .find(|c: char| !c.is_alphanumeric() && c != '_')
+            .unwrap_or(tail.len() - kind_len);
+        out.push_str(if kind_len == 16 {
+            "expected an object"
+        } else {
+            "expected one of the allowed names"
+        });
+        rest = &tail[kind_len + name_len..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// `path: reason`, with a nested path (from [`by_key`]) appended to the outer one.
@@ -53,10 +101,12 @@ fn message(outer: &str, reason: &str) -> String {
 }
 
 /// A reason's nested path and the reason itself (`""` and the whole text when not nested).
+/// Text before the first marker (serde-wasm-bindgen prefixes its errors with `Error: `) is
+/// dropped.
 fn split(reason: &str) -> (&str, &str) {
     reason
-        .strip_prefix(NESTED)
-        .and_then(|r| r.split_once(NESTED))
+        .split_once(NESTED)
+        .and_then(|(_, r)| r.split_once(NESTED))
         .unwrap_or(("", reason))
 }
 
@@ -150,6 +200,26 @@ mod tests {
             let den = map.remove("den").unwrap_or(Value::Null);
             by_key(Some("den"), den).map(Inner)
         }
+    }
+
+    #[test]
+    fn messages_stay_one_line() {
+        assert_eq!(
+            one_line("unknown variant `a\n×`"),
+            "unknown variant `a\\n×`"
+        );
+    }
+
+    #[test]
+    fn rust_type_names_become_json_words() {
+        assert_eq!(
+            plain("x: invalid type: integer `0`, expected struct MappingSpec at line 1"),
+            "x: invalid type: integer `0`, expected an object at line 1"
+        );
+        assert_eq!(
+            plain("expected enum Law"),
+            "expected one of the allowed names"
+        );
     }
 
     #[test]

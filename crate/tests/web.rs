@@ -279,7 +279,10 @@ fn a_nan_coefficient_is_reported_with_its_index() {
     let num: Array = field(&field(&sys, "tf"), "num").unchecked_into();
     num.set(1, JsValue::from_f64(f64::NAN));
     let msg = error_message(bindings::poles(sys));
-    assert!(msg.starts_with("num[1]") && msg.contains("finite"), "{msg}");
+    assert!(
+        msg.contains("tf.num[1]: ") && msg.contains("finite"),
+        "{msg}"
+    );
 }
 
 #[wasm_bindgen_test]

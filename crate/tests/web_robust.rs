@@ -5,7 +5,7 @@
 //! call is followed by a good one whose answer is checked.
 #![cfg(target_arch = "wasm32")]
 
-use js_sys::{Array, Function, Reflect, JSON};
+use js_sys::{Array, Function, JSON};
 use servodyn::bindings;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -86,7 +86,10 @@ fn a_detached_frequency_array_is_refused() {
 #[wasm_bindgen_test]
 fn nan_inside_arrays_and_model_indices_are_js_errors() {
     let nan = eval(r#"{ tf: { num: [1], den: [1, NaN] } }"#);
-    refused(bindings::poles(nan), &["den[1]", "finite"]);
+    refused(
+        bindings::poles(nan),
+        &["tf.den[1]: expected a finite number, got NaN"],
+    );
     still_works();
     refused(bindings::analyze(js(r#"{"model": 0}"#)), &["model", "lpm"]);
     still_works();

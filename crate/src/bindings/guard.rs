@@ -10,7 +10,8 @@
 //!   elements), before anything is allocated for them;
 //! - a typed array whose buffer is detached (transferred to a worker) or that no longer fits
 //!   its buffer;
-//! - a property whose getter or Proxy trap throws, a revoked Proxy.
+//! - a property whose getter or Proxy trap throws, a revoked Proxy;
+//! - NaN or ±∞ anywhere outside typed arrays (their contents are checked by the core).
 
 use js_sys::{ArrayBuffer, Reflect};
 use wasm_bindgen::prelude::wasm_bindgen;
@@ -47,6 +48,12 @@ pub(super) fn check(value: &JsValue, what: &str) -> Result<(), JsError> {
     let mut count = 0usize;
     let mut stack: Vec<(JsValue, usize, String)> = vec![(value.clone(), 0, String::new())];
     while let Some((v, depth, path)) = stack.pop() {
+        if let Some(x) = v.as_f64() {
+            if !x.is_finite() {
+                let reason = format!("expected a finite number, got {}", crate::error::short(x));
+                return Err(refuse(&path, &reason));
+            }
+        }
         if !v.is_object() {
             continue;
         }

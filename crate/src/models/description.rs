@@ -78,8 +78,14 @@ impl<'de> Deserialize<'de> for DriveModel {
         match value.get("model") {
             Some(serde_json::Value::String(name)) if MODEL_NAMES.contains(&name.as_str()) => {}
             Some(other) => {
+                let given = match other {
+                    serde_json::Value::String(name) => {
+                        format!("\"{}\"", name.chars().take(40).collect::<String>())
+                    }
+                    _ => crate::parse::kind(other).to_string(),
+                };
                 let reason = format!(
-                    "{other} is not a model name (allowed: \"{}\")",
+                    "{given} is not a model name (allowed: \"{}\")",
                     MODEL_NAMES.join("\", \"")
                 );
                 return Err(crate::parse::error_at("model", &reason));

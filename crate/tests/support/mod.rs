@@ -120,11 +120,14 @@ pub fn answer(command: &str, request: &str, limit: std::time::Duration) -> Answe
 }
 
 /// The first non-finite number (JSON `null` where a number was expected is how serde_json
-/// prints NaN and ±∞) inside arrays of `v`, as a JSON path, if any.
+/// prints NaN and ±∞) inside arrays of `v`, as a JSON path, if any. Only arrays that are
+/// samples or complex pairs count — a `null` beside numbers in a pair `[re, im]` or in a list of
+/// more than 8 — since short lists of optional values (`column_max`) hold `null` by design.
 pub fn null_in_numbers(v: &Value, path: &str) -> Option<String> {
     match v {
         Value::Array(items) => {
-            let numeric = items.iter().any(Value::is_number);
+            let numeric =
+                (items.len() == 2 || items.len() > 8) && items.iter().any(Value::is_number);
             items.iter().enumerate().find_map(|(i, x)| {
                 if numeric && x.is_null() {
                     Some(format!("{path}[{i}]"))
