@@ -353,3 +353,18 @@ fn an_unterminated_quote_in_a_csv_is_one_line_naming_the_quote() {
         refused("fit", &request.to_string(), &["column 2", "quote"]);
     }
 }
+
+#[test]
+fn a_fast_unstable_loop_is_called_unstable_with_its_poles() {
+    for law in [
+        r#"{"law":"pd","params":{"K_P":300,"K_D":1e6}}"#,
+        r#"{"law":"lead","params":{"K":-1e6}}"#,
+    ] {
+        let e = refused(
+            "loop",
+            &format!(r#"{{"plant":{{"model":"lpm"}},"controller":{law}}}"#),
+            &["the loop is unstable (poles with positive real part: "],
+        );
+        assert!(!e.contains("shorten t_end"), "{e}");
+    }
+}

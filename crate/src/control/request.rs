@@ -34,7 +34,7 @@ use crate::control::loops::{build_compensated_loop, LoopSystems, Sensor, Structu
 use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
 use crate::control::plant::{Plant, PlantDescription};
 use crate::description::DEFAULT_PADE_ORDER;
-use crate::error::Result;
+use crate::error::{short, Error, Result};
 use crate::lti::frequency_response::{
     auto_frequency_range, frequency_response, log_frequencies, FrequencyResponse,
 };
@@ -178,8 +178,42 @@ impl LoopRequest {
         )
     }
 
-    /// Run the request.
+    /// Run the request. A loop whose response overflows on the automatic horizon because it
+    /// is unstable (in-range gains can make it fast-unstable: lead K = −1e6, K_D = 1e6) is
+    /// refused as unstable, with its right-half-plane poles.
     pub fn run(&self) -> Result<LoopResult> {
+        self.run_on_grid().map_err(|e| self.unstable_or(e))
+    }
+
+    /// `e`, or "the loop is unstable" with its poles when that is why the analysis failed.
+    fn unstable_or(&self, e: Error) -> Error {
+        if self.t_end.is_some() {
+            return e;
+        }
+        let Ok(poles) = self.systems().and_then(|sys| sys.reference.poles()) else {
+            return e;
+        };
+        let unstable: Vec<String> = poles
+            .iter()
+            .filter(|p| p.re > 0.0 && p.im >= 0.0)
+            .map(|p| match p.im {
+                0.0 => short(p.re),
+                im => format!("{} ± {}j", short(p.re), short(im)),
+            })
+            .collect();
+        if unstable.is_empty() {
+            return e;
+        }
+        Error::Invalid {
+            what: format!(
+                "the loop is unstable (poles with positive real part: {}): its response \
+                 overflows before the automatic horizon ends; give t_end to see its start",
+                unstable.join(", ")
+            ),
+        }
+    }
+
+    fn run_on_grid(&self) -> Result<LoopResult> {
         let sys = self.systems()?;
         let grid = comparison_grid(&sys, self.t_end, self.n)?;
         let (metrics, reference) = loop_metrics(&sys, grid, self.field.as_ref())?;
