@@ -119,3 +119,104 @@ fn the_balancing_loop_of_a_subnormal_leading_coefficient_ends() {
     ));
     still_works();
 }
+
+/// xorshift64*, seeded: the browser fuzz is reproducible.
+struct Rng(u64);
+
+impl Rng {
+    fn below(&mut self, n: usize) -> usize {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) % n as u64) as usize
+    }
+}
+
+/// Seeded mutants of valid descriptions through the description exports, bounded to 10 s:
+/// every call answers or throws a one-line JS `Error`, a pole list holds finite numbers only,
+/// and after each refusal the instance still answers correctly.
+#[wasm_bindgen_test]
+fn seeded_mutants_of_descriptions_never_trap() {
+    let seeds = [
+        r#"{"tf": {"num": [1], "den": [1, 2, 1]}, "t_end": 5, "n": 51, "w": [0.1, 1, 10]}"#,
+        r#"{"ss": {"a": [[0, 1], [-2, -3]], "b": [0, 1], "c": [1, 0], "d": 0}, "w_min": 0.1, "w_max": 10, "n_w": 20}"#,
+        r#"{"blocks": {"series": [{"block": {"kind": "pt1", "params": {"T": 0.1}}}, {"block": {"kind": "i"}}]}, "t_end": 2, "n": 21}"#,
+        r#"{"model": "lpm", "params": {"A": 70}, "t_end": 1, "n": 21, "w": [1, 10]}"#,
+    ];
+    let edges = [
+        "0",
+        "-1",
+        "1e308",
+        "-1e308",
+        "5e-324",
+        "1e-310",
+        "1e6",
+        "\"x\"",
+        "null",
+        "[]",
+        "{}",
+        "true",
+        "[1e308, 1e308, 1e308]",
+        "[0, 0, 0, 0]",
+        "NaN",
+        "Infinity",
+    ];
+    let mut rng = Rng(0x5EED_0015);
+    let start = js_sys::Date::now();
+    let mut cases = 0;
+    while js_sys::Date::now() - start < 10_000.0 && cases < 2000 {
+        let seed = seeds[rng.below(seeds.len())];
+        // Replace one number (or a whole value after a colon) by an edge value.
+        let spots: Vec<usize> = seed
+            .char_indices()
+            .filter(|(_, c)| *c == ':' || *c == '[' || *c == ',')
+            .map(|(i, _)| i + 1)
+            .collect();
+        let at = spots[rng.below(spots.len())];
+        let rest = &seed[at..];
+        let end = rest
+            .find(|c: char| c == ',' || c == '}' || c == ']')
+            .unwrap_or(rest.len());
+        let text = format!(
+            "{}{}{}",
+            &seed[..at],
+            edges[rng.below(edges.len())],
+            &rest[end..]
+        );
+        let Ok(value) = Function::new_no_args(&format!("return ({text});")).call0(&JsValue::NULL)
+        else {
+            continue; // not a JS expression after the edit
+        };
+        let result = match rng.below(6) {
+            0 => bindings::poles(value),
+            1 => bindings::bode(value),
+            2 => bindings::step(value),
+            3 => bindings::nyquist(value),
+            4 => bindings::margins(value),
+            _ => bindings::analyze(value),
+        };
+        match result {
+            Ok(v) if Array::is_array(&v) => {
+                for p in Array::from(&v).iter() {
+                    for x in Array::from(&p).iter() {
+                        assert!(x.as_f64().is_some_and(f64::is_finite), "{text}: {x:?}");
+                    }
+                }
+            }
+            Ok(_) => {}
+            Err(e) => {
+                let e = JsValue::from(e)
+                    .dyn_into::<js_sys::Error>()
+                    .expect("a JS Error");
+                let message = String::from(e.message());
+                assert!(
+                    !message.contains('\n') && !message.is_empty(),
+                    "{text}: {message}"
+                );
+                still_works();
+            }
+        }
+        cases += 1;
+    }
+    assert!(cases > 50, "only {cases} cases ran");
+}
