@@ -11,22 +11,24 @@ use crate::lti::frequency_response::frequency_response;
 use crate::lti::margins::{bandwidth, margins, resonance, Margins, Resonance};
 use crate::lti::step_metrics::{exact_step_info, StepInfo, StepThresholds};
 use crate::lti::time_response::{step_response, TimeResponse};
-use crate::lti::zpk::ORIGIN_TOL;
+use crate::lti::ComplexPair;
 use crate::lti::DcGain;
+use crate::lti::Stability;
 
 /// Everything `analyze` computes. Complex numbers are `[re, im]`; `null` (None) where a value
 /// does not exist.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Report {
     /// Poles `[re, im]` (rad/s), sorted by real then imaginary part.
-    pub poles: Vec<[f64; 2]>,
+    pub poles: Vec<ComplexPair>,
     /// Transmission zeros `[re, im]` (rad/s), sorted likewise.
-    pub zeros: Vec<[f64; 2]>,
+    pub zeros: Vec<ComplexPair>,
     /// DC gain `G(0)`; `null` when infinite.
     pub dcgain: Option<f64>,
     /// True when the DC gain is infinite (an integrating system).
     pub dcgain_infinite: bool,
-    /// True when every pole has a negative real part, beyond [`ORIGIN_TOL`] of the pole scale.
+    /// True when every pole has a negative real part, by the core's one rule ([`Stability`]).
     pub stable: bool,
     /// Step metrics (python-control `step_info` definitions, 10–90 % rise, 2 % settling) of the
     /// exact response, independent of the `step` grid ([`exact_step_info`]); `null` for unstable
@@ -48,6 +50,7 @@ pub struct Report {
 
 /// Margins plus the −3 dB bandwidth (see [`Margins`] and [`bandwidth`] for the definitions).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct MarginsReport {
     /// Gain, phase and delay margins with their crossovers.
     #[serde(flatten)]
@@ -58,6 +61,7 @@ pub struct MarginsReport {
 
 /// Bode magnitude and phase at the requested frequencies.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Bode {
     /// Frequencies (rad/s).
     pub w: Vec<f64>,
@@ -74,8 +78,7 @@ pub fn analyze(description: &Description) -> Result<Report> {
     let sys = evaluated.system.clone();
     let zpk = sys.zpk()?;
     let dc = sys.dc_gain()?;
-    let tol = ORIGIN_TOL * zpk.scale();
-    let stable = zpk.poles.iter().all(|p| p.re < -tol);
+    let stable = Stability::of(&zpk.poles, zpk.scale()).is_stable();
     let step = step_response(&sys, description.time_grid(&sys)?)?;
     let info = match dc {
         DcGain::Finite(g) if stable => exact_step_info(&sys, g, StepThresholds::default())?,

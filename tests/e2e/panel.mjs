@@ -3,16 +3,12 @@
 // sweep draws its family and the influence table; the live frame rate while a slider is
 // dragged for ~2 s (printed as `fps: …`, target ≥ 30). Screenshots of each view go to
 // tests/e2e/artifacts/panel-*.png. Prints `panel: N passed, M failed`.
-import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
-import { serve } from '../../scripts/serve.mjs';
-import { launch } from '../../scripts/browser.mjs';
-import { artifacts, assert, check, finish, root } from './harness.mjs';
+import { artifacts, assert, check, finish, noProblems, openSite } from './harness.mjs';
 
 /** Lowest acceptable frame rate while dragging a slider of a linear model (issue 6). */
 const MIN_FPS = 30;
-
 
 /** Hash of the pixels of the first canvas inside `selector` (changes when the curve does). */
 function canvasHash(page, selector) {
@@ -33,20 +29,8 @@ function figure(page, key) {
   return page.locator(`table.fig-table tr[data-figure="${key}"] td.value`).innerText();
 }
 
-await mkdir(artifacts, { recursive: true });
-const server = await serve(join(root, 'www'));
-const browser = await launch();
-const problems = [];
+const { server, page, problems, close } = await openSite({ viewport: { width: 1366, height: 1000 } });
 try {
-  const page = await browser.newPage({ viewport: { width: 1366, height: 1000 } });
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
 
   await check('the instrument loads with the pneumatic motor and its figures', async () => {
     await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
@@ -280,12 +264,9 @@ try {
   await page.locator('#view-time').screenshot({ path: join(artifacts, 'panel-dark-time.png') });
   await page.locator('#view-roots').screenshot({ path: join(artifacts, 'panel-dark-roots.png') });
 
-  await check('no console error, page error or failed request', async () => {
-    assert(problems.length === 0, problems.join('\n'));
-  });
+  await noProblems(problems);
 } finally {
-  await browser.close();
-  await server.close();
+  await close();
 }
 
 finish('panel');

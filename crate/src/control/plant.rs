@@ -24,6 +24,8 @@ use crate::models::pneumatic::{Lpm, LpmInput};
 /// A plant as described in a loop request: a drive model (`{"model": "lpm", …}`) or a block
 /// tree (`{"blocks": <tree>}`).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[cfg_attr(target_arch = "wasm32", tsify(type = "{ blocks: Node } | DriveModel"))]
 pub enum PlantDescription {
     /// A block diagram, input → output (no disturbance channel).
     Blocks {

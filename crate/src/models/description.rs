@@ -29,6 +29,7 @@ use crate::ode::Options;
 /// trait impls below: serde reads an internally tagged enum's tag as a variant *index* too, so
 /// `{"model": 0}` would be the LPM. The wrapper insists on the name.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(remote = "Self", tag = "model", rename_all = "lowercase")]
 pub enum DriveModel {
     /// The linear pneumatic motor.
@@ -119,9 +120,12 @@ fn displacement() -> LpmOutput {
     LpmOutput::Displacement
 }
 
-/// The operating current the seed notes linearise at (A).
+/// The operating current the seed notes linearise at, and the spool current the study steps
+/// the nonlinear motor to (A).
+pub const OPERATING_CURRENT: f64 = crate::models::hydraulic::OPERATING_CURRENT_SPEC.default;
+
 fn operating_current() -> f64 {
-    0.06
+    OPERATING_CURRENT
 }
 
 fn load_displacement() -> LinearOutput {
@@ -133,9 +137,12 @@ fn load_displacement() -> LinearOutput {
 /// `{"model": "lpm", "signal": {"kind": "cycle", "base": 0, "amplitude": 100, "t_start": 0,
 /// "stroke_time": 25, "dwell": 0, "return_time": 25}, "t_end": 60, "dt": 0.01}`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct SimulationRequest {
     /// The drive.
     #[serde(flatten)]
+    // A union: intersected, not extended (tsify extends a plain reference).
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "DriveModel"))]
     pub model: DriveModel,
     /// The input signal.
     pub signal: InputSignal,
