@@ -121,7 +121,7 @@ fn work_beyond_the_budget_is_refused_naming_the_product() {
 fn a_log_sweep_over_the_whole_range_keeps_its_end_points() {
     for p in ["A", "p", "V"] {
         let meta = ok("catalogue", "");
-        let spec = meta["models"]["lpm"]["params"]
+        let spec = meta["lpm"]["params"]
             .as_array()
             .and_then(|a| a.iter().find(|s| s["key"] == p))
             .cloned()
@@ -367,4 +367,17 @@ fn a_fast_unstable_loop_is_called_unstable_with_its_poles() {
         );
         assert!(!e.contains("shorten t_end"), "{e}");
     }
+}
+
+#[test]
+fn the_automatic_horizon_of_a_triple_lag_contains_its_settling() {
+    // 1/(s + 1)³ settles into the ±2 % band when e^{−t}(1 + t + t²/2) = 0.02: t = 7.516603875609
+    // (scipy brentq); the automatic horizon used to end at 7 s with no settling time.
+    let v = ok("analyze", r#"{"tf":{"num":[1],"den":[1,3,3,1]}}"#);
+    let settling = v["step_info"]["settling_time"]
+        .as_f64()
+        .expect("a settling time");
+    assert!((settling - 7.516603875609482).abs() < 1e-6, "{settling}");
+    let t = v["step"]["t"].as_array().unwrap();
+    assert!(t.last().unwrap().as_f64().unwrap() > settling);
 }

@@ -183,8 +183,8 @@ fn seeded_mutants_of_descriptions_never_trap() {
             edges[rng.below(edges.len())],
             &rest[end..]
         );
-        let Ok(value) = Function::new_no_args(&format!("return ({text});")).call0(&JsValue::NULL)
-        else {
+        // `eval` catches: an edit that is not a JS expression comes back as an error.
+        let Ok(value) = js_sys::eval(&format!("({text})")) else {
             continue; // not a JS expression after the edit
         };
         let result = match rng.below(6) {
