@@ -9,8 +9,8 @@
 use num_complex::Complex64;
 use serde::Serialize;
 
-use crate::error::Result;
-use crate::lti::frequency_response::{auto_frequency_range, FrequencyEvaluator};
+use crate::error::{Error, Result};
+use crate::lti::frequency_response::{auto_frequency_range, FrequencyEvaluator, MAX_FREQUENCY};
 use crate::lti::{DcGain, StateSpace};
 
 /// Grid density for bracketing crossings (points per decade).
@@ -89,7 +89,19 @@ impl Scan {
         if excess > 0 && zpk.gain != 0.0 {
             hi = hi.max(zpk.gain.abs().powf(1.0 / f64::from(excess)));
         }
-        let (lo, hi) = (lo / 10.0, hi * 10.0);
+        // Kept inside the accepted band: gains near the ends of the float range would make the
+        // scan infinite (and its length overflow).
+        let (lo, hi) = (
+            (lo / 10.0).max(1.0 / MAX_FREQUENCY),
+            (hi * 10.0).min(MAX_FREQUENCY),
+        );
+        if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
+            return Err(Error::Invalid {
+                what: "the gains of this system lie beyond the range of floating-point numbers: \
+                       no frequency scan for its margins"
+                    .into(),
+            });
+        }
         let decades = (hi / lo).log10();
         let n = (decades * POINTS_PER_DECADE).ceil() as usize + 1;
         let mut w: Vec<f64> = (0..n)
