@@ -7,6 +7,7 @@ pub mod analysis;
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;
 pub mod blocks;
+pub mod budget;
 pub mod catalogue;
 pub mod control;
 pub mod data;
@@ -20,6 +21,7 @@ pub mod models;
 pub mod ode;
 pub mod optimize;
 pub mod params;
+pub mod parse;
 pub mod report;
 
 pub use error::{Error, Result};

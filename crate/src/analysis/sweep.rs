@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::figures::{figures, FigureDefinitions, Figures};
 use crate::error::{in_range, Error, Result};
 use crate::lti::frequency_response::{
-    auto_frequency_range, frequency_response, log_frequencies, FrequencyResponse,
+    auto_frequency_range, frequency_response, log_frequencies, log_grid, FrequencyResponse,
 };
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{step_response, TimeResponse};
@@ -41,18 +41,23 @@ impl SweepValues {
                 in_range("from", *from, -f64::MAX, f64::MAX)?;
                 in_range("to", *to, -f64::MAX, f64::MAX)?;
                 in_range("n", *n as f64, 2.0, MAX_SWEEP_VALUES as f64)?;
+                // Convex combination (no overflow of `to − from`), exact end points.
                 (0..*n)
-                    .map(|k| from + (to - from) * k as f64 / (*n - 1) as f64)
+                    .map(|k| match k {
+                        0 => *from,
+                        _ if k == *n - 1 => *to,
+                        _ => {
+                            let t = k as f64 / (*n - 1) as f64;
+                            from * (1.0 - t) + to * t
+                        }
+                    })
                     .collect()
             }
             SweepValues::Log { from, to, n } => {
                 in_range("from", *from, f64::MIN_POSITIVE, f64::MAX)?;
                 in_range("to", *to, f64::MIN_POSITIVE, f64::MAX)?;
                 in_range("n", *n as f64, 2.0, MAX_SWEEP_VALUES as f64)?;
-                let (a, b) = (from.ln(), to.ln());
-                (0..*n)
-                    .map(|k| (a + (b - a) * k as f64 / (*n - 1) as f64).exp())
-                    .collect()
+                log_grid(*from, *to, *n)
             }
         };
         if values.is_empty() {
@@ -139,10 +144,24 @@ pub fn sweep(
         .iter()
         .map(|v| {
             build(*v).map_err(|e| Error::Invalid {
-                what: format!("{parameter} = {v}: {e}"),
+                what: format!("{parameter} = {}: {e}", crate::error::short(*v)),
             })
         })
         .collect::<Result<_>>()?;
+    let order = systems.iter().map(StateSpace::order).max().unwrap_or(0);
+    crate::budget::check(
+        "sweep",
+        &[
+            ("values", values.len() as f64),
+            (
+                "(definitions.samples + time_samples + frequency_samples)",
+                (options.definitions.samples + options.time_samples + options.frequency_samples)
+                    as f64,
+            ),
+            ("order", order.max(1) as f64),
+        ],
+        crate::budget::SWEEP_BUDGET,
+    )?;
     let mut horizon = 0.0f64;
     let (mut w_lo, mut w_hi) = (f64::INFINITY, 0.0f64);
     for s in &systems {

@@ -160,6 +160,9 @@ pub struct MappingSpec {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
+#[serde(
+    expecting = "an object with the record: {\"csv\": …} (or {\"path\": …} on the command line)"
+)]
 pub struct DataSpec {
     /// CSV/TSV text as acquisition software writes it (see [`crate::data::table`]).
     pub csv: String,

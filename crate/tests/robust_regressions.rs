@@ -1,0 +1,383 @@
+//! Issue 15, case by case: each request the hostile-user fuzzing found hanging, refused although
+//! valid, accepted although invalid, or refused without naming its field, run through the
+//! `servodyn` binary with a time limit. A refusal must be one line naming the field.
+
+mod support;
+
+use std::time::Duration;
+
+use num_complex::Complex64;
+use serde_json::Value;
+use support::{answer, null_in_numbers, roots, Answer};
+
+/// Far above any of these requests' run time (tens of ms in release), far below a hang.
+const LIMIT: Duration = Duration::from_secs(20);
+
+fn run(command: &str, request: &str) -> Answer {
+    answer(command, request, LIMIT)
+}
+
+/// The request is answered, with no NaN or infinity (printed as null) among its numbers.
+fn ok(command: &str, request: &str) -> Value {
+    let v = run(command, request).unwrap_or_else(|e| panic!("{command} {request}: {e}"));
+    assert_eq!(null_in_numbers(&v, ""), None, "{command} {request}");
+    v
+}
+
+/// The request is refused with one line containing each of `words`.
+fn refused(command: &str, request: &str, words: &[&str]) -> String {
+    let e = run(command, request).expect_err(request);
+    assert!(
+        !e.starts_with("hang") && !e.starts_with("panic"),
+        "{request}: {e}"
+    );
+    assert!(!e.contains('\n'), "{request}: more than one line: {e}");
+    for w in words {
+        assert!(e.contains(w), "{request}: «{e}» should mention «{w}»");
+    }
+    e
+}
+
+// --- Hangs ------------------------------------------------------------------------------------
+
+#[test]
+fn coefficients_beyond_the_float_range_are_refused_not_balanced_forever() {
+    for den in ["[1e-310,1,1]", "[5e-324,0.4,4]"] {
+        let e = refused(
+            "analyze",
+            &format!(r#"{{"tf":{{"num":[1],"den":{den}}}}}"#),
+            &["den[1]/den[0]"],
+        );
+        assert!(e.len() < 200, "short numbers: {e}");
+    }
+}
+
+#[test]
+fn overflowing_balancing_sums_end() {
+    // Poles −1e308 and the roots of s² + s + 1 (the 1e308 terms dominate): finite and answered,
+    // or refused in one line; never a hang.
+    match run(
+        "analyze",
+        r#"{"tf":{"num":[1],"den":[1,1e308,1e308,1e308]}}"#,
+    ) {
+        Ok(v) => assert_eq!(null_in_numbers(&v, ""), None),
+        Err(e) => assert!(
+            !e.starts_with("hang") && !e.contains('\n') && e.len() < 200,
+            "{e}"
+        ),
+    }
+    let v = ok(
+        "locus",
+        r#"{"system":{"tf":{"num":[1],"den":[1,3,2]}},"parameter":"den[0]","values":{"kind":"list","values":[1,-1e308]}}"#,
+    );
+    assert!(v["locus"]["values"].as_array().unwrap().len() >= 2);
+}
+
+/// The optimisation of docs/control.md with `starts` extra starts.
+fn optimize_request(starts: usize) -> String {
+    format!(
+        r#"{{"design": {{"plant": {{"model": "lpm", "params": {{"p": 6}}}},
+            "controller": {{"law": "pid", "params": {{"K_P": 300, "K_I": 100, "K_D": 5}}}}}},
+          "parameters": [{{"key": "controller.K_P", "lower": 10, "upper": 3000}},
+                         {{"key": "controller.K_D", "lower": 0, "upper": 50}}],
+          "objective": {{"kind": "itae"}},
+          "constraints": [{{"kind": "overshoot_max", "value": 5}}, {{"kind": "phase_margin_min", "value": 45}}],
+          "t_end": 3, "n": 3001, "options": {{"xatol": 1e-4, "fatol": 1e-6, "starts": {starts}}}}}"#
+    )
+}
+
+#[test]
+fn work_beyond_the_budget_is_refused_naming_the_product() {
+    refused(
+        "sweep",
+        r#"{"system":{"model":"lpm"},"parameter":"A","values":{"kind":"linear","from":50,"to":80,"n":2000},"definitions":{"samples":1000000}}"#,
+        &[
+            "sweep: values × (definitions.samples",
+            "2000 × 1001400 × 3",
+            "work budget of 1e8",
+        ],
+    );
+    let values: Vec<String> = (0..100_000)
+        .map(|i| format!("{}", 50.0 + 30.0 * f64::from(i) / 99_999.0))
+        .collect();
+    refused(
+        "influence",
+        &format!(
+            r#"{{"system":{{"model":"lpm"}},"sweeps":[{{"key":"A","base":60,"values":[{}]}}]}}"#,
+            values.join(",")
+        ),
+        &["influence: values × definitions.samples × order = 100003 × 10000 × 3"],
+    );
+    refused(
+        "optimize",
+        &optimize_request(1000),
+        &["optimize: (options.starts + 1) × evaluations per start × time samples = 1001 × 400 × 3001"],
+    );
+}
+
+// --- Valid requests ---------------------------------------------------------------------------
+
+#[test]
+fn a_log_sweep_over_the_whole_range_keeps_its_end_points() {
+    for p in ["A", "p", "V"] {
+        let meta = ok("catalogue", "");
+        let spec = meta["lpm"]["params"]
+            .as_array()
+            .and_then(|a| a.iter().find(|s| s["key"] == p))
+            .cloned()
+            .unwrap_or_else(|| panic!("lpm.{p} in the catalogue: {meta:.200}"));
+        let (lo, hi) = (spec["min"].as_f64().unwrap(), spec["max"].as_f64().unwrap());
+        let v = ok(
+            "sweep",
+            &format!(
+                r#"{{"system":{{"model":"lpm"}},"parameter":"{p}","values":{{"kind":"log","from":{lo},"to":{hi},"n":5}}}}"#
+            ),
+        );
+        let members = v["members"].as_array().unwrap();
+        assert_eq!(members[0]["value"].as_f64(), Some(lo));
+        assert_eq!(members[4]["value"].as_f64(), Some(hi));
+    }
+}
+
+/// The closed-form roots, matched in any order within `tol`.
+fn assert_roots(got: &[Complex64], want: &[Complex64], tol: f64) {
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    let mut left = want.to_vec();
+    for g in got {
+        let i = (0..left.len())
+            .min_by(|&i, &j| (left[i] - g).norm().total_cmp(&(left[j] - g).norm()))
+            .unwrap();
+        assert!((left[i] - g).norm() <= tol, "{g} vs {:?}", left[i]);
+        left.remove(i);
+    }
+}
+
+#[test]
+fn repeated_roots_have_eigenvalues() {
+    let zero = Complex64::new(0.0, 0.0);
+    let v = ok("analyze", r#"{"tf":{"num":[1],"den":[1,0,0,0]}}"#);
+    // Deflated exactly: three poles at 0.
+    assert_roots(&roots(&v["poles"]), &[zero; 3], 0.0);
+    let v = ok(
+        "analyze",
+        r#"{"blocks":{"series":[{"block":{"kind":"i"}},{"block":{"kind":"i"}},{"block":{"kind":"i"}}]}}"#,
+    );
+    assert_roots(&roots(&v["poles"]), &[zero; 3], 1e-12);
+    // (s² + 1)^k: ±j each k times. A k-fold root is determined to about ε^(1/k) only.
+    for (k, tol) in [(5, 1e-2), (10, 1e-1)] {
+        let mut den = vec![1.0];
+        for _ in 0..k {
+            let mut next = vec![0.0; den.len() + 2];
+            for (i, c) in den.iter().enumerate() {
+                next[i] += c;
+                next[i + 2] += c;
+            }
+            den = next;
+        }
+        // The locus at the single gain 0 is the open-loop poles, without analyze's margins
+        // (slow in a debug build).
+        let v = ok(
+            "locus",
+            &format!(
+                r#"{{"system":{{"tf":{{"num":[1],"den":{den:?}}}}},"gains":{{"kind":"list","values":[0]}}}}"#
+            ),
+        );
+        let poles: Vec<Complex64> = v["locus"]["branches"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| Complex64::new(b[0][0].as_f64().unwrap(), b[0][1].as_f64().unwrap()))
+            .collect();
+        let j = Complex64::new(0.0, 1.0);
+        let want: Vec<Complex64> = (0..2 * k)
+            .map(|i| if i % 2 == 0 { j } else { -j })
+            .collect();
+        assert_roots(&poles, &want, tol);
+    }
+}
+
+// --- Invalid requests, wrong answers ----------------------------------------------------------
+
+#[test]
+fn a_locus_down_to_a_tiny_leading_coefficient_has_no_nan() {
+    let v = ok(
+        "locus",
+        r#"{"system":{"tf":{"num":[1],"den":[1,1,1]}},"parameter":"den[0]","values":{"kind":"list","values":[1,1e-300]}}"#,
+    );
+    // At den[0] = 1e-300: poles −1 and −1e300 (1e-300·s² + s + 1 = 0), to rounding.
+    let branches = v["locus"]["branches"].as_array().unwrap();
+    let last: Vec<Complex64> = branches
+        .iter()
+        .map(|b| {
+            let p = b.as_array().unwrap().last().unwrap();
+            Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap())
+        })
+        .collect();
+    let slow = last
+        .iter()
+        .map(|p| (p + 1.0).norm())
+        .fold(f64::MAX, f64::min);
+    let fast = last.iter().map(|p| p.norm()).fold(0.0, f64::max);
+    assert!(slow < 1e-9, "{last:?}");
+    assert!((fast / 1e300 - 1.0).abs() < 1e-9, "{last:?}");
+}
+
+#[test]
+fn an_influence_base_outside_its_range_is_refused() {
+    refused(
+        "influence",
+        r#"{"system":{"model":"lpm"},"sweeps":[{"key":"A","base":1000,"values":[60,70,80]}]}"#,
+        &["A.base", "1000", "[50, 80]"],
+    );
+}
+
+// --- Messages ---------------------------------------------------------------------------------
+
+#[test]
+fn equal_frequency_bounds_name_w_max() {
+    refused(
+        "analyze",
+        r#"{"tf":{"num":[1],"den":[1,1]},"w_min":1,"w_max":1}"#,
+        &["w_max = 1 must be greater than w_min"],
+    );
+}
+
+#[test]
+fn numbers_in_messages_are_short() {
+    let e = refused(
+        "analyze",
+        r#"{"tf":{"num":[1],"den":[1,1]},"w_min":1e-300,"w_max":1e308}"#,
+        &["w_max = 1e308", "[1e-300, 1e300]"],
+    );
+    assert!(e.len() < 120, "{e}");
+}
+
+#[test]
+fn a_model_index_is_not_a_model_name() {
+    let cases = [
+        ("analyze", r#"{"model":0}"#, "model"),
+        ("analyze", r#"{"model":1}"#, "model"),
+        (
+            "simulate",
+            r#"{"model":0,"signal":{"kind":"step","base":0,"amplitude":1,"t_start":0},"t_end":1,"dt":0.01}"#,
+            "model",
+        ),
+        ("loop", r#"{"plant":{"model":0}}"#, "plant.model"),
+        (
+            "tune",
+            r#"{"plant":{"model":1},"law":"pd2","crossover":30,"phase_margin":45}"#,
+            "plant.model",
+        ),
+        (
+            "loss-flow",
+            r#"{"model":{"model":0},"gradient":"a_m","field":{"zeta_min":0.3}}"#,
+            "model.model",
+        ),
+    ];
+    for (command, request, field) in cases {
+        refused(
+            command,
+            request,
+            &[&format!("{field}: "), "is not a model name", "\"lpm\""],
+        );
+    }
+}
+
+#[test]
+fn a_malformed_plant_or_system_names_the_key_and_the_path() {
+    let cases = [
+        (
+            "loop",
+            r#"{"plant":{"model":"lpm","params":{"A":"x"}}}"#,
+            "plant.params.A: expected a number, got a string",
+        ),
+        (
+            "loop",
+            r#"{"plant":{"blocks":{"series":[{"block":{"kind":"qq"}}]}}}"#,
+            "plant.blocks.series[0].block.kind: unknown variant `qq`",
+        ),
+        (
+            "compare",
+            r#"{"plant":{"nothing":1},"designs":[]}"#,
+            "plant: a plant needs a \"model\" (lpm, lhmpd) or a \"blocks\" entry",
+        ),
+        (
+            "sweep",
+            r#"{"system":{"tf":{"num":[1],"den":"x"}},"parameter":"den[0]","values":{"kind":"list","values":[1]}}"#,
+            "system.tf.den: invalid type: string \"x\", expected a sequence",
+        ),
+        (
+            "locus",
+            r#"{"system":{"ss":{"a":[[1]],"b":[1]}},"gains":{"kind":"list","values":[1]}}"#,
+            "system.ss: missing field `c`",
+        ),
+        (
+            "analyze",
+            r#"{"tf":{"num":[1],"den":[1,"x"]}}"#,
+            "tf.den[1]: invalid type: string \"x\", expected f64",
+        ),
+        (
+            "fit",
+            r#"{"system":{"model":"lpm"},"parameters":[],"data":null}"#,
+            "data: invalid type: null, expected an object with the record",
+        ),
+    ];
+    for (command, request, words) in cases {
+        let e = refused(command, request, &[words]);
+        assert!(!e.contains("untagged") && !e.contains("struct "), "{e}");
+    }
+}
+
+#[test]
+fn the_operating_current_is_called_current() {
+    refused(
+        "analyze",
+        r#"{"model":"lhmpd","current":5}"#,
+        &["current = 5 is outside the allowed range [-1, 1]"],
+    );
+}
+
+#[test]
+fn an_unterminated_quote_in_a_csv_is_one_line_naming_the_quote() {
+    for csv in [
+        "t,v\n0,1\n0.001,\"2\n0.002,3\n0.003,4\n",
+        "t,v\n0,\"1\n2\"\n0.001,3\n",
+    ] {
+        let request = serde_json::json!({
+            "system": {"model": "lpm"},
+            "parameters": [{"key": "m", "start": 0.2, "lower": 0.1, "upper": 0.6}],
+            "data": {"csv": csv, "mapping": {"time": "t", "velocity": "v"}},
+            "input": {"signal": {"kind": "step", "base": 0, "amplitude": 40, "t_start": 0}},
+            "fit": ["velocity"]
+        });
+        refused("fit", &request.to_string(), &["column 2", "quote"]);
+    }
+}
+
+#[test]
+fn a_fast_unstable_loop_is_called_unstable_with_its_poles() {
+    for law in [
+        r#"{"law":"pd","params":{"K_P":300,"K_D":1e6}}"#,
+        r#"{"law":"lead","params":{"K":-1e6}}"#,
+    ] {
+        let e = refused(
+            "loop",
+            &format!(r#"{{"plant":{{"model":"lpm"}},"controller":{law}}}"#),
+            &["the loop is unstable (poles with positive real part: "],
+        );
+        assert!(!e.contains("shorten t_end"), "{e}");
+    }
+}
+
+#[test]
+fn the_automatic_horizon_of_a_triple_lag_contains_its_settling() {
+    // 1/(s + 1)³ settles into the ±2 % band when e^{−t}(1 + t + t²/2) = 0.02: t = 7.516603875609
+    // (scipy brentq); the automatic horizon used to end at 7 s with no settling time.
+    let v = ok("analyze", r#"{"tf":{"num":[1],"den":[1,3,3,1]}}"#);
+    let settling = v["step_info"]["settling_time"]
+        .as_f64()
+        .expect("a settling time");
+    assert!((settling - 7.516603875609482).abs() < 1e-6, "{settling}");
+    let t = v["step"]["t"].as_array().unwrap();
+    assert!(t.last().unwrap().as_f64().unwrap() > settling);
+}
