@@ -34,6 +34,7 @@ const EVALUATIONS_PER_PARAMETER: usize = 100;
 
 /// The outcome of the check.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Verdict {
     /// Some design within the free ranges meets every goal.
@@ -46,6 +47,7 @@ pub enum Verdict {
 
 /// The search with one law.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct LawAttempt {
     /// The law (`None`: no controller).
     pub law: Option<LawKind>,
@@ -63,6 +65,7 @@ pub struct LawAttempt {
 
 /// The check's report.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Attainability {
     /// The verdict.
     pub verdict: Verdict,

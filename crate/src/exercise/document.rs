@@ -62,6 +62,7 @@ const LOCKED_TOLERANCE: f64 = 1e-9;
 
 /// Whether the student may change a control.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Access {
     /// Changeable.
@@ -75,6 +76,7 @@ pub enum Access {
 
 /// The controls of the instrument an exercise opens or closes.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default, deny_unknown_fields)]
 pub struct Controls {
     /// The control law.
@@ -91,6 +93,7 @@ pub struct Controls {
 
 /// An instrument helper the student may use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Tool {
     /// The assisted optimisation section.
@@ -103,6 +106,7 @@ pub enum Tool {
 
 /// A view of the instrument.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum ExerciseView {
     /// z, ż, z̈ against time.
@@ -149,6 +153,7 @@ pub struct FreeParameter {
 
 /// A hint, unlocked after attempts and/or time.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct Hint {
     /// Plain text.
@@ -189,6 +194,7 @@ struct Document {
 
 /// A free parameter resolved against the catalogue: its key, range and metadata.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FreeRange {
     /// Design key.
     pub key: String,
@@ -216,6 +222,7 @@ pub struct Exercise {
 /// What the instrument and the CLI show of an exercise: everything but the starting design
 /// (which the page already holds) — and no solution, since the document has none.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ExerciseSummary {
     /// Identifier.
     pub id: String,
@@ -227,7 +234,8 @@ pub struct ExerciseSummary {
     pub parameters: Vec<FreeRange>,
     /// Locked parameters not shown.
     pub hidden: Vec<String>,
-    /// Controls.
+    /// Controls, every one resolved (the document's defaults applied).
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "Required<Controls>"))]
     pub controls: Controls,
     /// Tools.
     pub tools: Vec<Tool>,

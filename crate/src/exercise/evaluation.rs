@@ -15,6 +15,7 @@ use crate::error::Result;
 
 /// One line of the checklist.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct GoalStatus {
     /// What the goal is about (the teacher's label or the figure's name).
     pub label: String,
@@ -36,6 +37,7 @@ pub struct GoalStatus {
 
 /// The checklist of one design.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Checklist {
     /// The exercise's identifier.
     pub id: String,

@@ -51,6 +51,7 @@ use crate::lti::time_grid::TimeGrid;
 
 /// A bound on a figure.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Bound {
     /// value ≤ b.
@@ -91,6 +92,7 @@ impl Bound {
 
 /// What a goal measures (see the module docs).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum GoalFigure {
     /// A dynamic figure of the study.
@@ -126,6 +128,7 @@ pub enum GoalFigure {
 
 /// One goal.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct Goal {
     /// The figure.

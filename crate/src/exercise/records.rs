@@ -22,6 +22,7 @@ use crate::models::pneumatic::{LpmInput, LpmOutput};
 
 /// A bundled record.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum RecordKey {
     /// `examples/lpm_flow_step.csv`: the pneumatic motor under a flow step Q = 50 cm³/s at

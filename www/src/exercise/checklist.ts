@@ -1,11 +1,11 @@
 // The live checklist of an exercise: one row per goal (met or not, the current value beside the
 // bound), redrawn in place every frame. Values and bounds are the core's, in its units.
-import type { ExerciseBound, ExerciseChecklist } from '../core';
+import type { Bound, Checklist } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 
 /** The bound as text: "≤ 1 s", "≥ 45°", "in [1, 2] s". */
-export function boundText(bound: ExerciseBound | null, unit: string, tolerance: number): string {
+export function boundText(bound: Bound | null, unit: string, tolerance: number): string {
   if (!bound) return '';
   const tol = tolerance > 0 ? ` (± ${formatNumber(tolerance, unit)})` : '';
   if ('max' in bound) return `≤ ${formatNumber(bound.max, unit)}${tol}`;
@@ -14,7 +14,7 @@ export function boundText(bound: ExerciseBound | null, unit: string, tolerance: 
 }
 
 /** The checklist element and its update. */
-export function checklistView(): { element: HTMLElement; update(c: ExerciseChecklist): void; refuse(message: string): void } {
+export function checklistView(): { element: HTMLElement; update(c: Checklist): void; refuse(message: string): void } {
   const list = el('ul', { class: 'exercise-goals', 'aria-live': 'off' });
   const message = el('p', { class: 'field-error exercise-refusal', role: 'alert' });
   const element = el('div', { class: 'exercise-checklist' }, list, message);

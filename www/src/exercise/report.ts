@@ -1,7 +1,7 @@
 // Reporting to the host page: DOM events from <servodyn-panel exercise="…"> and, from an
 // iframe, the same records posted to the parent window — only to the origin the page declared
 // (`parent=` in the frame's URL), never to '*'. servodyn itself sends nothing anywhere.
-import type { ExerciseChecklist } from '../core';
+import type { Checklist } from '../core';
 
 /** The record of an attempt or a solution (docs/exercises.md, "Events"). */
 export interface ExerciseReport {
@@ -17,7 +17,7 @@ export interface ExerciseReport {
 }
 
 /** Build the record of a check. */
-export function reportOf(type: ExerciseReport['type'], c: ExerciseChecklist, attempt: number, values: Record<string, number>): ExerciseReport {
+export function reportOf(type: ExerciseReport['type'], c: Checklist, attempt: number, values: Record<string, number>): ExerciseReport {
   return {
     type,
     id: c.id,

@@ -2,7 +2,7 @@
 // disabled, hidden ones are not shown, tools the exercise does not allow are removed. Applied to
 // the panel's controls whenever the panel rebuilds them. This is presentation only: the core
 // refuses any design that leaves the exercise (Exercise.evaluate), so nothing here is trusted.
-import type { ExerciseAccess, ExerciseSummary } from '../core';
+import type { Access, ExerciseSummary } from '../core';
 
 /** The design key of a slider's range input id: `p-A` → `plant.A`, `c-K_P` →
  *  `controller.K_P`, `b1-T` → `plant.b1.T`. */
@@ -27,7 +27,7 @@ function hide(node: Element | null | undefined): void {
 }
 
 /** Apply a control's access to the field holding `selector`. */
-function control(root: ParentNode, selector: string, access: ExerciseAccess): void {
+function control(root: ParentNode, selector: string, access: Access): void {
   const input = root.querySelector(selector);
   const field = input?.closest('.inline-field, .field, label') ?? input;
   if (!input || !field) return;
@@ -58,8 +58,9 @@ export function restrict(root: ParentNode, exercise: ExerciseSummary): void {
   root.querySelector('#model')?.setAttribute('disabled', '');
   root.querySelector('#current')?.setAttribute('disabled', '');
   const law = root.querySelector<HTMLSelectElement>('#control-law');
-  if (law && exercise.controls.law === 'free' && exercise.controls.laws.length > 0) {
-    for (const option of law.options) option.hidden = !exercise.controls.laws.includes(option.value);
+  const laws: readonly string[] = exercise.controls.laws;
+  if (law && exercise.controls.law === 'free' && laws.length > 0) {
+    for (const option of law.options) option.hidden = !laws.includes(option.value);
   }
   control(root, '#control-law', exercise.controls.law);
   control(root, '#control-loop', exercise.controls.structure);

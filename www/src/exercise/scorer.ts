@@ -2,17 +2,17 @@
 // at most one job in flight — while the worker is busy only the newest design waits, so a slow
 // checklist never queues up behind the slider. Without a worker (a host page's CSP may forbid
 // it) the same call runs on the page.
-import type { Core, ExerciseChecklist, LoopRequest } from '../core';
+import type { Core, Checklist, LoopRequest } from '../core';
 import { errorMessage } from '../core';
 
 /** A job for the worker: the exercise's text (first job only) and a design. */
 export interface ScoreRequest { id: number; text?: string; design: LoopRequest }
 
 /** The worker's answer. */
-export type ScoreReply = { id: number; ok: true; checklist: ExerciseChecklist } | { id: number; ok: false; error: string };
+export type ScoreReply = { id: number; ok: true; checklist: Checklist } | { id: number; ok: false; error: string };
 
 /** A checklist of a design, or the core's one-line refusal. */
-export type Score = { design: LoopRequest; checklist: ExerciseChecklist } | { design: LoopRequest; error: string };
+export type Score = { design: LoopRequest; checklist: Checklist } | { design: LoopRequest; error: string };
 
 /** Score designs of the exercise `local` parsed from `text` (the worker parses its own copy);
  *  `onScore` gets each answer for the newest design sent. */

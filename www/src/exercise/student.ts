@@ -4,7 +4,7 @@
 // design's figures, and the progress autosaved per exercise. The checklist is scored in the
 // exercise's worker (scorer.ts), one answer per frame for the newest design. Attempts and solutions are
 // reported to the host page (report.ts).
-import type { Core, ExerciseChecklist, ExerciseSummary, LoopRequest } from '../core';
+import type { Core, Checklist, ExerciseSummary, LoopRequest } from '../core';
 import { errorMessage, loadCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -101,7 +101,7 @@ function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]
   new MutationObserver(() => restrict(panelRoot, summary)).observe(panelRoot, { childList: true, subtree: true });
 
   let current: LoopRequest | null = null;
-  let last: ExerciseChecklist | null = null;
+  let last: Checklist | null = null;
   let scored: LoopRequest | null = null;
   let checkWaiting = false;
   const same = (a: LoopRequest | null, b: LoopRequest | null): boolean => a !== null && JSON.stringify(a) === JSON.stringify(b);
