@@ -68,7 +68,7 @@ fn attain_reports_the_verdict_and_a_tampered_document_is_one_line() {
     assert_eq!(code, 1);
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(
-        err.contains("parameters[0].upper = 1000000000 is outside the allowed range"),
+        err.contains("parameters[0].upper = 1e9 is outside the allowed range"),
         "{err}"
     );
     let (code, _, err) = run(&["exercise", "grade"], "");

@@ -243,7 +243,7 @@ try {
     const box = p.locator('.exercise-error');
     await box.waitFor({ timeout: 30000 });
     const text = await box.innerText();
-    assert(text === 'This exercise cannot be used: parameters[0].upper = 1000000000 is outside the allowed range [-1000000, 1000000]', `message: ${text}`);
+    assert(text === 'This exercise cannot be used: parameters[0].upper = 1e9 is outside the allowed range [-1000000, 1000000]', `message: ${text}`);
     assert((await p.locator('.exercise-instrument').count()) === 0, 'no instrument for a refused exercise');
     await ctx.close();
   });

@@ -6,8 +6,8 @@
 //! Refused, with one line naming the argument and the place:
 //! - nesting deeper than [`MAX_DEPTH`] (serde-wasm-bindgen has no recursion limit: a block tree
 //!   nested 1000 deep overflows the JS stack inside the conversion);
-//! - more than [`MAX_VALUES`] values in all (array elements, object entries, typed-array
-//!   elements), before anything is allocated for them;
+//! - more than [`MAX_VALUES`] plain values in all (array elements, object entries), or more
+//!   than [`MAX_TYPED_VALUES`] typed-array elements in all, before anything is allocated for them;
 //! - a typed array whose buffer is detached (transferred to a worker) or that no longer fits
 //!   its buffer;
 //! - a property whose getter or Proxy trap throws, a revoked Proxy;
@@ -24,6 +24,10 @@ pub const MAX_DEPTH: usize = 64;
 /// Most values one argument may hold in all: room for the largest frequency list (10⁶, see
 /// [`crate::lti::frequency_response::MAX_FREQUENCIES`]) with its companions.
 pub const MAX_VALUES: usize = 2_000_000;
+
+/// Most typed-array elements one argument may hold in all (400 MB of `f64`): room for an imported
+/// record of 10⁶ rows with a dozen columns. Typed arrays are copied in one step, not walked.
+pub const MAX_TYPED_VALUES: usize = 50_000_000;
 
 #[wasm_bindgen]
 extern "C" {
@@ -46,6 +50,7 @@ pub(super) fn check(value: &JsValue, what: &str) -> Result<(), JsError> {
         Reflect::get(v, key).map_err(|_| refuse(path, "reading this property threw an exception"))
     };
     let mut count = 0usize;
+    let mut typed = 0usize;
     let mut stack: Vec<(JsValue, usize, String)> = vec![(value.clone(), 0, String::new())];
     while let Some((v, depth, path)) = stack.pop() {
         if let Some(x) = v.as_f64() {
@@ -93,7 +98,13 @@ pub(super) fn check(value: &JsValue, what: &str) -> Result<(), JsError> {
             if length > 0.0 && bytes == 0.0 {
                 return Err(refuse(&path, "the typed array lies outside its buffer"));
             }
-            add(length as usize, &path)?;
+            typed = typed.saturating_add(length as usize);
+            if typed > MAX_TYPED_VALUES {
+                return Err(refuse(
+                    &path,
+                    &format!("more than {MAX_TYPED_VALUES} typed-array values in all"),
+                ));
+            }
             continue;
         }
         let array = is_array(&v).map_err(|_| refuse(&path, "a revoked Proxy"))?;

@@ -34,6 +34,7 @@ mod arrays;
 mod control;
 #[cfg(feature = "lab")]
 mod data;
+#[cfg(feature = "lab")]
 mod exercise;
 #[cfg(feature = "lab")]
 mod fit;
@@ -41,6 +42,7 @@ mod frame;
 mod frequency;
 mod guard;
 mod models;
+#[cfg(feature = "lab")]
 mod progress;
 mod records;
 mod system;
@@ -48,6 +50,7 @@ mod time;
 
 pub use analysis::{figures, influence, locus, motion, sweep, transfer_function};
 pub use control::{loop_systems, loss_flow, tune_controller};
+#[cfg(feature = "lab")]
 pub use exercise::JsExercise;
 pub use frame::frame;
 pub use frequency::{bode, nyquist};

@@ -7,7 +7,7 @@
 // assembled here as data; the core validates it and computes every value.
 import './exercise.css';
 
-import type { Catalogue, Core, ParamSpec } from '../core';
+import type { Catalogue, LabCore, ParamSpec } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -59,7 +59,7 @@ function designParams(state: PanelState, catalogue: Catalogue): { key: string; s
 }
 
 /** The "Make an exercise" button and its form. */
-export function authorView(core: Core, panel: Panel): HTMLElement {
+export function authorView(core: LabCore, panel: Panel): HTMLElement {
   const catalogue = core.catalogue();
   const open = el('button', { type: 'button', id: 'author-open' }, 'Make an exercise from this design');
   const form = el('section', { class: 'exercise-author', id: 'exercise-author', hidden: true, 'aria-label': 'Make an exercise' });

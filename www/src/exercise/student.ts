@@ -4,8 +4,8 @@
 // design's figures, and the progress autosaved per exercise. The checklist is scored in the
 // exercise's worker (scorer.ts), one answer per frame for the newest design. Attempts and solutions are
 // reported to the host page (report.ts).
-import type { Core, Checklist, ExerciseSummary, LoopRequest } from '../core';
-import { errorMessage, loadCore } from '../core';
+import type { Checklist, ExerciseSummary, LabCore, LoopRequest } from '../core';
+import { errorMessage, loadLabCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { loopRequest } from '../instrument/design';
@@ -52,15 +52,15 @@ export function mountExercise(root: HTMLElement, source: { url: string } | { tex
     if (!r.ok) throw new Error(`the exercise ${source.url} could not be loaded (HTTP ${r.status})`);
     return r.text();
   });
-  Promise.all([loadCore(), text]).then(
+  Promise.all([loadLabCore(), text]).then(
     ([core, doc]) => { view.panel = start(core, doc, root, reporters); },
     (err: unknown) => { root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' }, `Exercise: ${errorMessage(err)}`)); },
   );
   return view;
 }
 
-function start(core: Core, doc: string, root: HTMLElement, reporters: Reporter[]): Panel | null {
-  let exercise: InstanceType<Core['Exercise']>;
+function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporter[]): Panel | null {
+  let exercise: InstanceType<LabCore['Exercise']>;
   try {
     exercise = new core.Exercise(doc);
   } catch (err) {

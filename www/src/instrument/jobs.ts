@@ -8,8 +8,8 @@
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
 import type {
-  ColumnMapping, CoreKind, FitProblem, FitReport, Frame, FrameRequest, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
-  LocusRequest, LocusResult, SweepRequest, SweepResult, TimeWindow,
+  Checklist, ColumnMapping, CoreKind, FitProblem, FitReport, Frame, FrameRequest, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
+  LocusRequest, LocusResult, LoopRequest, SweepRequest, SweepResult, TimeWindow,
 } from '../core';
 import { compiledCore, errorMessage } from '../core';
 import type { OptimiseRequest, OptimiseResult, OptimiseStep } from './optimise';
@@ -40,6 +40,8 @@ export interface Jobs {
     result: FitReport;
     progress: FitStep;
   };
+  /** An exercise's checklist of a design (the exercise's text is parsed once per worker). */
+  score: { request: { text: string; design: LoopRequest }; result: Checklist; progress: never };
 }
 
 /** A kind of job. */
@@ -60,6 +62,9 @@ export type FromWorker =
  *  grow it by the size of a file or a table (import, fit) or run once in a while (optimise).
  *  The next job starts a fresh worker from the same compiled module (no download, no compile). */
 const RETIRE_AFTER: ReadonlySet<JobKind> = new Set<JobKind>(['import', 'fit', 'optimise']);
+
+/** The start of the message with which jobs fail when their worker dies or cannot start. */
+export const WORKER_FAILED = 'the background worker failed';
 
 /** Rejection of the jobs that `cancel` stopped. */
 export class Cancelled extends Error {
@@ -128,7 +133,7 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
     // next job tries a fresh one.
     w.addEventListener('error', (event) => {
       retire();
-      failAll(new Error(`the background worker failed: ${event.message || 'it could not be loaded'}`));
+      failAll(new Error(`${WORKER_FAILED}: ${event.message || 'it could not be loaded'}`));
     });
     w.addEventListener('message', receive);
     w.postMessage({ kind: 'core', module, variant } satisfies ToWorker);

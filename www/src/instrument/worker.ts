@@ -48,6 +48,19 @@ const importFile: Handler<'import'> = async (lab, { file, options }, progress) =
   }
 };
 
+/** The exercise last scored, parsed once for all the frames that score it. */
+let exercise: { text: string; parsed: InstanceType<LabCore['Exercise']> } | null = null;
+
+/** The exercise of `text`, parsed (and validated) on its first job only. */
+function exerciseOf(lab: LabCore, text: string): InstanceType<LabCore['Exercise']> {
+  if (exercise?.text !== text) {
+    const parsed = new lab.Exercise(text);
+    exercise?.parsed.free();
+    exercise = { text, parsed };
+  }
+  return exercise.parsed;
+}
+
 // A running optimisation or fit cannot read messages: cancelling terminates this worker, so the
 // progress callbacks never ask the core to stop (they return false).
 const HANDLERS: { [K in JobKind]: Handler<K> } = {
@@ -64,6 +77,10 @@ const HANDLERS: { [K in JobKind]: Handler<K> } = {
     }) as Jobs['optimise']['result'];
   },
   import: importFile,
+  score: (lab, { text, design }) => {
+    if (!lab) throw new Error(FULL_ONLY);
+    return exerciseOf(lab, text).evaluate(design);
+  },
   fit: (lab, { table, mapping, window, problem }, progress) => {
     if (!lab) throw new Error(FULL_ONLY);
     return lab.fit(table, mapping, window, problem, (p) => {

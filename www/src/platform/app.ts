@@ -3,7 +3,7 @@
 // and the autosave in step, offer sharing and project files, register the service worker.
 import './platform.css';
 
-import { loadCore } from '../core';
+import { loadCore, loadLabCore } from '../core';
 import { el } from '../dom';
 import type { MountPanel, Panel, PanelState } from '../panelState';
 import { createAutosaver, loadAutosave } from '../state/autosave';
@@ -14,9 +14,9 @@ import type { Vocabulary } from '../state/panelSchema';
 import { decodeState } from '../state/urlCodec';
 import { createNotices } from './notice';
 import type { Notices } from './notice';
+import { afterFirstFigures } from './firstFigures';
 import { registerServiceWorker } from './serviceWorker';
 import { createShareBar, unreadableMessage } from './share';
-import { authorView } from '../exercise/author';
 
 /** Options of `startPlatform`. */
 export interface PlatformOptions {
@@ -68,8 +68,10 @@ export async function startPlatform(
   const bar = createShareBar(panel, apply, notices, catalogue ? { catalogue } : {});
   const platform = el('div', { class: 'servodyn-platform' }, bar, notices.element);
   root.before(platform);
-  // The teacher's "Make an exercise from this design" (www/src/exercise/author.ts).
-  void loadCore().then((core) => platform.append(authorView(core, panel)), () => undefined);
+  // The teacher's "Make an exercise from this design" (www/src/exercise/author.ts): it checks
+  // exercises with the full module, so it is fetched once the first figures are on screen.
+  afterFirstFigures(() => void Promise.all([loadLabCore(), import('../exercise/author')])
+    .then(([core, author]) => platform.append(author.authorView(core, panel)), () => undefined));
   registerServiceWorker(notices);
   return panel;
 }

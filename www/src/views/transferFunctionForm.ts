@@ -95,7 +95,8 @@ export function createTransferFunctionForm(
 
   const showError = (message: string): void => {
     clearError();
-    const field = /^(num|den|delay)\b/.exec(message)?.[1] as Field | undefined;
+    // The core names the field by its path: `num[1] …`, or `invalid description: tf.num[1]: …`.
+    const field = /(?:^|[\s.])(num|den|delay)\b/.exec(message)?.[1] as Field | undefined;
     if (field) {
       errors[field].textContent = message;
       inputs[field].setAttribute('aria-invalid', 'true');
