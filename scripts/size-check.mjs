@@ -23,17 +23,17 @@ export const BUDGETS = {
 };
 
 /**
- * Ceilings in force until the budgets are met again: the sizes measured after issues 10, 11, 12,
- * 14 and 15 were merged (the exercise bindings pulled the optimiser, the fit and CSV parsing into
- * the first screen's module, and a second worker inlines a second core into the standalone file).
- * A check fails above its ceiling, so nothing grows further; above the budget it prints `OVER`,
- * so the distance to the budget is in every run. Lower each ceiling as the size comes down; delete
- * them when the budgets hold.
+ * Ceilings in force until the first-screen budget is met again: the size measured after issues
+ * 10, 11, 12, 14 and 15 were merged (the frame request, exact figures, the bindings' argument
+ * guard and serde_path_to_error grew the first screen's module). A check fails above its ceiling,
+ * so nothing grows further; above the budget it prints `OVER`, so the distance to the budget is in
+ * every run. Lower the ceiling as the size comes down; delete it when the budget holds. The
+ * standalone file is back within its budget, so its ceilings are the budgets.
  */
 export const CEILINGS = {
-  firstScreen: 490_000,
-  standalone: 1_850_000,
-  wasmCopies: 2,
+  firstScreen: 400_000,
+  standalone: BUDGETS.standalone,
+  wasmCopies: 1,
 };
 
 const root = join(fileURLToPath(import.meta.url), '..', '..');

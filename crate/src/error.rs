@@ -114,3 +114,22 @@ pub fn in_range(field: &str, value: f64, min: f64, max: f64) -> Result<f64> {
     }
     Ok(value)
 }
+
+/// A message as every door prints it: on one line, whatever the user typed into it. Control
+/// characters (a key with a newline in it, echoed back) are written as escapes (`\n`, `\t`, …).
+///
+/// ```
+/// assert_eq!(servodyn::error::one_line("unknown parameter \"m\n\""), "unknown parameter \"m\\n\"");
+/// ```
+pub fn one_line(message: &str) -> String {
+    message
+        .chars()
+        .flat_map(|c| -> Box<dyn Iterator<Item = char>> {
+            if c.is_control() {
+                Box::new(c.escape_default())
+            } else {
+                Box::new(std::iter::once(c))
+            }
+        })
+        .collect()
+}

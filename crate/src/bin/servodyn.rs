@@ -16,7 +16,7 @@ fn main() {
             }
         }
         Err(message) => {
-            eprintln!("servodyn: {message}");
+            eprintln!("servodyn: {}", servodyn::error::one_line(&message));
             std::process::exit(1);
         }
     }

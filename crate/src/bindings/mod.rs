@@ -78,7 +78,7 @@ use wasm_bindgen::{JsError, JsValue};
 
 /// The core's error as a JS `Error` carrying its message.
 fn js_error(err: crate::Error) -> JsError {
-    JsError::new(&err.to_string())
+    JsError::new(&crate::error::one_line(&err.to_string()))
 }
 
 /// Read a JS object into a core request type, after [`guard::check`]; a shape error names
