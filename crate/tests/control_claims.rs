@@ -1,7 +1,8 @@
 //! The study's PD2 claim ("oscillation −50 %, frequency domain +100 %", section 4, figure 13),
 //! checked in closed loop on the linearised LHMPD and on the LPM (crate/src/control/claims.rs).
-//! Pinned: the figures of each design (sampled step metrics on the stated grid, 1e-3 relative:
-//! deterministic numbers, the slack only guards other platforms' rounding) and the verdict —
+//! Pinned: the figures of each design (exact step metrics, whatever the stated grid, 1e-3
+//! relative: deterministic numbers, the slack only guards other platforms' rounding) and the
+//! verdict —
 //! the oscillation falls by more than half, the bandwidth does not double. docs/control.md
 //! discusses why.
 
@@ -65,7 +66,8 @@ fn lhmpd_pd2_halves_the_oscillation_but_does_not_double_the_bandwidth() {
 }
 
 /// LPM (p = 6), unity feedback of z. "No controller" (K_P = 1 cm³/s per cm) is a first-order
-/// creep (time constant ≈ A/K_P = 60 s, ω_b = 0.0166 rad/s, 8 % of the step in 5 s): nothing to halve, so the baseline of the ratios is
+/// creep (time constant ≈ A/K_P = 60 s, ω_b = 0.0166 rad/s, 8 % of the step in the 5 s shown,
+/// rise time ln 9/ω_b = 132 s): nothing to halve, so the baseline of the ratios is
 /// the proportional loop K_P = 600 (OS 22.3 %, decay ratio 0.74, ω_b = 29.1 rad/s). PD2 with the
 /// same K_P = 600, K_D = 20, K_DD = 0.2, τ = 2 ms: OS 7.0 % (−69 %), ω_b = 31.6 rad/s (+9 %).
 /// The tuning rule's PID (ω_c = 20 rad/s, φ_m = 60°) gives OS 38.0 %, ω_b = 33.1 rad/s.
@@ -82,9 +84,13 @@ fn lpm_pd2_halves_the_oscillation_but_does_not_double_the_bandwidth() {
              "params": {"K_P": 600, "K_D": 20, "K_DD": 0.2, "tau": 0.002}}}]}"#,
     );
     let (none, p, pid, pd2) = (&r[0].metrics, &r[1].metrics, &r[2].metrics, &r[3].metrics);
+    // A first-order creep: 10–90 % in ln 9 time constants, 1/ω_b (within 1 %: the pneumatic
+    // mode adds its lag), beyond the 5 s shown: the exact figures do not depend on the grid.
+    let creep = 9f64.ln() / none.bandwidth.unwrap();
+    let rise = none.rise_time.unwrap();
     assert!(
-        none.rise_time.is_none(),
-        "reaches 1 − e^(−5/60) = 8 % in 5 s"
+        (rise / creep - 1.0).abs() < 1e-2,
+        "no-controller rise {rise} vs {creep}"
     );
     // ≈ K_P·A/(A² + a_m·b_m) = 0.016664 rad/s, less the small lag of the pneumatic mode.
     near(none.bandwidth, 0.0166304, "no-controller bw");
@@ -109,7 +115,7 @@ fn lpm_pd2_halves_the_oscillation_but_does_not_double_the_bandwidth() {
 /// LHMPD's current, no feedback, observed on the load velocity (z, which nothing reads, is left
 /// out). No controller: OS 29.4 %, decay ratio 0.74, ω_b = 703 rad/s. A PD2 whose zeros cancel
 /// the hydraulic pair (K_DD/K_P = 1/ω², K_D/K_P = 2ζ/ω at ω = 594.6 rad/s, ζ = 0.0597;
-/// τ = 0.2 ms): OS 0.015 % (−99.9 %), t_s 85 → 11.7 ms, but ω_b = 342 rad/s (−51 %). The
+/// τ = 0.2 ms): OS 0.015 % (−99.9 %), t_s 85 → 11.66 ms, but ω_b = 342 rad/s (−51 %). The
 /// optimiser's best bandwidth under half the overshoot (target 2·ω_b0, OS ≤ 14.7 %, K_D, K_DD, τ
 /// free from the cancelling start, `servodyn optimize`): K_D = 1.1386e-3, K_DD = 3.6241e-6,
 /// τ = 0.21293 ms, ω_b = 715 rad/s (+2 %).
@@ -131,7 +137,7 @@ fn lhmpd_open_loop_command_block_reading() {
     near(base.bandwidth, 702.659, "base bw");
     near(cancel.overshoot, 0.0152564, "cancelling OS");
     near(cancel.bandwidth, 341.957, "cancelling bw");
-    near(cancel.settling_time, 0.0117, "cancelling t_s");
+    near(cancel.settling_time, 0.0116615, "cancelling t_s");
     near(best.overshoot, 14.7, "optimised OS");
     near(best.bandwidth, 715.246, "optimised bw");
     assert!(r[1].overshoot_ratio.unwrap() < 0.5 && r[1].bandwidth_ratio.unwrap() < 0.5);

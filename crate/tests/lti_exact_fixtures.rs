@@ -3,24 +3,27 @@
 //! biproper) against scipy references (tests/reference/gen_exact_step_fixtures.py: matrix
 //! exponential at each instant, brentq to 4 ε).
 //!
-//! Tolerances, relative to the exact value (issue 12 asks ≤ 1e-9; 4401 of the 4415 figures
-//! compared are within 1e-9, the worst step metric at 1.5e-9):
-//! - instants (rise, settling, peak time): 2e-9 — a crossing's error is the error of y
-//!   (~10⁻¹³ of |y∞| after up to 2·10⁵ propagation steps, more on stiff systems) over |ẏ| there;
-//! - values at extrema (peak, settling min/max): 2e-9 — second order in the instant, first order
-//!   in y's rounding;
-//! - overshoot and undershoot (%): 2e-9·max(value, 1 %) — a tiny overshoot is a difference of
-//!   two nearly equal numbers, so its error is absolute (in units of |y∞|);
-//! - a_max: 2e-4 ([`A_MAX_TOL`]: cancellation in the acceleration output on stiff systems).
+//! Tolerance of every figure: 1e-9 relative to the exact value (issue 12), [`TOL`]. What the
+//! core's error is made of, per figure (docs/analysis.md, "Accuracy"):
+//! - instants (rise, settling, peak time): the error of y at the crossing over |ẏ| there; y is
+//!   exact to ~10⁻¹³ of |y∞| after up to 2·10⁵ propagation steps (ẋ propagated, not formed);
+//! - values at extrema (peak, settling min/max): second order in the instant, first order in
+//!   y's rounding;
+//! - overshoot and undershoot (%): relative to max(value, 1 %) — a tiny overshoot is a
+//!   difference of two nearly equal numbers, so its error is absolute (in units of |y∞|);
+//! - a_max: the acceleration read on the propagated ẋ (`c·A·ẋ`) and refined on z⃛ = 0.
 //!
 //! Every system's 10–90 % / ±2 % metrics are checked; the 5–95 % / ±5 % metrics and the dynamic
-//! figures (t_r, t_s, a_max through `figures`) on every system in an optimised build
-//! (`cargo test --release`) and on every sixth one in a debug build (time budget of `npm test`).
+//! figures (t_r, t_s, a_max through `figures`, with the core's own DC gain) on every system in
+//! an optimised build (`cargo test --release`) and on every sixth one in a debug build (time
+//! budget of `npm test`).
 //!
 //! Figures the generator marks ill-posed (an extremum within 1e-9 of the level or band edge that
 //! decides them, or two peaks equal within 1e-9) are skipped and counted.
 
 mod support;
+
+use std::collections::BTreeMap;
 
 use serde_json::Value;
 use servodyn::analysis::figures::{figures, FigureDefinitions, ResponseTimeDef};
@@ -28,11 +31,8 @@ use servodyn::lti::step_metrics::{exact_step_info, StepThresholds};
 use servodyn::lti::{DcGain, StateSpace};
 use support::{fixture, floats};
 
-/// Tolerance of every step metric (relative, see the module docs).
-const TOL: f64 = 2e-9;
-/// Tolerance of a_max: the acceleration output is `C·A²·x + C·A·B`, a difference of large terms
-/// on stiff systems (rounding ε·‖C·A²‖·‖x‖ up to 10⁻⁴ of a_max on 10 of the 240 systems).
-const A_MAX_TOL: f64 = 2e-4;
+/// Tolerance of every figure (relative, see the module docs).
+const TOL: f64 = 1e-9;
 
 const CASES: [(&str, StepThresholds); 2] = [
     (
@@ -67,21 +67,21 @@ fn system(s: &Value) -> StateSpace {
     .unwrap()
 }
 
+#[derive(Default)]
 struct Check {
     failures: Vec<String>,
     compared: usize,
     skipped: usize,
+    /// Worst relative error per figure, and where.
+    worst: BTreeMap<&'static str, (f64, String)>,
 }
 
 impl Check {
-    fn close(&mut self, what: String, got: Option<f64>, exact: &Value, scale: f64, ill: &Value) {
-        self.within(TOL, what, got, exact, scale, ill)
-    }
-
-    fn within(
+    /// `got` against `exact` within [`TOL`]·max(|exact|, `scale`).
+    fn close(
         &mut self,
-        tol: f64,
-        what: String,
+        figure: &'static str,
+        name: &str,
         got: Option<f64>,
         exact: &Value,
         scale: f64,
@@ -92,17 +92,21 @@ impl Check {
             return;
         }
         self.compared += 1;
-        match (got, exact.as_f64()) {
-            (Some(g), Some(e)) if (g - e).abs() <= tol * scale.max(e.abs()) => {}
-            (None, None) => {}
-            (g, e) => {
-                let rel = match (g, e) {
-                    (Some(g), Some(e)) => (g - e).abs() / scale.max(e.abs()),
-                    _ => f64::NAN,
-                };
-                self.failures
-                    .push(format!("{what}: {g:?} vs exact {e:?} (rel {rel:.1e})"));
-            }
+        let rel = match (got, exact.as_f64()) {
+            (Some(g), Some(e)) if g == e => 0.0,
+            (Some(g), Some(e)) => (g - e).abs() / scale.max(e.abs()),
+            (None, None) => 0.0,
+            _ => f64::INFINITY,
+        };
+        let worst = self.worst.entry(figure).or_insert((0.0, String::new()));
+        if rel > worst.0 {
+            *worst = (rel, name.to_string());
+        }
+        if rel.is_nan() || rel > TOL {
+            self.failures.push(format!(
+                "{name} {figure}: {got:?} vs exact {:?} (rel {rel:.1e})",
+                exact.as_f64()
+            ));
         }
     }
 }
@@ -110,16 +114,8 @@ impl Check {
 #[test]
 fn exact_figures_agree_with_scipy() {
     let data = fixture("exact_step.json");
-    let mut check = Check {
-        failures: Vec::new(),
-        compared: 0,
-        skipped: 0,
-    };
+    let mut check = Check::default();
     let systems = data["systems"].as_array().unwrap();
-    // Systems whose DC gain `StateSpace::dc_gain` misreads: a zero below ORIGIN_TOL·(pole scale)
-    // counts as a zero at the origin when the time scales spread over 10⁵–10⁶ (the pole/zero
-    // classification of issue 15, not a figure): their dynamic figures are not compared.
-    let mut misread_dc = Vec::new();
     assert!(systems.len() >= 200);
     let stride = if cfg!(debug_assertions) { 6 } else { 1 };
     for (k, s) in systems.iter().enumerate() {
@@ -127,70 +123,27 @@ fn exact_figures_agree_with_scipy() {
         let all = k % stride == 0;
         let exact = &s["exact"];
         let sys = system(s);
-        // The metrics take the steady state as given (the reference's D − C·A⁻¹·B); the DC gain
-        // the core derives itself is checked, and the figures (which use it) only where it is
-        // right (see `misread_dc`).
-        let y_inf = exact["y_inf"].as_f64().unwrap();
-        let g = y_inf;
-        let dc_ok = match sys.dc_gain().unwrap() {
-            DcGain::Finite(dc) => (dc - y_inf).abs() <= 1e-9 * y_inf.abs(),
-            DcGain::Infinite => false,
-        };
-        if !dc_ok {
-            misread_dc.push(name.to_string());
-        }
+        // The metrics take the steady state as given (the reference's D − C·A⁻¹·B, checked
+        // against the core's own in `dc_gain_of_every_system`); `figures` derives it itself.
+        let g = exact["y_inf"].as_f64().unwrap();
         let none = Value::Null;
         for (case, th) in CASES.iter().take(if all { 2 } else { 1 }).copied() {
             let e = &exact[case];
             let i = exact_step_info(&sys, g, th).unwrap().expect("metrics");
-            let at = |f: &str| format!("{name} {case} {f}");
             let ill = |f: &str| &e[format!("{f}_ill_posed")];
-            check.close(
-                at("rise_time"),
-                Some(i.rise_time),
-                &e["rise_time"],
-                0.0,
-                ill("rise_time"),
-            );
-            check.close(
-                at("settling_time"),
-                i.settling_time,
-                &e["settling_time"],
-                0.0,
-                ill("settling_time"),
-            );
-            check.close(at("peak"), Some(i.peak), &e["peak"], 0.0, &none);
-            check.close(
-                at("peak_time"),
-                i.peak_time,
-                &e["peak_time"],
-                0.0,
-                ill("peak_time"),
-            );
-            for f in ["overshoot", "undershoot"] {
-                let v = if f == "overshoot" {
-                    i.overshoot
-                } else {
-                    i.undershoot
-                };
-                check.close(at(f), Some(v), &e[f], 1.0, &none);
-            }
-            check.close(
-                at("settling_min"),
-                Some(i.settling_min),
-                &e["settling_min"],
-                g.abs(),
-                &none,
-            );
-            check.close(
-                at("settling_max"),
-                Some(i.settling_max),
-                &e["settling_max"],
-                g.abs(),
-                &none,
-            );
+            let name = format!("{name} {case}");
+            let mut close =
+                |figure, got, scale, ill| check.close(figure, &name, got, &e[figure], scale, ill);
+            close("rise_time", Some(i.rise_time), 0.0, ill("rise_time"));
+            close("settling_time", i.settling_time, 0.0, ill("settling_time"));
+            close("peak", Some(i.peak), 0.0, &none);
+            close("peak_time", i.peak_time, 0.0, ill("peak_time"));
+            close("overshoot", Some(i.overshoot), 1.0, &none);
+            close("undershoot", Some(i.undershoot), 1.0, &none);
+            close("settling_min", Some(i.settling_min), g.abs(), &none);
+            close("settling_max", Some(i.settling_max), g.abs(), &none);
         }
-        if !dc_ok || !all {
+        if !all {
             continue;
         }
         // The same instants through the dynamic figures (t_r as 10–90 % rise, a_max).
@@ -203,24 +156,27 @@ fn exact_figures_agree_with_scipy() {
         };
         let f = figures(&sys, &defs).unwrap();
         let e = &exact["default"];
+        let ch = &f.characteristics[0];
         check.close(
-            format!("{name} figures t_r"),
-            f.characteristics[0].response_time.value(),
+            "figures t_r",
+            name,
+            ch.response_time.value(),
             &e["rise_time"],
             0.0,
             &e["rise_time_ill_posed"],
         );
         check.close(
-            format!("{name} figures t_s"),
-            f.characteristics[0].settling_time.value(),
+            "figures t_s",
+            name,
+            ch.settling_time.value(),
             &e["settling_time"],
             0.0,
             &e["settling_time_ill_posed"],
         );
         if let Some(a) = exact.get("a_max") {
-            check.within(
-                A_MAX_TOL,
-                format!("{name} a_max"),
+            check.close(
+                "a_max",
+                name,
                 f.max_acceleration.value(),
                 &a["value"],
                 0.0,
@@ -229,13 +185,12 @@ fn exact_figures_agree_with_scipy() {
         }
     }
     println!(
-        "{} figures compared, {} skipped as ill-posed; DC gain misread on {:?}",
-        check.compared, check.skipped, misread_dc
+        "{} figures compared, {} skipped as ill-posed; worst relative error per figure:",
+        check.compared, check.skipped
     );
-    assert!(
-        misread_dc.len() * 10 <= systems.len(),
-        "DC gain misread on {misread_dc:?}"
-    );
+    for (figure, (rel, at)) in &check.worst {
+        println!("  {figure:14} {rel:.1e} ({at})");
+    }
     assert!(
         check.failures.is_empty(),
         "{} of {} figures off:\n{}",
@@ -243,4 +198,32 @@ fn exact_figures_agree_with_scipy() {
         check.compared,
         check.failures.join("\n")
     );
+}
+
+/// The DC gain of every system, the 20 with time-scale spreads of 10⁵–10⁶ (zeros below
+/// `ORIGIN_TOL` of the fastest pole) included, against scipy's `D − C·A⁻¹·B`: 1e-9 relative
+/// (the LU solve with the balanced A loses ~n·ε·κ, κ = max|p|/min|p| ≤ 10⁷ here). The
+/// velocity `s·G` of each (a zero at the origin) has DC gain exactly 0.
+#[test]
+fn dc_gain_of_every_system() {
+    let data = fixture("exact_step.json");
+    let mut off = Vec::new();
+    for s in data["systems"].as_array().unwrap() {
+        let name = s["name"].as_str().unwrap();
+        let sys = system(s);
+        let y_inf = s["exact"]["y_inf"].as_f64().unwrap();
+        match sys.dc_gain().unwrap() {
+            DcGain::Finite(g) if (g - y_inf).abs() <= 1e-9 * y_inf.abs() => {}
+            g => off.push(format!(
+                "{name} (spread {:.1e}): {g:?} vs {y_inf}",
+                s["spread"].as_f64().unwrap()
+            )),
+        }
+        if let Ok(v) = sys.derivative() {
+            if v.dc_gain().unwrap() != DcGain::Finite(0.0) {
+                off.push(format!("{name} velocity: {:?}", v.dc_gain().unwrap()));
+            }
+        }
+    }
+    assert!(off.is_empty(), "{}", off.join("\n"));
 }

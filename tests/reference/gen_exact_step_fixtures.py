@@ -164,7 +164,9 @@ class Exact:
     propagated exactly, z_{k+1} = expm(M dt) z_k with z = [x; 1] and M = [[A, B], [0, 0]]
     (A balanced by scipy.linalg.matrix_balance), on a piecewise-uniform grid (:func:`pieces`);
     between samples z(t) = expm(M (t - t_k)) z_k. (One expm(M t) at a large t is not accurate
-    for stiff systems: scaling and squaring of a norm of 1e7 loses digits.)"""
+    for stiff systems: scaling and squaring of a norm of 1e7 loses digits.) The derivative
+    w = x' = e^{At} B is propagated too, w_{k+1} = expm(A dt) w_k, and the derivatives of y are
+    read on it: formed as A x + B it cancels to eps*|A|*|x|, far above a late x' (stiff systems)."""
 
     def __init__(self, A, B, C, D, t_min, T):
         As, (sc, _) = la.matrix_balance(A, permute=False, separate=True)
@@ -174,33 +176,37 @@ class Exact:
         self.M = np.zeros((n + 1, n + 1))
         self.M[:n, :n] = self.A
         self.M[:n, n] = self.B
-        ts, zs = [np.array([0.0])], [np.eye(n + 1)[:, n][None, :]]
-        z = zs[0][0]
+        ts, zs, ws = [np.array([0.0])], [np.eye(n + 1)[:, n][None, :]], [self.B[None, :]]
+        z, w = zs[0][0], ws[0][0]
         for t0, t1, m in pieces(t_min, T):
             step = la.expm(self.M * ((t1 - t0) / m))
-            Z = np.empty((m, n + 1))
+            flow = step[:n, :n]
+            Z, W = np.empty((m, n + 1)), np.empty((m, n))
             for k in range(m):
-                z = step @ z
-                Z[k] = z
+                z, w = step @ z, flow @ w
+                Z[k], W[k] = z, w
             ts.append(t0 + (t1 - t0) / m * np.arange(1, m + 1))
             zs.append(Z)
+            ws.append(W)
         self.t = np.concatenate(ts)
         self.Z = np.concatenate(zs)
+        self.W = np.concatenate(ws)
         self.ca = self.C @ self.A
 
-    def outputs(self, Z):
+    def outputs(self, Z, W):
         x = Z[:, : self.n]
-        xdot = x @ self.A.T + self.B
-        return (x @ self.C + self.D, xdot @ self.C, xdot @ self.ca, xdot @ (self.ca @ self.A))
+        return (x @ self.C + self.D, W @ self.C, W @ self.ca, W @ (self.ca @ self.A))
 
     def grid(self):
-        return (self.t,) + self.outputs(self.Z)
+        return (self.t,) + self.outputs(self.Z, self.W)
 
     def at(self, t):
         t = np.atleast_1d(np.asarray(t, dtype=float))
         k = np.clip(np.searchsorted(self.t, t, side="right") - 1, 0, len(self.t) - 1)
-        Z = np.array([la.expm(self.M * (ti - self.t[j])) @ self.Z[j] for ti, j in zip(t, k)])
-        return self.outputs(Z)
+        E = [la.expm(self.M * (ti - self.t[j])) for ti, j in zip(t, k)]
+        Z = np.array([e @ self.Z[j] for e, j in zip(E, k)])
+        W = np.array([e[: self.n, : self.n] @ self.W[j] for e, j in zip(E, k)])
+        return self.outputs(Z, W)
 
     def y(self, t):
         return float(self.at(t)[0][0])

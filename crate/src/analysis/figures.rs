@@ -16,7 +16,8 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::influence::FigureValue;
 use crate::blocks::catalogue::spec;
 use crate::error::{in_range, Result};
-use crate::lti::exact_step::StepTrajectory;
+use crate::lti::crossings::PiecewiseResponse;
+use crate::lti::exact_step::{ExactResponse, StepTrajectory};
 use crate::lti::horizon::{dynamic_poles, modal_horizon};
 use crate::lti::margins::{frequency_figures, FrequencyFigures};
 use crate::lti::step_metrics::Extremes;
@@ -289,17 +290,25 @@ pub fn figures(sys: &StateSpace, defs: &FigureDefinitions) -> Result<Figures> {
             _ => Ok(None),
         })
         .collect::<Result<_>>()?;
-    for ((_, s), g) in systems.iter().zip(&steady) {
+    // z is read on the state, ż and z̈ on its propagated derivative (exact_step's module docs).
+    let row = |ch: Characteristic| match ch {
+        Characteristic::Displacement => traj.row(sys.c.as_slice(), sys.d),
+        Characteristic::Velocity => traj.derivative_row(sys.c.as_slice(), 1),
+        Characteristic::Acceleration => traj.derivative_row(sys.c.as_slice(), 2),
+    };
+    let rows: Vec<_> = systems.iter().map(|(ch, _)| row(*ch)).collect();
+    for (row, g) in rows.iter().zip(&steady) {
         if let Some(g) = g {
-            traj.extend_until_settled(s.c.as_slice(), s.d, *g, band)?;
+            traj.extend_until_settled(row, *g, band)?;
         }
     }
     let mut characteristics = Vec::with_capacity(systems.len());
     let mut loop_margins = None;
-    for (ch, s) in &systems {
+    for ((ch, s), row) in systems.iter().zip(rows) {
         let frequency = frequency_figures(s)?;
+        let response = traj.output(row.scaled(defs.amplitude));
         characteristics.push(characteristic_figures(
-            *ch, s, &traj, defs, unstable, &frequency,
+            *ch, s, &response, defs, unstable, &frequency,
         )?);
         if *ch == Characteristic::Displacement {
             loop_margins = Some(frequency.margins);
@@ -370,14 +379,12 @@ fn undefined(reason: &str) -> FigureValue {
 fn characteristic_figures(
     characteristic: Characteristic,
     sys: &StateSpace,
-    traj: &StepTrajectory,
+    response: &ExactResponse<'_>,
     defs: &FigureDefinitions,
     unstable: bool,
     frequency: &FrequencyFigures,
 ) -> Result<CharacteristicFigures> {
     let amplitude = defs.amplitude;
-    let c: Vec<f64> = sys.c.iter().map(|c| c * amplitude).collect();
-    let response = traj.output(&c, sys.d * amplitude);
     let dc = sys.dc_gain()?;
     let steady = match dc {
         _ if unstable => None,
@@ -385,7 +392,7 @@ fn characteristic_figures(
         _ => None,
     };
     let extrema = response.extrema();
-    let ext = Extremes::of(&response, &extrema, steady);
+    let ext = Extremes::of(response, &extrema, steady);
     let no_steady = if unstable {
         UNSTABLE
     } else if dc == DcGain::Infinite {

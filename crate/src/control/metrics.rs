@@ -7,13 +7,15 @@ use crate::analysis::precision::{is_stable, PrecisionField};
 use crate::control::loops::LoopSystems;
 use crate::error::{in_range, Result};
 use crate::lti::margins::{bandwidth, margins};
-use crate::lti::step_metrics::{step_info, StepThresholds};
+use crate::lti::step_metrics::{exact_step_analysis, StepThresholds};
 use crate::lti::time_grid::TimeGrid;
 use crate::lti::time_response::{step_response, TimeResponse};
 use crate::lti::ComplexPair;
 use crate::lti::DcGain;
 
-/// Figures of a loop for a unit reference step on a fixed grid (definitions on each field).
+/// Figures of a loop for a unit reference step (definitions on each field). The step figures of a
+/// linear loop are exact ([`exact_step_analysis`]: crossings and extrema refined on the
+/// closed-form response, whatever the grid); the error integrals are taken on the grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct LoopMetrics {
@@ -25,7 +27,7 @@ pub struct LoopMetrics {
     pub in_field: bool,
     /// `z/r` at s = 0 (1 for a loop with integral action or an integrating plant).
     pub steady_state: Option<f64>,
-    /// 10–90 % rise time (s), python-control's `step_info` definition on the grid.
+    /// 10–90 % rise time (s), python-control's `step_info` definition.
     pub rise_time: Option<f64>,
     /// 2 % settling time (s).
     pub settling_time: Option<f64>,
@@ -63,10 +65,13 @@ pub fn loop_metrics(
         DcGain::Finite(g) if g.is_finite() => Some(g),
         _ => None,
     };
-    let info = match steady {
-        Some(g) if stable && g != 0.0 => step_info(&y, g, StepThresholds::default())?,
+    let exact = match steady {
+        Some(g) if stable && g != 0.0 => {
+            exact_step_analysis(&sys.reference, g, StepThresholds::default())?
+        }
         _ => None,
     };
+    let info = exact.as_ref().map(|(info, _)| *info);
     let (mut ise, mut itae) = (0.0, 0.0);
     for k in 1..y.t.len() {
         let dt = y.t[k] - y.t[k - 1];
@@ -90,8 +95,9 @@ pub fn loop_metrics(
         rise_time: info.map(|i| i.rise_time),
         settling_time: info.and_then(|i| i.settling_time),
         overshoot: info.map(|i| i.overshoot),
-        decay_ratio: match (stable, steady) {
-            (true, Some(g)) => Some(decay_ratio(&y.y, g)),
+        decay_ratio: match (&exact, steady) {
+            (Some((_, turning)), Some(g)) => Some(decay_ratio(turning, g)),
+            (None, Some(g)) if stable => Some(decay_ratio(&y.y, g)),
             _ => None,
         },
         ise,
@@ -109,7 +115,8 @@ pub fn loop_metrics(
     Ok((metrics, y))
 }
 
-/// Decay ratio of a step response settling to `steady`: with the first peak the largest
+/// Decay ratio of a step response settling to `steady`, given by its samples or by its turning
+/// points (the same answer, exactly, from the latter): with the first peak the largest
 /// excursion `y − steady` (the overshoot peak), the second peak is the largest local maximum of
 /// `y − steady` after the response has next fallen below `steady`; their ratio (0 when the
 /// response does not overshoot or does not come back above `steady`).

@@ -1,20 +1,26 @@
-//! The exact step response at any instant, and its crossings and extrema refined on it.
+//! The exact step response at any instant (its crossings and extrema refined on it by
+//! [`crate::lti::crossings`]).
 //!
-//! The state of `ẋ = A x + B` from rest is propagated exactly ([`StepMap`]) on a bracketing grid
-//! the core chooses from the poles, not from any plot: piecewise uniform, with steps of
-//! `0.3/|p|` (≈ 21 samples per period, so an interval holds at most one extremum of that
-//! mode) for as long as a pole's mode is alive (`30/|Re p|`, e^{−30} ≈ 10⁻¹³), at least [`MIN_SAMPLES`] over the horizon. Between two samples the
-//! state is the closed form `x(t_k + h) = x_k + ∫₀ʰ e^{Aτ} dτ·ẋ_k`, `ẋ(t_k + h) = e^{Ah}·ẋ_k`
-//! (a Taylor series when `‖A‖₁·h ≤ 1/2`, the matrix exponential otherwise), so `y`, `ẏ` and
-//! `ÿ` are exact at any `t`. Crossings `y(t) = L` are bracketed on the samples and refined by
-//! Newton's method safeguarded by bisection (rtsafe, Press et al., *Numerical Recipes* §9.4) on
-//! `y` and `ẏ`; extrema likewise on `ẏ = 0` with `ÿ`, to a few units of the last place in `t`.
-//! An interval that holds an extremum is split at it, so a level touched between two samples is
-//! found too.
+//! The state of `ẋ = A x + B` from rest is propagated exactly on a bracketing grid the core
+//! chooses from the poles, not from any plot: piecewise uniform, with steps of `0.3/|p|`
+//! (≈ 21 samples per period, so an interval holds at most one extremum of that mode) for as
+//! long as a pole's mode is alive (`30/|Re p|`, e^{−30} ≈ 10⁻¹³), at least [`MIN_SAMPLES`] over
+//! the horizon. Between two samples the state is the closed form
+//! `x(t_k + h) = x_k + ∫₀ʰ e^{Aτ} dτ·ẋ_k`, `ẋ(t_k + h) = e^{Ah}·ẋ_k` (a Taylor series when
+//! `‖A‖₁·h ≤ 1/2`, the matrix exponential otherwise), so `y`, `ẏ` and `ÿ` are exact at any `t`.
+//! The derivative `ẋ_k = e^{A t_k}·B` is propagated itself (`ẋ_{k+1} = e^{Ah}·ẋ_k`,
+//! `x_{k+1} = x_k + ∫₀ʰ e^{Aτ} dτ·ẋ_k`), never formed as `A·x_k + B`: on a stiff system that
+//! difference cancels to `ε·‖A‖·‖x‖`, far above the late `ẋ`. So the derivatives of the output,
+//! `y⁽ᵐ⁾ = c·A^{m−1}·ẋ` (the velocity and the acceleration of a drive,
+//! [`StepTrajectory::derivative_row`]), are read on `ẋ` to full relative accuracy.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
+
+use crate::lti::crossings::PiecewiseResponse;
+pub use crate::lti::crossings::Point;
 
 use crate::error::{Error, Result};
+use crate::lti::dc_gain::nonsingular_lu;
 use crate::lti::discretisation::StepMap;
 use crate::lti::horizon::dynamic_poles;
 use crate::lti::linalg::balance;
@@ -49,8 +55,6 @@ pub struct StepTrajectory {
     a_norm: f64,
     /// Diagonal state scaling of the balancing (x_original = scale ∘ x).
     scale: Vec<f64>,
-    /// Balanced B.
-    b: Vec<f64>,
     /// Poles away from the origin (they set the bracketing steps).
     dynamic: Vec<num_complex::Complex64>,
     /// Sample times (s, from 0, without the dead time).
@@ -81,7 +85,6 @@ impl StepTrajectory {
             a_matrix,
             a_norm,
             scale,
-            b: b.clone(),
             dynamic: dynamic_poles(&sys.poles()?),
             t: Vec::new(),
             x: Vec::new(),
@@ -99,17 +102,22 @@ impl StepTrajectory {
         let from = self.horizon();
         let count = self.t.len();
         let mut x = self.x[(count - 1) * n..count * n].to_vec();
+        let mut v = self.v[(count - 1) * n..count * n].to_vec();
         let mut next = vec![0.0; n];
-        let b = self.b.clone();
         let mut t0 = from;
         for (end, steps) in segments(&self.dynamic, from, horizon, count) {
             let dt = (end - t0) / steps as f64;
-            let map = StepMap::new(&self.a_matrix, &b, dt);
+            let (phi, psi) = flow(&self.a_matrix, dt);
             for k in 1..=steps {
-                map.apply(&x, 1.0, 0.0, &mut next);
-                std::mem::swap(&mut x, &mut next);
+                for (i, xi) in x.iter_mut().enumerate() {
+                    *xi += row_dot(&psi, n, i, &v);
+                }
+                for (i, o) in next.iter_mut().enumerate() {
+                    *o = row_dot(&phi, n, i, &v);
+                }
+                std::mem::swap(&mut v, &mut next);
                 let tk = if k == steps { end } else { t0 + k as f64 * dt };
-                self.push(tk, &x, &b);
+                self.push(tk, &x, &v);
             }
             t0 = end;
         }
@@ -122,21 +130,18 @@ impl StepTrajectory {
         Ok(())
     }
 
-    /// Extend the horizon by factors of [`GROWTH`] until the output `c·x + d` stays within
+    /// Extend the horizon by factors of [`GROWTH`] until the output `row` stays within
     /// `band·|y∞|/2` of `y_inf` over the last fifth of it ([`TAIL`]): the last exit from the
     /// ±band lies then before 0.8·horizon. A check on the exact response, so repeated poles,
     /// large residues and narrow bands all get the horizon they need.
-    pub fn extend_until_settled(&mut self, c: &[f64], d: f64, y_inf: f64, band: f64) -> Result<()> {
+    pub fn extend_until_settled(&mut self, row: &OutputRow, y_inf: f64, band: f64) -> Result<()> {
         let tol = 0.5 * band * y_inf.abs();
         for _ in 0..MAX_EXTENSIONS {
             let horizon = self.horizon();
             let first = self.t.partition_point(|t| *t < TAIL * horizon);
-            let worst = {
-                let out = self.output_rows(c);
-                (first..self.t.len())
-                    .map(|k| (out(k) + d - y_inf).abs())
-                    .fold(0.0, f64::max)
-            };
+            let worst = (first..self.t.len())
+                .map(|k| (row.value(self.sample(k)) - y_inf).abs())
+                .fold(0.0, f64::max);
             if worst <= tol || self.t.len() >= MAX_SAMPLES {
                 return Ok(());
             }
@@ -145,26 +150,71 @@ impl StepTrajectory {
         Ok(())
     }
 
-    /// `k ↦ c·x_k` with `c` in the system's own coordinates.
-    fn output_rows<'s>(&'s self, c: &[f64]) -> impl Fn(usize) -> f64 + 's {
+    /// `(x_k, ẋ_k)` of sample `k`.
+    fn sample(&self, k: usize) -> (&[f64], &[f64]) {
+        let n = self.n;
+        (&self.x[k * n..(k + 1) * n], &self.v[k * n..(k + 1) * n])
+    }
+
+    fn push(&mut self, t: f64, x: &[f64], v: &[f64]) {
+        self.t.push(t);
+        self.x.extend_from_slice(x);
+        self.v.extend_from_slice(v);
+    }
+
+    /// `row·A` (balanced coordinates).
+    fn times_a(&self, row: &[f64]) -> Vec<f64> {
+        let n = self.n;
+        (0..n)
+            .map(|j| (0..n).map(|i| row[i] * self.a[i * n + j]).sum())
+            .collect()
+    }
+
+    /// The output `y = c·x + d`, `c` in the system's own coordinates. With a nonsingular `A`
+    /// it is read as `y = y∞ + c·A⁻¹·ẋ` (`x = A⁻¹·(ẋ − B)`): the deviation from the steady
+    /// state comes from the propagated `ẋ` with its own relative accuracy, where `c·x + d`
+    /// would carry the rounding of the `N` propagation steps relative to `|x|` (10⁻¹⁰ of
+    /// `|y∞|` after 10⁵ steps on a stiff system: a settling instant off by 10⁻⁹).
+    pub fn row(&self, c: &[f64], d: f64) -> OutputRow {
         let n = self.n;
         let c: Vec<f64> = c.iter().zip(&self.scale).map(|(c, s)| c * s).collect();
-        move |k| {
-            self.x[k * n..(k + 1) * n]
-                .iter()
-                .zip(&c)
-                .map(|(x, c)| x * c)
-                .sum()
+        let curvature = self.times_a(&c);
+        let inverse = nonsingular_lu(self.a_matrix.transpose())
+            .and_then(|lu| lu.solve(&DVector::from_column_slice(&c)));
+        let (on_x, on_v, d) = match inverse {
+            // w = c·A⁻¹ (Aᵀ·wᵀ = cᵀ); y∞ = d − w·B, B the first sample of ẋ.
+            Some(w) => {
+                let w: Vec<f64> = w.iter().copied().collect();
+                let y_inf = d - dot(&w, &self.v[..n]);
+                (vec![0.0; n], w, y_inf)
+            }
+            None => (c.clone(), vec![0.0; n], d),
+        };
+        OutputRow {
+            on_x,
+            on_v,
+            d,
+            slope: c,
+            curvature,
         }
     }
 
-    fn push(&mut self, t: f64, x: &[f64], b: &[f64]) {
-        let n = self.n;
-        self.t.push(t);
-        self.x.extend_from_slice(x);
-        for (row, bi) in self.a.chunks_exact(n.max(1)).zip(b) {
-            let ax: f64 = row.iter().zip(x).map(|(a, x)| a * x).sum();
-            self.v.push(ax + bi);
+    /// The `order`-th time derivative (≥ 1) of `c·x` for t > 0, `y⁽ᵐ⁾ = c·A^{m−1}·ẋ`, read on
+    /// the propagated `ẋ` (the velocity and acceleration of a displacement `c·x` whose lower
+    /// derivatives have no feed-through, see [`crate::lti::StateSpace::derivative`]).
+    pub fn derivative_row(&self, c: &[f64], order: usize) -> OutputRow {
+        let mut on_v: Vec<f64> = c.iter().zip(&self.scale).map(|(c, s)| c * s).collect();
+        for _ in 1..order {
+            on_v = self.times_a(&on_v);
+        }
+        let slope = self.times_a(&on_v);
+        let curvature = self.times_a(&slope);
+        OutputRow {
+            on_x: vec![0.0; self.n],
+            on_v,
+            d: 0.0,
+            slope,
+            curvature,
         }
     }
 
@@ -173,26 +223,16 @@ impl StepTrajectory {
         *self.t.last().unwrap_or(&0.0)
     }
 
-    /// The output `y = c·x + d` (`c` in the system's own coordinates) on this trajectory.
-    pub fn output(&self, c: &[f64], d: f64) -> ExactResponse<'_> {
-        let n = self.n;
-        let c: Vec<f64> = c.iter().zip(&self.scale).map(|(c, s)| c * s).collect();
-        let ca: Vec<f64> = (0..n)
-            .map(|j| (0..n).map(|i| c[i] * self.a[i * n + j]).sum())
-            .collect();
-        let dot = |w: &[f64], row: &[f64]| row.iter().zip(w).map(|(a, b)| a * b).sum::<f64>();
+    /// The output `row` (from [`Self::row`] or [`Self::derivative_row`]) on this trajectory.
+    pub fn output(&self, row: OutputRow) -> ExactResponse<'_> {
         let count = self.t.len();
-        let y = (0..count)
-            .map(|k| dot(&self.x[k * n..(k + 1) * n], &c) + d)
-            .collect();
+        let y = (0..count).map(|k| row.value(self.sample(k))).collect();
         let dy = (0..count)
-            .map(|k| dot(&self.v[k * n..(k + 1) * n], &c))
+            .map(|k| dot(&row.slope, self.sample(k).1))
             .collect();
         ExactResponse {
             traj: self,
-            c,
-            ca,
-            d,
+            row,
             y,
             dy,
         }
@@ -281,181 +321,98 @@ fn segments(
         .collect()
 }
 
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
+}
+
+/// Row `i` of the row-major `n`×`n` matrix `m` times `v`.
+fn row_dot(m: &[f64], n: usize, i: usize, v: &[f64]) -> f64 {
+    dot(&m[i * n..(i + 1) * n], v)
+}
+
+/// `(Φ, Ψ) = (e^{Ah}, ∫₀ʰ e^{Aτ} dτ)`, row-major, from the exponential of `[[A, I], [0, 0]]·h`
+/// (Van Loan, "Computing integrals involving the matrix exponential", IEEE TAC 1978).
+fn flow(a: &DMatrix<f64>, h: f64) -> (Vec<f64>, Vec<f64>) {
+    let n = a.nrows();
+    let mut m = DMatrix::zeros(2 * n, 2 * n);
+    m.view_mut((0, 0), (n, n)).copy_from(&(a * h));
+    for i in 0..n {
+        m[(i, n + i)] = h;
+    }
+    let e = m.exp();
+    let phi = (0..n * n).map(|k| e[(k / n, k % n)]).collect();
+    let psi = (0..n * n).map(|k| e[(k / n, n + k % n)]).collect();
+    (phi, psi)
+}
+
+/// An output of a [`StepTrajectory`] in its balanced coordinates: `y = on_x·x + on_v·ẋ + d`,
+/// with `ẏ = slope·ẋ` and `ÿ = curvature·ẋ`.
+#[derive(Debug, Clone)]
+pub struct OutputRow {
+    on_x: Vec<f64>,
+    on_v: Vec<f64>,
+    d: f64,
+    slope: Vec<f64>,
+    curvature: Vec<f64>,
+}
+
+impl OutputRow {
+    fn value(&self, (x, v): (&[f64], &[f64])) -> f64 {
+        dot(&self.on_x, x) + dot(&self.on_v, v) + self.d
+    }
+
+    /// The same output times `gain` (a step of `gain` instead of 1).
+    pub fn scaled(mut self, gain: f64) -> Self {
+        for r in [
+            &mut self.on_x,
+            &mut self.on_v,
+            &mut self.slope,
+            &mut self.curvature,
+        ] {
+            r.iter_mut().for_each(|c| *c *= gain);
+        }
+        self.d *= gain;
+        self
+    }
+}
+
 /// One output of a [`StepTrajectory`], with its samples and exact values in between.
 #[derive(Debug, Clone)]
 pub struct ExactResponse<'a> {
     traj: &'a StepTrajectory,
-    /// Output row and `c·A` in balanced coordinates.
-    c: Vec<f64>,
-    ca: Vec<f64>,
-    d: f64,
+    row: OutputRow,
     /// Output and its derivative at the samples.
     y: Vec<f64>,
     dy: Vec<f64>,
 }
 
-/// A refined instant: time (s, including the dead time) and the output there.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Point {
-    /// Time (s).
-    pub t: f64,
-    /// Output value.
-    pub y: f64,
-}
+impl PiecewiseResponse for ExactResponse<'_> {
+    fn knots(&self) -> &[f64] {
+        &self.traj.t
+    }
 
-impl ExactResponse<'_> {
-    /// `(y, ẏ, ÿ)` at `t = t_k + h` (undelayed).
     fn eval(&self, k: usize, h: f64) -> [f64; 3] {
         let (x, xdot) = self.traj.state_at(k, h);
-        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>();
         [
-            dot(&self.c, &x) + self.d,
-            dot(&self.c, &xdot),
-            dot(&self.ca, &xdot),
+            self.row.value((&x, &xdot)),
+            dot(&self.row.slope, &xdot),
+            dot(&self.row.curvature, &xdot),
         ]
     }
 
-    /// Root of `f(t) = eval(t)[order] − level` inside `[t_k + lo, t_k + hi]` where `f` changes
-    /// sign, by safeguarded Newton; returns the offset `h` from `t_k`.
-    fn root(&self, k: usize, order: usize, level: f64, mut lo: f64, mut hi: f64) -> f64 {
-        let f = |h: f64| {
-            let e = self.eval(k, h);
-            (e[order] - level, e[order + 1])
-        };
-        let (f_lo, _) = f(lo);
-        if f_lo == 0.0 {
-            return lo;
-        }
-        let rising = f_lo < 0.0;
-        let tk = self.traj.t[k];
-        let mut h = 0.5 * (lo + hi);
-        for _ in 0..100 {
-            let (fh, dfh) = f(h);
-            if fh == 0.0 {
-                return h;
-            }
-            if (fh < 0.0) == rising {
-                lo = h;
-            } else {
-                hi = h;
-            }
-            let newton = h - fh / dfh;
-            let next = if newton > lo && newton < hi && newton.is_finite() {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-            let tol = 2.0 * f64::EPSILON * (tk + next).abs().max(f64::MIN_POSITIVE);
-            if (next - h).abs() <= tol || hi - lo <= tol {
-                return next;
-            }
-            h = next;
-        }
-        h
+    fn value(&self, k: usize) -> f64 {
+        self.y[k]
     }
 
-    /// Interior extremum of interval `k` (ẏ changes sign strictly between its ends), refined.
-    fn extremum_in(&self, k: usize) -> Option<(f64, f64)> {
-        let (d0, d1) = (self.dy[k], self.dy[k + 1]);
-        if d0 == 0.0 || d1 == 0.0 || (d0 < 0.0) == (d1 < 0.0) {
-            return None;
-        }
-        let dt = self.traj.t[k + 1] - self.traj.t[k];
-        let h = self.root(k, 1, 0.0, 0.0, dt);
-        Some((h, self.eval(k, h)[0]))
+    fn slope_start(&self, k: usize) -> f64 {
+        self.dy[k]
     }
 
-    fn at(&self, k: usize, h: f64) -> f64 {
-        self.traj.delay + self.traj.t[k] + h
+    fn slope_end(&self, k: usize) -> f64 {
+        self.dy[k + 1]
     }
 
-    /// Output at `t = 0⁺` (undelayed), `D` for a step.
-    pub fn initial(&self) -> f64 {
-        self.y[0]
-    }
-
-    /// Time (s) of `y(0⁺)`: the dead time.
-    pub fn first_time(&self) -> f64 {
+    fn delay(&self) -> f64 {
         self.traj.delay
-    }
-
-    /// Output at the horizon.
-    pub fn last(&self) -> Point {
-        let k = self.y.len() - 1;
-        Point {
-            t: self.at(k, 0.0),
-            y: self.y[k],
-        }
-    }
-
-    /// First time (s) the response reaches `level` from below in the direction `sign`
-    /// (`sign·(y − level) ≥ 0`, `sign = ±1`, the sign of the steady state); 0 when the value
-    /// before the step (0) already counts; `None` within the horizon.
-    pub fn first_reach(&self, level: f64, sign: f64) -> Option<f64> {
-        let above = |y: f64| sign * (y - level) >= 0.0;
-        if above(0.0) {
-            return Some(0.0);
-        }
-        if above(self.y[0]) {
-            return Some(self.at(0, 0.0));
-        }
-        for k in 0..self.y.len() - 1 {
-            let dt = self.traj.t[k + 1] - self.traj.t[k];
-            let end = if above(self.y[k + 1]) {
-                Some(dt)
-            } else {
-                self.extremum_in(k)
-                    .filter(|(_, ye)| above(*ye))
-                    .map(|(h, _)| h)
-            };
-            if let Some(end) = end {
-                return Some(self.at(k, self.root(k, 0, level, 0.0, end)));
-            }
-        }
-        None
-    }
-
-    /// Time (s) after which `|y − center| ≤ tol` for good (the last exit from the band);
-    /// the dead time when the response is never outside after it; `None` when the response
-    /// is outside at the horizon.
-    pub fn last_exit(&self, center: f64, tol: f64) -> Option<f64> {
-        let outside = |y: f64| (y - center).abs() > tol;
-        let edge = |y: f64| {
-            if y > center {
-                center + tol
-            } else {
-                center - tol
-            }
-        };
-        let last = self.y.len() - 1;
-        if outside(self.y[last]) {
-            return None;
-        }
-        for k in (0..last).rev() {
-            let dt = self.traj.t[k + 1] - self.traj.t[k];
-            let inner = self.extremum_in(k);
-            if let Some((h, ye)) = inner {
-                if outside(ye) {
-                    return Some(self.at(k, self.root(k, 0, edge(ye), h, dt)));
-                }
-            }
-            if outside(self.y[k]) {
-                let end = inner.map_or(dt, |(h, _)| h);
-                return Some(self.at(k, self.root(k, 0, edge(self.y[k]), 0.0, end)));
-            }
-        }
-        Some(self.traj.delay)
-    }
-
-    /// Every interior local extremum of `y` over the horizon, in time order (refined on ẏ = 0).
-    pub fn extrema(&self) -> Vec<Point> {
-        (0..self.y.len() - 1)
-            .filter_map(|k| {
-                self.extremum_in(k).map(|(h, y)| Point {
-                    t: self.at(k, h),
-                    y,
-                })
-            })
-            .collect()
     }
 }

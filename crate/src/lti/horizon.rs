@@ -5,11 +5,14 @@
 //! residues larger than one (zeros that make a large overshoot) and narrow bands. So the guess is
 //! checked on the exact step response and extended until the response stays within half the
 //! band over the last fifth of the horizon: then the last exit from the band lies before
-//! 0.8·horizon, with a margin on both sides.
+//! 0.8·horizon, with a margin on both sides. A guess from the poles also overshoots: a slow mode
+//! whose residue lies inside the band (the near-cancelling pole and zero of a PI law) is not
+//! significant, so the horizon is then cut to twice the exact settling time.
 
 use num_complex::Complex64;
 
 use crate::error::Result;
+use crate::lti::crossings::PiecewiseResponse;
 use crate::lti::exact_step::StepTrajectory;
 use crate::lti::zpk::ORIGIN_TOL;
 use crate::lti::{DcGain, StateSpace};
@@ -18,6 +21,9 @@ use crate::lti::{DcGain, StateSpace};
 pub const DEFAULT_HORIZON: f64 = 10.0;
 /// Band (fraction of the steady state) the automatic plot horizon contains the settling into.
 pub const PLOT_BAND: f64 = 0.02;
+/// An automatic horizon is cut to `t_s/SETTLED_AT` where the exact settling time `t_s` into
+/// [`PLOT_BAND`] lies earlier: the settled tail shows as long as the transient.
+pub const SETTLED_AT: f64 = 0.5;
 
 /// Poles away from the origin (`|p| > ORIGIN_TOL·max(1, max|p|)`), the ones that decay or grow.
 pub fn dynamic_poles(poles: &[Complex64]) -> Vec<Complex64> {
@@ -64,16 +70,23 @@ pub fn settling_value(sys: &StateSpace, dynamic: &[Complex64]) -> Result<Option<
 /// Horizon (s, without the dead time) after which the unit-step response of `sys` has settled
 /// into ±`band` of its steady state for good: the [`modal_horizon`] extended until the exact
 /// response stays within half the band over the last fifth
-/// ([`StepTrajectory::extend_until_settled`]). Systems that do not settle (unstable,
-/// integrating, zero steady state) get the modal horizon.
+/// ([`StepTrajectory::extend_until_settled`]), then cut to `t_s/`[`SETTLED_AT`] where the
+/// exact settling time `t_s` comes earlier (a slow mode of insignificant residue). Systems that
+/// do not settle (unstable, integrating, zero steady state) get the modal horizon.
 pub fn settling_horizon(sys: &StateSpace, band: f64) -> Result<f64> {
     let dynamic = dynamic_poles(&sys.poles()?);
     let guess = modal_horizon(&dynamic);
     match settling_value(sys, &dynamic)? {
         Some(y_inf) if band > 0.0 => {
             let mut traj = StepTrajectory::new(sys, guess)?;
-            traj.extend_until_settled(sys.c.as_slice(), sys.d, y_inf, band)?;
-            Ok(traj.horizon())
+            let row = traj.row(sys.c.as_slice(), sys.d);
+            traj.extend_until_settled(&row, y_inf, band)?;
+            let settled = traj
+                .output(row)
+                .last_exit(y_inf, band * y_inf.abs())
+                .map(|t| t - sys.delay)
+                .filter(|t| *t > 0.0);
+            Ok(settled.map_or(traj.horizon(), |t| traj.horizon().min(t / SETTLED_AT)))
         }
         _ => Ok(guess),
     }

@@ -8,6 +8,7 @@
 //!   `e^{-jωT}` in frequency); it is never hidden inside the rational part.
 
 pub mod conversion;
+pub mod crossings;
 pub mod dc_gain;
 pub mod delay;
 pub mod discretisation;

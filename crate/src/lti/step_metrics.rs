@@ -5,7 +5,8 @@
 use serde::Serialize;
 
 use crate::error::{in_range, Result};
-use crate::lti::exact_step::{ExactResponse, Point, StepTrajectory};
+use crate::lti::crossings::{PiecewiseResponse, Point};
+use crate::lti::exact_step::StepTrajectory;
 use crate::lti::horizon::{dynamic_poles, modal_horizon};
 use crate::lti::time_response::TimeResponse;
 use crate::lti::StateSpace;
@@ -147,7 +148,11 @@ pub struct Extremes {
 impl Extremes {
     /// Extremes of `response` (its extrema already refined in `extrema`) tending to
     /// `steady_state` (`None`: the horizon's last value closes the search instead).
-    pub fn of(response: &ExactResponse<'_>, extrema: &[Point], steady_state: Option<f64>) -> Self {
+    pub fn of(
+        response: &impl PiecewiseResponse,
+        extrema: &[Point],
+        steady_state: Option<f64>,
+    ) -> Self {
         let sgn = steady_state.map_or(1.0, |v| if v < 0.0 { -1.0 } else { 1.0 });
         let start = Point { t: 0.0, y: 0.0 };
         let first = Point {
@@ -197,6 +202,17 @@ pub fn exact_step_info(
     steady_state: f64,
     thresholds: StepThresholds,
 ) -> Result<Option<StepInfo>> {
+    Ok(exact_step_analysis(sys, steady_state, thresholds)?.map(|(info, _)| info))
+}
+
+/// [`exact_step_info`] with the response's turning points: `y(0⁺)`, every refined interior
+/// extremum in time order and `y∞` last (between two of them the response is monotone, so they
+/// answer any question about peaks, e.g. [`crate::control::metrics::decay_ratio`]).
+pub fn exact_step_analysis(
+    sys: &StateSpace,
+    steady_state: f64,
+    thresholds: StepThresholds,
+) -> Result<Option<(StepInfo, Vec<f64>)>> {
     crate::error::finite("steady_state", steady_state)?;
     in_range("settling", thresholds.settling, 0.0, 1.0)?;
     in_range("rise_low", thresholds.rise_low, 0.0, 1.0)?;
@@ -211,18 +227,30 @@ pub fn exact_step_info(
         thresholds.settling
     };
     let mut traj = StepTrajectory::new(sys, modal_horizon(&dynamic_poles(&sys.poles()?)))?;
-    traj.extend_until_settled(sys.c.as_slice(), sys.d, steady_state, band)?;
-    let response = traj.output(sys.c.as_slice(), sys.d);
+    let row = traj.row(sys.c.as_slice(), sys.d);
+    traj.extend_until_settled(&row, steady_state, band)?;
+    Ok(step_analysis(&traj.output(row), steady_state, thresholds))
+}
+
+/// The metrics of [`exact_step_info`] and the turning points of [`exact_step_analysis`] read
+/// on any [`PiecewiseResponse`] settling to `steady_state` (nonzero) within its knots: the exact
+/// response, or a simulation's continuous extension (whose figures are then those of the
+/// interpolant). `None` when the response never reaches the rise limits.
+pub fn step_analysis(
+    response: &impl PiecewiseResponse,
+    steady_state: f64,
+    thresholds: StepThresholds,
+) -> Option<(StepInfo, Vec<f64>)> {
     let inf = steady_state;
     let sgn = inf.signum();
     let (Some(lo), Some(hi)) = (
         response.first_reach(thresholds.rise_low * inf, sgn),
         response.first_reach(thresholds.rise_high * inf, sgn),
     ) else {
-        return Ok(None);
+        return None;
     };
     let extrema = response.extrema();
-    let ext = Extremes::of(&response, &extrema, Some(inf));
+    let ext = Extremes::of(response, &extrema, Some(inf));
     let tail = extrema.iter().filter(|p| p.t >= hi).map(|p| p.y);
     let at_hi = if hi == response.first_time() {
         response.initial()
@@ -230,7 +258,11 @@ pub fn exact_step_info(
         thresholds.rise_high * inf
     };
     let dy_os = ext.max_signed - inf.abs();
-    Ok(Some(StepInfo {
+    let turning = std::iter::once(response.initial())
+        .chain(extrema.iter().map(|p| p.y))
+        .chain(std::iter::once(inf))
+        .collect();
+    let info = StepInfo {
         rise_time: hi - lo,
         settling_time: response.last_exit(inf, thresholds.settling * inf.abs()),
         settling_min: tail.clone().fold(inf.min(at_hi), f64::min),
@@ -248,5 +280,6 @@ pub fn exact_step_info(
         peak: ext.peak.0,
         peak_time: ext.peak.1,
         steady_state: inf,
-    }))
+    };
+    Some((info, turning))
 }
