@@ -10,7 +10,8 @@ use servodyn::analysis::motion::{commanded_motion, motion_grid};
 use servodyn::control::request::LoopRequest;
 use servodyn::description::Description;
 use servodyn::frame::{
-    Frame, FrameRequest, FrameView, NyquistOf, ResponseSource, FRAME_FREQUENCIES, NONLINEAR_SETTLE,
+    nonlinear_horizon, Frame, FrameRequest, FrameView, NyquistOf, ResponseSource,
+    FRAME_FREQUENCIES, NONLINEAR_EXTENSIONS,
 };
 use servodyn::lti::frequency_response::{
     auto_frequency_range, frequency_response, log_frequencies,
@@ -276,10 +277,20 @@ fn a_nonlinear_drive_is_simulated_on_the_cores_horizon() {
     let worker = frame(design, command, r#", "nonlinear": true, "views": ["time"]"#);
     let time = worker.time.unwrap();
     assert_eq!(time.source, ResponseSource::Nonlinear);
-    let t_end = 0.2 + 1.0 + NONLINEAR_SETTLE;
-    assert_eq!((time.t_end, time.dt), (t_end, t_end / 1000.0));
+    // The linearisation's horizon past the last edge (1.2 s), doubled while the simulated
+    // velocity has not settled.
+    let model = serde_json::from_str(r#"{"model": "lhmpd", "current": 0.06}"#).unwrap();
+    let guess = nonlinear_horizon(&model, &signal(command)).unwrap() - 1.2;
+    let doublings = ((time.t_end - 1.2) / guess).log2();
+    assert!(
+        doublings.fract().abs() < 1e-9 && doublings <= NONLINEAR_EXTENSIONS as f64,
+        "t_end {} from the guess 1.2 + {guess}",
+        time.t_end
+    );
+    let t_end = time.t_end;
+    assert_eq!(time.dt, t_end / 1000.0);
     let sim = SimulationRequest {
-        model: serde_json::from_str(r#"{"model": "lhmpd", "current": 0.06}"#).unwrap(),
+        model,
         signal: signal(command),
         t_end,
         dt: t_end / 1000.0,

@@ -28,7 +28,7 @@ mod time;
 pub use figure_table::{figure_table, FigureRow, FigureTable};
 pub use profiles::{model_profiles, InputProfile, ModelKind, ModelProfile};
 pub use request::{FrameRequest, FrameView};
-pub use time::{nonlinear_horizon, DisplayUnits, ResponseSource, TimeView, NONLINEAR_SETTLE};
+pub use time::{nonlinear_horizon, DisplayUnits, ResponseSource, TimeView, NONLINEAR_EXTENSIONS};
 
 use serde::Serialize;
 

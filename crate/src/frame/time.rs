@@ -6,6 +6,8 @@ use serde::Serialize;
 use crate::analysis::motion::{commanded_motion, motion_grid};
 use crate::control::plant::PlantDescription;
 use crate::error::{Error, Result};
+use crate::lti::horizon::PLOT_BAND;
+use crate::lti::time_grid::TimeGrid;
 use crate::lti::StateSpace;
 use crate::models::description::{DriveModel, Simulation, SimulationRequest};
 use crate::models::hydraulic::LinearOutput;
@@ -15,8 +17,9 @@ use crate::params::{Quantity, UnitSystem};
 
 use super::FrameRequest;
 
-/// Time (s) a nonlinear simulation runs past the command's last edge when no horizon is given.
-pub const NONLINEAR_SETTLE: f64 = 5.0;
+/// Most doublings of a nonlinear simulation's time past the command's last edge while the
+/// simulated motion has not settled (2⁶: 64 times the linearisation's horizon).
+pub const NONLINEAR_EXTENSIONS: usize = 6;
 
 /// Output samples of a nonlinear simulation: `dt = t_end / NONLINEAR_STEPS`.
 pub const NONLINEAR_STEPS: f64 = 1000.0;
@@ -91,8 +94,9 @@ pub enum ResponseSource {
 pub struct TimeView {
     /// Linear response or nonlinear simulation.
     pub source: ResponseSource,
-    /// Horizon (s): the request's `t_end`; else, linear: the design's settling horizon plus the
-    /// command's last edge; nonlinear: the last edge plus [`NONLINEAR_SETTLE`].
+    /// Horizon (s): the request's `t_end`; else the command's last edge plus the design's
+    /// settling horizon (linear), or plus the drive's linearisation's, doubled while the
+    /// simulated motion has not settled (nonlinear, [`nonlinear_horizon`]).
     pub t_end: f64,
     /// Sample spacing (s).
     pub dt: f64,
@@ -113,10 +117,34 @@ pub struct TimeView {
     pub pressure: Option<Vec<f64>>,
 }
 
-/// Horizon of a nonlinear simulation (s): `t_end`, or the command's last edge plus
-/// [`NONLINEAR_SETTLE`].
-pub fn nonlinear_horizon(signal: &InputSignal, t_end: Option<f64>) -> f64 {
-    t_end.unwrap_or_else(|| signal.breakpoints().into_iter().fold(0.0, f64::max) + NONLINEAR_SETTLE)
+/// First guess of a nonlinear simulation's horizon (s): the command's last edge plus the
+/// automatic horizon of the drive's linearisation ([`TimeGrid::auto`]: the slowest significant
+/// mode, extended until its step response has settled; the velocity's, for a drive whose
+/// displacement integrates). [`simulated`] doubles the time past the last edge while the
+/// simulated velocity has not settled ([`settled`]).
+pub fn nonlinear_horizon(model: &DriveModel, signal: &InputSignal) -> Result<f64> {
+    let auto = TimeGrid::auto(&model.to_state_space()?)?;
+    Ok(last_edge(signal) + auto.dt * (auto.n - 1) as f64)
+}
+
+fn last_edge(signal: &InputSignal) -> f64 {
+    signal.breakpoints().into_iter().fold(0.0, f64::max)
+}
+
+/// The simulated velocity `v` (at times `t`) has settled after `from` (s): over the last fifth
+/// of `[from, t_end]` it stays within half the plot band ([`PLOT_BAND`]) of its final value,
+/// relative to its largest magnitude — the test the linear horizons pass
+/// ([`crate::lti::exact_step::StepTrajectory::extend_until_settled`]), read on the samples.
+fn settled(t: &[f64], v: &[f64], from: f64) -> bool {
+    let (Some(&end), Some(&last)) = (t.last(), v.last()) else {
+        return true;
+    };
+    let scale = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let tail = from + 0.8 * (end - from);
+    t.iter()
+        .zip(v)
+        .filter(|(ti, _)| **ti >= tail)
+        .all(|(_, vi)| (vi - last).abs() <= 0.5 * PLOT_BAND * scale)
 }
 
 fn scaled(values: Vec<f64>, factor: f64) -> Vec<f64> {
@@ -151,28 +179,50 @@ pub(super) fn time_view(
     })
 }
 
-/// The nonlinear simulation of the request's drive.
+/// Times, z, ż, z̈ and pressure of a simulation (internal units).
+type Run = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+
+/// The nonlinear simulation of the request's drive on the request's horizon, or on the first
+/// horizon from [`nonlinear_horizon`] (doubled past the last edge up to
+/// [`NONLINEAR_EXTENSIONS`] times) over which the simulated velocity settles.
 fn simulated(request: &FrameRequest, units: &DisplayUnits) -> Result<TimeView> {
     let PlantDescription::Model(model) = &request.design.plant else {
         return Err(Error::Invalid {
             what: "nonlinear: only a drive model (lpm, lhmpd) has a nonlinear simulation".into(),
         });
     };
-    let t_end = nonlinear_horizon(&request.command, request.t_end);
-    let dt = t_end / NONLINEAR_STEPS;
-    let run = SimulationRequest {
-        model: model.clone(),
-        signal: request.command.clone(),
-        t_end,
-        dt,
-        solver: None,
-        x0: None,
-    }
-    .run()?;
-    let (t, z, v, a, p) = match run {
-        Simulation::Lpm(r) => (r.t, r.displacement, r.velocity, r.acceleration, r.pressure),
-        Simulation::Lhmpd(r) => (r.t, r.displacement, r.velocity, r.acceleration, r.pressure),
+    let simulate = |t_end: f64| -> Result<Run> {
+        let run = SimulationRequest {
+            model: model.clone(),
+            signal: request.command.clone(),
+            t_end,
+            dt: t_end / NONLINEAR_STEPS,
+            solver: None,
+            x0: None,
+        }
+        .run()?;
+        Ok(match run {
+            Simulation::Lpm(r) => (r.t, r.displacement, r.velocity, r.acceleration, r.pressure),
+            Simulation::Lhmpd(r) => (r.t, r.displacement, r.velocity, r.acceleration, r.pressure),
+        })
     };
+    let (t_end, (t, z, v, a, p)) = match request.t_end {
+        Some(t_end) => (t_end, simulate(t_end)?),
+        None => {
+            let from = last_edge(&request.command);
+            let mut t_end = nonlinear_horizon(model, &request.command)?;
+            let mut run = simulate(t_end)?;
+            for _ in 0..NONLINEAR_EXTENSIONS {
+                if settled(&run.0, &run.2, from) {
+                    break;
+                }
+                t_end = from + 2.0 * (t_end - from);
+                run = simulate(t_end)?;
+            }
+            (t_end, run)
+        }
+    };
+    let dt = t_end / NONLINEAR_STEPS;
     let k = units.length_factor;
     Ok(TimeView {
         source: ResponseSource::Nonlinear,
