@@ -11,5 +11,6 @@ pub mod motion;
 pub mod parametric;
 pub mod precision;
 pub mod requests;
+pub mod simulated;
 pub mod study;
 pub mod sweep;

@@ -10,23 +10,27 @@
 //! ```
 //!
 //! from the drive at rest (spools centred, chamber at p_r, z = 0). The figures are those of
-//! z/amplitude as a unit step ([`LoopMetrics`]); frequency figures and poles do not exist for a
+//! z/amplitude as a unit step ([`LoopMetrics`]), read on the integrator's dense output with
+//! their achieved accuracy ([`crate::analysis::simulated`]); the error integrals are integrated
+//! on it too (3-point Gauss–Legendre per step). Frequency figures and poles do not exist for a
 //! nonlinear run and are left undefined (a constraint on them makes every point infeasible).
 
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
+use crate::analysis::simulated::{simulated_step, StepAccuracy};
 use crate::control::loops::{realise, Realisation};
 use crate::control::metrics::{decay_ratio, LoopMetrics};
 use crate::control::plant::PlantDescription;
 use crate::control::request::LoopRequest;
 use crate::error::{in_range, Error, Result};
-use crate::lti::step_metrics::{step_info, StepThresholds};
+use crate::lti::crossings::PiecewiseResponse;
+use crate::lti::step_metrics::StepThresholds;
 use crate::lti::time_grid::TimeGrid;
 use crate::models::description::DriveModel;
 use crate::models::hydraulic::{rest_state, HydraulicParams, Lhmpd, MAX_CURRENT, N_STATES};
 use crate::models::input::InputSignal;
-use crate::ode::{solve, OdeSystem, Options};
+use crate::ode::{solve_dense, DenseCurve, OdeSystem, Options};
 
 /// Settings of a nonlinear closed-loop run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -104,6 +108,9 @@ impl OdeSystem for ClosedLoop {
 pub struct NonlinearRun {
     /// Figures of z/amplitude as a unit step (frequency figures undefined).
     pub metrics: LoopMetrics,
+    /// The achieved accuracy of the step figures in `metrics`
+    /// ([`crate::analysis::simulated`]: ± the change under 32 times tighter tolerances).
+    pub accuracy: StepAccuracy,
     /// Time (s).
     pub t: Vec<f64>,
     /// Load displacement z (cm).
@@ -113,11 +120,41 @@ pub struct NonlinearRun {
 }
 
 /// Simulate `design` (an LHMPD plant, unity feedback, no damper, no compensators) in closed
-/// loop on `grid`.
+/// loop on `grid`, at the integrator's default tolerances.
 pub fn simulate_loop(
     design: &LoopRequest,
     settings: &NonlinearSettings,
     grid: TimeGrid,
+) -> Result<NonlinearRun> {
+    simulate_loop_with(design, settings, grid, &Options::default())
+}
+
+/// [`simulate_loop`] with the integrator's `options` (`n_output` is the grid's).
+pub fn simulate_loop_with(
+    design: &LoopRequest,
+    settings: &NonlinearSettings,
+    grid: TimeGrid,
+    options: &Options,
+) -> Result<NonlinearRun> {
+    run_loop(design, settings, grid, options, true)
+}
+
+/// [`simulate_loop`] without the accuracy check (one run; every `accuracy` is `null`): for the
+/// optimiser, which scores many runs and shows none of their accuracies.
+pub fn simulate_loop_unchecked(
+    design: &LoopRequest,
+    settings: &NonlinearSettings,
+    grid: TimeGrid,
+) -> Result<NonlinearRun> {
+    run_loop(design, settings, grid, &Options::default(), false)
+}
+
+fn run_loop(
+    design: &LoopRequest,
+    settings: &NonlinearSettings,
+    grid: TimeGrid,
+    options: &Options,
+    check: bool,
 ) -> Result<NonlinearRun> {
     in_range("amplitude", settings.amplitude, 1e-6, 100.0)?;
     in_range(
@@ -163,28 +200,27 @@ pub fn simulate_loop(
     let t_end = grid.dt * (grid.n - 1) as f64;
     let options = Options {
         n_output: grid.n,
-        ..Options::default()
+        ..options.clone()
     };
-    let sol = solve(&system, 0.0, &x0, t_end, &options)?;
+    let mut weights = vec![0.0; system.dim()];
+    weights[crate::models::hydraulic::state::Z] = 1.0 / settings.amplitude;
+    let step = simulated_step(
+        |o| solve_dense(&system, 0.0, &x0, t_end, o),
+        &weights,
+        1.0,
+        StepThresholds::default(),
+        &options,
+        check,
+    )?;
+    let sol = step.run;
     let z: Vec<f64> = sol
         .x
         .iter()
         .map(|x| x[crate::models::hydraulic::state::Z])
         .collect();
     let current = sol.x.iter().map(|x| system.current(x.as_slice())).collect();
-    let y: Vec<f64> = z.iter().map(|v| v / settings.amplitude).collect();
-    let response = crate::lti::time_response::TimeResponse {
-        t: sol.t.clone(),
-        y: y.clone(),
-    };
-    let info = step_info(&response, 1.0, StepThresholds::default())?;
-    let (mut ise, mut itae) = (0.0, 0.0);
-    for k in 1..y.len() {
-        let dt = sol.t[k] - sol.t[k - 1];
-        let (e0, e1) = (1.0 - y[k - 1], 1.0 - y[k]);
-        ise += 0.5 * dt * (e0 * e0 + e1 * e1);
-        itae += 0.5 * dt * (sol.t[k - 1] * e0.abs() + sol.t[k] * e1.abs());
-    }
+    let info = step.info;
+    let (ise, itae) = error_integrals(&step.dense.curve(&weights));
     Ok(NonlinearRun {
         metrics: LoopMetrics {
             poles: Vec::new(),
@@ -194,7 +230,7 @@ pub fn simulate_loop(
             rise_time: info.map(|i| i.rise_time),
             settling_time: info.and_then(|i| i.settling_time),
             overshoot: info.map(|i| i.overshoot),
-            decay_ratio: Some(decay_ratio(&y, 1.0)),
+            decay_ratio: Some(decay_ratio(&step.turning, 1.0)),
             ise,
             itae,
             bandwidth: None,
@@ -203,8 +239,31 @@ pub fn simulate_loop(
             gain_crossover: None,
             phase_crossover: None,
         },
+        accuracy: step.accuracy,
         t: sol.t,
         displacement: z,
         current,
     })
+}
+
+/// `∫ e² dt` and `∫ t·|e| dt` of `e = 1 − y` over the run, by 3-point Gauss–Legendre on each
+/// step of the dense output (error O(h⁶) per step where e is smooth, far below the interpolant's).
+fn error_integrals(y: &DenseCurve<'_>) -> (f64, f64) {
+    const NODES: [(f64, f64); 3] = [
+        (-0.774_596_669_241_483_4, 5.0 / 9.0),
+        (0.0, 8.0 / 9.0),
+        (0.774_596_669_241_483_4, 5.0 / 9.0),
+    ];
+    let t = y.knots();
+    let (mut ise, mut itae) = (0.0, 0.0);
+    for k in 0..t.len().saturating_sub(1) {
+        let half = 0.5 * (t[k + 1] - t[k]);
+        for (x, w) in NODES {
+            let h = half * (1.0 + x);
+            let e = 1.0 - y.eval(k, h)[0];
+            ise += w * half * e * e;
+            itae += w * half * (t[k] + h) * e.abs();
+        }
+    }
+    (ise, itae)
 }

@@ -33,7 +33,7 @@ use crate::analysis::figures::{figures, FigureDefinitions, Figures};
 use crate::analysis::precision::PrecisionField;
 use crate::control::design::{present_value, with_design_param};
 use crate::control::metrics::{comparison_grid, loop_metrics, LoopMetrics};
-use crate::control::nonlinear::{simulate_loop, NonlinearSettings};
+use crate::control::nonlinear::{simulate_loop_unchecked, NonlinearSettings};
 use crate::control::request::LoopRequest;
 use crate::error::{Error, Result};
 use crate::lti::time_grid::TimeGrid;
@@ -318,7 +318,7 @@ impl OptimiseRequest {
         let design = self.design_at(x)?;
         match &self.nonlinear {
             Some(settings) => {
-                let run = simulate_loop(&design, settings, grid)?;
+                let run = simulate_loop_unchecked(&design, settings, grid)?;
                 let y = run.displacement.iter().map(|z| z / settings.amplitude);
                 let response = TimeResponse {
                     y: y.collect(),

@@ -122,21 +122,20 @@ impl Dopri5 {
 
     /// Continuous extension of the last accepted step (HNW I §II.6, order 4, in the form of
     /// `CONTD5`): with `Δ = x̂ − x`, `B = h·k1 − Δ`, `C = Δ − h·k7 − B`, `E = h·Σ dᵢkᵢ`,
-    /// `x(t + θh) = x + θ(Δ + (1−θ)(B + θ(C + (1−θ)E)))`, for `θ ∈ [0, 1]`.
-    pub(crate) fn dense(
+    /// `x(t + θh) = x + θ(Δ + (1−θ)(B + θ(C + (1−θ)E)))`, for `θ ∈ [0, 1]`
+    /// ([`crate::ode::DenseStep`]'s form): `[Δ, B, C, E]`.
+    pub(crate) fn extension(
         &self,
         x: &DVector<f64>,
         x_new: &DVector<f64>,
         h: f64,
-        theta: f64,
-    ) -> DVector<f64> {
+    ) -> [DVector<f64>; 4] {
         let [k1, _, k3, k4, k5, k6, k7] = &self.k;
         let diff = x_new - x;
         let bspl = h * k1 - &diff;
         let r4 = &diff - h * k7 - &bspl;
         let r5 = h * (D1 * k1 + D3 * k3 + D4 * k4 + D5 * k5 + D6 * k6 + D7 * k7);
-        let s1 = 1.0 - theta;
-        x + theta * (diff + s1 * (bspl + theta * (r4 + s1 * r5)))
+        [diff, bspl, r4, r5]
     }
 
     /// Update the stiffness test after an accepted step to `x_new` of size `h`; true when the

@@ -10,7 +10,7 @@ use crate::ode::controller::{
 };
 use crate::ode::dopri5::Dopri5;
 use crate::ode::rodas4::Rodas4;
-use crate::ode::{Method, OdeSystem, Options, Solution, Stats};
+use crate::ode::{DenseOutput, DenseStep, Method, OdeSystem, Options, Solution, Stats};
 
 /// Outcome of one attempted step.
 pub(crate) struct Attempt {
@@ -97,7 +97,7 @@ fn validate(n: usize, t0: f64, x0: &DVector<f64>, t_end: f64, o: &Options) -> Re
             max: 1e12,
         });
     }
-    in_range("rtol", o.rtol, 1e-13, 1.0)?;
+    in_range("rtol", o.rtol, crate::ode::MIN_RTOL, 1.0)?;
     in_range("atol", o.atol, 1e-300, 1e6)?;
     if !o.state_atol.is_empty() {
         if o.state_atol.len() != n {
@@ -136,6 +136,30 @@ pub fn solve<S: OdeSystem + ?Sized>(
     t_end: f64,
     opts: &Options,
 ) -> Result<Solution> {
+    Ok(integrate(sys, t0, x0, t_end, opts, false)?.0)
+}
+
+/// [`solve`], keeping every accepted step's continuous extension as well (the figures of a
+/// simulation are refined on it).
+pub fn solve_dense<S: OdeSystem + ?Sized>(
+    sys: &S,
+    t0: f64,
+    x0: &DVector<f64>,
+    t_end: f64,
+    opts: &Options,
+) -> Result<(Solution, DenseOutput)> {
+    integrate(sys, t0, x0, t_end, opts, true)
+}
+
+fn integrate<S: OdeSystem + ?Sized>(
+    sys: &S,
+    t0: f64,
+    x0: &DVector<f64>,
+    t_end: f64,
+    opts: &Options,
+    keep: bool,
+) -> Result<(Solution, DenseOutput)> {
+    let mut dense = DenseOutput::default();
     let n = sys.dim();
     validate(n, t0, x0, t_end, opts)?;
     let sys = Counted {
@@ -238,15 +262,22 @@ pub fn solve<S: OdeSystem + ?Sized>(
             }
             check_state(&sys, t + h, &a.x_new)?;
             let t_new = if h == stop - t { stop } else { t + h };
+            let step = DenseStep::new(
+                t,
+                h,
+                x.clone(),
+                match &stepper {
+                    Stepper::Explicit(s) => s.extension(&x, &a.x_new, h),
+                    Stepper::Stiff(s) => s.extension(&x, &a.x_new),
+                },
+            );
             while out_t.len() < n_out && grid(out_t.len()) <= t_new {
                 let tk = grid(out_t.len());
-                let theta = ((tk - t) / h).clamp(0.0, 1.0);
-                let xk = match &stepper {
-                    Stepper::Explicit(s) => s.dense(&x, &a.x_new, h, theta),
-                    Stepper::Stiff(s) => s.dense(&x, &a.x_new, theta),
-                };
                 out_t.push(tk);
-                out_x.push(xk);
+                out_x.push(step.state(((tk - t) / h).clamp(0.0, 1.0)));
+            }
+            if keep {
+                dense.steps.push(step);
             }
             stats.steps_accepted += 1;
             let h_next = match stepper {
@@ -278,11 +309,14 @@ pub fn solve<S: OdeSystem + ?Sized>(
     if opts.method == Method::Auto && stats.switched_to_stiff_at.is_none() {
         stats.method_used = Method::Dopri5;
     }
-    Ok(Solution {
-        t: out_t,
-        x: out_x,
-        stats,
-    })
+    Ok((
+        Solution {
+            t: out_t,
+            x: out_x,
+            stats,
+        },
+        dense,
+    ))
 }
 
 /// Starting step of HNW I §II.4 for a method of the given order.

@@ -9,15 +9,20 @@
 //! [`Error::Simulation`](crate::error::Error::Simulation) with the time and the offending state.
 
 mod controller;
+mod dense;
 mod dopri5;
 mod driver;
 mod jacobian;
 mod rodas4;
 mod system;
 
-pub use driver::solve;
+pub use dense::{DenseCurve, DenseOutput, DenseStep};
+pub use driver::{solve, solve_dense};
 pub use jacobian::{central_difference_jacobian, forward_difference_jacobian};
 pub use system::OdeSystem;
+
+/// Smallest relative tolerance a run accepts.
+pub const MIN_RTOL: f64 = 1e-13;
 
 /// Which integration method to use.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]

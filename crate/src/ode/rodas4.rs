@@ -149,12 +149,12 @@ impl Rodas4 {
     }
 
     /// Continuous extension of the last accepted step (order 3, from `rodas.f`'s `CONTRO`):
-    /// `x(t + θh) = (1−θ)x + θ(x̂ + (1−θ)(q₁ + θ q₂))`, with `q₁ = Σ h2j k_j`, `q₂ = Σ h3j k_j`.
-    pub(crate) fn dense(&self, x: &DVector<f64>, x_new: &DVector<f64>, theta: f64) -> DVector<f64> {
+    /// `x(t + θh) = (1−θ)x + θ(x̂ + (1−θ)(q₁ + θ q₂))`, with `q₁ = Σ h2j k_j`, `q₂ = Σ h3j k_j`,
+    /// that is `[Δ, B, C, E] = [x̂ − x, q₁, q₂, 0]` in [`crate::ode::DenseStep`]'s form.
+    pub(crate) fn extension(&self, x: &DVector<f64>, x_new: &DVector<f64>) -> [DVector<f64>; 4] {
         let [k1, k2, k3, k4, k5, _] = &self.k;
         let q1 = H21 * k1 + H22 * k2 + H23 * k3 + H24 * k4 + H25 * k5;
         let q2 = H31 * k1 + H32 * k2 + H33 * k3 + H34 * k4 + H35 * k5;
-        let s1 = 1.0 - theta;
-        s1 * x + theta * (x_new + s1 * (q1 + theta * q2))
+        [x_new - x, q1, q2, DVector::zeros(x.len())]
     }
 }

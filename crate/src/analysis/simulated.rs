@@ -1,0 +1,119 @@
+//! Step figures of a simulation (a nonlinear drive, a nonlinear loop), read on the integrator's
+//! dense output and stated with their achieved accuracy.
+//!
+//! The figures are those of [`crate::lti::step_metrics::step_analysis`] on the continuous
+//! extension of the integrator's steps (DOPRI5: order 4; RODAS4: order 3): crossings and
+//! extrema refined on the interpolant, never read off output samples. Their accuracy is a
+//! tolerance check: the run is repeated with `rtol` and `atol` divided by [`ACCURACY_CHECK`],
+//! the tighter run's figures are reported, each with `±|difference|` — the error of the looser
+//! run, an upper estimate of the tighter one's (a 5th-order pair cuts its error about
+//! 32^{4/5} ≈ 16 times for a 32 times tighter tolerance). A figure made of two instants, the
+//! rise time, gets the sum of both instants' changes: their errors may cancel in the looser
+//! run by chance and not in the tighter one.
+
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::lti::crossings::PiecewiseResponse;
+use crate::lti::step_metrics::{step_analysis, StepInfo, StepThresholds};
+use crate::ode::{DenseOutput, Options};
+
+/// Factor by which the accuracy check tightens both tolerances.
+pub const ACCURACY_CHECK: f64 = 32.0;
+
+/// The achieved accuracy (absolute, in each figure's unit) of a simulation's step figures; a
+/// figure that exists in one run and not in the other has none (`null`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+pub struct StepAccuracy {
+    /// Of the rise time (s).
+    pub rise_time: Option<f64>,
+    /// Of the settling time (s).
+    pub settling_time: Option<f64>,
+    /// Of the overshoot (percentage points).
+    pub overshoot: Option<f64>,
+    /// Of the peak (output units).
+    pub peak: Option<f64>,
+}
+
+/// A simulation's step figures with their accuracy, and the tighter run `R` itself.
+#[derive(Debug, Clone)]
+pub struct SimulatedStep<R> {
+    /// The figures of the tighter run (`None`: the response never reaches the rise limits).
+    pub info: Option<StepInfo>,
+    /// Their accuracy.
+    pub accuracy: StepAccuracy,
+    /// The turning points of the tighter run ([`crate::lti::step_metrics::exact_step_analysis`]).
+    pub turning: Vec<f64>,
+    /// The tighter run's dense output.
+    pub dense: DenseOutput,
+    /// The tighter run (its samples).
+    pub run: R,
+}
+
+/// The step figures of `y = weights·x` settling to `steady_state` (nonzero), from the run and
+/// dense output `simulate` returns for `options` tightened by [`ACCURACY_CHECK`], with their
+/// accuracy from a second run at `options` (see the module docs). Without `check`: one run at
+/// `options` and every accuracy `None`, for callers that score many runs and show none.
+pub fn simulated_step<R>(
+    simulate: impl Fn(&Options) -> Result<(R, DenseOutput)>,
+    weights: &[f64],
+    steady_state: f64,
+    thresholds: StepThresholds,
+    options: &Options,
+    check: bool,
+) -> Result<SimulatedStep<R>> {
+    let read = |dense: &DenseOutput| step_analysis(&dense.curve(weights), steady_state, thresholds);
+    let loose_dense = if check {
+        simulate(options)?.1
+    } else {
+        DenseOutput::default()
+    };
+    let loose = if check { read(&loose_dense) } else { None };
+    let tight_options = Options {
+        rtol: (options.rtol / ACCURACY_CHECK).max(crate::ode::MIN_RTOL),
+        atol: options.atol / ACCURACY_CHECK,
+        state_atol: options
+            .state_atol
+            .iter()
+            .map(|a| a / ACCURACY_CHECK)
+            .collect(),
+        ..options.clone()
+    };
+    let (run, dense) = simulate(if check { &tight_options } else { options })?;
+    let tight = read(&dense);
+    let diff = |f: &dyn Fn(&StepInfo) -> Option<f64>| match (&loose, &tight) {
+        (Some((a, _)), Some((b, _))) => Some((f(a)? - f(b)?).abs()),
+        _ => None,
+    };
+    let reach = |dense: &DenseOutput, fraction: f64| {
+        dense
+            .curve(weights)
+            .first_reach(fraction * steady_state, steady_state.signum())
+    };
+    let instant = |fraction: f64| {
+        loose.as_ref()?;
+        Some((reach(&loose_dense, fraction)? - reach(&dense, fraction)?).abs())
+    };
+    let accuracy = StepAccuracy {
+        rise_time: tight
+            .as_ref()
+            .and(instant(thresholds.rise_low))
+            .zip(instant(thresholds.rise_high))
+            .map(|(a, b)| a + b),
+        settling_time: diff(&|i| i.settling_time),
+        overshoot: diff(&|i| Some(i.overshoot)),
+        peak: diff(&|i| Some(i.peak)),
+    };
+    let (info, turning) = match tight {
+        Some((info, turning)) => (Some(info), turning),
+        None => (None, Vec::new()),
+    };
+    Ok(SimulatedStep {
+        info,
+        accuracy,
+        turning,
+        dense,
+        run,
+    })
+}

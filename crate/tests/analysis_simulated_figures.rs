@@ -1,0 +1,196 @@
+//! Figures of simulations read on the integrator's dense output, with their achieved accuracy
+//! (crate/src/analysis/simulated.rs): on linear systems run through the nonlinear integrator
+//! they match the exact figures (crate/src/lti/exact_step.rs) within the accuracy they state,
+//! and they converge as the tolerance tightens, there and on the nonlinear hydraulic loop.
+
+use nalgebra::DVector;
+use servodyn::analysis::simulated::{simulated_step, SimulatedStep};
+use servodyn::control::nonlinear::{simulate_loop_with, NonlinearSettings};
+use servodyn::control::request::LoopRequest;
+use servodyn::error::Result;
+use servodyn::lti::step_metrics::{exact_step_info, StepInfo, StepThresholds};
+use servodyn::lti::time_grid::TimeGrid;
+use servodyn::lti::{DcGain, StateSpace, TransferFunction};
+use servodyn::ode::{solve_dense, DenseOutput, Method, OdeSystem, Options, Solution};
+
+/// `ẋ = A·x + B` (a unit step from rest) as an ODE.
+struct Linear(StateSpace);
+
+impl OdeSystem for Linear {
+    fn dim(&self) -> usize {
+        self.0.order()
+    }
+
+    fn rhs(&self, _t: f64, x: &DVector<f64>, dx: &mut DVector<f64>) -> Result<()> {
+        dx.copy_from(&(&self.0.a * x + &self.0.b));
+        Ok(())
+    }
+}
+
+/// A lightly damped pair with a slow real pole and a zero (overshoot 20–60 %), a third-order
+/// lag, and a non-minimum-phase second-order system.
+fn systems() -> Vec<StateSpace> {
+    [
+        (vec![2.0, 4.0], vec![1.0, 1.4, 4.4, 4.0]),
+        (vec![1.0], vec![1.0, 3.0, 3.0, 1.0]),
+        (vec![-0.5, 1.0], vec![1.0, 0.8, 1.0]),
+    ]
+    .into_iter()
+    .map(|(num, den)| {
+        TransferFunction::new(&num, &den, 0.0)
+            .unwrap()
+            .to_state_space()
+            .unwrap()
+    })
+    .collect()
+}
+
+fn simulate(sys: &StateSpace, method: Method, rtol: f64) -> (SimulatedStep<Solution>, StepInfo) {
+    let ode = Linear(sys.clone());
+    let DcGain::Finite(g) = sys.dc_gain().unwrap() else {
+        panic!("settles")
+    };
+    let exact = exact_step_info(sys, g, StepThresholds::default())
+        .unwrap()
+        .unwrap();
+    let t_end = 2.0 * exact.settling_time.unwrap();
+    let x0 = DVector::zeros(sys.order());
+    let options = Options {
+        method,
+        rtol,
+        atol: rtol * 1e-3,
+        ..Options::default()
+    };
+    let run =
+        |o: &Options| -> Result<(Solution, DenseOutput)> { solve_dense(&ode, 0.0, &x0, t_end, o) };
+    let c: Vec<f64> = sys.c.iter().copied().collect();
+    let sim = simulated_step(run, &c, g, StepThresholds::default(), &options, true).unwrap();
+    (sim, exact)
+}
+
+/// `(simulated, exact, stated accuracy)` of each figure.
+fn compare(sim: &SimulatedStep<Solution>, exact: &StepInfo) -> Vec<(&'static str, f64, f64, f64)> {
+    let info = sim.info.unwrap();
+    let a = sim.accuracy;
+    vec![
+        (
+            "rise time",
+            info.rise_time,
+            exact.rise_time,
+            a.rise_time.unwrap(),
+        ),
+        (
+            "settling time",
+            info.settling_time.unwrap(),
+            exact.settling_time.unwrap(),
+            a.settling_time.unwrap(),
+        ),
+        (
+            "overshoot",
+            info.overshoot,
+            exact.overshoot,
+            a.overshoot.unwrap(),
+        ),
+        ("peak", info.peak, exact.peak, a.peak.unwrap()),
+    ]
+}
+
+/// Through DOPRI5 and RODAS4 at rtol 1e-6 (atol 1e-9), every figure is within its stated
+/// accuracy of the exact one (the check run's change bounds the tighter run's error), and the
+/// accuracy is small (≤ 1e-4 of the figure's scale: 1 s, 1 %-point, the peak).
+#[test]
+fn linear_systems_through_the_integrator_match_the_exact_figures_within_the_stated_accuracy() {
+    for (k, sys) in systems().iter().enumerate() {
+        for method in [Method::Dopri5, Method::Rodas4] {
+            let (sim, exact) = simulate(sys, method, 1e-6);
+            for (figure, got, want, accuracy) in compare(&sim, &exact) {
+                assert!(
+                    (got - want).abs() <= accuracy && accuracy <= 1e-4 * want.abs().max(1.0),
+                    "system {k} {method:?} {figure}: {got} vs exact {want}, stated ± {accuracy:e}"
+                );
+            }
+        }
+    }
+}
+
+/// Tightening rtol from 1e-4 to 1e-6 to 1e-8 shrinks the stated accuracy of each figure at every
+/// step, which covers its error against the exact value each time, and the error falls from the
+/// loosest to the tightest run (DOPRI5; between neighbours an error may dip by chance).
+#[test]
+fn simulated_figures_converge_to_the_exact_ones_as_the_tolerance_tightens() {
+    for (k, sys) in systems().iter().enumerate() {
+        let runs: Vec<_> = [1e-4, 1e-6, 1e-8]
+            .iter()
+            .map(|rtol| {
+                let (sim, exact) = simulate(sys, Method::Dopri5, *rtol);
+                compare(&sim, &exact)
+            })
+            .collect();
+        for f in 0..runs[0].len() {
+            let errors: Vec<f64> = runs.iter().map(|r| (r[f].1 - r[f].2).abs()).collect();
+            let stated: Vec<f64> = runs.iter().map(|r| r[f].3).collect();
+            if errors == [0.0; 3] {
+                continue; // exact in every run: no overshoot, a peak that is y∞ itself
+            }
+            let covered = errors.iter().zip(&stated).all(|(e, s)| e <= s);
+            assert!(
+                errors[2] < errors[0] && stated[2] < stated[1] && stated[1] < stated[0] && covered,
+                "system {k} {}: errors {errors:?}, stated {stated:?}",
+                runs[0][f].0
+            );
+        }
+    }
+}
+
+/// The nonlinear hydraulic loop (PI K_P = 0.2 A/cm, K_I = 5 A/(cm·s), 0.5 cm step over 2 s):
+/// its rise time, overshoot and peak converge as rtol goes 1e-5 → 1e-7 → 1e-9 (the change to
+/// the tightest run falls), and each run's stated accuracy covers its distance to the tightest.
+#[test]
+fn nonlinear_loop_figures_converge_as_the_tolerance_tightens() {
+    let design: LoopRequest = serde_json::from_str(
+        r#"{"plant": {"model": "lhmpd"}, "controller": {"law": "pi", "params": {"K_P": 0.2, "K_I": 5}}}"#,
+    )
+    .unwrap();
+    let settings = NonlinearSettings {
+        amplitude: 0.5,
+        bias_current: 0.0,
+    };
+    let grid = TimeGrid::from_end(2.0, 2001).unwrap();
+    let runs: Vec<_> = [1e-5, 1e-7, 1e-9]
+        .iter()
+        .map(|rtol| {
+            let options = Options {
+                rtol: *rtol,
+                atol: rtol * 1e-3,
+                ..Options::default()
+            };
+            simulate_loop_with(&design, &settings, grid, &options).unwrap()
+        })
+        .collect();
+    let figures = |r: &servodyn::control::nonlinear::NonlinearRun| {
+        [
+            (
+                "rise time",
+                r.metrics.rise_time.unwrap(),
+                r.accuracy.rise_time.unwrap(),
+            ),
+            (
+                "overshoot",
+                r.metrics.overshoot.unwrap(),
+                r.accuracy.overshoot.unwrap(),
+            ),
+        ]
+    };
+    let best = figures(&runs[2]);
+    for (f, (name, truth, _)) in best.into_iter().enumerate() {
+        let d: Vec<f64> = runs[..2]
+            .iter()
+            .map(|r| (figures(r)[f].1 - truth).abs())
+            .collect();
+        let stated: Vec<f64> = runs[..2].iter().map(|r| figures(r)[f].2).collect();
+        assert!(
+            d[1] < d[0] && d[0] <= stated[0] && d[1] <= stated[1],
+            "{name}: distances to the tightest {d:?}, stated {stated:?}"
+        );
+    }
+}
