@@ -46,7 +46,18 @@ pub struct Report {
     /// when every dead time stayed exact.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub pade: Vec<PadeError>,
+    /// Why figures that are `null` or series that are empty do not exist, one line each, where
+    /// the reason is not the usual one (today: a system that is identically zero, [`ZERO_GAIN`]);
+    /// omitted when there is none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
 }
+
+/// The note of a system that is identically zero (a zero gain, a set-point weight b = 0, the
+/// hydraulic pilot past its stop).
+pub const ZERO_GAIN: &str = "G ≡ 0 (zero gain): its magnitude is 0 (−∞ dB) at every frequency, \
+    so the Bode plot, the gain and phase margins, their crossovers, the bandwidth and the \
+    resonance do not exist, and the step response stays 0 (no step metrics)";
 
 /// Margins plus the −3 dB bandwidth (see [`Margins`] and [`bandwidth`] for the definitions).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -108,6 +119,11 @@ pub fn analyze(description: &Description) -> Result<Report> {
             phase_deg: fr.phase_deg,
         },
         pade,
+        notes: if zpk.gain == 0.0 {
+            vec![ZERO_GAIN.to_string()]
+        } else {
+            Vec::new()
+        },
     };
     let all = report
         .step

@@ -65,7 +65,8 @@ fn bad_parameters_name_the_field_and_range() {
     );
     assert!(matches!(p.set("nope", 1.0), Err(Error::Invalid { ref what }) if what.contains("b_m")));
     p.d_rod = 7.0; // wider than the 63 mm bore
-    assert!(matches!(p.validate(), Err(Error::OutOfRange { ref field, .. }) if field == "d_rod"));
+    assert!(matches!(p.validate(), Err(Error::Invalid { ref what })
+        if what.starts_with("d_rod = 7 and D_m = 6.3 conflict") && what.contains("d_rod ≤ 0.99·D_m")));
     let input = InputSignal::Step {
         base: 0.0,
         amplitude: 0.06,
@@ -332,16 +333,58 @@ fn analytic_jacobian_matches_central_differences() {
 }
 
 #[test]
-fn no_quasi_steady_motion_past_the_pilot_fold() {
-    // Below the fold (~0.11 A) Newton finds the motion; at 0.2 A the pilot snaps to its stop
-    // and there is none: a clear error, not a bogus state.
+fn past_the_pilot_fold_the_motion_is_the_one_beyond_the_stop() {
+    // Below the fold (~0.11 A) the near equilibrium; at 0.2 A the pilot has snapped past its
+    // stop, where only its spring holds it (x₁ = k_m·i/k_e) and the spool sees the full supply
+    // pressure. The state is the end of a long simulation at that current (pilot time constant
+    // h/k_e ≈ 0.9 s, so 20 s), and the linear model from the current is G ≡ 0 (r = ±1 there).
     let p = HydraulicParams::default();
-    let op = servodyn::models::hydraulic::operating_point(&p, 0.1).expect("below the fold");
-    assert!(op.state[state::Z_DOT] > 6.25, "faster than at 0.06 A");
-    assert!(matches!(
-        servodyn::models::hydraulic::operating_point(&p, 0.2),
-        Err(Error::NoConvergence { .. })
-    ));
+    let below = servodyn::models::hydraulic::operating_point(&p, 0.1).expect("below the fold");
+    assert!(below.state[state::Z_DOT] > 6.25, "faster than at 0.06 A");
+    assert!(below.state[state::X1] < p.x0);
+    let op = servodyn::models::hydraulic::operating_point(&p, 0.2).expect("past the stop");
+    assert_eq!(op.state[state::X1], p.k_m * 0.2 / p.k_e);
+    let hold = InputSignal::Step {
+        base: 0.2,
+        amplitude: 0.0,
+        t_start: 0.0,
+    };
+    let model = Lhmpd::new(p.clone(), hold).expect("model");
+    let o = Options {
+        method: Method::Rodas4,
+        rtol: 1e-10,
+        atol: 1e-12,
+        n_output: 2,
+        ..Options::default()
+    };
+    // In legs of 1.5 s with z set back to 0 (the load covers 1000 cm, the model's bound, in 2 s;
+    // nothing depends on z); pilot and spool velocities restart at 0 (they relax in m/h, ms).
+    let last = |v: &[f64]| *v.last().unwrap();
+    let mut x = rest_state(&p);
+    let mut end = simulate(&model, &x, 1.5, &o).expect("simulation");
+    for _ in 0..13 {
+        x = DVector::from_vec(vec![
+            last(&end.pilot_position),
+            0.0,
+            last(&end.spool_position),
+            0.0,
+            last(&end.pressure),
+            0.0,
+            last(&end.velocity),
+        ]);
+        end = simulate(&model, &x, 1.5, &o).expect("simulation");
+    }
+    for (k, sim, tol) in [
+        (state::X1, last(&end.pilot_position), 1e-6),
+        (state::Y, last(&end.spool_position), 1e-9),
+        (state::P_S, last(&end.pressure), 1e-9),
+        (state::Z_DOT, last(&end.velocity), 1e-9),
+    ] {
+        let rel = (op.state[k] - sim).abs() / sim.abs();
+        assert!(rel < tol, "state {k}: {} vs simulated {sim}", op.state[k]);
+    }
+    let (_, ss) = linearise_at_current(&p, 0.2, LinearOutput::Velocity).expect("linearise");
+    assert_eq!(ss.zpk().expect("zpk").gain, 0.0);
     assert!(matches!(
         servodyn::models::hydraulic::operating_point(&p, 2.0),
         Err(Error::OutOfRange { ref field, .. }) if field == "current"

@@ -404,9 +404,10 @@ fn static_gains_and_pure_delays_are_analysed() {
         2.0 * PI,
         1e-9,
     );
-    // G ≡ 0 cannot be drawn in dB: an error naming the cause.
-    let zero = analyze(&Description::from_json(r#"{"tf": {"num": [0], "den": [1, 1]}}"#).unwrap());
-    assert!(matches!(zero, Err(Error::Invalid { what }) if what.contains("G ≡ 0")));
+    // G ≡ 0 cannot be drawn in dB: no Bode point, and the note naming the cause.
+    let zero = analyze(&Description::from_json(r#"{"tf": {"num": [0], "den": [1, 1]}}"#).unwrap())
+        .unwrap();
+    assert!(zero.bode.w.is_empty() && zero.notes[0].starts_with("G ≡ 0"));
 }
 
 /// The modes of 1/(s² + 2ζω s + ω²) with ζ = 0.3, ω = 5 rad/s: both poles have that ζ and ω_n

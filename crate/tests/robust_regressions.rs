@@ -381,3 +381,180 @@ fn the_automatic_horizon_of_a_triple_lag_contains_its_settling() {
     let t = v["step"]["t"].as_array().unwrap();
     assert!(t.last().unwrap().as_f64().unwrap() > settling);
 }
+
+// --- A zero transfer function is a valid system -----------------------------------------------
+
+/// `analyze` answers G ≡ 0 with its own figures: DC gain 0, a step response that stays 0, no
+/// Bode point, no margins, and the note that says why.
+fn assert_zero_report(v: &Value, request: &str) {
+    assert_eq!(v["dcgain"].as_f64(), Some(0.0), "{request}");
+    assert!(v["step_info"].is_null(), "{request}");
+    for k in [
+        "gain_margin",
+        "phase_margin",
+        "gain_crossover",
+        "phase_crossover",
+        "bandwidth",
+    ] {
+        assert!(v["margins"][k].is_null(), "{request}: {k}");
+    }
+    assert!(v["resonance"].is_null(), "{request}");
+    assert_eq!(
+        v["bode"]["w"].as_array().map(Vec::len),
+        Some(0),
+        "{request}"
+    );
+    let y = v["step"]["y"].as_array().unwrap();
+    assert!(
+        y.len() > 1 && y.iter().all(|y| y.as_f64() == Some(0.0)),
+        "{request}"
+    );
+    let note = v["notes"][0].as_str().unwrap_or_default();
+    assert!(
+        note.starts_with("G ≡ 0") && note.contains("do not exist"),
+        "{request}: {note}"
+    );
+}
+
+#[test]
+fn a_zero_transfer_function_has_its_own_figures() {
+    for request in [
+        r#"{"tf":{"num":[0],"den":[1]}}"#,
+        r#"{"tf":{"num":[0,0],"den":[1,2,1]}}"#,
+        r#"{"tf":{"num":[0],"den":[1,1]},"w":[1,2]}"#,
+        r#"{"blocks":{"block":{"kind":"p","params":{"K":0}}}}"#,
+    ] {
+        assert_zero_report(&ok("analyze", request), request);
+    }
+    // A tiny gain is not zero: 1e-300/(s + 1) rises in ln 9 s like 1/(s + 1).
+    let v = ok("analyze", r#"{"tf":{"num":[1e-300],"den":[1,1]}}"#);
+    assert_eq!(v["dcgain"].as_f64(), Some(1e-300));
+    let rise = v["step_info"]["rise_time"].as_f64().unwrap();
+    assert!((rise - 9f64.ln()).abs() < 1e-9, "{rise}");
+    assert!(v.get("notes").is_none());
+}
+
+#[test]
+fn a_set_point_weight_of_zero_is_a_loop_with_figures() {
+    for law in ["p", "pi", "pd", "pd2"] {
+        let request = format!(
+            r#"{{"plant":{{"model":"lpm"}},"controller":{{"law":"{law}","params":{{"b":0}}}}}}"#
+        );
+        let v = ok("loop", &request);
+        assert!(v["metrics"]["stable"].as_bool().unwrap(), "{request}");
+        let frame = ok(
+            "frame",
+            &format!(
+                r#"{{"design":{{"plant":{{"model":"lpm"}},"controller":{{"law":"{law}","params":{{"b":0}}}}}},"command":{{"kind":"step","base":0,"amplitude":1,"t_start":0}}}}"#
+            ),
+        );
+        assert!(
+            frame["figures"]["rows"].as_array().unwrap().len() > 3,
+            "{request}"
+        );
+    }
+    // With P and b = 0 the reference reaches nothing: y ≡ 0, and the loop still has margins.
+    let v = ok(
+        "loop",
+        r#"{"plant":{"model":"lpm"},"controller":{"law":"p","params":{"b":0}}}"#,
+    );
+    assert_eq!(v["metrics"]["steady_state"].as_f64(), Some(0.0));
+    assert!(v["metrics"]["rise_time"].is_null());
+    assert!(v["metrics"]["gain_margin"].as_f64().unwrap() > 1.0);
+    // A near-zero gain: a loop that barely acts, answered.
+    ok(
+        "loop",
+        r#"{"plant":{"model":"lpm"},"controller":{"law":"p","params":{"K_P":1e-300}}}"#,
+    );
+}
+
+// --- The hydraulic drive's operating point ----------------------------------------------------
+
+#[test]
+fn the_hydraulic_drive_is_linearised_over_its_whole_current_range() {
+    for current in [0.2, 0.5, 1.0] {
+        // Past the pilot's stop: the current no longer reaches the spool, G ≡ 0.
+        let request = format!(r#"{{"model":"lhmpd","current":{current}}}"#);
+        assert_zero_report(&ok("analyze", &request), &request);
+    }
+    for current in [-1.0, -0.2, 0.0, 0.11] {
+        let request = format!(r#"{{"model":"lhmpd","current":{current}}}"#);
+        let v = ok("analyze", &request);
+        assert_eq!(v["poles"].as_array().unwrap().len(), 7, "{request}");
+        assert!(v["bode"]["w"].as_array().unwrap().len() > 10, "{request}");
+    }
+}
+
+#[test]
+fn the_hydraulic_drive_is_linearised_at_each_documented_edge() {
+    let simulate = |params: &str| {
+        format!(
+            r#"{{"model":"lhmpd","params":{{{params}}},"signal":{{"kind":"step","base":0,"amplitude":0.06,"t_start":0}},"t_end":0.05,"dt":0.01}}"#
+        )
+    };
+    for edge in [
+        r#""V":1"#,
+        r#""d":0.1"#,
+        r#""k_m":100"#,
+        r#""x0":0.005"#,
+        r#""m":0.01"#,
+        r#""m_s":1e-8"#,
+        r#""p0":1"#,
+        r#""c_d":0.1"#,
+    ] {
+        ok("simulate", &simulate(edge));
+        let v = ok(
+            "analyze",
+            &format!(r#"{{"model":"lhmpd","params":{{{edge}}}}}"#),
+        );
+        assert_eq!(v["poles"].as_array().unwrap().len(), 7, "{edge}");
+    }
+    // Where no steady motion fits the model, the message names the parameters to change.
+    refused(
+        "analyze",
+        r#"{"model":"lhmpd","params":{"k_e":1e-4}}"#,
+        &["k_m·current/k_e = 1200 cm", "raise k_e"],
+    );
+}
+
+#[test]
+fn a_bore_below_the_default_rod_names_both() {
+    let e = refused(
+        "analyze",
+        r#"{"model":"lhmpd","params":{"D_m":1}}"#,
+        &[
+            "d_rod = 3.6 and D_m = 1 conflict",
+            "d_rod ≤ 0.99·D_m = 0.99",
+        ],
+    );
+    assert!(!e.contains("[0, 0.99]"), "{e}");
+}
+
+// --- Messages that blamed the wrong field ----------------------------------------------------
+
+#[test]
+fn a_huge_delay_is_named_not_called_unstable() {
+    let e = refused(
+        "analyze",
+        r#"{"tf":{"num":[1],"den":[1,1],"delay":1e308}}"#,
+        &["delay = 1e308 s", "overflows"],
+    );
+    assert!(!e.contains("unstable"), "{e}");
+    // A stable system with a long delay stays stable.
+    let v = ok("analyze", r#"{"tf":{"num":[1],"den":[1,1],"delay":1e10}}"#);
+    assert_eq!(v["stable"].as_bool(), Some(true));
+}
+
+#[test]
+fn a_pd2_filter_ratio_of_one_names_n() {
+    for plant in ["lpm", "lhmpd"] {
+        let e = refused(
+            "tune",
+            &format!(
+                r#"{{"plant":{{"model":"{plant}"}},"law":"pd2","crossover":30,"phase_margin":45,"n":1}}"#
+            ),
+            &["n = 1", "PD2 rule needs n > 1", "(1, 1e4]"],
+        );
+        assert!(!e.contains("crossover") && !e.contains("Pd2"), "{e}");
+    }
+}

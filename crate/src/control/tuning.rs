@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::laws::{Controller, LawKind};
 use crate::control::loops::Sensor;
 use crate::control::plant::{Plant, PlantDescription};
-use crate::error::{in_range, Error, Result};
+use crate::error::{in_range, short, Error, Result};
 use crate::lti::frequency_response::FrequencyEvaluator;
 use crate::lti::series;
 
@@ -74,6 +74,16 @@ impl TuningRequest {
         in_range("phase_margin", self.phase_margin, 1.0, 89.0)?;
         let n = self.n.unwrap_or(10.0);
         in_range("n", n, 1.0, 1e4)?;
+        if self.law == TunedLaw::Pd2 && n <= 1.0 {
+            // (T·s + 1)²/(T·s/n + 1)² is 1 at n = 1: the lag cancels the lead.
+            return Err(Error::Invalid {
+                what: format!(
+                    "n = {}: the PD2 rule needs n > 1 (its double lag T/n cancels its double \
+                     lead at n = 1, leaving no phase to supply); allowed (1, 1e4]",
+                    short(n)
+                ),
+            });
+        }
         let plant = Plant::from_description(&self.plant)?.command()?;
         let ph = match &self.sensor {
             Some(s) => series(&plant, &s.state_space()?)?,
@@ -83,7 +93,7 @@ impl TuningRequest {
         let g = FrequencyEvaluator::new(&ph)?
             .at(w)
             .ok_or_else(|| Error::Invalid {
-                what: format!("crossover = {w} rad/s is a pole of the plant"),
+                what: format!("crossover = {} rad/s is a pole of the plant", short(w)),
             })?;
         // Required controller phase, wrapped into (−180°, 180°].
         let mut theta = -180.0 + self.phase_margin - g.arg().to_degrees();
@@ -103,12 +113,24 @@ impl TuningRequest {
             .unwrap_or(1.0 / w);
         let (lo_phase, hi_phase) = (phase(grid[0]), phase(peak));
         if theta <= lo_phase || theta >= hi_phase {
+            let name = match self.law {
+                TunedLaw::Pid => "PID",
+                TunedLaw::Pd2 => "PD2",
+            };
+            // More lead needs a larger filter ratio, up to its maximum.
+            let change = if theta >= hi_phase && n < 1e4 {
+                format!(
+                    "raise n (now {}), or change crossover or phase_margin",
+                    short(n)
+                )
+            } else {
+                "change crossover or phase_margin".to_string()
+            };
             return Err(Error::Invalid {
                 what: format!(
-                    "the {:?} rule can supply {lo_phase:.1}° … {hi_phase:.1}° of phase at \
-                     ω_c = {w} rad/s, the target needs {theta:.1}° (change crossover or \
-                     phase_margin)",
-                    self.law
+                    "the {name} rule can supply {lo_phase:.1}° … {hi_phase:.1}° of phase at \
+                     ω_c = {} rad/s, the target needs {theta:.1}° ({change})",
+                    short(w)
                 ),
             });
         }

@@ -16,6 +16,9 @@ impl StateSpace {
             return Ok(DcGain::Finite(self.d));
         }
         let zpk = self.zpk()?;
+        if zpk.gain == 0.0 {
+            return Ok(DcGain::Finite(0.0)); // G ≡ 0
+        }
         let lf = zpk.low_frequency();
         let origin_poles = zpk
             .poles

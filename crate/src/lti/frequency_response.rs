@@ -144,7 +144,7 @@ impl FrequencyEvaluator {
     }
 }
 
-/// Bode and Nyquist data at the frequencies `w` (rad/s).
+/// Bode and Nyquist data at the frequencies `w` (rad/s); every series empty for `G ≡ 0`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct FrequencyResponse {
@@ -162,6 +162,20 @@ pub struct FrequencyResponse {
     pub im: Vec<f64>,
 }
 
+impl FrequencyResponse {
+    /// The response of `G ≡ 0`: no point (its magnitude is −∞ dB at every frequency).
+    pub fn empty() -> Self {
+        Self {
+            w: Vec::new(),
+            mag: Vec::new(),
+            mag_db: Vec::new(),
+            phase_deg: Vec::new(),
+            re: Vec::new(),
+            im: Vec::new(),
+        }
+    }
+}
+
 /// Frequency response at the ascending frequencies `w` (rad/s, > 0).
 ///
 /// Phase: python-control's `bode_plot` convention. The phase at the first frequency lies in
@@ -169,26 +183,37 @@ pub struct FrequencyResponse {
 /// starts near −360°); each later step is unwrapped to the nearest branch (|Δφ| ≤ 180°, as
 /// numpy's `unwrap`). The dead time then adds `−ω·T` exactly, unwrapped by construction.
 /// Errors: empty, non-finite, non-positive or non-ascending `w`; a frequency on an
-/// imaginary-axis pole or zero (the magnitude in dB would be infinite).
+/// imaginary-axis pole or zero (the magnitude in dB would be infinite). A system that is 0 at
+/// every frequency (`G ≡ 0`) has the empty response ([`FrequencyResponse::empty`]).
 pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyResponse> {
     check_frequencies(w)?;
     let eval = FrequencyEvaluator::new(sys)?;
     let mut x = Vec::new();
     let mut g = Vec::with_capacity(w.len());
-    for (i, wi) in w.iter().enumerate() {
-        match eval.rational_in(Complex64::new(0.0, *wi), &mut x) {
-            Some(v) if v.norm() > 0.0 && v.norm().is_finite() => g.push(v),
+    for wi in w {
+        g.push(eval.rational_in(Complex64::new(0.0, *wi), &mut x));
+    }
+    if g.iter().all(|v| *v == Some(Complex64::new(0.0, 0.0))) {
+        // G ≡ 0 (a zero gain, a set-point weight b = 0, a pilot past its stop): a valid
+        // system whose magnitude is 0 (−∞ dB) everywhere, so its Bode plot has no point.
+        return Ok(FrequencyResponse::empty());
+    }
+    let mut kept = Vec::with_capacity(w.len());
+    for (i, (wi, v)) in w.iter().zip(g).enumerate() {
+        match v {
+            Some(v) if v.norm() > 0.0 && v.norm().is_finite() => kept.push(v),
             _ => {
                 return Err(Error::Invalid {
                     what: format!(
                         "|G(jω)| is 0 or infinite at w[{i}] = {} rad/s (a pole or zero on \
-                         the imaginary axis, or G ≡ 0): no Bode point there",
+                         the imaginary axis): no Bode point there",
                         short(*wi)
                     ),
                 })
             }
         }
     }
+    let g = kept;
     let mut phase_deg = Vec::with_capacity(w.len());
     let first = g[0].arg().to_degrees();
     let mut prev = if first > 0.0 { first - 360.0 } else { first };
@@ -198,8 +223,20 @@ pub fn frequency_response(sys: &StateSpace, w: &[f64]) -> Result<FrequencyRespon
         phase_deg.push(next);
         prev = next;
     }
-    for (p, wi) in phase_deg.iter_mut().zip(w) {
-        *p -= (wi * sys.delay).to_degrees();
+    for (i, (p, wi)) in phase_deg.iter_mut().zip(w).enumerate() {
+        let lag = (wi * sys.delay).to_degrees();
+        if !lag.is_finite() {
+            return Err(Error::Invalid {
+                what: format!(
+                    "delay = {} s: its phase lag ω·delay at w[{i}] = {} rad/s overflows \
+                     (keep delay × frequency below about 1e306: a shorter delay or lower \
+                     frequencies)",
+                    short(sys.delay),
+                    short(*wi)
+                ),
+            });
+        }
+        *p -= lag;
     }
     // |G| is finite and nonzero here (checked above); |G|² (cheaper than hypot) unless it
     // under- or overflows, for magnitudes beyond about 1e±154.

@@ -77,7 +77,9 @@ impl TimeGrid {
         let horizon = settling_horizon(sys, PLOT_BAND)? + sys.delay;
         let fast = dynamic.iter().map(|p| p.norm()).fold(0.0, f64::max);
         let dt_fast = if fast > 0.0 { 0.2 / fast } else { horizon };
-        let n = ((horizon / dt_fast).ceil() as usize + 1).clamp(MIN_AUTO_SAMPLES, MAX_AUTO_SAMPLES);
+        // In f64 first: a dead time near f64::MAX makes the ratio far beyond usize.
+        let n = ((horizon / dt_fast).ceil() + 1.0)
+            .clamp(MIN_AUTO_SAMPLES as f64, MAX_AUTO_SAMPLES as f64) as usize;
         Self::from_end(horizon, n)
     }
 

@@ -90,6 +90,9 @@ impl Zpk {
 
     /// DC gain `G(0)`: infinite when the poles at the origin outnumber the zeros there.
     pub fn dc_gain(&self) -> DcGain {
+        if self.gain == 0.0 {
+            return DcGain::Finite(0.0); // G ≡ 0, whatever its poles
+        }
         let lf = self.low_frequency();
         match lf.integrators {
             i if i > 0 => DcGain::Infinite,

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{in_range, Error, Result};
 use crate::lti::StateSpace;
-use crate::models::hydraulic::rhs::{state, Lhmpd, MAX_CURRENT, N_STATES};
+use crate::models::hydraulic::rhs::{state, state_bound, Lhmpd, MAX_CURRENT, N_STATES};
 use crate::models::hydraulic::HydraulicParams;
 use crate::models::input::InputSignal;
 use crate::ode::central_difference_jacobian;
@@ -76,69 +76,127 @@ fn constant_current(p: &HydraulicParams, i0: f64) -> Result<Lhmpd> {
     Lhmpd::new(p.clone(), input)
 }
 
-/// Indices of the unknowns of the quasi-steady point and of the equations that vanish there.
-const UNKNOWNS: [usize; 4] = [state::X1, state::Y, state::P_S, state::Z_DOT];
-const EQUATIONS: [usize; 4] = [state::X1_DOT, state::Y_DOT, state::P_S, state::Z_DOT];
+/// Sub-intervals of the scan for the pilot's first equilibrium within its stroke: the force
+/// balance is smooth there, and 4096 steps resolve its fold to 0.025 % of the stroke.
+const PILOT_SCAN: usize = 4096;
 
-/// The quasi-steady motion at constant current `i0` (A), by damped Newton iteration on
-/// ẍ₁ = ÿ = ṗ_s = z̈ = 0 for (x₁, y, p_s, ż), started from the rest state. Fails with
-/// [`Error::NoConvergence`] where no such motion exists (above about 0.11 A the pilot's static
-/// characteristic folds and it snaps to its stop).
+/// The quasi-steady motion at constant current `i0` (A), solved stage by stage on the physics,
+/// each stage a bracketed one-dimensional root (no Newton iteration that a stiff parameter
+/// edge can throw off):
+///
+/// 1. the pilot, ẍ₁ = 0 at ẋ₁ = 0: g(x₁) = k_m·i₀ − k_e·x₁ − 2c_d²π·d·x₁·(p₀ − p₁(x₁)) depends
+///    on x₁ alone. Its flow force folds inside the stroke (above about 0.11 A with the stand's
+///    values the near equilibrium disappears and the pilot snaps past its stop, where r = ±1
+///    and only the spring holds it: x₁ = k_m·i₀/k_e). The root taken is the **first** one from
+///    x₁ = 0 in the direction of the current — the equilibrium a current raised slowly from 0
+///    reaches (continuation along the stable branch), found by a scan of the stroke and
+///    bisection, or past the stop where g is linear;
+/// 2. the spool, ÿ = 0 at ẏ = 0: linear in y (the pilot's pressure difference against the
+///    spring and the spool's flow force);
+/// 3. the chamber and the load: ṗ_s = 0 is linear in ż, which gives ż(p_s); the load's force
+///    balance z̈ = 0 along it is increasing in p_s (the pressure force grows, the velocity and
+///    with it damping and friction fall), so its root is bracketed in |p_s| ≤ 10⁵ daN/cm² (the
+///    model's own bound) and bisected to the last bit.
+///
+/// Fails (naming the parameters to change) only where the motion leaves the model's state
+/// bounds: a pilot travel or chamber pressure the integrators would also call diverged.
 pub fn operating_point(p: &HydraulicParams, i0: f64) -> Result<OperatingPoint> {
     let model = constant_current(p, i0)?;
-    let scale = state_scales(p);
+    let f = |x: &DVector<f64>| model.derivatives(x.as_slice(), i0);
     let mut x = crate::models::hydraulic::rest_state(p);
-    let residual = |x: &DVector<f64>| -> DVector<f64> {
-        let f = model.derivatives(x.as_slice(), i0);
-        DVector::from_iterator(4, EQUATIONS.iter().map(|&e| f[e]))
-    };
-    for _ in 0..100 {
-        let r = residual(&x);
-        let mut jac = DMatrix::zeros(4, 4);
-        for (c, &u) in UNKNOWNS.iter().enumerate() {
-            let delta = REL_STEP * x[u].abs().max(scale[u]);
-            let mut xp = x.clone();
-            xp[u] += delta;
-            let mut xm = x.clone();
-            xm[u] -= delta;
-            jac.set_column(c, &((residual(&xp) - residual(&xm)) / (2.0 * delta)));
-        }
-        let step = jac.lu().solve(&(-&r)).ok_or_else(|| Error::NoConvergence {
-            what: format!(
-                "LHMPD operating point at current = {} A (singular Jacobian)",
-                crate::error::short(i0)
-            ),
-        })?;
-        let mut lambda = 1.0;
-        let r0 = r.norm();
-        loop {
-            let mut trial = x.clone();
-            for (c, &u) in UNKNOWNS.iter().enumerate() {
-                trial[u] += lambda * step[c];
-            }
-            if residual(&trial).norm() < r0 || lambda < 1e-4 {
-                x = trial;
-                break;
-            }
-            lambda *= 0.5;
-        }
-        let converged = UNKNOWNS
-            .iter()
-            .enumerate()
-            .all(|(c, &u)| (lambda * step[c]).abs() <= 1e-13 * x[u].abs().max(scale[u]));
-        if converged {
-            return Ok(OperatingPoint {
-                current: i0,
-                state: x,
-            });
-        }
-    }
-    Err(Error::NoConvergence {
+    let none = |why: String| Error::Invalid {
         what: format!(
-            "LHMPD operating point at current = {} A",
+            "the LHMPD has no operating point at current = {} A: {why}",
             crate::error::short(i0)
         ),
+    };
+
+    // 1. The pilot: G(u) = s·ẍ₁(s·u) > 0 at u = 0 with s the current's sign; the spring alone
+    // holds it by u = |k_m·i₀|/k_e (the flow force only ever opposes the travel).
+    let s = if i0 < 0.0 { -1.0 } else { 1.0 };
+    let pilot = |u: f64| {
+        let mut at = x.clone();
+        at[state::X1] = s * u;
+        s * f(&at)[state::X1_DOT]
+    };
+    let reach = (p.k_m * i0).abs() / p.k_e;
+    if reach > state_bound(state::X1) {
+        return Err(none(format!(
+            "the pilot would travel k_m·current/k_e = {} cm, beyond the model's bound of {} cm \
+             (lower k_m or current, or raise k_e)",
+            crate::error::short(reach),
+            crate::error::short(state_bound(state::X1))
+        )));
+    }
+    let stroke = reach.min(p.x0);
+    let first = (1..=PILOT_SCAN)
+        .map(|k| stroke * k as f64 / PILOT_SCAN as f64)
+        .find(|&u| pilot(u) <= 0.0);
+    let u = match first {
+        _ if i0 == 0.0 => 0.0,
+        Some(hi) => bisect(pilot, hi - stroke / PILOT_SCAN as f64, hi),
+        None => bisect(pilot, stroke, reach),
+    };
+    x[state::X1] = s * u;
+
+    // 2. The spool: ÿ is affine in y.
+    x[state::Y] = affine_root(&mut x, state::Y, |x| f(x)[state::Y_DOT]);
+
+    // 3. ż(p_s) from ṗ_s = 0 (affine in ż), then the load's balance in p_s.
+    let load = |ps: f64| {
+        let mut at = x.clone();
+        at[state::P_S] = ps;
+        at[state::Z_DOT] = affine_root(&mut at, state::Z_DOT, |x| f(x)[state::P_S]);
+        f(&at)[state::Z_DOT]
+    };
+    let bound = state_bound(state::P_S);
+    if !(load(-bound) < 0.0 && load(bound) > 0.0) {
+        return Err(none(format!(
+            "no steady chamber pressure within ±{} daN/cm²",
+            crate::error::short(bound)
+        )));
+    }
+    x[state::P_S] = bisect(|ps| -load(ps), -bound, bound);
+    x[state::Z_DOT] = affine_root(&mut x, state::Z_DOT, |x| f(x)[state::P_S]);
+    if !x.iter().all(|v| v.is_finite()) {
+        return Err(none("a state is not finite".into()));
+    }
+    Ok(OperatingPoint {
+        current: i0,
+        state: x,
     })
+}
+
+/// The root of `g`, which is > 0 at `lo` and ≤ 0 at `hi` (either order), by bisection down to
+/// adjacent floating-point numbers (at most about 2100 halvings; 60 for a bracket of one sign).
+fn bisect(g: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    for _ in 0..2200 {
+        let mid = lo + 0.5 * (hi - lo);
+        if mid == lo || mid == hi {
+            break;
+        }
+        if g(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
+}
+
+/// The value of state `k` that zeroes `g`, which is affine in it (its slope from the values at
+/// 0 and 1); 0 where `g` does not depend on it.
+fn affine_root(x: &mut DVector<f64>, k: usize, g: impl Fn(&DVector<f64>) -> f64) -> f64 {
+    x[k] = 0.0;
+    let g0 = g(x);
+    x[k] = 1.0;
+    let slope = g(x) - g0;
+    x[k] = 0.0;
+    if slope == 0.0 {
+        0.0
+    } else {
+        -g0 / slope
+    }
 }
 
 /// Linearise at current `i0` (A) and state `x_op` into `δẋ = A δx + B δi`, `δy = C δx + D δi`.

@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use crate::error::{Error, Result};
+use crate::error::{short, Error, Result};
 use crate::params::{ParamKind, ParamSpec, Quantity};
 
 macro_rules! hydraulic_params {
@@ -118,7 +118,17 @@ impl HydraulicParams {
         for (spec, value) in SPECS.iter().zip(self.values()) {
             spec.check(value)?;
         }
-        crate::error::in_range("d_rod", self.d_rod, 0.0, 0.99 * self.d_m)?;
+        if self.d_rod > 0.99 * self.d_m {
+            return Err(Error::Invalid {
+                what: format!(
+                    "d_rod = {} and D_m = {} conflict: the rod must be thinner than the bore, \
+                     d_rod ≤ 0.99·D_m = {} (lower d_rod or raise D_m)",
+                    short(self.d_rod),
+                    short(self.d_m),
+                    short(0.99 * self.d_m)
+                ),
+            });
+        }
         crate::error::in_range("p_tank", self.p_tank, 0.0, self.p0)?;
         crate::error::in_range("p_r", self.p_r, 0.0, self.p0)?;
         Ok(())

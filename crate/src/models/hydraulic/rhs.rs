@@ -42,6 +42,11 @@ pub const MAX_CURRENT: f64 = 1.0;
 /// 1e3 cm, velocities 1e6 cm/s, pressure 1e5 daN/cm² (far outside anything physical).
 const STATE_BOUNDS: [f64; N_STATES] = [1e3, 1e6, 1e3, 1e6, 1e5, 1e3, 1e6];
 
+/// The bound of state `k` (see [`state`]) beyond which a run is declared diverged.
+pub fn state_bound(k: usize) -> f64 {
+    STATE_BOUNDS.get(k).copied().unwrap_or(f64::INFINITY)
+}
+
 /// The LHMPD driven by a spool current `i(t)` (A): the [`OdeSystem`] the integrators solve.
 /// Constants derived from the parameters are computed once here.
 #[derive(Debug, Clone)]
@@ -196,6 +201,6 @@ impl OdeSystem for Lhmpd {
     }
 
     fn state_bound(&self, i: usize) -> f64 {
-        STATE_BOUNDS.get(i).copied().unwrap_or(f64::INFINITY)
+        state_bound(i)
     }
 }
