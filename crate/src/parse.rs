@@ -33,8 +33,12 @@ where
     D: Deserializer<'de>,
     T: Deserialize<'de>,
 {
-    serde_path_to_error::deserialize(deserializer)
-        .map_err(|e| parse_error(what, &e.path().to_string(), &e.inner().to_string()))
+    serde_path_to_error::deserialize(deserializer).map_err(|e| {
+        // serde-wasm-bindgen's errors are JS `Error`s, whose text starts with their class name.
+        let reason = e.inner().to_string();
+        let reason = reason.strip_prefix("Error: ").unwrap_or(&reason);
+        parse_error(what, &e.path().to_string(), reason)
+    })
 }
 
 fn parse_error(what: &str, path: &str, reason: &str) -> Error {

@@ -558,3 +558,60 @@ fn a_pd2_filter_ratio_of_one_names_n() {
         assert!(!e.contains("crossover") && !e.contains("Pd2"), "{e}");
     }
 }
+
+// --- Long work reports on stderr ----------------------------------------------------------------
+
+/// `servodyn optimize` on the optimisation of docs/control.md with `starts` extra starts, with
+/// `SERVODYN_PROGRESS` set to `progress`: (exit code, stdout, stderr).
+fn optimize_with_progress(starts: usize, progress: &str) -> (bool, String, String) {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
+        .arg("optimize")
+        .env("SERVODYN_PROGRESS", progress)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn servodyn");
+    let request = optimize_request(starts);
+    child
+        .stdin
+        .take()
+        .expect("stdin")
+        .write_all(request.as_bytes())
+        .expect("write the request");
+    let out = child.wait_with_output().expect("servodyn ran");
+    (
+        out.status.success(),
+        String::from_utf8(out.stdout).expect("utf-8"),
+        String::from_utf8(out.stderr).expect("utf-8"),
+    )
+}
+
+#[test]
+fn a_long_request_reports_every_second_on_stderr_and_prints_one_result() {
+    // Three starts on 3001 samples: seconds in a debug build (a fraction of one in release, where
+    // no line may come at all; the check is that every line is a heartbeat, and that the
+    // result is whole).
+    let (ok, stdout, stderr) = optimize_with_progress(3, "1");
+    assert!(ok, "{stderr}");
+    let v: Value = serde_json::from_str(stdout.trim()).expect("one JSON result on stdout");
+    assert!(
+        v["x"].as_array().is_some_and(|x| x.len() == 2),
+        "{stdout:.200}"
+    );
+    let mut last = 0;
+    for line in stderr.lines() {
+        let seconds: u64 = line
+            .strip_prefix("servodyn optimize: working, ")
+            .and_then(|rest| rest.strip_suffix(" s"))
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("not a heartbeat: {line}"));
+        assert!(seconds > last, "{stderr}");
+        last = seconds;
+    }
+    // Off unless asked for (or a terminal): scripts reading stderr see only refusals.
+    let (ok, _, stderr) = optimize_with_progress(3, "0");
+    assert!(ok && stderr.is_empty(), "{stderr}");
+}

@@ -27,8 +27,8 @@ mod native {
 mod browser {
     use js_sys::{Array, Float64Array, Function, Reflect, Uint32Array, JSON};
     use servodyn::bindings::{
-        compare, fit, guess_mapping, lpm_parameters, measured_figures, measurement, simulate,
-        CsvImport,
+        compare, csv_import_finish, csv_import_push, csv_import_start, fit, guess_mapping,
+        lpm_parameters, measured_figures, measurement, simulate,
     };
     use wasm_bindgen::{JsCast, JsValue};
     use wasm_bindgen_test::wasm_bindgen_test;
@@ -59,11 +59,21 @@ mod browser {
 
     /// Import `text` in chunks of `chunk` bytes.
     fn import(text: &str, chunk: usize) -> Result<JsValue, wasm_bindgen::JsError> {
-        let mut parser = CsvImport::new(None)?;
+        let parser = csv_import_start(None)?;
         for piece in text.as_bytes().chunks(chunk) {
-            parser.push(piece)?;
+            csv_import_push(parser, bytes(piece))?;
         }
-        parser.finish()
+        csv_import_finish(parser)
+    }
+
+    /// A `Uint8Array` holding `piece`, as a file stream hands it over.
+    fn bytes(piece: &[u8]) -> JsValue {
+        js_sys::Uint8Array::from(piece).into()
+    }
+
+    /// `values` as a `Float64Array`.
+    fn f64s(values: &[f64]) -> JsValue {
+        Float64Array::from(values).into()
     }
 
     fn column(table: &JsValue, k: u32) -> JsValue {
@@ -90,29 +100,33 @@ mod browser {
 
     #[wasm_bindgen_test]
     fn progress_counts_bytes_and_rows() {
-        let mut parser = CsvImport::new(Some(js(r#"{"delimiter": ","}"#))).unwrap();
+        let parser = csv_import_start(Some(js(r#"{"delimiter": ","}"#))).unwrap();
         let body: String = (0..50_000).map(|k| format!("{k},{}\n", 2 * k)).collect();
         let text = format!("t,z\n{body}");
         let mut last = JsValue::NULL;
         for piece in text.as_bytes().chunks(4096) {
-            last = parser.push(piece).unwrap();
+            last = csv_import_push(parser, bytes(piece)).unwrap();
         }
         assert_eq!(number(&last, "bytes"), text.len() as f64);
         assert!(
             number(&last, "rows") > 40_000.0,
             "rows parsed while pushing (past the sniffing buffer)"
         );
-        let table = parser.finish().unwrap();
+        let table = csv_import_finish(parser).unwrap();
         assert_eq!(samples(&column(&table, 1), "values")[49_999], 99_998.0);
-        assert!(parser.finish().is_err(), "a finished import is spent");
+        assert!(
+            csv_import_finish(parser).is_err(),
+            "a finished import is spent"
+        );
     }
 
     #[wasm_bindgen_test]
     fn a_malformed_line_errors_with_its_line_number() {
         let message = error_message(import("t,z\n0,1\n0.1,2\n0.2,abc\n0.3,4\n", 5));
         assert!(message.contains("line 4"), "{message}");
-        let message =
-            error_message(CsvImport::new(Some(js(r#"{"delimiter": "|"}"#))).map(|_| JsValue::NULL));
+        let message = error_message(
+            csv_import_start(Some(js(r#"{"delimiter": "|"}"#))).map(|_| JsValue::NULL),
+        );
         assert!(message.contains("options.delimiter"), "{message}");
     }
 
@@ -154,7 +168,7 @@ mod browser {
     fn identical_series_compare_with_a_perfect_fit() {
         let t: Vec<f64> = (0..101).map(|k| k as f64 * 0.01).collect();
         let y: Vec<f64> = t.iter().map(|t| 1.0 - (-3.0 * t).exp()).collect();
-        let c = compare(&t, &y, &t, &y).unwrap();
+        let c = compare(f64s(&t), f64s(&y), f64s(&t), f64s(&y)).unwrap();
         let figures = field(&c, "figures");
         assert_eq!(number(&figures, "fit_percent"), 100.0);
         assert_eq!(number(&figures, "relative_error_percent"), 0.0);
@@ -162,7 +176,10 @@ mod browser {
         assert!(samples(&c, "residual").iter().all(|r| *r == 0.0));
         // Simulated 20 % high: e = −0.2·y, so the relative modelling error is exactly 20 % (fails).
         let high: Vec<f64> = y.iter().map(|y| 1.2 * y).collect();
-        let figures = field(&compare(&t, &y, &t, &high).unwrap(), "figures");
+        let figures = field(
+            &compare(f64s(&t), f64s(&y), f64s(&t), f64s(&high)).unwrap(),
+            "figures",
+        );
         assert!((number(&figures, "relative_error_percent") - 20.0).abs() < 1e-9);
         assert_eq!(field(&figures, "passes").as_bool(), Some(false));
     }

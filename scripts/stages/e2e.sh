@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Stage: the Playwright tests of the built site (www/dist) in the system Chromium: the smoke
 # test, the panel test, the optimisation test, the measured-data test and the platform test
-# (URL, autosave, files, offline, standalone, embedding), the state round trip (every choice of
+# (URL, autosave, files, offline, standalone, embedding), the doors test (hostile links,
+# autosaves and files; a worker that hangs or dies), the state round trip (every choice of
 # the catalogue and seeded random states through link and autosave) and the plots test (Nyquist
 # verdict and scale, root plane, Bode marks, plot menus). Each runs even when an earlier one failed.
 set -euo pipefail
@@ -14,6 +15,7 @@ node tests/e2e/panel.mjs || status=1
 node tests/e2e/optimise.mjs || status=1
 node tests/e2e/measured.mjs || status=1
 node tests/e2e/platform.mjs || status=1
+node tests/e2e/doors.mjs || status=1
 node tests/e2e/roundtrip.mjs || status=1
 node tests/e2e/exercise.mjs || status=1
 node tests/e2e/plots.mjs || status=1

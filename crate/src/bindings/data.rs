@@ -1,6 +1,7 @@
 //! Measured data and identification ([`crate::data`], [`crate::identify`]): chunked CSV/TSV
 //! import, the column mapping, the measurement, its comparison with a simulation, its dynamic
-//! figures; the fit is in [`super::fit`].
+//! figures; the fit is in [`super::fit`]. Sample arrays are read through the guard
+//! ([`super::guard::floats`]): sizes beyond its budget are refused before anything is allocated.
 //!
 //! A parsed table crosses as `ImportedTable` (`{dialect, columns: [{name, unit, values}],
 //! lines}`, values as `Float64Array`, the file line of each row as `Uint32Array`) and is given
@@ -12,7 +13,11 @@ use serde::Deserialize;
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
+use std::cell::RefCell;
+use std::collections::HashMap;
+
 use super::arrays::{ComparisonArrays, ImportedTable, MeasuredRecord};
+use super::guard::floats;
 use super::records::to_js;
 use super::{from_js, js_error};
 use crate::data::measurement::trajectory_figures;
@@ -22,12 +27,12 @@ use crate::data::{
 };
 use crate::error::Error;
 
-/// A streaming CSV/TSV import ([`TableParser`]): `new CsvImport(options?)`, then `push` each
-/// chunk of the file's bytes (any size, split anywhere), then `finish`. After an error every
-/// later call throws the same error; after `finish` the object is spent.
-#[wasm_bindgen(js_name = CsvImport)]
-pub struct CsvImport {
-    parser: Option<TableParser>,
+thread_local! {
+    /// The imports in progress by handle (the wasm instance is single-threaded), and the next
+    /// handle. An import is a handle, not a class: a class's method called on a freed object
+    /// throws from inside WebAssembly (wasm-bindgen's null check), which leaks the shadow stack;
+    /// a stale handle is an ordinary error.
+    static IMPORTS: RefCell<(u32, HashMap<u32, TableParser>)> = RefCell::new((1, HashMap::new()));
 }
 
 /// Options of an import; every field optional (sniffed when absent).
@@ -46,55 +51,82 @@ pub struct ImportOptions {
     skip_lines: usize,
 }
 
-#[wasm_bindgen(js_class = CsvImport)]
-impl CsvImport {
-    /// A parser; `options` (`{delimiter?, header_rows?, skip_lines?}`) forces what it gives.
-    #[wasm_bindgen(constructor)]
-    pub fn new(
-        #[wasm_bindgen(unchecked_optional_param_type = "ImportOptions")] options: Option<JsValue>,
-    ) -> Result<CsvImport, JsError> {
-        let options: ImportOptions = match options {
-            Some(v) if !v.is_undefined() && !v.is_null() => from_js(v, "import options")?,
-            _ => ImportOptions::default(),
-        };
-        let delimiter = match options.delimiter.as_deref() {
-            None => None,
-            Some(",") => Some(b','),
-            Some(";") => Some(b';'),
-            Some("\t") => Some(b'\t'),
-            Some(other) => {
-                return Err(js_error(Error::Invalid {
-                    what: format!("options.delimiter: '{other}' is not one of ',', ';', tab"),
-                }))
-            }
-        };
-        Ok(CsvImport {
-            parser: Some(TableParser::new(ParseOptions {
-                delimiter,
-                header_rows: options.header_rows,
-                skip_lines: options.skip_lines,
-            })),
-        })
-    }
-
-    /// Feed the next chunk; returns `{bytes, rows}` so far (rows buffered for sniffing are not
-    /// counted yet). Throws on the first line that does not fit, naming its line number.
-    #[wasm_bindgen(unchecked_return_type = "ParseProgress")]
-    pub fn push(&mut self, chunk: &[u8]) -> Result<JsValue, JsError> {
-        let parser = self.parser.as_mut().ok_or_else(spent)?;
-        to_js(&parser.push(chunk).map_err(js_error)?)
-    }
-
-    /// The file has ended: the table.
-    #[wasm_bindgen(unchecked_return_type = "ImportedTable")]
-    pub fn finish(&mut self) -> Result<JsValue, JsError> {
-        let parser = self.parser.take().ok_or_else(spent)?;
-        to_js(&ImportedTable::from(&parser.finish().map_err(js_error)?))
-    }
+/// Start a streaming CSV/TSV import ([`TableParser`]) and return its handle: then
+/// [`csv_import_push`] each chunk of the file's bytes (any size, split anywhere), then
+/// [`csv_import_finish`] (or [`csv_import_abort`]). `options` (`{delimiter?, header_rows?,
+/// skip_lines?}`) forces what it gives.
+#[wasm_bindgen(js_name = csvImportStart)]
+pub fn csv_import_start(
+    #[wasm_bindgen(unchecked_optional_param_type = "ImportOptions")] options: Option<JsValue>,
+) -> Result<u32, JsError> {
+    let options: ImportOptions = match options {
+        Some(v) if !v.is_undefined() && !v.is_null() => from_js(v, "import options")?,
+        _ => ImportOptions::default(),
+    };
+    let delimiter = match options.delimiter.as_deref() {
+        None => None,
+        Some(",") => Some(b','),
+        Some(";") => Some(b';'),
+        Some("\t") => Some(b'\t'),
+        Some(other) => {
+            return Err(js_error(Error::Invalid {
+                what: format!(
+                    "options.delimiter: '{}' is not one of ',', ';', tab",
+                    crate::error::one_line(other)
+                ),
+            }))
+        }
+    };
+    let parser = TableParser::new(ParseOptions {
+        delimiter,
+        header_rows: options.header_rows,
+        skip_lines: options.skip_lines,
+    });
+    Ok(IMPORTS.with_borrow_mut(|(next, imports)| {
+        let handle = *next;
+        *next = next.wrapping_add(1).max(1);
+        imports.insert(handle, parser);
+        handle
+    }))
 }
 
-fn spent() -> JsError {
-    JsError::new("this CsvImport has finished; create a new one for another file")
+/// Feed the next chunk (a `Uint8Array` of at most [`super::guard::MAX_CHUNK_BYTES`] bytes) to
+/// import `handle`; returns `{bytes, rows}` so far (rows buffered for sniffing are not counted
+/// yet). Throws on the first line that does not fit, naming its line number; after an error
+/// every later push throws the same error.
+#[wasm_bindgen(js_name = csvImportPush, unchecked_return_type = "ParseProgress")]
+pub fn csv_import_push(
+    handle: u32,
+    #[wasm_bindgen(unchecked_param_type = "Uint8Array")] chunk: JsValue,
+) -> Result<JsValue, JsError> {
+    let chunk = super::guard::bytes(&chunk, "chunk")?;
+    let progress = IMPORTS.with_borrow_mut(|(_, imports)| {
+        let parser = imports.get_mut(&handle).ok_or_else(|| spent(handle))?;
+        parser.push(&chunk).map_err(js_error)
+    })?;
+    to_js(&progress)
+}
+
+/// The file of import `handle` has ended: the table. The handle is spent afterwards.
+#[wasm_bindgen(js_name = csvImportFinish, unchecked_return_type = "ImportedTable")]
+pub fn csv_import_finish(handle: u32) -> Result<JsValue, JsError> {
+    let parser = IMPORTS
+        .with_borrow_mut(|(_, imports)| imports.remove(&handle))
+        .ok_or_else(|| spent(handle))?;
+    to_js(&ImportedTable::from(&parser.finish().map_err(js_error)?))
+}
+
+/// Drop import `handle` without a table (a cancelled or failed read); a spent handle is ignored.
+#[wasm_bindgen(js_name = csvImportAbort)]
+pub fn csv_import_abort(handle: u32) {
+    IMPORTS.with_borrow_mut(|(_, imports)| imports.remove(&handle));
+}
+
+fn spent(handle: u32) -> JsError {
+    JsError::new(&format!(
+        "import {handle}: no such import (it has finished or was aborted); start a new one with \
+         csvImportStart"
+    ))
 }
 
 /// The mapping proposed from the header names and units ([`crate::data::guess_mapping`]):
@@ -140,8 +172,13 @@ pub fn measured_figures(
 /// The figures of a simulated trajectory `(t, z, a)` by the measured record's definitions
 /// ([`trajectory_figures`], default step thresholds), to set beside [`measured_figures`].
 #[wasm_bindgen(js_name = simulatedFigures, unchecked_return_type = "MeasuredFigures")]
-pub fn simulated_figures(t: &[f64], z: &[f64], a: &[f64]) -> Result<JsValue, JsError> {
-    to_js(&trajectory_figures(t, z, a, &StepOptions::default()).map_err(js_error)?)
+pub fn simulated_figures(
+    #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] t: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] z: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] a: JsValue,
+) -> Result<JsValue, JsError> {
+    let (t, z, a) = (floats(&t, "t")?, floats(&z, "z")?, floats(&a, "a")?);
+    to_js(&trajectory_figures(&t, &z, &a, &StepOptions::default()).map_err(js_error)?)
 }
 
 /// Measured `(tMeasured, yMeasured)` against simulated `(tSim, ySim)` ([`crate::data::compare()`]):
@@ -150,12 +187,18 @@ pub fn simulated_figures(t: &[f64], z: &[f64], a: &[f64]) -> Result<JsValue, JsE
 /// relative modelling error % and `passes` its 10 % criterion; samples as `Float64Array`s).
 #[wasm_bindgen(js_name = compare, unchecked_return_type = "ComparisonArrays")]
 pub fn compare(
-    t_measured: &[f64],
-    y_measured: &[f64],
-    t_sim: &[f64],
-    y_sim: &[f64],
+    #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] t_measured: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] y_measured: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] t_sim: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] y_sim: JsValue,
 ) -> Result<JsValue, JsError> {
-    let c = compare_series(t_measured, y_measured, t_sim, y_sim).map_err(js_error)?;
+    let c = compare_series(
+        &floats(&t_measured, "tMeasured")?,
+        &floats(&y_measured, "yMeasured")?,
+        &floats(&t_sim, "tSim")?,
+        &floats(&y_sim, "ySim")?,
+    )
+    .map_err(js_error)?;
     to_js(&ComparisonArrays::from(&c))
 }
 

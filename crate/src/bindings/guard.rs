@@ -12,8 +12,15 @@
 //!   its buffer;
 //! - a property whose getter or Proxy trap throws, a revoked Proxy;
 //! - NaN or ±∞ anywhere outside typed arrays (their contents are checked by the core).
+//!
+//! Bulk arguments (sample arrays, file chunks) are read by [`floats`] and [`bytes`] instead of
+//! wasm-bindgen's slice conversion, whose allocation of a huge length (`{length: 2³² − 1}`, a
+//! `Float64Array` of 2²⁸) aborts the instance: the length is checked against the budget first,
+//! and the copy's memory is reserved fallibly.
 
 use js_sys::{ArrayBuffer, Reflect};
+#[cfg(feature = "lab")]
+use js_sys::{Array, Float64Array, Uint8Array};
 use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::{JsCast, JsError, JsValue};
 
@@ -28,6 +35,11 @@ pub const MAX_VALUES: usize = 2_000_000;
 /// Most typed-array elements one argument may hold in all (400 MB of `f64`): room for an imported
 /// record of 10⁶ rows with a dozen columns. Typed arrays are copied in one step, not walked.
 pub const MAX_TYPED_VALUES: usize = 50_000_000;
+
+/// Largest chunk of a file pushed into an import at once (bytes, 16 MiB): a browser's file
+/// stream hands over 64 KiB at a time.
+#[cfg(feature = "lab")]
+pub const MAX_CHUNK_BYTES: usize = 1 << 24;
 
 #[wasm_bindgen]
 extern "C" {
@@ -137,4 +149,67 @@ pub(super) fn check(value: &JsValue, what: &str) -> Result<(), JsError> {
         }
     }
     Ok(())
+}
+
+/// A `Vec` of `n` zeros of `T`, or the one-line refusal when the memory cannot be had.
+#[cfg(feature = "lab")]
+fn zeroed<T: Clone + Default>(n: usize, what: &str) -> Result<Vec<T>, JsError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| {
+        JsError::new(&format!(
+            "invalid {what}: {n} values do not fit in the WebAssembly memory"
+        ))
+    })?;
+    v.resize(n, T::default());
+    Ok(v)
+}
+
+/// The samples of argument `what`: a `Float64Array` (copied in one block) or an array of
+/// finite numbers, after [`check`] (at most [`MAX_TYPED_VALUES`] / [`MAX_VALUES`] values).
+#[cfg(feature = "lab")]
+pub(super) fn floats(value: &JsValue, what: &str) -> Result<Vec<f64>, JsError> {
+    check(value, what)?;
+    if let Some(array) = value.dyn_ref::<Float64Array>() {
+        let mut v = zeroed(array.length() as usize, what)?;
+        array.copy_to(&mut v);
+        return Ok(v);
+    }
+    if !is_array(value).unwrap_or(false) {
+        return Err(JsError::new(&format!(
+            "invalid {what}: expected a Float64Array or an array of numbers"
+        )));
+    }
+    let array: &Array = value.unchecked_ref();
+    let mut v = zeroed(array.length() as usize, what)?;
+    for (i, x) in v.iter_mut().enumerate() {
+        // Elements were read once by `check`; a getter may answer differently the second time.
+        *x = Reflect::get_u32(array, i as u32)
+            .ok()
+            .and_then(|x| x.as_f64())
+            .ok_or_else(|| {
+                JsError::new(&format!("invalid {what}: {what}[{i}]: expected a number"))
+            })?;
+    }
+    Ok(v)
+}
+
+/// The bytes of argument `what`: a `Uint8Array` of at most [`MAX_CHUNK_BYTES`], after [`check`].
+#[cfg(feature = "lab")]
+pub(super) fn bytes(value: &JsValue, what: &str) -> Result<Vec<u8>, JsError> {
+    check(value, what)?;
+    let Some(array) = value.dyn_ref::<Uint8Array>() else {
+        return Err(JsError::new(&format!(
+            "invalid {what}: expected a Uint8Array (the file's bytes)"
+        )));
+    };
+    let n = array.length() as usize;
+    if n > MAX_CHUNK_BYTES {
+        return Err(JsError::new(&format!(
+            "invalid {what}: {n} bytes is more than {MAX_CHUNK_BYTES} at once; push the file in \
+             smaller chunks"
+        )));
+    }
+    let mut v = zeroed(n, what)?;
+    array.copy_to(&mut v);
+    Ok(v)
 }

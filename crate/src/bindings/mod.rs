@@ -64,7 +64,8 @@ pub use time::step;
 pub use control::{compare_designs, control_laws, control_loop, optimize_design};
 #[cfg(feature = "lab")]
 pub use data::{
-    compare, guess_mapping, measured_figures, measurement, simulated_figures, CsvImport,
+    compare, csv_import_abort, csv_import_finish, csv_import_push, csv_import_start, guess_mapping,
+    measured_figures, measurement, simulated_figures,
 };
 #[cfg(feature = "lab")]
 pub use fit::{fit, lpm_parameters};

@@ -2,7 +2,16 @@
 //! optional grid and frequency requests), read into the core's [`Description`].
 
 use js_sys::{Float64Array, Object, Reflect};
+use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::{JsCast, JsError, JsValue};
+
+#[wasm_bindgen]
+extern "C" {
+    /// `Object.assign`, whose getters and Proxy traps may throw: caught, so that nothing JS
+    /// throws unwinds through WebAssembly frames.
+    #[wasm_bindgen(js_namespace = Object, js_name = assign, catch)]
+    fn assign(target: &Object, source: &JsValue) -> Result<JsValue, JsValue>;
+}
 
 use super::js_error;
 use crate::description::Description;
@@ -19,10 +28,11 @@ pub(super) fn description(value: JsValue) -> Result<Description, JsError> {
     let value = match &w {
         // A shallow copy without `w`: the caller's object is left as it was.
         Some(_) => {
-            let copy = Object::assign(&Object::new(), value.unchecked_ref());
-            Reflect::delete_property(&copy, &JsValue::from_str("w"))
+            let copy = assign(&Object::new(), &value)
+                .map_err(|_| JsError::new("invalid system description: copying it threw"))?;
+            Reflect::delete_property(copy.unchecked_ref::<Object>(), &JsValue::from_str("w"))
                 .map_err(|_| JsError::new("could not read the description"))?;
-            copy.into()
+            copy
         }
         None => value,
     };

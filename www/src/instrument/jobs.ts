@@ -7,6 +7,11 @@
 // latest request, an older reply is ignored (its promise never settles), and `cancel`
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
+//
+// A watchdog keeps the panel alive when the worker is not: a worker that dies (an uncaught
+// error, a WebAssembly trap, which leaves its instance unusable) or hangs (no result and no
+// progress for `watchdogMs()`, while jobs wait) is terminated and restarted, and every waiting
+// job rejects with a message naming the request that was running.
 import type {
   Checklist, ColumnMapping, CoreKind, FitProblem, FitReport, Frame, FrameRequest, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
   LocusRequest, LocusResult, LoopRequest, SweepRequest, SweepResult, TimeWindow,
@@ -52,11 +57,38 @@ export type ToWorker =
   | { kind: 'core'; module: WebAssembly.Module; variant: CoreKind }
   | { [K in JobKind]: { id: number; kind: K; request: Jobs[K]['request'] } }[JobKind];
 
-/** Worker → page: progress, then one result or one error per job. */
+/** Worker → page: progress, then one result or one error per job; `fatal`: the core trapped
+ *  (a WebAssembly `RuntimeError`), so the worker's instance cannot be used again. */
 export type FromWorker =
   | { [K in JobKind]: { id: number; kind: K; state: 'progress'; progress: Jobs[K]['progress'] } }[JobKind]
   | { [K in JobKind]: { id: number; kind: K; state: 'done'; result: Jobs[K]['result'] } }[JobKind]
-  | { id: number; kind: JobKind; state: 'error'; error: string };
+  | { id: number; kind: JobKind; state: 'error'; error: string; fatal?: boolean };
+
+/** Each kind of job as the user knows it, for the message of a job that failed. */
+const REQUEST: Readonly<Record<JobKind, string>> = {
+  simulate: 'the nonlinear simulation',
+  sweep: 'the sweep',
+  influence: 'the influence table',
+  locus: 'the root locus',
+  figures: 'the figures',
+  optimise: 'the optimisation',
+  import: 'the import',
+  fit: 'the fit',
+  score: "the exercise's checklist",
+};
+
+/** Longest silence (ms) of a worker while jobs wait before it counts as hung. The largest
+ *  request the core's work budgets accept takes about ten seconds natively (docs/robustness.md),
+ *  WebAssembly up to three times that on a slow, loaded machine; jobs with progress report
+ *  several times a second. */
+export const WATCHDOG_MS = 60_000;
+
+/** The watchdog's limit: `WATCHDOG_MS`, or a test's shorter one (`globalThis.servodynWatchdogMs`,
+ *  set by the e2e test of the doors before the page loads). */
+export function watchdogMs(): number {
+  const hook = (globalThis as { servodynWatchdogMs?: unknown }).servodynWatchdogMs;
+  return typeof hook === 'number' && hook > 0 ? hook : WATCHDOG_MS;
+}
 
 /** Jobs after which an idle worker is retired: a WebAssembly memory never shrinks, and these
  *  grow it by the size of a file or a table (import, fit) or run once in a while (optimise).
@@ -101,17 +133,51 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
   const latest = new Map<JobKind, number>();
   const waiting = new Map<number, Waiting>();
 
+  /** When the worker last answered (or was handed a job while idle), ms. */
+  let heard = performance.now();
+  let watchdog: ReturnType<typeof setInterval> | undefined;
+
   const failAll = (err: Error): void => {
     waiting.forEach((w) => w.reject(err));
     waiting.clear();
     onBusy(0);
   };
+  /** The request the worker was running: the oldest one waiting. */
+  const running = (): string => {
+    const oldest = Math.min(...waiting.keys());
+    return REQUEST[waiting.get(oldest)?.kind ?? 'figures'];
+  };
+  /** The worker died or hung: end it, fail what waits naming the request, start afresh. */
+  const restart = (why: string): void => {
+    const message = `${WORKER_FAILED}: ${why} during ${running()}; it was restarted (change the design to try again)`;
+    retire();
+    failAll(new Error(message));
+    if (variant === 'core') worker = spawn();
+    worker?.catch(() => undefined);
+  };
+  const watch = (): void => {
+    if (watchdog !== undefined) return;
+    const limit = watchdogMs();
+    watchdog = setInterval(() => {
+      if (waiting.size === 0) {
+        clearInterval(watchdog);
+        watchdog = undefined;
+      } else if (performance.now() - heard > limit) {
+        restart(`it stopped answering (no result or progress for ${Math.round(limit / 1000)} s)`);
+      }
+    }, Math.min(1000, limit / 4));
+  };
   const receive = (event: MessageEvent<FromWorker>): void => {
     const reply = event.data;
+    heard = performance.now();
     const w = waiting.get(reply.id);
     if (!w) return;
     if (reply.state === 'progress') {
       if (latest.get(reply.kind) === reply.id) w.progress?.(reply.progress);
+      return;
+    }
+    if (reply.state === 'error' && reply.fatal) {
+      restart(`the core stopped (${reply.error})`);
       return;
     }
     waiting.delete(reply.id);
@@ -132,8 +198,8 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
     // A worker that cannot start (e.g. blocked by a host page's CSP) fails every waiting job; the
     // next job tries a fresh one.
     w.addEventListener('error', (event) => {
-      retire();
-      failAll(new Error(`${WORKER_FAILED}: ${event.message || 'it could not be loaded'}`));
+      if (waiting.size === 0) retire();
+      else restart(event.message || 'it could not be loaded');
     });
     w.addEventListener('message', receive);
     w.postMessage({ kind: 'core', module, variant } satisfies ToWorker);
@@ -153,7 +219,12 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
         onBusy(waiting.size);
         const starting = (worker ??= spawn());
         starting.then(
-          (w) => w.postMessage({ id, kind, request } as ToWorker),
+          (w) => {
+            // The silence is counted from here: a module still downloading is not a hang.
+            if (waiting.size === 1) heard = performance.now();
+            w.postMessage({ id, kind, request } as ToWorker);
+            watch();
+          },
           (err: unknown) => {
             // E.g. the module could not be downloaded: the next job tries again.
             if (worker === starting) worker = undefined;

@@ -1,7 +1,7 @@
 // The one Web Worker, for work that cannot fit a frame: the views of a frame the core deferred
 // (the dynamic figures on dense 10 000-sample characteristics, ≈ 11 ms; a nonlinear simulation), sweeps, influence tables, parametric loci, the
 // assisted optimisation, CSV import (a File's byte stream pushed chunk by chunk through the core's
-// CsvImport) and identification. Its first message is the WebAssembly module the page compiled
+// csvImport*) and identification. Its first message is the WebAssembly module the page compiled
 // (core.ts): the first screen's, or the full one (`lab`) for the optimiser, CSV import and the
 // fit, whose glue is loaded only then. Nothing is downloaded or compiled again here. Each job's
 // replies echo its id, so the client (jobs.ts) can drop stale answers.
@@ -23,27 +23,27 @@ type Handler<K extends JobKind> = (lab: Instance, request: Jobs[K]['request'], p
 
 const post = (reply: FromWorker, transfer: Transferable[] = []): void => (self as unknown as Worker).postMessage(reply, transfer);
 
-/** Stream `file` through the core's CsvImport; progress at most every PROGRESS_INTERVAL_MS. */
+/** Stream `file` through the core's import (csvImportStart/Push/Finish); progress at most every PROGRESS_INTERVAL_MS. */
 const importFile: Handler<'import'> = async (lab, { file, options }, progress) => {
   if (!lab) throw new Error(FULL_ONLY);
   const started = performance.now();
-  const parser = new lab.CsvImport(options);
+  const parser = lab.csvImportStart(options);
   const reader = file.stream().getReader();
   let last = 0;
   try {
     for (;;) {
       const { done, value } = await reader.read();
       if (done) break;
-      const read = parser.push(value);
+      const read = lab.csvImportPush(parser, value);
       const now = performance.now();
       if (now - last >= PROGRESS_INTERVAL_MS) {
         last = now;
         progress({ bytes: read.bytes, rows: read.rows, total: file.size });
       }
     }
-    return { table: parser.finish(), bytes: file.size, ms: performance.now() - started };
+    return { table: lab.csvImportFinish(parser), bytes: file.size, ms: performance.now() - started };
   } finally {
-    parser.free();
+    lab.csvImportAbort(parser); // a no-op after csvImportFinish
     reader.releaseLock();
   }
 };
@@ -116,7 +116,9 @@ async function perform<K extends JobKind>(job: { id: number; kind: K; request: J
     const result = await HANDLERS[kind](lab, job.request, progress);
     reply = { id, kind, state: 'done', result } as FromWorker;
   } catch (err) {
-    reply = { id, kind, state: 'error', error: errorMessage(err) };
+    // A trap (panic, out of memory) leaves the instance unusable: the page restarts this worker.
+    const fatal = err instanceof WebAssembly.RuntimeError;
+    reply = { id, kind, state: 'error', error: errorMessage(err), ...(fatal ? { fatal } : {}) };
   }
   post(reply, transfers(reply));
 }

@@ -8,7 +8,7 @@ import type { Vocabulary } from '../state/panelSchema';
 import { presetQuery } from '../state/presetQuery';
 import { MAX_PROJECT_BYTES, projectFile, projectFileName, readProject } from '../state/project';
 import { diffFromDefault, encodeState } from '../state/urlCodec';
-import type { Notices } from './notice';
+import type { NoticeAction, Notices } from './notice';
 
 /** The single-file build beside the page (scripts/build-standalone.mjs). */
 const STANDALONE = 'servodyn-standalone.html';
@@ -56,16 +56,25 @@ export async function copyText(text: string): Promise<boolean> {
 }
 
 /** Offer `text` as a file download named `name`. */
-export function download(name: string, text: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+export function download(name: string, text: string, type = 'application/json'): void {
+  const url = URL.createObjectURL(new Blob([text], { type }));
   const link = el('a', { href: url, download: name });
   link.click();
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
 /** Message for a state that could not be read from `source` (a link, a file, the autosave). */
-export function unreadableMessage(source: string, err: StateError): string {
-  return `${source} could not be read — ${err.message}. Your current work is unchanged.`;
+export function unreadableMessage(source: string, err: StateError, kept = 'Your current work is unchanged.'): string {
+  return `${source} could not be read — ${err.message}. ${kept}`;
+}
+
+/** Label of the button that saves a refused link, file or autosave as it came. */
+export const DOWNLOAD_REFUSED = 'Download the refused text';
+
+/** The notice button that downloads `text` (a state that was refused) as `name`: nothing the
+ *  user brought is lost, even when it cannot be opened. */
+export function refusedDownload(name: string, text: string): NoticeAction {
+  return { label: DOWNLOAD_REFUSED, run: () => download(name, text, 'text/plain') };
 }
 
 /** Options of the share bar. */
@@ -138,7 +147,7 @@ export function createShareBar(
         } catch (err) {
           if (!(err instanceof StateError)) throw err;
           notices.clear('share');
-          notices.show('import', unreadableMessage(`The project file “${file.name}”`, err), 'error');
+          notices.show('import', unreadableMessage(`The project file “${file.name}”`, err), 'error', refusedDownload(`refused-${file.name}`, text));
         }
       },
       () => notices.show('import', `The file “${file.name}” could not be read. Your current work is unchanged.`, 'error'),

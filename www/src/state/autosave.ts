@@ -8,6 +8,9 @@ import { readProject, projectFile } from './project';
 
 /** Local-storage key; the value is a project file, so it migrates like one. */
 export const AUTOSAVE_KEY = 'servodyn.autosave';
+/** Local-storage key of an autosave that could not be read, kept aside so that the next save
+ *  (which overwrites AUTOSAVE_KEY) loses nothing; offered for download until replaced. */
+export const REFUSED_KEY = 'servodyn.autosave.refused';
 /** Longest time (ms) a change waits before it is written. */
 export const AUTOSAVE_MS = 400;
 
@@ -19,15 +22,29 @@ function storage(): Storage | null {
   }
 }
 
-/** The autosaved state: null when there is none; throws a `StateError` when it is corrupt. */
-export function loadAutosave(catalogue?: Vocabulary): PanelState | null {
-  let text: string | null = null;
+/** The autosave's text: null when there is none or storage is refused. */
+export function autosaveText(): string | null {
   try {
-    text = storage()?.getItem(AUTOSAVE_KEY) ?? null;
+    return storage()?.getItem(AUTOSAVE_KEY) ?? null;
   } catch {
     return null;
   }
+}
+
+/** The autosaved state: null when there is none; throws a `StateError` when it is corrupt. */
+export function loadAutosave(catalogue?: Vocabulary): PanelState | null {
+  const text = autosaveText();
   return text === null ? null : readProject(text, catalogue);
+}
+
+/** Keep `text`, an autosave that could not be read, under REFUSED_KEY; false if storage refused. */
+export function keepRefused(text: string): boolean {
+  try {
+    storage()?.setItem(REFUSED_KEY, text);
+    return storage() !== null;
+  } catch {
+    return false;
+  }
 }
 
 /** Write `state` now; false if storage refused. */

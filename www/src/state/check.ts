@@ -9,9 +9,37 @@ export class StateError extends Error {
     readonly expected: string,
     readonly found: unknown,
   ) {
-    super(`${path || 'the state'}: expected ${expected}, found ${describe(found)}`);
+    super(oneLine(`${path || 'the state'}: expected ${expected}, found ${describe(found)}`));
     this.name = 'StateError';
   }
+}
+
+/** Longest message of a `StateError` (characters): a path of a hostile file stays readable. */
+const MAX_MESSAGE = 300;
+
+/** `text` on one line: control and line-separator characters escaped (`\n`, `\u2028`), cut
+ *  to MAX_MESSAGE characters. A key in a hostile file can hold anything. */
+export function oneLine(text: string): string {
+  const flat = text.replace(/[\u0000-\u001f\u007f\u2028\u2029]/g, (c) =>
+    c === '\n' ? '\\n' : c === '\t' ? '\\t' : `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`,
+  );
+  return flat.length > MAX_MESSAGE ? `${flat.slice(0, MAX_MESSAGE)}…` : flat;
+}
+
+/** Deepest nesting of objects and lists a state from outside may have (a real state has 4). */
+export const MAX_DEPTH = 16;
+
+/** Refuse `value` (from `path`) when it nests deeper than MAX_DEPTH, before any check walks it
+ *  (a recursive walk of a hostile file could exhaust the stack). Iterative. */
+export function shallow(value: unknown, path: string): unknown {
+  const stack: [unknown, number][] = [[value, 0]];
+  while (stack.length > 0) {
+    const [v, depth] = stack.pop() as [unknown, number];
+    if (typeof v !== 'object' || v === null) continue;
+    if (depth >= MAX_DEPTH) throw new StateError(path, `nesting of at most ${MAX_DEPTH} levels`, 'deeper nesting');
+    for (const item of Object.values(v)) stack.push([item, depth + 1]);
+  }
+  return value;
 }
 
 /** Short, safe description of a found value for a message (never longer than ~40 characters). */

@@ -13,8 +13,9 @@ export const HISTORY_MS = 300;
 /** `push`: one history entry per settled change (a page); `replace`: never add entries (an iframe). */
 export type HistoryMode = 'push' | 'replace';
 
-/** What `syncUrl` reports: a state read from the URL that could not be applied. */
-export type UrlErrorHandler = (err: StateError) => void;
+/** What `syncUrl` reports: a state read from the URL that could not be applied, and the
+ *  fragment it came in (so that it can be offered for download). */
+export type UrlErrorHandler = (err: StateError, fragment: string) => void;
 
 /** The URL of the current page with `fragment` as its fragment. */
 function withFragment(fragment: string): string {
@@ -86,7 +87,7 @@ export function syncUrl(
       if (!(err instanceof StateError)) throw err;
       // Keep the work: put the URL of what is shown back, so the address bar matches the panel.
       history.replaceState({ servodyn: shown } satisfies Entry, '', withFragment(shown));
-      onError(err);
+      onError(err, fragment);
     }
   };
   window.addEventListener('popstate', (event) => {

@@ -2,7 +2,7 @@
 // `schema` numbers the file format; a file of an older schema is brought up to date by the
 // chain of MIGRATIONS before it is checked, a newer one is refused with a clear message.
 import type { PanelState } from '../panelState';
-import { exactRecord, number, StateError } from './check';
+import { exactRecord, number, shallow, StateError } from './check';
 import type { Vocabulary } from './panelSchema';
 import { checkPanelState } from './panelSchema';
 
@@ -40,7 +40,7 @@ export function readProject(text: string, catalogue?: Vocabulary): PanelState {
     const detail = err instanceof Error ? err.message : String(err);
     throw new StateError('file', `JSON (${detail})`, 'text that is not JSON');
   }
-  const file = exactRecord(json, 'file', ['servodyn', 'schema', 'saved', 'state']);
+  const file = exactRecord(shallow(json, 'file'), 'file', ['servodyn', 'schema', 'saved', 'state']);
   if (file['servodyn'] !== 'project') {
     throw new StateError('file.servodyn', 'the marker "project" (this is not a servodyn project file)', file['servodyn']);
   }

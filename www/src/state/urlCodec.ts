@@ -4,7 +4,7 @@
 // The fragment never reaches a server, so a shared link leaks nothing to the host's logs.
 import { defaultPanelState } from '../panelState';
 import type { PanelState } from '../panelState';
-import { record, StateError } from './check';
+import { record, shallow, StateError } from './check';
 import type { Vocabulary } from './panelSchema';
 import { checkPanelState } from './panelSchema';
 
@@ -82,5 +82,5 @@ export function decodeState(fragment: string, catalogue?: Vocabulary): PanelStat
   } catch {
     throw new StateError('link', 'the encoded state (JSON) — the link is cut short or altered', 'unreadable text');
   }
-  return completeState(json, '', catalogue);
+  return completeState(shallow(json, 'link'), '', catalogue);
 }
