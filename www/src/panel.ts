@@ -1,21 +1,23 @@
 // The instrument: mounts the front panel into a root element and implements `Panel` (see
 // panelState.ts). Three parts: the controller (instrument/frameLoop.ts: one `core.frame` call per
 // animation frame, the deferred views and background families in the Web Worker, stale answers
-// dropped by request id), the controls column (instrument/controlsView.ts) and the views column
-// (instrument/viewsView.ts), both built from the core's catalogue and model profiles. Every
-// number comes from the WebAssembly core.
+// dropped by request id), the controls column (instrument/controlsView.ts) and the front
+// (instrument/viewsView.ts: key figures and the plot views), both built from the core's catalogue
+// and model profiles; secondary work opens in drawers (instrument/drawers.ts) in the controls'
+// place. Every number comes from the WebAssembly core.
 import type { Core } from './core';
 import { errorMessage, loadCore } from './core';
 import { el } from './dom';
 import { controlSections } from './instrument/controlsView';
 import { figuresView } from './instrument/figuresView';
+import { createDrawers, type Drawers } from './instrument/drawers';
 import { createFrameLoop } from './instrument/frameLoop';
 import { createJobClient } from './instrument/jobs';
 import { optimiseView } from './instrument/optimiseView';
 import { plotsView } from './instrument/plotsView';
 import { profileOf } from './instrument/profiles';
 import type { SweepView } from './instrument/sweepView';
-import { buildViews } from './instrument/viewsView';
+import { arrangementOf, buildViews, setArrangement } from './instrument/viewsView';
 import { defaultPanelState, type Panel, type PanelState } from './panelState';
 
 const clone = <T>(value: T): T => JSON.parse(JSON.stringify(value)) as T;
@@ -28,7 +30,7 @@ function applyTheme(state: PanelState): void {
 
 /** Wire the controller and both columns into `root` once the core has loaded; returns the
  *  rebuild to run after `setState`. */
-function start(root: HTMLElement, core: Core, state: () => PanelState, notify: () => void): () => void {
+function start(root: HTMLElement, core: Core, state: () => PanelState, notify: () => void, drawers: Drawers): () => void {
   const catalogue = core.catalogue();
   let sweeps: SweepView | undefined;
   const familyBox = { on: state().sweepOn };
@@ -38,7 +40,7 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
   const announce = el('p', { class: 'visually-hidden', 'aria-live': 'polite', id: 'announce' });
   const status = el('p', { class: 'status field-error', role: 'alert', id: 'status' });
   const controls = el('aside', { class: 'controls', 'aria-label': 'Controls' });
-  const views = el('div', { class: 'views' });
+  const views = el('div', { class: 'front views' });
   const loop = createFrameLoop({
     core, catalogue, jobs, state, plots, figures, status, announce, notify,
     sweeps: () => sweeps, familyOn: () => familyBox.on,
@@ -51,10 +53,13 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
   const rebuildAll = (): void => {
     applyTheme(state());
     rebuildControls();
-    sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, status, announce, familyBox });
+    if (profileOf(catalogue, state().model).typed) drawers.remove('optimise');
+    else drawers.add('optimise', 'Optimise', el('div', { class: 'group optimise-drawer' }, optimise.element));
+    sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, drawers, status, announce, familyBox });
+    drawers.open(arrangementOf(state()).drawer);
   };
   const controlsContext = { core, catalogue, state, loop, optimise, rebuildControls, rebuildAll, applyTheme: () => applyTheme(state()) };
-  root.replaceChildren(controls, views);
+  root.replaceChildren(controls, drawers.host, views);
   root.classList.add('instrument');
   const rebuild = (): void => {
     familyBox.on = state().sweepOn;
@@ -73,9 +78,14 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
   const listeners: ((s: PanelState) => void)[] = [];
   let rebuild: (() => void) | undefined;
   const getState = (): PanelState => clone(state);
+  const notify = (): void => { const s = getState(); listeners.forEach((cb) => cb(s)); };
+  const drawers = createDrawers((key) => {
+    setArrangement(state, { ...arrangementOf(state), drawer: key });
+    notify();
+  });
   root.replaceChildren(el('p', {}, 'Loading the core…'));
   loadCore().then(
-    (core) => { rebuild = start(root, core, () => state, () => { const s = getState(); listeners.forEach((cb) => cb(s)); }); },
+    (core) => { rebuild = start(root, core, () => state, notify, drawers); },
     (err: unknown) => { root.textContent = `The WebAssembly core could not be loaded: ${errorMessage(err)}`; },
   );
   return {
@@ -85,5 +95,6 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       rebuild?.();
     },
     onChange: (cb) => { listeners.push(cb); },
+    addDrawer: (key, label, content) => drawers.add(key, label, content),
   };
 }

@@ -87,6 +87,27 @@ export interface CommandState {
 /** Plot and table views that can be shown. */
 export type ViewKey = 'time' | 'bode' | 'nyquist' | 'roots' | 'figures' | 'sweep';
 
+/** Secondary work that opens in a drawer beside the plots (the platform adds `measured` and
+ *  `exercise` on the page of its own). */
+export type DrawerKey = 'figures' | 'sweep' | 'optimise' | 'measured' | 'exercise';
+
+/** How the views are arranged on the front panel; their order is the order of `views`. */
+export interface Arrangement {
+  /** Views folded to their title bar (the others share the space). */
+  collapsed: ViewKey[];
+  /** The view that fills the whole plot area, or null. */
+  maximised: ViewKey | null;
+  /** The drawer open beside the plots, or null. */
+  drawer: DrawerKey | null;
+  /** Whether the time plots mark their figures (rise band, settling band, overshoot peak, t_r). */
+  marks: boolean;
+}
+
+/** The arrangement of a state without one (every link and file from before it existed). */
+export function defaultArrangement(): Arrangement {
+  return { collapsed: [], maximised: null, drawer: null, marks: true };
+}
+
 /** One swept parameter and its values (internal units). */
 export interface SweepEntry {
   key: string;
@@ -124,6 +145,9 @@ export interface PanelState extends DesignState {
   theme: 'auto' | 'light' | 'dark';
   /** Figure definitions chosen on the panel (optional: absent means the core's defaults). */
   definitions?: FigureChoice;
+  /** Collapsed and maximised views, the open drawer, the time plots' marks (optional: absent
+   *  means `defaultArrangement()`, so links and files from before it open as they were). */
+  arrangement?: Arrangement;
 }
 
 /** The figure definitions a user can choose (fractions, not %). */
@@ -187,6 +211,8 @@ export interface Panel {
   setState(s: PanelState): void;
   /** Called after every user change (coalesced to at most one call per frame). */
   onChange(cb: (s: PanelState) => void): void;
+  /** Add secondary work as a drawer beside the plots, opened from the panel's tab bar. */
+  addDrawer(key: DrawerKey, label: string, content: HTMLElement): void;
 }
 
 /**

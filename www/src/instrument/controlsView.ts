@@ -1,6 +1,6 @@
 // The controls column of the instrument: model, units and theme; the design (parameter sliders
-// or block chain, from the model's profile); the command; control and corrections; optimisation;
-// the pinned comparison. Each section edits the live state in place and tells the controller.
+// or block chain, from the model's profile); the command; control and corrections; the pinned
+// comparison (optimisation opens as a drawer, panel.ts). Each section edits the live state in place and tells the controller.
 import type { Catalogue, Core, ModelProfile } from '../core';
 import { el } from '../dom';
 import type { DesignState, ModelKind, PanelState } from '../panelState';
@@ -134,7 +134,6 @@ export function controlSections(ctx: ControlsContext): HTMLElement[] {
     section('Control & corrections', controlForm({
       core: ctx.core, catalogue: ctx.catalogue, state, profile, changed: (heavy) => ctx.loop.changed(heavy), rebuild: ctx.rebuildControls,
     })),
-    section('Optimise', ctx.optimise.element),
     comparisonSection(ctx),
   );
   return sections;

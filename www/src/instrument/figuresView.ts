@@ -1,7 +1,7 @@
 // The dynamic figures with their definitions, updated live; a warning where the design is
 // unstable, the reason where a figure is undefined, and a polite announcement of the main
 // figures once the user pauses (so a screen reader is not flooded while a slider moves).
-import type { FigureDefinitions, FigureRow, FigureTable } from '../core';
+import type { FigureDefinitions, FigureKey, FigureRow, FigureTable } from '../core';
 import type { FigureChoice } from '../panelState';
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -42,11 +42,43 @@ export function definitionsForm(choice: FigureChoice, changed: () => void): HTML
     el('div', { class: 'inline-field' }, el('label', { for: 'def-nuc' }, 'ν_c'), nu));
 }
 
+/** The figures the front panel's strip shows (the rest are in the Figures drawer). */
+const KEY_FIGURES: readonly FigureKey[] = [
+  'response_time', 'settling_time', 'overshoot', 'max_acceleration', 'resonance_frequency', 'critical_frequency', 'gain_margin', 'phase_margin',
+];
+
+/** The strip of key figures: one chip per figure of KEY_FIGURES, the definition as its title,
+ *  and an alarm chip while the design is unstable. */
+function keyFigures(): { element: HTMLElement; update(t: FigureTable): void } {
+  const alarm = el('li', { class: 'key-figure alarm', hidden: true }, el('span', { class: 'value' }, ''));
+  const chips = new Map<FigureKey, { chip: HTMLElement; symbol: HTMLElement; value: HTMLElement }>(KEY_FIGURES.map((key) => {
+    const symbol = el('span', { class: 'symbol' });
+    const value = el('span', { class: 'value' }, '—');
+    return [key, { chip: el('li', { class: 'key-figure', 'data-key': key }, symbol, value), symbol, value }];
+  }));
+  return {
+    element: el('ul', { class: 'key-figures', id: 'key-figures', 'aria-label': 'Key figures' }, alarm, ...[...chips.values()].map((c) => c.chip)),
+    update: (t) => {
+      t.rows.forEach((r) => {
+        const c = chips.get(r.key);
+        if (!c) return;
+        c.symbol.textContent = r.symbol;
+        c.value.textContent = shown(r);
+        c.chip.title = `${r.name}: ${r.definition}${r.value.status === 'undefined' ? ` — undefined: ${r.value.reason}` : ''}`;
+        c.chip.classList.toggle('undefined', r.value.status === 'undefined');
+      });
+      alarm.hidden = !t.figures.unstable;
+      alarm.firstElementChild?.replaceChildren(t.figures.unstable ? 'Unstable' : '');
+    },
+  };
+}
+
 const shown = (r: FigureRow): string => (r.value.status === 'defined' ? formatNumber(r.value.value, r.unit) : '—');
 
 /** The figures table of a frame; `update` refreshes it (rows built on the first table). */
-export function figuresView(): { element: HTMLElement; update(t: FigureTable): void; summary(t: FigureTable): string } {
+export function figuresView(): { element: HTMLElement; strip: HTMLElement; update(t: FigureTable): void; summary(t: FigureTable): string } {
   const body = el('tbody', {});
+  const strip = keyFigures();
   const cells = new Map<string, { value: HTMLElement; definition: HTMLElement }>();
   const warning = el('p', { class: 'warning', role: 'status', hidden: true });
   const table = el('table', { class: 'fig-table' },
@@ -62,8 +94,10 @@ export function figuresView(): { element: HTMLElement; update(t: FigureTable): v
   };
   return {
     element: el('div', { class: 'figures-view' }, warning, table),
+    strip: strip.element,
     summary: (t) => t.rows.slice(0, SUMMARY_ROWS).map((r) => `${r.symbol} ${r.value.status === 'defined' ? shown(r) : 'undefined'}`).join(', '),
     update: (t) => {
+      strip.update(t);
       t.rows.forEach((r) => {
         const { value, definition } = rowFor(r);
         value.textContent = shown(r);

@@ -10,6 +10,7 @@ import { designDescription, frameRequest } from './design';
 import { definitionsOf, type figuresView } from './figuresView';
 import type { JobClient } from './jobs';
 import type { DesignCurves, MotionCurves, plotsView } from './plotsView';
+import type { MarkPlacement } from '../plots/timeMarks';
 import { profileOf } from './profiles';
 import type { SweepView } from './sweepView';
 
@@ -98,8 +99,19 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     plots.draw(live, reference, overlay, locus, units?.length ?? '');
   };
 
+  /** Where the figures sit on the time plots: on a step's response from its start, in the
+   *  frame's display units; nowhere for other commands or a simulated (nonlinear) response,
+   *  which the record of the linear design does not describe. */
+  const markPlacement = (): MarkPlacement | null => {
+    const s = ctx.state();
+    const { kind, base, t_start } = s.command;
+    if (kind !== 'step' || base !== 0 || profileOf(catalogue, s.model).nonlinear) return null;
+    return { t0: t_start, factor: units?.length_factor ?? 1, riseDefinitions: catalogue.figures.response_time };
+  };
+
   const showFigures = (table: FigureTable): void => {
     figures.update(table);
+    plots.setFigures(table.figures, markPlacement());
     markFirstFigures();
     window.clearTimeout(announceTimer);
     announceTimer = window.setTimeout(() => { ctx.announce.textContent = `Figures: ${figures.summary(table)}`; }, ANNOUNCE_MS);

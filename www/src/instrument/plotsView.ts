@@ -2,7 +2,7 @@
 // axis; Bode magnitude and phase on a shared log-frequency axis; Nyquist; the root plane with
 // the stability field, the precision field and traced locus branches. Each plot overlays the
 // live design, the swept family and the pinned reference (dashed).
-import type { ComplexPair, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
+import type { ComplexPair, Figures, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../plots/bodeMarks';
@@ -10,6 +10,7 @@ import { createLineChart, type Curve } from '../plots/lineChart';
 import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
 import { poleReadout, sgrid, sgridToggle } from '../plots/rootPlane';
 import { PALETTE } from '../plots/theme';
+import { characteristicMarks, type MarkPlacement } from '../plots/timeMarks';
 import { createXyPlot, type Background, type XySeries } from '../plots/xyPlot';
 
 /** Okabe–Ito colours for family members, in order. */
@@ -55,11 +56,16 @@ const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${N
 export function plotsView(): {
   time: HTMLElement; bode: HTMLElement; nyquist: HTMLElement; roots: HTMLElement; intervals: HTMLElement;
   draw(live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void;
+  /** The core's figures to mark on the time plots and where (null: nothing to mark, e.g. a
+   *  command that is not a step). */
+  setFigures(figures: Figures | null, place: MarkPlacement | null): void;
+  /** Show or hide the time plots' marks. */
+  setMarks(on: boolean): void;
 } {
-  const z = createLineChart({ name: 'displacement', xLabel: 't (s)', yLabel: 'z (cm)', sync: 'time', height: 200 });
-  const v = createLineChart({ name: 'velocity', xLabel: 't (s)', yLabel: 'ż (cm/s)', sync: 'time', height: 200 });
+  const z = createLineChart({ name: 'displacement', xLabel: 't (s)', yLabel: 'z (cm)', sync: 'time', height: 180, bareX: true });
+  const v = createLineChart({ name: 'velocity', xLabel: 't (s)', yLabel: 'ż (cm/s)', sync: 'time', height: 180, bareX: true });
   const a = createLineChart({ name: 'acceleration', xLabel: 't (s)', yLabel: 'z̈ (cm/s²)', sync: 'time', height: 200 });
-  const mag = createLineChart({ name: 'bode-magnitude', xLabel: 'ω (rad/s)', yLabel: '|G| (dB)', logX: true, sync: 'bode', reference: 0 });
+  const mag = createLineChart({ name: 'bode-magnitude', xLabel: 'ω (rad/s)', yLabel: '|G| (dB)', logX: true, sync: 'bode', reference: 0, bareX: true });
   const phase = createLineChart({ name: 'bode-phase', xLabel: 'ω (rad/s)', yLabel: '∠G (°)', logX: true, sync: 'bode', reference: -180 });
   const nyq = createXyPlot('nyquist', 'Re L(jω)', 'Im L(jω)', 320, { equalAspect: true });
   const grid = sgridToggle(() => roots.redraw());
@@ -67,6 +73,17 @@ export function plotsView(): {
   const intervals = el('p', { class: 'note', 'aria-live': 'polite' });
   const bodeCaption = el('p', { class: 'chart-caption', 'data-caption': 'bode' });
   let unit = 'cm';
+  const marks = { on: true, figures: null as Figures | null, place: null as MarkPlacement | null };
+  /** Each time plot marks its own characteristic's figures (t_r on the primary one only). */
+  const mark = (): void => {
+    const charts = { displacement: z, velocity: v, acceleration: a };
+    (Object.keys(charts) as (keyof typeof charts)[]).forEach((key) => {
+      const { figures, place } = marks;
+      const c = figures?.characteristics.find((x) => x.characteristic === key);
+      charts[key].setOverlay(marks.on && figures && place && c ? characteristicMarks(figures, c, place, figures.primary === key) : null);
+      charts[key].redraw();
+    });
+  };
 
   const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void => {
     if (lengthUnit !== unit) {
@@ -153,6 +170,8 @@ export function plotsView(): {
     roots: roots.element,
     intervals,
     draw,
+    setFigures: (figures, place) => { marks.figures = figures; marks.place = place; mark(); },
+    setMarks: (on) => { marks.on = on; mark(); },
   };
 }
 

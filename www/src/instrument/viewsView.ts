@@ -1,10 +1,15 @@
-// The views column of the instrument: the view toggles, the status line and one section per
-// view (time, Bode, Nyquist, root plane, figures with their definitions, sweeps & influence).
-// A typed transfer function shows its own page instead.
+// The front of the instrument: the toolbar (drawer tabs, the views menu, panel export), the
+// key-figures strip, the status line and the plot views (time, Bode, Nyquist, root plane) in a
+// grid. Each view has a title bar with collapse, maximise and move buttons; the arrangement is
+// part of the state (`views` gives the order, `arrangement` the rest). The figures with their
+// definitions and the sweeps & influence table open as drawers. A typed transfer function
+// shows its own page instead.
 import type { Catalogue, Core } from '../core';
 import { el } from '../dom';
-import type { PanelState, ViewKey } from '../panelState';
+import { defaultArrangement, type Arrangement, type PanelState, type ViewKey } from '../panelState';
+import { exportMenu } from '../plots/export';
 import { mountTransferFunctionPage } from '../views/transferFunctionPage';
+import type { Drawers } from './drawers';
 import { definitionsForm, type figuresView } from './figuresView';
 import type { FrameLoop } from './frameLoop';
 import type { plotsView } from './plotsView';
@@ -15,6 +20,9 @@ const VIEWS: { key: ViewKey; label: string }[] = [
   { key: 'time', label: 'Time' }, { key: 'bode', label: 'Bode' }, { key: 'nyquist', label: 'Nyquist' },
   { key: 'roots', label: 'Root plane' }, { key: 'figures', label: 'Figures' }, { key: 'sweep', label: 'Sweeps & influence' },
 ];
+/** The views drawn in the plot grid (the others open as drawers). */
+const PLOT_VIEWS: readonly ViewKey[] = ['time', 'bode', 'nyquist', 'roots'];
+const labelOf = (key: ViewKey): string => VIEWS.find((v) => v.key === key)?.label ?? key;
 
 /** What the views need from the panel. */
 export interface ViewsContext {
@@ -24,10 +32,24 @@ export interface ViewsContext {
   loop: FrameLoop;
   plots: ReturnType<typeof plotsView>;
   figures: ReturnType<typeof figuresView>;
+  drawers: Drawers;
   status: HTMLElement;
   announce: HTMLElement;
   /** Whether the swept family is overlaid (edited by the sweep view). */
   familyBox: { on: boolean };
+}
+
+/** The arrangement of `s` (the default when it has none). */
+export function arrangementOf(s: PanelState): Arrangement {
+  return s.arrangement ? { ...s.arrangement, collapsed: [...s.arrangement.collapsed] } : defaultArrangement();
+}
+
+/** Store `a` in `s`; the default arrangement is stored as none, so untouched links stay short. */
+export function setArrangement(s: PanelState, a: Arrangement): void {
+  const d = defaultArrangement();
+  const same = a.maximised === d.maximised && a.drawer === d.drawer && a.marks === d.marks && a.collapsed.length === 0;
+  if (same) delete s.arrangement;
+  else s.arrangement = a;
 }
 
 /** The content of each view. */
@@ -41,36 +63,144 @@ function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTML
     time: el('div', {}, plots.time),
     bode: el('div', {}, plots.bode),
     nyquist: el('div', {}, plots.nyquist),
-    roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue sector: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.')),
+    roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.')),
     figures: el('div', {}, definitionsForm(choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
     sweep: sweeps.element,
   };
 }
 
-/** Fill `views` for the present state; returns the sweep view (none on the typed page). */
-export function buildViews(views: HTMLElement, ctx: ViewsContext): SweepView | undefined {
+/** The views menu: a checkbox per view (shown or not). */
+function viewsMenu(ctx: ViewsContext, apply: () => void): HTMLElement {
   const state = ctx.state();
+  const toggles = el('fieldset', { class: 'view-toggles' }, el('legend', { class: 'visually-hidden' }, 'Views shown'),
+    ...VIEWS.map((v) => {
+      const box = el('input', { type: 'checkbox', id: `view-${v.key}-on`, checked: state.views.includes(v.key) });
+      box.addEventListener('change', () => {
+        // A view switched on comes back at its default place among the others.
+        state.views = box.checked
+          ? VIEWS.map((x) => x.key).filter((k) => k === v.key || state.views.includes(k)).sort((a, b) => orderOf(state, a) - orderOf(state, b))
+          : state.views.filter((k) => k !== v.key);
+        apply();
+        ctx.loop.changed();
+      });
+      return el('label', {}, box, ` ${v.label}`);
+    }));
+  return el('details', { class: 'toolbar-menu', id: 'views-menu' }, el('summary', {}, 'Views ▾'), el('div', { class: 'menu-items' }, toggles));
+}
+
+/** Position of `key` for sorting: its place in `views`, else its default place after them. */
+function orderOf(s: PanelState, key: ViewKey): number {
+  const i = s.views.indexOf(key);
+  return i >= 0 ? i : s.views.length + VIEWS.findIndex((v) => v.key === key);
+}
+
+/** One plot view: its section with the title bar's buttons. */
+function plotSection(key: ViewKey, body: HTMLElement, act: (action: 'collapse' | 'maximise' | 'earlier' | 'later') => void, extra: HTMLElement[]): HTMLElement {
+  const label = labelOf(key);
+  const button = (action: 'collapse' | 'maximise' | 'earlier' | 'later', text: string, title: string): HTMLElement => {
+    const b = el('button', { type: 'button', class: 'small', id: `view-${key}-${action}`, title, 'aria-label': `${title}: ${label}` }, text);
+    b.addEventListener('click', () => act(action));
+    return b;
+  };
+  return el('section', { class: 'view', id: `view-${key}`, 'aria-label': label, 'data-view': key },
+    el('div', { class: 'view-head' }, el('h2', {}, label), ...extra,
+      button('earlier', '◀', 'Move earlier'), button('later', '▶', 'Move later'),
+      button('collapse', '–', 'Collapse'), button('maximise', '⤢', 'Maximise')),
+    el('div', { class: 'view-body' }, body));
+}
+
+/** Place the plot views in `grid` (expanded) and `shelf` (collapsed) as the state says. */
+function arrange(s: PanelState, sections: Map<ViewKey, HTMLElement>, grid: HTMLElement, shelf: HTMLElement): void {
+  const a = arrangementOf(s);
+  const shown = s.views.filter((k) => sections.has(k));
+  const maximised = a.maximised !== null && shown.includes(a.maximised) ? a.maximised : null;
+  const expanded = maximised ? [maximised] : shown.filter((k) => !a.collapsed.includes(k));
+  const collapsed = maximised ? [] : shown.filter((k) => a.collapsed.includes(k));
+  sections.forEach((section, key) => {
+    section.hidden = !expanded.includes(key) && !collapsed.includes(key);
+    section.classList.toggle('collapsed', collapsed.includes(key));
+    section.classList.toggle('maximised', key === maximised);
+    const collapse = section.querySelector(`#view-${key}-collapse`);
+    collapse?.replaceChildren(collapsed.includes(key) ? '+' : '–');
+    collapse?.setAttribute('aria-expanded', String(!collapsed.includes(key)));
+    const max = section.querySelector(`#view-${key}-maximise`);
+    max?.replaceChildren(key === maximised ? '⤡' : '⤢');
+    max?.setAttribute('aria-pressed', String(key === maximised));
+    max?.setAttribute('title', key === maximised ? 'Restore' : 'Maximise');
+  });
+  grid.replaceChildren(...expanded.map((k) => sections.get(k)).filter((x) => x !== undefined));
+  grid.dataset['count'] = String(expanded.length);
+  shelf.replaceChildren(...collapsed.map((k) => sections.get(k)).filter((x) => x !== undefined));
+  grid.closest('.instrument')?.classList.toggle('has-maximised', maximised !== null);
+}
+
+/** What a view's button does to the state. */
+function act(s: PanelState, key: ViewKey, action: 'collapse' | 'maximise' | 'earlier' | 'later'): void {
+  const a = arrangementOf(s);
+  if (action === 'collapse') {
+    a.collapsed = a.collapsed.includes(key) ? a.collapsed.filter((k) => k !== key) : [...a.collapsed, key];
+    if (a.maximised === key) a.maximised = null;
+  } else if (action === 'maximise') {
+    a.maximised = a.maximised === key ? null : key;
+    a.collapsed = a.collapsed.filter((k) => k !== key);
+  } else {
+    // Swap with the neighbouring plot view in `views` (the drawers keep their places).
+    const plots = s.views.filter((k) => PLOT_VIEWS.includes(k));
+    const i = plots.indexOf(key);
+    const j = action === 'earlier' ? i - 1 : i + 1;
+    const other = plots[j];
+    if (i < 0 || other === undefined) return;
+    const [x, y] = [s.views.indexOf(key), s.views.indexOf(other)];
+    s.views[x] = other;
+    s.views[y] = key;
+  }
+  setArrangement(s, a);
+}
+
+/** Fill the front for the present state; returns the sweep view (none on the typed page). */
+export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView | undefined {
+  const state = ctx.state();
+  const grid = el('div', { class: 'plot-grid', id: 'plot-grid' });
+  const shelf = el('div', { class: 'view-shelf', id: 'view-shelf', 'aria-label': 'Collapsed views' });
+  const exportButton = exportMenu('panel', () => ({ root: grid, strip: ctx.figures.strip }));
   if (profileOf(ctx.catalogue, state.model).typed) {
     const classic = el('div', { class: 'classic' });
-    views.replaceChildren(classic);
+    ctx.drawers.remove('figures');
+    ctx.drawers.remove('sweep');
+    front.replaceChildren(el('div', { class: 'toolbar' }, ctx.drawers.tabs), classic);
     mountTransferFunctionPage(classic, ctx.core);
     return undefined;
   }
   const sweeps = sweepView(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
   const content = viewContent(ctx, sweeps);
   const sections = new Map<ViewKey, HTMLElement>();
-  const toggles = el('fieldset', { class: 'view-toggles' }, el('legend', {}, 'Views'),
-    ...VIEWS.map((v) => {
-      const box = el('input', { type: 'checkbox', id: `view-${v.key}-on`, checked: state.views.includes(v.key) });
-      box.addEventListener('change', () => {
-        state.views = VIEWS.map((x) => x.key).filter((k) => (k === v.key ? box.checked : state.views.includes(k)));
-        sections.forEach((s, k) => { s.hidden = !state.views.includes(k); });
-        ctx.loop.changed();
-      });
-      return el('label', {}, box, ` ${v.label}`);
-    }));
-  VIEWS.forEach((v) => sections.set(v.key,
-    el('section', { class: 'view', id: `view-${v.key}`, 'aria-label': v.label, hidden: !state.views.includes(v.key) }, el('h2', {}, v.label), content[v.key])));
-  views.replaceChildren(toggles, ctx.status, ctx.announce, ...sections.values());
+  const marks = el('input', { type: 'checkbox', id: 'time-marks', checked: arrangementOf(state).marks });
+  marks.addEventListener('change', () => {
+    setArrangement(state, { ...arrangementOf(state), marks: marks.checked });
+    ctx.plots.setMarks(marks.checked);
+  });
+  ctx.plots.setMarks(marks.checked);
+  const markToggle = el('label', { class: 'marks', title: 'Mark the figures where they are read: rise band, settling band, overshoot peak, t_r' }, marks, ' marks');
+  const place = (): void => {
+    arrange(state, sections, grid, shelf);
+    ctx.figures.strip.hidden = !state.views.includes('figures');
+    const drawer = (key: 'figures' | 'sweep', label: string): void => {
+      if (state.views.includes(key)) {
+        ctx.drawers.add(key, label, el('section', { class: 'view', id: `view-${key}`, 'aria-label': label }, content[key]));
+      } else ctx.drawers.remove(key);
+    };
+    drawer('figures', 'Figures');
+    drawer('sweep', 'Sweeps & influence');
+  };
+  PLOT_VIEWS.forEach((key) => sections.set(key,
+    plotSection(key, content[key], (action) => {
+      act(state, key, action);
+      arrange(state, sections, grid, shelf);
+      ctx.loop.changed(false);
+    }, key === 'time' ? [markToggle] : [])));
+  place();
+  front.replaceChildren(
+    el('div', { class: 'toolbar' }, ctx.drawers.tabs, el('span', { class: 'spacer' }), viewsMenu(ctx, place), exportButton),
+    ctx.figures.strip, ctx.status, ctx.announce, grid, shelf);
   return sweeps;
 }

@@ -68,10 +68,11 @@ export async function startPlatform(
   const bar = createShareBar(panel, apply, notices, catalogue ? { catalogue } : {});
   const platform = el('div', { class: 'servodyn-platform' }, bar, notices.element);
   root.before(platform);
-  // The teacher's "Make an exercise from this design" (www/src/exercise/author.ts): it checks
-  // exercises with the full module, so it is fetched once the first figures are on screen.
+  // The teacher's "Make an exercise from this design" (www/src/exercise/author.ts), a drawer of
+  // the panel: it checks exercises with the full module, so it is fetched once the first
+  // figures are on screen.
   afterFirstFigures(() => void Promise.all([loadLabCore(), import('../exercise/author')])
-    .then(([core, author]) => platform.append(author.authorView(core, panel)), () => undefined));
+    .then(([core, author]) => panel.addDrawer('exercise', 'Exercise', author.authorView(core, panel)), () => undefined));
   registerServiceWorker(notices);
   return panel;
 }

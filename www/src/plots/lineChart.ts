@@ -6,7 +6,7 @@
 import uPlot from 'uplot';
 
 import { el } from '../dom';
-import { widthOf } from './autosize';
+import { heightOf, widthOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
 import { plotMenu } from './menu';
 import { axis, PLOT_HEIGHT } from './theme';
@@ -33,6 +33,9 @@ export interface ChartOptions {
   height?: number;
   /** Horizontal reference line (e.g. 0 dB, −180°). */
   reference?: number;
+  /** Grid lines of the x axis without its numbers and label: a chart stacked above another
+   *  with the same x axis (the bottom one carries them). */
+  bareX?: boolean;
 }
 
 /** A mounted chart. */
@@ -42,6 +45,8 @@ export interface LineChart {
   setLabels(xLabel: string, yLabel: string): void;
   /** Paint `overlay` over the curves on every draw (marks such as margins); null: none. */
   setOverlay(overlay: Overlay | null): void;
+  /** Paint again (after an overlay changed without new data). */
+  redraw(): void;
 }
 
 /** Paints on a drawn uPlot chart (canvas pixels, via `u.valToPos(…, true)`). */
@@ -55,7 +60,7 @@ export function createLineChart(options: ChartOptions): LineChart {
   const reset = el('button', { type: 'button', class: 'small', title: 'Reset the zoom (or double-click the plot)' }, 'Reset zoom');
   const png = el('button', { type: 'button', class: 'small' }, 'PNG');
   const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
-  const element = el('div', { class: 'chart', 'data-chart': options.name }, plotMenu(options.name, reset, png, csvButton), box);
+  const element = el('div', { class: options.bareX ? 'chart' : 'chart x-axis', 'data-chart': options.name }, plotMenu(options.name, reset, png, csvButton), box);
   let chart: uPlot | undefined;
   let signature = '';
   let labels = { x: options.xLabel, y: options.yLabel };
@@ -81,11 +86,13 @@ export function createLineChart(options: ChartOptions): LineChart {
     ];
     const opts: uPlot.Options = {
       width: widthOf(box),
-      height: options.height ?? PLOT_HEIGHT,
+      height: heightOf(box, options.height ?? PLOT_HEIGHT),
       scales: { x: options.logX ? { time: false, distr: 3, log: 10 } : { time: false } },
       series,
       axes: [
-        axis(labels.x, { grid: { stroke: GRID, width: 1 }, stroke: ink }),
+        options.bareX
+          ? axis('', { grid: { stroke: GRID, width: 1 }, stroke: ink, size: 6, labelSize: 0, values: (_u, splits) => splits.map(() => '') })
+          : axis(labels.x, { grid: { stroke: GRID, width: 1 }, stroke: ink, size: 34, labelSize: 16, labelGap: 0 }),
         axis(labels.y, { grid: { stroke: GRID, width: 1 }, stroke: ink }),
       ],
       cursor: { drag: { x: true, y: false }, ...(options.sync ? { sync: { key: options.sync } } : {}) },
@@ -157,7 +164,9 @@ export function createLineChart(options: ChartOptions): LineChart {
     downloadText(`${options.name}.csv`, csv([labels.x, ...current.map((c) => c.label)], rows), 'text/csv');
   });
   new ResizeObserver(() => {
-    if (chart && widthOf(box) !== chart.width) chart.setSize({ width: widthOf(box), height: chart.height });
+    if (!chart) return;
+    const [width, height] = [widthOf(box), heightOf(box, options.height ?? PLOT_HEIGHT)];
+    if (width !== chart.width || height !== chart.height) chart.setSize({ width, height });
   }).observe(box);
 
   return {
@@ -166,6 +175,7 @@ export function createLineChart(options: ChartOptions): LineChart {
     setOverlay: (next) => {
       overlay = next;
     },
+    redraw: () => chart?.redraw(false, false),
     setLabels: (x, y) => {
       labels = { x, y };
       box.setAttribute('aria-label', `${y} against ${x}`);

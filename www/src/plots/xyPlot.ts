@@ -6,6 +6,7 @@
 // PNG and CSV export. Only drawing is done here; every plotted number is the core's.
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { heightOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
 import { plotMenu } from './menu';
 
@@ -74,7 +75,7 @@ function tickStep(span: number): number {
 }
 
 /** Create an x–y plot with axis labels. */
-export function createXyPlot(name: string, xLabel: string, yLabel: string, height = 320, options: XyOptions = {}): XyPlot {
+export function createXyPlot(name: string, xLabel: string, yLabel: string, fallbackHeight = 320, options: XyOptions = {}): XyPlot {
   const alt = `${yLabel} against ${xLabel}`;
   const canvas = el('canvas', { class: 'xy-canvas', role: 'img', 'aria-label': alt });
   const caption = el('p', { class: 'chart-caption', 'aria-live': 'polite' });
@@ -84,6 +85,8 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
   const png = el('button', { type: 'button', class: 'small' }, 'PNG');
   const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
   const element = el('div', { class: 'chart', 'data-chart': name }, plotMenu(name, reset, png, csvButton, ...(options.tools ?? [])), canvas, caption, legend, readout);
+  /** Canvas height (CSS px) of the last draw. */
+  let height = fallbackHeight;
   let series: readonly XySeries[] = [];
   let paintBackground: Background | undefined;
   let extras: XyExtras = {};
@@ -126,6 +129,8 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
   };
 
   const draw = (): void => {
+    // The cell's height where the layout fixes it (less the caption, legend and read-out).
+    height = heightOf(element, fallbackHeight, caption.offsetHeight + legend.offsetHeight + readout.offsetHeight);
     const width = Math.max(240, Math.floor(element.clientWidth || 480));
     const ratio = window.devicePixelRatio || 1;
     if (canvas.width !== Math.round(width * ratio) || canvas.height !== Math.round(height * ratio)) {

@@ -7,6 +7,7 @@
 // choices are checked as keys and values as finite numbers; the core checks them again.
 import type { Catalogue, ParamSpec } from '../core';
 import type {
+  Arrangement,
   BlockEntry,
   CommandState,
   ControllerState,
@@ -52,6 +53,8 @@ export type ParamRange = Pick<ParamSpec, 'key' | 'min' | 'max'>;
 const PATHS = ['forward', 'parallel', 'feedback'] as const;
 /** Every view the panel knows, in its default order. */
 export const VIEWS = ['time', 'bode', 'nyquist', 'roots', 'figures', 'sweep'] as const;
+/** Every drawer a state can open (the panel shows those its page offers). */
+export const DRAWERS = ['figures', 'sweep', 'optimise', 'measured', 'exercise'] as const;
 /** The law key of "no controller" (the core's laws are the others). */
 export const NO_LAW = 'none';
 
@@ -173,6 +176,7 @@ export const PANEL_KEYS = [
   'reference',
   'theme',
   'definitions',
+  'arrangement',
 ] as const;
 
 /** Compile-time guard: a field added to `PanelState` must be added (and checked) here too. */
@@ -203,11 +207,23 @@ function sweepEntry(value: unknown, path: string): SweepEntry {
   };
 }
 
-function views(value: unknown, path: string): PanelState['views'] {
+/** A list of distinct views (`views`, `arrangement.collapsed`). */
+function viewList(value: unknown, path: string): PanelState['views'] {
   const out = list(value, path, VIEWS.length, (v, p) => oneOf(v, p, VIEWS));
   const twice = out.find((v, i) => out.indexOf(v) !== i);
   if (twice !== undefined) throw new StateError(path, 'each view at most once', `${twice} twice`);
   return out;
+}
+
+function arrangement(value: unknown, path: string): Arrangement {
+  const obj = exactRecord(value, path, ['collapsed', 'maximised', 'drawer', 'marks']);
+  const orNull = <T extends string>(v: unknown, p: string, choices: readonly T[]): T | null => (v === null ? null : oneOf(v, p, choices));
+  return {
+    collapsed: viewList(obj['collapsed'], join(path, 'collapsed')),
+    maximised: orNull(obj['maximised'], join(path, 'maximised'), VIEWS),
+    drawer: orNull(obj['drawer'], join(path, 'drawer'), DRAWERS),
+    marks: boolean(obj['marks'], join(path, 'marks')),
+  };
 }
 
 function definitions(value: unknown, path: string, vocabulary?: Vocabulary): FigureChoice {
@@ -232,12 +248,15 @@ export function checkPanelState(value: unknown, vocabulary?: Vocabulary): PanelS
   // Optional: absent means the core's default definitions.
   const chosen =
     obj['definitions'] === undefined ? {} : { definitions: definitions(obj['definitions'], 'definitions', vocabulary) };
+  // Optional too: absent means the default arrangement (states from before it existed).
+  const arranged = obj['arrangement'] === undefined ? {} : { arrangement: arrangement(obj['arrangement'], 'arrangement') };
   return {
     ...chosen,
+    ...arranged,
     ...design(obj, '', vocabulary),
     version: 1,
     units: choice(obj['units'], 'units', vocabulary?.unit_systems),
-    views: views(obj['views'], 'views'),
+    views: viewList(obj['views'], 'views'),
     sweep: list(obj['sweep'], 'sweep', MAX_SWEEP, sweepEntry),
     sweepOn: boolean(obj['sweepOn'], 'sweepOn'),
     reference:
