@@ -110,7 +110,9 @@ try {
     const frame = result.frame;
     assert(frame && Number.isFinite(frame.median_ms) && frame.median_ms > 0, `panel frame: ${JSON.stringify(frame)}`);
     assert(frame.max_wasm_calls_per_frame === 1, `calls into WebAssembly per frame: ${frame.max_wasm_calls_per_frame} (want 1)`);
-    console.log(`       ${frame.name}: median ${frame.median_ms.toFixed(3)} ms, ${frame.wasm_calls_per_frame} call into WebAssembly per frame`);
+    // The frame is measured on the front panel with its four plot views on screen (issue 11).
+    assert(frame.views_visible === 4, `plot views visible in the bench panel's 1366 × 768 box: ${frame.views_visible} (want 4)`);
+    console.log(`       ${frame.name}: median ${frame.median_ms.toFixed(3)} ms, ${frame.wasm_calls_per_frame} call into WebAssembly per frame, ${frame.fps.toFixed(1)} fps with ${frame.views_visible} views visible`);
   });
 
   await noProblems(problems);

@@ -24,6 +24,24 @@ export interface PanelFrameResult {
   max_wasm_calls_per_frame: number;
   /** Median of the frame's one core call alone (ms): the recompute part of `median_ms`. */
   core_median_ms: number;
+  /** Animation frames per second over the counted frames (one slider input in each). */
+  fps: number;
+  /** Plot views drawn inside the panel's box at a non-trivial size while the slider moved
+   *  (the front panel's four: time, Bode, Nyquist, root plane). */
+  views_visible: number;
+}
+
+/** The panel's box: the front panel of a 1366 × 768 screen. */
+const BOX = { width: 1366, height: 768 };
+
+/** Plot views of `root` whose plots lie inside its box with at least 200 × 80 px each. */
+function visibleViews(root: HTMLElement): number {
+  const box = root.getBoundingClientRect();
+  const inside = (r: DOMRect): boolean => r.left >= box.left - 1 && r.right <= box.right + 1 && r.top >= box.top - 1 && r.bottom <= box.bottom + 1;
+  return [...root.querySelectorAll<HTMLElement>('.plot-grid > .view')].filter((view) => {
+    const plots = [...view.querySelectorAll('.u-over, canvas.xy-canvas')].map((p) => p.getBoundingClientRect());
+    return plots.length > 0 && plots.every((r) => inside(r) && r.width >= 200 && r.height >= 80);
+  }).length;
 }
 
 /** Frames moved before the measured ones. */
@@ -37,11 +55,13 @@ function median(values: number[]): number {
   return sorted.length % 2 ? (sorted[mid] as number) : ((sorted[mid - 1] as number) + (sorted[mid] as number)) / 2;
 }
 
-/** Mount the panel below the results at a desktop width, wait for its first frame, then drag
- *  the area slider over `frames` animation frames. */
+/** Mount the panel below the results in a 1366 × 768 box laid out as the instrument's page (all
+ *  four plot views on screen), wait for its first frame, then drag the area slider over
+ *  `frames` animation frames. */
 export async function benchPanelFrame(frames: number): Promise<PanelFrameResult> {
   const root = document.createElement('div');
-  root.style.cssText = 'width:1280px';
+  root.className = 'one-screen';
+  root.style.cssText = `width:${BOX.width}px;height:${BOX.height}px`;
   document.body.append(root);
   const panel = mountPanel(root, {
     model: 'lpm',
@@ -55,9 +75,13 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
   }
   const times: number[] = [];
   const calls: number[] = [];
+  let started = 0;
+  let visible = 0;
   // The first frames warm the engine up (tiering the WebAssembly and the drawing code); they
   // are not counted.
   for (let k = -WARM_UP_FRAMES; k < frames; k++) {
+    if (k === 0) started = performance.now();
+    if (k === frames >> 1) visible = visibleViews(root);
     performance.clearMeasures('panel-frame');
     slider.value = String(300 + 400 * Math.abs(Math.sin(k / 10)));
     slider.dispatchEvent(new Event('input'));
@@ -69,6 +93,7 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     const last = measured[measured.length - 1];
     if (k >= 0 && last) times.push(last.duration);
   }
+  const fps = frames / ((performance.now() - started) / 1000);
   const core = await loadCore();
   const state = panel.getState();
   const request = frameRequest(state, profileOf(core.catalogue(), state.model), {
@@ -89,5 +114,7 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     wasm_calls_per_frame: median(calls),
     max_wasm_calls_per_frame: Math.max(...calls),
     core_median_ms: median(alone),
+    fps,
+    views_visible: visible,
   };
 }

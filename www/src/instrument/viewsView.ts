@@ -52,6 +52,9 @@ export function setArrangement(s: PanelState, a: Arrangement): void {
   else s.arrangement = a;
 }
 
+/** What the root plane's shading and lines are (under the plot when maximised, else its title). */
+const ROOTS_HINT = 'Green: stability field Re s < 0. Blue: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.';
+
 /** The content of each view. */
 function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTMLElement> {
   const { plots, state } = ctx;
@@ -63,7 +66,7 @@ function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTML
     time: el('div', {}, plots.time),
     bode: el('div', {}, plots.bode),
     nyquist: el('div', {}, plots.nyquist),
-    roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.')),
+    roots: el('div', { title: ROOTS_HINT }, plots.roots, plots.intervals, el('p', { class: 'hint' }, ROOTS_HINT)),
     figures: el('div', {}, definitionsForm(choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
     sweep: sweeps.element,
   };
