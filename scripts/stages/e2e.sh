@@ -2,8 +2,10 @@
 # Stage: the Playwright tests of the built site (www/dist) in the system Chromium: the smoke
 # test, the panel test, the optimisation test, the measured-data test and the platform test
 # (URL, autosave, files, offline, standalone, embedding), the state round trip (every choice of
-# the catalogue and seeded random states through link and autosave) and the plots test (Nyquist
-# verdict and scale, root plane, Bode marks, plot menus). Each runs even when an earlier one failed.
+# the catalogue and seeded random states through link and autosave), the plots test (Nyquist
+# verdict and scale, root plane, Bode marks, plot menus) and the layout test (the front panel on
+# one screen at 1366×768 and 1920×1080, tablet and phone, drawers, the arrangement through
+# reload and link, shared cursor, time marks, panel export). Each runs even when an earlier one failed.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 cd "$ROOT"
@@ -17,4 +19,5 @@ node tests/e2e/platform.mjs || status=1
 node tests/e2e/roundtrip.mjs || status=1
 node tests/e2e/exercise.mjs || status=1
 node tests/e2e/plots.mjs || status=1
+node tests/e2e/layout.mjs || status=1
 exit "$status"

@@ -2,7 +2,7 @@
 // axis; Bode magnitude and phase on a shared log-frequency axis; Nyquist; the root plane with
 // the stability field, the precision field and traced locus branches. Each plot overlays the
 // live design, the swept family and the pinned reference (dashed).
-import type { ComplexPair, Figures, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
+import type { ComplexPair, FigureValue, Figures, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../plots/bodeMarks';
@@ -80,8 +80,14 @@ export function plotsView(): {
     (Object.keys(charts) as (keyof typeof charts)[]).forEach((key) => {
       const { figures, place } = marks;
       const c = figures?.characteristics.find((x) => x.characteristic === key);
-      charts[key].setOverlay(marks.on && figures && place && c ? characteristicMarks(figures, c, place, figures.primary === key) : null);
+      const overlay = marks.on && figures && place && c ? characteristicMarks(figures, c, place, figures.primary === key) : null;
+      charts[key].setOverlay(overlay);
       charts[key].redraw();
+      // What is marked, for tests and tools: the record's own numbers and the step's start.
+      if (overlay && c && place) {
+        const at = (v: FigureValue): number | null => (v.status === 'defined' ? v.value : null);
+        charts[key].element.dataset['marks'] = JSON.stringify({ t0: place.t0, response_time: at(c.response_time), settling_time: at(c.settling_time), peak_time: at(c.peak_time), overshoot: at(c.overshoot) });
+      } else delete charts[key].element.dataset['marks'];
     });
   };
 

@@ -181,6 +181,7 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView | u
   marks.addEventListener('change', () => {
     setArrangement(state, { ...arrangementOf(state), marks: marks.checked });
     ctx.plots.setMarks(marks.checked);
+    ctx.loop.changed(false);
   });
   ctx.plots.setMarks(marks.checked);
   const markToggle = el('label', { class: 'marks', title: 'Mark the figures where they are read: rise band, settling band, overshoot peak, t_r' }, marks, ' marks');
