@@ -19,6 +19,8 @@ try {
 
   await check('PID on the pneumatic motor lists its gains and the constructive parameters', async () => {
     await page.selectOption('#control-law', 'pid');
+    // Optimisation opens as a drawer beside the plots (issue 11).
+    await page.click('#drawer-tab-optimise');
     await page.waitForSelector('#opt-p-controller-K_P');
     for (const id of ['#opt-p-controller-K_D', '#opt-p-plant-A', '#opt-p-plant-m']) assert(await page.locator(id).count() === 1, `${id} missing`);
     assert(await page.inputValue('#opt-p-controller-K_P-upper') === '1000000', 'K_P upper bound not from the metadata');

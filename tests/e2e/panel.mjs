@@ -144,6 +144,8 @@ try {
   });
 
   await check('a sweep draws its family in the plots and the influence table', async () => {
+    // Sweeps & influence open as a drawer beside the plots (issue 11).
+    await page.click('#drawer-tab-sweep');
     await page.check('#sweep-on');
     await page.waitForSelector('table.influence-table td.row-max', { timeout: 30000 });
     const rows = await page.locator('table.influence-table tbody tr').count();
@@ -158,8 +160,9 @@ try {
   await page.locator('#view-bode').screenshot({ path: join(artifacts, 'panel-bode.png') });
   await page.locator('#view-nyquist').screenshot({ path: join(artifacts, 'panel-nyquist.png') });
   await page.locator('#view-roots').screenshot({ path: join(artifacts, 'panel-roots.png') });
-  await page.locator('#view-figures').screenshot({ path: join(artifacts, 'panel-figures.png') });
   await page.locator('#view-sweep').screenshot({ path: join(artifacts, 'panel-sweep.png') });
+  await page.click('#drawer-tab-figures');
+  await page.locator('#view-figures').screenshot({ path: join(artifacts, 'panel-figures.png') });
 
   await check('changing the t_r definition updates the figure and its definition', async () => {
     const before = await figure(page, 't_r');
@@ -167,6 +170,7 @@ try {
     await page.waitForFunction((old) => document.querySelector('tr[data-figure="t_r"] td.value')?.textContent !== old, before);
     const definition = await page.locator('tr[data-figure="t_r"] td.definition').innerText();
     assert(/10 % to 90 %/.test(definition), `definition reads "${definition}"`);
+    await page.click('#drawer-close');
   });
 
   await check('the SI switch converts the displayed values only', async () => {

@@ -73,7 +73,17 @@ export function plotsView(): {
   const intervals = el('p', { class: 'note', 'aria-live': 'polite' });
   const bodeCaption = el('p', { class: 'chart-caption', 'data-caption': 'bode' });
   let unit = 'cm';
-  const marks = { on: true, figures: null as Figures | null, place: null as MarkPlacement | null };
+  const marks = { on: true, figures: null as Figures | null, place: null as MarkPlacement | null, pending: false };
+  /** Paint new marks in the next animation frame unless a frame's draw paints them first (the
+   *  figures arrive from the worker while a slider moves: one paint per frame, not two). */
+  const paintMarks = (): void => {
+    marks.pending = true;
+    requestAnimationFrame(() => {
+      if (!marks.pending) return;
+      marks.pending = false;
+      [z, v, a].forEach((c) => c.redraw());
+    });
+  };
   /** Each time plot marks its own characteristic's figures (t_r on the primary one only). */
   const mark = (): void => {
     const charts = { displacement: z, velocity: v, acceleration: a };
@@ -82,7 +92,6 @@ export function plotsView(): {
       const c = figures?.characteristics.find((x) => x.characteristic === key);
       const overlay = marks.on && figures && place && c ? characteristicMarks(figures, c, place, figures.primary === key) : null;
       charts[key].setOverlay(overlay);
-      charts[key].redraw();
       // What is marked, for tests and tools: the record's own numbers and the step's start.
       if (overlay && c && place) {
         const at = (v: FigureValue): number | null => (v.status === 'defined' ? v.value : null);
@@ -114,6 +123,7 @@ export function plotsView(): {
       if (m && y) curves.push({ label, x: m.t, y, color: LIVE });
       return curves;
     };
+    marks.pending = false; // the curves' draw below paints the marks too
     z.setCurves(time((m) => m.z, 0, 'z'));
     v.setCurves(time((m) => m.v, 1, 'ż'));
     a.setCurves(time((m) => m.a, 2, 'z̈'));
@@ -126,14 +136,14 @@ export function plotsView(): {
       if (live.bode) curves.push({ label, x: live.bode.w, y: pick(live.bode), color: LIVE });
       return curves;
     };
-    const marks = live.frequency;
+    const frequencyMarks = live.frequency;
     const shownIsLoop = live.loopFrequency === undefined || live.loopFrequency === null;
-    mag.setOverlay(marks ? magnitudeMarks(marks, shownIsLoop) : null);
-    phase.setOverlay(marks && shownIsLoop ? phaseMarks(marks) : null);
+    mag.setOverlay(frequencyMarks ? magnitudeMarks(frequencyMarks, shownIsLoop) : null);
+    phase.setOverlay(frequencyMarks && shownIsLoop ? phaseMarks(frequencyMarks) : null);
     const loopText = live.loopFrequency
       ? `margins of L: gain ${formatNumber(live.loopFrequency.margins.gain_margin_db, 'dB', 3)}, phase ${formatNumber(live.loopFrequency.margins.phase_margin, '°', 3)} (see the Nyquist view)`
       : null;
-    bodeCaption.textContent = marks ? bodeCaptionText(marks, shownIsLoop, loopText) : '';
+    bodeCaption.textContent = frequencyMarks ? bodeCaptionText(frequencyMarks, shownIsLoop, loopText) : '';
     mag.setCurves(freq((f) => f.mag_db, '|G| dB'));
     phase.setCurves(freq((f) => f.phase_deg, '∠G °'));
 
@@ -176,8 +186,8 @@ export function plotsView(): {
     roots: roots.element,
     intervals,
     draw,
-    setFigures: (figures, place) => { marks.figures = figures; marks.place = place; mark(); },
-    setMarks: (on) => { marks.on = on; mark(); },
+    setFigures: (figures, place) => { marks.figures = figures; marks.place = place; mark(); paintMarks(); },
+    setMarks: (on) => { marks.on = on; mark(); paintMarks(); },
   };
 }
 
