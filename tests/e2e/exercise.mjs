@@ -45,6 +45,8 @@ try {
     const ctx = await browser.newContext({ viewport: { width: 1280, height: 2400 }, acceptDownloads: true });
     const teacher = watch(await ctx.newPage(), problems, { label: 'teacher' });
     await teacher.goto(`${app}index.html`, { waitUntil: 'load' });
+    // Exercise authoring opens as a drawer beside the plots (issue 11).
+    await teacher.locator('#drawer-tab-exercise').click();
     await teacher.locator('#author-open').click();
     await teacher.locator('#author-id').fill('teacher-lpm');
     await teacher.locator('#author-title').fill('Raise the resonance');

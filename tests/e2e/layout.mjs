@@ -24,6 +24,8 @@ const TOUCH = [{ width: 768, height: 1024 }, { width: 390, height: 844 }];
 const THEMES = ['light', 'dark'];
 /** Smallest plot area counted as readable on the one-screen layout (CSS px). */
 const MIN_PLOT = { width: 300, height: 60 };
+/** … beside a wide drawer (measured data, exercise authoring: half the width). */
+const MIN_PLOT_WIDE_DRAWER = { width: 200, height: 60 };
 /** Smallest touch target (CSS px), WCAG 2.5.5. */
 const TOUCH_TARGET = 44;
 /** The plot areas of the four views: uPlot's `.u-over`, the x–y plots' canvas. */
@@ -66,13 +68,13 @@ const inside = (r, v) => r.left >= -0.5 && r.top >= -0.5 && r.right <= v.width +
 const fmt = (r) => `${Math.round(r.width)}×${Math.round(r.height)} at (${Math.round(r.left)}, ${Math.round(r.top)})`;
 
 /** Every named view's plot areas lie inside the viewport `v` with at least MIN_PLOT. */
-async function plotsOnScreen(page, v, views = Object.keys(PLOT_AREAS)) {
+async function plotsOnScreen(page, v, views = Object.keys(PLOT_AREAS), min = MIN_PLOT) {
   for (const view of views) {
     const areas = await rects(page, PLOT_AREAS[view]);
     assert(areas.length > 0, `${view}: no plot area drawn`);
     for (const r of areas) {
       assert(inside(r, v), `${view}: plot area ${fmt(r)} is not inside the ${v.width}×${v.height} viewport`);
-      assert(r.width >= MIN_PLOT.width && r.height >= MIN_PLOT.height, `${view}: plot area ${fmt(r)} is smaller than ${MIN_PLOT.width}×${MIN_PLOT.height}`);
+      assert(r.width >= min.width && r.height >= min.height, `${view}: plot area ${fmt(r)} is smaller than ${min.width}×${min.height}`);
     }
   }
 }
@@ -142,16 +144,17 @@ try {
           await page.waitForFunction((old) => document.querySelector('#key-figures [data-key="critical_frequency"] .value')?.textContent !== old, before, { timeout: 10000 });
         });
         await check(`${name}: with a drawer open the plots stay in sight`, async () => {
-          for (const key of ['sweep', 'figures', 'optimise']) {
+          // The wide drawers (their own plots and tables) leave narrower plots, still readable.
+          for (const [key, min] of [['sweep', MIN_PLOT], ['figures', MIN_PLOT], ['optimise', MIN_PLOT], ['measured', MIN_PLOT_WIDE_DRAWER], ['exercise', MIN_PLOT_WIDE_DRAWER]]) {
             await page.click(`#drawer-tab-${key}`);
             const [d] = await rects(page, '#drawer');
             assert(d && inside(d, v), `drawer ${key} is not on screen`);
-            await plotsOnScreen(page, v);
+            await plotsOnScreen(page, v, Object.keys(PLOT_AREAS), min);
             await figuresOnScreen(page, v);
             const s = await page.evaluate(() => document.documentElement.scrollHeight);
             assert(s <= v.height, `the page scrolls with the ${key} drawer open (${s} px)`);
           }
-          await page.screenshot({ path: join(shots, `${name}-drawer-optimise.png`) });
+          await page.screenshot({ path: join(shots, `${name}-drawer-exercise.png`) });
           await page.click('#drawer-close');
           assert((await rects(page, '#drawer')).length === 0, 'the drawer did not close');
         });

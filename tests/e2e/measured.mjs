@@ -18,6 +18,8 @@ async function errorRow(page, characteristic) {
 const { server, page, problems, close } = await openSite({ viewport: { width: 1280, height: 1000 } });
 try {
   await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
+  // Measured data opens as a drawer beside the instrument's plots (issue 11).
+  await page.click('#drawer-tab-measured');
   await page.waitForSelector('#example-select');
 
   await check('an example loads: SYNTHETIC label, overlay, error figures with PASS/FAIL, dynamic figures', async () => {

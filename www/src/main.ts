@@ -15,6 +15,6 @@ if (!root) throw new Error('index.html has no #app element');
 void startPlatform(root, mountPanel).then((panel) => {
   const measured = Object.assign(document.createElement('section'), { id: 'measured' });
   measured.append('The measured-data view loads once the first figures are on screen…');
-  panel.addDrawer('measured', 'Measured data', measured);
+  panel.addDrawer('measured', 'Measured data', measured, true);
   afterFirstFigures(() => void import('./measured/measuredView').then((view) => view.mountMeasuredView(measured)));
 });

@@ -50,11 +50,12 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
     core, catalogue, state, modelSpecs: () => profileOf(catalogue, state().model).params,
     applied: () => { rebuildControls(); loop.changed(); },
   });
+  const optimiseSection = el('section', { class: 'group optimise-drawer', 'aria-label': 'Optimise' }, optimise.element);
   const rebuildAll = (): void => {
     applyTheme(state());
     rebuildControls();
     if (profileOf(catalogue, state().model).typed) drawers.remove('optimise');
-    else drawers.add('optimise', 'Optimise', el('div', { class: 'group optimise-drawer' }, optimise.element));
+    else drawers.add('optimise', 'Optimise', optimiseSection);
     sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, drawers, status, announce, familyBox });
     drawers.open(arrangementOf(state()).drawer);
   };
@@ -95,6 +96,6 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
       rebuild?.();
     },
     onChange: (cb) => { listeners.push(cb); },
-    addDrawer: (key, label, content) => drawers.add(key, label, content),
+    addDrawer: (key, label, content, wide) => drawers.add(key, label, content, wide),
   };
 }

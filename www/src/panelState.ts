@@ -211,8 +211,9 @@ export interface Panel {
   setState(s: PanelState): void;
   /** Called after every user change (coalesced to at most one call per frame). */
   onChange(cb: (s: PanelState) => void): void;
-  /** Add secondary work as a drawer beside the plots, opened from the panel's tab bar. */
-  addDrawer(key: DrawerKey, label: string, content: HTMLElement): void;
+  /** Add secondary work as a drawer beside the plots, opened from the panel's tab bar (`wide`:
+   *  half the width, for work with its own plots and tables). */
+  addDrawer(key: DrawerKey, label: string, content: HTMLElement, wide?: boolean): void;
 }
 
 /**

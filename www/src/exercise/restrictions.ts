@@ -67,9 +67,10 @@ export function restrict(root: ParentNode, exercise: ExerciseSummary): void {
   control(root, '#control-placement', exercise.controls.placement);
   control(root, '#control-damper', exercise.controls.damper);
   if (!exercise.tools.includes('loss_flow')) root.querySelectorAll('.lossflow').forEach(hide);
-  if (!exercise.tools.includes('optimise')) hide(root.querySelector('section[aria-label="Optimise"]'));
+  // Optimisation is a drawer of the panel (its tab and its section).
+  if (!exercise.tools.includes('optimise')) [root.querySelector('#drawer-tab-optimise'), root.querySelector('section[aria-label="Optimise"]')].forEach(hide);
   // The chain's structure (block kinds, paths, adding and removing) is the exercise's.
   root.querySelectorAll('section[aria-label="Block chain"] select, section[aria-label="Block chain"] button:not(.reset)')
     .forEach((c) => c.setAttribute('disabled', ''));
-  root.querySelectorAll('.view-toggles').forEach(hide);
+  root.querySelectorAll('.view-toggles, #views-menu').forEach(hide);
 }

@@ -15,8 +15,9 @@ export interface Drawers {
   readonly tabs: HTMLElement;
   /** Where the open drawer is shown. */
   readonly host: HTMLElement;
-  /** Add (or replace) a drawer; it opens at once if the state asked for it. */
-  add(key: DrawerKey, label: string, content: HTMLElement): void;
+  /** Add (or replace) a drawer; it opens at once if the state asked for it. A `wide` drawer
+   *  takes half the width (work with its own plots and tables: measured data, exercises). */
+  add(key: DrawerKey, label: string, content: HTMLElement, wide?: boolean): void;
   /** Take a drawer away (its tab too); the state's wish stays for when it comes back. */
   remove(key: DrawerKey): void;
   /** Open `key` (null: close); a key not added yet opens when it is added. */
@@ -33,7 +34,7 @@ export function createDrawers(changed: (key: DrawerKey | null) => void): Drawers
   const body = el('div', { class: 'drawer-body' });
   const host = el('section', { class: 'drawer', id: 'drawer', hidden: true, 'aria-labelledby': 'drawer-title' },
     el('div', { class: 'drawer-head' }, title, close), body);
-  const entries = new Map<DrawerKey, { label: string; content: HTMLElement; tab: HTMLElement }>();
+  const entries = new Map<DrawerKey, { label: string; content: HTMLElement; tab: HTMLElement; wide: boolean }>();
   let wanted: DrawerKey | null = null;
 
   const show = (): void => {
@@ -44,9 +45,9 @@ export function createDrawers(changed: (key: DrawerKey | null) => void): Drawers
       e.content.hidden = key !== wanted;
     });
     if (entry) title.textContent = entry.label;
-    // The grid gives the drawer the controls' place (styles.css: .drawer-open).
-    host.parentElement?.classList.toggle('drawer-open', entry !== undefined);
+    // The grid gives the drawer the controls' place (styles.css: .drawer-open, .drawer-wide).
     host.closest('.instrument')?.classList.toggle('drawer-open', entry !== undefined);
+    host.closest('.instrument')?.classList.toggle('drawer-wide', entry?.wide === true);
   };
   const open = (key: DrawerKey | null): void => { wanted = key; show(); };
   const userOpens = (key: DrawerKey | null): void => { open(key); changed(wanted); };
@@ -63,14 +64,14 @@ export function createDrawers(changed: (key: DrawerKey | null) => void): Drawers
       entries.delete(key);
       show();
     },
-    add: (key, label, content) => {
+    add: (key, label, content, wide = false) => {
       const old = entries.get(key);
       if (old?.content === content) return;
       old?.content.remove();
       const tab = el('button', { type: 'button', class: 'drawer-tab', id: `drawer-tab-${key}`, 'aria-controls': 'drawer', 'aria-expanded': 'false' }, label);
       tab.addEventListener('click', () => userOpens(wanted === key ? null : key));
       content.dataset['drawer'] = key;
-      entries.set(key, { label, content, tab });
+      entries.set(key, { label, content, tab, wide });
       if (old) old.tab.replaceWith(tab);
       else tabs.append(tab);
       // Tabs in the fixed order of the state's vocabulary, whenever each was added.

@@ -72,7 +72,7 @@ export async function startPlatform(
   // the panel: it checks exercises with the full module, so it is fetched once the first
   // figures are on screen.
   afterFirstFigures(() => void Promise.all([loadLabCore(), import('../exercise/author')])
-    .then(([core, author]) => panel.addDrawer('exercise', 'Exercise', author.authorView(core, panel)), () => undefined));
+    .then(([core, author]) => panel.addDrawer('exercise', 'Exercise', author.authorView(core, panel), true), () => undefined));
   registerServiceWorker(notices);
   return panel;
 }
