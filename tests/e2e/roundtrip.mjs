@@ -141,6 +141,16 @@ function statesInPage({ seed, count }) {
         criticalFrequency: pick(c.figures.critical_frequency),
       };
     }
+    if (rand() < 0.5) {
+      // The front panel's arrangement (issue 11): collapsed and maximised views, a drawer, marks.
+      const keys = ['time', 'bode', 'nyquist', 'roots', 'figures', 'sweep'];
+      state.arrangement = {
+        collapsed: keys.filter(() => rand() < 0.3),
+        maximised: rand() < 0.3 ? pick(keys) : null,
+        drawer: rand() < 0.4 ? pick(['figures', 'sweep', 'optimise', 'measured', 'exercise']) : null,
+        marks: rand() < 0.5,
+      };
+    }
     return state;
   });
   return { product, random };
@@ -244,6 +254,8 @@ try {
         { ...base, controller: { ...base.controller, law: 'pid_fancy' } },
         { ...base, controller: { ...base.controller, placement: 'sideways' } },
         { ...base, params: { A: 1e9 } },
+        { ...base, arrangement: { collapsed: [], maximised: null, drawer: 'attic', marks: true } },
+        { ...base, arrangement: { collapsed: ['time', 'time'], maximised: null, drawer: null, marks: true } },
       ];
       return bad.map((s) => {
         try {
@@ -257,6 +269,8 @@ try {
     assert(/controller\.law/.test(messages[0]) && /pid_standard/.test(messages[0]), messages[0]);
     assert(/controller\.placement/.test(messages[1]), messages[1]);
     assert(/params\.A/.test(messages[2]), messages[2]);
+    assert(/arrangement\.drawer/.test(messages[3]) && /optimise/.test(messages[3]), messages[3]);
+    assert(/arrangement\.collapsed/.test(messages[4]) && /at most once/.test(messages[4]), messages[4]);
   });
 
   const sample = [
