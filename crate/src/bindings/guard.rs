@@ -18,9 +18,9 @@
 //! `Float64Array` of 2²⁸) aborts the instance: the length is checked against the budget first,
 //! and the copy's memory is reserved fallibly.
 
-use js_sys::{ArrayBuffer, Reflect};
 #[cfg(feature = "lab")]
 use js_sys::{Array, Float64Array, Uint8Array};
+use js_sys::{ArrayBuffer, Reflect};
 use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::{JsCast, JsError, JsValue};
 

@@ -122,15 +122,15 @@ impl FrequencyEvaluator {
                 if det == zero {
                     return None;
                 }
-                x[j] = (rj * m11 - m01 * ri) / det;
-                x[i] = (m00 * ri - m10 * rj) / det;
+                x[j] = divide(rj * m11 - m01 * ri, det);
+                x[i] = divide(m00 * ri - m10 * rj, det);
                 k -= 2;
             } else {
                 let pivot = s - t[i * n + i];
                 if pivot == zero {
                     return None;
                 }
-                x[i] = (x[i] + tail(i, k, x)) / pivot;
+                x[i] = divide(x[i] + tail(i, k, x), pivot);
                 k -= 1;
             }
         }
@@ -141,6 +141,21 @@ impl FrequencyEvaluator {
     pub fn at(&self, w: f64) -> Option<Complex64> {
         let r = self.rational(Complex64::new(0.0, w))?;
         Some(r * Complex64::from_polar(1.0, -w * self.delay))
+    }
+}
+
+/// `a / b` without forming `|b|²`, which overflows for |b| beyond 1e154 (a pole at −1e308
+/// evaluated at 1e299 rad/s) and made a finite quotient 0: Smith's algorithm (R. L. Smith,
+/// "Algorithm 116: Complex division", CACM 5(8), 1962).
+fn divide(a: Complex64, b: Complex64) -> Complex64 {
+    if b.re.abs() >= b.im.abs() {
+        let r = b.im / b.re;
+        let d = b.re + b.im * r;
+        Complex64::new((a.re + a.im * r) / d, (a.im - a.re * r) / d)
+    } else {
+        let r = b.re / b.im;
+        let d = b.re * r + b.im;
+        Complex64::new((a.re * r + a.im) / d, (a.im * r - a.re) / d)
     }
 }
 
