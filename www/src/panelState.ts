@@ -89,7 +89,10 @@ export type ViewKey = 'time' | 'bode' | 'nyquist' | 'roots' | 'figures' | 'sweep
 
 /** Secondary work that opens in a drawer beside the plots (the platform adds `measured` and
  *  `exercise` on the page of its own). */
-export type DrawerKey = 'figures' | 'sweep' | 'optimise' | 'measured' | 'exercise';
+export type DrawerKey = (typeof DRAWERS)[number];
+
+/** Every drawer a state can open, in the order of the panel's tabs. */
+export const DRAWERS = ['figures', 'sweep', 'optimise', 'measured', 'exercise'] as const;
 
 /** How the views are arranged on the front panel; their order is the order of `views`. */
 export interface Arrangement {

@@ -4,8 +4,7 @@
 // on a phone or tablet the drawer covers the panel's width (styles.css). The open drawer is
 // part of the state (`arrangement.drawer`).
 import { el } from '../dom';
-import type { DrawerKey } from '../panelState';
-import { DRAWERS } from '../state/panelSchema';
+import { DRAWERS, type DrawerKey } from '../panelState';
 
 const keyOf = (tab: Element): DrawerKey => tab.id.replace('drawer-tab-', '') as DrawerKey;
 

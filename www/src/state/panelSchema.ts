@@ -17,6 +17,7 @@ import type {
   SweepEntry,
   TfText,
 } from '../panelState';
+import { DRAWERS } from '../panelState';
 import {
   boolean,
   exactRecord,
@@ -53,8 +54,6 @@ export type ParamRange = Pick<ParamSpec, 'key' | 'min' | 'max'>;
 const PATHS = ['forward', 'parallel', 'feedback'] as const;
 /** Every view the panel knows, in its default order. */
 export const VIEWS = ['time', 'bode', 'nyquist', 'roots', 'figures', 'sweep'] as const;
-/** Every drawer a state can open (the panel shows those its page offers). */
-export const DRAWERS = ['figures', 'sweep', 'optimise', 'measured', 'exercise'] as const;
 /** The law key of "no controller" (the core's laws are the others). */
 export const NO_LAW = 'none';
 
