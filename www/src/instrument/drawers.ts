@@ -49,7 +49,14 @@ export function createDrawers(changed: (key: DrawerKey | null) => void): Drawers
     host.closest('.instrument')?.classList.toggle('drawer-wide', entry?.wide === true);
   };
   const open = (key: DrawerKey | null): void => { wanted = key; show(); };
-  const userOpens = (key: DrawerKey | null): void => { open(key); changed(wanted); };
+  /** Opened or closed by the user: the focus goes into the drawer, and back to its tab. */
+  const userOpens = (key: DrawerKey | null): void => {
+    const from = wanted;
+    open(key);
+    changed(wanted);
+    if (key !== null && !host.hidden) close.focus();
+    else if (from !== null) entries.get(from)?.tab.focus();
+  };
 
   close.addEventListener('click', () => userOpens(null));
   host.addEventListener('keydown', (e) => { if (e.key === 'Escape') { userOpens(null); } });
