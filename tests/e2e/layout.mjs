@@ -51,9 +51,14 @@ async function open(viewport, { theme = 'light', url = app, touch = false, label
   return { context, page };
 }
 
-/** Wait until the figures are numbers and the layout has settled (two frames after). */
+/** Wait until the figures are numbers and the layout has settled. */
 async function ready(page) {
   await page.waitForFunction(() => /\d/.test(document.querySelector('#key-figures [data-key="critical_frequency"] .value')?.textContent ?? ''), null, { timeout: 20000 });
+  await settle(page);
+}
+
+/** Two animation frames and a little time: the plots have followed a change of layout. */
+async function settle(page) {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.waitForTimeout(300);
 }
@@ -147,6 +152,7 @@ try {
           // The wide drawers (their own plots and tables) leave narrower plots, still readable.
           for (const [key, min] of [['sweep', MIN_PLOT], ['figures', MIN_PLOT], ['optimise', MIN_PLOT], ['measured', MIN_PLOT_WIDE_DRAWER], ['exercise', MIN_PLOT_WIDE_DRAWER]]) {
             await page.click(`#drawer-tab-${key}`);
+            await settle(page);
             const [d] = await rects(page, '#drawer');
             assert(d && inside(d, v), `drawer ${key} is not on screen`);
             await plotsOnScreen(page, v, Object.keys(PLOT_AREAS), min);
@@ -198,6 +204,7 @@ try {
       if (theme === 'light') {
         await check(`${name}: a drawer covers the width and closes again`, async () => {
           await page.click('#drawer-tab-sweep');
+          await settle(page);
           const [d] = await rects(page, '#drawer');
           assert(d && Math.abs(d.width - v.width) <= 1 && d.left <= 0.5, `drawer ${d ? fmt(d) : 'not drawn'} in a ${v.width} px viewport`);
           await page.screenshot({ path: join(shots, `${name}-drawer-sweep.png`) });
@@ -217,6 +224,7 @@ try {
     await page.click('#view-nyquist-collapse');
     await page.click('#drawer-tab-sweep');
     await page.uncheck('#time-marks');
+    await settle(page);
     const arrangement = (p = page) => p.evaluate(() => ({
       grid: [...document.querySelectorAll('#plot-grid > .view')].map((e) => e.id),
       shelf: [...document.querySelectorAll('#view-shelf > .view')].map((e) => e.id),
@@ -243,12 +251,14 @@ try {
     const { context, page } = await open(desk, { label: 'maximise' });
     const [grid] = await rects(page, '#plot-grid');
     await page.click('#view-bode-maximise');
+    await settle(page);
     const areas = await rects(page, PLOT_AREAS.bode);
     assert((await rects(page, '#plot-grid > .view')).length === 1, 'other views still in the grid');
     assert(areas.every((r) => r.width >= 0.85 * grid.width && inside(r, desk)), `maximised Bode plot areas ${areas.map(fmt).join(', ')} in a grid ${fmt(grid)}`);
     assert(areas.reduce((h, r) => h + r.height, 0) >= 0.6 * grid.height, 'the maximised plots do not fill the height');
     await page.screenshot({ path: join(shots, 'maximised-bode.png') });
     await page.click('#view-bode-maximise');
+    await settle(page);
     assert((await rects(page, '#plot-grid > .view')).length === 4, 'the four views did not come back');
     await context.close();
   });

@@ -8,6 +8,7 @@ import type { Catalogue, Core } from '../core';
 import { el } from '../dom';
 import { defaultArrangement, type Arrangement, type PanelState, type ViewKey } from '../panelState';
 import { exportMenu } from '../plots/export';
+import { closeOnOutside } from '../plots/menu';
 import { mountTransferFunctionPage } from '../views/transferFunctionPage';
 import type { Drawers } from './drawers';
 import { definitionsForm, type figuresView } from './figuresView';
@@ -88,7 +89,7 @@ function viewsMenu(ctx: ViewsContext, apply: () => void): HTMLElement {
       });
       return el('label', {}, box, ` ${v.label}`);
     }));
-  return el('details', { class: 'toolbar-menu', id: 'views-menu' }, el('summary', {}, 'Views ▾'), el('div', { class: 'menu-items' }, toggles));
+  return closeOnOutside(el('details', { class: 'toolbar-menu', id: 'views-menu' }, el('summary', {}, 'Views ▾'), el('div', { class: 'menu-items' }, toggles)));
 }
 
 /** Position of `key` for sorting: its place in `views`, else its default place after them. */

@@ -1,6 +1,7 @@
 // Downloads of plots and tables: PNG from a canvas, CSV / Markdown / LaTeX as text Blobs, and
 // the menu that exports the whole panel as one PNG or SVG for a report (panelExport.ts).
 import { el } from '../dom';
+import { closeOnOutside } from './menu';
 
 /** Offer `blob` as a download named `name`. */
 export function download(name: string, blob: Blob): void {
@@ -56,5 +57,5 @@ export function exportMenu(name: string, source: () => PanelSource): HTMLElement
   svg.addEventListener('click', () => void import('./panelExport').then((m) => downloadText(`servodyn-${name}.svg`, m.panelSvg(source()), 'image/svg+xml')));
   const menu = el('details', { class: 'toolbar-menu', id: `export-${name}` }, el('summary', {}, 'Export ▾'), el('div', { class: 'menu-items' }, png, svg));
   menu.addEventListener('click', (e) => { if ((e.target as HTMLElement).tagName === 'BUTTON') menu.removeAttribute('open'); });
-  return menu;
+  return closeOnOutside(menu);
 }

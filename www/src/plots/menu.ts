@@ -9,5 +9,30 @@ export function plotMenu(name: string, ...items: HTMLElement[]): HTMLElement {
   list.addEventListener('click', (e) => {
     if ((e.target as HTMLElement).tagName === 'BUTTON') menu.removeAttribute('open');
   });
+  return closeOnOutside(menu);
+}
+
+/** Close an open `<details>` menu when the pointer goes down outside it or Escape is pressed
+ *  (in its own document or shadow root); returns `menu`. */
+export function closeOnOutside(menu: HTMLDetailsElement): HTMLDetailsElement {
+  const outside = (e: Event): void => {
+    if (!e.composedPath().includes(menu)) menu.open = false;
+  };
+  const escape = (e: Event): void => {
+    if ((e as KeyboardEvent).key === 'Escape' && menu.open) {
+      menu.open = false;
+      menu.querySelector('summary')?.focus();
+    }
+  };
+  menu.addEventListener('toggle', () => {
+    const root = menu.getRootNode();
+    if (menu.open) {
+      root.addEventListener('pointerdown', outside);
+      root.addEventListener('keydown', escape);
+    } else {
+      root.removeEventListener('pointerdown', outside);
+      root.removeEventListener('keydown', escape);
+    }
+  });
   return menu;
 }
