@@ -202,6 +202,21 @@ try {
         }
       });
       if (theme === 'light') {
+        await check(`${name}: the key figures stay on screen while a slider is moved`, async () => {
+          await page.locator('#p-m').scrollIntoViewIfNeeded();
+          const before = await page.locator('#key-figures [data-key="critical_frequency"] .value').innerText();
+          const [r] = await rects(page, '#p-m');
+          assert(r && inside(r, v), `the slider is not on screen (${r ? fmt(r) : 'not drawn'})`);
+          await page.mouse.move(r.left + 8, r.top + r.height / 2);
+          await page.mouse.down();
+          await page.mouse.move(r.left + r.width * 0.6, r.top + r.height / 2, { steps: 6 });
+          await figuresOnScreen(page, v);
+          await page.mouse.up();
+          await page.waitForFunction((old) => document.querySelector('#key-figures [data-key="critical_frequency"] .value')?.textContent !== old, before, { timeout: 10000 });
+          const [after] = await rects(page, '#p-m');
+          const strip = (await rects(page, '#key-figures'))[0];
+          assert(strip && after.bottom <= strip.top + 0.5, `the key figures ${fmt(strip)} cover the slider ${fmt(after)}`);
+        });
         await check(`${name}: a drawer covers the width and closes again`, async () => {
           await page.click('#drawer-tab-sweep');
           await settle(page);
