@@ -10,7 +10,10 @@ import { createLineChart, type Curve } from '../plots/lineChart';
 import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
 import { poleReadout, sgrid, sgridToggle } from '../plots/rootPlane';
 import { PALETTE } from '../plots/theme';
-import { characteristicMarks, type MarkPlacement } from '../plots/timeMarks';
+import type { MarkPlacement } from '../plots/timeMarks';
+
+/** The marks' drawing code, fetched with the first figures to mark (not on the first screen). */
+let timeMarks: typeof import('../plots/timeMarks') | 'loading' | null = null;
 import { createXyPlot, type Background, type XySeries } from '../plots/xyPlot';
 
 /** Okabe–Ito colours for family members, in order. */
@@ -86,6 +89,14 @@ export function plotsView(): {
   };
   /** Each time plot marks its own characteristic's figures (t_r on the primary one only). */
   const mark = (): void => {
+    if (timeMarks === null || timeMarks === 'loading') {
+      if (timeMarks === null && marks.figures) {
+        timeMarks = 'loading';
+        void import('../plots/timeMarks').then((m) => { timeMarks = m; mark(); paintMarks(); });
+      }
+      return;
+    }
+    const { characteristicMarks } = timeMarks;
     const charts = { displacement: z, velocity: v, acceleration: a };
     (Object.keys(charts) as (keyof typeof charts)[]).forEach((key) => {
       const { figures, place } = marks;
