@@ -12,6 +12,8 @@ use serde_json::Value;
 
 use crate::error::{Error, Result};
 
+pub mod tracked;
+
 /// Marks a message that carries the path of a nested deserialisation (made by [`by_key`]), so
 /// that [`message`] can join it to the outer path: `NESTED path NESTED reason`.
 const NESTED: char = '\u{1}';
@@ -27,7 +29,13 @@ pub fn from_json<T: DeserializeOwned>(what: &str, text: &str) -> Result<T> {
     Ok(value)
 }
 
-/// Deserialise a `T` from any deserializer (the browser's JS objects), errors as [`from_json`].
+/// Read a `T` from a parsed JSON `value` (the browser's requests, [`tracked`]), errors as
+/// [`from_json`] without a line and column.
+pub fn from_value<T: DeserializeOwned>(what: &str, value: Value) -> Result<T> {
+    tracked::read(value).map_err(|e| parse_error(what, &e.path(), e.reason()))
+}
+
+/// Deserialise a `T` from any deserializer, errors as [`from_json`].
 pub fn deserialize<'de, D, T>(what: &str, deserializer: D) -> Result<T>
 where
     D: Deserializer<'de>,
@@ -128,7 +136,7 @@ pub fn by_key<T: DeserializeOwned, E: serde::de::Error>(
     key: Option<&str>,
     value: Value,
 ) -> std::result::Result<T, E> {
-    by_key_with(key, value, |d| T::deserialize(d))
+    by_key_with(key, value, T::deserialize)
 }
 
 /// [`by_key`] with the deserialising function given (for a type whose `Deserialize` impl is the
@@ -136,15 +144,11 @@ pub fn by_key<T: DeserializeOwned, E: serde::de::Error>(
 pub fn by_key_with<T, E: serde::de::Error>(
     key: Option<&str>,
     value: Value,
-    read: impl FnOnce(
-        serde_path_to_error::Deserializer<Value>,
-    ) -> std::result::Result<T, serde_json::Error>,
+    read: impl FnOnce(tracked::Tracked) -> std::result::Result<T, tracked::PathError>,
 ) -> std::result::Result<T, E> {
-    let mut track = serde_path_to_error::Track::new();
-    read(serde_path_to_error::Deserializer::new(value, &mut track)).map_err(|e| {
-        let text = e.to_string();
-        let (nested, reason) = split(&text);
-        let path = join(&join(key.unwrap_or(""), &track.path().to_string()), nested);
+    read(tracked::Tracked(value)).map_err(|e| {
+        let (nested, reason) = split(e.reason());
+        let path = join(&join(key.unwrap_or(""), &e.path()), nested);
         error_at(&path, reason)
     })
 }

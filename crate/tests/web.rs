@@ -313,7 +313,10 @@ fn bad_inputs_are_js_errors_naming_the_field() {
         assert!(step.contains(word), "{description}: {step}");
     }
     let thresholds = error_message(bindings::step_info(js(PT1), Some(js(r#"{"settling": 2}"#))));
-    assert!(thresholds.starts_with("thresholds"), "{thresholds}");
+    assert!(
+        thresholds.starts_with("invalid thresholds: "),
+        "{thresholds}"
+    );
 }
 
 /// The study's LPM at its defaults (A 60 cm², V 500 cm³, m 0.1, b_m 1.3, a_m 0.45, χ 1.4, p 6):

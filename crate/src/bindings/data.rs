@@ -171,9 +171,14 @@ pub(super) fn measured(
     Measurement::from_table(&table, &mapping, &window).map_err(js_error)
 }
 
-/// Read an `ImportedTable` back into the core's table.
+/// Read an `ImportedTable` back into the core's table. Its columns are `Float64Array`s that
+/// cross as they are (10⁶ rows would be tens of MB as JSON text), so it is read from the JS
+/// value itself (serde-wasm-bindgen), unlike every other request ([`from_js`]).
 fn table_from_js(value: JsValue) -> Result<Table, JsError> {
-    let table: ImportedTable = from_js(value, "table")?;
+    super::guard::check(&value, "table")?;
+    let table: ImportedTable =
+        crate::parse::deserialize("table", serde_wasm_bindgen::Deserializer::from(value))
+            .map_err(js_error)?;
     table.to_table().map_err(|what| {
         js_error(Error::Invalid {
             what: format!("table: {what}"),

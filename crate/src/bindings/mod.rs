@@ -74,6 +74,7 @@ pub use records::analyze;
 pub use time::impulse;
 
 use serde::de::DeserializeOwned;
+use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::{JsError, JsValue};
 
 /// The core's error as a JS `Error` carrying its message.
@@ -81,9 +82,34 @@ fn js_error(err: crate::Error) -> JsError {
     JsError::new(&crate::error::one_line(&err.to_string()))
 }
 
+#[wasm_bindgen(inline_js = "export function requestJson(value) {
+  return JSON.stringify(value, (_, x) =>
+    ArrayBuffer.isView(x) ? Array.from(x)
+    : (typeof x === 'number' && !Number.isFinite(x)) || typeof x === 'bigint' ? String(x)
+    : x);
+}")]
+extern "C" {
+    /// A request as JSON text: typed arrays as lists, a number JSON cannot write (NaN, ±∞ in a
+    /// typed array, a BigInt) as a string, so that the core's message names it and its field.
+    #[wasm_bindgen(catch, js_name = requestJson)]
+    fn request_json(value: &JsValue) -> Result<JsValue, JsValue>;
+}
+
 /// Read a JS object into a core request type, after [`guard::check`]; a shape error names
 /// `what` and the field's path (`plant.params.A`).
+///
+/// The object crosses as JSON text (`JSON.stringify`), is parsed into a `serde_json::Value` and
+/// read from that by [`crate::parse::tracked`], the one deserializer the core's keyed choices
+/// ([`crate::parse::by_key`]) use too: every request type's deserialisation is compiled once,
+/// not once more for JS values (serde-wasm-bindgen) and again for the path tracking
+/// (serde_path_to_error) — ≈ 35 kB gzip of the first module (README, "Weight and load time").
 fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
     guard::check(&value, what)?;
-    crate::parse::deserialize(what, serde_wasm_bindgen::Deserializer::from(value)).map_err(js_error)
+    let text = request_json(&value)
+        .map_err(|_| JsError::new(&format!("invalid {what}: could not be read as JSON")))?
+        .as_string()
+        .unwrap_or_else(|| "null".into());
+    let value: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| JsError::new(&format!("invalid {what}: {e}")))?;
+    crate::parse::from_value(what, value).map_err(js_error)
 }

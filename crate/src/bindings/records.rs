@@ -6,7 +6,6 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::{js_error, system};
-use crate::error::Error;
 use crate::lti::margins::{bandwidth, margins as loop_margins};
 use crate::lti::step_metrics::{exact_step_info, StepThresholds};
 use crate::lti::{DcGain, Stability};
@@ -38,11 +37,7 @@ pub fn step_info(
     let (_, sys) = system::described(description)?;
     let thresholds = match thresholds {
         None => StepThresholds::default(),
-        Some(t) => serde_wasm_bindgen::from_value(t).map_err(|e| {
-            js_error(Error::Parse {
-                what: format!("thresholds: {e}"),
-            })
-        })?,
+        Some(t) => super::from_js(t, "thresholds")?,
     };
     let zpk = sys.zpk().map_err(js_error)?;
     let stable = Stability::of(&zpk.poles, zpk.scale()).is_stable();

@@ -110,7 +110,7 @@ impl<'de> Deserialize<'de> for DriveModel {
                 return Err(crate::parse::error_at(&field, &reason));
             }
         }
-        crate::parse::by_key_with(None, value, |d| DriveModel::deserialize(d))
+        crate::parse::by_key_with(None, value, DriveModel::deserialize)
     }
 }
 
