@@ -41,6 +41,9 @@ impl StateSpace {
             return Ok(DcGain::Finite(self.d));
         }
         let zpk = self.zpk()?;
+        if zpk.gain == 0.0 {
+            return Ok(DcGain::Finite(0.0)); // G ≡ 0
+        }
         let (a, scale) = balance(&self.a);
         let Some(lu) = nonsingular_lu(a) else {
             return Ok(zpk.dc_gain());

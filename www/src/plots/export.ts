@@ -1,4 +1,7 @@
-// Downloads of plots and tables: PNG from a canvas, CSV / Markdown / LaTeX as text Blobs.
+// Downloads of plots and tables: PNG from a canvas, CSV / Markdown / LaTeX as text Blobs, and
+// the menu that exports the whole panel as one PNG or SVG for a report (panelExport.ts).
+import { el } from '../dom';
+import { closeOnOutside } from './menu';
 
 /** Offer `blob` as a download named `name`. */
 export function download(name: string, blob: Blob): void {
@@ -37,4 +40,22 @@ export function csv(header: readonly string[], rows: readonly (readonly (string 
 /** Download text with a MIME type. */
 export function downloadText(name: string, text: string, type: string): void {
   download(name, new Blob([text], { type }));
+}
+
+/** What a whole-panel export draws: the plot views under `root`, the figures strip above. */
+export interface PanelSource {
+  root: HTMLElement;
+  strip: HTMLElement;
+}
+
+/** The toolbar's export menu: the whole panel as one PNG or SVG, for a report (the composing
+ *  code, panelExport.ts, is fetched on the first click: it is not needed on the first screen). */
+export function exportMenu(name: string, source: () => PanelSource): HTMLElement {
+  const png = el('button', { type: 'button', class: 'small', id: `export-${name}-png` }, 'Panel as PNG');
+  const svg = el('button', { type: 'button', class: 'small', id: `export-${name}-svg` }, 'Panel as SVG');
+  png.addEventListener('click', () => void import('./panelExport').then((m) => downloadPng(`servodyn-${name}.png`, m.composePanel(source()))));
+  svg.addEventListener('click', () => void import('./panelExport').then((m) => downloadText(`servodyn-${name}.svg`, m.panelSvg(source()), 'image/svg+xml')));
+  const menu = el('details', { class: 'toolbar-menu', id: `export-${name}` }, el('summary', {}, 'Export ▾'), el('div', { class: 'menu-items' }, png, svg));
+  menu.addEventListener('click', (e) => { if ((e.target as HTMLElement).tagName === 'BUTTON') menu.removeAttribute('open'); });
+  return closeOnOutside(menu);
 }
