@@ -1,5 +1,6 @@
 //! Frequency response `G(jω)`: magnitude (absolute and dB), unwrapped phase with exact dead time.
 
+use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -22,6 +23,11 @@ pub const AUTO_FREQUENCIES: usize = 1000;
 /// of `(jωI − T)·x = Qᵀ·B` — no elimination, half the work of Laub's Hessenberg method
 /// ("Efficient multivariable frequency response computations", IEEE TAC 26 (1981)) with the
 /// same backward stability (orthogonal reduction, Golub & Van Loan §7.6).
+///
+/// The orthogonal reduction is backward stable normwise, not componentwise: on the cascades of
+/// sections a series connection builds (block triangular, strongly non-normal) it loses up to
+/// 10⁻⁸ of |G| where an LU solve of `(jωI − A)·x = B` with the balanced `A` keeps 10⁻¹⁶. So
+/// the plotted grids use the Schur form and every refined figure [`Self::precise`].
 #[derive(Debug, Clone)]
 pub struct FrequencyEvaluator {
     /// Real Schur form, row-major n×n.
@@ -30,6 +36,8 @@ pub struct FrequencyEvaluator {
     c: Vec<f64>,
     d: f64,
     delay: f64,
+    /// The balanced realisation `(A, B, C)` (for [`Self::precise`]).
+    balanced: (DMatrix<f64>, Vec<f64>, Vec<f64>),
 }
 
 impl FrequencyEvaluator {
@@ -42,11 +50,17 @@ impl FrequencyEvaluator {
             c: Vec::new(),
             d: sys.d,
             delay: sys.delay,
+            balanced: (DMatrix::zeros(0, 0), Vec::new(), Vec::new()),
         };
         if n == 0 {
             return Ok(eval);
         }
         let (ab, bs, cs, _) = balance_system(&sys.a, &sys.b, &sys.c);
+        eval.balanced = (
+            ab.clone(),
+            bs.iter().copied().collect(),
+            cs.iter().copied().collect(),
+        );
         let (q, t) = real_schur(&ab)?;
         eval.t = (0..n * n).map(|k| t[(k / n, k % n)]).collect();
         eval.b = (0..n)
@@ -79,22 +93,6 @@ impl FrequencyEvaluator {
     /// `c·x`.
     fn output(&self, x: &[Complex64]) -> Complex64 {
         self.c.iter().zip(x).map(|(c, x)| x * c).sum()
-    }
-
-    /// `G(jω)` and its derivative `dG/dω` (both including the dead time); `None` at a pole.
-    /// `dR/ds = −C·(sI − A)⁻²·B` takes a second back substitution, so
-    /// `dG/dω = j·(dR/ds − T·R)·e^{−jωT}`.
-    pub fn slope(&self, w: f64) -> Option<(Complex64, Complex64)> {
-        let s = Complex64::new(0.0, w);
-        let mut x: Vec<Complex64> = self.b.iter().map(|v| Complex64::new(*v, 0.0)).collect();
-        self.solve_in(s, &mut x)?;
-        let r = self.output(&x) + self.d;
-        self.solve_in(s, &mut x)?;
-        let dr = -self.output(&x);
-        let e = Complex64::from_polar(1.0, -w * self.delay);
-        let j = Complex64::new(0.0, 1.0);
-        let (g, dg) = (r * e, j * (dr - self.delay * r) * e);
-        (g.is_finite() && dg.is_finite()).then_some((g, dg))
     }
 
     /// Overwrite `x` with `(sI − T)⁻¹·x`; `None` where `sI − T` is singular.
@@ -135,6 +133,49 @@ impl FrequencyEvaluator {
             }
         }
         Some(())
+    }
+
+    /// `(G(jω), dG/dω, size)` (dead time included) by an LU solve with the balanced `A`
+    /// (see the type's docs), with `size = Σ|c_i·x_i| + |D|`, `x = (jωI − A)⁻¹·B`: the terms `G`
+    /// is summed from. Rounding leaves ~n·ε of that size in `G`, so a `G` not far above it
+    /// (deep in a roll-off whose leading terms cancel) has a phase made of rounding. `None` at
+    /// a pole.
+    pub fn precise(&self, w: f64) -> Option<(Complex64, Complex64, f64)> {
+        let (a, b, c) = &self.balanced;
+        let e = Complex64::from_polar(1.0, -w * self.delay);
+        let j = Complex64::new(0.0, 1.0);
+        let n = b.len();
+        let (r, dr, size) = if n == 0 {
+            (
+                Complex64::new(self.d, 0.0),
+                Complex64::new(0.0, 0.0),
+                self.d.abs(),
+            )
+        } else {
+            let s = Complex64::new(0.0, w);
+            let m = DMatrix::from_fn(n, n, |i, k| {
+                if i == k {
+                    s - a[(i, k)]
+                } else {
+                    Complex64::new(-a[(i, k)], 0.0)
+                }
+            });
+            let lu = m.lu();
+            let rhs = DVector::from_iterator(n, b.iter().map(|v| Complex64::new(*v, 0.0)));
+            let x = lu.solve(&rhs)?;
+            let x2 = lu.solve(&x)?;
+            let dot = |v: &DVector<Complex64>| -> Complex64 {
+                c.iter().zip(v.iter()).map(|(c, v)| v * c).sum()
+            };
+            let size = c
+                .iter()
+                .zip(x.iter())
+                .map(|(c, x)| (x * c).norm())
+                .sum::<f64>();
+            (dot(&x) + self.d, -dot(&x2), size + self.d.abs())
+        };
+        let (g, dg) = (r * e, j * (dr - self.delay * r) * e);
+        (g.is_finite() && dg.is_finite()).then_some((g, dg, size))
     }
 
     /// `G(jω)` including the dead time; `None` at a pole on the imaginary axis.

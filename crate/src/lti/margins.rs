@@ -4,7 +4,9 @@
 //! automatic range, stretched to include the unit-gain frequencies of the low- and
 //! high-frequency asymptotes, and widened by a decade on each side; with a dead time `T`, also linearly spaced
 //! points `π/(8T)` apart so that phase wraps are resolved) and then refined by bisection on the
-//! exact `G(jω)` to a relative width of 10⁻¹³.
+//! exact `G(jω)` to a relative width of 10⁻¹³, evaluated there by an LU solve
+//! ([`FrequencyEvaluator::precise`]: accurate to ~10⁻¹⁶ of |G| where the scan's Schur form
+//! may lose 10⁻⁸ on non-normal cascades).
 
 use num_complex::Complex64;
 use serde::Serialize;
@@ -17,6 +19,17 @@ use crate::lti::{DcGain, StateSpace};
 const POINTS_PER_DECADE: f64 = 200.0;
 /// Cap on the linear grid added for dead times.
 const MAX_DELAY_POINTS: usize = 50_000;
+/// A phase crossover needs `|G| > PHASE_ROUNDING·n·ε·Σ|terms|` (see
+/// [`FrequencyEvaluator::precise`]): below, the phase of the computed `G` is off by
+/// more than 10⁻³ rad and its sign changes are rounding (gain margins of 10¹⁵ and more on
+/// random systems, at frequencies far beyond their poles).
+const PHASE_ROUNDING: f64 = 1e3;
+/// A phase crossover needs `|G| ≥ PHASE_FLOOR·max|G|` over the scan: 200 dB below the loop's
+/// largest gain a crossing decides nothing (a gain margin of 10¹⁰ beyond the peak), and deep in
+/// a roll-off the sign of `Im G` is decided by terms the data's own rounding leaves (random
+/// systems cross there at gain margins of 10¹³–10³⁰, found or not by any double-precision
+/// scan).
+const PHASE_FLOOR: f64 = 1e-10;
 
 /// One crossing of the open-loop frequency response.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -122,10 +135,17 @@ impl Scan {
         Ok(Self { eval, w, g })
     }
 
-    /// Refine a sign change of `f(G(jω))` inside `[a, b]` by bisection in log ω.
+    /// Refine a sign change of `f(G(jω))` inside `[a, b]` by bisection in log ω on the precise
+    /// evaluation.
     fn refine(&self, f: impl Fn(Complex64) -> f64, mut a: f64, mut b: f64) -> Option<f64> {
-        let value = |w: f64| self.eval.at(w).map(&f);
+        let value = |w: f64| self.eval.precise(w).map(|(g, _, _)| f(g));
         let mut fa = value(a)?;
+        let fb = value(b)?;
+        if (fa <= 0.0) == (fb <= 0.0) {
+            // The scan's sign change was its rounding at an end that is itself the root (a
+            // crossing on a grid point, such as ω = √10 on a log grid): that end.
+            return Some(if fa.abs() <= fb.abs() { a } else { b });
+        }
         for _ in 0..200 {
             if b - a <= 1e-13 * b {
                 break;
@@ -146,7 +166,7 @@ impl Scan {
     fn crossings(
         &self,
         f: impl Fn(Complex64) -> f64 + Copy,
-        accept: impl Fn(&[Complex64; 3], Complex64) -> bool,
+        accept: impl Fn(&[Complex64; 3], f64, Complex64) -> bool,
     ) -> Vec<(f64, Complex64)> {
         let mut out = Vec::new();
         let n = self.w.len();
@@ -163,8 +183,8 @@ impl Scan {
                 None
             };
             if let Some(wr) = root {
-                if let Some(gr) = self.eval.at(wr) {
-                    if accept(&[self.g[i], gr, self.g[i + 1]], gr) {
+                if let Some((gr, _, _)) = self.eval.precise(wr) {
+                    if accept(&[self.g[i], gr, self.g[i + 1]], wr, gr) {
                         out.push((wr, gr));
                     }
                 }
@@ -205,14 +225,26 @@ pub fn frequency_figures(sys: &StateSpace) -> Result<FrequencyFigures> {
 fn margins_on(scan: &Scan, sys: &StateSpace) -> Result<Margins> {
     // Phase crossovers: Im G = 0 with Re G < 0. A sign change of Im G through a pole or a zero on
     // the imaginary axis is not a crossover: the refined |G| must lie within the bracket's range.
+    // Nor is one where |G| is within PHASE_ROUNDING of the rounding of its own sum, deep in a
+    // roll-off whose leading terms cancel: its phase there is rounding.
+    let n = sys.order().max(1) as f64;
+    let floor = PHASE_FLOOR * scan.g.iter().map(|g| g.norm()).fold(0.0, f64::max);
     let mut phase: Vec<(f64, Complex64)> = scan.crossings(
         |g| g.im,
-        |br, g| {
+        |br, w, g| {
             let (m0, m1) = (
                 br[0].norm().min(br[2].norm()),
                 br[0].norm().max(br[2].norm()),
             );
-            g.re < 0.0 && g.norm() <= 10.0 * m1 && g.norm() >= 0.1 * m0
+            let above_rounding = scan
+                .eval
+                .precise(w)
+                .is_some_and(|(g, _, size)| g.norm() > PHASE_ROUNDING * n * f64::EPSILON * size);
+            g.re < 0.0
+                && g.norm() <= 10.0 * m1
+                && g.norm() >= 0.1 * m0
+                && g.norm() >= floor
+                && above_rounding
         },
     );
     if let DcGain::Finite(g0) = sys.dc_gain()? {
@@ -228,7 +260,7 @@ fn margins_on(scan: &Scan, sys: &StateSpace) -> Result<Margins> {
         })
         .collect();
     let gain_crossings: Vec<Crossing> = scan
-        .crossings(|g| g.norm().ln(), |_, _| true)
+        .crossings(|g| g.norm().ln(), |_, _, _| true)
         .iter()
         .map(|(w, g)| Crossing {
             frequency: *w,
@@ -297,7 +329,11 @@ fn resonance_on(scan: &Scan) -> Option<Resonance> {
     if let Some(r) = peak_by_slope(scan, scan.w[i - 1], scan.w[i + 1]) {
         return Some(r);
     }
-    let mag = |lw: f64| scan.eval.at(lw.exp()).map_or(f64::INFINITY, |g| g.norm());
+    let mag = |lw: f64| {
+        scan.eval
+            .precise(lw.exp())
+            .map_or(f64::INFINITY, |(g, _, _)| g.norm())
+    };
     // Golden-section search (Kiefer 1953) on ln ω, maximising |G|, where the slope does not
     // bracket the peak (a flat top).
     let r = 0.5 * (5f64.sqrt() - 1.0);
@@ -333,7 +369,7 @@ fn resonance_on(scan: &Scan) -> Option<Resonance> {
 
 /// The peak of |G| inside `[a, b]` where `d|G|²/dω` goes from positive to negative.
 fn peak_by_slope(scan: &Scan, mut a: f64, mut b: f64) -> Option<Resonance> {
-    let slope = |w: f64| scan.eval.slope(w).map(|(g, dg)| (g.conj() * dg).re);
+    let slope = |w: f64| scan.eval.precise(w).map(|(g, dg, _)| (g.conj() * dg).re);
     if !(slope(a)? > 0.0 && slope(b)? < 0.0) {
         return None;
     }
@@ -349,7 +385,7 @@ fn peak_by_slope(scan: &Scan, mut a: f64, mut b: f64) -> Option<Resonance> {
         }
     }
     let frequency = 0.5 * (a + b);
-    let peak = scan.eval.at(frequency)?.norm();
+    let peak = scan.eval.precise(frequency)?.0.norm();
     Some(Resonance {
         peak,
         peak_db: 20.0 * peak.log10(),

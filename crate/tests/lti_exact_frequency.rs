@@ -1,0 +1,311 @@
+//! Exact frequency figures of the 240 seeded random systems of `exact_step.json`, each as a
+//! loop L = K·G with a seeded gain (tests/reference/gen_exact_frequency_fixtures.py: L(jω) by a
+//! complex LU solve, every crossing and the resonance refined by brentq to 4 ε), against the
+//! core's margins, bandwidth, resonance and the figures' ν_c in each definition.
+//!
+//! Tolerance [`TOL`] = 1e-10 relative for every frequency (crossovers, bandwidth, ν_r, ν_c), gain
+//! margin and resonance peak (issue 12), independent of any plotted grid: the core brackets on
+//! its own scan and bisects to 10⁻¹³ (10⁻¹⁵ on the resonance's slope), and a crossing's error is
+//! the rounding of `ln|L|` or `Im L` (~10⁻¹⁵·κ of the solve) over the slope there, which the
+//! generator requires to be ≥ 10⁻⁴ per unit of ln ω (else the figure is marked ill-posed and
+//! skipped). Phase margins (degrees) to 1e-10 of max(|PM|, 1°): a margin near 0° is an angle
+//! known to an absolute ~10⁻¹⁴ rad, not to a relative one.
+
+mod support;
+
+use serde_json::Value;
+use servodyn::analysis::figures::{figures, CriticalFrequencyDef, FigureDefinitions};
+use servodyn::lti::margins::{frequency_figures, Crossing};
+use servodyn::lti::StateSpace;
+use support::{fixture, floats};
+
+/// Relative tolerance of every frequency figure (see the module docs).
+const TOL: f64 = 1e-10;
+
+fn system(s: &Value, k: f64) -> StateSpace {
+    let rows: Vec<Vec<f64>> = s["a"].as_array().unwrap().iter().map(floats).collect();
+    let n = rows.len();
+    StateSpace::new(
+        nalgebra::DMatrix::from_fn(n, n, |i, j| rows[i][j]),
+        nalgebra::DVector::from_vec(floats(&s["b"])),
+        nalgebra::RowDVector::from_vec(floats(&s["c"])) * k,
+        s["d"].as_f64().unwrap() * k,
+        0.0,
+    )
+    .unwrap()
+}
+
+#[derive(Default)]
+struct Check {
+    failures: Vec<String>,
+    compared: usize,
+    skipped: usize,
+    worst: std::collections::BTreeMap<&'static str, (f64, String)>,
+}
+
+impl Check {
+    /// `got` against the fixture's `exact` (a number, or null for "does not exist") within
+    /// [`TOL`]·max(|exact|, `floor`), unless the generator marked it ill-posed.
+    fn close(
+        &mut self,
+        figure: &'static str,
+        name: &str,
+        got: Option<f64>,
+        exact: Option<f64>,
+        floor: f64,
+        ill: &Value,
+    ) {
+        if !ill.is_null() {
+            self.skipped += 1;
+            return;
+        }
+        self.compared += 1;
+        let rel = match (got, exact) {
+            (Some(g), Some(e)) if g == e => 0.0,
+            (Some(g), Some(e)) => (g - e).abs() / e.abs().max(floor),
+            (None, None) => 0.0,
+            _ => f64::INFINITY,
+        };
+        let worst = self.worst.entry(figure).or_insert((0.0, String::new()));
+        if rel > worst.0 {
+            *worst = (rel, name.to_string());
+        }
+        if rel.is_nan() || rel > TOL {
+            self.failures.push(format!(
+                "{name} {figure}: {got:?} vs exact {exact:?} (rel {rel:.1e})"
+            ));
+        }
+    }
+
+    /// The core's crossings against the fixture's, matched by frequency: each well-posed exact
+    /// crossing has its nearest core crossing within [`TOL`] (frequency and margin), and each
+    /// core crossing is an exact one (ill-posed ones included) to 10⁻⁶: none missing, none extra.
+    fn crossings(
+        &mut self,
+        what: [&'static str; 2],
+        name: &str,
+        got: &[Crossing],
+        exact: &Value,
+        floor: f64,
+    ) {
+        let exact = exact.as_array().unwrap();
+        let freq = |e: &Value| e["frequency"].as_f64().unwrap();
+        let near = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs());
+        for c in got {
+            if !exact.iter().any(|e| near(freq(e), c.frequency)) {
+                self.failures
+                    .push(format!("{name} {}: extra crossing {c:?}", what[0]));
+            }
+        }
+        for e in exact {
+            let ill = &e["ill_posed"];
+            let nearest = got.iter().min_by(|a, b| {
+                (a.frequency - freq(e))
+                    .abs()
+                    .total_cmp(&(b.frequency - freq(e)).abs())
+            });
+            match nearest {
+                Some(c) if near(c.frequency, freq(e)) => {
+                    self.close(what[0], name, Some(c.frequency), Some(freq(e)), 0.0, ill);
+                    self.close(
+                        what[1],
+                        name,
+                        Some(c.margin),
+                        e["margin"].as_f64(),
+                        floor,
+                        ill,
+                    );
+                }
+                _ if !ill.is_null() => self.skipped += 1,
+                _ => self
+                    .failures
+                    .push(format!("{name} {}: missing crossing {e}", what[0])),
+            }
+        }
+    }
+}
+
+#[test]
+fn frequency_figures_agree_with_scipy_to_1e_10() {
+    let data = fixture("exact_frequency.json");
+    let systems = data["systems"].as_array().unwrap();
+    assert!(systems.len() >= 200);
+    let mut check = Check::default();
+    // Every system in an optimised build (`cargo test --release`); in a debug one (the time
+    // budget of `npm test`) every third, and `figures` (which also computes the time figures)
+    // on every 24th.
+    let (every, stride) = if cfg!(debug_assertions) {
+        (3, 24)
+    } else {
+        (1, 1)
+    };
+    for (i, s) in systems.iter().enumerate().filter(|(i, _)| i % every == 0) {
+        let name = s["name"].as_str().unwrap();
+        let e = &s["exact"];
+        let k = e["k"].as_f64().unwrap();
+        let loop_tf = system(s, k);
+        let plant = system(s, 1.0);
+        let f = frequency_figures(&loop_tf).unwrap();
+        let m = &f.margins;
+        check.crossings(
+            ["gain crossing", "phase margin"],
+            name,
+            &m.gain_crossings,
+            &e["gain_crossings"],
+            1.0,
+        );
+        check.crossings(
+            ["phase crossing", "gain margin"],
+            name,
+            &m.phase_crossings,
+            &e["phase_crossings"],
+            0.0,
+        );
+        let none = Value::Null;
+        let pm = &e["phase_margin"];
+        let pm_ill = if pm.is_null() {
+            &none
+        } else {
+            &pm["ill_posed"]
+        };
+        check.close(
+            "selected PM",
+            name,
+            m.phase_margin,
+            pm["margin"].as_f64(),
+            1.0,
+            pm_ill,
+        );
+        check.close(
+            "ω_gc",
+            name,
+            m.gain_crossover,
+            pm["frequency"].as_f64(),
+            0.0,
+            pm_ill,
+        );
+        let gm = &e["gain_margin"];
+        let gm_ill = if gm.is_null() {
+            &none
+        } else {
+            &gm["ill_posed"]
+        };
+        check.close(
+            "selected GM",
+            name,
+            m.gain_margin,
+            gm["margin"].as_f64(),
+            0.0,
+            gm_ill,
+        );
+        check.close(
+            "ω_pc",
+            name,
+            m.phase_crossover,
+            gm["frequency"].as_f64(),
+            0.0,
+            gm_ill,
+        );
+        // Bandwidth and resonance of G (K only scales |L|).
+        let g = frequency_figures(&plant).unwrap();
+        let bw = &e["bandwidth"];
+        let bw_ill = if bw.is_null() {
+            &none
+        } else {
+            &bw["ill_posed"]
+        };
+        check.close(
+            "bandwidth",
+            name,
+            g.bandwidth,
+            bw["frequency"].as_f64(),
+            0.0,
+            bw_ill,
+        );
+        let r = &e["resonance"];
+        let r_ill = if r.is_null() { &none } else { &r["ill_posed"] };
+        check.close(
+            "ν_r",
+            name,
+            g.resonance.map(|r| r.frequency),
+            r["frequency"].as_f64(),
+            0.0,
+            r_ill,
+        );
+        check.close(
+            "resonance peak",
+            name,
+            g.resonance.map(|r| r.peak),
+            r["peak"].as_f64(),
+            0.0,
+            r_ill,
+        );
+        if i % stride != 0 {
+            continue;
+        }
+        // The figures of L: ν_c in each definition (the displacement settles, so the primary
+        // characteristic is the displacement), ν_r and the margins, through `figures`.
+        for def in [
+            CriticalFrequencyDef::PhaseCrossover,
+            CriticalFrequencyDef::Bandwidth,
+        ] {
+            let defs = FigureDefinitions {
+                critical_frequency: def,
+                ..FigureDefinitions::default()
+            };
+            let fig = figures(&loop_tf, &defs).unwrap();
+            let (exact, ill) = match def {
+                CriticalFrequencyDef::PhaseCrossover => {
+                    (gm["frequency"].as_f64().filter(|w| *w > 0.0), gm_ill)
+                }
+                CriticalFrequencyDef::Bandwidth => (bw["frequency"].as_f64(), bw_ill),
+            };
+            check.close(
+                "figures ν_c",
+                name,
+                fig.critical_frequency.value(),
+                exact,
+                0.0,
+                ill,
+            );
+            check.close(
+                "figures ν_r",
+                name,
+                fig.resonance_frequency.value(),
+                r["frequency"].as_f64(),
+                0.0,
+                r_ill,
+            );
+            check.close(
+                "figures GM",
+                name,
+                fig.gain_margin.value(),
+                gm["margin"].as_f64(),
+                0.0,
+                gm_ill,
+            );
+            check.close(
+                "figures PM",
+                name,
+                fig.phase_margin.value(),
+                pm["margin"].as_f64(),
+                1.0,
+                pm_ill,
+            );
+        }
+    }
+    println!(
+        "{} frequency figures compared, {} skipped as ill-posed; worst relative error:",
+        check.compared, check.skipped
+    );
+    for (figure, (rel, at)) in &check.worst {
+        println!("  {figure:16} {rel:.1e} ({at})");
+    }
+    assert!(
+        check.failures.is_empty(),
+        "{} of {} figures off:\n{}",
+        check.failures.len(),
+        check.compared,
+        check.failures.join("\n")
+    );
+}
