@@ -1,7 +1,7 @@
 //! The controller inside the nonlinear LHMPD simulation (crate/src/control/nonlinear.rs), and the
 //! assisted optimisation run on it (derivative-free, with progress and cancellation).
 
-use servodyn::control::nonlinear::{simulate_loop, NonlinearSettings};
+use servodyn::control::nonlinear::{simulate_loop_unchecked, NonlinearSettings};
 use servodyn::control::optimise::OptimiseRequest;
 use servodyn::control::request::LoopRequest;
 use servodyn::lti::time_grid::TimeGrid;
@@ -24,7 +24,7 @@ const SETTINGS: NonlinearSettings = NonlinearSettings {
 #[test]
 fn p_law_runs_inside_the_simulation() {
     let grid = TimeGrid::from_end(1.0, 2001).unwrap();
-    let run = simulate_loop(
+    let run = simulate_loop_unchecked(
         &design(r#"{"law": "p", "params": {"K_P": 0.1}}"#),
         &SETTINGS,
         grid,
@@ -36,7 +36,7 @@ fn p_law_runs_inside_the_simulation() {
     assert!(run.displacement.windows(2).all(|w| w[1] >= w[0] - 1e-9));
     assert!(run.displacement.iter().all(|z| *z < 0.5));
     let lpm: LoopRequest = serde_json::from_str(r#"{"plant": {"model": "lpm"}}"#).unwrap();
-    assert!(simulate_loop(&lpm, &SETTINGS, grid)
+    assert!(simulate_loop_unchecked(&lpm, &SETTINGS, grid)
         .unwrap_err()
         .to_string()
         .contains("LHMPD"));
@@ -50,7 +50,7 @@ fn p_law_runs_inside_the_simulation() {
 #[test]
 fn integral_action_against_the_nonlinear_steady_error() {
     let grid = TimeGrid::from_end(3.0, 3001).unwrap();
-    let p = simulate_loop(
+    let p = simulate_loop_unchecked(
         &design(r#"{"law": "p", "params": {"K_P": 0.1}}"#),
         &SETTINGS,
         grid,
@@ -62,7 +62,7 @@ fn integral_action_against_the_nonlinear_steady_error() {
         p.displacement[1000]
     );
     let pi = |ki: f64| {
-        simulate_loop(
+        simulate_loop_unchecked(
             &design(&format!(
                 r#"{{"law": "pi", "params": {{"K_P": 0.2, "K_I": {ki}}}}}"#
             )),
