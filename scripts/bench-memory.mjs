@@ -1,6 +1,7 @@
 // Memory benchmark (part of `npm run bench`): the instrument with every view open, after an
 // assisted optimisation (PID on the pneumatic motor, K_P and K_D, ITAE) and a 1,000,000-row CSV
-// import (26 MB, three columns) into the measured-data view, in headless Chromium. The JS heaps
+// import (26 MB, three columns) into the instrument's measured record (kept and compared in its
+// worker), in headless Chromium. The JS heaps
 // of the page and its workers come from performance.measureUserAgentSpecificMemory() (which
 // needs a cross-origin isolated page: the site is served with COOP/COEP here), and the
 // WebAssembly memories, which that count leaves out, from the instances themselves: an init
@@ -97,6 +98,8 @@ try {
     return Number(status.dataset.rows);
   });
   if (rows !== 1_000_000) throw new Error(`the import read ${rows} rows`);
+  // The record is compared with the design in its worker; the page receives the overlay.
+  await page.waitForFunction(() => /1000000 samples/.test(document.querySelector('#error-figures caption')?.textContent ?? ''), null, { timeout: 60000 });
   await page.waitForTimeout(500);
 
   const memory = await page.evaluate(async () => {

@@ -370,13 +370,26 @@ fn servodyn_catalogue_is_the_browsers_catalogue_with_the_model_profiles() {
         .iter()
         .map(|m| m["kind"].as_str().unwrap())
         .collect();
-    assert_eq!(kinds, ["lpm", "lhmpd", "lhmpd_nonlinear", "blocks", "tf"]);
+    assert_eq!(
+        kinds,
+        [
+            "lpm",
+            "lpm_nonlinear",
+            "lhmpd",
+            "lhmpd_nonlinear",
+            "blocks",
+            "tf"
+        ]
+    );
     // A profile's sliders are its drive's parameter table; its amplitude the input's default.
     assert_eq!(v["models"][0]["params"], v["lpm"]["params"]);
     assert_eq!(
         v["models"][0]["input"]["amplitude"],
         v["lpm"]["input"]["default"]
     );
+    assert_eq!(v["models"][1]["params"], v["lpm"]["params"]);
+    assert_eq!(v["models"][1]["nonlinear"], true);
     assert_eq!(v["models"][2]["params"], v["lhmpd"]["params"]);
-    assert_eq!(v["models"][2]["nonlinear"], true);
+    assert_eq!(v["models"][3]["params"], v["lhmpd"]["params"]);
+    assert_eq!(v["models"][3]["nonlinear"], true);
 }

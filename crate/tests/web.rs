@@ -358,7 +358,7 @@ fn catalogue_lists_the_blocks_both_models_and_the_unit_factors() {
         .collect();
     assert_eq!(placements, ["forward", "feedback"]);
     let models = Array::from(&field(&c, "models"));
-    assert_eq!(models.length(), 5);
+    assert_eq!(models.length(), 6);
     let cycle = Array::from(&field(&c, "signals"))
         .iter()
         .find(|s| field(s, "kind").as_string().as_deref() == Some("cycle"))

@@ -27,8 +27,8 @@ mod native {
 mod browser {
     use js_sys::{Array, Float64Array, Function, Reflect, Uint32Array, JSON};
     use servodyn::bindings::{
-        compare, fit, guess_mapping, lpm_parameters, measured_figures, measurement, simulate,
-        CsvImport,
+        compare, fit, frame, guess_mapping, lpm_parameters, measured_figures, measurement,
+        simulate, CsvImport,
     };
     use wasm_bindgen::{JsCast, JsValue};
     use wasm_bindgen_test::wasm_bindgen_test;
@@ -72,6 +72,69 @@ mod browser {
 
     /// Decimal-comma text, split inside numbers, parses to the exact values (the parser's decimal
     /// conversion is Rust's correctly rounded `f64` parse, so equality is exact).
+    /// The worker's door: a table kept in the instance (`finishTable`), compared with a frame's
+    /// design and fitted by design keys. The record is the frame's own time view of a PI loop
+    /// around the LPM with b_m = 1.5; the design with b_m = 1.5 compares at fit ≈ 100 %, and the
+    /// fit from b_m = 1.0 recovers 1.5 (crate/tests/frame_measured.rs checks the same natively).
+    #[wasm_bindgen_test]
+    fn a_kept_table_is_compared_with_a_design_and_fits_its_keys() {
+        let design = |b_m: f64| {
+            format!(
+                r#"{{"plant": {{"model": "lpm", "params": {{"b_m": {b_m}}}}}, "structure": "closed",
+                    "controller": {{"law": "pi", "params": {{"K_P": 2, "K_I": 1}}}}}}"#
+            )
+        };
+        let command = r#"{"kind": "step", "base": 0, "amplitude": 5, "t_start": 0}"#;
+        let request = |b_m: f64| {
+            js(&format!(
+                r#"{{"design": {}, "command": {command}, "views": ["time"], "t_end": 2, "units": "dancms"}}"#,
+                design(b_m)
+            ))
+        };
+        let time = field(&frame(request(1.5)).unwrap(), "time");
+        let (t, z) = (samples(&time, "t"), samples(&time, "displacement"));
+        let csv: String = std::iter::once("t [s],z [cm]\n".to_string())
+            .chain(t.iter().zip(&z).map(|(t, z)| format!("{t},{z}\n")))
+            .collect();
+        let mut parser = CsvImport::new(None).unwrap();
+        parser.push(csv.as_bytes()).unwrap();
+        let table = parser.finish_table().unwrap();
+        let summary = table.summary().unwrap();
+        assert_eq!(number(&summary, "rows"), t.len() as f64);
+        let mapping = field(&summary, "mapping");
+        let window = js("{}");
+        let compared = table
+            .compare_design(mapping.clone(), window.clone(), request(1.5))
+            .unwrap();
+        let channel = Array::from(&field(&compared, "channels")).get(0);
+        let figures = field(&channel, "figures");
+        assert!(
+            number(&figures, "fit_percent") > 99.9,
+            "{:?}",
+            JSON::stringify(&figures)
+        );
+        assert!(
+            Array::from(&field(&field(&compared, "overlay"), "t")).length() as usize <= t.len()
+        );
+        let problem = js(&format!(
+            r#"{{"design": {}, "command": {command},
+                "parameters": [{{"key": "plant.b_m", "start": 1.0, "lower": 0.8, "upper": 1.8}}],
+                "fit": ["displacement"]}}"#,
+            design(1.0)
+        ));
+        let report = table
+            .fit_design(mapping, window.clone(), problem, None)
+            .unwrap();
+        let fitted = Array::from(&field(&report, "parameters")).get(0);
+        assert!(
+            (number(&fitted, "value") - 1.5).abs() < 1.5e-4,
+            "{:?}",
+            JSON::stringify(&fitted)
+        );
+        let message = error_message(table.compare_design(js("{}"), window, request(1.5)));
+        assert!(message.contains("time"), "{message}");
+    }
+
     #[wasm_bindgen_test]
     fn a_decimal_comma_file_pushed_in_pieces_parses_to_its_values() {
         let text = "# logger\nZeit [s];Weg [cm]\n0,00;0,5\n0,25;1,25\n0,50;-2,125\n";

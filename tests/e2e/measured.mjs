@@ -1,11 +1,14 @@
-// End-to-end test of the measured-data view (www/src/measured/) on the built site in headless
-// Chromium: loads a SYNTHETIC example and checks the overlay, error figures with PASS/FAIL and
-// dynamic figures; imports a malformed file and checks the error names its line and the previous
-// record stays; fits m and b_m of the LPM example and applies them; cancels a fit; imports a
-// 1,000,000-row file generated in the page through the worker while checking that frames keep
-// coming (no gap of 300 ms; parsing the file on the page would block it for its whole parse, ~0.5 s)
-// and progress arrives. Fails on any console error, page error or failed request.
-// Screenshots go to tests/e2e/artifacts/. Prints `measured: N passed, M failed`.
+// End-to-end test of the measured record as part of the instrument (www/src/measured/) on the
+// built site in headless Chromium: loads a SYNTHETIC example (the instrument takes its drive and
+// command), checks the record on the instrument's own time plots, the error figures with
+// PASS/FAIL and the dynamic figures against the design; imports a malformed file and checks the
+// error names its line and the previous record stays; identifies m and b_m of the instrument's
+// design and applies them (the sliders take them, the comparison passes); cancels a fit (the
+// restarted worker gets the record again); trims and shifts the window; lists a block chain's
+// parameters as the fit's keys; imports a 1,000,000-row file in the worker while frames keep
+// coming and is compared there (scripts/bench-memory.mjs measures what the page holds). Fails on any console
+// error, page error or failed request. Screenshots go to tests/e2e/artifacts/. Prints
+// `measured: N passed, M failed`.
 import { join } from 'node:path';
 
 import { artifacts, assert, check, finish, noProblems, openSite, paintedPixels } from './harness.mjs';
@@ -15,26 +18,43 @@ async function errorRow(page, characteristic) {
   return page.$$eval(`#error-figures tr[data-characteristic="${characteristic}"] td`, (tds) => tds.map((td) => td.textContent));
 }
 
+/** The legend labels of the instrument's chart `name` (uPlot's legend). */
+async function legend(page, name) {
+  return page.$$eval(`[data-chart="${name}"] .u-legend .u-label`, (labels) => labels.map((l) => l.textContent));
+}
+
+/** Wait until the comparison shows a new table (after an edit of the design or the window). */
+async function nextComparison(page, edit) {
+  await page.evaluate(() => { document.querySelector('#error-figures tbody').dataset.seen = '1'; });
+  await edit();
+  await page.waitForFunction(() => document.querySelector('#error-figures tbody')?.dataset.seen !== '1', null, { timeout: 30000 });
+}
+
 const { server, page, problems, close } = await openSite({ viewport: { width: 1280, height: 1000 } });
 try {
   await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
-  await page.waitForSelector('#example-select');
+  await page.waitForSelector('#view-measured #example-select', { timeout: 30000 });
 
-  await check('an example loads: SYNTHETIC label, overlay, error figures with PASS/FAIL, dynamic figures', async () => {
+  await check('an example loads into the instrument: its drive and command, the record on the time plots, figures against the design', async () => {
     assert(await page.isVisible('.synthetic'), 'the SYNTHETIC label is not visible');
+    assert((await page.$$('#measured')).length === 0, 'a second measured view is mounted below the panel');
     await page.selectOption('#example-select', { label: 'LPM flow step 50 cm³/s, CSV with units (lpm_flow_step.csv)' });
     await page.click('#example-load');
-    await page.waitForSelector('#error-figures tr[data-characteristic="velocity"]', { timeout: 20000 });
+    await page.waitForSelector('#error-figures tr[data-characteristic="velocity"] td.verdict', { timeout: 30000 });
     const status = await page.innerText('#import-status');
     assert(/751 rows × 4 columns/.test(status), `import status reads "${status}"`);
+    assert((await page.inputValue('#model')) === 'lpm_nonlinear', `the instrument shows ${await page.inputValue('#model')}`);
     for (const c of ['displacement', 'velocity']) {
       const cells = await errorRow(page, c);
       assert(cells.length === 5, `${c}: ${cells.length} cells`);
       assert(cells.slice(0, 4).every((t) => /\d/.test(t)), `${c}: figures ${cells.join(' | ')}`);
       assert(cells[4] === 'PASS' || cells[4] === 'FAIL', `${c}: verdict "${cells[4]}"`);
-      assert((await paintedPixels(page, `#overlay-${c}`)) > 500, `${c}: overlay not painted`);
-      assert((await paintedPixels(page, `#residual-${c}`)) > 500, `${c}: residual not painted`);
     }
+    // The record is a series of the instrument's own z and ż plots, beside the design's curve.
+    await page.waitForFunction(() => [...document.querySelectorAll('[data-chart="displacement"] .u-legend .u-label')].some((l) => /measured/.test(l.textContent)), null, { timeout: 30000 });
+    assert((await legend(page, 'velocity')).some((l) => /ż measured/.test(l)), `velocity legend: ${(await legend(page, 'velocity')).join(', ')}`);
+    assert(!(await legend(page, 'acceleration')).some((l) => /measured/.test(l)), 'the record has no acceleration, yet one is drawn');
+    assert((await paintedPixels(page, '[data-chart="displacement"]')) > 500, 'the displacement plot is not painted');
     const rise = await page.$$eval('#dynamic-figures tbody tr', (rows) => rows[0].textContent);
     assert(/rise time.*\d.*s.*\d.*s/.test(rise), `rise time row reads "${rise}"`);
     await page.screenshot({ path: join(artifacts, 'measured-example.png'), fullPage: true });
@@ -51,34 +71,37 @@ try {
     const message = await page.innerText('#import-error');
     assert(/broken\.csv/.test(message) && /line 4/.test(message), `error reads "${message}"`);
     assert((await errorRow(page, 'velocity')).join() === before.join(), 'the figures changed');
-    assert(/751 rows/.test(await page.getAttribute('#import-status', 'data-rows').then((r) => `${r} rows`)), 'the table changed');
-    await page.screenshot({ path: join(artifacts, 'measured-malformed.png'), fullPage: true });
+    assert((await page.getAttribute('#import-status', 'data-rows')) === '751', 'the record changed');
   });
 
-  await check('identify m and b_m on the LPM example: fitted values ± s.e., apply', async () => {
+  await check('identify the design’s m and b_m: fitted values ± s.e.; the instrument takes them', async () => {
     // The example was generated with m = 0.35, b_m = 1.2 and a 3 ms velocity-sensor lag; the
-    // core's test (crate/tests/identify_examples.rs) finds m ≈ 0.353, b_m ≈ 1.210 from (0.2, 1.6).
-    await page.fill('#fit-start-m', '0.2');
-    await page.fill('#fit-start-b_m', '1.6');
-    assert(await page.isChecked('#fit-use-m'), 'm not chosen');
-    assert(await page.isChecked('#fit-use-b_m'), 'b_m not chosen');
+    // core's test (crate/tests/frame_measured.rs) finds m ≈ 0.353, b_m ≈ 1.210 from (0.2, 1.6),
+    // the design's values here.
+    await nextComparison(page, async () => {
+      await page.fill('#p-m-value', '0.2');
+      await page.fill('#p-b_m-value', '1.6');
+    });
+    assert((await page.innerText('#fit-start-plant-m')).startsWith('0.2'), `start of m: ${await page.innerText('#fit-start-plant-m')}`);
+    await page.check('#fit-use-plant-m');
+    await page.check('#fit-use-plant-b_m');
     assert(await page.isChecked('#fit-target-velocity'), 'velocity not chosen');
     await page.click('#fit-run');
     await page.waitForSelector('#fit-values', { timeout: 60000 });
     const fitted = async (key) => Number.parseFloat(await page.innerText(`#fit-values tr[data-key="${key}"] td.fitted`));
-    const m = await fitted('m');
-    const bm = await fitted('b_m');
+    const m = await fitted('plant.m');
+    const bm = await fitted('plant.b_m');
     assert(Math.abs(m - 0.353) < 0.005, `m = ${m}`);
     assert(Math.abs(bm - 1.21) < 0.01, `b_m = ${bm}`);
     assert((await paintedPixels(page, '#fit-convergence')) > 300, 'convergence plot not painted');
     await page.screenshot({ path: join(artifacts, 'measured-fit.png'), fullPage: true });
-    await page.click('#fit-apply');
-    assert(Math.abs(Number(await page.inputValue('#param-m')) - m) < 1e-4, 'm not applied');
+    await nextComparison(page, () => page.click('#fit-apply'));
+    assert(Math.abs(Number(await page.inputValue('#p-m-value')) - m) < 1e-4, `m not applied: ${await page.inputValue('#p-m-value')}`);
     const after = await errorRow(page, 'velocity');
     assert(after[4] === 'PASS', `velocity after applying: ${after.join(' | ')}`);
   });
 
-  await check('a running fit can be cancelled', async () => {
+  await check('a running fit can be cancelled; the restarted worker gets the record again', async () => {
     // Run and cancel in one task: the fit of this small example may otherwise finish first.
     await page.evaluate(() => {
       document.querySelector('#fit-run').click();
@@ -86,17 +109,25 @@ try {
     });
     await page.waitForFunction(() => /cancelled/.test(document.querySelector('#fit-status')?.textContent ?? ''));
     assert(!(await page.isDisabled('#fit-run')), 'identify stays disabled');
+    // The cancel ended the worker that kept the table: the next comparison imports it again.
+    await page.click('#view-measured details > summary');
+    await nextComparison(page, async () => {
+      await page.fill('#win-end', '1');
+      await page.dispatchEvent('#win-end', 'change');
+    });
+    const notes = await page.innerText('#compare-notes');
+    assert(/trimmed to 501 of 751 samples/.test(notes), `notes read "${notes}"`);
+    assert((await page.innerText('#compute-error')) === '', await page.innerText('#compute-error'));
   });
 
-  await check('time offset and trimming: the window is applied and noted', async () => {
-    await page.fill('#win-end', '1');
-    await page.dispatchEvent('#win-end', 'change');
-    await page.waitForFunction(() => /trimmed to 501 of 751 samples/.test(document.querySelector('#compare-notes')?.textContent ?? ''));
+  await check('a record shifted before the command is refused naming the window; the last comparison stays', async () => {
+    const before = await errorRow(page, 'velocity');
     await page.fill('#win-offset', '2');
     await page.dispatchEvent('#win-offset', 'change');
+    await page.waitForFunction(() => document.querySelector('#compute-error')?.textContent !== '');
     const error = await page.innerText('#compute-error');
-    assert(/before the simulation starts/.test(error), `a record before t = 0 reads "${error}"`);
-    assert((await errorRow(page, 'velocity')).length === 5, 'the last good comparison is not kept');
+    assert(/samples at t ≥ 0/.test(error), `a record before t = 0 reads "${error}"`);
+    assert((await errorRow(page, 'velocity')).join() === before.join(), 'the last good comparison is not kept');
     await page.fill('#win-offset', '0');
     await page.fill('#win-end', '');
     await page.dispatchEvent('#win-end', 'change');
@@ -114,18 +145,28 @@ try {
     await page.click('#example-load');
     await page.waitForFunction(() => /^lpm_velocity_1kHz\.txt: 801 rows × 1 columns/.test(document.querySelector('#import-status')?.textContent ?? ''));
     assert((await page.inputValue('#map-time')) === 'rate' && (await page.inputValue('#map-rate')) === '1000', 'sample rate not set');
-    assert((await errorRow(page, 'velocity')).length === 5, 'velocity not compared');
+    await page.waitForSelector('#error-figures tr[data-characteristic="velocity"] td.verdict', { timeout: 30000 });
     await page.selectOption('#example-select', { label: 'LHMPD current step 0.06 A, tab-separated (lhmpd_current_step.tsv)' });
     await page.click('#example-load');
-    await page.waitForSelector('#error-figures tr[data-characteristic="displacement"]');
     await page.waitForFunction(() => /^lhmpd_current_step\.tsv/.test(document.querySelector('#import-status')?.textContent ?? ''));
+    await page.waitForSelector('#error-figures tr[data-characteristic="displacement"] td.verdict', { timeout: 30000 });
+    assert((await page.inputValue('#model')) === 'lhmpd_nonlinear', `the instrument shows ${await page.inputValue('#model')}`);
     const z = await errorRow(page, 'displacement');
-    assert(z[4] === 'PASS' || z[4] === 'FAIL', `LHMPD displacement: ${z.join(' | ')}`);
-    assert(await page.isDisabled('#fit-run'), 'identify is offered for the hydraulic model');
+    assert(z[4] === 'PASS', `LHMPD displacement against the nonlinear simulation: ${z.join(' | ')}`);
+    const keys = await page.$$eval('.fit-params input[type=checkbox]', (boxes) => boxes.map((b) => b.id));
+    assert(keys.length > 3 && keys.every((k) => /^fit-use-plant-[A-Za-z]/.test(k)), `the hydraulic motor’s parameters: ${keys.join(', ')}`);
     await page.screenshot({ path: join(artifacts, 'measured-hydraulic.png'), fullPage: true });
   });
 
-  await check('a 1,000,000-row file imports in the worker while the page keeps drawing frames', async () => {
+  await check('a block chain’s parameters are the fit’s keys (plant.b<k>.<param>)', async () => {
+    await page.selectOption('#model', 'blocks');
+    await page.waitForSelector('#fit-use-plant-b0-K', { timeout: 30000 });
+    const keys = await page.$$eval('.fit-params input[type=checkbox]', (boxes) => boxes.map((b) => b.id));
+    assert(keys.every((k) => /^fit-use-plant-b\d+-/.test(k)), `keys: ${keys.join(', ')}`);
+    await page.waitForSelector('#error-figures tr[data-characteristic="displacement"]');
+  });
+
+  await check('a 1,000,000-row file imports in the worker while the page keeps drawing frames, and is compared there', async () => {
     const stats = await page.evaluate(async () => {
       const rows = 1_000_000;
       const parts = ['t [s],z [cm],v [cm/s]\n'];
@@ -145,14 +186,10 @@ try {
       let maxGap = 0;
       let last = performance.now();
       const values = new Set();
-      let importing = true;
       const started = performance.now();
       await new Promise((resolve) => {
         const frame = (now) => {
-          // Count only frames while the worker imports (progress < 1): the page's own work on the
-          // finished table (plots of 10⁶ points) is not the import.
-          importing = progress.value < 1;
-          if (importing) {
+          if (progress.value < 1) {
             frames += 1;
             maxGap = Math.max(maxGap, now - last);
             values.add(progress.value);
@@ -168,13 +205,8 @@ try {
         input.dispatchEvent(new Event('change'));
       });
       return {
-        frames,
-        maxGap,
-        progressValues: values.size,
-        wall: performance.now() - started,
-        workerMs: Number(status.dataset.ms),
-        rows: Number(status.dataset.rows),
-        bytes: file.size,
+        frames, maxGap, progressValues: values.size, wall: performance.now() - started,
+        workerMs: Number(status.dataset.ms), rows: Number(status.dataset.rows), bytes: file.size,
         error: document.querySelector('#import-error').textContent,
       };
     });
@@ -184,7 +216,7 @@ try {
     assert(stats.progressValues >= 5, `only ${stats.progressValues} progress values`);
     assert(stats.frames >= 10, `only ${stats.frames} frames during the import`);
     assert(stats.maxGap < 300, `a frame gap of ${stats.maxGap} ms during the import`);
-    await page.waitForSelector('#error-figures tr[data-characteristic="displacement"]', { timeout: 30000 });
+    await page.waitForFunction(() => /1000000 samples/.test(document.querySelector('#error-figures caption')?.textContent ?? ''), null, { timeout: 60000 });
     await page.screenshot({ path: join(artifacts, 'measured-million.png'), fullPage: true });
   });
 

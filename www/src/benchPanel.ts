@@ -71,8 +71,9 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
   }
   const core = await loadCore();
   const state = panel.getState();
-  const request = frameRequest(state, profileOf(core.catalogue(), state.model), {
-    units: state.units, views: ['time', 'bode', 'nyquist', 'roots', 'figures'], definitions: definitionsOf(state.definitions), interactive: true,
+  const catalogue = core.catalogue();
+  const request = frameRequest(state, profileOf(catalogue, state.model), {
+    units: state.units, views: ['time', 'bode', 'nyquist', 'roots', 'figures'], definitions: definitionsOf(catalogue.figures, state.definitions), interactive: true,
   });
   const alone = times.map(() => {
     const start = performance.now();

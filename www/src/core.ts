@@ -16,7 +16,7 @@ import init, * as wasm from '../pkg/servodyn.js';
 import { compileCoreModule, type CoreKind } from './coreModule';
 import type { LabCore } from './labCore';
 
-export type { ImportOptions, LabCore } from './labCore';
+export type { ImportOptions, LabCore, TableSummary } from './labCore';
 export type { CoreKind } from './coreModule';
 
 export type * from '../pkg/servodyn.js';

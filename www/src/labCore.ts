@@ -4,8 +4,9 @@
 // the workers that run those jobs, and the page's measured-data view (core.ts's loadLabCore).
 import init, * as lab from '../pkg-lab/servodyn.js';
 
-/** The options of a CSV import (declared by the full module only). */
-export type { ImportOptions } from '../pkg-lab/servodyn.js';
+/** The options of a CSV import and what the page sees of a table the worker keeps (declared by
+ *  the full module only). */
+export type { ImportOptions, TableSummary } from '../pkg-lab/servodyn.js';
 
 /** The full module's exported functions. */
 export type LabCore = Omit<typeof lab, 'default' | 'initSync'>;

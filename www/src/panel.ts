@@ -2,20 +2,22 @@
 // panelState.ts). Three parts: the controller (instrument/frameLoop.ts: one `core.frame` call per
 // animation frame, the deferred views and background families in the Web Worker, stale answers
 // dropped by request id), the controls column (instrument/controlsView.ts) and the views column
-// (instrument/viewsView.ts), both built from the core's catalogue and model profiles. Every
-// number comes from the WebAssembly core.
+// (instrument/viewsView.ts), both built from the core's catalogue and model profiles, and the
+// measured record (measured/measuredPanel.ts: overlaid on the time plots, compared with the
+// design, fitted to it), whose code loads once the first figures are on screen. Every number
+// comes from the WebAssembly core.
 import type { Core } from './core';
 import { errorMessage, loadCore } from './core';
 import { el } from './dom';
 import { controlSections } from './instrument/controlsView';
 import { figuresView } from './instrument/figuresView';
-import { createFrameLoop } from './instrument/frameLoop';
+import { createFrameLoop, type RecordHook } from './instrument/frameLoop';
 import { createJobClient } from './instrument/jobs';
 import { optimiseView } from './instrument/optimiseView';
 import { plotsView } from './instrument/plotsView';
-import { profileOf } from './instrument/profiles';
 import type { SweepView } from './instrument/sweepView';
 import { buildViews } from './instrument/viewsView';
+import { afterFirstFigures } from './platform/firstFigures';
 import { defaultPanelState, type Panel, type PanelState } from './panelState';
 
 const clone = <T>(value: T): T => JSON.parse(JSON.stringify(value)) as T;
@@ -39,19 +41,21 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
   const status = el('p', { class: 'status field-error', role: 'alert', id: 'status' });
   const controls = el('aside', { class: 'controls', 'aria-label': 'Controls' });
   const views = el('div', { class: 'views' });
+  const record: { hook: RecordHook | null } = { hook: null };
+  const measured = el('section', { class: 'view measured', id: 'view-measured', 'aria-label': 'Measured record' });
   const loop = createFrameLoop({
     core, catalogue, jobs, state, plots, figures, status, announce, notify,
-    sweeps: () => sweeps, familyOn: () => familyBox.on,
+    sweeps: () => sweeps, familyOn: () => familyBox.on, record: () => record.hook,
   });
   const rebuildControls = (): void => { controls.replaceChildren(...controlSections(controlsContext)); };
   const optimise = optimiseView({
-    core, catalogue, state, modelSpecs: () => profileOf(catalogue, state().model).params,
+    core, catalogue, state,
     applied: () => { rebuildControls(); loop.changed(); },
   });
   const rebuildAll = (): void => {
     applyTheme(state());
     rebuildControls();
-    sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, status, announce, familyBox });
+    sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, status, announce, familyBox, measured });
   };
   const controlsContext = { core, catalogue, state, loop, optimise, rebuildControls, rebuildAll, applyTheme: () => applyTheme(state()) };
   root.replaceChildren(controls, views);
@@ -64,6 +68,17 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
     loop.changed();
   };
   rebuild();
+  afterFirstFigures(() => void import('./measured/measuredPanel').then((m) => {
+    record.hook = m.mountMeasuredPanel(measured, {
+      catalogue, state,
+      request: () => loop.request(),
+      applied: (structural) => {
+        if (structural) { loop.reset(); rebuildAll(); } else rebuildControls();
+        loop.changed();
+      },
+      redraw: () => loop.recordChanged(),
+    });
+  }, (err: unknown) => { measured.textContent = `The measured record could not load: ${errorMessage(err)}`; }));
   return rebuild;
 }
 

@@ -8,7 +8,7 @@
 //! worker can import a file and hand the table to the page (every array is transferable).
 //! Mappings, windows, step options and fit problems are the core's own types read by serde.
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
@@ -90,6 +90,15 @@ impl CsvImport {
     pub fn finish(&mut self) -> Result<JsValue, JsError> {
         let parser = self.parser.take().ok_or_else(spent)?;
         to_js(&ImportedTable::from(&parser.finish().map_err(js_error)?))
+    }
+
+    /// The file has ended: the table, kept in this instance ([`MeasuredTable`]).
+    #[wasm_bindgen(js_name = finishTable)]
+    pub fn finish_table(&mut self) -> Result<MeasuredTable, JsError> {
+        let parser = self.parser.take().ok_or_else(spent)?;
+        Ok(MeasuredTable {
+            table: parser.finish().map_err(js_error)?,
+        })
     }
 }
 
@@ -179,4 +188,86 @@ fn table_from_js(value: JsValue) -> Result<Table, JsError> {
             what: format!("table: {what}"),
         })
     })
+}
+
+/// An imported table kept in this WebAssembly instance (`CsvImport.finishTable()`): the
+/// worker that imported a record answers every comparison and fit from it, so a 10⁶-row record
+/// crosses to JavaScript never, and to the page only as the decimated overlay.
+#[wasm_bindgen(js_name = MeasuredTable)]
+pub struct MeasuredTable {
+    table: Table,
+}
+
+/// What the page shows of a kept table: its dialect, columns (name, unit), rows and the
+/// mapping guessed from the header.
+#[derive(Serialize, Tsify)]
+pub struct TableSummary {
+    /// How the file was written.
+    dialect: crate::data::Dialect,
+    /// Each column's name and unit (values stay in the worker).
+    columns: Vec<ColumnName>,
+    /// Data rows.
+    rows: usize,
+    /// The mapping proposed from the header ([`crate::data::guess_mapping`]).
+    mapping: ColumnMapping,
+}
+
+/// A column's name and unit.
+#[derive(Serialize, Tsify)]
+pub struct ColumnName {
+    /// Name from the header (or `column N`).
+    name: String,
+    /// Unit from the header.
+    unit: Option<String>,
+}
+
+#[wasm_bindgen(js_class = MeasuredTable)]
+impl MeasuredTable {
+    /// Dialect, column names and units, rows, guessed mapping.
+    #[wasm_bindgen(unchecked_return_type = "TableSummary")]
+    pub fn summary(&self) -> Result<JsValue, JsError> {
+        to_js(&TableSummary {
+            dialect: self.table.dialect,
+            columns: self
+                .table
+                .columns
+                .iter()
+                .map(|c| ColumnName {
+                    name: c.name.clone(),
+                    unit: c.unit.clone(),
+                })
+                .collect(),
+            rows: self.table.rows(),
+            mapping: guess(&self.table),
+        })
+    }
+
+    /// The record under `mapping` and `window` against the instrument's design of the frame
+    /// `request` ([`crate::frame::measured::compare_design`]): the record decimated for the
+    /// time plots (display units), the error figures of each measured characteristic, the
+    /// dynamic figures of both sides, the notes.
+    #[wasm_bindgen(js_name = compareDesign, unchecked_return_type = "DesignComparison")]
+    pub fn compare_design(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ColumnMapping")] mapping: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TimeWindow")] window: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "FrameRequest")] request: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let m = self.measurement(mapping, window)?;
+        let request: crate::frame::FrameRequest = from_js(request, "frame request")?;
+        to_js(&crate::frame::compare_design(&request, &m).map_err(js_error)?)
+    }
+}
+
+impl MeasuredTable {
+    /// The measurement of the kept table under a JS mapping and window.
+    pub(super) fn measurement(
+        &self,
+        mapping: JsValue,
+        window: JsValue,
+    ) -> Result<Measurement, JsError> {
+        let mapping: ColumnMapping = from_js(mapping, "column mapping")?;
+        let window: TimeWindow = from_js(window, "time window")?;
+        Measurement::from_table(&self.table, &mapping, &window).map_err(js_error)
+    }
 }

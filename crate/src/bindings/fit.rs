@@ -5,11 +5,12 @@
 use js_sys::Function;
 use wasm_bindgen::prelude::*;
 
-use super::data::measured;
+use super::data::{measured, MeasuredTable};
 use super::from_js;
 use super::js_error;
 use super::progress::JsProgress;
 use super::records::to_js;
+use crate::frame::DesignFitProblem;
 use crate::identify::{identify, FitProblem};
 use crate::models::pneumatic;
 
@@ -34,6 +35,31 @@ pub fn fit(
     let report = identify(&problem, &m, |p| progress.report(p));
     progress.finish()?;
     to_js(&report.map_err(js_error)?)
+}
+
+#[wasm_bindgen(js_class = MeasuredTable)]
+impl MeasuredTable {
+    /// Fit design keys of the instrument's design (`problem`: `{design, command, parameters:
+    /// [{key, start, lower, upper}], fit, options?}`, keys as `plant.m`, `plant.b0.K`,
+    /// `controller.K_P`) to the kept record under `mapping` and `window`
+    /// ([`crate::frame::measured::fit_design`]); progress and cancellation as [`fit`]. Returns
+    /// the `FitReport` (its keys are the design's).
+    #[wasm_bindgen(js_name = fitDesign, unchecked_return_type = "FitReport")]
+    pub fn fit_design(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ColumnMapping")] mapping: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TimeWindow")] window: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "DesignFitProblem")] problem: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "(p: FitProgress) => boolean")]
+        on_progress: Option<Function>,
+    ) -> Result<JsValue, JsError> {
+        let m = self.measurement(mapping, window)?;
+        let problem: DesignFitProblem = from_js(problem, "design fit")?;
+        let mut progress = JsProgress::new(on_progress);
+        let report = crate::frame::fit_design(&problem, &m, |p| progress.report(p));
+        progress.finish()?;
+        to_js(&report.map_err(js_error)?)
+    }
 }
 
 /// The pneumatic motor's parameter specs (`{key, symbol, name, quantity, default, min, max,

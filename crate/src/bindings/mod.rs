@@ -65,6 +65,7 @@ pub use control::{compare_designs, control_laws, control_loop, optimize_design};
 #[cfg(feature = "lab")]
 pub use data::{
     compare, guess_mapping, measured_figures, measurement, simulated_figures, CsvImport,
+    MeasuredTable,
 };
 #[cfg(feature = "lab")]
 pub use fit::{fit, lpm_parameters};

@@ -21,11 +21,13 @@
 //! browser's `frame` take this request unchanged.
 
 mod figure_table;
+pub mod measured;
 mod profiles;
 mod request;
 mod time;
 
 pub use figure_table::{figure_table, FigureRow, FigureTable};
+pub use measured::{compare_design, fit_design, DesignComparison, DesignFitProblem};
 pub use profiles::{model_profiles, InputProfile, ModelKind, ModelProfile};
 pub use request::{FrameRequest, FrameView};
 pub use time::{nonlinear_horizon, DisplayUnits, ResponseSource, TimeView, NONLINEAR_SETTLE};
@@ -145,14 +147,7 @@ impl FrameRequest {
     /// (`z/r` and L). Built once per frame.
     fn analysed(&self) -> Result<Analysed> {
         let d = &self.design;
-        let bare = d.controller.is_none()
-            && d.damper.is_none()
-            && d.sensor.is_none()
-            && d.prefilter.is_none()
-            && d.forward.is_none()
-            && d.feedback.is_none()
-            && d.structure == Structure::Open;
-        if bare {
+        if measured::is_bare(d) {
             let system = match &d.plant {
                 PlantDescription::Model(model) => model.to_state_space()?,
                 PlantDescription::Blocks { blocks } => {

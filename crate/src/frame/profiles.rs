@@ -27,6 +27,9 @@ pub struct InputProfile {
 pub enum ModelKind {
     /// The linear pneumatic motor (LPM).
     Lpm,
+    /// The same pneumatic motor simulated with its end stops and resisting force (what a
+    /// measured record of the rig holds).
+    LpmNonlinear,
     /// The hydraulic motor with proportional distribution, linearised at an operating current.
     Lhmpd,
     /// The same hydraulic motor simulated nonlinearly.
@@ -41,7 +44,7 @@ pub enum ModelKind {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ModelProfile {
-    /// The panel's key (`lpm`, `lhmpd`, `lhmpd_nonlinear`, `blocks`, `tf`).
+    /// The panel's key (`lpm`, `lpm_nonlinear`, `lhmpd`, `lhmpd_nonlinear`, `blocks`, `tf`).
     pub kind: ModelKind,
     /// Label of the model menu.
     pub label: &'static str,
@@ -81,24 +84,36 @@ pub fn model_profiles() -> Vec<ModelProfile> {
         quantity: Quantity::Current,
         amplitude,
     };
+    let lpm = ModelProfile {
+        kind: ModelKind::Lpm,
+        label: "Pneumatic motor (LPM)",
+        drive: Some("lpm"),
+        params: &pneumatic::PARAMS,
+        input: InputProfile {
+            name: "air flow Q",
+            quantity: pneumatic::FLOW_INPUT.quantity,
+            amplitude: pneumatic::FLOW_INPUT.default,
+        },
+        operating_current: None,
+        nonlinear: false,
+        blocks: false,
+        typed: false,
+        damper: true,
+        loss_flow: &["a_m", "b_m"],
+        hint: None,
+    };
     vec![
+        lpm.clone(),
         ModelProfile {
-            kind: ModelKind::Lpm,
-            label: "Pneumatic motor (LPM)",
-            drive: Some("lpm"),
-            params: &pneumatic::PARAMS,
-            input: InputProfile {
-                name: "air flow Q",
-                quantity: pneumatic::FLOW_INPUT.quantity,
-                amplitude: pneumatic::FLOW_INPUT.default,
-            },
-            operating_current: None,
-            nonlinear: false,
-            blocks: false,
-            typed: false,
-            damper: true,
-            loss_flow: &["a_m", "b_m"],
-            hint: None,
+            kind: ModelKind::LpmNonlinear,
+            label: "Pneumatic motor, simulated with end stops",
+            nonlinear: true,
+            hint: Some(
+                "Time plots: the motor simulated from rest with its end stops and the resisting \
+                 force F (in the background). Frequency plots, root plane and figures: the \
+                 linear model.",
+            ),
+            ..lpm
         },
         ModelProfile {
             kind: ModelKind::Lhmpd,

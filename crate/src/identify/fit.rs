@@ -131,11 +131,81 @@ pub fn identify<P>(
 where
     P: FnMut(&Progress) -> Control,
 {
-    let prep = prepare(problem, measurement)?;
-    let x0: Vec<f64> = problem.parameters.iter().map(|p| p.start).collect();
+    check_displacement_output(&problem.system)?;
+    let spec = FitSpec {
+        parameters: &problem.parameters,
+        input: &problem.input,
+        fit: &problem.fit,
+        options: &problem.options,
+    };
+    identify_model(&problem.system, &spec, measurement, progress)
+}
+
+/// A model a fit varies (a description, or a design of the instrument,
+/// [`crate::frame::measured`]).
+pub(crate) trait FitModel {
+    /// The model with every parameter of `keys` set to its value in `x`, checked (`Ok` means a
+    /// valid model).
+    type Set;
+    /// Set the parameters (their ranges are checked when the model is built or simulated).
+    fn with_values(&self, keys: &[FitParameter], x: &[f64]) -> Result<Self::Set>;
+    /// Whether `key` = `value` alone is a valid value of the model.
+    fn check(&self, key: &str, value: f64) -> Result<()>;
+    /// The characteristics `which` of the set model under `input` at the times `t`.
+    fn simulate(
+        set: &Self::Set,
+        input: &Excitation,
+        t: &[f64],
+        which: &[Characteristic],
+    ) -> Result<Vec<Vec<f64>>>;
+}
+
+impl FitModel for Description {
+    type Set = Description;
+    fn with_values(&self, keys: &[FitParameter], x: &[f64]) -> Result<Description> {
+        system_with(self, keys, x)
+    }
+    fn check(&self, key: &str, value: f64) -> Result<()> {
+        with_param(self, key, value)?.evaluate().map(|_| ())
+    }
+    fn simulate(
+        set: &Description,
+        input: &Excitation,
+        t: &[f64],
+        which: &[Characteristic],
+    ) -> Result<Vec<Vec<f64>>> {
+        predict(set, input, t, which)
+    }
+}
+
+/// The parts of a fit besides the model.
+pub(crate) struct FitSpec<'a> {
+    /// The fitted parameters.
+    pub parameters: &'a [FitParameter],
+    /// What drove the measurement.
+    pub input: &'a FitInput,
+    /// The characteristics to match.
+    pub fit: &'a [Target],
+    /// Least-squares settings.
+    pub options: &'a LeastSquaresOptions,
+}
+
+/// Fit the parameters of `spec` of `model` to `measurement` (the mechanism of [`identify`]).
+pub(crate) fn identify_model<M, P>(
+    model: &M,
+    spec: &FitSpec<'_>,
+    measurement: &Measurement,
+    progress: P,
+) -> Result<FitReport>
+where
+    M: FitModel,
+    P: FnMut(&Progress) -> Control,
+{
+    let prep = prepare(model, spec, measurement)?;
+    let x0: Vec<f64> = spec.parameters.iter().map(|p| p.start).collect();
     let simulate = |x: &[f64]| -> Result<Vec<Vec<f64>>> {
-        predict(
-            &problem.system_with(x)?,
+        M::simulate(
+            &model.with_values(spec.parameters, x)?,
             &prep.excitation,
             &prep.t,
             &prep.which,
@@ -151,7 +221,7 @@ where
             .flat_map(|((target, s), m)| s.iter().zip(m).map(move |(s, m)| target.weight * (s - m)))
             .collect())
     };
-    let fit = least_squares(residuals, &x0, &prep.bounds, &problem.options, progress)?;
+    let fit = least_squares(residuals, &x0, &prep.bounds, spec.options, progress)?;
     let (initial, fitted) = (simulate(&x0)?, simulate(&fit.x)?);
     let mut characteristics = Vec::new();
     for (k, target) in prep.targets.iter().enumerate() {
@@ -171,7 +241,7 @@ where
         StandardErrors::Defined { values } => values.iter().map(|v| Some(*v)).collect(),
         StandardErrors::Undefined { .. } => vec![None; x0.len()],
     };
-    let parameters = problem
+    let parameters = spec
         .parameters
         .iter()
         .zip(&fit.x)
@@ -215,30 +285,44 @@ impl FitProblem {
     /// The system with the fitted parameters set to `values` (in the order of
     /// [`FitProblem::parameters`]): applying a fit is `system_with(&values of the report)`.
     pub fn system_with(&self, values: &[f64]) -> Result<Description> {
-        if values.len() != self.parameters.len() {
-            return Err(Error::Dimension {
-                field: "values".into(),
-                expected: format!("{} (one per fitted parameter)", self.parameters.len()),
-                got: values.len().to_string(),
-            });
-        }
-        let mut d = self.system.clone();
-        for (p, &v) in self.parameters.iter().zip(values) {
-            d = with_param(&d, &p.key, v)?;
-        }
-        Ok(d)
+        system_with(&self.system, &self.parameters, values)
     }
 }
 
-fn prepare(problem: &FitProblem, measurement: &Measurement) -> Result<Prepared> {
-    check_displacement_output(&problem.system)?;
-    check_parameters(problem)?;
-    if problem.fit.is_empty() {
+/// `system` with each parameter of `keys` set to its value in `values`.
+fn system_with(system: &Description, keys: &[FitParameter], values: &[f64]) -> Result<Description> {
+    check_count(keys, values)?;
+    let mut d = system.clone();
+    for (p, &v) in keys.iter().zip(values) {
+        d = with_param(&d, &p.key, v)?;
+    }
+    Ok(d)
+}
+
+/// One value per fitted parameter.
+pub(crate) fn check_count(keys: &[FitParameter], values: &[f64]) -> Result<()> {
+    if values.len() == keys.len() {
+        return Ok(());
+    }
+    Err(Error::Dimension {
+        field: "values".into(),
+        expected: format!("{} (one per fitted parameter)", keys.len()),
+        got: values.len().to_string(),
+    })
+}
+
+fn prepare<M: FitModel>(
+    model: &M,
+    spec: &FitSpec<'_>,
+    measurement: &Measurement,
+) -> Result<Prepared> {
+    check_parameters(model, spec.parameters)?;
+    if spec.fit.is_empty() {
         return Err(Error::Empty {
             field: "fit".into(),
         });
     }
-    let targets: Vec<WeightedTarget> = problem.fit.iter().map(Target::weighted).collect();
+    let targets: Vec<WeightedTarget> = spec.fit.iter().map(Target::weighted).collect();
     for (i, t) in targets.iter().enumerate() {
         crate::error::in_range(
             &format!("fit[{i}].weight"),
@@ -260,18 +344,18 @@ fn prepare(problem: &FitProblem, measurement: &Measurement) -> Result<Prepared> 
             });
         }
     }
-    let first = match problem.input {
+    let first = match spec.input {
         FitInput::Signal(_) => measurement.t.partition_point(|&t| t < 0.0),
         FitInput::Measured(_) => 0,
     };
     let t = measurement.t[first..].to_vec();
-    let needed = (problem.parameters.len() + 1).max(MIN_COMPARED_SAMPLES);
+    let needed = (spec.parameters.len() + 1).max(MIN_COMPARED_SAMPLES);
     if t.len() < needed {
         return Err(Error::Invalid {
             what: format!(
                 "{} measured samples at t ≥ 0 (where the model runs from rest); the fit of {} parameters needs at least {needed}; shift the record with data.offset",
                 t.len(),
-                problem.parameters.len()
+                spec.parameters.len()
             ),
         });
     }
@@ -295,7 +379,7 @@ fn prepare(problem: &FitProblem, measurement: &Measurement) -> Result<Prepared> 
         check_finite(&format!("measured {name}"), &values)?;
         measured.push(values);
     }
-    let excitation = match &problem.input {
+    let excitation = match spec.input {
         FitInput::Signal(signal) => Excitation::Signal(signal.clone()),
         FitInput::Measured(m) => {
             let column = measurement.input.as_ref().ok_or_else(|| Error::Invalid {
@@ -310,8 +394,8 @@ fn prepare(problem: &FitProblem, measurement: &Measurement) -> Result<Prepared> 
         }
     };
     let bounds = Bounds::new(
-        problem.parameters.iter().map(|p| p.lower).collect(),
-        problem.parameters.iter().map(|p| p.upper).collect(),
+        spec.parameters.iter().map(|p| p.lower).collect(),
+        spec.parameters.iter().map(|p| p.upper).collect(),
     )?;
     Ok(Prepared {
         which: targets.iter().map(|t| t.characteristic).collect(),
@@ -325,14 +409,14 @@ fn prepare(problem: &FitProblem, measurement: &Measurement) -> Result<Prepared> 
 
 /// Distinct keys; finite `lower ≤ start ≤ upper`; the start and both bounds valid values of the
 /// model (each set alone in the description and evaluated).
-fn check_parameters(problem: &FitProblem) -> Result<()> {
-    if problem.parameters.is_empty() {
+fn check_parameters<M: FitModel>(model: &M, parameters: &[FitParameter]) -> Result<()> {
+    if parameters.is_empty() {
         return Err(Error::Empty {
             field: "parameters".into(),
         });
     }
-    for (i, p) in problem.parameters.iter().enumerate() {
-        if problem.parameters[..i].iter().any(|o| o.key == p.key) {
+    for (i, p) in parameters.iter().enumerate() {
+        if parameters[..i].iter().any(|o| o.key == p.key) {
             return Err(Error::Invalid {
                 what: format!("parameters[{i}]: '{}' is listed twice", p.key),
             });
@@ -360,11 +444,9 @@ fn check_parameters(problem: &FitProblem) -> Result<()> {
             });
         }
         for (name, v) in [("start", start), ("lower", lower), ("upper", upper)] {
-            with_param(&problem.system, &p.key, v)
-                .and_then(|d| d.evaluate())
-                .map_err(|e| Error::Invalid {
-                    what: format!("{}: {e}", field(name)),
-                })?;
+            model.check(&p.key, v).map_err(|e| Error::Invalid {
+                what: format!("{}: {e}", field(name)),
+            })?;
         }
     }
     Ok(())

@@ -64,7 +64,7 @@ impl Excitation {
 /// A uniform grid from 0 at the mean spacing `dt` of the measured times (so that a uniform
 /// record's samples fall on grid points), covering `t_end` (s) with one sample to spare; past
 /// [`MAX_SAMPLES`] the spacing is widened to fit.
-fn uniform_grid(t_end: f64, dt: f64) -> Result<TimeGrid> {
+pub(crate) fn uniform_grid(t_end: f64, dt: f64) -> Result<TimeGrid> {
     let needed = (t_end / dt - 1e-9).ceil() + 2.0;
     let (n, dt) = if needed <= MAX_SAMPLES as f64 {
         (needed as usize, dt)
@@ -75,7 +75,7 @@ fn uniform_grid(t_end: f64, dt: f64) -> Result<TimeGrid> {
 }
 
 /// Mean spacing of strictly increasing times (at least 2).
-fn mean_spacing(t: &[f64]) -> f64 {
+pub(crate) fn mean_spacing(t: &[f64]) -> f64 {
     (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64
 }
 
@@ -111,11 +111,21 @@ pub(crate) fn predict(
             })
             .collect();
     }
-    let sys = system.evaluate()?.system;
+    predict_linear(&system.evaluate()?.system, input, t, which)
+}
+
+/// The characteristics `which` of the linear system `sys` (output: the displacement) under
+/// `input` at the times `t`, as [`predict`] (a loop's `z/r`, built by the caller).
+pub(crate) fn predict_linear(
+    sys: &StateSpace,
+    input: &Excitation,
+    t: &[f64],
+    which: &[Characteristic],
+) -> Result<Vec<Vec<f64>>> {
     which
         .iter()
         .map(|c| {
-            let derived = derivative_system(&sys, *c)?;
+            let derived = derivative_system(sys, *c)?;
             match input {
                 Excitation::Signal(signal) => {
                     let grid = uniform_grid(t[t.len() - 1], mean_spacing(t))?;

@@ -2,7 +2,7 @@
 // command, units and views), the system description of the open design (what sweeps refer to),
 // the loop request and the block tree. Only data is assembled here; every number — horizons,
 // grids, unit factors — is chosen by the core.
-import type { Node, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, ModelProfile, Description } from '../core';
+import type { Catalogue, Node, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, ModelProfile, ParamSpec, Description } from '../core';
 import { parseCoefficients } from '../coefficients';
 import type { BlockEntry, CommandState, DesignState, UnitSystemKey } from '../panelState';
 
@@ -18,6 +18,62 @@ export function blockTree(blocks: readonly BlockEntry[]): Node {
   if (parallel.length > 0) node = { parallel: [node, { series: parallel }] };
   if (feedback.length > 0) node = { feedback: { forward: node, feedback: { series: feedback } } };
   return node;
+}
+
+/** The chain's blocks in the block tree's order (forward, parallel, feedback: how the core
+ *  numbers `b<k>` keys), each with its index in `blocks`; `offset` is 1 when the tree starts
+ *  with the unit block that stands in for an empty forward path. */
+function treeOrder(blocks: readonly BlockEntry[]): { entries: { block: BlockEntry; index: number }[]; offset: number } {
+  const paths: BlockEntry['path'][] = ['forward', 'parallel', 'feedback'];
+  const entries = paths.flatMap((path) => blocks.flatMap((block, index) => (block.path === path ? [{ block, index }] : [])));
+  return { entries, offset: blocks.some((b) => b.path === 'forward') ? 0 : 1 };
+}
+
+/** One parameter of the design's plant as the core's design keys name it (`plant.m`,
+ *  `plant.b0.K`), with its spec and present value. */
+export interface DesignParameter {
+  key: string;
+  /** What the panel shows (the symbol, with the block for a chain). */
+  label: string;
+  spec: ParamSpec;
+  value: number;
+}
+
+/** The plant parameters of the design (a drive's, or every block's of a chain); a typed
+ *  transfer function has none. */
+export function plantParameters(d: DesignState, profile: ModelProfile, catalogue: Catalogue): DesignParameter[] {
+  if (profile.drive) {
+    return profile.params.map((spec) => ({ key: `plant.${spec.key}`, label: spec.symbol, spec, value: d.params[spec.key] ?? spec.default }));
+  }
+  if (!profile.blocks) return [];
+  const { entries, offset } = treeOrder(d.blocks);
+  return entries.flatMap(({ block }, k) => {
+    const info = catalogue.blocks.find((b) => b.kind === block.kind);
+    return (info?.params ?? []).map((spec) => ({
+      key: `plant.b${k + offset}.${spec.key}`, label: `${spec.symbol} (block ${k + 1}, ${info?.name ?? block.kind})`, spec,
+      value: block.params[spec.key] ?? spec.default,
+    }));
+  });
+}
+
+/** Set the design key `key` (`controller.<k>`, `plant.<k>`, `plant.b<k>.<param>`) to `value`
+ *  in `d`; false when the key names nothing of this design. */
+export function setDesignValue(d: DesignState, key: string, value: number): boolean {
+  const [group, ...rest] = key.split('.');
+  const name = rest.join('.');
+  if (group === 'controller') d.controller.gains[name] = value;
+  else if (group !== 'plant') return false;
+  else if (!/^b\d+\./.test(name)) d.params[name] = value;
+  else {
+    const [block, param] = name.split('.') as [string, string];
+    const { entries, offset } = treeOrder(d.blocks);
+    const entry = entries[Number(block.slice(1)) - offset];
+    if (!entry) return false;
+    const target = d.blocks[entry.index];
+    if (!target) return false;
+    target.params[param] = value;
+  }
+  return true;
 }
 
 /** The open-loop design as a description (what sweeps and parameter keys refer to), built as
@@ -52,16 +108,20 @@ export interface FrameOptions {
   definitions: Partial<FigureDefinitions>;
   /** Leave the heavy views to the worker (the core lists them in `deferred`). */
   interactive: boolean;
+  /** The horizon (s) when the command sets none: a measured record's end (the core's number). */
+  horizon?: number | null | undefined;
 }
 
 /** The design as the core's frame request: one call answers everything a frame draws. */
 export function frameRequest(d: DesignState, profile: ModelProfile, o: FrameOptions): FrameRequest {
+  const { horizon, ...asked } = o;
+  const t_end = d.command.t_end > 0 ? d.command.t_end : horizon;
   return {
     design: loopRequest(d, profile),
     nonlinear: profile.nonlinear,
     command: inputSignal(d.command),
-    ...(d.command.t_end > 0 ? { t_end: d.command.t_end } : {}),
-    ...o,
+    ...(t_end ? { t_end } : {}),
+    ...asked,
   };
 }
 

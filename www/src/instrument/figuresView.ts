@@ -1,7 +1,7 @@
 // The dynamic figures with their definitions, updated live; a warning where the design is
 // unstable, the reason where a figure is undefined, and a polite announcement of the main
 // figures once the user pauses (so a screen reader is not flooded while a slider moves).
-import type { FigureDefinitions, FigureRow, FigureTable } from '../core';
+import type { CriticalFrequencyDef, FigureCatalogue, FigureDefinitions, FigureRow, FigureTable, ParamSpec, ResponseTimeDef } from '../core';
 import type { FigureChoice } from '../panelState';
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -11,27 +11,45 @@ import { formatNumber } from '../format';
 const SUMMARY_ROWS = 7;
 
 /** The core's definitions for a panel choice (only the fields the user chose; the rest default;
- *  a frame takes the step amplitude from its command, a sweep from `amplitude`). */
-export function definitionsOf(choice: FigureChoice | undefined, amplitude?: number): Partial<FigureDefinitions> {
+ *  a frame takes the step amplitude from its command, a sweep from `amplitude`); a definition's
+ *  other parameters are the catalogue's defaults. */
+export function definitionsOf(figures: FigureCatalogue, choice: FigureChoice | undefined, amplitude?: number): Partial<FigureDefinitions> {
   const step = amplitude === undefined ? {} : { amplitude };
   if (!choice) return step;
-  const response_time: FigureDefinitions['response_time'] =
-    choice.responseTime === 'settling' ? { kind: 'settling', band: choice.responseBand }
-      : choice.responseTime === 'rise' ? { kind: 'rise', low: 0.1, high: 0.9 } : { kind: 'reach', fraction: 0.95 };
+  const info = figures.response_time.find((r) => r.kind === choice.responseTime);
+  const params = Object.fromEntries((info?.params ?? []).map((p) => [p.key, p.default]));
+  const response_time = { ...params, ...(choice.responseTime === 'settling' ? { band: choice.responseBand } : {}), kind: choice.responseTime } as ResponseTimeDef;
   return { ...step, response_time, settling_band: choice.settlingBand, critical_frequency: choice.criticalFrequency };
 }
 
-/** Controls for the definitions; `changed` after each edit of `choice` (edited in place). */
-export function definitionsForm(choice: FigureChoice, changed: () => void): HTMLElement {
+/** The panel's choice when the user made none: the catalogue's first definitions and defaults. */
+export function defaultChoice(figures: FigureCatalogue): FigureChoice {
+  const first = figures.response_time[0];
+  return {
+    responseTime: first?.kind ?? 'settling',
+    responseBand: figures.response_time.find((r) => r.kind === 'settling')?.params.find((p) => p.key === 'band')?.default ?? figures.settling_band.default,
+    settlingBand: figures.settling_band.default,
+    criticalFrequency: figures.critical_frequency[0] ?? 'phase_crossover',
+  };
+}
+
+/** Menu names of the critical-frequency definitions (the catalogue lists the keys). */
+const CRITICAL_NAMES: Record<CriticalFrequencyDef, string> = { phase_crossover: 'phase crossover (−180°)', bandwidth: '−3 dB bandwidth' };
+
+/** A band (fraction) as a percent input within its spec's range. */
+const percentInput = (id: string, value: number, spec: ParamSpec | undefined): HTMLInputElement =>
+  el('input', { type: 'number', id, value: value * 100, step: 'any', class: 'num', ...(spec ? { min: spec.min * 100, max: spec.max * 100 } : {}) });
+
+/** Controls for the definitions (menus and ranges from the catalogue); `changed` after each
+ *  edit of `choice` (edited in place). */
+export function definitionsForm(figures: FigureCatalogue, choice: FigureChoice, changed: () => void): HTMLElement {
   const rt = el('select', { id: 'def-tr' },
-    el('option', { value: 'settling', selected: choice.responseTime === 'settling' }, 'settling into a band'),
-    el('option', { value: 'rise', selected: choice.responseTime === 'rise' }, 'rise 10 % → 90 %'),
-    el('option', { value: 'reach', selected: choice.responseTime === 'reach' }, 'first reach of 95 %'));
-  const band = el('input', { type: 'number', id: 'def-tr-band', value: choice.responseBand * 100, step: 'any', min: 0.01, max: 50, class: 'num' });
-  const ts = el('input', { type: 'number', id: 'def-ts-band', value: choice.settlingBand * 100, step: 'any', min: 0.01, max: 50, class: 'num' });
+    ...figures.response_time.map((r) => el('option', { value: r.kind, selected: choice.responseTime === r.kind }, r.name)));
+  const bandSpec = figures.response_time.find((r) => r.kind === 'settling')?.params.find((p) => p.key === 'band');
+  const band = percentInput('def-tr-band', choice.responseBand, bandSpec);
+  const ts = percentInput('def-ts-band', choice.settlingBand, figures.settling_band);
   const nu = el('select', { id: 'def-nuc' },
-    el('option', { value: 'phase_crossover', selected: choice.criticalFrequency === 'phase_crossover' }, 'phase crossover (−180°)'),
-    el('option', { value: 'bandwidth', selected: choice.criticalFrequency === 'bandwidth' }, '−3 dB bandwidth'));
+    ...figures.critical_frequency.map((k) => el('option', { value: k, selected: choice.criticalFrequency === k }, CRITICAL_NAMES[k])));
   rt.addEventListener('change', () => { choice.responseTime = rt.value as FigureChoice['responseTime']; changed(); });
   nu.addEventListener('change', () => { choice.criticalFrequency = nu.value as FigureChoice['criticalFrequency']; changed(); });
   band.addEventListener('input', () => { if (Number(band.value) > 0) { choice.responseBand = Number(band.value) / 100; changed(); } });

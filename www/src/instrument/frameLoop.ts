@@ -1,7 +1,8 @@
 // The instrument's controller: one frame request per animation frame (`core.frame`, the only
 // call into WebAssembly while a slider moves), the views the core defers sent to the worker with
-// the same request, the background families (sweep, influence, locus) after a pause, and the
-// pinned reference. It owns what is drawn; the views only draw it.
+// the same request, the background families (sweep, influence, locus) and the comparison with a
+// measured record after a pause, and the pinned reference. It owns what is drawn; the views
+// only draw it.
 import type { Catalogue, Core, DisplayUnits, FigureTable, Frame, FrameRequest, FrameView, LocusResult, SweepResult } from '../core';
 import { errorMessage } from '../core';
 import type { DesignState, PanelState } from '../panelState';
@@ -9,7 +10,7 @@ import { markFirstFigures } from '../platform/firstFigures';
 import { designDescription, frameRequest } from './design';
 import { definitionsOf, type figuresView } from './figuresView';
 import type { JobClient } from './jobs';
-import type { DesignCurves, MotionCurves, plotsView } from './plotsView';
+import type { DesignCurves, MotionCurves, plotsView, RecordCurves } from './plotsView';
 import { profileOf } from './profiles';
 import type { SweepView } from './sweepView';
 
@@ -56,6 +57,18 @@ export interface FrameLoopContext {
   familyOn: () => boolean;
   /** After every frame (the panel's change listeners). */
   notify: () => void;
+  /** The measured record, once its view is mounted. */
+  record: () => RecordHook | null;
+}
+
+/** What the controller asks of a measured record (www/src/measured/measuredPanel.ts). */
+export interface RecordHook {
+  /** The record on the time plots, or null. */
+  overlay(): RecordCurves | null;
+  /** The horizon that shows the whole record (s), or null. */
+  horizon(): number | null;
+  /** The design paused after an edit: compare it again. */
+  designChanged(): void;
 }
 
 /** The controller's entry points. */
@@ -66,6 +79,10 @@ export interface FrameLoop {
   reference(): void;
   /** Forget what the previous design drew (model switch, new state). */
   reset(): void;
+  /** The frame request of the present design (null: the typed page, or a design the core refuses). */
+  request(): FrameRequest | null;
+  /** Redraw with the latest record overlay (a new frame when its horizon changed). */
+  recordChanged(): void;
 }
 
 /** Start the controller. */
@@ -84,18 +101,23 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
   const typed = (): boolean => profileOf(catalogue, ctx.state().model).typed;
 
   /** The core's frame of a design: one call into WebAssembly. */
-  const frameOf = (d: DesignState, views: FrameView[]): { request: FrameRequest; frame: Frame } => {
+  const requestOf = (d: DesignState, views: FrameView[]): FrameRequest => {
     const s = ctx.state();
-    const request = frameRequest(d, profileOf(catalogue, d.model), {
-      units: s.units, views, definitions: definitionsOf(s.definitions), interactive: true,
+    return frameRequest(d, profileOf(catalogue, d.model), {
+      units: s.units, views, definitions: definitionsOf(catalogue.figures, s.definitions), interactive: true, horizon: ctx.record()?.horizon(),
     });
+  };
+  const frameOf = (d: DesignState, views: FrameView[]): { request: FrameRequest; frame: Frame } => {
+    const request = requestOf(d, views);
     return { request, frame: core.frame(request) };
   };
+  /** The horizon the last frame was asked with. */
+  let horizon: number | null | undefined;
 
   const redraw = (): void => {
     if (typed()) return; // the typed page draws itself; late worker answers are ignored
     const overlay = ctx.familyOn() && family ? { result: family, factor: units?.length_factor ?? 1 } : null;
-    plots.draw(live, reference, overlay, locus, units?.length ?? '');
+    plots.draw(live, reference, overlay, locus, units?.length ?? '', ctx.record()?.overlay() ?? null);
   };
 
   const showFigures = (table: FigureTable): void => {
@@ -111,6 +133,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     // Marked for the e2e and benchmark frame-time reports (performance.getEntriesByName('panel-frame')).
     const started = performance.now();
     try {
+      horizon = ctx.record()?.horizon();
       const { request, frame: f } = frameOf(ctx.state(), FRAME_VIEWS);
       asked = { request, deferred: f.deferred };
       units = f.units;
@@ -154,7 +177,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     const first = entries[0];
     if (!(s.views.includes('sweep') || ctx.familyOn()) || !first) return;
     const system = designDescription(s, profileOf(catalogue, s.model));
-    const definitions = definitionsOf(s.definitions, s.command.amplitude || 1);
+    const definitions = definitionsOf(catalogue.figures, s.definitions, s.command.amplitude || 1);
     jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions }).then(
       (r) => { family = r; redraw(); },
       (err: unknown) => { family = null; sweeps?.showError(`Sweep: ${errorMessage(err)}`); redraw(); },
@@ -182,7 +205,25 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
         if (typed()) return;
         simulate();
         families();
+        ctx.record()?.designChanged();
       }, PAUSE_MS);
+    },
+    request: () => {
+      if (typed()) return null;
+      try {
+        return requestOf(ctx.state(), FRAME_VIEWS);
+      } catch {
+        return null;
+      }
+    },
+    recordChanged: () => {
+      if (ctx.record()?.horizon() === horizon) redraw();
+      else {
+        // The record's span is the new horizon: a new frame and the deferred simulation, without
+        // comparing again (the comparison does not depend on the horizon).
+        if (frame === 0) frame = requestAnimationFrame(compute);
+        window.setTimeout(simulate, PAUSE_MS);
+      }
     },
     reference: () => {
       const pinned = ctx.state().reference;

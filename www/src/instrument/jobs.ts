@@ -1,6 +1,7 @@
 // The one client of the one Web Worker (worker.ts): the page's side of every job that cannot fit
 // a frame (figures, nonlinear simulation, sweeps, influence, loci, optimisation, CSV import,
-// identification). Each worker is started with a WebAssembly module the page compiled (see
+// the comparison with a measured record and identification; the worker keeps the imported
+// record, so the page never holds its table). Each worker is started with a WebAssembly module the page compiled (see
 // core.ts), so each module is downloaded and compiled once per page: the first screen's
 // (`core`), or for the optimiser, CSV import and the fit the full one (`lab`, fetched on first
 // use). A client owns one worker, started on its first job; each kind of job keeps only its
@@ -8,8 +9,8 @@
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
 import type {
-  Checklist, ColumnMapping, CoreKind, FitProblem, FitReport, Frame, FrameRequest, ImportedTable, ImportOptions, InfluenceRequest, InfluenceTable,
-  LocusRequest, LocusResult, LoopRequest, SweepRequest, SweepResult, TimeWindow,
+  Checklist, ColumnMapping, CoreKind, DesignComparison, DesignFitProblem, FitReport, Frame, FrameRequest, ImportOptions, InfluenceRequest,
+  InfluenceTable, LocusRequest, LocusResult, LoopRequest, SweepRequest, SweepResult, TableSummary, TimeWindow,
 } from '../core';
 import { compiledCore, errorMessage } from '../core';
 import type { OptimiseRequest, OptimiseResult, OptimiseStep } from './optimise';
@@ -17,8 +18,15 @@ import type { OptimiseRequest, OptimiseResult, OptimiseStep } from './optimise';
 /** An import's progress: bytes read of `total`, rows parsed. */
 export interface ImportProgress { bytes: number; total: number; rows: number }
 
-/** An imported table with the bytes read and the time the worker took (ms). */
-export interface Imported { table: ImportedTable; bytes: number; ms: number }
+/** A record the worker imported and keeps: its summary, the bytes read, the time taken (ms). */
+export interface Imported { summary: TableSummary; bytes: number; ms: number }
+
+/** Which part of the kept record a comparison or fit reads. */
+export interface RecordView { mapping: ColumnMapping; window: TimeWindow }
+
+/** The message of a comparison or fit sent to a worker that keeps no record (a fresh worker
+ *  after a cancel): the page imports its file again. */
+export const NO_RECORD = 'the background worker keeps no imported record'
 
 /** A fit's progress as it crosses (best_x as a plain array). */
 export interface FitStep { iteration: number; evaluations: number; best_x: number[]; best_value: number }
@@ -34,12 +42,12 @@ export interface Jobs {
   locus: { request: LocusRequest; result: LocusResult; progress: never };
   figures: { request: FrameRequest; result: Frame; progress: never };
   optimise: { request: OptimiseRequest; result: OptimiseResult; progress: OptimiseStep };
+  /** Import a file into the worker, which keeps its table (the previous one stays on failure). */
   import: { request: { file: Blob; options: ImportOptions }; result: Imported; progress: ImportProgress };
-  fit: {
-    request: { table: ImportedTable; mapping: ColumnMapping; window: TimeWindow; problem: FitProblem };
-    result: FitReport;
-    progress: FitStep;
-  };
+  /** The kept record against the design of a frame request. */
+  compare: { request: RecordView & { request: FrameRequest }; result: DesignComparison; progress: never };
+  /** Fit design keys to the kept record. */
+  fit: { request: RecordView & { problem: DesignFitProblem }; result: FitReport; progress: FitStep };
   /** An exercise's checklist of a design (the exercise's text is parsed once per worker). */
   score: { request: { text: string; design: LoopRequest }; result: Checklist; progress: never };
 }
@@ -58,10 +66,11 @@ export type FromWorker =
   | { [K in JobKind]: { id: number; kind: K; state: 'done'; result: Jobs[K]['result'] } }[JobKind]
   | { id: number; kind: JobKind; state: 'error'; error: string };
 
-/** Jobs after which an idle worker is retired: a WebAssembly memory never shrinks, and these
- *  grow it by the size of a file or a table (import, fit) or run once in a while (optimise).
- *  The next job starts a fresh worker from the same compiled module (no download, no compile). */
-const RETIRE_AFTER: ReadonlySet<JobKind> = new Set<JobKind>(['import', 'fit', 'optimise']);
+/** Jobs after which an idle worker is retired: a WebAssembly memory never shrinks, and an
+ *  optimisation runs once in a while. The next job starts a fresh worker from the same compiled
+ *  module (no download, no compile). A worker that imported a record keeps it (and its memory)
+ *  until the next import replaces it. */
+const RETIRE_AFTER: ReadonlySet<JobKind> = new Set<JobKind>(['optimise']);
 
 /** The start of the message with which jobs fail when their worker dies or cannot start. */
 export const WORKER_FAILED = 'the background worker failed';

@@ -5,13 +5,13 @@
 // Discard. "Tune" asks the core for a PID/PD2 start from a crossover and a phase margin.
 import uPlot from 'uplot';
 
-import type { Catalogue, Core, Objective, ParamSpec, TuningRequest } from '../core';
+import type { Catalogue, Core, Objective, TuningRequest } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import type { PanelState } from '../panelState';
 import { axis, PALETTE } from '../plots/theme';
-import { loopRequest } from './design';
+import { loopRequest, plantParameters, setDesignValue } from './design';
 import { Cancelled, createJobClient } from './jobs';
 import type { Constraint, LoopMetrics, OptimiseRequest, OptimiseResult } from './optimise';
 import { profileOf } from './profiles';
@@ -22,8 +22,6 @@ export interface OptimiseContext {
   catalogue: Catalogue;
   /** The live state (edited in place on Apply or Tune). */
   state: () => PanelState;
-  /** The model's parameter metadata. */
-  modelSpecs: () => ParamSpec[];
   /** Rebuild the controls and recompute after values were written. */
   applied: () => void;
 }
@@ -79,10 +77,11 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
     const s = ctx.state();
     const law = ctx.catalogue.laws.find((l) => l.law === s.controller.law);
     const gains = (law?.params ?? []).map((spec) => ({ key: `controller.${spec.key}`, spec, start: s.controller.gains[spec.key] ?? spec.default }));
-    const plant = ctx.modelSpecs().filter((spec) => spec.kind === 'constructive')
-      .map((spec) => ({ key: `plant.${spec.key}`, spec, start: s.params[spec.key] ?? spec.default }));
+    const plant = plantParameters(s, profileOf(ctx.catalogue, s.model), ctx.catalogue)
+      .filter((p) => p.spec.kind === 'constructive')
+      .map((p) => ({ key: p.key, spec: p.spec, start: p.value }));
     boxes = [...gains, ...plant].map(({ key, spec, start }) => {
-      const id = `opt-p-${key.replace('.', '-')}`;
+      const id = `opt-p-${key.replace(/\./g, '-')}`;
       // Gains with a positive typical value are searched from 0 up: negative gains destabilise.
       const low = key.startsWith('controller.') && spec.min < 0 && spec.default >= 0 ? 0 : spec.min;
       return {
@@ -198,10 +197,7 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
     const s = ctx.state();
     result.keys.forEach((key, i) => {
       const v = result?.x[i];
-      if (v === undefined) return;
-      const [group, name] = key.split('.') as [string, string];
-      if (group === 'controller') s.controller.gains[name] = v;
-      else s.params[name] = v;
+      if (v !== undefined) setDesignValue(s, key, v);
     });
     s.loop = 'closed';
     live.textContent = 'Applied.';

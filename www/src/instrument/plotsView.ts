@@ -1,7 +1,8 @@
 // The plots of the instrument: displacement, velocity and acceleration stacked on a shared time
 // axis; Bode magnitude and phase on a shared log-frequency axis; Nyquist; the root plane with
 // the stability field, the precision field and traced locus branches. Each plot overlays the
-// live design, the swept family and the pinned reference (dashed).
+// live design, the swept family and the pinned reference (dashed); the time plots also a
+// measured record (grey, www/src/measured/).
 import type { ComplexPair, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -16,6 +17,7 @@ import { createXyPlot, type Background, type XySeries } from '../plots/xyPlot';
 export const FAMILY = ['#E69F00', '#009E73', '#CC79A7', '#56B4E9', '#D55E00', '#F0E442', '#7f7f7f'] as const;
 const LIVE = PALETTE.blue;
 const REFERENCE = '#7f7f7f';
+const MEASURED = PALETTE.grey;
 
 /** Time samples of the three characteristics (display units). */
 export interface MotionCurves {
@@ -43,6 +45,14 @@ export interface DesignCurves {
   loopFrequency?: FrequencyFigures | null;
 }
 
+/** A measured record on the time plots (display units; a channel the record lacks is absent). */
+export interface RecordCurves {
+  t: ArrayLike<number>;
+  z?: ArrayLike<number> | undefined;
+  v?: ArrayLike<number> | undefined;
+  a?: ArrayLike<number> | undefined;
+}
+
 /** A family to overlay, with its display factor for the time characteristics. */
 export interface Family {
   result: SweepResult;
@@ -54,7 +64,7 @@ const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${N
 /** Build every plot; `draw` updates them (cheap: setData on unchanged curve sets). */
 export function plotsView(): {
   time: HTMLElement; bode: HTMLElement; nyquist: HTMLElement; roots: HTMLElement; intervals: HTMLElement;
-  draw(live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void;
+  draw(live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string, record?: RecordCurves | null): void;
 } {
   const z = createLineChart({ name: 'displacement', xLabel: 't (s)', yLabel: 'z (cm)', sync: 'time', height: 200 });
   const v = createLineChart({ name: 'velocity', xLabel: 't (s)', yLabel: 'ż (cm/s)', sync: 'time', height: 200 });
@@ -68,7 +78,7 @@ export function plotsView(): {
   const bodeCaption = el('p', { class: 'chart-caption', 'data-caption': 'bode' });
   let unit = 'cm';
 
-  const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void => {
+  const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string, record: RecordCurves | null = null): void => {
     if (lengthUnit !== unit) {
       unit = lengthUnit;
       const label = (symbol: string, suffix: string): string => (unit ? `${symbol} (${unit}${suffix})` : symbol);
@@ -76,9 +86,11 @@ export function plotsView(): {
       v.setLabels('t (s)', label('ż', '/s'));
       a.setLabels('t (s)', label('z̈', '/s²'));
     }
-    const time = (pick: (m: MotionCurves) => ArrayLike<number> | undefined, k: number, label: string): Curve[] => {
-      // Family, then reference, then the live design last, so it is drawn on top.
+    const time = (pick: (m: RecordCurves) => ArrayLike<number> | undefined, k: number, label: string): Curve[] => {
+      // Record, family, then reference, then the live design last, so it is drawn on top.
       const curves: Curve[] = [];
+      const measured = record ? pick(record) : undefined;
+      if (record && measured) curves.push({ label: `${label} measured`, x: record.t, y: measured, color: MEASURED, width: 1.5 });
       const m = live.motion;
       const y = m ? pick(m) : undefined;
       family?.result.members.forEach((member, i) => {

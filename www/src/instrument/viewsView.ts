@@ -1,11 +1,11 @@
 // The views column of the instrument: the view toggles, the status line and one section per
-// view (time, Bode, Nyquist, root plane, figures with their definitions, sweeps & influence).
-// A typed transfer function shows its own page instead.
+// view (time, Bode, Nyquist, root plane, figures with their definitions, sweeps & influence),
+// then the measured record. A typed transfer function shows its own page instead.
 import type { Catalogue, Core } from '../core';
 import { el } from '../dom';
 import type { PanelState, ViewKey } from '../panelState';
 import { mountTransferFunctionPage } from '../views/transferFunctionPage';
-import { definitionsForm, type figuresView } from './figuresView';
+import { defaultChoice, definitionsForm, type figuresView } from './figuresView';
 import type { FrameLoop } from './frameLoop';
 import type { plotsView } from './plotsView';
 import { profileOf } from './profiles';
@@ -28,6 +28,8 @@ export interface ViewsContext {
   announce: HTMLElement;
   /** Whether the swept family is overlaid (edited by the sweep view). */
   familyBox: { on: boolean };
+  /** The measured record's section (kept across rebuilds). */
+  measured: HTMLElement;
 }
 
 /** The content of each view. */
@@ -36,13 +38,13 @@ function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTML
   const s = state();
   // The form edits a copy; the state holds definitions only once the user chose some (absent:
   // the core's defaults), so an untouched design's link and autosave stay as they were.
-  const choice = { ...(s.definitions ?? { responseTime: 'settling', responseBand: 0.05, settlingBand: 0.02, criticalFrequency: 'phase_crossover' }) };
+  const choice = { ...(s.definitions ?? defaultChoice(ctx.catalogue.figures)) };
   return {
     time: el('div', {}, plots.time),
     bode: el('div', {}, plots.bode),
     nyquist: el('div', {}, plots.nyquist),
     roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue sector: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.')),
-    figures: el('div', {}, definitionsForm(choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
+    figures: el('div', {}, definitionsForm(ctx.catalogue.figures, choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
     sweep: sweeps.element,
   };
 }
@@ -71,6 +73,6 @@ export function buildViews(views: HTMLElement, ctx: ViewsContext): SweepView | u
     }));
   VIEWS.forEach((v) => sections.set(v.key,
     el('section', { class: 'view', id: `view-${v.key}`, 'aria-label': v.label, hidden: !state.views.includes(v.key) }, el('h2', {}, v.label), content[v.key])));
-  views.replaceChildren(toggles, ctx.status, ctx.announce, ...sections.values());
+  views.replaceChildren(toggles, ctx.status, ctx.announce, ...sections.values(), ctx.measured);
   return sweeps;
 }

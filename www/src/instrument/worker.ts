@@ -1,13 +1,14 @@
 // The one Web Worker, for work that cannot fit a frame: the views of a frame the core deferred
 // (the dynamic figures on dense 10 000-sample characteristics, ≈ 11 ms; a nonlinear simulation), sweeps, influence tables, parametric loci, the
 // assisted optimisation, CSV import (a File's byte stream pushed chunk by chunk through the core's
-// CsvImport) and identification. Its first message is the WebAssembly module the page compiled
+// CsvImport, the table kept here in the core's memory as a MeasuredTable), the kept record's
+// comparison with the instrument's design and identification. Its first message is the WebAssembly module the page compiled
 // (core.ts): the first screen's, or the full one (`lab`) for the optimiser, CSV import and the
 // fit, whose glue is loaded only then. Nothing is downloaded or compiled again here. Each job's
 // replies echo its id, so the client (jobs.ts) can drop stale answers.
 import type { CoreKind, LabCore } from '../core';
 import { errorMessage, frame, influence, instantiateCore, locus, startLabCore, sweep } from '../core';
-import type { FromWorker, JobKind, Jobs, ToWorker } from './jobs';
+import { NO_RECORD, type FromWorker, type JobKind, type Jobs, type ToWorker } from './jobs';
 
 /** Why a job of the full module fails on a worker of the first screen's. */
 const FULL_ONLY = 'this job runs on the full module: this worker was started with the first screen\'s';
@@ -21,9 +22,19 @@ type Instance = LabCore | null;
 
 type Handler<K extends JobKind> = (lab: Instance, request: Jobs[K]['request'], progress: (p: Jobs[K]['progress']) => void) => Jobs[K]['result'] | Promise<Jobs[K]['result']>;
 
-const post = (reply: FromWorker, transfer: Transferable[] = []): void => (self as unknown as Worker).postMessage(reply, transfer);
+const post = (reply: FromWorker): void => (self as unknown as Worker).postMessage(reply);
 
-/** Stream `file` through the core's CsvImport; progress at most every PROGRESS_INTERVAL_MS. */
+/** The imported record this worker keeps (the last import that succeeded). */
+let kept: LabCore['MeasuredTable']['prototype'] | null = null;
+
+/** The kept record, or the error the page answers by importing its file again. */
+function keptTable(): LabCore['MeasuredTable']['prototype'] {
+  if (!kept) throw new Error(NO_RECORD);
+  return kept;
+}
+
+/** Stream `file` through the core's CsvImport into a kept table; progress at most every
+ *  PROGRESS_INTERVAL_MS. */
 const importFile: Handler<'import'> = async (lab, { file, options }, progress) => {
   if (!lab) throw new Error(FULL_ONLY);
   const started = performance.now();
@@ -41,7 +52,10 @@ const importFile: Handler<'import'> = async (lab, { file, options }, progress) =
         progress({ bytes: read.bytes, rows: read.rows, total: file.size });
       }
     }
-    return { table: parser.finish(), bytes: file.size, ms: performance.now() - started };
+    const table = parser.finishTable();
+    kept?.free();
+    kept = table;
+    return { summary: table.summary(), bytes: file.size, ms: performance.now() - started };
   } finally {
     parser.free();
     reader.releaseLock();
@@ -81,21 +95,13 @@ const HANDLERS: { [K in JobKind]: Handler<K> } = {
     if (!lab) throw new Error(FULL_ONLY);
     return exerciseOf(lab, text).evaluate(design);
   },
-  fit: (lab, { table, mapping, window, problem }, progress) => {
-    if (!lab) throw new Error(FULL_ONLY);
-    return lab.fit(table, mapping, window, problem, (p) => {
+  compare: (_lab, { mapping, window, request }) => keptTable().compareDesign(mapping, window, request),
+  fit: (_lab, { mapping, window, problem }, progress) =>
+    keptTable().fitDesign(mapping, window, problem, (p) => {
       progress({ iteration: p.iteration, evaluations: p.evaluations, best_x: Array.from(p.best_x), best_value: p.best_value });
       return false;
-    });
-  },
+    }),
 };
-
-/** The buffers of an imported table, moved rather than copied to the page. */
-function transfers(reply: FromWorker): Transferable[] {
-  if (reply.state !== 'done' || reply.kind !== 'import') return [];
-  const { table } = reply.result;
-  return [...table.columns.map((c) => c.values.buffer), table.lines.buffer];
-}
 
 let ready: Promise<Instance> = Promise.reject(new Error('the worker was sent a job before the core'));
 ready.catch(() => undefined);
@@ -118,7 +124,7 @@ async function perform<K extends JobKind>(job: { id: number; kind: K; request: J
   } catch (err) {
     reply = { id, kind, state: 'error', error: errorMessage(err) };
   }
-  post(reply, transfers(reply));
+  post(reply);
 }
 
 self.addEventListener('message', (event: MessageEvent<ToWorker>) => {

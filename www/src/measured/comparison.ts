@@ -1,105 +1,56 @@
-// Measured against simulated: per characteristic an overlay and a residual plot, the error
-// figures with the study's 10 % criterion as PASS/FAIL, and the dynamic figures of the measured
-// record beside the same figures of the simulation. Every number comes from the core.
-import type { Characteristic, ComparisonArrays, DriveTrajectories, ErrorFigures, LabCore, MeasuredFigures, MeasuredRecord } from '../core';
-import { errorMessage } from '../core';
+// The record against the design: the error figures of each measured characteristic with the
+// study's 10 % criterion as PASS/FAIL, and the dynamic figures of the record beside the same
+// figures of the design. Every number comes from the core's comparison (worker); the curves
+// are on the instrument's time plots.
+import type { DesignComparison, ErrorFigures, MeasuredFigures, SideFigures } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
-import { createMultiPlot, MEASURED, RESIDUAL, SIMULATED, type MultiPlot } from './plots';
 
-const CHARACTERISTICS: readonly Characteristic[] = ['displacement', 'velocity', 'acceleration'];
-
-/** The comparison section. */
-export interface ComparisonView {
-  element: HTMLElement;
-  update(record: MeasuredRecord, sim: DriveTrajectories, measuredFigures: MeasuredFigures | string, simulatedFigures: MeasuredFigures | string): void;
-}
-
-/** One row of the error-figures table. */
-export function errorRow(name: string, f: ErrorFigures): HTMLTableRowElement {
-  return el(
-    'tr',
-    { 'data-characteristic': name },
-    el('th', {}, name),
+/** The cells of one row of error figures. */
+export function errorCells(f: ErrorFigures): HTMLTableCellElement[] {
+  return [
     el('td', { class: 'value' }, formatNumber(f.fit_percent, '%')),
     el('td', { class: 'value' }, formatNumber(f.max_error_percent, '%')),
     el('td', { class: 'value' }, formatNumber(f.rmse)),
     el('td', { class: 'value' }, formatNumber(f.relative_error_percent, '%')),
     el('td', { class: f.passes ? 'verdict pass' : 'verdict fail' }, f.passes ? 'PASS' : 'FAIL'),
-  );
+  ];
 }
 
 /** The header of an error-figures table. */
 export function errorHead(): HTMLTableSectionElement {
-  return el(
-    'thead',
-    {},
-    el('tr', {}, ...['characteristic', 'fit (NRMSE)', 'max error', 'RMSE', 'relative modelling error', '≤ 10 %'].map((h) => el('th', {}, h))),
-  );
+  return el('thead', {},
+    el('tr', {}, ...['characteristic', 'fit (NRMSE)', 'max error', 'RMSE', 'relative modelling error', '≤ 10 %'].map((h) => el('th', {}, h))));
 }
 
-/** Create the section; `core` computes the comparisons. */
-export function createComparisonView(core: LabCore): ComparisonView {
+/** The comparison section; `update` shows a new comparison. */
+export function createComparisonView(): { element: HTMLElement; update(c: DesignComparison): void } {
   const errors = el('table', { class: 'figures', id: 'error-figures' });
   const dynamic = el('table', { class: 'figures', id: 'dynamic-figures' });
-  const plots = el('div', { class: 'compare-plots' });
   const notes = el('ul', { class: 'notes', id: 'compare-notes' });
-  const element = el(
-    'div',
-    { class: 'comparison' },
-    el('div', { class: 'figures-panel' }, errors, dynamic),
-    notes,
-    plots,
-  );
-  let charts: MultiPlot[] = [];
-
+  const element = el('div', { class: 'comparison' }, el('div', { class: 'figures-panel' }, errors, dynamic), notes);
   return {
     element,
-    update(record, sim, measuredFigures, simulatedFigures) {
-      charts.forEach((c) => c.destroy());
-      charts = [];
-      plots.replaceChildren();
-      const rows: HTMLTableRowElement[] = [];
-      const messages: string[] = [...record.notes];
-      for (const c of CHARACTERISTICS) {
-        const channel = record[c];
-        if (!channel) continue;
-        let comparison: ComparisonArrays;
-        try {
-          comparison = core.compare(record.t, channel.values, sim.t, sim[c]);
-        } catch (err) {
-          messages.push(`${c}: ${errorMessage(err)}`);
-          continue;
-        }
-        rows.push(errorRow(c, comparison.figures));
-        const unit = channel.unit ? ` (${channel.unit})` : '';
-        const overlayBox = el('div', { class: 'plot', id: `overlay-${c}` });
-        const residualBox = el('div', { class: 'plot', id: `residual-${c}` });
-        plots.append(el('h3', {}, `${c}: measured and simulated`), overlayBox, el('h3', {}, `${c}: residual`), residualBox);
-        const overlay = createMultiPlot(overlayBox, 't (s)', `${c}${unit}`, [MEASURED, SIMULATED]);
-        overlay.update(comparison.t, [comparison.measured, comparison.simulated]);
-        const residual = createMultiPlot(residualBox, 't (s)', `residual${unit}`, [RESIDUAL]);
-        residual.update(comparison.t, [comparison.residual]);
-        charts.push(overlay, residual);
-      }
+    update(c) {
       errors.replaceChildren(
-        el('caption', {}, 'Error figures', el('span', { class: 'note' }, 'relative modelling error = ‖y − ŷ‖₂/‖y‖₂, the study’s criterion ≤ 10 %')),
+        el('caption', {}, `Error figures (${c.samples} samples at t ≥ 0)`, el('span', { class: 'note' }, 'relative modelling error = ‖y − ŷ‖₂/‖y‖₂, the study’s criterion ≤ 10 %')),
         errorHead(),
-        el('tbody', {}, ...rows),
+        el('tbody', {}, ...c.channels.map((ch) => el('tr', { 'data-characteristic': ch.characteristic },
+          el('th', {}, ch.unit ? `${ch.characteristic} (${ch.unit})` : ch.characteristic),
+          ...(ch.figures ? errorCells(ch.figures) : [el('td', { colspan: 5, class: 'note' }, ch.reason ?? '')])))),
       );
-      dynamic.replaceChildren(el('caption', {}, 'Dynamic figures (displacement)'), ...dynamicRows(measuredFigures, simulatedFigures, record));
-      notes.replaceChildren(...messages.map((m) => el('li', {}, m)));
+      dynamic.replaceChildren(el('caption', {}, 'Dynamic figures (displacement)'), ...dynamicRows(c));
+      notes.replaceChildren(...c.notes.map((m) => el('li', {}, m)));
     },
   };
 }
 
-function dynamicRows(m: MeasuredFigures | string, s: MeasuredFigures | string, record: MeasuredRecord): HTMLElement[] {
-  // The simulation is in cm; the figures compare like with like only when the file is too.
-  const z = record.displacement?.unit ?? '';
-  const a = record.acceleration?.unit ?? (z ? `${z}/s²` : '');
-  const head = el('thead', {}, el('tr', {}, el('th', {}, 'figure'), el('th', {}, 'measured'), el('th', {}, 'simulated')));
-  const value = (f: MeasuredFigures | string, read: (f: MeasuredFigures) => number | null, unit: string): string =>
-    typeof f === 'string' ? '—' : formatNumber(read(f), unit);
+function dynamicRows(c: DesignComparison): HTMLElement[] {
+  // Both sides in the record's units (the model's internal ones when the file is in cm).
+  const z = c.channels.find((ch) => ch.characteristic === 'displacement')?.unit ?? '';
+  const a = c.channels.find((ch) => ch.characteristic === 'acceleration')?.unit ?? (z ? `${z}/s²` : '');
+  const value = (side: SideFigures, read: (f: MeasuredFigures) => number | null, unit: string): string =>
+    side.figures ? formatNumber(read(side.figures), unit) : '—';
   const figures: [string, (f: MeasuredFigures) => number | null, string][] = [
     ['rise time t_r (10–90 %)', (f) => f.displacement.rise_time, 's'],
     ['settling time (±2 %)', (f) => f.displacement.settling_time, 's'],
@@ -108,14 +59,9 @@ function dynamicRows(m: MeasuredFigures | string, s: MeasuredFigures | string, r
     ['steady state', (f) => f.displacement.steady_state, z],
     ['max |acceleration| a_max', (f) => f.max_acceleration.value, a],
   ];
-  const body = el(
-    'tbody',
-    {},
-    ...figures.map(([name, read, unit]) =>
-      el('tr', {}, el('th', {}, name), el('td', { class: 'value' }, value(m, read, unit)), el('td', { class: 'value' }, value(s, read, unit))),
-    ),
-  );
-  const reasons = [m, s].filter((f): f is string => typeof f === 'string');
-  const note = reasons.length ? [el('tfoot', {}, el('tr', {}, el('td', { colspan: 3, class: 'note' }, reasons.join('; '))))] : [];
-  return [head, body, ...note];
+  const head = el('thead', {}, el('tr', {}, el('th', {}, 'figure'), el('th', {}, 'measured'), el('th', {}, 'design')));
+  const body = el('tbody', {}, ...figures.map(([name, read, unit]) =>
+    el('tr', {}, el('th', {}, name), el('td', { class: 'value' }, value(c.measured, read, unit)), el('td', { class: 'value' }, value(c.simulated, read, unit)))));
+  const reasons = [c.measured.reason, c.simulated.reason].filter((r): r is string => !!r);
+  return [head, body, ...(reasons.length ? [el('tfoot', {}, el('tr', {}, el('td', { colspan: 3, class: 'note' }, reasons.join('; '))))] : [])];
 }

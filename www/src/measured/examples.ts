@@ -1,8 +1,9 @@
 // The shipped example records (www/public/examples/, all SYNTHETIC: simulated with noise and a
 // small unmodelled effect, see their README) with the set-up each was generated from, as its
-// file header states it. Fetched with relative URLs so the site works under any sub-path.
+// file header states it: the instrument takes that drive and command when one is loaded.
+// Fetched with relative URLs so the site works under any sub-path.
 import type { ColumnMapping } from '../core';
-import type { SimulationSetup } from './setup';
+import type { CommandState, ModelKind } from '../panelState';
 
 /** One example record. */
 export interface Example {
@@ -10,34 +11,37 @@ export interface Example {
   label: string;
   /** Mapping entries the header cannot tell (a sample rate). */
   mapping?: Partial<ColumnMapping>;
-  setup: SimulationSetup;
+  /** The instrument's model (a profile of the core's catalogue). */
+  model: ModelKind;
+  /** Parameter values by key (internal daN–cm–s units); absent keys take the model's defaults. */
+  params: Record<string, number>;
+  /** The input that drove the record (LPM flow cm³/s, LHMPD current A), on its time axis. */
+  command: Partial<CommandState>;
 }
 
 export const EXAMPLES: readonly Example[] = [
   {
     file: 'lpm_flow_step.csv',
     label: 'LPM flow step 50 cm³/s, CSV with units',
-    setup: { model: 'lpm', params: {}, signal: { kind: 'step', base: 0, amplitude: 50, t_start: 0.1 } },
+    model: 'lpm_nonlinear', params: {}, command: { kind: 'step', base: 0, amplitude: 50, t_start: 0.1 },
   },
   {
     file: 'lpm_velocity_1kHz.txt',
     label: 'LPM velocity only, sample rate 1 kHz',
     mapping: { time: { kind: 'sample_rate', hz: 1000 } },
-    setup: { model: 'lpm', params: { F: 0 }, signal: { kind: 'step', base: 0, amplitude: 40, t_start: 0 } },
+    model: 'lpm_nonlinear', params: { F: 0 }, command: { kind: 'step', base: 0, amplitude: 40, t_start: 0 },
   },
   {
     file: 'lpm_cycle_semicolon.csv',
     label: 'LPM movement cycle, semicolons and decimal comma',
-    setup: {
-      model: 'lpm',
-      params: {},
-      signal: { kind: 'cycle', base: 0, amplitude: 100, t_start: 1, stroke_time: 22, dwell: 3, return_time: 22 },
-    },
+    model: 'lpm_nonlinear',
+    params: {},
+    command: { kind: 'cycle', base: 0, amplitude: 100, t_start: 1, stroke_time: 22, dwell: 3, return_time: 22 },
   },
   {
     file: 'lhmpd_current_step.tsv',
     label: 'LHMPD current step 0.06 A, tab-separated',
-    setup: { model: 'lhmpd', params: {}, signal: { kind: 'step', base: 0, amplitude: 0.06, t_start: 0.05 } },
+    model: 'lhmpd_nonlinear', params: {}, command: { kind: 'step', base: 0, amplitude: 0.06, t_start: 0.05 },
   },
 ];
 

@@ -1,72 +1,79 @@
-// "Identify": choose LPM parameters with start and bounds and the characteristics to match,
-// run the least-squares fit in the worker (progress bar, cancel), then show the convergence of
-// the cost, the fitted values ± standard errors and the figures before/after; apply or discard.
-import type { Characteristic, ParamSpec, FitProblem, FitReport } from '../core';
+// "Identify": choose parameters of the instrument's design (the drive's, or a block chain's)
+// with bounds and the characteristics to match; the least-squares fit starts from the design's
+// present values and runs in the worker on the kept record (progress, cancel); then the cost's
+// convergence, the fitted values ± standard errors, the figures before/after and the start and
+// fitted curves; apply (the instrument takes the values) or discard.
+import type { Characteristic, DesignFitProblem, FitReport, InputSignal, LoopRequest } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import type { DesignParameter } from '../instrument/design';
 import type { FitStep } from '../instrument/jobs';
 import { COST, createMultiPlot, FITTED, MEASURED, START, type MultiPlot } from './plots';
-import { errorHead } from './comparison';
-import type { SimulationSetup } from './setup';
+import { errorHead, errorCells } from './comparison';
 
-/** The study's fitted parameters of the pneumatic motor. */
-const FITTABLE = ['A', 'm', 'b_m', 'a_m', 'V'];
-
-/** What the panel asks of the view. */
+/** What the panel asks of the instrument. */
 export interface IdentifyHost {
-  /** The current setup and the characteristics the record has, or why a fit cannot run. */
-  current(): { setup: SimulationSetup; characteristics: Characteristic[] } | string;
+  /** The design's plant parameters (keys, specs, present values). */
+  parameters(): DesignParameter[];
+  /** The design, its command and how its time view is simulated, or why no fit can run. */
+  problem(): { design: LoopRequest; command: InputSignal; nonlinear: boolean } | string;
   /** Run the fit in the worker. */
-  run(problem: FitProblem, onProgress: (step: FitStep) => void): Promise<FitReport>;
+  run(problem: DesignFitProblem, onProgress: (step: FitStep) => void): Promise<FitReport>;
   cancel(): void;
-  /** Set the fitted values into the setup and recompute. */
-  apply(values: Record<string, number>): void;
+  /** The instrument takes the fitted values. */
+  apply(values: { key: string; value: number }[]): void;
 }
 
 /** The panel. */
 export interface IdentifyPanel {
   element: HTMLElement;
-  /** Offer the characteristics of a new record; a shown result is discarded. */
-  reset(characteristics: Characteristic[], setup: SimulationSetup): void;
+  /** Offer the characteristics the record has (and the design's present parameters). */
+  offer(characteristics: Characteristic[]): void;
 }
 
-/** Create the panel for the LPM specs (starts default to the current values, bounds to the ranges). */
-export function createIdentifyPanel(specs: readonly ParamSpec[], host: IdentifyHost): IdentifyPanel {
-  const fittable = specs.filter((s) => FITTABLE.includes(s.key));
-  const rows = fittable.map((s) => ({
-    spec: s,
-    use: el('input', { type: 'checkbox', id: `fit-use-${s.key}`, checked: s.key === 'm' || s.key === 'b_m' }),
-    start: el('input', { type: 'number', step: 'any', id: `fit-start-${s.key}`, value: String(s.default) }),
-    lower: el('input', { type: 'number', step: 'any', id: `fit-lower-${s.key}`, value: String(s.min) }),
-    upper: el('input', { type: 'number', step: 'any', id: `fit-upper-${s.key}`, value: String(s.max) }),
-  }));
+interface Row { p: DesignParameter; use: HTMLInputElement; lower: HTMLInputElement; upper: HTMLInputElement; start: HTMLElement }
+
+const idOf = (key: string): string => key.replace(/\./g, '-');
+
+/** Create the panel; rows follow the design's parameters (bounds default to their ranges). */
+export function createIdentifyPanel(host: IdentifyHost): IdentifyPanel {
+  const body = el('tbody', {});
   const targets = el('div', { class: 'fit-targets' });
   const runButton = el('button', { type: 'button', id: 'fit-run' }, 'Identify');
   const cancelButton = el('button', { type: 'button', id: 'fit-cancel', disabled: true }, 'Cancel');
   const progress = el('progress', { id: 'fit-progress', max: 1, value: 0 });
   const status = el('p', { class: 'status', id: 'fit-status', 'aria-live': 'polite' });
   const result = el('div', { class: 'fit-result', id: 'fit-result', hidden: true });
-  const element = el(
-    'div',
-    { class: 'identify' },
-    el(
-      'table',
-      { class: 'figures fit-params' },
-      el('thead', {}, el('tr', {}, ...['fit', 'parameter', 'start', 'lower', 'upper'].map((h) => el('th', {}, h)))),
-      el(
-        'tbody',
-        {},
-        ...rows.map((r) =>
-          el('tr', {}, el('td', {}, r.use), el('th', {}, el('label', { for: r.use.id }, `${r.spec.symbol} — ${r.spec.name}`)), el('td', {}, r.start), el('td', {}, r.lower), el('td', {}, r.upper)),
-        ),
-      ),
-    ),
-    targets,
-    el('div', { class: 'actions' }, runButton, cancelButton, progress),
-    status,
-    result,
-  );
+  const element = el('div', { class: 'identify' },
+    el('table', { class: 'figures fit-params' },
+      el('thead', {}, el('tr', {}, ...['fit', 'parameter', 'design (start)', 'lower', 'upper'].map((h) => el('th', {}, h)))), body),
+    targets, el('div', { class: 'actions' }, runButton, cancelButton, progress), status, result);
+  let rows: Row[] = [];
   let charts: MultiPlot[] = [];
+
+  /** Rows for the design's parameters: kept (with the user's choices) while the keys stay. */
+  const syncRows = (): void => {
+    const params = host.parameters();
+    if (params.map((p) => p.key).join() !== rows.map((r) => r.p.key).join()) {
+      rows = params.map((p) => ({
+        p,
+        use: el('input', { type: 'checkbox', id: `fit-use-${idOf(p.key)}` }),
+        lower: el('input', { type: 'number', step: 'any', id: `fit-lower-${idOf(p.key)}`, value: String(p.spec.min), 'aria-label': `${p.key} lower bound` }),
+        upper: el('input', { type: 'number', step: 'any', id: `fit-upper-${idOf(p.key)}`, value: String(p.spec.max), 'aria-label': `${p.key} upper bound` }),
+        start: el('td', { class: 'value', id: `fit-start-${idOf(p.key)}` }),
+      }));
+      body.replaceChildren(...(rows.length === 0
+        ? [el('tr', {}, el('td', { colspan: 5, class: 'note' }, 'This design has no plant parameters to fit.'))]
+        : rows.map((r) => el('tr', {}, el('td', {}, r.use), el('th', {}, el('label', { for: r.use.id }, `${r.p.label} — ${r.p.spec.name}`)), r.start, el('td', {}, r.lower), el('td', {}, r.upper)))));
+    }
+    rows.forEach((r, k) => {
+      const p = params[k];
+      if (!p) return;
+      r.p = p;
+      r.start.textContent = formatNumber(p.value, '', 5);
+    });
+  };
+
   const clearResult = (): void => {
     charts.forEach((c) => c.destroy());
     charts = [];
@@ -75,99 +82,55 @@ export function createIdentifyPanel(specs: readonly ParamSpec[], host: IdentifyH
   };
 
   runButton.addEventListener('click', () => {
-    const current = host.current();
-    if (typeof current === 'string') {
-      status.textContent = current;
-      return;
-    }
+    syncRows();
+    const base = host.problem();
+    if (typeof base === 'string') { status.textContent = base; return; }
     const chosen = rows.filter((r) => r.use.checked);
-    const fit = current.characteristics.filter((c) => (targets.querySelector(`#fit-target-${c}`) as HTMLInputElement | null)?.checked);
-    const parameters = chosen.map((r) => ({ key: r.spec.key, start: Number(r.start.value), lower: Number(r.lower.value), upper: Number(r.upper.value) }));
-    const problem: FitProblem = {
-      system: { model: 'lpm', params: current.setup.params },
-      parameters,
-      input: { signal: current.setup.signal },
-      fit,
-    };
-    const budget = 100 * Math.max(1, parameters.length);
+    const fit = [...targets.querySelectorAll<HTMLInputElement>('input:checked')].map((i) => i.value as Characteristic);
+    if (chosen.length === 0 || fit.length === 0) { status.textContent = 'Tick at least one parameter and one characteristic.'; return; }
+    const parameters = chosen.map((r) => ({ key: r.p.key, start: r.p.value, lower: Number(r.lower.value), upper: Number(r.upper.value) }));
     clearResult();
-    progress.max = budget;
-    progress.value = 0;
+    progress.removeAttribute('value'); // indeterminate: the core decides when the fit stops
     runButton.disabled = true;
     cancelButton.disabled = false;
     status.textContent = 'fitting…';
     let last: FitStep | undefined;
-    host
-      .run(problem, (step) => {
-        last = step;
-        progress.value = Math.min(step.evaluations, budget);
-        status.textContent = `iteration ${step.iteration}, cost ${formatNumber(step.best_value)}`;
-      })
-      .then(
-        (report) => {
-          progress.value = budget;
-          status.textContent = `${report.converged ? 'converged' : 'stopped'} (${report.termination}) after ${report.iterations} iterations, ${report.evaluations} evaluations`;
-          showResult(report);
-        },
-        (err: unknown) => {
-          const cancelled = err instanceof Error && err.message === 'cancelled';
-          const best = last ? ` at iteration ${last.iteration}; best so far: ${parameters.map((p, k) => `${p.key} = ${formatNumber(last?.best_x[k])}`).join(', ')}` : '';
-          status.textContent = cancelled ? `cancelled${best}` : `the fit failed: ${err instanceof Error ? err.message : String(err)}`;
-        },
-      )
-      .finally(() => {
-        runButton.disabled = false;
-        cancelButton.disabled = true;
-      });
+    host.run({ ...base, parameters, fit }, (step) => {
+      last = step;
+      status.textContent = `iteration ${step.iteration}, ${step.evaluations} evaluations, cost ${formatNumber(step.best_value)}`;
+    }).then(
+      (report) => {
+        status.textContent = `${report.converged ? 'converged' : 'stopped'} (${report.termination}) after ${report.iterations} iterations, ${report.evaluations} evaluations`;
+        showResult(report);
+      },
+      (err: unknown) => {
+        const cancelled = err instanceof Error && err.message === 'cancelled';
+        const best = last ? ` at iteration ${last.iteration}; best so far: ${parameters.map((p, k) => `${p.key} = ${formatNumber(last?.best_x[k])}`).join(', ')}` : '';
+        status.textContent = cancelled ? `cancelled${best}` : `the fit failed: ${err instanceof Error ? err.message : String(err)}`;
+      },
+    ).finally(() => {
+      progress.value = 1;
+      runButton.disabled = false;
+      cancelButton.disabled = true;
+    });
   });
   cancelButton.addEventListener('click', () => host.cancel());
 
   const showResult = (report: FitReport): void => {
-    const values = el(
-      'table',
-      { class: 'figures', id: 'fit-values' },
+    const values = el('table', { class: 'figures', id: 'fit-values' },
       el('caption', {}, 'Fitted values (± standard error from the Jacobian at the optimum)'),
       el('thead', {}, el('tr', {}, ...['parameter', 'start', 'fitted', '± s.e.', 'bounds', ''].map((h) => el('th', {}, h)))),
-      el(
-        'tbody',
-        {},
-        ...report.parameters.map((p) =>
-          el(
-            'tr',
-            { 'data-key': p.key },
-            el('th', {}, p.key),
-            el('td', { class: 'value' }, formatNumber(p.start)),
-            el('td', { class: 'value fitted' }, formatNumber(p.value, '', 5)),
-            el('td', { class: 'value' }, formatNumber(p.standard_error, '', 2)),
-            el('td', {}, `${formatNumber(p.lower)} … ${formatNumber(p.upper)}`),
-            el('td', {}, p.at_bound ? 'at a bound' : ''),
-          ),
-        ),
-      ),
-    );
-    const beforeAfter = el('table', { class: 'figures', id: 'fit-figures' }, el('caption', {}, 'Figures before → after'), errorHead());
-    const body = el('tbody', {});
-    for (const c of report.characteristics) {
-      for (const [when, f] of [['before', c.before], ['after', c.after]] as const) {
-        body.append(
-          el(
-            'tr',
-            {},
-            el('th', {}, `${c.characteristic} (${when})`),
-            el('td', { class: 'value' }, formatNumber(f.fit_percent, '%')),
-            el('td', { class: 'value' }, formatNumber(f.max_error_percent, '%')),
-            el('td', { class: 'value' }, formatNumber(f.rmse)),
-            el('td', { class: 'value' }, formatNumber(f.relative_error_percent, '%')),
-            el('td', { class: f.passes ? 'verdict pass' : 'verdict fail' }, f.passes ? 'PASS' : 'FAIL'),
-          ),
-        );
-      }
-    }
-    beforeAfter.append(body);
+      el('tbody', {}, ...report.parameters.map((p) => el('tr', { 'data-key': p.key },
+        el('th', {}, p.key), el('td', { class: 'value' }, formatNumber(p.start)), el('td', { class: 'value fitted' }, formatNumber(p.value, '', 5)),
+        el('td', { class: 'value' }, formatNumber(p.standard_error, '', 2)), el('td', {}, `${formatNumber(p.lower)} … ${formatNumber(p.upper)}`),
+        el('td', {}, p.at_bound ? 'at a bound' : '')))));
+    const beforeAfter = el('table', { class: 'figures', id: 'fit-figures' }, el('caption', {}, 'Figures before → after'), errorHead(),
+      el('tbody', {}, ...report.characteristics.flatMap((c) => (
+        [['before', c.before], ['after', c.after]] as const).map(([when, f]) => el('tr', {}, el('th', {}, `${c.characteristic} (${when})`), ...errorCells(f))))));
     const notes = el('ul', { class: 'notes' }, ...report.notes.map((n) => el('li', {}, n)));
     if (report.standard_errors.status === 'undefined') notes.append(el('li', {}, `standard errors: ${report.standard_errors.reason}`));
     const convergenceBox = el('div', { class: 'plot', id: 'fit-convergence' });
-    const apply = el('button', { type: 'button', id: 'fit-apply' }, 'Apply fitted values');
+    const apply = el('button', { type: 'button', id: 'fit-apply' }, 'Apply to the design');
     const discard = el('button', { type: 'button', id: 'fit-discard' }, 'Discard');
     result.replaceChildren(values, beforeAfter, notes, el('h3', {}, 'Convergence'), convergenceBox);
     const cost = createMultiPlot(convergenceBox, 'iteration', 'cost ½‖r‖²', [COST], report.history.every((v) => v > 0));
@@ -183,29 +146,22 @@ export function createIdentifyPanel(specs: readonly ParamSpec[], host: IdentifyH
     result.append(el('div', { class: 'actions' }, apply, discard));
     result.hidden = false;
     apply.addEventListener('click', () => {
-      host.apply(Object.fromEntries(report.parameters.map((p) => [p.key, p.value])));
+      host.apply(report.parameters.map((p) => ({ key: p.key, value: p.value })));
       clearResult();
-      status.textContent = 'fitted values applied';
+      status.textContent = 'fitted values applied to the design';
     });
-    discard.addEventListener('click', () => {
-      clearResult();
-      status.textContent = 'fit discarded';
-    });
+    discard.addEventListener('click', () => { clearResult(); status.textContent = 'fit discarded'; });
   };
 
   return {
     element,
-    reset(characteristics, setup) {
-      clearResult();
-      status.textContent = setup.model === 'lpm' ? '' : 'Identification here fits the pneumatic motor’s parameters; this record is compared with the hydraulic model only.';
-      runButton.disabled = setup.model !== 'lpm';
-      for (const r of rows) r.start.value = String(setup.params[r.spec.key] ?? r.spec.default);
-      targets.replaceChildren(
-        el('span', {}, 'match: '),
-        ...characteristics.map((c) =>
-          el('label', {}, el('input', { type: 'checkbox', id: `fit-target-${c}`, checked: c === (characteristics.includes('velocity') ? 'velocity' : characteristics[0]) }), ` ${c}`),
-        ),
-      );
+    offer(characteristics) {
+      syncRows();
+      const offered = [...targets.querySelectorAll<HTMLInputElement>('input')].map((i) => i.value);
+      if (offered.join() === characteristics.join()) return;
+      const preferred = characteristics.includes('velocity') ? 'velocity' : characteristics[0];
+      targets.replaceChildren(el('span', {}, 'match: '), ...characteristics.map((c) =>
+        el('label', {}, el('input', { type: 'checkbox', id: `fit-target-${c}`, value: c, checked: c === preferred }), ` ${c}`)));
     },
   };
 }

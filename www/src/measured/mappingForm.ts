@@ -1,7 +1,7 @@
 // Column mapping and time window of an imported table: which column is the time (or a sample
 // rate), displacement, velocity, acceleration and input; the time offset and the trimming.
 // Column names come from the file and are inserted as text only (el() builds text nodes).
-import type { ColumnMapping, ImportedTable, TimeWindow } from '../core';
+import type { ColumnMapping, TableSummary, TimeWindow } from '../core';
 import { el } from '../dom';
 
 type Channel = 'displacement' | 'velocity' | 'acceleration' | 'input';
@@ -11,12 +11,12 @@ const CHANNELS: readonly Channel[] = ['displacement', 'velocity', 'acceleration'
 export interface MappingForm {
   element: HTMLElement;
   /** Show the columns of `table` with `mapping` selected and the window cleared. */
-  show(table: ImportedTable, mapping: ColumnMapping): void;
+  show(table: TableSummary, mapping: ColumnMapping): void;
   mapping(): ColumnMapping;
   window(): TimeWindow;
 }
 
-const columnLabel = (table: ImportedTable, k: number): string => {
+const columnLabel = (table: TableSummary, k: number): string => {
   const c = table.columns[k];
   return c ? `${k + 1}: ${c.name}${c.unit ? ` [${c.unit}]` : ''}` : String(k + 1);
 };
