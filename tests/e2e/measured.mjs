@@ -33,11 +33,13 @@ async function nextComparison(page, edit) {
 const { server, page, problems, close } = await openSite({ viewport: { width: 1280, height: 1000 } });
 try {
   await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
-  await page.waitForSelector('#view-measured #example-select', { timeout: 30000 });
+  // The measured record opens as a drawer beside the instrument's plots (issue 11).
+  await page.click('#drawer-tab-measured');
+  await page.waitForSelector('#measured #example-select', { timeout: 30000 });
 
   await check('an example loads into the instrument: its drive and command, the record on the time plots, figures against the design', async () => {
     assert(await page.isVisible('.synthetic'), 'the SYNTHETIC label is not visible');
-    assert((await page.$$('#measured')).length === 0, 'a second measured view is mounted below the panel');
+    assert((await page.$$('#measured')).length === 1 && (await page.$$('body > #measured')).length === 0, 'a second measured view is mounted below the panel');
     await page.selectOption('#example-select', { label: 'LPM flow step 50 cm³/s, CSV with units (lpm_flow_step.csv)' });
     await page.click('#example-load');
     await page.waitForSelector('#error-figures tr[data-characteristic="velocity"] td.verdict', { timeout: 30000 });
@@ -78,10 +80,13 @@ try {
     // The example was generated with m = 0.35, b_m = 1.2 and a 3 ms velocity-sensor lag; the
     // core's test (crate/tests/frame_measured.rs) finds m ≈ 0.353, b_m ≈ 1.210 from (0.2, 1.6),
     // the design's values here.
+    // The drawer takes the controls' place: close it to move the design's sliders.
+    await page.click('#drawer-close');
     await nextComparison(page, async () => {
       await page.fill('#p-m-value', '0.2');
       await page.fill('#p-b_m-value', '1.6');
     });
+    await page.click('#drawer-tab-measured');
     assert((await page.innerText('#fit-start-plant-m')).startsWith('0.2'), `start of m: ${await page.innerText('#fit-start-plant-m')}`);
     await page.check('#fit-use-plant-m');
     await page.check('#fit-use-plant-b_m');
@@ -97,6 +102,7 @@ try {
     await page.screenshot({ path: join(artifacts, 'measured-fit.png'), fullPage: true });
     await nextComparison(page, () => page.click('#fit-apply'));
     assert(Math.abs(Number(await page.inputValue('#p-m-value')) - m) < 1e-4, `m not applied: ${await page.inputValue('#p-m-value')}`);
+    assert(await page.isVisible('#fit-status'), 'the drawer closed on apply');
     const after = await errorRow(page, 'velocity');
     assert(after[4] === 'PASS', `velocity after applying: ${after.join(' | ')}`);
   });
@@ -110,7 +116,7 @@ try {
     await page.waitForFunction(() => /cancelled/.test(document.querySelector('#fit-status')?.textContent ?? ''));
     assert(!(await page.isDisabled('#fit-run')), 'identify stays disabled');
     // The cancel ended the worker that kept the table: the next comparison imports it again.
-    await page.click('#view-measured details > summary');
+    await page.click('#measured details > summary');
     await nextComparison(page, async () => {
       await page.fill('#win-end', '1');
       await page.dispatchEvent('#win-end', 'change');
@@ -159,7 +165,9 @@ try {
   });
 
   await check('a block chain’s parameters are the fit’s keys (plant.b<k>.<param>)', async () => {
+    await page.click('#drawer-close');
     await page.selectOption('#model', 'blocks');
+    await page.click('#drawer-tab-measured');
     await page.waitForSelector('#fit-use-plant-b0-K', { timeout: 30000 });
     const keys = await page.$$eval('.fit-params input[type=checkbox]', (boxes) => boxes.map((b) => b.id));
     assert(keys.every((k) => /^fit-use-plant-b\d+-/.test(k)), `keys: ${keys.join(', ')}`);

@@ -1,5 +1,5 @@
 // Entry of index.html: mount the instrument into #app with the platform around it (URL state,
-// autosave, project files, sharing, service worker); the measured record is part of the panel.
+// autosave, project files, sharing, service worker); the measured record is a drawer of the panel.
 import 'uplot/dist/uPlot.min.css';
 import './styles.css';
 

@@ -3,7 +3,7 @@
 // the stability field, the precision field and traced locus branches. Each plot overlays the
 // live design, the swept family and the pinned reference (dashed); the time plots also a
 // measured record (grey, www/src/measured/).
-import type { ComplexPair, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
+import type { ComplexPair, FigureValue, Figures, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../plots/bodeMarks';
@@ -11,6 +11,7 @@ import { createLineChart, type Curve } from '../plots/lineChart';
 import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
 import { poleReadout, sgrid, sgridToggle } from '../plots/rootPlane';
 import { PALETTE } from '../plots/theme';
+import { characteristicMarks, type MarkPlacement } from '../plots/timeMarks';
 import { createXyPlot, type Background, type XySeries } from '../plots/xyPlot';
 
 /** Okabe–Ito colours for family members, in order. */
@@ -65,11 +66,16 @@ const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${N
 export function plotsView(): {
   time: HTMLElement; bode: HTMLElement; nyquist: HTMLElement; roots: HTMLElement; intervals: HTMLElement;
   draw(live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string, record?: RecordCurves | null): void;
+  /** The core's figures to mark on the time plots and where (null: nothing to mark, e.g. a
+   *  command that is not a step). */
+  setFigures(figures: Figures | null, place: MarkPlacement | null): void;
+  /** Show or hide the time plots' marks. */
+  setMarks(on: boolean): void;
 } {
-  const z = createLineChart({ name: 'displacement', xLabel: 't (s)', yLabel: 'z (cm)', sync: 'time', height: 200 });
-  const v = createLineChart({ name: 'velocity', xLabel: 't (s)', yLabel: 'ż (cm/s)', sync: 'time', height: 200 });
+  const z = createLineChart({ name: 'displacement', xLabel: 't (s)', yLabel: 'z (cm)', sync: 'time', height: 180, bareX: true });
+  const v = createLineChart({ name: 'velocity', xLabel: 't (s)', yLabel: 'ż (cm/s)', sync: 'time', height: 180, bareX: true });
   const a = createLineChart({ name: 'acceleration', xLabel: 't (s)', yLabel: 'z̈ (cm/s²)', sync: 'time', height: 200 });
-  const mag = createLineChart({ name: 'bode-magnitude', xLabel: 'ω (rad/s)', yLabel: '|G| (dB)', logX: true, sync: 'bode', reference: 0 });
+  const mag = createLineChart({ name: 'bode-magnitude', xLabel: 'ω (rad/s)', yLabel: '|G| (dB)', logX: true, sync: 'bode', reference: 0, bareX: true });
   const phase = createLineChart({ name: 'bode-phase', xLabel: 'ω (rad/s)', yLabel: '∠G (°)', logX: true, sync: 'bode', reference: -180 });
   const nyq = createXyPlot('nyquist', 'Re L(jω)', 'Im L(jω)', 320, { equalAspect: true });
   const grid = sgridToggle(() => roots.redraw());
@@ -77,6 +83,32 @@ export function plotsView(): {
   const intervals = el('p', { class: 'note', 'aria-live': 'polite' });
   const bodeCaption = el('p', { class: 'chart-caption', 'data-caption': 'bode' });
   let unit = 'cm';
+  const marks = { on: true, figures: null as Figures | null, place: null as MarkPlacement | null, pending: false };
+  /** Paint new marks in the next animation frame unless a frame's draw paints them first (the
+   *  figures arrive from the worker while a slider moves: one paint per frame, not two). */
+  const paintMarks = (): void => {
+    marks.pending = true;
+    requestAnimationFrame(() => {
+      if (!marks.pending) return;
+      marks.pending = false;
+      [z, v, a].forEach((c) => c.redraw());
+    });
+  };
+  /** Each time plot marks its own characteristic's figures (t_r on the primary one only). */
+  const mark = (): void => {
+    const charts = { displacement: z, velocity: v, acceleration: a };
+    (Object.keys(charts) as (keyof typeof charts)[]).forEach((key) => {
+      const { figures, place } = marks;
+      const c = figures?.characteristics.find((x) => x.characteristic === key);
+      const overlay = marks.on && figures && place && c ? characteristicMarks(figures, c, place, figures.primary === key) : null;
+      charts[key].setOverlay(overlay);
+      // What is marked, for tests and tools: the record's own numbers and the step's start.
+      if (overlay && c && place) {
+        const at = (v: FigureValue): number | null => (v.status === 'defined' ? v.value : null);
+        charts[key].element.dataset['marks'] = JSON.stringify({ t0: place.t0, response_time: at(c.response_time), settling_time: at(c.settling_time), peak_time: at(c.peak_time), overshoot: at(c.overshoot) });
+      } else delete charts[key].element.dataset['marks'];
+    });
+  };
 
   const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string, record: RecordCurves | null = null): void => {
     if (lengthUnit !== unit) {
@@ -103,6 +135,7 @@ export function plotsView(): {
       if (m && y) curves.push({ label, x: m.t, y, color: LIVE });
       return curves;
     };
+    marks.pending = false; // the curves' draw below paints the marks too
     z.setCurves(time((m) => m.z, 0, 'z'));
     v.setCurves(time((m) => m.v, 1, 'ż'));
     a.setCurves(time((m) => m.a, 2, 'z̈'));
@@ -115,14 +148,14 @@ export function plotsView(): {
       if (live.bode) curves.push({ label, x: live.bode.w, y: pick(live.bode), color: LIVE });
       return curves;
     };
-    const marks = live.frequency;
+    const frequencyMarks = live.frequency;
     const shownIsLoop = live.loopFrequency === undefined || live.loopFrequency === null;
-    mag.setOverlay(marks ? magnitudeMarks(marks, shownIsLoop) : null);
-    phase.setOverlay(marks && shownIsLoop ? phaseMarks(marks) : null);
+    mag.setOverlay(frequencyMarks ? magnitudeMarks(frequencyMarks, shownIsLoop) : null);
+    phase.setOverlay(frequencyMarks && shownIsLoop ? phaseMarks(frequencyMarks) : null);
     const loopText = live.loopFrequency
       ? `margins of L: gain ${formatNumber(live.loopFrequency.margins.gain_margin_db, 'dB', 3)}, phase ${formatNumber(live.loopFrequency.margins.phase_margin, '°', 3)} (see the Nyquist view)`
       : null;
-    bodeCaption.textContent = marks ? bodeCaptionText(marks, shownIsLoop, loopText) : '';
+    bodeCaption.textContent = frequencyMarks ? bodeCaptionText(frequencyMarks, shownIsLoop, loopText) : '';
     mag.setCurves(freq((f) => f.mag_db, '|G| dB'));
     phase.setCurves(freq((f) => f.phase_deg, '∠G °'));
 
@@ -165,6 +198,8 @@ export function plotsView(): {
     roots: roots.element,
     intervals,
     draw,
+    setFigures: (figures, place) => { marks.figures = figures; marks.place = place; mark(); paintMarks(); },
+    setMarks: (on) => { marks.on = on; mark(); paintMarks(); },
   };
 }
 
