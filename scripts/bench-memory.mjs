@@ -69,13 +69,16 @@ try {
 
   // An optimisation in its worker.
   await page.selectOption('#control-law', 'pid');
+  await page.click('#drawer-tab-optimise');
   await page.check('#opt-p-controller-K_P');
   await page.check('#opt-p-controller-K_D');
   await page.selectOption('#opt-objective', 'itae');
   await page.click('#opt-run');
   await page.waitForSelector('#opt-result tr[data-row="objective"]', { timeout: 60000 });
 
-  // A 1e6-row import in the measured-data view's worker.
+  // A 1e6-row import into the measured record's worker (its drawer open).
+  await page.click('#drawer-tab-measured');
+  await page.waitForSelector('#measured-file', { state: 'attached', timeout: 30000 });
   const rows = await page.evaluate(async () => {
     const parts = ['t [s],z [cm],v [cm/s]\n'];
     for (let start = 0; start < 1_000_000; start += 10000) {
