@@ -321,6 +321,85 @@ fn a_block_chain_output_has_no_length_unit() {
     );
 }
 
+/// The value of a defined figure.
+fn defined(v: &servodyn::analysis::influence::FigureValue) -> f64 {
+    match v {
+        servodyn::analysis::influence::FigureValue::Defined { value } => *value,
+        other => panic!("undefined: {other:?}"),
+    }
+}
+
+#[test]
+fn a_typed_transfer_function_is_a_plant_of_the_frame_open_and_in_a_loop() {
+    // 1/(s + 1) under a unit step: rise time 10 → 90 % = ln 9 s, steady state 1 (closed forms).
+    let step = r#"{"kind": "step", "base": 0, "amplitude": 1, "t_start": 0}"#;
+    let rise = r#", "definitions": {"response_time": {"kind": "rise", "low": 0.1, "high": 0.9}}"#;
+    let open = frame(
+        r#"{"plant": {"tf": {"num": [1], "den": [1, 1]}}, "structure": "open"}"#,
+        step,
+        rise,
+    );
+    let f = open.figures.unwrap().figures;
+    let z = &f.characteristics[0];
+    assert!(
+        (defined(&z.response_time) - 9f64.ln()).abs() < 1e-6,
+        "{:?}",
+        z.response_time
+    );
+    assert!((defined(&z.steady_state) - 1.0).abs() < 1e-9);
+    assert_eq!((open.units.length, open.units.length_factor), ("", 1.0));
+    // A dead time stays exact in an open design: the response starts 0.5 s later.
+    let delayed = frame(
+        r#"{"plant": {"tf": {"num": [1], "den": [1, 1], "delay": 0.5}}, "structure": "open"}"#,
+        step,
+        rise,
+    );
+    let z = &delayed.figures.unwrap().figures.characteristics[0];
+    assert!(
+        (defined(&z.response_time) - 9f64.ln()).abs() < 1e-6,
+        "rise is a difference"
+    );
+    // The integrating loop L = 1/(s(s+1)) under unit feedback: L's phase margin 51.83° (closed form
+    // atan(1/ω_c) at ω_c² = (√5 − 1)/2), poles (−1 ± j√3)/2.
+    let closed = frame(
+        r#"{"plant": {"tf": {"num": [1], "den": [1, 1, 0]}}, "structure": "closed",
+            "controller": {"law": "p", "params": {"K_P": 1}}}"#,
+        step,
+        "",
+    );
+    let wc = ((5f64.sqrt() - 1.0) / 2.0).sqrt();
+    let pm = closed
+        .bode_marks
+        .unwrap()
+        .loop_tf
+        .unwrap()
+        .margins
+        .phase_margin
+        .unwrap();
+    assert!(
+        (pm - (1.0 / wc).atan().to_degrees()).abs() < 1e-3,
+        "PM {pm}"
+    );
+    let poles = closed.roots.unwrap().poles;
+    assert!(
+        poles
+            .iter()
+            .all(|p| (p[0] + 0.5).abs() < 1e-9 && (p[1].abs() - 3f64.sqrt() / 2.0).abs() < 1e-9),
+        "{poles:?}"
+    );
+    // In a loop a dead time needs a Padé approximation: refused naming the plant.
+    let err = request(
+        r#"{"plant": {"tf": {"num": [1], "den": [1, 1], "delay": 0.5}}, "structure": "closed",
+            "controller": {"law": "p", "params": {"K_P": 1}}}"#,
+        step,
+        "",
+    )
+    .run()
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("plant") && err.contains("dead time"), "{err}");
+}
+
 #[test]
 fn a_bad_frame_is_one_line_naming_the_field() {
     let ramp = r#"{"kind": "ramp", "base": 0, "amplitude": 1, "t_start": 0, "rise_time": 0}"#;

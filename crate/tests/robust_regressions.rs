@@ -297,9 +297,14 @@ fn a_malformed_plant_or_system_names_the_key_and_the_path() {
             "plant.blocks.series[0].block.kind: unknown variant `qq`",
         ),
         (
+            "loop",
+            r#"{"plant":{"tf":{"num":[1],"den":[1,"x"]}}}"#,
+            "plant.tf.den[1]: invalid type: string \"x\", expected f64",
+        ),
+        (
             "compare",
             r#"{"plant":{"nothing":1},"designs":[]}"#,
-            "plant: a plant needs a \"model\" (lpm, lhmpd) or a \"blocks\" entry",
+            "plant: a plant needs a \"model\" (lpm, lhmpd), a \"blocks\" or a \"tf\" entry",
         ),
         (
             "sweep",

@@ -189,8 +189,8 @@ const project = (state) => JSON.stringify({ servodyn: 'project', schema: 1, save
 /** Wait until the panel is mounted (its first plot is on the page) and the share bar is there. */
 async function drawn(page) {
   await page.waitForSelector('#export-project', { timeout: 20000 });
-  // Some plot is drawn (a state may hide the time view, whose canvas comes first).
-  await page.waitForFunction(() => [...document.querySelectorAll('#app canvas')].some((c) => c.offsetParent !== null), null, { timeout: 20000 });
+  // A plot is mounted (a state may collapse or hide any view, so none need be visible).
+  await page.waitForSelector('#app canvas', { state: 'attached', timeout: 20000 });
 }
 
 /** Wait until the page's URL fragment and its autosave both carry `state` (the fragment holds

@@ -1,19 +1,28 @@
 // Smoke test of the built site (www/dist) in headless Chromium: loads the page under a sub-path
 // (proves relative URLs), fails on any console error, page error or failed request, checks that
-// the plots are drawn and the figures shown, types new transfer functions and checks the numbers,
-// checks that bad input shows the core's message and keeps the last good result. Saves
+// the plots are drawn and the figures shown, types new transfer functions into the instrument's
+// "Transfer function" model and checks the numbers, checks that bad input shows the core's
+// message next to the field and keeps the last good result, closes a loop around the typed
+// system. Saves
 // screenshots under tests/e2e/artifacts/. Prints `smoke: N passed, M failed`.
 import { join } from 'node:path';
 
 import { artifacts, assert, check, finish, noProblems, openSite, paintedPixels } from './harness.mjs';
 
-/** Text of the value cell in the figures row named `name`. */
-function figure(page, name) {
-  return page.locator('table.figures tr', { has: page.locator('th', { hasText: name }) }).locator('td.value').innerText();
+/** Text of the value cell of the instrument's figure `symbol` (the figures drawer's table). */
+function figure(page, symbol) {
+  return page.locator(`table.fig-table tr[data-figure="${symbol}"] td.value`).innerText();
 }
 
 async function setFields(page, fields) {
   for (const [name, value] of Object.entries(fields)) await page.fill(`#tf-${name}`, value);
+}
+
+/** Type `fields` and wait until the figure `symbol` changes from what it showed. */
+async function retype(page, fields, symbol) {
+  const before = await figure(page, symbol);
+  await setFields(page, fields);
+  await page.waitForFunction(([sym, old]) => document.querySelector(`table.fig-table tr[data-figure="${sym}"] td.value`)?.textContent !== old, [symbol, before], { timeout: 15000 });
 }
 
 // Serve www/ and open www/dist/ as /dist/: an absolute URL in the build would 404 here.
@@ -22,54 +31,58 @@ try {
 
   await check('page loads under a sub-path and the core computes', async () => {
     await page.goto(`${server.url}dist/`, { waitUntil: 'load' });
-    // The instrument opens on the pneumatic motor; the typed transfer function is one model choice.
+    // The instrument opens on the pneumatic motor; the typed transfer function is one of its
+    // models, drawn by the same frame as every other.
     await page.selectOption('#model', 'tf');
-    await page.waitForFunction(() => document.querySelector('table.figures td.value')?.textContent !== '—', null, {
+    await page.waitForSelector('#tf-num');
+    await page.waitForFunction(() => /\d/.test(document.querySelector('table.fig-table tr[data-figure="t_s"] td.value')?.textContent ?? ''), null, {
       timeout: 15000,
     });
   });
 
-  await check('step response and both Bode panels are drawn', async () => {
-    for (const selector of ['#step-plot', '#bode-magnitude', '#bode-phase']) {
+  await check('the typed system’s time response and both Bode panels are drawn', async () => {
+    for (const selector of ['[data-chart="displacement"]', '[data-chart="bode-magnitude"]', '[data-chart="bode-phase"]']) {
       const painted = await paintedPixels(page, selector);
       assert(painted > 500, `${selector}: only ${painted} painted pixels`);
     }
+    assert((await page.$$('.classic, #step-plot')).length === 0, 'a second, classic page is mounted');
   });
 
   await check('figures of the default system are numbers', async () => {
-    for (const name of ['Rise time', 'Settling time', 'Overshoot', 'Phase margin']) {
-      const text = await figure(page, name);
-      assert(/\d/.test(text), `${name} shows "${text}"`);
+    for (const symbol of ['t_r', 't_s', 'overshoot', 'ω_n']) {
+      const text = await figure(page, symbol);
+      assert(/\d/.test(text), `${symbol} shows "${text}"`);
     }
   });
   await page.screenshot({ path: join(artifacts, 'index.png'), fullPage: true });
 
-  // python-control's step_info reports sample times: on the automatic grid of 1/(s+1)
-  // (500 samples over 7 s, dt = 0.014 s) the rise time is ln 9 = 2.197 s within one sample.
-  await check('a first-order lag 1/(s+1) gives rise time ln 9 = 2.197 s (± dt) and steady state 1', async () => {
-    const before = await figure(page, 'Rise time');
-    await setFields(page, { num: '1', den: '1 1', delay: '0' });
-    await page.waitForFunction((old) => {
-      const row = [...document.querySelectorAll('table.figures tr')].find((r) => r.textContent?.startsWith('Rise time'));
-      return row?.querySelector('td.value')?.textContent !== old;
-    }, before);
-    const rise = await figure(page, 'Rise time');
-    assert(Math.abs(Number.parseFloat(rise) - Math.log(9)) <= 7 / 499, `rise time shows "${rise}"`);
-    const steady = await figure(page, 'Steady state');
-    assert(steady === '1', `steady state shows "${steady}"`);
+  // The core's exact step figures of 1/(s+1): rise 10 → 90 % = ln 9 = 2.1972 s, settling into
+  // ±2 % = ln 50 = 3.9120 s (closed forms; refined on the response, not sample times).
+  await check('a first-order lag 1/(s+1) gives rise time ln 9 and settling time ln 50', async () => {
+    // The figures drawer takes the controls' place: choose the definition, close it, type.
+    await page.click('#drawer-tab-figures');
+    await page.selectOption('#def-tr', 'rise');
+    await page.click('#drawer-close');
+    await retype(page, { num: '1', den: '1 1', delay: '' }, 't_s');
+    const rise = Number.parseFloat(await figure(page, 't_r'));
+    assert(Math.abs(rise - Math.log(9)) < 1e-3, `rise time shows ${rise}`);
+    const settling = Number.parseFloat(await figure(page, 't_s'));
+    assert(Math.abs(settling - Math.log(50)) < 1e-3, `settling time shows ${settling}`);
   });
 
   await check('a bad denominator shows the core message next to the field and keeps the result', async () => {
-    const rise = await figure(page, 'Rise time');
-    const pixels = await paintedPixels(page, '#step-plot');
+    const rise = await figure(page, 't_r');
+    const pixels = await paintedPixels(page, '[data-chart="displacement"]');
     await setFields(page, { den: '0 0' });
     const error = page.locator('#tf-den-error');
     await error.waitFor({ state: 'visible' });
     const message = await error.innerText();
-    assert(/^den\b/.test(message) && /zero/.test(message), `den error reads "${message}"`);
+    assert(/\bden\b/.test(message) && /zero/.test(message), `den error reads "${message}"`);
     assert((await page.getAttribute('#tf-den', 'aria-invalid')) === 'true', 'den is not marked invalid');
-    assert((await figure(page, 'Rise time')) === rise, 'figures changed on bad input');
-    assert((await paintedPixels(page, '#step-plot')) === pixels, 'step plot changed on bad input');
+    assert((await figure(page, 't_r')) === rise, 'figures changed on bad input');
+    // The last good curves stay drawn (the status line above may reflow the plot, so the pixel
+    // count is not compared exactly).
+    assert((await paintedPixels(page, '[data-chart="displacement"]')) > pixels / 2, 'the time plot was cleared on bad input');
     await page.screenshot({ path: join(artifacts, 'bad-input.png'), fullPage: true });
     await setFields(page, { den: '1 1' });
     await page.locator('#tf-den-error').waitFor({ state: 'hidden' });
@@ -82,17 +95,28 @@ try {
     const message = await error.innerText();
     assert(/num\[1\]/.test(message), `num error reads "${message}"`);
     await setFields(page, { num: '1' });
+    await page.locator('#tf-num-error').waitFor({ state: 'hidden' });
   });
 
-  await check('an integrating system shows no step metrics, with the reason', async () => {
-    await setFields(page, { num: '1', den: '1 1 0', delay: '0' });
-    await page.locator('.figures-panel p.note').waitFor({ state: 'visible' });
-    assert((await figure(page, 'Rise time')) === '—', 'rise time of 1/(s(s+1)) is not a dash');
-    const pm = Number.parseFloat(await figure(page, 'Phase margin'));
+  await check('an integrating system is marginally stable, with its phase margin', async () => {
+    await retype(page, { num: '1', den: '1 1 0', delay: '' }, 'PM');
+    const warning = await page.innerText('.figures-view .warning');
+    assert(/Marginally stable/.test(warning), `warning reads "${warning}"`);
+    const pm = Number.parseFloat(await figure(page, 'PM'));
     // 1/(s(s+1)): ωc² = (√5 − 1)/2, PM = 180° − 90° − atan(ωc).
     const want = 90 - (Math.atan(Math.sqrt((Math.sqrt(5) - 1) / 2)) * 180) / Math.PI;
     assert(Math.abs(pm - want) < 0.01, `phase margin shows ${pm}°, want ${want.toFixed(2)}°`);
     await page.screenshot({ path: join(artifacts, 'integrator.png'), fullPage: true });
+  });
+
+  await check('the typed system under a P law closes the loop: the Bode caption states the margins of L', async () => {
+    await page.selectOption('#control-law', 'p');
+    await page.waitForFunction(() => /margins of L/.test(document.querySelector('[data-caption="bode"]')?.textContent ?? ''), null, { timeout: 15000 });
+    const caption = await page.innerText('[data-caption="bode"]');
+    const pm = Number.parseFloat(/phase ([\d.]+)/.exec(caption)?.[1] ?? 'NaN');
+    const want = 90 - (Math.atan(Math.sqrt((Math.sqrt(5) - 1) / 2)) * 180) / Math.PI;
+    // The caption prints three significant digits.
+    assert(Math.abs(pm - want) < 0.05, `caption reads "${caption}"`);
   });
 
   await check('the benchmark page runs and prints JSON', async () => {

@@ -17,7 +17,6 @@ import { createFrameLoop, type RecordHook } from './instrument/frameLoop';
 import { createJobClient } from './instrument/jobs';
 import { optimiseView } from './instrument/optimiseView';
 import { plotsView } from './instrument/plotsView';
-import { profileOf } from './instrument/profiles';
 import type { SweepView } from './instrument/sweepView';
 import { arrangementOf, buildViews, setArrangement } from './instrument/viewsView';
 import { afterFirstFigures } from './platform/firstFigures';
@@ -59,8 +58,8 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
   const rebuildAll = (): void => {
     applyTheme(state());
     rebuildControls();
-    if (profileOf(catalogue, state().model).typed) { drawers.remove('optimise'); drawers.remove('measured'); }
-    else { drawers.add('optimise', 'Optimise', optimiseSection); drawers.add('measured', 'Measured data', measured, true); }
+    drawers.add('optimise', 'Optimise', optimiseSection);
+    drawers.add('measured', 'Measured data', measured, true);
     sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, drawers, status, announce, familyBox });
     drawers.open(arrangementOf(state()).drawer);
   };

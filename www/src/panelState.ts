@@ -41,6 +41,8 @@ export interface BlockEntry {
 export interface TfText {
   num: string;
   den: string;
+  /** Dead time as typed (s); absent: none. */
+  delay?: string;
 }
 
 /** Control law names: the core's `LawKind` keys (see `catalogue().laws`), or `'none'`. */

@@ -7,7 +7,7 @@
 //! State-space descriptions have no named parameters.
 
 use crate::blocks::Node;
-use crate::description::{Description, System};
+use crate::description::{Description, System, TfSpec};
 use crate::error::{Error, Result};
 
 /// A copy of `description` with parameter `key` set to `value` (validated when the system is
@@ -19,18 +19,7 @@ pub fn with_param(description: &Description, key: &str, value: f64) -> Result<De
             model.params_mut().insert(key.to_string(), value);
         }
         System::Blocks(tree) => set_block_param(tree, key, value)?,
-        System::Tf(tf) => {
-            let slot = if key == "delay" {
-                Some(&mut tf.delay)
-            } else if let Some(i) = index_of(key, "num") {
-                tf.num.get_mut(i)
-            } else if let Some(i) = index_of(key, "den") {
-                tf.den.get_mut(i)
-            } else {
-                None
-            };
-            *slot.ok_or_else(|| unknown(key, "num[i], den[i] or delay"))? = value;
-        }
+        System::Tf(tf) => *tf_slot(tf, key)? = value,
         System::Ss(_) => {
             return Err(Error::Invalid {
                 what: format!("a state-space description has no parameter '{key}'"),
@@ -38,6 +27,26 @@ pub fn with_param(description: &Description, key: &str, value: f64) -> Result<De
         }
     }
     Ok(out)
+}
+
+/// The coefficient `num[i]`, `den[i]` or the `delay` of a typed transfer function (the key
+/// logic of [`with_param`] for coefficients, shared with the loop's design keys).
+pub(crate) fn tf_slot<'a>(tf: &'a mut TfSpec, key: &str) -> Result<&'a mut f64> {
+    let allowed = format!(
+        "num[0..{}], den[0..{}] or delay",
+        tf.num.len(),
+        tf.den.len()
+    );
+    let slot = if key == "delay" {
+        Some(&mut tf.delay)
+    } else if let Some(i) = index_of(key, "num") {
+        tf.num.get_mut(i)
+    } else if let Some(i) = index_of(key, "den") {
+        tf.den.get_mut(i)
+    } else {
+        None
+    };
+    slot.ok_or_else(|| unknown(key, &allowed))
 }
 
 fn unknown(key: &str, allowed: &str) -> Error {

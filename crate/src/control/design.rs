@@ -7,7 +7,7 @@
 //! `prefilter.b<k>.<param>`, `forward.b<k>.<param>`, `feedback.b<k>.<param>` (e.g.
 //! `forward.b0.T`, the same block keys).
 
-use crate::analysis::parametric::{block_param, set_block_param};
+use crate::analysis::parametric::{block_param, set_block_param, tf_slot};
 use crate::blocks::Node;
 use crate::control::laws::{Controller, LawKind};
 use crate::control::plant::PlantDescription;
@@ -56,6 +56,11 @@ pub fn with_design_param(design: &LoopRequest, key: &str, value: f64) -> Result<
                     let mut blocks = blocks.clone();
                     set_block_param(&mut blocks, name, value)?;
                     PlantDescription::Blocks { blocks }
+                }
+                PlantDescription::Tf { tf } => {
+                    let mut tf = tf.clone();
+                    *tf_slot(&mut tf, name)? = value;
+                    PlantDescription::Tf { tf }
                 }
             }
         }
@@ -115,6 +120,7 @@ pub fn present_value(design: &LoopRequest, key: &str) -> Option<f64> {
                 m.params_mut().get(name).copied()
             }
             PlantDescription::Blocks { blocks } => block_param(blocks, name),
+            PlantDescription::Tf { tf } => tf_slot(&mut tf.clone(), name).ok().map(|v| *v),
         },
         "prefilter" => block_param(design.prefilter.as_ref()?, name),
         "forward" => block_param(design.forward.as_ref()?, name),
@@ -179,6 +185,9 @@ pub fn design_param_spec(design: &LoopRequest, key: &str) -> Result<&'static Par
             PlantDescription::Model(DriveModel::Lpm { .. }) => in_specs(&PARAMS, "the LPM"),
             PlantDescription::Model(DriveModel::Lhmpd { .. }) => in_specs(SPECS, "the LHMPD"),
             PlantDescription::Blocks { blocks } => in_tree(blocks),
+            PlantDescription::Tf { .. } => {
+                Err(unknown(key, "a typed coefficient has no catalogue range"))
+            }
         },
         "prefilter" | "forward" | "feedback" => {
             let node = match group {
@@ -228,6 +237,8 @@ pub fn design_keys(design: &LoopRequest) -> Vec<String> {
             keys.extend(SPECS.iter().map(|s| format!("plant.{}", s.key)));
         }
         PlantDescription::Blocks { blocks } => tree_keys("plant", blocks, &mut keys),
+        // Typed coefficients carry no catalogue metadata.
+        PlantDescription::Tf { .. } => {}
     }
     for (group, node) in [
         ("prefilter", &design.prefilter),

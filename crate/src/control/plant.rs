@@ -8,25 +8,35 @@
 //! From a drive model: the LPM (`u` = flow Q, `d` = resisting force F, the model's own z/Q and
 //! z/F channels on the physical states `[z, ż, Δp]`), or the linearised LHMPD (`u` = spool
 //! current δi, `d` = load force δF entering the load equation `M·z̈ = … − F` as `∂z̈/∂F = −1/M`).
-//! From a block tree: `u` only (no disturbance channel).
+//! From a block tree or a typed transfer function: `u` only (no disturbance channel).
 
 use nalgebra::{DMatrix, DVector, RowDVector};
 
 use crate::blocks::Node;
 use crate::control::damper::Damper;
-use crate::description::DEFAULT_PADE_ORDER;
+use crate::description::{TfSpec, DEFAULT_PADE_ORDER};
 use crate::error::{Error, Result};
 use crate::lti::StateSpace;
+use crate::lti::TransferFunction;
 use crate::models::description::DriveModel;
 use crate::models::hydraulic::{linearise_at_current, state, HydraulicParams, LinearOutput};
 use crate::models::pneumatic::{Lpm, LpmInput};
 
-/// A plant as described in a loop request: a drive model (`{"model": "lpm", …}`) or a block
-/// tree (`{"blocks": <tree>}`).
+/// A plant as described in a loop request: a drive model (`{"model": "lpm", …}`), a block
+/// tree (`{"blocks": <tree>}`) or a typed transfer function (`{"tf": {"num": …, "den": …,
+/// "delay": …}}`).
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-#[cfg_attr(target_arch = "wasm32", tsify(type = "{ blocks: Node } | DriveModel"))]
+#[cfg_attr(
+    target_arch = "wasm32",
+    tsify(type = "{ blocks: Node } | { tf: TfSpec } | DriveModel")
+)]
 pub enum PlantDescription {
+    /// A transfer function typed as coefficients, input → output (no disturbance channel).
+    Tf {
+        /// Numerator, denominator (highest power first) and dead time.
+        tf: TfSpec,
+    },
     /// A block diagram, input → output (no disturbance channel).
     Blocks {
         /// The tree.
@@ -40,24 +50,49 @@ pub enum PlantDescription {
 impl<'de> serde::Deserialize<'de> for PlantDescription {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
         use serde::de::Error as _;
-        let mut map = crate::parse::object(d, "a {\"model\": …} or {\"blocks\": …} plant")?;
-        match (map.contains_key("blocks"), map.contains_key("model")) {
-            (true, false) if map.len() == 1 => {
+        let mut map =
+            crate::parse::object(d, "a {\"model\": …}, {\"blocks\": …} or {\"tf\": …} plant")?;
+        let chosen: Vec<&str> = ["blocks", "tf", "model"]
+            .into_iter()
+            .filter(|k| map.contains_key(*k))
+            .collect();
+        match chosen.as_slice() {
+            ["blocks"] | ["tf"] if map.len() > 1 => Err(D::Error::custom(format!(
+                "a {{\"{}\": …}} plant has no other keys",
+                chosen[0]
+            ))),
+            ["blocks"] => {
                 let tree = map.remove("blocks").unwrap_or_default();
                 crate::parse::by_key(Some("blocks"), tree)
                     .map(|blocks| PlantDescription::Blocks { blocks })
             }
-            (true, false) => Err(D::Error::custom(
-                "a {\"blocks\": …} plant has no other keys",
-            )),
-            (false, true) => crate::parse::by_key(None, serde_json::Value::Object(map))
+            ["tf"] => {
+                let tf = map.remove("tf").unwrap_or_default();
+                crate::parse::by_key(Some("tf"), tf).map(|tf| PlantDescription::Tf { tf })
+            }
+            ["model"] => crate::parse::by_key(None, serde_json::Value::Object(map))
                 .map(PlantDescription::Model),
-            (true, true) => Err(D::Error::custom(
-                "give either \"model\" or \"blocks\", not both",
+            [] => Err(D::Error::custom(
+                "a plant needs a \"model\" (lpm, lhmpd), a \"blocks\" or a \"tf\" entry",
             )),
-            (false, false) => Err(D::Error::custom(
-                "a plant needs a \"model\" (lpm, lhmpd) or a \"blocks\" entry",
-            )),
+            _ => Err(D::Error::custom(format!(
+                "give one of \"model\", \"blocks\", \"tf\", not {}",
+                chosen.join(" and ")
+            ))),
+        }
+    }
+}
+
+impl PlantDescription {
+    /// The plant's linear model with its dead time (a block tree's approximated by Padé of
+    /// `pade_order` where it cannot stay exact).
+    pub fn state_space(&self, pade_order: usize) -> Result<StateSpace> {
+        match self {
+            PlantDescription::Model(model) => model.to_state_space(),
+            PlantDescription::Blocks { blocks } => Ok(blocks.evaluate(pade_order)?.system),
+            PlantDescription::Tf { tf } => {
+                TransferFunction::new(&tf.num, &tf.den, tf.delay)?.to_state_space()
+            }
         }
     }
 }
@@ -125,6 +160,9 @@ impl Plant {
         match description {
             PlantDescription::Blocks { blocks } => {
                 Self::from_state_space(&blocks.to_state_space(DEFAULT_PADE_ORDER)?)
+            }
+            PlantDescription::Tf { .. } => {
+                Self::from_state_space(&description.state_space(DEFAULT_PADE_ORDER)?)
             }
             PlantDescription::Model(model) => Self::from_model(model),
         }

@@ -83,14 +83,9 @@ impl DesignModel {
         if !is_bare(design) {
             return Ok(DesignModel::Linear(design.systems()?.reference));
         }
-        Ok(DesignModel::Linear(match &design.plant {
-            PlantDescription::Model(model) => model.to_state_space()?,
-            PlantDescription::Blocks { blocks } => {
-                blocks
-                    .evaluate(design.pade_order.unwrap_or(DEFAULT_PADE_ORDER))?
-                    .system
-            }
-        }))
+        Ok(DesignModel::Linear(design.plant.state_space(
+            design.pade_order.unwrap_or(DEFAULT_PADE_ORDER),
+        )?))
     }
 
     /// The characteristics `which` under `signal` at the times `t` (≥ 0, increasing).

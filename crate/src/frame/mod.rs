@@ -37,7 +37,6 @@ use serde::Serialize;
 use crate::analysis::figures::figures;
 use crate::analysis::precision::PrecisionField;
 use crate::control::loops::Structure;
-use crate::control::plant::PlantDescription;
 use crate::description::DEFAULT_PADE_ORDER;
 use crate::error::Result;
 use crate::lti::frequency_response::{
@@ -148,14 +147,9 @@ impl FrameRequest {
     fn analysed(&self) -> Result<Analysed> {
         let d = &self.design;
         if measured::is_bare(d) {
-            let system = match &d.plant {
-                PlantDescription::Model(model) => model.to_state_space()?,
-                PlantDescription::Blocks { blocks } => {
-                    blocks
-                        .evaluate(d.pade_order.unwrap_or(DEFAULT_PADE_ORDER))?
-                        .system
-                }
-            };
+            let system = d
+                .plant
+                .state_space(d.pade_order.unwrap_or(DEFAULT_PADE_ORDER))?;
             return Ok(Analysed {
                 system,
                 loop_tf: None,

@@ -29,6 +29,10 @@ export function panelStateOf(design: LoopRequest, views: readonly ViewKey[]): Pa
     },
   };
   if ('blocks' in plant) return { ...base, model: 'blocks', blocks: chainOf(plant.blocks), params: {} };
+  if ('tf' in plant) {
+    const { num, den, delay } = plant.tf;
+    return { ...base, model: 'tf', tf: { num: num.join(' '), den: den.join(' '), ...(delay ? { delay: String(delay) } : {}) }, params: {} };
+  }
   const model: ModelKind = plant.model === 'lhmpd' ? 'lhmpd' : 'lpm';
   const current = 'current' in plant && typeof plant.current === 'number' ? { current: plant.current } : {};
   return { ...base, model, params: { ...(plant.params ?? {}) }, ...current };

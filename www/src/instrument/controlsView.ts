@@ -9,6 +9,7 @@ import { controlForm, numberField } from './controlForm';
 import type { FrameLoop } from './frameLoop';
 import type { OptimiseView } from './optimiseView';
 import { profileOf } from './profiles';
+import { createTransferFunctionForm } from './transferFunctionForm';
 import { paramSlider, unitOf } from './slider';
 
 /** What the controls need from the panel. */
@@ -67,10 +68,18 @@ function modelSection(ctx: ControlsContext): HTMLElement {
     el('div', { class: 'inline-field' }, el('label', { for: 'units' }, 'Units'), units), theme);
 }
 
-/** The design's own controls: the block chain, or the drive's sliders and operating current. */
+/** The design's own controls: the block chain, the typed coefficients, or the drive's sliders
+ *  and operating current. */
 function designSection(ctx: ControlsContext, profile: ModelProfile): HTMLElement {
   const { core, catalogue, loop } = ctx;
   const state = ctx.state();
+  if (profile.typed) {
+    const form = createTransferFunctionForm(state.tf, (tf) => { state.tf = tf; loop.changed(); });
+    // The core's message goes next to the field it names; the last good frame stays drawn.
+    loop.onOutcome((message) => (message === null ? form.clearError() : form.showError(message)));
+    return section('Transfer function', form.element);
+  }
+  loop.onOutcome(null);
   if (profile.blocks) {
     return section('Block chain', chainEditor(core, catalogue, state.blocks, catalogue.units, state.units, () => loop.changed()).element);
   }
@@ -126,7 +135,6 @@ export function controlSections(ctx: ControlsContext): HTMLElement[] {
   const state = ctx.state();
   const profile = profileOf(ctx.catalogue, state.model);
   const sections = [modelSection(ctx)];
-  if (profile.typed) return sections;
   ctx.optimise.refresh();
   sections.push(
     designSection(ctx, profile),

@@ -2,7 +2,7 @@
 // command, units and views), the system description of the open design (what sweeps refer to),
 // the loop request and the block tree. Only data is assembled here; every number — horizons,
 // grids, unit factors — is chosen by the core.
-import type { Catalogue, Node, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, ModelProfile, ParamSpec, Description } from '../core';
+import type { Catalogue, Node, FigureDefinitions, FrameRequest, FrameView, InputSignal, LoopRequest, ModelProfile, ParamSpec, Description, TfSpec } from '../core';
 import { parseCoefficients } from '../coefficients';
 import type { BlockEntry, CommandState, DesignState, UnitSystemKey } from '../panelState';
 
@@ -76,22 +76,28 @@ export function setDesignValue(d: DesignState, key: string, value: number): bool
   return true;
 }
 
+/** The typed coefficients and dead time (an empty dead time is none; text that is not a
+ *  number reaches the core, which names the field). */
+export function typedTf(d: DesignState): TfSpec {
+  const delay = d.tf.delay?.trim() ?? '';
+  return { num: parseCoefficients(d.tf.num), den: parseCoefficients(d.tf.den), delay: delay === '' ? 0 : Number(delay) };
+}
+
 /** The open-loop design as a description (what sweeps and parameter keys refer to), built as
  *  its model profile says: a drive model, a block tree or typed coefficients. */
 export function designDescription(d: DesignState, profile: ModelProfile): Description {
   if (profile.drive === 'lpm') return { model: 'lpm', params: { ...d.params } };
   if (profile.drive === 'lhmpd') return { model: 'lhmpd', params: { ...d.params }, current: d.current };
   if (profile.blocks) return { blocks: blockTree(d.blocks) };
-  return { tf: { num: parseCoefficients(d.tf.num), den: parseCoefficients(d.tf.den), delay: 0 } };
+  return { tf: typedTf(d) };
 }
 
 /** The design as the core's loop request (`LoopRequest`: law, placement, open/closed
- *  structure, viscous damper around the drive or chain); a typed transfer function has none. */
+ *  structure, viscous damper around a drive; the plant a drive, a chain or typed coefficients). */
 export function loopRequest(d: DesignState, profile: ModelProfile): LoopRequest {
   const open = designDescription(d, profile);
   const { law, gains, damper, placement } = d.controller;
-  if (profile.typed) throw new Error('a typed transfer function takes no controller here: build it as a block chain');
-  const plant: LoopRequest['plant'] = 'blocks' in open ? { blocks: open.blocks } : (open as LoopRequest['plant']);
+  const plant: LoopRequest['plant'] = 'blocks' in open ? { blocks: open.blocks } : 'tf' in open ? { tf: open.tf } : (open as LoopRequest['plant']);
   return {
     plant,
     structure: law === 'none' ? 'open' : d.loop,

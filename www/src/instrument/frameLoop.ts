@@ -80,10 +80,14 @@ export interface FrameLoop {
   reference(): void;
   /** Forget what the previous design drew (model switch, new state). */
   reset(): void;
-  /** The frame request of the present design (null: the typed page, or a design the core refuses). */
+  /** The frame request of the present design (null: a design the state cannot express, e.g. text
+   *  that is not coefficients). */
   request(): FrameRequest | null;
   /** Redraw with the latest record overlay (a new frame when its horizon changed). */
   recordChanged(): void;
+  /** Hear each frame's outcome: the core's message, or null when it drew (a form that shows
+   *  the message next to the field it names); null: nobody listens. */
+  onOutcome(listener: ((message: string | null) => void) | null): void;
 }
 
 /** Start the controller. */
@@ -99,7 +103,6 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
   let frame = 0;
   let announceTimer = 0;
   let jobTimer = 0;
-  const typed = (): boolean => profileOf(catalogue, ctx.state().model).typed;
 
   /** The core's frame of a design: one call into WebAssembly. */
   const requestOf = (d: DesignState, views: FrameView[]): FrameRequest => {
@@ -114,9 +117,9 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
   };
   /** The horizon the last frame was asked with. */
   let horizon: number | null | undefined;
+  let outcome: ((message: string | null) => void) | null = null;
 
   const redraw = (): void => {
-    if (typed()) return; // the typed page draws itself; late worker answers are ignored
     const overlay = ctx.familyOn() && family ? { result: family, factor: units?.length_factor ?? 1 } : null;
     plots.draw(live, reference, overlay, locus, units?.length ?? '', ctx.record()?.overlay() ?? null);
   };
@@ -141,7 +144,6 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
 
   const compute = (): void => {
     frame = 0;
-    if (typed()) return;
     // Marked for the e2e and benchmark frame-time reports (performance.getEntriesByName('panel-frame')).
     const started = performance.now();
     try {
@@ -151,6 +153,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
       units = f.units;
       live = curvesOf(f, profileOf(catalogue, ctx.state().model).nonlinear ? live.motion : null);
       status.textContent = '';
+      outcome?.(null);
       redraw();
       // The deferred figures (dense grids, ≈ 11 ms) come from the worker a frame later, for the
       // same request; stale ones are dropped. A deferred simulation waits for a pause.
@@ -162,7 +165,9 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
         );
       }
     } catch (err) {
+      // The last good frame stays drawn.
       status.textContent = errorMessage(err);
+      outcome?.(status.textContent);
     }
     performance.measure('panel-frame', { start: started });
     ctx.notify();
@@ -214,20 +219,19 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
       if (!heavy) return;
       window.clearTimeout(jobTimer);
       jobTimer = window.setTimeout(() => {
-        if (typed()) return;
         simulate();
         families();
         ctx.record()?.designChanged();
       }, PAUSE_MS);
     },
     request: () => {
-      if (typed()) return null;
       try {
         return requestOf(ctx.state(), FRAME_VIEWS);
       } catch {
         return null;
       }
     },
+    onOutcome: (listener) => { outcome = listener; },
     recordChanged: () => {
       if (ctx.record()?.horizon() === horizon) redraw();
       else {

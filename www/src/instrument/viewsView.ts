@@ -2,18 +2,16 @@
 // key-figures strip, the status line and the plot views (time, Bode, Nyquist, root plane) in a
 // grid. Each view has a title bar with collapse, maximise and move buttons; the arrangement is
 // part of the state (`views` gives the order, `arrangement` the rest). The figures with their
-// definitions and the sweeps & influence table open as drawers. A typed transfer function
-// shows its own page instead.
+// definitions and the sweeps & influence table open as drawers. Every model (drive, block
+// chain, typed transfer function) draws the same views.
 import type { Catalogue, Core } from '../core';
 import { el } from '../dom';
 import { defaultArrangement, type Arrangement, type PanelState, type ViewKey } from '../panelState';
 import { exportMenu } from '../plots/export';
-import { mountTransferFunctionPage } from '../views/transferFunctionPage';
 import type { Drawers } from './drawers';
 import { defaultChoice, definitionsForm, type figuresView } from './figuresView';
 import type { FrameLoop } from './frameLoop';
 import type { plotsView } from './plotsView';
-import { profileOf } from './profiles';
 import { sweepView, type SweepView } from './sweepView';
 
 const VIEWS: { key: ViewKey; label: string }[] = [
@@ -160,20 +158,12 @@ function act(s: PanelState, key: ViewKey, action: 'collapse' | 'maximise' | 'ear
   setArrangement(s, a);
 }
 
-/** Fill the front for the present state; returns the sweep view (none on the typed page). */
-export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView | undefined {
+/** Fill the front for the present state; returns the sweep view. */
+export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
   const state = ctx.state();
   const grid = el('div', { class: 'plot-grid', id: 'plot-grid' });
   const shelf = el('div', { class: 'view-shelf', id: 'view-shelf', 'aria-label': 'Collapsed views' });
   const exportButton = exportMenu('panel', () => ({ root: grid, strip: ctx.figures.strip }));
-  if (profileOf(ctx.catalogue, state.model).typed) {
-    const classic = el('div', { class: 'classic' });
-    ctx.drawers.remove('figures');
-    ctx.drawers.remove('sweep');
-    front.replaceChildren(el('div', { class: 'toolbar' }, ctx.drawers.tabs), classic);
-    mountTransferFunctionPage(classic, ctx.core);
-    return undefined;
-  }
   const sweeps = sweepView(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
   const content = viewContent(ctx, sweeps);
   const sections = new Map<ViewKey, HTMLElement>();

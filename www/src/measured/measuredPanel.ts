@@ -116,7 +116,7 @@ export function mountMeasuredPanel(root: HTMLElement, host: MeasuredHost): Recor
     problem: () => {
       const request = host.request();
       if (!kept) return 'import a record first';
-      if (!request) return 'a typed transfer function has no design to fit: build it as a block chain';
+      if (!request) return 'the design cannot be built from its controls (see the status line)';
       return { design: request.design, command: request.command, nonlinear: request.nonlinear ?? false };
     },
     run: (problem, onProgress) =>

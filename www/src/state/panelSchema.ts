@@ -104,10 +104,12 @@ function params(
 }
 
 function tf(value: unknown, path: string): TfText {
-  const obj = exactRecord(value, path, ['num', 'den']);
+  const obj = exactRecord(value, path, ['num', 'den', 'delay']);
   return {
     num: string(obj['num'], join(path, 'num'), MAX_TEXT, LINE, 'coefficients on one line'),
     den: string(obj['den'], join(path, 'den'), MAX_TEXT, LINE, 'coefficients on one line'),
+    // Optional (added after v1's first release; absent: no dead time).
+    ...(obj['delay'] === undefined ? {} : { delay: string(obj['delay'], join(path, 'delay'), MAX_TEXT, LINE, 'a number of seconds') }),
   };
 }
 

@@ -1,27 +1,19 @@
-// The transfer-function entry: numerator, denominator (coefficients, highest power first) and
-// dead time, with the typeset G(s) and an error line under each field.
+// The typed transfer function of the instrument (the "Transfer function" model): numerator,
+// denominator (coefficients, highest power first) and dead time as the user types them (the
+// state keeps the text), with the typeset G(s) and the core's message under the field it names.
 import { parseCoefficients, polynomialText } from '../coefficients';
-import type { System, TfSpec } from '../core';
 import { el } from '../dom';
+import type { TfText } from '../panelState';
 
 /** Field names as the core spells them in its error messages. */
 type Field = 'num' | 'den' | 'delay';
 
-/** The form: emits every edit as a system description; shows errors next to the right field. */
+/** The form: emits every edit as the typed text; shows errors next to the right field. */
 export interface TransferFunctionForm {
   readonly element: HTMLElement;
-  /** The description currently typed. */
-  value(): { tf: Required<TfSpec> };
   /** Show the core's message next to the field it names (or under the form). */
   showError(message: string): void;
   clearError(): void;
-}
-
-/** Starting values of the fields. */
-export interface FormDefaults {
-  num: string;
-  den: string;
-  delay: string;
 }
 
 const LABELS: Record<Field, { label: string; hint: string }> = {
@@ -31,10 +23,7 @@ const LABELS: Record<Field, { label: string; hint: string }> = {
 };
 
 /** Build the form; `onChange` runs after every edit. */
-export function createTransferFunctionForm(
-  defaults: FormDefaults,
-  onChange: (system: System) => void,
-): TransferFunctionForm {
+export function createTransferFunctionForm(initial: TfText, onChange: (tf: TfText) => void): TransferFunctionForm {
   const inputs = {} as Record<Field, HTMLInputElement>;
   const errors = {} as Record<Field, HTMLElement>;
   const fields = (Object.keys(LABELS) as Field[]).map((field) => {
@@ -43,7 +32,7 @@ export function createTransferFunctionForm(
       id,
       name: field,
       type: 'text',
-      value: defaults[field],
+      value: initial[field] ?? '',
       spellcheck: 'false',
       autocomplete: 'off',
       'aria-describedby': `${id}-hint ${id}-error`,
@@ -62,16 +51,16 @@ export function createTransferFunctionForm(
   const general = el('p', { class: 'field-error', role: 'alert' });
   const element = el('form', { class: 'tf-form', 'aria-label': 'Transfer function' }, ...fields, formula, general);
 
-  const value = (): { tf: Required<TfSpec> } => ({
-    tf: {
-      num: parseCoefficients(inputs.num.value),
-      den: parseCoefficients(inputs.den.value),
-      delay: Number(inputs.delay.value.trim() === '' ? '0' : inputs.delay.value),
-    },
+  const value = (): TfText => ({
+    num: inputs.num.value,
+    den: inputs.den.value,
+    ...(inputs.delay.value.trim() === '' ? {} : { delay: inputs.delay.value }),
   });
 
   const typeset = (): void => {
-    const { num, den, delay } = value().tf;
+    const num = parseCoefficients(inputs.num.value);
+    const den = parseCoefficients(inputs.den.value);
+    const delay = Number(inputs.delay.value.trim() || '0');
     const dead = delay > 0 ? ` · e^(−${delay}s)` : '';
     formula.replaceChildren(
       'G(s) = ',
@@ -111,5 +100,5 @@ export function createTransferFunctionForm(
     onChange(value());
   });
   typeset();
-  return { element, value, showError, clearError };
+  return { element, showError, clearError };
 }
