@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Stage: the Playwright tests of the built site (www/dist) in the system Chromium: the smoke
 # test, the panel test, the optimisation test, the measured-data test and the platform test
-# (URL, autosave, files, offline, standalone, embedding), the state round trip (every choice of
+# (URL, autosave, files, offline, standalone, embedding), the doors test (hostile links,
+# autosaves and files; a worker that hangs or dies), the state round trip (every choice of
 # the catalogue and seeded random states through link and autosave), the plots test (Nyquist
 # verdict and scale, root plane, Bode marks, plot menus) and the layout test (the front panel on
 # one screen at 1366×768 and 1920×1080, tablet and phone, drawers, the arrangement through
@@ -16,6 +17,7 @@ node tests/e2e/panel.mjs || status=1
 node tests/e2e/optimise.mjs || status=1
 node tests/e2e/measured.mjs || status=1
 node tests/e2e/platform.mjs || status=1
+node tests/e2e/doors.mjs || status=1
 node tests/e2e/roundtrip.mjs || status=1
 node tests/e2e/exercise.mjs || status=1
 node tests/e2e/plots.mjs || status=1

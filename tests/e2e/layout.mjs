@@ -51,9 +51,14 @@ async function open(viewport, { theme = 'light', url = app, touch = false, label
   return { context, page };
 }
 
-/** Wait until the figures are numbers and the layout has settled (two frames after). */
+/** Wait until the figures are numbers and the layout has settled. */
 async function ready(page) {
   await page.waitForFunction(() => /\d/.test(document.querySelector('#key-figures [data-key="critical_frequency"] .value')?.textContent ?? ''), null, { timeout: 20000 });
+  await settle(page);
+}
+
+/** Two animation frames and a little time: the plots have followed a change of layout. */
+async function settle(page) {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.waitForTimeout(300);
 }
@@ -147,6 +152,7 @@ try {
           // The wide drawers (their own plots and tables) leave narrower plots, still readable.
           for (const [key, min] of [['sweep', MIN_PLOT], ['figures', MIN_PLOT], ['optimise', MIN_PLOT], ['measured', MIN_PLOT_WIDE_DRAWER], ['exercise', MIN_PLOT_WIDE_DRAWER]]) {
             await page.click(`#drawer-tab-${key}`);
+            await settle(page);
             const [d] = await rects(page, '#drawer');
             assert(d && inside(d, v), `drawer ${key} is not on screen`);
             await plotsOnScreen(page, v, Object.keys(PLOT_AREAS), min);
@@ -196,8 +202,24 @@ try {
         }
       });
       if (theme === 'light') {
+        await check(`${name}: the key figures stay on screen while a slider is moved`, async () => {
+          await page.locator('#p-m').scrollIntoViewIfNeeded();
+          const before = await page.locator('#key-figures [data-key="critical_frequency"] .value').innerText();
+          const [r] = await rects(page, '#p-m');
+          assert(r && inside(r, v), `the slider is not on screen (${r ? fmt(r) : 'not drawn'})`);
+          await page.mouse.move(r.left + 8, r.top + r.height / 2);
+          await page.mouse.down();
+          await page.mouse.move(r.left + r.width * 0.6, r.top + r.height / 2, { steps: 6 });
+          await figuresOnScreen(page, v);
+          await page.mouse.up();
+          await page.waitForFunction((old) => document.querySelector('#key-figures [data-key="critical_frequency"] .value')?.textContent !== old, before, { timeout: 10000 });
+          const [after] = await rects(page, '#p-m');
+          const strip = (await rects(page, '#key-figures'))[0];
+          assert(strip && after.bottom <= strip.top + 0.5, `the key figures ${fmt(strip)} cover the slider ${fmt(after)}`);
+        });
         await check(`${name}: a drawer covers the width and closes again`, async () => {
           await page.click('#drawer-tab-sweep');
+          await settle(page);
           const [d] = await rects(page, '#drawer');
           assert(d && Math.abs(d.width - v.width) <= 1 && d.left <= 0.5, `drawer ${d ? fmt(d) : 'not drawn'} in a ${v.width} px viewport`);
           await page.screenshot({ path: join(shots, `${name}-drawer-sweep.png`) });
@@ -217,6 +239,7 @@ try {
     await page.click('#view-nyquist-collapse');
     await page.click('#drawer-tab-sweep');
     await page.uncheck('#time-marks');
+    await settle(page);
     const arrangement = (p = page) => p.evaluate(() => ({
       grid: [...document.querySelectorAll('#plot-grid > .view')].map((e) => e.id),
       shelf: [...document.querySelectorAll('#view-shelf > .view')].map((e) => e.id),
@@ -243,12 +266,14 @@ try {
     const { context, page } = await open(desk, { label: 'maximise' });
     const [grid] = await rects(page, '#plot-grid');
     await page.click('#view-bode-maximise');
+    await settle(page);
     const areas = await rects(page, PLOT_AREAS.bode);
     assert((await rects(page, '#plot-grid > .view')).length === 1, 'other views still in the grid');
     assert(areas.every((r) => r.width >= 0.85 * grid.width && inside(r, desk)), `maximised Bode plot areas ${areas.map(fmt).join(', ')} in a grid ${fmt(grid)}`);
     assert(areas.reduce((h, r) => h + r.height, 0) >= 0.6 * grid.height, 'the maximised plots do not fill the height');
     await page.screenshot({ path: join(shots, 'maximised-bode.png') });
     await page.click('#view-bode-maximise');
+    await settle(page);
     assert((await rects(page, '#plot-grid > .view')).length === 4, 'the four views did not come back');
     await context.close();
   });

@@ -2,7 +2,7 @@
 // sliders, open or closed loop, derivative placement, the viscous damper and the loss-flow
 // correction (the core proposes the gradient that moves the drive's poles into the precision
 // field). Everything is computed by the core (`loopSystems`, `lossFlow`).
-import type { Catalogue, Core, LossFlowCorrection, LossFlowRequest, ModelProfile } from '../core';
+import type { Catalogue, Core, LossFlowCorrection, LossFlowRequest, ModelProfile, Placement } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import type { PanelState } from '../panelState';
@@ -33,6 +33,9 @@ export function numberField(changed: () => void, id: string, label: string, valu
   return el('div', { class: 'inline-field' }, el('label', { for: id }, label), input, el('span', { class: 'unit' }, unit));
 }
 
+/** Menu names of the derivative placements (the catalogue lists the keys). */
+const PLACEMENT_NAMES: Record<Placement, string> = { forward: 'on the error', feedback: 'on the measurement' };
+
 /** Law (from the core's catalogue), its parameter sliders, placement, open/closed loop and
  *  the viscous damper correction. */
 export function controlForm(ctx: ControlContext): HTMLElement {
@@ -55,9 +58,8 @@ export function controlForm(ctx: ControlContext): HTMLElement {
     el('option', { value: 'open', selected: state.loop === 'open' }, 'open (law in series)'));
   loop.addEventListener('change', () => { state.loop = loop.value as PanelState['loop']; changed(); });
   const placement = el('select', { id: 'control-placement', disabled: ctl.law === 'none' },
-    el('option', { value: 'forward', selected: (ctl.placement ?? 'forward') === 'forward' }, 'on the error'),
-    el('option', { value: 'feedback', selected: ctl.placement === 'feedback' }, 'on the measurement'));
-  placement.addEventListener('change', () => { ctl.placement = placement.value as 'forward' | 'feedback'; changed(); });
+    ...catalogue.placements.map((p) => el('option', { value: p, selected: (ctl.placement ?? catalogue.placements[0]) === p }, PLACEMENT_NAMES[p])));
+  placement.addEventListener('change', () => { ctl.placement = placement.value as Placement; changed(); });
   const damperAllowed = ctx.profile.damper;
   const lossFlow = damperAllowed ? lossFlowForm(ctx) : el('span', {});
   return el('div', {},
@@ -81,7 +83,9 @@ function lossFlowForm(ctx: ControlContext): HTMLElement {
   const label: Record<string, string> = { a_m: 'a_m (leakage flow)', b_m: 'b_m (loss force)' };
   const gradient = el('select', { id: 'lossflow-gradient' },
     ...gradients.map((g, i) => el('option', { value: g, selected: i === gradients.length - 1 }, label[g] ?? g)));
-  const zeta = el('input', { type: 'number', id: 'lossflow-zeta', value: ctl.lossFlow > 0 ? ctl.lossFlow : 0.3, step: 0.05, min: 0, max: 1, class: 'num' });
+  // ζ_min of the precision field: the state's, else the core's default, within its range.
+  const zetaSpec = ctx.catalogue.zeta_min;
+  const zeta = el('input', { type: 'number', id: 'lossflow-zeta', value: ctl.lossFlow > 0 ? ctl.lossFlow : zetaSpec.default, step: 'any', min: zetaSpec.min, max: zetaSpec.max, class: 'num' });
   const propose = el('button', { type: 'button', id: 'lossflow-propose' }, 'Propose');
   const apply = el('button', { type: 'button', id: 'lossflow-apply', disabled: true }, 'Apply');
   const result = el('p', { class: 'hint', id: 'lossflow-result', 'aria-live': 'polite' });

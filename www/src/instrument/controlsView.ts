@@ -99,7 +99,7 @@ function commandSection(ctx: ControlsContext, profile: ModelProfile): HTMLElemen
   const changed = (): void => ctx.loop.changed();
   const unit = unitOf(ctx.catalogue.units, profile.input.quantity, 'dancms').unit;
   const kind = el('select', { id: 'command-kind' },
-    ...(['step', 'ramp', 'pulse', 'cycle'] as const).map((k) => el('option', { value: k, selected: k === c.kind }, k === 'cycle' ? 'movement cycle' : k)));
+    ...ctx.catalogue.signals.map((s) => el('option', { value: s.kind, selected: s.kind === c.kind }, s.name)));
   const timing = el('div', { class: 'timing' });
   const buildTiming = (): void => {
     const fields: HTMLElement[] = [numberField(changed, 'cmd-t0', 'start', c.t_start, 's', (v) => { c.t_start = v; })];

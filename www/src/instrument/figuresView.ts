@@ -80,9 +80,10 @@ function keyFigures(): { element: HTMLElement; update(t: FigureTable): void } {
       t.rows.forEach((r) => {
         const c = chips.get(r.key);
         if (!c) return;
-        c.symbol.textContent = r.symbol;
-        c.value.textContent = shown(r);
-        c.chip.title = `${r.name}: ${r.definition}${r.value.status === 'undefined' ? ` — undefined: ${r.value.reason}` : ''}`;
+        setText(c.symbol, r.symbol);
+        setText(c.value, shown(r));
+        const title = `${r.name}: ${r.definition}${r.value.status === 'undefined' ? ` — undefined: ${r.value.reason}` : ''}`;
+        if (c.chip.title !== title) c.chip.title = title;
         c.chip.classList.toggle('undefined', r.value.status === 'undefined');
       });
       alarm.hidden = !t.figures.unstable;
@@ -92,6 +93,12 @@ function keyFigures(): { element: HTMLElement; update(t: FigureTable): void } {
 }
 
 const shown = (r: FigureRow): string => (r.value.status === 'defined' ? formatNumber(r.value.value, r.unit) : '—');
+
+/** Set `node`'s text only when it changed: the figures arrive every frame while a slider
+ *  moves, and most of them keep their text (no DOM mutation, no style or layout work). */
+function setText(node: Node, text: string): void {
+  if (node.textContent !== text) node.textContent = text;
+}
 
 /** The figures table of a frame; `update` refreshes it (rows built on the first table). */
 export function figuresView(): { element: HTMLElement; strip: HTMLElement; update(t: FigureTable): void; summary(t: FigureTable): string } {
@@ -118,16 +125,17 @@ export function figuresView(): { element: HTMLElement; strip: HTMLElement; updat
       strip.update(t);
       t.rows.forEach((r) => {
         const { value, definition } = rowFor(r);
-        value.textContent = shown(r);
-        value.title = r.value.status === 'defined' ? '' : r.value.reason;
-        definition.textContent = r.definition + (r.value.status === 'undefined' ? ` — undefined: ${r.value.reason}` : '');
+        setText(value, shown(r));
+        const title = r.value.status === 'defined' ? '' : r.value.reason;
+        if (value.title !== title) value.title = title;
+        setText(definition, r.definition + (r.value.status === 'undefined' ? ` — undefined: ${r.value.reason}` : ''));
         value.parentElement?.classList.toggle('undefined', r.value.status === 'undefined');
       });
       const f = t.figures;
       warning.hidden = !f.unstable && f.stable;
-      warning.textContent = f.unstable
+      setText(warning, f.unstable
         ? 'Unstable: a pole lies in the right half-plane; time figures are undefined.'
-        : f.stable ? '' : 'Marginally stable: a pole on the imaginary axis (e.g. the integrator of a drive); figures are read from the first characteristic that settles (here ' + f.primary + ').';
+        : f.stable ? '' : 'Marginally stable: a pole on the imaginary axis (e.g. the integrator of a drive); figures are read from the first characteristic that settles (here ' + f.primary + ').');
       warning.classList.toggle('danger', f.unstable);
     },
   };

@@ -40,7 +40,7 @@ const CONSTRAINTS = [
   { kind: 'phase_margin_min', label: 'phase margin ≥', unit: '°', value: 45, figure: 'phase_margin' },
   { kind: 'gain_margin_min', label: 'gain margin ≥', unit: '', value: 2, figure: 'gain_margin' },
   { kind: 'bandwidth_min', label: 'bandwidth ≥', unit: 'rad/s', value: 10, figure: 'bandwidth' },
-  { kind: 'field', label: 'poles in field ζ ≥', unit: '', value: 0.5, figure: 'in_field' },
+  { kind: 'field', label: 'poles in field ζ ≥', unit: '', value: null, figure: 'in_field' },
 ] as const;
 
 const fmt = (v: number | null | boolean | undefined): string =>
@@ -54,7 +54,9 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
   const maxIter = el('input', { type: 'number', id: 'opt-max-iter', value: 100, min: 1, step: 1, class: 'num' });
   const constraintRows = CONSTRAINTS.map((c) => {
     const on = el('input', { type: 'checkbox', id: `opt-c-${c.kind}` });
-    const value = el('input', { type: 'number', id: `opt-c-${c.kind}-value`, value: c.value, step: 'any', class: 'num' });
+    // The precision field's ζ_min is the core's default; the other bounds are examples to edit.
+    const start = c.kind === 'field' ? ctx.catalogue.zeta_min.default : c.value;
+    const value = el('input', { type: 'number', id: `opt-c-${c.kind}-value`, value: start, step: 'any', class: 'num' });
     return { spec: c, on, value, row: el('div', { class: 'inline-field' }, on, el('label', { for: `opt-c-${c.kind}` }, ` ${c.label}`), value, el('span', { class: 'unit' }, c.unit)) };
   });
   const run = el('button', { type: 'button', id: 'opt-run' }, 'Run');

@@ -1,8 +1,8 @@
 // The one Web Worker, for work that cannot fit a frame: the views of a frame the core deferred
 // (the dynamic figures on dense 10 000-sample characteristics, ≈ 11 ms; a nonlinear simulation), sweeps, influence tables, parametric loci, the
 // assisted optimisation, CSV import (a File's byte stream pushed chunk by chunk through the core's
-// CsvImport, the table kept here in the core's memory as a MeasuredTable), the kept record's
-// comparison with the instrument's design and identification. Its first message is the WebAssembly module the page compiled
+// csvImport*, the table kept in the core's memory: csvImportKeep), the kept record's comparison
+// with the instrument's design and identification. Its first message is the WebAssembly module the page compiled
 // (core.ts): the first screen's, or the full one (`lab`) for the optimiser, CSV import and the
 // fit, whose glue is loaded only then. Nothing is downloaded or compiled again here. Each job's
 // replies echo its id, so the client (jobs.ts) can drop stale answers.
@@ -24,40 +24,40 @@ type Handler<K extends JobKind> = (lab: Instance, request: Jobs[K]['request'], p
 
 const post = (reply: FromWorker): void => (self as unknown as Worker).postMessage(reply);
 
-/** The imported record this worker keeps (the last import that succeeded). */
-let kept: LabCore['MeasuredTable']['prototype'] | null = null;
+/** Whether the core keeps an imported record (the last import that succeeded). */
+let kept = false;
 
-/** The kept record, or the error the page answers by importing its file again. */
-function keptTable(): LabCore['MeasuredTable']['prototype'] {
+/** The full core with a kept record, or the error the page answers by importing its file again. */
+function withRecord(lab: Instance): LabCore {
+  if (!lab) throw new Error(FULL_ONLY);
   if (!kept) throw new Error(NO_RECORD);
-  return kept;
+  return lab;
 }
 
-/** Stream `file` through the core's CsvImport into a kept table; progress at most every
- *  PROGRESS_INTERVAL_MS. */
+/** Stream `file` through the core's import (csvImportStart/Push), the table kept in the core
+ *  (csvImportKeep); progress at most every PROGRESS_INTERVAL_MS. */
 const importFile: Handler<'import'> = async (lab, { file, options }, progress) => {
   if (!lab) throw new Error(FULL_ONLY);
   const started = performance.now();
-  const parser = new lab.CsvImport(options);
+  const parser = lab.csvImportStart(options);
   const reader = file.stream().getReader();
   let last = 0;
   try {
     for (;;) {
       const { done, value } = await reader.read();
       if (done) break;
-      const read = parser.push(value);
+      const read = lab.csvImportPush(parser, value);
       const now = performance.now();
       if (now - last >= PROGRESS_INTERVAL_MS) {
         last = now;
         progress({ bytes: read.bytes, rows: read.rows, total: file.size });
       }
     }
-    const table = parser.finishTable();
-    kept?.free();
-    kept = table;
-    return { summary: table.summary(), bytes: file.size, ms: performance.now() - started };
+    const summary = lab.csvImportKeep(parser);
+    kept = true;
+    return { summary, bytes: file.size, ms: performance.now() - started };
   } finally {
-    parser.free();
+    lab.csvImportAbort(parser); // a no-op after csvImportKeep
     reader.releaseLock();
   }
 };
@@ -95,9 +95,9 @@ const HANDLERS: { [K in JobKind]: Handler<K> } = {
     if (!lab) throw new Error(FULL_ONLY);
     return exerciseOf(lab, text).evaluate(design);
   },
-  compare: (_lab, { mapping, window, request }) => keptTable().compareDesign(mapping, window, request),
-  fit: (_lab, { mapping, window, problem }, progress) =>
-    keptTable().fitDesign(mapping, window, problem, (p) => {
+  compare: (lab, { mapping, window, request }) => withRecord(lab).keptCompareDesign(mapping, window, request),
+  fit: (lab, { mapping, window, problem }, progress) =>
+    withRecord(lab).keptFitDesign(mapping, window, problem, (p) => {
       progress({ iteration: p.iteration, evaluations: p.evaluations, best_x: Array.from(p.best_x), best_value: p.best_value });
       return false;
     }),
@@ -122,7 +122,9 @@ async function perform<K extends JobKind>(job: { id: number; kind: K; request: J
     const result = await HANDLERS[kind](lab, job.request, progress);
     reply = { id, kind, state: 'done', result } as FromWorker;
   } catch (err) {
-    reply = { id, kind, state: 'error', error: errorMessage(err) };
+    // A trap (panic, out of memory) leaves the instance unusable: the page restarts this worker.
+    const fatal = err instanceof WebAssembly.RuntimeError;
+    reply = { id, kind, state: 'error', error: errorMessage(err), ...(fatal ? { fatal } : {}) };
   }
   post(reply);
 }
