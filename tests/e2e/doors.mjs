@@ -37,10 +37,10 @@ async function downloaded(page, box) {
   return { name: file.suggestedFilename(), text: await readFile(await file.path(), 'utf8') };
 }
 
-/** Wait until the panel has computed its first frame (the figures table has numbers). */
+/** Wait until the panel has computed its first frame (the key figures have numbers). */
 async function ready(page) {
   await page.locator('#app canvas').first().waitFor({ state: 'visible', timeout: 20000 });
-  await page.waitForFunction(() => (document.querySelector('#app table')?.textContent ?? '').match(/\d/), null, { timeout: 20000 });
+  await page.waitForFunction(() => /\d/.test(document.querySelector('#key-figures')?.textContent ?? ''), null, { timeout: 20000 });
 }
 
 await mkdir(artifacts, { recursive: true });
@@ -61,7 +61,11 @@ try {
   await page.locator('#app input[type=range]').first().focus();
   await page.keyboard.press('ArrowRight');
   await page.waitForFunction((key) => localStorage.getItem(key) !== null, AUTOSAVE, { timeout: 5000 });
+  await page.waitForTimeout(1000); // the autosave is throttled: let the last change land
   const autosaved = await page.evaluate((key) => localStorage.getItem(key), AUTOSAVE);
+  /** The state in the autosave (its `saved` time changes whenever a page saves the same work). */
+  const autosavedState = async (p) => JSON.parse((await p.evaluate((key) => localStorage.getItem(key), AUTOSAVE)) ?? 'null')?.state;
+  const work = JSON.stringify(JSON.parse(autosaved).state);
 
   const hostile = [
     ['a truncated link', link({ params: { A: 70 } }).slice(0, -3), /link/],
@@ -81,7 +85,7 @@ try {
       assert(!text.includes('\n') && elements === 0, `not one line of text: ${JSON.stringify(text)}`);
       const saved = await downloaded(p, box);
       assert(saved.text === `${app}#${fragment}`, `downloaded ${saved.name}: ${saved.text.slice(0, 80)}…`);
-      assert((await p.evaluate((key) => localStorage.getItem(key), AUTOSAVE)) === autosaved, 'the autosave changed');
+      assert(JSON.stringify(await autosavedState(p)) === work, 'the autosaved work changed');
       assert((await p.evaluate(() => globalThis.servodynInjected)) === 0, 'a hostile string ran as script');
       if (what.startsWith('HTML')) await p.screenshot({ path: join(artifacts, 'doors-link.png') });
       await p.close();
@@ -90,8 +94,15 @@ try {
 
   await check('a corrupt autosave is refused, kept aside before the next save, and can be downloaded', async () => {
     const corrupt = autosaved.slice(0, Math.floor(autosaved.length / 2)); // cut short mid-write
-    await page.evaluate(([key, text]) => localStorage.setItem(key, text), [AUTOSAVE, corrupt]);
-    const p = watch(await context.newPage(), problems, { label: 'corrupt autosave' });
+    // A browser of its own, so that no other page of the test saves meanwhile.
+    const own = await browser.newContext({ viewport: { width: 1280, height: 1000 }, acceptDownloads: true });
+    const p = watch(await own.newPage(), problems, { label: 'corrupt autosave' });
+    await p.goto(app, { waitUntil: 'load' });
+    await ready(p);
+    await p.waitForTimeout(1500); // any save of the opening has landed (throttled, 400 ms)
+    await p.evaluate(([key, text]) => localStorage.setItem(key, text), [AUTOSAVE, corrupt]);
+    // Opened again without a link (its URL carries the state now; the link would win).
+    await p.goto('about:blank');
     await p.goto(app, { waitUntil: 'load' });
     await ready(p);
     const { box, text } = await refusal(p, 'autosave');
@@ -104,7 +115,7 @@ try {
     const saved = await downloaded(p, box);
     assert(saved.text === corrupt && saved.name === 'servodyn-refused-autosave.json', `downloaded ${saved.name}`);
     assert((await p.evaluate((key) => localStorage.getItem(key), REFUSED)) === corrupt, 'the refused text was lost');
-    await p.close();
+    await own.close();
   });
 
   await check('a hostile project file is refused in one line, the work is kept, the file can be downloaded', async () => {
@@ -148,21 +159,22 @@ try {
       await ready(p);
       const worker = await jobWorker(p);
       void worker.evaluate(kill).catch(() => undefined);
+      await p.waitForTimeout(200);
       const started = Date.now();
+      const before = await p.evaluate(() => document.querySelector('#app canvas')?.toDataURL());
       await nudge(p);
+      // The page keeps answering while the worker does not: the time plot follows the slider.
+      await p.waitForFunction((image) => document.querySelector('#app canvas')?.toDataURL() !== image, before, { timeout: 5000 });
       await p.waitForFunction(() => /stopped answering .* during the figures; it was restarted/.test(document.querySelector('#status')?.textContent ?? ''), null, { timeout: WATCHDOG_MS + 10000 });
       const waited = Date.now() - started;
       assert(waited >= WATCHDOG_MS - 500, `detected after ${waited} ms, before the limit`);
-      // The panel answered on the page meanwhile, and the restarted worker answers the next job.
-      const figures = () => p.evaluate(() => document.querySelector('#app table')?.textContent ?? '');
-      const before = await figures();
-      await nudge(p, 'ArrowLeft');
-      await p.waitForFunction((text) => (document.querySelector('#app table')?.textContent ?? '') !== text, before, { timeout: 20000 });
-      await p.waitForTimeout(500);
-      const status = await p.evaluate(() => document.querySelector('#status')?.textContent ?? '');
-      assert(!/stopped answering/.test(status), `still failing: ${status}`);
-      assert(/\d/.test(await figures()), 'no figures after the restart');
       await p.screenshot({ path: join(artifacts, `doors-worker-${what}.png`) });
+      // The restarted worker answers the next jobs: no new failure within another limit.
+      await nudge(p, 'ArrowLeft');
+      await p.waitForTimeout(WATCHDOG_MS + 1500);
+      const status = await p.evaluate(() => document.querySelector('#status')?.textContent ?? '');
+      assert(!/stopped answering/.test(status), `still failing after the restart: ${status}`);
+      assert((await p.evaluate(() => document.querySelectorAll('#app canvas').length)) > 0, 'the plots are gone');
       await p.close();
     });
   }
