@@ -4,7 +4,10 @@
 // (local storage) → reload give the same state. These run in-page through the app's own codec
 // functions (bundled from www/src by Vite for this test); a sample of them, the states the old
 // schema lost among them, also goes through the built site with a real reload. The committed
-// v1 link and v1 project file (tests/e2e/fixtures/) still open. No console error or page error.
+// v1 link and v1 project file (tests/e2e/fixtures/) still open. For 5 s, seeded hostile mutants
+// of those links and files (the autosave's text is a project file) go through the same doors:
+// each must be a state or one line naming the field (issue 15; tests/e2e/doors.mjs checks what
+// the page does with a refusal). No console error or page error.
 import { mkdtemp, readFile, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -44,18 +47,10 @@ async function bundleCodec() {
  * catalogue's ζ_min); `random` draws every field inside its range with a seeded generator.
  */
 function statesInPage({ seed, count }) {
-  const { defaultPanelState } = window.servodynCodec;
+  const { defaultPanelState, seeded } = window.servodynCodec;
   const c = window.catalogue;
   const base = defaultPanelState();
-  // mulberry32: small, seeded, good enough to spread states over the ranges.
-  let s = seed >>> 0;
-  const rand = () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+  const rand = seeded(seed);
   const pick = (list) => list[Math.floor(rand() * list.length)];
   const within = (spec) => {
     // Log-uniform over wide positive ranges, uniform otherwise; a few values at the ends.
@@ -156,6 +151,71 @@ function statesInPage({ seed, count }) {
   return { product, random };
 }
 
+/**
+ * In-page, for `ms` milliseconds: seeded hostile mutants of valid states' links and project files
+ * (which are also the autosave's text) — cut short, a character changed, nested 1000 deep, a
+ * value replaced by script, a huge text, a number beyond range, a wrong type — each read by the
+ * app's own door. Returns the cases whose answer was neither a state nor a one-line `StateError`
+ * naming the field (`path: expected …, found …`), or took longer than `limit` ms; and the count.
+ */
+function hostileInPage({ seed, ms, limit, states }) {
+  const { encodeState, decodeState, projectFile, readProject, seeded } = window.servodynCodec;
+  const rand = seeded(seed);
+  const pick = (list) => list[Math.floor(rand() * list.length)];
+  const values = ['<script>servodynInjected=1</script>', '<img src=x onerror="servodynInjected=2">', 1e308, -1e308, 5e-324, '', 'x'.repeat(100000), null, true, [], {}, JSON.parse(`${'['.repeat(20)}1${']'.repeat(20)}`), 'a\nb\u2028c'];
+  const chars = ['"', '{', '}', '[', ']', ',', ':', '\n', '<', '\u2028', '9', '-', 'e', '\\'];
+  /** A random path of `value` replaced by a hostile value. */
+  const replaceSomewhere = (value) => {
+    if (typeof value !== 'object' || value === null || rand() < 0.25) return pick(values);
+    const keys = Object.keys(value);
+    if (keys.length === 0) return pick(values);
+    const key = pick(keys);
+    return Array.isArray(value) ? value.map((v, i) => (String(i) === key ? replaceSomewhere(v) : v)) : { ...value, [key]: replaceSomewhere(value[key]) };
+  };
+  const mutateText = (text) => {
+    const at = Math.floor(rand() * text.length);
+    switch (Math.floor(rand() * 4)) {
+      case 0: return text.slice(0, at);
+      case 1: return text.slice(0, at) + pick(chars) + text.slice(at + 1);
+      case 2: return `${text.slice(0, at)}${'['.repeat(1000)}${']'.repeat(1000)}${text.slice(at)}`;
+      default: return text + text;
+    }
+  };
+  const toLink = (json) => {
+    let binary = '';
+    for (const byte of new TextEncoder().encode(json)) binary += String.fromCharCode(byte);
+    return `v1=${btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '')}`;
+  };
+  const bad = [];
+  let cases = 0;
+  const started = performance.now();
+  while (performance.now() - started < ms) {
+    const state = pick(states);
+    const file = projectFile(state);
+    const asLink = rand() < 0.5;
+    let text;
+    const how = Math.floor(rand() * 3);
+    if (how === 0) text = asLink ? mutateText(encodeState(state)) : mutateText(file);
+    else if (how === 1) text = asLink ? toLink(JSON.stringify(replaceSomewhere(JSON.parse(file).state))) : JSON.stringify({ ...JSON.parse(file), state: replaceSomewhere(JSON.parse(file).state) });
+    else text = asLink ? toLink(mutateText(JSON.stringify(state))) : JSON.stringify(replaceSomewhere(JSON.parse(file)));
+    const t0 = performance.now();
+    let answer;
+    try {
+      const read = asLink ? decodeState(text) : readProject(text);
+      answer = read === null || typeof read === 'object' ? 'ok' : `returned ${typeof read}`;
+    } catch (err) {
+      const message = String(err?.message ?? err);
+      const named = err?.name === 'StateError' && /: expected .+, found /.test(message);
+      answer = named && !/[\n\r\u2028\u2029]/.test(message) && message.length <= 320 ? 'ok' : `${err?.name}: ${message.slice(0, 200)}`;
+    }
+    const took = performance.now() - t0;
+    if (answer !== 'ok' || took > limit) bad.push({ door: asLink ? 'link' : 'file', text: text.slice(0, 160), answer, took: Math.round(took) });
+    if (window.servodynInjected !== undefined) bad.push({ door: 'any', text: text.slice(0, 160), answer: 'a hostile string ran as script' });
+    cases += 1;
+  }
+  return { bad: bad.slice(0, 10), failed: bad.length, cases };
+}
+
 /** In-page: each state through the URL codec and through the autosave; the ones that differ. */
 function roundTripsInPage(states) {
   const { encodeState, decodeState, saveNow, loadAutosave } = window.servodynCodec;
@@ -244,6 +304,16 @@ try {
   await check(`${RANDOM_STATES} seeded random states inside the catalogue's ranges survive the URL and the autosave`, async () => {
     const failures = await page.evaluate(roundTripsInPage, random);
     assert(failures.length === 0, `${failures.length} states changed (seed ${SEED}):\n${report(failures)}`);
+  });
+
+  await check('5 s of seeded hostile links and project files: each a state or one line naming the field, none slow', async () => {
+    // The page itself is bounded too: a hang would never return from evaluate.
+    const run = page.evaluate(hostileInPage, { seed: SEED, ms: 5000, limit: 1000, states: random.slice(0, 50) });
+    const timeout = new Promise((_, reject) => setTimeout(() => reject(new Error('the fuzz hung the page')), 60000));
+    const { bad, failed, cases } = await Promise.race([run, timeout]);
+    assert(cases > 200, `only ${cases} cases ran`);
+    assert(failed === 0, `${failed} of ${cases} cases failed (seed ${SEED}):\n${JSON.stringify(bad, null, 1)}`);
+    console.log(`       (${cases} hostile cases)`);
   });
 
   await check('a state outside the catalogue is refused with the field named', async () => {

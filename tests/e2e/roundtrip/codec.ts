@@ -8,7 +8,19 @@ import { coreVocabulary } from '../../../www/src/state/catalogue';
 import { projectFile, readProject } from '../../../www/src/state/project';
 import { decodeState, encodeState } from '../../../www/src/state/urlCodec';
 
-const codec = { loadCore, coreVocabulary, defaultPanelState, encodeState, decodeState, projectFile, readProject, saveNow, loadAutosave };
+/** mulberry32, seeded: a number in [0, 1) per call (small, good enough to spread test cases). */
+function seeded(seed: number): () => number {
+  let s = seed >>> 0;
+  return () => {
+    s = (s + 0x6d2b79f5) >>> 0;
+    let t = s;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const codec = { loadCore, coreVocabulary, defaultPanelState, encodeState, decodeState, projectFile, readProject, saveNow, loadAutosave, seeded };
 
 declare global {
   interface Window {

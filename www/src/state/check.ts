@@ -9,13 +9,16 @@ export class StateError extends Error {
     readonly expected: string,
     readonly found: unknown,
   ) {
-    super(oneLine(`${path || 'the state'}: expected ${expected}, found ${describe(found)}`));
+    const where = path.length > MAX_PATH ? `${path.slice(0, MAX_PATH)}…` : path;
+    super(oneLine(`${where || 'the state'}: expected ${expected}, found ${describe(found)}`));
     this.name = 'StateError';
   }
 }
 
-/** Longest message of a `StateError` (characters): a path of a hostile file stays readable. */
+/** Longest message of a `StateError` (characters), and longest path in it (a key of a hostile
+ *  file can be any text): the message stays readable and keeps what was expected. */
 const MAX_MESSAGE = 300;
+const MAX_PATH = 80;
 
 /** `text` on one line: control and line-separator characters escaped (`\n`, `\u2028`), cut
  *  to MAX_MESSAGE characters. A key in a hostile file can hold anything. */
