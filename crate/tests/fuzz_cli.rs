@@ -194,6 +194,21 @@ fn mutate(seed: &Value, rng: &mut Rng) -> Value {
     v
 }
 
+/// A message naming something the request does not contain: the fit's `residuals[k]`, the old
+/// `i0` for `current`, a state-space `A[k]` or start state `x0[k]` the request never wrote.
+fn internal_name(message: &str, request: &str) -> bool {
+    let word = |w: &str| {
+        message
+            .match_indices(w)
+            .any(|(i, _)| !message[..i].ends_with(|c: char| c.is_alphanumeric() || c == '_'))
+    };
+    word("residuals[")
+        || word("i0 ")
+        || word("i0:")
+        || (word("A[") && !request.contains("\"a\""))
+        || (word("x0[") && !request.contains("\"x0\""))
+}
+
 /// What is wrong with one answer, if anything.
 fn fault(command: &str, request: &str) -> Option<String> {
     match answer(command, request, CASE_LIMIT) {
@@ -203,6 +218,7 @@ fn fault(command: &str, request: &str) -> Option<String> {
         Err(e) if e.contains("untagged") || e.contains("expected struct") || e.len() > 600 => {
             Some(format!("an internal or overlong message: {e}"))
         }
+        Err(e) if internal_name(&e, request) => Some(format!("an internal name: {e}")),
         Err(_) => None,
     }
 }
