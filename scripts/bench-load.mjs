@@ -9,10 +9,16 @@
 // and until the page went idle (service-worker install included), the requests made, and how
 // many times the WebAssembly module was fetched and compiled (the page's WebAssembly.compile*,
 // instantiate* calls, counted by an init script; workers receive the compiled module), and the
-// recompute + redraw time per frame while a slider moves (median of 60 frames).
+// recompute + redraw time per frame while a slider moves (median of 60 frames). Where a cold
+// load's time goes: the median moment (ms from navigation start) of each phase — HTML received,
+// scripts and module downloaded (resource timing), module compiled and instantiated (the page's
+// marks `servodyn:core-compiled`, `servodyn:core-ready`), the first frame's start and its
+// recompute + redraw (the `panel-frame` measure), the first figures. The machine's load average
+// (1 min) before and after is in the output: on a loaded machine the times are upper bounds.
 // Prints JSON.
 //
 //   node scripts/bench-load.mjs [LOADS=10]
+import { availableParallelism, loadavg } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -54,6 +60,38 @@ async function firstFigures(page) {
   return page.evaluate((m) => performance.getEntriesByName(m)[0].startTime, MARK);
 }
 
+/** Where the time of a load went: ms from navigation start to the end of each phase. */
+function phases(page) {
+  return page.evaluate(() => {
+    const at = (name) => performance.getEntriesByName(name)[0]?.startTime ?? null;
+    const resources = performance.getEntriesByType('resource');
+    const lastEnd = (test) => Math.max(0, ...resources.filter((r) => test(r.name)).map((r) => r.responseEnd));
+    const nav = performance.getEntriesByType('navigation')[0];
+    const frame = performance.getEntriesByName('panel-frame')[0];
+    return {
+      html: nav.responseEnd,
+      scripts: lastEnd((n) => n.endsWith('.js') || n.endsWith('.css')),
+      wasm_downloaded: lastEnd((n) => n.endsWith('.wasm')),
+      dom_content_loaded: nav.domContentLoadedEventEnd,
+      core_compiled: at('servodyn:core-compiled'),
+      core_ready: at('servodyn:core-ready'),
+      first_frame_start: frame?.startTime ?? null,
+      first_frame_ms: frame?.duration ?? null,
+      first_figures: at('servodyn:first-figures'),
+    };
+  });
+}
+
+/** The median of each field over `runs`. */
+function medianPhases(runs) {
+  const out = {};
+  for (const key of Object.keys(runs[0] ?? {})) {
+    const xs = runs.map((r) => r[key]).filter((x) => typeof x === 'number');
+    out[key] = xs.length ? round(median(xs)) : null;
+  }
+  return out;
+}
+
 /** Record every finished request of `context` with its transferred bytes and the time it ended. */
 function recordRequests(context) {
   const done = [];
@@ -81,8 +119,10 @@ function recordRequests(context) {
 const server = await serve(join(root, 'www', 'dist'));
 const browser = await launch();
 const app = `${server.url}index.html`;
+const loadBefore = loadavg()[0];
 try {
   const cold = [];
+  const coldPhases = [];
   let visit = null;
   for (let k = 0; k < loads; k++) {
     const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
@@ -93,6 +133,7 @@ try {
     await page.goto(app);
     const ms = await firstFigures(page);
     const markedAt = started + ms;
+    coldPhases.push(await phases(page));
     await requests.idle();
     cold.push(ms);
     if (k === 0) {
@@ -144,7 +185,9 @@ try {
           `headless Chromium, ${server.url} (scripts/serve.mjs, gzip), navigation start → performance.mark('${MARK}'), ` +
           `median of ${loads} loads; cold = fresh context each load, warm = reloads served by the service worker; ` +
           'bytes = encoded body + headers of every request (page, workers, service worker)',
+        load_average: { before: round(loadBefore, 2), after: round(loadavg()[0], 2), cores: availableParallelism() },
         cold_ms: { median: round(median(cold)), min: round(Math.min(...cold)), max: round(Math.max(...cold)) },
+        cold_phases_ms: medianPhases(coldPhases),
         warm_ms: { median: round(median(warm)), min: round(Math.min(...warm)), max: round(Math.max(...warm)), from_service_worker: `${fromWorker}/${loads}` },
         frame_ms: { median: round(median(frames), 2), frames: frames.length, what: 'recompute + redraw of the pneumatic motor while a slider moves (performance measure panel-frame)' },
         first_visit: visit,

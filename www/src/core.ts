@@ -48,15 +48,23 @@ function counted(module: typeof wasm): Core {
   return door as Core;
 }
 
-/** A compiled WebAssembly module (each compiled once per page; what the workers are started with). */
+/** A compiled WebAssembly module (each compiled once per page; what the workers are started with).
+ *  Marks `servodyn:core-compiled` / `servodyn:lab-compiled` when done (scripts/bench-load.mjs
+ *  reads them to say where the load time goes). */
 export function compiledCore(kind: CoreKind = 'core'): Promise<WebAssembly.Module> {
   let module = compiling.get(kind);
   if (!module) {
     // A failed download is not kept: the next call tries again (say, once the network is back).
-    module = compileCoreModule(kind).catch((err: unknown) => {
-      compiling.delete(kind);
-      throw err;
-    });
+    module = compileCoreModule(kind).then(
+      (compiled) => {
+        performance.mark(`servodyn:${kind}-compiled`);
+        return compiled;
+      },
+      (err: unknown) => {
+        compiling.delete(kind);
+        throw err;
+      },
+    );
     compiling.set(kind, module);
   }
   return module;
@@ -73,9 +81,13 @@ export function instantiateCore(module: WebAssembly.Module): Promise<void> {
 /** The functions the worker calls on the first screen's core (after `instantiateCore`). */
 export { frame, influence, locus, sweep } from '../pkg/servodyn.js';
 
-/** Instantiate the core from an already compiled `module` (once per realm); its functions, counted. */
+/** Instantiate the core from an already compiled `module` (once per realm); its functions,
+ *  counted. Marks `servodyn:core-ready` when done. */
 export function startCore(module: WebAssembly.Module): Promise<Core> {
-  instantiating ??= instantiateCore(module).then(() => counted(wasm));
+  instantiating ??= instantiateCore(module).then(() => {
+    performance.mark('servodyn:core-ready');
+    return counted(wasm);
+  });
   return instantiating;
 }
 
