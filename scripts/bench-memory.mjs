@@ -66,15 +66,18 @@ try {
   await page.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''), null, { timeout: 30000 });
   if (!(await page.evaluate(() => crossOriginIsolated))) throw new Error('the page is not cross-origin isolated');
 
-  // An optimisation in its worker.
+  // An optimisation in its worker (its drawer beside the plots, issue 11).
   await page.selectOption('#control-law', 'pid');
+  await page.click('#drawer-tab-optimise');
   await page.check('#opt-p-controller-K_P');
   await page.check('#opt-p-controller-K_D');
   await page.selectOption('#opt-objective', 'itae');
   await page.click('#opt-run');
   await page.waitForSelector('#opt-result tr[data-row="objective"]', { timeout: 60000 });
 
-  // A 1e6-row import in the measured-data view's worker.
+  // A 1e6-row import in the measured-data view's worker (its drawer).
+  await page.click('#drawer-tab-measured');
+  await page.waitForSelector('#measured-file', { state: 'attached' });
   const rows = await page.evaluate(async () => {
     const parts = ['t [s],z [cm],v [cm/s]\n'];
     for (let start = 0; start < 1_000_000; start += 10000) {
