@@ -1,7 +1,7 @@
 // The browser benchmark (bench.html): the same work as the criterion benchmarks, timed in this
 // browser's WebAssembly. Prints JSON into #result and the console.
 import { runPeer } from './bench/peer';
-import { errorMessage, loadCore } from './core';
+import { errorMessage, loadCore, loadLabCore } from './core';
 import type { Core, LocusRequest, Description } from './core';
 import { benchPanelFrame } from './benchPanel';
 
@@ -111,15 +111,15 @@ const batches = Math.max(1, Number(query.get('repeat') ?? 31) || 31);
 // `?peer` (`&quick` for a smoke run): the peer benchmark's W1–W8 instead (src/bench/peer.ts).
 const peer = query.has('peer');
 
-loadCore()
-  .then(async (core) => {
-    const result = peer
-      ? runPeer(core, query.has('quick'))
-      : {
-          user_agent: navigator.userAgent,
-          benchmarks: runAll(core, batches),
-          frame: await benchPanelFrame(Math.max(30, 4 * batches)),
-        };
+const run: Promise<unknown> = peer
+  ? loadLabCore().then((lab) => runPeer(lab, query.has('quick')))
+  : loadCore().then(async (core) => ({
+      user_agent: navigator.userAgent,
+      benchmarks: runAll(core, batches),
+      frame: await benchPanelFrame(Math.max(30, 4 * batches)),
+    }));
+run
+  .then((result) => {
     const json = JSON.stringify(result, null, 2);
     output.textContent = json;
     output.dataset['done'] = '';

@@ -22,6 +22,7 @@ use crate::control::laws::law_catalogue;
 use crate::control::loss_flow::LossFlowRequest;
 #[cfg(feature = "lab")]
 use crate::control::optimise::OptimiseRequest;
+#[cfg(feature = "lab")]
 use crate::control::request::LoopRequest;
 use crate::control::tuning::TuningRequest;
 use crate::description::{Scalar, SsSpec, Vector};
@@ -101,6 +102,8 @@ pub fn optimize_design(
 
 /// A state space as the description `{ss: {a, b, c, d, delay}}`.
 #[derive(Serialize, Tsify)]
+// Built by `loopSystems` (full module only); its TypeScript is declared in both.
+#[cfg_attr(not(feature = "lab"), allow(dead_code))]
 pub struct SsDescription {
     /// The realisation.
     ss: SsSpec,
@@ -127,6 +130,7 @@ impl From<&StateSpace> for SsDescription {
 
 /// A loop realised as descriptions: `reference` (z/r) and `loop` (L = C_y·H·P).
 #[derive(Serialize, Tsify)]
+#[cfg_attr(not(feature = "lab"), allow(dead_code))]
 pub struct LoopSystems {
     /// z/r with the law, corrections and structure.
     reference: SsDescription,
@@ -139,6 +143,7 @@ pub struct LoopSystems {
 /// (the panel analyses them like any design): `reference` (z/r, with the law, corrections and
 /// structure) and `loop` (L = C_y·H·P, for Nyquist and margins). Errors are the core's (a law
 /// parameter out of range names `law.key`).
+#[cfg(feature = "lab")]
 #[wasm_bindgen(js_name = loopSystems, unchecked_return_type = "LoopSystems")]
 pub fn loop_systems(
     #[wasm_bindgen(unchecked_param_type = "LoopRequest")] request: JsValue,

@@ -48,20 +48,24 @@ mod records;
 mod system;
 mod time;
 
-pub use analysis::{figures, influence, locus, motion, sweep, transfer_function};
-pub use control::{loop_systems, loss_flow, tune_controller};
+pub use analysis::{influence, locus, sweep, transfer_function};
+pub use control::{loss_flow, tune_controller};
 #[cfg(feature = "lab")]
 pub use exercise::JsExercise;
 pub use frame::frame;
-pub use frequency::{bode, nyquist};
-pub use models::{catalogue, simulate};
-pub use records::{margins, poles, step_info, zeros};
+pub use frequency::bode;
+pub use models::catalogue;
+pub use records::{margins, poles, step_info};
 pub use time::step;
 // What the web page's first screen does not use (feature `lab`, on by default): measured data
-// and identification, the optimiser, and the calls that mirror whole CLI commands. The page's
-// first module is built without it; the full module has everything (scripts/build-wasm.sh).
+// and identification, the optimiser, the calls that mirror whole CLI commands, and the
+// per-analysis calls the instrument's frame replaced (figures, motion, Nyquist, zeros, the drive
+// simulation, the loop's systems; ≈ 8 kB gzip). The page's first module is built without it;
+// the full module has everything (scripts/build-wasm.sh).
 #[cfg(feature = "lab")]
-pub use control::{compare_designs, control_laws, control_loop, optimize_design};
+pub use analysis::{figures, motion};
+#[cfg(feature = "lab")]
+pub use control::{compare_designs, control_laws, control_loop, loop_systems, optimize_design};
 #[cfg(feature = "lab")]
 pub use data::{
     compare, guess_mapping, measured_figures, measurement, simulated_figures, CsvImport,
@@ -69,7 +73,13 @@ pub use data::{
 #[cfg(feature = "lab")]
 pub use fit::{fit, lpm_parameters};
 #[cfg(feature = "lab")]
+pub use frequency::nyquist;
+#[cfg(feature = "lab")]
+pub use models::simulate;
+#[cfg(feature = "lab")]
 pub use records::analyze;
+#[cfg(feature = "lab")]
+pub use records::zeros;
 #[cfg(feature = "lab")]
 pub use time::impulse;
 

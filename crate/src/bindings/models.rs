@@ -3,11 +3,15 @@
 
 use wasm_bindgen::prelude::*;
 
+#[cfg(feature = "lab")]
 use super::arrays::DriveTrajectories;
+#[cfg(feature = "lab")]
 use super::from_js;
+#[cfg(feature = "lab")]
 use super::js_error;
 use super::records::to_js;
 use crate::catalogue::catalogue as vocabulary;
+#[cfg(feature = "lab")]
 use crate::models::description::{Simulation, SimulationRequest};
 
 /// The instrument's vocabulary ([`crate::catalogue`], the CLI's `servodyn catalogue`): the
@@ -24,6 +28,7 @@ pub fn catalogue() -> Result<JsValue, JsError> {
 /// `displacement` (cm), `velocity` (cm/s), `acceleration` (cm/s²) and the model's own signals
 /// as `Float64Array`s (LPM: `pressure`, `flow`, and the end-stop impacts `stops`; LHMPD:
 /// `current`, `pilot_position`, `spool_position`, `pressure`, and the integrator `stats`).
+#[cfg(feature = "lab")]
 #[wasm_bindgen(js_name = simulate, unchecked_return_type = "DriveTrajectories")]
 pub fn simulate(
     #[wasm_bindgen(unchecked_param_type = "SimulationRequest")] request: JsValue,

@@ -75,6 +75,7 @@ pub fn poles(
 }
 
 /// Transmission zeros as `[re, im]` pairs, sorted by real then imaginary part.
+#[cfg(feature = "lab")]
 #[wasm_bindgen(js_name = zeros, unchecked_return_type = "ComplexPair[]")]
 pub fn zeros(
     #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,

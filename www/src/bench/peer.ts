@@ -1,5 +1,7 @@
 // The peer benchmark's workloads W1–W8 (tests/fixtures/peer/PEER.md) in this browser's
-// WebAssembly, through the core's doors (the functions the UI calls), timed by the peer's rule.
+// WebAssembly, through the core's doors on the full module (the one the page's heavy jobs run
+// on; the first screen's module leaves out Nyquist, zeros and the drive simulation), timed by
+// the peer's rule.
 // `bench.html?peer` runs them; scripts/peer-bench.mjs reads the JSON and forms the ratios.
 //
 // The doors take system descriptions, and the core has no door for transfer-function algebra,
@@ -9,7 +11,7 @@
 // response, figure, pole and zero is computed by the core.
 // W7 is not run here: the fit door keeps each parameter inside the drive model's stand range
 // (m ≥ 0.1 daN·s²/cm), and W7 starts at m = 0.08 with bounds (1e-6, ∞).
-import type { Core, Description } from '../core';
+import type { Description, LabCore as Core } from '../core';
 import w3Text from '../../../tests/fixtures/peer/data/w3_systems.json?raw';
 
 /** Timing of one workload in the peer's JSON layout (seconds). */
