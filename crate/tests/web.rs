@@ -314,7 +314,7 @@ fn bad_inputs_are_js_errors_naming_the_field() {
     }
     let thresholds = error_message(bindings::step_info(js(PT1), Some(js(r#"{"settling": 2}"#))));
     assert!(
-        thresholds.starts_with("invalid thresholds: "),
+        thresholds.starts_with("invalid thresholds: missing field `rise_low`"),
         "{thresholds}"
     );
 }

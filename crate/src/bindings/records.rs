@@ -35,7 +35,7 @@ pub fn step_info(
     #[wasm_bindgen(unchecked_optional_param_type = "StepThresholds")] thresholds: Option<JsValue>,
 ) -> Result<JsValue, JsError> {
     let (_, sys) = system::described(description)?;
-    let thresholds = match thresholds {
+    let thresholds = match thresholds.filter(|t| !t.is_undefined() && !t.is_null()) {
         None => StepThresholds::default(),
         Some(t) => super::from_js(t, "thresholds")?,
     };
