@@ -262,6 +262,16 @@ try {
     await other.context.close();
   });
 
+  await check('dragging a view by its title bar onto another swaps their places', async () => {
+    const { context, page } = await open(desk, { label: 'drag' });
+    await page.dragAndDrop('#view-roots .view-head h2', '#view-time');
+    await settle(page);
+    const order = await page.$$eval('#plot-grid > .view', (els) => els.map((e) => e.id));
+    assert(JSON.stringify(order) === JSON.stringify(['view-roots', 'view-bode', 'view-nyquist', 'view-time']), `grid order ${order.join(', ')}`);
+    await plotsOnScreen(page, desk);
+    await context.close();
+  });
+
   await check('a view maximises to the whole plot area and restores', async () => {
     const { context, page } = await open(desk, { label: 'maximise' });
     const [grid] = await rects(page, '#plot-grid');

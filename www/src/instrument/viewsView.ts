@@ -1,7 +1,8 @@
 // The front of the instrument: the toolbar (drawer tabs, the views menu, panel export), the
 // key-figures strip, the status line and the plot views (time, Bode, Nyquist, root plane) in a
-// grid. Each view has a title bar with collapse, maximise and move buttons; the arrangement is
-// part of the state (`views` gives the order, `arrangement` the rest). The figures with their
+// grid. Each view has a title bar with collapse, maximise and move buttons (and can be dragged
+// by it onto another view); the arrangement is part of the state (`views` gives the order,
+// `arrangement` the rest). The figures with their
 // definitions and the sweeps & influence table open as drawers. A typed transfer function
 // shows its own page instead.
 import type { Catalogue, Core } from '../core';
@@ -23,6 +24,8 @@ const VIEWS: { key: ViewKey; label: string }[] = [
 ];
 /** The views drawn in the plot grid (the others open as drawers). */
 const PLOT_VIEWS: readonly ViewKey[] = ['time', 'bode', 'nyquist', 'roots'];
+/** Plots stacked in each plot view (z, ż, z̈; |G|, ∠G). */
+const STACKED: Partial<Record<ViewKey, number>> = { time: 3, bode: 2, nyquist: 1, roots: 1 };
 const labelOf = (key: ViewKey): string => VIEWS.find((v) => v.key === key)?.label ?? key;
 
 /** What the views need from the panel. */
@@ -134,8 +137,23 @@ function arrange(s: PanelState, sections: Map<ViewKey, HTMLElement>, grid: HTMLE
   });
   grid.replaceChildren(...expanded.map((k) => sections.get(k)).filter((x) => x !== undefined));
   grid.dataset['count'] = String(expanded.length);
+  // Two rows of two: each row's height in proportion to the plots stacked in it (the time view
+  // stacks three, Bode two), so the stacked plots keep a readable height wherever they are.
+  const weight = (row: ViewKey[]): number => 1 + 0.15 * (row.reduce((n, k) => n + (STACKED[k] ?? 1), 0) - 2);
+  grid.style.setProperty('--rows', expanded.length === 4
+    ? [expanded.slice(0, 2), expanded.slice(2)].map((row) => `minmax(0, ${weight(row)}fr)`).join(' ')
+    : '');
   shelf.replaceChildren(...collapsed.map((k) => sections.get(k)).filter((x) => x !== undefined));
   grid.closest('.instrument')?.classList.toggle('has-maximised', maximised !== null);
+}
+
+/** What a view's button does to the state. */
+/** Swap two views' places in `views` (the order of the grid). */
+function swap(s: PanelState, key: ViewKey, other: ViewKey): void {
+  const [x, y] = [s.views.indexOf(key), s.views.indexOf(other)];
+  if (x < 0 || y < 0 || x === y) return;
+  s.views[x] = other;
+  s.views[y] = key;
 }
 
 /** What a view's button does to the state. */
@@ -150,15 +168,43 @@ function act(s: PanelState, key: ViewKey, action: 'collapse' | 'maximise' | 'ear
   } else {
     // Swap with the neighbouring plot view in `views` (the drawers keep their places).
     const plots = s.views.filter((k) => PLOT_VIEWS.includes(k));
-    const i = plots.indexOf(key);
-    const j = action === 'earlier' ? i - 1 : i + 1;
-    const other = plots[j];
-    if (i < 0 || other === undefined) return;
-    const [x, y] = [s.views.indexOf(key), s.views.indexOf(other)];
-    s.views[x] = other;
-    s.views[y] = key;
+    const other = plots[plots.indexOf(key) + (action === 'earlier' ? -1 : 1)];
+    if (plots.includes(key) && other !== undefined) swap(s, key, other);
   }
   setArrangement(s, a);
+}
+
+/** The drag type of a view's title bar (dropped on another view: the two swap places). */
+const DRAG_TYPE = 'application/x-servodyn-view';
+
+/** Let the views be rearranged by dragging a title bar onto another view; `moved` after a swap. */
+function draggable(s: PanelState, sections: Map<ViewKey, HTMLElement>, moved: () => void): void {
+  sections.forEach((section, key) => {
+    const head = section.querySelector<HTMLElement>('.view-head');
+    if (!head) return;
+    head.draggable = true;
+    head.title = 'Drag onto another view to swap their places';
+    head.addEventListener('dragstart', (e) => {
+      e.dataTransfer?.setData(DRAG_TYPE, key);
+      if (e.dataTransfer) e.dataTransfer.effectAllowed = 'move';
+    });
+    const over = (e: DragEvent): void => {
+      if (!e.dataTransfer?.types.includes(DRAG_TYPE)) return;
+      e.preventDefault();
+      section.classList.add('drop-target');
+    };
+    section.addEventListener('dragenter', over);
+    section.addEventListener('dragover', over);
+    section.addEventListener('dragleave', () => section.classList.remove('drop-target'));
+    section.addEventListener('drop', (e) => {
+      section.classList.remove('drop-target');
+      const from = e.dataTransfer?.getData(DRAG_TYPE) as ViewKey | undefined;
+      if (!from || from === key || !sections.has(from)) return;
+      e.preventDefault();
+      swap(s, from, key);
+      moved();
+    });
+  });
 }
 
 /** Fill the front for the present state; returns the sweep view (none on the typed page). */
@@ -203,6 +249,7 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView | u
       arrange(state, sections, grid, shelf);
       ctx.loop.changed(false);
     }, key === 'time' ? [markToggle] : [])));
+  draggable(state, sections, () => { arrange(state, sections, grid, shelf); ctx.loop.changed(false); });
   place();
   front.replaceChildren(
     el('div', { class: 'toolbar' }, ctx.drawers.tabs, el('span', { class: 'spacer' }), viewsMenu(ctx, place), exportButton),
