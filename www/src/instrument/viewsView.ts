@@ -137,9 +137,9 @@ function arrange(s: PanelState, sections: Map<ViewKey, HTMLElement>, grid: HTMLE
   });
   grid.replaceChildren(...expanded.map((k) => sections.get(k)).filter((x) => x !== undefined));
   grid.dataset['count'] = String(expanded.length);
-  // Two rows of two: each row's height in proportion to the plots stacked in it (the time view
-  // stacks three, Bode two), so the stacked plots keep a readable height wherever they are.
-  const weight = (row: ViewKey[]): number => 1 + 0.15 * (row.reduce((n, k) => n + (STACKED[k] ?? 1), 0) - 2);
+  // Two rows of two: a row is the taller the more plots its views stack (the time view three,
+  // Bode two), so the stacked plots keep a readable height wherever they are moved.
+  const weight = (row: ViewKey[]): number => 1 + 0.22 * (Math.max(...row.map((k) => STACKED[k] ?? 1)) - 1);
   grid.style.setProperty('--rows', expanded.length === 4
     ? [expanded.slice(0, 2), expanded.slice(2)].map((row) => `minmax(0, ${weight(row)}fr)`).join(' ')
     : '');
