@@ -212,7 +212,6 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView | u
   const state = ctx.state();
   const grid = el('div', { class: 'plot-grid', id: 'plot-grid' });
   const shelf = el('div', { class: 'view-shelf', id: 'view-shelf', 'aria-label': 'Collapsed views' });
-  const exportButton = exportMenu('panel', () => ({ root: grid, strip: ctx.figures.strip }));
   if (profileOf(ctx.catalogue, state.model).typed) {
     const classic = el('div', { class: 'classic' });
     ctx.drawers.remove('figures');
@@ -252,7 +251,8 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView | u
   draggable(state, sections, () => { arrange(state, sections, grid, shelf); ctx.loop.changed(false); });
   place();
   front.replaceChildren(
-    el('div', { class: 'toolbar' }, ctx.drawers.tabs, el('span', { class: 'spacer' }), viewsMenu(ctx, place), exportButton),
+    el('div', { class: 'toolbar' }, ctx.drawers.tabs, el('span', { class: 'spacer' }), viewsMenu(ctx, place),
+      exportMenu('panel', () => ({ root: grid, strip: ctx.figures.strip }))),
     ctx.figures.strip, ctx.status, ctx.announce, grid, shelf);
   return sweeps;
 }
