@@ -4,9 +4,11 @@
 //   the key figures lie inside the first viewport at a non-trivial size, also while a slider is
 //   dragged and while a drawer is open;
 // - at 768×1024 and 390×844 (touch) nothing overflows horizontally, sliders and buttons are at
-//   least 44 px tall, plots keep a readable size, drawers cover the width;
+//   least 44 px tall, the key figures stay on screen while a slider is moved, plots keep a
+//   readable size, drawers cover the width;
 // - the arrangement (order, collapsed and maximised views, the open drawer, the time marks)
-//   survives a reload and a link; the committed v1 link opens with the default arrangement;
+//   survives a reload and a link; a view dragged onto another swaps with it; the committed v1
+//   link opens with the default arrangement;
 // - the stacked time plots share one cursor; the time marks carry the core's figures;
 // - the whole panel exports as one PNG and as SVG.
 // Screenshots of every size in light and dark (and every language the page offers) go to a
