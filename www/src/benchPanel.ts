@@ -34,13 +34,16 @@ export interface PanelFrameResult {
 /** The panel's box: the front panel of a 1366 × 768 screen. */
 const BOX = { width: 1366, height: 768 };
 
-/** Plot views of `root` whose plots lie inside its box with at least 200 × 80 px each. */
+/** Smallest plot area (CSS px) counted as visible: the layout test's (tests/e2e/layout.mjs). */
+const MIN_PLOT = { width: 300, height: 60 };
+
+/** Plot views of `root` whose plots all lie inside its box with at least MIN_PLOT each. */
 function visibleViews(root: HTMLElement): number {
   const box = root.getBoundingClientRect();
   const inside = (r: DOMRect): boolean => r.left >= box.left - 1 && r.right <= box.right + 1 && r.top >= box.top - 1 && r.bottom <= box.bottom + 1;
   return [...root.querySelectorAll<HTMLElement>('.plot-grid > .view')].filter((view) => {
     const plots = [...view.querySelectorAll('.u-over, canvas.xy-canvas')].map((p) => p.getBoundingClientRect());
-    return plots.length > 0 && plots.every((r) => inside(r) && r.width >= 200 && r.height >= 80);
+    return plots.length > 0 && plots.every((r) => inside(r) && r.width >= MIN_PLOT.width && r.height >= MIN_PLOT.height);
   }).length;
 }
 
