@@ -4,9 +4,11 @@
 //   the key figures lie inside the first viewport at a non-trivial size, also while a slider is
 //   dragged and while a drawer is open;
 // - at 768×1024 and 390×844 (touch) nothing overflows horizontally, sliders and buttons are at
-//   least 44 px tall, plots keep a readable size, drawers cover the width;
+//   least 44 px tall, the key figures stay on screen while a slider is moved, plots keep a
+//   readable size, drawers cover the width;
 // - the arrangement (order, collapsed and maximised views, the open drawer, the time marks)
-//   survives a reload and a link; the committed v1 link opens with the default arrangement;
+//   survives a reload and a link; a view dragged onto another swaps with it; the committed v1
+//   link opens with the default arrangement;
 // - the stacked time plots share one cursor; the time marks carry the core's figures;
 // - the whole panel exports as one PNG and as SVG.
 // Screenshots of every size in light and dark (and every language the page offers) go to a
@@ -260,6 +262,16 @@ try {
     const other = await open(desk, { url: link, label: 'arrangement link' });
     same(await arrangement(other.page), 'from the link');
     await other.context.close();
+  });
+
+  await check('dragging a view by its title bar onto another swaps their places', async () => {
+    const { context, page } = await open(desk, { label: 'drag' });
+    await page.dragAndDrop('#view-roots .view-head h2', '#view-time');
+    await settle(page);
+    const order = await page.$$eval('#plot-grid > .view', (els) => els.map((e) => e.id));
+    assert(JSON.stringify(order) === JSON.stringify(['view-roots', 'view-bode', 'view-nyquist', 'view-time']), `grid order ${order.join(', ')}`);
+    await plotsOnScreen(page, desk);
+    await context.close();
   });
 
   await check('a view maximises to the whole plot area and restores', async () => {
