@@ -1,6 +1,7 @@
 // Memory benchmark (part of `npm run bench`): the instrument with every view open, after an
 // assisted optimisation (PID on the pneumatic motor, K_P and K_D, ITAE) and a 1,000,000-row CSV
-// import (26 MB, three columns) into the measured-data view, in headless Chromium. The JS heaps
+// import (26 MB, three columns) into the instrument's measured record (kept and compared in its
+// worker), in headless Chromium. The JS heaps
 // of the page and its workers come from performance.measureUserAgentSpecificMemory() (which
 // needs a cross-origin isolated page: the site is served with COOP/COEP here), and the
 // WebAssembly memories, which that count leaves out, from the instances themselves: an init
@@ -66,15 +67,18 @@ try {
   await page.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''), null, { timeout: 30000 });
   if (!(await page.evaluate(() => crossOriginIsolated))) throw new Error('the page is not cross-origin isolated');
 
-  // An optimisation in its worker.
+  // An optimisation in its worker (its drawer beside the plots, issue 11).
   await page.selectOption('#control-law', 'pid');
+  await page.click('#drawer-tab-optimise');
   await page.check('#opt-p-controller-K_P');
   await page.check('#opt-p-controller-K_D');
   await page.selectOption('#opt-objective', 'itae');
   await page.click('#opt-run');
   await page.waitForSelector('#opt-result tr[data-row="objective"]', { timeout: 60000 });
 
-  // A 1e6-row import in the measured-data view's worker.
+  // A 1e6-row import into the measured record's worker (its drawer open).
+  await page.click('#drawer-tab-measured');
+  await page.waitForSelector('#measured-file', { state: 'attached', timeout: 30000 });
   const rows = await page.evaluate(async () => {
     const parts = ['t [s],z [cm],v [cm/s]\n'];
     for (let start = 0; start < 1_000_000; start += 10000) {
@@ -97,6 +101,8 @@ try {
     return Number(status.dataset.rows);
   });
   if (rows !== 1_000_000) throw new Error(`the import read ${rows} rows`);
+  // The record is compared with the design in its worker; the page receives the overlay.
+  await page.waitForFunction(() => /1000000 samples/.test(document.querySelector('#error-figures caption')?.textContent ?? ''), null, { timeout: 60000 });
   await page.waitForTimeout(500);
 
   const memory = await page.evaluate(async () => {

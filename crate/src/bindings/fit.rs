@@ -5,11 +5,12 @@
 use js_sys::Function;
 use wasm_bindgen::prelude::*;
 
-use super::data::measured;
+use super::data::{kept_measurement, measured};
 use super::from_js;
 use super::js_error;
 use super::progress::JsProgress;
 use super::records::to_js;
+use crate::frame::DesignFitProblem;
 use crate::identify::{identify, FitProblem};
 use crate::models::pneumatic;
 
@@ -32,6 +33,27 @@ pub fn fit(
     let problem: FitProblem = from_js(problem, "fit problem")?;
     let mut progress = JsProgress::new(on_progress);
     let report = identify(&problem, &m, |p| progress.report(p));
+    progress.finish()?;
+    to_js(&report.map_err(js_error)?)
+}
+
+/// Fit design keys of the instrument's design (`problem`: `{design, command, nonlinear?,
+/// parameters: [{key, start, lower, upper}], fit, options?}`, keys as `plant.m`, `plant.b0.K`,
+/// `controller.K_P`) to the record this instance keeps, under `mapping` and `window`
+/// ([`crate::frame::measured::fit_design`]); progress and cancellation as [`fit`]. Returns the
+/// `FitReport` (its keys are the design's).
+#[wasm_bindgen(js_name = keptFitDesign, unchecked_return_type = "FitReport")]
+pub fn kept_fit_design(
+    #[wasm_bindgen(unchecked_param_type = "ColumnMapping")] mapping: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "TimeWindow")] window: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignFitProblem")] problem: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "(p: FitProgress) => boolean")]
+    on_progress: Option<Function>,
+) -> Result<JsValue, JsError> {
+    let m = kept_measurement(mapping, window)?;
+    let problem: DesignFitProblem = from_js(problem, "design fit")?;
+    let mut progress = JsProgress::new(on_progress);
+    let report = crate::frame::fit_design(&problem, &m, |p| progress.report(p));
     progress.finish()?;
     to_js(&report.map_err(js_error)?)
 }

@@ -11,7 +11,7 @@ import type { Catalogue, LabCore, ParamSpec } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
-import { loopRequest } from '../instrument/design';
+import { loopRequest, plantParameters } from '../instrument/design';
 import { profileOf } from '../instrument/profiles';
 import type { Panel, PanelState } from '../panelState';
 import { attribute, download } from '../platform/share';
@@ -47,14 +47,8 @@ function designParams(state: PanelState, catalogue: Catalogue): { key: string; s
   const out: { key: string; spec: ParamSpec }[] = [];
   const law = catalogue.laws.find((l) => l.law === state.controller.law);
   if (law && state.controller.law !== 'none') out.push(...law.params.map((spec) => ({ key: `controller.${spec.key}`, spec })));
-  if (state.model === 'lpm') out.push(...catalogue.lpm.params.map((spec) => ({ key: `plant.${spec.key}`, spec })));
-  else if (state.model === 'lhmpd') out.push(...catalogue.lhmpd.params.map((spec) => ({ key: `plant.${spec.key}`, spec })));
-  else if (state.model === 'blocks') {
-    state.blocks.filter((b) => b.path === 'forward').forEach((b, i) => {
-      const info = catalogue.blocks.find((x) => x.kind === b.kind);
-      out.push(...(info?.params ?? []).map((spec) => ({ key: `plant.b${i}.${spec.key}`, spec })));
-    });
-  }
+  // The plant's keys as the instrument names them (design.ts: drives, every block of a chain).
+  out.push(...plantParameters(state, profileOf(catalogue, state.model), catalogue).map(({ key, spec }) => ({ key, spec })));
   return out;
 }
 
