@@ -141,3 +141,16 @@ fn every_default_horizon_contains_the_settling_and_shows_the_transient() {
     assert!(checked >= 4 * 20, "{checked} horizons checked");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// A command whose last edge lies near the end of what the hydraulic model simulates (100 s):
+/// the horizon stops there instead of refusing the frame.
+#[test]
+fn a_nonlinear_horizon_stays_within_the_models_longest_simulation() {
+    let request: FrameRequest = serde_json::from_value(json!({
+        "design": {"plant": {"model": "lhmpd"}, "structure": "open"},
+        "command": {"kind": "step", "base": 0, "amplitude": 0.06, "t_start": 99.95},
+        "views": ["time"], "nonlinear": true}))
+    .unwrap();
+    let time = request.run().expect("the frame runs").time.unwrap();
+    assert!(time.t_end > 99.95 && time.t_end <= servodyn::models::hydraulic::MAX_SIM_TIME);
+}

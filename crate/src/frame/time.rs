@@ -184,7 +184,8 @@ type Run = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
 
 /// The nonlinear simulation of the request's drive on the request's horizon, or on the first
 /// horizon from [`nonlinear_horizon`] (doubled past the last edge up to
-/// [`NONLINEAR_EXTENSIONS`] times) over which the simulated velocity settles.
+/// [`NONLINEAR_EXTENSIONS`] times, within the model's longest simulation) over which the
+/// simulated velocity settles.
 fn simulated(request: &FrameRequest, units: &DisplayUnits) -> Result<TimeView> {
     let PlantDescription::Model(model) = &request.design.plant else {
         return Err(Error::Invalid {
@@ -209,14 +210,19 @@ fn simulated(request: &FrameRequest, units: &DisplayUnits) -> Result<TimeView> {
     let (t_end, (t, z, v, a, p)) = match request.t_end {
         Some(t_end) => (t_end, simulate(t_end)?),
         None => {
+            let longest = match model {
+                DriveModel::Lpm { .. } => crate::models::pneumatic::MAX_SIM_TIME,
+                DriveModel::Lhmpd { .. } => crate::models::hydraulic::MAX_SIM_TIME,
+            };
             let from = last_edge(&request.command);
-            let mut t_end = nonlinear_horizon(model, &request.command)?;
+            let mut t_end = nonlinear_horizon(model, &request.command)?.min(longest);
             let mut run = simulate(t_end)?;
             for _ in 0..NONLINEAR_EXTENSIONS {
-                if settled(&run.0, &run.2, from) {
+                let next = from + 2.0 * (t_end - from);
+                if settled(&run.0, &run.2, from) || next > longest {
                     break;
                 }
-                t_end = from + 2.0 * (t_end - from);
+                t_end = next;
                 run = simulate(t_end)?;
             }
             (t_end, run)

@@ -36,7 +36,7 @@
 
 mod simulate;
 
-pub use simulate::{LpmResponse, LpmStop};
+pub use simulate::{LpmResponse, LpmStop, MAX_SIM_TIME};
 
 use std::collections::BTreeMap;
 

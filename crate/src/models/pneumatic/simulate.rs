@@ -21,6 +21,9 @@ use crate::error::{in_range, Error, Result};
 use crate::models::input::InputSignal;
 use crate::models::pneumatic::{Lpm, FLOW_INPUT};
 
+/// Longest simulated time (s).
+pub const MAX_SIM_TIME: f64 = 1e4;
+
 /// Samples of one simulation, all vectors of equal length, daN–cm–s.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LpmResponse {
@@ -89,7 +92,7 @@ impl Lpm {
         t_end: f64,
         dt: f64,
     ) -> Result<LpmResponse> {
-        in_range("t_end", t_end, 1e-6, 1e4)?;
+        in_range("t_end", t_end, 1e-6, MAX_SIM_TIME)?;
         in_range("dt", dt, t_end / (MAX_SAMPLES - 1) as f64, t_end)?;
         let samples = (t_end / dt).round() as usize + 1;
         let h_max = dt.min(0.02 / self.fastest_mode());
