@@ -249,7 +249,8 @@ const project = (state) => JSON.stringify({ servodyn: 'project', schema: 1, save
 /** Wait until the panel is mounted (its first plot is on the page) and the share bar is there. */
 async function drawn(page) {
   await page.waitForSelector('#export-project', { timeout: 20000 });
-  await page.waitForSelector('#app canvas', { timeout: 20000 });
+  // A plot is mounted (a state may collapse or hide any view, so none need be visible).
+  await page.waitForSelector('#app canvas', { state: 'attached', timeout: 20000 });
 }
 
 /** Wait until the page's URL fragment and its autosave both carry `state` (the fragment holds

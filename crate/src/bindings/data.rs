@@ -9,7 +9,7 @@
 //! worker can import a file and hand the table to the page (every array is transferable).
 //! Mappings, windows, step options and fit problems are the core's own types read by serde.
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
@@ -33,6 +33,10 @@ thread_local! {
     /// throws from inside WebAssembly (wasm-bindgen's null check), which leaks the shadow stack;
     /// a stale handle is an ordinary error.
     static IMPORTS: RefCell<(u32, HashMap<u32, TableParser>)> = RefCell::new((1, HashMap::new()));
+    /// The table this instance keeps ([`csv_import_keep`]): the worker that imported a record
+    /// answers every comparison and fit from it, so a 10⁶-row record never crosses to
+    /// JavaScript. One per instance (the worker's one record); the next keep replaces it.
+    static KEPT: RefCell<Option<Table>> = const { RefCell::new(None) };
 }
 
 /// Options of an import; every field optional (sniffed when absent).
@@ -114,6 +118,84 @@ pub fn csv_import_finish(handle: u32) -> Result<JsValue, JsError> {
         .with_borrow_mut(|(_, imports)| imports.remove(&handle))
         .ok_or_else(|| spent(handle))?;
     to_js(&ImportedTable::from(&parser.finish().map_err(js_error)?))
+}
+
+/// The file of import `handle` has ended: keep its table in this instance (replacing the one
+/// kept before; a failed import keeps the old one) and return its summary. The handle is spent
+/// afterwards.
+#[wasm_bindgen(js_name = csvImportKeep, unchecked_return_type = "TableSummary")]
+pub fn csv_import_keep(handle: u32) -> Result<JsValue, JsError> {
+    let parser = IMPORTS
+        .with_borrow_mut(|(_, imports)| imports.remove(&handle))
+        .ok_or_else(|| spent(handle))?;
+    let table = parser.finish().map_err(js_error)?;
+    let summary = TableSummary {
+        dialect: table.dialect,
+        columns: table
+            .columns
+            .iter()
+            .map(|c| ColumnName {
+                name: c.name.clone(),
+                unit: c.unit.clone(),
+            })
+            .collect(),
+        rows: table.rows(),
+        mapping: guess(&table),
+    };
+    KEPT.set(Some(table));
+    to_js(&summary)
+}
+
+/// What the page shows of a kept table: its dialect, columns (name, unit), rows and the
+/// mapping guessed from the header.
+#[derive(Serialize, Tsify)]
+pub struct TableSummary {
+    /// How the file was written.
+    dialect: crate::data::Dialect,
+    /// Each column's name and unit (values stay in the worker).
+    columns: Vec<ColumnName>,
+    /// Data rows.
+    rows: usize,
+    /// The mapping proposed from the header ([`crate::data::guess_mapping`]).
+    mapping: ColumnMapping,
+}
+
+/// A column's name and unit.
+#[derive(Serialize, Tsify)]
+pub struct ColumnName {
+    /// Name from the header (or `column N`).
+    name: String,
+    /// Unit from the header.
+    unit: Option<String>,
+}
+
+/// The kept table's measurement under a JS mapping and window; an error when none is kept.
+pub(super) fn kept_measurement(mapping: JsValue, window: JsValue) -> Result<Measurement, JsError> {
+    let mapping: ColumnMapping = from_js(mapping, "column mapping")?;
+    let window: TimeWindow = from_js(window, "time window")?;
+    KEPT.with_borrow(|kept| {
+        let table = kept.as_ref().ok_or_else(|| {
+            JsError::new(
+                "no imported record is kept in this instance: import one with csvImportKeep",
+            )
+        })?;
+        Measurement::from_table(table, &mapping, &window).map_err(js_error)
+    })
+}
+
+/// The kept record under `mapping` and `window` against the instrument's design of the frame
+/// `request` ([`crate::frame::measured::compare_design`]): the record decimated for the time
+/// plots (display units), the error figures of each measured characteristic, the dynamic
+/// figures of both sides, the notes.
+#[wasm_bindgen(js_name = keptCompareDesign, unchecked_return_type = "DesignComparison")]
+pub fn kept_compare_design(
+    #[wasm_bindgen(unchecked_param_type = "ColumnMapping")] mapping: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "TimeWindow")] window: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "FrameRequest")] request: JsValue,
+) -> Result<JsValue, JsError> {
+    let m = kept_measurement(mapping, window)?;
+    let request: crate::frame::FrameRequest = from_js(request, "frame request")?;
+    to_js(&crate::frame::compare_design(&request, &m).map_err(js_error)?)
 }
 
 /// Drop import `handle` without a table (a cancelled or failed read); a spent handle is ignored.
