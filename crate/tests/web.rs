@@ -416,7 +416,7 @@ fn figures_take_definitions_and_report_undefined_figures_with_a_reason() {
 fn sweep_of_the_area_gives_one_member_per_value_with_its_natural_frequency() {
     let request = js(r#"{"system": {"model": "lpm"}, "parameter": "A",
         "values": {"kind": "list", "values": [60, 70, 80]}}"#);
-    let r = bindings::sweep(request).unwrap();
+    let r = bindings::sweep(request, None).unwrap();
     let members = Array::from(&field(&r, "members"));
     assert_eq!(members.length(), 3);
     for (member, area) in members.iter().zip([60.0, 70.0, 80.0]) {
@@ -428,7 +428,7 @@ fn sweep_of_the_area_gives_one_member_per_value_with_its_natural_frequency() {
     }
     let bad = js(r#"{"system": {"model": "lpm"}, "parameter": "nope",
         "values": {"kind": "list", "values": [1]}}"#);
-    assert!(error_message(bindings::sweep(bad)).contains("nope"));
+    assert!(error_message(bindings::sweep(bad, None)).contains("nope"));
 }
 
 #[wasm_bindgen_test]
@@ -436,7 +436,7 @@ fn influence_table_has_a_row_per_parameter_and_a_reading() {
     let request = js(r#"{"system": {"model": "lpm"}, "sweeps": [
         {"key": "A", "base": 60, "values": [60, 70, 80]},
         {"key": "m", "base": 0.1, "values": [0.1, 0.35, 0.6]}]}"#);
-    let t = bindings::influence(request).unwrap();
+    let t = bindings::influence(request, None).unwrap();
     assert_eq!(Array::from(&field(&t, "rows")).length(), 2);
     assert_eq!(Array::from(&field(&t, "figures")).length(), 4);
     assert_eq!(Array::from(&field(&t, "column_max")).length(), 4);
@@ -449,7 +449,7 @@ fn influence_table_has_a_row_per_parameter_and_a_reading() {
 fn gain_locus_of_a_first_order_lag_moves_its_pole_to_minus_1_minus_k() {
     let request = js(r#"{"system": {"tf": {"num": [1], "den": [1, 1]}},
         "gains": {"kind": "list", "values": [0, 1, 3]}}"#);
-    let r = bindings::locus(request).unwrap();
+    let r = bindings::locus(request, None).unwrap();
     let locus = field(&r, "locus");
     let branches = Array::from(&field(&locus, "branches"));
     assert_eq!(branches.length(), 1);
@@ -465,7 +465,10 @@ fn gain_locus_of_a_first_order_lag_moves_its_pole_to_minus_1_minus_k() {
         close(*re, -1.0 - k, EXACT, "pole");
         close(*im, 0.0, EXACT, "pole im");
     }
-    let bad = bindings::locus(js(r#"{"system": {"tf": {"num": [1], "den": [1, 1]}}}"#));
+    let bad = bindings::locus(
+        js(r#"{"system": {"tf": {"num": [1], "den": [1, 1]}}}"#),
+        None,
+    );
     assert!(error_message(bad).contains("gains"));
 }
 

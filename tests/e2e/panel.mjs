@@ -1,6 +1,6 @@
 // End-to-end test of the instrument (www/dist) in headless Chromium: loads with no console
 // error; moving a slider changes the plotted curve and the figures; switching the model; a
-// sweep draws its family and the influence table; the live frame rate while a slider is
+// sweep draws its family and the influence table, its progress shown; the live frame rate while a slider is
 // dragged for ~2 s (printed as `fps: …`, target ≥ 30). Screenshots of each view go to
 // tests/e2e/artifacts/panel-*.png. Prints `panel: N passed, M failed`.
 import { join } from 'node:path';
@@ -146,8 +146,23 @@ try {
   await check('a sweep draws its family in the plots and the influence table', async () => {
     // Sweeps & influence open as a drawer beside the plots (issue 11).
     await page.click('#drawer-tab-sweep');
+    // Every progress message the drawer shows from here on (the worker's sweep, influence and
+    // locus jobs report after each swept value).
+    await page.evaluate(() => {
+      const bar = document.getElementById('sweep-progress');
+      const status = bar.parentElement.querySelector('[role=status]');
+      window.sweepProgress = [];
+      new MutationObserver(() => window.sweepProgress.push({ value: bar.value, max: bar.max, text: status.textContent }))
+        .observe(bar, { attributes: true, attributeFilter: ['value'] });
+    });
     await page.check('#sweep-on');
     await page.waitForSelector('table.influence-table td.row-max', { timeout: 30000 });
+    const seen = await page.waitForFunction(() => {
+      const sweep = window.sweepProgress.filter((p) => p.text.startsWith('Sweep: '));
+      return sweep.length > 0 && sweep;
+    }, null, { timeout: 30000 }).then((h) => h.jsonValue());
+    assert(seen.every((p) => p.max === 3 && p.value >= 1 && p.value <= 3 && p.text === `Sweep: ${p.value} / 3 values…`),
+      `sweep progress ${JSON.stringify(seen)}, want done of 3 values`);
     const rows = await page.locator('table.influence-table tbody tr').count();
     assert(rows === 3, `${rows} influence rows, want 3 (A, V, m)`);
     await page.waitForFunction(() => document.querySelectorAll('[data-chart="displacement"] .u-legend .u-series').length >= 5, null, { timeout: 30000 });

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::figure_key::FigureKey;
 use crate::analysis::figures::{figures, FigureDefinitions, Figures};
 use crate::analysis::influence::{argmax_abs, influence_cell, FigureValue, InfluenceCell};
+use crate::analysis::{no_count, Counter};
 use crate::error::{Error, Result};
 use crate::lti::StateSpace;
 
@@ -78,6 +79,18 @@ pub fn influence_table(
     definitions: &FigureDefinitions,
     build: &dyn Fn(&Assignment) -> Result<StateSpace>,
 ) -> Result<InfluenceTable> {
+    influence_table_with_progress(sweeps, keys, definitions, build, &mut no_count)
+}
+
+/// [`influence_table`], calling `progress(done, total)` after each swept value is evaluated
+/// (`total`: the values of all sweeps).
+pub fn influence_table_with_progress(
+    sweeps: &[ParameterSweep],
+    keys: &[FigureKey],
+    definitions: &FigureDefinitions,
+    build: &dyn Fn(&Assignment) -> Result<StateSpace>,
+    progress: Counter,
+) -> Result<InfluenceTable> {
     if sweeps.is_empty() {
         return Err(Error::Empty {
             field: "sweeps".into(),
@@ -124,6 +137,8 @@ pub fn influence_table(
         ],
         crate::budget::INFLUENCE_BUDGET,
     )?;
+    let total: usize = sweeps.iter().map(|s| s.values.len()).sum();
+    let mut done = 0;
     let mut rows = Vec::with_capacity(sweeps.len());
     for sweep in sweeps {
         crate::error::all_finite(&format!("{}.values", sweep.key), &sweep.values)?;
@@ -136,7 +151,12 @@ pub fn influence_table(
         let all: Vec<Figures> = sweep
             .values
             .iter()
-            .map(|v| evaluate(&sweep.key, *v))
+            .map(|v| {
+                let f = evaluate(&sweep.key, *v)?;
+                done += 1;
+                progress(done, total);
+                Ok(f)
+            })
             .collect::<Result<_>>()?;
         let figure_values: Vec<Vec<FigureValue>> = keys
             .iter()

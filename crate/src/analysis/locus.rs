@@ -5,6 +5,7 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::analysis::assignment::assign;
+use crate::analysis::{no_count, Counter};
 use crate::error::{in_range, Error, Result};
 use crate::lti::linalg::eigenvalues;
 use crate::lti::ComplexPair;
@@ -34,6 +35,15 @@ pub struct Locus {
 /// Closed-loop poles of `1 + k·L(s) = 0` (unity negative feedback of `k·L`), for each gain:
 /// eigenvalues of `A − B·k/(1 + k·D)·C`. Dead time is not allowed (approximate it first).
 pub fn gain_locus(open_loop: &StateSpace, gains: &[f64]) -> Result<Locus> {
+    gain_locus_with_progress(open_loop, gains, &mut no_count)
+}
+
+/// [`gain_locus`], calling `progress(done, gains.len())` after each gain.
+pub fn gain_locus_with_progress(
+    open_loop: &StateSpace,
+    gains: &[f64],
+    progress: Counter,
+) -> Result<Locus> {
     if open_loop.delay != 0.0 {
         return Err(Error::Invalid {
             what: "the root locus of a loop with dead time needs a Padé approximation".into(),
@@ -48,7 +58,7 @@ pub fn gain_locus(open_loop: &StateSpace, gains: &[f64]) -> Result<Locus> {
         }
         eigenvalues(&(&open_loop.a - &open_loop.b * (k / den) * &open_loop.c))
     };
-    let mut locus = trace("k", gains, &poles_at)?;
+    let mut locus = trace("k", gains, &poles_at, progress)?;
     locus.zeros = open_loop.zeros()?.iter().map(|z| [z.re, z.im]).collect();
     Ok(locus)
 }
@@ -59,7 +69,17 @@ pub fn parameter_locus(
     values: &[f64],
     build: &dyn Fn(f64) -> Result<StateSpace>,
 ) -> Result<Locus> {
-    trace(parameter, values, &|v| build(v)?.poles())
+    parameter_locus_with_progress(parameter, values, build, &mut no_count)
+}
+
+/// [`parameter_locus`], calling `progress(done, values.len())` after each value.
+pub fn parameter_locus_with_progress(
+    parameter: &str,
+    values: &[f64],
+    build: &dyn Fn(f64) -> Result<StateSpace>,
+    progress: Counter,
+) -> Result<Locus> {
+    trace(parameter, values, &|v| build(v)?.poles(), progress)
 }
 
 /// Trace pole sets along `values`, matching each set to the previous one by minimum total
@@ -69,6 +89,7 @@ fn trace(
     parameter: &str,
     values: &[f64],
     poles_at: &dyn Fn(f64) -> Result<Vec<Complex64>>,
+    progress: Counter,
 ) -> Result<Locus> {
     if values.is_empty() {
         return Err(Error::Empty {
@@ -80,9 +101,11 @@ fn trace(
     }
     let mut out_values = vec![values[0]];
     let mut sets = vec![poles_at(values[0])?];
+    progress(1, values.len());
     let n = sets[0].len();
-    for w in values.windows(2) {
+    for (i, w) in values.windows(2).enumerate() {
         refine(w[0], w[1], 0, poles_at, &mut out_values, &mut sets, n)?;
+        progress(i + 2, values.len());
     }
     let branches = (0..n)
         .map(|b| sets.iter().map(|s| [s[b].re, s[b].im]).collect())

@@ -15,12 +15,15 @@ use serde::{Deserialize, Serialize};
 
 use crate::analysis::figure_key::FigureKey;
 use crate::analysis::figures::FigureDefinitions;
-use crate::analysis::influence_table::{influence_table, InfluenceTable, ParameterSweep};
-use crate::analysis::locus::{gain_locus, parameter_locus, Locus};
+use crate::analysis::influence_table::{
+    influence_table_with_progress, InfluenceTable, ParameterSweep,
+};
+use crate::analysis::locus::{gain_locus_with_progress, parameter_locus_with_progress, Locus};
 use crate::analysis::parametric::with_param;
 use crate::analysis::precision::{field_intervals, Interval, PrecisionField};
-use crate::analysis::study::table1;
-use crate::analysis::sweep::{sweep, SweepOptions, SweepResult, SweepValues};
+use crate::analysis::study::table1_with_progress;
+use crate::analysis::sweep::{sweep_with_progress, SweepOptions, SweepResult, SweepValues};
+use crate::analysis::{no_count, Counter};
 use crate::description::Description;
 use crate::error::{Error, Result};
 
@@ -49,6 +52,11 @@ pub struct SweepRequest {
 impl SweepRequest {
     /// Run the sweep.
     pub fn run(&self) -> Result<SweepResult> {
+        self.run_with_progress(&mut no_count)
+    }
+
+    /// Run the sweep, calling `progress(done, total)` after each member.
+    pub fn run_with_progress(&self, progress: Counter) -> Result<SweepResult> {
         let defaults = SweepOptions::default();
         let options = SweepOptions {
             definitions: self.definitions,
@@ -56,7 +64,8 @@ impl SweepRequest {
             frequency_samples: self.frequency_samples.unwrap_or(defaults.frequency_samples),
         };
         let build = |v: f64| with_param(&self.system, &self.parameter, v)?.state_space();
-        sweep(&self.parameter, &self.values.values()?, &build, &options)
+        let values = self.values.values()?;
+        sweep_with_progress(&self.parameter, &values, &build, &options, progress)
     }
 }
 
@@ -86,8 +95,15 @@ pub struct InfluenceRequest {
 impl InfluenceRequest {
     /// Build the table.
     pub fn run(&self) -> Result<InfluenceTable> {
+        self.run_with_progress(&mut no_count)
+    }
+
+    /// Build the table, calling `progress(done, total)` after each swept value.
+    pub fn run_with_progress(&self, progress: Counter) -> Result<InfluenceTable> {
         match (self.preset.as_deref(), &self.system) {
-            (Some("table1"), None) if self.sweeps.is_empty() => table1(&self.definitions),
+            (Some("table1"), None) if self.sweeps.is_empty() => {
+                table1_with_progress(&self.definitions, progress)
+            }
             (Some("table1"), _) => Err(Error::Invalid {
                 what: "preset 'table1' fixes the system and the sweeps: leave both out".into(),
             }),
@@ -109,7 +125,13 @@ impl InfluenceRequest {
                     }
                     d.state_space()
                 };
-                influence_table(&self.sweeps, &keys, &self.definitions, &build)
+                influence_table_with_progress(
+                    &self.sweeps,
+                    &keys,
+                    &self.definitions,
+                    &build,
+                    progress,
+                )
             }
         }
     }
@@ -150,9 +172,18 @@ pub struct LocusResult {
 impl LocusRequest {
     /// Trace the locus.
     pub fn run(&self) -> Result<LocusResult> {
+        self.run_with_progress(&mut no_count)
+    }
+
+    /// Trace the locus, calling `progress(done, total)` after each gain or parameter value.
+    pub fn run_with_progress(&self, progress: Counter) -> Result<LocusResult> {
         match (&self.gains, &self.parameter, &self.values) {
             (Some(gains), None, None) => Ok(LocusResult {
-                locus: gain_locus(&self.system.state_space()?, &gains.values()?)?,
+                locus: gain_locus_with_progress(
+                    &self.system.state_space()?,
+                    &gains.values()?,
+                    progress,
+                )?,
                 intervals: None,
             }),
             (None, Some(parameter), Some(values)) => {
@@ -163,7 +194,7 @@ impl LocusRequest {
                     None => None,
                 };
                 Ok(LocusResult {
-                    locus: parameter_locus(parameter, &values, &build)?,
+                    locus: parameter_locus_with_progress(parameter, &values, &build, progress)?,
                     intervals,
                 })
             }

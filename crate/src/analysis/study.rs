@@ -11,7 +11,10 @@ use std::collections::BTreeMap;
 
 use crate::analysis::figure_key::FigureKey;
 use crate::analysis::figures::FigureDefinitions;
-use crate::analysis::influence_table::{influence_table, InfluenceTable, ParameterSweep};
+use crate::analysis::influence_table::{
+    influence_table_with_progress, InfluenceTable, ParameterSweep,
+};
+use crate::analysis::{no_count, Counter};
 use crate::error::Result;
 use crate::models::pneumatic::{Lpm, LpmInput, LpmOutput};
 
@@ -37,6 +40,14 @@ pub fn table1_sweeps() -> Vec<ParameterSweep> {
 /// The influence table of the pneumatic motor for the Table 1 set-up, with `definitions`
 /// (their `amplitude` is replaced by [`TABLE1_FLOW`]).
 pub fn table1(definitions: &FigureDefinitions) -> Result<InfluenceTable> {
+    table1_with_progress(definitions, &mut no_count)
+}
+
+/// [`table1`], calling `progress(done, total)` after each swept value.
+pub fn table1_with_progress(
+    definitions: &FigureDefinitions,
+    progress: Counter,
+) -> Result<InfluenceTable> {
     let defs = FigureDefinitions {
         amplitude: TABLE1_FLOW,
         ..*definitions
@@ -46,5 +57,5 @@ pub fn table1(definitions: &FigureDefinitions) -> Result<InfluenceTable> {
         values.extend(assignment.iter().cloned());
         Lpm::from_values(&values)?.state_space(LpmInput::Flow, LpmOutput::Displacement)
     };
-    influence_table(&table1_sweeps(), &FigureKey::STUDY, &defs, &build)
+    influence_table_with_progress(&table1_sweeps(), &FigureKey::STUDY, &defs, &build, progress)
 }

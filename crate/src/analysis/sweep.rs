@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::figures::{figures, FigureDefinitions, Figures};
+use crate::analysis::{no_count, Counter};
 use crate::error::{in_range, Error, Result};
 use crate::lti::frequency_response::{
     auto_frequency_range, frequency_response, log_frequencies, log_grid, FrequencyResponse,
@@ -133,6 +134,17 @@ pub fn sweep(
     build: &dyn Fn(f64) -> Result<StateSpace>,
     options: &SweepOptions,
 ) -> Result<SweepResult> {
+    sweep_with_progress(parameter, values, build, options, &mut no_count)
+}
+
+/// [`sweep`], calling `progress(done, values.len())` after each member.
+pub fn sweep_with_progress(
+    parameter: &str,
+    values: &[f64],
+    build: &dyn Fn(f64) -> Result<StateSpace>,
+    options: &SweepOptions,
+    progress: Counter,
+) -> Result<SweepResult> {
     in_range("time_samples", options.time_samples as f64, 10.0, 100_000.0)?;
     in_range(
         "frequency_samples",
@@ -193,6 +205,7 @@ pub fn sweep(
             poles: sys.poles()?.iter().map(|p| [p.re, p.im]).collect(),
             figures: figures(sys, &options.definitions)?,
         });
+        progress(members.len(), values.len());
     }
     Ok(SweepResult {
         parameter: parameter.to_string(),

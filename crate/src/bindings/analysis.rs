@@ -2,12 +2,14 @@
 //! same JSON documents as the CLI (`servodyn figures | sweep | influence | locus`, see
 //! [`crate::analysis::requests`]), and the motion of a linear design under a command signal.
 
+use js_sys::Function;
 use wasm_bindgen::prelude::*;
 
 #[cfg(feature = "lab")]
 use super::arrays::MotionArrays;
 use super::from_js;
 use super::js_error;
+use super::progress::JsProgress;
 use super::records::to_js;
 use super::system::described;
 #[cfg(feature = "lab")]
@@ -42,32 +44,50 @@ pub fn figures(
 /// A one-parameter family (`{system, parameter, values, definitions?, time_samples?,
 /// frequency_samples?}`): per member the value, the displacement/velocity/acceleration step
 /// responses on a shared grid, the frequency response on shared frequencies, poles and figures.
+/// `on_progress(done, total)` is called after each member.
 #[wasm_bindgen(js_name = sweep, unchecked_return_type = "SweepResult")]
 pub fn sweep(
     #[wasm_bindgen(unchecked_param_type = "SweepRequest")] request: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "(done: number, total: number) => void")]
+    on_progress: Option<Function>,
 ) -> Result<JsValue, JsError> {
     let request: SweepRequest = from_js(request, "sweep request")?;
-    to_js(&request.run().map_err(js_error)?)
+    let mut progress = JsProgress::new(on_progress);
+    let result = request.run_with_progress(&mut |done, total| progress.count(done, total));
+    progress.finish()?;
+    to_js(&result.map_err(js_error)?)
 }
 
 /// The influence-coefficient table (`{system, sweeps, figures?, definitions?}` or
 /// `{preset: "table1"}`) with row and column maxima and the plain-language reading.
+/// `on_progress(done, total)` is called after each swept value.
 #[wasm_bindgen(js_name = influence, unchecked_return_type = "InfluenceTable")]
 pub fn influence(
     #[wasm_bindgen(unchecked_param_type = "InfluenceRequest")] request: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "(done: number, total: number) => void")]
+    on_progress: Option<Function>,
 ) -> Result<JsValue, JsError> {
     let request: InfluenceRequest = from_js(request, "influence request")?;
-    to_js(&request.run().map_err(js_error)?)
+    let mut progress = JsProgress::new(on_progress);
+    let result = request.run_with_progress(&mut |done, total| progress.count(done, total));
+    progress.finish()?;
+    to_js(&result.map_err(js_error)?)
 }
 
 /// A root locus against the loop gain (`{system, gains}`) or a parameter (`{system, parameter,
 /// values, field?}`), with the precision-field intervals of a parametric locus.
+/// `on_progress(done, total)` is called after each gain or parameter value.
 #[wasm_bindgen(js_name = locus, unchecked_return_type = "LocusResult")]
 pub fn locus(
     #[wasm_bindgen(unchecked_param_type = "LocusRequest")] request: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "(done: number, total: number) => void")]
+    on_progress: Option<Function>,
 ) -> Result<JsValue, JsError> {
     let request: LocusRequest = from_js(request, "locus request")?;
-    to_js(&request.run().map_err(js_error)?)
+    let mut progress = JsProgress::new(on_progress);
+    let result = request.run_with_progress(&mut |done, total| progress.count(done, total));
+    progress.finish()?;
+    to_js(&result.map_err(js_error)?)
 }
 
 /// Response of a linear design (input → displacement) to a command `signal`, from rest:

@@ -42,7 +42,6 @@ mod frame;
 mod frequency;
 mod guard;
 mod models;
-#[cfg(feature = "lab")]
 mod progress;
 mod records;
 mod system;

@@ -9,7 +9,7 @@ import type { DesignState, PanelState } from '../panelState';
 import { markFirstFigures } from '../platform/firstFigures';
 import { designDescription, frameRequest } from './design';
 import { definitionsOf, type figuresView } from './figuresView';
-import type { JobClient } from './jobs';
+import type { Count, JobClient } from './jobs';
 import type { DesignCurves, MotionCurves, plotsView, RecordCurves } from './plotsView';
 import type { MarkPlacement } from '../plots/timeMarks';
 import { profileOf } from './profiles';
@@ -195,11 +195,12 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     if (!(s.views.includes('sweep') || ctx.familyOn()) || !first) return;
     const system = designDescription(s, profileOf(catalogue, s.model));
     const definitions = definitionsOf(catalogue.figures, s.definitions, s.command.amplitude || 1);
-    jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions }).then(
+    const shown = (what: string) => (p: Count): void => sweeps?.showProgress(what, p);
+    jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions }, shown('Sweep')).then(
       (r) => { family = r; redraw(); },
       (err: unknown) => { family = null; sweeps?.showError(`Sweep: ${errorMessage(err)}`); redraw(); },
     );
-    jobs.run('influence', { system, sweeps: entries.map((e) => ({ key: e.key, base: e.values[0] ?? 0, values: e.values })), definitions }).then(
+    jobs.run('influence', { system, sweeps: entries.map((e) => ({ key: e.key, base: e.values[0] ?? 0, values: e.values })), definitions }, shown('Influence')).then(
       (t) => sweeps?.showTable(t),
       (err: unknown) => sweeps?.showError(`Influence: ${errorMessage(err)}`),
     );
@@ -207,7 +208,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     const hi = Math.max(...first.values);
     if (hi <= lo) return;
     const field = live.zetaMin === null ? {} : { field: { zeta_min: live.zetaMin } };
-    jobs.run('locus', { system, parameter: first.key, values: { kind: 'linear', from: lo, to: hi, n: 80 }, ...field }).then(
+    jobs.run('locus', { system, parameter: first.key, values: { kind: 'linear', from: lo, to: hi, n: 80 }, ...field }, shown('Locus')).then(
       (l) => { locus = l; redraw(); },
       (err: unknown) => { locus = null; sweeps?.showError(`Locus: ${errorMessage(err)}`); redraw(); },
     );

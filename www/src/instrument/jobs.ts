@@ -33,6 +33,10 @@ export interface RecordView { mapping: ColumnMapping; window: TimeWindow }
  *  after a cancel): the page imports its file again. */
 export const NO_RECORD = 'the background worker keeps no imported record'
 
+/** A sweep's, influence table's or locus's progress: `done` of `total` swept values (the core
+ *  calls back once per value, analysis::Counter). */
+export interface Count { done: number; total: number }
+
 /** A fit's progress as it crosses (best_x as a plain array). */
 export interface FitStep { iteration: number; evaluations: number; best_x: number[]; best_value: number }
 
@@ -42,9 +46,9 @@ export interface FitStep { iteration: number; evaluations: number; best_x: numbe
  *  of the latest frame. */
 export interface Jobs {
   simulate: { request: FrameRequest; result: Frame; progress: never };
-  sweep: { request: SweepRequest; result: SweepResult; progress: never };
-  influence: { request: InfluenceRequest; result: InfluenceTable; progress: never };
-  locus: { request: LocusRequest; result: LocusResult; progress: never };
+  sweep: { request: SweepRequest; result: SweepResult; progress: Count };
+  influence: { request: InfluenceRequest; result: InfluenceTable; progress: Count };
+  locus: { request: LocusRequest; result: LocusResult; progress: Count };
   figures: { request: FrameRequest; result: Frame; progress: never };
   optimise: { request: OptimiseRequest; result: OptimiseResult; progress: OptimiseStep };
   /** Import a file into the worker, which keeps its table (the previous one stays on failure). */

@@ -6,6 +6,7 @@ import { el } from '../dom';
 import { formatNumber } from '../format';
 import { csv, downloadText } from '../plots/export';
 import type { SweepEntry } from '../panelState';
+import type { Count } from './jobs';
 
 /** The sweep controls and table. */
 export interface SweepView {
@@ -13,6 +14,8 @@ export interface SweepView {
   showTable(t: InfluenceTable): void;
   showError(message: string): void;
   setBusy(busy: boolean): void;
+  /** A background job's progress (`what`: 'Sweep', 'Influence', 'Locus'), until not busy. */
+  showProgress(what: string, p: Count): void;
 }
 
 const cellText = (c: InfluenceTable['rows'][number]['overall'][number]): string =>
@@ -41,6 +44,7 @@ function latex(t: InfluenceTable): string {
 /** Build the view for `entries` (edited in place); `changed()` after each edit. */
 export function sweepView(entries: SweepEntry[], families: { on: boolean }, changed: () => void): SweepView {
   const status = el('p', { class: 'note', role: 'status' });
+  const progress = el('progress', { id: 'sweep-progress', max: 1, value: 0, hidden: true, 'aria-label': 'Progress of the sweep, influence table and locus' });
   const error = el('p', { class: 'field-error', role: 'alert' });
   const table = el('div', { class: 'influence', 'aria-live': 'polite' });
   const reading = el('ul', { class: 'reading' });
@@ -89,7 +93,7 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
       el('div', { class: 'inline-field' }, toggle, el('label', { for: 'sweep-on' }, 'Overlay the family of the selected parameter in every plot')),
       rows, addButton,
       el('p', { class: 'hint' }, 'Keys as the core names them: A, V, m, b_m … for the motors; b0.K (block 0, parameter K) for a chain. Values in internal units.'),
-      error, status, el('h3', {}, 'Influence coefficients C = R_PCD / R_PCF'),
+      error, progress, status, el('h3', {}, 'Influence coefficients C = R_PCD / R_PCF'),
       el('p', { class: 'hint' }, 'Relative change of the figure over relative change of the parameter, first to last value. Shaded: the largest |C| of a row (the figure the parameter moves most); outlined: the largest of a column (the parameter that moves the figure most).'),
       exports, table, reading),
     showTable: (t) => {
@@ -105,6 +109,16 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
       reading.replaceChildren(...t.reading.map((s) => el('li', {}, s)));
     },
     showError: (m) => { error.textContent = m; },
-    setBusy: (busy) => { status.textContent = busy ? 'Computing in the background…' : ''; },
+    setBusy: (busy) => {
+      status.textContent = busy ? 'Computing in the background…' : '';
+      progress.hidden = !busy;
+      if (!busy) progress.value = 0;
+    },
+    showProgress: (what, { done, total }) => {
+      progress.hidden = false;
+      progress.max = total;
+      progress.value = done;
+      status.textContent = `${what}: ${done} / ${total} values…`;
+    },
   };
 }

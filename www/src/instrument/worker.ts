@@ -8,12 +8,13 @@
 // replies echo its id, so the client (jobs.ts) can drop stale answers.
 import type { CoreKind, LabCore } from '../core';
 import { errorMessage, frame, influence, instantiateCore, locus, startLabCore, sweep } from '../core';
-import { NO_RECORD, type FromWorker, type JobKind, type Jobs, type ToWorker } from './jobs';
+import { NO_RECORD, type Count, type FromWorker, type JobKind, type Jobs, type ToWorker } from './jobs';
 
 /** Why a job of the full module fails on a worker of the first screen's. */
 const FULL_ONLY = 'this job runs on the full module: this worker was started with the first screen\'s';
 
-/** Fewest milliseconds between two progress messages of one import. */
+/** Fewest milliseconds between two progress messages of one import, sweep, influence table or
+ *  locus. */
 const PROGRESS_INTERVAL_MS = 30;
 
 /** The full core when this worker was started with it; null with the first screen's, whose
@@ -75,13 +76,25 @@ function exerciseOf(lab: LabCore, text: string): InstanceType<LabCore['Exercise'
   return exercise.parsed;
 }
 
+/** The core's `(done, total)` callback of a sweep, influence table or locus, posted at most every
+ *  PROGRESS_INTERVAL_MS (and always at the last value). */
+function counted(progress: (p: Count) => void): (done: number, total: number) => void {
+  let last = -Infinity;
+  return (done, total) => {
+    const now = performance.now();
+    if (done < total && now - last < PROGRESS_INTERVAL_MS) return;
+    last = now;
+    progress({ done, total });
+  };
+}
+
 // A running optimisation or fit cannot read messages: cancelling terminates this worker, so the
 // progress callbacks never ask the core to stop (they return false).
 const HANDLERS: { [K in JobKind]: Handler<K> } = {
   simulate: (lab, request) => (lab ?? { frame }).frame(request),
-  sweep: (lab, request) => (lab ?? { sweep }).sweep(request),
-  influence: (lab, request) => (lab ?? { influence }).influence(request),
-  locus: (lab, request) => (lab ?? { locus }).locus(request),
+  sweep: (lab, request, progress) => (lab ?? { sweep }).sweep(request, counted(progress)),
+  influence: (lab, request, progress) => (lab ?? { influence }).influence(request, counted(progress)),
+  locus: (lab, request, progress) => (lab ?? { locus }).locus(request, counted(progress)),
   figures: (lab, request) => (lab ?? { frame }).frame(request),
   optimise: (lab, request, progress) => {
     if (!lab) throw new Error(FULL_ONLY);
