@@ -312,8 +312,10 @@ try {
     for (const [key, value] of Object.entries(fields)) {
       assert(isDeepStrictEqual(opened[key], value), `v1 link field ${key}: ${JSON.stringify(opened[key])}, expected ${JSON.stringify(value)}`);
     }
+    // Saved before languages existed: both open in English, whatever the browser's language.
+    assert(opened.lang === 'en', `the v1 link opened in ${opened.lang}`);
     await p.setInputFiles('#import-file', { name: 'v1.json', mimeType: 'application/json', buffer: Buffer.from(file) });
-    const expected = JSON.parse(file).state;
+    const expected = { ...JSON.parse(file).state, lang: 'en' };
     for (let i = 0; i < 50 && !isDeepStrictEqual(await exportState(p), expected); i++) await p.waitForTimeout(100);
     assert(isDeepStrictEqual(await exportState(p), expected), 'the v1 project file did not open as saved');
     await context.close();

@@ -7,6 +7,7 @@
 import type { Core } from './core';
 import { errorMessage, loadCore } from './core';
 import { el } from './dom';
+import { language, setLanguage, t } from './i18n';
 import { controlSections } from './instrument/controlsView';
 import { figuresView } from './instrument/figuresView';
 import { createFrameLoop } from './instrument/frameLoop';
@@ -37,7 +38,7 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
   const figures = figuresView();
   const announce = el('p', { class: 'visually-hidden', 'aria-live': 'polite', id: 'announce' });
   const status = el('p', { class: 'status field-error', role: 'alert', id: 'status' });
-  const controls = el('aside', { class: 'controls', 'aria-label': 'Controls' });
+  const controls = el('aside', { class: 'controls', 'aria-label': t('panel.controls') });
   const views = el('div', { class: 'views' });
   const loop = createFrameLoop({
     core, catalogue, jobs, state, plots, figures, status, announce, notify,
@@ -73,10 +74,10 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
   const listeners: ((s: PanelState) => void)[] = [];
   let rebuild: (() => void) | undefined;
   const getState = (): PanelState => clone(state);
-  root.replaceChildren(el('p', {}, 'Loading the core…'));
-  loadCore().then(
-    (core) => { rebuild = start(root, core, () => state, () => { const s = getState(); listeners.forEach((cb) => cb(s)); }); },
-    (err: unknown) => { root.textContent = `The WebAssembly core could not be loaded: ${errorMessage(err)}`; },
+  root.replaceChildren(el('p', {}, t('app.loading')));
+  Promise.all([loadCore(), setLanguage(state.lang)]).then(
+    ([core]) => { root.lang = language(); rebuild = start(root, core, () => state, () => { const s = getState(); listeners.forEach((cb) => cb(s)); }); },
+    (err: unknown) => { root.textContent = t('app.coreFailed', { message: errorMessage(err) }); },
   );
   return {
     getState,

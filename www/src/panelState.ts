@@ -124,6 +124,9 @@ export interface PanelState extends DesignState {
   theme: 'auto' | 'light' | 'dark';
   /** Figure definitions chosen on the panel (optional: absent means the core's defaults). */
   definitions?: FigureChoice;
+  /** Language of the UI, a code of `LANGUAGES` (www/src/i18n/); a state saved without one
+   *  (older links and files) opens in English, a first visit in the browser's language. */
+  lang: string;
 }
 
 /** The figure definitions a user can choose (fractions, not %). */
@@ -176,6 +179,7 @@ export function defaultPanelState(): PanelState {
     sweepOn: false,
     reference: null,
     theme: 'auto',
+    lang: 'en',
   };
 }
 

@@ -5,6 +5,7 @@ import { polynomialText } from '../coefficients';
 import type { BlockKind, Catalogue, Core, UnitInfo } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
+import { coreText, t } from '../i18n';
 import type { BlockEntry, BlockPath, UnitSystemKey } from '../panelState';
 import { blockTree } from './design';
 import { paramSlider } from './slider';
@@ -16,11 +17,14 @@ function typeset(coeffs: readonly number[]): string {
   return polynomialText(coeffs.map((c) => (Math.abs(c) < 1e-12 * largest ? 0 : Number(c.toPrecision(4)))));
 }
 
-const PATHS: { path: BlockPath; label: string }[] = [
-  { path: 'forward', label: 'forward (series)' },
-  { path: 'parallel', label: 'parallel branch' },
-  { path: 'feedback', label: 'feedback path' },
+const PATHS: { path: BlockPath; label: () => string }[] = [
+  { path: 'forward', label: () => t('chain.forward') },
+  { path: 'parallel', label: () => t('chain.parallel') },
+  { path: 'feedback', label: () => t('chain.feedback') },
 ];
+
+/** A block's name in the language in force. */
+const blockName = (kind: string, fallback: string): string => coreText(`block.${kind}`, fallback);
 
 /** Build the editor for `blocks` (edited in place); `changed(structural)` after each edit. */
 export function chainEditor(
@@ -33,11 +37,11 @@ export function chainEditor(
 ): { element: HTMLElement; refresh(): void } {
   const formula = el('div', { class: 'chain-formula', 'aria-live': 'polite' });
   const list = el('ol', { class: 'chain' });
-  const kind = el('select', { id: 'chain-kind', 'aria-label': 'Block to add' },
-    ...catalogue.blocks.map((b) => el('option', { value: b.kind }, `${b.name}: ${b.form}`)));
-  const path = el('select', { id: 'chain-path', 'aria-label': 'Where to add it' },
-    ...PATHS.map((p) => el('option', { value: p.path }, p.label)));
-  const add = el('button', { type: 'button', id: 'chain-add' }, 'Add block');
+  const kind = el('select', { id: 'chain-kind', 'aria-label': t('chain.blockToAdd') },
+    ...catalogue.blocks.map((b) => el('option', { value: b.kind }, `${blockName(b.kind, b.name)}: ${b.form}`)));
+  const path = el('select', { id: 'chain-path', 'aria-label': t('chain.whereToAdd') },
+    ...PATHS.map((p) => el('option', { value: p.path }, p.label())));
+  const add = el('button', { type: 'button', id: 'chain-add' }, t('chain.add'));
   add.addEventListener('click', () => {
     blocks.push({ kind: kind.value as BlockKind, params: {}, path: path.value as BlockPath });
     render();
@@ -76,16 +80,16 @@ export function chainEditor(
           render();
           changed(true);
         };
-        const up = el('button', { type: 'button', class: 'small', 'aria-label': `Move block ${i + 1} up` }, '↑');
-        const down = el('button', { type: 'button', class: 'small', 'aria-label': `Move block ${i + 1} down` }, '↓');
-        const remove = el('button', { type: 'button', class: 'small', 'aria-label': `Remove block ${i + 1}` }, '✕');
-        const where = el('select', { 'aria-label': `Path of block ${i + 1}` }, ...PATHS.map((p) => el('option', { value: p.path, selected: p.path === b.path }, p.label)));
+        const up = el('button', { type: 'button', class: 'small', 'aria-label': t('chain.up', { n: String(i + 1) }) }, '↑');
+        const down = el('button', { type: 'button', class: 'small', 'aria-label': t('chain.down', { n: String(i + 1) }) }, '↓');
+        const remove = el('button', { type: 'button', class: 'small', 'aria-label': t('chain.remove', { n: String(i + 1) }) }, '✕');
+        const where = el('select', { 'aria-label': t('chain.path', { n: String(i + 1) }) }, ...PATHS.map((p) => el('option', { value: p.path, selected: p.path === b.path }, p.label())));
         up.addEventListener('click', () => move(-1));
         down.addEventListener('click', () => move(1));
         remove.addEventListener('click', () => { blocks.splice(i, 1); render(); changed(true); });
         where.addEventListener('change', () => { b.path = where.value as BlockPath; render(); changed(true); });
         return el('li', { class: 'chain-block' },
-          el('div', { class: 'chain-head' }, el('strong', {}, info?.name ?? b.kind), el('code', {}, info?.form ?? ''), where, up, down, remove),
+          el('div', { class: 'chain-head' }, el('strong', {}, blockName(b.kind, info?.name ?? b.kind)), el('code', {}, info?.form ?? ''), where, up, down, remove),
           ...(info?.params ?? []).map((spec) =>
             paramSlider(`b${i}`, spec, b.params[spec.key] ?? spec.default, units, system, (v) => { b.params[spec.key] = v; refresh(); changed(false); })),
         );

@@ -5,6 +5,8 @@
 import type { Catalogue, Core, LossFlowCorrection, LossFlowRequest, ModelProfile } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
+import { formatNumber } from '../format';
+import { coreText, t } from '../i18n';
 import type { PanelState } from '../panelState';
 import { designDescription } from './design';
 import { paramSlider } from './slider';
@@ -38,8 +40,8 @@ export function numberField(changed: () => void, id: string, label: string, valu
 export function controlForm(ctx: ControlContext): HTMLElement {
   const { catalogue, state, changed, rebuild } = ctx;
   const ctl = state.controller;
-  const law = el('select', { id: 'control-law' }, el('option', { value: 'none', selected: ctl.law === 'none' }, 'none (the drive alone)'),
-    ...catalogue.laws.map((l) => el('option', { value: l.law, selected: l.law === ctl.law }, `${l.name}: ${l.form}`)));
+  const law = el('select', { id: 'control-law' }, el('option', { value: 'none', selected: ctl.law === 'none' }, t('control.lawNone')),
+    ...catalogue.laws.map((l) => el('option', { value: l.law, selected: l.law === ctl.law }, `${coreText(`law.${l.law}`, l.name)}: ${l.form}`)));
   const info = catalogue.laws.find((l) => l.law === ctl.law);
   const gains = (info?.params ?? []).map((spec) =>
     paramSlider('c', spec, ctl.gains[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { ctl.gains[spec.key] = v; changed(); }));
@@ -51,25 +53,25 @@ export function controlForm(ctx: ControlContext): HTMLElement {
     changed();
   });
   const loop = el('select', { id: 'control-loop', disabled: ctl.law === 'none' },
-    el('option', { value: 'closed', selected: state.loop === 'closed' }, 'closed (negative feedback)'),
-    el('option', { value: 'open', selected: state.loop === 'open' }, 'open (law in series)'));
+    el('option', { value: 'closed', selected: state.loop === 'closed' }, t('control.closed')),
+    el('option', { value: 'open', selected: state.loop === 'open' }, t('control.open')));
   loop.addEventListener('change', () => { state.loop = loop.value as PanelState['loop']; changed(); });
   const placement = el('select', { id: 'control-placement', disabled: ctl.law === 'none' },
-    el('option', { value: 'forward', selected: (ctl.placement ?? 'forward') === 'forward' }, 'on the error'),
-    el('option', { value: 'feedback', selected: ctl.placement === 'feedback' }, 'on the measurement'));
+    el('option', { value: 'forward', selected: (ctl.placement ?? 'forward') === 'forward' }, t('control.onError')),
+    el('option', { value: 'feedback', selected: ctl.placement === 'feedback' }, t('control.onMeasurement')));
   placement.addEventListener('change', () => { ctl.placement = placement.value as 'forward' | 'feedback'; changed(); });
   const damperAllowed = ctx.profile.damper;
   const lossFlow = damperAllowed ? lossFlowForm(ctx) : el('span', {});
   return el('div', {},
-    el('div', { class: 'inline-field' }, el('label', { for: 'control-law' }, 'law'), law),
-    el('div', { class: 'inline-field' }, el('label', { for: 'control-loop' }, 'loop'), loop),
-    el('div', { class: 'inline-field' }, el('label', { for: 'control-placement' }, 'derivative'), placement),
+    el('div', { class: 'inline-field' }, el('label', { for: 'control-law' }, t('control.law')), law),
+    el('div', { class: 'inline-field' }, el('label', { for: 'control-loop' }, t('control.loop')), loop),
+    el('div', { class: 'inline-field' }, el('label', { for: 'control-placement' }, t('control.derivative')), placement),
     ...gains,
     damperAllowed
-      ? numberField(changed, 'control-damper', 'damper c', ctl.damper, 'daN·s/cm', (v) => { ctl.damper = Math.max(0, v); })
-      : el('p', { class: 'hint' }, 'The mechanical damper acts on a drive model, not on a block chain.'),
+      ? numberField(changed, 'control-damper', t('control.damper'), ctl.damper, 'daN·s/cm', (v) => { ctl.damper = Math.max(0, v); })
+      : el('p', { class: 'hint' }, t('control.damperChain')),
     lossFlow,
-    el('p', { class: 'hint' }, 'The loop and laws are the core\'s (servodyn loop): time, Bode, roots and figures show z/r; Nyquist shows the loop L. Damper: viscous, to the frame (0 = none). Loss flow: the core proposes the gradient that moves the drive\'s poles into the precision field. Sweeps vary the drive alone.'));
+    el('p', { class: 'hint' }, t('control.hint')));
 }
 
 /** The loss-flow correction: the core proposes the a_m or b_m nearest the present value
@@ -78,27 +80,27 @@ function lossFlowForm(ctx: ControlContext): HTMLElement {
   const { core, state, changed, rebuild } = ctx;
   const ctl = state.controller;
   const gradients = ctx.profile.loss_flow;
-  const label: Record<string, string> = { a_m: 'a_m (leakage flow)', b_m: 'b_m (loss force)' };
+  const label: Record<string, string> = { a_m: t('lossFlow.a_m'), b_m: t('lossFlow.b_m') };
   const gradient = el('select', { id: 'lossflow-gradient' },
     ...gradients.map((g, i) => el('option', { value: g, selected: i === gradients.length - 1 }, label[g] ?? g)));
   const zeta = el('input', { type: 'number', id: 'lossflow-zeta', value: ctl.lossFlow > 0 ? ctl.lossFlow : 0.3, step: 0.05, min: 0, max: 1, class: 'num' });
-  const propose = el('button', { type: 'button', id: 'lossflow-propose' }, 'Propose');
-  const apply = el('button', { type: 'button', id: 'lossflow-apply', disabled: true }, 'Apply');
+  const propose = el('button', { type: 'button', id: 'lossflow-propose' }, t('lossFlow.propose'));
+  const apply = el('button', { type: 'button', id: 'lossflow-apply', disabled: true }, t('common.apply'));
   const result = el('p', { class: 'hint', id: 'lossflow-result', 'aria-live': 'polite' });
   let proposal: { key: string; value: number } | null = null;
   propose.addEventListener('click', () => {
     ctl.lossFlow = Number(zeta.value);
     const model = designDescription(state, ctx.profile);
     try {
-      if (!('model' in model) || model.model === undefined) throw new Error('the loss-flow correction needs a drive model');
+      if (!('model' in model) || model.model === undefined) throw new Error(t('lossFlow.needsModel'));
       const request: LossFlowRequest = { model: model as Extract<typeof model, { model: string }>, gradient: gradient.value as 'a_m' | 'b_m', field: { zeta_min: ctl.lossFlow } };
       // The core's lossFlow is typed `object` in its .d.ts; its record is LossFlowCorrection.
       const r = core.lossFlow(request) as LossFlowCorrection;
-      const ranges = r.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ');
+      const ranges = r.intervals.map((iv) => `[${formatNumber(iv.from)}; ${formatNumber(iv.to)}]`).join(', ');
       proposal = r.after === null ? null : { key: r.key, value: r.after };
       result.textContent = r.after === null
-        ? `No ${r.key} in its range puts every pole into ζ ≥ ${ctl.lossFlow}.`
-        : `${r.key}: ${Number(r.before.toPrecision(4))} → ${Number(r.after.toPrecision(4))} (in the field on ${ranges}${r.in_field_before ? '; already inside' : ''}).`;
+        ? t('lossFlow.none', { key: r.key, zeta: formatNumber(ctl.lossFlow) })
+        : t(r.in_field_before ? 'lossFlow.proposalInside' : 'lossFlow.proposal', { key: r.key, before: formatNumber(r.before), after: formatNumber(r.after), ranges });
     } catch (err) {
       proposal = null;
       result.textContent = errorMessage(err);
@@ -113,7 +115,7 @@ function lossFlowForm(ctx: ControlContext): HTMLElement {
     changed();
   });
   return el('div', { class: 'lossflow' },
-    el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-gradient' }, 'loss flow'), gradient),
-    el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-zeta' }, 'field ζ ≥'), zeta, propose, apply),
+    el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-gradient' }, t('lossFlow.label')), gradient),
+    el('div', { class: 'inline-field' }, el('label', { for: 'lossflow-zeta' }, t('lossFlow.field')), zeta, propose, apply),
     result);
 }

@@ -3,6 +3,7 @@
 // the pinned comparison. Each section edits the live state in place and tells the controller.
 import type { Catalogue, Core, ModelProfile } from '../core';
 import { el } from '../dom';
+import { coreText, t } from '../i18n';
 import type { DesignState, ModelKind, PanelState } from '../panelState';
 import { chainEditor } from './chain';
 import { controlForm, numberField } from './controlForm';
@@ -43,7 +44,7 @@ function designOf(s: PanelState): DesignState {
 function modelSection(ctx: ControlsContext): HTMLElement {
   const state = ctx.state();
   const model = el('select', { id: 'model' },
-    ...ctx.catalogue.models.map((m) => el('option', { value: m.kind, selected: m.kind === state.model }, m.label)));
+    ...ctx.catalogue.models.map((m) => el('option', { value: m.kind, selected: m.kind === state.model }, coreText(`model.${m.kind}`, m.label))));
   model.addEventListener('change', () => {
     state.model = model.value as ModelKind;
     state.params = {};
@@ -53,18 +54,19 @@ function modelSection(ctx: ControlsContext): HTMLElement {
     ctx.loop.changed();
   });
   const units = el('select', { id: 'units' },
-    el('option', { value: 'dancms', selected: state.units === 'dancms' }, 'daN–cm–s (the study)'),
-    el('option', { value: 'si', selected: state.units === 'si' }, 'SI (N–m–s)'));
+    el('option', { value: 'dancms', selected: state.units === 'dancms' }, t('controls.units.dancms')),
+    el('option', { value: 'si', selected: state.units === 'si' }, t('controls.units.si')));
   units.addEventListener('change', () => { state.units = units.value as PanelState['units']; ctx.rebuildAll(); ctx.loop.changed(); });
-  const theme = el('button', { type: 'button', id: 'theme', title: 'Colour theme: auto (follows the system), dark, light' }, `Theme: ${state.theme}`);
+  const themeText = (): string => t('controls.theme', { theme: t(`controls.theme.${state.theme}`) });
+  const theme = el('button', { type: 'button', id: 'theme', title: t('controls.theme.title') }, themeText());
   theme.addEventListener('click', () => {
     state.theme = state.theme === 'auto' ? 'dark' : state.theme === 'dark' ? 'light' : 'auto';
-    theme.textContent = `Theme: ${state.theme}`;
+    theme.textContent = themeText();
     ctx.applyTheme();
     ctx.loop.changed(false);
   });
-  return section('Model', el('label', { for: 'model', class: 'visually-hidden' }, 'Model'), model,
-    el('div', { class: 'inline-field' }, el('label', { for: 'units' }, 'Units'), units), theme);
+  return section(t('controls.model'), el('label', { for: 'model', class: 'visually-hidden' }, t('controls.model')), model,
+    el('div', { class: 'inline-field' }, el('label', { for: 'units' }, t('controls.units')), units), theme);
 }
 
 /** The design's own controls: the block chain, or the drive's sliders and operating current. */
@@ -72,16 +74,16 @@ function designSection(ctx: ControlsContext, profile: ModelProfile): HTMLElement
   const { core, catalogue, loop } = ctx;
   const state = ctx.state();
   if (profile.blocks) {
-    return section('Block chain', chainEditor(core, catalogue, state.blocks, catalogue.units, state.units, () => loop.changed()).element);
+    return section(t('controls.chain'), chainEditor(core, catalogue, state.blocks, catalogue.units, state.units, () => loop.changed()).element);
   }
   const sliders = profile.params.map((spec) =>
     paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; loop.changed(); }));
   const extra: HTMLElement[] = [];
   if (profile.operating_current !== null) {
-    extra.push(numberField(() => loop.changed(), 'current', 'Operating current', state.current, 'A', (v) => { state.current = v; }));
+    extra.push(numberField(() => loop.changed(), 'current', t('controls.current'), state.current, 'A', (v) => { state.current = v; }));
   }
-  if (profile.hint) extra.push(el('p', { class: 'hint' }, profile.hint));
-  return section('Parameters', ...extra, ...sliders);
+  if (profile.hint) extra.push(el('p', { class: 'hint' }, coreText(`model.${profile.kind}.hint`, profile.hint)));
+  return section(t('controls.parameters'), ...extra, ...sliders);
 }
 
 /** The command signal, in the profile's input unit. */
@@ -90,35 +92,35 @@ function commandSection(ctx: ControlsContext, profile: ModelProfile): HTMLElemen
   const changed = (): void => ctx.loop.changed();
   const unit = unitOf(ctx.catalogue.units, profile.input.quantity, 'dancms').unit;
   const kind = el('select', { id: 'command-kind' },
-    ...(['step', 'ramp', 'pulse', 'cycle'] as const).map((k) => el('option', { value: k, selected: k === c.kind }, k === 'cycle' ? 'movement cycle' : k)));
+    ...(['step', 'ramp', 'pulse', 'cycle'] as const).map((k) => el('option', { value: k, selected: k === c.kind }, t(`command.${k}`))));
   const timing = el('div', { class: 'timing' });
   const buildTiming = (): void => {
-    const fields: HTMLElement[] = [numberField(changed, 'cmd-t0', 'start', c.t_start, 's', (v) => { c.t_start = v; })];
-    if (c.kind === 'ramp') fields.push(numberField(changed, 'cmd-rise', 'rise time', c.rise_time, 's', (v) => { c.rise_time = v; }));
-    if (c.kind === 'pulse') fields.push(numberField(changed, 'cmd-width', 'width', c.width, 's', (v) => { c.width = v; }));
+    const fields: HTMLElement[] = [numberField(changed, 'cmd-t0', t('command.start'), c.t_start, 's', (v) => { c.t_start = v; })];
+    if (c.kind === 'ramp') fields.push(numberField(changed, 'cmd-rise', t('command.riseTime'), c.rise_time, 's', (v) => { c.rise_time = v; }));
+    if (c.kind === 'pulse') fields.push(numberField(changed, 'cmd-width', t('command.width'), c.width, 's', (v) => { c.width = v; }));
     if (c.kind === 'cycle') fields.push(
-      numberField(changed, 'cmd-stroke', 'out-stroke', c.stroke_time, 's', (v) => { c.stroke_time = v; }),
-      numberField(changed, 'cmd-dwell', 'dwell', c.dwell, 's', (v) => { c.dwell = v; }),
-      numberField(changed, 'cmd-return', 'return', c.return_time, 's', (v) => { c.return_time = v; }));
+      numberField(changed, 'cmd-stroke', t('command.outStroke'), c.stroke_time, 's', (v) => { c.stroke_time = v; }),
+      numberField(changed, 'cmd-dwell', t('command.dwell'), c.dwell, 's', (v) => { c.dwell = v; }),
+      numberField(changed, 'cmd-return', t('command.return'), c.return_time, 's', (v) => { c.return_time = v; }));
     timing.replaceChildren(...fields);
   };
   buildTiming();
   kind.addEventListener('change', () => { c.kind = kind.value as typeof c.kind; buildTiming(); changed(); });
-  return section('Command',
-    el('div', { class: 'inline-field' }, el('label', { for: 'command-kind' }, 'signal'), kind),
-    numberField(changed, 'cmd-amplitude', 'amplitude', c.amplitude, unit, (v) => { c.amplitude = v; }),
-    numberField(changed, 'cmd-base', 'base', c.base, unit, (v) => { c.base = v; }),
+  return section(t('command.title'),
+    el('div', { class: 'inline-field' }, el('label', { for: 'command-kind' }, t('command.signal')), kind),
+    numberField(changed, 'cmd-amplitude', t('command.amplitude'), c.amplitude, unit, (v) => { c.amplitude = v; }),
+    numberField(changed, 'cmd-base', t('command.base'), c.base, unit, (v) => { c.base = v; }),
     timing);
 }
 
 /** Pin the present design as the dashed reference, or clear it. */
 function comparisonSection(ctx: ControlsContext): HTMLElement {
   const state = ctx.state();
-  const pin = el('button', { type: 'button', id: 'pin' }, 'Pin as reference');
-  const unpin = el('button', { type: 'button', id: 'unpin', disabled: state.reference === null }, 'Clear reference');
+  const pin = el('button', { type: 'button', id: 'pin' }, t('comparison.pin'));
+  const unpin = el('button', { type: 'button', id: 'unpin', disabled: state.reference === null }, t('comparison.clear'));
   pin.addEventListener('click', () => { state.reference = designOf(state); ctx.loop.reference(); unpin.disabled = false; ctx.loop.changed(false); });
   unpin.addEventListener('click', () => { state.reference = null; ctx.loop.reference(); unpin.disabled = true; ctx.loop.changed(false); });
-  return section('Comparison', pin, ' ', unpin, el('p', { class: 'hint' }, 'The pinned design is overlaid dashed in every plot.'));
+  return section(t('comparison.title'), pin, ' ', unpin, el('p', { class: 'hint' }, t('comparison.hint')));
 }
 
 /** Every section of the controls column for the present state. */
@@ -131,10 +133,10 @@ export function controlSections(ctx: ControlsContext): HTMLElement[] {
   sections.push(
     designSection(ctx, profile),
     commandSection(ctx, profile),
-    section('Control & corrections', controlForm({
+    section(t('control.title'), controlForm({
       core: ctx.core, catalogue: ctx.catalogue, state, profile, changed: (heavy) => ctx.loop.changed(heavy), rebuild: ctx.rebuildControls,
     })),
-    section('Optimise', ctx.optimise.element),
+    section(t('optimise.title'), ctx.optimise.element),
     comparisonSection(ctx),
   );
   return sections;

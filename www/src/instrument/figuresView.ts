@@ -5,6 +5,7 @@ import type { FigureDefinitions, FigureRow, FigureTable } from '../core';
 import type { FigureChoice } from '../panelState';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { coreText, t as tr } from '../i18n';
 
 /** The rows the panel always shows (the core's table order); the spoken summary reads the first
  *  seven. Values, units and definitions all come from the core's frame. */
@@ -24,21 +25,21 @@ export function definitionsOf(choice: FigureChoice | undefined, amplitude?: numb
 /** Controls for the definitions; `changed` after each edit of `choice` (edited in place). */
 export function definitionsForm(choice: FigureChoice, changed: () => void): HTMLElement {
   const rt = el('select', { id: 'def-tr' },
-    el('option', { value: 'settling', selected: choice.responseTime === 'settling' }, 'settling into a band'),
-    el('option', { value: 'rise', selected: choice.responseTime === 'rise' }, 'rise 10 % → 90 %'),
-    el('option', { value: 'reach', selected: choice.responseTime === 'reach' }, 'first reach of 95 %'));
+    el('option', { value: 'settling', selected: choice.responseTime === 'settling' }, tr('definitions.settling')),
+    el('option', { value: 'rise', selected: choice.responseTime === 'rise' }, tr('definitions.rise')),
+    el('option', { value: 'reach', selected: choice.responseTime === 'reach' }, tr('definitions.reach')));
   const band = el('input', { type: 'number', id: 'def-tr-band', value: choice.responseBand * 100, step: 'any', min: 0.01, max: 50, class: 'num' });
   const ts = el('input', { type: 'number', id: 'def-ts-band', value: choice.settlingBand * 100, step: 'any', min: 0.01, max: 50, class: 'num' });
   const nu = el('select', { id: 'def-nuc' },
-    el('option', { value: 'phase_crossover', selected: choice.criticalFrequency === 'phase_crossover' }, 'phase crossover (−180°)'),
-    el('option', { value: 'bandwidth', selected: choice.criticalFrequency === 'bandwidth' }, '−3 dB bandwidth'));
+    el('option', { value: 'phase_crossover', selected: choice.criticalFrequency === 'phase_crossover' }, tr('definitions.phaseCrossover')),
+    el('option', { value: 'bandwidth', selected: choice.criticalFrequency === 'bandwidth' }, tr('definitions.bandwidth')));
   rt.addEventListener('change', () => { choice.responseTime = rt.value as FigureChoice['responseTime']; changed(); });
   nu.addEventListener('change', () => { choice.criticalFrequency = nu.value as FigureChoice['criticalFrequency']; changed(); });
   band.addEventListener('input', () => { if (Number(band.value) > 0) { choice.responseBand = Number(band.value) / 100; changed(); } });
   ts.addEventListener('input', () => { if (Number(ts.value) > 0) { choice.settlingBand = Number(ts.value) / 100; changed(); } });
-  return el('fieldset', { class: 'definitions' }, el('legend', {}, 'Definitions'),
-    el('div', { class: 'inline-field' }, el('label', { for: 'def-tr' }, 't_r'), rt, el('label', { for: 'def-tr-band' }, 'band'), band, el('span', { class: 'unit' }, '%')),
-    el('div', { class: 'inline-field' }, el('label', { for: 'def-ts-band' }, 't_s band ±'), ts, el('span', { class: 'unit' }, '%')),
+  return el('fieldset', { class: 'definitions' }, el('legend', {}, tr('definitions.title')),
+    el('div', { class: 'inline-field' }, el('label', { for: 'def-tr' }, 't_r'), rt, el('label', { for: 'def-tr-band' }, tr('definitions.band')), band, el('span', { class: 'unit' }, '%')),
+    el('div', { class: 'inline-field' }, el('label', { for: 'def-ts-band' }, tr('definitions.settlingBand')), ts, el('span', { class: 'unit' }, '%')),
     el('div', { class: 'inline-field' }, el('label', { for: 'def-nuc' }, 'ν_c'), nu));
 }
 
@@ -50,32 +51,32 @@ export function figuresView(): { element: HTMLElement; update(t: FigureTable): v
   const cells = new Map<string, { value: HTMLElement; definition: HTMLElement }>();
   const warning = el('p', { class: 'warning', role: 'status', hidden: true });
   const table = el('table', { class: 'fig-table' },
-    el('caption', {}, 'Dynamic figures', el('span', { class: 'note' }, 'each with its definition; — with the reason where a figure does not exist')),
+    el('caption', {}, tr('figures.caption'), el('span', { class: 'note' }, tr('figures.captionNote'))),
     body);
   const rowFor = (r: FigureRow): { value: HTMLElement; definition: HTMLElement } => {
     const existing = cells.get(r.key);
     if (existing) return existing;
     const made = { value: el('td', { class: 'value' }, '—'), definition: el('td', { class: 'definition' }) };
     cells.set(r.key, made);
-    body.append(el('tr', { 'data-figure': r.symbol }, el('th', { scope: 'row' }, `${r.symbol} ${r.name}`), made.value, made.definition));
+    body.append(el('tr', { 'data-figure': r.symbol }, el('th', { scope: 'row' }, `${r.symbol} ${coreText(`figure.${r.key}`, r.name)}`), made.value, made.definition));
     return made;
   };
   return {
     element: el('div', { class: 'figures-view' }, warning, table),
-    summary: (t) => t.rows.slice(0, SUMMARY_ROWS).map((r) => `${r.symbol} ${r.value.status === 'defined' ? shown(r) : 'undefined'}`).join(', '),
+    summary: (t) => t.rows.slice(0, SUMMARY_ROWS).map((r) => `${r.symbol} ${r.value.status === 'defined' ? shown(r) : tr('figures.undefined')}`).join(', '),
     update: (t) => {
       t.rows.forEach((r) => {
         const { value, definition } = rowFor(r);
         value.textContent = shown(r);
         value.title = r.value.status === 'defined' ? '' : r.value.reason;
-        definition.textContent = r.definition + (r.value.status === 'undefined' ? ` — undefined: ${r.value.reason}` : '');
+        definition.textContent = coreText(`figure.${r.key}.definition`, r.definition) + (r.value.status === 'undefined' ? ` — ${tr('figures.undefinedBecause', { reason: r.value.reason })}` : '');
         value.parentElement?.classList.toggle('undefined', r.value.status === 'undefined');
       });
       const f = t.figures;
       warning.hidden = !f.unstable && f.stable;
       warning.textContent = f.unstable
-        ? 'Unstable: a pole lies in the right half-plane; time figures are undefined.'
-        : f.stable ? '' : 'Marginally stable: a pole on the imaginary axis (e.g. the integrator of a drive); figures are read from the first characteristic that settles (here ' + f.primary + ').';
+        ? tr('figures.unstable')
+        : f.stable ? '' : tr('figures.marginal', { primary: f.primary });
       warning.classList.toggle('danger', f.unstable);
     },
   };

@@ -4,6 +4,7 @@
 // pinned reference. It owns what is drawn; the views only draw it.
 import type { Catalogue, Core, DisplayUnits, FigureTable, Frame, FrameRequest, FrameView, LocusResult, SweepResult } from '../core';
 import { errorMessage } from '../core';
+import { t } from '../i18n';
 import type { DesignState, PanelState } from '../panelState';
 import { markFirstFigures } from '../platform/firstFigures';
 import { designDescription, frameRequest } from './design';
@@ -102,7 +103,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     figures.update(table);
     markFirstFigures();
     window.clearTimeout(announceTimer);
-    announceTimer = window.setTimeout(() => { ctx.announce.textContent = `Figures: ${figures.summary(table)}`; }, ANNOUNCE_MS);
+    announceTimer = window.setTimeout(() => { ctx.announce.textContent = t('status.figures', { message: figures.summary(table) }); }, ANNOUNCE_MS);
   };
 
   const compute = (): void => {
@@ -123,7 +124,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
       if (views.length > 0) {
         jobs.run('figures', { ...request, views, interactive: false }).then(
           (w) => { if (w.figures) showFigures(w.figures); },
-          (err: unknown) => { status.textContent = `Figures: ${errorMessage(err)}`; },
+          (err: unknown) => { status.textContent = t('status.figures', { message: errorMessage(err) }); },
         );
       }
     } catch (err) {
@@ -142,7 +143,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
         live = { ...live, motion: motionOf(w.time) };
         redraw();
       },
-      (err: unknown) => { status.textContent = `Simulation: ${errorMessage(err)}`; },
+      (err: unknown) => { status.textContent = t('status.simulation', { message: errorMessage(err) }); },
     );
   };
 
@@ -157,11 +158,11 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     const definitions = definitionsOf(s.definitions, s.command.amplitude || 1);
     jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions }).then(
       (r) => { family = r; redraw(); },
-      (err: unknown) => { family = null; sweeps?.showError(`Sweep: ${errorMessage(err)}`); redraw(); },
+      (err: unknown) => { family = null; sweeps?.showError(t('status.sweep', { message: errorMessage(err) })); redraw(); },
     );
     jobs.run('influence', { system, sweeps: entries.map((e) => ({ key: e.key, base: e.values[0] ?? 0, values: e.values })), definitions }).then(
       (t) => sweeps?.showTable(t),
-      (err: unknown) => sweeps?.showError(`Influence: ${errorMessage(err)}`),
+      (err: unknown) => sweeps?.showError(t('status.influence', { message: errorMessage(err) })),
     );
     const lo = Math.min(...first.values);
     const hi = Math.max(...first.values);
@@ -169,7 +170,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     const field = live.zetaMin === null ? {} : { field: { zeta_min: live.zetaMin } };
     jobs.run('locus', { system, parameter: first.key, values: { kind: 'linear', from: lo, to: hi, n: 80 }, ...field }).then(
       (l) => { locus = l; redraw(); },
-      (err: unknown) => { locus = null; sweeps?.showError(`Locus: ${errorMessage(err)}`); redraw(); },
+      (err: unknown) => { locus = null; sweeps?.showError(t('status.locus', { message: errorMessage(err) })); redraw(); },
     );
   };
 
@@ -190,7 +191,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
         reference = pinned ? curvesOf(frameOf(pinned, REFERENCE_VIEWS).frame, null) : null;
       } catch (err) {
         reference = null;
-        status.textContent = `Reference: ${errorMessage(err)}`;
+        status.textContent = t('status.reference', { message: errorMessage(err) });
       }
     },
     reset: () => {

@@ -9,6 +9,7 @@ import type { Catalogue, Core, Objective, ParamSpec, TuningRequest } from '../co
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { t } from '../i18n';
 import type { PanelState } from '../panelState';
 import { axis, PALETTE } from '../plots/theme';
 import { loopRequest } from './design';
@@ -34,42 +35,42 @@ export interface OptimiseView {
   refresh(): void;
 }
 
-const OBJECTIVES = [['itae', 'ITAE ∫t·|e|'], ['ise', 'ISE ∫e²'], ['rise_time', 'rise time'], ['settling_time', 'settling time']] as const;
+const OBJECTIVES = ['itae', 'ise', 'rise_time', 'settling_time'] as const;
 
 /** The constraint rows: id, label, unit, default limit, the figure each one bounds. */
 const CONSTRAINTS = [
-  { kind: 'overshoot_max', label: 'overshoot ≤', unit: '%', value: 10, figure: 'overshoot' },
-  { kind: 'phase_margin_min', label: 'phase margin ≥', unit: '°', value: 45, figure: 'phase_margin' },
-  { kind: 'gain_margin_min', label: 'gain margin ≥', unit: '', value: 2, figure: 'gain_margin' },
-  { kind: 'bandwidth_min', label: 'bandwidth ≥', unit: 'rad/s', value: 10, figure: 'bandwidth' },
-  { kind: 'field', label: 'poles in field ζ ≥', unit: '', value: 0.5, figure: 'in_field' },
+  { kind: 'overshoot_max', unit: '%', value: 10, figure: 'overshoot' },
+  { kind: 'phase_margin_min', unit: '°', value: 45, figure: 'phase_margin' },
+  { kind: 'gain_margin_min', unit: '', value: 2, figure: 'gain_margin' },
+  { kind: 'bandwidth_min', unit: 'rad/s', value: 10, figure: 'bandwidth' },
+  { kind: 'field', unit: '', value: 0.5, figure: 'in_field' },
 ] as const;
 
 const fmt = (v: number | null | boolean | undefined): string =>
-  typeof v === 'boolean' ? (v ? 'yes' : 'no') : v === null || v === undefined || !Number.isFinite(v) ? '—' : formatNumber(v);
+  typeof v === 'boolean' ? (v ? t('common.yes') : t('common.no')) : v === null || v === undefined || !Number.isFinite(v) ? '—' : formatNumber(v);
 
 /** Mount the section. */
 export function optimiseView(ctx: OptimiseContext): OptimiseView {
   const optimiser = createJobClient(undefined, 'lab');
   const paramList = el('div', { class: 'opt-params', id: 'opt-params' });
-  const objective = el('select', { id: 'opt-objective' }, ...OBJECTIVES.map(([k, l]) => el('option', { value: k }, l)));
+  const objective = el('select', { id: 'opt-objective' }, ...OBJECTIVES.map((k) => el('option', { value: k }, t(`optimise.objective.${k}`))));
   const maxIter = el('input', { type: 'number', id: 'opt-max-iter', value: 100, min: 1, step: 1, class: 'num' });
   const constraintRows = CONSTRAINTS.map((c) => {
     const on = el('input', { type: 'checkbox', id: `opt-c-${c.kind}` });
     const value = el('input', { type: 'number', id: `opt-c-${c.kind}-value`, value: c.value, step: 'any', class: 'num' });
-    return { spec: c, on, value, row: el('div', { class: 'inline-field' }, on, el('label', { for: `opt-c-${c.kind}` }, ` ${c.label}`), value, el('span', { class: 'unit' }, c.unit)) };
+    return { spec: c, on, value, row: el('div', { class: 'inline-field' }, on, el('label', { for: `opt-c-${c.kind}` }, ` ${t(`optimise.constraint.${c.kind}`)}`), value, el('span', { class: 'unit' }, c.unit)) };
   });
-  const run = el('button', { type: 'button', id: 'opt-run' }, 'Run');
-  const cancel = el('button', { type: 'button', id: 'opt-cancel', disabled: true }, 'Cancel');
+  const run = el('button', { type: 'button', id: 'opt-run' }, t('optimise.run'));
+  const cancel = el('button', { type: 'button', id: 'opt-cancel', disabled: true }, t('optimise.cancel'));
   const progress = el('progress', { id: 'opt-progress', max: 100, value: 0 });
   const live = el('p', { class: 'hint', id: 'opt-status', 'aria-live': 'polite' });
-  const plotBox = el('div', { class: 'plot opt-plot', id: 'opt-convergence', role: 'img', 'aria-label': 'Best objective against iteration (log scale)' });
+  const plotBox = el('div', { class: 'plot opt-plot', id: 'opt-convergence', role: 'img', 'aria-label': t('optimise.plot') });
   const table = el('table', { class: 'fig-table', id: 'opt-result' });
-  const apply = el('button', { type: 'button', id: 'opt-apply', disabled: true }, 'Apply');
-  const discard = el('button', { type: 'button', id: 'opt-discard', disabled: true }, 'Discard');
+  const apply = el('button', { type: 'button', id: 'opt-apply', disabled: true }, t('common.apply'));
+  const discard = el('button', { type: 'button', id: 'opt-discard', disabled: true }, t('optimise.discard'));
   const crossover = el('input', { type: 'number', id: 'tune-crossover', value: 20, step: 'any', class: 'num' });
   const margin = el('input', { type: 'number', id: 'tune-margin', value: 50, step: 'any', class: 'num' });
-  const tune = el('button', { type: 'button', id: 'opt-tune' }, 'Tune');
+  const tune = el('button', { type: 'button', id: 'opt-tune' }, t('optimise.tune'));
   const tuneStatus = el('p', { class: 'hint', id: 'tune-status', 'aria-live': 'polite' });
   let chart: uPlot | undefined;
   let result: OptimiseResult | null = null;
@@ -88,16 +89,16 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
       return {
         key, start,
         on: el('input', { type: 'checkbox', id }),
-        lower: el('input', { type: 'number', id: `${id}-lower`, value: low, step: 'any', class: 'num', 'aria-label': `${key} lower bound` }),
-        upper: el('input', { type: 'number', id: `${id}-upper`, value: spec.max, step: 'any', class: 'num', 'aria-label': `${key} upper bound` }),
+        lower: el('input', { type: 'number', id: `${id}-lower`, value: low, step: 'any', class: 'num', 'aria-label': t('optimise.lower', { key }) }),
+        upper: el('input', { type: 'number', id: `${id}-upper`, value: spec.max, step: 'any', class: 'num', 'aria-label': t('optimise.upper', { key }) }),
       };
     });
     paramList.replaceChildren(...(boxes.length === 0
-      ? [el('p', { class: 'hint' }, 'Choose a control law (or a drive model) to have parameters to optimise.')]
+      ? [el('p', { class: 'hint' }, t('optimise.nothing'))]
       : boxes.map((b) => el('div', { class: 'inline-field opt-param' }, b.on, el('label', { for: b.on.id }, ` ${b.key}`), b.lower, el('span', {}, '…'), b.upper))));
     const tunable = s.controller.law === 'pid' || s.controller.law === 'pd2';
     tune.disabled = !tunable;
-    tune.title = tunable ? 'A PID/PD2 start from the crossover and phase margin (core: tuneController)' : 'Tuning needs the PID or PD2 law';
+    tune.title = tunable ? t('optimise.tuneTitle') : t('optimise.tuneNeeds');
   };
 
   const drawHistory = (history: readonly number[]): void => {
@@ -108,8 +109,8 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
       chart = new uPlot({
         width: Math.max(plotBox.clientWidth, 240), height: 180,
         scales: { x: { time: false }, y: { distr: 3, log: 10 } },
-        series: [{ label: 'iteration' }, { label: 'best objective', stroke: PALETTE.blue, width: 2, points: { show: false } }],
-        axes: [axis('iteration', { stroke: ink }), axis('best (log)', { stroke: ink })],
+        series: [{ label: t('optimise.iteration') }, { label: t('optimise.best'), stroke: PALETTE.blue, width: 2, points: { show: false } }],
+        axes: [axis(t('optimise.iteration'), { stroke: ink }), axis(t('optimise.bestLog'), { stroke: ink })],
         legend: { show: true },
       }, [x, y], plotBox);
     } else {
@@ -118,26 +119,26 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
   };
 
   const objectiveOf = (m: LoopMetrics): number | null => {
-    const k = objective.value as (typeof OBJECTIVES)[number][0];
+    const k = objective.value as (typeof OBJECTIVES)[number];
     return m[k];
   };
 
   const showResult = (r: OptimiseResult): void => {
-    const head = el('tr', {}, el('th', {}, ''), el('th', {}, 'before'), el('th', {}, 'after'), el('th', {}, ''));
+    const head = el('tr', {}, el('th', {}, ''), el('th', {}, t('optimise.before')), el('th', {}, t('optimise.after')), el('th', {}, ''));
     const params = r.keys.map((k, i) => el('tr', { 'data-key': k }, el('td', {}, k), el('td', {}, fmt(r.before.x[i])), el('td', { class: 'value' }, fmt(r.x[i])), el('td', {}, '')));
-    const obj = el('tr', { 'data-row': 'objective' }, el('td', {}, `objective (${objective.value})`),
+    const obj = el('tr', { 'data-row': 'objective' }, el('td', {}, t('optimise.objectiveRow', { objective: t(`optimise.objective.${objective.value as (typeof OBJECTIVES)[number]}`) })),
       el('td', {}, fmt(objectiveOf(r.before.metrics))), el('td', { class: 'value' }, fmt(objectiveOf(r.after.metrics))), el('td', {}, ''));
     const used = constraintRows.filter((c) => c.on.checked);
     const cons = r.constraints.map((c, i) => {
       const row = used[i];
       const figure = row?.spec.figure ?? 'overshoot';
       return el('tr', { 'data-row': 'constraint', 'data-holds': String(c.holds) },
-        el('td', {}, row ? `${row.spec.label} ${row.value.value} ${row.spec.unit}` : `constraint ${i + 1}`),
+        el('td', {}, row ? `${t(`optimise.constraint.${row.spec.kind}`)} ${formatNumber(Number(row.value.value), row.spec.unit)}` : t('optimise.constraintN', { n: String(i + 1) })),
         el('td', {}, fmt(r.before.metrics[figure])), el('td', { class: 'value' }, fmt(r.after.metrics[figure])),
         el('td', { class: c.holds ? 'holds' : 'violated' }, c.holds ? '✓' : '✗'));
     });
     table.replaceChildren(head, ...params, obj, ...cons);
-    live.textContent = `${r.termination.replace(/_/g, ' ')} after ${r.iterations} iterations, ${r.evaluations} evaluations; ${r.feasible ? 'every constraint holds' : 'a constraint is violated'}.`;
+    live.textContent = t(r.feasible ? 'optimise.doneFeasible' : 'optimise.doneViolated', { termination: t(`optimise.termination.${r.termination}`), iterations: String(r.iterations), evaluations: String(r.evaluations) });
     drawHistory(r.history);
   };
 
@@ -150,7 +151,7 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
 
   run.addEventListener('click', () => {
     const chosen = boxes.filter((b) => b.on.checked);
-    if (chosen.length === 0) { live.textContent = 'Tick at least one parameter.'; return; }
+    if (chosen.length === 0) { live.textContent = t('optimise.tick'); return; }
     let request: OptimiseRequest;
     try {
       const constraints: Constraint[] = constraintRows.filter((c) => c.on.checked).map((c) =>
@@ -179,17 +180,17 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
     cancel.disabled = false;
     apply.disabled = true;
     discard.disabled = true;
-    live.textContent = 'Running…';
+    live.textContent = t('optimise.running');
     const history: number[] = [];
     drawHistory(history);
     optimiser.run('optimise', request, (step) => {
       progress.value = Math.min(step.iteration, progress.max);
       history.push(step.best_value);
       drawHistory(history);
-      live.textContent = `iteration ${step.iteration} / ${progress.max}, ${step.evaluations} evaluations, best ${fmt(step.best_value)}`;
+      live.textContent = t('optimise.progress', { iteration: String(step.iteration), max: String(progress.max), evaluations: String(step.evaluations), best: fmt(step.best_value) });
     }).then(
       (r) => { result = r; progress.value = progress.max; showResult(r); finish(); },
-      (err: unknown) => { live.textContent = err instanceof Cancelled ? 'cancelled' : `Optimisation: ${errorMessage(err)}`; finish(); },
+      (err: unknown) => { live.textContent = err instanceof Cancelled ? t('optimise.cancelled') : t('optimise.failed', { message: errorMessage(err) }); finish(); },
     );
   });
   cancel.addEventListener('click', () => optimiser.cancel());
@@ -204,12 +205,12 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
       else s.params[name] = v;
     });
     s.loop = 'closed';
-    live.textContent = 'Applied.';
+    live.textContent = t('optimise.applied');
     result = null;
     finish();
     ctx.applied();
   });
-  discard.addEventListener('click', () => { result = null; table.replaceChildren(); live.textContent = 'Discarded.'; finish(); });
+  discard.addEventListener('click', () => { result = null; table.replaceChildren(); live.textContent = t('optimise.discarded'); finish(); });
   tune.addEventListener('click', () => {
     const s = ctx.state();
     try {
@@ -219,23 +220,23 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
       const gains = c.params ?? {};
       s.controller.gains = { ...gains };
       s.loop = 'closed';
-      tuneStatus.textContent = `Tuned: ${Object.entries(gains).map(([k, v]) => `${k} = ${fmt(v)}`).join(', ')}`;
+      tuneStatus.textContent = t('optimise.tuned', { gains: Object.entries(gains).map(([k, v]) => `${k} = ${fmt(v)}`).join('; ') });
       ctx.applied();
     } catch (err) {
-      tuneStatus.textContent = `Tune: ${errorMessage(err)}`;
+      tuneStatus.textContent = t('optimise.tuneFailed', { message: errorMessage(err) });
     }
   });
 
   refresh();
   const element = el('div', { class: 'optimise', id: 'optimise' },
-    el('div', { class: 'inline-field' }, el('label', { for: 'tune-crossover' }, 'crossover ω_c'), crossover, el('span', { class: 'unit' }, 'rad/s')),
-    el('div', { class: 'inline-field' }, el('label', { for: 'tune-margin' }, 'phase margin'), margin, el('span', { class: 'unit' }, '°'), tune),
+    el('div', { class: 'inline-field' }, el('label', { for: 'tune-crossover' }, t('optimise.crossover')), crossover, el('span', { class: 'unit' }, 'rad/s')),
+    el('div', { class: 'inline-field' }, el('label', { for: 'tune-margin' }, t('optimise.phaseMargin')), margin, el('span', { class: 'unit' }, '°'), tune),
     tuneStatus,
-    el('h3', {}, 'Parameters (bounds)'), paramList,
-    el('div', { class: 'inline-field' }, el('label', { for: 'opt-objective' }, 'minimise'), objective),
-    el('h3', {}, 'Constraints'), ...constraintRows.map((c) => c.row),
-    el('div', { class: 'inline-field' }, el('label', { for: 'opt-max-iter' }, 'max iterations'), maxIter),
+    el('h3', {}, t('optimise.parameters')), paramList,
+    el('div', { class: 'inline-field' }, el('label', { for: 'opt-objective' }, t('optimise.minimise')), objective),
+    el('h3', {}, t('optimise.constraints')), ...constraintRows.map((c) => c.row),
+    el('div', { class: 'inline-field' }, el('label', { for: 'opt-max-iter' }, t('optimise.maxIterations')), maxIter),
     el('div', {}, run, ' ', cancel), progress, live, plotBox, table, el('div', {}, apply, ' ', discard),
-    el('p', { class: 'hint' }, 'The core\'s Nelder–Mead search (servodyn optimize) of the closed loop\'s unit step response, in a background worker; Cancel stops it. Apply writes the values into the sliders.'));
+    el('p', { class: 'hint' }, t('optimise.hint')));
   return { element, refresh };
 }

@@ -5,6 +5,8 @@
 import type { ComplexPair, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { t } from '../i18n';
+import { curveSummary, rootsSummary, throttled } from '../plots/describe';
 import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../plots/bodeMarks';
 import { createLineChart, type Curve } from '../plots/lineChart';
 import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
@@ -49,7 +51,7 @@ export interface Family {
   factor: number;
 }
 
-const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${Number(v.toPrecision(4))}`;
+const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${formatNumber(v)}`;
 
 /** Build every plot; `draw` updates them (cheap: setData on unchanged curve sets). */
 export function plotsView(): {
@@ -67,6 +69,19 @@ export function plotsView(): {
   const intervals = el('p', { class: 'note', 'aria-live': 'polite' });
   const bodeCaption = el('p', { class: 'chart-caption', 'data-caption': 'bode' });
   let unit = 'cm';
+  // The text alternatives of the time and Bode plots, rewritten at most every DESCRIBE_MS.
+  let described: DesignCurves | null = null;
+  const describe = throttled(() => {
+    const m = described?.motion;
+    const sentence = (y: ArrayLike<number> | undefined, symbol: string, suffix: string): string =>
+      m && y ? curveSummary(m.t, y, 't', symbol, 's', unit ? `${unit}${suffix}` : '') : t('describe.empty');
+    z.setDescription(sentence(m?.z, 'z', ''));
+    v.setDescription(sentence(m?.v, 'ż', '/s'));
+    a.setDescription(sentence(m?.a, 'z̈', '/s²'));
+    const caption = bodeCaption.textContent ?? '';
+    mag.setDescription(caption);
+    phase.setDescription(caption);
+  });
 
   const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void => {
     if (lengthUnit !== unit) {
@@ -87,7 +102,7 @@ export function plotsView(): {
       });
       const rm = reference?.motion;
       const ry = rm ? pick(rm) : undefined;
-      if (rm && ry) curves.push({ label: `${label} reference`, x: rm.t, y: ry, color: REFERENCE, dashed: true });
+      if (rm && ry) curves.push({ label: t('series.reference', { label }), x: rm.t, y: ry, color: REFERENCE, dashed: true });
       if (m && y) curves.push({ label, x: m.t, y, color: LIVE });
       return curves;
     };
@@ -99,7 +114,7 @@ export function plotsView(): {
       const curves: Curve[] = [];
       family?.result.members.forEach((member, i) =>
         curves.push({ label: familyLabel(family.result, member.value), x: member.frequency.w, y: pick(member.frequency), color: FAMILY[i % FAMILY.length] ?? LIVE, width: 1.5 }));
-      if (reference?.bode) curves.push({ label: `${label} reference`, x: reference.bode.w, y: pick(reference.bode), color: REFERENCE, dashed: true });
+      if (reference?.bode) curves.push({ label: t('series.reference', { label }), x: reference.bode.w, y: pick(reference.bode), color: REFERENCE, dashed: true });
       if (live.bode) curves.push({ label, x: live.bode.w, y: pick(live.bode), color: LIVE });
       return curves;
     };
@@ -108,7 +123,7 @@ export function plotsView(): {
     mag.setOverlay(marks ? magnitudeMarks(marks, shownIsLoop) : null);
     phase.setOverlay(marks && shownIsLoop ? phaseMarks(marks) : null);
     const loopText = live.loopFrequency
-      ? `margins of L: gain ${formatNumber(live.loopFrequency.margins.gain_margin_db, 'dB', 3)}, phase ${formatNumber(live.loopFrequency.margins.phase_margin, '°', 3)} (see the Nyquist view)`
+      ? t('bode.loopMargins', { gain: formatNumber(live.loopFrequency.margins.gain_margin_db, 'dB', 3), phase: formatNumber(live.loopFrequency.margins.phase_margin, '°', 3) })
       : null;
     bodeCaption.textContent = marks ? bodeCaptionText(marks, shownIsLoop, loopText) : '';
     mag.setCurves(freq((f) => f.mag_db, '|G| dB'));
@@ -117,7 +132,7 @@ export function plotsView(): {
     const nyqSeries: XySeries[] = [];
     family?.result.members.forEach((member, i) =>
       nyqSeries.push({ label: familyLabel(family.result, member.value), x: member.frequency.re, y: member.frequency.im, color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
-    if (reference?.nyquist) nyqSeries.push(...nyquistSeries(reference.nyquist, 'reference', REFERENCE, true));
+    if (reference?.nyquist) nyqSeries.push(...nyquistSeries(reference.nyquist, t('series.reference.nyquist'), REFERENCE, true));
     if (live.nyquist) nyqSeries.push(...nyquistSeries(live.nyquist, 'L(jω)', LIVE));
     nyqSeries.push({ label: '−1', x: [-1], y: [0], color: PALETTE.vermillion, style: 'cross' });
     const ink = getComputedStyle(nyq.element).color || '#1b1b1b';
@@ -126,24 +141,26 @@ export function plotsView(): {
 
     const rootSeries: XySeries[] = [];
     locus?.locus.branches.forEach((branch, i) =>
-      rootSeries.push({ label: `branch ${i + 1} (${locus.locus.parameter})`, x: branch.map((p) => p[0]), y: branch.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
+      rootSeries.push({ label: t('series.branch', { n: String(i + 1), parameter: locus.locus.parameter }), x: branch.map((p) => p[0]), y: branch.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
     family?.result.members.forEach((member, i) =>
-      rootSeries.push({ label: `poles ${familyLabel(family.result, member.value)}`, x: member.poles.map((p) => p[0]), y: member.poles.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'cross' }));
-    if (reference) rootSeries.push({ label: 'reference poles', x: reference.poles.map((p) => p[0]), y: reference.poles.map((p) => p[1]), color: REFERENCE, style: 'cross' });
+      rootSeries.push({ label: t('series.familyPoles', { member: familyLabel(family.result, member.value) }), x: member.poles.map((p) => p[0]), y: member.poles.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'cross' }));
+    if (reference) rootSeries.push({ label: t('series.referencePoles'), x: reference.poles.map((p) => p[0]), y: reference.poles.map((p) => p[1]), color: REFERENCE, style: 'cross' });
     const modes = live.modes;
-    rootSeries.push({ label: 'poles', x: live.poles.map((p) => p[0]), y: live.poles.map((p) => p[1]), color: LIVE, style: 'cross', ...(modes ? { info: (i: number) => poleReadout(modes[i]) } : {}) });
-    if (live.zeros.length > 0) rootSeries.push({ label: 'zeros', x: live.zeros.map((p) => p[0]), y: live.zeros.map((p) => p[1]), color: LIVE, style: 'circle' });
+    rootSeries.push({ label: t('series.poles'), x: live.poles.map((p) => p[0]), y: live.poles.map((p) => p[1]), color: LIVE, style: 'cross', ...(modes ? { info: (i: number) => poleReadout(modes[i]) } : {}) });
+    if (live.zeros.length > 0) rootSeries.push({ label: t('series.zeros'), x: live.zeros.map((p) => p[0]), y: live.zeros.map((p) => p[1]), color: LIVE, style: 'circle' });
     const zeta = live.zetaMin;
     const field = fields(zeta);
     roots.setSeries(rootSeries, (ctx, box, toPx) => {
       field(ctx, box, toPx);
       if (grid.on()) sgrid(ctx, box, toPx);
-    });
+    }, { description: rootsSummary(live.poles, live.zeros) });
     intervals.textContent = locus?.intervals
       ? locus.intervals.length === 0
-        ? `No value of ${locus.locus.parameter} in the swept range keeps every pole in the precision field (ζ ≥ ${zeta ?? '—'}).`
-        : `${locus.locus.parameter} keeps every pole in the precision field (ζ ≥ ${zeta ?? '—'}) on: ${locus.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ')}.`
+        ? t('roots.intervalsNone', { parameter: locus.locus.parameter, zeta: formatNumber(zeta) })
+        : t('roots.intervals', { parameter: locus.locus.parameter, zeta: formatNumber(zeta), intervals: locus.intervals.map((iv) => `[${formatNumber(iv.from)}; ${formatNumber(iv.to)}]`).join(', ') })
       : '';
+    described = live;
+    describe();
   };
 
   return {

@@ -5,6 +5,7 @@
 import type { ParamSpec, UnitInfo } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { coreText, t } from '../i18n';
 import type { UnitSystemKey } from '../panelState';
 
 /** Slider steps of the range input. */
@@ -48,21 +49,23 @@ export function paramSlider(
     return spec.min + (p / STEPS) * (spec.max - spec.min);
   };
   const id = `${idPrefix}-${spec.key}`;
+  const name = coreText(`param.${spec.key}`, spec.name);
+  const description = coreText(`param.${spec.key}.description`, spec.description);
   const range = el('input', {
     type: 'range', id, min: 0, max: STEPS, step: 'any', value: toPos(value),
-    'aria-describedby': `${id}-desc`, 'aria-valuetext': `${formatNumber(value * factor)} ${unit}`,
+    'aria-describedby': `${id}-desc`, 'aria-valuetext': formatNumber(value * factor, unit),
     'data-key': spec.key,
   });
   const field = el('input', {
     type: 'number', id: `${id}-value`, value: Number((value * factor).toPrecision(6)), step: 'any',
-    'aria-label': `${spec.name} (${unit || 'no unit'})`, class: 'num',
+    'aria-label': `${name} (${unit || t('slider.noUnit')})`, class: 'num',
   });
-  const reset = el('button', { type: 'button', class: 'small reset', title: `Reset to the study's value ${formatNumber(spec.default * factor)} ${unit}`, 'aria-label': `Reset ${spec.name}` }, '↺');
+  const reset = el('button', { type: 'button', class: 'small reset', title: t('slider.resetTitle', { value: formatNumber(spec.default * factor, unit) }), 'aria-label': t('slider.reset', { name }) }, '↺');
   const error = el('span', { class: 'field-error', role: 'alert' });
   const set = (v: number, from: 'range' | 'field' | 'reset'): void => {
     if (from !== 'range') range.value = String(toPos(v));
     if (from !== 'field') field.value = String(Number((v * factor).toPrecision(6)));
-    range.setAttribute('aria-valuetext', `${formatNumber(v * factor)} ${unit}`);
+    range.setAttribute('aria-valuetext', formatNumber(v * factor, unit));
     onInput(v);
   };
   range.addEventListener('input', () => set(fromPos(Number(range.value)), 'range'));
@@ -74,10 +77,10 @@ export function paramSlider(
   reset.addEventListener('click', () => set(spec.default, 'reset'));
   return el(
     'div',
-    { class: 'slider', title: spec.description, 'data-param': spec.key },
-    el('label', { for: id }, el('span', { class: 'symbol' }, spec.symbol), ` ${spec.name}`, spec.assumed ? el('span', { class: 'assumed', title: 'the study gives no value; servodyn assumed a plausible one' }, 'assumed') : ''),
+    { class: 'slider', title: description, 'data-param': spec.key },
+    el('label', { for: id }, el('span', { class: 'symbol' }, spec.symbol), ` ${name}`, spec.assumed ? el('span', { class: 'assumed', title: t('slider.assumedTitle') }, t('slider.assumed')) : ''),
     el('div', { class: 'slider-row' }, range, field, el('span', { class: 'unit' }, unit), reset),
-    el('p', { class: 'hint', id: `${id}-desc` }, `${spec.description} · ${formatNumber(spec.min * factor)} … ${formatNumber(spec.max * factor)} ${unit}`),
+    el('p', { class: 'hint', id: `${id}-desc` }, `${description} · ${formatNumber(spec.min * factor)} … ${formatNumber(spec.max * factor, unit)}`),
     error,
   );
 }

@@ -4,6 +4,7 @@
 import type { InfluenceTable } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { t as tr } from '../i18n';
 import { csv, downloadText } from '../plots/export';
 import type { SweepEntry } from '../panelState';
 
@@ -19,7 +20,7 @@ const cellText = (c: InfluenceTable['rows'][number]['overall'][number]): string 
   c.c === null ? '—' : formatNumber(c.c, '', 3);
 
 function markdown(t: InfluenceTable): string {
-  const head = `| parameter | ${t.symbols.join(' | ')} |\n|---|${t.symbols.map(() => '---:').join('|')}|\n`;
+  const head = `| ${tr('sweep.parameter')} | ${t.symbols.join(' | ')} |\n|---|${t.symbols.map(() => '---:').join('|')}|\n`;
   const rows = t.rows.map((r, i) =>
     `| ${r.key} | ${r.overall.map((c, j) => {
       const text = cellText(c);
@@ -32,10 +33,10 @@ function latex(t: InfluenceTable): string {
   const esc = (s: string): string => s.replace(/_/g, '\\_').replace('ν', '$\\nu$').replace('ζ', '$\\zeta$').replace('ω', '$\\omega$');
   const rows = t.rows.map((r, i) =>
     `${esc(r.key)} & ${r.overall.map((c, j) => {
-      const text = cellText(c).replace('−', '-');
+      const text = cellText(c).replace('−', '-').replace(',', '{,}');
       return r.row_max === j || t.column_max[j] === i ? `\\textbf{${text}}` : text;
     }).join(' & ')} \\\\`).join('\n');
-  return `\\begin{tabular}{l${'r'.repeat(t.symbols.length)}}\n\\hline\nparameter & ${t.symbols.map(esc).join(' & ')} \\\\\n\\hline\n${rows}\n\\hline\n\\end{tabular}\n`;
+  return `\\begin{tabular}{l${'r'.repeat(t.symbols.length)}}\n\\hline\n${tr('sweep.parameter')} & ${t.symbols.map(esc).join(' & ')} \\\\\n\\hline\n${rows}\n\\hline\n\\end{tabular}\n`;
 }
 
 /** Build the view for `entries` (edited in place); `changed()` after each edit. */
@@ -49,10 +50,10 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
   const rows = el('div', { class: 'sweep-entries' });
   const render = (): void => {
     rows.replaceChildren(...entries.map((e, i) => {
-      const key = el('input', { type: 'text', value: e.key, 'aria-label': `Swept parameter ${i + 1}`, class: 'key', size: 6 });
-      const values = el('input', { type: 'text', value: e.values.join(', '), 'aria-label': `Values of ${e.key}`, class: 'values' });
-      const family = el('input', { type: 'radio', name: 'family', checked: i === 0, 'aria-label': `Show the family of ${e.key} in the plots` });
-      const remove = el('button', { type: 'button', class: 'small', 'aria-label': `Remove ${e.key}` }, '✕');
+      const key = el('input', { type: 'text', value: e.key, 'aria-label': tr('sweep.key', { n: String(i + 1) }), class: 'key', size: 6 });
+      const values = el('input', { type: 'text', value: e.values.join(', '), 'aria-label': tr('sweep.values', { key: e.key }), class: 'values' });
+      const family = el('input', { type: 'radio', name: 'family', checked: i === 0, 'aria-label': tr('sweep.showFamily', { key: e.key }) });
+      const remove = el('button', { type: 'button', class: 'small', 'aria-label': tr('sweep.remove', { key: e.key }) }, '✕');
       key.addEventListener('change', () => { e.key = key.value.trim(); changed(); });
       values.addEventListener('change', () => {
         e.values = values.value.split(/[\s,;]+/).filter((s) => s !== '').map((s) => Number(s.replace('−', '-')));
@@ -65,11 +66,11 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
         changed();
       });
       remove.addEventListener('click', () => { entries.splice(i, 1); render(); changed(); });
-      return el('div', { class: 'sweep-entry' }, el('label', {}, family, ' family'), key, values, remove);
+      return el('div', { class: 'sweep-entry' }, el('label', {}, family, ` ${tr('sweep.family')}`), key, values, remove);
     }));
   };
   render();
-  const addButton = el('button', { type: 'button', class: 'small' }, 'Add parameter');
+  const addButton = el('button', { type: 'button', class: 'small' }, tr('sweep.add'));
   addButton.addEventListener('click', () => { entries.push({ key: '', values: [] }); render(); });
   const toggle = el('input', { type: 'checkbox', id: 'sweep-on', checked: families.on });
   toggle.addEventListener('change', () => { families.on = toggle.checked; changed(); });
@@ -86,17 +87,17 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
 
   return {
     element: el('div', { class: 'sweep-view' },
-      el('div', { class: 'inline-field' }, toggle, el('label', { for: 'sweep-on' }, 'Overlay the family of the selected parameter in every plot')),
+      el('div', { class: 'inline-field' }, toggle, el('label', { for: 'sweep-on' }, tr('sweep.overlay'))),
       rows, addButton,
-      el('p', { class: 'hint' }, 'Keys as the core names them: A, V, m, b_m … for the motors; b0.K (block 0, parameter K) for a chain. Values in internal units.'),
-      error, status, el('h3', {}, 'Influence coefficients C = R_PCD / R_PCF'),
-      el('p', { class: 'hint' }, 'Relative change of the figure over relative change of the parameter, first to last value. Shaded: the largest |C| of a row (the figure the parameter moves most); outlined: the largest of a column (the parameter that moves the figure most).'),
+      el('p', { class: 'hint' }, tr('sweep.keysHint')),
+      error, status, el('h3', {}, tr('sweep.influence')),
+      el('p', { class: 'hint' }, tr('sweep.influenceHint')),
       exports, table, reading),
     showTable: (t) => {
       last = t;
       error.textContent = '';
       table.replaceChildren(el('table', { class: 'influence-table' },
-        el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, 'parameter'), ...t.symbols.map((s) => el('th', { scope: 'col' }, s)))),
+        el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, tr('sweep.parameter')), ...t.symbols.map((s) => el('th', { scope: 'col' }, s)))),
         el('tbody', {}, ...t.rows.map((r, i) => el('tr', {}, el('th', { scope: 'row' }, `${r.key} (${r.values.map((v) => formatNumber(v)).join(' → ')})`),
           ...r.overall.map((c, j) => el('td', {
             class: [r.row_max === j ? 'row-max' : '', t.column_max[j] === i ? 'col-max' : ''].join(' ').trim(),
@@ -105,6 +106,6 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
       reading.replaceChildren(...t.reading.map((s) => el('li', {}, s)));
     },
     showError: (m) => { error.textContent = m; },
-    setBusy: (busy) => { status.textContent = busy ? 'Computing in the background…' : ''; },
+    setBusy: (busy) => { status.textContent = busy ? tr('sweep.busy') : ''; },
   };
 }

@@ -3,6 +3,7 @@
 // A typed transfer function shows its own page instead.
 import type { Catalogue, Core } from '../core';
 import { el } from '../dom';
+import { t } from '../i18n';
 import type { PanelState, ViewKey } from '../panelState';
 import { mountTransferFunctionPage } from '../views/transferFunctionPage';
 import { definitionsForm, type figuresView } from './figuresView';
@@ -11,9 +12,9 @@ import type { plotsView } from './plotsView';
 import { profileOf } from './profiles';
 import { sweepView, type SweepView } from './sweepView';
 
-const VIEWS: { key: ViewKey; label: string }[] = [
-  { key: 'time', label: 'Time' }, { key: 'bode', label: 'Bode' }, { key: 'nyquist', label: 'Nyquist' },
-  { key: 'roots', label: 'Root plane' }, { key: 'figures', label: 'Figures' }, { key: 'sweep', label: 'Sweeps & influence' },
+const VIEWS: { key: ViewKey; label: () => string }[] = [
+  { key: 'time', label: () => t('view.time') }, { key: 'bode', label: () => t('view.bode') }, { key: 'nyquist', label: () => t('view.nyquist') },
+  { key: 'roots', label: () => t('view.roots') }, { key: 'figures', label: () => t('view.figures') }, { key: 'sweep', label: () => t('view.sweep') },
 ];
 
 /** What the views need from the panel. */
@@ -41,7 +42,7 @@ function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTML
     time: el('div', {}, plots.time),
     bode: el('div', {}, plots.bode),
     nyquist: el('div', {}, plots.nyquist),
-    roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, 'Green: stability field Re s < 0. Blue sector: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.')),
+    roots: el('div', {}, plots.roots, plots.intervals, el('p', { class: 'hint' }, t('view.roots.hint'))),
     figures: el('div', {}, definitionsForm(choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
     sweep: sweeps.element,
   };
@@ -59,7 +60,7 @@ export function buildViews(views: HTMLElement, ctx: ViewsContext): SweepView | u
   const sweeps = sweepView(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
   const content = viewContent(ctx, sweeps);
   const sections = new Map<ViewKey, HTMLElement>();
-  const toggles = el('fieldset', { class: 'view-toggles' }, el('legend', {}, 'Views'),
+  const toggles = el('fieldset', { class: 'view-toggles' }, el('legend', {}, t('view.legend')),
     ...VIEWS.map((v) => {
       const box = el('input', { type: 'checkbox', id: `view-${v.key}-on`, checked: state.views.includes(v.key) });
       box.addEventListener('change', () => {
@@ -67,10 +68,10 @@ export function buildViews(views: HTMLElement, ctx: ViewsContext): SweepView | u
         sections.forEach((s, k) => { s.hidden = !state.views.includes(k); });
         ctx.loop.changed();
       });
-      return el('label', {}, box, ` ${v.label}`);
+      return el('label', {}, box, ` ${v.label()}`);
     }));
   VIEWS.forEach((v) => sections.set(v.key,
-    el('section', { class: 'view', id: `view-${v.key}`, 'aria-label': v.label, hidden: !state.views.includes(v.key) }, el('h2', {}, v.label), content[v.key])));
+    el('section', { class: 'view', id: `view-${v.key}`, 'aria-label': v.label(), hidden: !state.views.includes(v.key) }, el('h2', {}, v.label()), content[v.key])));
   views.replaceChildren(toggles, ctx.status, ctx.announce, ...sections.values());
   return sweeps;
 }

@@ -3,17 +3,19 @@
 // and the autosave in step, offer sharing and project files, register the service worker.
 import './platform.css';
 
+import { helpButton, installShortcuts } from '../access/shortcuts';
 import { loadCore, loadLabCore } from '../core';
 import { el } from '../dom';
+import { browserLanguage, language, setLanguage, t, translatePage } from '../i18n';
+import { languageSwitch } from '../i18n/switch';
 import type { MountPanel, Panel, PanelState } from '../panelState';
-import { createAutosaver, loadAutosave } from '../state/autosave';
+import { type Autosaver, createAutosaver, loadAutosave } from '../state/autosave';
 import { coreVocabulary } from '../state/catalogue';
 import { StateError } from '../state/check';
-import { syncUrl } from '../state/history';
+import { syncUrl, type UrlSync } from '../state/history';
 import type { Vocabulary } from '../state/panelSchema';
 import { decodeState } from '../state/urlCodec';
 import { createNotices } from './notice';
-import type { Notices } from './notice';
 import { afterFirstFigures } from './firstFigures';
 import { registerServiceWorker } from './serviceWorker';
 import { createShareBar, unreadableMessage } from './share';
@@ -24,15 +26,32 @@ export interface PlatformOptions {
   catalogue?: Vocabulary;
 }
 
-/** Read a state from `source`, reporting a bad one on `notices` (and returning null). */
-function attempt(read: () => PanelState | null, source: string, topic: string, notices: Notices): PanelState | null {
+/** A state that could not be read: reported once the language is known. */
+interface Unreadable {
+  source: () => string;
+  topic: string;
+  err: StateError;
+}
+
+/** Read a state from `source`, keeping a bad one's error in `failed` (and returning null). */
+function attempt(read: () => PanelState | null, source: () => string, topic: string, failed: Unreadable[]): PanelState | null {
   try {
     return read();
   } catch (err) {
     if (!(err instanceof StateError)) throw err;
-    notices.show(topic, unreadableMessage(source, err), 'error');
+    failed.push({ source, topic, err });
     return null;
   }
+}
+
+/** Reopen the page in `state`'s language: the state goes to the URL and the autosave first, so
+ *  the reload opens exactly this design (every view is rebuilt with the new catalogue). */
+function reopenIn(state: PanelState, url: UrlSync, autosaver: Autosaver): void {
+  autosaver.schedule(state);
+  autosaver.flush();
+  url.changed(state);
+  url.flush();
+  location.reload();
 }
 
 /**
@@ -46,19 +65,29 @@ export async function startPlatform(
 ): Promise<Panel> {
   // A core that fails to load is reported by the panel itself; states are then checked without ranges.
   const catalogue = options.catalogue ?? (await loadCore().then(coreVocabulary, () => undefined));
-  const notices = createNotices();
-  const fromUrl = attempt(() => decodeState(location.hash, catalogue), 'The link', 'link', notices);
+  const failed: Unreadable[] = [];
+  const fromUrl = attempt(() => decodeState(location.hash, catalogue), () => t('source.link'), 'link', failed);
   const initial =
-    fromUrl ?? attempt(() => loadAutosave(catalogue), 'The autosaved work', 'autosave', notices) ?? undefined;
-  const panel = mountPanel(root, initial);
+    fromUrl ?? attempt(() => loadAutosave(catalogue), () => t('source.autosave'), 'autosave', failed) ?? undefined;
+  // A saved state keeps its language (English when it has none); a first visit takes the browser's.
+  const lang = initial?.lang ?? browserLanguage();
+  await setLanguage(lang);
+  translatePage();
+  const notices = createNotices();
+  failed.forEach((f) => notices.show(f.topic, unreadableMessage(f.source(), f.err), 'error'));
+  const panel = mountPanel(root, initial ?? { lang });
 
   const autosaver = createAutosaver();
   // A state put in by the platform (a file, Back/Forward) is saved like a change by the user.
   const apply = (state: PanelState): void => {
+    if (state.lang !== language()) {
+      reopenIn(state, url, autosaver);
+      return;
+    }
     panel.setState(state);
     changed(panel.getState());
   };
-  const url = syncUrl(panel, apply, 'push', (err) => notices.show('link', unreadableMessage('The link', err), 'error'), catalogue);
+  const url = syncUrl(panel, apply, 'push', (err) => notices.show('link', unreadableMessage(t('source.link'), err), 'error'), catalogue);
   const changed = (state: PanelState): void => {
     autosaver.schedule(state);
     url.changed(state);
@@ -66,6 +95,8 @@ export async function startPlatform(
   panel.onChange(changed);
 
   const bar = createShareBar(panel, apply, notices, catalogue ? { catalogue } : {});
+  bar.append(languageSwitch(lang, (code) => reopenIn({ ...panel.getState(), lang: code }, url, autosaver)), helpButton());
+  installShortcuts();
   const platform = el('div', { class: 'servodyn-platform' }, bar, notices.element);
   root.before(platform);
   // The teacher's "Make an exercise from this design" (www/src/exercise/author.ts): it checks

@@ -8,7 +8,9 @@ import '../styles.css';
 import './platform.css';
 
 import { loadCore } from '../core';
+import { helpButton, installShortcuts } from '../access/shortcuts';
 import { el } from '../dom';
+import { setLanguage, t, translatePage } from '../i18n';
 import type { PanelState } from '../panelState';
 import { coreVocabulary } from '../state/catalogue';
 import { StateError } from '../state/check';
@@ -26,20 +28,26 @@ if (!root) throw new Error('embed.html has no #app element');
 const notices = createNotices();
 const catalogue = await loadCore().then(coreVocabulary, () => undefined);
 let initial: PanelState | null = null;
+let unreadable: StateError | null = null;
 try {
   initial = decodeState(location.hash, catalogue) ?? stateFromPreset(presetFromQuery(location.search), catalogue);
 } catch (err) {
   if (!(err instanceof StateError)) throw err;
-  notices.show('link', unreadableMessage('The embedded preset', err), 'error');
+  unreadable = err;
 }
+// The language of the state (English for links without one), before any text is made.
+await setLanguage(initial?.lang ?? 'en');
+translatePage();
+if (unreadable) notices.show('link', unreadableMessage(t('source.preset'), unreadable), 'error');
 const panel = mountPanel(root, initial ?? undefined);
 
-const full = el('a', { href: '', target: '_blank', rel: 'noopener', class: 'open-full' }, 'Open in servodyn ↗');
+const full = el('a', { href: '', target: '_blank', rel: 'noopener', class: 'open-full' }, t('embed.openFull'));
 const refresh = (state: PanelState): void => {
   full.href = shareLink(state, new URL('index.html', location.href).href);
 };
 refresh(panel.getState());
-root.before(el('div', { class: 'servodyn-platform' }, full, notices.element));
+root.before(el('div', { class: 'servodyn-platform' }, full, ' ', helpButton(), notices.element));
+installShortcuts();
 
 const apply = (state: PanelState): void => {
   panel.setState(state);
@@ -49,7 +57,7 @@ const url = syncUrl(
   panel,
   apply,
   'replace',
-  (err) => notices.show('link', unreadableMessage('The link', err), 'error'),
+  (err) => notices.show('link', unreadableMessage(t('source.link'), err), 'error'),
   catalogue,
 );
 panel.onChange((state) => {

@@ -1,6 +1,7 @@
 // Messages about the instrument itself (a link or file that could not be read, a new version,
 // a copied link): a small live region above the panel. Text only, never HTML.
 import { el } from '../dom';
+import { t } from '../i18n';
 
 /** An optional button next to a message. */
 export interface NoticeAction {
@@ -26,7 +27,7 @@ export function createNotices(): Notices {
     clear,
     show: (topic, text, kind, action) => {
       clear(topic);
-      const close = el('button', { type: 'button', class: 'notice-close', 'aria-label': 'Dismiss' }, '×');
+      const close = el('button', { type: 'button', class: 'notice-close', 'aria-label': t('notice.dismiss') }, '×');
       const message = el(
         'div',
         { class: `notice notice-${kind}`, role: kind === 'error' ? 'alert' : 'status', 'data-topic': topic },

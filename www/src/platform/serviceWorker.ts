@@ -7,9 +7,8 @@
 // compete with the first visit's own downloads.
 import { afterFirstFigures } from './firstFigures';
 import type { Notices } from './notice';
+import { t } from '../i18n';
 
-/** Text of the update notice. */
-export const UPDATE_TEXT = 'A new version is available — reload';
 /** Message that tells a waiting worker to take over (handled in www/sw.js). */
 const SKIP_WAITING = 'skip-waiting';
 
@@ -18,8 +17,8 @@ export function registerServiceWorker(notices: Notices): void {
   if (import.meta.env.DEV || location.protocol === 'file:' || !('serviceWorker' in navigator)) return;
   let reloadRequested = false;
   const offer = (worker: ServiceWorker): void =>
-    notices.show('update', UPDATE_TEXT, 'info', {
-      label: 'Reload',
+    notices.show('update', t('notice.update'), 'info', {
+      label: t('notice.reload'),
       run: () => {
         reloadRequested = true;
         worker.postMessage(SKIP_WAITING);

@@ -2,6 +2,7 @@
 // "Copy embed code" (an <iframe> of embed.html for a course page), and export/import of a
 // project file. A file that cannot be read is reported and the panel is left untouched.
 import { el } from '../dom';
+import { t } from '../i18n';
 import type { Panel, PanelState } from '../panelState';
 import { StateError } from '../state/check';
 import type { Vocabulary } from '../state/panelSchema';
@@ -14,7 +15,7 @@ import type { Notices } from './notice';
 const STANDALONE = 'servodyn-standalone.html';
 
 /** Fields a readable `embed.html?…` preset can carry (see presetQuery.ts). */
-const READABLE = new Set(['model', 'params', 'views']);
+const READABLE = new Set(['model', 'params', 'views', 'lang']);
 
 /** Address of this page showing `state` (the fragment carries it; `page` defaults to here). */
 export function shareLink(state: PanelState, page: string = location.href): string {
@@ -65,7 +66,7 @@ export function download(name: string, text: string): void {
 
 /** Message for a state that could not be read from `source` (a link, a file, the autosave). */
 export function unreadableMessage(source: string, err: StateError): string {
-  return `${source} could not be read — ${err.message}. Your current work is unchanged.`;
+  return t('notice.unreadable', { source, message: err.message });
 }
 
 /** Options of the share bar. */
@@ -92,14 +93,14 @@ export function createShareBar(
   };
   const copy = (what: string, text: string): void => {
     void copyText(text).then((ok) =>
-      notices.show('share', ok ? `${what} copied to the clipboard.` : `Copy the ${what.toLowerCase()}: ${text}`, 'info'),
+      notices.show('share', ok ? t('share.copied', { what }) : t('share.copyThis', { what, text }), 'info'),
     );
   };
   const bar = el(
     'div',
-    { class: 'servodyn-share', role: 'toolbar', 'aria-label': 'Share and save' },
-    button('copy-link', 'Copy link', 'A link that opens exactly this configuration', () =>
-      copy('Link', shareLink(panel.getState())),
+    { class: 'servodyn-share', role: 'toolbar', 'aria-label': t('share.bar') },
+    button('copy-link', t('share.copyLink'), t('share.copyLinkTitle'), () =>
+      copy(t('share.link'), shareLink(panel.getState())),
     ),
   );
   // The standalone file (file://) has no embed.html beside it to point an iframe at, and is
@@ -107,13 +108,13 @@ export function createShareBar(
   // most visitors never need).
   if (location.protocol !== 'file:') {
     bar.append(
-      button('copy-embed', 'Copy embed code', 'An <iframe> for a course page, showing this configuration', () =>
-        copy('Embed code', embedCode(panel.getState())),
+      button('copy-embed', t('share.copyEmbed'), t('share.copyEmbedTitle'), () =>
+        copy(t('share.embed'), embedCode(panel.getState())),
       ),
       el(
         'a',
-        { id: 'download-standalone', href: STANDALONE, download: STANDALONE, title: 'The whole instrument as one HTML file that works from disk, offline' },
-        'Download for offline use',
+        { id: 'download-standalone', href: STANDALONE, download: STANDALONE, title: t('share.standaloneTitle') },
+        t('share.standalone'),
       ),
     );
   }
@@ -126,7 +127,7 @@ export function createShareBar(
     if (!file) return;
     if (file.size > MAX_PROJECT_BYTES) {
       const err = new StateError('file', `a project file of at most ${MAX_PROJECT_BYTES} bytes`, `${file.size} bytes`);
-      notices.show('import', unreadableMessage(`The project file “${file.name}”`, err), 'error');
+      notices.show('import', unreadableMessage(t('source.projectFile', { name: file.name }), err), 'error');
       return;
     }
     file.text().then(
@@ -134,22 +135,22 @@ export function createShareBar(
         try {
           apply(readProject(text, options.catalogue));
           notices.clear('import');
-          notices.show('share', `Project “${file.name}” opened.`, 'info');
+          notices.show('share', t('share.opened', { name: file.name }), 'info');
         } catch (err) {
           if (!(err instanceof StateError)) throw err;
           notices.clear('share');
-          notices.show('import', unreadableMessage(`The project file “${file.name}”`, err), 'error');
+          notices.show('import', unreadableMessage(t('source.projectFile', { name: file.name }), err), 'error');
         }
       },
-      () => notices.show('import', `The file “${file.name}” could not be read. Your current work is unchanged.`, 'error'),
+      () => notices.show('import', t('share.fileUnreadable', { name: file.name }), 'error'),
     );
   });
   bar.append(
-    button('export-project', 'Export project', 'Save this configuration as a JSON project file', () => {
+    button('export-project', t('share.export'), t('share.exportTitle'), () => {
       const state = panel.getState();
       download(projectFileName(state), projectFile(state));
     }),
-    button('import-project', 'Import project…', 'Open a project file saved earlier', () => input.click()),
+    button('import-project', t('share.import'), t('share.importTitle'), () => input.click()),
     input,
   );
   return bar;

@@ -7,6 +7,7 @@ import type uPlot from 'uplot';
 
 import type { FrequencyFigures } from '../core';
 import { formatNumber } from '../format';
+import { t } from '../i18n';
 import type { Overlay } from './lineChart';
 
 const MARK = '#D55E00';
@@ -55,7 +56,7 @@ export function magnitudeMarks(f: FrequencyFigures, margins: boolean): Overlay {
     if (margins) {
       for (const c of f.margins.phase_crossings) {
         const db = 20 * Math.log10(c.margin);
-        segment(u, c.frequency, -db, 0, `GM = ${formatNumber(db, 'dB', 3)} at ${formatNumber(c.frequency, 'rad/s', 3)}`);
+        segment(u, c.frequency, -db, 0, t('bode.markAt', { mark: `GM = ${formatNumber(db, 'dB', 3)}`, frequency: formatNumber(c.frequency, 'rad/s', 3) }));
       }
       for (const c of f.margins.gain_crossings) segment(u, c.frequency, 0, 0, `ω_c = ${formatNumber(c.frequency, 'rad/s', 3)}`);
     }
@@ -64,14 +65,14 @@ export function magnitudeMarks(f: FrequencyFigures, margins: boolean): Overlay {
       const ys = u.scales['y'];
       if (xs?.min != null && ys?.min != null) segment(u, f.bandwidth, ys.min, ys.max ?? ys.min, `ω_b = ${formatNumber(f.bandwidth, 'rad/s', 3)}`, true);
     }
-    if (f.resonance) segment(u, f.resonance.frequency, f.resonance.peak_db, f.resonance.peak_db, `M_r = ${formatNumber(f.resonance.peak_db, 'dB', 3)} at ${formatNumber(f.resonance.frequency, 'rad/s', 3)}`);
+    if (f.resonance) segment(u, f.resonance.frequency, f.resonance.peak_db, f.resonance.peak_db, t('bode.markAt', { mark: `M_r = ${formatNumber(f.resonance.peak_db, 'dB', 3)}`, frequency: formatNumber(f.resonance.frequency, 'rad/s', 3) }));
   };
 }
 
 /** Phase margins on the phase plot (degrees): segments from −180° to −180° + PM. */
 export function phaseMarks(f: FrequencyFigures): Overlay {
   return (u) => {
-    for (const c of f.margins.gain_crossings) segment(u, c.frequency, -180 + c.margin, -180, `PM = ${formatNumber(c.margin, '°', 3)} at ${formatNumber(c.frequency, 'rad/s', 3)}`);
+    for (const c of f.margins.gain_crossings) segment(u, c.frequency, -180 + c.margin, -180, t('bode.markAt', { mark: `PM = ${formatNumber(c.margin, '°', 3)}`, frequency: formatNumber(c.frequency, 'rad/s', 3) }));
     for (const c of f.margins.phase_crossings) segment(u, c.frequency, -180, -180, `ω₁₈₀ = ${formatNumber(c.frequency, 'rad/s', 3)}`);
   };
 }
@@ -81,12 +82,12 @@ export function bodeCaption(f: FrequencyFigures, margins: boolean, loopMargins: 
   const m = f.margins;
   const parts: string[] = [];
   if (margins) {
-    parts.push(`gain margin ${m.gain_margin_db === null ? 'none (no phase crossover)' : formatNumber(m.gain_margin_db, 'dB', 3)}`);
-    parts.push(`phase margin ${m.phase_margin === null ? 'none (no gain crossover)' : formatNumber(m.phase_margin, '°', 3)}`);
+    parts.push(t('bode.gainMargin', { value: m.gain_margin_db === null ? t('bode.noPhaseCrossover') : formatNumber(m.gain_margin_db, 'dB', 3) }));
+    parts.push(t('bode.phaseMargin', { value: m.phase_margin === null ? t('bode.noGainCrossover') : formatNumber(m.phase_margin, '°', 3) }));
   } else if (loopMargins) {
     parts.push(loopMargins);
   }
-  if (f.bandwidth !== null) parts.push(`bandwidth ω_b = ${formatNumber(f.bandwidth, 'rad/s', 3)}`);
-  if (f.resonance) parts.push(`resonance peak ${formatNumber(f.resonance.peak_db, 'dB', 3)} at ${formatNumber(f.resonance.frequency, 'rad/s', 3)}`);
-  return parts.length > 0 ? `Bode: ${parts.join('; ')}.` : '';
+  if (f.bandwidth !== null) parts.push(t('bode.bandwidth', { value: formatNumber(f.bandwidth, 'rad/s', 3) }));
+  if (f.resonance) parts.push(t('bode.resonance', { peak: formatNumber(f.resonance.peak_db, 'dB', 3), frequency: formatNumber(f.resonance.frequency, 'rad/s', 3) }));
+  return parts.length > 0 ? t('bode.caption', { parts: parts.join('; ') }) : '';
 }

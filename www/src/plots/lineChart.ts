@@ -6,6 +6,7 @@
 import uPlot from 'uplot';
 
 import { el } from '../dom';
+import { t } from '../i18n';
 import { widthOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
 import { plotMenu } from './menu';
@@ -42,6 +43,8 @@ export interface LineChart {
   setLabels(xLabel: string, yLabel: string): void;
   /** Paint `overlay` over the curves on every draw (marks such as margins); null: none. */
   setOverlay(overlay: Overlay | null): void;
+  /** The text alternative's second part: the key numbers of what is drawn (after "y against x"). */
+  setDescription(text: string): void;
 }
 
 /** Paints on a drawn uPlot chart (canvas pixels, via `u.valToPos(…, true)`). */
@@ -51,8 +54,8 @@ const GRID = 'rgba(128,128,128,0.25)';
 
 /** Create a chart (toolbar + plot) whose element the caller places. */
 export function createLineChart(options: ChartOptions): LineChart {
-  const box = el('div', { class: 'plot', role: 'img', 'aria-label': `${options.yLabel} against ${options.xLabel}` });
-  const reset = el('button', { type: 'button', class: 'small', title: 'Reset the zoom (or double-click the plot)' }, 'Reset zoom');
+  const box = el('div', { class: 'plot', role: 'img', 'aria-label': t('plot.against', { x: options.xLabel, y: options.yLabel }) });
+  const reset = el('button', { type: 'button', class: 'small', title: t('plot.resetTitle') }, t('plot.reset'));
   const png = el('button', { type: 'button', class: 'small' }, 'PNG');
   const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
   const element = el('div', { class: 'chart', 'data-chart': options.name }, plotMenu(options.name, reset, png, csvButton), box);
@@ -62,6 +65,11 @@ export function createLineChart(options: ChartOptions): LineChart {
   let current: readonly Curve[] = [];
   let data: uPlot.AlignedData = [[]];
   let overlay: Overlay | null = null;
+  let description = '';
+  const label = (): void => {
+    const what = t('plot.against', { x: labels.x, y: labels.y });
+    box.setAttribute('aria-label', description ? `${what}. ${description}` : what);
+  };
 
   const build = (curves: readonly Curve[]): void => {
     chart?.destroy();
@@ -124,7 +132,7 @@ export function createLineChart(options: ChartOptions): LineChart {
   reset.addEventListener('click', () => chart?.setData(data, true));
   // Shift-drag pans the x axis (in decades on a log axis); the capture listener on the box keeps
   // the drag from reaching uPlot's zoom selection.
-  box.title = 'Drag to zoom, Shift-drag to pan, double-click to reset';
+  box.title = t('plot.hint');
   box.addEventListener('mousedown', (e) => {
     const u = chart;
     const scale = u?.scales['x'];
@@ -168,8 +176,13 @@ export function createLineChart(options: ChartOptions): LineChart {
     },
     setLabels: (x, y) => {
       labels = { x, y };
-      box.setAttribute('aria-label', `${y} against ${x}`);
+      label();
       setCurves(current);
+    },
+    setDescription: (text) => {
+      if (text === description) return;
+      description = text;
+      label();
     },
   };
 }

@@ -5,6 +5,7 @@
 // and the criterion's verdict N, P, Z = N + P. Every number is the core's.
 import type { NyquistResponseArrays as NyquistResponse } from '../core';
 import { formatNumber } from '../format';
+import { t } from '../i18n';
 import type { Background, Box, XySeries } from './xyPlot';
 
 /** Arrowheads on each half of the curve. */
@@ -16,8 +17,10 @@ export function nyquistSeries(r: NyquistResponse, label: string, color: string, 
   const n = re.length;
   const back = (k: number): number => n - 1 - k;
   const info = (k: number): string =>
-    `${label} at s = ${formatNumber(r.s_re[k] ?? NaN, '', 3)} + ${formatNumber(r.s_im[k] ?? NaN, '', 4)}j: ` +
-    `${formatNumber(r.re[k] ?? NaN)} ${(r.im[k] ?? 0) < 0 ? '−' : '+'} ${formatNumber(Math.abs(r.im[k] ?? 0))}j${compressed[k] ? ' (drawn compressed)' : ''}`;
+    t(compressed[k] ? 'nyquist.readoutCompressed' : 'nyquist.readout', {
+      label, s: `${formatNumber(r.s_re[k] ?? NaN, '', 3)} + ${formatNumber(r.s_im[k] ?? NaN, '', 4)}j`,
+      value: `${formatNumber(r.re[k] ?? NaN)} ${(r.im[k] ?? 0) < 0 ? '−' : '+'} ${formatNumber(Math.abs(r.im[k] ?? 0))}j`,
+    });
   return [
     { label, x: re, y: im, color, style: 'line', dashedAt: compressed, arrows: ARROWS, info, ...(reference ? { dashed: true } : {}) },
     {
@@ -42,9 +45,16 @@ export function nyquistView(r: NyquistResponse): Box {
 /** The criterion in one sentence, for the loop `L` under unit negative feedback. */
 export function nyquistVerdict(r: NyquistResponse, of = 'L'): string {
   const { encirclements: n, open_loop_rhp_poles: p, closed_loop_rhp_poles: z } = r.criterion;
-  const verdict = z === 0 ? 'the closed loop is stable' : `the closed loop has ${z} pole${z === 1 ? '' : 's'} in the right half plane (unstable)`;
-  const closest = r.closest ? `; nearest approach to −1: |1 + ${of}| = ${formatNumber(r.closest.distance, '', 3)} at ω = ${formatNumber(r.closest.frequency, 'rad/s', 3)}` : '';
-  return `Nyquist: N = ${n} clockwise encirclement${Math.abs(n) === 1 ? '' : 's'} of −1, P = ${p} open-loop pole${p === 1 ? '' : 's'} in the right half plane, Z = N + P = ${z}: ${verdict}${closest}. Dashed: |${of}| compressed beyond ${formatNumber(0.85 * r.curve.max_magnitude, '', 3)} onto radius ${formatNumber(r.curve.max_magnitude, '', 3)}.`;
+  const verdict = z === 0 ? t('nyquist.stable') : t(z === 1 ? 'nyquist.unstable.one' : 'nyquist.unstable.other', { z: String(z) });
+  const closest = r.closest
+    ? t('nyquist.closest', { of, distance: formatNumber(r.closest.distance, '', 3), frequency: formatNumber(r.closest.frequency, 'rad/s', 3) })
+    : '';
+  return t('nyquist.verdict', {
+    encircled: t(Math.abs(n) === 1 ? 'nyquist.n.one' : 'nyquist.n.other', { n: String(n) }),
+    open: t(p === 1 ? 'nyquist.p.one' : 'nyquist.p.other', { p: String(p) }),
+    z: String(z), verdict, closest, of,
+    beyond: formatNumber(0.85 * r.curve.max_magnitude, '', 3), radius: formatNumber(r.curve.max_magnitude, '', 3),
+  });
 }
 
 /** Painted over the curves: the unit circle, the compression circle, and the nearest approach
@@ -91,7 +101,7 @@ export function nyquistMarks(r: NyquistResponse, ink: string): Background {
     ctx.textAlign = 'left';
     ctx.font = 'bold 12px system-ui, sans-serif';
     const [left, top] = toPx(box.x0, box.y1);
-    ctx.fillText(`N = ${n}, P = ${p}, Z = N + P = ${z}: ${z === 0 ? 'stable' : 'unstable'}`, left + 8, top + 18);
+    ctx.fillText(`N = ${n}, P = ${p}, Z = N + P = ${z}: ${z === 0 ? t('nyquist.short.stable') : t('nyquist.short.unstable')}`, left + 8, top + 18);
     ctx.restore();
   };
 }

@@ -2,6 +2,7 @@
 // the origin and circles of constant natural frequency ω_n), switched from the plot menu.
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { t } from '../i18n';
 import type { PoleMode } from '../core';
 import type { Background } from './xyPlot';
 
@@ -12,7 +13,7 @@ const GRID_ZETAS = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9];
 export function sgridToggle(changed: () => void): { element: HTMLElement; on(): boolean } {
   const box = el('input', { type: 'checkbox', class: 'sgrid-toggle' });
   box.addEventListener('change', changed);
-  return { element: el('label', { class: 'menu-check' }, box, ' ζ, ω_n grid'), on: () => box.checked };
+  return { element: el('label', { class: 'menu-check' }, box, ` ${t('roots.grid')}`), on: () => box.checked };
 }
 
 /** Rounded step for about five circles over `span`. */
@@ -52,7 +53,7 @@ export const sgrid: Background = (ctx, box, toPx) => {
     const r = 0.9 * Math.min(Math.abs(box.x0) / Math.max(Math.cos(angle), 1e-9), Math.abs(box.y1) / Math.max(Math.sin(angle), 1e-9), reach);
     const [lx, ly] = toPx(-r * Math.cos(angle), r * Math.sin(angle));
     if (lastLabel && Math.hypot(lx - lastLabel[0], ly - lastLabel[1]) < 34) continue;
-    ctx.fillText(`ζ ${zeta}`, lx + 2, ly - 2);
+    ctx.fillText(`ζ ${formatNumber(zeta)}`, lx + 2, ly - 2);
     lastLabel = [lx, ly];
   }
   const step = circleStep(reach);
@@ -70,6 +71,6 @@ export const sgrid: Background = (ctx, box, toPx) => {
 export function poleReadout(m: PoleMode | undefined): string {
   if (!m) return '';
   const p = `${formatNumber(m.re, '', 4)} ${m.im < 0 ? '−' : '+'} ${formatNumber(Math.abs(m.im), '', 4)}j`;
-  const tau = m.time_constant === null ? 'τ: none (does not decay)' : `τ = ${formatNumber(m.time_constant, 's', 3)}`;
-  return `pole ${p}: ζ = ${formatNumber(m.damping_ratio, '', 3)}, ω_n = ${formatNumber(m.natural_frequency, 'rad/s', 4)}, ${tau}`;
+  const tau = m.time_constant === null ? t('roots.noDecay') : `τ = ${formatNumber(m.time_constant, 's', 3)}`;
+  return t('roots.pole', { pole: p, zeta: formatNumber(m.damping_ratio, '', 3), wn: formatNumber(m.natural_frequency, 'rad/s', 4), tau });
 }

@@ -5,6 +5,7 @@
 // the series' own text for it), drag-to-zoom, Shift-drag to pan, and a small menu with reset,
 // PNG and CSV export. Only drawing is done here; every plotted number is the core's.
 import { el } from '../dom';
+import { t } from '../i18n';
 import { formatNumber } from '../format';
 import { csv, downloadPng, downloadText } from './export';
 import { plotMenu } from './menu';
@@ -45,6 +46,8 @@ export interface XyExtras {
   foreground?: Background;
   /** A line of text under the plot (also the end of the canvas' text alternative). */
   caption?: string;
+  /** Key numbers for the text alternative only (not shown), after the caption. */
+  description?: string;
 }
 
 /** Options of an x–y plot. */
@@ -75,12 +78,12 @@ function tickStep(span: number): number {
 
 /** Create an x–y plot with axis labels. */
 export function createXyPlot(name: string, xLabel: string, yLabel: string, height = 320, options: XyOptions = {}): XyPlot {
-  const alt = `${yLabel} against ${xLabel}`;
+  const alt = t('plot.against', { x: xLabel, y: yLabel });
   const canvas = el('canvas', { class: 'xy-canvas', role: 'img', 'aria-label': alt });
   const caption = el('p', { class: 'chart-caption', 'aria-live': 'polite' });
   const readout = el('output', { class: 'readout', 'aria-live': 'off' }, ' ');
   const legend = el('div', { class: 'legend' });
-  const reset = el('button', { type: 'button', class: 'small' }, 'Reset zoom');
+  const reset = el('button', { type: 'button', class: 'small', title: t('plot.resetTitle') }, t('plot.reset'));
   const png = el('button', { type: 'button', class: 'small' }, 'PNG');
   const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
   const element = el('div', { class: 'chart', 'data-chart': name }, plotMenu(name, reset, png, csvButton, ...(options.tools ?? [])), canvas, caption, legend, readout);
@@ -306,7 +309,7 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
       paintBackground = background;
       extras = more;
       caption.textContent = more.caption ?? '';
-      canvas.setAttribute('aria-label', more.caption ? `${alt}. ${more.caption}` : alt);
+      canvas.setAttribute('aria-label', [alt, more.caption, more.description].filter((s) => s).join('. '));
       renderLegend();
       draw();
     },

@@ -6,6 +6,7 @@
 // compiling instead of silently dropping it. Without a vocabulary (the core failed to load)
 // choices are checked as keys and values as finite numbers; the core checks them again.
 import type { Catalogue, ParamSpec } from '../core';
+import { LANGUAGES } from '../i18n';
 import type {
   BlockEntry,
   CommandState,
@@ -173,6 +174,7 @@ export const PANEL_KEYS = [
   'reference',
   'theme',
   'definitions',
+  'lang',
 ] as const;
 
 /** Compile-time guard: a field added to `PanelState` must be added (and checked) here too. */
@@ -243,5 +245,7 @@ export function checkPanelState(value: unknown, vocabulary?: Vocabulary): PanelS
     reference:
       reference === null ? null : design(exactRecord(reference, 'reference', DESIGN_KEYS), 'reference', vocabulary),
     theme: oneOf(obj['theme'], 'theme', ['auto', 'light', 'dark'] as const),
+    // Absent in states saved before languages existed: those open in English.
+    lang: obj['lang'] === undefined ? 'en' : oneOf(obj['lang'], 'lang', LANGUAGES),
   };
 }

@@ -7,7 +7,7 @@ import type { Vocabulary } from './panelSchema';
 import { completeState, decodeState } from './urlCodec';
 
 /** The attributes / query parameters a course author may set (all optional). */
-export const PRESET_KEYS = ['model', 'params', 'views', 'units', 'loop', 'state'] as const;
+export const PRESET_KEYS = ['model', 'params', 'views', 'units', 'loop', 'lang', 'state'] as const;
 export type PresetKey = (typeof PRESET_KEYS)[number];
 /** A preset as read from attributes or a query string: raw text per key. */
 export type PresetText = Partial<Record<PresetKey, string>>;
@@ -44,6 +44,7 @@ export function stateFromPreset(preset: PresetText, catalogue?: Vocabulary): Pan
   if (preset.views !== undefined) fields['views'] = items(preset.views);
   if (preset.units !== undefined) fields['units'] = preset.units.trim();
   if (preset.loop !== undefined) fields['loop'] = preset.loop.trim();
+  if (preset.lang !== undefined) fields['lang'] = preset.lang.trim();
   return completeState(fields, '', catalogue);
 }
 
@@ -58,7 +59,8 @@ export function presetFromQuery(search: string): PresetText {
   return out;
 }
 
-/** The readable query string (without `?`) of the preset part of `state`: model, params, views. */
+/** The readable query string (without `?`) of the preset part of `state`: model, params, views
+ *  and a language other than English. */
 export function presetQuery(state: PanelState): string {
   const params = Object.entries(state.params)
     .map(([key, value]) => `${key}=${value}`)
@@ -66,6 +68,7 @@ export function presetQuery(state: PanelState): string {
   const query = new URLSearchParams({ model: state.model });
   if (params) query.set('params', params);
   query.set('views', state.views.join(','));
+  if (state.lang !== 'en') query.set('lang', state.lang);
   // URLSearchParams escapes "=" and ","; both are legal in a query value and easier to read raw.
   return query.toString().replace(/%3D/g, '=').replace(/%2C/g, ',');
 }

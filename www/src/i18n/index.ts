@@ -1,0 +1,99 @@
+// The languages of the UI. `en.ts` defines every message key with its English text; each file
+// in `locales/` is one more language, named by its BCP 47 code (`ro.ts`), typed `Locale` so that
+// a missing or misspelt key does not compile. Only the English catalogue is in the first
+// screen's code; another language's file is fetched (a dynamic import) when a state asks for it.
+// Labels that come from the core's catalogue (models, laws, blocks, parameters, figures) are
+// translated by their core id in `Locale.core`; without an entry the core's English stays.
+// The core's error messages stay English (docs/access.md).
+import { en, type MessageKey } from './en';
+
+export type { MessageKey } from './en';
+
+/** One language's catalogue. */
+export interface Locale {
+  /** Every message of `en.ts`, translated; `{name}` placeholders as in English. */
+  messages: Record<MessageKey, string>;
+  /** The core's labels by id (`model.lpm`, `law.pid`, `param.A`, `param.A.description`, …). */
+  core: Readonly<Record<string, string>>;
+}
+
+const loaders = import.meta.glob<{ default: Locale }>('./locales/*.ts');
+const codeOf = (path: string): string => path.slice('./locales/'.length, -'.ts'.length);
+
+/** The codes of every language the build has, English first. */
+export const LANGUAGES: readonly string[] = ['en', ...Object.keys(loaders).map(codeOf).sort()];
+
+const ENGLISH: Locale = { messages: en, core: {} };
+let code = 'en';
+let active: Locale = ENGLISH;
+const loaded = new Map<string, Locale>([['en', ENGLISH]]);
+
+/** The language in force (a code of `LANGUAGES`). */
+export function language(): string {
+  return code;
+}
+
+/** Load (once) and switch to `lang`; an unknown code switches to English. */
+export async function setLanguage(lang: string): Promise<void> {
+  const path = `./locales/${lang}.ts`;
+  let locale = loaded.get(lang);
+  if (!locale && loaders[path]) {
+    locale = (await loaders[path]()).default;
+    loaded.set(lang, locale);
+  }
+  code = locale ? lang : 'en';
+  active = locale ?? ENGLISH;
+}
+
+/** The first of the browser's preferred languages that the build has (by primary subtag), else English. */
+export function browserLanguage(): string {
+  const wanted = typeof navigator === 'undefined' ? [] : [...(navigator.languages ?? []), navigator.language];
+  for (const tag of wanted) {
+    const primary = tag?.toLowerCase().split('-')[0];
+    if (primary && LANGUAGES.includes(primary)) return primary;
+  }
+  return 'en';
+}
+
+/** The message `key` in the language in force, with `{name}` placeholders filled from `params`. */
+export function t(key: MessageKey, params: Readonly<Record<string, string>> = {}): string {
+  const text = active.messages[key];
+  return text.replace(/\{(\w+)\}/g, (whole, name: string) => params[name] ?? whole);
+}
+
+/** A label of the core's catalogue by its id (`model.lpm`, `param.A`), or `fallback` (the core's English). */
+export function coreText(id: string, fallback: string): string {
+  return active.core[id] ?? fallback;
+}
+
+/** A language's own name for itself (`română`), capitalised, for the language switch. */
+export function languageName(lang: string): string {
+  let name = lang;
+  try {
+    name = new Intl.DisplayNames([lang], { type: 'language' }).of(lang) ?? lang;
+  } catch {
+    // an engine without DisplayNames: the code itself
+  }
+  return name.charAt(0).toLocaleUpperCase(lang) + name.slice(1);
+}
+
+const separators = new Map<string, string>();
+
+/** The decimal separator of the language in force (`,` in Romanian). */
+export function decimalSeparator(): string {
+  let separator = separators.get(code);
+  if (separator === undefined) {
+    separator = new Intl.NumberFormat(code).formatToParts(1.5).find((p) => p.type === 'decimal')?.value ?? '.';
+    separators.set(code, separator);
+  }
+  return separator;
+}
+
+/** Fill every `[data-i18n]` element under `root` with its message (static text of the pages). */
+export function translatePage(root: ParentNode = document): void {
+  for (const node of root.querySelectorAll<HTMLElement>('[data-i18n]')) {
+    const key = node.dataset['i18n'] as MessageKey;
+    if (key in en) node.textContent = t(key);
+  }
+  if (root === document) document.documentElement.lang = code;
+}
