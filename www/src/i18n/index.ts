@@ -66,6 +66,31 @@ export function coreText(id: string, fallback: string): string {
   return active.core[id] ?? fallback;
 }
 
+/** Numbers inside a sentence of the core (`±5 %`, `step of 50`, `1.4`), as JavaScript writes them. */
+const CORE_NUMBER = /-?\d+(?:\.\d+)?(?:e[+-]?\d+)?/g;
+
+/**
+ * A sentence the core wrote with numbers in it (a figure's definition, a reason): translated by
+ * its pattern, the English text with each number replaced by `{}` (the core's own format
+ * string), its numbers put back in order with the language's decimal separator; without an
+ * entry the core's English stays.
+ */
+export function coreSentence(text: string): string {
+  const numbers = text.match(CORE_NUMBER) ?? [];
+  const pattern = active.core[`sentence.${text.replace(CORE_NUMBER, '{}')}`];
+  if (pattern === undefined) return text;
+  let i = 0;
+  const separator = decimalSeparator();
+  return pattern.replace(/\{\}/g, () => (numbers[i++] ?? '').replace('.', separator));
+}
+
+/** A parameter's name and description from the core, translated: by `owner.key` (`model.lpm.A`,
+ *  `law.pid.K_P`, `block.pt2.T`: keys repeat with other meanings across owners), else `param.key`. */
+export function coreParam(owner: string, spec: { key: string; name: string; description: string }): { name: string; description: string } {
+  const id = (suffix: string): string | undefined => active.core[`${owner}.${spec.key}${suffix}`] ?? active.core[`param.${spec.key}${suffix}`];
+  return { name: id('') ?? spec.name, description: id('.description') ?? spec.description };
+}
+
 /** A language's own name for itself (`română`), capitalised, for the language switch. */
 export function languageName(lang: string): string {
   let name = lang;

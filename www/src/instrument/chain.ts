@@ -91,7 +91,7 @@ export function chainEditor(
         return el('li', { class: 'chain-block' },
           el('div', { class: 'chain-head' }, el('strong', {}, blockName(b.kind, info?.name ?? b.kind)), el('code', {}, info?.form ?? ''), where, up, down, remove),
           ...(info?.params ?? []).map((spec) =>
-            paramSlider(`b${i}`, spec, b.params[spec.key] ?? spec.default, units, system, (v) => { b.params[spec.key] = v; refresh(); changed(false); })),
+            paramSlider(`b${i}`, spec, b.params[spec.key] ?? spec.default, units, system, (v) => { b.params[spec.key] = v; refresh(); changed(false); }, `block.${b.kind}`)),
         );
       }),
     );

@@ -44,7 +44,7 @@ export function controlForm(ctx: ControlContext): HTMLElement {
     ...catalogue.laws.map((l) => el('option', { value: l.law, selected: l.law === ctl.law }, `${coreText(`law.${l.law}`, l.name)}: ${l.form}`)));
   const info = catalogue.laws.find((l) => l.law === ctl.law);
   const gains = (info?.params ?? []).map((spec) =>
-    paramSlider('c', spec, ctl.gains[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { ctl.gains[spec.key] = v; changed(); }));
+    paramSlider('c', spec, ctl.gains[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { ctl.gains[spec.key] = v; changed(); }, `law.${ctl.law}`));
   law.addEventListener('change', () => {
     ctl.law = law.value as typeof ctl.law;
     ctl.gains = {};

@@ -77,7 +77,7 @@ function designSection(ctx: ControlsContext, profile: ModelProfile): HTMLElement
     return section(t('controls.chain'), chainEditor(core, catalogue, state.blocks, catalogue.units, state.units, () => loop.changed()).element);
   }
   const sliders = profile.params.map((spec) =>
-    paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; loop.changed(); }));
+    paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; loop.changed(); }, `model.${profile.drive ?? profile.kind}`));
   const extra: HTMLElement[] = [];
   if (profile.operating_current !== null) {
     extra.push(numberField(() => loop.changed(), 'current', t('controls.current'), state.current, 'A', (v) => { state.current = v; }));

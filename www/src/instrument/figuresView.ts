@@ -5,7 +5,7 @@ import type { FigureDefinitions, FigureRow, FigureTable } from '../core';
 import type { FigureChoice } from '../panelState';
 import { el } from '../dom';
 import { formatNumber } from '../format';
-import { coreText, t as tr } from '../i18n';
+import { coreSentence, coreText, t as tr } from '../i18n';
 
 /** The rows the panel always shows (the core's table order); the spoken summary reads the first
  *  seven. Values, units and definitions all come from the core's frame. */
@@ -58,7 +58,7 @@ export function figuresView(): { element: HTMLElement; update(t: FigureTable): v
     if (existing) return existing;
     const made = { value: el('td', { class: 'value' }, '—'), definition: el('td', { class: 'definition' }) };
     cells.set(r.key, made);
-    body.append(el('tr', { 'data-figure': r.symbol }, el('th', { scope: 'row' }, `${r.symbol} ${coreText(`figure.${r.key}`, r.name)}`), made.value, made.definition));
+    body.append(el('tr', { 'data-figure': r.symbol }, el('th', { scope: 'row' }, `${coreText(`figure.${r.key}.symbol`, r.symbol)} ${coreText(`figure.${r.key}`, r.name)}`), made.value, made.definition));
     return made;
   };
   return {
@@ -68,8 +68,8 @@ export function figuresView(): { element: HTMLElement; update(t: FigureTable): v
       t.rows.forEach((r) => {
         const { value, definition } = rowFor(r);
         value.textContent = shown(r);
-        value.title = r.value.status === 'defined' ? '' : r.value.reason;
-        definition.textContent = coreText(`figure.${r.key}.definition`, r.definition) + (r.value.status === 'undefined' ? ` — ${tr('figures.undefinedBecause', { reason: r.value.reason })}` : '');
+        value.title = r.value.status === 'defined' ? '' : coreSentence(r.value.reason);
+        definition.textContent = coreSentence(r.definition) + (r.value.status === 'undefined' ? ` — ${tr('figures.undefinedBecause', { reason: coreSentence(r.value.reason) })}` : '');
         value.parentElement?.classList.toggle('undefined', r.value.status === 'undefined');
       });
       const f = t.figures;

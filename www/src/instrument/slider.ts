@@ -5,7 +5,7 @@
 import type { ParamSpec, UnitInfo } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
-import { coreText, t } from '../i18n';
+import { coreParam, t } from '../i18n';
 import type { UnitSystemKey } from '../panelState';
 
 /** Slider steps of the range input. */
@@ -26,6 +26,8 @@ export function paramSlider(
   units: readonly UnitInfo[],
   system: UnitSystemKey,
   onInput: (value: number) => void,
+  /** Whose parameter it is (`model.lpm`, `law.pid`, `block.pt2`): its translation's id. */
+  owner = 'param',
 ): HTMLElement {
   const { unit, factor } = unitOf(units, spec.quantity, system);
   // Wide positive ranges move logarithmically so every decade gets its share of the track; wide
@@ -49,8 +51,7 @@ export function paramSlider(
     return spec.min + (p / STEPS) * (spec.max - spec.min);
   };
   const id = `${idPrefix}-${spec.key}`;
-  const name = coreText(`param.${spec.key}`, spec.name);
-  const description = coreText(`param.${spec.key}.description`, spec.description);
+  const { name, description } = coreParam(owner, spec);
   const range = el('input', {
     type: 'range', id, min: 0, max: STEPS, step: 'any', value: toPos(value),
     'aria-describedby': `${id}-desc`, 'aria-valuetext': formatNumber(value * factor, unit),
