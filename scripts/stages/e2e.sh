@@ -3,7 +3,8 @@
 # test, the panel test, the optimisation test, the measured-data test and the platform test
 # (URL, autosave, files, offline, standalone, embedding), the state round trip (every choice of
 # the catalogue and seeded random states through link and autosave) and the plots test (Nyquist
-# verdict and scale, root plane, Bode marks, plot menus). Each runs even when an earlier one failed.
+# verdict and scale, root plane, Bode marks, plot menus) and the access test (languages, keyboard,
+# text alternatives, colours, axe-core on every view). Each runs even when an earlier one failed.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 cd "$ROOT"
@@ -17,4 +18,5 @@ node tests/e2e/platform.mjs || status=1
 node tests/e2e/roundtrip.mjs || status=1
 node tests/e2e/exercise.mjs || status=1
 node tests/e2e/plots.mjs || status=1
+node tests/e2e/access.mjs || status=1
 exit "$status"

@@ -11,6 +11,7 @@ import type { Catalogue, LabCore, ParamSpec } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { coreSentence, coreText, language, t } from '../i18n';
 import { loopRequest } from '../instrument/design';
 import { profileOf } from '../instrument/profiles';
 import type { Panel, PanelState } from '../panelState';
@@ -29,17 +30,17 @@ export function documentFromFragment(hash: string): string | null {
 }
 
 /** A figure a goal can name, as the document writes it. */
-interface FigureChoice { label: string; figure: object; bounded: boolean }
+interface FigureChoice { label: () => string; figure: object; bounded: boolean }
 
 const STUDY = ['response_time', 'max_acceleration', 'resonance_frequency', 'critical_frequency', 'overshoot',
   'settling_time', 'peak_time', 'steady_state_velocity', 'damping_ratio', 'natural_frequency', 'gain_margin',
   'phase_margin', 'bandwidth'];
 const LOOP = ['rise_time', 'settling_time', 'overshoot', 'decay_ratio', 'bandwidth', 'phase_margin', 'gain_margin', 'ise', 'itae'];
 const FIGURES: FigureChoice[] = [
-  ...STUDY.map((key) => ({ label: `study figure: ${key.replace(/_/g, ' ')}`, figure: { kind: 'study', key }, bounded: true })),
-  ...LOOP.map((key) => ({ label: `loop figure: ${key.replace(/_/g, ' ')}`, figure: { kind: 'loop', key }, bounded: true })),
-  { label: 'closed loop stable', figure: { kind: 'stability' }, bounded: false },
-  { label: 'every pole in the precision field ζ ≥ 0.5', figure: { kind: 'field', field: { zeta_min: 0.5 } }, bounded: false },
+  ...STUDY.map((key) => ({ label: () => t('author.studyFigure', { name: coreText(`figure.${key}`, key.replace(/_/g, ' ')) }), figure: { kind: 'study', key }, bounded: true })),
+  ...LOOP.map((key) => ({ label: () => t('author.loopFigure', { name: coreText(`loopFigure.${key}`, key.replace(/_/g, ' ')) }), figure: { kind: 'loop', key }, bounded: true })),
+  { label: () => t('author.stable'), figure: { kind: 'stability' }, bounded: false },
+  { label: () => t('author.field', { zeta: formatNumber(0.5) }), figure: { kind: 'field', field: { zeta_min: 0.5 } }, bounded: false },
 ];
 
 /** The design's parameters with catalogue metadata, by design key. */
@@ -61,30 +62,30 @@ function designParams(state: PanelState, catalogue: Catalogue): { key: string; s
 /** The "Make an exercise" button and its form. */
 export function authorView(core: LabCore, panel: Panel): HTMLElement {
   const catalogue = core.catalogue();
-  const open = el('button', { type: 'button', id: 'author-open' }, 'Make an exercise from this design');
-  const form = el('section', { class: 'exercise-author', id: 'exercise-author', hidden: true, 'aria-label': 'Make an exercise' });
+  const open = el('button', { type: 'button', id: 'author-open' }, t('author.open'));
+  const form = el('section', { class: 'exercise-author', id: 'exercise-author', hidden: true, 'aria-label': t('author.form') });
   open.addEventListener('click', () => { form.hidden = false; build(); });
 
   const build = (): void => {
     const state = panel.getState();
     const id = el('input', { id: 'author-id', value: 'my-exercise', pattern: '[a-z0-9_-]{1,64}' });
-    const title = el('input', { id: 'author-title', value: 'An exercise', size: 60 });
-    const statement = el('textarea', { id: 'author-statement', rows: 4, cols: 70 }, 'Change the free parameters so that every goal is met.');
+    const title = el('input', { id: 'author-title', value: t('author.defaultTitle'), size: 60 });
+    const statement = el('textarea', { id: 'author-statement', rows: 4, cols: 70 }, t('author.defaultStatement'));
     const params = designParams(state, catalogue).map((p) => {
       const box = el('input', { type: 'checkbox', 'data-key': p.key, id: `author-free-${p.key}` });
-      const lower = el('input', { type: 'number', step: 'any', value: p.spec.min, class: 'num', 'aria-label': `${p.key} lower` });
-      const upper = el('input', { type: 'number', step: 'any', value: p.spec.max, class: 'num', 'aria-label': `${p.key} upper` });
+      const lower = el('input', { type: 'number', step: 'any', value: p.spec.min, class: 'num', 'aria-label': t('optimise.lower', { key: p.key }) });
+      const upper = el('input', { type: 'number', step: 'any', value: p.spec.max, class: 'num', 'aria-label': t('optimise.upper', { key: p.key }) });
       return { key: p.key, box, lower, upper, row: el('li', {}, el('label', {}, box, ` ${p.spec.symbol} (${p.key})`), ' ', lower, ' … ', upper) };
     });
-    const figure = el('select', { id: 'author-figure' }, ...FIGURES.map((f, i) => el('option', { value: i }, f.label)));
+    const figure = el('select', { id: 'author-figure' }, ...FIGURES.map((f, i) => el('option', { value: i }, f.label())));
     const side = el('select', { id: 'author-side' }, el('option', { value: 'max' }, '≤'), el('option', { value: 'min' }, '≥'));
     const value = el('input', { type: 'number', step: 'any', id: 'author-value', class: 'num' });
     const current = el('span', { class: 'hint', id: 'author-current' });
-    const add = el('button', { type: 'button', id: 'author-add' }, 'Add goal');
+    const add = el('button', { type: 'button', id: 'author-add' }, t('author.addGoal'));
     const goals: object[] = [];
     const goalList = el('ol', { id: 'author-goals' });
     const verdict = el('p', { id: 'author-verdict', role: 'status' });
-    const output = el('textarea', { id: 'author-output', rows: 3, cols: 90, readonly: true, 'aria-label': 'Copied text' });
+    const output = el('textarea', { id: 'author-output', rows: 3, cols: 90, readonly: true, 'aria-label': t('author.copied') });
     const preview = el('div', { class: 'exercise-preview', id: 'author-preview' });
     const design = loopRequest(state, profileOf(catalogue, state.model));
 
@@ -103,7 +104,7 @@ export function authorView(core: LabCore, panel: Panel): HTMLElement {
         const probe = { figure: choice.figure, ...(choice.bounded ? { bound: { min: -1e300 } } : {}) };
         const c = new core.Exercise(JSON.stringify(documentOf([probe]))).evaluate(design).goals[0];
         if (c?.value !== null && c?.value !== undefined) value.value = String(Number(c.value.toPrecision(6)));
-        current.textContent = c ? `now: ${formatNumber(c.value, c.unit)}${c.undefined ? ` (${c.undefined})` : ''}` : '';
+        current.textContent = c ? t('author.now', { value: `${formatNumber(c.value, c.unit)}${c.undefined ? ` (${coreSentence(c.undefined)})` : ''}` }) : '';
       } catch (err) {
         current.textContent = errorMessage(err);
       }
@@ -114,14 +115,14 @@ export function authorView(core: LabCore, panel: Panel): HTMLElement {
       if (!choice) return;
       const goal = choice.bounded ? { figure: choice.figure, bound: { [side.value]: Number(value.value) } } : { figure: choice.figure };
       goals.push(goal);
-      goalList.append(el('li', {}, `${choice.label} ${choice.bounded ? `${side.value === 'max' ? '≤' : '≥'} ${value.value}` : ''}`));
+      goalList.append(el('li', {}, `${choice.label()} ${choice.bounded ? `${side.value === 'max' ? '≤' : '≥'} ${formatNumber(Number(value.value))}` : ''}`));
     });
     /** The validated document text, or null after showing the core's message. */
     const text = (): string | null => {
-      const t = JSON.stringify(documentOf(), null, 2);
+      const doc = JSON.stringify(documentOf(), null, 2);
       try {
-        new core.Exercise(t).summary();
-        return t;
+        new core.Exercise(doc).summary();
+        return doc;
       } catch (err) {
         verdict.textContent = errorMessage(err);
         return null;
@@ -129,7 +130,7 @@ export function authorView(core: LabCore, panel: Panel): HTMLElement {
     };
     const button = (bid: string, label: string, run: (t: string) => void): HTMLButtonElement => {
       const b = el('button', { type: 'button', id: bid }, label);
-      b.addEventListener('click', () => { const t = text(); if (t) run(t); });
+      b.addEventListener('click', () => { const doc = text(); if (doc) run(doc); });
       return b;
     };
     const page = (name: string): string => new URL(name, location.href).href;
@@ -138,26 +139,26 @@ export function authorView(core: LabCore, panel: Panel): HTMLElement {
       void navigator.clipboard?.writeText(line).catch(() => undefined);
     };
     form.replaceChildren(
-      el('h2', {}, 'Make an exercise from this design'),
-      el('p', { class: 'hint' }, 'The design on screen is the starting design. Tick the parameters the student may change; every other one is locked.'),
-      el('div', { class: 'inline-field' }, el('label', { for: 'author-id' }, 'id'), id),
-      el('div', { class: 'inline-field' }, el('label', { for: 'author-title' }, 'title'), title),
-      el('div', { class: 'inline-field' }, el('label', { for: 'author-statement' }, 'statement'), statement),
-      el('h3', {}, 'Free parameters'), el('ul', { class: 'author-params' }, ...params.map((p) => p.row)),
-      el('h3', {}, 'Goals'), el('div', {}, figure, ' ', side, ' ', value, ' ', add, ' ', current), goalList,
+      el('h2', {}, t('author.open')),
+      el('p', { class: 'hint' }, t('author.hint')),
+      el('div', { class: 'inline-field' }, el('label', { for: 'author-id' }, t('author.id')), id),
+      el('div', { class: 'inline-field' }, el('label', { for: 'author-title' }, t('author.title')), title),
+      el('div', { class: 'inline-field' }, el('label', { for: 'author-statement' }, t('author.statement')), statement),
+      el('h3', {}, t('author.free')), el('ul', { class: 'author-params' }, ...params.map((p) => p.row)),
+      el('h3', {}, t('exercise.goals')), el('div', {}, figure, ' ', side, ' ', value, ' ', add, ' ', current), goalList,
       el('div', { class: 'author-actions' },
-        button('author-attain', 'Check attainability', (t) => {
-          const r = new core.Exercise(t).attainability();
+        button('author-attain', t('author.attain'), (doc) => {
+          const r = new core.Exercise(doc).attainability();
           verdict.textContent = r.verdict === 'already_met'
-            ? 'The starting design already meets every goal: the exercise asks nothing.'
-            : r.verdict === 'attainable' ? 'Attainable within the free ranges.'
-              : `Not attainable: the best design found still misses ${r.best?.checklist.goals.filter((g) => !g.met).map((g) => g.label).join(', ') ?? 'the goals'}.`;
+            ? t('author.alreadyMet')
+            : r.verdict === 'attainable' ? t('author.attainable')
+              : t('author.notAttainable', { goals: r.best?.checklist.goals.filter((g) => !g.met).map((g) => g.label).join(', ') ?? t('author.theGoals') });
         }),
-        button('author-preview-button', 'Preview as a student', (t) => { mountExercise(preview, { text: t }, []); }),
-        button('author-copy-element', 'Copy <servodyn-panel> line', () => show(`<servodyn-panel exercise="exercises/${attribute(id.value)}.json"></servodyn-panel>`)),
-        button('author-copy-iframe', 'Copy <iframe> line', () => show(`<iframe src="${attribute(page(`exercise.html?exercise=exercises/${id.value}.json&parent=`))}" title="servodyn exercise" width="100%" height="900" sandbox="allow-scripts allow-same-origin"></iframe>`)),
-        button('author-copy-link', 'Copy link', (t) => show(`${page('exercise.html')}#${LINK_KEY}=${toBase64Url(new TextEncoder().encode(t))}`)),
-        button('author-download', 'Download exercise file', (t) => download(`${id.value}.json`, t))),
+        button('author-preview-button', t('author.preview'), (doc) => { mountExercise(preview, { text: doc }, [], language()); }),
+        button('author-copy-element', t('author.copyElement'), () => show(`<servodyn-panel exercise="exercises/${attribute(id.value)}.json"></servodyn-panel>`)),
+        button('author-copy-iframe', t('author.copyIframe'), () => show(`<iframe src="${attribute(page(`exercise.html?exercise=exercises/${id.value}.json&parent=`))}" title="servodyn exercise" width="100%" height="900" sandbox="allow-scripts allow-same-origin"></iframe>`)),
+        button('author-copy-link', t('share.copyLink'), (doc) => show(`${page('exercise.html')}#${LINK_KEY}=${toBase64Url(new TextEncoder().encode(doc))}`)),
+        button('author-download', t('author.download'), (doc) => download(`${id.value}.json`, doc))),
       verdict, output, preview);
     offer();
   };

@@ -3,6 +3,7 @@
 import type { Bound, Checklist } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { coreSentence, t } from '../i18n';
 
 /** The bound as text: "≤ 1 s", "≥ 45°", "in [1, 2] s". */
 export function boundText(bound: Bound | null, unit: string, tolerance: number): string {
@@ -10,7 +11,7 @@ export function boundText(bound: Bound | null, unit: string, tolerance: number):
   const tol = tolerance > 0 ? ` (± ${formatNumber(tolerance, unit)})` : '';
   if ('max' in bound) return `≤ ${formatNumber(bound.max, unit)}${tol}`;
   if ('min' in bound) return `≥ ${formatNumber(bound.min, unit)}${tol}`;
-  return `in [${formatNumber(bound.between[0])}, ${formatNumber(bound.between[1], unit)}]${tol}`;
+  return t('exercise.between', { low: formatNumber(bound.between[0]), high: formatNumber(bound.between[1], unit), tolerance: tol });
 }
 
 /** The checklist element and its update. */
@@ -27,9 +28,9 @@ export function checklistView(): { element: HTMLElement; update(c: Checklist): v
         { class: g.met ? 'goal met' : 'goal unmet', 'data-goal': i, 'data-met': String(g.met) },
         el('span', { class: 'goal-mark', 'aria-hidden': 'true' }, g.met ? '✔' : '✘'),
         el('span', { class: 'goal-label' }, g.label),
-        el('span', { class: 'goal-value' }, g.value === null ? `— (${g.undefined ?? 'undefined'})` : formatNumber(g.value, g.unit)),
+        el('span', { class: 'goal-value' }, g.value === null ? `— (${g.undefined ? coreSentence(g.undefined) : t('figures.undefined')})` : formatNumber(g.value, g.unit)),
         el('span', { class: 'goal-bound' }, boundText(g.bound, g.unit, g.tolerance)),
-        el('span', { class: 'visually-hidden' }, g.met ? 'met' : 'not met'),
+        el('span', { class: 'visually-hidden' }, g.met ? t('exercise.met') : t('exercise.notMet')),
       )));
       element.dataset['solved'] = String(c.solved);
     },

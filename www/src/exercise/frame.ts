@@ -10,6 +10,7 @@ import '../platform/platform.css';
 import './exercise.css';
 
 import { el } from '../dom';
+import { browserLanguage, LANGUAGES, setLanguage, t, translatePage } from '../i18n';
 import { documentFromFragment } from './author';
 import { frameReporter } from './report';
 import { mountExercise } from './student';
@@ -17,16 +18,20 @@ import { mountExercise } from './student';
 const root = document.getElementById('app');
 if (!root) throw new Error('exercise.html has no #app element');
 const query = new URLSearchParams(location.search);
+// `&lang=ro` chooses the language (a course page's own); else the browser's.
+const lang = LANGUAGES.includes(query.get('lang') ?? '') ? (query.get('lang') ?? 'en') : browserLanguage();
+await setLanguage(lang);
+translatePage();
 const exercise = query.get('exercise');
 const inline = documentFromFragment(location.hash);
 if (inline !== null) {
   // A link made by "Copy link" in the authoring view carries the whole document.
   const reporter = frameReporter(query.get('parent'));
-  mountExercise(root, { text: inline }, reporter ? [reporter] : []);
+  mountExercise(root, { text: inline }, reporter ? [reporter] : [], lang);
 } else if (exercise === null) {
   root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' },
-    'Exercise: give the exercise file as ?exercise=exercises/NAME.json (and the course page\'s origin as &parent=https://…).'));
+    t('exercise.noFile')));
 } else {
   const reporter = frameReporter(query.get('parent'));
-  mountExercise(root, { url: new URL(exercise, location.href).href }, reporter ? [reporter] : []);
+  mountExercise(root, { url: new URL(exercise, location.href).href }, reporter ? [reporter] : [], lang);
 }

@@ -3,6 +3,8 @@
 // the panel's controls whenever the panel rebuilds them. This is presentation only: the core
 // refuses any design that leaves the exercise (Exercise.evaluate), so nothing here is trusted.
 import type { Access, ExerciseSummary } from '../core';
+import { formatNumber } from '../format';
+import { t } from '../i18n';
 
 /** The design key of a slider's range input id: `p-A` → `plant.A`, `c-K_P` →
  *  `controller.K_P`, `b1-T` → `plant.b1.T`. */
@@ -50,7 +52,7 @@ export function restrict(root: ParentNode, exercise: ExerciseSummary): void {
     if (range_ && !slider.querySelector('.exercise-range')) {
       const note = document.createElement('p');
       note.className = 'hint exercise-range';
-      note.textContent = `In this exercise: ${range_.lower} … ${range_.upper} (daN–cm–s)`;
+      note.textContent = t('exercise.range', { lower: formatNumber(range_.lower), upper: formatNumber(range_.upper) });
       slider.append(note);
     }
   });
@@ -67,9 +69,9 @@ export function restrict(root: ParentNode, exercise: ExerciseSummary): void {
   control(root, '#control-placement', exercise.controls.placement);
   control(root, '#control-damper', exercise.controls.damper);
   if (!exercise.tools.includes('loss_flow')) root.querySelectorAll('.lossflow').forEach(hide);
-  if (!exercise.tools.includes('optimise')) hide(root.querySelector('section[aria-label="Optimise"]'));
+  if (!exercise.tools.includes('optimise')) hide(root.querySelector('section[data-section="optimise"]'));
   // The chain's structure (block kinds, paths, adding and removing) is the exercise's.
-  root.querySelectorAll('section[aria-label="Block chain"] select, section[aria-label="Block chain"] button:not(.reset)')
+  root.querySelectorAll('section[data-section="chain"] select, section[data-section="chain"] button:not(.reset)')
     .forEach((c) => c.setAttribute('disabled', ''));
   root.querySelectorAll('.view-toggles').forEach(hide);
 }

@@ -8,6 +8,7 @@ import type { Checklist, ExerciseSummary, LabCore, LoopRequest } from '../core';
 import { errorMessage, loadLabCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { language, setLanguage, t } from '../i18n';
 import { loopRequest } from '../instrument/design';
 import { profileOf } from '../instrument/profiles';
 import { mountPanel } from '../panel';
@@ -44,27 +45,28 @@ function freeValues(summary: ExerciseSummary, design: LoopRequest): Record<strin
 
 /** Mount the exercise whose document is at `url` (or the text itself) into `root`. Errors
  *  (unreachable file, tampered document) are shown in `root` as one line. */
-export function mountExercise(root: HTMLElement, source: { url: string } | { text: string }, reporters: Reporter[]): ExerciseView {
+export function mountExercise(root: HTMLElement, source: { url: string } | { text: string }, reporters: Reporter[], lang = 'en'): ExerciseView {
   const view: { panel: Panel | null } = { panel: null };
   root.classList.add('exercise-host');
-  root.replaceChildren(el('p', {}, 'Loading the exercise…'));
+  root.lang = lang;
+  root.replaceChildren(el('p', {}, t('exercise.loading')));
   const text = 'text' in source ? Promise.resolve(source.text) : fetch(source.url).then((r) => {
-    if (!r.ok) throw new Error(`the exercise ${source.url} could not be loaded (HTTP ${r.status})`);
+    if (!r.ok) throw new Error(t('exercise.unreachable', { url: source.url, status: String(r.status) }));
     return r.text();
   });
-  Promise.all([loadLabCore(), text]).then(
-    ([core, doc]) => { view.panel = start(core, doc, root, reporters); },
-    (err: unknown) => { root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' }, `Exercise: ${errorMessage(err)}`)); },
+  Promise.all([loadLabCore(), text, setLanguage(lang)]).then(
+    ([core, doc]) => { view.panel = start(core, doc, root, reporters, language()); },
+    (err: unknown) => { root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' }, t('exercise.failed', { message: errorMessage(err) }))); },
   );
   return view;
 }
 
-function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporter[]): Panel | null {
+function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporter[], lang: string): Panel | null {
   let exercise: InstanceType<LabCore['Exercise']>;
   try {
     exercise = new core.Exercise(doc);
   } catch (err) {
-    root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' }, `This exercise cannot be used: ${errorMessage(err)}`));
+    root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' }, t('exercise.unusable', { message: errorMessage(err) })));
     return null;
   }
   const catalogue = core.catalogue();
@@ -74,27 +76,27 @@ function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporte
   const checklist = checklistView();
   const hints = el('ul', { class: 'exercise-hints', 'aria-live': 'polite' });
   const solved = el('div', { class: 'exercise-solved', role: 'status', hidden: true });
-  const check = el('button', { type: 'button', class: 'exercise-check' }, 'Check');
+  const check = el('button', { type: 'button', class: 'exercise-check' }, t('exercise.check'));
   const attempts = el('span', { class: 'exercise-attempts' });
-  const reset = el('button', { type: 'button', class: 'small exercise-reset' }, 'Start again');
+  const reset = el('button', { type: 'button', class: 'small exercise-reset' }, t('exercise.reset'));
   const panelRoot = el('div', { class: 'exercise-instrument' });
   const notice = el('p', { class: 'field-error exercise-notice', role: 'alert' });
   root.replaceChildren(el('article', { class: 'exercise', 'data-exercise': summary.id },
     el('header', {}, el('h2', { class: 'exercise-title' }, summary.title),
       ...summary.statement.split('\n').filter((p) => p.trim() !== '').map((p) => el('p', { class: 'exercise-statement' }, p))),
-    el('section', { class: 'exercise-goals-box', 'aria-label': 'Goals' }, el('h3', {}, 'Goals'), checklist.element,
+    el('section', { class: 'exercise-goals-box', 'aria-label': t('exercise.goals') }, el('h3', {}, t('exercise.goals')), checklist.element,
       el('div', { class: 'exercise-actions' }, check, ' ', attempts, ' ', reset), solved, hints, notice),
     panelRoot));
 
   const views = summary.views as ViewKey[];
-  const initial: PanelState = { ...defaultPanelState(), ...panelStateOf(design, views) };
+  const initial: PanelState = { ...defaultPanelState(), ...panelStateOf(design, views), lang };
   // A saved design is checked like any state from outside; an unreadable one is dropped.
   let restored: PanelState | null = null;
   try {
-    restored = progress.state ? { ...completeState(progress.state, 'saved progress', coreVocabulary(core)), views } : null;
+    restored = progress.state ? { ...completeState(progress.state, 'saved progress', coreVocabulary(core)), views, lang } : null;
   } catch (err) {
     if (!(err instanceof StateError)) throw err;
-    notice.textContent = `The saved progress could not be read (${err.message}); the exercise starts from its design.`;
+    notice.textContent = t('exercise.progressUnreadable', { message: err.message });
     progress.state = null;
   }
   const panel = mountPanel(panelRoot, restored ?? initial);
@@ -107,13 +109,13 @@ function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporte
   const same = (a: LoopRequest | null, b: LoopRequest | null): boolean => a !== null && JSON.stringify(a) === JSON.stringify(b);
   const showHints = (): void => {
     const unlocked = exercise.unlockedHints(progress.attempts, progress.seconds);
-    if (unlocked.length !== hints.childElementCount) hints.replaceChildren(...unlocked.map((h) => el('li', { class: 'hint' }, `Hint: ${h.text}`)));
+    if (unlocked.length !== hints.childElementCount) hints.replaceChildren(...unlocked.map((h) => el('li', { class: 'hint' }, t('exercise.hint', { text: h.text }))));
   };
-  const showAttempts = (): void => { attempts.textContent = progress.attempts === 1 ? '1 check' : `${progress.attempts} checks`; };
+  const showAttempts = (): void => { attempts.textContent = t(progress.attempts === 1 ? 'exercise.checks.one' : 'exercise.checks.other', { n: String(progress.attempts) }); };
   const showSolved = (): void => {
     solved.hidden = !progress.solved;
     if (!progress.solved || !last) return;
-    solved.replaceChildren(el('strong', {}, 'Solved.'), ' This design: ',
+    solved.replaceChildren(el('strong', {}, t('exercise.solved')), ` ${t('exercise.thisDesign')} `,
       ...last.goals.map((g) => el('span', { class: 'solved-figure' }, `${g.symbol} = ${formatNumber(g.value, g.unit)}; `)));
   };
   /** Record an attempt on the checklist of the design on screen. */

@@ -29,8 +29,9 @@ export interface ControlsContext {
 
 const clone = <T>(value: T): T => JSON.parse(JSON.stringify(value)) as T;
 
-const section = (title: string, ...children: (Node | string)[]): HTMLElement =>
-  el('section', { class: 'group', 'aria-label': title }, el('h2', {}, title), ...children);
+/** A titled section; `key` names it for scripts in any language (`data-section`). */
+const section = (key: string, title: string, ...children: (Node | string)[]): HTMLElement =>
+  el('section', { class: 'group', 'data-section': key, 'aria-label': title }, el('h2', {}, title), ...children);
 
 /** The design part of a state (what a pinned reference stores). */
 function designOf(s: PanelState): DesignState {
@@ -65,7 +66,7 @@ function modelSection(ctx: ControlsContext): HTMLElement {
     ctx.applyTheme();
     ctx.loop.changed(false);
   });
-  return section(t('controls.model'), el('label', { for: 'model', class: 'visually-hidden' }, t('controls.model')), model,
+  return section('model', t('controls.model'), el('label', { for: 'model', class: 'visually-hidden' }, t('controls.model')), model,
     el('div', { class: 'inline-field' }, el('label', { for: 'units' }, t('controls.units')), units), theme);
 }
 
@@ -74,7 +75,7 @@ function designSection(ctx: ControlsContext, profile: ModelProfile): HTMLElement
   const { core, catalogue, loop } = ctx;
   const state = ctx.state();
   if (profile.blocks) {
-    return section(t('controls.chain'), chainEditor(core, catalogue, state.blocks, catalogue.units, state.units, () => loop.changed()).element);
+    return section('chain', t('controls.chain'), chainEditor(core, catalogue, state.blocks, catalogue.units, state.units, () => loop.changed()).element);
   }
   const sliders = profile.params.map((spec) =>
     paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; loop.changed(); }, `model.${profile.drive ?? profile.kind}`));
@@ -83,7 +84,7 @@ function designSection(ctx: ControlsContext, profile: ModelProfile): HTMLElement
     extra.push(numberField(() => loop.changed(), 'current', t('controls.current'), state.current, 'A', (v) => { state.current = v; }));
   }
   if (profile.hint) extra.push(el('p', { class: 'hint' }, coreText(`model.${profile.kind}.hint`, profile.hint)));
-  return section(t('controls.parameters'), ...extra, ...sliders);
+  return section('parameters', t('controls.parameters'), ...extra, ...sliders);
 }
 
 /** The command signal, in the profile's input unit. */
@@ -106,7 +107,7 @@ function commandSection(ctx: ControlsContext, profile: ModelProfile): HTMLElemen
   };
   buildTiming();
   kind.addEventListener('change', () => { c.kind = kind.value as typeof c.kind; buildTiming(); changed(); });
-  return section(t('command.title'),
+  return section('command', t('command.title'),
     el('div', { class: 'inline-field' }, el('label', { for: 'command-kind' }, t('command.signal')), kind),
     numberField(changed, 'cmd-amplitude', t('command.amplitude'), c.amplitude, unit, (v) => { c.amplitude = v; }),
     numberField(changed, 'cmd-base', t('command.base'), c.base, unit, (v) => { c.base = v; }),
@@ -120,7 +121,7 @@ function comparisonSection(ctx: ControlsContext): HTMLElement {
   const unpin = el('button', { type: 'button', id: 'unpin', disabled: state.reference === null }, t('comparison.clear'));
   pin.addEventListener('click', () => { state.reference = designOf(state); ctx.loop.reference(); unpin.disabled = false; ctx.loop.changed(false); });
   unpin.addEventListener('click', () => { state.reference = null; ctx.loop.reference(); unpin.disabled = true; ctx.loop.changed(false); });
-  return section(t('comparison.title'), pin, ' ', unpin, el('p', { class: 'hint' }, t('comparison.hint')));
+  return section('comparison', t('comparison.title'), pin, ' ', unpin, el('p', { class: 'hint' }, t('comparison.hint')));
 }
 
 /** Every section of the controls column for the present state. */
@@ -133,10 +134,10 @@ export function controlSections(ctx: ControlsContext): HTMLElement[] {
   sections.push(
     designSection(ctx, profile),
     commandSection(ctx, profile),
-    section(t('control.title'), controlForm({
+    section('control', t('control.title'), controlForm({
       core: ctx.core, catalogue: ctx.catalogue, state, profile, changed: (heavy) => ctx.loop.changed(heavy), rebuild: ctx.rebuildControls,
     })),
-    section(t('optimise.title'), ctx.optimise.element),
+    section('optimise', t('optimise.title'), ctx.optimise.element),
     comparisonSection(ctx),
   );
   return sections;

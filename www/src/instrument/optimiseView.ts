@@ -57,7 +57,7 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
   const maxIter = el('input', { type: 'number', id: 'opt-max-iter', value: 100, min: 1, step: 1, class: 'num' });
   const constraintRows = CONSTRAINTS.map((c) => {
     const on = el('input', { type: 'checkbox', id: `opt-c-${c.kind}` });
-    const value = el('input', { type: 'number', id: `opt-c-${c.kind}-value`, value: c.value, step: 'any', class: 'num' });
+    const value = el('input', { type: 'number', id: `opt-c-${c.kind}-value`, value: c.value, step: 'any', class: 'num', 'aria-label': t('optimise.limit', { constraint: t(`optimise.constraint.${c.kind}`) }) });
     return { spec: c, on, value, row: el('div', { class: 'inline-field' }, on, el('label', { for: `opt-c-${c.kind}` }, ` ${t(`optimise.constraint.${c.kind}`)}`), value, el('span', { class: 'unit' }, c.unit)) };
   });
   const run = el('button', { type: 'button', id: 'opt-run' }, t('optimise.run'));

@@ -11,13 +11,9 @@ import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../p
 import { createLineChart, type Curve } from '../plots/lineChart';
 import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
 import { poleReadout, sgrid, sgridToggle } from '../plots/rootPlane';
-import { PALETTE } from '../plots/theme';
+import { seriesColours } from '../plots/theme';
 import { createXyPlot, type Background, type XySeries } from '../plots/xyPlot';
 
-/** Okabe–Ito colours for family members, in order. */
-export const FAMILY = ['#E69F00', '#009E73', '#CC79A7', '#56B4E9', '#D55E00', '#F0E442', '#7f7f7f'] as const;
-const LIVE = PALETTE.blue;
-const REFERENCE = '#7f7f7f';
 
 /** Time samples of the three characteristics (display units). */
 export interface MotionCurves {
@@ -84,6 +80,7 @@ export function plotsView(): {
   });
 
   const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void => {
+    const { live: LIVE, reference: REFERENCE, mark: MARK, family: FAMILY } = seriesColours();
     if (lengthUnit !== unit) {
       unit = lengthUnit;
       const label = (symbol: string, suffix: string): string => (unit ? `${symbol} (${unit}${suffix})` : symbol);
@@ -134,7 +131,7 @@ export function plotsView(): {
       nyqSeries.push({ label: familyLabel(family.result, member.value), x: member.frequency.re, y: member.frequency.im, color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
     if (reference?.nyquist) nyqSeries.push(...nyquistSeries(reference.nyquist, t('series.reference.nyquist'), REFERENCE, true));
     if (live.nyquist) nyqSeries.push(...nyquistSeries(live.nyquist, 'L(jω)', LIVE));
-    nyqSeries.push({ label: '−1', x: [-1], y: [0], color: PALETTE.vermillion, style: 'cross' });
+    nyqSeries.push({ label: '−1', x: [-1], y: [0], color: MARK, style: 'cross' });
     const ink = getComputedStyle(nyq.element).color || '#1b1b1b';
     nyq.setSeries(nyqSeries, undefined, live.nyquist ? { view: nyquistView(live.nyquist), foreground: nyquistMarks(live.nyquist, ink), caption: nyquistVerdict(live.nyquist) } : {});
     if (live.nyquist) nyq.element.dataset['nyquist'] = nyquistSummary(live.nyquist);

@@ -3,6 +3,7 @@
 // the cost, the fitted values ± standard errors and the figures before/after; apply or discard.
 import type { Characteristic, ParamSpec, FitProblem, FitReport } from '../core';
 import { el } from '../dom';
+import { t } from '../i18n';
 import { formatNumber } from '../format';
 import type { FitStep } from '../instrument/jobs';
 import { COST, createMultiPlot, FITTED, MEASURED, START, type MultiPlot } from './plots';
@@ -36,9 +37,9 @@ export function createIdentifyPanel(specs: readonly ParamSpec[], host: IdentifyH
   const rows = fittable.map((s) => ({
     spec: s,
     use: el('input', { type: 'checkbox', id: `fit-use-${s.key}`, checked: s.key === 'm' || s.key === 'b_m' }),
-    start: el('input', { type: 'number', step: 'any', id: `fit-start-${s.key}`, value: String(s.default) }),
-    lower: el('input', { type: 'number', step: 'any', id: `fit-lower-${s.key}`, value: String(s.min) }),
-    upper: el('input', { type: 'number', step: 'any', id: `fit-upper-${s.key}`, value: String(s.max) }),
+    start: el('input', { type: 'number', step: 'any', id: `fit-start-${s.key}`, value: String(s.default), 'aria-label': t('fit.start', { key: s.key }) }),
+    lower: el('input', { type: 'number', step: 'any', id: `fit-lower-${s.key}`, value: String(s.min), 'aria-label': t('optimise.lower', { key: s.key }) }),
+    upper: el('input', { type: 'number', step: 'any', id: `fit-upper-${s.key}`, value: String(s.max), 'aria-label': t('optimise.upper', { key: s.key }) }),
   }));
   const targets = el('div', { class: 'fit-targets' });
   const runButton = el('button', { type: 'button', id: 'fit-run' }, 'Identify');

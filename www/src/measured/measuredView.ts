@@ -7,6 +7,7 @@ import './measured.css';
 import type { Characteristic, ColumnMapping, ImportedTable, LabCore, MeasuredFigures } from '../core';
 import { errorMessage, loadLabCore } from '../core';
 import { el } from '../dom';
+import { t } from '../i18n';
 import { formatNumber } from '../format';
 import { createJobClient } from '../instrument/jobs';
 import { createComparisonView } from './comparison';
@@ -37,7 +38,7 @@ export function mountWithCore(root: HTMLElement, core: LabCore): void {
   let table: ImportedTable | null = null;
   let setup: SimulationSetup = defaultSetup();
 
-  const fileInput = el('input', { type: 'file', id: 'measured-file', accept: '.csv,.tsv,.txt,text/csv,text/tab-separated-values,text/plain' });
+  const fileInput = el('input', { type: 'file', id: 'measured-file', accept: '.csv,.tsv,.txt,text/csv,text/tab-separated-values,text/plain', 'aria-label': t('measured.file') });
   const drop = el('div', { class: 'drop-zone', id: 'measured-drop' }, 'Drop a CSV/TSV file here, or choose one: ', fileInput);
   const exampleSelect = el(
     'select',

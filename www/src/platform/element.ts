@@ -10,6 +10,7 @@ import uplotCss from 'uplot/dist/uPlot.min.css?inline';
 
 import { loadCore } from '../core';
 import { el } from '../dom';
+import { LANGUAGES, t } from '../i18n';
 import type { Panel, PanelState } from '../panelState';
 import { coreVocabulary } from '../state/catalogue';
 import { StateError } from '../state/check';
@@ -64,6 +65,12 @@ export class ServodynPanelElement extends HTMLElement {
     return out;
   }
 
+  /** The element's language: its `lang` attribute, else the host page's, when the build has it. */
+  #language(): string {
+    const tag = (this.closest('[lang]')?.getAttribute('lang') ?? '').toLowerCase().split('-')[0] ?? '';
+    return LANGUAGES.includes(tag) ? tag : 'en';
+  }
+
   /** The preset's state, or null after reporting what is wrong with it inside the element. */
   #read(catalogue: Vocabulary | undefined): PanelState | null {
     try {
@@ -72,7 +79,7 @@ export class ServodynPanelElement extends HTMLElement {
       return state;
     } catch (err) {
       if (!(err instanceof StateError)) throw err;
-      this.#notices?.show('preset', `<${TAG}> attribute ${err.message}.`, 'error');
+      this.#notices?.show('preset', t('element.attribute', { tag: TAG, message: err.message }), 'error');
       return null;
     }
   }
@@ -88,7 +95,7 @@ export class ServodynPanelElement extends HTMLElement {
     if (exercise !== null) {
       // Relative to the host page, like any URL in its HTML.
       this.#panel = undefined;
-      this.#exercise = mountExercise(container, { url: new URL(exercise, document.baseURI).href }, [domReporter(this)]);
+      this.#exercise = mountExercise(container, { url: new URL(exercise, document.baseURI).href }, [domReporter(this)], this.#language());
       return;
     }
     // A core that fails to load is reported by the panel; the preset is then checked without ranges.
@@ -96,7 +103,10 @@ export class ServodynPanelElement extends HTMLElement {
       .then(coreVocabulary, () => undefined)
       .then((catalogue) => {
         this.#catalogue = catalogue;
-        this.#panel = mountPanel(container, this.#read(catalogue) ?? undefined);
+        // Without a `lang` attribute of its own the panel speaks the host page's language.
+        const state = this.#read(catalogue);
+        const lang = this.hasAttribute('lang') && state ? state.lang : this.#language();
+        this.#panel = mountPanel(container, state ? { ...state, lang } : { lang });
       });
   }
 

@@ -17,6 +17,26 @@ export const PALETTE = {
 export const tickValues: uPlot.Axis.Values = (_u, splits) =>
   splits.map((v) => (v === null || v === undefined ? '' : localDecimal(String(Number(v.toPrecision(12)))).replace('-', '−')));
 
+/**
+ * The instrument's series colours in each theme, in order: the live design, the pinned
+ * reference, marks (−1, margins), then the swept family's members. Each has ≥ 3:1 contrast on
+ * its theme's plot background and any two are ≥ 13 ΔE (CIE76) apart under simulated
+ * protanopia, deuteranopia and tritanopia (Machado et al. 2009), checked by
+ * tests/e2e/access.mjs; the reference is also dashed and the live curve drawn thicker.
+ */
+export const SERIES_COLOURS = {
+  light: ['#0072B2', '#6E6E6E', '#D55E00', '#CC79A7', '#762A83', '#332288', '#117733', '#000000'],
+  dark: ['#56B4E9', '#A0A0A0', '#D55E00', '#0072B2', '#E69F00', '#F0E442', '#FFFFFF', '#BB5566'],
+} as const;
+
+/** The series colours of the theme in force (the state's, else the system's). */
+export function seriesColours(): { live: string; reference: string; mark: string; family: readonly string[] } {
+  const chosen = document.documentElement.dataset['theme'];
+  const dark = chosen === 'dark' || (chosen !== 'light' && matchMedia('(prefers-color-scheme: dark)').matches);
+  const [live, reference, mark, ...family] = SERIES_COLOURS[dark ? 'dark' : 'light'];
+  return { live, reference, mark, family };
+}
+
 /** Axis with a label and a light grid. */
 export function axis(label: string, extra: Partial<uPlot.Axis> = {}): uPlot.Axis {
   return {
