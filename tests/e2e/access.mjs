@@ -110,6 +110,8 @@ try {
     assert((await page.inputValue('#lang')) === 'ro', 'the language menu does not show Romanian');
     const pin = await page.locator('#pin').innerText();
     assert(pin === 'Fixează ca referință', `the pin button reads "${pin}"`);
+    const title = await page.title();
+    assert(title === 'servodyn — instrument pentru servoacționări', `the title reads "${title}"`);
     const values = await page.locator('.figures-view td.value').allInnerTexts();
     assert(values.some((v) => /^\d+,\d+/.test(v)) && !values.some((v) => /^\d+\.\d+/.test(v)), `figures: ${values.join(' | ')}`);
     const names = await page.locator('.figures-view th[scope="row"]').allInnerTexts();
@@ -143,7 +145,7 @@ try {
     await context.close();
   });
 
-  await check('the CSV export keeps the machine format (decimal point, no grouping) in Romanian', async () => {
+  await check('in Romanian the CSV exports keep the machine format (decimal point, no grouping); the Markdown table has decimal commas', async () => {
     const { page, context } = await open(`${app}index.html${link({ lang: 'ro' })}`, { label: 'csv' });
     await drawn(page);
     await page.click('[data-chart="displacement"] .chart-menu > summary');
@@ -157,6 +159,16 @@ try {
     assert(rows.length > 10 && rows.every((r) => r.length === header.length), `${rows.length} rows, header ${header.join(',')}`);
     assert(rows.every((r) => r.every((c) => c === '' || Number.isFinite(Number(c)))), `a cell is not a machine number: ${rows.find((r) => r.some((c) => c !== '' && !Number.isFinite(Number(c))))}`);
     assert(rows.some((r) => r.some((c) => c.includes('.'))), 'no decimal point in the CSV');
+    // The influence table: its Markdown (for people) has decimal commas, its CSV decimal points.
+    await page.waitForSelector('.influence-table td', { timeout: 90000 });
+    const exported = async (label) => {
+      const [file] = await Promise.all([page.waitForEvent('download'), page.locator('#view-sweep .chart-tools button').filter({ hasText: label }).click()]);
+      return readFile(await file.path(), 'utf8');
+    };
+    const markdown = await exported('Markdown');
+    const table = await exported('CSV');
+    assert(/\| −?\d+,\d+/.test(markdown) && !/\| −?\d+\.\d+/.test(markdown), `Markdown: ${markdown.split('\n').slice(0, 4).join(' / ')}`);
+    assert(/,-?\d+\.\d+/.test(table) && table.trim().split('\n').slice(1).every((l) => l.split(',').slice(1).every((c) => c === '' || Number.isFinite(Number(c)))), `CSV: ${table.split('\n').slice(0, 3).join(' / ')}`);
     await context.close();
   });
 

@@ -6,6 +6,9 @@ export const en = {
   'app.loading': 'Loading the core…',
   'app.coreFailed': 'The WebAssembly core could not be loaded: {message}',
   'page.index.lead': "The study's pneumatic and hydraulic servo drives as a live instrument: move a parameter and every plot and figure follows. Computed by the Rust core in WebAssembly.",
+  'page.index.title': 'servodyn — servo-drive instrument',
+  'page.embed.title': 'servodyn — embedded instrument',
+  'page.exercise.title': 'servodyn — exercise',
   'language.label': 'Language',
   'panel.controls': 'Controls',
 

@@ -8,6 +8,9 @@ const locale: Locale = {
     'app.loading': 'Se încarcă nucleul de calcul…',
     'app.coreFailed': 'Nucleul WebAssembly nu a putut fi încărcat: {message}',
     'page.index.lead': 'Acționările servo pneumatice și hidraulice din studiu ca instrument viu: modificați un parametru și fiecare grafic și fiecare indicator se actualizează. Calculat de nucleul Rust în WebAssembly.',
+    'page.index.title': 'servodyn — instrument pentru servoacționări',
+    'page.embed.title': 'servodyn — instrument încorporat',
+    'page.exercise.title': 'servodyn — exercițiu',
     'language.label': 'Limba',
     'panel.controls': 'Comenzi',
 
