@@ -258,7 +258,12 @@ try {
   const views = [
     { name: 'instrument', url: (lang) => `index.html${link({ lang })}`, ready: drawn },
     { name: 'help overlay', url: (lang) => `index.html${link({ lang })}`, ready: async (page) => { await drawn(page); await page.click('#help-open'); await page.waitForSelector('dialog#help[open]'); } },
-    { name: 'measured data', url: (lang) => `index.html${link({ lang })}`, ready: async (page) => { await drawn(page); await page.waitForSelector('#measured *', { timeout: 60000 }); } },
+    { name: 'measured data', url: (lang) => `index.html${link({ lang })}`, ready: async (page) => {
+      await drawn(page);
+      await page.waitForSelector('#example-select', { timeout: 60000 });
+      await page.click('#example-load');
+      await page.waitForSelector('#error-figures tr[data-characteristic="velocity"]', { timeout: 60000 });
+    } },
     { name: 'embed page', url: (lang) => `embed.html${link({ lang })}`, ready: drawn },
     { name: 'exercise page', url: (lang) => `exercise.html?exercise=exercises/root-locus-gain.json&lang=${lang}`, ready: async (page) => { await page.waitForSelector('.exercise-goals li', { timeout: 60000 }); await drawn(page); } },
     { name: 'course page', url: () => 'course.html', ready: async (page) => { await page.waitForFunction(() => document.querySelectorAll('servodyn-panel').length > 0 && [...document.querySelectorAll('servodyn-panel')].every((p) => p.shadowRoot?.querySelector('.exercise-goals li')), null, { timeout: 90000 }); } },

@@ -10,6 +10,7 @@ import '../platform/platform.css';
 import './exercise.css';
 
 import { el } from '../dom';
+import { installShortcuts } from '../access/shortcuts';
 import { browserLanguage, LANGUAGES, setLanguage, t, translatePage } from '../i18n';
 import { documentFromFragment } from './author';
 import { frameReporter } from './report';
@@ -22,6 +23,7 @@ const query = new URLSearchParams(location.search);
 const lang = LANGUAGES.includes(query.get('lang') ?? '') ? (query.get('lang') ?? 'en') : browserLanguage();
 await setLanguage(lang);
 translatePage();
+installShortcuts();
 const exercise = query.get('exercise');
 const inline = documentFromFragment(location.hash);
 if (inline !== null) {
