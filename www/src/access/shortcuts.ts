@@ -1,13 +1,13 @@
 // Keyboard access beyond Tab: page shortcuts (jump to a view, to the parameters, to the language
-// switch), the help overlay that lists them with the keys of sliders, menus and plots (`?`),
-// and a visible focus ring (access.css). A shortcut never fires while the user types in a field.
-import './access.css';
+// switch) and `?` for the help overlay that lists them with the keys of sliders, menus and plots
+// (help.ts, fetched when it first opens), and a visible focus ring (access.css). A shortcut never
+// fires while the user types in a field.
 
 import { el } from '../dom';
 import { t, type MessageKey } from '../i18n';
 
 /** A page shortcut: its key, what it does (a catalogue key) and the action. */
-interface Shortcut {
+export interface Shortcut {
   key: string;
   label: MessageKey;
   run: () => void;
@@ -40,17 +40,6 @@ function pageShortcuts(root: Document): Shortcut[] {
   ];
 }
 
-/** The keys of the controls themselves (the browser's own behaviour), for the help text. */
-const CONTROL_KEYS: readonly [string, MessageKey][] = [
-  ['Tab / Shift+Tab', 'help.tab'],
-  ['← → ↑ ↓', 'help.arrows'],
-  ['PageUp / PageDown', 'help.page'],
-  ['Home / End', 'help.homeEnd'],
-  ['Enter / Space', 'help.enter'],
-  ['Esc', 'help.escape'],
-  ['?', 'help.open'],
-];
-
 /** True when a key press belongs to a field the user types into. */
 function typing(target: EventTarget | null): boolean {
   if (!(target instanceof HTMLElement)) return false;
@@ -58,36 +47,13 @@ function typing(target: EventTarget | null): boolean {
   return target instanceof HTMLInputElement && !['range', 'checkbox', 'radio', 'button', 'submit'].includes(target.type);
 }
 
-/** The help overlay (a modal `<dialog>`: it keeps the focus inside, Esc closes it). */
-function helpDialog(shortcuts: readonly Shortcut[]): HTMLDialogElement {
-  const row = (keys: string, text: string): HTMLElement => el('tr', {}, el('th', { scope: 'row' }, el('kbd', {}, keys)), el('td', {}, text));
-  const close = el('button', { type: 'button', class: 'help-close' }, t('help.close'));
-  const dialog = el('dialog', { id: 'help', class: 'help', 'aria-labelledby': 'help-title' },
-    el('h2', { id: 'help-title' }, t('help.title')),
-    el('table', {},
-      el('caption', {}, t('help.pageKeys')),
-      el('tbody', {}, ...shortcuts.map((s) => row(s.key, s.key.length === 1 && /\d/.test(s.key) ? t('help.toView', { view: t(s.label) }) : t(s.label))))),
-    el('table', {},
-      el('caption', {}, t('help.controlKeys')),
-      el('tbody', {}, ...CONTROL_KEYS.map(([keys, label]) => row(keys, t(label))))),
-    el('p', { class: 'hint' }, t('help.plots')),
-    close);
-  close.addEventListener('click', () => dialog.close());
-  return dialog;
-}
+let installed: { open: () => void } | null = null;
 
 /** A button that opens the help overlay (for the page's tool bar). */
 export function helpButton(): HTMLElement {
   const button = el('button', { type: 'button', id: 'help-open', 'aria-keyshortcuts': '?', title: t('help.title') }, `? ${t('help.button')}`);
-  button.addEventListener('click', () => openHelp());
+  button.addEventListener('click', () => installed?.open());
   return button;
-}
-
-let installed: { open: () => void } | null = null;
-
-/** Open the help overlay (after `installShortcuts`). */
-export function openHelp(): void {
-  installed?.open();
 }
 
 /** Listen for the page shortcuts on `root` once; `?` opens the help, Esc also closes plot menus. */
@@ -96,8 +62,10 @@ export function installShortcuts(root: Document = document): void {
   const shortcuts = pageShortcuts(root);
   let dialog: HTMLDialogElement | null = null;
   const open = (): void => {
-    dialog ??= root.body.appendChild(helpDialog(shortcuts));
-    if (!dialog.open) dialog.showModal();
+    void import('./help').then((help) => {
+      dialog ??= root.body.appendChild(help.helpDialog(shortcuts));
+      if (!dialog.open) dialog.showModal();
+    });
   };
   installed = { open };
   root.addEventListener('keydown', (e) => {

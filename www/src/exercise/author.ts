@@ -12,6 +12,7 @@ import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { coreSentence, coreText, language, t } from '../i18n';
+import '../i18n/en-exercise';
 import { loopRequest } from '../instrument/design';
 import { profileOf } from '../instrument/profiles';
 import type { Panel, PanelState } from '../panelState';

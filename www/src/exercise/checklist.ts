@@ -4,6 +4,7 @@ import type { Bound, Checklist } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { coreSentence, t } from '../i18n';
+import '../i18n/en-exercise';
 
 /** The bound as text: "≤ 1 s", "≥ 45°", "in [1, 2] s". */
 export function boundText(bound: Bound | null, unit: string, tolerance: number): string {

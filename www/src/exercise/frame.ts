@@ -12,6 +12,7 @@ import './exercise.css';
 import { el } from '../dom';
 import { installShortcuts } from '../access/shortcuts';
 import { browserLanguage, LANGUAGES, setLanguage, t, translatePage } from '../i18n';
+import '../i18n/en-exercise';
 import { documentFromFragment } from './author';
 import { frameReporter } from './report';
 import { mountExercise } from './student';

@@ -5,6 +5,7 @@
 import type { Access, ExerciseSummary } from '../core';
 import { formatNumber } from '../format';
 import { t } from '../i18n';
+import '../i18n/en-exercise';
 
 /** The design key of a slider's range input id: `p-A` → `plant.A`, `c-K_P` →
  *  `controller.K_P`, `b1-T` → `plant.b1.T`. */

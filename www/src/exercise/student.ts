@@ -9,6 +9,7 @@ import { errorMessage, loadLabCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { language, setLanguage, t } from '../i18n';
+import '../i18n/en-exercise';
 import { loopRequest } from '../instrument/design';
 import { profileOf } from '../instrument/profiles';
 import { mountPanel } from '../panel';

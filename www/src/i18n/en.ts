@@ -1,11 +1,14 @@
-// The English catalogue: it defines every message key of the UI (each other language in
-// locales/ must translate all of them, a compile-time check). `{name}` is a placeholder filled
+// The English catalogue of the first screen: with en-exercise.ts (the exercises' messages, kept
+// out of the first screen) it defines every message key of the UI; each other language in
+// locales/ must translate all of them (a compile-time check). `{name}` is a placeholder filled
 // by `t(key, { name })`; numbers come in already formatted for the language.
 export const en = {
   // the page and the platform around the panel
   'app.loading': 'Loading the core…',
   'app.coreFailed': 'The WebAssembly core could not be loaded: {message}',
   'page.index.lead': "The study's pneumatic and hydraulic servo drives as a live instrument: move a parameter and every plot and figure follows. Computed by the Rust core in WebAssembly.",
+  'exercise.loading': 'Loading the exercise…',
+  'element.attribute': '<{tag}> attribute {message}.',
   'page.index.title': 'servodyn — servo-drive instrument',
   'page.embed.title': 'servodyn — embedded instrument',
   'page.exercise.title': 'servodyn — exercise',
@@ -203,7 +206,6 @@ export const en = {
   'describe.stable': 'every pole in the left half plane (stable)',
   'describe.marginal': 'a pole on the imaginary axis (marginally stable)',
   'describe.unstable': '{n} in the right half plane (unstable)',
-  'describe.time': 'Time response (live design)',
   'bode.gainMargin': 'gain margin {value}',
   'bode.phaseMargin': 'phase margin {value}',
   'bode.noPhaseCrossover': 'none (no phase crossover)',
@@ -270,73 +272,10 @@ export const en = {
   // keyboard help
   'help.title': 'Keyboard shortcuts',
   'help.button': 'Keys',
-  'help.close': 'Close',
-  'help.pageKeys': 'On the page (not while typing in a field)',
-  'help.controlKeys': 'On the controls',
-  'help.toView': 'go to the {view} view',
-  'help.toParameters': 'go to the first control of the parameters',
-  'help.toLanguage': 'go to the language menu',
-  'help.tab': 'next / previous control',
-  'help.arrows': 'move a slider by a small step; choose in a menu',
-  'help.page': 'move a slider by a large step',
-  'help.homeEnd': "a slider's smallest / largest value",
-  'help.enter': 'press a button, tick a box, open a plot menu (⋯)',
-  'help.escape': 'close this help or an open plot menu',
-  'help.open': 'open this help',
-  'help.plots': 'Each plot is described in words for screen readers (what it shows, its key figures and verdicts); its numbers are also in the Figures view and in the CSV of its menu.',
-  'exercise.loading': 'Loading the exercise…',
 
-  // exercises (their own text — title, statement, goals, hints — is the author's)
-  'exercise.range': 'In this exercise: {lower} … {upper} (daN–cm–s)',
-  'exercise.between': 'in [{low}; {high}]{tolerance}',
-  'exercise.met': 'met',
-  'exercise.notMet': 'not met',
-  'exercise.unreachable': 'the exercise {url} could not be loaded (HTTP {status})',
-  'exercise.failed': 'Exercise: {message}',
-  'exercise.unusable': 'This exercise cannot be used: {message}',
-  'exercise.check': 'Check',
-  'exercise.reset': 'Start again',
-  'exercise.goals': 'Goals',
-  'exercise.progressUnreadable': 'The saved progress could not be read ({message}); the exercise starts from its design.',
-  'exercise.hint': 'Hint: {text}',
-  'exercise.checks.one': '{n} check',
-  'exercise.checks.other': '{n} checks',
-  'exercise.solved': 'Solved.',
-  'exercise.thisDesign': 'This design:',
-  'exercise.noFile': "Exercise: give the exercise file as ?exercise=exercises/NAME.json (and the course page's origin as &parent=https://…).",
-  'element.attribute': '<{tag}> attribute {message}.',
 
-  // the teacher's exercise maker
-  'author.studyFigure': 'study figure: {name}',
-  'author.loopFigure': 'loop figure: {name}',
-  'author.stable': 'closed loop stable',
-  'author.field': 'every pole in the precision field ζ ≥ {zeta}',
-  'author.open': 'Make an exercise from this design',
-  'author.form': 'Make an exercise',
-  'author.defaultTitle': 'An exercise',
-  'author.defaultStatement': 'Change the free parameters so that every goal is met.',
-  'author.addGoal': 'Add goal',
-  'author.copied': 'Copied text',
-  'author.now': 'now: {value}',
-  'author.hint': 'The design on screen is the starting design. Tick the parameters the student may change; every other one is locked.',
-  'author.id': 'id',
-  'author.title': 'title',
-  'author.statement': 'statement',
-  'author.free': 'Free parameters',
-  'author.attain': 'Check attainability',
-  'author.alreadyMet': 'The starting design already meets every goal: the exercise asks nothing.',
-  'author.attainable': 'Attainable within the free ranges.',
-  'author.notAttainable': 'Not attainable: the best design found still misses {goals}.',
-  'author.theGoals': 'the goals',
-  'author.preview': 'Preview as a student',
-  'author.copyElement': 'Copy <servodyn-panel> line',
-  'author.copyIframe': 'Copy <iframe> line',
-  'author.download': 'Download exercise file',
 
   // measured data and identification
   'measured.file': 'measured data file (CSV/TSV)',
   'fit.start': 'start value of {key}',
 } satisfies Record<string, string>;
-
-/** A message key of the UI. */
-export type MessageKey = keyof typeof en;

@@ -1,13 +1,17 @@
-// The languages of the UI. `en.ts` defines every message key with its English text; each file
+// The languages of the UI. `en.ts` (with `en-exercise.ts`, `en-help.ts`) defines every message key with its English text; each file
 // in `locales/` is one more language, named by its BCP 47 code (`ro.ts`), typed `Locale` so that
 // a missing or misspelt key does not compile. Only the English catalogue is in the first
 // screen's code; another language's file is fetched (a dynamic import) when a state asks for it.
 // Labels that come from the core's catalogue (models, laws, blocks, parameters, figures) are
 // translated by their core id in `Locale.core`; without an entry the core's English stays.
 // The core's error messages stay English (docs/access.md).
-import { en, type MessageKey } from './en';
+import { en } from './en';
+import type { enExercise } from './en-exercise';
+import type { enHelp } from './en-help';
 
-export type { MessageKey } from './en';
+/** A message key of the UI: the first screen's (en.ts), the exercises' (en-exercise.ts) and the
+ *  help overlay's (en-help.ts), the last two added to English when their modules load. */
+export type MessageKey = keyof typeof en | keyof typeof enExercise | keyof typeof enHelp;
 
 /** One language's catalogue. */
 export interface Locale {
@@ -23,7 +27,14 @@ const codeOf = (path: string): string => path.slice('./locales/'.length, -'.ts'.
 /** The codes of every language the build has, English first. */
 export const LANGUAGES: readonly string[] = ['en', ...Object.keys(loaders).map(codeOf).sort()];
 
-const ENGLISH: Locale = { messages: en, core: {} };
+/** English: the first screen's messages, and the exercises' once their modules have loaded. */
+const english: Partial<Record<MessageKey, string>> = { ...en };
+const ENGLISH: Locale = { messages: english as Record<MessageKey, string>, core: {} };
+
+/** Add English messages kept outside the first screen (en-exercise.ts calls it on load). */
+export function addEnglish(messages: Partial<Record<MessageKey, string>>): void {
+  Object.assign(english, messages);
+}
 let code = 'en';
 let active: Locale = ENGLISH;
 const loaded = new Map<string, Locale>([['en', ENGLISH]]);
@@ -57,7 +68,8 @@ export function browserLanguage(): string {
 
 /** The message `key` in the language in force, with `{name}` placeholders filled from `params`. */
 export function t(key: MessageKey, params: Readonly<Record<string, string>> = {}): string {
-  const text = active.messages[key];
+  // A language's file has every key (tsc checks it); English has a module's once it has loaded.
+  const text = active.messages[key] ?? english[key] ?? key;
   return text.replace(/\{(\w+)\}/g, (whole, name: string) => params[name] ?? whole);
 }
 
@@ -118,7 +130,7 @@ export function decimalSeparator(): string {
 export function translatePage(root: ParentNode = document): void {
   for (const node of root.querySelectorAll<HTMLElement>('[data-i18n]')) {
     const key = node.dataset['i18n'] as MessageKey;
-    if (key in en) node.textContent = t(key);
+    if (key in english) node.textContent = t(key);
   }
   if (root === document) document.documentElement.lang = code;
 }

@@ -196,7 +196,6 @@ const locale: Locale = {
     'describe.stable': 'toți polii în semiplanul stâng (stabil)',
     'describe.marginal': 'un pol pe axa imaginară (la limita de stabilitate)',
     'describe.unstable': 'în semiplanul drept: {n} (instabil)',
-    'describe.time': 'Răspunsul în timp (proiectul curent)',
     'bode.gainMargin': 'rezervă de amplificare {value}',
     'bode.phaseMargin': 'rezervă de fază {value}',
     'bode.noPhaseCrossover': 'niciuna (faza nu trece prin −180°)',
