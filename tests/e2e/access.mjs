@@ -74,10 +74,16 @@ const FAILING = new Set(['serious', 'critical']);
 /** A `#v1=` link carrying `fields` over the defaults (as the app writes it). */
 const link = (fields) => `#v1=${Buffer.from(JSON.stringify(fields)).toString('base64url')}`;
 
-/** Wait until the instrument shows its first figures. */
+/** Wait until the instrument shows its first figures (the table may sit in a closed drawer). */
 async function drawn(page) {
-  await page.waitForSelector('.figures-view td.value', { timeout: 60000 });
   await page.waitForFunction(() => [...document.querySelectorAll('.figures-view td.value')].some((td) => /\d/.test(td.textContent ?? '')), null, { timeout: 60000 });
+}
+
+/** Open the drawer `key` (figures, sweep, optimise, measured, exercise) from its tab. */
+async function openDrawer(page, key) {
+  await page.waitForSelector(`#drawer-tab-${key}`, { timeout: 60000 });
+  if ((await page.getAttribute(`#drawer-tab-${key}`, 'aria-expanded')) !== 'true') await page.click(`#drawer-tab-${key}`);
+  await page.waitForSelector(`[data-drawer="${key}"]:not([hidden])`);
 }
 
 /** Run axe-core on `page`; returns the serious and critical violations as lines. */
@@ -160,6 +166,7 @@ try {
     assert(rows.every((r) => r.every((c) => c === '' || Number.isFinite(Number(c)))), `a cell is not a machine number: ${rows.find((r) => r.some((c) => c !== '' && !Number.isFinite(Number(c))))}`);
     assert(rows.some((r) => r.some((c) => c.includes('.'))), 'no decimal point in the CSV');
     // The influence table: its Markdown (for people) has decimal commas, its CSV decimal points.
+    await openDrawer(page, 'sweep');
     await page.waitForSelector('.influence-table td', { timeout: 90000 });
     const exported = async (label) => {
       const [file] = await Promise.all([page.waitForEvent('download'), page.locator('#view-sweep .chart-tools button').filter({ hasText: label }).click()]);
@@ -177,13 +184,14 @@ try {
     await drawn(page);
     const seen = new Set();
     let ringless = null;
-    for (let i = 0; i < 60; i++) {
+    for (let i = 0; i < 90; i++) {
       await page.keyboard.press('Tab');
       const info = await page.evaluate(() => {
         const e = document.activeElement;
         const style = getComputedStyle(e);
         return { id: e.id || e.tagName, ring: style.outlineStyle !== 'none' && parseFloat(style.outlineWidth) >= 2 };
       });
+      if (info.id === 'BODY') break; // past the last control
       seen.add(info.id);
       if (!info.ring && !ringless) ringless = info.id;
     }
@@ -220,6 +228,9 @@ try {
     await page.keyboard.press('2');
     const focused = await page.evaluate(() => document.activeElement?.closest('section')?.id);
     assert(focused === 'view-bode', `2 focused ${focused}`);
+    await page.keyboard.press('5');
+    const drawer = await page.evaluate(() => [document.activeElement?.id, document.querySelector('#drawer-tab-figures')?.getAttribute('aria-expanded')]);
+    assert(drawer[0] === 'drawer-title' && drawer[1] === 'true', `5 focused ${drawer[0]}, the figures drawer is ${drawer[1] === 'true' ? 'open' : 'closed'}`);
     await context.close();
   });
 
@@ -255,38 +266,65 @@ try {
     }
   });
 
-  const views = [
-    { name: 'instrument', url: (lang) => `index.html${link({ lang })}`, ready: drawn },
-    { name: 'help overlay', url: (lang) => `index.html${link({ lang })}`, ready: async (page) => { await drawn(page); await page.click('#help-open'); await page.waitForSelector('dialog#help[open]'); } },
-    { name: 'measured data', url: (lang) => `index.html${link({ lang })}`, ready: async (page) => {
-      await drawn(page);
+  // Every view: the instrument, each of its drawers in turn, the help overlay; the embed page, an
+  // exercise page and the course page (a host page in its author's language: a Romanian course
+  // marks its <html lang>).
+  const drawerScans = [
+    ['figures drawer', (page) => openDrawer(page, 'figures')],
+    ['sweeps drawer', async (page) => { await openDrawer(page, 'sweep'); await page.waitForSelector('.influence-table td', { timeout: 90000 }); }],
+    ['optimise drawer', (page) => openDrawer(page, 'optimise')],
+    ['measured-data drawer, an example loaded', async (page) => {
+      await openDrawer(page, 'measured');
       await page.waitForSelector('#example-select', { timeout: 60000 });
       await page.click('#example-load');
       await page.waitForSelector('#error-figures tr[data-characteristic="velocity"]', { timeout: 60000 });
-    } },
+    }],
+    ['exercise drawer, its form open', async (page) => { await openDrawer(page, 'exercise'); await page.click('#author-open'); await page.waitForSelector('#author-figure'); }],
+    ['help overlay', async (page) => { await page.click('#help-open'); await page.waitForSelector('dialog#help[open]'); }],
+  ];
+  const pages = [
     { name: 'embed page', url: (lang) => `embed.html${link({ lang })}`, ready: drawn },
     { name: 'exercise page', url: (lang) => `exercise.html?exercise=exercises/root-locus-gain.json&lang=${lang}`, ready: async (page) => { await page.waitForSelector('.exercise-goals li', { timeout: 60000 }); await drawn(page); } },
     { name: 'course page', url: () => 'course.html', ready: async (page) => { await page.waitForFunction(() => document.querySelectorAll('servodyn-panel').length > 0 && [...document.querySelectorAll('servodyn-panel')].every((p) => p.shadowRoot?.querySelector('.exercise-goals li')), null, { timeout: 90000 }); } },
   ];
+  const scan = async (page, what, shot) => {
+    await check(`axe-core: no serious or critical violation — ${what}`, async () => {
+      const found = await axe(page);
+      if (shot) await page.screenshot({ path: join(artifacts, `access-${shot}.png`), fullPage: true });
+      assert(found.length === 0, found.join('\n'));
+    });
+  };
   for (const lang of ['en', 'ro']) {
     for (const dark of [false, true]) {
-      for (const view of views) {
-        await check(`axe-core: no serious or critical violation — ${view.name}, ${lang}, ${dark ? 'dark' : 'light'}`, async () => {
-          const { page, context } = await open(`${app}${view.url(lang)}`, { locale: lang === 'ro' ? 'ro-RO' : 'en-GB', dark, label: `${view.name} ${lang}` });
-          // The course page is a host page in its author's language: a Romanian course marks its <html lang>.
-          if (view.name === 'course page' && lang === 'ro') {
-            await page.route('**/course.html', async (route) => {
-              const response = await route.fetch();
-              await route.fulfill({ response, body: (await response.text()).replace('<html lang="en">', '<html lang="ro">') });
-            });
-            await page.reload({ waitUntil: 'load' });
-          }
-          await view.ready(page);
-          const found = await axe(page);
-          if (lang === 'ro' && !dark) await page.screenshot({ path: join(artifacts, `access-${view.name.replace(/ /g, '-')}-ro.png`), fullPage: true });
-          assert(found.length === 0, found.join('\n'));
-          await context.close();
+      const theme = dark ? 'dark' : 'light';
+      const shot = (name) => (lang === 'ro' && !dark ? `${name.split(/[ ,]/)[0]}-ro` : '');
+      const locale = lang === 'ro' ? 'ro-RO' : 'en-GB';
+      const { page, context } = await open(`${app}index.html${link({ lang })}`, { locale, dark, label: `instrument ${lang} ${theme}` });
+      await drawn(page);
+      await scan(page, `instrument, ${lang}, ${theme}`, shot('instrument'));
+      for (const [name, ready] of drawerScans) {
+        let opened = true;
+        await check(`${name} opens (${lang}, ${theme})`, async () => {
+          try { await ready(page); } catch (err) { opened = false; throw err; }
         });
+        if (opened) await scan(page, `${name}, ${lang}, ${theme}`, shot(name));
+      }
+      await context.close();
+      for (const view of pages) {
+        const { page: p, context: c } = await open(`${app}${view.url(lang)}`, { locale, dark, label: `${view.name} ${lang}` });
+        if (view.name === 'course page' && lang === 'ro') {
+          await p.route('**/course.html', async (route) => {
+            const response = await route.fetch();
+            await route.fulfill({ response, body: (await response.text()).replace('<html lang="en">', '<html lang="ro">') });
+          });
+          await p.reload({ waitUntil: 'load' });
+        }
+        let ready = true;
+        await check(`${view.name} shows its instrument (${lang}, ${theme})`, async () => {
+          try { await view.ready(p); } catch (err) { ready = false; throw err; }
+        });
+        if (ready) await scan(p, `${view.name}, ${lang}, ${theme}`, shot(view.name));
+        await c.close();
       }
     }
   }

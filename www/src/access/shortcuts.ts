@@ -21,7 +21,7 @@ function focusOn(target: HTMLElement | null): void {
   target.focus();
 }
 
-/** The views in shortcut order (`1` … `6`), by the id of their section. */
+/** The views in shortcut order (`1` … `6`), by the id of their section (or drawer tab). */
 const VIEW_KEYS: readonly [string, MessageKey][] = [
   ['time', 'view.time'], ['bode', 'view.bode'], ['nyquist', 'view.nyquist'],
   ['roots', 'view.roots'], ['figures', 'view.figures'], ['sweep', 'view.sweep'],
@@ -33,7 +33,12 @@ function pageShortcuts(root: Document): Shortcut[] {
     ...VIEW_KEYS.map(([view, label], i): Shortcut => ({
       key: String(i + 1),
       label,
-      run: () => focusOn(root.querySelector<HTMLElement>(`#view-${view}:not([hidden]) h2`)),
+      // A plot view's title, or a drawer's (figures, sweeps): its tab opens it first.
+      run: () => {
+        const tab = root.getElementById(`drawer-tab-${view}`);
+        if (tab && tab.getAttribute('aria-expanded') !== 'true') tab.click();
+        focusOn(root.querySelector<HTMLElement>(`#view-${view}:not([hidden]) h2`) ?? (tab ? root.getElementById('drawer-title') : null));
+      },
     })),
     { key: 'p', label: 'help.toParameters', run: () => focusOn(root.querySelector<HTMLElement>('.controls input[type="range"], .controls select')) },
     { key: 'l', label: 'help.toLanguage', run: () => focusOn(root.getElementById('lang')) },

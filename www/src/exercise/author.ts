@@ -78,9 +78,9 @@ export function authorView(core: LabCore, panel: Panel): HTMLElement {
       const upper = el('input', { type: 'number', step: 'any', value: p.spec.max, class: 'num', 'aria-label': t('optimise.upper', { key: p.key }) });
       return { key: p.key, box, lower, upper, row: el('li', {}, el('label', {}, box, ` ${p.spec.symbol} (${p.key})`), ' ', lower, ' … ', upper) };
     });
-    const figure = el('select', { id: 'author-figure' }, ...FIGURES.map((f, i) => el('option', { value: i }, f.label())));
-    const side = el('select', { id: 'author-side' }, el('option', { value: 'max' }, '≤'), el('option', { value: 'min' }, '≥'));
-    const value = el('input', { type: 'number', step: 'any', id: 'author-value', class: 'num' });
+    const figure = el('select', { id: 'author-figure', 'aria-label': t('author.goalFigure') }, ...FIGURES.map((f, i) => el('option', { value: i }, f.label())));
+    const side = el('select', { id: 'author-side', 'aria-label': t('author.goalSide') }, el('option', { value: 'max' }, '≤'), el('option', { value: 'min' }, '≥'));
+    const value = el('input', { type: 'number', step: 'any', id: 'author-value', class: 'num', 'aria-label': t('author.goalValue') });
     const current = el('span', { class: 'hint', id: 'author-current' });
     const add = el('button', { type: 'button', id: 'author-add' }, t('author.addGoal'));
     const goals: object[] = [];

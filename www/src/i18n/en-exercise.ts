@@ -49,6 +49,9 @@ export const enExercise = {
   'author.copyElement': 'Copy <servodyn-panel> line',
   'author.copyIframe': 'Copy <iframe> line',
   'author.download': 'Download exercise file',
+  'author.goalFigure': 'figure of the goal',
+  'author.goalSide': 'bound of the goal (at most, at least)',
+  'author.goalValue': 'limit of the goal',
 } satisfies Record<string, string>;
 
 addEnglish(enExercise);

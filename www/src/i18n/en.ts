@@ -96,7 +96,7 @@ export const en = {
   'view.roots': 'Root plane',
   'view.figures': 'Figures',
   'view.sweep': 'Sweeps & influence',
-  'view.roots.hint': 'Green: stability field Re s < 0. Blue sector: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.',
+  'view.roots.hint': 'Green: stability field Re s < 0. Blue: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.',
 
   // figures and their definitions
   'definitions.title': 'Definitions',
@@ -278,4 +278,28 @@ export const en = {
   // measured data and identification
   'measured.file': 'measured data file (CSV/TSV)',
   'fit.start': 'start value of {key}',
+
+  // the front panel's arrangement, drawers and marks
+  'views.shown': 'Views shown',
+  'views.earlier': 'Move earlier',
+  'views.later': 'Move later',
+  'views.collapse': 'Collapse',
+  'views.maximise': 'Maximise',
+  'views.restore': 'Restore',
+  'views.collapsedShelf': 'Collapsed views',
+  'drawers.label': 'Secondary work',
+  'drawers.close': 'Close the drawer',
+  'drawers.closeTitle': 'Close (Esc)',
+  'drawers.exercise': 'Exercise',
+  'drawers.measured': 'Measured data',
+  'measured.loading': 'The measured-data view loads once the first figures are on screen…',
+  'figures.key': 'Key figures',
+  'figures.alarm': 'Unstable',
+  'export.png': 'Panel as PNG',
+  'export.svg': 'Panel as SVG',
+  'export.menu': 'Export',
+  'marks.title': 'Mark the figures where they are read: rise band, settling band, overshoot peak, t_r',
+  'marks.label': 'marks',
+  'marks.riseBand': 'rise band {low}–{high} %',
+  'marks.overshoot': 'overshoot {value}',
 } satisfies Record<string, string>;

@@ -1,6 +1,6 @@
 // The controls column of the instrument: model, units and theme; the design (parameter sliders
-// or block chain, from the model's profile); the command; control and corrections; optimisation;
-// the pinned comparison. Each section edits the live state in place and tells the controller.
+// or block chain, from the model's profile); the command; control and corrections; the pinned
+// comparison (optimisation opens as a drawer, panel.ts). Each section edits the live state in place and tells the controller.
 import type { Catalogue, Core, ModelProfile } from '../core';
 import { el } from '../dom';
 import { coreText, t } from '../i18n';
@@ -137,7 +137,6 @@ export function controlSections(ctx: ControlsContext): HTMLElement[] {
     section('control', t('control.title'), controlForm({
       core: ctx.core, catalogue: ctx.catalogue, state, profile, changed: (heavy) => ctx.loop.changed(heavy), rebuild: ctx.rebuildControls,
     })),
-    section('optimise', t('optimise.title'), ctx.optimise.element),
     comparisonSection(ctx),
   );
   return sections;

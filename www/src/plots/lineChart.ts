@@ -8,7 +8,7 @@ import uPlot from 'uplot';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { t } from '../i18n';
-import { widthOf } from './autosize';
+import { heightOf, widthOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
 import { plotMenu } from './menu';
 import { axis, PLOT_HEIGHT } from './theme';
@@ -35,6 +35,9 @@ export interface ChartOptions {
   height?: number;
   /** Horizontal reference line (e.g. 0 dB, −180°). */
   reference?: number;
+  /** Grid lines of the x axis without its numbers and label: a chart stacked above another
+   *  with the same x axis (the bottom one carries them). */
+  bareX?: boolean;
 }
 
 /** A mounted chart. */
@@ -46,6 +49,8 @@ export interface LineChart {
   setOverlay(overlay: Overlay | null): void;
   /** The text alternative's second part: the key numbers of what is drawn (after "y against x"). */
   setDescription(text: string): void;
+  /** Paint again (after an overlay changed without new data). */
+  redraw(): void;
 }
 
 /** Paints on a drawn uPlot chart (canvas pixels, via `u.valToPos(…, true)`). */
@@ -59,7 +64,7 @@ export function createLineChart(options: ChartOptions): LineChart {
   const reset = el('button', { type: 'button', class: 'small', title: t('plot.resetTitle') }, t('plot.reset'));
   const png = el('button', { type: 'button', class: 'small' }, 'PNG');
   const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
-  const element = el('div', { class: 'chart', 'data-chart': options.name }, plotMenu(options.name, reset, png, csvButton), box);
+  const element = el('div', { class: options.bareX ? 'chart' : 'chart x-axis', 'data-chart': options.name }, plotMenu(options.name, reset, png, csvButton), box);
   let chart: uPlot | undefined;
   let signature = '';
   let labels = { x: options.xLabel, y: options.yLabel };
@@ -93,11 +98,13 @@ export function createLineChart(options: ChartOptions): LineChart {
     ];
     const opts: uPlot.Options = {
       width: widthOf(box),
-      height: options.height ?? PLOT_HEIGHT,
+      height: heightOf(box, options.height ?? PLOT_HEIGHT),
       scales: { x: options.logX ? { time: false, distr: 3, log: 10 } : { time: false } },
       series,
       axes: [
-        axis(labels.x, { grid: { stroke: GRID, width: 1 }, stroke: ink }),
+        options.bareX
+          ? axis('', { grid: { stroke: GRID, width: 1 }, stroke: ink, size: 6, labelSize: 0, values: (_u, splits) => splits.map(() => '') })
+          : axis(labels.x, { grid: { stroke: GRID, width: 1 }, stroke: ink, size: 34, labelSize: 16, labelGap: 0 }),
         axis(labels.y, { grid: { stroke: GRID, width: 1 }, stroke: ink }),
       ],
       cursor: { drag: { x: true, y: false }, ...(options.sync ? { sync: { key: options.sync } } : {}) },
@@ -169,7 +176,9 @@ export function createLineChart(options: ChartOptions): LineChart {
     downloadText(`${options.name}.csv`, csv([labels.x, ...current.map((c) => c.label)], rows), 'text/csv');
   });
   new ResizeObserver(() => {
-    if (chart && widthOf(box) !== chart.width) chart.setSize({ width: widthOf(box), height: chart.height });
+    if (!chart) return;
+    const [width, height] = [widthOf(box), heightOf(box, options.height ?? PLOT_HEIGHT)];
+    if (width !== chart.width || height !== chart.height) chart.setSize({ width, height });
   }).observe(box);
 
   return {
@@ -178,6 +187,7 @@ export function createLineChart(options: ChartOptions): LineChart {
     setOverlay: (next) => {
       overlay = next;
     },
+    redraw: () => chart?.redraw(false, false),
     setLabels: (x, y) => {
       labels = { x, y };
       label();

@@ -7,6 +7,7 @@
 import { el } from '../dom';
 import { t } from '../i18n';
 import { formatNumber } from '../format';
+import { heightOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
 import { plotMenu } from './menu';
 
@@ -77,7 +78,7 @@ function tickStep(span: number): number {
 }
 
 /** Create an x–y plot with axis labels. */
-export function createXyPlot(name: string, xLabel: string, yLabel: string, height = 320, options: XyOptions = {}): XyPlot {
+export function createXyPlot(name: string, xLabel: string, yLabel: string, fallbackHeight = 320, options: XyOptions = {}): XyPlot {
   const alt = t('plot.against', { x: xLabel, y: yLabel });
   const canvas = el('canvas', { class: 'xy-canvas', role: 'img', 'aria-label': alt });
   const caption = el('p', { class: 'chart-caption', 'aria-live': 'polite' });
@@ -87,6 +88,8 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
   const png = el('button', { type: 'button', class: 'small' }, 'PNG');
   const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
   const element = el('div', { class: 'chart', 'data-chart': name }, plotMenu(name, reset, png, csvButton, ...(options.tools ?? [])), canvas, caption, legend, readout);
+  /** Canvas height (CSS px) of the last draw. */
+  let height = fallbackHeight;
   let series: readonly XySeries[] = [];
   let paintBackground: Background | undefined;
   let extras: XyExtras = {};
@@ -129,6 +132,8 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, heigh
   };
 
   const draw = (): void => {
+    // The cell's height where the layout fixes it (less the caption, legend and read-out).
+    height = heightOf(element, fallbackHeight, caption.offsetHeight + legend.offsetHeight + readout.offsetHeight);
     const width = Math.max(240, Math.floor(element.clientWidth || 480));
     const ratio = window.devicePixelRatio || 1;
     if (canvas.width !== Math.round(width * ratio) || canvas.height !== Math.round(height * ratio)) {
