@@ -280,6 +280,10 @@ try {
       await page.waitForSelector('#error-figures tr[data-characteristic="velocity"]', { timeout: 60000 });
     }],
     ['exercise drawer, its form open', async (page) => { await openDrawer(page, 'exercise'); await page.click('#author-open'); await page.waitForSelector('#author-figure'); }],
+    ['typed transfer-function page', async (page) => {
+      // The wide exercise drawer stands in the controls' place: close it first.
+      if (await page.isVisible('#drawer-close')) await page.click('#drawer-close');
+      await page.selectOption('#model', 'tf'); await page.waitForFunction(() => /\d/.test(document.querySelector('table.figures td.value')?.textContent ?? '')); }],
     ['help overlay', async (page) => { await page.click('#help-open'); await page.waitForSelector('dialog#help[open]'); }],
   ];
   const pages = [

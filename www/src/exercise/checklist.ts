@@ -28,7 +28,7 @@ export function checklistView(): { element: HTMLElement; update(c: Checklist): v
         'li',
         { class: g.met ? 'goal met' : 'goal unmet', 'data-goal': i, 'data-met': String(g.met) },
         el('span', { class: 'goal-mark', 'aria-hidden': 'true' }, g.met ? '✔' : '✘'),
-        el('span', { class: 'goal-label' }, g.label),
+        el('span', { class: 'goal-label' }, coreSentence(g.label)),
         el('span', { class: 'goal-value' }, g.value === null ? `— (${g.undefined ? coreSentence(g.undefined) : t('figures.undefined')})` : formatNumber(g.value, g.unit)),
         el('span', { class: 'goal-bound' }, boundText(g.bound, g.unit, g.tolerance)),
         el('span', { class: 'visually-hidden' }, g.met ? t('exercise.met') : t('exercise.notMet')),

@@ -3,8 +3,9 @@
 // where the gain and phase crossovers of the margins are read.
 import uPlot from 'uplot';
 
+import { t } from '../i18n';
 import { autosize, widthOf } from './autosize';
-import { axis, PALETTE, PLOT_HEIGHT } from './theme';
+import { axis, hoverValue, PALETTE, PLOT_HEIGHT } from './theme';
 
 /** A live Bode diagram: call `update` with ω (rad/s), |G| in dB and ∠G in degrees. */
 export interface BodePlot {
@@ -23,17 +24,17 @@ export function createBodePlot(magContainer: HTMLElement, phaseContainer: HTMLEl
       height: PLOT_HEIGHT,
       scales: { x: { time: false, distr: 3, log: 10 } },
       series: [
-        { label: 'ω (rad/s)' },
-        { label, stroke: color, width: 2, points: { show: false } },
+        { label: 'ω (rad/s)', value: hoverValue },
+        { label, value: hoverValue, stroke: color, width: 2, points: { show: false } },
       ],
-      axes: [axis('angular frequency ω (rad/s)'), axis(yLabel)],
+      axes: [axis(t('tf.frequency')), axis(yLabel)],
       cursor: { sync: { key: sync } },
       hooks: { draw: [(u) => drawReference(u, reference)] },
     };
     return new uPlot(options, [[], []], container);
   };
-  const mag = panel(magContainer, '|G(jω)| (dB)', 'magnitude (dB)', PALETTE.blue, 0);
-  const phase = panel(phaseContainer, '∠G(jω) (°)', 'phase (°)', PALETTE.vermillion, -180);
+  const mag = panel(magContainer, '|G(jω)| (dB)', t('tf.magnitude'), PALETTE.blue, 0);
+  const phase = panel(phaseContainer, '∠G(jω) (°)', t('tf.phase'), PALETTE.vermillion, -180);
   const stops = [autosize(mag, magContainer), autosize(phase, phaseContainer)];
   return {
     update: (w, magDb, phaseDeg) => {

@@ -6,12 +6,11 @@
 import uPlot from 'uplot';
 
 import { el } from '../dom';
-import { formatNumber } from '../format';
 import { t } from '../i18n';
 import { heightOf, widthOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
 import { plotMenu } from './menu';
-import { axis, PLOT_HEIGHT } from './theme';
+import { axis, hoverValue, PLOT_HEIGHT } from './theme';
 
 /** One curve: samples `y` at `x`, its label, colour and style. */
 export interface Curve {
@@ -82,13 +81,11 @@ export function createLineChart(options: ChartOptions): LineChart {
     // Canvas text cannot use CSS variables: read the theme's ink colour at build time (a theme
     // change alters the signature below, so the chart is rebuilt in the new colours).
     const ink = getComputedStyle(element).color || '#1b1b1b';
-    // The hover read-out in the UI's language (uPlot's own formatting follows the browser's).
-    const value = (_u: uPlot, v: number | null): string => (v === null ? '--' : formatNumber(v));
     const series: uPlot.Series[] = [
-      { label: labels.x, value },
+      { label: labels.x, value: hoverValue },
       ...curves.map((c) => ({
         label: c.label,
-        value,
+        value: hoverValue,
         stroke: c.color,
         width: c.width ?? (c.dashed ? 1.5 : 2),
         ...(c.dashed ? { dash: [6, 4] } : {}),

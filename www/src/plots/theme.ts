@@ -1,7 +1,7 @@
 // Shared look of every plot: a colour-blind-safe palette (Okabe & Ito, 2008) and axis styling.
 import type uPlot from 'uplot';
 
-import { localDecimal } from '../format';
+import { formatNumber, localDecimal } from '../format';
 
 /** Okabe–Ito colours, distinguishable with the common colour-vision deficiencies. */
 export const PALETTE = {
@@ -36,6 +36,9 @@ export function seriesColours(): { live: string; reference: string; mark: string
   const [live, reference, mark, ...family] = SERIES_COLOURS[dark ? 'dark' : 'light'];
   return { live, reference, mark, family };
 }
+
+/** uPlot's hover read-out of a value, in the UI's language (uPlot's own follows the browser's). */
+export const hoverValue = (_u: uPlot, v: number | null): string => (v === null ? '--' : formatNumber(v));
 
 /** Axis with a label and a light grid. */
 export function axis(label: string, extra: Partial<uPlot.Axis> = {}): uPlot.Axis {

@@ -1,8 +1,9 @@
 // A time-response plot (output against time), e.g. the step response.
 import uPlot from 'uplot';
 
+import { t } from '../i18n';
 import { autosize, widthOf } from './autosize';
-import { axis, PALETTE, PLOT_HEIGHT } from './theme';
+import { axis, hoverValue, PALETTE, PLOT_HEIGHT } from './theme';
 
 /** A live time plot: call `update` with new samples, the axes rescale. */
 export interface TimePlot {
@@ -17,10 +18,10 @@ export function createTimePlot(container: HTMLElement, seriesLabel: string, yLab
     height: PLOT_HEIGHT,
     scales: { x: { time: false } },
     series: [
-      { label: 't (s)' },
-      { label: seriesLabel, stroke: PALETTE.blue, width: 2, points: { show: false } },
+      { label: 't (s)', value: hoverValue },
+      { label: seriesLabel, value: hoverValue, stroke: PALETTE.blue, width: 2, points: { show: false } },
     ],
-    axes: [axis('time t (s)'), axis(yLabel)],
+    axes: [axis(t('tf.time')), axis(yLabel)],
     legend: { show: true },
   };
   const chart = new uPlot(options, [[], []], container);

@@ -2,78 +2,78 @@
 import type { MarginsReport, StepInfo } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { t, type MessageKey } from '../i18n';
 
 interface Row<T> {
-  name: string;
-  definition: string;
+  /** Message keys of the name and the definition. */
+  name: MessageKey;
+  definition: MessageKey;
   value: (record: T) => string;
 }
 
 const STEP_ROWS: Row<StepInfo>[] = [
   {
-    name: 'Rise time',
-    definition: 'time to go from 10 % to 90 % of the steady-state value',
+    name: 'tf.riseTime',
+    definition: 'tf.riseTime.definition',
     value: (s) => formatNumber(s.rise_time, 's'),
   },
   {
-    name: 'Settling time',
-    definition: 'time after which the response stays within ±2 % of the steady-state value',
+    name: 'tf.settlingTime',
+    definition: 'tf.settlingTime.definition',
     value: (s) => formatNumber(s.settling_time, 's'),
   },
   {
-    name: 'Overshoot',
-    definition: '(peak − steady state) / |steady state|, in %',
+    name: 'tf.overshoot',
+    definition: 'tf.overshoot.definition',
     value: (s) => formatNumber(s.overshoot, '%'),
   },
   {
-    name: 'Undershoot',
-    definition: 'largest excursion opposite to the steady state, / |steady state|, in %',
+    name: 'tf.undershoot',
+    definition: 'tf.undershoot.definition',
     value: (s) => formatNumber(s.undershoot, '%'),
   },
-  { name: 'Peak', definition: 'largest absolute value of the response', value: (s) => formatNumber(s.peak) },
-  { name: 'Peak time', definition: 'time at which the peak occurs', value: (s) => formatNumber(s.peak_time, 's') },
+  { name: 'tf.peak', definition: 'tf.peak.definition', value: (s) => formatNumber(s.peak) },
+  { name: 'tf.peakTime', definition: 'tf.peakTime.definition', value: (s) => formatNumber(s.peak_time, 's') },
   {
-    name: 'Steady state',
-    definition: 'final value of the step response (the DC gain)',
+    name: 'tf.steadyState',
+    definition: 'tf.steadyState.definition',
     value: (s) => formatNumber(s.steady_state),
   },
 ];
 
 const MARGIN_ROWS: Row<MarginsReport>[] = [
   {
-    name: 'Gain margin',
-    definition: '1 / |G(jω₁₈₀)| at the phase crossover ω₁₈₀ (phase −180°)',
+    name: 'tf.gainMargin',
+    definition: 'tf.gainMargin.definition',
     value: (m) => (m.gain_margin === null ? '—' : `${formatNumber(m.gain_margin)} (${formatNumber(m.gain_margin_db, 'dB')})`),
   },
   {
-    name: 'Phase crossover ω₁₈₀',
-    definition: 'frequency where the phase crosses −180°',
+    name: 'tf.phaseCrossover',
+    definition: 'tf.phaseCrossover.definition',
     value: (m) => formatNumber(m.phase_crossover, 'rad/s'),
   },
   {
-    name: 'Phase margin',
-    definition: '180° + ∠G(jω_c) at the gain crossover ω_c (|G| = 1)',
+    name: 'tf.phaseMargin',
+    definition: 'tf.phaseMargin.definition',
     value: (m) => formatNumber(m.phase_margin, '°'),
   },
   {
-    name: 'Gain crossover ω_c',
-    definition: 'frequency where |G(jω)| = 1 (0 dB)',
+    name: 'tf.gainCrossover',
+    definition: 'tf.gainCrossover.definition',
     value: (m) => formatNumber(m.gain_crossover, 'rad/s'),
   },
   {
-    name: 'Delay margin',
-    definition: 'extra dead time the loop tolerates: phase margin (rad) / ω_c',
+    name: 'tf.delayMargin',
+    definition: 'tf.delayMargin.definition',
     value: (m) => formatNumber(m.delay_margin, 's'),
   },
   {
-    name: 'Bandwidth',
-    definition: 'lowest frequency where |G| falls 3 dB below its DC value',
+    name: 'tf.bandwidth',
+    definition: 'tf.bandwidth.definition',
     value: (m) => formatNumber(m.bandwidth, 'rad/s'),
   },
 ];
 
-const NO_STEP_METRICS =
-  'No step metrics: the system is unstable or integrating (no steady state), its steady state is zero, or the response never rises toward it.';
 
 /** Two tables of figures; `update` refreshes every value. */
 export interface Figures {
@@ -88,7 +88,7 @@ function table<T>(caption: string, note: string, rows: Row<T>[]): { element: HTM
     'table',
     { class: 'figures' },
     el('caption', {}, caption, el('span', { class: 'note' }, note)),
-    el('tbody', {}, ...rows.map((row, i) => el('tr', {}, el('th', { scope: 'row' }, row.name), cells[i] as HTMLElement, el('td', { class: 'definition' }, row.definition)))),
+    el('tbody', {}, ...rows.map((row, i) => el('tr', {}, el('th', { scope: 'row' }, t(row.name)), cells[i] as HTMLElement, el('td', { class: 'definition' }, t(row.definition))))),
   );
   return {
     element,
@@ -99,9 +99,9 @@ function table<T>(caption: string, note: string, rows: Row<T>[]): { element: HTM
 
 /** Build the figures panel. */
 export function createFigures(): Figures {
-  const step = table('Step response', 'unit step at t = 0; — where a metric does not exist', STEP_ROWS);
-  const undefinedNote = el('p', { class: 'note', hidden: true }, NO_STEP_METRICS);
-  const margins = table('Stability margins', 'G taken as the open loop of a unity negative-feedback loop; — where a margin does not exist', MARGIN_ROWS);
+  const step = table(t('tf.stepTable'), t('tf.stepNote'), STEP_ROWS);
+  const undefinedNote = el('p', { class: 'note', hidden: true }, t('tf.noStepMetrics'));
+  const margins = table(t('tf.marginsTable'), t('tf.marginsNote'), MARGIN_ROWS);
   const element = el(
     'div',
     { class: 'figures-panel', 'aria-live': 'polite' },

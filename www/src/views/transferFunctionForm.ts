@@ -3,6 +3,7 @@
 import { parseCoefficients, polynomialText } from '../coefficients';
 import type { System, TfSpec } from '../core';
 import { el } from '../dom';
+import { t, type MessageKey } from '../i18n';
 
 /** Field names as the core spells them in its error messages. */
 type Field = 'num' | 'den' | 'delay';
@@ -24,10 +25,10 @@ export interface FormDefaults {
   delay: string;
 }
 
-const LABELS: Record<Field, { label: string; hint: string }> = {
-  num: { label: 'Numerator', hint: 'coefficients, highest power of s first' },
-  den: { label: 'Denominator', hint: 'coefficients, highest power of s first' },
-  delay: { label: 'Dead time Tt (s)', hint: 'G(s) is multiplied by e^(−s·Tt)' },
+const LABELS: Record<Field, { label: MessageKey; hint: MessageKey }> = {
+  num: { label: 'tf.numerator', hint: 'tf.coefficientsHint' },
+  den: { label: 'tf.denominator', hint: 'tf.coefficientsHint' },
+  delay: { label: 'tf.delay', hint: 'tf.delayHint' },
 };
 
 /** Build the form; `onChange` runs after every edit. */
@@ -52,15 +53,15 @@ export function createTransferFunctionForm(
     return el(
       'div',
       { class: 'field' },
-      el('label', { for: id }, LABELS[field].label),
+      el('label', { for: id }, t(LABELS[field].label)),
       inputs[field],
-      el('p', { class: 'hint', id: `${id}-hint` }, LABELS[field].hint),
+      el('p', { class: 'hint', id: `${id}-hint` }, t(LABELS[field].hint)),
       errors[field],
     );
   });
   const formula = el('output', { class: 'formula', 'aria-live': 'polite' });
   const general = el('p', { class: 'field-error', role: 'alert' });
-  const element = el('form', { class: 'tf-form', 'aria-label': 'Transfer function' }, ...fields, formula, general);
+  const element = el('form', { class: 'tf-form', 'aria-label': t('tf.form') }, ...fields, formula, general);
 
   const value = (): { tf: Required<TfSpec> } => ({
     tf: {

@@ -3,6 +3,7 @@
 import type { Core, System } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
+import { t } from '../i18n';
 import { formatComplex } from '../format';
 import { createBodePlot } from '../plots/bodePlot';
 import { createTimePlot } from '../plots/timePlot';
@@ -32,7 +33,7 @@ export function mountTransferFunctionPage(root: HTMLElement, core: Core): void {
       stepPlot.update(step.t, step.y);
       bodePlot.update(bode.w, bode.mag_db, bode.phase_deg);
       figures.update(info, margins);
-      poles.textContent = `Poles: ${p.length === 0 ? 'none' : p.map((z) => formatComplex(z)).join(', ')}`;
+      poles.textContent = t('tf.poles', { poles: p.length === 0 ? t('tf.none') : p.map((z) => formatComplex(z)).join('; ') });
     } catch (err) {
       form.showError(errorMessage(err));
     }
@@ -40,19 +41,19 @@ export function mountTransferFunctionPage(root: HTMLElement, core: Core): void {
 
   const form = createTransferFunctionForm(DEFAULTS, compute);
   root.replaceChildren(
-    el('section', { class: 'panel input-panel', 'aria-label': 'System' }, el('h2', {}, 'System'), form.element, poles),
+    el('section', { class: 'panel input-panel', 'aria-label': t('tf.system') }, el('h2', {}, t('tf.system')), form.element, poles),
     el(
       'section',
-      { class: 'panel plots-panel', 'aria-label': 'Plots' },
-      el('h2', {}, 'Step response'),
+      { class: 'panel plots-panel', 'aria-label': t('tf.plots') },
+      el('h2', {}, t('tf.stepPlot')),
       stepBox,
-      el('h2', {}, 'Bode diagram'),
+      el('h2', {}, t('tf.bodePlot')),
       magBox,
       phaseBox,
     ),
-    el('section', { class: 'panel', 'aria-label': 'Figures' }, el('h2', {}, 'Figures'), figures.element),
+    el('section', { class: 'panel', 'aria-label': t('view.figures') }, el('h2', {}, t('view.figures')), figures.element),
   );
-  const stepPlot = createTimePlot(stepBox, 'y(t)', 'output y');
+  const stepPlot = createTimePlot(stepBox, 'y(t)', t('tf.output'));
   const bodePlot = createBodePlot(magBox, phaseBox);
   compute(form.value());
 }
