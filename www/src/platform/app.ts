@@ -1,6 +1,7 @@
 // The platform around the panel on a page of its own (index.html, the standalone file): choose
-// the state to open with (the URL's, else the autosave, else the study's defaults), keep the URL
-// and the autosave in step, offer sharing and project files, register the service worker.
+// the state to open with (the URL's, else the autosave, else the study's defaults) and the
+// language (the state's, else the browser's), keep the URL and the autosave in step, offer
+// sharing, project files, the language switch and the keyboard help, register the service worker.
 import './platform.css';
 
 import { helpButton, installShortcuts } from '../access/shortcuts';
@@ -9,16 +10,18 @@ import { el } from '../dom';
 import { browserLanguage, language, setLanguage, t, translatePage } from '../i18n';
 import { languageSwitch } from '../i18n/switch';
 import type { MountPanel, Panel, PanelState } from '../panelState';
-import { type Autosaver, createAutosaver, loadAutosave } from '../state/autosave';
+import { type Autosaver, autosaveText, createAutosaver, keepRefused } from '../state/autosave';
 import { coreVocabulary } from '../state/catalogue';
 import { StateError } from '../state/check';
 import { syncUrl, type UrlSync } from '../state/history';
 import type { Vocabulary } from '../state/panelSchema';
+import { readProject } from '../state/project';
 import { decodeState } from '../state/urlCodec';
 import { createNotices } from './notice';
+import type { Notices } from './notice';
 import { afterFirstFigures } from './firstFigures';
 import { registerServiceWorker } from './serviceWorker';
-import { createShareBar, unreadableMessage } from './share';
+import { createShareBar, refusedDownload, unreadableMessage } from './share';
 
 /** Options of `startPlatform`. */
 export interface PlatformOptions {
@@ -26,23 +29,36 @@ export interface PlatformOptions {
   catalogue?: Vocabulary;
 }
 
-/** A state that could not be read: reported once the language is known. */
-interface Unreadable {
-  source: () => string;
-  topic: string;
-  err: StateError;
+/** What a state from outside came as, to offer back when it is refused. */
+interface Refusable {
+  /** The text as it came (a link, the autosave). */
+  text: string;
+  /** The name of its download. */
+  name: string;
+  /** The sentence after the message: what was kept. */
+  kept?: () => string;
+  /** Called once when it is refused (e.g. to keep a refused autosave aside). */
+  onRefused?: () => void;
 }
 
-/** Read a state from `source`, keeping a bad one's error in `failed` (and returning null). */
-function attempt(read: () => PanelState | null, source: () => string, topic: string, failed: Unreadable[]): PanelState | null {
+/** A refusal, reported on the notices once the language is known. */
+type Report = (notices: Notices) => void;
+
+/** Read a state from `source`, keeping the report of a bad one (with the refused text offered
+ *  for download) in `refused`, and returning null. */
+function attempt(read: () => PanelState | null, source: () => string, topic: string, refused: Report[], came: Refusable): PanelState | null {
   try {
     return read();
   } catch (err) {
     if (!(err instanceof StateError)) throw err;
-    failed.push({ source, topic, err });
+    came.onRefused?.();
+    refused.push((notices) => notices.show(topic, unreadableMessage(source(), err, came.kept?.()), 'error', refusedDownload(came.name, came.text)));
     return null;
   }
 }
+
+/** The whole address of this page with `fragment`: what a refused link is saved as. */
+const linkWith = (fragment: string): string => `${location.origin}${location.pathname}${location.search}#${fragment.replace(/^#/, '')}`;
 
 /** Reopen the page in `state`'s language: the state goes to the URL and the autosave first, so
  *  the reload opens exactly this design (every view is rebuilt with the new catalogue). */
@@ -65,20 +81,32 @@ export async function startPlatform(
 ): Promise<Panel> {
   // A core that fails to load is reported by the panel itself; states are then checked without ranges.
   const catalogue = options.catalogue ?? (await loadCore().then(coreVocabulary, () => undefined));
-  const failed: Unreadable[] = [];
-  const fromUrl = attempt(() => decodeState(location.hash, catalogue), () => t('source.link'), 'link', failed);
-  const initial =
-    fromUrl ?? attempt(() => loadAutosave(catalogue), () => t('source.autosave'), 'autosave', failed) ?? undefined;
+  const refused: Report[] = [];
+  const fromUrl = attempt(() => decodeState(location.hash, catalogue), () => t('source.link'), 'link', refused, {
+    text: linkWith(location.hash),
+    name: 'servodyn-refused-link.txt',
+  });
+  // A refused autosave is kept aside before anything can overwrite it (the next change saves).
+  const saved = autosaveText();
+  const fromAutosave = (): PanelState | null =>
+    attempt(() => (saved === null ? null : readProject(saved, catalogue)), () => t('source.autosave'), 'autosave', refused, {
+      text: saved ?? '',
+      name: 'servodyn-refused-autosave.json',
+      kept: () => t('notice.keptAside'),
+      onRefused: () => keepRefused(saved ?? ''),
+    });
+  const initial = fromUrl ?? fromAutosave() ?? undefined;
   // A saved state keeps its language (English when it has none); a first visit takes the browser's.
   const lang = initial?.lang ?? browserLanguage();
   await setLanguage(lang);
   translatePage();
   const notices = createNotices();
-  failed.forEach((f) => notices.show(f.topic, unreadableMessage(f.source(), f.err), 'error'));
+  refused.forEach((report) => report(notices));
   const panel = mountPanel(root, initial ?? { lang });
 
   const autosaver = createAutosaver();
-  // A state put in by the platform (a file, Back/Forward) is saved like a change by the user.
+  // A state put in by the platform (a file, Back/Forward) is saved like a change by the user; one
+  // in another language reopens the page in it.
   const apply = (state: PanelState): void => {
     if (state.lang !== language()) {
       reopenIn(state, url, autosaver);
@@ -87,7 +115,14 @@ export async function startPlatform(
     panel.setState(state);
     changed(panel.getState());
   };
-  const url = syncUrl(panel, apply, 'push', (err) => notices.show('link', unreadableMessage(t('source.link'), err), 'error'), catalogue);
+  const url = syncUrl(
+    panel,
+    apply,
+    'push',
+    (err, fragment) =>
+      notices.show('link', unreadableMessage(t('source.link'), err), 'error', refusedDownload('servodyn-refused-link.txt', linkWith(fragment))),
+    catalogue,
+  );
   const changed = (state: PanelState): void => {
     autosaver.schedule(state);
     url.changed(state);

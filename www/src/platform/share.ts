@@ -9,7 +9,7 @@ import type { Vocabulary } from '../state/panelSchema';
 import { presetQuery } from '../state/presetQuery';
 import { MAX_PROJECT_BYTES, projectFile, projectFileName, readProject } from '../state/project';
 import { diffFromDefault, encodeState } from '../state/urlCodec';
-import type { Notices } from './notice';
+import type { NoticeAction, Notices } from './notice';
 
 /** The single-file build beside the page (scripts/build-standalone.mjs). */
 const STANDALONE = 'servodyn-standalone.html';
@@ -57,16 +57,22 @@ export async function copyText(text: string): Promise<boolean> {
 }
 
 /** Offer `text` as a file download named `name`. */
-export function download(name: string, text: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+export function download(name: string, text: string, type = 'application/json'): void {
+  const url = URL.createObjectURL(new Blob([text], { type }));
   const link = el('a', { href: url, download: name });
   link.click();
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
 /** Message for a state that could not be read from `source` (a link, a file, the autosave). */
-export function unreadableMessage(source: string, err: StateError): string {
-  return t('notice.unreadable', { source, message: err.message });
+export function unreadableMessage(source: string, err: StateError, kept = t('notice.unchanged')): string {
+  return t('notice.unreadable', { source, message: err.message, kept });
+}
+
+/** The notice button that downloads `text` (a state that was refused) as `name`: nothing the
+ *  user brought is lost, even when it cannot be opened. */
+export function refusedDownload(name: string, text: string): NoticeAction {
+  return { label: t('notice.downloadRefused'), run: () => download(name, text, 'text/plain') };
 }
 
 /** Options of the share bar. */
@@ -139,7 +145,7 @@ export function createShareBar(
         } catch (err) {
           if (!(err instanceof StateError)) throw err;
           notices.clear('share');
-          notices.show('import', unreadableMessage(t('source.projectFile', { name: file.name }), err), 'error');
+          notices.show('import', unreadableMessage(t('source.projectFile', { name: file.name }), err), 'error', refusedDownload(`refused-${file.name}`, text));
         }
       },
       () => notices.show('import', t('share.fileUnreadable', { name: file.name }), 'error'),
