@@ -283,7 +283,11 @@ try {
     ['typed transfer-function page', async (page) => {
       // The wide exercise drawer stands in the controls' place: close it first.
       if (await page.isVisible('#drawer-close')) await page.click('#drawer-close');
-      await page.selectOption('#model', 'tf'); await page.waitForFunction(() => /\d/.test(document.querySelector('table.figures td.value')?.textContent ?? '')); }],
+      await page.selectOption('#model', 'tf');
+      // Its figures: the instrument's own table, or the classic page's (before it joined the frame).
+      await page.waitForFunction(() => [...document.querySelectorAll('table.figures td.value, .figures-view td.value')].some((td) => td.isConnected && /\d/.test(td.textContent ?? '')), null, { timeout: 60000 });
+      await page.waitForTimeout(500);
+    }],
     ['help overlay', async (page) => { await page.click('#help-open'); await page.waitForSelector('dialog#help[open]'); }],
   ];
   const pages = [
@@ -327,6 +331,14 @@ try {
         await check(`${view.name} shows its instrument (${lang}, ${theme})`, async () => {
           try { await view.ready(p); } catch (err) { ready = false; throw err; }
         });
+        if (ready && view.name !== 'embed page' && !dark) {
+          await check(`${view.name} speaks ${lang}`, async () => {
+            const words = await p.evaluate(() => [document.querySelector('.exercise-check'), ...[...document.querySelectorAll('servodyn-panel')].map((e) => e.shadowRoot?.querySelector('.exercise-check'))]
+              .filter((b) => b).map((b) => b.textContent));
+            const expected = lang === 'ro' ? 'Verifică' : 'Check';
+            assert(words.length > 0 && words.every((w) => w === expected), `the Check buttons read ${JSON.stringify(words)}`);
+          });
+        }
         if (ready) await scan(p, `${view.name}, ${lang}, ${theme}`, shot(view.name));
         await c.close();
       }
