@@ -1,6 +1,6 @@
 // The keyboard help overlay: a modal `<dialog>` (it keeps the focus inside; Esc closes it) listing
 // the page shortcuts and the keys of the controls themselves (the browser's own behaviour).
-// Fetched when it first opens (shortcuts.ts), with its messages.
+// Fetched with the shortcuts on first use (keys.ts), with its messages.
 import './help.css';
 
 import { el } from '../dom';

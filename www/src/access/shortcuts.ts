@@ -1,10 +1,7 @@
-// Keyboard access beyond Tab: page shortcuts (jump to a view, to the parameters, to the language
-// switch) and `?` for the help overlay that lists them with the keys of sliders, menus and plots
-// (help.ts, fetched when it first opens), and a visible focus ring (access.css). A shortcut never
-// fires while the user types in a field.
-
-import { el } from '../dom';
-import { t, type MessageKey } from '../i18n';
+// The page shortcuts (jump to a view or open a drawer, go to the parameters or the language
+// switch, `?` for the help overlay), fetched on the first key press or click (keys.ts).
+import { type MessageKey } from '../i18n';
+import { helpDialog } from './help';
 
 /** A page shortcut: its key, what it does (a catalogue key) and the action. */
 export interface Shortcut {
@@ -42,46 +39,19 @@ function pageShortcuts(root: Document): Shortcut[] {
     })),
     { key: 'p', label: 'help.toParameters', run: () => focusOn(root.querySelector<HTMLElement>('.controls input[type="range"], .controls select')) },
     { key: 'l', label: 'help.toLanguage', run: () => focusOn(root.getElementById('lang')) },
+    { key: '?', label: 'help.open', run: () => openHelp(root) },
   ];
 }
 
-/** True when a key press belongs to a field the user types into. */
-function typing(target: EventTarget | null): boolean {
-  if (!(target instanceof HTMLElement)) return false;
-  if (target.isContentEditable || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement) return true;
-  return target instanceof HTMLInputElement && !['range', 'checkbox', 'radio', 'button', 'submit'].includes(target.type);
+let dialog: HTMLDialogElement | null = null;
+
+/** Open the help overlay (built on first use). */
+export function openHelp(root: Document): void {
+  dialog ??= root.body.appendChild(helpDialog(pageShortcuts(root).filter((s) => s.key !== '?')));
+  if (!dialog.open) dialog.showModal();
 }
 
-let installed: { open: () => void } | null = null;
-
-/** A button that opens the help overlay (for the page's tool bar). */
-export function helpButton(): HTMLElement {
-  const button = el('button', { type: 'button', id: 'help-open', 'aria-keyshortcuts': '?', title: t('help.title') }, `? ${t('help.button')}`);
-  button.addEventListener('click', () => installed?.open());
-  return button;
-}
-
-/** Listen for the page shortcuts on `root` once; `?` opens the help, Esc also closes plot menus. */
-export function installShortcuts(root: Document = document): void {
-  if (installed) return;
-  const shortcuts = pageShortcuts(root);
-  let dialog: HTMLDialogElement | null = null;
-  const open = (): void => {
-    void import('./help').then((help) => {
-      dialog ??= root.body.appendChild(help.helpDialog(shortcuts));
-      if (!dialog.open) dialog.showModal();
-    });
-  };
-  installed = { open };
-  root.addEventListener('keydown', (e) => {
-    if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey) return;
-    if (e.key === 'Escape') {
-      root.querySelectorAll('details.chart-menu[open]').forEach((menu) => menu.removeAttribute('open'));
-      return;
-    }
-    if (typing(e.target) || dialog?.open) return;
-    if (e.key === '?') { e.preventDefault(); open(); return; }
-    const shortcut = shortcuts.find((s) => s.key === e.key.toLowerCase());
-    if (shortcut) { e.preventDefault(); shortcut.run(); }
-  });
+/** Do what the shortcut `key` does. */
+export function run(root: Document, key: string): void {
+  pageShortcuts(root).find((s) => s.key === key)?.run();
 }

@@ -10,7 +10,7 @@ import '../platform/platform.css';
 import './exercise.css';
 
 import { el } from '../dom';
-import { installShortcuts } from '../access/shortcuts';
+import { installShortcuts } from '../access/keys';
 import { browserLanguage, LANGUAGES, setLanguage, t, translatePage } from '../i18n';
 import '../i18n/en-exercise';
 import { documentFromFragment } from './author';

@@ -2,11 +2,11 @@
 // sliders, open or closed loop, derivative placement, the viscous damper and the loss-flow
 // correction (the core proposes the gradient that moves the drive's poles into the precision
 // field). Everything is computed by the core (`loopSystems`, `lossFlow`).
-import type { Catalogue, Core, LossFlowCorrection, LossFlowRequest, ModelProfile } from '../core';
+import type { Catalogue, Core, LossFlowCorrection, LossFlowRequest, ModelProfile, Placement } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
-import { coreText, t } from '../i18n';
+import { coreText, t, type MessageKey } from '../i18n';
 import type { PanelState } from '../panelState';
 import { designDescription } from './design';
 import { paramSlider } from './slider';
@@ -35,6 +35,10 @@ export function numberField(changed: () => void, id: string, label: string, valu
   return el('div', { class: 'inline-field' }, el('label', { for: id }, label), input, el('span', { class: 'unit' }, unit));
 }
 
+/** Menu names of the derivative placements (the catalogue lists the keys). */
+/** Where a law's derivative terms act, as the menu names it. */
+const PLACEMENT_NAMES: Record<Placement, MessageKey> = { forward: 'control.onError', feedback: 'control.onMeasurement' };
+
 /** Law (from the core's catalogue), its parameter sliders, placement, open/closed loop and
  *  the viscous damper correction. */
 export function controlForm(ctx: ControlContext): HTMLElement {
@@ -57,9 +61,8 @@ export function controlForm(ctx: ControlContext): HTMLElement {
     el('option', { value: 'open', selected: state.loop === 'open' }, t('control.open')));
   loop.addEventListener('change', () => { state.loop = loop.value as PanelState['loop']; changed(); });
   const placement = el('select', { id: 'control-placement', disabled: ctl.law === 'none' },
-    el('option', { value: 'forward', selected: (ctl.placement ?? 'forward') === 'forward' }, t('control.onError')),
-    el('option', { value: 'feedback', selected: ctl.placement === 'feedback' }, t('control.onMeasurement')));
-  placement.addEventListener('change', () => { ctl.placement = placement.value as 'forward' | 'feedback'; changed(); });
+    ...catalogue.placements.map((p) => el('option', { value: p, selected: (ctl.placement ?? catalogue.placements[0]) === p }, t(PLACEMENT_NAMES[p]))));
+  placement.addEventListener('change', () => { ctl.placement = placement.value as Placement; changed(); });
   const damperAllowed = ctx.profile.damper;
   const lossFlow = damperAllowed ? lossFlowForm(ctx) : el('span', {});
   return el('div', {},
@@ -83,7 +86,9 @@ function lossFlowForm(ctx: ControlContext): HTMLElement {
   const label: Record<string, string> = { a_m: t('lossFlow.a_m'), b_m: t('lossFlow.b_m') };
   const gradient = el('select', { id: 'lossflow-gradient' },
     ...gradients.map((g, i) => el('option', { value: g, selected: i === gradients.length - 1 }, label[g] ?? g)));
-  const zeta = el('input', { type: 'number', id: 'lossflow-zeta', value: ctl.lossFlow > 0 ? ctl.lossFlow : 0.3, step: 0.05, min: 0, max: 1, class: 'num' });
+  // ζ_min of the precision field: the state's, else the core's default, within its range.
+  const zetaSpec = ctx.catalogue.zeta_min;
+  const zeta = el('input', { type: 'number', id: 'lossflow-zeta', value: ctl.lossFlow > 0 ? ctl.lossFlow : zetaSpec.default, step: 'any', min: zetaSpec.min, max: zetaSpec.max, class: 'num' });
   const propose = el('button', { type: 'button', id: 'lossflow-propose' }, t('lossFlow.propose'));
   const apply = el('button', { type: 'button', id: 'lossflow-apply', disabled: true }, t('common.apply'));
   const result = el('p', { class: 'hint', id: 'lossflow-result', 'aria-live': 'polite' });

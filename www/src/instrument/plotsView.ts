@@ -1,7 +1,8 @@
 // The plots of the instrument: displacement, velocity and acceleration stacked on a shared time
 // axis; Bode magnitude and phase on a shared log-frequency axis; Nyquist; the root plane with
 // the stability field, the precision field and traced locus branches. Each plot overlays the
-// live design, the swept family and the pinned reference (dashed).
+// live design, the swept family and the pinned reference (dashed); the time plots also a
+// measured record (grey, www/src/measured/).
 import type { ComplexPair, FigureValue, Figures, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
@@ -45,6 +46,14 @@ export interface DesignCurves {
   loopFrequency?: FrequencyFigures | null;
 }
 
+/** A measured record on the time plots (display units; a channel the record lacks is absent). */
+export interface RecordCurves {
+  t: ArrayLike<number>;
+  z?: ArrayLike<number> | undefined;
+  v?: ArrayLike<number> | undefined;
+  a?: ArrayLike<number> | undefined;
+}
+
 /** A family to overlay, with its display factor for the time characteristics. */
 export interface Family {
   result: SweepResult;
@@ -56,7 +65,7 @@ const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${f
 /** Build every plot; `draw` updates them (cheap: setData on unchanged curve sets). */
 export function plotsView(): {
   time: HTMLElement; bode: HTMLElement; nyquist: HTMLElement; roots: HTMLElement; intervals: HTMLElement;
-  draw(live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void;
+  draw(live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string, record?: RecordCurves | null): void;
   /** The core's figures to mark on the time plots and where (null: nothing to mark, e.g. a
    *  command that is not a step). */
   setFigures(figures: Figures | null, place: MarkPlacement | null): void;
@@ -122,7 +131,7 @@ export function plotsView(): {
     });
   };
 
-  const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string): void => {
+  const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string, record: RecordCurves | null = null): void => {
     const { live: LIVE, reference: REFERENCE, mark: MARK, family: FAMILY } = seriesColours();
     if (lengthUnit !== unit) {
       unit = lengthUnit;
@@ -131,9 +140,11 @@ export function plotsView(): {
       v.setLabels('t (s)', label('ż', '/s'));
       a.setLabels('t (s)', label('z̈', '/s²'));
     }
-    const time = (pick: (m: MotionCurves) => ArrayLike<number> | undefined, k: number, label: string): Curve[] => {
-      // Family, then reference, then the live design last, so it is drawn on top.
+    const time = (pick: (m: RecordCurves) => ArrayLike<number> | undefined, k: number, label: string): Curve[] => {
+      // Record, family, then reference, then the live design last, so it is drawn on top.
       const curves: Curve[] = [];
+      const measured = record ? pick(record) : undefined;
+      if (record && measured) curves.push({ label: t('series.measured', { label }), x: record.t, y: measured, color: REFERENCE, width: 1.5 });
       const m = live.motion;
       const y = m ? pick(m) : undefined;
       family?.result.members.forEach((member, i) => {

@@ -2,6 +2,9 @@
 // and simulated, residual, convergence of a fit), styled like www/src/plots/.
 import uPlot from 'uplot';
 
+
+import { t } from '../i18n';
+import '../i18n/en-measured';
 import { autosize, widthOf } from '../plots/autosize';
 import { axis, PALETTE, PLOT_HEIGHT } from '../plots/theme';
 
@@ -48,9 +51,14 @@ export function createMultiPlot(
   };
 }
 
-export const MEASURED: SeriesSpec = { label: 'measured', color: PALETTE.grey };
-export const SIMULATED: SeriesSpec = { label: 'simulated', color: PALETTE.vermillion };
-export const START: SeriesSpec = { label: 'start values', color: PALETTE.vermillion };
-export const FITTED: SeriesSpec = { label: 'fitted', color: PALETTE.green };
-export const RESIDUAL: SeriesSpec = { label: 'residual measured − simulated', color: PALETTE.blue };
-export const COST: SeriesSpec = { label: 'cost ½‖r‖²', color: PALETTE.purple };
+// Labels are read when a plot is built (getters), so they follow the language in force.
+export const MEASURED: SeriesSpec = { get label() { return t('series.measuredRecord'); }, color: PALETTE.grey };
+export const SIMULATED: SeriesSpec = { get label() { return t('series.simulated'); }, color: PALETTE.vermillion };
+export const START: SeriesSpec = { get label() { return t('series.start'); }, color: PALETTE.vermillion };
+export const FITTED: SeriesSpec = { get label() { return t('series.fitted'); }, color: PALETTE.green };
+export const RESIDUAL: SeriesSpec = { get label() { return t('series.residual'); }, color: PALETTE.blue };
+export const COST: SeriesSpec = { get label() { return t('fit.cost'); }, color: PALETTE.purple };
+
+/** A measured characteristic's name in the language in force. */
+export const characteristicName = (c: string): string =>
+  ({ displacement: t('characteristic.displacement'), velocity: t('characteristic.velocity'), acceleration: t('characteristic.acceleration'), input: t('characteristic.input') })[c] ?? c;

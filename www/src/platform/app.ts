@@ -4,7 +4,7 @@
 // sharing, project files, the language switch and the keyboard help, register the service worker.
 import './platform.css';
 
-import { helpButton, installShortcuts } from '../access/shortcuts';
+import { helpButton, installShortcuts } from '../access/keys';
 import { loadCore, loadLabCore } from '../core';
 import { el } from '../dom';
 import { browserLanguage, language, setLanguage, t, translatePage } from '../i18n';

@@ -8,7 +8,7 @@ import '../styles.css';
 import './platform.css';
 
 import { loadCore } from '../core';
-import { helpButton, installShortcuts } from '../access/shortcuts';
+import { helpButton, installShortcuts } from '../access/keys';
 import { el } from '../dom';
 import { setLanguage, t, translatePage } from '../i18n';
 import type { PanelState } from '../panelState';
