@@ -24,15 +24,15 @@ export const BUDGETS = {
 
 /**
  * Ceilings in force until the first-screen budget is met again: the size measured on 17 December
- * 2026 after the requests' single deserializer (crate/src/parse/tracked.rs) took 16 kB off the
- * module and issue 11's drawers and layout added to the pages' code (index.html 382.0 kB,
- * embed.html 381.3 kB). A check fails above its ceiling, so nothing grows further; above the
- * budget it prints `OVER`, so the distance to the budget is in every run. Lower the ceiling as
- * the size comes down; delete it when the budget holds. The standalone file is within its
- * budget, so its ceilings are the budgets.
+ * 2026 (index.html 373.7 kB, embed.html 372.7 kB) after the requests' single deserializer
+ * (crate/src/parse/tracked.rs, −16 kB) and the per-analysis doors' move to the full module
+ * (−8 kB). A check fails above its ceiling, so nothing grows further; above the budget it prints
+ * `OVER`, so the distance to the budget is in every run. Lower the ceiling as the size comes
+ * down; delete it when the budget holds. The standalone file is within its budget, so its
+ * ceilings are the budgets.
  */
 export const CEILINGS = {
-  firstScreen: 383_000,
+  firstScreen: 375_000,
   standalone: BUDGETS.standalone,
   wasmCopies: 1,
 };
