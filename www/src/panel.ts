@@ -4,20 +4,22 @@
 // dropped by request id), the controls column (instrument/controlsView.ts) and the front
 // (instrument/viewsView.ts: key figures and the plot views), both built from the core's catalogue
 // and model profiles; secondary work opens in drawers (instrument/drawers.ts) in the controls'
-// place. Every number comes from the WebAssembly core.
+// place, among them the measured record (measured/measuredPanel.ts: overlaid on the time plots,
+// compared with the design, fitted to it; its code loads once the first figures are on screen).
+// Every number comes from the WebAssembly core.
 import type { Core } from './core';
 import { errorMessage, loadCore } from './core';
 import { el } from './dom';
 import { controlSections } from './instrument/controlsView';
 import { figuresView } from './instrument/figuresView';
 import { createDrawers, type Drawers } from './instrument/drawers';
-import { createFrameLoop } from './instrument/frameLoop';
+import { createFrameLoop, type RecordHook } from './instrument/frameLoop';
 import { createJobClient } from './instrument/jobs';
 import { optimiseView } from './instrument/optimiseView';
 import { plotsView } from './instrument/plotsView';
-import { profileOf } from './instrument/profiles';
 import type { SweepView } from './instrument/sweepView';
 import { arrangementOf, buildViews, setArrangement } from './instrument/viewsView';
+import { afterFirstFigures } from './platform/firstFigures';
 import { defaultPanelState, type Panel, type PanelState } from './panelState';
 
 const clone = <T>(value: T): T => JSON.parse(JSON.stringify(value)) as T;
@@ -41,21 +43,23 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
   const status = el('p', { class: 'status field-error', role: 'alert', id: 'status' });
   const controls = el('aside', { class: 'controls', 'aria-label': 'Controls' });
   const views = el('div', { class: 'front views' });
+  const record: { hook: RecordHook | null } = { hook: null };
+  const measured = el('section', { id: 'measured', 'aria-label': 'Measured record' }, 'The measured record loads once the first figures are on screen…');
   const loop = createFrameLoop({
     core, catalogue, jobs, state, plots, figures, status, announce, notify,
-    sweeps: () => sweeps, familyOn: () => familyBox.on,
+    sweeps: () => sweeps, familyOn: () => familyBox.on, record: () => record.hook,
   });
   const rebuildControls = (): void => { controls.replaceChildren(...controlSections(controlsContext)); };
   const optimise = optimiseView({
-    core, catalogue, state, modelSpecs: () => profileOf(catalogue, state().model).params,
+    core, catalogue, state,
     applied: () => { rebuildControls(); loop.changed(); },
   });
   const optimiseSection = el('section', { class: 'group optimise-drawer', 'aria-label': 'Optimise' }, optimise.element);
   const rebuildAll = (): void => {
     applyTheme(state());
     rebuildControls();
-    if (profileOf(catalogue, state().model).typed) drawers.remove('optimise');
-    else drawers.add('optimise', 'Optimise', optimiseSection);
+    drawers.add('optimise', 'Optimise', optimiseSection);
+    drawers.add('measured', 'Measured data', measured, true);
     sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, drawers, status, announce, familyBox });
     drawers.open(arrangementOf(state()).drawer);
   };
@@ -70,6 +74,17 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
     loop.changed();
   };
   rebuild();
+  afterFirstFigures(() => void import('./measured/measuredPanel').then((m) => {
+    record.hook = m.mountMeasuredPanel(measured, {
+      catalogue, state,
+      request: () => loop.request(),
+      applied: (structural) => {
+        if (structural) { loop.reset(); rebuildAll(); } else rebuildControls();
+        loop.changed();
+      },
+      redraw: () => loop.recordChanged(),
+    });
+  }, (err: unknown) => { measured.textContent = `The measured record could not load: ${errorMessage(err)}`; }));
   return rebuild;
 }
 

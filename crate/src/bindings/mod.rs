@@ -68,11 +68,12 @@ pub use analysis::{figures, motion};
 pub use control::{compare_designs, control_laws, control_loop, loop_systems, optimize_design};
 #[cfg(feature = "lab")]
 pub use data::{
-    compare, csv_import_abort, csv_import_finish, csv_import_push, csv_import_start, guess_mapping,
-    measured_figures, measurement, simulated_figures,
+    compare, csv_import_abort, csv_import_finish, csv_import_keep, csv_import_push,
+    csv_import_start, guess_mapping, kept_compare_design, measured_figures, measurement,
+    simulated_figures,
 };
 #[cfg(feature = "lab")]
-pub use fit::{fit, lpm_parameters};
+pub use fit::{fit, kept_fit_design, lpm_parameters};
 #[cfg(feature = "lab")]
 pub use frequency::nyquist;
 #[cfg(feature = "lab")]

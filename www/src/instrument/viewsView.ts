@@ -1,20 +1,18 @@
 // The front of the instrument: the toolbar (drawer tabs, the views menu, panel export), the
 // key-figures strip, the status line and the plot views (time, Bode, Nyquist, root plane) in a
-// grid. Each view has a title bar with collapse, maximise and move buttons; the arrangement is
-// part of the state (`views` gives the order, `arrangement` the rest). The figures with their
-// definitions and the sweeps & influence table open as drawers. A typed transfer function
-// shows its own page instead.
+// grid. Each view has a title bar with collapse, maximise and move buttons (and can be dragged
+// by it onto another view); the arrangement is part of the state (`views` gives the order,
+// `arrangement` the rest). The figures with their definitions and the sweeps & influence table
+// open as drawers. Every model (drive, block chain, typed transfer function) draws the same views.
 import type { Catalogue, Core } from '../core';
 import { el } from '../dom';
 import { defaultArrangement, type Arrangement, type PanelState, type ViewKey } from '../panelState';
 import { exportMenu } from '../plots/export';
 import { closeOnOutside } from '../plots/menu';
-import { mountTransferFunctionPage } from '../views/transferFunctionPage';
 import type { Drawers } from './drawers';
-import { definitionsForm, type figuresView } from './figuresView';
+import { defaultChoice, definitionsForm, type figuresView } from './figuresView';
 import type { FrameLoop } from './frameLoop';
 import type { plotsView } from './plotsView';
-import { profileOf } from './profiles';
 import { sweepView, type SweepView } from './sweepView';
 
 const VIEWS: { key: ViewKey; label: string }[] = [
@@ -23,6 +21,8 @@ const VIEWS: { key: ViewKey; label: string }[] = [
 ];
 /** The views drawn in the plot grid (the others open as drawers). */
 const PLOT_VIEWS: readonly ViewKey[] = ['time', 'bode', 'nyquist', 'roots'];
+/** Plots stacked in each plot view (z, ż, z̈; |G|, ∠G). */
+const STACKED: Partial<Record<ViewKey, number>> = { time: 3, bode: 2, nyquist: 1, roots: 1 };
 const labelOf = (key: ViewKey): string => VIEWS.find((v) => v.key === key)?.label ?? key;
 
 /** What the views need from the panel. */
@@ -62,13 +62,13 @@ function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTML
   const s = state();
   // The form edits a copy; the state holds definitions only once the user chose some (absent:
   // the core's defaults), so an untouched design's link and autosave stay as they were.
-  const choice = { ...(s.definitions ?? { responseTime: 'settling', responseBand: 0.05, settlingBand: 0.02, criticalFrequency: 'phase_crossover' }) };
+  const choice = { ...(s.definitions ?? defaultChoice(ctx.catalogue.figures)) };
   return {
     time: el('div', {}, plots.time),
     bode: el('div', {}, plots.bode),
     nyquist: el('div', {}, plots.nyquist),
     roots: el('div', { title: ROOTS_HINT }, plots.roots, plots.intervals, el('p', { class: 'hint' }, ROOTS_HINT)),
-    figures: el('div', {}, definitionsForm(choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
+    figures: el('div', {}, definitionsForm(ctx.catalogue.figures, choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
     sweep: sweeps.element,
   };
 }
@@ -134,8 +134,23 @@ function arrange(s: PanelState, sections: Map<ViewKey, HTMLElement>, grid: HTMLE
   });
   grid.replaceChildren(...expanded.map((k) => sections.get(k)).filter((x) => x !== undefined));
   grid.dataset['count'] = String(expanded.length);
+  // Two rows of two: a row is the taller the more plots its views stack (the time view three,
+  // Bode two), so the stacked plots keep a readable height wherever they are moved.
+  const weight = (row: ViewKey[]): number => 1 + 0.22 * (Math.max(...row.map((k) => STACKED[k] ?? 1)) - 1);
+  grid.style.setProperty('--rows', expanded.length === 4
+    ? [expanded.slice(0, 2), expanded.slice(2)].map((row) => `minmax(0, ${weight(row)}fr)`).join(' ')
+    : '');
   shelf.replaceChildren(...collapsed.map((k) => sections.get(k)).filter((x) => x !== undefined));
   grid.closest('.instrument')?.classList.toggle('has-maximised', maximised !== null);
+}
+
+/** What a view's button does to the state. */
+/** Swap two views' places in `views` (the order of the grid). */
+function swap(s: PanelState, key: ViewKey, other: ViewKey): void {
+  const [x, y] = [s.views.indexOf(key), s.views.indexOf(other)];
+  if (x < 0 || y < 0 || x === y) return;
+  s.views[x] = other;
+  s.views[y] = key;
 }
 
 /** What a view's button does to the state. */
@@ -150,31 +165,50 @@ function act(s: PanelState, key: ViewKey, action: 'collapse' | 'maximise' | 'ear
   } else {
     // Swap with the neighbouring plot view in `views` (the drawers keep their places).
     const plots = s.views.filter((k) => PLOT_VIEWS.includes(k));
-    const i = plots.indexOf(key);
-    const j = action === 'earlier' ? i - 1 : i + 1;
-    const other = plots[j];
-    if (i < 0 || other === undefined) return;
-    const [x, y] = [s.views.indexOf(key), s.views.indexOf(other)];
-    s.views[x] = other;
-    s.views[y] = key;
+    const other = plots[plots.indexOf(key) + (action === 'earlier' ? -1 : 1)];
+    if (plots.includes(key) && other !== undefined) swap(s, key, other);
   }
   setArrangement(s, a);
 }
 
-/** Fill the front for the present state; returns the sweep view (none on the typed page). */
-export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView | undefined {
+/** The drag type of a view's title bar (dropped on another view: the two swap places). */
+const DRAG_TYPE = 'application/x-servodyn-view';
+
+/** Let the views be rearranged by dragging a title bar onto another view; `moved` after a swap. */
+function draggable(s: PanelState, sections: Map<ViewKey, HTMLElement>, moved: () => void): void {
+  sections.forEach((section, key) => {
+    const head = section.querySelector<HTMLElement>('.view-head');
+    if (!head) return;
+    head.draggable = true;
+    head.title = 'Drag onto another view to swap their places';
+    head.addEventListener('dragstart', (e) => {
+      e.dataTransfer?.setData(DRAG_TYPE, key);
+      if (e.dataTransfer) e.dataTransfer.effectAllowed = 'move';
+    });
+    const over = (e: DragEvent): void => {
+      if (!e.dataTransfer?.types.includes(DRAG_TYPE)) return;
+      e.preventDefault();
+      section.classList.add('drop-target');
+    };
+    section.addEventListener('dragenter', over);
+    section.addEventListener('dragover', over);
+    section.addEventListener('dragleave', () => section.classList.remove('drop-target'));
+    section.addEventListener('drop', (e) => {
+      section.classList.remove('drop-target');
+      const from = e.dataTransfer?.getData(DRAG_TYPE) as ViewKey | undefined;
+      if (!from || from === key || !sections.has(from)) return;
+      e.preventDefault();
+      swap(s, from, key);
+      moved();
+    });
+  });
+}
+
+/** Fill the front for the present state; returns the sweep view. */
+export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
   const state = ctx.state();
   const grid = el('div', { class: 'plot-grid', id: 'plot-grid' });
   const shelf = el('div', { class: 'view-shelf', id: 'view-shelf', 'aria-label': 'Collapsed views' });
-  const exportButton = exportMenu('panel', () => ({ root: grid, strip: ctx.figures.strip }));
-  if (profileOf(ctx.catalogue, state.model).typed) {
-    const classic = el('div', { class: 'classic' });
-    ctx.drawers.remove('figures');
-    ctx.drawers.remove('sweep');
-    front.replaceChildren(el('div', { class: 'toolbar' }, ctx.drawers.tabs), classic);
-    mountTransferFunctionPage(classic, ctx.core);
-    return undefined;
-  }
   const sweeps = sweepView(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
   const content = viewContent(ctx, sweeps);
   const sections = new Map<ViewKey, HTMLElement>();
@@ -203,9 +237,11 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView | u
       arrange(state, sections, grid, shelf);
       ctx.loop.changed(false);
     }, key === 'time' ? [markToggle] : [])));
+  draggable(state, sections, () => { arrange(state, sections, grid, shelf); ctx.loop.changed(false); });
   place();
   front.replaceChildren(
-    el('div', { class: 'toolbar' }, ctx.drawers.tabs, el('span', { class: 'spacer' }), viewsMenu(ctx, place), exportButton),
+    el('div', { class: 'toolbar' }, ctx.drawers.tabs, el('span', { class: 'spacer' }), viewsMenu(ctx, place),
+      exportMenu('panel', () => ({ root: grid, strip: ctx.figures.strip }))),
     ctx.figures.strip, ctx.status, ctx.announce, grid, shelf);
   return sweeps;
 }
