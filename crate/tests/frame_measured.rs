@@ -4,20 +4,14 @@
 //! parameters; its linear model cannot follow it) and a closed loop (a record the core
 //! generates with a known plant parameter, fitted from another start).
 
+mod support;
+
 use serde_json::json;
 use servodyn::data::Measurement;
 use servodyn::frame::measured::OVERLAY_POINTS;
 use servodyn::frame::{compare_design, fit_design, DesignFitProblem, FrameRequest};
-use servodyn::identify::FitReport;
 use servodyn::identify::{DataSpec, MappingSpec};
-
-fn example(name: &str) -> String {
-    let path = format!(
-        "{}/../www/public/examples/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
+use support::{example, near};
 
 fn measurement(csv: String) -> Measurement {
     DataSpec {
@@ -90,16 +84,6 @@ fn the_lpm_example_against_the_default_drive_and_against_its_own_parameters() {
         (z_m[k] - z_cm[k] * si.units.length_factor).abs() < 1e-12 && si.units.length_factor != 1.0
     );
     assert!((own.t_end - m.t[m.t.len() - 1]).abs() < 1e-12);
-}
-
-fn near(report: &FitReport, key: &str, truth: f64, tol: f64) {
-    let p = report.parameters.iter().find(|p| p.key == key).unwrap();
-    assert!(
-        (p.value - truth).abs() <= tol * truth && !p.at_bound,
-        "{key} = {} (σ = {:?}), generated with {truth}",
-        p.value,
-        p.standard_error
-    );
 }
 
 #[test]

@@ -2,18 +2,13 @@
 //! crate/examples/gen_examples.rs): each imports with the expected mapping, and fitting the
 //! pneumatic motor to its examples recovers the generating parameters.
 
+mod support;
+
 use servodyn::data::{
     guess_mapping, parse_table, ColumnMapping, Measurement, ParseOptions, TimeSource,
 };
 use servodyn::identify::FitRequest;
-
-fn example(name: &str) -> String {
-    let path = format!(
-        "{}/../www/public/examples/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
+use support::{example, near};
 
 fn import(name: &str) -> (servodyn::data::Table, ColumnMapping) {
     let text = example(name);
@@ -83,17 +78,6 @@ fn examples_import_with_the_expected_mapping() {
 fn fit(request: serde_json::Value) -> servodyn::identify::FitReport {
     let request: FitRequest = serde_json::from_value(request).expect("a valid request");
     request.run().expect("the fit runs")
-}
-
-/// `|value − truth| ≤ tol·truth` for the fitted parameter `key`.
-fn near(report: &servodyn::identify::FitReport, key: &str, truth: f64, tol: f64) {
-    let p = report.parameters.iter().find(|p| p.key == key).unwrap();
-    assert!(
-        (p.value - truth).abs() <= tol * truth && !p.at_bound,
-        "{key} = {} (σ = {:?}), generated with {truth}",
-        p.value,
-        p.standard_error
-    );
 }
 
 #[test]

@@ -142,3 +142,23 @@ pub fn null_in_numbers(v: &Value, path: &str) -> Option<String> {
         _ => None,
     }
 }
+
+/// The text of the SYNTHETIC example record `www/public/examples/<name>`.
+pub fn example(name: &str) -> String {
+    let path = format!(
+        "{}/../www/public/examples/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// `|value − truth| ≤ tol·truth`, not at a bound, for the fitted parameter `key` of `report`.
+pub fn near(report: &servodyn::identify::FitReport, key: &str, truth: f64, tol: f64) {
+    let p = report.parameters.iter().find(|p| p.key == key).unwrap();
+    assert!(
+        (p.value - truth).abs() <= tol * truth && !p.at_bound,
+        "{key} = {} (σ = {:?}), generated with {truth}",
+        p.value,
+        p.standard_error
+    );
+}
