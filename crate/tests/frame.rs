@@ -401,6 +401,51 @@ fn a_typed_transfer_function_is_a_plant_of_the_frame_open_and_in_a_loop() {
 }
 
 #[test]
+fn a_sweep_family_comes_in_the_frames_units_and_a_span_traces_the_swept_range() {
+    use servodyn::analysis::requests::SweepRequest;
+    use servodyn::analysis::sweep::{SweepValues, SPAN_VALUES};
+    let sweep = |units: &str| {
+        let text = format!(
+            r#"{{"system": {{"model": "lpm"}}, "parameter": "A",
+                "values": {{"kind": "list", "values": [60, 70]}}{units}}}"#
+        );
+        serde_json::from_str::<SweepRequest>(&text)
+            .unwrap()
+            .run()
+            .unwrap()
+    };
+    let (internal, si) = (sweep(""), sweep(r#", "units": "si""#));
+    let factor = request(PID_LOOP, STEP_50, r#", "units": "si""#)
+        .run()
+        .unwrap()
+        .units
+        .length_factor;
+    assert!(factor != 1.0);
+    for (a, b) in internal.members.iter().zip(&si.members) {
+        for (ra, rb) in a.responses.iter().zip(&b.responses) {
+            same(&rb.y, &ra.y, factor, "the family's response in SI");
+        }
+        assert_eq!(a.poles, b.poles, "poles are not lengths");
+    }
+    let span = SweepValues::Span {
+        values: vec![70.0, 60.0, 80.0],
+    }
+    .values()
+    .unwrap();
+    assert_eq!(
+        (span.len(), span[0], span[SPAN_VALUES - 1]),
+        (SPAN_VALUES, 60.0, 80.0)
+    );
+    let err = SweepValues::Span {
+        values: vec![70.0, 70.0],
+    }
+    .values()
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("two different values"), "{err}");
+}
+
+#[test]
 fn a_bad_frame_is_one_line_naming_the_field() {
     let ramp = r#"{"kind": "ramp", "base": 0, "amplitude": 1, "t_start": 0, "rise_time": 0}"#;
     let err = request(PID_LOOP, ramp, "").run().unwrap_err().to_string();

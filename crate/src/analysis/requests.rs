@@ -44,6 +44,11 @@ pub struct SweepRequest {
     /// Frequencies of the shared grid (default 400).
     #[serde(default)]
     pub frequency_samples: Option<usize>,
+    /// Display units of the time responses (default the study's daN–cm–s): a drive's
+    /// displacement is scaled as a frame's ([`crate::frame::DisplayUnits`]); poles, frequency
+    /// responses and figures stay as computed.
+    #[serde(default)]
+    pub units: Option<crate::params::UnitSystem>,
 }
 
 impl SweepRequest {
@@ -56,7 +61,21 @@ impl SweepRequest {
             frequency_samples: self.frequency_samples.unwrap_or(defaults.frequency_samples),
         };
         let build = |v: f64| with_param(&self.system, &self.parameter, v)?.state_space();
-        sweep(&self.parameter, &self.values.values()?, &build, &options)
+        let mut result = sweep(&self.parameter, &self.values.values()?, &build, &options)?;
+        if let Some(units) = self.units {
+            let factor =
+                crate::frame::DisplayUnits::of_description(units, &self.system).length_factor;
+            if factor != 1.0 {
+                for r in result
+                    .members
+                    .iter_mut()
+                    .flat_map(|m| m.responses.iter_mut())
+                {
+                    r.y.iter_mut().for_each(|y| *y *= factor);
+                }
+            }
+        }
+        Ok(result)
     }
 }
 

@@ -16,6 +16,10 @@ use crate::lti::StateSpace;
 /// Most values one sweep may take.
 pub const MAX_SWEEP_VALUES: usize = 2_000;
 
+/// Values of a [`SweepValues::Span`]: dense enough for a smooth root-locus branch between the
+/// panel's few swept values.
+pub const SPAN_VALUES: usize = 80;
+
 /// The values a swept parameter takes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
@@ -27,6 +31,9 @@ pub enum SweepValues {
     Linear { from: f64, to: f64, n: usize },
     /// `n` log-spaced values from `from` to `to` inclusive (both > 0).
     Log { from: f64, to: f64, n: usize },
+    /// [`SPAN_VALUES`] evenly spaced values from the smallest to the largest of `values` (a
+    /// locus traced through a sweep's values); the values must not all be equal.
+    Span { values: Vec<f64> },
 }
 
 impl SweepValues {
@@ -58,6 +65,22 @@ impl SweepValues {
                 in_range("to", *to, f64::MIN_POSITIVE, f64::MAX)?;
                 in_range("n", *n as f64, 2.0, MAX_SWEEP_VALUES as f64)?;
                 log_grid(*from, *to, *n)
+            }
+            SweepValues::Span { values } => {
+                crate::error::all_finite("values", values)?;
+                let from = values.iter().copied().fold(f64::INFINITY, f64::min);
+                let to = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                if to <= from {
+                    return Err(Error::Invalid {
+                        what: "values: a span needs two different values".into(),
+                    });
+                }
+                return SweepValues::Linear {
+                    from,
+                    to,
+                    n: SPAN_VALUES,
+                }
+                .values();
             }
         };
         if values.is_empty() {

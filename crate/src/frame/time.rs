@@ -5,6 +5,7 @@ use serde::Serialize;
 
 use crate::analysis::motion::{commanded_motion, motion_grid};
 use crate::control::plant::PlantDescription;
+use crate::description::{Description, System};
 use crate::error::{Error, Result};
 use crate::lti::StateSpace;
 use crate::models::description::{DriveModel, Simulation, SimulationRequest};
@@ -42,6 +43,23 @@ pub struct DisplayUnits {
 }
 
 impl DisplayUnits {
+    /// The units of a description's output: a drive model's as [`DisplayUnits::of`]; any
+    /// other system's output has no unit.
+    pub fn of_description(system: UnitSystem, description: &Description) -> Self {
+        let plant = match &description.system {
+            System::Model(m) => PlantDescription::Model(m.clone()),
+            // Any other output has no unit: the same as a typed transfer function's.
+            _ => PlantDescription::Tf {
+                tf: crate::description::TfSpec {
+                    num: vec![1.0],
+                    den: vec![1.0],
+                    delay: 0.0,
+                },
+            },
+        };
+        Self::of(system, &plant)
+    }
+
     /// The units of `plant`'s output in `system`: a drive observed at its displacement is a
     /// length; any other output (a block chain's, or a drive's velocity or pressure) is shown
     /// as computed, without a unit.

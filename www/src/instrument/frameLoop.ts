@@ -120,7 +120,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
   let outcome: ((message: string | null) => void) | null = null;
 
   const redraw = (): void => {
-    const overlay = ctx.familyOn() && family ? { result: family, factor: units?.length_factor ?? 1 } : null;
+    const overlay = ctx.familyOn() && family ? { result: family } : null;
     plots.draw(live, reference, overlay, locus, units?.length ?? '', ctx.record()?.overlay() ?? null);
   };
 
@@ -195,7 +195,8 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     if (!(s.views.includes('sweep') || ctx.familyOn()) || !first) return;
     const system = designDescription(s, profileOf(catalogue, s.model));
     const definitions = definitionsOf(catalogue.figures, s.definitions, s.command.amplitude || 1);
-    jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions }).then(
+    // The family's time responses come in the frame's display units.
+    jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions, units: s.units }).then(
       (r) => { family = r; redraw(); },
       (err: unknown) => { family = null; sweeps?.showError(`Sweep: ${errorMessage(err)}`); redraw(); },
     );
@@ -203,11 +204,10 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
       (t) => sweeps?.showTable(t),
       (err: unknown) => sweeps?.showError(`Influence: ${errorMessage(err)}`),
     );
-    const lo = Math.min(...first.values);
-    const hi = Math.max(...first.values);
-    if (hi <= lo) return;
+    if (new Set(first.values).size < 2) return; // a locus needs a range
     const field = live.zetaMin === null ? {} : { field: { zeta_min: live.zetaMin } };
-    jobs.run('locus', { system, parameter: first.key, values: { kind: 'linear', from: lo, to: hi, n: 80 }, ...field }).then(
+    // Traced through the swept values' range at the core's density.
+    jobs.run('locus', { system, parameter: first.key, values: { kind: 'span', values: first.values }, ...field }).then(
       (l) => { locus = l; redraw(); },
       (err: unknown) => { locus = null; sweeps?.showError(`Locus: ${errorMessage(err)}`); redraw(); },
     );

@@ -57,10 +57,9 @@ export interface RecordCurves {
   a?: ArrayLike<number> | undefined;
 }
 
-/** A family to overlay, with its display factor for the time characteristics. */
+/** A family to overlay (its time responses in the frame's display units, from the core). */
 export interface Family {
   result: SweepResult;
-  factor: number;
 }
 
 const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${Number(v.toPrecision(4))}`;
@@ -138,7 +137,7 @@ export function plotsView(): {
       const y = m ? pick(m) : undefined;
       family?.result.members.forEach((member, i) => {
         const r = member.responses[k];
-        if (r) curves.push({ label: familyLabel(family.result, member.value), x: r.t, y: family.factor === 1 ? r.y : r.y.map((q) => q * family.factor), color: FAMILY[i % FAMILY.length] ?? LIVE, width: 1.5 });
+        if (r) curves.push({ label: familyLabel(family.result, member.value), x: r.t, y: r.y, color: FAMILY[i % FAMILY.length] ?? LIVE, width: 1.5 });
       });
       const rm = reference?.motion;
       const ry = rm ? pick(rm) : undefined;
