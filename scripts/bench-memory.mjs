@@ -67,7 +67,7 @@ try {
   await page.waitForFunction(() => /\d/.test(document.querySelector('tr[data-figure="ν_c"] td.value')?.textContent ?? ''), null, { timeout: 30000 });
   if (!(await page.evaluate(() => crossOriginIsolated))) throw new Error('the page is not cross-origin isolated');
 
-  // An optimisation in its worker.
+  // An optimisation in its worker (its drawer beside the plots, issue 11).
   await page.selectOption('#control-law', 'pid');
   await page.click('#drawer-tab-optimise');
   await page.check('#opt-p-controller-K_P');
