@@ -6,7 +6,9 @@
 // parameters of that design (drive or block chain), which the instrument then takes. The page
 // holds only the summary and the decimated overlay. A failed import or computation shows the
 // core's message and leaves everything the user had in place.
-import './measured.css';
+// Its styles (measured.css) are loaded by the pages' entries with the panel's own: a lazily loaded
+// chunk's stylesheet would be a <link> that a host page's strict CSP blocks (the custom element
+// inlines every sheet).
 
 import type { Catalogue, DesignComparison, FrameRequest, TableSummary } from '../core';
 import { errorMessage } from '../core';
