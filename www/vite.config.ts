@@ -50,6 +50,11 @@ export default defineConfig({
         'servodyn-panel': here('src/platform/element.ts'),
       },
       output: {
+        // The instrument's code and the English catalogue in one chunk: the catalogue's keys then
+        // compress against the same keys in the code (≈ 1.4 kB gzip off the first screen).
+        codeSplitting: {
+          groups: [{ name: (id: string) => (/\/www\/src\/(i18n\/(index|en)\.ts|instrument\/|panel\.ts)/.test(id) && !/worker/.test(id) ? 'panel' : null) }],
+        },
         entryFileNames: (chunk) => (chunk.name === 'servodyn-panel' ? '[name].js' : 'assets/[name]-[hash].js'),
       },
     },

@@ -3,6 +3,9 @@
 // the panel's controls whenever the panel rebuilds them. This is presentation only: the core
 // refuses any design that leaves the exercise (Exercise.evaluate), so nothing here is trusted.
 import type { Access, ExerciseSummary } from '../core';
+import { formatNumber } from '../format';
+import { t } from '../i18n';
+import '../i18n/en-exercise';
 
 /** The design key of a slider's range input id: `p-A` → `plant.A`, `c-K_P` →
  *  `controller.K_P`, `b1-T` → `plant.b1.T`. */
@@ -50,7 +53,7 @@ export function restrict(root: ParentNode, exercise: ExerciseSummary): void {
     if (range_ && !slider.querySelector('.exercise-range')) {
       const note = document.createElement('p');
       note.className = 'hint exercise-range';
-      note.textContent = `In this exercise: ${range_.lower} … ${range_.upper} (daN–cm–s)`;
+      note.textContent = t('exercise.range', { lower: formatNumber(range_.lower), upper: formatNumber(range_.upper) });
       slider.append(note);
     }
   });
@@ -68,9 +71,9 @@ export function restrict(root: ParentNode, exercise: ExerciseSummary): void {
   control(root, '#control-damper', exercise.controls.damper);
   if (!exercise.tools.includes('loss_flow')) root.querySelectorAll('.lossflow').forEach(hide);
   // Optimisation is a drawer of the panel (its tab and its section).
-  if (!exercise.tools.includes('optimise')) [root.querySelector('#drawer-tab-optimise'), root.querySelector('section[aria-label="Optimise"]')].forEach(hide);
+  if (!exercise.tools.includes('optimise')) [root.querySelector('#drawer-tab-optimise'), root.querySelector('[data-drawer="optimise"]')].forEach(hide);
   // The chain's structure (block kinds, paths, adding and removing) is the exercise's.
-  root.querySelectorAll('section[aria-label="Block chain"] select, section[aria-label="Block chain"] button:not(.reset)')
+  root.querySelectorAll('section[data-section="chain"] select, section[data-section="chain"] button:not(.reset)')
     .forEach((c) => c.setAttribute('disabled', ''));
   root.querySelectorAll('.view-toggles, #views-menu').forEach(hide);
 }

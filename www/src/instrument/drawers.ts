@@ -4,6 +4,7 @@
 // on a phone or tablet the drawer covers the panel's width (styles.css). The open drawer is
 // part of the state (`arrangement.drawer`).
 import { el } from '../dom';
+import { t } from '../i18n';
 import { DRAWERS, type DrawerKey } from '../panelState';
 
 const keyOf = (tab: Element): DrawerKey => tab.id.replace('drawer-tab-', '') as DrawerKey;
@@ -27,9 +28,9 @@ export interface Drawers {
 
 /** Create the drawers; `changed(key)` after the user opens or closes one. */
 export function createDrawers(changed: (key: DrawerKey | null) => void): Drawers {
-  const tabs = el('nav', { class: 'drawer-tabs', 'aria-label': 'Secondary work' });
+  const tabs = el('nav', { class: 'drawer-tabs', 'aria-label': t('drawers.label') });
   const title = el('h2', { id: 'drawer-title' });
-  const close = el('button', { type: 'button', class: 'drawer-close', id: 'drawer-close', 'aria-label': 'Close the drawer', title: 'Close (Esc)' }, '×');
+  const close = el('button', { type: 'button', class: 'drawer-close', id: 'drawer-close', 'aria-label': t('drawers.close'), title: t('drawers.closeTitle') }, '×');
   const body = el('div', { class: 'drawer-body' });
   const host = el('section', { class: 'drawer', id: 'drawer', hidden: true, 'aria-labelledby': 'drawer-title' },
     el('div', { class: 'drawer-head' }, title, close), body);

@@ -5,6 +5,7 @@ import type { CriticalFrequencyDef, FigureCatalogue, FigureDefinitions, FigureKe
 import type { FigureChoice } from '../panelState';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { coreSentence, coreText, t as tr, type MessageKey } from '../i18n';
 
 /** The rows the panel always shows (the core's table order); the spoken summary reads the first
  *  seven. Values, units and definitions all come from the core's frame. */
@@ -34,7 +35,7 @@ export function defaultChoice(figures: FigureCatalogue): FigureChoice {
 }
 
 /** Menu names of the critical-frequency definitions (the catalogue lists the keys). */
-const CRITICAL_NAMES: Record<CriticalFrequencyDef, string> = { phase_crossover: 'phase crossover (−180°)', bandwidth: '−3 dB bandwidth' };
+const CRITICAL_NAMES: Record<CriticalFrequencyDef, MessageKey> = { phase_crossover: 'definitions.phaseCrossover', bandwidth: 'definitions.bandwidth' };
 
 /** A band (fraction) as a percent input within its spec's range. */
 const percentInput = (id: string, value: number, spec: ParamSpec | undefined): HTMLInputElement =>
@@ -44,19 +45,19 @@ const percentInput = (id: string, value: number, spec: ParamSpec | undefined): H
  *  edit of `choice` (edited in place). */
 export function definitionsForm(figures: FigureCatalogue, choice: FigureChoice, changed: () => void): HTMLElement {
   const rt = el('select', { id: 'def-tr' },
-    ...figures.response_time.map((r) => el('option', { value: r.kind, selected: choice.responseTime === r.kind }, r.name)));
+    ...figures.response_time.map((r) => el('option', { value: r.kind, selected: choice.responseTime === r.kind }, coreText(`responseTime.${r.kind}`, r.name))));
   const bandSpec = figures.response_time.find((r) => r.kind === 'settling')?.params.find((p) => p.key === 'band');
   const band = percentInput('def-tr-band', choice.responseBand, bandSpec);
   const ts = percentInput('def-ts-band', choice.settlingBand, figures.settling_band);
   const nu = el('select', { id: 'def-nuc' },
-    ...figures.critical_frequency.map((k) => el('option', { value: k, selected: choice.criticalFrequency === k }, CRITICAL_NAMES[k])));
+    ...figures.critical_frequency.map((k) => el('option', { value: k, selected: choice.criticalFrequency === k }, tr(CRITICAL_NAMES[k]))));
   rt.addEventListener('change', () => { choice.responseTime = rt.value as FigureChoice['responseTime']; changed(); });
   nu.addEventListener('change', () => { choice.criticalFrequency = nu.value as FigureChoice['criticalFrequency']; changed(); });
   band.addEventListener('input', () => { if (Number(band.value) > 0) { choice.responseBand = Number(band.value) / 100; changed(); } });
   ts.addEventListener('input', () => { if (Number(ts.value) > 0) { choice.settlingBand = Number(ts.value) / 100; changed(); } });
-  return el('fieldset', { class: 'definitions' }, el('legend', {}, 'Definitions'),
-    el('div', { class: 'inline-field' }, el('label', { for: 'def-tr' }, 't_r'), rt, el('label', { for: 'def-tr-band' }, 'band'), band, el('span', { class: 'unit' }, '%')),
-    el('div', { class: 'inline-field' }, el('label', { for: 'def-ts-band' }, 't_s band ±'), ts, el('span', { class: 'unit' }, '%')),
+  return el('fieldset', { class: 'definitions' }, el('legend', {}, tr('definitions.title')),
+    el('div', { class: 'inline-field' }, el('label', { for: 'def-tr' }, 't_r'), rt, el('label', { for: 'def-tr-band' }, tr('definitions.band')), band, el('span', { class: 'unit' }, '%')),
+    el('div', { class: 'inline-field' }, el('label', { for: 'def-ts-band' }, tr('definitions.settlingBand')), ts, el('span', { class: 'unit' }, '%')),
     el('div', { class: 'inline-field' }, el('label', { for: 'def-nuc' }, 'ν_c'), nu));
 }
 
@@ -75,19 +76,19 @@ function keyFigures(): { element: HTMLElement; update(t: FigureTable): void } {
     return [key, { chip: el('li', { class: 'key-figure', 'data-key': key }, symbol, value), symbol, value }];
   }));
   return {
-    element: el('ul', { class: 'key-figures', id: 'key-figures', 'aria-label': 'Key figures' }, alarm, ...[...chips.values()].map((c) => c.chip)),
+    element: el('ul', { class: 'key-figures', id: 'key-figures', 'aria-label': tr('figures.key') }, alarm, ...[...chips.values()].map((c) => c.chip)),
     update: (t) => {
       t.rows.forEach((r) => {
         const c = chips.get(r.key);
         if (!c) return;
-        setText(c.symbol, r.symbol);
+        setText(c.symbol, coreText(`figure.${r.key}.symbol`, r.symbol));
         setText(c.value, shown(r));
-        const title = `${r.name}: ${r.definition}${r.value.status === 'undefined' ? ` — undefined: ${r.value.reason}` : ''}`;
+        const title = `${coreText(`figure.${r.key}`, r.name)}: ${coreSentence(r.definition)}${r.value.status === 'undefined' ? ` — ${tr('figures.undefinedBecause', { reason: coreSentence(r.value.reason) })}` : ''}`;
         if (c.chip.title !== title) c.chip.title = title;
         c.chip.classList.toggle('undefined', r.value.status === 'undefined');
       });
       alarm.hidden = !t.figures.unstable;
-      alarm.firstElementChild?.replaceChildren(t.figures.unstable ? 'Unstable' : '');
+      alarm.firstElementChild?.replaceChildren(t.figures.unstable ? tr('figures.alarm') : '');
     },
   };
 }
@@ -107,35 +108,35 @@ export function figuresView(): { element: HTMLElement; strip: HTMLElement; updat
   const cells = new Map<string, { value: HTMLElement; definition: HTMLElement }>();
   const warning = el('p', { class: 'warning', role: 'status', hidden: true });
   const table = el('table', { class: 'fig-table' },
-    el('caption', {}, 'Dynamic figures', el('span', { class: 'note' }, 'each with its definition; — with the reason where a figure does not exist')),
+    el('caption', {}, tr('figures.caption'), el('span', { class: 'note' }, tr('figures.captionNote'))),
     body);
   const rowFor = (r: FigureRow): { value: HTMLElement; definition: HTMLElement } => {
     const existing = cells.get(r.key);
     if (existing) return existing;
     const made = { value: el('td', { class: 'value' }, '—'), definition: el('td', { class: 'definition' }) };
     cells.set(r.key, made);
-    body.append(el('tr', { 'data-figure': r.symbol }, el('th', { scope: 'row' }, `${r.symbol} ${r.name}`), made.value, made.definition));
+    body.append(el('tr', { 'data-figure': r.symbol }, el('th', { scope: 'row' }, `${coreText(`figure.${r.key}.symbol`, r.symbol)} ${coreText(`figure.${r.key}`, r.name)}`), made.value, made.definition));
     return made;
   };
   return {
     element: el('div', { class: 'figures-view' }, warning, table),
     strip: strip.element,
-    summary: (t) => t.rows.slice(0, SUMMARY_ROWS).map((r) => `${r.symbol} ${r.value.status === 'defined' ? shown(r) : 'undefined'}`).join(', '),
+    summary: (t) => t.rows.slice(0, SUMMARY_ROWS).map((r) => `${r.symbol} ${r.value.status === 'defined' ? shown(r) : tr('figures.undefined')}`).join(', '),
     update: (t) => {
       strip.update(t);
       t.rows.forEach((r) => {
         const { value, definition } = rowFor(r);
         setText(value, shown(r));
-        const title = r.value.status === 'defined' ? '' : r.value.reason;
+        const title = r.value.status === 'defined' ? '' : coreSentence(r.value.reason);
         if (value.title !== title) value.title = title;
-        setText(definition, r.definition + (r.value.status === 'undefined' ? ` — undefined: ${r.value.reason}` : ''));
+        setText(definition, coreSentence(r.definition) + (r.value.status === 'undefined' ? ` — ${tr('figures.undefinedBecause', { reason: coreSentence(r.value.reason) })}` : ''));
         value.parentElement?.classList.toggle('undefined', r.value.status === 'undefined');
       });
       const f = t.figures;
       warning.hidden = !f.unstable && f.stable;
       setText(warning, f.unstable
-        ? 'Unstable: a pole lies in the right half-plane; time figures are undefined.'
-        : f.stable ? '' : 'Marginally stable: a pole on the imaginary axis (e.g. the integrator of a drive); figures are read from the first characteristic that settles (here ' + f.primary + ').');
+        ? tr('figures.unstable')
+        : f.stable ? '' : tr('figures.marginal', { primary: f.primary }));
       warning.classList.toggle('danger', f.unstable);
     },
   };

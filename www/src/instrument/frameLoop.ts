@@ -5,6 +5,7 @@
 // only draw it.
 import type { Catalogue, Core, DisplayUnits, FigureTable, Frame, FrameRequest, FrameView, LocusResult, SweepResult } from '../core';
 import { errorMessage } from '../core';
+import { t } from '../i18n';
 import type { DesignState, PanelState } from '../panelState';
 import { markFirstFigures } from '../platform/firstFigures';
 import { designDescription, frameRequest } from './design';
@@ -13,7 +14,7 @@ import type { Count, JobClient } from './jobs';
 import type { DesignCurves, MotionCurves, plotsView, RecordCurves } from './plotsView';
 import type { MarkPlacement } from '../plots/timeMarks';
 import { profileOf } from './profiles';
-import type { SweepView } from './sweepView';
+import type { ProgressOf, SweepView } from './sweepView';
 
 /** The views a frame draws (the sweep view is the worker's families, not part of a frame). */
 const FRAME_VIEWS: FrameView[] = ['time', 'bode', 'nyquist', 'roots', 'figures'];
@@ -120,7 +121,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
   let outcome: ((message: string | null) => void) | null = null;
 
   const redraw = (): void => {
-    const overlay = ctx.familyOn() && family ? { result: family, factor: units?.length_factor ?? 1 } : null;
+    const overlay = ctx.familyOn() && family ? { result: family } : null;
     plots.draw(live, reference, overlay, locus, units?.length ?? '', ctx.record()?.overlay() ?? null);
   };
 
@@ -139,7 +140,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     plots.setFigures(table.figures, markPlacement());
     markFirstFigures();
     window.clearTimeout(announceTimer);
-    announceTimer = window.setTimeout(() => { ctx.announce.textContent = `Figures: ${figures.summary(table)}`; }, ANNOUNCE_MS);
+    announceTimer = window.setTimeout(() => { ctx.announce.textContent = t('status.figures', { message: figures.summary(table) }); }, ANNOUNCE_MS);
   };
 
   const compute = (): void => {
@@ -161,7 +162,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
       if (views.length > 0) {
         jobs.run('figures', { ...request, views, interactive: false }).then(
           (w) => { if (w.figures) showFigures(w.figures); },
-          (err: unknown) => { status.textContent = `Figures: ${errorMessage(err)}`; },
+          (err: unknown) => { status.textContent = t('status.figures', { message: errorMessage(err) }); },
         );
       }
     } catch (err) {
@@ -182,7 +183,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
         live = { ...live, motion: motionOf(w.time) };
         redraw();
       },
-      (err: unknown) => { status.textContent = `Simulation: ${errorMessage(err)}`; },
+      (err: unknown) => { status.textContent = t('status.simulation', { message: errorMessage(err) }); },
     );
   };
 
@@ -195,22 +196,22 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     if (!(s.views.includes('sweep') || ctx.familyOn()) || !first) return;
     const system = designDescription(s, profileOf(catalogue, s.model));
     const definitions = definitionsOf(catalogue.figures, s.definitions, s.command.amplitude || 1);
-    const shown = (what: string) => (p: Count): void => sweeps?.showProgress(what, p);
-    jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions }, shown('Sweep')).then(
+    const shown = (what: ProgressOf) => (p: Count): void => sweeps?.showProgress(what, p);
+    // The family's time responses come in the frame's display units.
+    jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions, units: s.units }, shown('sweep')).then(
       (r) => { family = r; redraw(); },
-      (err: unknown) => { family = null; sweeps?.showError(`Sweep: ${errorMessage(err)}`); redraw(); },
+      (err: unknown) => { family = null; sweeps?.showError(t('status.sweep', { message: errorMessage(err) })); redraw(); },
     );
-    jobs.run('influence', { system, sweeps: entries.map((e) => ({ key: e.key, base: e.values[0] ?? 0, values: e.values })), definitions }, shown('Influence')).then(
+    jobs.run('influence', { system, sweeps: entries.map((e) => ({ key: e.key, base: e.values[0] ?? 0, values: e.values })), definitions }, shown('influence')).then(
       (t) => sweeps?.showTable(t),
-      (err: unknown) => sweeps?.showError(`Influence: ${errorMessage(err)}`),
+      (err: unknown) => sweeps?.showError(t('status.influence', { message: errorMessage(err) })),
     );
-    const lo = Math.min(...first.values);
-    const hi = Math.max(...first.values);
-    if (hi <= lo) return;
+    if (new Set(first.values).size < 2) return; // a locus needs a range
     const field = live.zetaMin === null ? {} : { field: { zeta_min: live.zetaMin } };
-    jobs.run('locus', { system, parameter: first.key, values: { kind: 'linear', from: lo, to: hi, n: 80 }, ...field }, shown('Locus')).then(
+    // Traced through the swept values' range at the core's density.
+    jobs.run('locus', { system, parameter: first.key, values: { kind: 'span', values: first.values }, ...field }, shown('locus')).then(
       (l) => { locus = l; redraw(); },
-      (err: unknown) => { locus = null; sweeps?.showError(`Locus: ${errorMessage(err)}`); redraw(); },
+      (err: unknown) => { locus = null; sweeps?.showError(t('status.locus', { message: errorMessage(err) })); redraw(); },
     );
   };
 
@@ -248,7 +249,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
         reference = pinned ? curvesOf(frameOf(pinned, REFERENCE_VIEWS).frame, null) : null;
       } catch (err) {
         reference = null;
-        status.textContent = `Reference: ${errorMessage(err)}`;
+        status.textContent = t('status.reference', { message: errorMessage(err) });
       }
     },
     reset: () => {

@@ -4,9 +4,13 @@
 import type { InfluenceTable } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { t as tr } from '../i18n';
 import { csv, downloadText } from '../plots/export';
 import type { SweepEntry } from '../panelState';
 import type { Count } from './jobs';
+
+/** The background jobs whose progress the view shows. */
+export type ProgressOf = 'sweep' | 'influence' | 'locus';
 
 /** The sweep controls and table. */
 export interface SweepView {
@@ -14,15 +18,15 @@ export interface SweepView {
   showTable(t: InfluenceTable): void;
   showError(message: string): void;
   setBusy(busy: boolean): void;
-  /** A background job's progress (`what`: 'Sweep', 'Influence', 'Locus'), until not busy. */
-  showProgress(what: string, p: Count): void;
+  /** A background job's progress, until not busy. */
+  showProgress(what: ProgressOf, p: Count): void;
 }
 
 const cellText = (c: InfluenceTable['rows'][number]['overall'][number]): string =>
   c.c === null ? '—' : formatNumber(c.c, '', 3);
 
 function markdown(t: InfluenceTable): string {
-  const head = `| parameter | ${t.symbols.join(' | ')} |\n|---|${t.symbols.map(() => '---:').join('|')}|\n`;
+  const head = `| ${tr('sweep.parameter')} | ${t.symbols.join(' | ')} |\n|---|${t.symbols.map(() => '---:').join('|')}|\n`;
   const rows = t.rows.map((r, i) =>
     `| ${r.key} | ${r.overall.map((c, j) => {
       const text = cellText(c);
@@ -35,16 +39,16 @@ function latex(t: InfluenceTable): string {
   const esc = (s: string): string => s.replace(/_/g, '\\_').replace('ν', '$\\nu$').replace('ζ', '$\\zeta$').replace('ω', '$\\omega$');
   const rows = t.rows.map((r, i) =>
     `${esc(r.key)} & ${r.overall.map((c, j) => {
-      const text = cellText(c).replace('−', '-');
+      const text = cellText(c).replace('−', '-').replace(',', '{,}');
       return r.row_max === j || t.column_max[j] === i ? `\\textbf{${text}}` : text;
     }).join(' & ')} \\\\`).join('\n');
-  return `\\begin{tabular}{l${'r'.repeat(t.symbols.length)}}\n\\hline\nparameter & ${t.symbols.map(esc).join(' & ')} \\\\\n\\hline\n${rows}\n\\hline\n\\end{tabular}\n`;
+  return `\\begin{tabular}{l${'r'.repeat(t.symbols.length)}}\n\\hline\n${tr('sweep.parameter')} & ${t.symbols.map(esc).join(' & ')} \\\\\n\\hline\n${rows}\n\\hline\n\\end{tabular}\n`;
 }
 
 /** Build the view for `entries` (edited in place); `changed()` after each edit. */
 export function sweepView(entries: SweepEntry[], families: { on: boolean }, changed: () => void): SweepView {
   const status = el('p', { class: 'note', role: 'status' });
-  const progress = el('progress', { id: 'sweep-progress', max: 1, value: 0, hidden: true, 'aria-label': 'Progress of the sweep, influence table and locus' });
+  const progress = el('progress', { id: 'sweep-progress', max: 1, value: 0, hidden: true, 'aria-label': tr('sweep.progressLabel') });
   const error = el('p', { class: 'field-error', role: 'alert' });
   const table = el('div', { class: 'influence', 'aria-live': 'polite' });
   const reading = el('ul', { class: 'reading' });
@@ -53,10 +57,10 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
   const rows = el('div', { class: 'sweep-entries' });
   const render = (): void => {
     rows.replaceChildren(...entries.map((e, i) => {
-      const key = el('input', { type: 'text', value: e.key, 'aria-label': `Swept parameter ${i + 1}`, class: 'key', size: 6 });
-      const values = el('input', { type: 'text', value: e.values.join(', '), 'aria-label': `Values of ${e.key}`, class: 'values' });
-      const family = el('input', { type: 'radio', name: 'family', checked: i === 0, 'aria-label': `Show the family of ${e.key} in the plots` });
-      const remove = el('button', { type: 'button', class: 'small', 'aria-label': `Remove ${e.key}` }, '✕');
+      const key = el('input', { type: 'text', value: e.key, 'aria-label': tr('sweep.key', { n: String(i + 1) }), class: 'key', size: 6 });
+      const values = el('input', { type: 'text', value: e.values.join(', '), 'aria-label': tr('sweep.values', { key: e.key }), class: 'values' });
+      const family = el('input', { type: 'radio', name: 'family', checked: i === 0, 'aria-label': tr('sweep.showFamily', { key: e.key }) });
+      const remove = el('button', { type: 'button', class: 'small', 'aria-label': tr('sweep.remove', { key: e.key }) }, '✕');
       key.addEventListener('change', () => { e.key = key.value.trim(); changed(); });
       values.addEventListener('change', () => {
         e.values = values.value.split(/[\s,;]+/).filter((s) => s !== '').map((s) => Number(s.replace('−', '-')));
@@ -69,11 +73,11 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
         changed();
       });
       remove.addEventListener('click', () => { entries.splice(i, 1); render(); changed(); });
-      return el('div', { class: 'sweep-entry' }, el('label', {}, family, ' family'), key, values, remove);
+      return el('div', { class: 'sweep-entry' }, el('label', {}, family, ` ${tr('sweep.family')}`), key, values, remove);
     }));
   };
   render();
-  const addButton = el('button', { type: 'button', class: 'small' }, 'Add parameter');
+  const addButton = el('button', { type: 'button', class: 'small' }, tr('sweep.add'));
   addButton.addEventListener('click', () => { entries.push({ key: '', values: [] }); render(); });
   const toggle = el('input', { type: 'checkbox', id: 'sweep-on', checked: families.on });
   toggle.addEventListener('change', () => { families.on = toggle.checked; changed(); });
@@ -90,17 +94,17 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
 
   return {
     element: el('div', { class: 'sweep-view' },
-      el('div', { class: 'inline-field' }, toggle, el('label', { for: 'sweep-on' }, 'Overlay the family of the selected parameter in every plot')),
+      el('div', { class: 'inline-field' }, toggle, el('label', { for: 'sweep-on' }, tr('sweep.overlay'))),
       rows, addButton,
-      el('p', { class: 'hint' }, 'Keys as the core names them: A, V, m, b_m … for the motors; b0.K (block 0, parameter K) for a chain. Values in internal units.'),
-      error, progress, status, el('h3', {}, 'Influence coefficients C = R_PCD / R_PCF'),
-      el('p', { class: 'hint' }, 'Relative change of the figure over relative change of the parameter, first to last value. Shaded: the largest |C| of a row (the figure the parameter moves most); outlined: the largest of a column (the parameter that moves the figure most).'),
+      el('p', { class: 'hint' }, tr('sweep.keysHint')),
+      error, progress, status, el('h3', {}, tr('sweep.influence')),
+      el('p', { class: 'hint' }, tr('sweep.influenceHint')),
       exports, table, reading),
     showTable: (t) => {
       last = t;
       error.textContent = '';
       table.replaceChildren(el('table', { class: 'influence-table' },
-        el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, 'parameter'), ...t.symbols.map((s) => el('th', { scope: 'col' }, s)))),
+        el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, tr('sweep.parameter')), ...t.symbols.map((s) => el('th', { scope: 'col' }, s)))),
         el('tbody', {}, ...t.rows.map((r, i) => el('tr', {}, el('th', { scope: 'row' }, `${r.key} (${r.values.map((v) => formatNumber(v)).join(' → ')})`),
           ...r.overall.map((c, j) => el('td', {
             class: [r.row_max === j ? 'row-max' : '', t.column_max[j] === i ? 'col-max' : ''].join(' ').trim(),
@@ -110,7 +114,7 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
     },
     showError: (m) => { error.textContent = m; },
     setBusy: (busy) => {
-      status.textContent = busy ? 'Computing in the background…' : '';
+      status.textContent = busy ? tr('sweep.busy') : '';
       progress.hidden = !busy;
       if (!busy) progress.value = 0;
     },
@@ -118,7 +122,7 @@ export function sweepView(entries: SweepEntry[], families: { on: boolean }, chan
       progress.hidden = false;
       progress.max = total;
       progress.value = done;
-      status.textContent = `${what}: ${done} / ${total} values…`;
+      status.textContent = tr(`status.${what}`, { message: tr('sweep.progress', { done: String(done), total: String(total) }) });
     },
   };
 }

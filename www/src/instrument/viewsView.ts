@@ -6,6 +6,7 @@
 // open as drawers. Every model (drive, block chain, typed transfer function) draws the same views.
 import type { Catalogue, Core } from '../core';
 import { el } from '../dom';
+import { t } from '../i18n';
 import { defaultArrangement, type Arrangement, type PanelState, type ViewKey } from '../panelState';
 import { exportMenu } from '../plots/export';
 import { closeOnOutside } from '../plots/menu';
@@ -15,15 +16,15 @@ import type { FrameLoop } from './frameLoop';
 import type { plotsView } from './plotsView';
 import { sweepView, type SweepView } from './sweepView';
 
-const VIEWS: { key: ViewKey; label: string }[] = [
-  { key: 'time', label: 'Time' }, { key: 'bode', label: 'Bode' }, { key: 'nyquist', label: 'Nyquist' },
-  { key: 'roots', label: 'Root plane' }, { key: 'figures', label: 'Figures' }, { key: 'sweep', label: 'Sweeps & influence' },
+const VIEWS: { key: ViewKey; label: () => string }[] = [
+  { key: 'time', label: () => t('view.time') }, { key: 'bode', label: () => t('view.bode') }, { key: 'nyquist', label: () => t('view.nyquist') },
+  { key: 'roots', label: () => t('view.roots') }, { key: 'figures', label: () => t('view.figures') }, { key: 'sweep', label: () => t('view.sweep') },
 ];
 /** The views drawn in the plot grid (the others open as drawers). */
 const PLOT_VIEWS: readonly ViewKey[] = ['time', 'bode', 'nyquist', 'roots'];
 /** Plots stacked in each plot view (z, ż, z̈; |G|, ∠G). */
 const STACKED: Partial<Record<ViewKey, number>> = { time: 3, bode: 2, nyquist: 1, roots: 1 };
-const labelOf = (key: ViewKey): string => VIEWS.find((v) => v.key === key)?.label ?? key;
+const labelOf = (key: ViewKey): string => VIEWS.find((v) => v.key === key)?.label() ?? key;
 
 /** What the views need from the panel. */
 export interface ViewsContext {
@@ -54,7 +55,6 @@ export function setArrangement(s: PanelState, a: Arrangement): void {
 }
 
 /** What the root plane's shading and lines are (under the plot when maximised, else its title). */
-const ROOTS_HINT = 'Green: stability field Re s < 0. Blue: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.';
 
 /** The content of each view. */
 function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTMLElement> {
@@ -67,7 +67,7 @@ function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTML
     time: el('div', {}, plots.time),
     bode: el('div', {}, plots.bode),
     nyquist: el('div', {}, plots.nyquist),
-    roots: el('div', { title: ROOTS_HINT }, plots.roots, plots.intervals, el('p', { class: 'hint' }, ROOTS_HINT)),
+    roots: el('div', { title: t('view.roots.hint') }, plots.roots, plots.intervals, el('p', { class: 'hint' }, t('view.roots.hint'))),
     figures: el('div', {}, definitionsForm(ctx.catalogue.figures, choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
     sweep: sweeps.element,
   };
@@ -76,7 +76,7 @@ function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTML
 /** The views menu: a checkbox per view (shown or not). */
 function viewsMenu(ctx: ViewsContext, apply: () => void): HTMLElement {
   const state = ctx.state();
-  const toggles = el('fieldset', { class: 'view-toggles' }, el('legend', { class: 'visually-hidden' }, 'Views shown'),
+  const toggles = el('fieldset', { class: 'view-toggles' }, el('legend', { class: 'visually-hidden' }, t('views.shown')),
     ...VIEWS.map((v) => {
       const box = el('input', { type: 'checkbox', id: `view-${v.key}-on`, checked: state.views.includes(v.key) });
       box.addEventListener('change', () => {
@@ -87,9 +87,9 @@ function viewsMenu(ctx: ViewsContext, apply: () => void): HTMLElement {
         apply();
         ctx.loop.changed();
       });
-      return el('label', {}, box, ` ${v.label}`);
+      return el('label', {}, box, ` ${v.label()}`);
     }));
-  return closeOnOutside(el('details', { class: 'toolbar-menu', id: 'views-menu' }, el('summary', {}, 'Views ▾'), el('div', { class: 'menu-items' }, toggles)));
+  return closeOnOutside(el('details', { class: 'toolbar-menu', id: 'views-menu' }, el('summary', {}, `${t('view.legend')} ▾`), el('div', { class: 'menu-items' }, toggles)));
 }
 
 /** Position of `key` for sorting: its place in `views`, else its default place after them. */
@@ -108,8 +108,8 @@ function plotSection(key: ViewKey, body: HTMLElement, act: (action: 'collapse' |
   };
   return el('section', { class: 'view', id: `view-${key}`, 'aria-label': label, 'data-view': key },
     el('div', { class: 'view-head' }, el('h2', {}, label), ...extra,
-      button('earlier', '◀', 'Move earlier'), button('later', '▶', 'Move later'),
-      button('collapse', '–', 'Collapse'), button('maximise', '⤢', 'Maximise')),
+      button('earlier', '◀', t('views.earlier')), button('later', '▶', t('views.later')),
+      button('collapse', '–', t('views.collapse')), button('maximise', '⤢', t('views.maximise'))),
     el('div', { class: 'view-body' }, body));
 }
 
@@ -130,7 +130,7 @@ function arrange(s: PanelState, sections: Map<ViewKey, HTMLElement>, grid: HTMLE
     const max = section.querySelector(`#view-${key}-maximise`);
     max?.replaceChildren(key === maximised ? '⤡' : '⤢');
     max?.setAttribute('aria-pressed', String(key === maximised));
-    max?.setAttribute('title', key === maximised ? 'Restore' : 'Maximise');
+    max?.setAttribute('title', key === maximised ? t('views.restore') : t('views.maximise'));
   });
   grid.replaceChildren(...expanded.map((k) => sections.get(k)).filter((x) => x !== undefined));
   grid.dataset['count'] = String(expanded.length);
@@ -208,7 +208,7 @@ function draggable(s: PanelState, sections: Map<ViewKey, HTMLElement>, moved: ()
 export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
   const state = ctx.state();
   const grid = el('div', { class: 'plot-grid', id: 'plot-grid' });
-  const shelf = el('div', { class: 'view-shelf', id: 'view-shelf', 'aria-label': 'Collapsed views' });
+  const shelf = el('div', { class: 'view-shelf', id: 'view-shelf', 'aria-label': t('views.collapsedShelf') });
   const sweeps = sweepView(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
   const content = viewContent(ctx, sweeps);
   const sections = new Map<ViewKey, HTMLElement>();
@@ -219,7 +219,7 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
     ctx.loop.changed(false);
   });
   ctx.plots.setMarks(marks.checked);
-  const markToggle = el('label', { class: 'marks', title: 'Mark the figures where they are read: rise band, settling band, overshoot peak, t_r' }, marks, ' marks');
+  const markToggle = el('label', { class: 'marks', title: t('marks.title') }, marks, ` ${t('marks.label')}`);
   const place = (): void => {
     arrange(state, sections, grid, shelf);
     ctx.figures.strip.hidden = !state.views.includes('figures');
@@ -228,8 +228,8 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
         ctx.drawers.add(key, label, el('section', { class: 'view', id: `view-${key}`, 'aria-label': label }, content[key]));
       } else ctx.drawers.remove(key);
     };
-    drawer('figures', 'Figures');
-    drawer('sweep', 'Sweeps & influence');
+    drawer('figures', t('view.figures'));
+    drawer('sweep', t('view.sweep'));
   };
   PLOT_VIEWS.forEach((key) => sections.set(key,
     plotSection(key, content[key], (action) => {

@@ -3,12 +3,15 @@
 // file header states it: the instrument takes that drive and command when one is loaded.
 // Fetched with relative URLs so the site works under any sub-path.
 import type { ColumnMapping } from '../core';
+import type { MessageKey } from '../i18n';
+import '../i18n/en-measured';
 import type { CommandState, ModelKind } from '../panelState';
 
 /** One example record. */
 export interface Example {
   file: string;
-  label: string;
+  /** Its name (a message key: shown in the language in force). */
+  label: MessageKey;
   /** Mapping entries the header cannot tell (a sample rate). */
   mapping?: Partial<ColumnMapping>;
   /** The instrument's model (a profile of the core's catalogue). */
@@ -22,25 +25,25 @@ export interface Example {
 export const EXAMPLES: readonly Example[] = [
   {
     file: 'lpm_flow_step.csv',
-    label: 'LPM flow step 50 cm³/s, CSV with units',
+    label: 'example.lpmFlowStep',
     model: 'lpm_nonlinear', params: {}, command: { kind: 'step', base: 0, amplitude: 50, t_start: 0.1 },
   },
   {
     file: 'lpm_velocity_1kHz.txt',
-    label: 'LPM velocity only, sample rate 1 kHz',
+    label: 'example.lpmVelocity',
     mapping: { time: { kind: 'sample_rate', hz: 1000 } },
     model: 'lpm_nonlinear', params: { F: 0 }, command: { kind: 'step', base: 0, amplitude: 40, t_start: 0 },
   },
   {
     file: 'lpm_cycle_semicolon.csv',
-    label: 'LPM movement cycle, semicolons and decimal comma',
+    label: 'example.lpmCycle',
     model: 'lpm_nonlinear',
     params: {},
     command: { kind: 'cycle', base: 0, amplitude: 100, t_start: 1, stroke_time: 22, dwell: 3, return_time: 22 },
   },
   {
     file: 'lhmpd_current_step.tsv',
-    label: 'LHMPD current step 0.06 A, tab-separated',
+    label: 'example.lhmpdStep',
     model: 'lhmpd_nonlinear', params: {}, command: { kind: 'step', base: 0, amplitude: 0.06, t_start: 0.05 },
   },
 ];

@@ -5,6 +5,9 @@
 // fitted curves; apply (the instrument takes the values) or discard.
 import type { Characteristic, DesignFitProblem, FitReport, InputSignal, LoopRequest } from '../core';
 import { el } from '../dom';
+import { t } from '../i18n';
+import '../i18n/en-measured';
+import { characteristicName } from './plots';
 import { formatNumber } from '../format';
 import type { DesignParameter } from '../instrument/design';
 import type { FitStep } from '../instrument/jobs';
@@ -39,14 +42,14 @@ const idOf = (key: string): string => key.replace(/\./g, '-');
 export function createIdentifyPanel(host: IdentifyHost): IdentifyPanel {
   const body = el('tbody', {});
   const targets = el('div', { class: 'fit-targets' });
-  const runButton = el('button', { type: 'button', id: 'fit-run' }, 'Identify');
-  const cancelButton = el('button', { type: 'button', id: 'fit-cancel', disabled: true }, 'Cancel');
+  const runButton = el('button', { type: 'button', id: 'fit-run' }, t('fit.run'));
+  const cancelButton = el('button', { type: 'button', id: 'fit-cancel', disabled: true }, t('optimise.cancel'));
   const progress = el('progress', { id: 'fit-progress', max: 1, value: 0 });
   const status = el('p', { class: 'status', id: 'fit-status', 'aria-live': 'polite' });
   const result = el('div', { class: 'fit-result', id: 'fit-result', hidden: true });
   const element = el('div', { class: 'identify' },
     el('table', { class: 'figures fit-params' },
-      el('thead', {}, el('tr', {}, ...['fit', 'parameter', 'design (start)', 'lower', 'upper'].map((h) => el('th', {}, h)))), body),
+      el('thead', {}, el('tr', {}, ...(['fit.colFit', 'fit.colParameter', 'fit.colStart', 'fit.colLower', 'fit.colUpper'] as const).map((h) => el('th', {}, t(h))))), body),
     targets, el('div', { class: 'actions' }, runButton, cancelButton, progress), status, result);
   let rows: Row[] = [];
   let charts: MultiPlot[] = [];
@@ -58,12 +61,12 @@ export function createIdentifyPanel(host: IdentifyHost): IdentifyPanel {
       rows = params.map((p) => ({
         p,
         use: el('input', { type: 'checkbox', id: `fit-use-${idOf(p.key)}` }),
-        lower: el('input', { type: 'number', step: 'any', id: `fit-lower-${idOf(p.key)}`, value: String(p.spec.min), 'aria-label': `${p.key} lower bound` }),
-        upper: el('input', { type: 'number', step: 'any', id: `fit-upper-${idOf(p.key)}`, value: String(p.spec.max), 'aria-label': `${p.key} upper bound` }),
+        lower: el('input', { type: 'number', step: 'any', id: `fit-lower-${idOf(p.key)}`, value: String(p.spec.min), 'aria-label': t('optimise.lower', { key: p.key }) }),
+        upper: el('input', { type: 'number', step: 'any', id: `fit-upper-${idOf(p.key)}`, value: String(p.spec.max), 'aria-label': t('optimise.upper', { key: p.key }) }),
         start: el('td', { class: 'value', id: `fit-start-${idOf(p.key)}` }),
       }));
       body.replaceChildren(...(rows.length === 0
-        ? [el('tr', {}, el('td', { colspan: 5, class: 'note' }, 'This design has no plant parameters to fit.'))]
+        ? [el('tr', {}, el('td', { colspan: 5, class: 'note' }, t('fit.none')))]
         : rows.map((r) => el('tr', {}, el('td', {}, r.use), el('th', {}, el('label', { for: r.use.id }, `${r.p.label} — ${r.p.spec.name}`)), r.start, el('td', {}, r.lower), el('td', {}, r.upper)))));
     }
     rows.forEach((r, k) => {
@@ -87,17 +90,17 @@ export function createIdentifyPanel(host: IdentifyHost): IdentifyPanel {
     if (typeof base === 'string') { status.textContent = base; return; }
     const chosen = rows.filter((r) => r.use.checked);
     const fit = [...targets.querySelectorAll<HTMLInputElement>('input:checked')].map((i) => i.value as Characteristic);
-    if (chosen.length === 0 || fit.length === 0) { status.textContent = 'Tick at least one parameter and one characteristic.'; return; }
+    if (chosen.length === 0 || fit.length === 0) { status.textContent = t('fit.tick'); return; }
     const parameters = chosen.map((r) => ({ key: r.p.key, start: r.p.value, lower: Number(r.lower.value), upper: Number(r.upper.value) }));
     clearResult();
     progress.removeAttribute('value'); // indeterminate: the core decides when the fit stops
     runButton.disabled = true;
     cancelButton.disabled = false;
-    status.textContent = 'fitting…';
+    status.textContent = t('fit.fitting');
     let last: FitStep | undefined;
     host.run({ ...base, parameters, fit }, (step) => {
       last = step;
-      status.textContent = `iteration ${step.iteration}, ${step.evaluations} evaluations, cost ${formatNumber(step.best_value)}`;
+      status.textContent = t('fit.progress', { iteration: String(step.iteration), evaluations: String(step.evaluations), cost: formatNumber(step.best_value) });
     }).then(
       (report) => {
         status.textContent = `${report.converged ? 'converged' : 'stopped'} (${report.termination}) after ${report.iterations} iterations, ${report.evaluations} evaluations`;
@@ -105,8 +108,8 @@ export function createIdentifyPanel(host: IdentifyHost): IdentifyPanel {
       },
       (err: unknown) => {
         const cancelled = err instanceof Error && err.message === 'cancelled';
-        const best = last ? ` at iteration ${last.iteration}; best so far: ${parameters.map((p, k) => `${p.key} = ${formatNumber(last?.best_x[k])}`).join(', ')}` : '';
-        status.textContent = cancelled ? `cancelled${best}` : `the fit failed: ${err instanceof Error ? err.message : String(err)}`;
+        const best = last ? t('fit.bestSoFar', { iteration: String(last.iteration), values: parameters.map((p, k) => `${p.key} = ${formatNumber(last?.best_x[k])}`).join('; ') }) : '';
+        status.textContent = cancelled ? `${t('optimise.cancelled')}${best}` : t('fit.failed', { message: err instanceof Error ? err.message : String(err) });
       },
     ).finally(() => {
       progress.value = 1;
@@ -118,28 +121,28 @@ export function createIdentifyPanel(host: IdentifyHost): IdentifyPanel {
 
   const showResult = (report: FitReport): void => {
     const values = el('table', { class: 'figures', id: 'fit-values' },
-      el('caption', {}, 'Fitted values (± standard error from the Jacobian at the optimum)'),
+      el('caption', {}, t('fit.values')),
       el('thead', {}, el('tr', {}, ...['parameter', 'start', 'fitted', '± s.e.', 'bounds', ''].map((h) => el('th', {}, h)))),
       el('tbody', {}, ...report.parameters.map((p) => el('tr', { 'data-key': p.key },
         el('th', {}, p.key), el('td', { class: 'value' }, formatNumber(p.start)), el('td', { class: 'value fitted' }, formatNumber(p.value, '', 5)),
         el('td', { class: 'value' }, formatNumber(p.standard_error, '', 2)), el('td', {}, `${formatNumber(p.lower)} … ${formatNumber(p.upper)}`),
-        el('td', {}, p.at_bound ? 'at a bound' : '')))));
-    const beforeAfter = el('table', { class: 'figures', id: 'fit-figures' }, el('caption', {}, 'Figures before → after'), errorHead(),
+        el('td', {}, p.at_bound ? t('fit.atBound') : '')))));
+    const beforeAfter = el('table', { class: 'figures', id: 'fit-figures' }, el('caption', {}, t('fit.beforeAfter')), errorHead(),
       el('tbody', {}, ...report.characteristics.flatMap((c) => (
-        [['before', c.before], ['after', c.after]] as const).map(([when, f]) => el('tr', {}, el('th', {}, `${c.characteristic} (${when})`), ...errorCells(f))))));
+        [['optimise.before', c.before], ['optimise.after', c.after]] as const).map(([when, f]) => el('tr', {}, el('th', {}, `${characteristicName(c.characteristic)} (${t(when)})`), ...errorCells(f))))));
     const notes = el('ul', { class: 'notes' }, ...report.notes.map((n) => el('li', {}, n)));
-    if (report.standard_errors.status === 'undefined') notes.append(el('li', {}, `standard errors: ${report.standard_errors.reason}`));
+    if (report.standard_errors.status === 'undefined') notes.append(el('li', {}, t('fit.standardErrors', { reason: report.standard_errors.reason })));
     const convergenceBox = el('div', { class: 'plot', id: 'fit-convergence' });
-    const apply = el('button', { type: 'button', id: 'fit-apply' }, 'Apply to the design');
-    const discard = el('button', { type: 'button', id: 'fit-discard' }, 'Discard');
-    result.replaceChildren(values, beforeAfter, notes, el('h3', {}, 'Convergence'), convergenceBox);
-    const cost = createMultiPlot(convergenceBox, 'iteration', 'cost ½‖r‖²', [COST], report.history.every((v) => v > 0));
+    const apply = el('button', { type: 'button', id: 'fit-apply' }, t('fit.apply'));
+    const discard = el('button', { type: 'button', id: 'fit-discard' }, t('optimise.discard'));
+    result.replaceChildren(values, beforeAfter, notes, el('h3', {}, t('fit.convergence')), convergenceBox);
+    const cost = createMultiPlot(convergenceBox, t('optimise.iteration'), t('fit.cost'), [COST], report.history.every((v) => v > 0));
     cost.update(report.history.map((_, k) => k), [report.history]);
     charts.push(cost);
     for (const c of report.characteristics) {
       const box = el('div', { class: 'plot', id: `fit-curves-${c.characteristic}` });
-      result.append(el('h3', {}, `${c.characteristic}: start and fitted`), box);
-      const chart = createMultiPlot(box, 't (s)', c.characteristic, [MEASURED, START, FITTED]);
+      result.append(el('h3', {}, t('fit.curves', { characteristic: characteristicName(c.characteristic) })), box);
+      const chart = createMultiPlot(box, 't (s)', characteristicName(c.characteristic), [MEASURED, START, FITTED]);
       chart.update(c.t, [c.measured, c.initial, c.fitted]);
       charts.push(chart);
     }
@@ -148,9 +151,9 @@ export function createIdentifyPanel(host: IdentifyHost): IdentifyPanel {
     apply.addEventListener('click', () => {
       host.apply(report.parameters.map((p) => ({ key: p.key, value: p.value })));
       clearResult();
-      status.textContent = 'fitted values applied to the design';
+      status.textContent = t('fit.applied');
     });
-    discard.addEventListener('click', () => { clearResult(); status.textContent = 'fit discarded'; });
+    discard.addEventListener('click', () => { clearResult(); status.textContent = t('fit.discarded'); });
   };
 
   return {
@@ -160,8 +163,8 @@ export function createIdentifyPanel(host: IdentifyHost): IdentifyPanel {
       const offered = [...targets.querySelectorAll<HTMLInputElement>('input')].map((i) => i.value);
       if (offered.join() === characteristics.join()) return;
       const preferred = characteristics.includes('velocity') ? 'velocity' : characteristics[0];
-      targets.replaceChildren(el('span', {}, 'match: '), ...characteristics.map((c) =>
-        el('label', {}, el('input', { type: 'checkbox', id: `fit-target-${c}`, value: c, checked: c === preferred }), ` ${c}`)));
+      targets.replaceChildren(el('span', {}, `${t('fit.match')} `), ...characteristics.map((c) =>
+        el('label', {}, el('input', { type: 'checkbox', id: `fit-target-${c}`, value: c, checked: c === preferred }), ` ${characteristicName(c)}`)));
     },
   };
 }

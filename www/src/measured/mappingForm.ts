@@ -3,6 +3,9 @@
 // Column names come from the file and are inserted as text only (el() builds text nodes).
 import type { ColumnMapping, TableSummary, TimeWindow } from '../core';
 import { el } from '../dom';
+import { t } from '../i18n';
+import '../i18n/en-measured';
+import { characteristicName } from './plots';
 
 type Channel = 'displacement' | 'velocity' | 'acceleration' | 'input';
 const CHANNELS: readonly Channel[] = ['displacement', 'velocity', 'acceleration', 'input'];
@@ -26,24 +29,24 @@ const valueOf = (input: HTMLInputElement): number | null => (input.value.trim() 
 
 /** Create the form; `onChange` runs after every edit. */
 export function createMappingForm(onChange: () => void): MappingForm {
-  const time = el('select', { id: 'map-time', 'aria-label': 'time column' });
-  const rate = el('input', { id: 'map-rate', type: 'number', min: 0, step: 'any', value: '1000', 'aria-label': 'sample rate (Hz)' });
+  const time = el('select', { id: 'map-time', 'aria-label': t('mapping.timeColumn') });
+  const rate = el('input', { id: 'map-rate', type: 'number', min: 0, step: 'any', value: '1000', 'aria-label': t('mapping.rate') });
   const selects = new Map<Channel, HTMLSelectElement>(
-    CHANNELS.map((c) => [c, el('select', { id: `map-${c}`, 'aria-label': `${c} column` })]),
+    CHANNELS.map((c) => [c, el('select', { id: `map-${c}`, 'aria-label': t('mapping.column', { channel: characteristicName(c) }) })]),
   );
   const offset = el('input', { id: 'win-offset', type: 'number', step: 'any', value: '0' });
-  const start = el('input', { id: 'win-start', type: 'number', step: 'any', placeholder: 'first sample' });
-  const end = el('input', { id: 'win-end', type: 'number', step: 'any', placeholder: 'last sample' });
+  const start = el('input', { id: 'win-start', type: 'number', step: 'any', placeholder: t('mapping.first') });
+  const end = el('input', { id: 'win-end', type: 'number', step: 'any', placeholder: t('mapping.last') });
   const row = (label: string, ...control: HTMLElement[]): HTMLElement =>
     el('div', { class: 'mapping-row' }, el('label', { for: control[0]?.id ?? '' }, label), ...control);
   const element = el(
     'div',
     { class: 'mapping' },
-    row('time', time, rate, el('span', { class: 'hint' }, 'Hz')),
-    ...CHANNELS.map((c) => row(c, selects.get(c) as HTMLSelectElement)),
-    row('time offset (s)', offset),
-    row('keep from (s)', start),
-    row('keep to (s)', end),
+    row(t('mapping.time'), time, rate, el('span', { class: 'hint' }, 'Hz')),
+    ...CHANNELS.map((c) => row(characteristicName(c), selects.get(c) as HTMLSelectElement)),
+    row(t('mapping.offset'), offset),
+    row(t('mapping.from'), start),
+    row(t('mapping.to'), end),
   );
   for (const input of [time, rate, offset, start, end, ...selects.values()]) input.addEventListener('change', onChange);
   const syncRate = (): void => {
@@ -55,10 +58,10 @@ export function createMappingForm(onChange: () => void): MappingForm {
     element,
     show(table, mapping) {
       const options = (withNone: boolean): HTMLOptionElement[] => [
-        ...(withNone ? [el('option', { value: '' }, '— none —')] : []),
+        ...(withNone ? [el('option', { value: '' }, `— ${t('mapping.none')} —`)] : []),
         ...table.columns.map((_, k) => el('option', { value: String(k) }, columnLabel(table, k))),
       ];
-      time.replaceChildren(...options(false), el('option', { value: 'rate' }, 'sample rate (no time column)'));
+      time.replaceChildren(...options(false), el('option', { value: 'rate' }, t('mapping.rateOption')));
       if (mapping.time?.kind === 'sample_rate') {
         time.value = 'rate';
         rate.value = String(mapping.time.hz);

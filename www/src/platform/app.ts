@@ -1,15 +1,19 @@
 // The platform around the panel on a page of its own (index.html, the standalone file): choose
-// the state to open with (the URL's, else the autosave, else the study's defaults), keep the URL
-// and the autosave in step, offer sharing and project files, register the service worker.
+// the state to open with (the URL's, else the autosave, else the study's defaults) and the
+// language (the state's, else the browser's), keep the URL and the autosave in step, offer
+// sharing, project files, the language switch and the keyboard help, register the service worker.
 import './platform.css';
 
+import { helpButton, installShortcuts } from '../access/keys';
 import { loadCore, loadLabCore } from '../core';
 import { el } from '../dom';
+import { browserLanguage, language, setLanguage, t, translatePage } from '../i18n';
+import { languageSwitch } from '../i18n/switch';
 import type { MountPanel, Panel, PanelState } from '../panelState';
-import { autosaveText, createAutosaver, keepRefused } from '../state/autosave';
+import { type Autosaver, autosaveText, createAutosaver, keepRefused } from '../state/autosave';
 import { coreVocabulary } from '../state/catalogue';
 import { StateError } from '../state/check';
-import { syncUrl } from '../state/history';
+import { syncUrl, type UrlSync } from '../state/history';
 import type { Vocabulary } from '../state/panelSchema';
 import { readProject } from '../state/project';
 import { decodeState } from '../state/urlCodec';
@@ -32,26 +36,39 @@ interface Refusable {
   /** The name of its download. */
   name: string;
   /** The sentence after the message: what was kept. */
-  kept?: string;
+  kept?: () => string;
   /** Called once when it is refused (e.g. to keep a refused autosave aside). */
   onRefused?: () => void;
 }
 
-/** Read a state from `source`, reporting a bad one on `notices` with the refused text offered
- *  for download (and returning null). */
-function attempt(read: () => PanelState | null, source: string, topic: string, notices: Notices, came: Refusable): PanelState | null {
+/** A refusal, reported on the notices once the language is known. */
+type Report = (notices: Notices) => void;
+
+/** Read a state from `source`, keeping the report of a bad one (with the refused text offered
+ *  for download) in `refused`, and returning null. */
+function attempt(read: () => PanelState | null, source: () => string, topic: string, refused: Report[], came: Refusable): PanelState | null {
   try {
     return read();
   } catch (err) {
     if (!(err instanceof StateError)) throw err;
     came.onRefused?.();
-    notices.show(topic, unreadableMessage(source, err, came.kept), 'error', refusedDownload(came.name, came.text));
+    refused.push((notices) => notices.show(topic, unreadableMessage(source(), err, came.kept?.()), 'error', refusedDownload(came.name, came.text)));
     return null;
   }
 }
 
 /** The whole address of this page with `fragment`: what a refused link is saved as. */
 const linkWith = (fragment: string): string => `${location.origin}${location.pathname}${location.search}#${fragment.replace(/^#/, '')}`;
+
+/** Reopen the page in `state`'s language: the state goes to the URL and the autosave first, so
+ *  the reload opens exactly this design (every view is rebuilt with the new catalogue). */
+function reopenIn(state: PanelState, url: UrlSync, autosaver: Autosaver): void {
+  autosaver.schedule(state);
+  autosaver.flush();
+  url.changed(state);
+  url.flush();
+  location.reload();
+}
 
 /**
  * Mount the panel into `root` with `mountPanel` (once the core's catalogue is at hand), the share
@@ -64,26 +81,37 @@ export async function startPlatform(
 ): Promise<Panel> {
   // A core that fails to load is reported by the panel itself; states are then checked without ranges.
   const catalogue = options.catalogue ?? (await loadCore().then(coreVocabulary, () => undefined));
-  const notices = createNotices();
-  const fromUrl = attempt(() => decodeState(location.hash, catalogue), 'The link', 'link', notices, {
+  const refused: Report[] = [];
+  const fromUrl = attempt(() => decodeState(location.hash, catalogue), () => t('source.link'), 'link', refused, {
     text: linkWith(location.hash),
     name: 'servodyn-refused-link.txt',
   });
   // A refused autosave is kept aside before anything can overwrite it (the next change saves).
   const saved = autosaveText();
   const fromAutosave = (): PanelState | null =>
-    attempt(() => (saved === null ? null : readProject(saved, catalogue)), 'The autosaved work', 'autosave', notices, {
+    attempt(() => (saved === null ? null : readProject(saved, catalogue)), () => t('source.autosave'), 'autosave', refused, {
       text: saved ?? '',
       name: 'servodyn-refused-autosave.json',
-      kept: 'It is kept aside in this browser; download it to keep it for good.',
+      kept: () => t('notice.keptAside'),
       onRefused: () => keepRefused(saved ?? ''),
     });
   const initial = fromUrl ?? fromAutosave() ?? undefined;
-  const panel = mountPanel(root, initial);
+  // A saved state keeps its language (English when it has none); a first visit takes the browser's.
+  const lang = initial?.lang ?? browserLanguage();
+  await setLanguage(lang);
+  translatePage();
+  const notices = createNotices();
+  refused.forEach((report) => report(notices));
+  const panel = mountPanel(root, initial ?? { lang });
 
   const autosaver = createAutosaver();
-  // A state put in by the platform (a file, Back/Forward) is saved like a change by the user.
+  // A state put in by the platform (a file, Back/Forward) is saved like a change by the user; one
+  // in another language reopens the page in it.
   const apply = (state: PanelState): void => {
+    if (state.lang !== language()) {
+      reopenIn(state, url, autosaver);
+      return;
+    }
     panel.setState(state);
     changed(panel.getState());
   };
@@ -92,7 +120,7 @@ export async function startPlatform(
     apply,
     'push',
     (err, fragment) =>
-      notices.show('link', unreadableMessage('The link', err), 'error', refusedDownload('servodyn-refused-link.txt', linkWith(fragment))),
+      notices.show('link', unreadableMessage(t('source.link'), err), 'error', refusedDownload('servodyn-refused-link.txt', linkWith(fragment))),
     catalogue,
   );
   const changed = (state: PanelState): void => {
@@ -102,13 +130,15 @@ export async function startPlatform(
   panel.onChange(changed);
 
   const bar = createShareBar(panel, apply, notices, catalogue ? { catalogue } : {});
+  bar.append(languageSwitch(lang, (code) => reopenIn({ ...panel.getState(), lang: code }, url, autosaver)), helpButton());
+  installShortcuts();
   const platform = el('div', { class: 'servodyn-platform' }, bar, notices.element);
   root.before(platform);
   // The teacher's "Make an exercise from this design" (www/src/exercise/author.ts), a drawer of
   // the panel: it checks exercises with the full module, so it is fetched once the first
   // figures are on screen.
   afterFirstFigures(() => void Promise.all([loadLabCore(), import('../exercise/author')])
-    .then(([core, author]) => panel.addDrawer('exercise', 'Exercise', author.authorView(core, panel), true), () => undefined));
+    .then(([core, author]) => panel.addDrawer('exercise', t('drawers.exercise'), author.authorView(core, panel), true), () => undefined));
   registerServiceWorker(notices);
   return panel;
 }

@@ -6,10 +6,11 @@
 import uPlot from 'uplot';
 
 import { el } from '../dom';
+import { t } from '../i18n';
 import { heightOf, widthOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
 import { plotMenu } from './menu';
-import { axis, PLOT_HEIGHT } from './theme';
+import { axis, hoverValue, PLOT_HEIGHT } from './theme';
 
 /** One curve: samples `y` at `x`, its label, colour and style. */
 export interface Curve {
@@ -45,6 +46,8 @@ export interface LineChart {
   setLabels(xLabel: string, yLabel: string): void;
   /** Paint `overlay` over the curves on every draw (marks such as margins); null: none. */
   setOverlay(overlay: Overlay | null): void;
+  /** The text alternative's second part: the key numbers of what is drawn (after "y against x"). */
+  setDescription(text: string): void;
   /** Paint again (after an overlay changed without new data). */
   redraw(): void;
 }
@@ -56,8 +59,8 @@ const GRID = 'rgba(128,128,128,0.25)';
 
 /** Create a chart (toolbar + plot) whose element the caller places. */
 export function createLineChart(options: ChartOptions): LineChart {
-  const box = el('div', { class: 'plot', role: 'img', 'aria-label': `${options.yLabel} against ${options.xLabel}` });
-  const reset = el('button', { type: 'button', class: 'small', title: 'Reset the zoom (or double-click the plot)' }, 'Reset zoom');
+  const box = el('div', { class: 'plot', role: 'img', 'aria-label': t('plot.against', { x: options.xLabel, y: options.yLabel }) });
+  const reset = el('button', { type: 'button', class: 'small', title: t('plot.resetTitle') }, t('plot.reset'));
   const png = el('button', { type: 'button', class: 'small' }, 'PNG');
   const csvButton = el('button', { type: 'button', class: 'small' }, 'CSV');
   const element = el('div', { class: options.bareX ? 'chart' : 'chart x-axis', 'data-chart': options.name }, plotMenu(options.name, reset, png, csvButton), box);
@@ -67,6 +70,11 @@ export function createLineChart(options: ChartOptions): LineChart {
   let current: readonly Curve[] = [];
   let data: uPlot.AlignedData = [[]];
   let overlay: Overlay | null = null;
+  let description = '';
+  const label = (): void => {
+    const what = t('plot.against', { x: labels.x, y: labels.y });
+    box.setAttribute('aria-label', description ? `${what}. ${description}` : what);
+  };
 
   const build = (curves: readonly Curve[]): void => {
     chart?.destroy();
@@ -74,9 +82,10 @@ export function createLineChart(options: ChartOptions): LineChart {
     // change alters the signature below, so the chart is rebuilt in the new colours).
     const ink = getComputedStyle(element).color || '#1b1b1b';
     const series: uPlot.Series[] = [
-      { label: labels.x },
+      { label: labels.x, value: hoverValue },
       ...curves.map((c) => ({
         label: c.label,
+        value: hoverValue,
         stroke: c.color,
         width: c.width ?? (c.dashed ? 1.5 : 2),
         ...(c.dashed ? { dash: [6, 4] } : {}),
@@ -131,7 +140,7 @@ export function createLineChart(options: ChartOptions): LineChart {
   reset.addEventListener('click', () => chart?.setData(data, true));
   // Shift-drag pans the x axis (in decades on a log axis); the capture listener on the box keeps
   // the drag from reaching uPlot's zoom selection.
-  box.title = 'Drag to zoom, Shift-drag to pan, double-click to reset';
+  box.title = t('plot.hint');
   box.addEventListener('mousedown', (e) => {
     const u = chart;
     const scale = u?.scales['x'];
@@ -178,8 +187,13 @@ export function createLineChart(options: ChartOptions): LineChart {
     redraw: () => chart?.redraw(false, false),
     setLabels: (x, y) => {
       labels = { x, y };
-      box.setAttribute('aria-label', `${y} against ${x}`);
+      label();
       setCurves(current);
+    },
+    setDescription: (text) => {
+      if (text === description) return;
+      description = text;
+      label();
     },
   };
 }
