@@ -441,7 +441,7 @@ fn influence_table_has_a_row_per_parameter_and_a_reading() {
     assert_eq!(Array::from(&field(&t, "figures")).length(), 4);
     assert_eq!(Array::from(&field(&t, "column_max")).length(), 4);
     assert!(Array::from(&field(&t, "reading")).length() > 0);
-    let bad = bindings::influence(js(r#"{"preset": "table9"}"#));
+    let bad = bindings::influence(js(r#"{"preset": "table9"}"#), None);
     assert!(error_message(bad).contains("table9"));
 }
 
