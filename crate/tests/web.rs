@@ -432,6 +432,29 @@ fn sweep_of_the_area_gives_one_member_per_value_with_its_natural_frequency() {
 }
 
 #[wasm_bindgen_test]
+fn a_sweep_calls_its_progress_callback_per_member_and_reports_a_throw() {
+    let request = || {
+        js(r#"{"system": {"model": "lpm"}, "parameter": "A",
+            "values": {"kind": "list", "values": [60, 70, 80]}}"#)
+    };
+    let seen = Array::new();
+    let record =
+        js_sys::Function::new_with_args("done, total", "this.push([done, total])").bind(&seen);
+    bindings::sweep(request(), Some(record)).unwrap();
+    let calls: Vec<(f64, f64)> = seen
+        .iter()
+        .map(|c| {
+            let c = Array::from(&c);
+            (c.get(0).as_f64().unwrap(), c.get(1).as_f64().unwrap())
+        })
+        .collect();
+    assert_eq!(calls, vec![(1.0, 3.0), (2.0, 3.0), (3.0, 3.0)]);
+    let throws = js_sys::Function::new_with_args("done", "throw new Error('stop at ' + done)");
+    let message = error_message(bindings::sweep(request(), Some(throws)));
+    assert!(message.contains("stop at 1"), "{message}");
+}
+
+#[wasm_bindgen_test]
 fn influence_table_has_a_row_per_parameter_and_a_reading() {
     let request = js(r#"{"system": {"model": "lpm"}, "sweeps": [
         {"key": "A", "base": 60, "values": [60, 70, 80]},
