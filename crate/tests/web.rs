@@ -439,7 +439,7 @@ fn a_sweep_calls_its_progress_callback_per_member_and_reports_a_throw() {
     };
     let seen = Array::new();
     let record =
-        js_sys::Function::new_with_args("done, total", "this.push([done, total])").bind(&seen);
+        js_sys::Function::new_with_args("done, total", "this.push([done, total])").bind0(&seen);
     bindings::sweep(request(), Some(record)).unwrap();
     let calls: Vec<(f64, f64)> = seen
         .iter()
