@@ -97,7 +97,8 @@ export function characteristicMarks(figures: Figures, c: CharacteristicFigures, 
         ctx.moveTo(x, bbox.top);
         ctx.lineTo(x, bbox.top + bbox.height);
         ctx.stroke();
-        label(text, x, bbox.top + (12 + 12 * row) * ratio, color);
+        // At the foot of the plot, where a step response has long left (the peak is at the top).
+        label(text, x, bbox.top + bbox.height - (4 + 12 * row) * ratio, color);
       };
       if (ts !== null) vertical(ts, `t_s ${formatNumber(ts, 's', 3)} (±${Math.round(band * 1000) / 10} %)`, PALETTE.purple, 1);
       if (tr !== null && primary) vertical(tr, `t_r ${formatNumber(tr, 's', 3)}`, PALETTE.vermillion, 0);
