@@ -11,8 +11,9 @@
 //   link opens with the default arrangement;
 // - the stacked time plots share one cursor; the time marks carry the core's figures;
 // - the whole panel exports as one PNG and as SVG.
-// Screenshots of every size in light and dark (and every language the page offers) go to a
-// fresh temporary directory, printed at the end: look at them. Prints `layout: N passed, M failed`.
+// Screenshots of every size in light and dark go to a fresh temporary directory, printed at the
+// end: look at them. Every other language the page's switch offers (Romanian) is opened by link
+// and checked the same way (one screen on desktops, no overflow on tablet and phone). Prints `layout: N passed, M failed`.
 import { mkdtemp, readFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -104,19 +105,49 @@ async function slidersOnScreen(page, v, n) {
   assert(shown.length >= Math.min(n, sliders.length), `${shown.length} of ${sliders.length} sliders on screen (want ≥ ${n})`);
 }
 
-/** The languages the page offers (a `#language` select; English alone without one). */
-const languages = (page) => page.$$eval('#language option', (os) => os.map((o) => o.value)).then((l) => (l.length > 0 ? l : ['en']));
+/** The page's languages other than English (the options of its `#lang` switch; none without one). */
+const otherLanguages = (page) => page.$$eval('#lang option', (os) => os.map((o) => o.value).filter((l) => l !== 'en'));
 
-/** Screenshots of the page in each language it offers. */
-async function screenshots(page, name) {
-  for (const lang of await languages(page)) {
-    if (await page.$('#language')) {
-      await page.selectOption('#language', lang);
-      await ready(page);
-    }
-    await page.screenshot({ path: join(shots, `${name}-${lang}.png`), fullPage: true });
+/** The instrument's address opening in `lang` (the language is part of the state). */
+const inLanguage = (lang) => `${app}#v1=${Buffer.from(JSON.stringify({ lang })).toString('base64url')}`;
+
+/** The one-screen checks of a desktop page: no scrolling, every named view, figure and slider on screen. */
+async function oneScreen(page, v, name) {
+  await check(`${name}: the document does not scroll`, async () => {
+    const s = await page.evaluate(() => ({ h: document.documentElement.scrollHeight, w: document.documentElement.scrollWidth }));
+    assert(s.h <= v.height && s.w <= v.width, `document ${s.w}×${s.h} in a ${v.width}×${v.height} viewport`);
+  });
+  await check(`${name}: time, Bode, Nyquist and root plane plot areas, the key figures and the sliders are in the first viewport`, async () => {
+    await plotsOnScreen(page, v);
+    await figuresOnScreen(page, v);
+    await slidersOnScreen(page, v, 6);
+  });
+}
+
+/** Nothing of a tablet or phone page reaches past the right edge. */
+async function noOverflow(page, name) {
+  await check(`${name}: nothing overflows horizontally`, async () => {
+    const out = await page.evaluate(() => {
+      const width = document.documentElement.clientWidth;
+      const wide = [...document.querySelectorAll('body *')].filter((e) => {
+        if (e.getClientRects().length === 0) return false;
+        const r = e.getBoundingClientRect();
+        return r.width > 0 && r.right > width + 1;
+      }).map((e) => `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}.${[...e.classList].join('.')} right ${Math.round(e.getBoundingClientRect().right)}`);
+      return { scroll: document.documentElement.scrollWidth, width, wide: wide.slice(0, 8) };
+    });
+    assert(out.scroll <= out.width && out.wide.length === 0, `document ${out.scroll} px wide in ${out.width} px; past the edge: ${out.wide.join(', ')}`);
+  });
+}
+
+/** The same screen in each other language the page offers: `checks`, then a screenshot. */
+async function inOtherLanguages(page, v, theme, name, checks, touch = false) {
+  for (const lang of await otherLanguages(page)) {
+    const other = await open(v, { theme, url: inLanguage(lang), touch, label: `${name} ${lang}` });
+    await checks(other.page, `${name} ${lang}`);
+    await other.page.screenshot({ path: join(shots, `${name}-${lang}.png`), fullPage: true });
+    await other.context.close();
   }
-  if (await page.$('#language')) await page.selectOption('#language', 'en');
 }
 
 try {
@@ -124,15 +155,7 @@ try {
     for (const theme of THEMES) {
       const name = `${v.width}x${v.height}-${theme}`;
       const { context, page } = await open(v, { theme });
-      await check(`${name}: the document does not scroll`, async () => {
-        const s = await page.evaluate(() => ({ h: document.documentElement.scrollHeight, w: document.documentElement.scrollWidth }));
-        assert(s.h <= v.height && s.w <= v.width, `document ${s.w}×${s.h} in a ${v.width}×${v.height} viewport`);
-      });
-      await check(`${name}: time, Bode, Nyquist and root plane plot areas, the key figures and the sliders are in the first viewport`, async () => {
-        await plotsOnScreen(page, v);
-        await figuresOnScreen(page, v);
-        await slidersOnScreen(page, v, 6);
-      });
+      await oneScreen(page, v, name);
       if (theme === 'light') {
         await check(`${name}: everything stays on screen while a slider is dragged, and the figures follow`, async () => {
           const before = await page.locator('#key-figures [data-key="critical_frequency"] .value').innerText();
@@ -167,7 +190,8 @@ try {
           assert((await rects(page, '#drawer')).length === 0, 'the drawer did not close');
         });
       }
-      await screenshots(page, name);
+      await page.screenshot({ path: join(shots, `${name}-en.png`) });
+      await inOtherLanguages(page, v, theme, name, (p, n) => oneScreen(p, v, n));
       await context.close();
     }
   }
@@ -176,18 +200,7 @@ try {
     for (const theme of THEMES) {
       const name = `${v.width}x${v.height}-${theme}`;
       const { context, page } = await open(v, { theme, touch: true });
-      await check(`${name}: nothing overflows horizontally`, async () => {
-        const out = await page.evaluate(() => {
-          const width = document.documentElement.clientWidth;
-          const wide = [...document.querySelectorAll('body *')].filter((e) => {
-            if (e.getClientRects().length === 0) return false;
-            const r = e.getBoundingClientRect();
-            return r.width > 0 && r.right > width + 1;
-          }).map((e) => `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}.${[...e.classList].join('.')} right ${Math.round(e.getBoundingClientRect().right)}`);
-          return { scroll: document.documentElement.scrollWidth, width, wide: wide.slice(0, 8) };
-        });
-        assert(out.scroll <= out.width && out.wide.length === 0, `document ${out.scroll} px wide in ${out.width} px; past the edge: ${out.wide.join(', ')}`);
-      });
+      await noOverflow(page, name);
       await check(`${name}: sliders, number fields and buttons are touch targets of ≥ ${TOUCH_TARGET} px`, async () => {
         const small = await page.$$eval('.instrument input[type="range"], .instrument input[type="number"], .instrument button, .drawer-tab', (els, min) => els
           .filter((e) => e.getClientRects().length > 0 && !e.closest('[hidden]'))
@@ -229,7 +242,8 @@ try {
           assert((await rects(page, '#drawer')).length === 0, 'the drawer did not close');
         });
       }
-      await screenshots(page, name);
+      await page.screenshot({ path: join(shots, `${name}-en.png`), fullPage: true });
+      await inOtherLanguages(page, v, theme, name, (p, n) => noOverflow(p, n), true);
       await context.close();
     }
   }
