@@ -2,20 +2,17 @@
 // key-figures strip, the status line and the plot views (time, Bode, Nyquist, root plane) in a
 // grid. Each view has a title bar with collapse, maximise and move buttons (and can be dragged
 // by it onto another view); the arrangement is part of the state (`views` gives the order,
-// `arrangement` the rest). The figures with their
-// definitions and the sweeps & influence table open as drawers. A typed transfer function
-// shows its own page instead.
+// `arrangement` the rest). The figures with their definitions and the sweeps & influence table
+// open as drawers. Every model (drive, block chain, typed transfer function) draws the same views.
 import type { Catalogue, Core } from '../core';
 import { el } from '../dom';
 import { defaultArrangement, type Arrangement, type PanelState, type ViewKey } from '../panelState';
 import { exportMenu } from '../plots/export';
 import { closeOnOutside } from '../plots/menu';
-import { mountTransferFunctionPage } from '../views/transferFunctionPage';
 import type { Drawers } from './drawers';
-import { definitionsForm, type figuresView } from './figuresView';
+import { defaultChoice, definitionsForm, type figuresView } from './figuresView';
 import type { FrameLoop } from './frameLoop';
 import type { plotsView } from './plotsView';
-import { profileOf } from './profiles';
 import { sweepView, type SweepView } from './sweepView';
 
 const VIEWS: { key: ViewKey; label: string }[] = [
@@ -65,13 +62,13 @@ function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTML
   const s = state();
   // The form edits a copy; the state holds definitions only once the user chose some (absent:
   // the core's defaults), so an untouched design's link and autosave stay as they were.
-  const choice = { ...(s.definitions ?? { responseTime: 'settling', responseBand: 0.05, settlingBand: 0.02, criticalFrequency: 'phase_crossover' }) };
+  const choice = { ...(s.definitions ?? defaultChoice(ctx.catalogue.figures)) };
   return {
     time: el('div', {}, plots.time),
     bode: el('div', {}, plots.bode),
     nyquist: el('div', {}, plots.nyquist),
     roots: el('div', { title: ROOTS_HINT }, plots.roots, plots.intervals, el('p', { class: 'hint' }, ROOTS_HINT)),
-    figures: el('div', {}, definitionsForm(choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
+    figures: el('div', {}, definitionsForm(ctx.catalogue.figures, choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
     sweep: sweeps.element,
   };
 }
@@ -207,19 +204,11 @@ function draggable(s: PanelState, sections: Map<ViewKey, HTMLElement>, moved: ()
   });
 }
 
-/** Fill the front for the present state; returns the sweep view (none on the typed page). */
-export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView | undefined {
+/** Fill the front for the present state; returns the sweep view. */
+export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
   const state = ctx.state();
   const grid = el('div', { class: 'plot-grid', id: 'plot-grid' });
   const shelf = el('div', { class: 'view-shelf', id: 'view-shelf', 'aria-label': 'Collapsed views' });
-  if (profileOf(ctx.catalogue, state.model).typed) {
-    const classic = el('div', { class: 'classic' });
-    ctx.drawers.remove('figures');
-    ctx.drawers.remove('sweep');
-    front.replaceChildren(el('div', { class: 'toolbar' }, ctx.drawers.tabs), classic);
-    mountTransferFunctionPage(classic, ctx.core);
-    return undefined;
-  }
   const sweeps = sweepView(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
   const content = viewContent(ctx, sweeps);
   const sections = new Map<ViewKey, HTMLElement>();
