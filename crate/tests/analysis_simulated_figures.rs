@@ -4,7 +4,7 @@
 //! and they converge as the tolerance tightens, there and on the nonlinear hydraulic loop.
 
 use nalgebra::DVector;
-use servodyn::analysis::simulated::{simulated_step, SimulatedStep};
+use servodyn::analysis::simulated::{simulated_step, SimulatedStep, ACCURACY_CHECK};
 use servodyn::control::nonlinear::{simulate_loop_with, NonlinearSettings};
 use servodyn::control::request::LoopRequest;
 use servodyn::error::Result;
@@ -191,6 +191,71 @@ fn nonlinear_loop_figures_converge_as_the_tolerance_tightens() {
         assert!(
             d[1] < d[0] && d[0] <= stated[0] && d[1] <= stated[1],
             "{name}: distances to the tightest {d:?}, stated {stated:?}"
+        );
+    }
+}
+
+/// The open-loop hydraulic drive (valve dead band and Coulomb friction), from rest under a
+/// 0.06 A current step, its velocity read as the frame's nonlinear figures read it
+/// (crate/src/frame/simulated_figures.rs): rise time, settling time, overshoot and peak
+/// converge as rtol goes 1e-5 → 1e-6 (the frame's default) → 1e-7, and each run's stated
+/// accuracy covers its distance to a run at rtol 1e-10.
+#[test]
+fn hydraulic_drive_figures_converge_and_their_accuracy_bounds_a_much_tighter_run() {
+    use servodyn::models::hydraulic::{rest_state, state, HydraulicParams, Lhmpd};
+    use servodyn::models::input::InputSignal;
+    let step = InputSignal::Step {
+        base: 0.0,
+        amplitude: 0.06,
+        t_start: 0.0,
+    };
+    let model = Lhmpd::new(HydraulicParams::default(), step.clone()).unwrap();
+    let x0 = rest_state(model.params());
+    let t_end = 0.5;
+    let options = |rtol: f64| Options {
+        rtol,
+        atol: rtol * 1e-3,
+        n_output: 501,
+        breakpoints: step.breakpoints(),
+        ..Options::default()
+    };
+    let run = |o: &Options| -> Result<((), DenseOutput)> {
+        Ok(((), solve_dense(&model, 0.0, &x0, t_end, o)?.1))
+    };
+    let mut weights = vec![0.0; x0.len()];
+    weights[state::Z_DOT] = 1.0;
+    let (reference, _) = solve_dense(&model, 0.0, &x0, t_end, &options(1e-10)).unwrap();
+    let steady = reference.x.last().unwrap()[state::Z_DOT];
+    let figures = |rtol: f64| {
+        let sim = simulated_step(
+            run,
+            &weights,
+            steady,
+            StepThresholds::default(),
+            &options(rtol),
+            true,
+        )
+        .unwrap();
+        let (i, a) = (sim.info.unwrap(), sim.accuracy);
+        [
+            ("rise time", i.rise_time, a.rise_time.unwrap()),
+            (
+                "settling time",
+                i.settling_time.unwrap(),
+                a.settling_time.unwrap(),
+            ),
+            ("overshoot", i.overshoot, a.overshoot.unwrap()),
+            ("peak", i.peak, a.peak.unwrap()),
+        ]
+    };
+    let best = figures(1e-10 * ACCURACY_CHECK);
+    let runs: Vec<_> = [1e-5, 1e-6, 1e-7].into_iter().map(figures).collect();
+    for (f, (name, truth, _)) in best.into_iter().enumerate() {
+        let d: Vec<f64> = runs.iter().map(|r| (r[f].1 - truth).abs()).collect();
+        let stated: Vec<f64> = runs.iter().map(|r| r[f].2).collect();
+        assert!(
+            d[2] < d[0] && d.iter().zip(&stated).all(|(d, s)| d <= s),
+            "{name}: distances to the rtol 1e-10 run {d:?}, stated {stated:?}"
         );
     }
 }

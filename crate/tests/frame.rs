@@ -528,3 +528,46 @@ fn servodyn_catalogue_is_the_browsers_catalogue_with_the_model_profiles() {
     assert_eq!(v["models"][3]["params"], v["lhmpd"]["params"]);
     assert_eq!(v["models"][3]["nonlinear"], true);
 }
+
+/// The nonlinear hydraulic profile's step figures come from the simulation (not the
+/// linearisation), each with its achieved accuracy; the frequency figures stay the
+/// linearisation's, without one.
+#[test]
+fn a_simulated_hydraulic_drive_reports_its_step_figures_from_the_simulation_with_accuracy() {
+    let design = r#"{"plant": {"model": "lhmpd", "current": 0.06}, "structure": "open"}"#;
+    let command = r#"{"kind": "step", "base": 0, "amplitude": 0.06, "t_start": 0}"#;
+    let views = r#", "views": ["figures"]"#;
+    let linear = frame(design, command, views).figures.unwrap();
+    let simulated = frame(design, command, &format!(r#"{views}, "nonlinear": true"#))
+        .figures
+        .unwrap();
+    assert_eq!(linear.source, ResponseSource::Linear);
+    assert!(linear.rows.iter().all(|r| r.accuracy.is_none()));
+    assert_eq!(simulated.source, ResponseSource::Nonlinear);
+    let row = |t: &servodyn::frame::FigureTable, key| {
+        t.rows.iter().find(|r| r.key == key).unwrap().clone()
+    };
+    for key in [
+        FigureKey::ResponseTime,
+        FigureKey::SettlingTime,
+        FigureKey::Overshoot,
+        FigureKey::SteadyStateVelocity,
+    ] {
+        let (lin, sim) = (row(&linear, key), row(&simulated, key));
+        let accuracy = sim
+            .accuracy
+            .unwrap_or_else(|| panic!("{key:?}: no accuracy"));
+        let (Some(l), Some(s)) = (lin.value.value(), sim.value.value()) else {
+            panic!("{key:?}: {:?} / {:?}", lin.value, sim.value)
+        };
+        // Valve dead band and Coulomb friction: the simulation differs from the linearisation
+        // by far more than the accuracy it states.
+        assert!(
+            accuracy >= 0.0 && accuracy < (s - l).abs(),
+            "{key:?}: simulated {s} ± {accuracy}, linearised {l}"
+        );
+    }
+    for key in [FigureKey::GainMargin, FigureKey::DampingRatio] {
+        assert_eq!(row(&simulated, key), row(&linear, key), "{key:?}");
+    }
+}

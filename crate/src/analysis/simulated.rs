@@ -47,6 +47,9 @@ pub struct SimulatedStep<R> {
     pub turning: Vec<f64>,
     /// The tighter run's dense output.
     pub dense: DenseOutput,
+    /// The check run's dense output (at the options given; empty without the check): any other
+    /// figure read on both curves gets its accuracy the same way.
+    pub check: DenseOutput,
     /// The tighter run (its samples).
     pub run: R,
 }
@@ -114,6 +117,7 @@ pub fn simulated_step<R>(
         accuracy,
         turning,
         dense,
+        check: loose_dense,
         run,
     })
 }

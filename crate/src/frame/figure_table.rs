@@ -8,7 +8,7 @@ use crate::analysis::figure_key::FigureKey;
 use crate::analysis::figures::{CriticalFrequencyDef, FigureDefinitions, Figures, ResponseTimeDef};
 use crate::analysis::influence::FigureValue;
 
-use super::DisplayUnits;
+use super::{DisplayUnits, ResponseSource};
 
 /// The rows of the panel's table, in order.
 pub const TABLE: [FigureKey; 11] = [
@@ -40,6 +40,9 @@ pub struct FigureRow {
     /// Value in display units, or the reason it does not exist.
     #[cfg_attr(target_arch = "wasm32", tsify(type = "FigureValue"))]
     pub value: FigureValue,
+    /// Achieved accuracy (± display units) of a figure read on a nonlinear simulation
+    /// (`null` for a figure computed exactly on a linear system).
+    pub accuracy: Option<f64>,
     /// What the figure is, under the definitions in force.
     pub definition: String,
 }
@@ -50,6 +53,9 @@ pub struct FigureRow {
 pub struct FigureTable {
     /// The table, in display units.
     pub rows: Vec<FigureRow>,
+    /// The response the step figures are read on: the linear system's exact response, or the
+    /// nonlinear simulation's dense output (each such row with its `accuracy`).
+    pub source: ResponseSource,
     /// Every figure, internal units, with the definitions used.
     #[cfg_attr(target_arch = "wasm32", tsify(type = "Figures"))]
     pub figures: Figures,
@@ -129,8 +135,15 @@ pub fn definition(key: FigureKey, d: &FigureDefinitions) -> String {
 }
 
 /// The table of `figures` in `units`: a_max and v_ss scale with the length unit; every other
-/// figure is a time, a frequency, a ratio or an angle and is shown as computed.
-pub fn figure_table(figures: Figures, units: &DisplayUnits) -> FigureTable {
+/// figure is a time, a frequency, a ratio or an angle and is shown as computed. `accuracy`
+/// lists the figures read on a nonlinear simulation with their achieved accuracy (internal
+/// units); `source` says which response the step figures come from.
+pub fn figure_table(
+    figures: Figures,
+    units: &DisplayUnits,
+    source: ResponseSource,
+    accuracy: &[(FigureKey, f64)],
+) -> FigureTable {
     let rows = TABLE
         .iter()
         .map(|&key| {
@@ -151,9 +164,17 @@ pub fn figure_table(figures: Figures, units: &DisplayUnits) -> FigureTable {
                 name: name(key),
                 unit,
                 value,
+                accuracy: accuracy
+                    .iter()
+                    .find(|(k, _)| *k == key)
+                    .map(|(_, a)| a * factor),
                 definition: definition(key, &figures.definitions),
             }
         })
         .collect();
-    FigureTable { rows, figures }
+    FigureTable {
+        rows,
+        source,
+        figures,
+    }
 }

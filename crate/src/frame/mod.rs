@@ -24,6 +24,7 @@ mod figure_table;
 pub mod measured;
 mod profiles;
 mod request;
+mod simulated_figures;
 mod time;
 
 pub use figure_table::{figure_table, FigureRow, FigureTable};
@@ -223,7 +224,8 @@ impl FrameRequest {
         let figures = if wants(FrameView::Figures, true) {
             let mut defs = self.definitions;
             defs.amplitude = self.command_amplitude();
-            Some(figure_table(figures(sys, &defs)?, &units))
+            let f = simulated_figures::simulated_figures(self, figures(sys, &defs)?)?;
+            Some(figure_table(f.figures, &units, f.source, &f.accuracy))
         } else {
             None
         };

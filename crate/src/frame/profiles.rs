@@ -143,9 +143,9 @@ pub fn model_profiles() -> Vec<ModelProfile> {
             damper: true,
             loss_flow: &["a_m"],
             hint: Some(
-                "Time plots: the nonlinear model simulated from rest (in the background). \
-                 Frequency plots, root plane and figures: its linearisation at the operating \
-                 current.",
+                "Time plots and step figures (± their achieved accuracy): the nonlinear model \
+                 simulated from rest (in the background). Frequency plots, root plane and the \
+                 other figures: its linearisation at the operating current.",
             ),
         },
         ModelProfile {

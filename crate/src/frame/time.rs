@@ -198,13 +198,32 @@ pub(super) fn time_view(
 }
 
 /// Times, z, ż, z̈ and pressure of a simulation (internal units).
-type Run = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+pub(super) type Run = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
 
 /// The nonlinear simulation of the request's drive on the request's horizon, or on the first
 /// horizon from [`nonlinear_horizon`] (doubled past the last edge up to
 /// [`NONLINEAR_EXTENSIONS`] times, within the model's longest simulation) over which the
 /// simulated velocity settles.
 fn simulated(request: &FrameRequest, units: &DisplayUnits) -> Result<TimeView> {
+    let (t_end, (t, z, v, a, p)) = nonlinear_run(request)?;
+    let dt = t_end / NONLINEAR_STEPS;
+    let k = units.length_factor;
+    Ok(TimeView {
+        source: ResponseSource::Nonlinear,
+        t_end,
+        dt,
+        t,
+        displacement: scaled(z, k),
+        velocity: Some(scaled(v, k)),
+        acceleration: Some(scaled(a, k)),
+        pressure: Some(scaled(p, units.pressure_factor)),
+    })
+}
+
+/// The horizon (s) of the request's nonlinear simulation and its samples (internal units): the
+/// request's `t_end`, else the first horizon over which the simulated velocity settles (see
+/// [`simulated`]).
+pub(super) fn nonlinear_run(request: &FrameRequest) -> Result<(f64, Run)> {
     let PlantDescription::Model(model) = &request.design.plant else {
         return Err(Error::Invalid {
             what: "nonlinear: only a drive model (lpm, lhmpd) has a nonlinear simulation".into(),
@@ -225,7 +244,7 @@ fn simulated(request: &FrameRequest, units: &DisplayUnits) -> Result<TimeView> {
             Simulation::Lhmpd(r) => (r.t, r.displacement, r.velocity, r.acceleration, r.pressure),
         })
     };
-    let (t_end, (t, z, v, a, p)) = match request.t_end {
+    Ok(match request.t_end {
         Some(t_end) => (t_end, simulate(t_end)?),
         None => {
             let longest = match model {
@@ -245,17 +264,5 @@ fn simulated(request: &FrameRequest, units: &DisplayUnits) -> Result<TimeView> {
             }
             (t_end, run)
         }
-    };
-    let dt = t_end / NONLINEAR_STEPS;
-    let k = units.length_factor;
-    Ok(TimeView {
-        source: ResponseSource::Nonlinear,
-        t_end,
-        dt,
-        t,
-        displacement: scaled(z, k),
-        velocity: Some(scaled(v, k)),
-        acceleration: Some(scaled(a, k)),
-        pressure: Some(scaled(p, units.pressure_factor)),
     })
 }

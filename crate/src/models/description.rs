@@ -241,7 +241,7 @@ impl SimulationRequest {
 }
 
 /// Defaults overridden by `params`, checked key by key and as a whole.
-fn hydraulic_params(params: &BTreeMap<String, f64>) -> Result<HydraulicParams> {
+pub(crate) fn hydraulic_params(params: &BTreeMap<String, f64>) -> Result<HydraulicParams> {
     let mut p = HydraulicParams::default();
     for (key, value) in params {
         p.set(key, *value)?;
