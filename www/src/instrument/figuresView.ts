@@ -94,6 +94,10 @@ function keyFigures(): { element: HTMLElement; update(t: FigureTable): void } {
 
 const shown = (r: FigureRow): string => (r.value.status === 'defined' ? formatNumber(r.value.value, r.unit) : '—');
 
+/** "± x" of a figure read on a simulation (its achieved accuracy, in the figure's unit), else ''. */
+const accuracyOf = (r: FigureRow): string =>
+  r.value.status === 'defined' && r.accuracy !== null && r.accuracy !== undefined ? `± ${formatNumber(r.accuracy, r.unit, 2)}` : '';
+
 /** Set `node`'s text only when it changed: the figures arrive every frame while a slider
  *  moves, and most of them keep their text (no DOM mutation, no style or layout work). */
 function setText(node: Node, text: string): void {
@@ -104,17 +108,18 @@ function setText(node: Node, text: string): void {
 export function figuresView(): { element: HTMLElement; strip: HTMLElement; update(t: FigureTable): void; summary(t: FigureTable): string } {
   const body = el('tbody', {});
   const strip = keyFigures();
-  const cells = new Map<string, { value: HTMLElement; definition: HTMLElement }>();
+  const cells = new Map<string, { value: HTMLElement; accuracy: HTMLElement; definition: HTMLElement }>();
   const warning = el('p', { class: 'warning', role: 'status', hidden: true });
   const table = el('table', { class: 'fig-table' },
-    el('caption', {}, 'Dynamic figures', el('span', { class: 'note' }, 'each with its definition; — with the reason where a figure does not exist')),
+    el('caption', {}, 'Dynamic figures', el('span', { class: 'note' }, 'each with its definition; — with the reason where a figure does not exist; ± the achieved accuracy of a figure read on a simulation')),
     body);
-  const rowFor = (r: FigureRow): { value: HTMLElement; definition: HTMLElement } => {
+  const rowFor = (r: FigureRow): { value: HTMLElement; accuracy: HTMLElement; definition: HTMLElement } => {
     const existing = cells.get(r.key);
     if (existing) return existing;
-    const made = { value: el('td', { class: 'value' }, '—'), definition: el('td', { class: 'definition' }) };
+    const made = { value: el('span', {}, '—'), accuracy: el('small', { class: 'accuracy' }), definition: el('td', { class: 'definition' }) };
     cells.set(r.key, made);
-    body.append(el('tr', { 'data-figure': r.symbol }, el('th', { scope: 'row' }, `${r.symbol} ${r.name}`), made.value, made.definition));
+    body.append(el('tr', { 'data-figure': r.symbol }, el('th', { scope: 'row' }, `${r.symbol} ${r.name}`),
+      el('td', { class: 'value' }, made.value, made.accuracy), made.definition));
     return made;
   };
   return {
@@ -124,12 +129,13 @@ export function figuresView(): { element: HTMLElement; strip: HTMLElement; updat
     update: (t) => {
       strip.update(t);
       t.rows.forEach((r) => {
-        const { value, definition } = rowFor(r);
+        const { value, accuracy, definition } = rowFor(r);
         setText(value, shown(r));
+        setText(accuracy, accuracyOf(r));
         const title = r.value.status === 'defined' ? '' : r.value.reason;
         if (value.title !== title) value.title = title;
         setText(definition, r.definition + (r.value.status === 'undefined' ? ` — undefined: ${r.value.reason}` : ''));
-        value.parentElement?.classList.toggle('undefined', r.value.status === 'undefined');
+        value.closest('tr')?.classList.toggle('undefined', r.value.status === 'undefined');
       });
       const f = t.figures;
       warning.hidden = !f.unstable && f.stable;
