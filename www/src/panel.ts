@@ -10,6 +10,7 @@
 import type { Core } from './core';
 import { errorMessage, loadCore } from './core';
 import { el } from './dom';
+import { language, setLanguage, t } from './i18n';
 import { controlSections } from './instrument/controlsView';
 import { figuresView } from './instrument/figuresView';
 import { createDrawers, type Drawers } from './instrument/drawers';
@@ -41,10 +42,10 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
   const figures = figuresView();
   const announce = el('p', { class: 'visually-hidden', 'aria-live': 'polite', id: 'announce' });
   const status = el('p', { class: 'status field-error', role: 'alert', id: 'status' });
-  const controls = el('aside', { class: 'controls', 'aria-label': 'Controls' });
+  const controls = el('aside', { class: 'controls', 'aria-label': t('panel.controls') });
   const views = el('div', { class: 'front views' });
   const record: { hook: RecordHook | null } = { hook: null };
-  const measured = el('section', { id: 'measured', 'aria-label': 'Measured record' }, 'The measured record loads once the first figures are on screen…');
+  const measured = el('section', { id: 'measured', 'aria-label': t('measured.record') }, t('measured.loading'));
   const loop = createFrameLoop({
     core, catalogue, jobs, state, plots, figures, status, announce, notify,
     sweeps: () => sweeps, familyOn: () => familyBox.on, record: () => record.hook,
@@ -54,12 +55,12 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
     core, catalogue, state,
     applied: () => { rebuildControls(); loop.changed(); },
   });
-  const optimiseSection = el('section', { class: 'group optimise-drawer', 'aria-label': 'Optimise' }, optimise.element);
+  const optimiseSection = el('section', { class: 'group optimise-drawer', 'aria-label': t('optimise.title') }, optimise.element);
   const rebuildAll = (): void => {
     applyTheme(state());
     rebuildControls();
-    drawers.add('optimise', 'Optimise', optimiseSection);
-    drawers.add('measured', 'Measured data', measured, true);
+    drawers.add('optimise', t('optimise.title'), optimiseSection);
+    drawers.add('measured', t('drawers.measured'), measured, true);
     sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, drawers, status, announce, familyBox });
     drawers.open(arrangementOf(state()).drawer);
   };
@@ -99,10 +100,10 @@ export function mountPanel(root: HTMLElement, initial: Partial<PanelState> = {})
     setArrangement(state, { ...arrangementOf(state), drawer: key });
     notify();
   });
-  root.replaceChildren(el('p', {}, 'Loading the core…'));
-  loadCore().then(
-    (core) => { rebuild = start(root, core, () => state, notify, drawers); },
-    (err: unknown) => { root.textContent = `The WebAssembly core could not be loaded: ${errorMessage(err)}`; },
+  root.replaceChildren(el('p', {}, t('app.loading')));
+  Promise.all([loadCore(), setLanguage(state.lang)]).then(
+    ([core]) => { root.lang = language(); rebuild = start(root, core, () => state, notify, drawers); },
+    (err: unknown) => { root.textContent = t('app.coreFailed', { message: errorMessage(err) }); },
   );
   return {
     getState,

@@ -153,6 +153,9 @@ export interface PanelState extends DesignState {
   /** Collapsed and maximised views, the open drawer, the time plots' marks (optional: absent
    *  means `defaultArrangement()`, so links and files from before it open as they were). */
   arrangement?: Arrangement;
+  /** Language of the UI, a code of `LANGUAGES` (www/src/i18n/); a state saved without one
+   *  (older links and files) opens in English, a first visit in the browser's language. */
+  lang: string;
 }
 
 /** The figure definitions a user can choose (fractions, not %). */
@@ -205,6 +208,7 @@ export function defaultPanelState(): PanelState {
     sweepOn: false,
     reference: null,
     theme: 'auto',
+    lang: 'en',
   };
 }
 

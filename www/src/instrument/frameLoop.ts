@@ -5,6 +5,7 @@
 // only draw it.
 import type { Catalogue, Core, DisplayUnits, FigureTable, Frame, FrameRequest, FrameView, LocusResult, SweepResult } from '../core';
 import { errorMessage } from '../core';
+import { t } from '../i18n';
 import type { DesignState, PanelState } from '../panelState';
 import { markFirstFigures } from '../platform/firstFigures';
 import { designDescription, frameRequest } from './design';
@@ -139,7 +140,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     plots.setFigures(table.figures, markPlacement());
     markFirstFigures();
     window.clearTimeout(announceTimer);
-    announceTimer = window.setTimeout(() => { ctx.announce.textContent = `Figures: ${figures.summary(table)}`; }, ANNOUNCE_MS);
+    announceTimer = window.setTimeout(() => { ctx.announce.textContent = t('status.figures', { message: figures.summary(table) }); }, ANNOUNCE_MS);
   };
 
   const compute = (): void => {
@@ -161,7 +162,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
       if (views.length > 0) {
         jobs.run('figures', { ...request, views, interactive: false }).then(
           (w) => { if (w.figures) showFigures(w.figures); },
-          (err: unknown) => { status.textContent = `Figures: ${errorMessage(err)}`; },
+          (err: unknown) => { status.textContent = t('status.figures', { message: errorMessage(err) }); },
         );
       }
     } catch (err) {
@@ -182,7 +183,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
         live = { ...live, motion: motionOf(w.time) };
         redraw();
       },
-      (err: unknown) => { status.textContent = `Simulation: ${errorMessage(err)}`; },
+      (err: unknown) => { status.textContent = t('status.simulation', { message: errorMessage(err) }); },
     );
   };
 
@@ -198,18 +199,18 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     // The family's time responses come in the frame's display units.
     jobs.run('sweep', { system, parameter: first.key, values: { kind: 'list', values: first.values }, definitions, units: s.units }).then(
       (r) => { family = r; redraw(); },
-      (err: unknown) => { family = null; sweeps?.showError(`Sweep: ${errorMessage(err)}`); redraw(); },
+      (err: unknown) => { family = null; sweeps?.showError(t('status.sweep', { message: errorMessage(err) })); redraw(); },
     );
     jobs.run('influence', { system, sweeps: entries.map((e) => ({ key: e.key, base: e.values[0] ?? 0, values: e.values })), definitions }).then(
       (t) => sweeps?.showTable(t),
-      (err: unknown) => sweeps?.showError(`Influence: ${errorMessage(err)}`),
+      (err: unknown) => sweeps?.showError(t('status.influence', { message: errorMessage(err) })),
     );
     if (new Set(first.values).size < 2) return; // a locus needs a range
     const field = live.zetaMin === null ? {} : { field: { zeta_min: live.zetaMin } };
     // Traced through the swept values' range at the core's density.
     jobs.run('locus', { system, parameter: first.key, values: { kind: 'span', values: first.values }, ...field }).then(
       (l) => { locus = l; redraw(); },
-      (err: unknown) => { locus = null; sweeps?.showError(`Locus: ${errorMessage(err)}`); redraw(); },
+      (err: unknown) => { locus = null; sweeps?.showError(t('status.locus', { message: errorMessage(err) })); redraw(); },
     );
   };
 
@@ -247,7 +248,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
         reference = pinned ? curvesOf(frameOf(pinned, REFERENCE_VIEWS).frame, null) : null;
       } catch (err) {
         reference = null;
-        status.textContent = `Reference: ${errorMessage(err)}`;
+        status.textContent = t('status.reference', { message: errorMessage(err) });
       }
     },
     reset: () => {

@@ -6,22 +6,19 @@
 import type { ComplexPair, FigureValue, Figures, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { t } from '../i18n';
+import { curveSummary, rootsSummary, throttled } from '../plots/describe';
 import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../plots/bodeMarks';
 import { createLineChart, type Curve } from '../plots/lineChart';
 import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
 import { poleReadout, sgrid, sgridToggle } from '../plots/rootPlane';
-import { PALETTE } from '../plots/theme';
+import { seriesColours } from '../plots/theme';
 import type { MarkPlacement } from '../plots/timeMarks';
 
 /** The marks' drawing code, fetched with the first figures to mark (not on the first screen). */
 let timeMarks: typeof import('../plots/timeMarks') | 'loading' | null = null;
 import { createXyPlot, type Background, type XySeries } from '../plots/xyPlot';
 
-/** Okabe–Ito colours for family members, in order. */
-export const FAMILY = ['#E69F00', '#009E73', '#CC79A7', '#56B4E9', '#D55E00', '#F0E442', '#7f7f7f'] as const;
-const LIVE = PALETTE.blue;
-const REFERENCE = '#7f7f7f';
-const MEASURED = PALETTE.grey;
 
 /** Time samples of the three characteristics (display units). */
 export interface MotionCurves {
@@ -62,7 +59,7 @@ export interface Family {
   result: SweepResult;
 }
 
-const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${Number(v.toPrecision(4))}`;
+const familyLabel = (r: SweepResult, v: number): string => `${r.parameter} = ${formatNumber(v)}`;
 
 /** Build every plot; `draw` updates them (cheap: setData on unchanged curve sets). */
 export function plotsView(): {
@@ -85,6 +82,19 @@ export function plotsView(): {
   const intervals = el('p', { class: 'note', 'aria-live': 'polite' });
   const bodeCaption = el('p', { class: 'chart-caption', 'data-caption': 'bode' });
   let unit = 'cm';
+  // The text alternatives of the time and Bode plots, rewritten at most every DESCRIBE_MS.
+  let described: DesignCurves | null = null;
+  const describe = throttled(() => {
+    const m = described?.motion;
+    const sentence = (y: ArrayLike<number> | undefined, symbol: string, suffix: string): string =>
+      m && y ? curveSummary(m.t, y, 't', symbol, 's', unit ? `${unit}${suffix}` : '') : t('describe.empty');
+    z.setDescription(sentence(m?.z, 'z', ''));
+    v.setDescription(sentence(m?.v, 'ż', '/s'));
+    a.setDescription(sentence(m?.a, 'z̈', '/s²'));
+    const caption = bodeCaption.textContent ?? '';
+    mag.setDescription(caption);
+    phase.setDescription(caption);
+  });
   const marks = { on: true, figures: null as Figures | null, place: null as MarkPlacement | null, pending: false };
   /** Paint new marks in the next animation frame unless a frame's draw paints them first (the
    *  figures arrive from the worker while a slider moves: one paint per frame, not two). */
@@ -121,6 +131,7 @@ export function plotsView(): {
   };
 
   const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string, record: RecordCurves | null = null): void => {
+    const { live: LIVE, reference: REFERENCE, mark: MARK, family: FAMILY } = seriesColours();
     if (lengthUnit !== unit) {
       unit = lengthUnit;
       const label = (symbol: string, suffix: string): string => (unit ? `${symbol} (${unit}${suffix})` : symbol);
@@ -132,7 +143,7 @@ export function plotsView(): {
       // Record, family, then reference, then the live design last, so it is drawn on top.
       const curves: Curve[] = [];
       const measured = record ? pick(record) : undefined;
-      if (record && measured) curves.push({ label: `${label} measured`, x: record.t, y: measured, color: MEASURED, width: 1.5 });
+      if (record && measured) curves.push({ label: t('series.measured', { label }), x: record.t, y: measured, color: REFERENCE, width: 1.5 });
       const m = live.motion;
       const y = m ? pick(m) : undefined;
       family?.result.members.forEach((member, i) => {
@@ -141,7 +152,7 @@ export function plotsView(): {
       });
       const rm = reference?.motion;
       const ry = rm ? pick(rm) : undefined;
-      if (rm && ry) curves.push({ label: `${label} reference`, x: rm.t, y: ry, color: REFERENCE, dashed: true });
+      if (rm && ry) curves.push({ label: t('series.reference', { label }), x: rm.t, y: ry, color: REFERENCE, dashed: true });
       if (m && y) curves.push({ label, x: m.t, y, color: LIVE });
       return curves;
     };
@@ -154,7 +165,7 @@ export function plotsView(): {
       const curves: Curve[] = [];
       family?.result.members.forEach((member, i) =>
         curves.push({ label: familyLabel(family.result, member.value), x: member.frequency.w, y: pick(member.frequency), color: FAMILY[i % FAMILY.length] ?? LIVE, width: 1.5 }));
-      if (reference?.bode) curves.push({ label: `${label} reference`, x: reference.bode.w, y: pick(reference.bode), color: REFERENCE, dashed: true });
+      if (reference?.bode) curves.push({ label: t('series.reference', { label }), x: reference.bode.w, y: pick(reference.bode), color: REFERENCE, dashed: true });
       if (live.bode) curves.push({ label, x: live.bode.w, y: pick(live.bode), color: LIVE });
       return curves;
     };
@@ -163,7 +174,7 @@ export function plotsView(): {
     mag.setOverlay(frequencyMarks ? magnitudeMarks(frequencyMarks, shownIsLoop) : null);
     phase.setOverlay(frequencyMarks && shownIsLoop ? phaseMarks(frequencyMarks) : null);
     const loopText = live.loopFrequency
-      ? `margins of L: gain ${formatNumber(live.loopFrequency.margins.gain_margin_db, 'dB', 3)}, phase ${formatNumber(live.loopFrequency.margins.phase_margin, '°', 3)} (see the Nyquist view)`
+      ? t('bode.loopMargins', { gain: formatNumber(live.loopFrequency.margins.gain_margin_db, 'dB', 3), phase: formatNumber(live.loopFrequency.margins.phase_margin, '°', 3) })
       : null;
     bodeCaption.textContent = frequencyMarks ? bodeCaptionText(frequencyMarks, shownIsLoop, loopText) : '';
     mag.setCurves(freq((f) => f.mag_db, '|G| dB'));
@@ -172,33 +183,35 @@ export function plotsView(): {
     const nyqSeries: XySeries[] = [];
     family?.result.members.forEach((member, i) =>
       nyqSeries.push({ label: familyLabel(family.result, member.value), x: member.frequency.re, y: member.frequency.im, color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
-    if (reference?.nyquist) nyqSeries.push(...nyquistSeries(reference.nyquist, 'reference', REFERENCE, true));
+    if (reference?.nyquist) nyqSeries.push(...nyquistSeries(reference.nyquist, t('series.reference.nyquist'), REFERENCE, true));
     if (live.nyquist) nyqSeries.push(...nyquistSeries(live.nyquist, 'L(jω)', LIVE));
-    nyqSeries.push({ label: '−1', x: [-1], y: [0], color: PALETTE.vermillion, style: 'cross' });
+    nyqSeries.push({ label: '−1', x: [-1], y: [0], color: MARK, style: 'cross' });
     const ink = getComputedStyle(nyq.element).color || '#1b1b1b';
     nyq.setSeries(nyqSeries, undefined, live.nyquist ? { view: nyquistView(live.nyquist), foreground: nyquistMarks(live.nyquist, ink), caption: nyquistVerdict(live.nyquist) } : {});
     if (live.nyquist) nyq.element.dataset['nyquist'] = nyquistSummary(live.nyquist);
 
     const rootSeries: XySeries[] = [];
     locus?.locus.branches.forEach((branch, i) =>
-      rootSeries.push({ label: `branch ${i + 1} (${locus.locus.parameter})`, x: branch.map((p) => p[0]), y: branch.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
+      rootSeries.push({ label: t('series.branch', { n: String(i + 1), parameter: locus.locus.parameter }), x: branch.map((p) => p[0]), y: branch.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'line' }));
     family?.result.members.forEach((member, i) =>
-      rootSeries.push({ label: `poles ${familyLabel(family.result, member.value)}`, x: member.poles.map((p) => p[0]), y: member.poles.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'cross' }));
-    if (reference) rootSeries.push({ label: 'reference poles', x: reference.poles.map((p) => p[0]), y: reference.poles.map((p) => p[1]), color: REFERENCE, style: 'cross' });
+      rootSeries.push({ label: t('series.familyPoles', { member: familyLabel(family.result, member.value) }), x: member.poles.map((p) => p[0]), y: member.poles.map((p) => p[1]), color: FAMILY[i % FAMILY.length] ?? LIVE, style: 'cross' }));
+    if (reference) rootSeries.push({ label: t('series.referencePoles'), x: reference.poles.map((p) => p[0]), y: reference.poles.map((p) => p[1]), color: REFERENCE, style: 'cross' });
     const modes = live.modes;
-    rootSeries.push({ label: 'poles', x: live.poles.map((p) => p[0]), y: live.poles.map((p) => p[1]), color: LIVE, style: 'cross', ...(modes ? { info: (i: number) => poleReadout(modes[i]) } : {}) });
-    if (live.zeros.length > 0) rootSeries.push({ label: 'zeros', x: live.zeros.map((p) => p[0]), y: live.zeros.map((p) => p[1]), color: LIVE, style: 'circle' });
+    rootSeries.push({ label: t('series.poles'), x: live.poles.map((p) => p[0]), y: live.poles.map((p) => p[1]), color: LIVE, style: 'cross', ...(modes ? { info: (i: number) => poleReadout(modes[i]) } : {}) });
+    if (live.zeros.length > 0) rootSeries.push({ label: t('series.zeros'), x: live.zeros.map((p) => p[0]), y: live.zeros.map((p) => p[1]), color: LIVE, style: 'circle' });
     const zeta = live.zetaMin;
     const field = fields(zeta);
     roots.setSeries(rootSeries, (ctx, box, toPx) => {
       field(ctx, box, toPx);
       if (grid.on()) sgrid(ctx, box, toPx);
-    });
+    }, { description: rootsSummary(live.poles, live.zeros) });
     intervals.textContent = locus?.intervals
       ? locus.intervals.length === 0
-        ? `No value of ${locus.locus.parameter} in the swept range keeps every pole in the precision field (ζ ≥ ${zeta ?? '—'}).`
-        : `${locus.locus.parameter} keeps every pole in the precision field (ζ ≥ ${zeta ?? '—'}) on: ${locus.intervals.map((iv) => `[${Number(iv.from.toPrecision(4))}, ${Number(iv.to.toPrecision(4))}]`).join(', ')}.`
+        ? t('roots.intervalsNone', { parameter: locus.locus.parameter, zeta: formatNumber(zeta) })
+        : t('roots.intervals', { parameter: locus.locus.parameter, zeta: formatNumber(zeta), intervals: locus.intervals.map((iv) => `[${formatNumber(iv.from)}; ${formatNumber(iv.to)}]`).join(', ') })
       : '';
+    described = live;
+    describe();
   };
 
   return {

@@ -5,6 +5,9 @@
 import type { DesignComparison, ErrorFigures, MeasuredFigures, SideFigures } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { t } from '../i18n';
+import '../i18n/en-measured';
+import { characteristicName } from './plots';
 
 /** The cells of one row of error figures. */
 export function errorCells(f: ErrorFigures): HTMLTableCellElement[] {
@@ -13,14 +16,14 @@ export function errorCells(f: ErrorFigures): HTMLTableCellElement[] {
     el('td', { class: 'value' }, formatNumber(f.max_error_percent, '%')),
     el('td', { class: 'value' }, formatNumber(f.rmse)),
     el('td', { class: 'value' }, formatNumber(f.relative_error_percent, '%')),
-    el('td', { class: f.passes ? 'verdict pass' : 'verdict fail' }, f.passes ? 'PASS' : 'FAIL'),
+    el('td', { class: f.passes ? 'verdict pass' : 'verdict fail' }, f.passes ? t('measured.pass') : t('measured.fail')),
   ];
 }
 
 /** The header of an error-figures table. */
 export function errorHead(): HTMLTableSectionElement {
   return el('thead', {},
-    el('tr', {}, ...['characteristic', 'fit (NRMSE)', 'max error', 'RMSE', 'relative modelling error', '≤ 10 %'].map((h) => el('th', {}, h))));
+    el('tr', {}, ...[t('measured.colCharacteristic'), t('measured.colFit'), t('measured.colMaxError'), 'RMSE', t('measured.colRelative'), '≤ 10 %'].map((h) => el('th', {}, h))));
 }
 
 /** The comparison section; `update` shows a new comparison. */
@@ -33,13 +36,13 @@ export function createComparisonView(): { element: HTMLElement; update(c: Design
     element,
     update(c) {
       errors.replaceChildren(
-        el('caption', {}, `Error figures (${c.samples} samples at t ≥ 0)`, el('span', { class: 'note' }, 'relative modelling error = ‖y − ŷ‖₂/‖y‖₂, the study’s criterion ≤ 10 %')),
+        el('caption', {}, t('measured.errorCaption', { samples: String(c.samples) }), el('span', { class: 'note' }, t('measured.errorNote'))),
         errorHead(),
         el('tbody', {}, ...c.channels.map((ch) => el('tr', { 'data-characteristic': ch.characteristic },
-          el('th', {}, ch.unit ? `${ch.characteristic} (${ch.unit})` : ch.characteristic),
+          el('th', {}, ch.unit ? `${characteristicName(ch.characteristic)} (${ch.unit})` : characteristicName(ch.characteristic)),
           ...(ch.figures ? errorCells(ch.figures) : [el('td', { colspan: 5, class: 'note' }, ch.reason ?? '')])))),
       );
-      dynamic.replaceChildren(el('caption', {}, 'Dynamic figures (displacement)'), ...dynamicRows(c));
+      dynamic.replaceChildren(el('caption', {}, t('measured.dynamicCaption')), ...dynamicRows(c));
       notes.replaceChildren(...c.notes.map((m) => el('li', {}, m)));
     },
   };
@@ -52,14 +55,14 @@ function dynamicRows(c: DesignComparison): HTMLElement[] {
   const value = (side: SideFigures, read: (f: MeasuredFigures) => number | null, unit: string): string =>
     side.figures ? formatNumber(read(side.figures), unit) : '—';
   const figures: [string, (f: MeasuredFigures) => number | null, string][] = [
-    ['rise time t_r (10–90 %)', (f) => f.displacement.rise_time, 's'],
-    ['settling time (±2 %)', (f) => f.displacement.settling_time, 's'],
-    ['overshoot', (f) => f.displacement.overshoot_percent, '%'],
-    ['peak', (f) => f.displacement.peak, z],
-    ['steady state', (f) => f.displacement.steady_state, z],
-    ['max |acceleration| a_max', (f) => f.max_acceleration.value, a],
+    [t('measured.rise'), (f) => f.displacement.rise_time, 's'],
+    [t('measured.settling'), (f) => f.displacement.settling_time, 's'],
+    [t('measured.overshoot'), (f) => f.displacement.overshoot_percent, '%'],
+    [t('measured.peak'), (f) => f.displacement.peak, z],
+    [t('measured.steady'), (f) => f.displacement.steady_state, z],
+    [t('measured.amax'), (f) => f.max_acceleration.value, a],
   ];
-  const head = el('thead', {}, el('tr', {}, el('th', {}, 'figure'), el('th', {}, 'measured'), el('th', {}, 'design')));
+  const head = el('thead', {}, el('tr', {}, el('th', {}, t('measured.colFigure')), el('th', {}, t('series.measuredRecord')), el('th', {}, t('measured.colDesign'))));
   const body = el('tbody', {}, ...figures.map(([name, read, unit]) =>
     el('tr', {}, el('th', {}, name), el('td', { class: 'value' }, value(c.measured, read, unit)), el('td', { class: 'value' }, value(c.simulated, read, unit)))));
   const reasons = [c.measured.reason, c.simulated.reason].filter((r): r is string => !!r);

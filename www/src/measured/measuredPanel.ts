@@ -14,6 +14,8 @@ import type { Catalogue, DesignComparison, FrameRequest, TableSummary } from '..
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { coreText, t } from '../i18n';
+import '../i18n/en-measured';
 import { plantParameters, setDesignValue } from '../instrument/design';
 import type { RecordHook } from '../instrument/frameLoop';
 import { Cancelled, createJobClient, NO_RECORD } from '../instrument/jobs';
@@ -50,11 +52,11 @@ export function mountMeasuredPanel(root: HTMLElement, host: MeasuredHost): Recor
   let kept: Kept | null = null;
   let comparison: DesignComparison | null = null;
 
-  const fileInput = el('input', { type: 'file', id: 'measured-file', accept: '.csv,.tsv,.txt,text/csv,text/tab-separated-values,text/plain' });
-  const drop = el('div', { class: 'drop-zone', id: 'measured-drop' }, 'Drop a CSV/TSV file here, or choose one: ', fileInput);
-  const exampleSelect = el('select', { id: 'example-select', 'aria-label': 'example data set' },
-    ...EXAMPLES.map((e, k) => el('option', { value: String(k) }, `${e.label} (${e.file})`)));
-  const exampleButton = el('button', { type: 'button', id: 'example-load' }, 'Load example');
+  const fileInput = el('input', { type: 'file', id: 'measured-file', accept: '.csv,.tsv,.txt,text/csv,text/tab-separated-values,text/plain', 'aria-label': t('measured.file') });
+  const drop = el('div', { class: 'drop-zone', id: 'measured-drop' }, `${t('measured.drop')} `, fileInput);
+  const exampleSelect = el('select', { id: 'example-select', 'aria-label': t('measured.example') },
+    ...EXAMPLES.map((e, k) => el('option', { value: String(k) }, `${t(e.label)} (${e.file})`)));
+  const exampleButton = el('button', { type: 'button', id: 'example-load' }, t('measured.loadExample'));
   const importProgress = el('progress', { id: 'import-progress', max: 1, value: 0 });
   const importStatus = el('p', { class: 'status', id: 'import-status', 'aria-live': 'polite' });
   const importError = el('p', { class: 'field-error', id: 'import-error', role: 'alert' });
@@ -63,17 +65,20 @@ export function mountMeasuredPanel(root: HTMLElement, host: MeasuredHost): Recor
 
   /** Import `file` into the worker; resolves with its summary (the previous record stays on failure). */
   const importFile = async (file: Blob, name: string): Promise<TableSummary> => {
-    importStatus.textContent = `importing ${name}…`;
+    importStatus.textContent = t('measured.importing', { name });
     importProgress.value = 0;
     const imported = await worker.run('import', { file, options: {} }, (p) => {
       importProgress.value = p.total > 0 ? p.bytes / p.total : 0;
-      importStatus.textContent = `importing ${name}: ${formatNumber(p.bytes / 1e6, 'MB', 3)} of ${formatNumber(p.total / 1e6, 'MB', 3)}, ${p.rows} rows`;
+      importStatus.textContent = t('measured.importProgress', { name, done: formatNumber(p.bytes / 1e6, 'MB', 3), total: formatNumber(p.total / 1e6, 'MB', 3), rows: String(p.rows) });
     });
     importProgress.value = 1;
     const { summary } = imported;
     const d = summary.dialect;
-    const delimiter = d.delimiter === '\t' ? 'tab' : `'${d.delimiter}'`;
-    importStatus.textContent = `${name}: ${summary.rows} rows × ${summary.columns.length} columns, separator ${delimiter}${d.decimal_comma ? ', comma read as decimal mark' : ''}, ${d.header_rows} header row(s); imported in ${formatNumber(imported.ms, 'ms', 3)}`;
+    const delimiter = d.delimiter === '\t' ? t('measured.tab') : `'${d.delimiter}'`;
+    importStatus.textContent = t('measured.imported', {
+      name, rows: String(summary.rows), columns: String(summary.columns.length), separator: delimiter,
+      comma: d.decimal_comma ? t('measured.decimalComma') : '', headers: String(d.header_rows), ms: formatNumber(imported.ms, 'ms', 3),
+    });
     importStatus.dataset['rows'] = String(summary.rows);
     importStatus.dataset['ms'] = String(imported.ms);
     return summary;
@@ -118,7 +123,7 @@ export function mountMeasuredPanel(root: HTMLElement, host: MeasuredHost): Recor
     problem: () => {
       const request = host.request();
       if (!kept) return 'import a record first';
-      if (!request) return 'the design cannot be built from its controls (see the status line)';
+      if (!request) return t('measured.noDesign');
       return { design: request.design, command: request.command, nonlinear: request.nonlinear ?? false };
     },
     run: (problem, onProgress) =>
@@ -142,7 +147,7 @@ export function mountMeasuredPanel(root: HTMLElement, host: MeasuredHost): Recor
       compare();
     } catch (err) {
       importError.textContent = `${name}: ${errorMessage(err)}`;
-      importStatus.textContent = kept ? 'the previous record is kept' : '';
+      importStatus.textContent = kept ? t('measured.kept') : '';
       importProgress.value = 0;
     }
   };
@@ -156,7 +161,7 @@ export function mountMeasuredPanel(root: HTMLElement, host: MeasuredHost): Recor
     s.controller = { ...s.controller, law: 'none' };
     s.loop = 'open';
     s.command = { ...s.command, ...example.command, t_end: 0 };
-    importStatus.textContent += `; the instrument now shows ${profileOf(host.catalogue, example.model).label} driven as the record was`;
+    importStatus.textContent += t('measured.nowShows', { model: coreText(`model.${example.model}`, profileOf(host.catalogue, example.model).label) });
     host.applied(structural);
   };
 
@@ -186,17 +191,17 @@ export function mountMeasuredPanel(root: HTMLElement, host: MeasuredHost): Recor
   });
 
   root.replaceChildren(
-    el('h2', {}, 'Measured record'),
-    el('p', { class: 'hint' }, 'Overlaid on the time plots (grey) and compared with the design above, driven by its command from rest at t = 0.'),
+    el('h2', {}, t('measured.record')),
+    el('p', { class: 'hint' }, t('measured.hint')),
     el('div', { class: 'measured-import' }, drop,
       el('div', { class: 'examples' },
-        el('span', { class: 'synthetic', title: 'simulated by servodyn with noise and a small unmodelled effect, not measured' }, 'SYNTHETIC'),
-        ' examples: ', exampleSelect, exampleButton),
+        el('span', { class: 'synthetic', title: t('measured.syntheticTitle') }, t('measured.synthetic')),
+        ` ${t('measured.examples')} `, exampleSelect, exampleButton),
       importProgress, importStatus, importError),
-    el('details', { class: 'measured-box' }, el('summary', {}, 'Columns and time window'), mappingForm.element),
+    el('details', { class: 'measured-box' }, el('summary', {}, t('measured.columns')), mappingForm.element),
     computeError,
-    el('section', { class: 'measured-box' }, el('h3', {}, 'Record against the design'), compared.element),
-    el('section', { class: 'measured-box' }, el('h3', {}, 'Identify the design’s parameters'), identify.element),
+    el('section', { class: 'measured-box' }, el('h3', {}, t('measured.against')), compared.element),
+    el('section', { class: 'measured-box' }, el('h3', {}, t('measured.identify')), identify.element),
   );
 
   return {

@@ -8,6 +8,7 @@ import type uPlot from 'uplot';
 
 import type { CharacteristicFigures, FigureValue, Figures, ResponseTimeInfo } from '../core';
 import { formatNumber } from '../format';
+import { t } from '../i18n';
 import type { Overlay } from './lineChart';
 import { PALETTE } from './theme';
 
@@ -76,7 +77,7 @@ export function characteristicMarks(figures: Figures, c: CharacteristicFigures, 
         const [a, b] = [py(rise[0] * yInf), py(rise[1] * yInf)];
         ctx.fillStyle = 'rgba(0,158,115,0.10)';
         ctx.fillRect(left, Math.min(a, b), bbox.width, Math.abs(b - a));
-        label(`rise band ${Math.round(rise[0] * 100)}–${Math.round(rise[1] * 100)} %`, left, Math.min(a, b) + 12 * ratio, PALETTE.green);
+        label(t('marks.riseBand', { low: String(Math.round(rise[0] * 100)), high: String(Math.round(rise[1] * 100)) }), left, Math.min(a, b) + 12 * ratio, PALETTE.green);
       }
       // Settling band: dashed lines at y∞·(1 ± band), from t_s on when it exists.
       const from = ts === null ? left : Math.max(left, px(ts));
@@ -97,9 +98,10 @@ export function characteristicMarks(figures: Figures, c: CharacteristicFigures, 
         ctx.moveTo(x, bbox.top);
         ctx.lineTo(x, bbox.top + bbox.height);
         ctx.stroke();
-        label(text, x, bbox.top + (12 + 12 * row) * ratio, color);
+        // At the foot of the plot, where a step response has long left (the peak is at the top).
+        label(text, x, bbox.top + bbox.height - (4 + 12 * row) * ratio, color);
       };
-      if (ts !== null) vertical(ts, `t_s ${formatNumber(ts, 's', 3)} (±${Math.round(band * 1000) / 10} %)`, PALETTE.purple, 1);
+      if (ts !== null) vertical(ts, `t_s ${formatNumber(ts, 's', 3)} (±${formatNumber(Math.round(band * 1000) / 10)} %)`, PALETTE.purple, 1);
       if (tr !== null && primary) vertical(tr, `t_r ${formatNumber(tr, 's', 3)}`, PALETTE.vermillion, 0);
     }
     // The peak: the overshoot where the response settles, a_max-like extremes elsewhere.
@@ -110,7 +112,7 @@ export function characteristicMarks(figures: Figures, c: CharacteristicFigures, 
       ctx.beginPath();
       ctx.arc(x, y, 3.5 * ratio, 0, 2 * Math.PI);
       ctx.fill();
-      const text = extreme ? `a_max ${formatNumber(peak * f, '', 3)}` : `overshoot ${formatNumber(overshoot ?? 0, '%', 3)}`;
+      const text = extreme ? `a_max ${formatNumber(peak * f, '', 3)}` : t('marks.overshoot', { value: formatNumber(overshoot ?? 0, '%', 3) });
       label(text, x + 3 * ratio, y + (y < bbox.top + 20 * ratio ? 12 : -5) * ratio, PALETTE.vermillion);
     }
     ctx.restore();
