@@ -104,7 +104,7 @@ export const en = {
   'definitions.band': 'band',
   'definitions.settlingBand': 't_s band ±',
   'figures.caption': 'Dynamic figures',
-  'figures.captionNote': 'each with its definition; — with the reason where a figure does not exist',
+  'figures.captionNote': 'each with its definition; — with the reason where a figure does not exist; ± the achieved accuracy of a figure read on a simulation',
   'figures.undefined': 'undefined',
   'figures.undefinedBecause': 'undefined: {reason}',
   'figures.unstable': 'Unstable: a pole lies in the right half-plane; time figures are undefined.',

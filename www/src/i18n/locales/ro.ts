@@ -98,7 +98,7 @@ const locale: Locale = {
     'definitions.band': 'bandă',
     'definitions.settlingBand': 'banda lui t_s ±',
     'figures.caption': 'Indicatori dinamici',
-    'figures.captionNote': 'fiecare cu definiția sa; — cu motivul acolo unde un indicator nu există',
+    'figures.captionNote': 'fiecare cu definiția sa; — cu motivul acolo unde un indicator nu există; ± precizia atinsă a unui indicator citit pe o simulare',
     'figures.undefined': 'nedefinit',
     'figures.undefinedBecause': 'nedefinit: {reason}',
     'figures.unstable': 'Instabil: un pol se află în semiplanul drept; indicatorii de timp nu sunt definiți.',
