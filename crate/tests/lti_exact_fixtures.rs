@@ -23,13 +23,11 @@
 
 mod support;
 
-use std::collections::BTreeMap;
-
 use serde_json::Value;
 use servodyn::analysis::figures::{figures, FigureDefinitions, ResponseTimeDef};
 use servodyn::lti::step_metrics::{exact_step_info, StepThresholds};
-use servodyn::lti::{DcGain, StateSpace};
-use support::{fixture, floats};
+use servodyn::lti::DcGain;
+use support::{fixture, state_space, FigureCheck};
 
 /// Tolerance of every figure (relative, see the module docs).
 const TOL: f64 = 1e-9;
@@ -53,68 +51,10 @@ const CASES: [(&str, StepThresholds); 2] = [
     ),
 ];
 
-fn system(s: &Value) -> StateSpace {
-    let rows: Vec<Vec<f64>> = s["a"].as_array().unwrap().iter().map(floats).collect();
-    let n = rows.len();
-    let a = nalgebra::DMatrix::from_fn(n, n, |i, j| rows[i][j]);
-    StateSpace::new(
-        a,
-        nalgebra::DVector::from_vec(floats(&s["b"])),
-        nalgebra::RowDVector::from_vec(floats(&s["c"])),
-        s["d"].as_f64().unwrap(),
-        0.0,
-    )
-    .unwrap()
-}
-
-#[derive(Default)]
-struct Check {
-    failures: Vec<String>,
-    compared: usize,
-    skipped: usize,
-    /// Worst relative error per figure, and where.
-    worst: BTreeMap<&'static str, (f64, String)>,
-}
-
-impl Check {
-    /// `got` against `exact` within [`TOL`]·max(|exact|, `scale`).
-    fn close(
-        &mut self,
-        figure: &'static str,
-        name: &str,
-        got: Option<f64>,
-        exact: &Value,
-        scale: f64,
-        ill: &Value,
-    ) {
-        if !ill.is_null() {
-            self.skipped += 1;
-            return;
-        }
-        self.compared += 1;
-        let rel = match (got, exact.as_f64()) {
-            (Some(g), Some(e)) if g == e => 0.0,
-            (Some(g), Some(e)) => (g - e).abs() / scale.max(e.abs()),
-            (None, None) => 0.0,
-            _ => f64::INFINITY,
-        };
-        let worst = self.worst.entry(figure).or_insert((0.0, String::new()));
-        if rel > worst.0 {
-            *worst = (rel, name.to_string());
-        }
-        if rel.is_nan() || rel > TOL {
-            self.failures.push(format!(
-                "{name} {figure}: {got:?} vs exact {:?} (rel {rel:.1e})",
-                exact.as_f64()
-            ));
-        }
-    }
-}
-
 #[test]
 fn exact_figures_agree_with_scipy() {
     let data = fixture("exact_step.json");
-    let mut check = Check::default();
+    let mut check = FigureCheck::new(TOL);
     let systems = data["systems"].as_array().unwrap();
     assert!(systems.len() >= 200);
     let stride = if cfg!(debug_assertions) { 6 } else { 1 };
@@ -122,7 +62,7 @@ fn exact_figures_agree_with_scipy() {
         let name = s["name"].as_str().unwrap();
         let all = k % stride == 0;
         let exact = &s["exact"];
-        let sys = system(s);
+        let sys = state_space(s, 1.0);
         // The metrics take the steady state as given (the reference's D − C·A⁻¹·B, checked
         // against the core's own in `dc_gain_of_every_system`); `figures` derives it itself.
         let g = exact["y_inf"].as_f64().unwrap();
@@ -132,8 +72,9 @@ fn exact_figures_agree_with_scipy() {
             let i = exact_step_info(&sys, g, th).unwrap().expect("metrics");
             let ill = |f: &str| &e[format!("{f}_ill_posed")];
             let name = format!("{name} {case}");
-            let mut close =
-                |figure, got, scale, ill| check.close(figure, &name, got, &e[figure], scale, ill);
+            let mut close = |figure, got, scale, ill| {
+                check.close(figure, &name, got, e[figure].as_f64(), scale, ill)
+            };
             close("rise_time", Some(i.rise_time), 0.0, ill("rise_time"));
             close("settling_time", i.settling_time, 0.0, ill("settling_time"));
             close("peak", Some(i.peak), 0.0, &none);
@@ -161,7 +102,7 @@ fn exact_figures_agree_with_scipy() {
             "figures t_r",
             name,
             ch.response_time.value(),
-            &e["rise_time"],
+            e["rise_time"].as_f64(),
             0.0,
             &e["rise_time_ill_posed"],
         );
@@ -169,7 +110,7 @@ fn exact_figures_agree_with_scipy() {
             "figures t_s",
             name,
             ch.settling_time.value(),
-            &e["settling_time"],
+            e["settling_time"].as_f64(),
             0.0,
             &e["settling_time_ill_posed"],
         );
@@ -178,26 +119,13 @@ fn exact_figures_agree_with_scipy() {
                 "a_max",
                 name,
                 f.max_acceleration.value(),
-                &a["value"],
+                a["value"].as_f64(),
                 0.0,
                 &a["ill_posed"],
             );
         }
     }
-    println!(
-        "{} figures compared, {} skipped as ill-posed; worst relative error per figure:",
-        check.compared, check.skipped
-    );
-    for (figure, (rel, at)) in &check.worst {
-        println!("  {figure:14} {rel:.1e} ({at})");
-    }
-    assert!(
-        check.failures.is_empty(),
-        "{} of {} figures off:\n{}",
-        check.failures.len(),
-        check.compared,
-        check.failures.join("\n")
-    );
+    check.finish("figures");
 }
 
 /// The DC gain of every system, the 20 with time-scale spreads of 10⁵–10⁶ (zeros below
@@ -210,7 +138,7 @@ fn dc_gain_of_every_system() {
     let mut off = Vec::new();
     for s in data["systems"].as_array().unwrap() {
         let name = s["name"].as_str().unwrap();
-        let sys = system(s);
+        let sys = state_space(s, 1.0);
         let y_inf = s["exact"]["y_inf"].as_f64().unwrap();
         match sys.dc_gain().unwrap() {
             DcGain::Finite(g) if (g - y_inf).abs() <= 1e-9 * y_inf.abs() => {}

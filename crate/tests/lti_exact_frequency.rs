@@ -16,67 +16,24 @@ mod support;
 use serde_json::Value;
 use servodyn::analysis::figures::{figures, CriticalFrequencyDef, FigureDefinitions};
 use servodyn::lti::margins::{frequency_figures, Crossing};
-use servodyn::lti::StateSpace;
-use support::{fixture, floats};
+use support::{fixture, state_space, FigureCheck};
 
 /// Relative tolerance of every frequency figure (see the module docs).
 const TOL: f64 = 1e-10;
 
-fn system(s: &Value, k: f64) -> StateSpace {
-    let rows: Vec<Vec<f64>> = s["a"].as_array().unwrap().iter().map(floats).collect();
-    let n = rows.len();
-    StateSpace::new(
-        nalgebra::DMatrix::from_fn(n, n, |i, j| rows[i][j]),
-        nalgebra::DVector::from_vec(floats(&s["b"])),
-        nalgebra::RowDVector::from_vec(floats(&s["c"])) * k,
-        s["d"].as_f64().unwrap() * k,
-        0.0,
-    )
-    .unwrap()
-}
-
-#[derive(Default)]
-struct Check {
-    failures: Vec<String>,
-    compared: usize,
-    skipped: usize,
-    worst: std::collections::BTreeMap<&'static str, (f64, String)>,
-}
-
-impl Check {
-    /// `got` against the fixture's `exact` (a number, or null for "does not exist") within
-    /// [`TOL`]·max(|exact|, `floor`), unless the generator marked it ill-posed.
-    fn close(
+/// The core's crossings against the fixture's.
+trait Crossings {
+    fn crossings(
         &mut self,
-        figure: &'static str,
+        what: [&'static str; 2],
         name: &str,
-        got: Option<f64>,
-        exact: Option<f64>,
+        got: &[Crossing],
+        exact: &Value,
         floor: f64,
-        ill: &Value,
-    ) {
-        if !ill.is_null() {
-            self.skipped += 1;
-            return;
-        }
-        self.compared += 1;
-        let rel = match (got, exact) {
-            (Some(g), Some(e)) if g == e => 0.0,
-            (Some(g), Some(e)) => (g - e).abs() / e.abs().max(floor),
-            (None, None) => 0.0,
-            _ => f64::INFINITY,
-        };
-        let worst = self.worst.entry(figure).or_insert((0.0, String::new()));
-        if rel > worst.0 {
-            *worst = (rel, name.to_string());
-        }
-        if rel.is_nan() || rel > TOL {
-            self.failures.push(format!(
-                "{name} {figure}: {got:?} vs exact {exact:?} (rel {rel:.1e})"
-            ));
-        }
-    }
+    );
+}
 
+impl Crossings for FigureCheck {
     /// The core's crossings against the fixture's, matched by frequency: each well-posed exact
     /// crossing has its nearest core crossing within [`TOL`] (frequency and margin), and each
     /// core crossing is an exact one (ill-posed ones included) to 10⁻⁶: none missing, none extra.
@@ -130,7 +87,7 @@ fn frequency_figures_agree_with_scipy_to_1e_10() {
     let data = fixture("exact_frequency.json");
     let systems = data["systems"].as_array().unwrap();
     assert!(systems.len() >= 200);
-    let mut check = Check::default();
+    let mut check = FigureCheck::new(TOL);
     // Every system in an optimised build (`cargo test --release`); in a debug one (the time
     // budget of `npm test`) every third, and `figures` (which also computes the time figures)
     // on every 24th.
@@ -143,8 +100,8 @@ fn frequency_figures_agree_with_scipy_to_1e_10() {
         let name = s["name"].as_str().unwrap();
         let e = &s["exact"];
         let k = e["k"].as_f64().unwrap();
-        let loop_tf = system(s, k);
-        let plant = system(s, 1.0);
+        let loop_tf = state_space(s, k);
+        let plant = state_space(s, 1.0);
         let f = frequency_figures(&loop_tf).unwrap();
         let m = &f.margins;
         check.crossings(
@@ -294,18 +251,5 @@ fn frequency_figures_agree_with_scipy_to_1e_10() {
             );
         }
     }
-    println!(
-        "{} frequency figures compared, {} skipped as ill-posed; worst relative error:",
-        check.compared, check.skipped
-    );
-    for (figure, (rel, at)) in &check.worst {
-        println!("  {figure:16} {rel:.1e} ({at})");
-    }
-    assert!(
-        check.failures.is_empty(),
-        "{} of {} figures off:\n{}",
-        check.failures.len(),
-        check.compared,
-        check.failures.join("\n")
-    );
+    check.finish("frequency figures");
 }

@@ -162,3 +162,91 @@ pub fn near(report: &servodyn::identify::FitReport, key: &str, truth: f64, tol: 
         p.standard_error
     );
 }
+
+/// A fixture's state-space system `{a, b, c, d}` with its output scaled by `k`.
+pub fn state_space(s: &Value, k: f64) -> servodyn::lti::StateSpace {
+    let rows: Vec<Vec<f64>> = s["a"].as_array().unwrap().iter().map(floats).collect();
+    let n = rows.len();
+    servodyn::lti::StateSpace::new(
+        nalgebra::DMatrix::from_fn(n, n, |i, j| rows[i][j]),
+        nalgebra::DVector::from_vec(floats(&s["b"])),
+        nalgebra::RowDVector::from_vec(floats(&s["c"])) * k,
+        s["d"].as_f64().unwrap() * k,
+        0.0,
+    )
+    .unwrap()
+}
+
+/// Figures compared against exact references within a relative tolerance: the failures, the
+/// counts, and the worst relative error per figure with where it occurred.
+pub struct FigureCheck {
+    pub tol: f64,
+    pub failures: Vec<String>,
+    pub compared: usize,
+    pub skipped: usize,
+    pub worst: std::collections::BTreeMap<&'static str, (f64, String)>,
+}
+
+impl FigureCheck {
+    pub fn new(tol: f64) -> Self {
+        Self {
+            tol,
+            failures: Vec::new(),
+            compared: 0,
+            skipped: 0,
+            worst: Default::default(),
+        }
+    }
+
+    /// `got` against `exact` (None: "does not exist") within `tol`·max(|exact|, `floor`), unless
+    /// the generator marked it ill-posed (`ill` not null).
+    pub fn close(
+        &mut self,
+        figure: &'static str,
+        name: &str,
+        got: Option<f64>,
+        exact: Option<f64>,
+        floor: f64,
+        ill: &Value,
+    ) {
+        if !ill.is_null() {
+            self.skipped += 1;
+            return;
+        }
+        self.compared += 1;
+        let rel = match (got, exact) {
+            (Some(g), Some(e)) if g == e => 0.0,
+            (Some(g), Some(e)) => (g - e).abs() / e.abs().max(floor),
+            (None, None) => 0.0,
+            _ => f64::INFINITY,
+        };
+        let worst = self.worst.entry(figure).or_insert((0.0, String::new()));
+        if rel > worst.0 {
+            *worst = (rel, name.to_string());
+        }
+        if rel.is_nan() || rel > self.tol {
+            self.failures.push(format!(
+                "{name} {figure}: {got:?} vs exact {exact:?} (rel {rel:.1e})"
+            ));
+        }
+    }
+
+    /// Print the counts and the worst error per figure (`what`: "figures", "frequency figures"),
+    /// then fail with every figure off.
+    pub fn finish(self, what: &str) {
+        println!(
+            "{} {what} compared, {} skipped as ill-posed; worst relative error per figure:",
+            self.compared, self.skipped
+        );
+        for (figure, (rel, at)) in &self.worst {
+            println!("  {figure:16} {rel:.1e} ({at})");
+        }
+        assert!(
+            self.failures.is_empty(),
+            "{} of {} figures off:\n{}",
+            self.failures.len(),
+            self.compared,
+            self.failures.join("\n")
+        );
+    }
+}
