@@ -259,3 +259,167 @@ fn hydraulic_drive_figures_converge_and_their_accuracy_bounds_a_much_tighter_run
         );
     }
 }
+
+/// A figures-table row: symbol, value and accuracy (internal units).
+type Row = (String, Option<f64>, Option<f64>);
+
+/// The frame's nonlinear figures of `model` (open loop, `params`) under a step of `amplitude`
+/// from rest: every row by its symbol as `(value, accuracy)`, internal units, and the horizon.
+fn frame_figures(model: &str, params: &str, amplitude: f64) -> (Vec<Row>, f64) {
+    use servodyn::frame::{FrameRequest, ResponseSource};
+    let request: FrameRequest = serde_json::from_str(&format!(
+        r#"{{"design": {{"plant": {{"model": "{model}", "params": {params}}}, "structure": "open"}},
+            "nonlinear": true, "command": {{"kind": "step", "base": 0, "amplitude": {amplitude}, "t_start": 0}},
+            "views": ["time", "figures"]}}"#
+    ))
+    .unwrap();
+    let frame = request.run().unwrap();
+    let table = frame.figures.unwrap();
+    assert_eq!(table.source, ResponseSource::Nonlinear, "{model}");
+    let rows = table
+        .rows
+        .iter()
+        .map(|r| (r.symbol.to_string(), r.value.value(), r.accuracy))
+        .collect();
+    (rows, frame.time.unwrap().t_end)
+}
+
+fn row(rows: &[Row], symbol: &str) -> (f64, f64) {
+    let (_, value, accuracy) = rows.iter().find(|r| r.0 == symbol).unwrap();
+    (
+        value.unwrap(),
+        accuracy.unwrap_or_else(|| panic!("{symbol}: no accuracy")),
+    )
+}
+
+/// The hydraulic drive's a_max on the frame (the velocity state's derivative, the model's
+/// right-hand side on the dense output, refined by golden section): within its stated accuracy
+/// of the same reading on a run at rtol 1e-11, the accuracy below 10⁻⁶ of the value, and no
+/// sample of z̈ on a fine grid of that run above it (beyond that accuracy).
+#[test]
+fn hydraulic_max_acceleration_is_refined_on_the_right_hand_side_within_its_stated_accuracy() {
+    use servodyn::analysis::simulated::largest_magnitude;
+    use servodyn::models::hydraulic::{rest_state, state, HydraulicParams, Lhmpd};
+    use servodyn::models::input::InputSignal;
+    let (rows, t_end) = frame_figures("lhmpd", "{}", 0.06);
+    let (a_max, accuracy) = row(&rows, "a_max");
+    let step = InputSignal::Step {
+        base: 0.0,
+        amplitude: 0.06,
+        t_start: 0.0,
+    };
+    let model = Lhmpd::new(HydraulicParams::default(), step.clone()).unwrap();
+    let x0 = rest_state(model.params());
+    let options = Options {
+        rtol: 1e-11,
+        atol: 1e-14,
+        n_output: 20_001,
+        breakpoints: step.breakpoints(),
+        ..Options::default()
+    };
+    let (fine, dense) = solve_dense(&model, 0.0, &x0, t_end, &options).unwrap();
+    let z_ddot = |t: f64, x: &[f64]| model.derivatives(x, step.value(t))[state::Z_DOT];
+    let (_, reference) = largest_magnitude(&dense, |_, t, x| z_ddot(t, x.as_slice())).unwrap();
+    let sampled = fine
+        .t
+        .iter()
+        .zip(&fine.x)
+        .map(|(t, x)| z_ddot(*t, x.as_slice()).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        (a_max - reference).abs() <= accuracy && accuracy <= 1e-6 * a_max,
+        "a_max {a_max} ± {accuracy:e} vs the rtol 1e-11 run's {reference}"
+    );
+    assert!(sampled <= reference * (1.0 + 1e-12) && sampled >= 0.9 * reference);
+}
+
+/// For a small current step about the operating point (0.06 A → 0.06 A + 60 µA, from the
+/// quasi-steady motion), the simulated a_max is the linearisation's exact a_max for that step
+/// to within 0.5 % (the model's nonlinearity over a 0.1 % change of the current).
+#[test]
+fn hydraulic_max_acceleration_of_a_small_step_is_the_linearisations() {
+    use servodyn::analysis::figures::{figures, FigureDefinitions};
+    use servodyn::analysis::simulated::largest_magnitude;
+    use servodyn::models::hydraulic::{
+        linearise_at_current, state, HydraulicParams, Lhmpd, LinearOutput,
+    };
+    use servodyn::models::input::InputSignal;
+    let (i0, di) = (0.06, 6e-5);
+    let p = HydraulicParams::default();
+    let (op, sys) = linearise_at_current(&p, i0, LinearOutput::Displacement).unwrap();
+    let defs = FigureDefinitions {
+        amplitude: di,
+        ..FigureDefinitions::default()
+    };
+    let linear = figures(&sys, &defs)
+        .unwrap()
+        .max_acceleration
+        .value()
+        .unwrap();
+    let step = InputSignal::Step {
+        base: i0,
+        amplitude: di,
+        t_start: 0.0,
+    };
+    let model = Lhmpd::new(p, step.clone()).unwrap();
+    let options = Options {
+        breakpoints: step.breakpoints(),
+        ..Options::default()
+    };
+    let (_, dense) = solve_dense(&model, 0.0, &op.state, 0.2, &options).unwrap();
+    let (_, simulated) = largest_magnitude(&dense, |_, t, x| {
+        model.derivatives(x.as_slice(), step.value(t))[state::Z_DOT]
+    })
+    .unwrap();
+    assert!(
+        (simulated - linear).abs() <= 5e-3 * linear,
+        "simulated a_max {simulated} vs the linearisation's {linear}"
+    );
+}
+
+/// The pneumatic motor between its end stops, unloaded (F = 0) and far from the upper stop:
+/// from rest on the lower stop it moves as the linear model, so its simulated figures (RK4's
+/// dense output, ± the change at half the step) are the exact linear ones within the stated
+/// accuracy — t_r, t_s, overshoot, a_max and v_ss —, each accuracy below 10⁻⁵ of the value.
+/// Loaded (F = 10 daN) it waits on the stop until A·Δp > F: a later response.
+#[test]
+fn pneumatic_motor_figures_are_simulated_and_match_the_linear_model_when_unloaded() {
+    use servodyn::analysis::figure_key::FigureKey;
+    use servodyn::analysis::figures::{figures, FigureDefinitions};
+    use servodyn::models::pneumatic::{Lpm, LpmInput, LpmOutput};
+    let params = r#"{"F": 0}"#;
+    let (rows, _) = frame_figures("lpm", params, 50.0);
+    let lpm = Lpm::from_values(&serde_json::from_str(params).unwrap()).unwrap();
+    let defs = FigureDefinitions {
+        amplitude: 50.0,
+        ..FigureDefinitions::default()
+    };
+    let exact = figures(
+        &lpm.state_space(LpmInput::Flow, LpmOutput::Displacement)
+            .unwrap(),
+        &defs,
+    )
+    .unwrap();
+    for (symbol, key) in [
+        ("t_r", FigureKey::ResponseTime),
+        ("t_s", FigureKey::SettlingTime),
+        ("a_max", FigureKey::MaxAcceleration),
+        ("v_ss", FigureKey::SteadyStateVelocity),
+    ] {
+        let (value, accuracy) = row(&rows, symbol);
+        let want = key.of(&exact).value().unwrap();
+        assert!(
+            (value - want).abs() <= accuracy.max(1e-12 * want.abs())
+                && accuracy <= 1e-5 * want.abs(),
+            "{symbol}: simulated {value} ± {accuracy:e}, exact {want}"
+        );
+    }
+    let (overshoot, accuracy) = row(&rows, "overshoot");
+    let want = FigureKey::Overshoot.of(&exact).value().unwrap();
+    assert!(
+        (overshoot - want).abs() <= accuracy.max(1e-9) && accuracy <= 1e-4,
+        "{overshoot} vs {want}"
+    );
+    let (loaded, _) = frame_figures("lpm", r#"{"F": 10}"#, 50.0);
+    assert!(row(&loaded, "t_r").0 > row(&rows, "t_r").0);
+}

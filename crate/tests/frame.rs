@@ -529,7 +529,7 @@ fn servodyn_catalogue_is_the_browsers_catalogue_with_the_model_profiles() {
     assert_eq!(v["models"][3]["nonlinear"], true);
 }
 
-/// The nonlinear hydraulic profile's step figures come from the simulation (not the
+/// The nonlinear hydraulic profile's step figures and a_max come from the simulation (not the
 /// linearisation), each with its achieved accuracy; the frequency figures stay the
 /// linearisation's, without one.
 #[test]
@@ -552,6 +552,7 @@ fn a_simulated_hydraulic_drive_reports_its_step_figures_from_the_simulation_with
         FigureKey::SettlingTime,
         FigureKey::Overshoot,
         FigureKey::SteadyStateVelocity,
+        FigureKey::MaxAcceleration,
     ] {
         let (lin, sim) = (row(&linear, key), row(&simulated, key));
         let accuracy = sim

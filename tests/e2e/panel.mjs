@@ -261,14 +261,14 @@ try {
     assert(painted > 500, `displacement: ${painted} painted pixels; status "${await page.locator('#status').innerText()}"`);
   });
 
-  await check('the nonlinear hydraulic figures are the simulation\'s, each "± accuracy" in small text', async () => {
+  await check('the nonlinear hydraulic figures (a_max too) are the simulation\'s, each "± accuracy" in small text', async () => {
     // The step figures are read on the simulation in the worker (source "nonlinear"); the
     // linearisation's frequency figures carry no accuracy.
     const accuracy = (sym) => page.locator(`table.fig-table tr[data-figure="${sym}"] td.value small.accuracy`).textContent();
     await page.waitForFunction(() => /^± \d/.test(document.querySelector('table.fig-table tr[data-figure="t_s"] td.value small.accuracy')?.textContent ?? ''), null, { timeout: 30000 });
     const read = [];
-    for (const sym of ['t_r', 't_s', 'overshoot', 'v_ss', 'GM']) read.push(await accuracy(sym));
-    assert(read.slice(0, 4).every((a) => /^± \d/.test(a)) && read[4] === '', `accuracies ${JSON.stringify(read)}`);
+    for (const sym of ['t_r', 't_s', 'overshoot', 'v_ss', 'a_max', 'GM']) read.push(await accuracy(sym));
+    assert(read.slice(0, 5).every((a) => /^± \d/.test(a)) && read[5] === '', `accuracies ${JSON.stringify(read)}`);
   });
 
   await page.locator('#view-time').screenshot({ path: join(artifacts, 'panel-lhmpd-nonlinear-time.png') });

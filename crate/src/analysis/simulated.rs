@@ -10,7 +10,13 @@
 //! 32^{4/5} ≈ 16 times for a 32 times tighter tolerance). A figure made of two instants, the
 //! rise time, gets the sum of both instants' changes: their errors may cancel in the looser
 //! run by chance and not in the tighter one.
+//!
+//! A quantity that is a function of the state rather than a state — the load's acceleration z̈,
+//! the velocity state's derivative — is read by [`largest_magnitude`] on the model's right-hand
+//! side evaluated on the interpolated state (of the extension's order), never by differencing
+//! samples or the interpolant.
 
+use nalgebra::DVector;
 use serde::Serialize;
 
 use crate::error::Result;
@@ -52,6 +58,8 @@ pub struct SimulatedStep<R> {
     pub check: DenseOutput,
     /// The tighter run (its samples).
     pub run: R,
+    /// The check run (`None` without the check).
+    pub check_run: Option<R>,
 }
 
 /// The step figures of `y = weights·x` settling to `steady_state` (nonzero), from the run and
@@ -67,10 +75,11 @@ pub fn simulated_step<R>(
     check: bool,
 ) -> Result<SimulatedStep<R>> {
     let read = |dense: &DenseOutput| step_analysis(&dense.curve(weights), steady_state, thresholds);
-    let loose_dense = if check {
-        simulate(options)?.1
+    let (check_run, loose_dense) = if check {
+        let (run, dense) = simulate(options)?;
+        (Some(run), dense)
     } else {
-        DenseOutput::default()
+        (None, DenseOutput::default())
     };
     let loose = if check { read(&loose_dense) } else { None };
     let tight_options = Options {
@@ -119,5 +128,76 @@ pub fn simulated_step<R>(
         dense,
         check: loose_dense,
         run,
+        check_run,
     })
+}
+
+/// Golden-section iterations refining the largest magnitude inside one step: the bracket shrinks
+/// by 0.618 per iteration, to 10⁻¹⁰ of the step after 48, so the value is exact to about
+/// 10⁻²⁰ of its curvature where the quantity is smooth, and to 10⁻¹⁰ of the step times its slope
+/// at a kink.
+const GOLDEN_ITERATIONS: usize = 48;
+
+/// The largest `|g|` over a run and the first instant it is reached, `(t (s), |g|)`; `None` for
+/// an empty run. `g(k, t, x)` is a quantity of the state `x` at time `t` on step `k` (e.g. the
+/// load's acceleration: the model's right-hand side at the interpolated state).
+///
+/// Bracketed on each step's start, middle and end, then refined by golden-section search on
+/// `|g|` over the step of the largest sample and its two neighbours (Kiefer 1953; a search on
+/// `|g|` rather than a root of `ġ = 0`, because a model's right-hand side may have kinks —
+/// `|F_p|`, a spool crossing its centre — where `ġ` jumps). Each step is read on its own
+/// closed interval: an integrator ends a step at every event and input edge, so where the
+/// quantity jumps between steps (an end stop reached or left) both one-sided limits are
+/// candidates and no value across the jump is ever interpolated.
+pub fn largest_magnitude(
+    dense: &DenseOutput,
+    g: impl Fn(usize, f64, &DVector<f64>) -> f64,
+) -> Option<(f64, f64)> {
+    let at = |k: usize, theta: f64| {
+        let s = &dense.steps[k];
+        let t = s.t0 + theta * s.h;
+        (t, g(k, t, &s.state(theta)).abs())
+    };
+    let better = |a: (f64, f64), b: (f64, f64)| if b.1 > a.1 { b } else { a };
+    let (mut best, mut best_step) = ((f64::NAN, f64::NEG_INFINITY), 0);
+    for k in 0..dense.steps.len() {
+        for theta in [0.0, 0.5, 1.0] {
+            let sample = at(k, theta);
+            if sample.1 > best.1 {
+                (best, best_step) = (sample, k);
+            }
+        }
+    }
+    if dense.steps.is_empty() {
+        return None;
+    }
+    let last = dense.steps.len() - 1;
+    for k in best_step.saturating_sub(1)..=(best_step + 1).min(last) {
+        best = better(best, golden_maximum(|theta| at(k, theta)));
+    }
+    Some(best)
+}
+
+/// The golden-section search for the largest `f(θ).1` on θ ∈ [0, 1] ([`GOLDEN_ITERATIONS`]).
+fn golden_maximum(f: impl Fn(f64) -> (f64, f64)) -> (f64, f64) {
+    let ratio = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut lo, mut hi) = (0.0, 1.0);
+    let (mut a, mut b) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
+    let (mut fa, mut fb) = (f(a), f(b));
+    for _ in 0..GOLDEN_ITERATIONS {
+        if fa.1 >= fb.1 {
+            (hi, b, fb) = (b, a, fa);
+            a = hi - ratio * (hi - lo);
+            fa = f(a);
+        } else {
+            (lo, a, fa) = (a, b, fb);
+            b = lo + ratio * (hi - lo);
+            fb = f(b);
+        }
+    }
+    if fa.1 >= fb.1 {
+        fa
+    } else {
+        fb
+    }
 }

@@ -165,6 +165,11 @@ impl FrameRequest {
 
     /// Answer the frame (see the module docs).
     pub fn run(&self) -> Result<Frame> {
+        self.run_with(&mut time::NonlinearRuns::default())
+    }
+
+    /// [`Self::run`], every nonlinear run from `runs`.
+    fn run_with(&self, runs: &mut time::NonlinearRuns) -> Result<Frame> {
         self.command.validate(f64::MAX)?;
         let analysed = self.analysed()?;
         let sys = &analysed.system;
@@ -178,7 +183,7 @@ impl FrameRequest {
             asked && !(heavy && self.interactive)
         };
         let time = if wants(FrameView::Time, self.nonlinear) {
-            Some(time::time_view(self, sys, &units)?)
+            Some(time::time_view(self, sys, &units, runs)?)
         } else {
             None
         };
@@ -224,7 +229,7 @@ impl FrameRequest {
         let figures = if wants(FrameView::Figures, true) {
             let mut defs = self.definitions;
             defs.amplitude = self.command_amplitude();
-            let f = simulated_figures::simulated_figures(self, figures(sys, &defs)?)?;
+            let f = simulated_figures::simulated_figures(self, figures(sys, &defs)?, runs)?;
             Some(figure_table(f.figures, &units, f.source, &f.accuracy))
         } else {
             None
@@ -248,6 +253,34 @@ impl FrameRequest {
         match self.command.amplitude() {
             a if a != 0.0 => a,
             _ => 1.0,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A worker's request for both deferred views of a simulated drive under a step from rest
+    /// (the panel's command) runs one horizon search, shared by the time view and the figures;
+    /// a command of another shape needs a second one, for the figures' step.
+    #[test]
+    fn the_time_view_and_the_figures_share_one_horizon_search() {
+        for (model, amplitude) in [("lhmpd", 0.06), ("lpm", 50.0)] {
+            for (t_start, searches) in [(0.0, 1), (0.01, 2)] {
+                let request: FrameRequest = serde_json::from_str(&format!(
+                    r#"{{"design": {{"plant": {{"model": "{model}"}}}}, "nonlinear": true,
+                        "command": {{"kind": "step", "base": 0, "amplitude": {amplitude},
+                                     "t_start": {t_start}}},
+                        "views": ["time", "figures"]}}"#
+                ))
+                .unwrap();
+                let mut runs = time::NonlinearRuns::default();
+                let frame = request.run_with(&mut runs).unwrap();
+                assert_eq!(frame.figures.unwrap().source, ResponseSource::Nonlinear);
+                assert!(frame.time.is_some());
+                assert_eq!(runs.searches, searches, "{model}, step at {t_start} s");
+            }
         }
     }
 }

@@ -109,9 +109,10 @@ pub fn model_profiles() -> Vec<ModelProfile> {
             label: "Pneumatic motor, simulated with end stops",
             nonlinear: true,
             hint: Some(
-                "Time plots: the motor simulated from rest with its end stops and the resisting \
-                 force F (in the background). Frequency plots, root plane and figures: the \
-                 linear model.",
+                "Time plots, step figures and a_max (± their achieved accuracy): the motor \
+                 simulated from rest with its end stops and the resisting force F (in the \
+                 background). Frequency plots, root plane and the other figures: the linear \
+                 model.",
             ),
             ..lpm
         },
@@ -143,9 +144,9 @@ pub fn model_profiles() -> Vec<ModelProfile> {
             damper: true,
             loss_flow: &["a_m"],
             hint: Some(
-                "Time plots and step figures (± their achieved accuracy): the nonlinear model \
-                 simulated from rest (in the background). Frequency plots, root plane and the \
-                 other figures: its linearisation at the operating current.",
+                "Time plots, step figures and a_max (± their achieved accuracy): the nonlinear \
+                 model simulated from rest (in the background). Frequency plots, root plane and \
+                 the other figures: its linearisation at the operating current.",
             ),
         },
         ModelProfile {

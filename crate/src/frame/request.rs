@@ -60,7 +60,8 @@ pub struct FrameRequest {
     #[cfg_attr(target_arch = "wasm32", tsify(optional))]
     pub t_end: Option<f64>,
     /// Simulate the drive's nonlinear model (the LHMPD, or the LPM with its end stops) for the
-    /// time view, from rest, open loop; the other views show the linear model.
+    /// time view and the step figures and a_max (± their achieved accuracy), from rest, open
+    /// loop; the other views and figures show the linear model.
     #[serde(default)]
     pub nonlinear: bool,
     /// Display units (default the study's daN–cm–s).

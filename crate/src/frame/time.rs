@@ -173,15 +173,17 @@ fn scaled(values: Vec<f64>, factor: f64) -> Vec<f64> {
     }
 }
 
-/// The time view of `request` for the analysed linear system `sys`.
+/// The time view of `request` for the analysed linear system `sys` (a nonlinear one from
+/// `runs`).
 pub(super) fn time_view(
     request: &FrameRequest,
     sys: &StateSpace,
     units: &DisplayUnits,
+    runs: &mut NonlinearRuns,
 ) -> Result<TimeView> {
     let k = units.length_factor;
     if request.nonlinear {
-        return simulated(request, units);
+        return simulated(request, units, runs);
     }
     let grid = motion_grid(sys, &request.command, request.t_end)?;
     let m = commanded_motion(sys, &request.command, grid)?;
@@ -204,26 +206,61 @@ pub(super) type Run = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
 /// horizon from [`nonlinear_horizon`] (doubled past the last edge up to
 /// [`NONLINEAR_EXTENSIONS`] times, within the model's longest simulation) over which the
 /// simulated velocity settles.
-fn simulated(request: &FrameRequest, units: &DisplayUnits) -> Result<TimeView> {
-    let (t_end, (t, z, v, a, p)) = nonlinear_run(request)?;
+fn simulated(
+    request: &FrameRequest,
+    units: &DisplayUnits,
+    runs: &mut NonlinearRuns,
+) -> Result<TimeView> {
+    let (t_end, (t, z, v, a, p)) = runs.get(request)?;
     let dt = t_end / NONLINEAR_STEPS;
     let k = units.length_factor;
+    let display = |x: &[f64], factor: f64| x.iter().map(|x| x * factor).collect();
     Ok(TimeView {
         source: ResponseSource::Nonlinear,
         t_end,
         dt,
-        t,
-        displacement: scaled(z, k),
-        velocity: Some(scaled(v, k)),
-        acceleration: Some(scaled(a, k)),
-        pressure: Some(scaled(p, units.pressure_factor)),
+        t: t.clone(),
+        displacement: display(z, k),
+        velocity: Some(display(v, k)),
+        acceleration: Some(display(a, k)),
+        pressure: Some(display(p, units.pressure_factor)),
     })
+}
+
+/// The nonlinear runs of one frame, each simulated once ([`nonlinear_run`]: a horizon search
+/// of up to [`NONLINEAR_EXTENSIONS`] + 1 simulations): the time view and the figures ask for the
+/// same run whenever the command is the figures' step from rest (the panel's usual request).
+#[derive(Debug, Default)]
+pub(super) struct NonlinearRuns {
+    /// Each command simulated, its horizon and samples.
+    runs: Vec<(InputSignal, f64, Run)>,
+    /// The horizon searches run (one per distinct command).
+    pub(super) searches: usize,
+}
+
+impl NonlinearRuns {
+    /// The horizon and samples of `request`'s nonlinear run, simulated on the first call for its
+    /// command (the rest of a frame's request is the same for all its runs).
+    pub(super) fn get(&mut self, request: &FrameRequest) -> Result<(f64, &Run)> {
+        let found = self.runs.iter().position(|(c, ..)| *c == request.command);
+        let index = match found {
+            Some(i) => i,
+            None => {
+                let (t_end, run) = nonlinear_run(request)?;
+                self.searches += 1;
+                self.runs.push((request.command.clone(), t_end, run));
+                self.runs.len() - 1
+            }
+        };
+        let (_, t_end, run) = &self.runs[index];
+        Ok((*t_end, run))
+    }
 }
 
 /// The horizon (s) of the request's nonlinear simulation and its samples (internal units): the
 /// request's `t_end`, else the first horizon over which the simulated velocity settles (see
 /// [`simulated`]).
-pub(super) fn nonlinear_run(request: &FrameRequest) -> Result<(f64, Run)> {
+fn nonlinear_run(request: &FrameRequest) -> Result<(f64, Run)> {
     let PlantDescription::Model(model) = &request.design.plant else {
         return Err(Error::Invalid {
             what: "nonlinear: only a drive model (lpm, lhmpd) has a nonlinear simulation".into(),

@@ -36,7 +36,7 @@
 
 mod simulate;
 
-pub use simulate::{LpmResponse, LpmStop, MAX_SIM_TIME};
+pub use simulate::{LpmDense, LpmResponse, LpmStop, MAX_SIM_TIME, STEP_FRACTION};
 
 use std::collections::BTreeMap;
 

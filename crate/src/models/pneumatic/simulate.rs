@@ -14,12 +14,24 @@
 //! `h ≤ 0.02/|λ|_max` (local error ≈ (h·|λ|)⁵/120 ≈ 3e-11 relative). Steps never cross an input
 //! breakpoint, and a stop contact or release inside a step is located by bisection on the
 //! step length to 1e-12 of the step.
+//!
+//! **Continuous extension.** [`Lpm::simulate_dense`] keeps every step as the cubic Hermite
+//! interpolant of its end states and slopes (HNW I §II.6, eq. 6.7: order 3, error O(h⁴) inside
+//! a step of local error O(h⁵)), with the mode the step was taken in. A step ends at every
+//! contact and release, so the interpolant never spans the jump of ż (an impact) or of z̈ (a
+//! release, a contact): each step's ends are the one-sided limits there.
 
 use serde::Serialize;
+
+use nalgebra::DVector;
 
 use crate::error::{in_range, Error, Result};
 use crate::models::input::InputSignal;
 use crate::models::pneumatic::{Lpm, FLOW_INPUT};
+use crate::ode::{DenseOutput, DenseStep};
+
+/// Steps per unit of the fastest mode's time constant: `h ≤ STEP_FRACTION/|λ|_max`.
+pub const STEP_FRACTION: f64 = 0.02;
 
 /// Longest simulated time (s).
 pub const MAX_SIM_TIME: f64 = 1e4;
@@ -55,6 +67,16 @@ pub struct LpmStop {
     pub impact_velocity: f64,
 }
 
+/// The continuous extension of a simulation from rest ([`Lpm::simulate_dense`]).
+#[derive(Debug, Clone, Default)]
+pub struct LpmDense {
+    /// Every step's cubic Hermite interpolant of `[z, ż, Δp]` (cm, cm/s, daN/cm²), in time
+    /// order.
+    pub dense: DenseOutput,
+    /// Whether the piston moves freely on each step (else it rests on a stop, z̈ = 0).
+    pub free: Vec<bool>,
+}
+
 /// Where the piston is.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Mode {
@@ -80,22 +102,58 @@ impl Lpm {
         self.validate()?;
         input.validate(FLOW_INPUT.max)?;
         let flow = |t: f64| (input.value(t), input.slope(t));
-        self.simulate_piecewise(&flow, &input.breakpoints(), t_end, dt)
+        self.simulate_piecewise(&flow, &input.breakpoints(), t_end, dt, STEP_FRACTION, None)
+    }
+
+    /// [`Self::simulate`] kept as its continuous extension (see the module docs), at steps
+    /// `h ≤ step_fraction/|λ|_max` (in (0, 1]; [`STEP_FRACTION`] as the sampled run), bounded by
+    /// nothing else: halving `step_fraction` divides the local error by 2⁵.
+    pub fn simulate_dense(
+        &self,
+        input: &InputSignal,
+        t_end: f64,
+        step_fraction: f64,
+    ) -> Result<LpmDense> {
+        self.validate()?;
+        input.validate(FLOW_INPUT.max)?;
+        in_range("step_fraction", step_fraction, 1e-6, 1.0)?;
+        let flow = |t: f64| (input.value(t), input.slope(t));
+        let mut dense = LpmDense::default();
+        let breaks = input.breakpoints();
+        self.simulate_piecewise(
+            &flow,
+            &breaks,
+            t_end,
+            t_end,
+            step_fraction,
+            Some(&mut dense),
+        )?;
+        Ok(dense)
+    }
+
+    /// z̈ (cm/s²) at the state `[z, ż, Δp]`: the force balance while `free`, else 0 (resting on
+    /// a stop).
+    pub fn acceleration(&self, x: &[f64], free: bool) -> f64 {
+        let mode = if free { Mode::Free } else { Mode::AtLower };
+        self.rhs(&[x[0], x[1], x[2]], mode, 0.0)[1]
     }
 
     /// [`Self::simulate`] for any flow `input(t) = (Q, dQ/dt)` that is linear between
-    /// consecutive `breakpoints` (s).
+    /// consecutive `breakpoints` (s), at steps `h ≤ min(dt, step_fraction/|λ|_max)`, each kept
+    /// in `dense` when given.
     fn simulate_piecewise(
         &self,
         input: &dyn Fn(f64) -> (f64, f64),
         breakpoints: &[f64],
         t_end: f64,
         dt: f64,
+        step_fraction: f64,
+        mut dense: Option<&mut LpmDense>,
     ) -> Result<LpmResponse> {
         in_range("t_end", t_end, 1e-6, MAX_SIM_TIME)?;
         in_range("dt", dt, t_end / (MAX_SAMPLES - 1) as f64, t_end)?;
         let samples = (t_end / dt).round() as usize + 1;
-        let h_max = dt.min(0.02 / self.fastest_mode());
+        let h_max = dt.min(step_fraction / self.fastest_mode());
         if (t_end / h_max) as usize > MAX_STEPS {
             return Err(Error::Invalid {
                 what: format!("t_end = {t_end} s needs more than {MAX_STEPS} steps"),
@@ -128,7 +186,13 @@ impl Lpm {
                 let step = |x: &State, mode, tau| self.rk4(x, mode, tau, u, slope);
                 let h = t_next - t;
                 let x_new = step(&x, mode, h);
+                let mut keep = |x_end: &State, h: f64| {
+                    if let Some(d) = dense.as_deref_mut() {
+                        d.push(self.hermite(t, h, &x, x_end, mode, u, slope), mode);
+                    }
+                };
                 if self.event(&x_new, mode) >= 0.0 {
+                    keep(&x_new, h);
                     x = x_new;
                     t = t_next;
                     continue;
@@ -143,7 +207,9 @@ impl Lpm {
                         hi = mid;
                     }
                 }
-                x = step(&x, mode, hi);
+                let x_hit = step(&x, mode, hi);
+                keep(&x_hit, hi);
+                x = x_hit;
                 t += hi;
                 mode = self.transition(&mut x, mode, t, &mut out);
                 events += 1;
@@ -199,6 +265,35 @@ impl Lpm {
         std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
     }
 
+    /// The cubic Hermite interpolant of the step from `(t, x)` to `x_end` over `h` in `mode`,
+    /// with the flow `u + slope·τ`: `Δ = x₁ − x₀`, `b = h·f₀ − Δ`, `c = 2Δ − h·(f₀ + f₁)`.
+    #[allow(clippy::too_many_arguments)]
+    fn hermite(
+        &self,
+        t: f64,
+        h: f64,
+        x: &State,
+        x_end: &State,
+        mode: Mode,
+        u: f64,
+        slope: f64,
+    ) -> DenseStep {
+        let (f0, f1) = (self.rhs(x, mode, u), self.rhs(x_end, mode, u + slope * h));
+        let v = |f: &dyn Fn(usize) -> f64| DVector::from_fn(3, |i, _| f(i));
+        let delta = |i: usize| x_end[i] - x[i];
+        DenseStep::new(
+            t,
+            h,
+            v(&|i| x[i]),
+            [
+                v(&delta),
+                v(&|i| h * f0[i] - delta(i)),
+                v(&|i| 2.0 * delta(i) - h * (f0[i] + f1[i])),
+                DVector::zeros(3),
+            ],
+        )
+    }
+
     /// Non-negative while `mode` holds: the distance to the nearer stop when free, the force
     /// pressing the piston onto the stop when resting.
     fn event(&self, x: &State, mode: Mode) -> f64 {
@@ -239,5 +334,12 @@ impl Lpm {
         out.acceleration.push(self.rhs(x, mode, q)[1]);
         out.pressure.push(x[2]);
         out.flow.push(q);
+    }
+}
+
+impl LpmDense {
+    fn push(&mut self, step: DenseStep, mode: Mode) {
+        self.dense.steps.push(step);
+        self.free.push(mode == Mode::Free);
     }
 }
