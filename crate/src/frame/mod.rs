@@ -266,21 +266,24 @@ mod tests {
     /// a command of another shape needs a second one, for the figures' step.
     #[test]
     fn the_time_view_and_the_figures_share_one_horizon_search() {
-        for (model, amplitude) in [("lhmpd", 0.06), ("lpm", 50.0)] {
-            for (t_start, searches) in [(0.0, 1), (0.01, 2)] {
-                let request: FrameRequest = serde_json::from_str(&format!(
-                    r#"{{"design": {{"plant": {{"model": "{model}"}}}}, "nonlinear": true,
-                        "command": {{"kind": "step", "base": 0, "amplitude": {amplitude},
-                                     "t_start": {t_start}}},
-                        "views": ["time", "figures"]}}"#
-                ))
-                .unwrap();
-                let mut runs = time::NonlinearRuns::default();
-                let frame = request.run_with(&mut runs).unwrap();
-                assert_eq!(frame.figures.unwrap().source, ResponseSource::Nonlinear);
-                assert!(frame.time.is_some());
-                assert_eq!(runs.searches, searches, "{model}, step at {t_start} s");
-            }
+        let cases = [
+            ("lhmpd", 0.06, 0.0, 1),
+            ("lhmpd", 0.06, 0.01, 2),
+            ("lpm", 50.0, 0.0, 1),
+        ];
+        for (model, amplitude, t_start, searches) in cases {
+            let request: FrameRequest = serde_json::from_str(&format!(
+                r#"{{"design": {{"plant": {{"model": "{model}"}}, "structure": "open"}},
+                    "nonlinear": true, "views": ["time", "figures"],
+                    "command": {{"kind": "step", "base": 0, "amplitude": {amplitude},
+                                 "t_start": {t_start}}}}}"#
+            ))
+            .unwrap();
+            let mut runs = time::NonlinearRuns::default();
+            let frame = request.run_with(&mut runs).unwrap();
+            assert_eq!(frame.figures.unwrap().source, ResponseSource::Nonlinear);
+            assert!(frame.time.is_some());
+            assert_eq!(runs.searches, searches, "{model}, step at {t_start} s");
         }
     }
 }

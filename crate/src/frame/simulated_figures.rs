@@ -95,10 +95,11 @@ enum SimulatedDrive {
 }
 
 impl SimulatedDrive {
-    /// The drive of a nonlinear frame request whose linear figures are those of the drive's
-    /// command → displacement (`None`: another design, or another input or output).
+    /// The drive of a nonlinear frame request whose linear figures are those of the drive alone,
+    /// command → displacement (`None`: a loop, a damper or a correction, whose figures the
+    /// open-loop simulation does not describe; another input or output; another design).
     fn of(request: &FrameRequest, step: &InputSignal) -> Result<Option<Self>> {
-        if !request.nonlinear {
+        if !request.nonlinear || !super::measured::is_bare(&request.design) {
             return Ok(None);
         }
         Ok(match &request.design.plant {
