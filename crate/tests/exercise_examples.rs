@@ -3,7 +3,7 @@
 //! meets every goal); the document holds no solution. The PD2 exercise's point is checked too:
 //! the search finds the goals with PD2 and not with the PID.
 
-use servodyn::control::laws::LawKind::Pid;
+use servodyn::control::laws::LawKind::{Pd2, Pid};
 use servodyn::exercise::{attainability, Exercise, Verdict};
 
 const EXERCISES: [&str; 6] = [
@@ -46,12 +46,21 @@ fn every_shipped_exercise_is_valid_unmet_at_the_start_and_attainable() {
             report.best
         );
         if id == "lhmpd-pd2-versus-pid" {
-            // The exercise asks which law gets there. Since the loop figures are read on the exact
-            // response (issue 12), the PID search meets the goals too (K_I → 0: overshoot 12.7 %,
-            // t_s 40 ms); both laws are offered and the search tries the PID first.
-            let laws: Vec<_> = report.attempts.iter().map(|a| a.law).collect();
-            assert_eq!(laws.first(), Some(&Some(Pid)), "{laws:?}");
-            assert!(report.attempts.iter().any(|a| a.checklist.solved));
+            // The point of the exercise: the PD2 reaches what the PID search does not. With
+            // overshoot ≤ 5 % and t_s ≤ 40 ms the PID's gain margin stays near 5 (its search
+            // ends at GM 5.7 with t_s 44 ms); PD2's K_DD·s² puts its zeros at the hydraulic
+            // mode (≈ 590 rad/s) and reaches GM 7 and more, so its K_DD is not 0.
+            let laws: Vec<_> = report
+                .attempts
+                .iter()
+                .map(|a| (a.law, a.checklist.solved))
+                .collect();
+            assert_eq!(laws, [(Some(Pid), false), (Some(Pd2), true)]);
+            let k_dd = report.best.as_ref().and_then(|b| {
+                let k = b.keys.iter().position(|k| k == "controller.K_DD")?;
+                Some(b.x[k])
+            });
+            assert!(k_dd.is_some_and(|k| k > 0.0), "K_DD = {k_dd:?}");
         }
         let best = report.best.unwrap();
         for (key, x) in best.keys.iter().zip(&best.x) {
