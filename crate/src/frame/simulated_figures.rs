@@ -128,6 +128,14 @@ impl SimulatedDrive {
         }
     }
 
+    /// The number of states.
+    fn dim(&self) -> usize {
+        match self {
+            Self::Hydraulic(_) => crate::models::hydraulic::N_STATES,
+            Self::Pneumatic(..) => 3,
+        }
+    }
+
     /// The index of z and of ż in the state.
     fn states(&self) -> (usize, usize) {
         match self {
@@ -193,7 +201,8 @@ pub(super) fn simulated_figures(
     runs: &mut NonlinearRuns,
 ) -> Result<FrameFigures> {
     // The figures' step (as the linear figures': the command's amplitude from rest at t = 0),
-    // simulated on the frame's nonlinear horizon for it.
+    // first simulated on the frame's nonlinear horizon for it (the time view's run when the
+    // command is that step).
     let step_request = FrameRequest {
         command: InputSignal::Step {
             base: 0.0,
@@ -219,11 +228,7 @@ pub(super) fn simulated_figures(
         breakpoints: step_request.command.breakpoints(),
         ..Options::default()
     };
-    let dim = match drive {
-        SimulatedDrive::Hydraulic(_) => crate::models::hydraulic::N_STATES,
-        SimulatedDrive::Pneumatic(..) => 3,
-    };
-    let mut weights = vec![0.0; dim];
+    let mut weights = vec![0.0; drive.dim()];
     weights[weight] = 1.0;
     // The steady state is the final value once it has settled far inside any band: from the
     // time view's horizon, doubled while the primary still moves (see STEADY_SPREAD).
