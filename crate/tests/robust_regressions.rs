@@ -620,3 +620,24 @@ fn a_long_request_reports_every_second_on_stderr_and_prints_one_result() {
     let (ok, _, stderr) = optimize_with_progress(3, "0");
     assert!(ok && stderr.is_empty(), "{stderr}");
 }
+
+#[test]
+fn an_optimisation_start_outside_its_range_names_the_design_key() {
+    let request = |start: &str| {
+        format!(
+            r#"{{"design":{{"controller":{{"law":"pid","params":{{"K_D":5,"K_I":100,"K_P":1000000.0}}}},"plant":{{"model":"lpm","params":{{"p":6}}}}}},"n":101,"objective":{{"kind":"ise"}},"options":{{"max_evaluations":10}},"parameters":[{{"key":"controller.K_P","lower":10,"upper":3000{start}}}],"t_end":1}}"#
+        )
+    };
+    let e = refused(
+        "optimize",
+        &request(""),
+        &["controller.K_P", "parameters[0]", "[10, 3000]"],
+    );
+    assert!(!e.contains("x0["), "{e}");
+    refused(
+        "optimize",
+        &request(r#","start":5000"#),
+        &["parameters[0].start", "[10, 3000]"],
+    );
+    ok("optimize", &request(r#","start":500"#));
+}

@@ -288,15 +288,30 @@ impl OptimiseRequest {
             })
     }
 
-    fn start(&self) -> Vec<f64> {
-        self.parameters
-            .iter()
-            .map(|p| {
-                p.start.unwrap_or_else(|| {
-                    present_value(&self.design, &p.key).unwrap_or(0.5 * (p.lower + p.upper))
-                })
-            })
-            .collect()
+    /// The starting point: each parameter's `start`, else its value in the design, else the
+    /// middle of its range. A start outside its parameter's range is refused, naming where it
+    /// comes from (`parameters[i].start` or the design's key) and the range.
+    fn start(&self) -> Result<Vec<f64>> {
+        let start = |(i, p): (usize, &DesignParameter)| {
+            let (value, field) = match (p.start, present_value(&self.design, &p.key)) {
+                (Some(v), _) => (v, format!("parameters[{i}].start")),
+                (None, Some(v)) => (
+                    v,
+                    format!("design {} (the start of parameters[{i}])", p.key),
+                ),
+                (None, None) => return Ok(0.5 * (p.lower + p.upper)),
+            };
+            if !(p.lower..=p.upper).contains(&value) {
+                return Err(Error::OutOfRange {
+                    field,
+                    value,
+                    min: p.lower,
+                    max: p.upper,
+                });
+            }
+            Ok(value)
+        };
+        self.parameters.iter().enumerate().map(start).collect()
     }
 
     fn grid(&self) -> Result<TimeGrid> {
@@ -307,7 +322,7 @@ impl OptimiseRequest {
             });
         }
         comparison_grid(
-            &self.design_at(&self.start())?.systems()?,
+            &self.design_at(&self.start()?)?.systems()?,
             self.t_end,
             self.n,
         )
@@ -379,7 +394,7 @@ impl OptimiseRequest {
             self.parameters.iter().map(|p| p.lower).collect(),
             self.parameters.iter().map(|p| p.upper).collect(),
         )?;
-        let x0 = self.start();
+        let x0 = self.start()?;
         let grid = self.grid()?;
         let n = self.parameters.len();
         crate::budget::check(
