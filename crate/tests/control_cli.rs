@@ -1,36 +1,14 @@
 //! `servodyn loop | optimize | tune` end to end: JSON in on stdin, one JSON object out, or one
 //! line naming the problem.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
-
 use serde_json::Value;
 
-fn run(args: &[&str], stdin: &str) -> (i32, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn servodyn");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+mod support;
+use support::servodyn;
 
 #[test]
 fn loop_prints_responses_and_frequency_views() {
-    let (code, out, err) = run(
+    let (code, out, err) = servodyn(
         &["loop"],
         r#"{"plant": {"model": "lpm", "params": {"p": 6}},
             "controller": {"law": "pid", "params": {"K_P": 300, "K_I": 200, "K_D": 10}},
@@ -52,7 +30,7 @@ fn loop_prints_responses_and_frequency_views() {
 
 #[test]
 fn optimize_and_tune_round_trip() {
-    let (code, out, err) = run(
+    let (code, out, err) = servodyn(
         &["tune"],
         r#"{"plant": {"model": "lpm", "params": {"p": 6}}, "law": "pd2",
             "crossover": 30, "phase_margin": 45}"#,
@@ -67,14 +45,14 @@ fn optimize_and_tune_round_trip() {
             "constraints": [{{"kind": "overshoot_max", "value": 5}}],
             "t_end": 3, "n": 1501}}"#
     );
-    let (code, out, err) = run(&["optimize"], &request);
+    let (code, out, err) = servodyn(&["optimize"], &request);
     assert_eq!(code, 0, "{err}");
     let v: Value = serde_json::from_str(&out).unwrap();
     assert!(v["feasible"].as_bool().unwrap(), "{v}");
     assert!(v["history"].as_array().unwrap().len() > 1);
     assert!(v["before"]["study_figures"]["response_time"].is_object());
     assert!(v["after"]["metrics"]["itae"].as_f64() <= v["before"]["metrics"]["itae"].as_f64());
-    let (code, _, err) = run(&["optimize"], r#"{"design": {}}"#);
+    let (code, _, err) = servodyn(&["optimize"], r#"{"design": {}}"#);
     assert_eq!(code, 1);
     assert!(
         err.starts_with("servodyn: invalid optimize request"),
@@ -84,12 +62,12 @@ fn optimize_and_tune_round_trip() {
 
 #[test]
 fn laws_compare_and_loss_flow() {
-    let (code, out, err) = run(&["laws"], "");
+    let (code, out, err) = servodyn(&["laws"], "");
     assert_eq!(code, 0, "{err}");
     let laws: Value = serde_json::from_str(&out).unwrap();
     assert_eq!(laws.as_array().unwrap().len(), 9);
     assert_eq!(laws[5]["law"], "pd2");
-    let (code, out, err) = run(
+    let (code, out, err) = servodyn(
         &["compare"],
         r#"{"plant": {"model": "lpm", "params": {"p": 6}}, "t_end": 5, "n": 2001,
             "designs": [{"name": "P", "controller": {"law": "p", "params": {"K_P": 600}}},
@@ -99,7 +77,7 @@ fn laws_compare_and_loss_flow() {
     assert_eq!(code, 0, "{err}");
     let rows: Value = serde_json::from_str(&out).unwrap();
     assert!(rows[1]["overshoot_ratio"].as_f64().unwrap() < 0.5);
-    let (code, out, err) = run(
+    let (code, out, err) = servodyn(
         &["loss-flow"],
         r#"{"model": {"model": "lhmpd"}, "gradient": "a_m", "field": {"zeta_min": 0.3},
             "samples": 50}"#,

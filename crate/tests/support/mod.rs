@@ -36,17 +36,22 @@ pub fn roots(v: &Value) -> Vec<Complex64> {
         .collect()
 }
 
-/// Run the built `servodyn` with `args` and `stdin` from the repository root: exit code, stdout,
-/// stderr.
-pub fn servodyn(args: &[&str], stdin: &str) -> (i32, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
+/// The built `servodyn` started with `args` from the repository root, its three streams piped.
+fn spawn(args: &[&str]) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_servodyn"))
         .args(args)
         .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .expect("spawn servodyn");
+        .expect("spawn servodyn")
+}
+
+/// Run the built `servodyn` with `args` and `stdin` from the repository root: exit code, stdout,
+/// stderr.
+pub fn servodyn(args: &[&str], stdin: &str) -> (i32, String, String) {
+    let mut child = spawn(args);
     child
         .stdin
         .take()
@@ -69,14 +74,7 @@ pub type Answer = Result<Value, String>;
 /// stderr) are reported as `Err("panic: …")`, a refusal as `Err(line)` without the
 /// `servodyn: ` prefix.
 pub fn answer(command: &str, request: &str, limit: std::time::Duration) -> Answer {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
-        .arg(command)
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn servodyn");
+    let mut child = spawn(&[command]);
     let mut stdin = child.stdin.take().expect("stdin");
     let body = request.to_string();
     // Pipes are written and drained from threads: a request or an answer larger than the pipe
