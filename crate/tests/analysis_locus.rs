@@ -3,7 +3,7 @@
 
 mod support;
 
-use support::{floats, roots};
+use support::{assert_same_roots, floats, roots};
 
 use num_complex::Complex64;
 use serde_json::Value;
@@ -13,26 +13,6 @@ use servodyn::lti::TransferFunction;
 
 fn fixture() -> Value {
     support::fixture("loops.json")
-}
-
-/// Every expected root has a distinct computed root within `tol` (greedy nearest matching).
-fn assert_same_set(got: &[Complex64], expected: &[Complex64], tol: f64, what: &str) {
-    assert_eq!(got.len(), expected.len(), "{what}");
-    let mut free: Vec<Complex64> = got.to_vec();
-    for e in expected {
-        let (i, d) = free
-            .iter()
-            .enumerate()
-            .map(|(i, g)| (i, (g - e).norm()))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .unwrap();
-        assert!(
-            d <= tol,
-            "{what}: root {e} nearest {} at distance {d}",
-            free[i]
-        );
-        free.remove(i);
-    }
 }
 
 #[test]
@@ -62,7 +42,7 @@ fn gain_loci_match_python_control() {
             // Tolerance: 1e-6 of the pole scale, plus √ε·scale where k = 0 leaves the double
             // pole at the origin of PI/PID loops (a double eigenvalue is only √ε-conditioned).
             let tol = 1e-6 * scale + if *kk == 0.0 { 1e-7 * scale } else { 0.0 };
-            assert_same_set(&got, &expected, tol, &format!("{name} at k = {kk}"));
+            assert_same_roots(&format!("{name} at k = {kk}"), &got, &expected, tol, 0.0);
         }
         // Continuity: after refinement no branch jumps more than the refinement threshold,
         // except across the few steps where the depth limit stopped the bisection (meeting points).

@@ -13,9 +13,8 @@ use servodyn::control::request::LoopRequest;
 use servodyn::lti::frequency_response::frequency_response;
 use servodyn::lti::margins::margins;
 use servodyn::lti::time_grid::TimeGrid;
-use servodyn::lti::time_response::step_response;
 use servodyn::lti::StateSpace;
-use support::{fixture, floats, roots, servodyn};
+use support::{assert_loop_steps, assert_same_roots, fixture, floats, roots, servodyn};
 
 fn request(json: &str) -> LoopRequest {
     serde_json::from_str(json).unwrap_or_else(|e| panic!("{e}: {json}"))
@@ -34,20 +33,6 @@ fn block(kind: &str, params: &[(&str, f64)]) -> String {
 
 fn pair(v: &Value) -> Vec<f64> {
     floats(v)
-}
-
-/// Each of `got` matched to a distinct member of `want` within `rel` of its modulus.
-fn assert_same_poles(got: &[Complex64], want: &[Complex64], rel: f64) {
-    assert_eq!(got.len(), want.len(), "{got:?} vs {want:?}");
-    let mut used = vec![false; want.len()];
-    for g in got {
-        let hit = want
-            .iter()
-            .enumerate()
-            .position(|(i, w)| !used[i] && (g - w).norm() <= rel * w.norm().max(1.0));
-        let i = hit.unwrap_or_else(|| panic!("pole {g} not in {want:?}"));
-        used[i] = true;
-    }
 }
 
 const LPM_PID: &str = r#""plant": {"model": "lpm", "params": {"p": 6}},
@@ -89,27 +74,14 @@ fn compensated_loop_matches_python_control() {
             ),
         );
         let sys = request(&json).systems().unwrap();
-        assert_same_poles(
+        assert_same_roots(
+            name,
             &sys.reference.poles().unwrap(),
             &roots(&case["poles"]),
             1e-8,
+            1e-8,
         );
-        let grid = TimeGrid::from_times(&floats(&case["t"])).unwrap();
-        for (key, ss) in [
-            ("z_r", &sys.reference),
-            ("u_r", &sys.command),
-            ("z_d", sys.disturbance.as_ref().unwrap()),
-        ] {
-            let expect = floats(&case[key]);
-            let got = step_response(ss, grid).unwrap().y;
-            let peak = expect.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            for (k, (a, b)) in got.iter().zip(&expect).enumerate() {
-                assert!(
-                    (a - b).abs() <= 1e-7 * peak,
-                    "{name} {key}[{k}]: {a} vs {b}"
-                );
-            }
-        }
+        assert_loop_steps(name, &sys, case, 1e-7);
         let m = margins(&sys.loop_tf).unwrap();
         let want = &case["margins"];
         for (got, key) in [

@@ -2,6 +2,8 @@
 //! loops (tests/fixtures/loops.json, tests/reference/gen_loop_fixtures.py), plus the
 //! two-degree-of-freedom structure, the disturbance channel and S + T = 1.
 
+mod support;
+
 use num_complex::Complex64;
 use serde_json::Value;
 use servodyn::control::laws::{Controller, LawKind};
@@ -14,41 +16,10 @@ use servodyn::lti::time_grid::TimeGrid;
 use servodyn::lti::time_response::step_response;
 use servodyn::lti::TransferFunction;
 use servodyn::models::description::DriveModel;
+use support::{assert_loop_steps, assert_same_roots, assert_samples_close, floats, roots};
 
 fn fixture() -> Value {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/loops.json");
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
-
-fn roots(v: &Value) -> Vec<Complex64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|p| Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
-        .collect()
-}
-
-fn assert_same_set(got: &[Complex64], expected: &[Complex64], rel: f64, what: &str) {
-    assert_eq!(got.len(), expected.len(), "{what}");
-    let mut free = got.to_vec();
-    for e in expected {
-        let (i, d) = free
-            .iter()
-            .enumerate()
-            .map(|(i, g)| (i, (g - e).norm()))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .unwrap();
-        assert!(d <= rel * e.norm().max(1.0), "{what}: {e} vs {}", free[i]);
-        free.remove(i);
-    }
+    support::fixture("loops.json")
 }
 
 fn close(got: f64, expected: f64, rel: f64, what: &str) {
@@ -127,20 +98,18 @@ fn closed_loops_match_python_control() {
         }
         let p = plant(&fx, l["plant"].as_str().unwrap());
         let sys = build_loop(&p, &law.two_dof().unwrap(), Structure::Closed, None).unwrap();
-        assert_same_set(
+        assert_same_roots(
+            name,
             &sys.reference.poles().unwrap(),
             &roots(&l["poles"]),
             1e-8,
-            name,
+            1e-8,
         );
         let t = floats(&l["step"]["t"]);
         let y_ref = floats(&l["step"]["y"]);
         let grid = TimeGrid::from_times(&t).unwrap();
         let y = step_response(&sys.reference, grid).unwrap();
-        let peak = y_ref.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        for (k, (a, b)) in y.y.iter().zip(&y_ref).enumerate() {
-            assert!((a - b).abs() <= 1e-7 * peak, "{name}: y[{k}] {a} vs {b}");
-        }
+        assert_samples_close(&format!("{name}: y"), &y.y, &y_ref, 1e-7);
         if let Some(info) = l["step_info"].as_object() {
             let dc = l["dcgain"].as_f64().unwrap();
             let got = step_info(&y, dc, StepThresholds::default())
@@ -214,11 +183,12 @@ fn derivative_in_the_feedback_path_has_no_kick() {
     let g = build_loop(&p, &on_y.two_dof().unwrap(), Structure::Closed, None).unwrap();
     close(f.command.d, 300.0 * 11.0, 1e-12, "kick with c = 1");
     close(g.command.d, 150.0, 1e-12, "b·K_P with c = 0");
-    assert_same_set(
+    assert_same_roots(
+        "poles",
         &g.reference.poles().unwrap(),
         &f.reference.poles().unwrap(),
         1e-9,
-        "poles",
+        1e-9,
     );
     // Both reach the set point (the integrator acts on the full error).
     let grid = TimeGrid::from_end(20.0, 4001).unwrap();
@@ -362,27 +332,13 @@ fn two_dof_sensor_and_disturbance_channels_match_python_control() {
             sensor.as_ref(),
         )
         .unwrap();
-        assert_same_set(
+        assert_same_roots(
+            name,
             &sys.reference.poles().unwrap(),
             &roots(&case["loop_poles"]),
             1e-8,
-            name,
+            1e-8,
         );
-        let grid = TimeGrid::from_times(&floats(&case["t"])).unwrap();
-        for (key, ss) in [
-            ("z_r", &sys.reference),
-            ("u_r", &sys.command),
-            ("z_d", sys.disturbance.as_ref().unwrap()),
-        ] {
-            let expect = floats(&case[key]);
-            let got = step_response(ss, grid).unwrap().y;
-            let peak = expect.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            for (k, (a, b)) in got.iter().zip(&expect).enumerate() {
-                assert!(
-                    (a - b).abs() <= 1e-7 * peak,
-                    "{name} {key}[{k}]: {a} vs {b}"
-                );
-            }
-        }
+        assert_loop_steps(name, &sys, case, 1e-7);
     }
 }

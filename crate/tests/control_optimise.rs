@@ -2,13 +2,14 @@
 //! objective from the same start (tests/fixtures/optim.json, tests/reference/gen_optim_fixtures.py),
 //! plus constraints, cancellation and the JSON request.
 
+mod support;
+
 use serde_json::Value;
 use servodyn::control::optimise::OptimiseRequest;
 use servodyn::optimize::{Control, Termination};
 
 fn fixture() -> Value {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/optim.json");
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    support::fixture("optim.json")
 }
 
 /// The fixture's case as a request: PI on the PT2 block 1/(s² + s + 1) (T = 1, ζ = 0.5), unity

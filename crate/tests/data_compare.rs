@@ -1,6 +1,8 @@
 //! Measured against simulated (crate/src/data/{compare,signal}.rs) against the numpy reference
 //! values of tests/reference/gen_data_fixtures.py (tests/fixtures/data_metrics.json).
 
+mod support;
+
 use serde_json::Value;
 use servodyn::data::{
     compare, derivative, guess_mapping, interpolate_linear, parse_table, Measurement, ParseOptions,
@@ -9,12 +11,7 @@ use servodyn::data::{
 use servodyn::Error;
 
 fn fixture() -> Value {
-    let path = format!(
-        "{}/../tests/fixtures/data_metrics.json",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    serde_json::from_str(&text).unwrap()
+    support::fixture("data_metrics.json")
 }
 
 fn vec(v: &Value, key: &str) -> Vec<f64> {

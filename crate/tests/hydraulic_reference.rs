@@ -1,6 +1,8 @@
 //! LHMPD against the independent Python model of tests/reference/gen_hydraulic_fixtures.py
 //! (scipy solve_ivp DOP853, rtol 1e-10, atol 1e-13).
 
+mod support;
+
 use nalgebra::DMatrix;
 use serde_json::Value;
 use servodyn::models::hydraulic::{
@@ -8,22 +10,10 @@ use servodyn::models::hydraulic::{
 };
 use servodyn::models::input::InputSignal;
 use servodyn::ode::{Method, Options};
+use support::floats;
 
 fn fixture() -> Value {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../tests/fixtures/hydraulic.json"
-    );
-    let text = std::fs::read_to_string(path).expect("fixture hydraulic.json");
-    serde_json::from_str(&text).expect("valid JSON")
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .expect("array")
-        .iter()
-        .map(|x| x.as_f64().expect("number"))
-        .collect()
+    support::fixture("hydraulic.json")
 }
 
 /// Parameters from the fixture (so the two implementations share one value set).

@@ -4,7 +4,7 @@
 
 mod support;
 
-use support::{floats, roots};
+use support::{assert_samples_close, fixture, floats, roots};
 
 use nalgebra::{DMatrix, DVector, RowDVector};
 use num_complex::Complex64;
@@ -20,13 +20,10 @@ use servodyn::lti::time_response::{
 use servodyn::lti::{DcGain, StateSpace, TransferFunction};
 
 fn fixtures() -> Vec<Value> {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../tests/fixtures/lti_systems.json"
-    );
-    let text = std::fs::read_to_string(path).expect("fixture file");
-    let v: Value = serde_json::from_str(&text).expect("fixture JSON");
-    v["systems"].as_array().expect("systems").clone()
+    fixture("lti_systems.json")["systems"]
+        .as_array()
+        .expect("systems")
+        .clone()
 }
 
 fn opt(v: &Value) -> Option<f64> {
@@ -177,19 +174,10 @@ fn step_and_impulse_samples() {
         let sys = system(&s);
         let t = floats(&s["step"]["t"]);
         let grid = TimeGrid::from_times(&t).unwrap();
+        // Both sides use the exact ZOH matrix exponential; rounding grows with the number of
+        // steps and the spread of the modes: 1e-8 of the response's largest magnitude.
         let check = |what: &str, mine: &[f64], reference: &[f64]| {
-            // Both sides use the exact ZOH matrix exponential; rounding grows with the number of
-            // steps and the spread of the modes: 1e-8 of the response's largest magnitude.
-            let scale = reference
-                .iter()
-                .fold(0.0f64, |m, v| m.max(v.abs()))
-                .max(1e-300);
-            for (k, (m, r)) in mine.iter().zip(reference).enumerate() {
-                assert!(
-                    (m - r).abs() <= 1e-8 * scale,
-                    "{name}: {what}[{k}] = {m}, reference {r}"
-                );
-            }
+            assert_samples_close(&format!("{name}: {what}"), mine, reference, 1e-8)
         };
         check(
             "step",
@@ -492,16 +480,7 @@ fn ramp_and_sampled_inputs() {
         // Same reason and tolerance as the step samples: exact discretisations on both sides
         // (ramp: python-control's first-order hold is exact for u = t), 1e-8 of max |y|.
         let check = |what: &str, mine: &[f64], reference: &[f64]| {
-            let scale = reference
-                .iter()
-                .fold(0.0f64, |m, v| m.max(v.abs()))
-                .max(1e-300);
-            for (k, (m, r)) in mine.iter().zip(reference).enumerate() {
-                assert!(
-                    (m - r).abs() <= 1e-8 * scale,
-                    "{name}: {what}[{k}] = {m}, reference {r}"
-                );
-            }
+            assert_samples_close(&format!("{name}: {what}"), mine, reference, 1e-8)
         };
         let grid = TimeGrid::from_times(&floats(&s["ramp"]["t"])).unwrap();
         check(

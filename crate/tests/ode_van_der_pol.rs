@@ -1,10 +1,12 @@
 //! Van der Pol, μ = 1000 (stiff, with fast relaxation jumps), against scipy Radau at rtol 1e-10
 //! (tests/fixtures/ode_vdp.json from tests/reference/gen_ode_fixtures.py).
 
+mod support;
+
 use nalgebra::{DMatrix, DVector};
-use serde_json::Value;
 use servodyn::error::Result;
 use servodyn::ode::{solve, Method, OdeSystem, Options};
+use support::{fixture, floats};
 
 struct VanDerPol {
     mu: f64,
@@ -28,22 +30,9 @@ impl OdeSystem for VanDerPol {
     }
 }
 
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .expect("array")
-        .iter()
-        .map(|x| x.as_f64().expect("number"))
-        .collect()
-}
-
 /// Largest |y1 − y1_ref| over the fixture's grid (every 100 s on [0, 3000]).
 fn worst_deviation(method: Method, rtol: f64) -> (f64, usize) {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../tests/fixtures/ode_vdp.json"
-    );
-    let fx: Value =
-        serde_json::from_str(&std::fs::read_to_string(path).expect("fixture")).expect("JSON");
+    let fx = fixture("ode_vdp.json");
     let t = floats(&fx["t"]);
     let y1 = floats(&fx["y1"]);
     let sys = VanDerPol {

@@ -36,6 +36,68 @@ pub fn roots(v: &Value) -> Vec<Complex64> {
         .collect()
 }
 
+/// Every expected root has a distinct computed root within max(`abs`, `rel`·|expected|): greedy
+/// nearest matching, each computed root used once; `what` names the set in the message.
+pub fn assert_same_roots(
+    what: &str,
+    got: &[Complex64],
+    expected: &[Complex64],
+    abs: f64,
+    rel: f64,
+) {
+    assert_eq!(got.len(), expected.len(), "{what}: {got:?} vs {expected:?}");
+    let mut free = got.to_vec();
+    for e in expected {
+        let (i, d) = free
+            .iter()
+            .enumerate()
+            .map(|(i, g)| (i, (g - e).norm()))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap();
+        assert!(
+            d <= abs.max(rel * e.norm()),
+            "{what}: root {e} nearest {} at distance {d}",
+            free[i]
+        );
+        free.remove(i);
+    }
+}
+
+/// Every sample of `got` within `rel` of the largest magnitude of `reference` (a tolerance for a
+/// whole response, which may pass through zero); `what` names the series in the message.
+pub fn assert_samples_close(what: &str, got: &[f64], reference: &[f64], rel: f64) {
+    let peak = reference
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        .max(1e-300);
+    for (k, (g, r)) in got.iter().zip(reference).enumerate() {
+        assert!(
+            (g - r).abs() <= rel * peak,
+            "{what}[{k}] = {g}, reference {r} (tolerance {rel:e} of the peak {peak})"
+        );
+    }
+}
+
+/// The closed loop's step responses z/r, u/r and z/d at the fixture case's times `t` against its
+/// samples `z_r`, `u_r`, `z_d`, each within `rel` of that response's peak.
+pub fn assert_loop_steps(
+    name: &str,
+    sys: &servodyn::control::loops::LoopSystems,
+    case: &Value,
+    rel: f64,
+) {
+    use servodyn::lti::time_response::step_response;
+    let grid = servodyn::lti::time_grid::TimeGrid::from_times(&floats(&case["t"])).unwrap();
+    for (key, ss) in [
+        ("z_r", &sys.reference),
+        ("u_r", &sys.command),
+        ("z_d", sys.disturbance.as_ref().unwrap()),
+    ] {
+        let got = step_response(ss, grid).unwrap().y;
+        assert_samples_close(&format!("{name} {key}"), &got, &floats(&case[key]), rel);
+    }
+}
+
 /// The built `servodyn` started with `args` from the repository root, its three streams piped.
 fn spawn(args: &[&str]) -> std::process::Child {
     Command::new(env!("CARGO_BIN_EXE_servodyn"))
