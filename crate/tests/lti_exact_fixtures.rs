@@ -98,31 +98,14 @@ fn exact_figures_agree_with_scipy() {
         let f = figures(&sys, &defs).unwrap();
         let e = &exact["default"];
         let ch = &f.characteristics[0];
-        check.close(
-            "figures t_r",
-            name,
-            ch.response_time.value(),
-            e["rise_time"].as_f64(),
-            0.0,
-            &e["rise_time_ill_posed"],
-        );
-        check.close(
-            "figures t_s",
-            name,
-            ch.settling_time.value(),
-            e["settling_time"].as_f64(),
-            0.0,
-            &e["settling_time_ill_posed"],
-        );
+        let mut close = |figure, got, key: &str| {
+            let ill = &e[format!("{key}_ill_posed")];
+            check.close(figure, name, got, e[key].as_f64(), 0.0, ill);
+        };
+        close("figures t_r", ch.response_time.value(), "rise_time");
+        close("figures t_s", ch.settling_time.value(), "settling_time");
         if let Some(a) = exact.get("a_max") {
-            check.close(
-                "a_max",
-                name,
-                f.max_acceleration.value(),
-                a["value"].as_f64(),
-                0.0,
-                &a["ill_posed"],
-            );
+            check.figure("a_max", name, f.max_acceleration.value(), a, "value", 0.0);
         }
     }
     check.finish("figures");

@@ -118,85 +118,21 @@ fn frequency_figures_agree_with_scipy_to_1e_10() {
             &e["phase_crossings"],
             0.0,
         );
-        let none = Value::Null;
-        let pm = &e["phase_margin"];
-        let pm_ill = if pm.is_null() {
-            &none
-        } else {
-            &pm["ill_posed"]
-        };
-        check.close(
-            "selected PM",
-            name,
-            m.phase_margin,
-            pm["margin"].as_f64(),
-            1.0,
-            pm_ill,
-        );
-        check.close(
-            "ω_gc",
-            name,
-            m.gain_crossover,
-            pm["frequency"].as_f64(),
-            0.0,
-            pm_ill,
-        );
-        let gm = &e["gain_margin"];
-        let gm_ill = if gm.is_null() {
-            &none
-        } else {
-            &gm["ill_posed"]
-        };
-        check.close(
-            "selected GM",
-            name,
-            m.gain_margin,
-            gm["margin"].as_f64(),
-            0.0,
-            gm_ill,
-        );
-        check.close(
-            "ω_pc",
-            name,
-            m.phase_crossover,
-            gm["frequency"].as_f64(),
-            0.0,
-            gm_ill,
-        );
+        let (pm, gm) = (&e["phase_margin"], &e["gain_margin"]);
+        check.figure("selected PM", name, m.phase_margin, pm, "margin", 1.0);
+        check.figure("ω_gc", name, m.gain_crossover, pm, "frequency", 0.0);
+        check.figure("selected GM", name, m.gain_margin, gm, "margin", 0.0);
+        check.figure("ω_pc", name, m.phase_crossover, gm, "frequency", 0.0);
         // Bandwidth and resonance of G (K only scales |L|).
         let g = frequency_figures(&plant).unwrap();
-        let bw = &e["bandwidth"];
-        let bw_ill = if bw.is_null() {
-            &none
-        } else {
-            &bw["ill_posed"]
-        };
-        check.close(
-            "bandwidth",
-            name,
-            g.bandwidth,
-            bw["frequency"].as_f64(),
-            0.0,
-            bw_ill,
-        );
-        let r = &e["resonance"];
-        let r_ill = if r.is_null() { &none } else { &r["ill_posed"] };
-        check.close(
-            "ν_r",
-            name,
+        let (bw, r) = (&e["bandwidth"], &e["resonance"]);
+        let (nu_r, peak) = (
             g.resonance.map(|r| r.frequency),
-            r["frequency"].as_f64(),
-            0.0,
-            r_ill,
-        );
-        check.close(
-            "resonance peak",
-            name,
             g.resonance.map(|r| r.peak),
-            r["peak"].as_f64(),
-            0.0,
-            r_ill,
         );
+        check.figure("bandwidth", name, g.bandwidth, bw, "frequency", 0.0);
+        check.figure("ν_r", name, nu_r, r, "frequency", 0.0);
+        check.figure("resonance peak", name, peak, r, "peak", 0.0);
         if i % stride != 0 {
             continue;
         }
@@ -211,44 +147,25 @@ fn frequency_figures_agree_with_scipy_to_1e_10() {
                 ..FigureDefinitions::default()
             };
             let fig = figures(&loop_tf, &defs).unwrap();
-            let (exact, ill) = match def {
+            let nu_c = fig.critical_frequency.value();
+            match def {
+                // A phase crossover at ω = 0 is no critical frequency.
                 CriticalFrequencyDef::PhaseCrossover => {
-                    (gm["frequency"].as_f64().filter(|w| *w > 0.0), gm_ill)
+                    let exact = gm["frequency"].as_f64().filter(|w| *w > 0.0);
+                    check.close("figures ν_c", name, nu_c, exact, 0.0, &gm["ill_posed"]);
                 }
-                CriticalFrequencyDef::Bandwidth => (bw["frequency"].as_f64(), bw_ill),
-            };
-            check.close(
-                "figures ν_c",
-                name,
-                fig.critical_frequency.value(),
-                exact,
-                0.0,
-                ill,
-            );
-            check.close(
-                "figures ν_r",
-                name,
+                CriticalFrequencyDef::Bandwidth => {
+                    check.figure("figures ν_c", name, nu_c, bw, "frequency", 0.0);
+                }
+            }
+            let (nu_r, gain, phase) = (
                 fig.resonance_frequency.value(),
-                r["frequency"].as_f64(),
-                0.0,
-                r_ill,
-            );
-            check.close(
-                "figures GM",
-                name,
                 fig.gain_margin.value(),
-                gm["margin"].as_f64(),
-                0.0,
-                gm_ill,
-            );
-            check.close(
-                "figures PM",
-                name,
                 fig.phase_margin.value(),
-                pm["margin"].as_f64(),
-                1.0,
-                pm_ill,
             );
+            check.figure("figures ν_r", name, nu_r, r, "frequency", 0.0);
+            check.figure("figures GM", name, gain, gm, "margin", 0.0);
+            check.figure("figures PM", name, phase, pm, "margin", 1.0);
         }
     }
     check.finish("frequency figures");

@@ -291,6 +291,22 @@ impl FigureCheck {
         }
     }
 
+    /// `got` against the fixture's figure `exact[key]`, skipped where `exact["ill_posed"]` is
+    /// set. A figure the generator found absent is `null`, and so are its fields (serde_json
+    /// indexes `null` to `null`): the core must then answer "none" too.
+    pub fn figure(
+        &mut self,
+        figure: &'static str,
+        name: &str,
+        got: Option<f64>,
+        exact: &Value,
+        key: &str,
+        floor: f64,
+    ) {
+        let ill = &exact["ill_posed"];
+        self.close(figure, name, got, exact[key].as_f64(), floor, ill);
+    }
+
     /// Print the counts and the worst error per figure (`what`: "figures", "frequency figures"),
     /// then fail with every figure off.
     pub fn finish(self, what: &str) {
