@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, DVector};
 use servodyn::error::{Error, Result};
-use servodyn::ode::{solve, Method, OdeSystem, Options};
+use servodyn::ode::{solve, Method, OdeSystem, Options, Solution};
 
 /// `x' = A x` with exact solution `exp(A t) x0` from an eigen-decomposition given by hand.
 struct Linear {
@@ -17,6 +17,11 @@ impl OdeSystem for Linear {
         dx.copy_from(&(&self.a * x));
         Ok(())
     }
+}
+
+/// `sys` solved from `x(0) = 1` (one state) on `[0, t_end]`.
+fn from_one(sys: &dyn OdeSystem, t_end: f64, o: &Options) -> Result<Solution> {
+    solve(sys, 0.0, &DVector::from_element(1, 1.0), t_end, o)
 }
 
 const METHODS: [Method; 3] = [Method::Dopri5, Method::Rodas4, Method::Auto];
@@ -39,14 +44,7 @@ fn exponential_decay() {
         a: DMatrix::from_element(1, 1, -1.0),
     };
     for m in METHODS {
-        let sol = solve(
-            &sys,
-            0.0,
-            &DVector::from_element(1, 1.0),
-            5.0,
-            &opts(m, 1e-8, 1e-12, 51),
-        )
-        .expect("solve");
+        let sol = from_one(&sys, 5.0, &opts(m, 1e-8, 1e-12, 51)).expect("solve");
         assert_eq!(sol.t.len(), 51);
         for (t, x) in sol.t.iter().zip(&sol.x) {
             assert!((x[0] - (-t).exp()).abs() < 1e-7, "{m:?} t={t}: {}", x[0]);
@@ -129,14 +127,7 @@ fn auto_stays_explicit_on_a_non_stiff_problem() {
     let sys = Linear {
         a: DMatrix::from_element(1, 1, -1.0),
     };
-    let sol = solve(
-        &sys,
-        0.0,
-        &DVector::from_element(1, 1.0),
-        5.0,
-        &opts(Method::Auto, 1e-6, 1e-9, 11),
-    )
-    .expect("solve");
+    let sol = from_one(&sys, 5.0, &opts(Method::Auto, 1e-6, 1e-9, 11)).expect("solve");
     assert_eq!(sol.stats.method_used, Method::Dopri5);
     assert_eq!(sol.stats.switched_to_stiff_at, None);
     assert_eq!(sol.stats.jacobian_evaluations, 0);
@@ -150,14 +141,7 @@ fn dense_output_between_steps() {
         a: DMatrix::from_element(1, 1, -1.0),
     };
     for m in [Method::Dopri5, Method::Rodas4] {
-        let sol = solve(
-            &sys,
-            0.0,
-            &DVector::from_element(1, 1.0),
-            5.0,
-            &opts(m, 1e-6, 1e-9, 1001),
-        )
-        .expect("solve");
+        let sol = from_one(&sys, 5.0, &opts(m, 1e-6, 1e-9, 1001)).expect("solve");
         assert!(
             sol.stats.steps_accepted < 200,
             "{m:?}: {} steps",
@@ -229,14 +213,7 @@ impl OdeSystem for BlowUp {
 #[test]
 fn divergence_is_reported_with_time_and_state() {
     for m in METHODS {
-        let err = solve(
-            &BlowUp,
-            0.0,
-            &DVector::from_element(1, 1.0),
-            2.0,
-            &opts(m, 1e-6, 1e-9, 11),
-        )
-        .expect_err("must diverge");
+        let err = from_one(&BlowUp, 2.0, &opts(m, 1e-6, 1e-9, 11)).expect_err("must diverge");
         match err {
             Error::Simulation { time, reason } => {
                 assert!((time - 1.0).abs() < 1e-3, "{m:?}: stopped at {time}");
