@@ -23,6 +23,23 @@ fn near(got: Option<f64>, expected: f64, what: &str) {
     );
 }
 
+/// The study's verdict on a PD2 row: the oscillation (overshoot) falls below half the
+/// baseline's ("−50 %" reproduced), the bandwidth stays below `bandwidth_max` times the
+/// baseline's ("+100 %" not reproduced).
+fn assert_study_verdict(row: &ComparisonRow, bandwidth_max: f64) {
+    let (os, bw) = (row.overshoot_ratio.unwrap(), row.bandwidth_ratio.unwrap());
+    assert!(
+        os < 0.5,
+        "{}: oscillation −50 % reproduced ({os})",
+        row.name
+    );
+    assert!(
+        bw < bandwidth_max,
+        "{}: frequency domain +100 % not reproduced ({bw})",
+        row.name
+    );
+}
+
 /// LHMPD (default parameters, linearised at i = 0.06 A), unity feedback of z, baseline "no
 /// controller" = 1 A/cm: a lightly damped loop (OS 105.8 %, decay ratio 0.68, GM 1.10,
 /// ω_b = 578 rad/s). PD2 K_P = 0.5 A/cm, K_D = 1e-3 A·s/cm, K_DD = 2.5e-7 A·s²/cm, τ = 0.2 ms:
@@ -53,14 +70,7 @@ fn lhmpd_pd2_halves_the_oscillation_but_does_not_double_the_bandwidth() {
     near(pd2.bandwidth, 590.629, "PD2 bw");
     near(pd2.rise_time, 0.00495, "PD2 t_r");
     near(same.overshoot, 94.7477, "PD2 K_P=1 OS");
-    assert!(
-        r[2].overshoot_ratio.unwrap() < 0.5,
-        "oscillation −50 % reproduced"
-    );
-    assert!(
-        r[2].bandwidth_ratio.unwrap() < 1.05,
-        "frequency domain +100 % not reproduced"
-    );
+    assert_study_verdict(&r[2], 1.05);
     assert!(r[3].overshoot_ratio.unwrap() > 0.5 && r[3].bandwidth_ratio.unwrap() < 1.05);
     assert!(r.iter().all(|row| row.metrics.stable));
 }
@@ -101,14 +111,7 @@ fn lpm_pd2_halves_the_oscillation_but_does_not_double_the_bandwidth() {
     near(pd2.overshoot, 7.01638, "PD2 OS");
     near(pd2.bandwidth, 31.6251, "PD2 bw");
     near(pd2.decay_ratio, 0.661111, "PD2 decay");
-    assert!(
-        r[3].overshoot_ratio.unwrap() < 0.5,
-        "oscillation −50 % reproduced"
-    );
-    assert!(
-        r[3].bandwidth_ratio.unwrap() < 1.2,
-        "frequency domain +100 % not reproduced"
-    );
+    assert_study_verdict(&r[3], 1.2);
 }
 
 /// The study's own set-up, read literally: the PD2 "on the command block" in series with the
