@@ -21,48 +21,42 @@ fn import(name: &str) -> (servodyn::data::Table, ColumnMapping) {
     (table, mapping)
 }
 
+/// A mapping with time in column 0 and no acceleration: the displacement, velocity and input
+/// columns given.
+fn timed(
+    displacement: Option<usize>,
+    velocity: Option<usize>,
+    input: Option<usize>,
+) -> ColumnMapping {
+    ColumnMapping {
+        time: Some(TimeSource::Column { index: 0 }),
+        displacement,
+        velocity,
+        acceleration: None,
+        input,
+    }
+}
+
 #[test]
 fn examples_import_with_the_expected_mapping() {
-    let column = |index| Some(TimeSource::Column { index });
     let (table, mapping) = import("lpm_flow_step.csv");
     assert_eq!(table.dialect.delimiter, ',');
     assert_eq!(table.rows(), 751);
     assert_eq!(table.columns[2].unit.as_deref(), Some("cm/s"));
-    let expected = ColumnMapping {
-        time: column(0),
-        displacement: Some(1),
-        velocity: Some(2),
-        acceleration: None,
-        input: Some(3),
-    };
-    assert_eq!(mapping, expected);
+    assert_eq!(mapping, timed(Some(1), Some(2), Some(3)));
 
     let (table, mapping) = import("lpm_cycle_semicolon.csv");
     assert_eq!(table.dialect.delimiter, ';');
     assert!(table.dialect.decimal_comma);
     assert_eq!(table.rows(), 1001);
     assert_eq!(table.columns[0].values[3], 0.15, "decimal comma read");
-    let expected = ColumnMapping {
-        time: column(0),
-        displacement: Some(1),
-        velocity: None,
-        acceleration: None,
-        input: Some(2),
-    };
-    assert_eq!(mapping, expected);
+    assert_eq!(mapping, timed(Some(1), None, Some(2)));
 
     let (table, mapping) = import("lhmpd_current_step.tsv");
     assert_eq!(table.dialect.delimiter, '\t');
     assert_eq!(table.rows(), 251);
     assert_eq!(table.columns[2].unit.as_deref(), Some("cm/s"));
-    let expected = ColumnMapping {
-        time: column(0),
-        displacement: Some(1),
-        velocity: Some(2),
-        acceleration: None,
-        input: Some(3),
-    };
-    assert_eq!(mapping, expected);
+    assert_eq!(mapping, timed(Some(1), Some(2), Some(3)));
 
     // One velocity column: no time axis until the user gives the sample rate (README: 1 kHz).
     let (table, mut mapping) = import("lpm_velocity_1kHz.txt");
