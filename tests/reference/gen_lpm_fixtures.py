@@ -94,14 +94,6 @@ def derive_tfs():
     return f_zq, f_zf, {"z_Q": str(z_q), "z_F": str(z_f)}
 
 
-def nice_ceil(x):
-    e = 10 ** math.floor(math.log10(x))
-    for k in (1, 2, 5, 10):
-        if k * e >= x * (1 - 1e-12):
-            return k * e
-    return 10 * e
-
-
 def build(name, over, f_zq, f_zf):
     p = dict(BASE, **over)
     A, V, m, b_m, a_m, chi, pr = p["A"], p["V"], p["m"], p["b_m"], p["a_m"], p["chi"], p["p"]
@@ -124,7 +116,7 @@ def build(name, over, f_zq, f_zf):
     zeta = quad[1] / (2 * quad[0] * wn)
     poles = np.asarray(control.poles(z_q), complex)
     sigma = min(abs(x.real) for x in poles if abs(x) > 1e-9)
-    t_end = nice_ceil(12.0 / sigma)
+    t_end = refutil.nice_ceil(12.0 / sigma)
     t = np.arange(1001) * (t_end / 1000)
     z = Q0 * np.asarray(control.step_response(z_q, T=t).outputs)
     v = Q0 * np.asarray(control.step_response(v_q, T=t).outputs)

@@ -27,6 +27,15 @@ import scipy
 import scipy.optimize
 
 
+def nice_ceil(x):
+    """Round x up to 1, 2 or 5 times a power of ten (a plot's horizon or step count)."""
+    e = 10 ** math.floor(math.log10(x))
+    for m in (1, 2, 5, 10):
+        if m * e >= x * (1 - 1e-12):
+            return m * e
+    return 10 * e
+
+
 def versions():
     """Versions of the reference libraries, written into every fixture file."""
     return {"control": control.__version__, "scipy": scipy.__version__, "numpy": np.__version__}
