@@ -3,10 +3,14 @@
 //! description given as a JS object, and its numbers are checked against closed forms.
 #![cfg(target_arch = "wasm32")]
 
-use js_sys::{Array, Float64Array, Reflect, JSON};
+#[path = "support/web.rs"]
+mod web;
+
+use js_sys::{Array, Float64Array, Reflect};
 use servodyn::bindings;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
+use web::{error_message, field, js, samples};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
@@ -26,21 +30,6 @@ const PT1_DELAYED: &str =
 /// 1/(s(s + 1)²): phase −180° at ω = 1 where |G| = 1/2.
 const TYPE1_LOOP: &str = r#"{"tf": {"num": [1], "den": [1, 2, 1, 0]}, "w": [1]}"#;
 
-fn js(json: &str) -> JsValue {
-    JSON::parse(json).expect("test JSON is valid")
-}
-
-fn field(object: &JsValue, name: &str) -> JsValue {
-    Reflect::get(object, &JsValue::from_str(name)).expect("object has the field")
-}
-
-fn samples(object: &JsValue, name: &str) -> Vec<f64> {
-    field(object, name)
-        .dyn_into::<Float64Array>()
-        .expect("bulk samples are a Float64Array")
-        .to_vec()
-}
-
 fn number(object: &JsValue, name: &str) -> Option<f64> {
     field(object, name).as_f64()
 }
@@ -54,13 +43,6 @@ fn complex_list(value: &JsValue) -> Vec<(f64, f64)> {
             (pair.get(0).as_f64().unwrap(), pair.get(1).as_f64().unwrap())
         })
         .collect()
-}
-
-/// The message of the JS `Error` a failing call returns.
-fn error_message(result: Result<JsValue, wasm_bindgen::JsError>) -> String {
-    let err = JsValue::from(result.expect_err("the call must fail"));
-    let err = err.dyn_into::<js_sys::Error>().expect("a JS Error");
-    String::from(err.message())
 }
 
 fn close(got: f64, want: f64, tol: f64, what: &str) {

@@ -1,86 +1,64 @@
+//! Browser tests of the exercise binding (`crate::bindings::exercise`), run by `wasm-pack test
+//! --headless --chrome crate --test web_exercise`: the shipped root-locus exercise is parsed from
+//! its text, designs go in as the plain objects the panel passes. The closed form: the loop
+//! 5/(s(s + 1)(s + 5)) under K_P keeps ζ ≥ 0.5 up to K_P ≈ 0.70 and rises 10–90 % in ≤ 2.3 s from
+//! K_P ≈ 0.63 (crate/tests/exercise_goals.rs checks the figures against the cubic's roots).
+#![cfg(target_arch = "wasm32")]
+
+#[path = "support/web.rs"]
+mod web;
+
+use js_sys::Array;
+use servodyn::bindings::JsExercise;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
+use web::{field, js, message};
+
 wasm_bindgen_test_configure!(run_in_browser);
 
-// Browser tests of the exercise binding (`crate::bindings::exercise`), run by `wasm-pack test
-// --headless --chrome crate --test web_exercise`: the shipped root-locus exercise is parsed from
-// its text, designs go in as the plain objects the panel passes. The closed form: the loop
-// 5/(s(s + 1)(s + 5)) under K_P keeps ζ ≥ 0.5 up to K_P ≈ 0.70 and rises 10–90 % in ≤ 2.3 s from
-// K_P ≈ 0.63 (crate/tests/exercise_goals.rs checks the figures against the cubic's roots).
-// Native `cargo test` compiles this file too, without the tests (see web_control.rs).
+const ROOT_LOCUS: &str = include_str!("../../www/public/exercises/root-locus-gain.json");
 
-#[cfg(target_arch = "wasm32")]
-use wasm_bindgen_test::wasm_bindgen_test_configure;
-
-#[cfg(not(target_arch = "wasm32"))]
-use native::wasm_bindgen_test_configure;
-
-#[cfg(not(target_arch = "wasm32"))]
-mod native {
-    macro_rules! wasm_bindgen_test_configure {
-        ($($config:tt)*) => {};
-    }
-    pub(crate) use wasm_bindgen_test_configure;
+fn design(k: f64) -> JsValue {
+    let doc: serde_json::Value = serde_json::from_str(ROOT_LOCUS).unwrap();
+    let mut d = doc["design"].clone();
+    d["controller"]["params"]["K_P"] = serde_json::json!(k);
+    js(&d.to_string())
 }
 
-#[cfg(target_arch = "wasm32")]
-mod browser {
-    use js_sys::{Array, Reflect, JSON};
-    use servodyn::bindings::JsExercise;
-    use wasm_bindgen::JsValue;
-    use wasm_bindgen_test::wasm_bindgen_test;
+#[wasm_bindgen_test]
+fn the_checklist_turns_green_inside_the_window_and_refuses_outside_the_range() {
+    let ex = JsExercise::new(ROOT_LOCUS).unwrap();
+    let start = ex.evaluate(design(0.2)).unwrap();
+    assert_eq!(field(&start, "solved").as_bool(), Some(false));
+    let goals = Array::from(&field(&start, "goals"));
+    assert_eq!(goals.length(), 2);
+    let rise = field(&goals.get(1), "value").as_f64().unwrap();
+    assert!(rise > 2.3, "K_P = 0.2 is slow: {rise}");
+    let inside = ex.evaluate(design(0.66)).unwrap();
+    assert_eq!(field(&inside, "solved").as_bool(), Some(true));
+    assert_eq!(field(&inside, "id").as_string().unwrap(), "root-locus-gain");
+    let refused = message(ex.evaluate(design(9.0)).unwrap_err());
+    assert_eq!(
+        refused,
+        "controller.K_P = 9 is outside the allowed range [0.05, 5]"
+    );
+}
 
-    const ROOT_LOCUS: &str = include_str!("../../www/public/exercises/root-locus-gain.json");
+#[wasm_bindgen_test]
+fn a_tampered_document_is_refused_with_one_line() {
+    let tampered = ROOT_LOCUS.replace("\"version\": 1", "\"version\": 7");
+    let refused = message(JsExercise::new(&tampered).map(|_| ()).unwrap_err());
+    assert_eq!(refused, "version: expected 1, got 7");
+}
 
-    fn field(object: &JsValue, name: &str) -> JsValue {
-        Reflect::get(object, &JsValue::from_str(name)).expect("object has the field")
-    }
-
-    fn design(k: f64) -> JsValue {
-        let doc: serde_json::Value = serde_json::from_str(ROOT_LOCUS).unwrap();
-        let mut d = doc["design"].clone();
-        d["controller"]["params"]["K_P"] = serde_json::json!(k);
-        JSON::parse(&d.to_string()).unwrap()
-    }
-
-    fn message(err: wasm_bindgen::JsError) -> String {
-        let value: JsValue = err.into();
-        field(&value, "message").as_string().unwrap()
-    }
-
-    #[wasm_bindgen_test]
-    fn the_checklist_turns_green_inside_the_window_and_refuses_outside_the_range() {
-        let ex = JsExercise::new(ROOT_LOCUS).unwrap();
-        let start = ex.evaluate(design(0.2)).unwrap();
-        assert_eq!(field(&start, "solved").as_bool(), Some(false));
-        let goals = Array::from(&field(&start, "goals"));
-        assert_eq!(goals.length(), 2);
-        let rise = field(&goals.get(1), "value").as_f64().unwrap();
-        assert!(rise > 2.3, "K_P = 0.2 is slow: {rise}");
-        let inside = ex.evaluate(design(0.66)).unwrap();
-        assert_eq!(field(&inside, "solved").as_bool(), Some(true));
-        assert_eq!(field(&inside, "id").as_string().unwrap(), "root-locus-gain");
-        let refused = message(ex.evaluate(design(9.0)).unwrap_err());
-        assert_eq!(
-            refused,
-            "controller.K_P = 9 is outside the allowed range [0.05, 5]"
-        );
-    }
-
-    #[wasm_bindgen_test]
-    fn a_tampered_document_is_refused_with_one_line() {
-        let tampered = ROOT_LOCUS.replace("\"version\": 1", "\"version\": 7");
-        let refused = message(JsExercise::new(&tampered).map(|_| ()).unwrap_err());
-        assert_eq!(refused, "version: expected 1, got 7");
-    }
-
-    #[wasm_bindgen_test]
-    fn summary_hints_and_attainability_cross_as_plain_objects() {
-        let ex = JsExercise::new(ROOT_LOCUS).unwrap();
-        let summary = ex.summary().unwrap();
-        let params = Array::from(&field(&summary, "parameters"));
-        assert_eq!(field(&params.get(0), "upper").as_f64(), Some(5.0));
-        assert_eq!(Array::from(&ex.unlocked_hints(0, 0.0).unwrap()).length(), 0);
-        assert_eq!(Array::from(&ex.unlocked_hints(2, 0.0).unwrap()).length(), 1);
-        let report = ex.attainability(None).unwrap();
-        assert_eq!(field(&report, "verdict").as_string().unwrap(), "attainable");
-    }
+#[wasm_bindgen_test]
+fn summary_hints_and_attainability_cross_as_plain_objects() {
+    let ex = JsExercise::new(ROOT_LOCUS).unwrap();
+    let summary = ex.summary().unwrap();
+    let params = Array::from(&field(&summary, "parameters"));
+    assert_eq!(field(&params.get(0), "upper").as_f64(), Some(5.0));
+    assert_eq!(Array::from(&ex.unlocked_hints(0, 0.0).unwrap()).length(), 0);
+    assert_eq!(Array::from(&ex.unlocked_hints(2, 0.0).unwrap()).length(), 1);
+    let report = ex.attainability(None).unwrap();
+    assert_eq!(field(&report, "verdict").as_string().unwrap(), "attainable");
 }
