@@ -21,63 +21,50 @@ use support::{fixture, state_space, FigureCheck};
 /// Relative tolerance of every frequency figure (see the module docs).
 const TOL: f64 = 1e-10;
 
-/// The core's crossings against the fixture's.
-trait Crossings {
-    fn crossings(
-        &mut self,
-        what: [&'static str; 2],
-        name: &str,
-        got: &[Crossing],
-        exact: &Value,
-        floor: f64,
-    );
-}
-
-impl Crossings for FigureCheck {
-    /// The core's crossings against the fixture's, matched by frequency: each well-posed exact
-    /// crossing has its nearest core crossing within [`TOL`] (frequency and margin), and each
-    /// core crossing is an exact one (ill-posed ones included) to 10⁻⁶: none missing, none extra.
-    fn crossings(
-        &mut self,
-        what: [&'static str; 2],
-        name: &str,
-        got: &[Crossing],
-        exact: &Value,
-        floor: f64,
-    ) {
-        let exact = exact.as_array().unwrap();
-        let freq = |e: &Value| e["frequency"].as_f64().unwrap();
-        let near = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs());
-        for c in got {
-            if !exact.iter().any(|e| near(freq(e), c.frequency)) {
-                self.failures
-                    .push(format!("{name} {}: extra crossing {c:?}", what[0]));
-            }
+/// The core's crossings against the fixture's, matched by frequency: each well-posed exact
+/// crossing has its nearest core crossing within [`TOL`] (frequency and margin), and each core
+/// crossing is an exact one (ill-posed ones included) to 10⁻⁶: none missing, none extra.
+fn crossings(
+    check: &mut FigureCheck,
+    what: [&'static str; 2],
+    name: &str,
+    got: &[Crossing],
+    exact: &Value,
+    floor: f64,
+) {
+    let exact = exact.as_array().unwrap();
+    let freq = |e: &Value| e["frequency"].as_f64().unwrap();
+    let near = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs());
+    for c in got {
+        if !exact.iter().any(|e| near(freq(e), c.frequency)) {
+            check
+                .failures
+                .push(format!("{name} {}: extra crossing {c:?}", what[0]));
         }
-        for e in exact {
-            let ill = &e["ill_posed"];
-            let nearest = got.iter().min_by(|a, b| {
-                (a.frequency - freq(e))
-                    .abs()
-                    .total_cmp(&(b.frequency - freq(e)).abs())
-            });
-            match nearest {
-                Some(c) if near(c.frequency, freq(e)) => {
-                    self.close(what[0], name, Some(c.frequency), Some(freq(e)), 0.0, ill);
-                    self.close(
-                        what[1],
-                        name,
-                        Some(c.margin),
-                        e["margin"].as_f64(),
-                        floor,
-                        ill,
-                    );
-                }
-                _ if !ill.is_null() => self.skipped += 1,
-                _ => self
-                    .failures
-                    .push(format!("{name} {}: missing crossing {e}", what[0])),
+    }
+    for e in exact {
+        let ill = &e["ill_posed"];
+        let nearest = got.iter().min_by(|a, b| {
+            (a.frequency - freq(e))
+                .abs()
+                .total_cmp(&(b.frequency - freq(e)).abs())
+        });
+        match nearest {
+            Some(c) if near(c.frequency, freq(e)) => {
+                check.close(what[0], name, Some(c.frequency), Some(freq(e)), 0.0, ill);
+                check.close(
+                    what[1],
+                    name,
+                    Some(c.margin),
+                    e["margin"].as_f64(),
+                    floor,
+                    ill,
+                );
             }
+            _ if !ill.is_null() => check.skipped += 1,
+            _ => check
+                .failures
+                .push(format!("{name} {}: missing crossing {e}", what[0])),
         }
     }
 }
@@ -104,14 +91,16 @@ fn frequency_figures_agree_with_scipy_to_1e_10() {
         let plant = state_space(s, 1.0);
         let f = frequency_figures(&loop_tf).unwrap();
         let m = &f.margins;
-        check.crossings(
+        crossings(
+            &mut check,
             ["gain crossing", "phase margin"],
             name,
             &m.gain_crossings,
             &e["gain_crossings"],
             1.0,
         );
-        check.crossings(
+        crossings(
+            &mut check,
             ["phase crossing", "gain margin"],
             name,
             &m.phase_crossings,
