@@ -5,25 +5,18 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use servodyn::exercise::{evaluate, Exercise};
 
-const EXERCISES: [&str; 6] = [
-    "lpm-response-time",
-    "lpm-influence-resonance",
-    "lhmpd-pd2-versus-pid",
-    "lhmpd-loss-flow-field",
-    "lpm-identify-record",
-    "root-locus-gain",
-];
-
 fn benches(c: &mut Criterion) {
-    for id in EXERCISES {
-        let path = format!(
-            "{}/../www/public/exercises/{id}.json",
-            env!("CARGO_MANIFEST_DIR")
-        );
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../www/public/exercises");
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .expect("the exercises folder")
+        .map(|entry| entry.expect("a folder entry").path())
+        .collect();
+    files.sort();
+    for path in files {
         let text = std::fs::read_to_string(&path).expect("exercise file");
         let exercise = Exercise::from_json(&text).expect("valid exercise");
         let design = exercise.design().clone();
-        c.bench_function(&format!("exercise_evaluate_{id}"), |b| {
+        c.bench_function(&format!("exercise_evaluate_{}", exercise.id()), |b| {
             b.iter(|| evaluate(black_box(&exercise), black_box(&design)).expect("checklist"))
         });
     }
