@@ -237,6 +237,42 @@ impl ParamSpec {
         }
     }
 
+    /// A functional parameter (chosen when the drive is operated or tuned: gains, time constants
+    /// of a law, shapes of an input): [`ParamSpec::new`] with [`ParamKind::Functional`]. The one
+    /// builder of the block catalogue, the control laws, the inputs and the figures' definitions.
+    pub const fn functional(
+        key: &'static str,
+        symbol: &'static str,
+        name: &'static str,
+        quantity: Quantity,
+        range: (f64, f64, f64),
+        description: &'static str,
+    ) -> Self {
+        Self::new(
+            key,
+            symbol,
+            name,
+            quantity,
+            range,
+            description,
+            ParamKind::Functional,
+        )
+    }
+
+    /// The same parameter with another default (internal units); a default outside
+    /// `[min, max]` fails the build where the spec is a constant.
+    pub const fn with_default(mut self, default: f64) -> Self {
+        assert!(self.min <= default && default <= self.max);
+        self.default = default;
+        self
+    }
+
+    /// The same parameter with another one-line description (its meaning where it is used).
+    pub const fn described(mut self, description: &'static str) -> Self {
+        self.description = description;
+        self
+    }
+
     /// Validate `value` against this parameter's range; the error names the key and range.
     pub fn check(&self, value: f64) -> Result<f64> {
         in_range(self.key, value, self.min, self.max)

@@ -14,7 +14,6 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::influence::FigureValue;
-use crate::blocks::catalogue::spec;
 use crate::error::{in_range, Result};
 use crate::lti::crossings::PiecewiseResponse;
 use crate::lti::exact_step::{ExactResponse, StepTrajectory};
@@ -69,7 +68,7 @@ const fn fraction(
     range: (f64, f64, f64),
     description: &'static str,
 ) -> ParamSpec {
-    spec(key, key, name, Quantity::Dimensionless, range, description)
+    ParamSpec::functional(key, key, name, Quantity::Dimensionless, range, description)
 }
 
 /// Band of the settling-based response time (`ResponseTimeDef::Settling::band`).

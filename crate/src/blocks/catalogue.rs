@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
 use crate::lti::TransferFunction;
-use crate::params::{ParamKind, ParamSet, ParamSpec, Quantity};
+use crate::params::{ParamSet, ParamSpec, Quantity};
 
 /// One kind of elementary block. `s` is the Laplace variable; times in s.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -54,31 +54,13 @@ pub enum BlockKind {
     DeadTime,
 }
 
-pub(crate) const fn spec(
-    key: &'static str,
-    symbol: &'static str,
-    name: &'static str,
-    quantity: Quantity,
-    range: (f64, f64, f64),
-    description: &'static str,
-) -> ParamSpec {
-    ParamSpec::new(
-        key,
-        symbol,
-        name,
-        quantity,
-        range,
-        description,
-        ParamKind::Functional,
-    )
-}
-
 /// Gains may be negative; times are strictly positive unless a zero is meaningful.
-pub(crate) const GAIN: (f64, f64, f64) = (1.0, -1e6, 1e6);
+const GAIN: (f64, f64, f64) = (1.0, -1e6, 1e6);
 const TIME: (f64, f64, f64) = (1.0, 1e-6, 1e4);
 
-pub(crate) const K: ParamSpec = spec("K", "K", "gain", Quantity::Gain, GAIN, "static gain");
-const K_P: ParamSpec = spec(
+pub(crate) const K: ParamSpec =
+    ParamSpec::functional("K", "K", "gain", Quantity::Gain, GAIN, "static gain");
+pub(crate) const K_P: ParamSpec = ParamSpec::functional(
     "K_P",
     "K_P",
     "proportional gain",
@@ -86,7 +68,7 @@ const K_P: ParamSpec = spec(
     GAIN,
     "gain of the proportional part",
 );
-const K_I: ParamSpec = spec(
+pub(crate) const K_I: ParamSpec = ParamSpec::functional(
     "K_I",
     "K_I",
     "integral gain",
@@ -94,7 +76,7 @@ const K_I: ParamSpec = spec(
     GAIN,
     "integration rate in 1/s (slope of the step response)",
 );
-const K_D: ParamSpec = spec(
+pub(crate) const K_D: ParamSpec = ParamSpec::functional(
     "K_D",
     "K_D",
     "derivative gain",
@@ -102,7 +84,7 @@ const K_D: ParamSpec = spec(
     GAIN,
     "derivative gain in s (area under the step response)",
 );
-const T: ParamSpec = spec(
+const T: ParamSpec = ParamSpec::functional(
     "T",
     "T",
     "time constant",
@@ -110,7 +92,7 @@ const T: ParamSpec = spec(
     TIME,
     "lag time constant",
 );
-const T1: ParamSpec = spec(
+const T1: ParamSpec = ParamSpec::functional(
     "T1",
     "T₁",
     "first time constant",
@@ -118,7 +100,7 @@ const T1: ParamSpec = spec(
     TIME,
     "first lag",
 );
-const T2: ParamSpec = spec(
+const T2: ParamSpec = ParamSpec::functional(
     "T2",
     "T₂",
     "second time constant",
@@ -126,7 +108,7 @@ const T2: ParamSpec = spec(
     (0.1, 1e-6, 1e4),
     "second lag",
 );
-const ZETA: ParamSpec = spec(
+const ZETA: ParamSpec = ParamSpec::functional(
     "zeta",
     "ζ",
     "damping ratio",
@@ -134,7 +116,7 @@ const ZETA: ParamSpec = spec(
     (0.7, 0.0, 100.0),
     "damping ratio (DIN 19226: D); < 1 oscillates",
 );
-const T_F: ParamSpec = spec(
+const T_F: ParamSpec = ParamSpec::functional(
     "T_f",
     "T_f",
     "realisation lag",
@@ -142,7 +124,7 @@ const T_F: ParamSpec = spec(
     (1e-3, 1e-6, 1e4),
     "parasitic lag that makes the ideal derivative proper",
 );
-const T_V: ParamSpec = spec(
+const T_V: ParamSpec = ParamSpec::functional(
     "T_V",
     "T_V",
     "rate time",
@@ -150,7 +132,7 @@ const T_V: ParamSpec = spec(
     (1.0, 0.0, 1e4),
     "derivative (rate) time of the PD",
 );
-const T_N: ParamSpec = spec(
+const T_N: ParamSpec = ParamSpec::functional(
     "T_N",
     "T_N",
     "reset time",
@@ -158,7 +140,7 @@ const T_N: ParamSpec = spec(
     TIME,
     "integral (reset) time of the PI",
 );
-pub(crate) const ALPHA: ParamSpec = spec(
+pub(crate) const ALPHA: ParamSpec = ParamSpec::functional(
     "alpha",
     "α",
     "lead ratio",
@@ -166,7 +148,7 @@ pub(crate) const ALPHA: ParamSpec = spec(
     (0.1, 1e-3, 1.0),
     "pole/zero time-constant ratio of the lead (≤ 1)",
 );
-pub(crate) const BETA: ParamSpec = spec(
+pub(crate) const BETA: ParamSpec = ParamSpec::functional(
     "beta",
     "β",
     "lag ratio",
@@ -174,7 +156,7 @@ pub(crate) const BETA: ParamSpec = spec(
     (10.0, 1.0, 1e3),
     "pole/zero time-constant ratio of the lag (≥ 1)",
 );
-const T_T: ParamSpec = spec(
+const T_T: ParamSpec = ParamSpec::functional(
     "T_t",
     "T_t",
     "dead time",

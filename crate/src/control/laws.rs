@@ -23,7 +23,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::blocks::catalogue::{spec, ALPHA, BETA, GAIN, K};
+use crate::blocks::catalogue::{self, ALPHA, BETA, K};
 use crate::blocks::BlockKind;
 use crate::error::{Error, Result};
 use crate::lti::{Polynomial, TransferFunction};
@@ -54,31 +54,15 @@ pub enum LawKind {
     LeadLag,
 }
 
-const K_P: ParamSpec = spec(
-    "K_P",
-    "K_P",
-    "proportional gain",
-    Quantity::Gain,
-    GAIN,
-    "command per unit error (loop units)",
-);
-const K_I: ParamSpec = spec(
-    "K_I",
-    "K_I",
-    "integral gain",
-    Quantity::Gain,
-    (0.0, -1e6, 1e6),
-    "command per unit error and second (loop units/s)",
-);
-const K_D: ParamSpec = spec(
-    "K_D",
-    "K_D",
-    "derivative gain",
-    Quantity::Gain,
-    (0.0, -1e6, 1e6),
-    "command per unit error rate (loop units·s)",
-);
-const K_DD: ParamSpec = spec(
+/// The catalogue's gains, in loop units and (K_I, K_D) off by default.
+const K_P: ParamSpec = catalogue::K_P.described("command per unit error (loop units)");
+const K_I: ParamSpec = catalogue::K_I
+    .with_default(0.0)
+    .described("command per unit error and second (loop units/s)");
+const K_D: ParamSpec = catalogue::K_D
+    .with_default(0.0)
+    .described("command per unit error rate (loop units·s)");
+const K_DD: ParamSpec = ParamSpec::functional(
     "K_DD",
     "K_DD",
     "second-derivative gain",
@@ -86,7 +70,7 @@ const K_DD: ParamSpec = spec(
     (0.0, -1e6, 1e6),
     "command per unit error acceleration (loop units·s²)",
 );
-const T_I: ParamSpec = spec(
+const T_I: ParamSpec = ParamSpec::functional(
     "T_I",
     "T_I",
     "integral (reset) time",
@@ -94,7 +78,7 @@ const T_I: ParamSpec = spec(
     (1.0, 1e-6, 1e6),
     "K_I = K_P/T_I",
 );
-const T_D: ParamSpec = spec(
+const T_D: ParamSpec = ParamSpec::functional(
     "T_D",
     "T_D",
     "derivative (rate) time",
@@ -102,7 +86,7 @@ const T_D: ParamSpec = spec(
     (0.0, 0.0, 1e4),
     "K_D = K_P·T_D",
 );
-const N: ParamSpec = spec(
+const N: ParamSpec = ParamSpec::functional(
     "N",
     "N",
     "derivative filter ratio",
@@ -110,7 +94,7 @@ const N: ParamSpec = spec(
     (10.0, 1.0, 1e4),
     "derivative filter time T_f = T_D/N (limits the derivative gain at high frequency to N·K_P)",
 );
-const TAU: ParamSpec = spec(
+const TAU: ParamSpec = ParamSpec::functional(
     "tau",
     "τ",
     "PD2 filter time",
@@ -118,7 +102,7 @@ const TAU: ParamSpec = spec(
     (1e-3, 1e-6, 1e4),
     "time constant of the double lag 1/(τ·s + 1)² that makes the PD2 proper",
 );
-const B: ParamSpec = spec(
+const B: ParamSpec = ParamSpec::functional(
     "b",
     "b",
     "set-point weight (P)",
@@ -126,7 +110,7 @@ const B: ParamSpec = spec(
     (1.0, 0.0, 1.0),
     "fraction of the reference in the proportional term (0: P on the measurement only)",
 );
-const C: ParamSpec = spec(
+const C: ParamSpec = ParamSpec::functional(
     "c",
     "c",
     "set-point weight (D)",
@@ -134,7 +118,7 @@ const C: ParamSpec = spec(
     (1.0, 0.0, 1.0),
     "fraction of the reference in the derivative terms (0: derivative in the feedback path)",
 );
-const T: ParamSpec = spec(
+const T: ParamSpec = ParamSpec::functional(
     "T",
     "T",
     "zero time constant",
@@ -142,7 +126,7 @@ const T: ParamSpec = spec(
     (1.0, 1e-6, 1e4),
     "time constant of the zero",
 );
-const T1: ParamSpec = spec(
+const T1: ParamSpec = ParamSpec::functional(
     "T1",
     "T₁",
     "lead zero time constant",
@@ -150,7 +134,7 @@ const T1: ParamSpec = spec(
     (0.1, 1e-6, 1e4),
     "zero of the lead part",
 );
-const T2: ParamSpec = spec(
+const T2: ParamSpec = ParamSpec::functional(
     "T2",
     "T₂",
     "lag zero time constant",

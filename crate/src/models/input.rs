@@ -7,7 +7,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::blocks::catalogue::spec;
 use crate::error::{in_range, Result};
 use crate::params::{ParamSpec, Quantity};
 
@@ -21,7 +20,7 @@ const fn time_spec(
     (default, min): (f64, f64),
     description: &'static str,
 ) -> ParamSpec {
-    spec(
+    ParamSpec::functional(
         key,
         key,
         name,
