@@ -159,7 +159,24 @@ def systems():
     return out
 
 
-class Exact:
+class Response:
+    """The response y and its time derivatives dy, ddy, dddy at one instant t, read from
+    ``self.at(t)`` (their values at the instants ``t``, in that order)."""
+
+    def y(self, t):
+        return float(self.at(t)[0][0])
+
+    def dy(self, t):
+        return float(self.at(t)[1][0])
+
+    def ddy(self, t):
+        return float(self.at(t)[2][0])
+
+    def dddy(self, t):
+        return float(self.at(t)[3][0])
+
+
+class Exact(Response):
     """y and its first three derivatives of the unit step response at any t. States are
     propagated exactly, z_{k+1} = expm(M dt) z_k with z = [x; 1] and M = [[A, B], [0, 0]]
     (A balanced by scipy.linalg.matrix_balance), on a piecewise-uniform grid (:func:`pieces`);
@@ -208,20 +225,8 @@ class Exact:
         W = np.array([e[: self.n, : self.n] @ self.W[j] for e, j in zip(E, k)])
         return self.outputs(Z, W)
 
-    def y(self, t):
-        return float(self.at(t)[0][0])
 
-    def dy(self, t):
-        return float(self.at(t)[1][0])
-
-    def ddy(self, t):
-        return float(self.at(t)[2][0])
-
-    def dddy(self, t):
-        return float(self.at(t)[3][0])
-
-
-class Modal:
+class Modal(Response):
     """The same closed form by the eigen-decomposition A = V diag(p) V^-1 (scipy.linalg.eig):
     y = y_inf + sum_i r_i e^{p_i t}; used only where it agrees with :class:`Exact` to 1e-12."""
 
@@ -236,18 +241,6 @@ class Modal:
         E = np.exp(np.outer(np.atleast_1d(t), self.p))
         return tuple(np.real(E @ w) + (self.y_inf if j == 0 else 0.0)
                      for j, w in enumerate(self.w))
-
-    def y(self, t):
-        return float(self.at(t)[0][0])
-
-    def dy(self, t):
-        return float(self.at(t)[1][0])
-
-    def ddy(self, t):
-        return float(self.at(t)[2][0])
-
-    def dddy(self, t):
-        return float(self.at(t)[3][0])
 
 
 def pieces(t_min, T):
