@@ -1,7 +1,7 @@
 //! The controller inside the nonlinear LHMPD simulation (crate/src/control/nonlinear.rs), and the
 //! assisted optimisation run on it (derivative-free, with progress and cancellation).
 
-use servodyn::control::nonlinear::{simulate_loop_unchecked, NonlinearSettings};
+use servodyn::control::nonlinear::{simulate_loop_unchecked, NonlinearRun, NonlinearSettings};
 use servodyn::control::optimise::OptimiseRequest;
 use servodyn::control::request::LoopRequest;
 use servodyn::lti::time_grid::TimeGrid;
@@ -19,17 +19,18 @@ const SETTINGS: NonlinearSettings = NonlinearSettings {
     bias_current: 0.0,
 };
 
+/// The P loop K_P = 0.1 A/cm simulated on `grid`.
+fn p_loop(grid: TimeGrid) -> NonlinearRun {
+    let p = design(r#"{"law": "p", "params": {"K_P": 0.1}}"#);
+    simulate_loop_unchecked(&p, &SETTINGS, grid).unwrap()
+}
+
 /// The command is the law's output at every sample: i = K_P·(r − z) for a P law (1e-12 A), the
 /// load moves toward the set point without passing it, and bad plants are refused.
 #[test]
 fn p_law_runs_inside_the_simulation() {
     let grid = TimeGrid::from_end(1.0, 2001).unwrap();
-    let run = simulate_loop_unchecked(
-        &design(r#"{"law": "p", "params": {"K_P": 0.1}}"#),
-        &SETTINGS,
-        grid,
-    )
-    .unwrap();
+    let run = p_loop(grid);
     for (i, z) in run.current.iter().zip(&run.displacement) {
         assert!((i - 0.1 * (0.5 - z)).abs() < 1e-12);
     }
@@ -50,12 +51,7 @@ fn p_law_runs_inside_the_simulation() {
 #[test]
 fn integral_action_against_the_nonlinear_steady_error() {
     let grid = TimeGrid::from_end(3.0, 3001).unwrap();
-    let p = simulate_loop_unchecked(
-        &design(r#"{"law": "p", "params": {"K_P": 0.1}}"#),
-        &SETTINGS,
-        grid,
-    )
-    .unwrap();
+    let p = p_loop(grid);
     assert!(
         (p.displacement[1000] - 0.4279).abs() < 1e-3,
         "{}",
