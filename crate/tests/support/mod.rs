@@ -36,17 +36,84 @@ pub fn roots(v: &Value) -> Vec<Complex64> {
         .collect()
 }
 
-/// Run the built `servodyn` with `args` and `stdin` from the repository root: exit code, stdout,
-/// stderr.
-pub fn servodyn(args: &[&str], stdin: &str) -> (i32, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
+/// Every expected root has a distinct computed root within max(`abs`, `rel`·|expected|): greedy
+/// nearest matching, each computed root used once; `what` names the set in the message.
+pub fn assert_same_roots(
+    what: &str,
+    got: &[Complex64],
+    expected: &[Complex64],
+    abs: f64,
+    rel: f64,
+) {
+    assert_eq!(got.len(), expected.len(), "{what}: {got:?} vs {expected:?}");
+    let mut free = got.to_vec();
+    for e in expected {
+        let (i, d) = free
+            .iter()
+            .enumerate()
+            .map(|(i, g)| (i, (g - e).norm()))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap();
+        assert!(
+            d <= abs.max(rel * e.norm()),
+            "{what}: root {e} nearest {} at distance {d}",
+            free[i]
+        );
+        free.remove(i);
+    }
+}
+
+/// Every sample of `got` within `rel` of the largest magnitude of `reference` (a tolerance for a
+/// whole response, which may pass through zero); `what` names the series in the message.
+pub fn assert_samples_close(what: &str, got: &[f64], reference: &[f64], rel: f64) {
+    let peak = reference
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        .max(1e-300);
+    for (k, (g, r)) in got.iter().zip(reference).enumerate() {
+        assert!(
+            (g - r).abs() <= rel * peak,
+            "{what}[{k}] = {g}, reference {r} (tolerance {rel:e} of the peak {peak})"
+        );
+    }
+}
+
+/// The closed loop's step responses z/r, u/r and z/d at the fixture case's times `t` against its
+/// samples `z_r`, `u_r`, `z_d`, each within `rel` of that response's peak.
+pub fn assert_loop_steps(
+    name: &str,
+    sys: &servodyn::control::loops::LoopSystems,
+    case: &Value,
+    rel: f64,
+) {
+    use servodyn::lti::time_response::step_response;
+    let grid = servodyn::lti::time_grid::TimeGrid::from_times(&floats(&case["t"])).unwrap();
+    for (key, ss) in [
+        ("z_r", &sys.reference),
+        ("u_r", &sys.command),
+        ("z_d", sys.disturbance.as_ref().unwrap()),
+    ] {
+        let got = step_response(ss, grid).unwrap().y;
+        assert_samples_close(&format!("{name} {key}"), &got, &floats(&case[key]), rel);
+    }
+}
+
+/// The built `servodyn` started with `args` from the repository root, its three streams piped.
+fn spawn(args: &[&str]) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_servodyn"))
         .args(args)
         .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .expect("spawn servodyn");
+        .expect("spawn servodyn")
+}
+
+/// Run the built `servodyn` with `args` and `stdin` from the repository root: exit code, stdout,
+/// stderr.
+pub fn servodyn(args: &[&str], stdin: &str) -> (i32, String, String) {
+    let mut child = spawn(args);
     child
         .stdin
         .take()
@@ -69,14 +136,7 @@ pub type Answer = Result<Value, String>;
 /// stderr) are reported as `Err("panic: …")`, a refusal as `Err(line)` without the
 /// `servodyn: ` prefix.
 pub fn answer(command: &str, request: &str, limit: std::time::Duration) -> Answer {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
-        .arg(command)
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn servodyn");
+    let mut child = spawn(&[command]);
     let mut stdin = child.stdin.take().expect("stdin");
     let body = request.to_string();
     // Pipes are written and drained from threads: a request or an answer larger than the pipe
@@ -229,6 +289,22 @@ impl FigureCheck {
                 "{name} {figure}: {got:?} vs exact {exact:?} (rel {rel:.1e})"
             ));
         }
+    }
+
+    /// `got` against the fixture's figure `exact[key]`, skipped where `exact["ill_posed"]` is
+    /// set. A figure the generator found absent is `null`, and so are its fields (serde_json
+    /// indexes `null` to `null`): the core must then answer "none" too.
+    pub fn figure(
+        &mut self,
+        figure: &'static str,
+        name: &str,
+        got: Option<f64>,
+        exact: &Value,
+        key: &str,
+        floor: f64,
+    ) {
+        let ill = &exact["ill_posed"];
+        self.close(figure, name, got, exact[key].as_f64(), floor, ill);
     }
 
     /// Print the counts and the worst error per figure (`what`: "figures", "frequency figures"),
