@@ -24,7 +24,10 @@ mod native {
 #[cfg(target_arch = "wasm32")]
 mod browser {
     use js_sys::{Array, Reflect, JSON};
-    use servodyn::bindings::JsExercise;
+    use servodyn::bindings::{
+        exercise_attainability, exercise_close, exercise_evaluate, exercise_open, exercise_summary,
+        exercise_unlocked_hints,
+    };
     use wasm_bindgen::JsValue;
     use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -48,39 +51,67 @@ mod browser {
 
     #[wasm_bindgen_test]
     fn the_checklist_turns_green_inside_the_window_and_refuses_outside_the_range() {
-        let ex = JsExercise::new(ROOT_LOCUS).unwrap();
-        let start = ex.evaluate(design(0.2)).unwrap();
+        let ex = exercise_open(ROOT_LOCUS.into()).unwrap();
+        let start = exercise_evaluate(ex, design(0.2)).unwrap();
         assert_eq!(field(&start, "solved").as_bool(), Some(false));
         let goals = Array::from(&field(&start, "goals"));
         assert_eq!(goals.length(), 2);
         let rise = field(&goals.get(1), "value").as_f64().unwrap();
         assert!(rise > 2.3, "K_P = 0.2 is slow: {rise}");
-        let inside = ex.evaluate(design(0.66)).unwrap();
+        let inside = exercise_evaluate(ex, design(0.66)).unwrap();
         assert_eq!(field(&inside, "solved").as_bool(), Some(true));
         assert_eq!(field(&inside, "id").as_string().unwrap(), "root-locus-gain");
-        let refused = message(ex.evaluate(design(9.0)).unwrap_err());
+        let refused = message(exercise_evaluate(ex, design(9.0)).unwrap_err());
         assert_eq!(
             refused,
             "controller.K_P = 9 is outside the allowed range [0.05, 5]"
         );
+        exercise_close(ex);
     }
 
     #[wasm_bindgen_test]
     fn a_tampered_document_is_refused_with_one_line() {
         let tampered = ROOT_LOCUS.replace("\"version\": 1", "\"version\": 7");
-        let refused = message(JsExercise::new(&tampered).map(|_| ()).unwrap_err());
+        let refused = message(exercise_open(tampered.into()).unwrap_err());
         assert_eq!(refused, "version: expected 1, got 7");
+        let not_text = message(exercise_open(JsValue::from(7)).unwrap_err());
+        assert_eq!(
+            not_text,
+            "exercise: expected the document's JSON text (a string)"
+        );
+    }
+
+    #[wasm_bindgen_test]
+    fn a_closed_or_unknown_exercise_is_an_ordinary_error() {
+        let ex = exercise_open(ROOT_LOCUS.into()).unwrap();
+        exercise_close(ex);
+        exercise_close(ex); // twice: ignored
+        for handle in [ex, 0, u32::MAX] {
+            let stale = "no such exercise (it was closed or never opened)";
+            assert!(message(exercise_summary(handle).unwrap_err()).contains(stale));
+            assert!(message(exercise_evaluate(handle, design(0.66)).unwrap_err()).contains(stale));
+            assert!(message(exercise_unlocked_hints(handle, 0, 0.0).unwrap_err()).contains(stale));
+            assert!(message(exercise_attainability(handle, None).unwrap_err()).contains(stale));
+        }
+        // Handles are not reused: a new exercise has a new one and answers.
+        let again = exercise_open(ROOT_LOCUS.into()).unwrap();
+        assert_ne!(again, ex);
+        let inside = exercise_evaluate(again, design(0.66)).unwrap();
+        assert_eq!(field(&inside, "solved").as_bool(), Some(true));
+        exercise_close(again);
     }
 
     #[wasm_bindgen_test]
     fn summary_hints_and_attainability_cross_as_plain_objects() {
-        let ex = JsExercise::new(ROOT_LOCUS).unwrap();
-        let summary = ex.summary().unwrap();
+        let ex = exercise_open(ROOT_LOCUS.into()).unwrap();
+        let summary = exercise_summary(ex).unwrap();
         let params = Array::from(&field(&summary, "parameters"));
         assert_eq!(field(&params.get(0), "upper").as_f64(), Some(5.0));
-        assert_eq!(Array::from(&ex.unlocked_hints(0, 0.0).unwrap()).length(), 0);
-        assert_eq!(Array::from(&ex.unlocked_hints(2, 0.0).unwrap()).length(), 1);
-        let report = ex.attainability(None).unwrap();
+        let hints = |attempts| Array::from(&exercise_unlocked_hints(ex, attempts, 0.0).unwrap());
+        assert_eq!(hints(0).length(), 0);
+        assert_eq!(hints(2).length(), 1);
+        let report = exercise_attainability(ex, None).unwrap();
         assert_eq!(field(&report, "verdict").as_string().unwrap(), "attainable");
+        exercise_close(ex);
     }
 }

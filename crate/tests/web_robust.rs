@@ -5,6 +5,7 @@
 //! call is followed by a good one whose answer is checked, and the shadow stack is where it was
 //! after hundreds of refusals. Bulk arguments (import chunks, sample arrays) are refused beyond
 //! their budget before anything is allocated; a spent import handle is an ordinary error.
+//! `web_robust/fuzz.rs` runs seeded mutants through every export for 15 s.
 #![cfg(target_arch = "wasm32")]
 
 use js_sys::{Array, Function, JSON};
@@ -13,6 +14,10 @@ use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
+
+/// The seeded fuzz of every export.
+#[path = "web_robust/fuzz.rs"]
+mod fuzz;
 
 fn js(json: &str) -> JsValue {
     JSON::parse(json).expect("test JSON is valid")
@@ -350,98 +355,4 @@ impl Rng {
         self.0 ^= self.0 >> 27;
         (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) % n as u64) as usize
     }
-}
-
-/// Seeded mutants of valid descriptions through the eleven description exports, bounded to 10 s:
-/// every call answers or throws a one-line JS `Error`, a pole list holds finite numbers only,
-/// and after each refusal the instance still answers correctly.
-#[wasm_bindgen_test]
-fn seeded_mutants_of_descriptions_never_trap() {
-    let seeds = [
-        r#"{"tf": {"num": [1], "den": [1, 2, 1]}, "t_end": 5, "n": 51, "w": [0.1, 1, 10]}"#,
-        r#"{"ss": {"a": [[0, 1], [-2, -3]], "b": [0, 1], "c": [1, 0], "d": 0}, "w_min": 0.1, "w_max": 10, "n_w": 20}"#,
-        r#"{"blocks": {"series": [{"block": {"kind": "pt1", "params": {"T": 0.1}}}, {"block": {"kind": "i"}}]}, "t_end": 2, "n": 21}"#,
-        r#"{"model": "lpm", "params": {"A": 70}, "t_end": 1, "n": 21, "w": [1, 10]}"#,
-    ];
-    let edges = [
-        "0",
-        "-1",
-        "1e308",
-        "-1e308",
-        "5e-324",
-        "1e-310",
-        "1e6",
-        "\"x\"",
-        "null",
-        "[]",
-        "{}",
-        "true",
-        "[1e308, 1e308, 1e308]",
-        "[0, 0, 0, 0]",
-        "NaN",
-        "Infinity",
-    ];
-    let mut rng = Rng(0x5EED_0015);
-    let start = js_sys::Date::now();
-    let mut cases = 0;
-    while js_sys::Date::now() - start < 10_000.0 && cases < 2000 {
-        let seed = seeds[rng.below(seeds.len())];
-        // Replace one number (or a whole value after a colon) by an edge value.
-        let spots: Vec<usize> = seed
-            .char_indices()
-            .filter(|(_, c)| *c == ':' || *c == '[' || *c == ',')
-            .map(|(i, _)| i + 1)
-            .collect();
-        let at = spots[rng.below(spots.len())];
-        let rest = &seed[at..];
-        let end = rest
-            .find(|c: char| c == ',' || c == '}' || c == ']')
-            .unwrap_or(rest.len());
-        let text = format!(
-            "{}{}{}",
-            &seed[..at],
-            edges[rng.below(edges.len())],
-            &rest[end..]
-        );
-        // `eval` catches: an edit that is not a JS expression comes back as an error.
-        let Ok(value) = js_sys::eval(&format!("({text})")) else {
-            continue; // not a JS expression after the edit
-        };
-        let result = match rng.below(11) {
-            0 => bindings::poles(value),
-            1 => bindings::bode(value),
-            2 => bindings::step(value),
-            3 => bindings::nyquist(value),
-            4 => bindings::margins(value),
-            5 => bindings::zeros(value),
-            6 => bindings::step_info(value, None),
-            7 => bindings::figures(value, None),
-            8 => bindings::transfer_function(value),
-            9 => bindings::impulse(value),
-            _ => bindings::analyze(value),
-        };
-        match result {
-            Ok(v) if Array::is_array(&v) => {
-                for p in Array::from(&v).iter() {
-                    for x in Array::from(&p).iter() {
-                        assert!(x.as_f64().is_some_and(f64::is_finite), "{text}: {x:?}");
-                    }
-                }
-            }
-            Ok(_) => {}
-            Err(e) => {
-                let e = JsValue::from(e)
-                    .dyn_into::<js_sys::Error>()
-                    .expect("a JS Error");
-                let message = String::from(e.message());
-                assert!(
-                    !message.contains('\n') && !message.is_empty(),
-                    "{text}: {message}"
-                );
-                still_works();
-            }
-        }
-        cases += 1;
-    }
-    assert!(cases > 50, "only {cases} cases ran");
 }

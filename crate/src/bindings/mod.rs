@@ -50,7 +50,10 @@ mod time;
 pub use analysis::{influence, locus, sweep, transfer_function};
 pub use control::{loss_flow, tune_controller};
 #[cfg(feature = "lab")]
-pub use exercise::JsExercise;
+pub use exercise::{
+    exercise_attainability, exercise_close, exercise_evaluate, exercise_open, exercise_summary,
+    exercise_unlocked_hints,
+};
 pub use frame::frame;
 pub use frequency::bode;
 pub use models::catalogue;

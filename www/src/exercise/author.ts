@@ -55,6 +55,16 @@ function designParams(state: PanelState, catalogue: Catalogue): { key: string; s
 }
 
 /** The "Make an exercise" button and its form. */
+/** `use` on the exercise of `text`, opened for it and closed after (the core holds it by handle). */
+function withExercise<T>(core: LabCore, text: string, use: (handle: number) => T): T {
+  const handle = core.exerciseOpen(text);
+  try {
+    return use(handle);
+  } finally {
+    core.exerciseClose(handle);
+  }
+}
+
 export function authorView(core: LabCore, panel: Panel): HTMLElement {
   const catalogue = core.catalogue();
   const open = el('button', { type: 'button', id: 'author-open' }, t('author.open'));
@@ -97,7 +107,7 @@ export function authorView(core: LabCore, panel: Panel): HTMLElement {
       value.disabled = !choice.bounded;
       try {
         const probe = { figure: choice.figure, ...(choice.bounded ? { bound: { min: -1e300 } } : {}) };
-        const c = new core.Exercise(JSON.stringify(documentOf([probe]))).evaluate(design).goals[0];
+        const c = withExercise(core, JSON.stringify(documentOf([probe])), (h) => core.exerciseEvaluate(h, design)).goals[0];
         if (c?.value !== null && c?.value !== undefined) value.value = String(Number(c.value.toPrecision(6)));
         current.textContent = c ? t('author.now', { value: `${formatNumber(c.value, c.unit)}${c.undefined ? ` (${coreSentence(c.undefined)})` : ''}` }) : '';
       } catch (err) {
@@ -116,7 +126,7 @@ export function authorView(core: LabCore, panel: Panel): HTMLElement {
     const text = (): string | null => {
       const doc = JSON.stringify(documentOf(), null, 2);
       try {
-        new core.Exercise(doc).summary();
+        withExercise(core, doc, (h) => core.exerciseSummary(h));
         return doc;
       } catch (err) {
         verdict.textContent = errorMessage(err);
@@ -143,7 +153,7 @@ export function authorView(core: LabCore, panel: Panel): HTMLElement {
       el('h3', {}, t('exercise.goals')), el('div', {}, figure, ' ', side, ' ', value, ' ', add, ' ', current), goalList,
       el('div', { class: 'author-actions' },
         button('author-attain', t('author.attain'), (doc) => {
-          const r = new core.Exercise(doc).attainability();
+          const r = withExercise(core, doc, (h) => core.exerciseAttainability(h));
           verdict.textContent = r.verdict === 'already_met'
             ? t('author.alreadyMet')
             : r.verdict === 'attainable' ? t('author.attainable')

@@ -10,14 +10,14 @@ import { createJobClient, WORKER_FAILED } from '../instrument/jobs';
 /** A checklist of a design, or the core's one-line refusal. */
 export type Score = { design: LoopRequest; checklist: Checklist } | { design: LoopRequest; error: string };
 
-/** Score designs of the exercise `local` parsed from `text` (the worker parses its own copy);
- *  `onScore` gets each answer for the newest design sent. */
-export function createScorer(local: InstanceType<LabCore['Exercise']>, text: string, onScore: (s: Score) => void): { score(design: LoopRequest): void } {
+/** Score designs of the exercise `text`, open on the page as `core`'s handle `local` (the worker
+ *  opens its own copy); `onScore` gets each answer for the newest design sent. */
+export function createScorer(core: LabCore, local: number, text: string, onScore: (s: Score) => void): { score(design: LoopRequest): void } {
   const jobs = createJobClient(() => undefined, 'lab');
   let onPageOnly = false;
   const onPage = (design: LoopRequest): void => {
     try {
-      onScore({ design, checklist: local.evaluate(design) });
+      onScore({ design, checklist: core.exerciseEvaluate(local, design) });
     } catch (err) {
       onScore({ design, error: errorMessage(err) });
     }

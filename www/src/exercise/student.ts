@@ -44,9 +44,15 @@ function freeValues(summary: ExerciseSummary, design: LoopRequest): Record<strin
   return out;
 }
 
+/** What closes the exercise mounted in a root (the core's handle) when another is mounted there
+ *  (the author's preview mounts each new version into the same root). */
+const mounted = new WeakMap<HTMLElement, () => void>();
+
 /** Mount the exercise whose document is at `url` (or the text itself) into `root`. Errors
  *  (unreachable file, tampered document) are shown in `root` as one line. */
 export function mountExercise(root: HTMLElement, source: { url: string } | { text: string }, reporters: Reporter[], lang = 'en'): ExerciseView {
+  mounted.get(root)?.();
+  mounted.delete(root);
   const view: { panel: Panel | null } = { panel: null };
   root.classList.add('exercise-host');
   root.lang = lang;
@@ -63,15 +69,21 @@ export function mountExercise(root: HTMLElement, source: { url: string } | { tex
 }
 
 function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporter[], lang: string): Panel | null {
-  let exercise: InstanceType<LabCore['Exercise']>;
+  let exercise: number;
   try {
-    exercise = new core.Exercise(doc);
+    exercise = core.exerciseOpen(doc);
   } catch (err) {
     root.replaceChildren(el('p', { class: 'field-error exercise-error', role: 'alert' }, t('exercise.unusable', { message: errorMessage(err) })));
     return null;
   }
+  let closed = false;
+  const close = (): void => {
+    if (!closed) core.exerciseClose(exercise);
+    closed = true;
+  };
+  mounted.set(root, close);
   const catalogue = core.catalogue();
-  const summary = exercise.summary();
+  const summary = core.exerciseSummary(exercise);
   const design = (JSON.parse(doc) as { design: LoopRequest }).design;
   const progress = loadProgress(summary.id, summary.fingerprint);
   const checklist = checklistView();
@@ -109,7 +121,8 @@ function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporte
   let checkWaiting = false;
   const same = (a: LoopRequest | null, b: LoopRequest | null): boolean => a !== null && JSON.stringify(a) === JSON.stringify(b);
   const showHints = (): void => {
-    const unlocked = exercise.unlockedHints(progress.attempts, progress.seconds);
+    if (closed) return;
+    const unlocked = core.exerciseUnlockedHints(exercise, progress.attempts, progress.seconds);
     if (unlocked.length !== hints.childElementCount) hints.replaceChildren(...unlocked.map((h) => el('li', { class: 'hint' }, t('exercise.hint', { text: h.text }))));
   };
   const showAttempts = (): void => { attempts.textContent = t(progress.attempts === 1 ? 'exercise.checks.one' : 'exercise.checks.other', { n: String(progress.attempts) }); };
@@ -137,7 +150,7 @@ function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporte
     showHints();
     showSolved();
   };
-  const scorer = createScorer(exercise, doc, (s) => {
+  const scorer = createScorer(core, exercise, doc, (s) => {
     scored = s.design;
     if ('checklist' in s) {
       last = s.checklist;
@@ -172,7 +185,7 @@ function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporte
     panel.setState(initial);
   });
   const tick = window.setInterval(() => {
-    if (!root.isConnected) { window.clearInterval(tick); return; }
+    if (closed || !root.isConnected) { window.clearInterval(tick); return; }
     if (document.visibilityState === 'visible') { progress.seconds += 1; showHints(); }
   }, 1000);
   showAttempts();

@@ -63,17 +63,18 @@ const importFile: Handler<'import'> = async (lab, { file, options }, progress) =
   }
 };
 
-/** The exercise last scored, parsed once for all the frames that score it. */
-let exercise: { text: string; parsed: InstanceType<LabCore['Exercise']> } | null = null;
+/** The exercise last scored, parsed once for all the frames that score it (the core's handle). */
+let exercise: { text: string; handle: number } | null = null;
 
-/** The exercise of `text`, parsed (and validated) on its first job only. */
-function exerciseOf(lab: LabCore, text: string): InstanceType<LabCore['Exercise']> {
+/** The handle of the exercise of `text`, opened (parsed and validated) on its first job only;
+ *  the one scored before is closed. */
+function exerciseOf(lab: LabCore, text: string): number {
   if (exercise?.text !== text) {
-    const parsed = new lab.Exercise(text);
-    exercise?.parsed.free();
-    exercise = { text, parsed };
+    const handle = lab.exerciseOpen(text);
+    if (exercise) lab.exerciseClose(exercise.handle);
+    exercise = { text, handle };
   }
-  return exercise.parsed;
+  return exercise.handle;
 }
 
 /** The core's `(done, total)` callback of a sweep, influence table or locus, posted at most every
@@ -106,7 +107,7 @@ const HANDLERS: { [K in JobKind]: Handler<K> } = {
   import: importFile,
   score: (lab, { text, design }) => {
     if (!lab) throw new Error(FULL_ONLY);
-    return exerciseOf(lab, text).evaluate(design);
+    return lab.exerciseEvaluate(exerciseOf(lab, text), design);
   },
   compare: (lab, { mapping, window, request }) => withRecord(lab).keptCompareDesign(mapping, window, request),
   fit: (lab, { mapping, window, problem }, progress) =>
