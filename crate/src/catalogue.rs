@@ -18,6 +18,7 @@ use crate::blocks::{catalogue as block_catalogue, BlockInfo};
 use crate::control::damper::{DamperKind, DamperPlacement, DAMPING, STIFFNESS};
 use crate::control::laws::{law_catalogue, LawInfo};
 use crate::control::loops::Structure;
+use crate::control::optimise_starts::{optimise_starts, OptimiseStarts};
 use crate::control::request::Placement;
 use crate::frame::{model_profiles, ModelProfile};
 use crate::models::hydraulic::{self, OPERATING_CURRENT_SPEC};
@@ -131,6 +132,8 @@ pub struct Catalogue {
     pub lpm: ModelInfo,
     /// The hydraulic motor's parameters (the same list as in `models`).
     pub lhmpd: ModelInfo,
+    /// What the optimisation and tuning forms start from.
+    pub optimiser: OptimiseStarts,
 }
 
 /// The whole vocabulary.
@@ -202,6 +205,7 @@ pub fn catalogue() -> Catalogue {
             params: hydraulic::SPECS,
             input: None,
         },
+        optimiser: optimise_starts(),
     }
 }
 

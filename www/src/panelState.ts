@@ -124,8 +124,9 @@ export interface DesignState {
   model: ModelKind;
   /** Model parameters by key (internal units); missing keys take the study's values. */
   params: Record<string, number>;
-  /** LHMPD operating spool current for the linearisation (A). */
-  current: number;
+  /** LHMPD operating spool current for the linearisation (A); absent: the profile's operating
+   *  current, the core's (`ModelProfile.operating_current`). */
+  current?: number;
   blocks: BlockEntry[];
   tf: TfText;
   controller: ControllerState;
@@ -183,7 +184,6 @@ export function defaultPanelState(): PanelState {
     version: 1,
     model: 'lpm',
     params: {},
-    current: 0.06,
     blocks: [
       { kind: 'pt2', params: {}, path: 'forward' },
     ],

@@ -15,6 +15,8 @@
 //! - [`design`]: design parameters by key (`controller.K_P`, `plant.A`, `sensor.T`, …).
 //! - [`metrics`]: step figures, decay ratio, ISE/ITAE, bandwidth, margins of a loop.
 //! - [`optimise`]: bounded, constrained, derivative-free tuning of any parameter set.
+//! - [`optimise_starts`]: the objectives, example limits, gain ranges and tuning targets a
+//!   form starts from (sent with the catalogue).
 //! - [`claims`]: the study's PD2 claim, checked.
 
 pub mod claims;
@@ -27,6 +29,7 @@ pub mod loss_flow;
 pub mod metrics;
 pub mod nonlinear;
 pub mod optimise;
+pub mod optimise_starts;
 pub mod plant;
 pub mod request;
 pub mod tuning;

@@ -2,8 +2,9 @@
 // the panel's state, so that the instrument opens on it; the panel's state goes back to the core
 // through instrument/design.ts's `loopRequest`, and the core decides whether it is still the
 // exercise's design. Only data is moved here: no number is computed.
-import type { LoopRequest, Node as BlockNode } from '../core';
-import type { BlockEntry, ModelKind, PanelState, ViewKey } from '../panelState';
+import type { Catalogue, LoopRequest, Node as BlockNode } from '../core';
+import { profileOfDrive } from '../instrument/profiles';
+import type { BlockEntry, PanelState, ViewKey } from '../panelState';
 
 /** The blocks of a plant tree the panel's chain editor can hold (forward blocks in series). */
 function chainOf(node: BlockNode): BlockEntry[] {
@@ -12,8 +13,8 @@ function chainOf(node: BlockNode): BlockEntry[] {
     'block' in b ? [{ kind: b.block.kind, params: { ...(b.block.params ?? {}) }, path: 'forward' as const }] : []);
 }
 
-/** The panel state that shows `design` with `views`. */
-export function panelStateOf(design: LoopRequest, views: readonly ViewKey[]): Partial<PanelState> {
+/** The panel state that shows `design` with `views` (a drive by its profile in `catalogue`). */
+export function panelStateOf(design: LoopRequest, views: readonly ViewKey[], catalogue: Catalogue): Partial<PanelState> {
   const plant = design.plant;
   const law = design.controller?.law ?? 'none';
   const base: Partial<PanelState> = {
@@ -33,7 +34,7 @@ export function panelStateOf(design: LoopRequest, views: readonly ViewKey[]): Pa
     const { num, den, delay } = plant.tf;
     return { ...base, model: 'tf', tf: { num: num.join(' '), den: den.join(' '), ...(delay ? { delay: String(delay) } : {}) }, params: {} };
   }
-  const model: ModelKind = plant.model === 'lhmpd' ? 'lhmpd' : 'lpm';
+  const model = profileOfDrive(catalogue, plant.model).kind;
   const current = 'current' in plant && typeof plant.current === 'number' ? { current: plant.current } : {};
   return { ...base, model, params: { ...(plant.params ?? {}) }, ...current };
 }

@@ -90,7 +90,7 @@ function start(core: LabCore, doc: string, root: HTMLElement, reporters: Reporte
     panelRoot));
 
   const views = summary.views as ViewKey[];
-  const initial: PanelState = { ...defaultPanelState(), ...panelStateOf(design, views), lang };
+  const initial: PanelState = { ...defaultPanelState(), ...panelStateOf(design, views, catalogue), lang };
   // A saved design is checked like any state from outside; an unreadable one is dropped.
   let restored: PanelState | null = null;
   try {

@@ -37,7 +37,7 @@ const section = (key: string, title: string, ...children: (Node | string)[]): HT
 /** The design part of a state (what a pinned reference stores). */
 function designOf(s: PanelState): DesignState {
   return clone({
-    model: s.model, params: s.params, current: s.current, blocks: s.blocks, tf: s.tf,
+    model: s.model, params: s.params, ...(s.current === undefined ? {} : { current: s.current }), blocks: s.blocks, tf: s.tf,
     controller: s.controller, loop: s.loop, command: s.command,
   });
 }
@@ -90,7 +90,7 @@ function designSection(ctx: ControlsContext, profile: ModelProfile): HTMLElement
     paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; loop.changed(); }, `model.${profile.drive ?? profile.kind}`));
   const extra: HTMLElement[] = [];
   if (profile.operating_current !== null) {
-    extra.push(numberField(() => loop.changed(), 'current', t('controls.current'), state.current, 'A', (v) => { state.current = v; }));
+    extra.push(numberField(() => loop.changed(), 'current', t('controls.current'), state.current ?? profile.operating_current, 'A', (v) => { state.current = v; }));
   }
   if (profile.hint) extra.push(el('p', { class: 'hint' }, coreText(`model.${profile.kind}.hint`, profile.hint)));
   return section('parameters', t('controls.parameters'), ...extra, ...sliders);

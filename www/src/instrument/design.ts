@@ -87,7 +87,10 @@ export function typedTf(d: DesignState): TfSpec {
  *  its model profile says: a drive model, a block tree or typed coefficients. */
 export function designDescription(d: DesignState, profile: ModelProfile): Description {
   if (profile.drive === 'lpm') return { model: 'lpm', params: { ...d.params } };
-  if (profile.drive === 'lhmpd') return { model: 'lhmpd', params: { ...d.params }, current: d.current };
+  if (profile.drive === 'lhmpd') {
+    const current = d.current ?? profile.operating_current;
+    return { model: 'lhmpd', params: { ...d.params }, ...(current === null ? {} : { current }) };
+  }
   if (profile.blocks) return { blocks: blockTree(d.blocks) };
   return { tf: typedTf(d) };
 }

@@ -33,16 +33,12 @@ export interface OptimiseView {
   refresh(): void;
 }
 
-const OBJECTIVES = ['itae', 'ise', 'rise_time', 'settling_time'] as const;
-
-/** The constraint rows: id, label, unit, default limit, the figure each one bounds. */
-const CONSTRAINTS = [
-  { kind: 'overshoot_max', unit: '%', value: 10, figure: 'overshoot' },
-  { kind: 'phase_margin_min', unit: '°', value: 45, figure: 'phase_margin' },
-  { kind: 'gain_margin_min', unit: '', value: 2, figure: 'gain_margin' },
-  { kind: 'bandwidth_min', unit: 'rad/s', value: 10, figure: 'bandwidth' },
-  { kind: 'field', unit: '', value: null, figure: 'in_field' },
-] as const;
+/** An objective without a target (the core's `optimiser.objectives`). */
+type PlainObjective = Exclude<Objective, { kind: 'target' }>['kind'];
+/** A constraint bounding a figure by a value (every kind but the precision field). */
+type LimitConstraint = Exclude<Constraint, { kind: 'field' }>['kind'];
+/** A figure of the loop metrics a constraint bounds (a number or a yes/no, not the poles). */
+type BoundFigure = { [K in keyof LoopMetrics]: LoopMetrics[K] extends number | boolean | null ? K : never }[keyof LoopMetrics];
 
 const fmt = (v: number | null | boolean | undefined): string =>
   typeof v === 'boolean' ? (v ? t('common.yes') : t('common.no')) : v === null || v === undefined || !Number.isFinite(v) ? '—' : formatNumber(v);
@@ -50,15 +46,15 @@ const fmt = (v: number | null | boolean | undefined): string =>
 /** Mount the section. */
 export function optimiseView(ctx: OptimiseContext): OptimiseView {
   const optimiser = createJobClient(undefined, 'lab');
+  // Every start (objectives, example limits, iterations, gain ranges, tuning targets) is the core's.
+  const starts = ctx.catalogue.optimiser;
   const paramList = el('div', { class: 'opt-params', id: 'opt-params' });
-  const objective = el('select', { id: 'opt-objective' }, ...OBJECTIVES.map((k) => el('option', { value: k }, t(`optimise.objective.${k}`))));
-  const maxIter = el('input', { type: 'number', id: 'opt-max-iter', value: 100, min: 1, step: 1, class: 'num' });
-  const constraintRows = CONSTRAINTS.map((c) => {
+  const objective = el('select', { id: 'opt-objective' }, ...starts.objectives.map((k) => el('option', { value: k }, t(`optimise.objective.${k as PlainObjective}`))));
+  const maxIter = el('input', { type: 'number', id: 'opt-max-iter', value: starts.max_iterations, min: 1, step: 1, class: 'num' });
+  const constraintRows = starts.constraints.map((c) => {
     const on = el('input', { type: 'checkbox', id: `opt-c-${c.kind}` });
-    // The precision field's ζ_min is the core's default; the other bounds are examples to edit.
-    const start = c.kind === 'field' ? ctx.catalogue.zeta_min.default : c.value;
-    const value = el('input', { type: 'number', id: `opt-c-${c.kind}-value`, value: start, step: 'any', class: 'num', 'aria-label': t('optimise.limit', { constraint: t(`optimise.constraint.${c.kind}`) }) });
-    return { spec: c, on, value, row: el('div', { class: 'inline-field' }, on, el('label', { for: `opt-c-${c.kind}` }, ` ${t(`optimise.constraint.${c.kind}`)}`), value, el('span', { class: 'unit' }, c.unit)) };
+    const value = el('input', { type: 'number', id: `opt-c-${c.kind}-value`, value: c.limit, step: 'any', class: 'num', 'aria-label': t('optimise.limit', { constraint: t(`optimise.constraint.${c.kind as Constraint['kind']}`) }) });
+    return { spec: c, on, value, row: el('div', { class: 'inline-field' }, on, el('label', { for: `opt-c-${c.kind}` }, ` ${t(`optimise.constraint.${c.kind as Constraint['kind']}`)}`), value, el('span', { class: 'unit' }, c.unit)) };
   });
   const run = el('button', { type: 'button', id: 'opt-run' }, t('optimise.run'));
   const cancel = el('button', { type: 'button', id: 'opt-cancel', disabled: true }, t('optimise.cancel'));
@@ -68,8 +64,8 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
   const table = el('table', { class: 'fig-table', id: 'opt-result' });
   const apply = el('button', { type: 'button', id: 'opt-apply', disabled: true }, t('common.apply'));
   const discard = el('button', { type: 'button', id: 'opt-discard', disabled: true }, t('optimise.discard'));
-  const crossover = el('input', { type: 'number', id: 'tune-crossover', value: 20, step: 'any', class: 'num' });
-  const margin = el('input', { type: 'number', id: 'tune-margin', value: 50, step: 'any', class: 'num' });
+  const crossover = el('input', { type: 'number', id: 'tune-crossover', value: starts.tuning_crossover, step: 'any', class: 'num' });
+  const margin = el('input', { type: 'number', id: 'tune-margin', value: starts.tuning_phase_margin, step: 'any', class: 'num' });
   const tune = el('button', { type: 'button', id: 'opt-tune' }, t('optimise.tune'));
   const tuneStatus = el('p', { class: 'hint', id: 'tune-status', 'aria-live': 'polite' });
   let chart: uPlot | undefined;
@@ -79,19 +75,20 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
   const refresh = (): void => {
     const s = ctx.state();
     const law = ctx.catalogue.laws.find((l) => l.law === s.controller.law);
-    const gains = (law?.params ?? []).map((spec) => ({ key: `controller.${spec.key}`, spec, start: s.controller.gains[spec.key] ?? spec.default }));
+    const gains = (law?.params ?? []).map((spec) => {
+      const range = starts.gains.find((g) => g.law === s.controller.law && g.key === spec.key);
+      return { key: `controller.${spec.key}`, lower: range?.lower ?? spec.min, upper: range?.upper ?? spec.max, start: s.controller.gains[spec.key] ?? spec.default };
+    });
     const plant = plantParameters(s, profileOf(ctx.catalogue, s.model), ctx.catalogue)
       .filter((p) => p.spec.kind === 'constructive')
-      .map((p) => ({ key: p.key, spec: p.spec, start: p.value }));
-    boxes = [...gains, ...plant].map(({ key, spec, start }) => {
+      .map((p) => ({ key: p.key, lower: p.spec.min, upper: p.spec.max, start: p.value }));
+    boxes = [...gains, ...plant].map(({ key, lower, upper, start }) => {
       const id = `opt-p-${key.replace(/\./g, '-')}`;
-      // Gains with a positive typical value are searched from 0 up: negative gains destabilise.
-      const low = key.startsWith('controller.') && spec.min < 0 && spec.default >= 0 ? 0 : spec.min;
       return {
         key, start,
         on: el('input', { type: 'checkbox', id }),
-        lower: el('input', { type: 'number', id: `${id}-lower`, value: low, step: 'any', class: 'num', 'aria-label': t('optimise.lower', { key }) }),
-        upper: el('input', { type: 'number', id: `${id}-upper`, value: spec.max, step: 'any', class: 'num', 'aria-label': t('optimise.upper', { key }) }),
+        lower: el('input', { type: 'number', id: `${id}-lower`, value: lower, step: 'any', class: 'num', 'aria-label': t('optimise.lower', { key }) }),
+        upper: el('input', { type: 'number', id: `${id}-upper`, value: upper, step: 'any', class: 'num', 'aria-label': t('optimise.upper', { key }) }),
       };
     });
     paramList.replaceChildren(...(boxes.length === 0
@@ -120,21 +117,21 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
   };
 
   const objectiveOf = (m: LoopMetrics): number | null => {
-    const k = objective.value as (typeof OBJECTIVES)[number];
+    const k = objective.value as PlainObjective;
     return m[k];
   };
 
   const showResult = (r: OptimiseResult): void => {
     const head = el('tr', {}, el('th', {}, ''), el('th', {}, t('optimise.before')), el('th', {}, t('optimise.after')), el('th', {}, ''));
     const params = r.keys.map((k, i) => el('tr', { 'data-key': k }, el('td', {}, k), el('td', {}, fmt(r.before.x[i])), el('td', { class: 'value' }, fmt(r.x[i])), el('td', {}, '')));
-    const obj = el('tr', { 'data-row': 'objective' }, el('td', {}, t('optimise.objectiveRow', { objective: t(`optimise.objective.${objective.value as (typeof OBJECTIVES)[number]}`) })),
+    const obj = el('tr', { 'data-row': 'objective' }, el('td', {}, t('optimise.objectiveRow', { objective: t(`optimise.objective.${objective.value as PlainObjective}`) })),
       el('td', {}, fmt(objectiveOf(r.before.metrics))), el('td', { class: 'value' }, fmt(objectiveOf(r.after.metrics))), el('td', {}, ''));
     const used = constraintRows.filter((c) => c.on.checked);
     const cons = r.constraints.map((c, i) => {
       const row = used[i];
-      const figure = row?.spec.figure ?? 'overshoot';
+      const figure = (row?.spec.figure ?? 'overshoot') as BoundFigure;
       return el('tr', { 'data-row': 'constraint', 'data-holds': String(c.holds) },
-        el('td', {}, row ? `${t(`optimise.constraint.${row.spec.kind}`)} ${formatNumber(Number(row.value.value), row.spec.unit)}` : t('optimise.constraintN', { n: String(i + 1) })),
+        el('td', {}, row ? `${t(`optimise.constraint.${row.spec.kind as Constraint['kind']}`)} ${formatNumber(Number(row.value.value), row.spec.unit)}` : t('optimise.constraintN', { n: String(i + 1) })),
         el('td', {}, fmt(r.before.metrics[figure])), el('td', { class: 'value' }, fmt(r.after.metrics[figure])),
         el('td', { class: c.holds ? 'holds' : 'violated' }, c.holds ? '✓' : '✗'));
     });
@@ -156,8 +153,8 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
     let request: OptimiseRequest;
     try {
       const constraints: Constraint[] = constraintRows.filter((c) => c.on.checked).map((c) =>
-        c.spec.kind === 'field' ? { kind: 'field', field: { zeta_min: Number(c.value.value) } } : { kind: c.spec.kind, value: Number(c.value.value) });
-      const iterations = Math.max(1, Math.round(Number(maxIter.value) || 100));
+        c.spec.kind === 'field' ? { kind: 'field', field: { zeta_min: Number(c.value.value) } } : { kind: c.spec.kind as LimitConstraint, value: Number(c.value.value) });
+      const iterations = Math.max(1, Math.round(Number(maxIter.value) || starts.max_iterations));
       request = {
         design: { ...loopRequest(ctx.state(), profileOf(ctx.catalogue, ctx.state().model)), structure: 'closed' },
         parameters: chosen.map((b) => {
@@ -165,7 +162,7 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
           const upper = Number(b.upper.value);
           return { key: b.key, lower, upper, start: Math.min(Math.max(b.start, lower), upper) };
         }),
-        objective: { kind: objective.value as Exclude<Objective, { kind: 'target' }>['kind'] },
+        objective: { kind: objective.value as PlainObjective },
         constraints,
         options: { max_iterations: iterations },
       };

@@ -192,7 +192,7 @@ function design(obj: Record<string, unknown>, path: string, vocabulary?: Vocabul
   return {
     model,
     params: params(obj['params'], join(path, 'params'), model, entry?.params),
-    current: inRange(obj['current'], join(path, 'current'), vocabulary?.operating_current),
+    ...(obj['current'] === undefined ? {} : { current: inRange(obj['current'], join(path, 'current'), vocabulary?.operating_current) }),
     blocks: list(obj['blocks'], join(path, 'blocks'), MAX_BLOCKS, (v, p) => block(v, p, vocabulary)),
     tf: tf(obj['tf'], join(path, 'tf')),
     controller: controller(obj['controller'], join(path, 'controller'), vocabulary),
