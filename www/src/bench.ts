@@ -111,11 +111,14 @@ const batches = Math.max(1, Number(query.get('repeat') ?? 31) || 31);
 // `?peer` (`&quick` for a smoke run): the peer benchmark's W1–W8 instead (src/bench/peer.ts).
 const peer = query.has('peer');
 
+// `?frame`: the panel's frame alone (for a profile of the drag, e.g. with Chromium's profiler).
+const frameOnly = query.has('frame');
+
 const run: Promise<unknown> = peer
   ? loadLabCore().then((lab) => runPeer(lab, query.has('quick')))
   : loadCore().then(async (core) => ({
       user_agent: navigator.userAgent,
-      benchmarks: runAll(core, batches),
+      benchmarks: frameOnly ? [] : runAll(core, batches),
       frame: await benchPanelFrame(Math.max(30, 4 * batches)),
     }));
 run

@@ -12,7 +12,7 @@ import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../p
 import { createLineChart, type Curve } from '../plots/lineChart';
 import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
 import { poleReadout, sgrid, sgridToggle } from '../plots/rootPlane';
-import { seriesColours } from '../plots/theme';
+import { inkOf, seriesColours } from '../plots/theme';
 import type { MarkPlacement } from '../plots/timeMarks';
 
 /** The marks' drawing code, fetched with the first figures to mark (not on the first screen). */
@@ -186,7 +186,7 @@ export function plotsView(): {
     if (reference?.nyquist) nyqSeries.push(...nyquistSeries(reference.nyquist, t('series.reference.nyquist'), REFERENCE, true));
     if (live.nyquist) nyqSeries.push(...nyquistSeries(live.nyquist, 'L(jω)', LIVE));
     nyqSeries.push({ label: '−1', x: [-1], y: [0], color: MARK, style: 'cross' });
-    const ink = getComputedStyle(nyq.element).color || '#1b1b1b';
+    const ink = inkOf(nyq.element);
     nyq.setSeries(nyqSeries, undefined, live.nyquist ? { view: nyquistView(live.nyquist), foreground: nyquistMarks(live.nyquist, ink), caption: nyquistVerdict(live.nyquist) } : {});
     if (live.nyquist) nyq.element.dataset['nyquist'] = nyquistSummary(live.nyquist);
 

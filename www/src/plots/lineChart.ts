@@ -133,7 +133,10 @@ export function createLineChart(options: ChartOptions): LineChart {
       signature = sig;
       build(curves);
     } else {
-      chart.setData(data);
+      // Drawn now, inside the caller's frame (uPlot otherwise draws in a microtask after it,
+      // where the frame's recompute + redraw measure would not see it).
+      const c = chart;
+      c.batch(() => c.setData(data));
     }
   };
 

@@ -29,12 +29,30 @@ export const SERIES_COLOURS = {
   dark: ['#56B4E9', '#A0A0A0', '#D55E00', '#0072B2', '#E69F00', '#F0E442', '#FFFFFF', '#BB5566'],
 } as const;
 
+/** The theme in force: the state's, else the system's. */
+function darkTheme(): boolean {
+  const chosen = document.documentElement.dataset['theme'];
+  return chosen === 'dark' || (chosen !== 'light' && matchMedia('(prefers-color-scheme: dark)').matches);
+}
+
 /** The series colours of the theme in force (the state's, else the system's). */
 export function seriesColours(): { live: string; reference: string; mark: string; family: readonly string[] } {
-  const chosen = document.documentElement.dataset['theme'];
-  const dark = chosen === 'dark' || (chosen !== 'light' && matchMedia('(prefers-color-scheme: dark)').matches);
-  const [live, reference, mark, ...family] = SERIES_COLOURS[dark ? 'dark' : 'light'];
+  const [live, reference, mark, ...family] = SERIES_COLOURS[darkTheme() ? 'dark' : 'light'];
   return { live, reference, mark, family };
+}
+
+/** The text colour of `element` in the theme in force, read from the style sheet once per theme
+ *  (canvas text cannot use CSS variables, and reading a computed style in every frame forces
+ *  the browser to recompute the page's styles there). */
+const inks = new WeakMap<Element, { dark: boolean; ink: string }>();
+export function inkOf(element: Element): string {
+  const dark = darkTheme();
+  const known = inks.get(element);
+  if (known?.dark === dark) return known.ink;
+  const ink = getComputedStyle(element).color || '#1b1b1b';
+  // An element not yet in the document has no colour of its own: read it again next time.
+  if (element.isConnected) inks.set(element, { dark, ink });
+  return ink;
 }
 
 /** uPlot's hover read-out of a value, in the UI's language (uPlot's own follows the browser's). */

@@ -10,6 +10,7 @@ import { formatNumber } from '../format';
 import { heightOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
 import { plotMenu } from './menu';
+import { inkOf } from './theme';
 
 /** One polyline or marker set. */
 export interface XySeries {
@@ -90,6 +91,9 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, fallb
   const element = el('div', { class: 'chart', 'data-chart': name }, plotMenu(name, reset, png, csvButton, ...(options.tools ?? [])), canvas, caption, legend, readout);
   /** Canvas height (CSS px) of the last draw. */
   let height = fallbackHeight;
+  /** Canvas size (CSS px), measured when the layout changes (ResizeObserver), not in every
+   *  draw: reading it after the frame's DOM writes would force a layout inside the frame. */
+  let size: { width: number; height: number } | null = null;
   let series: readonly XySeries[] = [];
   let paintBackground: Background | undefined;
   let extras: XyExtras = {};
@@ -116,10 +120,16 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, fallb
     return { x0: x0 - px, x1: x1 + px, y0: y0 - py, y1: y1 + py };
   };
 
-  const area = (): { w: number; h: number } => ({
-    w: Math.max(240, Math.floor(element.clientWidth || 480)) - PAD.left - PAD.right,
-    h: height - PAD.top - PAD.bottom,
+  const measure = (): { width: number; height: number } => ({
+    // The cell's height where the layout fixes it (less the caption, legend and read-out).
+    height: heightOf(element, fallbackHeight, caption.offsetHeight + legend.offsetHeight + readout.offsetHeight),
+    width: Math.max(240, Math.floor(element.clientWidth || 480)),
   });
+
+  const area = (): { w: number; h: number } => {
+    size ??= measure();
+    return { w: size.width - PAD.left - PAD.right, h: size.height - PAD.top - PAD.bottom };
+  };
   /** The drawn box: the zoom, else the core's view, else the fitted one; with an equal scale the
    *  axis with fewer units per pixel is widened about its centre. */
   const viewBox = (): Box => {
@@ -132,9 +142,9 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, fallb
   };
 
   const draw = (): void => {
-    // The cell's height where the layout fixes it (less the caption, legend and read-out).
-    height = heightOf(element, fallbackHeight, caption.offsetHeight + legend.offsetHeight + readout.offsetHeight);
-    const width = Math.max(240, Math.floor(element.clientWidth || 480));
+    size ??= measure();
+    height = size.height;
+    const width = size.width;
     const ratio = window.devicePixelRatio || 1;
     if (canvas.width !== Math.round(width * ratio) || canvas.height !== Math.round(height * ratio)) {
       canvas.width = Math.round(width * ratio);
@@ -145,7 +155,7 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, fallb
     const ctx = canvas.getContext('2d');
     if (!ctx) return;
     ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-    const ink = getComputedStyle(element).color || '#1b1b1b';
+    const ink = inkOf(element);
     ctx.clearRect(0, 0, width, height);
     const box = viewBox();
     const w = width - PAD.left - PAD.right;
@@ -287,7 +297,12 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, fallb
     for (const s of series) for (let i = 0; i < s.x.length; i++) rows.push([s.label, s.x[i] ?? NaN, s.y[i] ?? NaN]);
     downloadText(`${name}.csv`, csv(['series', xLabel, yLabel], rows), 'text/csv');
   });
-  new ResizeObserver(() => draw()).observe(element);
+  // The plot's cell, and what shares it (a caption that wraps onto another line).
+  const resized = new ResizeObserver(() => {
+    size = measure();
+    draw();
+  });
+  [element, caption, legend, readout].forEach((e) => resized.observe(e));
 
   const renderLegend = (): void => {
     const sig = series.map((s) => s.label).join('\u0000');
