@@ -29,13 +29,15 @@ export const BUDGETS = {
  * doors' move to the full module (−8 kB); then 385.8 kB after the one-screen front panel (drawers,
  * time marks, panel export, ≈ 5 kB) and the English catalogue with its keys (≈ 6 kB; Romanian is
  * fetched only when chosen) merged; then 392.8 kB with the progress of sweeps, influence and locus
- * (their progress binding joins the first module) and the simulated drive's figures. A check fails above its ceiling, so nothing grows
+ * (their progress binding joins the first module) and the simulated drive's figures; then 340.5 kB
+ * once the sweeps, influence tables and loci (run by the panel's worker on the full module) and
+ * the benchmark pages' single analyses left the first module (−52 kB). A check fails above its ceiling, so nothing grows
  * further; above the budget it prints `OVER`, so the distance to the budget is in every run.
  * Lower the ceiling as the size comes down; delete it when the budget holds. The standalone file
  * is within its budget, so its ceilings are the budgets.
  */
 export const CEILINGS = {
-  firstScreen: 393_500,
+  firstScreen: 341_500,
   standalone: BUDGETS.standalone,
   wasmCopies: 1,
 };

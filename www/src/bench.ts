@@ -1,8 +1,10 @@
 // The browser benchmark (bench.html): the same work as the criterion benchmarks, timed in this
-// browser's WebAssembly. Prints JSON into #result and the console.
+// browser's WebAssembly. Prints JSON into #result and the console. The single analyses run on
+// the full module (the first screen's has no step, Bode, poles, influence or locus door); the
+// panel's frame runs on the first screen's module, as on the instrument (benchPanel.ts).
 import { runPeer } from './bench/peer';
-import { errorMessage, loadCore, loadLabCore } from './core';
-import type { Core, LocusRequest, Description } from './core';
+import { errorMessage, loadLabCore } from './core';
+import type { Description, LabCore, LocusRequest } from './core';
 import { benchPanelFrame } from './benchPanel';
 
 /** Result of one benchmark: per-call times in milliseconds. */
@@ -93,7 +95,7 @@ function bench(name: string, batches: number, run: () => unknown): BenchResult {
   };
 }
 
-function runAll(core: Core, batches: number): BenchResult[] {
+function runAll(core: LabCore, batches: number): BenchResult[] {
   const frequencies = Float64Array.from({ length: 1000 }, (_, i) => 10 ** (-2 + (5 * i) / 999));
   return [
     bench('step_3_states_10000_samples', batches, () => core.step(THREE_STATE)),
@@ -113,7 +115,7 @@ const peer = query.has('peer');
 
 const run: Promise<unknown> = peer
   ? loadLabCore().then((lab) => runPeer(lab, query.has('quick')))
-  : loadCore().then(async (core) => ({
+  : loadLabCore().then(async (core) => ({
       user_agent: navigator.userAgent,
       benchmarks: runAll(core, batches),
       frame: await benchPanelFrame(Math.max(30, 4 * batches)),

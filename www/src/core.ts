@@ -78,8 +78,9 @@ export function instantiateCore(module: WebAssembly.Module): Promise<void> {
   return instantiated.then(() => undefined);
 }
 
-/** The functions the worker calls on the first screen's core (after `instantiateCore`). */
-export { frame, influence, locus, sweep } from '../pkg/servodyn.js';
+/** The function the worker calls on the first screen's core (after `instantiateCore`): the
+ *  deferred views of a frame. */
+export { frame } from '../pkg/servodyn.js';
 
 /** Instantiate the core from an already compiled `module` (once per realm); its functions,
  *  counted. Marks `servodyn:core-ready` when done. */

@@ -5,27 +5,21 @@
 use js_sys::Function;
 use wasm_bindgen::prelude::*;
 
-#[cfg(feature = "lab")]
 use super::arrays::MotionArrays;
 use super::from_js;
 use super::js_error;
 use super::progress::JsProgress;
-use super::records::to_js;
 use super::system::described;
-#[cfg(feature = "lab")]
+use super::to_js;
 use crate::analysis::figures::{figures as design_figures, FigureDefinitions};
-#[cfg(feature = "lab")]
 use crate::analysis::motion::{commanded_motion, motion_grid};
 use crate::analysis::requests::{InfluenceRequest, LocusRequest, SweepRequest};
-use crate::description::TfSpec;
-#[cfg(feature = "lab")]
 use crate::models::input::InputSignal;
 
 /// Every dynamic figure of the design (input → displacement): t_r, a_max, ν_r, ν_c, ζ, ω_n,
 /// margins, the per-characteristic figures, stability, each figure either
 /// `{status: "defined", value}` or `{status: "undefined", reason}`, plus the definitions used
 /// (`definitions` overrides [`FigureDefinitions::default`] field by field).
-#[cfg(feature = "lab")]
 #[wasm_bindgen(js_name = figures, unchecked_return_type = "Figures")]
 pub fn figures(
     #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
@@ -94,7 +88,6 @@ pub fn locus(
 /// `{t, displacement, velocity?, acceleration?}` (`Float64Array`s; a derivative that would be
 /// improper is `null`), computed by [`commanded_motion`] on the description's grid (`t_end`
 /// with `n` or `dt`) or else on the core's [`motion_grid`].
-#[cfg(feature = "lab")]
 #[wasm_bindgen(js_name = motion, unchecked_return_type = "MotionArrays")]
 pub fn motion(
     #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
@@ -110,19 +103,4 @@ pub fn motion(
     to_js(&MotionArrays::from(
         &commanded_motion(&sys, &signal, grid).map_err(js_error)?,
     ))
-}
-
-/// The design's transfer function `{num, den, delay}` (coefficients highest power first, delay
-/// in s), converted from its state-space realisation, for typesetting the result of a chain.
-#[wasm_bindgen(js_name = transferFunction, unchecked_return_type = "TfSpec")]
-pub fn transfer_function(
-    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
-) -> Result<JsValue, JsError> {
-    let (_, sys) = described(description)?;
-    let tf = sys.to_transfer_function().map_err(js_error)?;
-    to_js(&TfSpec {
-        num: tf.num().coeffs().to_vec(),
-        den: tf.den().coeffs().to_vec(),
-        delay: tf.delay(),
-    })
 }

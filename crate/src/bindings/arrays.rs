@@ -6,9 +6,10 @@
 // not built by any binding, but their TypeScript declarations are still emitted for the UI.
 #![cfg_attr(not(feature = "lab"), allow(dead_code))]
 
-use js_sys::{Float64Array, Uint32Array};
+use js_sys::{Float64Array, Object, Reflect, Uint32Array};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
+use wasm_bindgen::{JsError, JsValue};
 
 use crate::analysis::motion::Motion;
 use crate::data::{
@@ -433,4 +434,27 @@ impl From<&Progress<'_>> for FitProgress {
             size: p.size,
         }
     }
+}
+
+/// A plain JS object whose fields are `Float64Array` copies of the given slices.
+fn arrays(fields: &[(&str, &[f64])]) -> Result<JsValue, JsError> {
+    let object = Object::new();
+    for (name, values) in fields {
+        Reflect::set(
+            &object,
+            &JsValue::from_str(name),
+            &Float64Array::from(*values),
+        )
+        .map_err(|_| JsError::new("could not build the result object"))?;
+    }
+    Ok(object.into())
+}
+
+/// Like [`arrays`], leaving out the fields that are `None` (e.g. an improper derivative).
+pub(super) fn present_arrays(fields: &[(&str, Option<&[f64]>)]) -> Result<JsValue, JsError> {
+    let present: Vec<(&str, &[f64])> = fields
+        .iter()
+        .filter_map(|(name, values)| values.map(|v| (*name, v)))
+        .collect();
+    arrays(&present)
 }

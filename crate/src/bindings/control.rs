@@ -14,7 +14,7 @@ use super::from_js;
 use super::js_error;
 #[cfg(feature = "lab")]
 use super::progress::JsProgress;
-use super::records::to_js;
+use super::to_js;
 #[cfg(feature = "lab")]
 use crate::control::claims::ComparisonRequest;
 #[cfg(feature = "lab")]

@@ -18,7 +18,7 @@ use std::collections::HashMap;
 
 use super::arrays::{ComparisonArrays, ImportedTable, MeasuredRecord};
 use super::guard::floats;
-use super::records::to_js;
+use super::to_js;
 use super::{from_js, js_error};
 use crate::data::measurement::trajectory_figures;
 use crate::data::{

@@ -6,7 +6,7 @@ use js_sys::Function;
 use wasm_bindgen::prelude::*;
 
 use super::progress::JsProgress;
-use super::records::to_js;
+use super::to_js;
 use super::{from_js, js_error};
 use crate::control::request::LoopRequest;
 use crate::exercise::{attainability_with_progress, evaluate, Exercise};

@@ -9,7 +9,7 @@ use super::data::{kept_measurement, measured};
 use super::from_js;
 use super::js_error;
 use super::progress::JsProgress;
-use super::records::to_js;
+use super::to_js;
 use crate::frame::DesignFitProblem;
 use crate::identify::{identify, FitProblem};
 use crate::models::pneumatic;

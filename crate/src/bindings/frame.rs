@@ -4,9 +4,8 @@
 use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
-use super::arrays::{FrequencyResponseArrays, NyquistResponseArrays};
-use super::records::to_js;
-use super::time::present_arrays;
+use super::arrays::{present_arrays, FrequencyResponseArrays, NyquistResponseArrays};
+use super::to_js;
 use super::{from_js, js_error};
 use crate::frame::{Frame, FrameRequest, TimeView};
 

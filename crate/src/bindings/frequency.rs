@@ -3,12 +3,10 @@
 use wasm_bindgen::prelude::*;
 
 use super::arrays::FrequencyResponseArrays;
-#[cfg(feature = "lab")]
 use super::arrays::NyquistResponseArrays;
-use super::records::to_js;
+use super::to_js;
 use super::{js_error, system::described};
 use crate::lti::frequency_response::frequency_response;
-#[cfg(feature = "lab")]
 use crate::lti::nyquist::{nyquist_response, DEFAULT_INDENT_RADIUS};
 
 /// Bode data at the description's frequencies (`w`, or `w_min`/`w_max`/`n_w`; automatic when
@@ -28,7 +26,6 @@ pub fn bode(
 /// imaginary-axis poles with the core's default radius. Returns `{ s_re, s_im, re, im }`
 /// (`Float64Array`s): the contour point `s` and `G(s)`, and `encirclements`, the net clockwise
 /// encirclements of −1 ([`crate::lti::nyquist::NyquistResponse::encirclements`]).
-#[cfg(feature = "lab")]
 #[wasm_bindgen(js_name = nyquist, unchecked_return_type = "NyquistResponseArrays")]
 pub fn nyquist(
     #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,

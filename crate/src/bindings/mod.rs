@@ -29,6 +29,18 @@
 //! `Record`. Records whose series cross as `Float64Array`s have a wire form in [`arrays`].
 //! No TypeScript is written by hand.
 
+// What the page's first screen calls is compiled into both modules: the frame, the catalogue
+// and the few calls of its controls (a chain's transfer function, the loss-flow correction, the
+// tuning rule). Everything else needs the feature `lab` (on by default), which the page's first
+// module is built without; the full module, fetched when the page is idle or a job first needs
+// it, has everything (scripts/build-wasm.sh; README, "Weight and load time"):
+// - the background families (sweeps, influence tables, root loci; ≈ 46 kB gzip of the first
+//   module), which the panel's worker runs on the full module (www/src/instrument/jobs.ts);
+// - measured data and identification, the optimiser, exercises;
+// - the per-analysis calls the instrument's frame replaced and the benchmark pages use (step,
+//   impulse, Bode, Nyquist, step metrics, margins, poles, zeros, figures, motion, the drive
+//   simulation, the loop's systems), and the calls that mirror whole CLI commands.
+#[cfg(feature = "lab")]
 mod analysis;
 mod arrays;
 mod control;
@@ -39,30 +51,25 @@ mod exercise;
 #[cfg(feature = "lab")]
 mod fit;
 mod frame;
+#[cfg(feature = "lab")]
 mod frequency;
 mod guard;
 mod models;
+#[cfg(feature = "lab")]
 mod progress;
+#[cfg(feature = "lab")]
 mod records;
 mod system;
+#[cfg(feature = "lab")]
 mod time;
 
-pub use analysis::{influence, locus, sweep, transfer_function};
 pub use control::{loss_flow, tune_controller};
-#[cfg(feature = "lab")]
-pub use exercise::JsExercise;
 pub use frame::frame;
-pub use frequency::bode;
 pub use models::catalogue;
-pub use records::{margins, poles, step_info};
-pub use time::step;
-// What the web page's first screen does not use (feature `lab`, on by default): measured data
-// and identification, the optimiser, the calls that mirror whole CLI commands, and the
-// per-analysis calls the instrument's frame replaced (figures, motion, Nyquist, zeros, the drive
-// simulation, the loop's systems; ≈ 8 kB gzip). The page's first module is built without it;
-// the full module has everything (scripts/build-wasm.sh).
+pub use system::transfer_function;
+
 #[cfg(feature = "lab")]
-pub use analysis::{figures, motion};
+pub use analysis::{figures, influence, locus, motion, sweep};
 #[cfg(feature = "lab")]
 pub use control::{compare_designs, control_laws, control_loop, loop_systems, optimize_design};
 #[cfg(feature = "lab")]
@@ -72,19 +79,20 @@ pub use data::{
     simulated_figures,
 };
 #[cfg(feature = "lab")]
+pub use exercise::JsExercise;
+#[cfg(feature = "lab")]
 pub use fit::{fit, kept_fit_design, lpm_parameters};
 #[cfg(feature = "lab")]
-pub use frequency::nyquist;
+pub use frequency::{bode, nyquist};
 #[cfg(feature = "lab")]
 pub use models::simulate;
 #[cfg(feature = "lab")]
-pub use records::analyze;
+pub use records::{analyze, margins, poles, step_info, zeros};
 #[cfg(feature = "lab")]
-pub use records::zeros;
-#[cfg(feature = "lab")]
-pub use time::impulse;
+pub use time::{impulse, step};
 
 use serde::de::DeserializeOwned;
+use serde::Serialize;
 use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::{JsError, JsValue};
 
@@ -123,4 +131,11 @@ fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError
     let value: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| JsError::new(&format!("invalid {what}: {e}")))?;
     crate::parse::from_value(what, value).map_err(js_error)
+}
+
+/// Serialise as plain JS objects and arrays, `None` as `null` (JSON-compatible mode).
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&format!("could not convert the result: {e}")))
 }

@@ -9,7 +9,7 @@ use super::arrays::DriveTrajectories;
 use super::from_js;
 #[cfg(feature = "lab")]
 use super::js_error;
-use super::records::to_js;
+use super::to_js;
 use crate::catalogue::catalogue as vocabulary;
 #[cfg(feature = "lab")]
 use crate::models::description::{Simulation, SimulationRequest};

@@ -7,11 +7,8 @@
 use js_sys::{Function, Reflect};
 use wasm_bindgen::{JsError, JsValue};
 
-#[cfg(feature = "lab")]
 use super::arrays::FitProgress;
-#[cfg(feature = "lab")]
-use super::records::to_js;
-#[cfg(feature = "lab")]
+use super::to_js;
 use crate::optimize::{Control, Progress};
 
 /// Adapts an optional JS callback to the core's `FnMut(&Progress) -> Control` (and to the
@@ -30,7 +27,6 @@ impl JsProgress {
     }
 
     /// Forward one progress record; cancel when the callback answers truthy or throws.
-    #[cfg(feature = "lab")]
     pub(super) fn report(&mut self, progress: &Progress) -> Control {
         let Some(callback) = &self.callback else {
             return Control::Continue;

@@ -2,18 +2,15 @@
 //! poles and zeros.
 
 use num_complex::Complex64;
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, system};
+use super::{js_error, system, to_js};
 use crate::lti::margins::{bandwidth, margins as loop_margins};
 use crate::lti::step_metrics::{exact_step_info, StepThresholds};
 use crate::lti::{DcGain, Stability};
-#[cfg(feature = "lab")]
 use crate::report::analyze as report;
 use crate::report::MarginsReport;
 
-#[cfg(feature = "lab")]
 /// Every standard analysis of the description at once (the CLI's `servodyn analyze` output):
 /// poles, zeros, DC gain, stability, step response and metrics, Bode data, margins, bandwidth,
 /// resonance. Bulk samples are plain number arrays here.
@@ -75,7 +72,6 @@ pub fn poles(
 }
 
 /// Transmission zeros as `[re, im]` pairs, sorted by real then imaginary part.
-#[cfg(feature = "lab")]
 #[wasm_bindgen(js_name = zeros, unchecked_return_type = "ComplexPair[]")]
 pub fn zeros(
     #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
@@ -86,11 +82,4 @@ pub fn zeros(
 
 fn pairs(values: &[Complex64]) -> Vec<[f64; 2]> {
     values.iter().map(|z| [z.re, z.im]).collect()
-}
-
-/// Serialise as plain JS objects and arrays, `None` as `null` (JSON-compatible mode).
-pub(super) fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| JsError::new(&format!("could not convert the result: {e}")))
 }

@@ -14,7 +14,8 @@ extern "C" {
 }
 
 use super::js_error;
-use crate::description::Description;
+use super::to_js;
+use crate::description::{Description, TfSpec};
 use crate::lti::StateSpace;
 
 /// Read a JS `Description`. Numbers cross as `f64` unchanged (NaN included), so the core's
@@ -48,4 +49,19 @@ pub(super) fn described(value: JsValue) -> Result<(Description, StateSpace), JsE
     let description = description(value)?;
     let sys = description.state_space().map_err(js_error)?;
     Ok((description, sys))
+}
+
+/// The design's transfer function `{num, den, delay}` (coefficients highest power first, delay
+/// in s), converted from its state-space realisation, for typesetting the result of a chain.
+#[wasm_bindgen(js_name = transferFunction, unchecked_return_type = "TfSpec")]
+pub fn transfer_function(
+    #[wasm_bindgen(unchecked_param_type = "Description")] description: JsValue,
+) -> Result<JsValue, JsError> {
+    let (_, sys) = described(description)?;
+    let tf = sys.to_transfer_function().map_err(js_error)?;
+    to_js(&TfSpec {
+        num: tf.num().coeffs().to_vec(),
+        den: tf.den().coeffs().to_vec(),
+        delay: tf.delay(),
+    })
 }

@@ -1,13 +1,11 @@
 //! Time responses: `step` and `impulse`, samples as `Float64Array`s.
 
-use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
 use super::arrays::TimeResponseArrays;
-use super::records::to_js;
+use super::to_js;
 use super::{js_error, system::described};
 use crate::lti::time_grid::TimeGrid;
-#[cfg(feature = "lab")]
 use crate::lti::time_response::impulse_response;
 use crate::lti::time_response::{step_response, TimeResponse};
 use crate::lti::StateSpace;
@@ -21,7 +19,6 @@ pub fn step(
     respond(description, step_response)
 }
 
-#[cfg(feature = "lab")]
 /// Unit-impulse response (the Dirac part of a feed-through left out), grid as for [`step`].
 /// Returns `{ t, y }`.
 #[wasm_bindgen(js_name = impulse, unchecked_return_type = "TimeResponseArrays")]
@@ -39,27 +36,4 @@ fn respond(
     let grid = description.time_grid(&sys).map_err(js_error)?;
     let r = response(&sys, grid).map_err(js_error)?;
     to_js(&TimeResponseArrays::from(&r))
-}
-
-/// A plain JS object whose fields are `Float64Array` copies of the given slices.
-fn arrays(fields: &[(&str, &[f64])]) -> Result<JsValue, JsError> {
-    let object = Object::new();
-    for (name, values) in fields {
-        Reflect::set(
-            &object,
-            &JsValue::from_str(name),
-            &Float64Array::from(*values),
-        )
-        .map_err(|_| JsError::new("could not build the result object"))?;
-    }
-    Ok(object.into())
-}
-
-/// Like [`arrays`], leaving out the fields that are `None` (e.g. an improper derivative).
-pub(super) fn present_arrays(fields: &[(&str, Option<&[f64]>)]) -> Result<JsValue, JsError> {
-    let present: Vec<(&str, &[f64])> = fields
-        .iter()
-        .filter_map(|(name, values)| values.map(|v| (*name, v)))
-        .collect();
-    arrays(&present)
 }

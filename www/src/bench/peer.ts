@@ -1,6 +1,6 @@
 // The peer benchmark's workloads W1–W8 (tests/fixtures/peer/PEER.md) in this browser's
 // WebAssembly, through the core's doors on the full module (the one the page's heavy jobs run
-// on; the first screen's module leaves out Nyquist, zeros and the drive simulation), timed by
+// on; the first screen's module has the frame but none of these single analyses), timed by
 // the peer's rule.
 // `bench.html?peer` runs them; scripts/peer-bench.mjs reads the JSON and forms the ratios.
 //

@@ -3,8 +3,9 @@
 // the comparison with a measured record and identification; the worker keeps the imported
 // record, so the page never holds its table). Each worker is started with a WebAssembly module the page compiled (see
 // core.ts), so each module is downloaded and compiled once per page: the first screen's
-// (`core`), or for the optimiser, CSV import and the fit the full one (`lab`, fetched on first
-// use). A client owns one worker, started on its first job; each kind of job keeps only its
+// (`core`: the deferred views of a frame), or for sweeps, influence tables, loci, the optimiser,
+// CSV import and the fit the full one (`lab`, fetched on first use). A client owns one worker
+// per module, each started on its first job (the first screen's at once); each kind of job keeps only its
 // latest request, an older reply is ignored (its promise never settles), and `cancel`
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
@@ -137,11 +138,36 @@ interface Waiting {
   progress?: ((p: unknown) => void) | undefined;
 }
 
-/** A client whose worker runs module `variant` (`lab` for import, fit and optimise); `onBusy`
+/** Jobs that only the full module can run (the first screen's is built without them: README,
+ *  "Weight and load time"). A client of the first screen's module sends them to a second worker
+ *  of the full module, started on the first of them. */
+const FULL_MODULE_JOBS: ReadonlySet<JobKind> = new Set<JobKind>(['sweep', 'influence', 'locus', 'optimise', 'import', 'compare', 'fit', 'score']);
+
+/** A client for module `variant` (`lab` for import, fit, optimise and exercises); `onBusy`
  *  hears the number of pending jobs. A client of the first screen's module starts its worker at
  *  once, so that the worker loads while the page draws its first frame (whose figures are its
- *  first job); a client of the full module starts it on its first job. */
+ *  first job), and runs the jobs of `FULL_MODULE_JOBS` on a worker of the full module, started
+ *  (and the module fetched, if the page has not yet) on the first of them; a client of the full
+ *  module starts its one worker on its first job. */
 export function createJobClient(onBusy: (busy: number) => void = () => undefined, variant: CoreKind = 'core'): JobClient {
+  if (variant === 'lab') return workerClient(onBusy, 'lab');
+  let full: JobClient | undefined;
+  const busy = (): void => onBusy(first.pending() + (full?.pending() ?? 0));
+  const first = workerClient(busy, 'core');
+  return {
+    run: (kind, request, onProgress) =>
+      (FULL_MODULE_JOBS.has(kind) ? (full ??= workerClient(busy, 'lab')) : first).run(kind, request, onProgress),
+    cancel: () => {
+      first.cancel();
+      full?.cancel();
+    },
+    pending: () => first.pending() + (full?.pending() ?? 0),
+  };
+}
+
+/** A client of one worker running module `variant`, started at once for the first screen's
+ *  module and on the first job for the full one. */
+function workerClient(onBusy: (busy: number) => void, variant: CoreKind): JobClient {
   let worker: Promise<Worker> | undefined;
   let nextId = 1;
   const latest = new Map<JobKind, number>();

@@ -3,11 +3,12 @@
 // assisted optimisation, CSV import (a File's byte stream pushed chunk by chunk through the core's
 // csvImport*, the table kept in the core's memory: csvImportKeep), the kept record's comparison
 // with the instrument's design and identification. Its first message is the WebAssembly module the page compiled
-// (core.ts): the first screen's, or the full one (`lab`) for the optimiser, CSV import and the
-// fit, whose glue is loaded only then. Nothing is downloaded or compiled again here. Each job's
+// (core.ts): the first screen's (the deferred views of a frame), or the full one (`lab`) for
+// sweeps, influence tables, loci, the optimiser, CSV import and the fit, whose glue is loaded
+// only then. Nothing is downloaded or compiled again here. Each job's
 // replies echo its id, so the client (jobs.ts) can drop stale answers.
 import type { CoreKind, LabCore } from '../core';
-import { errorMessage, frame, influence, instantiateCore, locus, startLabCore, sweep } from '../core';
+import { errorMessage, frame, instantiateCore, startLabCore } from '../core';
 import { NO_RECORD, type Count, type FromWorker, type JobKind, type Jobs, type ToWorker } from './jobs';
 
 /** Why a job of the full module fails on a worker of the first screen's. */
@@ -28,11 +29,17 @@ const post = (reply: FromWorker): void => (self as unknown as Worker).postMessag
 /** Whether the core keeps an imported record (the last import that succeeded). */
 let kept = false;
 
+/** The full core, or the error of a job sent to a worker of the first screen's module. */
+function full(lab: Instance): LabCore {
+  if (!lab) throw new Error(FULL_ONLY);
+  return lab;
+}
+
 /** The full core with a kept record, or the error the page answers by importing its file again. */
 function withRecord(lab: Instance): LabCore {
-  if (!lab) throw new Error(FULL_ONLY);
+  const core = full(lab);
   if (!kept) throw new Error(NO_RECORD);
-  return lab;
+  return core;
 }
 
 /** Stream `file` through the core's import (csvImportStart/Push), the table kept in the core
@@ -92,22 +99,18 @@ function counted(progress: (p: Count) => void): (done: number, total: number) =>
 // progress callbacks never ask the core to stop (they return false).
 const HANDLERS: { [K in JobKind]: Handler<K> } = {
   simulate: (lab, request) => (lab ?? { frame }).frame(request),
-  sweep: (lab, request, progress) => (lab ?? { sweep }).sweep(request, counted(progress)),
-  influence: (lab, request, progress) => (lab ?? { influence }).influence(request, counted(progress)),
-  locus: (lab, request, progress) => (lab ?? { locus }).locus(request, counted(progress)),
+  sweep: (lab, request, progress) => full(lab).sweep(request, counted(progress)),
+  influence: (lab, request, progress) => full(lab).influence(request, counted(progress)),
+  locus: (lab, request, progress) => full(lab).locus(request, counted(progress)),
   figures: (lab, request) => (lab ?? { frame }).frame(request),
   optimise: (lab, request, progress) => {
-    if (!lab) throw new Error(FULL_ONLY);
-    return lab.optimizeDesign(request, (p) => {
+    return full(lab).optimizeDesign(request, (p) => {
       progress({ iteration: p.iteration, evaluations: p.evaluations, best_value: p.best_value });
       return false;
     }) as Jobs['optimise']['result'];
   },
   import: importFile,
-  score: (lab, { text, design }) => {
-    if (!lab) throw new Error(FULL_ONLY);
-    return exerciseOf(lab, text).evaluate(design);
-  },
+  score: (lab, { text, design }) => exerciseOf(full(lab), text).evaluate(design),
   compare: (lab, { mapping, window, request }) => withRecord(lab).keptCompareDesign(mapping, window, request),
   fit: (lab, { mapping, window, problem }, progress) =>
     withRecord(lab).keptFitDesign(mapping, window, problem, (p) => {
