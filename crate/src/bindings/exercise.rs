@@ -15,7 +15,7 @@ use std::collections::HashMap;
 use std::rc::Rc;
 
 use super::progress::JsProgress;
-use super::records::to_js;
+use super::to_js;
 use super::{from_js, js_error};
 use crate::control::request::LoopRequest;
 use crate::exercise::{attainability_with_progress, evaluate, Exercise};
