@@ -111,6 +111,18 @@ try {
     opening = await fragmentFields(page);
   });
 
+  await check('the first figures do not wait for the worker: with its messages held back they are numbers at the mark', async () => {
+    const held = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    // Messages to any Web Worker are dropped, so nothing the worker would compute can arrive.
+    await held.addInitScript(() => { Worker.prototype.postMessage = function () {}; });
+    const p = await held.newPage();
+    await p.goto(app, { waitUntil: 'load' });
+    await p.waitForFunction(() => performance.getEntriesByName('servodyn:first-figures').length > 0, null, { timeout: 20000 });
+    const values = await p.$$eval('#key-figures .key-figure:not(.alarm):not([hidden]) .value', (els) => els.map((e) => e.textContent ?? ''));
+    assert(values.length >= 3 && values.every((v) => /\d/.test(v)), `key figures at the mark: ${JSON.stringify(values)}`);
+    await held.close();
+  });
+
   await check('URL round trip: an opened project is in the link, and a reload shows it again', async () => {
     stateA = {
       ...defaults,

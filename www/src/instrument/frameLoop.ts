@@ -135,7 +135,10 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     return { t0: t_start, factor: units?.length_factor ?? 1, riseDefinitions: catalogue.figures.response_time };
   };
 
+  /** Whether figures were drawn on this page yet (the first ones are computed on the page). */
+  let figuresShown = false;
   const showFigures = (table: FigureTable): void => {
+    figuresShown = true;
     figures.update(table);
     plots.setFigures(table.figures, markPlacement());
     markFirstFigures();
@@ -157,9 +160,18 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
       outcome?.(null);
       redraw();
       // The deferred figures (dense grids, ≈ 11 ms) come from the worker a frame later, for the
-      // same request; stale ones are dropped. A deferred simulation waits for a pause.
+      // same request; stale ones are dropped. A deferred simulation waits for a pause. The page's
+      // first figures of a linear design are computed here, in the same frame: the worker's
+      // start (≈ 120 ms on a cold load) would otherwise delay them (README, "Weight and load time").
       const views = f.deferred.filter((v) => v !== 'time');
-      if (views.length > 0) {
+      if (views.length > 0 && !figuresShown && !request.nonlinear) {
+        try {
+          const table = core.frame({ ...request, views, interactive: false }).figures;
+          if (table) showFigures(table);
+        } catch (err) {
+          status.textContent = t('status.figures', { message: errorMessage(err) });
+        }
+      } else if (views.length > 0) {
         jobs.run('figures', { ...request, views, interactive: false }).then(
           (w) => { if (w.figures) showFigures(w.figures); },
           (err: unknown) => { status.textContent = t('status.figures', { message: errorMessage(err) }); },
