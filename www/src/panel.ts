@@ -16,7 +16,7 @@ import { figuresView } from './instrument/figuresView';
 import { createDrawers, type Drawers } from './instrument/drawers';
 import { createFrameLoop, type RecordHook } from './instrument/frameLoop';
 import { createJobClient } from './instrument/jobs';
-import { optimiseView } from './instrument/optimiseView';
+import type { OptimiseView } from './instrument/optimiseView';
 import { plotsView } from './instrument/plotsView';
 import type { SweepView } from './instrument/sweepView';
 import { arrangementOf, buildViews, setArrangement } from './instrument/viewsView';
@@ -51,20 +51,26 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
     sweeps: () => sweeps, familyOn: () => familyBox.on, record: () => record.hook,
   });
   const rebuildControls = (): void => { controls.replaceChildren(...controlSections(controlsContext)); };
-  const optimise = optimiseView({
-    core, catalogue, state,
-    applied: () => { rebuildControls(); loop.changed(); },
-  });
-  const optimiseSection = el('section', { class: 'group optimise-drawer', 'aria-label': t('optimise.title') }, optimise.element);
+  // The optimiser's drawer: its code is fetched when the drawer is first opened or the page is
+  // idle after its first figures, whichever comes first (README, "Weight and load time").
+  const optimiseSection = el('section', { class: 'group optimise-drawer', 'aria-label': t('optimise.title') }, t('optimise.loading'));
+  let optimise: OptimiseView | undefined;
+  let optimiseLoading: Promise<void> | undefined;
+  const loadOptimise = (): void => {
+    optimiseLoading ??= import('./instrument/optimiseView').then((m) => {
+      optimise = m.optimiseView({ core, catalogue, state, applied: () => { rebuildControls(); loop.changed(); } });
+      optimiseSection.replaceChildren(optimise.element);
+    }, (err: unknown) => { optimiseSection.textContent = errorMessage(err); });
+  };
   const rebuildAll = (): void => {
     applyTheme(state());
     rebuildControls();
-    drawers.add('optimise', t('optimise.title'), optimiseSection);
+    drawers.add('optimise', t('optimise.title'), optimiseSection, false, loadOptimise);
     drawers.add('measured', t('drawers.measured'), measured, true);
     sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, drawers, status, announce, familyBox });
     drawers.open(arrangementOf(state()).drawer);
   };
-  const controlsContext = { core, catalogue, state, loop, optimise, rebuildControls, rebuildAll, applyTheme: () => applyTheme(state()) };
+  const controlsContext = { core, catalogue, state, loop, refreshOptimise: () => optimise?.refresh(), rebuildControls, rebuildAll, applyTheme: () => applyTheme(state()) };
   root.replaceChildren(controls, drawers.host, views);
   root.classList.add('instrument');
   const rebuild = (): void => {
@@ -75,6 +81,7 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
     loop.changed();
   };
   rebuild();
+  afterFirstFigures(loadOptimise);
   afterFirstFigures(() => void import('./measured/measuredPanel').then((m) => {
     record.hook = m.mountMeasuredPanel(measured, {
       catalogue, state,

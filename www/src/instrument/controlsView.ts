@@ -8,7 +8,6 @@ import type { DesignState, ModelKind, PanelState } from '../panelState';
 import { chainEditor } from './chain';
 import { controlForm, numberField } from './controlForm';
 import type { FrameLoop } from './frameLoop';
-import type { OptimiseView } from './optimiseView';
 import { profileOf } from './profiles';
 import { createTransferFunctionForm } from './transferFunctionForm';
 import { paramSlider, unitOf } from './slider';
@@ -20,7 +19,8 @@ export interface ControlsContext {
   /** The live state (edited in place). */
   state: () => PanelState;
   loop: FrameLoop;
-  optimise: OptimiseView;
+  /** Re-list the optimiser's parameters (model or law changed; nothing before its code loaded). */
+  refreshOptimise: () => void;
   /** Rebuild the controls only (law changed, correction applied). */
   rebuildControls: () => void;
   /** Rebuild controls and views (model or units changed). */
@@ -138,7 +138,7 @@ export function controlSections(ctx: ControlsContext): HTMLElement[] {
   const state = ctx.state();
   const profile = profileOf(ctx.catalogue, state.model);
   const sections = [modelSection(ctx)];
-  ctx.optimise.refresh();
+  ctx.refreshOptimise();
   sections.push(
     designSection(ctx, profile),
     commandSection(ctx, profile),

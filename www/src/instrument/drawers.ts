@@ -16,8 +16,9 @@ export interface Drawers {
   /** Where the open drawer is shown. */
   readonly host: HTMLElement;
   /** Add (or replace) a drawer; it opens at once if the state asked for it. A `wide` drawer
-   *  takes half the width (work with its own plots and tables: measured data, exercises). */
-  add(key: DrawerKey, label: string, content: HTMLElement, wide?: boolean): void;
+   *  takes half the width (work with its own plots and tables: measured data, exercises).
+   *  `opened` runs the first time the drawer is shown (a drawer whose code loads then). */
+  add(key: DrawerKey, label: string, content: HTMLElement, wide?: boolean, opened?: () => void): void;
   /** Take a drawer away (its tab too); the state's wish stays for when it comes back. */
   remove(key: DrawerKey): void;
   /** Open `key` (null: close); a key not added yet opens when it is added. */
@@ -34,7 +35,7 @@ export function createDrawers(changed: (key: DrawerKey | null) => void): Drawers
   const body = el('div', { class: 'drawer-body' });
   const host = el('section', { class: 'drawer', id: 'drawer', hidden: true, 'aria-labelledby': 'drawer-title' },
     el('div', { class: 'drawer-head' }, title, close), body);
-  const entries = new Map<DrawerKey, { label: string; content: HTMLElement; tab: HTMLElement; wide: boolean }>();
+  const entries = new Map<DrawerKey, { label: string; content: HTMLElement; tab: HTMLElement; wide: boolean; opened?: () => void }>();
   let wanted: DrawerKey | null = null;
 
   const show = (): void => {
@@ -45,6 +46,9 @@ export function createDrawers(changed: (key: DrawerKey | null) => void): Drawers
       e.content.hidden = key !== wanted;
     });
     if (entry) title.textContent = entry.label;
+    const opened = entry?.opened;
+    if (entry) delete entry.opened;
+    opened?.();
     // The grid gives the drawer the controls' place (styles.css: .drawer-open, .drawer-wide).
     host.closest('.instrument')?.classList.toggle('drawer-open', entry !== undefined);
     host.closest('.instrument')?.classList.toggle('drawer-wide', entry?.wide === true);
@@ -71,14 +75,14 @@ export function createDrawers(changed: (key: DrawerKey | null) => void): Drawers
       entries.delete(key);
       show();
     },
-    add: (key, label, content, wide = false) => {
+    add: (key, label, content, wide = false, opened) => {
       const old = entries.get(key);
       if (old?.content === content) return;
       old?.content.remove();
       const tab = el('button', { type: 'button', class: 'drawer-tab', id: `drawer-tab-${key}`, 'aria-controls': 'drawer', 'aria-expanded': 'false' }, label);
       tab.addEventListener('click', () => userOpens(wanted === key ? null : key));
       content.dataset['drawer'] = key;
-      entries.set(key, { label, content, tab, wide });
+      entries.set(key, { label, content, tab, wide, ...(opened ? { opened } : {}) });
       if (old) old.tab.replaceWith(tab);
       else tabs.append(tab);
       // Tabs in the fixed order of the state's vocabulary, whenever each was added.

@@ -10,6 +10,7 @@ import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { t } from '../i18n';
+import '../i18n/en-optimise';
 import type { PanelState } from '../panelState';
 import { axis, PALETTE } from '../plots/theme';
 import { loopRequest, plantParameters, setDesignValue } from './design';

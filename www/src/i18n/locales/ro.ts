@@ -120,6 +120,7 @@ const locale: Locale = {
     'sweep.progressLabel': 'Progresul variației, tabelului de influență și locului rădăcinilor',
 
     'optimise.title': 'Optimizare',
+    'optimise.loading': 'Se încarcă optimizatorul…',
     'optimise.objective.itae': 'ITAE ∫t·|e|',
     'optimise.objective.ise': 'ISE ∫e²',
     'optimise.objective.rise_time': 'timp de creștere',
