@@ -5,7 +5,6 @@
 // The app's styles, so the panel lays out and draws as it does on the instrument's page.
 import 'uplot/dist/uPlot.min.css';
 import './styles.css';
-import './measured/measured.css';
 import { coreCalls, loadCore } from './core';
 import { frameRequest } from './instrument/design';
 import { definitionsOf } from './instrument/figuresView';

@@ -2,7 +2,6 @@
 // autosave, project files, sharing, service worker); the measured record is a drawer of the panel.
 import 'uplot/dist/uPlot.min.css';
 import './styles.css';
-import './measured/measured.css';
 
 import { mountPanel } from './panel';
 import { startPlatform } from './platform/app';

@@ -6,7 +6,6 @@
 // exercise's id in this page's storage.
 import 'uplot/dist/uPlot.min.css';
 import '../styles.css';
-import '../measured/measured.css';
 import '../platform/platform.css';
 import './exercise.css';
 

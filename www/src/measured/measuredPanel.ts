@@ -6,14 +6,15 @@
 // parameters of that design (drive or block chain), which the instrument then takes. The page
 // holds only the summary and the decimated overlay. A failed import or computation shows the
 // core's message and leaves everything the user had in place.
-// Its styles (measured.css) are loaded by the pages' entries with the panel's own: a lazily loaded
-// chunk's stylesheet would be a <link> that a host page's strict CSP blocks (the custom element
-// inlines every sheet).
+// Its styles (measured.css) come with this module and are applied as a constructed sheet
+// (lazyStyles.ts), which a host page's strict CSP allows.
+import css from './measured.css?inline';
 
 import type { Catalogue, DesignComparison, FrameRequest, TableSummary } from '../core';
 import { errorMessage } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
+import { adoptStyles } from '../lazyStyles';
 import { coreText, t } from '../i18n';
 import '../i18n/en-measured';
 import { plantParameters, setDesignValue } from '../instrument/design';
@@ -48,6 +49,7 @@ interface Kept {
 
 /** Fill `root` (a section of the instrument) with the record's controls. */
 export function mountMeasuredPanel(root: HTMLElement, host: MeasuredHost): RecordHook {
+  adoptStyles(root, css);
   const worker = createJobClient(undefined, 'lab');
   let kept: Kept | null = null;
   let comparison: DesignComparison | null = null;

@@ -5,7 +5,6 @@
 // its own URL follows the design, so reloading the frame keeps it.
 import 'uplot/dist/uPlot.min.css';
 import '../styles.css';
-import '../measured/measured.css';
 import './platform.css';
 
 import { loadCore } from '../core';
