@@ -7,7 +7,7 @@ import type { Catalogue, Core, DisplayUnits, FigureTable, Frame, FrameRequest, F
 import { errorMessage } from '../core';
 import { t } from '../i18n';
 import type { DesignState, PanelState } from '../panelState';
-import { markFirstFigures } from '../platform/firstFigures';
+import { markFirstFigures, whenFirstFigures } from '../platform/firstFigures';
 import { designDescription, frameRequest } from './design';
 import { definitionsOf, type figuresView } from './figuresView';
 import type { Count, JobClient } from './jobs';
@@ -227,16 +227,28 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     );
   };
 
+  /** The work after a pause. Before the page's first figures are painted it waits for them:
+   *  the worker's start and its answers would compete with the first paint. */
+  let painted = false;
+  let waiting = false;
+  const background = (): void => {
+    waiting = !painted;
+    if (waiting) return;
+    simulate();
+    families();
+    ctx.record()?.designChanged();
+  };
+  whenFirstFigures(() => {
+    painted = true;
+    if (waiting) background();
+  });
+
   return {
     changed: (heavy = true) => {
       if (frame === 0) frame = requestAnimationFrame(compute);
       if (!heavy) return;
       window.clearTimeout(jobTimer);
-      jobTimer = window.setTimeout(() => {
-        simulate();
-        families();
-        ctx.record()?.designChanged();
-      }, PAUSE_MS);
+      jobTimer = window.setTimeout(background, PAUSE_MS);
     },
     request: () => {
       try {

@@ -1,7 +1,9 @@
 // The moment a visitor first sees the instrument working: the first plots and figures are on
 // screen. It is marked as `performance.mark('servodyn:first-figures')` (read by the load
 // benchmark, scripts/bench-load.mjs, and by any tool), and what is not needed for the first
-// screen (the service worker's app-shell cache) waits for it and for an idle moment.
+// screen waits for it: the panel's background jobs (the worker's start) for the mark itself;
+// the code of closed drawers, the full module and the service worker's app-shell cache for the
+// mark and an idle moment.
 
 /** Name of the performance mark. */
 export const FIRST_FIGURES = 'servodyn:first-figures';
@@ -21,12 +23,16 @@ export function markFirstFigures(): void {
 
 /** Run `work` once the first figures are marked (or MARK_TIMEOUT_MS passed) and the page is idle. */
 export function afterFirstFigures(work: () => void): void {
-  const idle = (): void => {
+  whenFirstFigures(() => {
     if ('requestIdleCallback' in window) requestIdleCallback(work, { timeout: 2000 });
     else setTimeout(work, 200);
-  };
+  });
+}
+
+/** Run `work` as soon as the first figures are marked (or MARK_TIMEOUT_MS passed). */
+export function whenFirstFigures(work: () => void): void {
   if (performance.getEntriesByName(FIRST_FIGURES).length > 0) {
-    idle();
+    work();
     return;
   }
   let done = false;
@@ -35,7 +41,7 @@ export function afterFirstFigures(work: () => void): void {
     done = true;
     observer.disconnect();
     clearTimeout(timer);
-    idle();
+    work();
   };
   const observer = new PerformanceObserver((list) => {
     if (list.getEntriesByName(FIRST_FIGURES).length > 0) once();
