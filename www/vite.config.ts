@@ -52,9 +52,9 @@ export default defineConfig({
       output: {
         // The instrument's code and the English catalogue in one chunk: the catalogue's keys then
         // compress against the same keys in the code (≈ 1.4 kB gzip off the first screen). The
-        // worker and the drawers whose code loads on first use (the optimiser) stay out of it.
+        // worker and the drawers whose code loads on first use (optimiser, sweeps) stay out of it.
         codeSplitting: {
-          groups: [{ name: (id: string) => (/\/www\/src\/(i18n\/(index|en)\.ts|instrument\/|panel\.ts)/.test(id) && !/worker|optimise/.test(id) ? 'panel' : null) }],
+          groups: [{ name: (id: string) => (/\/www\/src\/(i18n\/(index|en)\.ts|instrument\/|panel\.ts)/.test(id) && !/worker|optimise|sweepView/.test(id) ? 'panel' : null) }],
         },
         entryFileNames: (chunk) => (chunk.name === 'servodyn-panel' ? '[name].js' : 'assets/[name]-[hash].js'),
       },

@@ -92,6 +92,7 @@ export const en = {
   'view.roots': 'Root plane',
   'view.figures': 'Figures',
   'view.sweep': 'Sweeps & influence',
+  'sweep.loading': 'Loading the sweeps and the influence table…',
   'view.roots.hint': 'Green: stability field Re s < 0. Blue: the precision field ζ ≥ ζ_min chosen by the core. Lines: locus branches of the first swept parameter.',
 
   // figures and their definitions
@@ -111,20 +112,6 @@ export const en = {
   'figures.marginal': 'Marginally stable: a pole on the imaginary axis (e.g. the integrator of a drive); figures are read from the first characteristic that settles (here {primary}).',
 
   // sweeps and influence
-  'sweep.parameter': 'parameter',
-  'sweep.key': 'Swept parameter {n}',
-  'sweep.values': 'Values of {key}',
-  'sweep.showFamily': 'Show the family of {key} in the plots',
-  'sweep.remove': 'Remove {key}',
-  'sweep.family': 'family',
-  'sweep.add': 'Add parameter',
-  'sweep.overlay': 'Overlay the family of the selected parameter in every plot',
-  'sweep.keysHint': 'Keys as the core names them: A, V, m, b_m … for the motors; b0.K (block 0, parameter K) for a chain. Values in internal units, a dot before decimals, separated by commas or spaces.',
-  'sweep.influence': 'Influence coefficients C = R_PCD / R_PCF',
-  'sweep.influenceHint': 'Relative change of the figure over relative change of the parameter, first to last value. Shaded: the largest |C| of a row (the figure the parameter moves most); outlined: the largest of a column (the parameter that moves the figure most).',
-  'sweep.busy': 'Computing in the background…',
-  'sweep.progress': '{done} / {total} values…',
-  'sweep.progressLabel': 'Progress of the sweep, influence table and locus',
 
   // optimisation and tuning
   'optimise.title': 'Optimise',

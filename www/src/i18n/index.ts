@@ -1,4 +1,4 @@
-// The languages of the UI. `en.ts` (with `en-exercise.ts`, `en-help.ts`, `en-measured.ts`, `en-optimise.ts`) defines every message key with its English text; each file
+// The languages of the UI. `en.ts` (with `en-exercise.ts`, `en-help.ts`, `en-measured.ts`, `en-optimise.ts`, `en-sweep.ts`) defines every message key with its English text; each file
 // in `locales/` is one more language, named by its BCP 47 code (`ro.ts`), typed `Locale` so that
 // a missing or misspelt key does not compile. Only the English catalogue is in the first
 // screen's code; another language's file is fetched (a dynamic import) when a state asks for it.
@@ -10,11 +10,13 @@ import type { enExercise } from './en-exercise';
 import type { enHelp } from './en-help';
 import type { enMeasured } from './en-measured';
 import type { enOptimise } from './en-optimise';
+import type { enSweep } from './en-sweep';
 
 /** A message key of the UI: the first screen's (en.ts), and those of the exercises
  *  (en-exercise.ts), the help overlay (en-help.ts), the measured record (en-measured.ts) and the
- *  optimiser (en-optimise.ts), added to English when their modules load. */
-export type MessageKey = keyof typeof en | keyof typeof enExercise | keyof typeof enHelp | keyof typeof enMeasured | keyof typeof enOptimise;
+ *  optimiser (en-optimise.ts) and the sweeps (en-sweep.ts), added to English when their
+ *  modules load. */
+export type MessageKey = keyof typeof en | keyof typeof enExercise | keyof typeof enHelp | keyof typeof enMeasured | keyof typeof enOptimise | keyof typeof enSweep;
 
 /** One language's catalogue. */
 export interface Locale {

@@ -5,6 +5,7 @@ import type { InfluenceTable } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { t as tr } from '../i18n';
+import '../i18n/en-sweep';
 import { csv, downloadText } from '../plots/export';
 import type { SweepEntry } from '../panelState';
 import type { Count } from './jobs';

@@ -87,6 +87,7 @@ const locale: Locale = {
     'view.roots': 'Planul rădăcinilor',
     'view.figures': 'Indicatori',
     'view.sweep': 'Variații și influență',
+    'sweep.loading': 'Se încarcă variațiile și tabelul de influență…',
     'view.roots.hint': 'Verde: câmpul de stabilitate Re s < 0. Albastru: câmpul de precizie ζ ≥ ζ_min ales de nucleu. Linii: ramurile locului rădăcinilor pentru primul parametru variat.',
 
     'definitions.title': 'Definiții',
