@@ -42,6 +42,10 @@ export const CEILINGS = {
   wasmCopies: 1,
 };
 
+/** Chunks that load on first use or when the page is idle after its first figures (README,
+ *  "Weight and load time"), by the name Vite gives their file: none may be on a first screen. */
+export const LAZY = ['optimiseView', 'sweepView', 'measuredPanel', 'author', 'shortcuts', 'panelExport', 'labCore', 'labModule', 'ro'];
+
 const root = join(fileURLToPath(import.meta.url), '..', '..');
 
 /** Gzip size of a file of `dist` as a static host serves it. */
@@ -98,6 +102,10 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     }
     const wasm = Object.entries(figures.modules);
     check(wasm.length >= 1, `WebAssembly module(s): ${wasm.map(([f, m]) => `${f} ${kB(m.bytes)}, ${kB(m.gzip)} gzip`).join('; ') || 'none'}`);
+    for (const [page, { files }] of Object.entries(figures.pages)) {
+      const lazy = Object.keys(files).filter((f) => LAZY.some((name) => f.startsWith(`assets/${name}-`)));
+      check(lazy.length === 0, `the first screen of ${page} leaves out the code loaded on first use (${LAZY.join(', ')})${lazy.length ? `: it has ${lazy.join(', ')}` : ''}`);
+    }
     const shellWasm = Object.keys(figures.pages['index.html'].files).filter((f) => f.endsWith('.wasm'));
     check(shellWasm.length === 1, `the first screen downloads one module (${shellWasm.join(', ') || 'none'})`);
     const s = figures.standalone;
