@@ -82,11 +82,15 @@ export function instantiateCore(module: WebAssembly.Module): Promise<void> {
 export { frame, influence, locus, sweep } from '../pkg/servodyn.js';
 
 /** Instantiate the core from an already compiled `module` (once per realm); its functions,
- *  counted. Marks `servodyn:core-ready` when done. */
+ *  counted. The catalogue, a constant of the build, is read from the core once per page and
+ *  shared (nobody changes it): the platform and the panel both ask for it on the first screen.
+ *  Marks `servodyn:core-ready` when done. */
 export function startCore(module: WebAssembly.Module): Promise<Core> {
   instantiating ??= instantiateCore(module).then(() => {
     performance.mark('servodyn:core-ready');
-    return counted(wasm);
+    const door = counted(wasm);
+    let catalogue: ReturnType<Core['catalogue']> | undefined;
+    return { ...door, catalogue: () => (catalogue ??= door.catalogue()) };
   });
   return instantiating;
 }
