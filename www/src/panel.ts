@@ -67,9 +67,7 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
     rebuildControls();
     drawers.add('optimise', t('optimise.title'), optimiseSection, false, loadOptimise);
     drawers.add('measured', t('drawers.measured'), measured, true);
-    sweeps = undefined;
-    // Once its code is in, the families run again so that the view shows their table.
-    buildViews(views, { core, catalogue, state, loop, plots, figures, drawers, status, announce, familyBox }, (view) => { sweeps = view; loop.changed(); });
+    sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, drawers, status, announce, familyBox });
     drawers.open(arrangementOf(state()).drawer);
   };
   const controlsContext = { core, catalogue, state, loop, refreshOptimise: () => optimise?.refresh(), rebuildControls, rebuildAll, applyTheme: () => applyTheme(state()) };

@@ -15,6 +15,7 @@ import { defaultChoice, definitionsForm, type figuresView } from './figuresView'
 import type { FrameLoop } from './frameLoop';
 import type { plotsView } from './plotsView';
 import { afterFirstFigures } from '../platform/firstFigures';
+import { sweepDrawer } from './sweepDrawer';
 import type { SweepView } from './sweepView';
 
 const VIEWS: { key: ViewKey; label: () => string }[] = [
@@ -58,7 +59,7 @@ export function setArrangement(s: PanelState, a: Arrangement): void {
 /** What the root plane's shading and lines are (under the plot when maximised, else its title). */
 
 /** The content of each view. */
-function viewContent(ctx: ViewsContext, sweeps: HTMLElement): Record<ViewKey, HTMLElement> {
+function viewContent(ctx: ViewsContext, sweeps: SweepView): Record<ViewKey, HTMLElement> {
   const { plots, state } = ctx;
   const s = state();
   // The form edits a copy; the state holds definitions only once the user chose some (absent:
@@ -70,7 +71,7 @@ function viewContent(ctx: ViewsContext, sweeps: HTMLElement): Record<ViewKey, HT
     nyquist: el('div', {}, plots.nyquist),
     roots: el('div', { title: t('view.roots.hint') }, plots.roots, plots.intervals, el('p', { class: 'hint' }, t('view.roots.hint'))),
     figures: el('div', {}, definitionsForm(ctx.catalogue.figures, choice, () => { s.definitions = choice; ctx.loop.changed(); }), ctx.figures.element),
-    sweep: sweeps,
+    sweep: sweeps.element,
   };
 }
 
@@ -205,24 +206,14 @@ function draggable(s: PanelState, sections: Map<ViewKey, HTMLElement>, moved: ()
   });
 }
 
-/** Fill the front for the present state. The sweeps & influence drawer's code is fetched when the
- *  drawer is first opened or the page is idle after its first figures; `sweepsReady` then gets
- *  its view (not when the front was rebuilt meanwhile). */
-export function buildViews(front: HTMLElement, ctx: ViewsContext, sweepsReady: (sweeps: SweepView) => void): void {
+/** Fill the front for the present state; returns the sweep view (its code fetched when its drawer
+ *  is first opened or the page is idle after its first figures: sweepDrawer.ts). */
+export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
   const state = ctx.state();
   const grid = el('div', { class: 'plot-grid', id: 'plot-grid' });
   const shelf = el('div', { class: 'view-shelf', id: 'view-shelf', 'aria-label': t('views.collapsedShelf') });
-  const sweepBox = el('div', {}, t('sweep.loading'));
-  let sweepsLoading: Promise<void> | undefined;
-  const loadSweeps = (): void => {
-    sweepsLoading ??= import('./sweepView').then((m) => {
-      if (!front.contains(grid)) return; // rebuilt meanwhile
-      const sweeps = m.sweepView(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
-      sweepBox.replaceChildren(sweeps.element);
-      sweepsReady(sweeps);
-    }, (err: unknown) => { sweepBox.textContent = err instanceof Error ? err.message : String(err); });
-  };
-  const content = viewContent(ctx, sweepBox);
+  const sweeps = sweepDrawer(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
+  const content = viewContent(ctx, sweeps);
   const sections = new Map<ViewKey, HTMLElement>();
   const marks = el('input', { type: 'checkbox', id: 'time-marks', checked: arrangementOf(state).marks });
   marks.addEventListener('change', () => {
@@ -237,7 +228,7 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext, sweepsReady: (
     ctx.figures.strip.hidden = !state.views.includes('figures');
     const drawer = (key: 'figures' | 'sweep', label: string): void => {
       if (state.views.includes(key)) {
-        ctx.drawers.add(key, label, el('section', { class: 'view', id: `view-${key}`, 'aria-label': label }, content[key]), false, key === 'sweep' ? loadSweeps : undefined);
+        ctx.drawers.add(key, label, el('section', { class: 'view', id: `view-${key}`, 'aria-label': label }, content[key]), false, key === 'sweep' ? sweeps.load : undefined);
       } else ctx.drawers.remove(key);
     };
     drawer('figures', t('view.figures'));
@@ -255,5 +246,6 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext, sweepsReady: (
     el('div', { class: 'toolbar' }, ctx.drawers.tabs, el('span', { class: 'spacer' }), viewsMenu(ctx, place),
       exportMenu('panel', () => ({ root: grid, strip: ctx.figures.strip }))),
     ctx.figures.strip, ctx.status, ctx.announce, grid, shelf);
-  afterFirstFigures(loadSweeps);
+  afterFirstFigures(sweeps.load);
+  return sweeps;
 }
