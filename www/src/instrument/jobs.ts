@@ -18,6 +18,7 @@ import type {
   InfluenceTable, LocusRequest, LocusResult, LoopRequest, SweepRequest, SweepResult, TableSummary, TimeWindow,
 } from '../core';
 import { compiledCore, errorMessage } from '../core';
+import { whenFirstFigures } from '../platform/firstFigures';
 import type { OptimiseRequest, OptimiseResult, OptimiseStep } from './optimise';
 
 /** An import's progress: bytes read of `total`, rows parsed. */
@@ -138,9 +139,10 @@ interface Waiting {
 }
 
 /** A client whose worker runs module `variant` (`lab` for import, fit and optimise); `onBusy`
- *  hears the number of pending jobs. A client of the first screen's module starts its worker at
- *  once, so that the worker loads while the page draws its first frame (whose figures are its
- *  first job); a client of the full module starts it on its first job. */
+ *  hears the number of pending jobs. A client of the first screen's module starts its worker as
+ *  soon as the page's first figures are painted (the first frame computes its own, and the
+ *  worker's start would compete with the first paint), or on an earlier job; a client of the
+ *  full module starts it on its first job. */
 export function createJobClient(onBusy: (busy: number) => void = () => undefined, variant: CoreKind = 'core'): JobClient {
   let worker: Promise<Worker> | undefined;
   let nextId = 1;
@@ -221,8 +223,10 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
   };
 
   if (variant === 'core') {
-    worker = spawn();
-    worker.catch(() => undefined); // reported to the first job
+    whenFirstFigures(() => {
+      worker ??= spawn();
+      worker.catch(() => undefined); // reported to the first job
+    });
   }
   return {
     run: (kind, request, onProgress) =>
