@@ -30,8 +30,8 @@ export const BUDGETS = {
  * time marks, panel export, ≈ 5 kB) and the English catalogue with its keys (≈ 6 kB; Romanian is
  * fetched only when chosen) merged; then 392.8 kB with the progress of sweeps, influence and locus
  * (their progress binding joins the first module) and the simulated drive's figures; then
- * 388.4 kB once the optimiser's and the sweeps' drawers and the measured record's styles load
- * on first use (−4.4 kB, the pages' code; issue 13). A check fails above its ceiling, so nothing grows
+ * 388.5 kB once the optimiser's and the sweeps' drawers and the measured record's styles load
+ * on first use (−4.3 kB, the pages' code; issue 13). A check fails above its ceiling, so nothing grows
  * further; above the budget it prints `OVER`, so the distance to the budget is in every run.
  * Lower the ceiling as the size comes down; delete it when the budget holds. The standalone file
  * is within its budget, so its ceilings are the budgets.

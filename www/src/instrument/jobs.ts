@@ -4,7 +4,8 @@
 // record, so the page never holds its table). Each worker is started with a WebAssembly module the page compiled (see
 // core.ts), so each module is downloaded and compiled once per page: the first screen's
 // (`core`), or for the optimiser, CSV import and the fit the full one (`lab`, fetched on first
-// use). A client owns one worker, started on its first job; each kind of job keeps only its
+// use). A client owns one worker, started on its first job (the first screen's
+// client's once the first figures are painted, if no job came earlier); each kind of job keeps only its
 // latest request, an older reply is ignored (its promise never settles), and `cancel`
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
