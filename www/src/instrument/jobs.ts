@@ -5,7 +5,8 @@
 // core.ts), so each module is downloaded and compiled once per page: the first screen's
 // (`core`: the deferred views of a frame), or for sweeps, influence tables, loci, the optimiser,
 // CSV import and the fit the full one (`lab`, fetched on first use). A client owns one worker
-// per module, each started on its first job (the first screen's at once); each kind of job keeps only its
+// per module, each started on its first job (the first screen's once the first figures are
+// painted, if no job came earlier); each kind of job keeps only its
 // latest request, an older reply is ignored (its promise never settles), and `cancel`
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
@@ -19,6 +20,7 @@ import type {
   InfluenceTable, LocusRequest, LocusResult, LoopRequest, SweepRequest, SweepResult, TableSummary, TimeWindow,
 } from '../core';
 import { compiledCore, errorMessage } from '../core';
+import { whenFirstFigures } from '../platform/firstFigures';
 import type { OptimiseRequest, OptimiseResult, OptimiseStep } from './optimise';
 
 /** An import's progress: bytes read of `total`, rows parsed. */
@@ -144,11 +146,12 @@ interface Waiting {
 const FULL_MODULE_JOBS: ReadonlySet<JobKind> = new Set<JobKind>(['sweep', 'influence', 'locus', 'optimise', 'import', 'compare', 'fit', 'score']);
 
 /** A client for module `variant` (`lab` for import, fit, optimise and exercises); `onBusy`
- *  hears the number of pending jobs. A client of the first screen's module starts its worker at
- *  once, so that the worker loads while the page draws its first frame (whose figures are its
- *  first job), and runs the jobs of `FULL_MODULE_JOBS` on a worker of the full module, started
- *  (and the module fetched, if the page has not yet) on the first of them; a client of the full
- *  module starts its one worker on its first job. */
+ *  hears the number of pending jobs. A client of the first screen's module starts its worker as
+ *  soon as the page's first figures are painted (the first frame computes its own, and the
+ *  worker's start would compete with the first paint), or on an earlier job, and runs the jobs
+ *  of `FULL_MODULE_JOBS` on a worker of the full module, started (and the module fetched, if the
+ *  page has not yet) on the first of them; a client of the full module starts its one worker on
+ *  its first job. */
 export function createJobClient(onBusy: (busy: number) => void = () => undefined, variant: CoreKind = 'core'): JobClient {
   if (variant === 'lab') return workerClient(onBusy, 'lab');
   let full: JobClient | undefined;
@@ -165,8 +168,8 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
   };
 }
 
-/** A client of one worker running module `variant`, started at once for the first screen's
- *  module and on the first job for the full one. */
+/** A client of one worker running module `variant`, started once the first figures are painted
+ *  (or on an earlier job) for the first screen's module and on the first job for the full one. */
 function workerClient(onBusy: (busy: number) => void, variant: CoreKind): JobClient {
   let worker: Promise<Worker> | undefined;
   let nextId = 1;
@@ -247,8 +250,10 @@ function workerClient(onBusy: (busy: number) => void, variant: CoreKind): JobCli
   };
 
   if (variant === 'core') {
-    worker = spawn();
-    worker.catch(() => undefined); // reported to the first job
+    whenFirstFigures(() => {
+      worker ??= spawn();
+      worker.catch(() => undefined); // reported to the first job
+    });
   }
   return {
     run: (kind, request, onProgress) =>
