@@ -4,8 +4,7 @@
 // record, so the page never holds its table). Each worker is started with a WebAssembly module the page compiled (see
 // core.ts), so each module is downloaded and compiled once per page: the first screen's
 // (`core`), or for the optimiser, CSV import and the fit the full one (`lab`, fetched on first
-// use). A client owns one worker, started on its first job (the first screen's
-// client's once the first figures are painted, if no job came earlier); each kind of job keeps only its
+// use). A client owns one worker, started on its first job; each kind of job keeps only its
 // latest request, an older reply is ignored (its promise never settles), and `cancel`
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
@@ -141,9 +140,8 @@ interface Waiting {
 
 /** A client whose worker runs module `variant` (`lab` for import, fit and optimise); `onBusy`
  *  hears the number of pending jobs. A client of the first screen's module starts its worker as
- *  soon as the page's first figures are painted (the first frame computes its own, and the
- *  worker's start would compete with the first paint), or on an earlier job; a client of the
- *  full module starts it on its first job. */
+ *  soon as the page's first figures are painted (or on an earlier job); a client of the full
+ *  module starts it on its first job. */
 export function createJobClient(onBusy: (busy: number) => void = () => undefined, variant: CoreKind = 'core'): JobClient {
   let worker: Promise<Worker> | undefined;
   let nextId = 1;
@@ -224,6 +222,9 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
   };
 
   if (variant === 'core') {
+    // Not at once but when the first figures are painted (or on an earlier job, say a nonlinear
+    // design's figures): the page's first frame computes its own figures, and the worker's start
+    // would compete with that frame and its paint.
     whenFirstFigures(() => {
       worker ??= spawn();
       worker.catch(() => undefined); // reported to the first job
