@@ -250,6 +250,9 @@ function workerClient(onBusy: (busy: number) => void, variant: CoreKind): JobCli
   };
 
   if (variant === 'core') {
+    // Not at once but when the first figures are painted (or on an earlier job, say a nonlinear
+    // design's figures): the page's first frame computes its own figures, and the worker's start
+    // would compete with that frame and its paint.
     whenFirstFigures(() => {
       worker ??= spawn();
       worker.catch(() => undefined); // reported to the first job
