@@ -64,11 +64,6 @@ mod system;
 mod time;
 
 pub use control::{loss_flow, tune_controller};
-#[cfg(feature = "lab")]
-pub use exercise::{
-    exercise_attainability, exercise_close, exercise_evaluate, exercise_open, exercise_summary,
-    exercise_unlocked_hints,
-};
 pub use frame::frame;
 pub use models::catalogue;
 pub use system::transfer_function;
@@ -84,7 +79,10 @@ pub use data::{
     simulated_figures,
 };
 #[cfg(feature = "lab")]
-pub use exercise::JsExercise;
+pub use exercise::{
+    exercise_attainability, exercise_close, exercise_evaluate, exercise_open, exercise_summary,
+    exercise_unlocked_hints,
+};
 #[cfg(feature = "lab")]
 pub use fit::{fit, kept_fit_design, lpm_parameters};
 #[cfg(feature = "lab")]

@@ -55,7 +55,7 @@ pub fn expm(m: &DMatrix<f64>) -> DMatrix<f64> {
         .column_iter()
         .map(|c| c.iter().map(|x| x.abs()).sum::<f64>())
         .fold(0.0, f64::max);
-    if !(bound > EXPM_PRESCALE_NORM) || !bound.is_finite() {
+    if bound <= EXPM_PRESCALE_NORM || !bound.is_finite() {
         return m.clone().exp();
     }
     let k = (bound / EXPM_PRESCALE_NORM).log2().ceil() as i32;
