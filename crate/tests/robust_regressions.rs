@@ -721,3 +721,23 @@ fn an_optimisation_start_outside_its_range_names_the_design_key() {
     );
     ok("optimize", &request(r#","start":500"#));
 }
+
+#[test]
+fn a_response_oscillating_for_tens_of_thousands_of_turns_is_answered_with_its_reason() {
+    // ζ ≈ 1.1e-5: about 60 000 turns before it settles, more than the bracketing grid follows.
+    let v = ok(
+        "influence",
+        r#"{"definitions":{"samples":200},"sweeps":[{"base":1,"key":"den[1]","values":[0.8,1,1.2]}],"system":{"tf":{"den":[2147483648,1,1],"num":[1]}}}"#,
+    );
+    let first = &v["rows"][0]["figure_values"][0][0];
+    assert_eq!(first["status"], "undefined", "{first}");
+    assert!(
+        first["reason"]
+            .as_str()
+            .unwrap()
+            .contains("oscillates too long"),
+        "{first}"
+    );
+    let figures = ok("analyze", r#"{"tf":{"den":[2147483648,1,1],"num":[1]}}"#);
+    assert_eq!(figures["step_info"], Value::Null);
+}

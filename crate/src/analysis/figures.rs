@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::influence::FigureValue;
 use crate::error::{in_range, Result};
 use crate::lti::crossings::PiecewiseResponse;
-use crate::lti::exact_step::{ExactResponse, StepTrajectory};
+use crate::lti::exact_step::{ExactResponse, StepTrajectory, UNRESOLVED};
 use crate::lti::horizon::{dynamic_poles, modal_horizon};
 use crate::lti::margins::{frequency_figures, FrequencyFigures};
 use crate::lti::step_metrics::Extremes;
@@ -307,7 +307,12 @@ pub fn figures(sys: &StateSpace, defs: &FigureDefinitions) -> Result<Figures> {
         let frequency = frequency_figures(s)?;
         let response = traj.output(row.scaled(defs.amplitude));
         characteristics.push(characteristic_figures(
-            *ch, s, &response, defs, unstable, &frequency,
+            *ch,
+            s,
+            traj.resolved().then_some(&response),
+            defs,
+            unstable,
+            &frequency,
         )?);
         if *ch == Characteristic::Displacement {
             loop_margins = Some(frequency.margins);
@@ -375,23 +380,22 @@ fn undefined(reason: &str) -> FigureValue {
     }
 }
 
+/// The figures of one characteristic; its time figures are read on `response`, or not given
+/// ([`UNRESOLVED`]) when the bracketing grid could not follow it (`None`).
 fn characteristic_figures(
     characteristic: Characteristic,
     sys: &StateSpace,
-    response: &ExactResponse<'_>,
+    response: Option<&ExactResponse<'_>>,
     defs: &FigureDefinitions,
     unstable: bool,
     frequency: &FrequencyFigures,
 ) -> Result<CharacteristicFigures> {
-    let amplitude = defs.amplitude;
     let dc = sys.dc_gain()?;
     let steady = match dc {
         _ if unstable => None,
-        DcGain::Finite(g) if g != 0.0 => Some(g * amplitude),
+        DcGain::Finite(g) if g != 0.0 => Some(g * defs.amplitude),
         _ => None,
     };
-    let extrema = response.extrema();
-    let ext = Extremes::of(response, &extrema, steady);
     let no_steady = if unstable {
         UNSTABLE
     } else if dc == DcGain::Infinite {
@@ -399,29 +403,13 @@ fn characteristic_figures(
     } else {
         "the steady state is zero"
     };
-    let time_figure = |f: &dyn Fn(f64) -> Option<f64>, reason: &str| match steady {
-        Some(y_inf) => FigureValue::from_option(f(y_inf), reason),
-        None => undefined(no_steady),
+    let time = match response {
+        Some(response) => time_figures(response, steady, defs, unstable, no_steady),
+        None => TimeFigures::all(undefined(match steady {
+            Some(_) => UNRESOLVED,
+            None => no_steady,
+        })),
     };
-    let reach = |y_inf: f64, fraction: f64| response.first_reach(fraction * y_inf, y_inf.signum());
-    let settle = |y_inf: f64, band: f64| response.last_exit(y_inf, band * y_inf.abs());
-    let response_time = time_figure(
-        &|y_inf| match defs.response_time {
-            ResponseTimeDef::Settling { band } => settle(y_inf, band),
-            ResponseTimeDef::Rise { low, high } => Some(reach(y_inf, high)? - reach(y_inf, low)?),
-            ResponseTimeDef::Reach { fraction } => reach(y_inf, fraction),
-        },
-        "not reached within the horizon",
-    );
-    let settling = time_figure(
-        &|y_inf| settle(y_inf, defs.settling_band),
-        "not settled within the horizon",
-    );
-    let overshoot = time_figure(
-        &|y_inf| Some((100.0 * (ext.max_signed - y_inf.abs()) / y_inf.abs()).max(0.0)),
-        "",
-    );
-    let undershoot = time_figure(&|y_inf| Some((-100.0 * ext.min_value / y_inf).max(0.0)), "");
     let (resonance_frequency, resonance_peak) = if unstable {
         (undefined(UNSTABLE), undefined(UNSTABLE))
     } else {
@@ -452,10 +440,79 @@ fn characteristic_figures(
             || undefined(no_steady),
             |v| FigureValue::Defined { value: v },
         ),
-        response_time,
-        settling_time: settling,
-        overshoot,
-        undershoot,
+        response_time: time.response_time,
+        settling_time: time.settling_time,
+        overshoot: time.overshoot,
+        undershoot: time.undershoot,
+        peak: time.peak,
+        peak_time: time.peak_time,
+        resonance_frequency,
+        resonance_peak,
+        bandwidth,
+    })
+}
+
+/// The figures of a characteristic read on its step response.
+struct TimeFigures {
+    response_time: FigureValue,
+    settling_time: FigureValue,
+    overshoot: FigureValue,
+    undershoot: FigureValue,
+    peak: FigureValue,
+    peak_time: FigureValue,
+}
+
+impl TimeFigures {
+    /// Every one the same (each not given, for one reason).
+    fn all(value: FigureValue) -> Self {
+        Self {
+            response_time: value.clone(),
+            settling_time: value.clone(),
+            overshoot: value.clone(),
+            undershoot: value.clone(),
+            peak: value.clone(),
+            peak_time: value,
+        }
+    }
+}
+
+/// The time figures on the exact `response`, settling to `steady` (`None`: they are not given,
+/// for `no_steady`).
+fn time_figures(
+    response: &ExactResponse<'_>,
+    steady: Option<f64>,
+    defs: &FigureDefinitions,
+    unstable: bool,
+    no_steady: &str,
+) -> TimeFigures {
+    let extrema = response.extrema();
+    let ext = Extremes::of(response, &extrema, steady);
+    let time_figure = |f: &dyn Fn(f64) -> Option<f64>, reason: &str| match steady {
+        Some(y_inf) => FigureValue::from_option(f(y_inf), reason),
+        None => undefined(no_steady),
+    };
+    let reach = |y_inf: f64, fraction: f64| response.first_reach(fraction * y_inf, y_inf.signum());
+    let settle = |y_inf: f64, band: f64| response.last_exit(y_inf, band * y_inf.abs());
+    TimeFigures {
+        response_time: time_figure(
+            &|y_inf| match defs.response_time {
+                ResponseTimeDef::Settling { band } => settle(y_inf, band),
+                ResponseTimeDef::Rise { low, high } => {
+                    Some(reach(y_inf, high)? - reach(y_inf, low)?)
+                }
+                ResponseTimeDef::Reach { fraction } => reach(y_inf, fraction),
+            },
+            "not reached within the horizon",
+        ),
+        settling_time: time_figure(
+            &|y_inf| settle(y_inf, defs.settling_band),
+            "not settled within the horizon",
+        ),
+        overshoot: time_figure(
+            &|y_inf| Some((100.0 * (ext.max_signed - y_inf.abs()) / y_inf.abs()).max(0.0)),
+            "",
+        ),
+        undershoot: time_figure(&|y_inf| Some((-100.0 * ext.min_value / y_inf).max(0.0)), ""),
         peak: if unstable {
             undefined(UNSTABLE)
         } else {
@@ -469,10 +526,7 @@ fn characteristic_figures(
                 "the response only tends to its largest value |y∞| (no peak at a finite time)",
             )
         },
-        resonance_frequency,
-        resonance_peak,
-        bandwidth,
-    })
+    }
 }
 
 /// `spec`'s range check with the error naming `field` (a nested key such as `response_time.band`).

@@ -65,7 +65,16 @@ pub struct StepTrajectory {
     v: Vec<f64>,
     /// Dead time (s) added to every reported time.
     pub delay: f64,
+    /// Every step is as fine as its poles ask ([`segments`]): false once [`MAX_SAMPLES`]
+    /// widened them, when a piece may hold several turns of a lightly damped mode.
+    resolved: bool,
 }
+
+/// Why a time figure is not given for a response that [`StepTrajectory::resolved`] says the
+/// bracketing grid cannot follow (e.g. ζ ≈ 10⁻⁵: tens of thousands of oscillations before it
+/// settles).
+pub const UNRESOLVED: &str =
+    "the response oscillates too long before it settles to be followed exactly (more than 200000 samples)";
 
 impl StepTrajectory {
     /// Propagate the step response of `(A, B)` of `sys` over `[0, horizon]` (s, without the
@@ -90,6 +99,7 @@ impl StepTrajectory {
             x: Vec::new(),
             v: Vec::new(),
             delay: sys.delay,
+            resolved: true,
         };
         traj.push(0.0, &vec![0.0; n], &b);
         traj.propagate_to(horizon)?;
@@ -105,7 +115,9 @@ impl StepTrajectory {
         let mut v = self.v[(count - 1) * n..count * n].to_vec();
         let mut next = vec![0.0; n];
         let mut t0 = from;
-        for (end, steps) in segments(&self.dynamic, from, horizon, count) {
+        let (segments, resolved) = segments(&self.dynamic, from, horizon, count);
+        self.resolved &= resolved;
+        for (end, steps) in segments {
             let dt = (end - t0) / steps as f64;
             let (phi, psi) = flow(&self.a_matrix, dt);
             for k in 1..=steps {
@@ -142,12 +154,20 @@ impl StepTrajectory {
             let worst = (first..self.t.len())
                 .map(|k| (row.value(self.sample(k)) - y_inf).abs())
                 .fold(0.0, f64::max);
-            if worst <= tol || self.t.len() >= MAX_SAMPLES {
+            if worst <= tol || self.t.len() >= MAX_SAMPLES || !self.resolved {
                 return Ok(());
             }
             self.propagate_to(horizon * GROWTH)?;
         }
         Ok(())
+    }
+
+    /// Whether every step of the grid is as fine as the poles ask, so that a piece holds at most
+    /// a fraction of a turn of any mode and the crossings and extrema bracketed on it are all of
+    /// them. When not, the time figures are not given ([`UNRESOLVED`]), and refining them would
+    /// cost a matrix exponential per evaluation on up to [`MAX_SAMPLES`] pieces.
+    pub fn resolved(&self) -> bool {
+        self.resolved
     }
 
     /// `(x_k, ẋ_k)` of sample `k`.
@@ -279,13 +299,14 @@ impl StepTrajectory {
 
 /// Piecewise-uniform segments `(end, steps)` over `[from, to]`: at time t the step is the
 /// finest `STEP_PER_POLE/|p|` among the poles still alive, and at most `to/MIN_SAMPLES`; the
-/// steps are widened in proportion when `existing` samples plus these would pass [`MAX_SAMPLES`].
+/// steps are widened in proportion when `existing` samples plus these would pass [`MAX_SAMPLES`]
+/// (then the second value is false: the grid is coarser than the poles ask).
 fn segments(
     dynamic: &[num_complex::Complex64],
     from: f64,
     to: f64,
     existing: usize,
-) -> Vec<(f64, usize)> {
+) -> (Vec<(f64, usize)>, bool) {
     let coarse = to / MIN_SAMPLES as f64;
     let needs: Vec<(f64, f64)> = dynamic
         .iter()
@@ -316,9 +337,11 @@ fn segments(
     let total: f64 = out.iter().map(|s| s.1).sum();
     let room = MAX_SAMPLES.saturating_sub(existing).max(out.len()) as f64;
     let shrink = (room / total).min(1.0);
-    out.into_iter()
+    let steps = out
+        .into_iter()
         .map(|(end, steps)| (end, ((steps * shrink).floor() as usize).max(1)))
-        .collect()
+        .collect();
+    (steps, shrink == 1.0)
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {

@@ -81,6 +81,9 @@ pub fn settling_horizon(sys: &StateSpace, band: f64) -> Result<f64> {
             let mut traj = StepTrajectory::new(sys, guess)?;
             let row = traj.row(sys.c.as_slice(), sys.d);
             traj.extend_until_settled(&row, y_inf, band)?;
+            if !traj.resolved() {
+                return Ok(traj.horizon());
+            }
             let settled = traj
                 .output(row)
                 .last_exit(y_inf, band * y_inf.abs())

@@ -196,7 +196,7 @@ impl Extremes {
 /// instant refined; see [`crate::lti::exact_step`]), settling to `steady_state` (finite,
 /// nonzero: the caller decides that the system settles). The horizon contains the settling
 /// into the band and the rise ([`StepTrajectory::extend_until_settled`]). `None` when the response never reaches
-/// the rise limits.
+/// the rise limits, or oscillates too long to be followed exactly ([`StepTrajectory::resolved`]).
 pub fn exact_step_info(
     sys: &StateSpace,
     steady_state: f64,
@@ -229,6 +229,9 @@ pub fn exact_step_analysis(
     let mut traj = StepTrajectory::new(sys, modal_horizon(&dynamic_poles(&sys.poles()?)))?;
     let row = traj.row(sys.c.as_slice(), sys.d);
     traj.extend_until_settled(&row, steady_state, band)?;
+    if !traj.resolved() {
+        return Ok(None);
+    }
     Ok(step_analysis(&traj.output(row), steady_state, thresholds))
 }
 

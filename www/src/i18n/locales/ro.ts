@@ -500,6 +500,7 @@ const locale: Locale = {
     'sentence.not reached within the horizon': 'neatins în orizontul de timp',
     'sentence.not settled within the horizon': 'nestabilizat în orizontul de timp',
     'sentence.not reached within the simulated horizon': 'neatins în orizontul simulat',
+    'sentence.the response oscillates too long before it settles to be followed exactly (more than {} samples)': 'răspunsul oscilează prea mult înainte de stabilizare pentru a fi urmărit exact (peste {} de eșantioane)',
     'sentence.the system is unstable': 'sistemul este instabil',
     'sentence.the response grows without bound (integrating)': 'răspunsul crește nelimitat (integrator)',
     'sentence.the phase never crosses −{}°': 'faza nu trece niciodată prin −{}°',
