@@ -39,7 +39,7 @@ export const BUDGETS = {
  * is within its budget, so its ceilings are the budgets.
  */
 export const CEILINGS = {
-  firstScreen: 341_500,
+  firstScreen: 343_600,
   standalone: BUDGETS.standalone,
   wasmCopies: 1,
 };

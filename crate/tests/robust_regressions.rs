@@ -741,3 +741,17 @@ fn a_response_oscillating_for_tens_of_thousands_of_turns_is_answered_with_its_re
     let figures = ok("analyze", r#"{"tf":{"den":[2147483648,1,1],"num":[1]}}"#);
     assert_eq!(figures["step_info"], Value::Null);
 }
+
+#[test]
+fn a_loop_grid_with_one_frequency_end_is_refused_as_a_description_is() {
+    let request = |grid: &str| {
+        format!(
+            r#"{{"plant":{{"model":"lpm"}},"controller":{{"law":"p","params":{{"K_P":100}}}}{grid}}}"#
+        )
+    };
+    for grid in [r#","w_min":0.1"#, r#","w_max":1000"#] {
+        refused("loop", &request(grid), &["w_min", "w_max"]);
+    }
+    ok("loop", &request(r#","w_min":0.1,"w_max":1000"#));
+    ok("loop", &request(""));
+}

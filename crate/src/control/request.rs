@@ -242,10 +242,15 @@ impl LoopRequest {
         let command = step_response(&sys.command, grid)?;
         let w = match (self.w_min, self.w_max) {
             (Some(lo), Some(hi)) => log_frequencies(lo, hi, self.n_w.unwrap_or(400))?,
-            _ => {
+            (None, None) => {
                 let (lo, hi) = auto_frequency_range(&sys.loop_tf.zpk()?);
                 log_frequencies(lo, hi, self.n_w.unwrap_or(400))?
             }
+            // As a system description's grid (description.rs): one end alone is refused.
+            _ => return Err(Error::Invalid {
+                what: "w_min and w_max go together (give both, or neither for the automatic range)"
+                    .into(),
+            }),
         };
         Ok(LoopResult {
             metrics,
