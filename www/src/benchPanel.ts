@@ -8,6 +8,7 @@ import './styles.css';
 import './measured/measured.css';
 import { coreCalls, loadCore } from './core';
 import { frameRequest } from './instrument/design';
+import { lastFrameParts, type FrameParts } from './instrument/frameParts';
 import { definitionsOf } from './instrument/figuresView';
 import { profileOf } from './instrument/profiles';
 import { mountPanel } from './panel';
@@ -25,6 +26,8 @@ export interface PanelFrameResult {
   max_wasm_calls_per_frame: number;
   /** Median of the frame's one core call alone (ms): the recompute part of `median_ms`. */
   core_median_ms: number;
+  /** Median of each part inside the frames (ms): the core call and each plot view's redraw. */
+  parts_median_ms: FrameParts;
   /** Animation frames per second over the counted frames (one slider input in each). */
   fps: number;
   /** Plot views drawn inside the panel's box at a non-trivial size while the slider moved
@@ -79,6 +82,7 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
   }
   const times: number[] = [];
   const calls: number[] = [];
+  const parts: FrameParts[] = [];
   let started = 0;
   let visible = 0;
   // The first frames warm the engine up (tiering the WebAssembly and the drawing code); they
@@ -95,7 +99,10 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     const measured = performance.getEntriesByName('panel-frame');
     if (k >= 0) calls.push(coreCalls() - before);
     const last = measured[measured.length - 1];
-    if (k >= 0 && last) times.push(last.duration);
+    if (k >= 0 && last) {
+      times.push(last.duration);
+      parts.push({ ...lastFrameParts });
+    }
   }
   const fps = frames / ((performance.now() - started) / 1000);
   const core = await loadCore();
@@ -110,6 +117,7 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     return performance.now() - start;
   });
   root.remove();
+  const partMedian = (k: keyof FrameParts): number => median(parts.map((p) => p[k]));
   return {
     name: 'panel_frame_lpm_pid_slider',
     median_ms: median(times),
@@ -119,6 +127,7 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     wasm_calls_per_frame: median(calls),
     max_wasm_calls_per_frame: Math.max(...calls),
     core_median_ms: median(alone),
+    parts_median_ms: { core: partMedian('core'), time: partMedian('time'), bode: partMedian('bode'), nyquist: partMedian('nyquist'), roots: partMedian('roots') },
     fps,
     views_visible: visible,
   };

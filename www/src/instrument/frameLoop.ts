@@ -13,6 +13,7 @@ import { definitionsOf, type figuresView } from './figuresView';
 import type { Count, JobClient } from './jobs';
 import type { DesignCurves, MotionCurves, plotsView, RecordCurves } from './plotsView';
 import type { MarkPlacement } from '../plots/timeMarks';
+import { partTimer } from './frameParts';
 import { profileOf } from './profiles';
 import type { ProgressOf, SweepView } from './sweepView';
 
@@ -114,7 +115,10 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
   };
   const frameOf = (d: DesignState, views: FrameView[]): { request: FrameRequest; frame: Frame } => {
     const request = requestOf(d, views);
-    return { request, frame: core.frame(request) };
+    const lap = partTimer();
+    const frame = core.frame(request);
+    lap('core');
+    return { request, frame };
   };
   /** The horizon the last frame was asked with. */
   let horizon: number | null | undefined;

@@ -14,6 +14,7 @@ import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistVie
 import { poleReadout, sgrid, sgridToggle } from '../plots/rootPlane';
 import { inkOf, seriesColours } from '../plots/theme';
 import type { MarkPlacement } from '../plots/timeMarks';
+import { partTimer } from './frameParts';
 
 /** The marks' drawing code, fetched with the first figures to mark (not on the first screen). */
 let timeMarks: typeof import('../plots/timeMarks') | 'loading' | null = null;
@@ -131,6 +132,7 @@ export function plotsView(): {
   };
 
   const draw = (live: DesignCurves, reference: DesignCurves | null, family: Family | null, locus: LocusResult | null, lengthUnit: string, record: RecordCurves | null = null): void => {
+    const lap = partTimer();
     const { live: LIVE, reference: REFERENCE, mark: MARK, family: FAMILY } = seriesColours();
     if (lengthUnit !== unit) {
       unit = lengthUnit;
@@ -160,6 +162,7 @@ export function plotsView(): {
     z.setCurves(time((m) => m.z, 0, 'z'));
     v.setCurves(time((m) => m.v, 1, 'ż'));
     a.setCurves(time((m) => m.a, 2, 'z̈'));
+    lap('time');
 
     const freq = (pick: (f: { w: ArrayLike<number>; mag_db: ArrayLike<number>; phase_deg: ArrayLike<number> }) => ArrayLike<number>, label: string): Curve[] => {
       const curves: Curve[] = [];
@@ -179,6 +182,7 @@ export function plotsView(): {
     bodeCaption.textContent = frequencyMarks ? bodeCaptionText(frequencyMarks, shownIsLoop, loopText) : '';
     mag.setCurves(freq((f) => f.mag_db, '|G| dB'));
     phase.setCurves(freq((f) => f.phase_deg, '∠G °'));
+    lap('bode');
 
     const nyqSeries: XySeries[] = [];
     family?.result.members.forEach((member, i) =>
@@ -189,6 +193,7 @@ export function plotsView(): {
     const ink = inkOf(nyq.element);
     nyq.setSeries(nyqSeries, undefined, live.nyquist ? { view: nyquistView(live.nyquist), foreground: nyquistMarks(live.nyquist, ink), caption: nyquistVerdict(live.nyquist) } : {});
     if (live.nyquist) nyq.element.dataset['nyquist'] = nyquistSummary(live.nyquist);
+    lap('nyquist');
 
     const rootSeries: XySeries[] = [];
     locus?.locus.branches.forEach((branch, i) =>
@@ -210,6 +215,7 @@ export function plotsView(): {
         ? t('roots.intervalsNone', { parameter: locus.locus.parameter, zeta: formatNumber(zeta) })
         : t('roots.intervals', { parameter: locus.locus.parameter, zeta: formatNumber(zeta), intervals: locus.intervals.map((iv) => `[${formatNumber(iv.from)}; ${formatNumber(iv.to)}]`).join(', ') })
       : '';
+    lap('roots');
     described = live;
     describe();
   };
