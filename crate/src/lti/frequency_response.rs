@@ -142,7 +142,7 @@ impl FrequencyEvaluator {
     /// a pole.
     pub fn precise(&self, w: f64) -> Option<(Complex64, Complex64, f64)> {
         let (a, b, c) = &self.balanced;
-        let e = Complex64::from_polar(1.0, -w * self.delay);
+        let e = self.delay_factor(w);
         let j = Complex64::new(0.0, 1.0);
         let n = b.len();
         let (r, dr, size) = if n == 0 {
@@ -180,8 +180,23 @@ impl FrequencyEvaluator {
 
     /// `G(jω)` including the dead time; `None` at a pole on the imaginary axis.
     pub fn at(&self, w: f64) -> Option<Complex64> {
-        let r = self.rational(Complex64::new(0.0, w))?;
-        Some(r * Complex64::from_polar(1.0, -w * self.delay))
+        self.at_in(w, &mut Vec::new())
+    }
+
+    /// [`Self::at`] with caller-provided scratch space (a scan allocates nothing per point).
+    pub(crate) fn at_in(&self, w: f64, x: &mut Vec<Complex64>) -> Option<Complex64> {
+        let r = self.rational_in(Complex64::new(0.0, w), x)?;
+        Some(r * self.delay_factor(w))
+    }
+
+    /// `e^(−jωτ)`; without a dead time the constant it then equals, `(1, −0)` (no sine and
+    /// cosine per frequency, the same bits).
+    fn delay_factor(&self, w: f64) -> Complex64 {
+        if self.delay == 0.0 {
+            Complex64::new(1.0, -0.0)
+        } else {
+            Complex64::from_polar(1.0, -w * self.delay)
+        }
     }
 }
 

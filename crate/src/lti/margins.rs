@@ -86,6 +86,8 @@ struct Scan {
     eval: FrequencyEvaluator,
     w: Vec<f64>,
     g: Vec<Complex64>,
+    /// `|g|` at each grid point, computed once for the searches that read it.
+    mag: Vec<f64>,
 }
 
 impl Scan {
@@ -128,11 +130,13 @@ impl Scan {
             w.dedup();
         }
         let eval = FrequencyEvaluator::new(sys)?;
-        let (w, g) = w
+        let mut scratch = Vec::new();
+        let (w, g): (Vec<f64>, Vec<Complex64>) = w
             .into_iter()
-            .filter_map(|wi| eval.at(wi).map(|gi| (wi, gi)))
+            .filter_map(|wi| eval.at_in(wi, &mut scratch).map(|gi| (wi, gi)))
             .unzip();
-        Ok(Self { eval, w, g })
+        let mag = g.iter().map(|g| g.norm()).collect();
+        Ok(Self { eval, w, g, mag })
     }
 
     /// Refine a sign change of `f(G(jω))` inside `[a, b]` by bisection in log ω on the precise
@@ -170,8 +174,10 @@ impl Scan {
     ) -> Vec<(f64, Complex64)> {
         let mut out = Vec::new();
         let n = self.w.len();
+        // f at each grid point once (a bracket's right end is the next one's left end).
+        let mut fa = self.g.first().map_or(f64::NAN, |&g| f(g));
         for i in 0..n.saturating_sub(1) {
-            let (fa, fb) = (f(self.g[i]), f(self.g[i + 1]));
+            let fb = f(self.g[i + 1]);
             let root = if fa != 0.0 && fb != 0.0 && (fa < 0.0) != (fb < 0.0) {
                 self.refine(f, self.w[i], self.w[i + 1])
             } else if fb == 0.0 && i + 2 < n {
@@ -189,6 +195,7 @@ impl Scan {
                     }
                 }
             }
+            fa = fb;
         }
         out
     }
@@ -228,7 +235,7 @@ fn margins_on(scan: &Scan, sys: &StateSpace) -> Result<Margins> {
     // Nor is one where |G| is within PHASE_ROUNDING of the rounding of its own sum, deep in a
     // roll-off whose leading terms cancel: its phase there is rounding.
     let n = sys.order().max(1) as f64;
-    let floor = PHASE_FLOOR * scan.g.iter().map(|g| g.norm()).fold(0.0, f64::max);
+    let floor = PHASE_FLOOR * scan.mag.iter().copied().fold(0.0, f64::max);
     let mut phase: Vec<(f64, Complex64)> = scan.crossings(
         |g| g.im,
         |br, w, g| {
@@ -298,7 +305,7 @@ fn bandwidth_on(scan: &Scan, sys: &StateSpace) -> Result<Option<f64>> {
         _ => return Ok(None),
     };
     let level = g0 * 10f64.powf(-3.0 / 20.0);
-    let Some(i) = scan.g.iter().position(|g| g.norm() < level) else {
+    let Some(i) = scan.mag.iter().position(|&g| g < level) else {
         return Ok(None);
     };
     if i == 0 {
@@ -319,10 +326,10 @@ pub fn resonance(sys: &StateSpace) -> Result<Option<Resonance>> {
 
 fn resonance_on(scan: &Scan) -> Option<Resonance> {
     let (i, _) = scan
-        .g
+        .mag
         .iter()
         .enumerate()
-        .max_by(|a, b| a.1.norm().total_cmp(&b.1.norm()))?;
+        .max_by(|a, b| a.1.total_cmp(b.1))?;
     if i == 0 || i + 1 == scan.g.len() {
         return None;
     }
@@ -357,8 +364,8 @@ fn resonance_on(scan: &Scan) -> Option<Resonance> {
         }
     }
     let (mut w, mut peak) = ((0.5 * (a + b)).exp(), mag(0.5 * (a + b)));
-    if peak.is_nan() || peak < scan.g[i].norm() {
-        (w, peak) = (scan.w[i], scan.g[i].norm());
+    if peak.is_nan() || peak < scan.mag[i] {
+        (w, peak) = (scan.w[i], scan.mag[i]);
     }
     Some(Resonance {
         peak,
