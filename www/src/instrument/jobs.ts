@@ -5,7 +5,10 @@
 // core.ts), so each module is downloaded and compiled once per page: the first screen's
 // (`core`), or for the optimiser, CSV import and the fit the full one (`lab`, fetched on first
 // use). A client owns one worker, started on its first job; each kind of job keeps only its
-// latest request, an older reply is ignored (its promise never settles), and `cancel`
+// latest request, an older reply is ignored (its promise never settles), and the worker runs one
+// job of a kind at a time: a job sent while another of its kind runs waits for it, and a newer
+// one replaces it there unrun (a slider sends a figures job every frame; the worker computes the
+// newest when it is free instead of every frame's in turn), and `cancel`
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
 //
@@ -146,6 +149,9 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
   let nextId = 1;
   const latest = new Map<JobKind, number>();
   const waiting = new Map<number, Waiting>();
+  /** Per kind, the job the worker is running, and the newest job waiting for it to end. */
+  const sent = new Map<JobKind, number>();
+  const held = new Map<JobKind, { id: number; post: () => void }>();
 
   /** When the worker last answered (or was handed a job while idle), ms. */
   let heard = performance.now();
@@ -154,7 +160,17 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
   const failAll = (err: Error): void => {
     waiting.forEach((w) => w.reject(err));
     waiting.clear();
+    sent.clear();
+    held.clear();
     onBusy(0);
+  };
+  /** The worker answered `kind`'s running job `id`: hand it the job waiting for that one. */
+  const ended = (kind: JobKind, id: number): void => {
+    if (sent.get(kind) !== id) return;
+    sent.delete(kind);
+    const next = held.get(kind);
+    held.delete(kind);
+    next?.post();
   };
   /** The request the worker was running: the oldest one waiting. */
   const running = (): string => {
@@ -197,6 +213,7 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
     waiting.delete(reply.id);
     onBusy(waiting.size);
     if (RETIRE_AFTER.has(reply.kind) && waiting.size === 0) retire();
+    ended(reply.kind, reply.id);
     if (latest.get(reply.kind) !== reply.id) return; // stale: dropped
     if (reply.state === 'done') w.resolve(reply.result);
     else w.reject(new Error(reply.error));
@@ -230,21 +247,30 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
         const id = nextId++;
         latest.set(kind, id);
         waiting.set(id, { kind, resolve: resolve as (r: unknown) => void, reject, progress: onProgress as ((p: unknown) => void) | undefined });
+        const post = (): void => {
+          sent.set(kind, id);
+          const starting = (worker ??= spawn());
+          starting.then(
+            (w) => {
+              // The silence is counted from here: a module still downloading is not a hang.
+              if (waiting.size === 1) heard = performance.now();
+              w.postMessage({ id, kind, request } as ToWorker);
+              watch();
+            },
+            (err: unknown) => {
+              // E.g. the module could not be downloaded: the next job tries again.
+              if (worker === starting) worker = undefined;
+              failAll(new Error(`the background worker could not start: ${errorMessage(err)}`));
+            },
+          );
+        };
+        if (sent.has(kind)) {
+          // Its kind is running: wait for it, in place of an older job waiting (never run, never settled).
+          const older = held.get(kind);
+          if (older) waiting.delete(older.id);
+          held.set(kind, { id, post });
+        } else post();
         onBusy(waiting.size);
-        const starting = (worker ??= spawn());
-        starting.then(
-          (w) => {
-            // The silence is counted from here: a module still downloading is not a hang.
-            if (waiting.size === 1) heard = performance.now();
-            w.postMessage({ id, kind, request } as ToWorker);
-            watch();
-          },
-          (err: unknown) => {
-            // E.g. the module could not be downloaded: the next job tries again.
-            if (worker === starting) worker = undefined;
-            failAll(new Error(`the background worker could not start: ${errorMessage(err)}`));
-          },
-        );
       }),
     cancel: () => {
       retire();
