@@ -9,6 +9,7 @@ import { el } from '../dom';
 import { t } from '../i18n';
 import { heightOf, widthOf } from './autosize';
 import { csv, downloadPng, downloadText } from './export';
+import { joinCurves } from './join';
 import { plotMenu } from './menu';
 import { axis, hoverValue, PLOT_HEIGHT } from './theme';
 
@@ -128,7 +129,7 @@ export function createLineChart(options: ChartOptions): LineChart {
         ? [[]]
         : shared
           ? [first.x as uPlot.AlignedData[0], ...curves.map((c) => c.y as uPlot.AlignedData[1])]
-          : uPlot.join(curves.map((c) => [c.x as number[], c.y as number[]] as uPlot.AlignedData));
+          : joinCurves(curves.map((c) => [c.x, c.y]));
     if (sig !== signature || chart === undefined) {
       signature = sig;
       build(curves);
