@@ -8,7 +8,10 @@ What each number is and how it is computed (python-control 0.10.2, scipy, numpy;
   zeros      control.zeros(sys)   (tf: roots of num; ss: transmission zeros, QZ on the Rosenbrock
              pencil [A B; C D] - s[I 0; 0 0] via scipy.linalg.eigvals, finite values only;
              |z| > 1e8 max|pole| dropped as numerically infinite)
-  dcgain     control.dcgain(sys); inf -> null with dcgain_infinite = true
+  dcgain     control.dcgain(sys); inf -> null with dcgain_infinite = true.  A system with a pole
+             at the origin (|p| <= 1e-9) has infinite DC gain by definition: for an ss model the
+             integrator's eigenvalue comes out as +-1e-14 (sign set by the machine's BLAS kernel)
+             and control.dcgain then returns a huge finite number, so it is not asked
   step       control.step_response(sys, T=t).outputs on the stated uniform grid t (exact ZOH
              discretisation, matrix exponential); dead time T applied by an exact shift of whole
              samples (every delay is an integer multiple of the grid step)
@@ -20,7 +23,8 @@ What each number is and how it is computed (python-control 0.10.2, scipy, numpy;
              bode_plot starting-phase rule, exact -w*T for dead time)
   nyquist    Re/Im of G(jw) exp(-jwT) at the bode frequencies (no indentation)
   margins    no dead time: control.stability_margins(sys) (method 'best' = polynomial method on the
-             transfer function); cross-checked here against refutil.delay_margins (exact response,
+             transfer function) through refutil.control_margins, which drops a phase crossover
+             at w = 0 on a system with a pole at the origin (rounding artefact); cross-checked here against refutil.delay_margins (exact response,
              brentq).  With dead time: refutil.delay_margins only.  delay_margin = PM[rad]/w_gc.
              bandwidth: python-control's control.bandwidth algorithm with |dcgain| (see bandwidth();
              control.bandwidth itself returns inf for negative DC gain), null for infinite DC gain or
@@ -320,12 +324,12 @@ def build(entry):
     zeros = zeros[np.abs(zeros) <= 1e8 * max(1.0, np.max(np.abs(poles)))]
     rec["poles"] = refutil.complex_pairs(poles)
     rec["zeros"] = refutil.complex_pairs(zeros)
-    dc = complex(control.dcgain(sys))
+    unstable = bool(np.any(poles.real > 1e-9))
+    integrating = bool(np.any(np.abs(poles) <= 1e-9))
+    dc = complex(math.inf) if integrating else complex(control.dcgain(sys))
     infinite = not np.isfinite(dc)
     rec["dcgain"] = None if infinite else float(dc.real)
     rec["dcgain_infinite"] = bool(infinite)
-    unstable = bool(np.any(poles.real > 1e-9))
-    integrating = bool(np.any(np.abs(poles) <= 1e-9))
 
     t = time_grid(poles, delay, ov)
     ystep = refutil.shift(np.asarray(control.step_response(sys, T=t).outputs), t, delay)
@@ -358,7 +362,7 @@ def build(entry):
         margins = refutil.control_margins(sys)
         rec["margins_method"] = "control.stability_margins"
         check_margins(name, margins, exact)
-    margins["bandwidth"] = bandwidth(name, sys)
+    margins["bandwidth"] = bandwidth(name, sys, dc)
     rec["margins"] = margins
     rec["all_gain_crossovers"] = wc_all
     rec["all_phase_crossovers"] = w180_all
@@ -371,16 +375,19 @@ def build(entry):
     return rec
 
 
-def bandwidth(name, sys):
+def bandwidth(name, sys, dc=None):
     """-3 dB bandwidth: python-control's algorithm (control.bandwidth, lti.py) -- first frequency of
     freqplot._default_frequency_range(sys) where |G| < |dcgain| 10^(-3/20), refined by
     scipy.optimize.root_scalar(method='bisect') -- but with |dcgain| in the grid search too:
     control.bandwidth 0.10.2 compares |G| with the SIGNED dcgain there and returns inf for every
     system with negative DC gain.  Equal to control.bandwidth when dcgain > 0 (asserted).  None
-    for infinite DC gain (python-control: nan) and when |G| never drops (python-control: inf)."""
+    for infinite DC gain (python-control: nan) and when |G| never drops (python-control: inf).
+    dc: the DC gain build() settled on (infinite for a pole at the origin); control.dcgain(sys)
+    when not given (gen_loop_fixtures' closed loops)."""
     import scipy.optimize
     from control.freqplot import _default_frequency_range
-    dc = complex(control.dcgain(sys))
+    if dc is None:
+        dc = complex(control.dcgain(sys))
     if not np.isfinite(dc):
         return None
     level = abs(dc) * 10 ** (-3 / 20)

@@ -192,8 +192,20 @@ def delay_margins(sys, delay, wmin, wmax):
 
 def control_margins(sys):
     """control.stability_margins(sys) (method='best') mapped to the schema; inf/nan -> None.
-    delay_margin = phase_margin[rad] / gain_crossover (not a python-control quantity)."""
-    gm, pm, _sm, wpc, wgc, _wms = control.stability_margins(sys)
+    delay_margin = phase_margin[rad] / gain_crossover (not a python-control quantity).
+
+    One correction, see :func:`_drop_origin_phase_crossing`: a phase crossover python-control
+    reports at w = 0 on a system with a pole at the origin is a rounding artefact and is dropped;
+    the margins are then selected from the remaining crossings by python-control's own rule
+    (gain margin closest to 1 on a log scale, phase margin smallest in magnitude)."""
+    gms, pms, _sms, wpcs, wgcs, _wmss = control.stability_margins(sys, returnall=True)
+    gms, wpcs = _drop_origin_phase_crossing(sys, np.asarray(gms), np.asarray(wpcs))
+    gm, wpc = _closest_to_one(gms, wpcs)
+    if len(pms):
+        k = int(np.argmin(np.abs(pms)))
+        pm, wgc = pms[k], wgcs[k]
+    else:
+        pm, wgc = math.inf, math.nan
     out = {"gain_margin": gm, "phase_margin": pm, "phase_crossover": wpc, "gain_crossover": wgc}
     out = {k: (None if (v is None or not np.isfinite(v)) else float(v)) for k, v in out.items()}
     if out["gain_margin"] is None:
@@ -203,6 +215,33 @@ def control_margins(sys):
     pm, wgc = out["phase_margin"], out["gain_crossover"]
     out["delay_margin"] = math.radians(pm) / wgc if (pm is not None and wgc) else None
     return out
+
+
+def _drop_origin_phase_crossing(sys, gms, wpcs):
+    """Remove a phase crossover at w = 0 when sys has a pole at the origin (|p| <= 1e-9 rad/s).
+
+    For an ss model the integrator's eigenvalue comes out of LAPACK as +-1e-14 or so, its sign
+    depending on the BLAS kernel the machine picks (hydraulic_7state: +4.07e-14 on an AMD EPYC
+    with OpenBLAS 0.3.31 Haswell kernels, negative where the committed fixture was made).  With the
+    positive sign the transfer function's constant denominator coefficient is negative, L(0) is a
+    huge negative real number and stability_margins reports a phase crossover at w = 0 with gain
+    margin 1/|L(0)| ~ 1e-14.  The true system has |L(jw)| -> inf as w -> 0 and phase -90k deg
+    there: no crossover exists at w = 0 (refutil.delay_margins, which scans w > 0, agrees)."""
+    poles = np.asarray(control.poles(sys), complex)
+    if not np.any(np.abs(poles) <= 1e-9):
+        return gms, wpcs
+    keep = wpcs != 0.0
+    return gms[keep], wpcs[keep]
+
+
+def _closest_to_one(gms, wpcs):
+    """python-control's gain-margin selection (stability_margins, returnall=False): the gain margin
+    with the smallest |log GM| and its phase crossover; (inf, nan) when none is finite."""
+    if len(gms) == 0 or np.isinf(gms).all():
+        return math.inf, math.nan
+    with np.errstate(divide="ignore"):
+        k = int(np.argmin(np.abs(np.log(gms))))
+    return gms[k], wpcs[k]
 
 
 def resonance(sys, wmin, wmax, n=20000):
