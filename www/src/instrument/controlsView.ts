@@ -8,7 +8,6 @@ import type { DesignState, ModelKind, PanelState } from '../panelState';
 import { chainEditor } from './chain';
 import { controlForm, numberField } from './controlForm';
 import type { FrameLoop } from './frameLoop';
-import type { OptimiseView } from './optimiseView';
 import { profileOf } from './profiles';
 import { createTransferFunctionForm } from './transferFunctionForm';
 import { paramSlider, unitOf } from './slider';
@@ -20,7 +19,8 @@ export interface ControlsContext {
   /** The live state (edited in place). */
   state: () => PanelState;
   loop: FrameLoop;
-  optimise: OptimiseView;
+  /** Re-list the optimiser's parameters (model or law changed; nothing before its code loaded). */
+  refreshOptimise: () => void;
   /** Rebuild the controls only (law changed, correction applied). */
   rebuildControls: () => void;
   /** Rebuild controls and views (model or units changed). */
@@ -37,7 +37,7 @@ const section = (key: string, title: string, ...children: (Node | string)[]): HT
 /** The design part of a state (what a pinned reference stores). */
 function designOf(s: PanelState): DesignState {
   return clone({
-    model: s.model, params: s.params, current: s.current, blocks: s.blocks, tf: s.tf,
+    model: s.model, params: s.params, ...(s.current === undefined ? {} : { current: s.current }), blocks: s.blocks, tf: s.tf,
     controller: s.controller, loop: s.loop, command: s.command,
   });
 }
@@ -90,7 +90,7 @@ function designSection(ctx: ControlsContext, profile: ModelProfile): HTMLElement
     paramSlider('p', spec, state.params[spec.key] ?? spec.default, catalogue.units, state.units, (v) => { state.params[spec.key] = v; loop.changed(); }, `model.${profile.drive ?? profile.kind}`));
   const extra: HTMLElement[] = [];
   if (profile.operating_current !== null) {
-    extra.push(numberField(() => loop.changed(), 'current', t('controls.current'), state.current, 'A', (v) => { state.current = v; }));
+    extra.push(numberField(() => loop.changed(), 'current', t('controls.current'), state.current ?? profile.operating_current, 'A', (v) => { state.current = v; }));
   }
   if (profile.hint) extra.push(el('p', { class: 'hint' }, coreText(`model.${profile.kind}.hint`, profile.hint)));
   return section('parameters', t('controls.parameters'), ...extra, ...sliders);
@@ -138,7 +138,7 @@ export function controlSections(ctx: ControlsContext): HTMLElement[] {
   const state = ctx.state();
   const profile = profileOf(ctx.catalogue, state.model);
   const sections = [modelSection(ctx)];
-  ctx.optimise.refresh();
+  ctx.refreshOptimise();
   sections.push(
     designSection(ctx, profile),
     commandSection(ctx, profile),

@@ -7,12 +7,13 @@ import type { Catalogue, Core, DisplayUnits, FigureTable, Frame, FrameRequest, F
 import { errorMessage } from '../core';
 import { t } from '../i18n';
 import type { DesignState, PanelState } from '../panelState';
-import { markFirstFigures } from '../platform/firstFigures';
+import { markFirstFigures, whenFirstFigures } from '../platform/firstFigures';
 import { designDescription, frameRequest } from './design';
 import { definitionsOf, type figuresView } from './figuresView';
 import type { Count, JobClient } from './jobs';
 import type { DesignCurves, MotionCurves, plotsView, RecordCurves } from './plotsView';
 import type { MarkPlacement } from '../plots/timeMarks';
+import { partTimer } from './frameParts';
 import { profileOf } from './profiles';
 import type { ProgressOf, SweepView } from './sweepView';
 
@@ -114,7 +115,10 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
   };
   const frameOf = (d: DesignState, views: FrameView[]): { request: FrameRequest; frame: Frame } => {
     const request = requestOf(d, views);
-    return { request, frame: core.frame(request) };
+    const lap = partTimer();
+    const frame = core.frame(request);
+    lap('core');
+    return { request, frame };
   };
   /** The horizon the last frame was asked with. */
   let horizon: number | null | undefined;
@@ -135,7 +139,10 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     return { t0: t_start, factor: units?.length_factor ?? 1, riseDefinitions: catalogue.figures.response_time };
   };
 
+  /** Whether figures were drawn on this page yet (the first ones are computed on the page). */
+  let figuresShown = false;
   const showFigures = (table: FigureTable): void => {
+    figuresShown = true;
     figures.update(table);
     plots.setFigures(table.figures, markPlacement());
     markFirstFigures();
@@ -157,9 +164,18 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
       outcome?.(null);
       redraw();
       // The deferred figures (dense grids, ≈ 11 ms) come from the worker a frame later, for the
-      // same request; stale ones are dropped. A deferred simulation waits for a pause.
+      // same request; stale ones are dropped. A deferred simulation waits for a pause. The page's
+      // first figures of a linear design are computed here, in the same frame: the worker's
+      // start (≈ 120 ms on a cold load) would otherwise delay them (README, "Weight and load time").
       const views = f.deferred.filter((v) => v !== 'time');
-      if (views.length > 0) {
+      if (views.length > 0 && !figuresShown && !request.nonlinear) {
+        try {
+          const table = core.frame({ ...request, views, interactive: false }).figures;
+          if (table) showFigures(table);
+        } catch (err) {
+          status.textContent = t('status.figures', { message: errorMessage(err) });
+        }
+      } else if (views.length > 0) {
         jobs.run('figures', { ...request, views, interactive: false }).then(
           (w) => { if (w.figures) showFigures(w.figures); },
           (err: unknown) => { status.textContent = t('status.figures', { message: errorMessage(err) }); },
@@ -215,16 +231,28 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
     );
   };
 
+  /** The work after a pause. Before the page's first figures are painted it waits for them:
+   *  the worker's start and its answers would compete with the first paint. */
+  let painted = false;
+  let waiting = false;
+  const background = (): void => {
+    waiting = !painted;
+    if (waiting) return;
+    simulate();
+    families();
+    ctx.record()?.designChanged();
+  };
+  whenFirstFigures(() => {
+    painted = true;
+    if (waiting) background();
+  });
+
   return {
     changed: (heavy = true) => {
       if (frame === 0) frame = requestAnimationFrame(compute);
       if (!heavy) return;
       window.clearTimeout(jobTimer);
-      jobTimer = window.setTimeout(() => {
-        simulate();
-        families();
-        ctx.record()?.designChanged();
-      }, PAUSE_MS);
+      jobTimer = window.setTimeout(background, PAUSE_MS);
     },
     request: () => {
       try {

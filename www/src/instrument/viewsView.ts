@@ -14,7 +14,9 @@ import type { Drawers } from './drawers';
 import { defaultChoice, definitionsForm, type figuresView } from './figuresView';
 import type { FrameLoop } from './frameLoop';
 import type { plotsView } from './plotsView';
-import { sweepView, type SweepView } from './sweepView';
+import { afterFirstFigures } from '../platform/firstFigures';
+import { sweepDrawer } from './sweepDrawer';
+import type { SweepView } from './sweepView';
 
 const VIEWS: { key: ViewKey; label: () => string }[] = [
   { key: 'time', label: () => t('view.time') }, { key: 'bode', label: () => t('view.bode') }, { key: 'nyquist', label: () => t('view.nyquist') },
@@ -204,12 +206,13 @@ function draggable(s: PanelState, sections: Map<ViewKey, HTMLElement>, moved: ()
   });
 }
 
-/** Fill the front for the present state; returns the sweep view. */
+/** Fill the front for the present state; returns the sweep view (its code fetched when its drawer
+ *  is first opened or the page is idle after its first figures: sweepDrawer.ts). */
 export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
   const state = ctx.state();
   const grid = el('div', { class: 'plot-grid', id: 'plot-grid' });
   const shelf = el('div', { class: 'view-shelf', id: 'view-shelf', 'aria-label': t('views.collapsedShelf') });
-  const sweeps = sweepView(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
+  const sweeps = sweepDrawer(state.sweep, ctx.familyBox, () => { state.sweepOn = ctx.familyBox.on; ctx.loop.changed(); });
   const content = viewContent(ctx, sweeps);
   const sections = new Map<ViewKey, HTMLElement>();
   const marks = el('input', { type: 'checkbox', id: 'time-marks', checked: arrangementOf(state).marks });
@@ -225,7 +228,7 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
     ctx.figures.strip.hidden = !state.views.includes('figures');
     const drawer = (key: 'figures' | 'sweep', label: string): void => {
       if (state.views.includes(key)) {
-        ctx.drawers.add(key, label, el('section', { class: 'view', id: `view-${key}`, 'aria-label': label }, content[key]));
+        ctx.drawers.add(key, label, el('section', { class: 'view', id: `view-${key}`, 'aria-label': label }, content[key]), false, key === 'sweep' ? sweeps.load : undefined);
       } else ctx.drawers.remove(key);
     };
     drawer('figures', t('view.figures'));
@@ -243,5 +246,6 @@ export function buildViews(front: HTMLElement, ctx: ViewsContext): SweepView {
     el('div', { class: 'toolbar' }, ctx.drawers.tabs, el('span', { class: 'spacer' }), viewsMenu(ctx, place),
       exportMenu('panel', () => ({ root: grid, strip: ctx.figures.strip }))),
     ctx.figures.strip, ctx.status, ctx.announce, grid, shelf);
+  afterFirstFigures(sweeps.load);
   return sweeps;
 }

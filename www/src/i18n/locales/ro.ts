@@ -87,6 +87,7 @@ const locale: Locale = {
     'view.roots': 'Planul rădăcinilor',
     'view.figures': 'Indicatori',
     'view.sweep': 'Variații și influență',
+    'sweep.loading': 'Se încarcă variațiile și tabelul de influență…',
     'view.roots.hint': 'Verde: câmpul de stabilitate Re s < 0. Albastru: câmpul de precizie ζ ≥ ζ_min ales de nucleu. Linii: ramurile locului rădăcinilor pentru primul parametru variat.',
 
     'definitions.title': 'Definiții',
@@ -120,6 +121,7 @@ const locale: Locale = {
     'sweep.progressLabel': 'Progresul variației, tabelului de influență și locului rădăcinilor',
 
     'optimise.title': 'Optimizare',
+    'optimise.loading': 'Se încarcă optimizatorul…',
     'optimise.objective.itae': 'ITAE ∫t·|e|',
     'optimise.objective.ise': 'ISE ∫e²',
     'optimise.objective.rise_time': 'timp de creștere',
@@ -498,6 +500,7 @@ const locale: Locale = {
     'sentence.not reached within the horizon': 'neatins în orizontul de timp',
     'sentence.not settled within the horizon': 'nestabilizat în orizontul de timp',
     'sentence.not reached within the simulated horizon': 'neatins în orizontul simulat',
+    'sentence.the response oscillates too long before it settles to be followed exactly (more than {} samples)': 'răspunsul oscilează prea mult înainte de stabilizare pentru a fi urmărit exact (peste {} de eșantioane)',
     'sentence.the system is unstable': 'sistemul este instabil',
     'sentence.the response grows without bound (integrating)': 'răspunsul crește nelimitat (integrator)',
     'sentence.the phase never crosses −{}°': 'faza nu trece niciodată prin −{}°',
