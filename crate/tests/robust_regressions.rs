@@ -73,6 +73,86 @@ fn overflowing_balancing_sums_end() {
     assert!(v["locus"]["values"].as_array().unwrap().len() >= 2);
 }
 
+/// 1/(1e-308·s + 1): a stable first-order lag with its pole at −1e308 rad/s, i.e. a gain of 1 at
+/// every practical frequency and a step that has settled within 1e-307 s. Three overflows made it
+/// "|G| is 0 or infinite at w[0]" and "the response overflows (unstable)": the balancing divided
+/// the diagonal −1e308 before multiplying it back (−∞), the zero reduction squared the balanced
+/// B = 2^512, and nalgebra's matrix exponential formed powers of A·dt = −1e308·dt. The same
+/// answers (to rounding) as the ordinary lag 1/(τs + 1) evaluated where ωτ and t/τ are the same.
+#[test]
+fn a_pole_at_minus_1e308_is_a_first_order_lag() {
+    let v = ok(
+        "analyze",
+        r#"{"tf":{"num":[1],"den":[1e-308,1]},"w":[1,10,1e300],"t_end":2,"n":3}"#,
+    );
+    assert_eq!(v["poles"][0][0].as_f64(), Some(-1e308));
+    assert_eq!(v["stable"], true);
+    assert!(
+        (v["dcgain"].as_f64().unwrap() - 1.0).abs() < 1e-15,
+        "{}",
+        v["dcgain"]
+    );
+    // |G(jω)| = 1/√(1 + (ωτ)²): 0 dB (to rounding) at 1 and 10 rad/s, −10·log10(1 + 1e-16)
+    // at 1e300 rad/s (ωτ = 1e-8), phase −atan(ωτ).
+    let db: Vec<f64> = v["bode"]["mag_db"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert!(db.iter().all(|x| x.abs() < 1e-12), "{db:?}");
+    let phase = v["bode"]["phase_deg"][2].as_f64().unwrap();
+    assert!((phase + 1e-8f64.to_degrees()).abs() < 1e-12, "{phase}");
+    // The step on [0, 2] s: 0, then 1 (settled after 1e-307 s).
+    let y: Vec<f64> = v["step"]["y"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert_eq!(y[0], 0.0);
+    assert!(y[1..].iter().all(|x| (x - 1.0).abs() < 1e-15), "{y:?}");
+    // No gain crossing (|G| < 1 everywhere): no margins; the notes do not call it G ≡ 0.
+    assert!(v["margins"]["gain_crossover"].is_null());
+    assert!(v.get("notes").is_none(), "{}", v["notes"]);
+    // The automatic grids: the horizon follows the pole (t_end ≈ 7e-308 s, step figures on it),
+    // the frequencies end at the core's 1e300 rad/s.
+    let auto = ok("analyze", r#"{"tf":{"num":[1],"den":[1e-308,1]}}"#);
+    let t_end = auto["step"]["t"]
+        .as_array()
+        .unwrap()
+        .last()
+        .unwrap()
+        .as_f64()
+        .unwrap();
+    assert!(t_end > 0.0 && t_end < 1e-306, "{t_end}");
+    assert!(auto["step_info"]["settling_time"].as_f64().unwrap() < t_end);
+    let w = auto["bode"]["w"].as_array().unwrap();
+    assert!(w.last().unwrap().as_f64().unwrap() <= 1e300);
+}
+
+/// A stable pole far faster than the step of a given horizon (1/(1e-100·s + 1) on [0, 1] s) is
+/// settled at every sample after the first, not an "unstable overflow".
+#[test]
+fn a_stiff_stable_lag_on_a_long_horizon_is_answered() {
+    for d0 in ["1e-100", "1e-200", "1e-300"] {
+        let v = ok(
+            "analyze",
+            &format!(r#"{{"tf":{{"num":[1],"den":[{d0},1]}},"t_end":1,"n":5,"w":[1]}}"#),
+        );
+        let y: Vec<f64> = v["step"]["y"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert!(
+            y[1..].iter().all(|x| (x - 1.0).abs() < 1e-15),
+            "{d0}: {y:?}"
+        );
+    }
+}
+
 /// The optimisation of docs/control.md with `starts` extra starts.
 fn optimize_request(starts: usize) -> String {
     format!(

@@ -10,7 +10,8 @@ use nalgebra::DMatrix;
 /// All three blocks come from one exponential of the augmented generator
 /// `exp([[A, B, 0], [0, 0, 1], [0, 0, 0]]·h) = [[Φ, Γ₀, Γ₁], [0, 1, h], [0, 0, 1]]`
 /// (Van Loan, "Computing integrals involving the matrix exponential", IEEE TAC 23 (1978));
-/// nalgebra's `exp` uses scaling and squaring with Padé approximants (Higham 2005).
+/// nalgebra's `exp` uses scaling and squaring with Padé approximants (Higham 2005), through
+/// [`crate::lti::linalg::expm`], which pre-scales matrices of huge norm.
 /// Matrices are stored row-major in flat vectors for a tight time-stepping loop.
 #[derive(Debug, Clone)]
 pub struct StepMap {
@@ -34,7 +35,7 @@ impl StepMap {
             m[(i, n)] = b[i] * h;
         }
         m[(n, n + 1)] = h;
-        let e = m.exp();
+        let e = crate::lti::linalg::expm(&m);
         let phi = (0..n * n).map(|k| e[(k / n, k % n)]).collect();
         let gamma0 = (0..n).map(|i| e[(i, n)]).collect();
         let gamma1 = (0..n).map(|i| e[(i, n + 1)]).collect();

@@ -339,7 +339,7 @@ fn flow(a: &DMatrix<f64>, h: f64) -> (Vec<f64>, Vec<f64>) {
     for i in 0..n {
         m[(i, n + i)] = h;
     }
-    let e = m.exp();
+    let e = crate::lti::linalg::expm(&m);
     let phi = (0..n * n).map(|k| e[(k / n, k % n)]).collect();
     let psi = (0..n * n).map(|k| e[(k / n, n + k % n)]).collect();
     (phi, psi)

@@ -38,6 +38,34 @@ pub fn balance_system(
     )
 }
 
+/// Above this 1-norm bound [`expm`] scales the matrix down itself (a power of two, exact).
+/// nalgebra's `exp` (Higham 2005, scaling and squaring with Padé approximants) chooses its
+/// scaling from ‖M^k‖^{1/k} for k up to 10, estimated from powers of the *unscaled* matrix,
+/// which overflow for ‖M‖ beyond about 1e30: a stable pole at −1e100 rad/s over a 0.25 s step
+/// (`den = [1e-100, 1]`, `t_end = 1`) gave ∞/NaN and was reported as an unstable overflow.
+/// Below the bound nalgebra's result is used unchanged.
+const EXPM_PRESCALE_NORM: f64 = 18_446_744_073_709_551_616.0; // 2^64
+
+/// The matrix exponential `e^M`, for any finite `M`: nalgebra's `exp`, after scaling `M` by
+/// 2^−k so that its 1-norm bound is at most [`EXPM_PRESCALE_NORM`], squared k times again
+/// (the same squaring Higham's method ends with; a stable fast mode squares towards 0, an
+/// unstable one overflows, as its response does).
+pub fn expm(m: &DMatrix<f64>) -> DMatrix<f64> {
+    let bound = m
+        .column_iter()
+        .map(|c| c.iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    if bound <= EXPM_PRESCALE_NORM || !bound.is_finite() {
+        return m.clone().exp();
+    }
+    let k = (bound / EXPM_PRESCALE_NORM).log2().ceil() as i32;
+    let mut e = (m * 2f64.powi(-k)).exp();
+    for _ in 0..k {
+        e = &e * &e;
+    }
+    e
+}
+
 /// Parlett–Reinsch on the leading `scaled` indices of `m` (the others keep scale 1).
 fn balance_leading(mut m: DMatrix<f64>, scaled: usize) -> (DMatrix<f64>, Vec<f64>) {
     let n = m.nrows();
@@ -78,7 +106,10 @@ fn balance_leading(mut m: DMatrix<f64>, scaled: usize) -> (DMatrix<f64>, Vec<f64
             if cc + rr < 0.95 * s {
                 converged = false;
                 scale[i] *= f;
-                for j in 0..n {
+                // The diagonal is invariant under the similarity; dividing it first and then
+                // multiplying overflowed for entries near f64::MAX (a pole at −1e308 became
+                // −∞, then NaN in the Schur form: `den = [1e-308, 1]`).
+                for j in (0..n).filter(|&j| j != i) {
                     m[(i, j)] /= f;
                     m[(j, i)] *= f;
                 }

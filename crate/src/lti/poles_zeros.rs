@@ -53,7 +53,7 @@ fn reduce_to_zero_dynamics(sys: &StateSpace) -> Result<(Vec<Complex64>, f64)> {
     let mut gain = 1.0;
     let mut level = 0;
     loop {
-        let (nb, nc) = (b.norm(), c.norm());
+        let (nb, nc) = (scaled_norm(b.as_slice()), scaled_norm(c.as_slice()));
         if d != 0.0 && (level == 0 || d.abs() > FEEDTHROUGH_TOL) {
             // With b or c zero the reduced system is the constant d and its uncontrollable or
             // unobservable modes, eig(a), are the remaining invariant zeros.
@@ -79,6 +79,16 @@ fn reduce_to_zero_dynamics(sys: &StateSpace) -> Result<(Vec<Complex64>, f64)> {
         b = bh.rows(0, n - 1).into_owned();
         level += 1;
     }
+}
+
+/// The Euclidean norm without squaring entries near f64::MAX^½ into ∞ (the balanced `B` of
+/// `1/(1e-308·s + 1)` is 2^512, whose square overflows): scaled by the largest magnitude first.
+fn scaled_norm(v: &[f64]) -> f64 {
+    let big = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if big == 0.0 || !big.is_finite() {
+        return big;
+    }
+    big * v.iter().map(|x| (x / big).powi(2)).sum::<f64>().sqrt()
 }
 
 /// Householder reflector `H = I − 2vvᵀ/vᵀv` (symmetric, orthogonal) with `H·cᵀ = γ·eₙ`, for a
