@@ -646,20 +646,19 @@ fn a_pd2_filter_ratio_of_one_names_n() {
 
 // --- Long work reports on stderr ----------------------------------------------------------------
 
-/// `servodyn optimize` on the optimisation of docs/control.md with `starts` extra starts, with
-/// `SERVODYN_PROGRESS` set to `progress`: (exit code, stdout, stderr).
-fn optimize_with_progress(starts: usize, progress: &str) -> (bool, String, String) {
+/// `servodyn <command>` on `request` with `SERVODYN_PROGRESS` set to `progress`: (exit code,
+/// stdout, stderr).
+fn with_progress(command: &str, request: &str, progress: &str) -> (bool, String, String) {
     use std::io::Write;
     use std::process::{Command, Stdio};
     let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
-        .arg("optimize")
+        .arg(command)
         .env("SERVODYN_PROGRESS", progress)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .expect("spawn servodyn");
-    let request = optimize_request(starts);
     child
         .stdin
         .take()
@@ -674,29 +673,80 @@ fn optimize_with_progress(starts: usize, progress: &str) -> (bool, String, Strin
     )
 }
 
+/// The progress lines of `command` on stderr, each `servodyn <command>: P % (done/total), S s`
+/// (after `servodyn <command>: working, S s` lines while the first unit of work runs): checks
+/// that every line has that form, that P is ⌊100·done/total⌋, that `total` is `total`, that
+/// `done` never goes back and never passes `total`, and that the time grows by at least the
+/// 0.5 s period; returns how many fraction lines there were.
+fn check_fraction_lines(command: &str, stderr: &str, total: usize) -> usize {
+    let (mut last_done, mut last_seconds) = (0, 0.0);
+    let mut lines = 0;
+    for line in stderr.lines() {
+        let working = line
+            .strip_prefix(&format!("servodyn {command}: working, "))
+            .and_then(|rest| rest.strip_suffix(" s"))
+            .and_then(|s| s.parse::<f64>().ok());
+        if let (Some(seconds), 0) = (working, lines) {
+            assert!(seconds >= last_seconds + 0.45, "{stderr}");
+            last_seconds = seconds;
+            continue;
+        }
+        let parsed = line
+            .strip_prefix(&format!("servodyn {command}: "))
+            .and_then(|rest| {
+                let (percent, rest) = rest.split_once(" % (")?;
+                let (done, rest) = rest.split_once('/')?;
+                let (of, rest) = rest.split_once("), ")?;
+                let seconds = rest.strip_suffix(" s")?;
+                Some((
+                    percent.parse::<usize>().ok()?,
+                    done.parse::<usize>().ok()?,
+                    of.parse::<usize>().ok()?,
+                    seconds.parse::<f64>().ok()?,
+                ))
+            });
+        let (percent, done, of, seconds) =
+            parsed.unwrap_or_else(|| panic!("not a progress line: {line}"));
+        assert_eq!(of, total, "{line}");
+        assert!(done >= last_done && done <= total, "{stderr}");
+        assert_eq!(percent, done * 100 / total, "{line}");
+        assert!(seconds >= last_seconds + 0.45, "{stderr}");
+        (last_done, last_seconds) = (done, seconds);
+        lines += 1;
+    }
+    lines
+}
+
 #[test]
-fn a_long_request_reports_every_second_on_stderr_and_prints_one_result() {
+fn a_long_optimisation_reports_its_fraction_of_evaluations_and_prints_one_result() {
     // Three starts on 3001 samples: seconds in a debug build (a fraction of one in release, where
-    // no line may come at all; the check is that every line is a heartbeat, and that the
-    // result is whole).
-    let (ok, stdout, stderr) = optimize_with_progress(3, "1");
+    // no line may come at all; the check is that every line is a progress line, and that the
+    // result is whole). The work: (3 starts + 1) × 200 evaluations per free parameter × 2.
+    let (ok, stdout, stderr) = with_progress("optimize", &optimize_request(3), "1");
     assert!(ok, "{stderr}");
     let v: Value = serde_json::from_str(stdout.trim()).expect("one JSON result on stdout");
     assert!(
         v["x"].as_array().is_some_and(|x| x.len() == 2),
         "{stdout:.200}"
     );
-    let mut last = 0;
-    for line in stderr.lines() {
-        let seconds: u64 = line
-            .strip_prefix("servodyn optimize: working, ")
-            .and_then(|rest| rest.strip_suffix(" s"))
-            .and_then(|n| n.parse().ok())
-            .unwrap_or_else(|| panic!("not a heartbeat: {line}"));
-        assert!(seconds > last, "{stderr}");
-        last = seconds;
-    }
+    check_fraction_lines("optimize", &stderr, 4 * 200 * 2);
     // Off unless asked for (or a terminal): scripts reading stderr see only refusals.
-    let (ok, _, stderr) = optimize_with_progress(3, "0");
+    let (ok, _, stderr) = with_progress("optimize", &optimize_request(3), "0");
     assert!(ok && stderr.is_empty(), "{stderr}");
+}
+
+#[test]
+fn a_long_sweep_reports_its_fraction_of_values() {
+    // 200 values of the LPM's A: about 3 s of CPU in a debug build, so several lines.
+    let request = r#"{"system": {"model": "lpm"}, "parameter": "A",
+        "values": {"kind": "linear", "from": 50, "to": 80, "n": 200}}"#;
+    let (ok, stdout, stderr) = with_progress("sweep", request, "1");
+    assert!(ok, "{stderr}");
+    let v: Value = serde_json::from_str(stdout.trim()).expect("one JSON result on stdout");
+    assert!(v.is_object());
+    let lines = check_fraction_lines("sweep", &stderr, 200);
+    assert!(
+        lines >= 1,
+        "no progress line in a sweep of 200 values: «{stderr}»"
+    );
 }

@@ -345,6 +345,26 @@ fn a_zero_transfer_function_answers_at_every_door() {
     assert!(bindings::analyze(js(r#"{"model": "lhmpd", "current": 0.5}"#)).is_ok());
 }
 
+#[wasm_bindgen_test]
+fn a_pole_at_minus_1e308_is_a_first_order_lag_at_every_door() {
+    // 1/(1e-308·s + 1): gain 1 at practical frequencies (crate/tests/robust_regressions.rs).
+    let lag = || js(r#"{"tf": {"num": [1], "den": [1e-308, 1]}, "w": [1, 10]}"#);
+    let bode = bindings::bode(lag()).expect("bode");
+    let mag = js_sys::Float64Array::from(js_sys::Reflect::get(&bode, &"mag".into()).unwrap());
+    assert!(
+        mag.to_vec().iter().all(|m| (m - 1.0).abs() < 1e-15),
+        "{:?}",
+        mag.to_vec()
+    );
+    let poles = Array::from(&bindings::poles(lag()).expect("poles"));
+    assert_eq!(Array::from(&poles.get(0)).get(0).as_f64(), Some(-1e308));
+    assert!(bindings::margins(lag()).is_ok());
+    let info = bindings::step_info(lag(), None).expect("step info");
+    let steady = js_sys::Reflect::get(&info, &"steady_state".into()).unwrap();
+    assert!((steady.as_f64().unwrap() - 1.0).abs() < 1e-15);
+    assert!(bindings::step(lag()).is_ok());
+}
+
 /// xorshift64*, seeded: the browser fuzz is reproducible.
 struct Rng(u64);
 

@@ -9,15 +9,24 @@ use servodyn::control::loss_flow::LossFlowRequest;
 use servodyn::control::optimise::OptimiseRequest;
 use servodyn::control::request::LoopRequest;
 use servodyn::control::tuning::TuningRequest;
+use servodyn::optimize::Control;
 
 /// `servodyn loop`: a loop around a drive or block tree — responses, L, S, T, margins.
 pub fn run_loop(args: &[String]) -> Result<String, String> {
     super::json_command::run("loop", args, LoopRequest::run)
 }
 
-/// `servodyn optimize`: bounded, constrained tuning of any design parameters.
+/// `servodyn optimize`: bounded, constrained tuning of any design parameters; progress counts
+/// objective evaluations against the most the request may take.
 pub fn optimize(args: &[String]) -> Result<String, String> {
-    super::json_command::run("optimize", args, OptimiseRequest::run)
+    super::json_command::run_counted("optimize", args, |request: &OptimiseRequest, count| {
+        let total = request.max_evaluations();
+        count(0, total);
+        request.run_with_progress(|p| {
+            count(p.evaluations.min(total), total);
+            Control::Continue
+        })
+    })
 }
 
 /// `servodyn tune`: PID/PD2 gains for a target crossover and phase margin (a starting point).

@@ -381,15 +381,11 @@ impl OptimiseRequest {
         )?;
         let x0 = self.start();
         let grid = self.grid()?;
-        let n = self.parameters.len();
         crate::budget::check(
             "optimize",
             &[
                 ("(options.starts + 1)", (self.options.starts + 1) as f64),
-                (
-                    "evaluations per start",
-                    self.options.max_evaluations.unwrap_or(200 * n) as f64,
-                ),
+                ("evaluations per start", self.evaluations_per_start() as f64),
                 ("time samples", grid.n as f64),
             ],
             crate::budget::OPTIMIZE_BUDGET,
@@ -419,5 +415,20 @@ impl OptimiseRequest {
     /// Run without following progress (the CLI).
     pub fn run(&self) -> Result<OptimiseResult> {
         self.run_with_progress(crate::optimize::no_progress)
+    }
+
+    /// The objective evaluations one start may take: `options.max_evaluations`, by default 200
+    /// per free parameter.
+    fn evaluations_per_start(&self) -> usize {
+        self.options
+            .max_evaluations
+            .unwrap_or(200 * self.parameters.len())
+    }
+
+    /// The most objective evaluations the whole run may take, `(options.starts + 1) ×
+    /// evaluations per start` (two factors of its work budget): the denominator of its progress
+    /// (a run that converges early ends below it).
+    pub fn max_evaluations(&self) -> usize {
+        (self.options.starts + 1).saturating_mul(self.evaluations_per_start())
     }
 }
