@@ -750,3 +750,58 @@ fn a_long_sweep_reports_its_fraction_of_values() {
         "no progress line in a sweep of 200 values: «{stderr}»"
     );
 }
+
+#[test]
+fn an_optimisation_start_outside_its_range_names_the_design_key() {
+    let request = |start: &str| {
+        format!(
+            r#"{{"design":{{"controller":{{"law":"pid","params":{{"K_D":5,"K_I":100,"K_P":1000000.0}}}},"plant":{{"model":"lpm","params":{{"p":6}}}}}},"n":101,"objective":{{"kind":"ise"}},"options":{{"max_evaluations":10}},"parameters":[{{"key":"controller.K_P","lower":10,"upper":3000{start}}}],"t_end":1}}"#
+        )
+    };
+    let e = refused(
+        "optimize",
+        &request(""),
+        &["controller.K_P", "parameters[0]", "[10, 3000]"],
+    );
+    assert!(!e.contains("x0["), "{e}");
+    refused(
+        "optimize",
+        &request(r#","start":5000"#),
+        &["parameters[0].start", "[10, 3000]"],
+    );
+    ok("optimize", &request(r#","start":500"#));
+}
+
+#[test]
+fn a_response_oscillating_for_tens_of_thousands_of_turns_is_answered_with_its_reason() {
+    // ζ ≈ 1.1e-5: about 60 000 turns before it settles, more than the bracketing grid follows.
+    let v = ok(
+        "influence",
+        r#"{"definitions":{"samples":200},"sweeps":[{"base":1,"key":"den[1]","values":[0.8,1,1.2]}],"system":{"tf":{"den":[2147483648,1,1],"num":[1]}}}"#,
+    );
+    let first = &v["rows"][0]["figure_values"][0][0];
+    assert_eq!(first["status"], "undefined", "{first}");
+    assert!(
+        first["reason"]
+            .as_str()
+            .unwrap()
+            .contains("oscillates too long"),
+        "{first}"
+    );
+    let figures = ok("analyze", r#"{"tf":{"den":[2147483648,1,1],"num":[1]}}"#);
+    assert_eq!(figures["step_info"], Value::Null);
+}
+
+#[test]
+fn a_loop_grid_with_one_frequency_end_is_refused_as_a_description_is() {
+    let request = |grid: &str| {
+        format!(
+            r#"{{"plant":{{"model":"lpm"}},"controller":{{"law":"p","params":{{"K_P":100}}}}{grid}}}"#
+        )
+    };
+    for grid in [r#","w_min":0.1"#, r#","w_max":1000"#] {
+        refused("loop", &request(grid), &["w_min", "w_max"]);
+    }
+    ok("loop", &request(r#","w_min":0.1,"w_max":1000"#));
+    ok("loop", &request(""));
+}
