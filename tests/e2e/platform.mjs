@@ -130,9 +130,12 @@ try {
       views: ['time', 'bode'],
       tf: { num: '2', den: '1 3 2' },
       command: { ...defaults.command, amplitude: 30 },
-      // A pinned reference: the opening design.
+      // A pinned reference: the opening design (without `current`, which a default state leaves
+      // to the model profile).
       reference: Object.fromEntries(
-        ['model', 'params', 'current', 'blocks', 'tf', 'controller', 'loop', 'command'].map((k) => [k, defaults[k]]),
+        ['model', 'params', 'current', 'blocks', 'tf', 'controller', 'loop', 'command']
+          .filter((k) => defaults[k] !== undefined)
+          .map((k) => [k, defaults[k]]),
       ),
     };
     Object.assign(fieldsA, opening, {
