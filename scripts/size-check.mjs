@@ -31,13 +31,14 @@ export const BUDGETS = {
  * fetched only when chosen) merged; then 392.8 kB with the progress of sweeps, influence and locus
  * (their progress binding joins the first module) and the simulated drive's figures; then 340.5 kB
  * once the sweeps, influence tables and loci (run by the panel's worker on the full module) and
- * the benchmark pages' single analyses left the first module (−52 kB). A check fails above its ceiling, so nothing grows
+ * the benchmark pages' single analyses left the first module (−52 kB); then 328.8 kB without
+ * the tuning rule and the loss-flow correction (−12 kB). A check fails above its ceiling, so nothing grows
  * further; above the budget it prints `OVER`, so the distance to the budget is in every run.
  * Lower the ceiling as the size comes down; delete it when the budget holds. The standalone file
  * is within its budget, so its ceilings are the budgets.
  */
 export const CEILINGS = {
-  firstScreen: 341_500,
+  firstScreen: 329_800,
   standalone: BUDGETS.standalone,
   wasmCopies: 1,
 };

@@ -217,6 +217,8 @@ try {
     const before = Number(await page.inputValue('#p-b_m-value'));
     await page.fill('#lossflow-zeta', '0.2');
     await page.click('#lossflow-propose');
+    // The correction runs on the full module, asynchronously: wait for its answer.
+    await page.waitForFunction(() => (document.querySelector('#lossflow-result')?.textContent ?? '') !== '');
     const text = await page.locator('#lossflow-result').innerText();
     assert(/^b_m: .* → /.test(text), `proposal reads "${text}"`);
     await page.click('#lossflow-apply');

@@ -52,7 +52,7 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
   });
   const rebuildControls = (): void => { controls.replaceChildren(...controlSections(controlsContext)); };
   const optimise = optimiseView({
-    core, catalogue, state,
+    catalogue, state,
     applied: () => { rebuildControls(); loop.changed(); },
   });
   const optimiseSection = el('section', { class: 'group optimise-drawer', 'aria-label': t('optimise.title') }, optimise.element);

@@ -2,32 +2,42 @@
 //! takes the same JSON request as its CLI command (`servodyn loop | tune | compare | loss-flow |
 //! optimize | laws`, see [`crate::control`]) as a plain object and returns the core's record;
 //! `loopSystems` gives a loop's channels as state-space descriptions every other binding accepts.
+//! All in the full module only (feature `lab`): the page's controls call the tuning rule and the
+//! loss-flow correction on it when asked (core.ts's `loadLabCore`).
 
 #[cfg(feature = "lab")]
 use js_sys::Function;
+#[cfg(feature = "lab")]
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use tsify::Tsify;
+#[cfg(feature = "lab")]
 use wasm_bindgen::prelude::*;
 
+#[cfg(feature = "lab")]
 use super::from_js;
+#[cfg(feature = "lab")]
 use super::js_error;
 #[cfg(feature = "lab")]
 use super::progress::JsProgress;
+#[cfg(feature = "lab")]
 use super::to_js;
 #[cfg(feature = "lab")]
 use crate::control::claims::ComparisonRequest;
 #[cfg(feature = "lab")]
 use crate::control::laws::law_catalogue;
+#[cfg(feature = "lab")]
 use crate::control::loss_flow::LossFlowRequest;
 #[cfg(feature = "lab")]
 use crate::control::optimise::OptimiseRequest;
 #[cfg(feature = "lab")]
 use crate::control::request::LoopRequest;
+#[cfg(feature = "lab")]
 use crate::control::tuning::TuningRequest;
 use crate::description::{Scalar, SsSpec, Vector};
 use crate::lti::StateSpace;
 
+#[cfg(feature = "lab")]
 /// Read a request `Req` (named `what` in errors), run it, return its record.
 fn run<Req: DeserializeOwned, Out: Serialize>(
     request: JsValue,
@@ -48,6 +58,7 @@ pub fn control_loop(
     run(request, "loop request", LoopRequest::run)
 }
 
+#[cfg(feature = "lab")]
 /// Loop-shaping PID/PD2 gains for a target crossover and phase margin (`servodyn tune`).
 #[wasm_bindgen(js_name = tuneController, unchecked_return_type = "Controller")]
 pub fn tune_controller(
@@ -66,6 +77,7 @@ pub fn compare_designs(
     run(request, "comparison request", ComparisonRequest::run)
 }
 
+#[cfg(feature = "lab")]
 /// The loss-flow-gradient correction (`servodyn loss-flow`): poles before, the gradient's
 /// intervals inside the precision field, the proposed value and the poles after.
 #[wasm_bindgen(js_name = lossFlow, unchecked_return_type = "LossFlowCorrection")]

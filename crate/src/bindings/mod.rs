@@ -30,13 +30,14 @@
 //! No TypeScript is written by hand.
 
 // What the page's first screen calls is compiled into both modules: the frame, the catalogue
-// and the few calls of its controls (a chain's transfer function, the loss-flow correction, the
-// tuning rule). Everything else needs the feature `lab` (on by default), which the page's first
+// and a chain's transfer function. Everything else needs the feature `lab` (on by default), which the page's first
 // module is built without; the full module, fetched when the page is idle or a job first needs
 // it, has everything (scripts/build-wasm.sh; README, "Weight and load time"):
 // - the background families (sweeps, influence tables, root loci; ≈ 46 kB gzip of the first
 //   module), which the panel's worker runs on the full module (www/src/instrument/jobs.ts);
 // - measured data and identification, the optimiser, exercises;
+// - the tuning rule and the loss-flow correction (≈ 12 kB gzip), which the page's controls call
+//   on the full module when the user asks;
 // - the per-analysis calls the instrument's frame replaced and the benchmark pages use (step,
 //   impulse, Bode, Nyquist, step metrics, margins, poles, zeros, figures, motion, the drive
 //   simulation, the loop's systems), and the calls that mirror whole CLI commands.
@@ -63,7 +64,6 @@ mod system;
 #[cfg(feature = "lab")]
 mod time;
 
-pub use control::{loss_flow, tune_controller};
 pub use frame::frame;
 pub use models::catalogue;
 pub use system::transfer_function;
@@ -71,7 +71,10 @@ pub use system::transfer_function;
 #[cfg(feature = "lab")]
 pub use analysis::{figures, influence, locus, motion, sweep};
 #[cfg(feature = "lab")]
-pub use control::{compare_designs, control_laws, control_loop, loop_systems, optimize_design};
+pub use control::{
+    compare_designs, control_laws, control_loop, loop_systems, loss_flow, optimize_design,
+    tune_controller,
+};
 #[cfg(feature = "lab")]
 pub use data::{
     compare, csv_import_abort, csv_import_finish, csv_import_keep, csv_import_push,

@@ -1,9 +1,10 @@
 // The control section of the panel: the law from the core's catalogue with its parameter
 // sliders, open or closed loop, derivative placement, the viscous damper and the loss-flow
 // correction (the core proposes the gradient that moves the drive's poles into the precision
-// field). Everything is computed by the core (`loopSystems`, `lossFlow`).
-import type { Catalogue, Core, LossFlowCorrection, LossFlowRequest, ModelProfile, Placement } from '../core';
-import { errorMessage } from '../core';
+// field). Everything is computed by the core (`loopSystems`, `lossFlow`; the correction on the
+// full module).
+import type { Catalogue, LossFlowCorrection, LossFlowRequest, ModelProfile, Placement } from '../core';
+import { errorMessage, loadLabCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { coreText, t, type MessageKey } from '../i18n';
@@ -13,7 +14,6 @@ import { paramSlider } from './slider';
 
 /** What the section needs from the panel. */
 export interface ControlContext {
-  core: Core;
   catalogue: Catalogue;
   /** The live state (edited in place). */
   state: PanelState;
@@ -80,7 +80,7 @@ export function controlForm(ctx: ControlContext): HTMLElement {
 /** The loss-flow correction: the core proposes the a_m or b_m nearest the present value
  *  that puts every pole of the drive into the precision field ζ ≥ ζ_min; "Apply" sets it. */
 function lossFlowForm(ctx: ControlContext): HTMLElement {
-  const { core, state, changed, rebuild } = ctx;
+  const { state, changed, rebuild } = ctx;
   const ctl = state.controller;
   const gradients = ctx.profile.loss_flow;
   const label: Record<string, string> = { a_m: t('lossFlow.a_m'), b_m: t('lossFlow.b_m') };
@@ -93,25 +93,32 @@ function lossFlowForm(ctx: ControlContext): HTMLElement {
   const apply = el('button', { type: 'button', id: 'lossflow-apply', disabled: true }, t('common.apply'));
   const result = el('p', { class: 'hint', id: 'lossflow-result', 'aria-live': 'polite' });
   let proposal: { key: string; value: number } | null = null;
+  /** The latest proposal asked for: an earlier answer arriving late is dropped. */
+  let asked = 0;
+  const answer = (ask: number, text: string, next: typeof proposal): void => {
+    if (ask !== asked) return;
+    proposal = next;
+    result.textContent = text;
+    apply.disabled = proposal === null;
+    changed(false);
+  };
   propose.addEventListener('click', () => {
     ctl.lossFlow = Number(zeta.value);
     const model = designDescription(state, ctx.profile);
-    try {
+    const ask = ++asked;
+    // The correction runs on the full module (fetched now if the page has not yet: README,
+    // "Weight and load time").
+    loadLabCore().then((lab) => {
       if (!('model' in model) || model.model === undefined) throw new Error(t('lossFlow.needsModel'));
       const request: LossFlowRequest = { model: model as Extract<typeof model, { model: string }>, gradient: gradient.value as 'a_m' | 'b_m', field: { zeta_min: ctl.lossFlow } };
       // The core's lossFlow is typed `object` in its .d.ts; its record is LossFlowCorrection.
-      const r = core.lossFlow(request) as LossFlowCorrection;
+      const r = lab.lossFlow(request) as LossFlowCorrection;
       const ranges = r.intervals.map((iv) => `[${formatNumber(iv.from)}; ${formatNumber(iv.to)}]`).join(', ');
-      proposal = r.after === null ? null : { key: r.key, value: r.after };
-      result.textContent = r.after === null
+      answer(ask, r.after === null
         ? t('lossFlow.none', { key: r.key, zeta: formatNumber(ctl.lossFlow) })
-        : t(r.in_field_before ? 'lossFlow.proposalInside' : 'lossFlow.proposal', { key: r.key, before: formatNumber(r.before), after: formatNumber(r.after), ranges });
-    } catch (err) {
-      proposal = null;
-      result.textContent = errorMessage(err);
-    }
-    apply.disabled = proposal === null;
-    changed(false);
+        : t(r.in_field_before ? 'lossFlow.proposalInside' : 'lossFlow.proposal', { key: r.key, before: formatNumber(r.before), after: formatNumber(r.after), ranges }),
+      r.after === null ? null : { key: r.key, value: r.after });
+    }).catch((err: unknown) => answer(ask, errorMessage(err), null));
   });
   apply.addEventListener('click', () => {
     if (!proposal) return;

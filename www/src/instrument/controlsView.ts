@@ -143,7 +143,7 @@ export function controlSections(ctx: ControlsContext): HTMLElement[] {
     designSection(ctx, profile),
     commandSection(ctx, profile),
     section('control', t('control.title'), controlForm({
-      core: ctx.core, catalogue: ctx.catalogue, state, profile, changed: (heavy) => ctx.loop.changed(heavy), rebuild: ctx.rebuildControls,
+      catalogue: ctx.catalogue, state, profile, changed: (heavy) => ctx.loop.changed(heavy), rebuild: ctx.rebuildControls,
     })),
     comparisonSection(ctx),
   );

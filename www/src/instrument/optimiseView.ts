@@ -5,8 +5,8 @@
 // Discard. "Tune" asks the core for a PID/PD2 start from a crossover and a phase margin.
 import uPlot from 'uplot';
 
-import type { Catalogue, Core, Objective, TuningRequest } from '../core';
-import { errorMessage } from '../core';
+import type { Catalogue, Objective, TuningRequest } from '../core';
+import { errorMessage, loadLabCore } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { t } from '../i18n';
@@ -19,7 +19,6 @@ import { profileOf } from './profiles';
 
 /** What the section needs from the panel. */
 export interface OptimiseContext {
-  core: Core;
   catalogue: Catalogue;
   /** The live state (edited in place on Apply or Tune). */
   state: () => PanelState;
@@ -211,18 +210,20 @@ export function optimiseView(ctx: OptimiseContext): OptimiseView {
   discard.addEventListener('click', () => { result = null; table.replaceChildren(); live.textContent = t('optimise.discarded'); finish(); });
   tune.addEventListener('click', () => {
     const s = ctx.state();
-    try {
+    // The tuning rule runs on the full module (fetched now if the page has not yet: README,
+    // "Weight and load time").
+    loadLabCore().then((lab) => {
       const plant = loopRequest(s, profileOf(ctx.catalogue, s.model)).plant;
       // A law the tuning rule does not cover is answered by the core's message.
-      const c = ctx.core.tuneController({ plant, law: s.controller.law as TuningRequest['law'], crossover: Number(crossover.value), phase_margin: Number(margin.value) });
+      const c = lab.tuneController({ plant, law: s.controller.law as TuningRequest['law'], crossover: Number(crossover.value), phase_margin: Number(margin.value) });
       const gains = c.params ?? {};
       s.controller.gains = { ...gains };
       s.loop = 'closed';
       tuneStatus.textContent = t('optimise.tuned', { gains: Object.entries(gains).map(([k, v]) => `${k} = ${fmt(v)}`).join('; ') });
       ctx.applied();
-    } catch (err) {
+    }).catch((err: unknown) => {
       tuneStatus.textContent = t('optimise.tuneFailed', { message: errorMessage(err) });
-    }
+    });
   });
 
   refresh();
