@@ -31,8 +31,10 @@ export const BUDGETS = {
  * fetched only when chosen) merged; then 392.8 kB with the progress of sweeps, influence and locus
  * (their progress binding joins the first module) and the simulated drive's figures; then 340.5 kB
  * once the sweeps, influence tables and loci (run by the panel's worker on the full module) and
- * the benchmark pages' single analyses left the first module (−52 kB); then 328.8 kB without
- * the tuning rule and the loss-flow correction (−12 kB). A check fails above its ceiling, so nothing grows
+ * the benchmark pages' single analyses left the first module (−52 kB), and less once the
+ * optimiser's and the sweeps' drawers and the measured record's styles load on first use
+ * (−4.3 kB, the pages' code; issue 13); then 328.8 kB (measured before that JS saving was
+ * merged) without the tuning rule and the loss-flow correction (−12 kB). A check fails above its ceiling, so nothing grows
  * further; above the budget it prints `OVER`, so the distance to the budget is in every run.
  * Lower the ceiling as the size comes down; delete it when the budget holds. The standalone file
  * is within its budget, so its ceilings are the budgets.
@@ -42,6 +44,10 @@ export const CEILINGS = {
   standalone: BUDGETS.standalone,
   wasmCopies: 1,
 };
+
+/** Chunks that load on first use or when the page is idle after its first figures (README,
+ *  "Weight and load time"), by the name Vite gives their file: none may be on a first screen. */
+export const LAZY = ['optimiseView', 'sweepView', 'measuredPanel', 'author', 'shortcuts', 'panelExport', 'labCore', 'labModule', 'ro'];
 
 const root = join(fileURLToPath(import.meta.url), '..', '..');
 
@@ -99,6 +105,10 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     }
     const wasm = Object.entries(figures.modules);
     check(wasm.length >= 1, `WebAssembly module(s): ${wasm.map(([f, m]) => `${f} ${kB(m.bytes)}, ${kB(m.gzip)} gzip`).join('; ') || 'none'}`);
+    for (const [page, { files }] of Object.entries(figures.pages)) {
+      const lazy = Object.keys(files).filter((f) => LAZY.some((name) => f.startsWith(`assets/${name}-`)));
+      check(lazy.length === 0, `the first screen of ${page} leaves out the code loaded on first use (${LAZY.join(', ')})${lazy.length ? `: it has ${lazy.join(', ')}` : ''}`);
+    }
     const shellWasm = Object.keys(figures.pages['index.html'].files).filter((f) => f.endsWith('.wasm'));
     check(shellWasm.length === 1, `the first screen downloads one module (${shellWasm.join(', ') || 'none'})`);
     const s = figures.standalone;

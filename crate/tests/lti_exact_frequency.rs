@@ -21,63 +21,50 @@ use support::{fixture, state_space, FigureCheck};
 /// Relative tolerance of every frequency figure (see the module docs).
 const TOL: f64 = 1e-10;
 
-/// The core's crossings against the fixture's.
-trait Crossings {
-    fn crossings(
-        &mut self,
-        what: [&'static str; 2],
-        name: &str,
-        got: &[Crossing],
-        exact: &Value,
-        floor: f64,
-    );
-}
-
-impl Crossings for FigureCheck {
-    /// The core's crossings against the fixture's, matched by frequency: each well-posed exact
-    /// crossing has its nearest core crossing within [`TOL`] (frequency and margin), and each
-    /// core crossing is an exact one (ill-posed ones included) to 10⁻⁶: none missing, none extra.
-    fn crossings(
-        &mut self,
-        what: [&'static str; 2],
-        name: &str,
-        got: &[Crossing],
-        exact: &Value,
-        floor: f64,
-    ) {
-        let exact = exact.as_array().unwrap();
-        let freq = |e: &Value| e["frequency"].as_f64().unwrap();
-        let near = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs());
-        for c in got {
-            if !exact.iter().any(|e| near(freq(e), c.frequency)) {
-                self.failures
-                    .push(format!("{name} {}: extra crossing {c:?}", what[0]));
-            }
+/// The core's crossings against the fixture's, matched by frequency: each well-posed exact
+/// crossing has its nearest core crossing within [`TOL`] (frequency and margin), and each core
+/// crossing is an exact one (ill-posed ones included) to 10⁻⁶: none missing, none extra.
+fn crossings(
+    check: &mut FigureCheck,
+    what: [&'static str; 2],
+    name: &str,
+    got: &[Crossing],
+    exact: &Value,
+    floor: f64,
+) {
+    let exact = exact.as_array().unwrap();
+    let freq = |e: &Value| e["frequency"].as_f64().unwrap();
+    let near = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs());
+    for c in got {
+        if !exact.iter().any(|e| near(freq(e), c.frequency)) {
+            check
+                .failures
+                .push(format!("{name} {}: extra crossing {c:?}", what[0]));
         }
-        for e in exact {
-            let ill = &e["ill_posed"];
-            let nearest = got.iter().min_by(|a, b| {
-                (a.frequency - freq(e))
-                    .abs()
-                    .total_cmp(&(b.frequency - freq(e)).abs())
-            });
-            match nearest {
-                Some(c) if near(c.frequency, freq(e)) => {
-                    self.close(what[0], name, Some(c.frequency), Some(freq(e)), 0.0, ill);
-                    self.close(
-                        what[1],
-                        name,
-                        Some(c.margin),
-                        e["margin"].as_f64(),
-                        floor,
-                        ill,
-                    );
-                }
-                _ if !ill.is_null() => self.skipped += 1,
-                _ => self
-                    .failures
-                    .push(format!("{name} {}: missing crossing {e}", what[0])),
+    }
+    for e in exact {
+        let ill = &e["ill_posed"];
+        let nearest = got.iter().min_by(|a, b| {
+            (a.frequency - freq(e))
+                .abs()
+                .total_cmp(&(b.frequency - freq(e)).abs())
+        });
+        match nearest {
+            Some(c) if near(c.frequency, freq(e)) => {
+                check.close(what[0], name, Some(c.frequency), Some(freq(e)), 0.0, ill);
+                check.close(
+                    what[1],
+                    name,
+                    Some(c.margin),
+                    e["margin"].as_f64(),
+                    floor,
+                    ill,
+                );
             }
+            _ if !ill.is_null() => check.skipped += 1,
+            _ => check
+                .failures
+                .push(format!("{name} {}: missing crossing {e}", what[0])),
         }
     }
 }
@@ -104,99 +91,37 @@ fn frequency_figures_agree_with_scipy_to_1e_10() {
         let plant = state_space(s, 1.0);
         let f = frequency_figures(&loop_tf).unwrap();
         let m = &f.margins;
-        check.crossings(
+        crossings(
+            &mut check,
             ["gain crossing", "phase margin"],
             name,
             &m.gain_crossings,
             &e["gain_crossings"],
             1.0,
         );
-        check.crossings(
+        crossings(
+            &mut check,
             ["phase crossing", "gain margin"],
             name,
             &m.phase_crossings,
             &e["phase_crossings"],
             0.0,
         );
-        let none = Value::Null;
-        let pm = &e["phase_margin"];
-        let pm_ill = if pm.is_null() {
-            &none
-        } else {
-            &pm["ill_posed"]
-        };
-        check.close(
-            "selected PM",
-            name,
-            m.phase_margin,
-            pm["margin"].as_f64(),
-            1.0,
-            pm_ill,
-        );
-        check.close(
-            "ω_gc",
-            name,
-            m.gain_crossover,
-            pm["frequency"].as_f64(),
-            0.0,
-            pm_ill,
-        );
-        let gm = &e["gain_margin"];
-        let gm_ill = if gm.is_null() {
-            &none
-        } else {
-            &gm["ill_posed"]
-        };
-        check.close(
-            "selected GM",
-            name,
-            m.gain_margin,
-            gm["margin"].as_f64(),
-            0.0,
-            gm_ill,
-        );
-        check.close(
-            "ω_pc",
-            name,
-            m.phase_crossover,
-            gm["frequency"].as_f64(),
-            0.0,
-            gm_ill,
-        );
+        let (pm, gm) = (&e["phase_margin"], &e["gain_margin"]);
+        check.figure("selected PM", name, m.phase_margin, pm, "margin", 1.0);
+        check.figure("ω_gc", name, m.gain_crossover, pm, "frequency", 0.0);
+        check.figure("selected GM", name, m.gain_margin, gm, "margin", 0.0);
+        check.figure("ω_pc", name, m.phase_crossover, gm, "frequency", 0.0);
         // Bandwidth and resonance of G (K only scales |L|).
         let g = frequency_figures(&plant).unwrap();
-        let bw = &e["bandwidth"];
-        let bw_ill = if bw.is_null() {
-            &none
-        } else {
-            &bw["ill_posed"]
-        };
-        check.close(
-            "bandwidth",
-            name,
-            g.bandwidth,
-            bw["frequency"].as_f64(),
-            0.0,
-            bw_ill,
-        );
-        let r = &e["resonance"];
-        let r_ill = if r.is_null() { &none } else { &r["ill_posed"] };
-        check.close(
-            "ν_r",
-            name,
+        let (bw, r) = (&e["bandwidth"], &e["resonance"]);
+        let (nu_r, peak) = (
             g.resonance.map(|r| r.frequency),
-            r["frequency"].as_f64(),
-            0.0,
-            r_ill,
-        );
-        check.close(
-            "resonance peak",
-            name,
             g.resonance.map(|r| r.peak),
-            r["peak"].as_f64(),
-            0.0,
-            r_ill,
         );
+        check.figure("bandwidth", name, g.bandwidth, bw, "frequency", 0.0);
+        check.figure("ν_r", name, nu_r, r, "frequency", 0.0);
+        check.figure("resonance peak", name, peak, r, "peak", 0.0);
         if i % stride != 0 {
             continue;
         }
@@ -211,44 +136,25 @@ fn frequency_figures_agree_with_scipy_to_1e_10() {
                 ..FigureDefinitions::default()
             };
             let fig = figures(&loop_tf, &defs).unwrap();
-            let (exact, ill) = match def {
+            let nu_c = fig.critical_frequency.value();
+            match def {
+                // A phase crossover at ω = 0 is no critical frequency.
                 CriticalFrequencyDef::PhaseCrossover => {
-                    (gm["frequency"].as_f64().filter(|w| *w > 0.0), gm_ill)
+                    let exact = gm["frequency"].as_f64().filter(|w| *w > 0.0);
+                    check.close("figures ν_c", name, nu_c, exact, 0.0, &gm["ill_posed"]);
                 }
-                CriticalFrequencyDef::Bandwidth => (bw["frequency"].as_f64(), bw_ill),
-            };
-            check.close(
-                "figures ν_c",
-                name,
-                fig.critical_frequency.value(),
-                exact,
-                0.0,
-                ill,
-            );
-            check.close(
-                "figures ν_r",
-                name,
+                CriticalFrequencyDef::Bandwidth => {
+                    check.figure("figures ν_c", name, nu_c, bw, "frequency", 0.0);
+                }
+            }
+            let (nu_r, gain, phase) = (
                 fig.resonance_frequency.value(),
-                r["frequency"].as_f64(),
-                0.0,
-                r_ill,
-            );
-            check.close(
-                "figures GM",
-                name,
                 fig.gain_margin.value(),
-                gm["margin"].as_f64(),
-                0.0,
-                gm_ill,
-            );
-            check.close(
-                "figures PM",
-                name,
                 fig.phase_margin.value(),
-                pm["margin"].as_f64(),
-                1.0,
-                pm_ill,
             );
+            check.figure("figures ν_r", name, nu_r, r, "frequency", 0.0);
+            check.figure("figures GM", name, gain, gm, "margin", 0.0);
+            check.figure("figures PM", name, phase, pm, "margin", 1.0);
         }
     }
     check.finish("frequency figures");

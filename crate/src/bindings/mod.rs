@@ -82,7 +82,10 @@ pub use data::{
     simulated_figures,
 };
 #[cfg(feature = "lab")]
-pub use exercise::JsExercise;
+pub use exercise::{
+    exercise_attainability, exercise_close, exercise_evaluate, exercise_open, exercise_summary,
+    exercise_unlocked_hints,
+};
 #[cfg(feature = "lab")]
 pub use fit::{fit, kept_fit_design, lpm_parameters};
 #[cfg(feature = "lab")]

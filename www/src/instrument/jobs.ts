@@ -5,8 +5,12 @@
 // core.ts), so each module is downloaded and compiled once per page: the first screen's
 // (`core`: the deferred views of a frame), or for sweeps, influence tables, loci, the optimiser,
 // CSV import and the fit the full one (`lab`, fetched on first use). A client owns one worker
-// per module, each started on its first job (the first screen's at once); each kind of job keeps only its
-// latest request, an older reply is ignored (its promise never settles), and `cancel`
+// per module, each started on its first job (the first screen's once the first figures are
+// painted, if no job came earlier); each kind of job keeps only its
+// latest request, an older reply is ignored (its promise never settles), and the worker runs one
+// job of a kind at a time: a job sent while another of its kind runs waits for it, and a newer
+// one replaces it there unrun (a slider sends a figures job every frame; the worker computes the
+// newest when it is free instead of every frame's in turn), and `cancel`
 // terminates the worker (a running optimisation or fit cannot read messages) so that everything
 // waiting rejects with `Cancelled`.
 //
@@ -19,6 +23,7 @@ import type {
   InfluenceTable, LocusRequest, LocusResult, LoopRequest, SweepRequest, SweepResult, TableSummary, TimeWindow,
 } from '../core';
 import { compiledCore, errorMessage } from '../core';
+import { whenFirstFigures } from '../platform/firstFigures';
 import type { OptimiseRequest, OptimiseResult, OptimiseStep } from './optimise';
 
 /** An import's progress: bytes read of `total`, rows parsed. */
@@ -144,11 +149,12 @@ interface Waiting {
 const FULL_MODULE_JOBS: ReadonlySet<JobKind> = new Set<JobKind>(['sweep', 'influence', 'locus', 'optimise', 'import', 'compare', 'fit', 'score']);
 
 /** A client for module `variant` (`lab` for import, fit, optimise and exercises); `onBusy`
- *  hears the number of pending jobs. A client of the first screen's module starts its worker at
- *  once, so that the worker loads while the page draws its first frame (whose figures are its
- *  first job), and runs the jobs of `FULL_MODULE_JOBS` on a worker of the full module, started
- *  (and the module fetched, if the page has not yet) on the first of them; a client of the full
- *  module starts its one worker on its first job. */
+ *  hears the number of pending jobs. A client of the first screen's module starts its worker as
+ *  soon as the page's first figures are painted (the first frame computes its own, and the
+ *  worker's start would compete with the first paint), or on an earlier job, and runs the jobs
+ *  of `FULL_MODULE_JOBS` on a worker of the full module, started (and the module fetched, if the
+ *  page has not yet) on the first of them; a client of the full module starts its one worker on
+ *  its first job. */
 export function createJobClient(onBusy: (busy: number) => void = () => undefined, variant: CoreKind = 'core'): JobClient {
   if (variant === 'lab') return workerClient(onBusy, 'lab');
   let full: JobClient | undefined;
@@ -165,13 +171,16 @@ export function createJobClient(onBusy: (busy: number) => void = () => undefined
   };
 }
 
-/** A client of one worker running module `variant`, started at once for the first screen's
- *  module and on the first job for the full one. */
+/** A client of one worker running module `variant`, started once the first figures are painted
+ *  (or on an earlier job) for the first screen's module and on the first job for the full one. */
 function workerClient(onBusy: (busy: number) => void, variant: CoreKind): JobClient {
   let worker: Promise<Worker> | undefined;
   let nextId = 1;
   const latest = new Map<JobKind, number>();
   const waiting = new Map<number, Waiting>();
+  /** Per kind, the job the worker is running, and the newest job waiting for it to end. */
+  const sent = new Map<JobKind, number>();
+  const held = new Map<JobKind, { id: number; post: () => void }>();
 
   /** When the worker last answered (or was handed a job while idle), ms. */
   let heard = performance.now();
@@ -180,7 +189,17 @@ function workerClient(onBusy: (busy: number) => void, variant: CoreKind): JobCli
   const failAll = (err: Error): void => {
     waiting.forEach((w) => w.reject(err));
     waiting.clear();
+    sent.clear();
+    held.clear();
     onBusy(0);
+  };
+  /** The worker answered `kind`'s running job `id`: hand it the job waiting for that one. */
+  const ended = (kind: JobKind, id: number): void => {
+    if (sent.get(kind) !== id) return;
+    sent.delete(kind);
+    const next = held.get(kind);
+    held.delete(kind);
+    next?.post();
   };
   /** The request the worker was running: the oldest one waiting. */
   const running = (): string => {
@@ -223,6 +242,7 @@ function workerClient(onBusy: (busy: number) => void, variant: CoreKind): JobCli
     waiting.delete(reply.id);
     onBusy(waiting.size);
     if (RETIRE_AFTER.has(reply.kind) && waiting.size === 0) retire();
+    ended(reply.kind, reply.id);
     if (latest.get(reply.kind) !== reply.id) return; // stale: dropped
     if (reply.state === 'done') w.resolve(reply.result);
     else w.reject(new Error(reply.error));
@@ -247,8 +267,13 @@ function workerClient(onBusy: (busy: number) => void, variant: CoreKind): JobCli
   };
 
   if (variant === 'core') {
-    worker = spawn();
-    worker.catch(() => undefined); // reported to the first job
+    // Not at once but when the first figures are painted (or on an earlier job, say a nonlinear
+    // design's figures): the page's first frame computes its own figures, and the worker's start
+    // would compete with that frame and its paint.
+    whenFirstFigures(() => {
+      worker ??= spawn();
+      worker.catch(() => undefined); // reported to the first job
+    });
   }
   return {
     run: (kind, request, onProgress) =>
@@ -256,21 +281,30 @@ function workerClient(onBusy: (busy: number) => void, variant: CoreKind): JobCli
         const id = nextId++;
         latest.set(kind, id);
         waiting.set(id, { kind, resolve: resolve as (r: unknown) => void, reject, progress: onProgress as ((p: unknown) => void) | undefined });
+        const post = (): void => {
+          sent.set(kind, id);
+          const starting = (worker ??= spawn());
+          starting.then(
+            (w) => {
+              // The silence is counted from here: a module still downloading is not a hang.
+              if (waiting.size === 1) heard = performance.now();
+              w.postMessage({ id, kind, request } as ToWorker);
+              watch();
+            },
+            (err: unknown) => {
+              // E.g. the module could not be downloaded: the next job tries again.
+              if (worker === starting) worker = undefined;
+              failAll(new Error(`the background worker could not start: ${errorMessage(err)}`));
+            },
+          );
+        };
+        if (sent.has(kind)) {
+          // Its kind is running: wait for it, in place of an older job waiting (never run, never settled).
+          const older = held.get(kind);
+          if (older) waiting.delete(older.id);
+          held.set(kind, { id, post });
+        } else post();
         onBusy(waiting.size);
-        const starting = (worker ??= spawn());
-        starting.then(
-          (w) => {
-            // The silence is counted from here: a module still downloading is not a hang.
-            if (waiting.size === 1) heard = performance.now();
-            w.postMessage({ id, kind, request } as ToWorker);
-            watch();
-          },
-          (err: unknown) => {
-            // E.g. the module could not be downloaded: the next job tries again.
-            if (worker === starting) worker = undefined;
-            failAll(new Error(`the background worker could not start: ${errorMessage(err)}`));
-          },
-        );
       }),
     cancel: () => {
       retire();

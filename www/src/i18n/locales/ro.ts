@@ -87,6 +87,7 @@ const locale: Locale = {
     'view.roots': 'Planul rădăcinilor',
     'view.figures': 'Indicatori',
     'view.sweep': 'Variații și influență',
+    'sweep.loading': 'Se încarcă variațiile și tabelul de influență…',
     'view.roots.hint': 'Verde: câmpul de stabilitate Re s < 0. Albastru: câmpul de precizie ζ ≥ ζ_min ales de nucleu. Linii: ramurile locului rădăcinilor pentru primul parametru variat.',
 
     'definitions.title': 'Definiții',
@@ -120,6 +121,7 @@ const locale: Locale = {
     'sweep.progressLabel': 'Progresul variației, tabelului de influență și locului rădăcinilor',
 
     'optimise.title': 'Optimizare',
+    'optimise.loading': 'Se încarcă optimizatorul…',
     'optimise.objective.itae': 'ITAE ∫t·|e|',
     'optimise.objective.ise': 'ISE ∫e²',
     'optimise.objective.rise_time': 'timp de creștere',
@@ -445,12 +447,12 @@ const locale: Locale = {
     // models (the panel's menu) and their notes
     'model.lpm': 'Motor pneumatic liniar (LPM)',
     'model.lpm_nonlinear': 'Motor pneumatic liniar, simulat cu opritoarele de capăt',
-    'model.lpm_nonlinear.hint': 'Graficele în timp: motorul simulat din repaus cu opritoarele de capăt și forța rezistentă F (în fundal). Graficele de frecvență, planul rădăcinilor și indicatorii: modelul liniar.',
+    'model.lpm_nonlinear.hint': 'Graficele în timp, indicatorii treptei și a_max (± precizia atinsă): motorul simulat din repaus cu opritoarele de capăt și forța rezistentă F (în fundal). Graficele de frecvență, planul rădăcinilor și ceilalți indicatori: modelul liniar.',
     'model.lhmpd': 'Motor hidraulic cu distribuție proporțională, liniarizat (LHMPD)',
     'model.lhmpd_nonlinear': 'Motor hidraulic cu distribuție proporțională, simulare neliniară',
     'model.blocks': 'Lanț de blocuri elementare',
     'model.tf': 'Funcție de transfer (introdusă)',
-    'model.lhmpd_nonlinear.hint': 'Graficele în timp: modelul neliniar simulat din repaus (în fundal). Graficele de frecvență, planul rădăcinilor și indicatorii: liniarizarea sa la curentul de funcționare.',
+    'model.lhmpd_nonlinear.hint': 'Graficele în timp, indicatorii treptei și a_max (± precizia atinsă): modelul neliniar simulat din repaus (în fundal). Graficele de frecvență, planul rădăcinilor și ceilalți indicatori: liniarizarea sa la curentul de funcționare.',
     // control laws and blocks (the symbols stay)
     'law.p': 'P', 'law.pi': 'PI', 'law.pd': 'PD', 'law.pid': 'PID', 'law.pid_standard': 'PID (forma standard)', 'law.pd2': 'PD2',
     'law.lead': 'avans de fază', 'law.lag': 'întârziere de fază', 'law.lead_lag': 'avans–întârziere de fază',
@@ -495,6 +497,17 @@ const locale: Locale = {
     'sentence.no resonance peak (|G| has no interior maximum)': 'fără vârf de rezonanță (|G| nu are un maxim interior)',
     'sentence.no pole away from the origin': 'niciun pol în afara originii',
     'sentence.no primary characteristic': 'nicio caracteristică principală',
+    'sentence.not reached within the horizon': 'neatins în orizontul de timp',
+    'sentence.not settled within the horizon': 'nestabilizat în orizontul de timp',
+    'sentence.not reached within the simulated horizon': 'neatins în orizontul simulat',
+    'sentence.the response oscillates too long before it settles to be followed exactly (more than {} samples)': 'răspunsul oscilează prea mult înainte de stabilizare pentru a fi urmărit exact (peste {} de eșantioane)',
+    'sentence.the system is unstable': 'sistemul este instabil',
+    'sentence.the response grows without bound (integrating)': 'răspunsul crește nelimitat (integrator)',
+    'sentence.the phase never crosses −{}°': 'faza nu trece niciodată prin −{}°',
+    'sentence.no −{} dB bandwidth (infinite or zero DC gain, or never {} dB down)': 'fără bandă de trecere la −{} dB (amplificare statică infinită sau nulă, ori niciodată cu {} dB mai jos)',
+    'sentence.the response only tends to its largest value |y∞| (no peak at a finite time)': 'răspunsul doar tinde spre valoarea sa maximă |y∞| (fără vârf la un moment finit)',
+    'sentence.the acceleration of this model is improper (feed-through)': 'accelerația acestui model este improprie (transmisie directă)',
+    'sentence.the velocity of this model is improper (feed-through)': 'viteza acestui model este improprie (transmisie directă)',
     // the exercises' loop figures and the core's default goal labels
     'loopFigure.rise_time': 'timp de creștere', 'loopFigure.settling_time': 'timp de stabilizare',
     'loopFigure.overshoot': 'suprareglaj', 'loopFigure.decay_ratio': 'raport de amortizare',
