@@ -58,7 +58,7 @@ function start(root: HTMLElement, core: Core, state: () => PanelState, notify: (
   let optimiseLoading: Promise<void> | undefined;
   const loadOptimise = (): void => {
     optimiseLoading ??= import('./instrument/optimiseView').then((m) => {
-      optimise = m.optimiseView({ core, catalogue, state, applied: () => { rebuildControls(); loop.changed(); } });
+      optimise = m.optimiseView({ catalogue, state, applied: () => { rebuildControls(); loop.changed(); } });
       optimiseSection.replaceChildren(optimise.element);
     }, (err: unknown) => { optimiseSection.textContent = errorMessage(err); });
   };
