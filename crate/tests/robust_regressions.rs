@@ -805,3 +805,25 @@ fn a_loop_grid_with_one_frequency_end_is_refused_as_a_description_is() {
     ok("loop", &request(r#","w_min":0.1,"w_max":1000"#));
     ok("loop", &request(""));
 }
+
+#[test]
+fn a_lag_of_any_time_constant_rises_in_ln_9_tau() {
+    // 1/(τ s + 1): t_r (10–90 %) = ln 9·τ, t_s (2 %) = ln 50·τ. The Taylor series of the exact
+    // response overflowed its powers A^j·v once |1/τ| passed ≈ 1e17, and every crossing fell
+    // on a knot (0.44 % off for τ ≤ 1e-19).
+    for tau in [1.0, 1e-10, 1e-19, 1e-20, 1e-100, 1e-300] {
+        let v = ok(
+            "analyze",
+            &format!(r#"{{"tf":{{"num":[1],"den":[{tau:e},1]}}}}"#),
+        );
+        let info = &v["step_info"];
+        let rise = info["rise_time"].as_f64().unwrap();
+        let settling = info["settling_time"].as_f64().unwrap();
+        let close = |got: f64, want: f64| ((got - want) / want).abs() < 1e-9;
+        assert!(close(rise, 9f64.ln() * tau), "τ = {tau:e}: t_r {rise:e}");
+        assert!(
+            close(settling, 50f64.ln() * tau),
+            "τ = {tau:e}: t_s {settling:e}"
+        );
+    }
+}

@@ -264,27 +264,23 @@ impl StepTrajectory {
         let xk = &self.x[k * n..(k + 1) * n];
         let vk = &self.v[k * n..(k + 1) * n];
         if self.a_norm * h <= TAYLOR_RADIUS {
-            // ẋ = Σ h^j/j!·A^j·v, x = x_k + Σ h^{j+1}/(j+1)!·A^j·v.
+            // ẋ = Σ h^j/j!·A^j·v, x = x_k + Σ h^{j+1}/(j+1)!·A^j·v, summed over the terms
+            // T_j = h^j/j!·A^j·v themselves (T_{j+1} = h/(j+1)·A·T_j, each at most half the last
+            // as ‖A‖·h ≤ 1/2): the powers A^j·v alone overflow once ‖A‖ passes ≈ 10¹⁷.
             let mut x = xk.to_vec();
             let mut xdot = vec![0.0; n];
-            let mut w = vk.to_vec();
+            let mut term = vk.to_vec();
             let mut next = vec![0.0; n];
-            let mut coef = 1.0;
             for j in 0..TAYLOR_TERMS {
-                let int = coef * h / (j + 1) as f64;
+                let int = h / (j + 1) as f64;
                 for i in 0..n {
-                    xdot[i] += coef * w[i];
-                    x[i] += int * w[i];
+                    xdot[i] += term[i];
+                    x[i] += int * term[i];
                 }
-                coef = int;
                 for (i, o) in next.iter_mut().enumerate() {
-                    *o = self.a[i * n..(i + 1) * n]
-                        .iter()
-                        .zip(&w)
-                        .map(|(a, b)| a * b)
-                        .sum();
+                    *o = int * row_dot(&self.a, n, i, &term);
                 }
-                std::mem::swap(&mut w, &mut next);
+                std::mem::swap(&mut term, &mut next);
             }
             (x, xdot)
         } else {
