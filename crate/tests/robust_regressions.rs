@@ -649,11 +649,22 @@ fn a_pd2_filter_ratio_of_one_names_n() {
 /// `servodyn <command>` on `request` with `SERVODYN_PROGRESS` set to `progress`: (exit code,
 /// stdout, stderr).
 fn with_progress(command: &str, request: &str, progress: &str) -> (bool, String, String) {
+    with_progress_every(command, request, progress, 500)
+}
+
+/// [`with_progress`] with progress lines every `ms` milliseconds (`SERVODYN_PROGRESS_MS`).
+fn with_progress_every(
+    command: &str,
+    request: &str,
+    progress: &str,
+    ms: u64,
+) -> (bool, String, String) {
     use std::io::Write;
     use std::process::{Command, Stdio};
     let mut child = Command::new(env!("CARGO_BIN_EXE_servodyn"))
         .arg(command)
         .env("SERVODYN_PROGRESS", progress)
+        .env("SERVODYN_PROGRESS_MS", ms.to_string())
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -679,6 +690,13 @@ fn with_progress(command: &str, request: &str, progress: &str) -> (bool, String,
 /// `done` never goes back and never passes `total`, and that the time grows by at least the
 /// 0.5 s period; returns how many fraction lines there were.
 fn check_fraction_lines(command: &str, stderr: &str, total: usize) -> usize {
+    check_fraction_lines_every(command, stderr, total, 0.5)
+}
+
+/// [`check_fraction_lines`] for lines `interval` (s) apart: at least 90 % of it, less the 0.1 s
+/// of the printed time's rounding.
+fn check_fraction_lines_every(command: &str, stderr: &str, total: usize, interval: f64) -> usize {
+    let spacing = (0.9 * interval - 0.1).max(0.0);
     let (mut last_done, mut last_seconds) = (0, 0.0);
     let mut lines = 0;
     for line in stderr.lines() {
@@ -687,7 +705,7 @@ fn check_fraction_lines(command: &str, stderr: &str, total: usize) -> usize {
             .and_then(|rest| rest.strip_suffix(" s"))
             .and_then(|s| s.parse::<f64>().ok());
         if let (Some(seconds), 0) = (working, lines) {
-            assert!(seconds >= last_seconds + 0.45, "{stderr}");
+            assert!(seconds >= last_seconds + spacing, "{stderr}");
             last_seconds = seconds;
             continue;
         }
@@ -710,7 +728,7 @@ fn check_fraction_lines(command: &str, stderr: &str, total: usize) -> usize {
         assert_eq!(of, total, "{line}");
         assert!(done >= last_done && done <= total, "{stderr}");
         assert_eq!(percent, done * 100 / total, "{line}");
-        assert!(seconds >= last_seconds + 0.45, "{stderr}");
+        assert!(seconds >= last_seconds + spacing, "{stderr}");
         (last_done, last_seconds) = (done, seconds);
         lines += 1;
     }
@@ -736,15 +754,31 @@ fn a_long_optimisation_reports_its_fraction_of_evaluations_and_prints_one_result
 }
 
 #[test]
+fn a_progress_interval_outside_its_range_is_refused_in_one_line() {
+    let request = r#"{"system": {"model": "lpm"}, "parameter": "A",
+        "values": {"kind": "linear", "from": 50, "to": 80, "n": 3}}"#;
+    for bad in [0, 5, 60_001] {
+        let (ok, _, stderr) = with_progress_every("sweep", request, "1", bad);
+        assert!(!ok, "{bad}");
+        assert!(
+            stderr.contains("SERVODYN_PROGRESS_MS") && stderr.contains("[10, 60000]"),
+            "{stderr}"
+        );
+        assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+    }
+}
+
+#[test]
 fn a_long_sweep_reports_its_fraction_of_values() {
-    // 200 values of the LPM's A: about 3 s of CPU in a debug build, so several lines.
+    // 200 values of the LPM's A: about 3 s of CPU in a debug build, a few tenths in an optimised
+    // one, so lines every 20 ms (SERVODYN_PROGRESS_MS) to see several in either.
     let request = r#"{"system": {"model": "lpm"}, "parameter": "A",
         "values": {"kind": "linear", "from": 50, "to": 80, "n": 200}}"#;
-    let (ok, stdout, stderr) = with_progress("sweep", request, "1");
+    let (ok, stdout, stderr) = with_progress_every("sweep", request, "1", 20);
     assert!(ok, "{stderr}");
     let v: Value = serde_json::from_str(stdout.trim()).expect("one JSON result on stdout");
     assert!(v.is_object());
-    let lines = check_fraction_lines("sweep", &stderr, 200);
+    let lines = check_fraction_lines_every("sweep", &stderr, 200, 0.02);
     assert!(
         lines >= 1,
         "no progress line in a sweep of 200 values: «{stderr}»"

@@ -15,8 +15,26 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 use servodyn::analysis::Counter;
 
-/// How often a long request reports its progress (and the delay before its first report).
+/// How often a long request reports its progress (and the delay before its first report),
+/// unless `SERVODYN_PROGRESS_MS` sets it (ms, [`HEARTBEAT_MS_RANGE`]).
 const HEARTBEAT: Duration = Duration::from_millis(500);
+/// The allowed `SERVODYN_PROGRESS_MS` (ms).
+const HEARTBEAT_MS_RANGE: (u64, u64) = (10, 60_000);
+
+/// The progress interval: `SERVODYN_PROGRESS_MS` (whole ms in [`HEARTBEAT_MS_RANGE`]) or
+/// [`HEARTBEAT`]; another value is refused in one line.
+fn heartbeat_interval() -> Result<Duration, String> {
+    let Ok(text) = std::env::var("SERVODYN_PROGRESS_MS") else {
+        return Ok(HEARTBEAT);
+    };
+    let (min, max) = HEARTBEAT_MS_RANGE;
+    match text.trim().parse::<u64>() {
+        Ok(ms) if (min..=max).contains(&ms) => Ok(Duration::from_millis(ms)),
+        _ => Err(format!(
+            "SERVODYN_PROGRESS_MS = {text:?}: expected a whole number of milliseconds in [{min}, {max}]"
+        )),
+    }
+}
 
 /// The work a running request has done, `(done, total)` units as its [`Counter`] last reported
 /// them (`total` 0 until it reports): swept values for `sweep`, `influence` and `locus`,
@@ -45,7 +63,7 @@ impl Work {
     }
 }
 
-/// A progress line on stderr every [`HEARTBEAT`] while a request runs, when stderr is a
+/// A progress line on stderr every [`heartbeat_interval`] while a request runs, when stderr is a
 /// terminal or `SERVODYN_PROGRESS=1` (scripts that read stderr see nothing otherwise): the
 /// fraction of its work done where the command counts it ([`Work::line`]), else the time.
 /// Every command's work is bounded by its budget (docs/robustness.md), so the lines end.
@@ -55,7 +73,7 @@ struct Heartbeat {
 }
 
 impl Heartbeat {
-    fn start(name: &str, work: Arc<Work>) -> Option<Self> {
+    fn start(name: &str, work: Arc<Work>, interval: Duration) -> Option<Self> {
         let wanted = std::env::var("SERVODYN_PROGRESS")
             .map_or_else(|_| std::io::stderr().is_terminal(), |v| v == "1");
         if !wanted {
@@ -65,7 +83,7 @@ impl Heartbeat {
         let name = name.to_string();
         let started = Instant::now();
         let thread = std::thread::spawn(move || {
-            while let Err(RecvTimeoutError::Timeout) = stopped.recv_timeout(HEARTBEAT) {
+            while let Err(RecvTimeoutError::Timeout) = stopped.recv_timeout(interval) {
                 let _ = writeln!(std::io::stderr(), "{}", work.line(&name, started.elapsed()));
             }
         });
@@ -110,7 +128,7 @@ where
     let request: Req =
         servodyn::parse::from_json(&format!("{name} request"), &text).map_err(|e| e.to_string())?;
     let work = Arc::new(Work::default());
-    let heartbeat = Heartbeat::start(name, Arc::clone(&work));
+    let heartbeat = Heartbeat::start(name, Arc::clone(&work), heartbeat_interval()?);
     let mut count = |done: usize, total: usize| {
         work.done.store(done, Ordering::Relaxed);
         work.total.store(total, Ordering::Relaxed);
