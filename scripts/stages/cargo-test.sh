@@ -5,4 +5,4 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 cd "$ROOT"
-cargo test --profile ci-test
+cargo test --profile ci-test --no-fail-fast
