@@ -214,15 +214,6 @@ SYSTEMS = [
 ]
 
 
-def nice_ceil(x):
-    """Round x up to 1, 2 or 5 times a power of ten."""
-    e = 10 ** math.floor(math.log10(x))
-    for m in (1, 2, 5, 10):
-        if m * e >= x * (1 - 1e-12):
-            return m * e
-    return 10 * e
-
-
 def time_grid(poles, delay, ov):
     """Uniform grid t_k = k dt from 0: horizon 9/sigma_min (slowest non-zero stable pole; 6/max Re
     for unstable systems) + delay, rounded up to 1/2/5 x 10^k, unless overridden (and doubled by
@@ -233,9 +224,9 @@ def time_grid(poles, delay, ov):
     if "t_end" in ov:
         t_end = ov["t_end"]
     elif any(p.real > 1e-12 for p in nz):
-        t_end = nice_ceil(6.0 / max(p.real for p in nz))
+        t_end = refutil.nice_ceil(6.0 / max(p.real for p in nz))
     else:
-        t_end = nice_ceil(9.0 / min(abs(p.real) for p in nz) + delay)
+        t_end = refutil.nice_ceil(9.0 / min(abs(p.real) for p in nz) + delay)
     if "dt" in ov:
         dt = ov["dt"]
     else:
@@ -243,7 +234,7 @@ def time_grid(poles, delay, ov):
         for p in nz:
             if abs(p.imag) > 1e-9:
                 steps = max(steps, 25 * t_end * abs(p.imag) / (2 * math.pi))
-        steps = min(nice_ceil(steps), 3000)
+        steps = min(refutil.nice_ceil(steps), 3000)
         dt = t_end / steps
     n = int(round(t_end / dt)) + 1
     return np.arange(n) * dt
