@@ -24,6 +24,12 @@ fn ok(command: &str, request: &str) -> Value {
     v
 }
 
+/// The numbers of a JSON array (every element a number).
+fn numbers(v: &Value) -> Vec<f64> {
+    let items = v.as_array().unwrap_or_else(|| panic!("not an array: {v}"));
+    items.iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
 /// The request is refused with one line containing each of `words`.
 fn refused(command: &str, request: &str, words: &[&str]) -> String {
     let e = run(command, request).expect_err(request);
@@ -94,22 +100,12 @@ fn a_pole_at_minus_1e308_is_a_first_order_lag() {
     );
     // |G(jω)| = 1/√(1 + (ωτ)²): 0 dB (to rounding) at 1 and 10 rad/s, −10·log10(1 + 1e-16)
     // at 1e300 rad/s (ωτ = 1e-8), phase −atan(ωτ).
-    let db: Vec<f64> = v["bode"]["mag_db"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect();
+    let db: Vec<f64> = numbers(&v["bode"]["mag_db"]);
     assert!(db.iter().all(|x| x.abs() < 1e-12), "{db:?}");
     let phase = v["bode"]["phase_deg"][2].as_f64().unwrap();
     assert!((phase + 1e-8f64.to_degrees()).abs() < 1e-12, "{phase}");
     // The step on [0, 2] s: 0, then 1 (settled after 1e-307 s).
-    let y: Vec<f64> = v["step"]["y"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect();
+    let y: Vec<f64> = numbers(&v["step"]["y"]);
     assert_eq!(y[0], 0.0);
     assert!(y[1..].iter().all(|x| (x - 1.0).abs() < 1e-15), "{y:?}");
     // No gain crossing (|G| < 1 everywhere): no margins; the notes do not call it G ≡ 0.
@@ -140,12 +136,7 @@ fn a_stiff_stable_lag_on_a_long_horizon_is_answered() {
             "analyze",
             &format!(r#"{{"tf":{{"num":[1],"den":[{d0},1]}},"t_end":1,"n":5,"w":[1]}}"#),
         );
-        let y: Vec<f64> = v["step"]["y"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect();
+        let y: Vec<f64> = numbers(&v["step"]["y"]);
         assert!(
             y[1..].iter().all(|x| (x - 1.0).abs() < 1e-15),
             "{d0}: {y:?}"
