@@ -195,6 +195,24 @@ fn nonlinear_loop_figures_converge_as_the_tolerance_tightens() {
     }
 }
 
+/// The study's hydraulic drive (default parameters) under a 0.06 A step of its spool current,
+/// and its rest state.
+fn hydraulic_step_from_rest() -> (
+    servodyn::models::input::InputSignal,
+    servodyn::models::hydraulic::Lhmpd,
+    DVector<f64>,
+) {
+    use servodyn::models::hydraulic::{rest_state, HydraulicParams, Lhmpd};
+    let step = servodyn::models::input::InputSignal::Step {
+        base: 0.0,
+        amplitude: 0.06,
+        t_start: 0.0,
+    };
+    let model = Lhmpd::new(HydraulicParams::default(), step.clone()).unwrap();
+    let x0 = rest_state(model.params());
+    (step, model, x0)
+}
+
 /// The open-loop hydraulic drive (valve dead band and Coulomb friction), from rest under a
 /// 0.06 A current step, its velocity read as the frame's nonlinear figures read it
 /// (crate/src/frame/simulated_figures.rs): rise time, settling time, overshoot and peak
@@ -202,15 +220,8 @@ fn nonlinear_loop_figures_converge_as_the_tolerance_tightens() {
 /// accuracy covers its distance to a run at rtol 1e-10.
 #[test]
 fn hydraulic_drive_figures_converge_and_their_accuracy_bounds_a_much_tighter_run() {
-    use servodyn::models::hydraulic::{rest_state, state, HydraulicParams, Lhmpd};
-    use servodyn::models::input::InputSignal;
-    let step = InputSignal::Step {
-        base: 0.0,
-        amplitude: 0.06,
-        t_start: 0.0,
-    };
-    let model = Lhmpd::new(HydraulicParams::default(), step.clone()).unwrap();
-    let x0 = rest_state(model.params());
+    use servodyn::models::hydraulic::state;
+    let (step, model, x0) = hydraulic_step_from_rest();
     let t_end = 0.5;
     let options = |rtol: f64| Options {
         rtol,
@@ -299,17 +310,10 @@ fn row(rows: &[Row], symbol: &str) -> (f64, f64) {
 #[test]
 fn hydraulic_max_acceleration_is_refined_on_the_right_hand_side_within_its_stated_accuracy() {
     use servodyn::analysis::simulated::largest_magnitude;
-    use servodyn::models::hydraulic::{rest_state, state, HydraulicParams, Lhmpd};
-    use servodyn::models::input::InputSignal;
+    use servodyn::models::hydraulic::state;
     let (rows, t_end) = frame_figures("lhmpd", "{}", 0.06);
     let (a_max, accuracy) = row(&rows, "a_max");
-    let step = InputSignal::Step {
-        base: 0.0,
-        amplitude: 0.06,
-        t_start: 0.0,
-    };
-    let model = Lhmpd::new(HydraulicParams::default(), step.clone()).unwrap();
-    let x0 = rest_state(model.params());
+    let (step, model, x0) = hydraulic_step_from_rest();
     let options = Options {
         rtol: 1e-11,
         atol: 1e-14,
