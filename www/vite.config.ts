@@ -2,7 +2,7 @@
 // embed page for iframes) and the custom element's module servodyn-panel.js.
 // `base: './'` makes every URL relative, so the folder works under any sub-path of any host.
 import { fileURLToPath } from 'node:url';
-import { defineConfig } from 'vite';
+import { defineConfig, runnerImport } from 'vite';
 import type { Plugin, Rollup } from 'vite';
 
 import { glueWithoutDefaultUrl } from './vite.glue';
@@ -40,6 +40,23 @@ function startCore(): Plugin {
   };
 }
 
+/** The module `virtual:servodyn-warm-up` (src/warmUp.d.ts): the requests the page's first frame
+ *  sends for the default design, evaluated at build time from src/instrument/warmUp.ts — the
+ *  panel's own request code on the default state and the catalogue — so that the first script
+ *  (src/boot.ts) warms the core up with them without the panel's code. */
+function warmUpRequests(): Plugin {
+  const id = 'virtual:servodyn-warm-up';
+  return {
+    name: 'servodyn-warm-up',
+    resolveId: (source) => (source === id ? `\0${id}` : null),
+    async load(resolved) {
+      if (resolved !== `\0${id}`) return null;
+      const { module } = await runnerImport<typeof import('./src/instrument/warmUp')>(here('src/instrument/warmUp.ts'), { configFile: false, root: here('.'), logLevel: 'silent' });
+      return `export default ${JSON.stringify(module.warmUpRequests())};`;
+    },
+  };
+}
+
 /** `html` with its style sheets ahead of its scripts and the bundler's runtime chunk preloaded
  *  last. The browser requests the files in that order over at most 6 connections per host, and
  *  the page's scripts run only once every style sheet is in: a style sheet after the scripts
@@ -72,7 +89,7 @@ function usesModule(fileName: string, bundle: Record<string, OutputAsset | Outpu
 export default defineConfig({
   root: here('.'),
   base: './',
-  plugins: [glueWithoutDefaultUrl(), startCore()],
+  plugins: [glueWithoutDefaultUrl(), startCore(), warmUpRequests()],
   build: {
     outDir: here('dist'),
     emptyOutDir: true,

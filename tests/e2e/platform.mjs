@@ -123,6 +123,27 @@ try {
     await held.close();
   });
 
+  await check('the first script warms the core up on the default design while the page\'s scripts are late, and the page takes that core', async () => {
+    const late = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    // The panel's code arrives 600 ms late: the module is compiled long before it is taken.
+    await late.route(/\/assets\/panel-[^/]*\.js$/, async (route) => {
+      await new Promise((resolve) => setTimeout(resolve, 600));
+      await route.continue();
+    });
+    const p = watch(await late.newPage(), problems, { label: 'late scripts' });
+    await p.goto(app, { waitUntil: 'load' });
+    await p.waitForFunction(() => performance.getEntriesByName('servodyn:first-figures').length > 0, null, { timeout: 20000 });
+    const at = await p.evaluate(() => ({
+      warmed: performance.getEntriesByName('servodyn:core-warmed')[0]?.startTime ?? null,
+      ready: performance.getEntriesByName('servodyn:core-ready')[0]?.startTime ?? null,
+      figures: performance.getEntriesByName('servodyn:first-figures')[0]?.startTime ?? null,
+    }));
+    assert(at.warmed !== null && at.ready !== null && at.warmed <= at.ready && at.ready < at.figures, `marks (ms): ${JSON.stringify(at)}`);
+    const values = await p.$$eval('#key-figures .key-figure:not(.alarm):not([hidden]) .value', (els) => els.map((e) => e.textContent ?? ''));
+    assert(values.length >= 3 && values.every((v) => /\d/.test(v)), `key figures: ${JSON.stringify(values)}`);
+    await late.close();
+  });
+
   await check('the first-figures mark means they are on screen: at the mark every plot is drawn, the key figures are numbers and the frame that drew them is over', async () => {
     const fresh = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     // What the page holds at the very moment it sets the mark (performance.mark, wrapped before

@@ -7,10 +7,8 @@ import 'uplot/dist/uPlot.min.css';
 import './styles.css';
 import { coreCalls, frame as firstScreenFrame, frameModule, loadCore, type CoreKind, type FrameRequest } from './core';
 import { catalogue } from './state/catalogue';
-import { frameRequest } from './instrument/design';
 import { lastFrameParts, type FrameParts } from './instrument/frameParts';
-import { definitionsOf } from './instrument/figuresView';
-import { profileOf } from './instrument/profiles';
+import { FRAME_VIEWS, panelFrameRequest } from './instrument/panelRequest';
 import { mountPanel } from './panel';
 
 /** Recompute + redraw of one frame while a slider moves. */
@@ -122,9 +120,7 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
   /** The frame request of the panel's design now, as the panel asks it. */
   const requestNow = (): FrameRequest => {
     const s = panel.getState();
-    return frameRequest(s, profileOf(catalogue, s.model), {
-      units: s.units, views: ['time', 'bode', 'nyquist', 'roots', 'figures'], definitions: definitionsOf(catalogue.figures, s.definitions), interactive: true,
-    });
+    return panelFrameRequest(catalogue, s, s, FRAME_VIEWS);
   };
   /** One `core.frame` call's time (ms). */
   const timed = (request: FrameRequest): number => {

@@ -7,23 +7,10 @@
 // call, on the calling thread, so the first frame's functions are compiled while the main
 // thread would wait for the scripts, not in the page's first frame. The page's door (core.ts)
 // then finds the core started.
-import init, { frame, type FrameRequest } from '../pkg/servodyn.js';
+import init, { frame } from '../pkg/servodyn.js';
+import warmUp from 'virtual:servodyn-warm-up';
 
 import { compileWasm, CORE_URL } from './compileWasm';
-
-/** The first frame of the study's default design (`defaultPanelState`, panelState.ts: the
- *  pneumatic motor in open loop under a 50 cm step, every view of the first screen), asked only
- *  to warm the core up: it decides which of the core's functions are compiled ahead of the
- *  page's first frame, never a number on the page. */
-const WARM_UP: FrameRequest = {
-  design: { plant: { model: 'lpm', params: {} }, structure: 'open', placement: 'forward' },
-  nonlinear: false,
-  command: { kind: 'step', base: 0, amplitude: 50, t_start: 0 },
-  units: 'dancms',
-  views: ['time', 'bode', 'nyquist', 'roots', 'figures'],
-  definitions: {},
-  interactive: true,
-};
 
 if (globalThis.servodynEarlyCore === undefined) {
   const compiling = compileWasm(CORE_URL);
@@ -38,10 +25,11 @@ if (globalThis.servodynEarlyCore === undefined) {
       if (!untaken()) return;
       await init({ module_or_path: module });
       if (!untaken()) return;
-      // The page's first frame makes these two calls (instrument/frameLoop.ts): the frame, then
-      // the figure table it deferred.
-      frame(WARM_UP);
-      frame({ ...WARM_UP, views: ['figures'], interactive: false });
+      // The two calls the page's first frame makes for the default design (instrument/warmUp.ts,
+      // evaluated at build time): the frame, then the figure table it deferred. They decide
+      // which of the core's functions are compiled ahead of the page's first frame, never a
+      // number on the page.
+      for (const request of warmUp) frame(request);
       // Read by scripts/bench-load.mjs (`core_warmed`, `warmed_loads`).
       performance.mark('servodyn:core-warmed');
     })

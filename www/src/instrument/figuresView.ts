@@ -1,7 +1,7 @@
 // The dynamic figures with their definitions, updated live; a warning where the design is
 // unstable, the reason where a figure is undefined, and a polite announcement of the main
 // figures once the user pauses (so a screen reader is not flooded while a slider moves).
-import type { CriticalFrequencyDef, FigureCatalogue, FigureDefinitions, FigureKey, FigureRow, FigureTable, ParamSpec, ResponseTimeDef } from '../core';
+import type { CriticalFrequencyDef, FigureCatalogue, FigureKey, FigureRow, FigureTable, ParamSpec } from '../core';
 import type { FigureChoice } from '../panelState';
 import { el } from '../dom';
 import { throttled } from '../plots/describe';
@@ -12,18 +12,6 @@ import { coreSentence, coreText, t as tr, type MessageKey } from '../i18n';
 /** The rows the panel always shows (the core's table order); the spoken summary reads the first
  *  seven. Values, units and definitions all come from the core's frame. */
 const SUMMARY_ROWS = 7;
-
-/** The core's definitions for a panel choice (only the fields the user chose; the rest default;
- *  a frame takes the step amplitude from its command, a sweep from `amplitude`); a definition's
- *  other parameters are the catalogue's defaults. */
-export function definitionsOf(figures: FigureCatalogue, choice: FigureChoice | undefined, amplitude?: number): Partial<FigureDefinitions> {
-  const step = amplitude === undefined ? {} : { amplitude };
-  if (!choice) return step;
-  const info = figures.response_time.find((r) => r.kind === choice.responseTime);
-  const params = Object.fromEntries((info?.params ?? []).map((p) => [p.key, p.default]));
-  const response_time = { ...params, ...(choice.responseTime === 'settling' ? { band: choice.responseBand } : {}), kind: choice.responseTime } as ResponseTimeDef;
-  return { ...step, response_time, settling_band: choice.settlingBand, critical_frequency: choice.criticalFrequency };
-}
 
 /** The panel's choice when the user made none: the catalogue's first definitions and defaults. */
 export function defaultChoice(figures: FigureCatalogue): FigureChoice {

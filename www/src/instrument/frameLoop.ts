@@ -8,8 +8,8 @@ import { errorMessage } from '../core';
 import { t } from '../i18n';
 import type { DesignState, PanelState } from '../panelState';
 import { markFirstFigures, whenFirstFigures } from '../platform/firstFigures';
-import { frameRequest } from './design';
-import { definitionsOf, type figuresView } from './figuresView';
+import type { figuresView } from './figuresView';
+import { FRAME_VIEWS, panelFrameRequest } from './panelRequest';
 import type { Count, JobClient } from './jobs';
 import type { DesignCurves, MotionCurves, plotsView, RecordCurves } from './plotsView';
 import { inOneLayout } from '../plots/autosize';
@@ -19,8 +19,6 @@ import { paintThenWrite, setText } from '../plots/domWrites';
 import { profileOf } from './profiles';
 import type { ProgressOf, SweepView } from './sweepView';
 
-/** The views a frame draws (the sweep view is the worker's families, not part of a frame). */
-const FRAME_VIEWS: FrameView[] = ['time', 'bode', 'nyquist', 'roots', 'figures'];
 /** A pinned reference is drawn, not tabulated. */
 const REFERENCE_VIEWS: FrameView[] = ['time', 'bode', 'nyquist', 'roots'];
 /** Pause (ms) after the last edit before the background families run. */
@@ -109,12 +107,7 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
   let jobTimer = 0;
 
   /** The core's frame of a design: one call into WebAssembly. */
-  const requestOf = (d: DesignState, views: FrameView[]): FrameRequest => {
-    const s = ctx.state();
-    return frameRequest(d, profileOf(catalogue, d.model), {
-      units: s.units, views, definitions: definitionsOf(catalogue.figures, s.definitions), interactive: true, horizon: ctx.record()?.horizon(),
-    });
-  };
+  const requestOf = (d: DesignState, views: FrameView[]): FrameRequest => panelFrameRequest(catalogue, ctx.state(), d, views, ctx.record()?.horizon());
   /** The core's frame of `d`; `into`, a frame nothing reads any more, has its arrays rewritten
    *  where they fit instead of new ones allocated. */
   const frameOf = (d: DesignState, views: FrameView[], into: Frame | null = null): { request: FrameRequest; frame: Frame } => {
