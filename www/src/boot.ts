@@ -18,6 +18,13 @@ if (globalThis.servodynEarlyCore === undefined) {
   // would be a console error on a page that has not asked yet.
   compiling.catch(() => undefined);
   globalThis.servodynEarlyCore = compiling;
+  // The page's first number formatting starts the engine's internationalisation library (in
+  // Chromium ≈ 20 ms on the main thread, once per page: uPlot's module makes a NumberFormat and
+  // a DateTimeFormat as it loads, the panel then asks for the language's decimal separator).
+  // Started here, while the main thread waits for the page's scripts and the module, it is off
+  // the first figures' path.
+  new Intl.NumberFormat(navigator.language).format(1.5);
+  new Intl.DateTimeFormat().resolvedOptions();
   // The warm-up's result and errors are dropped: the page's first frame asks again.
   const untaken = (): boolean => globalThis.servodynEarlyCore === compiling;
   compiling
