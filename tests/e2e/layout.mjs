@@ -365,8 +365,8 @@ try {
     const tr = Number((await page.locator('#key-figures [data-key="response_time"] .value').innerText()).replace('−', '-').split(' ')[0]);
     assert(marks && Math.abs(marks.response_time - tr) <= 1e-3 * tr, `marked t_r ${marks?.response_time}, figure t_r ${tr}`);
     assert(marks.settling_time > 0 && marks.peak_time > 0 && marks.overshoot > 0, JSON.stringify(marks));
-    // The marks are painted in the next animation frame.
-    const pixels = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(document.querySelector('[data-chart="velocity"] canvas.u-curves').toDataURL())))));
+    // The marks are painted in the next animation frame, on their layer (canvas.u-marks).
+    const pixels = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(document.querySelector('[data-chart="velocity"] canvas.u-marks').toDataURL())))));
     const on = await pixels();
     await page.uncheck('#time-marks');
     assert((await page.getAttribute('[data-chart="velocity"]', 'data-marks')) === null, 'marks still listed');

@@ -163,9 +163,10 @@ try {
       const p95 = gaps[Math.floor(gaps.length * 0.95)] ?? 0;
       const median = work[Math.floor(work.length / 2)] ?? 0;
       console.log(`       run ${run} fps (input every frame): ${fps.toFixed(1)} over ${span.toFixed(2)} s (${frames.length} frames, ν_c changed in ${figureChanges}, 95th percentile frame ${p95.toFixed(1)} ms; recompute + redraw median ${median.toFixed(1)} ms, max ${(work[work.length - 1] ?? 0).toFixed(1)} ms)`);
-      // The worker's figures follow the slider at half its duty (frameLoop.ts `postFigures`:
-      // it rests as long as each answer took): on two quiet cores ≈ 40 new figures a second,
-      // on busy ones 7–15; a reader sees them follow the slider at 5 a second.
+      // The worker's figures follow the slider at half its duty and at most ≈ 15 times a second
+      // (frameLoop.ts `postFigures`: it rests as long as each answer took, a request goes at
+      // most every 66 ms): on two quiet cores ≈ 15 new figures a second, on busy ones 7–15; a
+      // reader sees them follow the slider at 5 a second.
       assert(figureChanges >= 5 * span, `the figures changed only ${figureChanges} times in ${span.toFixed(2)} s`);
       best = Math.max(best, fps);
     }

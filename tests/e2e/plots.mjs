@@ -174,7 +174,7 @@ try {
           const clear = CanvasRenderingContext2D.prototype.clearRect;
           CanvasRenderingContext2D.prototype.clearRect = function (...args) {
             const chart = this.canvas.closest('[data-chart]')?.getAttribute('data-chart');
-            const key = `${chart}:${this.canvas.matches('.u-curves, .xy-canvas') ? 'curves' : 'axes'}`;
+            const key = `${chart}:${this.canvas.matches('.u-curves, .xy-canvas') ? 'curves' : this.canvas.matches('.u-marks') ? 'marks' : 'axes'}`;
             clears[key] = (clears[key] ?? 0) + 1;
             return clear.apply(this, args);
           };
@@ -247,7 +247,7 @@ try {
   // www/src/plots/linePath.ts leaves out the vertices within 0.25 px of the line drawn past
   // them: against uPlot's own path (a vertex per sample) the curves must paint the same pixels
   // (an edge pixel's coverage may move by a quarter of a pixel's worth) with far fewer vertices.
-  await check('the curves drawn with fewer vertices paint what uPlot\'s own path paints', async () => {
+  await check('the curves drawn with fewer vertices paint what uPlot\'s own path paints; the marks layer paints only new marks', async () => {
     const out = await mkdtemp(join(tmpdir(), 'servodyn-linepath-'));
     try {
       await build({ configFile: false, root: join(root, 'tests', 'e2e', 'linePath'), base: './', logLevel: 'warn', build: { outDir: out, emptyOutDir: true, target: 'es2022' } });
@@ -280,6 +280,17 @@ try {
           }
           await layered.context().close();
         }
+        // The marks layer paints its marks once for each new set of marks, new scales or a new
+        // reading of the data they depend on, and not again for a frame that changes none of these.
+        const marks = await (await browser.newContext({ viewport: { width: 800, height: 600 } })).newPage();
+        await marks.goto(`${pageServer.url}index.html`);
+        await marks.waitForFunction(() => typeof window.marksPaints === 'function');
+        const steps = await marks.evaluate(() => window.marksPaints());
+        console.log(`       marks layer: ${steps.map((s) => `${s.step} → ${s.paints}${s.shown ? '' : ' (empty)'}`).join('; ')}`);
+        const expected = [1, 1, 2, 3, 3, 4, 4];
+        assert(steps.map((s) => s.paints).join() === expected.join(), `marks painted ${steps.map((s) => s.paints).join()} times after each step, expected ${expected.join()}`);
+        assert(steps.slice(0, -1).every((s) => s.shown) && !steps[steps.length - 1].shown, `marks shown: ${steps.map((s) => s.shown).join()}`);
+        await marks.context().close();
       } finally {
         await pageServer.close();
       }

@@ -2,10 +2,11 @@
 // tests/e2e/plots.mjs: each test curve drawn both ways on charts of the instrument's size, then
 // the two canvases compared pixel by pixel, and the vertices of each path counted. And the
 // layered chart (www/src/plots/curveLayer.ts: uPlot's canvas with the axes, the curves on a
-// layer above) against uPlot drawing the same curves on its own canvas. Not part of the site.
+// layer above) against uPlot drawing the same curves on its own canvas; and when the marks
+// layer paints its marks again. Not part of the site.
 import uPlot from 'uplot';
 
-import { curveLayer, noPath } from '../../../www/src/plots/curveLayer';
+import { curveLayer, noPath, type Marks } from '../../../www/src/plots/curveLayer';
 import { flatten } from '../../../www/src/plots/export';
 import { linePath } from '../../../www/src/plots/linePath';
 
@@ -84,7 +85,7 @@ function chart(log: boolean, layered: boolean): Uint8ClampedArray {
     legend: { show: false }, cursor: { show: false }, series,
   }, undefined, box);
   const layer = layered ? curveLayer(u) : null;
-  if (layer) u.hooks.draw = [(c) => layer.paint(c, [])];
+  if (layer) u.hooks.draw = [(c) => layer.paint(c, [], null)];
   const data: uPlot.AlignedData = [first.x, ...curves.map((c) => c.y)];
   u.batch(() => u.setData(data));
   const picture = layer ? layer.composed(u) : flatten([u.ctx.canvas]);
@@ -111,8 +112,60 @@ function compareLayers(levels: number): { name: string; painted: number; differi
   });
 }
 
+/** A chart's marks layer over a sequence of paints: after each step, how many times the marks
+ *  were painted in all and whether the marks layer shows any pixel. */
+function marksPaints(): { step: string; paints: number; shown: boolean }[] {
+  const box = document.createElement('div');
+  document.body.append(box);
+  const c = CURVES[0] as TestCurve;
+  const u = new uPlot({
+    width: 420, height: 180, scales: { x: { time: false } }, axes: [{}, {}], legend: { show: false }, cursor: { show: false },
+    series: [{}, { stroke: '#0072B2', width: 2, points: { show: false }, spanGaps: true, paths: noPath }],
+  }, undefined, box);
+  const layer = curveLayer(u);
+  let paints = 0;
+  let sign = '+';
+  const marksOf = (keyed: boolean): Marks => ({
+    paint: (chart, ctx) => {
+      paints += 1;
+      ctx.fillStyle = '#D55E00';
+      ctx.fillRect(chart.bbox.left, chart.bbox.top, 20, 20);
+    },
+    ...(keyed ? { key: () => sign } : {}),
+  });
+  let marks: Marks | null = marksOf(false);
+  u.hooks.draw = [(chart) => layer.paint(chart, [], marks)];
+  const steps: { step: string; paints: number; shown: boolean }[] = [];
+  const record = (step: string): void => {
+    const canvas = box.querySelector<HTMLCanvasElement>('canvas.u-marks');
+    const rgba = canvas?.getContext('2d')?.getImageData(0, 0, canvas.width, canvas.height).data ?? new Uint8ClampedArray();
+    steps.push({ step, paints, shown: rgba.some((v, i) => i % 4 === 3 && v > 0) });
+  };
+  u.batch(() => u.setData([c.x, c.y]));
+  record('first draw');
+  layer.paint(u, [], marks);
+  record('the same marks at the same scales');
+  marks = marksOf(true);
+  layer.paint(u, [], marks);
+  record('new marks');
+  u.batch(() => u.setScale('x', { min: 10, max: 200 }));
+  record('new scales');
+  layer.paint(u, [], marks);
+  record('the same again');
+  sign = '-';
+  layer.paint(u, [], marks);
+  record('what the key reads of the data changed');
+  marks = null;
+  layer.paint(u, [], marks);
+  record('no marks');
+  u.destroy();
+  box.remove();
+  return steps;
+}
+
 declare global {
-  interface Window { compareLinePath: typeof compare; compareLayers: typeof compareLayers }
+  interface Window { compareLinePath: typeof compare; compareLayers: typeof compareLayers; marksPaints: typeof marksPaints }
 }
 window.compareLinePath = compare;
 window.compareLayers = compareLayers;
+window.marksPaints = marksPaints;

@@ -25,6 +25,8 @@ const REFERENCE_VIEWS: FrameView[] = ['time', 'bode', 'nyquist', 'roots'];
 const PAUSE_MS = 120;
 /** Delay (ms) before the figures are announced to a screen reader. */
 const ANNOUNCE_MS = 600;
+/** Shortest time (ms) from one figures request to the worker to the next while a slider moves. */
+const FIGURES_PERIOD_MS = 66;
 
 const motionOf = (t: NonNullable<Frame['time']>): MotionCurves => ({ t: t.t, z: t.displacement, v: t.velocity, a: t.acceleration });
 const NO_CURVES: DesignCurves = { motion: null, bode: null, nyquist: null, poles: [], zeros: [], zetaMin: null };
@@ -209,7 +211,11 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
   /** Post the newest figures request, if any. While a slider moves the worker's figures
    *  (≈ 10 ms a design) would keep a core busy without a break: after each answer the worker
    *  rests as long as the answer took before the next request goes, which leaves the CPU half
-   *  the time to the page's frames and the compositor on a two-core machine. */
+   *  the time to the page's frames and the compositor on a two-core machine; and a request goes
+   *  at most every FIGURES_PERIOD_MS. Each new table repaints the time plots' marks and rewrites
+   *  the figures' text in the next frame (≈ 0.3 ms of a frame's 2–3 ms in Chromium, session 8):
+   *  ≈ 15 new tables a second are as many as a reader can follow, where ≈ 40 came on two quiet
+   *  cores, and the frames between them leave the marks layer as it is (plots/curveLayer.ts). */
   const postFigures = (): void => {
     const job = figuresAsked;
     figuresAsked = null;
@@ -223,7 +229,10 @@ export function createFrameLoop(ctx: FrameLoopContext): FrameLoop {
         (w) => { if (w.figures) showFigures(w.figures); },
         (err: unknown) => { status.textContent = t('status.figures', { message: errorMessage(err) }); },
       )
-      .finally(() => window.setTimeout(postFigures, performance.now() - posted));
+      .finally(() => {
+        const took = performance.now() - posted;
+        window.setTimeout(postFigures, Math.max(took, FIGURES_PERIOD_MS - took));
+      });
   };
 
   /** Whether the plots were built yet (by the first frame). */

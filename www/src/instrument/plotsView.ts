@@ -125,7 +125,7 @@ export function plotsView(): {
       const { figures, place } = marks;
       const c = figures?.characteristics.find((x) => x.characteristic === key);
       const overlay = marks.on && figures && place && c ? characteristicMarks(figures, c, place, figures.primary === key) : null;
-      charts[key].setOverlay(overlay);
+      charts[key].setMarks(overlay);
       // What is marked, for tests and tools: the record's own numbers and the step's start.
       const element = charts[key].element;
       if (overlay && c && place) {

@@ -1,47 +1,95 @@
-// A line chart in two layers: uPlot's own canvas holds what changes only with the scales, the
+// A line chart in layers: uPlot's own canvas holds what changes only with the scales, the
 // size, the theme or the language (axes, grid, ticks and their numbers, axis labels); a canvas
-// above it holds the curves and their marks, which change in every frame of a drag. A frame
-// whose data keeps the scales uPlot would choose paints the curves layer alone: the ≈ 70 tick
-// and label texts of a redraw (canvas text is the costliest thing a plot draws) and the grid are
-// left as they are. The curves are stroked as uPlot strokes a series (its line width at the
-// device pixel ratio, half-pixel alignment, clip to the plot area; uPlot.esm.js `drawPath`),
-// with the same path (linePath.ts), so a layered frame paints what a full redraw paints.
+// above it holds the curves and the marks painted with them, which change in every frame of a
+// drag; a third, above both, holds marks that change only with their own inputs (the time
+// plots' figures, which the worker answers a few times a second while a slider moves): it is
+// painted again only when they or the scales change. A frame whose data keeps the scales uPlot
+// would choose paints the curves layer alone: the ≈ 70 tick and label texts of a redraw (canvas
+// text is the costliest thing a plot draws) and the grid are left as they are, and so are the
+// figures' marks (their bands, lines and labels cost ≈ 0.3 ms a frame in Chromium, the time
+// plots' largest part, session 8). The curves are stroked as uPlot strokes a series (its line
+// width at the device pixel ratio, half-pixel alignment, clip to the plot area; uPlot.esm.js
+// `drawPath`), with the same path (linePath.ts), so a layered frame paints what a full redraw
+// paints.
 import uPlot from 'uplot';
 
 import { flatten } from './export';
 import { linePath } from './linePath';
 
-/** Paints on the curves layer of a drawn chart (canvas pixels, via `u.valToPos(…, true)`). */
+/** Paints on a layer of a drawn chart (canvas pixels, via `u.valToPos(…, true)`). */
 export type Overlay = (u: uPlot, ctx: CanvasRenderingContext2D) => void;
 
-/** The curves layer of chart `u`: a canvas over uPlot's (under its cursor and selection). */
+/** Marks that depend on their own inputs, the chart's scales and size, and what `key` says of
+ *  the chart's data (e.g. the sign of a curve where a mark sits; absent: nothing). A new Marks
+ *  object means new inputs. */
+export interface Marks {
+  paint: Overlay;
+  key?: (u: uPlot) => string;
+}
+
+/** The layers of chart `u` above uPlot's canvas (under its cursor and selection). */
 export interface CurveLayer {
-  /** Clear the layer and paint every shown series, then `overlays` in order. */
-  paint(u: uPlot, overlays: readonly Overlay[]): void;
-  /** The layer composed over uPlot's canvas (a PNG export of the chart as seen). */
+  /** Clear the curves layer and paint every shown series, then `overlays` in order; paint
+   *  `marks` on the marks layer unless it already shows them at these scales. */
+  paint(u: uPlot, overlays: readonly Overlay[], marks: Marks | null): void;
+  /** The layers composed over uPlot's canvas (a PNG export of the chart as seen). */
   composed(u: uPlot): HTMLCanvasElement;
 }
 
-/** Create the curves layer of `u` (call once the chart is built). */
-export function curveLayer(u: uPlot): CurveLayer {
+/** A canvas over the whole chart, after `before` (not under the pointer, hidden from readers). */
+function layerCanvas(className: string, before: Element): HTMLCanvasElement {
   const canvas = document.createElement('canvas');
-  canvas.className = 'u-curves';
+  canvas.className = className;
   canvas.setAttribute('aria-hidden', 'true');
   canvas.style.cssText = 'position:absolute;left:0;top:0;width:100%;height:100%;pointer-events:none';
-  u.ctx.canvas.after(canvas);
+  before.after(canvas);
+  return canvas;
+}
+
+/** Size `canvas` as uPlot's `like` (device px); whether it was resized (which clears it). */
+function sized(canvas: HTMLCanvasElement, like: HTMLCanvasElement): boolean {
+  if (canvas.width === like.width && canvas.height === like.height) return false;
+  canvas.width = like.width;
+  canvas.height = like.height;
+  return true;
+}
+
+/** What marks depend on in chart `u` besides themselves: its scales, plot area and size. */
+function scalesOf(u: uPlot): string {
+  const [x, y] = [u.scales['x'], u.scales['y']];
+  const { left, top, width, height } = u.bbox;
+  return `${x?.min} ${x?.max} ${y?.min} ${y?.max} ${left} ${top} ${width} ${height}`;
+}
+
+/** Create the layers of `u` (call once the chart is built); the marks layer is made when marks
+ *  are first painted. */
+export function curveLayer(u: uPlot): CurveLayer {
+  const canvas = layerCanvas('u-curves', u.ctx.canvas);
   const ctx = canvas.getContext('2d');
+  let marksCanvas: HTMLCanvasElement | null = null;
+  /** The marks on the marks layer and what they were painted at. */
+  let shown: { marks: Marks | null; at: string } = { marks: null, at: '' };
+  const paintMarks = (chart: uPlot, marks: Marks | null): void => {
+    if (!marks && !marksCanvas) return;
+    marksCanvas ??= layerCanvas('u-marks', canvas);
+    const resized = sized(marksCanvas, chart.ctx.canvas);
+    const at = marks ? `${scalesOf(chart)} ${marks.key?.(chart) ?? ''}` : '';
+    if (!resized && marks === shown.marks && at === shown.at) return;
+    shown = { marks, at };
+    const mctx = marksCanvas.getContext('2d');
+    if (!mctx) return;
+    if (!resized) mctx.clearRect(0, 0, marksCanvas.width, marksCanvas.height);
+    marks?.paint(chart, mctx);
+  };
   return {
-    paint: (chart, overlays) => {
+    paint: (chart, overlays, marks) => {
       if (!ctx) return;
-      const { width, height } = chart.ctx.canvas;
-      if (canvas.width !== width || canvas.height !== height) {
-        canvas.width = width;
-        canvas.height = height;
-      } else ctx.clearRect(0, 0, width, height);
+      if (!sized(canvas, chart.ctx.canvas)) ctx.clearRect(0, 0, canvas.width, canvas.height);
       for (let i = 1; i < chart.series.length; i++) if (chart.series[i]?.show) strokeSeries(chart, ctx, i);
       overlays.forEach((overlay) => overlay(chart, ctx));
+      paintMarks(chart, marks);
     },
-    composed: (chart) => flatten([chart.ctx.canvas, canvas]),
+    composed: (chart) => flatten([chart.ctx.canvas, canvas, ...(marksCanvas ? [marksCanvas] : [])]),
   };
 }
 

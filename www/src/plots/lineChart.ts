@@ -12,7 +12,7 @@ import { t } from '../i18n';
 import { heightOf, whenSized, widthOf } from './autosize';
 import { setAttr } from './domWrites';
 import { csv, downloadPng, downloadText } from './export';
-import { curveLayer, keepsScales, noPath, type CurveLayer, type Overlay } from './curveLayer';
+import { curveLayer, keepsScales, noPath, type CurveLayer, type Marks, type Overlay } from './curveLayer';
 import { joinCurves } from './join';
 import { plotMenu } from './menu';
 import { axis, hoverValue, niceRange, PLOT_HEIGHT } from './theme';
@@ -51,6 +51,9 @@ export interface LineChart {
   setLabels(xLabel: string, yLabel: string): void;
   /** Paint `overlay` over the curves on every draw (marks such as margins); null: none. */
   setOverlay(overlay: Overlay | null): void;
+  /** Marks on a layer of their own, painted again only when they or the scales change (the
+   *  time plots' figures); null: none. */
+  setMarks(marks: Marks | null): void;
   /** The text alternative's second part: the key numbers of what is drawn (after "y against x"). */
   setDescription(text: string): void;
   /** Paint the curves and marks again (after an overlay changed without new data). */
@@ -74,7 +77,10 @@ export function createLineChart(options: ChartOptions): LineChart {
   let current: readonly Curve[] = [];
   let data: uPlot.AlignedData = [[]];
   let overlay: Overlay | null = null;
+  let marks: Marks | null = null;
   let description = '';
+  const reference = options.reference;
+  const referenceLine: Overlay | null = reference === undefined ? null : (c, ctx) => drawReference(c, ctx, reference);
   const label = (): void => {
     const what = t('plot.against', { x: labels.x, y: labels.y });
     setAttr(box, 'aria-label', description ? `${what}. ${description}` : what);
@@ -125,11 +131,10 @@ export function createLineChart(options: ChartOptions): LineChart {
     chart = new uPlot(opts, data, box);
   };
 
-  /** Paint the curves layer of `u`: the curves, the reference line, the marks. */
+  /** Paint the layers of `u`: the curves, the reference line and the overlay; the marks. */
   const paintCurves = (u: uPlot): void => {
     layer ??= curveLayer(u);
-    const reference = options.reference;
-    layer.paint(u, [...(reference === undefined ? [] : [(c: uPlot, ctx: CanvasRenderingContext2D) => drawReference(c, ctx, reference)]), ...(overlay ? [overlay] : [])]);
+    layer.paint(u, [...(referenceLine ? [referenceLine] : []), ...(overlay ? [overlay] : [])], marks);
   };
 
   const setCurves = (curves: readonly Curve[]): void => {
@@ -211,6 +216,9 @@ export function createLineChart(options: ChartOptions): LineChart {
     setCurves,
     setOverlay: (next) => {
       overlay = next;
+    },
+    setMarks: (next) => {
+      marks = next;
     },
     // The marks are on the curves layer: uPlot's axes stay as drawn.
     redraw: () => { if (chart) paintCurves(chart); },

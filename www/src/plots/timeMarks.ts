@@ -9,7 +9,7 @@ import type uPlot from 'uplot';
 import type { CharacteristicFigures, FigureValue, Figures, ResponseTimeInfo } from '../core';
 import { formatNumber } from '../format';
 import { t } from '../i18n';
-import type { Overlay } from './curveLayer';
+import type { Marks } from './curveLayer';
 import { PALETTE } from './theme';
 
 /** Where the record's figures sit on the plots. */
@@ -36,8 +36,10 @@ function riseBounds(figures: Figures, place: MarkPlacement): [number, number] | 
   return low === undefined || high === undefined ? null : [low, high];
 }
 
-/** The overlay marking `c` (one characteristic) on its plot; null when it has nothing to mark. */
-export function characteristicMarks(figures: Figures, c: CharacteristicFigures, place: MarkPlacement, primary: boolean): Overlay | null {
+/** The marks of `c` (one characteristic) on its plot; null when it has nothing to mark. They
+ *  depend on the figures and the plot's scales, and an extreme's mark on the sign of the live
+ *  curve where it sits (`key`). */
+export function characteristicMarks(figures: Figures, c: CharacteristicFigures, place: MarkPlacement, primary: boolean): Marks | null {
   const yInf = value(c.steady_state);
   const peak = value(c.peak);
   const peakTime = value(c.peak_time);
@@ -51,7 +53,7 @@ export function characteristicMarks(figures: Figures, c: CharacteristicFigures, 
   const band = figures.definitions.settling_band;
   const rise = riseBounds(figures, place);
   const f = place.factor;
-  return (u: uPlot, ctx: CanvasRenderingContext2D) => {
+  const paint = (u: uPlot, ctx: CanvasRenderingContext2D): void => {
     const { bbox } = u;
     const px = (t: number): number => u.valToPos(place.t0 + t, 'x', true);
     const py = (y: number): number => u.valToPos(y * f, 'y', true);
@@ -118,6 +120,7 @@ export function characteristicMarks(figures: Figures, c: CharacteristicFigures, 
     }
     ctx.restore();
   };
+  return extreme && peakTime !== null ? { paint, key: (u) => String(signAt(u, place.t0 + peakTime)) } : { paint };
 }
 
 /** Widths (px) of the labels drawn, by font and text with its digits as 0: measuring a text
