@@ -426,15 +426,31 @@ function drawLine(ctx: CanvasRenderingContext2D, s: XySeries, toPx: (x: number, 
   const [ox, oy] = toPx(0, 0);
   const [ux, uy] = toPx(1, 1);
   const [kx, ky] = [ux - ox, uy - oy];
+  // Screen points and the length along them (a gap adds none), in one pass.
+  const xs = s.x;
+  const ys = s.y;
+  let along = 0;
   for (let i = 0; i < n; i++) {
-    const x = s.x[i] ?? NaN;
-    const y = s.y[i] ?? NaN;
+    const x = xs[i] ?? NaN;
+    const y = ys[i] ?? NaN;
     const finite = Number.isFinite(x) && Number.isFinite(y);
-    px[i] = finite ? ox + kx * x : NaN;
-    py[i] = finite ? oy + ky * y : NaN;
+    const X = finite ? ox + kx * x : NaN;
+    const Y = finite ? oy + ky * y : NaN;
+    px[i] = X;
+    py[i] = Y;
+    if (i > 0) {
+      const dx = X - (px[i - 1] as number);
+      const dy = Y - (py[i - 1] as number);
+      const step = dx * dx + dy * dy;
+      // NaN where either end is a gap.
+      if (step === step) along += Math.sqrt(step);
+    }
+    length[i] = along;
   }
   const gap = (i: number): boolean => Number.isNaN(px[i] as number);
-  const dashedSegment = (i: number): boolean => s.dashed === true || s.dashedAt?.[i] === true || s.dashedAt?.[i - 1] === true;
+  const all = s.dashed === true;
+  const dashedAt = s.dashedAt;
+  const dashedSegment = (i: number): boolean => all || dashedAt?.[i] === true || dashedAt?.[i - 1] === true;
   // Runs of segments with the same dash, each stroked once.
   let i = 1;
   while (i < n) {
@@ -462,13 +478,6 @@ function drawLine(ctx: CanvasRenderingContext2D, s: XySeries, toPx: (x: number, 
   ctx.setLineDash([]);
   const arrows = s.arrows ?? 0;
   if (arrows <= 0 || n === 0) return;
-  length[0] = 0;
-  for (let k = 1; k < n; k++) {
-    const dx = (px[k] as number) - (px[k - 1] as number);
-    const dy = (py[k] as number) - (py[k - 1] as number);
-    const step = gap(k - 1) || gap(k) ? 0 : Math.sqrt(dx * dx + dy * dy);
-    length[k] = (length[k - 1] as number) + step;
-  }
   const total = length[n - 1] as number;
   if (total < 40) return;
   ctx.fillStyle = s.color;
