@@ -114,8 +114,8 @@ fn js_error(err: crate::Error) -> JsError {
     JsError::new(&crate::error::one_line(&err.to_string()))
 }
 
-#[wasm_bindgen(inline_js = "export function requestJson(value) {
-  return JSON.stringify(value, (_, x) =>
+#[wasm_bindgen(inline_js = "export function requestJson(value, plain) {
+  return plain ? JSON.stringify(value) : JSON.stringify(value, (_, x) =>
     ArrayBuffer.isView(x) ? Array.from(x)
     : (typeof x === 'number' && !Number.isFinite(x)) || typeof x === 'bigint' ? String(x)
     : x);
@@ -123,8 +123,10 @@ fn js_error(err: crate::Error) -> JsError {
 extern "C" {
     /// A request as JSON text: typed arrays as lists, a number JSON cannot write (NaN, ±∞ in a
     /// typed array, a BigInt) as a string, so that the core's message names it and its field.
+    /// `plain` (no typed array, no BigInt: [`guard::check`]) writes it without the replacer,
+    /// which would be called for every value (twice the time for the frame's request).
     #[wasm_bindgen(catch, js_name = requestJson)]
-    fn request_json(value: &JsValue) -> Result<JsValue, JsValue>;
+    fn request_json(value: &JsValue, plain: bool) -> Result<JsValue, JsValue>;
 }
 
 /// Read a JS object into a core request type, after [`guard::check`]; a shape error names
@@ -136,8 +138,8 @@ extern "C" {
 /// not once more for JS values (serde-wasm-bindgen) and again for the path tracking
 /// (serde_path_to_error) — ≈ 35 kB gzip of the first module (README, "Weight and load time").
 fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
-    guard::check(&value, what)?;
-    let text = request_json(&value)
+    let plain = guard::check(&value, what)?;
+    let text = request_json(&value, plain)
         .map_err(|_| JsError::new(&format!("invalid {what}: could not be read as JSON")))?
         .as_string()
         .unwrap_or_else(|| "null".into());
