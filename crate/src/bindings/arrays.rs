@@ -6,7 +6,7 @@
 // not built by any binding, but their TypeScript declarations are still emitted for the UI.
 #![cfg_attr(not(feature = "lab"), allow(dead_code))]
 
-use js_sys::{Float64Array, Object, Reflect, Uint32Array, Uint8Array};
+use js_sys::{Float64Array, Object, Reflect, Uint32Array};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::wasm_bindgen;
@@ -23,6 +23,8 @@ use crate::models::hydraulic::HydraulicResponse;
 use crate::models::pneumatic::{LpmResponse, LpmStop};
 use crate::ode::Stats;
 use crate::optimize::Progress;
+
+use super::with_key;
 
 /// One series of samples as a `Float64Array`.
 #[derive(Serialize, Deserialize, Tsify)]
@@ -48,7 +50,7 @@ impl From<&Vec<f64>> for Samples {
 impl Samples {
     /// `values` in the array `refill` holds at `key` when it has the same length (its buffer
     /// rewritten, nothing allocated), else in a new array. See [`Refill`].
-    pub fn refilled(refill: &Refill, key: &str, values: &[f64]) -> Self {
+    pub fn refilled(refill: &Refill, key: &'static str, values: &[f64]) -> Self {
         match refill.array(key) {
             Some(array) if array.length() as usize == values.len() => {
                 array.copy_from(values);
@@ -95,16 +97,16 @@ impl Refill {
     }
 
     /// The earlier answer's field `key` (an object), to refill a nested record from.
-    pub fn at(&self, key: &str) -> Refill {
+    pub fn at(&self, key: &'static str) -> Refill {
         Refill(self.field(key).and_then(|v| v.dyn_into::<Object>().ok()))
     }
 
-    fn field(&self, key: &str) -> Option<JsValue> {
+    fn field(&self, key: &'static str) -> Option<JsValue> {
         let object = self.0.as_ref()?;
-        Reflect::get(object, &JsValue::from_str(key)).ok()
+        with_key(key, |key| Reflect::get(object, key)).ok()
     }
 
-    fn array(&self, key: &str) -> Option<Float64Array> {
+    fn array(&self, key: &'static str) -> Option<Float64Array> {
         self.field(key)?.dyn_into::<Float64Array>().ok()
     }
 }
@@ -119,10 +121,10 @@ impl Refill {
 extern "C" {
     /// The bytes as a list of booleans (nonzero: `true`), built in JavaScript in one call.
     #[wasm_bindgen(js_name = flagsOf)]
-    fn flags_of(bytes: &Uint8Array) -> JsValue;
+    fn flags_of(bytes: &[u8]) -> JsValue;
 }
 
-/// One flag per sample as a list of booleans, crossing as one `Uint8Array` and built into the
+/// One flag per sample as a list of booleans, crossing as one view of the module's bytes and built into the
 /// list in JavaScript (serde would set each element from WebAssembly: one crossing per flag).
 #[derive(Serialize, Tsify)]
 #[serde(transparent)]
@@ -135,7 +137,7 @@ pub struct Flags(
 impl From<&[bool]> for Flags {
     fn from(flags: &[bool]) -> Self {
         let bytes: Vec<u8> = flags.iter().map(|f| u8::from(*f)).collect();
-        Flags(flags_of(&Uint8Array::from(bytes.as_slice())))
+        Flags(flags_of(&bytes))
     }
 }
 
@@ -571,18 +573,15 @@ impl From<&Progress<'_>> for FitProgress {
 /// fields that are `None` (e.g. an improper derivative); each array refilled from the same field
 /// of an earlier answer where it fits ([`Refill`]).
 pub(super) fn present_arrays(
-    fields: &[(&str, Option<&[f64]>)],
+    fields: &[(&'static str, Option<&[f64]>)],
     refill: &Refill,
 ) -> Result<JsValue, JsError> {
     let object = Object::new();
     for (name, values) in fields {
         let Some(values) = values else { continue };
-        Reflect::set(
-            &object,
-            &JsValue::from_str(name),
-            &Samples::refilled(refill, name, values).0,
-        )
-        .map_err(|_| JsError::new("could not build the result object"))?;
+        let samples = Samples::refilled(refill, name, values);
+        with_key(name, |key| Reflect::set(&object, key, &samples.0))
+            .map_err(|_| JsError::new("could not build the result object"))?;
     }
     Ok(object.into())
 }

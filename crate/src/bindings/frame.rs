@@ -8,7 +8,7 @@ use super::arrays::{
     present_arrays, FrequencyResponseArrays, NyquistResponseArrays, Refill, Samples,
 };
 use super::to_js;
-use super::{from_js, js_error};
+use super::{from_js, js_error, with_key};
 use crate::frame::{Frame, FrameRequest, TimeView};
 
 /// Everything one frame draws (see [`crate::frame`]): `{units, time, bode, nyquist, roots,
@@ -28,8 +28,8 @@ pub fn frame(
     )
 }
 
-fn set(object: &Object, name: &str, value: JsValue) -> Result<(), JsError> {
-    Reflect::set(object, &JsValue::from_str(name), &value)
+fn set(object: &Object, name: &'static str, value: JsValue) -> Result<(), JsError> {
+    with_key(name, |name| Reflect::set(object, name, &value))
         .map(|_| ())
         .map_err(|_| JsError::new("could not build the frame object"))
 }

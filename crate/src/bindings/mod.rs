@@ -148,6 +148,28 @@ fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError
     crate::parse::from_value(what, value).map_err(js_error)
 }
 
+/// `f` given the JS string of the property name `name`, made once per name and kept: a
+/// `JsValue::from_str` decodes the text in JavaScript on every call (≈ 1 µs in Chromium, where
+/// setting the property costs a tenth of that), and a frame's reply sets and reads ≈ 60 named
+/// properties (serde-wasm-bindgen keeps its field names the same way).
+fn with_key<R>(name: &'static str, f: impl FnOnce(&JsValue) -> R) -> R {
+    thread_local! {
+        static KEYS: std::cell::RefCell<Vec<(&'static str, JsValue)>> =
+            const { std::cell::RefCell::new(Vec::new()) };
+    }
+    KEYS.with(|keys| {
+        let mut keys = keys.borrow_mut();
+        let at = match keys.iter().position(|(k, _)| std::ptr::eq(*k, name)) {
+            Some(at) => at,
+            None => {
+                keys.push((name, JsValue::from_str(name)));
+                keys.len() - 1
+            }
+        };
+        f(&keys[at].1)
+    })
+}
+
 /// Serialise as plain JS objects and arrays, `None` as `null` (JSON-compatible mode).
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
     value
