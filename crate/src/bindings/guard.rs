@@ -120,7 +120,7 @@ extern "C" {
 /// `Ok(true)` when it holds no typed array and no BigInt, so that `JSON.stringify` writes it
 /// as the core reads it without a replacer.
 ///
-/// The walk runs in JavaScript in one call (a request of the instrument's frame has ≈ 40
+/// The walk runs in JavaScript in one call (a request of the instrument's frame has 25
 /// values; walked from WebAssembly, each was 3–4 crossings and a path string formatted in
 /// Rust): depth first, children in reverse order, the same refusals in the same order.
 pub(super) fn check(value: &JsValue, what: &str) -> Result<bool, JsError> {

@@ -150,7 +150,7 @@ fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError
 
 /// `f` given the JS string of the property name `name`, made once per name and kept: a
 /// `JsValue::from_str` decodes the text in JavaScript on every call (≈ 1 µs in Chromium, where
-/// setting the property costs a tenth of that), and a frame's reply sets and reads ≈ 60 named
+/// setting the property costs a tenth of that), and a frame's reply sets and reads ≈ 45 named
 /// properties (serde-wasm-bindgen keeps its field names the same way).
 fn with_key<R>(name: &'static str, f: impl FnOnce(&JsValue) -> R) -> R {
     thread_local! {
