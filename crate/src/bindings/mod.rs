@@ -114,8 +114,8 @@ fn js_error(err: crate::Error) -> JsError {
     JsError::new(&crate::error::one_line(&err.to_string()))
 }
 
-#[wasm_bindgen(inline_js = "export function requestJson(value) {
-  return JSON.stringify(value, (_, x) =>
+#[wasm_bindgen(inline_js = "export function requestJson(value, plain) {
+  return plain ? JSON.stringify(value) : JSON.stringify(value, (_, x) =>
     ArrayBuffer.isView(x) ? Array.from(x)
     : (typeof x === 'number' && !Number.isFinite(x)) || typeof x === 'bigint' ? String(x)
     : x);
@@ -123,8 +123,10 @@ fn js_error(err: crate::Error) -> JsError {
 extern "C" {
     /// A request as JSON text: typed arrays as lists, a number JSON cannot write (NaN, ±∞ in a
     /// typed array, a BigInt) as a string, so that the core's message names it and its field.
+    /// `plain` (no typed array, no BigInt: [`guard::check`]) writes it without the replacer,
+    /// which would be called for every value (twice the time for the frame's request).
     #[wasm_bindgen(catch, js_name = requestJson)]
-    fn request_json(value: &JsValue) -> Result<JsValue, JsValue>;
+    fn request_json(value: &JsValue, plain: bool) -> Result<JsValue, JsValue>;
 }
 
 /// Read a JS object into a core request type, after [`guard::check`]; a shape error names
@@ -136,14 +138,36 @@ extern "C" {
 /// not once more for JS values (serde-wasm-bindgen) and again for the path tracking
 /// (serde_path_to_error) — ≈ 35 kB gzip of the first module (README, "Weight and load time").
 fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
-    guard::check(&value, what)?;
-    let text = request_json(&value)
+    let plain = guard::check(&value, what)?;
+    let text = request_json(&value, plain)
         .map_err(|_| JsError::new(&format!("invalid {what}: could not be read as JSON")))?
         .as_string()
         .unwrap_or_else(|| "null".into());
     let value: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| JsError::new(&format!("invalid {what}: {e}")))?;
     crate::parse::from_value(what, value).map_err(js_error)
+}
+
+/// `f` given the JS string of the property name `name`, made once per name and kept: a
+/// `JsValue::from_str` decodes the text in JavaScript on every call (≈ 1 µs in Chromium, where
+/// setting the property costs a tenth of that), and a frame's reply sets and reads ≈ 45 named
+/// properties (serde-wasm-bindgen keeps its field names the same way).
+fn with_key<R>(name: &'static str, f: impl FnOnce(&JsValue) -> R) -> R {
+    thread_local! {
+        static KEYS: std::cell::RefCell<Vec<(&'static str, JsValue)>> =
+            const { std::cell::RefCell::new(Vec::new()) };
+    }
+    KEYS.with(|keys| {
+        let mut keys = keys.borrow_mut();
+        let at = match keys.iter().position(|(k, _)| std::ptr::eq(*k, name)) {
+            Some(at) => at,
+            None => {
+                keys.push((name, JsValue::from_str(name)));
+                keys.len() - 1
+            }
+        };
+        f(&keys[at].1)
+    })
 }
 
 /// Serialise as plain JS objects and arrays, `None` as `null` (JSON-compatible mode).
