@@ -10,7 +10,7 @@ import { t } from '../i18n';
 import { curveSummary, rootsSummary, throttled } from '../plots/describe';
 import { bodeCaption as bodeCaptionText, magnitudeMarks, phaseMarks } from '../plots/bodeMarks';
 import { createLineChart, type Curve } from '../plots/lineChart';
-import { nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
+import { nyquistField, nyquistFieldKey, nyquistMarks, nyquistSeries, nyquistSummary, nyquistVerdict, nyquistView } from '../plots/nyquistPlot';
 import { poleReadout, sgrid, sgridToggle } from '../plots/rootPlane';
 import { inkOf, seriesColours } from '../plots/theme';
 import type { MarkPlacement } from '../plots/timeMarks';
@@ -201,7 +201,9 @@ export function plotsView(): {
     if (live.nyquist) nyqSeries.push(...nyquistSeries(live.nyquist, 'L(jω)', LIVE));
     nyqSeries.push({ label: '−1', x: [-1], y: [0], color: MARK, style: 'cross' });
     const ink = inkOf(nyq.element);
-    nyq.setSeries(nyqSeries, undefined, live.nyquist ? { view: nyquistView(live.nyquist), foreground: nyquistMarks(live.nyquist, ink), caption: nyquistVerdict(live.nyquist) } : {});
+    nyq.setSeries(nyqSeries, live.nyquist ? nyquistField(live.nyquist, ink) : undefined, live.nyquist
+      ? { view: nyquistView(live.nyquist), foreground: nyquistMarks(live.nyquist, ink), caption: nyquistVerdict(live.nyquist), backgroundKey: nyquistFieldKey(live.nyquist) }
+      : {});
     if (live.nyquist) setAttr(nyq.element, 'data-nyquist', nyquistSummary(live.nyquist));
     lap('nyquist');
 

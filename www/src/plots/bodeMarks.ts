@@ -9,6 +9,7 @@ import type { FrequencyFigures } from '../core';
 import { formatNumber } from '../format';
 import { t } from '../i18n';
 import type { Overlay } from './curveLayer';
+import { useFont } from './theme';
 
 const MARK = '#D55E00';
 
@@ -25,11 +26,11 @@ function at(u: uPlot, w: number, y: number): [number, number] | null {
 /** Paint `marks` in the marks' colour, line width and font (set once for all of them). */
 function painted(ctx: CanvasRenderingContext2D, marks: () => void): void {
   const ratio = window.devicePixelRatio || 1;
+  useFont(ctx, `${12 * ratio}px system-ui, sans-serif`);
   ctx.save();
   ctx.strokeStyle = MARK;
   ctx.fillStyle = MARK;
   ctx.lineWidth = 1.5 * ratio;
-  ctx.font = `${12 * ratio}px system-ui, sans-serif`;
   marks();
   ctx.restore();
 }

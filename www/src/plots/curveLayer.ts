@@ -15,6 +15,7 @@ import uPlot from 'uplot';
 
 import { flatten } from './export';
 import { linePath } from './linePath';
+import { resetFont } from './theme';
 
 /** Paints on a layer of a drawn chart (canvas pixels, via `u.valToPos(…, true)`). */
 export type Overlay = (u: uPlot, ctx: CanvasRenderingContext2D) => void;
@@ -46,11 +47,13 @@ function layerCanvas(className: string, before: Element): HTMLCanvasElement {
   return canvas;
 }
 
-/** Size `canvas` as uPlot's `like` (device px); whether it was resized (which clears it). */
+/** Size `canvas` as uPlot's `like` (device px); whether it was resized (which clears it and
+ *  resets its context). */
 function sized(canvas: HTMLCanvasElement, like: HTMLCanvasElement): boolean {
   if (canvas.width === like.width && canvas.height === like.height) return false;
   canvas.width = like.width;
   canvas.height = like.height;
+  resetFont(canvas);
   return true;
 }
 

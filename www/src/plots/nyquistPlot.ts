@@ -6,7 +6,7 @@
 import type { NyquistResponseArrays as NyquistResponse } from '../core';
 import { formatNumber } from '../format';
 import { t } from '../i18n';
-import type { Background, Box, XySeries } from './xyPlot';
+import { XY_FONT, type Background, type Box, type XySeries } from './xyPlot';
 
 /** Arrowheads on each half of the curve. */
 const ARROWS = 3;
@@ -68,9 +68,10 @@ export function nyquistVerdict(r: NyquistResponse, of = 'L'): string {
   });
 }
 
-/** Painted over the curves: the unit circle, the compression circle, and the nearest approach
- *  to −1 as a segment from −1 with its distance. */
-export function nyquistMarks(r: NyquistResponse, ink: string): Background {
+/** Painted under the grid (the plot's background, repainted only when `nyquistFieldKey`
+ *  changes): the unit circle, the circle of radius M the curve is compressed into, and the
+ *  criterion's verdict N, P, Z = N + P. */
+export function nyquistField(r: NyquistResponse, ink: string): Background {
   return (ctx, box, toPx) => {
     const [ox, oy] = toPx(0, 0);
     const [ux] = toPx(1, 0);
@@ -87,9 +88,32 @@ export function nyquistMarks(r: NyquistResponse, ink: string): Background {
     ctx.arc(ox, oy, Math.abs(mx - ox), 0, 2 * Math.PI);
     ctx.stroke();
     ctx.setLineDash([]);
+    const { encirclements: n, open_loop_rhp_poles: p, closed_loop_rhp_poles: z } = r.criterion;
+    ctx.fillStyle = ink;
+    ctx.textAlign = 'left';
+    ctx.font = `bold ${XY_FONT}`;
+    const [left, top] = toPx(box.x0, box.y1);
+    ctx.fillText(`N = ${n}, P = ${p}, Z = N + P = ${z}: ${z === 0 ? t('nyquist.short.stable') : t('nyquist.short.unstable')}`, left + 8, top + 18);
+    ctx.restore();
+  };
+}
+
+/** What `nyquistField` paints besides the view box: xyPlot's `backgroundKey`. */
+export function nyquistFieldKey(r: NyquistResponse): string {
+  const { encirclements: n, open_loop_rhp_poles: p, closed_loop_rhp_poles: z } = r.criterion;
+  return `${r.curve.max_magnitude} ${n} ${p} ${z}`;
+}
+
+/** Painted over the curves, in the plot's font (`XY_FONT`, which the plot sets): the nearest
+ *  approach to −1 as a segment from −1 with its distance, and −1 itself. */
+export function nyquistMarks(r: NyquistResponse, ink: string): Background {
+  return (ctx, _box, toPx) => {
+    ctx.save();
+    ctx.lineWidth = 1;
     const c = r.closest;
     const [cx, cy] = c ? toPx(r.curve.re[c.index] ?? NaN, r.curve.im[c.index] ?? NaN) : [NaN, NaN];
     const [qx, qy] = toPx(-1, 0);
+    ctx.fillStyle = ink;
     if (c && Number.isFinite(cx) && Number.isFinite(cy)) {
       ctx.strokeStyle = ink;
       ctx.beginPath();
@@ -98,21 +122,12 @@ export function nyquistMarks(r: NyquistResponse, ink: string): Background {
       ctx.stroke();
       ctx.beginPath();
       ctx.arc(cx, cy, 3.5, 0, 2 * Math.PI);
-      ctx.fillStyle = ink;
       ctx.fill();
-      ctx.font = '12px system-ui, sans-serif';
       ctx.textAlign = 'left';
       ctx.fillText(`min |1 + L| = ${formatNumber(c.distance, '', 3)}`, (qx + cx) / 2 + 6, (qy + cy) / 2 - 6);
     }
-    ctx.fillStyle = ink;
-    ctx.font = '12px system-ui, sans-serif';
     ctx.textAlign = 'right';
     ctx.fillText('−1', qx - 7, qy - 7);
-    const { encirclements: n, open_loop_rhp_poles: p, closed_loop_rhp_poles: z } = r.criterion;
-    ctx.textAlign = 'left';
-    ctx.font = 'bold 12px system-ui, sans-serif';
-    const [left, top] = toPx(box.x0, box.y1);
-    ctx.fillText(`N = ${n}, P = ${p}, Z = N + P = ${z}: ${z === 0 ? t('nyquist.short.stable') : t('nyquist.short.unstable')}`, left + 8, top + 18);
     ctx.restore();
   };
 }

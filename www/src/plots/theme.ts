@@ -66,6 +66,30 @@ export function inkOf(element: Element): string {
   return ink;
 }
 
+/** The font last set on each canvas context through `useFont`, and its canvas' size then (a
+ *  canvas resized has its context's state reset). */
+const fonts = new WeakMap<CanvasRenderingContext2D, { font: string; width: number; height: number }>();
+
+/** Set `ctx`'s font unless it is already `font`. In Chromium setting a canvas font, and reading
+ *  it, first brings the page's styles up to date: in a frame after a slider's input event that is
+ *  a style recalculation inside the frame (≈ 20–35 µs, session 8), and the browser recalculates
+ *  again for the text the frame writes after its plots. So the font in force is remembered here,
+ *  not asked of the context. Call it outside `save()`…`restore()` (a restore would bring an
+ *  earlier font back unseen), on a context whose font is set only through it. */
+export function useFont(ctx: CanvasRenderingContext2D, font: string): void {
+  const { width, height } = ctx.canvas;
+  const known = fonts.get(ctx);
+  if (known && known.font === font && known.width === width && known.height === height) return;
+  ctx.font = font;
+  fonts.set(ctx, { font, width, height });
+}
+
+/** Forget the font of `canvas`' 2D context: its size was just set, which resets the context. */
+export function resetFont(canvas: HTMLCanvasElement): void {
+  const ctx = canvas.getContext('2d');
+  if (ctx) fonts.delete(ctx);
+}
+
 /** uPlot's hover read-out of a value, in the UI's language (uPlot's own follows the browser's). */
 export const hoverValue = (_u: uPlot, v: number | null): string => (v === null ? '--' : formatNumber(v));
 

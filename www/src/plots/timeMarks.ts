@@ -10,7 +10,7 @@ import type { CharacteristicFigures, FigureValue, Figures, ResponseTimeInfo } fr
 import { formatNumber } from '../format';
 import { t } from '../i18n';
 import type { Marks } from './curveLayer';
-import { PALETTE } from './theme';
+import { PALETTE, useFont } from './theme';
 
 /** Where the record's figures sit on the plots. */
 export interface MarkPlacement {
@@ -61,11 +61,11 @@ export function characteristicMarks(figures: Figures, c: CharacteristicFigures, 
     const font = `${Math.round(11 * ratio)}px system-ui, sans-serif`;
     const left = bbox.left;
     const right = bbox.left + bbox.width;
+    useFont(ctx, font);
     ctx.save();
     ctx.beginPath();
     ctx.rect(bbox.left, bbox.top, bbox.width, bbox.height);
     ctx.clip();
-    ctx.font = font;
     ctx.textAlign = 'left';
     ctx.textBaseline = 'alphabetic';
     ctx.lineWidth = ratio;

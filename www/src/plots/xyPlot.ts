@@ -15,7 +15,7 @@ import { throttled } from './describe';
 import { afterPaint, setAttr, setText } from './domWrites';
 import { csv, downloadPng, downloadText, flatten } from './export';
 import { plotMenu } from './menu';
-import { inkOf } from './theme';
+import { inkOf, resetFont, useFont } from './theme';
 
 /** One polyline or marker set. */
 export interface XySeries {
@@ -42,7 +42,9 @@ export interface Box {
   y1: number;
 }
 
-/** Paints behind the series (in data coordinates via `toPx`). */
+/** Paints behind the series, or over them as a foreground (in data coordinates via `toPx`). A
+ *  foreground draws its text in XY_FONT, which the plot sets; a painter that sets another font
+ *  does so inside its own `save()`…`restore()`. */
 export type Background = (ctx: CanvasRenderingContext2D, box: Box, toPx: (x: number, y: number) => [number, number]) => void;
 
 /** What a frame adds to its series: the core's default view, a painter on top, a caption. */
@@ -77,6 +79,8 @@ export interface XyPlot {
 }
 
 const PAD = { left: 58, right: 12, top: 10, bottom: 40 };
+/** The plot's text font (tick numbers, axis labels), in force when the foreground paints. */
+export const XY_FONT = '12px system-ui, sans-serif';
 /** Distance (CSS px) within which a marked point (a pole, a zero) is read rather than a nearer
  *  point of a line. */
 const MARKED_PX = 8;
@@ -169,6 +173,7 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, fallb
     c.height = Math.round(height * ratio);
     c.style.width = `${width}px`;
     c.style.height = `${height}px`;
+    resetFont(c);
     return true;
   };
 
@@ -207,7 +212,7 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, fallb
     ctx.restore();
     // Tick labels and axis labels (outside the plot area: the series never cover them).
     ctx.fillStyle = ink;
-    ctx.font = '12px system-ui, sans-serif';
+    useFont(ctx, XY_FONT);
     ctx.textAlign = 'center';
     for (let x = Math.ceil(box.x0 / sx) * sx; x <= box.x1; x += sx) ctx.fillText(formatNumber(Math.abs(x) < sx / 1e6 ? 0 : x, '', 3), toPx(x, 0)[0], PAD.top + h + 14);
     ctx.fillText(xLabel, PAD.left + w / 2, height - 6);
@@ -248,6 +253,8 @@ export function createXyPlot(name: string, xLabel: string, yLabel: string, fallb
       under.setTransform(ratio, 0, 0, ratio, 0, 0);
       drawGrid(under, box, toPx, width, height, ink);
     }
+    // The foreground's text font (set once: see useFont).
+    useFont(ctx, XY_FONT);
     ctx.save();
     ctx.beginPath();
     ctx.rect(PAD.left, PAD.top, w, h);
