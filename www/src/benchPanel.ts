@@ -27,6 +27,10 @@ export interface PanelFrameResult {
   /** Median of the core call alone over the designs the drag went through (ms), one call each
    *  with no drawing in between. */
   core_dragged_median_ms: number;
+  /** Median of the same request sent alone once per animation frame, nothing drawn (ms): the
+   *  call as the frame makes it, after the browser's rendering and an idle wait, but without
+   *  the frame's drawing. */
+  core_spaced_median_ms: number;
   /** The module that answered the frames: the full one (opt-level 3) once it is on the page,
    *  as on the instrument after its first figures; `core` is the first screen's (opt-level z). */
   frame_module: CoreKind;
@@ -65,6 +69,9 @@ function dragTo(slider: HTMLInputElement, k: number): void {
 
 /** Frames moved before the measured ones. */
 const WARM_UP_FRAMES = 30;
+
+/** Animation frames with one lone core call each (`core_spaced_median_ms`). */
+const SPACED_CALLS = 60;
 
 const nextFrame = (): Promise<number> => new Promise((resolve) => requestAnimationFrame(resolve));
 
@@ -130,6 +137,11 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
   };
   const request = requestNow();
   const alone = times.map(() => timed(request));
+  const spaced: number[] = [];
+  for (let k = 0; k < SPACED_CALLS; k++) {
+    await nextFrame();
+    spaced.push(timed(request));
+  }
   // The designs the drag went through, each sent alone (no drawing in between): the slider
   // moved without waiting for a frame, the panel's state read back, one call timed.
   const dragged = times.map((_, k) => {
@@ -150,6 +162,7 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     max_wasm_calls_per_frame: Math.max(...calls),
     core_median_ms: median(alone),
     core_dragged_median_ms: median(dragged),
+    core_spaced_median_ms: median(spaced),
     frame_module: frameModule(),
     frame_modules_agree: agree,
     parts_median_ms: { core: partMedian('core'), time: partMedian('time'), bode: partMedian('bode'), nyquist: partMedian('nyquist'), roots: partMedian('roots'), text: partMedian('text') },
