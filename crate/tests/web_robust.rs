@@ -82,6 +82,23 @@ fn throwing_getters_and_proxies_are_refused() {
 }
 
 #[wasm_bindgen_test]
+fn functions_and_symbols_where_values_belong_are_refused() {
+    // JSON.stringify would drop them, and the core would take the field's default.
+    let function = eval(r#"{ tf: { num: [1], den: [1, 1] }, w: [1, 2], extra: () => 1 }"#);
+    refused(
+        bindings::bode(function),
+        &["extra: a function where a value belongs"],
+    );
+    still_works();
+    let symbol = eval(r#"{ tf: { num: [1, Symbol("x")], den: [1, 1] } }"#);
+    refused(
+        bindings::poles(symbol),
+        &["tf.num[1]: a symbol where a value belongs"],
+    );
+    still_works();
+}
+
+#[wasm_bindgen_test]
 fn a_detached_frequency_array_is_refused() {
     let detached = eval(
         r#"(() => { const w = new Float64Array([1, 2]); structuredClone(w.buffer, { transfer: [w.buffer] }); return { tf: { num: [1], den: [1, 1] }, w }; })()"#,

@@ -51,6 +51,9 @@ pub const MAX_CHUNK_BYTES: usize = 1 << 24;
     const [v, depth, path] = stack.pop();
     if (typeof v === 'number' && !Number.isFinite(v)) return [path, 0, v];
     if (typeof v === 'bigint') plain = false;
+    // JSON would leave these out without a word (the core then taking a default).
+    if (typeof v === 'function') return [path, 7, 0];
+    if (typeof v === 'symbol') return [path, 10, 0];
     if (typeof v !== 'object' || v === null) continue;
     if (depth >= maxDepth) return [path, 1, 0];
     const read = (key) => { try { return [Reflect.get(v, key)]; } catch { return null; } };
@@ -146,6 +149,8 @@ pub(super) fn check(value: &JsValue, what: &str) -> Result<bool, JsError> {
         4 => "the typed array lies outside its buffer".into(),
         5 => format!("more than {MAX_TYPED_VALUES} typed-array values in all"),
         6 => "a revoked Proxy".into(),
+        7 => "a function where a value belongs".into(),
+        10 => "a symbol where a value belongs".into(),
         8 => "listing this object's keys threw an exception".into(),
         _ => "reading this property threw an exception".into(),
     };
