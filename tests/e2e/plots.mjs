@@ -92,6 +92,10 @@ try {
       console.log(`       K_P = ${k0 * factor}: Z = ${ny.criterion.closed_loop_rhp_poles}, closed-loop poles in the RHP: ${rhp} of ${poles.length}`);
       assert(poles.length > 0, 'no poles in the CSV export');
       assert(ny.criterion.closed_loop_rhp_poles === rhp, `Z = ${ny.criterion.closed_loop_rhp_poles} but ${rhp} closed-loop poles have Re > 0`);
+      // The root plane's text alternative states the core's verdict and count, not a rule of its own.
+      const verdict = rhp === 0 ? 'every pole in the left half plane (stable)' : `${rhp} in the right half plane (unstable)`;
+      await page.waitForFunction((want) => (document.querySelector('[data-chart="root-plane"] canvas.xy-canvas')?.getAttribute('aria-label') ?? '').includes(want), verdict, { timeout: 10000 })
+        .catch(async () => { throw new Error(`root plane reads "${await page.locator('[data-chart="root-plane"] canvas.xy-canvas').getAttribute('aria-label')}", want "${verdict}"`); });
       seen.add(rhp === 0 ? 'stable' : 'unstable');
       if (seen.size === 2) break;
     }

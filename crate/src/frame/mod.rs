@@ -48,6 +48,7 @@ use crate::lti::frequency_response::{
 use crate::lti::margins::{frequency_figures_of, FrequencyFigures};
 use crate::lti::modes::PoleMode;
 use crate::lti::nyquist::{nyquist_response_of, NyquistResponse, DEFAULT_INDENT_RADIUS};
+use crate::lti::stability::right_half_plane_poles;
 use crate::lti::{Stability, StateSpace, SystemForms};
 
 /// Frequencies of a frame's Bode and Nyquist views, log-spaced over the automatic range of the
@@ -98,6 +99,9 @@ pub struct RootsView {
     pub zeta_min: f64,
     /// Each pole's ζ, ω_n and τ, in the order of `poles` (read out on the plane).
     pub modes: Vec<PoleMode>,
+    /// How many poles lie right of the imaginary axis, by the rule that gives the frame's
+    /// `stability` (`lti::stability`).
+    pub unstable_poles: usize,
 }
 
 /// What the Bode view marks (MATLAB's `margin` plot, plus bandwidth and resonance).
@@ -227,6 +231,7 @@ impl FrameRequest {
                 zeros: pairs(&shown.zpk()?.zeros),
                 zeta_min: PrecisionField::default().zeta_min,
                 modes: poles.iter().copied().map(PoleMode::of).collect(),
+                unstable_poles: right_half_plane_poles(poles),
             })
         } else {
             None

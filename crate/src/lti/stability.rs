@@ -36,13 +36,25 @@ impl Stability {
 
     /// Classify the poles with their own magnitude scale.
     pub fn of_poles(poles: &[Complex64]) -> Self {
-        Self::of(poles, poles.iter().map(|p| p.norm()).fold(1.0, f64::max))
+        Self::of(poles, own_scale(poles))
     }
 
     /// True for [`Stability::Stable`].
     pub fn is_stable(self) -> bool {
         self == Stability::Stable
     }
+}
+
+/// ρ of `poles` alone: their largest magnitude, at least 1.
+fn own_scale(poles: &[Complex64]) -> f64 {
+    poles.iter().map(|p| p.norm()).fold(1.0, f64::max)
+}
+
+/// How many of `poles` lie right of the imaginary axis by the rule of
+/// [`Stability::of_poles`] (`Re p > ORIGIN_TOL·ρ`, ρ their own scale): the unstable modes.
+pub fn right_half_plane_poles(poles: &[Complex64]) -> usize {
+    let tol = ORIGIN_TOL * own_scale(poles);
+    poles.iter().filter(|p| p.re > tol).count()
 }
 
 #[cfg(test)]
@@ -68,5 +80,18 @@ mod tests {
             Stability::of_poles(&[c(-1.0, 0.0), c(0.1, 0.0)]),
             Stability::Unstable
         );
+    }
+
+    #[test]
+    fn the_unstable_count_follows_the_same_tolerance() {
+        let c = |re, im| Complex64::new(re, im);
+        assert_eq!(right_half_plane_poles(&[c(-1.0, 0.0), c(1e-12, 0.0)]), 0);
+        assert_eq!(
+            right_half_plane_poles(&[c(0.1, 2.0), c(0.1, -2.0), c(-3.0, 0.0)]),
+            2
+        );
+        // ρ is at least 1: 1e-6 right of the axis is on it, 2e-6 right of it.
+        assert_eq!(right_half_plane_poles(&[c(1e-6, 0.0)]), 0);
+        assert_eq!(right_half_plane_poles(&[c(2e-6, 0.0)]), 1);
     }
 }

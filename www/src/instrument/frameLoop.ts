@@ -42,6 +42,7 @@ function curvesOf(f: Frame, previous: MotionCurves | null): DesignCurves {
     zeros: f.roots?.zeros ?? [],
     zetaMin: f.roots?.zeta_min ?? null,
     modes: f.roots?.modes ?? [],
+    stability: f.roots ? { verdict: f.stability, unstable: f.roots.unstable_poles } : null,
     frequency: f.bode_marks?.shown ?? null,
     loopFrequency: f.bode_marks?.loop_tf ?? null,
   };

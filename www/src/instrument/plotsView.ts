@@ -3,7 +3,7 @@
 // the stability field, the precision field and traced locus branches. Each plot overlays the
 // live design, the swept family and the pinned reference (dashed); the time plots also a
 // measured record (grey, www/src/measured/).
-import type { ComplexPair, FigureValue, Figures, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, SweepResult } from '../core';
+import type { ComplexPair, FigureValue, Figures, FrequencyFigures, FrequencyResponseArrays, LocusResult, NyquistResponseArrays, PoleMode, Stability, SweepResult } from '../core';
 import { el } from '../dom';
 import { formatNumber } from '../format';
 import { t } from '../i18n';
@@ -41,6 +41,9 @@ export interface DesignCurves {
   zetaMin: number | null;
   /** The modes of `poles` (ζ, ω_n, τ), read out on hover; absent: coordinates only. */
   modes?: PoleMode[];
+  /** The core's verdict on `poles` and how many lie right of the axis by its rule (the root
+   *  plane's text alternative); null: no roots view. */
+  stability?: { verdict: Stability; unstable: number } | null;
   /** Margins, bandwidth and resonance of the system the Bode plot shows (marked on it). */
   frequency?: FrequencyFigures | null;
   /** Those of the loop transfer function L when the Bode plot shows a closed loop: L's margins
@@ -221,7 +224,7 @@ export function plotsView(): {
     roots.setSeries(rootSeries, (ctx, box, toPx) => {
       field(ctx, box, toPx);
       if (grid.on()) sgrid(ctx, box, toPx);
-    }, { description: rootsSummary(live.poles, live.zeros), backgroundKey: `${zeta} ${grid.on()}` });
+    }, { description: rootsSummary(live.poles.length, live.zeros.length, live.stability ?? null), backgroundKey: `${zeta} ${grid.on()}` });
     setText(intervals, locus?.intervals
       ? locus.intervals.length === 0
         ? t('roots.intervalsNone', { parameter: locus.locus.parameter, zeta: formatNumber(zeta) })

@@ -2,6 +2,7 @@
 // its key numbers in one sentence, kept in the plot's `aria-label`, rewritten at most every
 // DESCRIBE_MS while a slider moves, so assistive tools are not flooded.
 import { formatNumber } from '../format';
+import type { Stability } from '../core';
 import { t } from '../i18n';
 
 /** Least time (ms) between two rewrites of a plot's description. */
@@ -51,10 +52,9 @@ export function curveSummary(
   });
 }
 
-/** The root plane in one sentence: how many poles and zeros, how many in the right half plane. */
-export function rootsSummary(poles: readonly (readonly [number, number])[], zeros: readonly unknown[]): string {
-  const unstable = poles.filter(([re, im]) => re > 1e-9 * Math.max(1, Math.hypot(re, im))).length;
-  const onAxis = poles.filter(([re, im]) => Math.abs(re) <= 1e-9 * Math.max(1, Math.hypot(re, im))).length;
-  const verdict = unstable > 0 ? t('describe.unstable', { n: String(unstable) }) : onAxis > 0 ? t('describe.marginal') : t('describe.stable');
-  return t('describe.roots', { poles: String(poles.length), zeros: String(zeros.length), verdict });
+/** The root plane in one sentence: how many poles and zeros, and the core's stability verdict
+ *  (with the number of poles right of the axis); without a verdict, the counts alone. */
+export function rootsSummary(poles: number, zeros: number, stability: { verdict: Stability; unstable: number } | null): string {
+  const verdict = stability === null ? '' : stability.verdict === 'unstable' ? t('describe.unstable', { n: String(stability.unstable) }) : t(`describe.${stability.verdict}`);
+  return t('describe.roots', { poles: String(poles), zeros: String(zeros), verdict });
 }
