@@ -23,15 +23,10 @@ import { arrangementOf, buildViews, setArrangement } from './instrument/viewsVie
 import { afterFirstFigures } from './platform/firstFigures';
 import { profileOf } from './instrument/profiles';
 import { defaultPanelState, type Panel, type PanelState } from './panelState';
+import { chooseTheme } from './plots/theme';
 import { catalogue } from './state/catalogue';
 
 const clone = <T>(value: T): T => JSON.parse(JSON.stringify(value)) as T;
-
-/** Follow the state's colour theme (`auto`: the system's). */
-function applyTheme(state: PanelState): void {
-  if (state.theme === 'auto') delete document.documentElement.dataset['theme'];
-  else document.documentElement.dataset['theme'] = state.theme;
-}
 
 /** The core's functions before its module is in: until `ready` resolves, each call throws
  *  "Loading the core…" (shown where the core's messages go); then each is the core's. The panel
@@ -76,14 +71,14 @@ function start(root: HTMLElement, ready: Promise<Core>, state: () => PanelState,
     }, (err: unknown) => { optimiseSection.textContent = errorMessage(err); });
   };
   const rebuildAll = (): void => {
-    applyTheme(state());
+    chooseTheme(state().theme);
     rebuildControls();
     drawers.add('optimise', t('optimise.title'), optimiseSection, false, loadOptimise);
     drawers.add('measured', t('drawers.measured'), measured, true);
     sweeps = buildViews(views, { core, catalogue, state, loop, plots, figures, drawers, status, announce, familyBox });
     drawers.open(arrangementOf(state()).drawer);
   };
-  const controlsContext = { core, catalogue, state, loop, refreshOptimise: () => optimise?.refresh(), rebuildControls, rebuildAll, applyTheme: () => applyTheme(state()) };
+  const controlsContext = { core, catalogue, state, loop, refreshOptimise: () => optimise?.refresh(), rebuildControls, rebuildAll, applyTheme: () => chooseTheme(state().theme) };
   root.replaceChildren(controls, drawers.host, views);
   root.classList.add('instrument');
   const rebuild = (): void => {

@@ -17,6 +17,7 @@ import type {
   Structure,
   UnitSystem,
 } from './core';
+import type { ThemeChoice } from './plots/theme';
 
 // Every choice below is the core's vocabulary (generated from crate/src/catalogue.rs and the
 // enums it lists); panelSchema.ts checks states against the same catalogue at run time.
@@ -148,7 +149,7 @@ export interface PanelState extends DesignState {
   /** Pinned reference design overlaid dashed, or null. */
   reference: DesignState | null;
   /** Colour theme; `'auto'` follows prefers-color-scheme. */
-  theme: 'auto' | 'light' | 'dark';
+  theme: ThemeChoice;
   /** Figure definitions chosen on the panel (optional: absent means the core's defaults). */
   definitions?: FigureChoice;
   /** Collapsed and maximised views, the open drawer, the time plots' marks (optional: absent

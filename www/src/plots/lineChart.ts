@@ -15,7 +15,7 @@ import { csv, downloadPng, downloadText } from './export';
 import { curveLayer, keepsScales, noPath, type CurveLayer, type Marks, type Overlay } from './curveLayer';
 import { joinCurves } from './join';
 import { plotMenu } from './menu';
-import { axis, hoverValue, niceRange, PLOT_HEIGHT } from './theme';
+import { axis, chosenTheme, hoverValue, niceRange, PLOT_HEIGHT } from './theme';
 
 /** One curve: samples `y` at `x`, its label, colour and style. */
 export interface Curve {
@@ -139,7 +139,7 @@ export function createLineChart(options: ChartOptions): LineChart {
 
   const setCurves = (curves: readonly Curve[]): void => {
     current = curves;
-    const sig = curves.map((c) => `${c.label}|${c.color}|${c.dashed ? 1 : 0}`).join(';') + `|${labels.x}|${labels.y}|${document.documentElement.dataset['theme'] ?? 'auto'}`;
+    const sig = curves.map((c) => `${c.label}|${c.color}|${c.dashed ? 1 : 0}`).join(';') + `|${labels.x}|${labels.y}|${chosenTheme()}`;
     const first = curves[0];
     const shared = first !== undefined && curves.every((c) => c.x === first.x);
     data =

@@ -34,10 +34,30 @@ export const SERIES_COLOURS = {
  *  evaluating the query in every frame costs each time). */
 let systemDark: boolean | null = null;
 
-/** The theme in force: the state's (`data-theme` on the root element), else the system's. */
+/** The colour themes a state may choose (`auto`: the system's). */
+export const THEMES = ['auto', 'light', 'dark'] as const;
+export type ThemeChoice = (typeof THEMES)[number];
+
+/** The state's theme, as last applied (`chooseTheme`): kept here so that a frame does not read
+ *  it back from the document (a dataset read is a DOM call, several a frame). */
+let chosen: ThemeChoice = 'auto';
+
+/** Follow the state's colour theme: `data-theme` on the root element, which the style sheets
+ *  read, and the plots' colours. */
+export function chooseTheme(theme: ThemeChoice): void {
+  chosen = theme;
+  if (theme === 'auto') delete document.documentElement.dataset['theme'];
+  else document.documentElement.dataset['theme'] = theme;
+}
+
+/** The state's theme, as last applied. */
+export function chosenTheme(): ThemeChoice {
+  return chosen;
+}
+
+/** The theme in force: the state's, else the system's. */
 function darkTheme(): boolean {
-  const chosen = document.documentElement.dataset['theme'];
-  if (chosen === 'dark' || chosen === 'light') return chosen === 'dark';
+  if (chosen !== 'auto') return chosen === 'dark';
   if (systemDark === null) {
     const query = matchMedia('(prefers-color-scheme: dark)');
     query.addEventListener('change', (e) => { systemDark = e.matches; });

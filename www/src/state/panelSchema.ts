@@ -19,6 +19,7 @@ import type {
   TfText,
 } from '../panelState';
 import { DRAWERS } from '../panelState';
+import { THEMES } from '../plots/theme';
 import {
   boolean,
   exactRecord,
@@ -264,7 +265,7 @@ export function checkPanelState(value: unknown, vocabulary?: Vocabulary): PanelS
     sweepOn: boolean(obj['sweepOn'], 'sweepOn'),
     reference:
       reference === null ? null : design(exactRecord(reference, 'reference', DESIGN_KEYS), 'reference', vocabulary),
-    theme: oneOf(obj['theme'], 'theme', ['auto', 'light', 'dark'] as const),
+    theme: oneOf(obj['theme'], 'theme', THEMES),
     // Absent in states saved before languages existed: those open in English.
     lang: obj['lang'] === undefined ? 'en' : oneOf(obj['lang'], 'lang', LANGUAGES),
   };
