@@ -56,12 +56,21 @@ export const linePath: uPlot.Series.PathBuilder = (u, seriesIdx, idx0, idx1) => 
   let cy = NaN;
   let lo = -Infinity;
   let hi = Infinity;
+  // The maps' numbers and the tolerance in locals: read from their objects in the loop they
+  // are loaded again at every sample (≈ 10 % of the loop in Node, session 9).
+  const xOffset = mx.offset;
+  const xSlope = mx.slope;
+  const xLog = mx.log;
+  const yOffset = my.offset;
+  const ySlope = my.slope;
+  const yLog = my.log;
+  const tolerance = TOLERANCE_PX;
   for (let i = idx0; i <= idx1; i++) {
     const yv = ys[i];
     const xv = xs[i];
     if (yv === null || yv === undefined || !Number.isFinite(yv) || xv === undefined || !Number.isFinite(xv)) continue;
-    const x = Math.round(mx.offset + (mx.log ? Math.log10(xv) : xv) * mx.slope);
-    const y = Math.round(my.offset + (my.log ? Math.log10(yv) : yv) * my.slope);
+    const x = Math.round(xOffset + (xLog ? Math.log10(xv) : xv) * xSlope);
+    const y = Math.round(yOffset + (yLog ? Math.log10(yv) : yv) * ySlope);
     if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
     if (Number.isNaN(ax)) {
       vx[n] = x; vy[n++] = y;
@@ -73,8 +82,8 @@ export const linePath: uPlot.Series.PathBuilder = (u, seriesIdx, idx0, idx1) => 
     const slope = (y - ay) / dx;
     if (dx > 0 && slope >= lo && slope <= hi) {
       // Drawing the anchor → this sample passes every skipped one: it is the new candidate.
-      lo = Math.max(lo, (y - TOLERANCE_PX - ay) / dx);
-      hi = Math.min(hi, (y + TOLERANCE_PX - ay) / dx);
+      lo = Math.max(lo, (y - tolerance - ay) / dx);
+      hi = Math.min(hi, (y + tolerance - ay) / dx);
       cx = x; cy = y;
       continue;
     }
@@ -85,8 +94,8 @@ export const linePath: uPlot.Series.PathBuilder = (u, seriesIdx, idx0, idx1) => 
       dx = x - ax;
     }
     if (dx > 0) {
-      lo = (y - TOLERANCE_PX - ay) / dx;
-      hi = (y + TOLERANCE_PX - ay) / dx;
+      lo = (y - tolerance - ay) / dx;
+      hi = (y + tolerance - ay) / dx;
       cx = x; cy = y;
     } else if (x !== ax || y !== ay) {
       // A step within one pixel column (or back): drawn as it comes.
