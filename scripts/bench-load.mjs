@@ -13,8 +13,9 @@
 // load's time goes: the median moment (ms from navigation start) of each phase — HTML received,
 // scripts and module downloaded (resource timing), module compiled and instantiated (the page's
 // marks `servodyn:core-compiled`, `servodyn:core-ready`; `servodyn:core-warmed` where the page's
-// first script warmed the core up before the page's scripts ran, `warmed_loads` of them), the
-// first frame's start and its
+// first script warmed the core up before the page's scripts ran, `warmed_loads` of them, and
+// `warm_frames_taken_loads` whose first frame took that warm-up's two answers), the first frame's
+// start and its
 // recompute + redraw (the `panel-frame` measure), the first figures, and the median time from the
 // core being ready to the first figures (`after_core_ready`); the same for the warm loads
 // (`warm_phases_ms`, files from the service worker's cache). The machine's load average
@@ -79,6 +80,7 @@ function phases(page) {
       first_frame_start: frame?.startTime ?? null,
       first_frame_ms: frame?.duration ?? null,
       first_figures: at('servodyn:first-figures'),
+      warm_frames_taken: performance.getEntriesByName('servodyn:warm-frame-taken').length,
     };
   });
 }
@@ -88,13 +90,16 @@ function phases(page) {
  *  downloads took on a loaded machine than the phases' moments). */
 function medianPhases(runs) {
   const out = {};
-  for (const key of Object.keys(runs[0] ?? {})) {
+  for (const key of Object.keys(runs[0] ?? {}).filter((k) => k !== 'warm_frames_taken')) {
     const xs = runs.map((r) => r[key]).filter((x) => typeof x === 'number');
     out[key] = xs.length ? round(median(xs)) : null;
   }
   const after = runs.filter((r) => typeof r.first_figures === 'number' && typeof r.core_ready === 'number').map((r) => r.first_figures - r.core_ready);
   out.after_core_ready = after.length ? round(median(after)) : null;
   out.warmed_loads = runs.filter((r) => typeof r.core_warmed === 'number').length;
+  // Loads whose first frame took the warm-up's answers (core.ts, `warmFrame`) instead of
+  // computing them again: both, the frame and its figures.
+  out.warm_frames_taken_loads = runs.filter((r) => r.warm_frames_taken === 2).length;
   return out;
 }
 

@@ -139,8 +139,29 @@ try {
       figures: performance.getEntriesByName('servodyn:first-figures')[0]?.startTime ?? null,
     }));
     assert(at.warmed !== null && at.ready !== null && at.warmed <= at.ready && at.ready < at.figures, `marks (ms): ${JSON.stringify(at)}`);
-    const values = await p.$$eval('#key-figures .key-figure:not(.alarm):not([hidden]) .value', (els) => els.map((e) => e.textContent ?? ''));
+    const keyFigures = (q) => q.$$eval('#key-figures .key-figure:not(.alarm):not([hidden]) .value', (els) => els.map((e) => e.textContent ?? ''));
+    const values = await keyFigures(p);
     assert(values.length >= 3 && values.every((v) => /\d/.test(v)), `key figures: ${JSON.stringify(values)}`);
+    // The first frame asked the warm-up's two requests (the frame, its figures) and took their
+    // answers; they are what a page without the warm-up computes for itself.
+    const taken = await p.evaluate(() => performance.getEntriesByName('servodyn:warm-frame-taken').length);
+    assert(taken === 2, `the first frame took ${taken} of the warm-up's 2 answers`);
+    const own = await late.newPage();
+    // No early start: boot.ts leaves the module to the page's scripts.
+    await own.addInitScript(() => { globalThis.servodynEarlyCore = null; });
+    await own.goto(app, { waitUntil: 'load' });
+    await own.waitForFunction(() => performance.getEntriesByName('servodyn:first-figures').length > 0, null, { timeout: 20000 });
+    const computed = await keyFigures(own);
+    const none = await own.evaluate(() => performance.getEntriesByName('servodyn:warm-frame-taken').length + performance.getEntriesByName('servodyn:core-warmed').length);
+    assert(none === 0, 'a page without the early start took a warm-up answer');
+    assert(JSON.stringify(computed) === JSON.stringify(values), `key figures computed ${JSON.stringify(computed)}, taken from the warm-up ${JSON.stringify(values)}`);
+    // Another design (a link) asks other requests: nothing is taken, its figures are its own.
+    const linked = await late.newPage();
+    await linked.goto(`${app}#${fragmentOf({ controller: { law: 'p', gains: { K_P: 400 }, damper: 0, lossFlow: 0 }, loop: 'closed' })}`, { waitUntil: 'load' });
+    await linked.waitForFunction(() => performance.getEntriesByName('servodyn:first-figures').length > 0, null, { timeout: 20000 });
+    const linkedTaken = await linked.evaluate(() => performance.getEntriesByName('servodyn:warm-frame-taken').length);
+    const linkedValues = await keyFigures(linked);
+    assert(linkedTaken === 0 && JSON.stringify(linkedValues) !== JSON.stringify(values), `a linked design took ${linkedTaken} warm-up answers; its key figures ${JSON.stringify(linkedValues)}`);
     await late.close();
   });
 

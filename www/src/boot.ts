@@ -25,7 +25,8 @@ if (globalThis.servodynEarlyCore === undefined) {
   // the first figures' path.
   new Intl.NumberFormat(navigator.language).format(1.5);
   new Intl.DateTimeFormat().resolvedOptions();
-  // The warm-up's result and errors are dropped: the page's first frame asks again.
+  // The warm-up's answers are kept for the page's first frame, which takes them when it asks
+  // the same requests (core.ts, `warmFrame`); its errors are dropped (the page asks again).
   const untaken = (): boolean => globalThis.servodynEarlyCore === compiling;
   compiling
     .then(async (module) => {
@@ -33,10 +34,11 @@ if (globalThis.servodynEarlyCore === undefined) {
       await init({ module_or_path: module });
       if (!untaken()) return;
       // The two calls the page's first frame makes for the default design (instrument/warmUp.ts,
-      // evaluated at build time): the frame, then the figure table it deferred. They decide
-      // which of the core's functions are compiled ahead of the page's first frame, never a
-      // number on the page.
-      for (const request of warmUp) frame(request);
+      // evaluated at build time): the frame, then the figure table it deferred. They compile
+      // the core's functions the first frame runs ahead of it, and their answers are the first
+      // frame's when it asks exactly these requests (a design restored from a link or the
+      // autosave asks others, and computes its own).
+      globalThis.servodynWarmFrames = warmUp.map((request) => ({ request: JSON.stringify(request), frame: frame(request) }));
       // Read by scripts/bench-load.mjs (`core_warmed`, `warmed_loads`).
       performance.mark('servodyn:core-warmed');
     })

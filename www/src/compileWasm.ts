@@ -8,6 +8,10 @@ declare global {
    *  compiles the module a second time. Absent where boot.ts did not run (a host page of the
    *  custom element, a worker, the standalone file). */
   var servodynEarlyCore: Promise<WebAssembly.Module> | null | undefined;
+  /** The frames boot.ts's warm-up computed, each with its request as JSON: the page's first
+   *  calls take them when they ask the very same requests (core.ts); absent once taken or
+   *  dropped, or where there was no warm-up. */
+  var servodynWarmFrames: { request: string; frame: unknown }[] | undefined;
 }
 
 /** The first screen's module (Vite emits the file with a content hash; relative to this bundle). */

@@ -13,6 +13,7 @@
 // needed.
 import init, * as wasm from '../pkg/servodyn.js';
 
+import type { Frame, FrameRequest } from '../pkg/servodyn.js';
 import { compileCoreModule, type CoreKind } from './coreModule';
 import type { LabCore } from './labCore';
 
@@ -93,6 +94,21 @@ export function frameModule(): CoreKind {
   return fullFrame ? 'lab' : 'core';
 }
 
+/** The frame boot.ts's warm-up computed for `request`, when it did and the page's calls so
+ *  far asked only its requests (the same instance answered them: the same numbers); each is
+ *  taken once, and the first other request drops them all. Marks
+ *  `servodyn:warm-frame-taken` for each taken (scripts/bench-load.mjs counts them). */
+function warmFrame(request: FrameRequest): Frame | undefined {
+  const warm = globalThis.servodynWarmFrames;
+  if (!warm) return undefined;
+  const key = JSON.stringify(request);
+  const i = warm.findIndex((w) => w.request === key);
+  const taken = i < 0 ? undefined : warm.splice(i, 1)[0];
+  if (!taken || warm.length === 0) globalThis.servodynWarmFrames = undefined;
+  if (taken) performance.mark('servodyn:warm-frame-taken');
+  return taken?.frame as Frame | undefined;
+}
+
 /** Instantiate the core from an already compiled `module` (once per realm); its functions,
  *  counted. (The catalogue is not among them: the build writes it, state/catalogue.ts.)
  *  Marks `servodyn:core-ready` when done. */
@@ -100,7 +116,7 @@ export function startCore(module: WebAssembly.Module): Promise<Core> {
   instantiating ??= instantiateCore(module).then(() => {
     performance.mark('servodyn:core-ready');
     const door = counted(wasm);
-    const frame: Core['frame'] = (request, into) => (fullFrame ?? wasm.frame)(request, into);
+    const frame: Core['frame'] = (request, into) => warmFrame(request) ?? (fullFrame ?? wasm.frame)(request, into);
     return { ...door, frame: countedCall(frame as (...a: unknown[]) => unknown) as Core['frame'] };
   });
   return instantiating;
