@@ -1,6 +1,8 @@
 //! Frequency response `G(jω)`: magnitude (absolute and dB), unwrapped phase with exact dead time.
 
-use nalgebra::{DMatrix, DVector};
+use std::cell::RefCell;
+
+use nalgebra::{gauss_step, gauss_step_swap, DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -38,6 +40,66 @@ pub struct FrequencyEvaluator {
     delay: f64,
     /// The balanced realisation `(A, B, C)` (for [`Self::precise`]).
     balanced: (DMatrix<f64>, Vec<f64>, Vec<f64>),
+    /// [`Self::precise`]'s matrices, reused from one frequency to the next.
+    work: RefCell<PreciseWork>,
+}
+
+/// The scratch space of one exact evaluation: `jωI − A` and then its LU factors in place, the
+/// row swaps of the partial pivoting, and the two right-hand sides. Allocated at the first
+/// evaluation of an order, then refilled: a frame's ≈ 40 refinements allocate nothing.
+#[derive(Debug, Clone)]
+struct PreciseWork {
+    lu: DMatrix<Complex64>,
+    swaps: Vec<(usize, usize)>,
+    x: DVector<Complex64>,
+    x2: DVector<Complex64>,
+}
+
+impl PreciseWork {
+    fn new() -> Self {
+        Self {
+            lu: DMatrix::zeros(0, 0),
+            swaps: Vec::new(),
+            x: DVector::zeros(0),
+            x2: DVector::zeros(0),
+        }
+    }
+
+    /// Factor `lu` in place with partial pivoting: nalgebra's `LU::new` step by step (its own
+    /// pivot choice and elimination steps, so the same factors to the bit) without the
+    /// matrix and permutation it allocates.
+    fn factor(&mut self) {
+        self.swaps.clear();
+        let m = &mut self.lu;
+        for i in 0..m.nrows().min(m.ncols()) {
+            let piv = m.view_range(i.., i).icamax() + i;
+            let diag = m[(piv, i)];
+            if diag == Complex64::new(0.0, 0.0) {
+                continue;
+            }
+            if piv != i {
+                self.swaps.push((i, piv));
+                m.columns_range_mut(..i).swap_rows(i, piv);
+                gauss_step_swap(m, diag, i, piv);
+            } else {
+                gauss_step(m, diag, i);
+            }
+        }
+    }
+
+    /// Overwrite `b` with the solution of `LU·x = b` (nalgebra's `LU::solve_mut`); `false`
+    /// when a pivot is zero.
+    fn solve(
+        lu: &DMatrix<Complex64>,
+        swaps: &[(usize, usize)],
+        b: &mut DVector<Complex64>,
+    ) -> bool {
+        for &(i, piv) in swaps {
+            b.swap_rows(i, piv);
+        }
+        let _ = lu.solve_lower_triangular_with_diag_mut(b, Complex64::new(1.0, 0.0));
+        lu.solve_upper_triangular_mut(b)
+    }
 }
 
 impl FrequencyEvaluator {
@@ -51,6 +113,7 @@ impl FrequencyEvaluator {
             d: sys.d,
             delay: sys.delay,
             balanced: (DMatrix::zeros(0, 0), Vec::new(), Vec::new()),
+            work: RefCell::new(PreciseWork::new()),
         };
         if n == 0 {
             return Ok(eval);
@@ -155,17 +218,35 @@ impl FrequencyEvaluator {
             )
         } else {
             let s = Complex64::new(0.0, w);
-            let m = DMatrix::from_fn(n, n, |i, k| {
-                if i == k {
-                    s - a[(i, k)]
-                } else {
-                    Complex64::new(-a[(i, k)], 0.0)
+            // A fresh workspace only if this were ever re-entered (it is not: no callbacks).
+            let mut shared = self.work.try_borrow_mut().ok();
+            let mut fresh = PreciseWork::new();
+            let work = shared.as_deref_mut().unwrap_or(&mut fresh);
+            if work.lu.shape() != (n, n) {
+                work.lu = DMatrix::zeros(n, n);
+                work.x = DVector::zeros(n);
+                work.x2 = DVector::zeros(n);
+            }
+            for k in 0..n {
+                for i in 0..n {
+                    work.lu[(i, k)] = if i == k {
+                        s - a[(i, k)]
+                    } else {
+                        Complex64::new(-a[(i, k)], 0.0)
+                    };
                 }
-            });
-            let lu = m.lu();
-            let rhs = DVector::from_iterator(n, b.iter().map(|v| Complex64::new(*v, 0.0)));
-            let x = lu.solve(&rhs)?;
-            let x2 = lu.solve(&x)?;
+                work.x[k] = Complex64::new(b[k], 0.0);
+            }
+            work.factor();
+            let PreciseWork { lu, swaps, x, x2 } = work;
+            if !PreciseWork::solve(lu, swaps, x) {
+                return None;
+            }
+            x2.copy_from(x);
+            if !PreciseWork::solve(lu, swaps, x2) {
+                return None;
+            }
+            let (x, x2) = (&*x, &*x2);
             let dot = |v: &DVector<Complex64>| -> Complex64 {
                 c.iter().zip(v.iter()).map(|(c, v)| v * c).sum()
             };
@@ -174,7 +255,7 @@ impl FrequencyEvaluator {
                 .zip(x.iter())
                 .map(|(c, x)| (x * c).norm())
                 .sum::<f64>();
-            (dot(&x) + self.d, -dot(&x2), size + self.d.abs())
+            (dot(x) + self.d, -dot(x2), size + self.d.abs())
         };
         let (g, dg) = (r * e, j * (dr - self.delay * r) * e);
         (g.is_finite() && dg.is_finite()).then_some((g, dg, size))
