@@ -101,6 +101,20 @@ pub fn all_finite(field: &str, values: &[f64]) -> Result<()> {
     }
 }
 
+/// [`in_range`] with the field's name made only for a refusal: a check run in every frame
+/// (a model's parameters, a command's levels) formats no string when the value is good.
+pub fn in_range_with(
+    field: impl FnOnce() -> String,
+    value: f64,
+    min: f64,
+    max: f64,
+) -> Result<f64> {
+    if value.is_finite() && value >= min && value <= max {
+        return Ok(value);
+    }
+    in_range(&field(), value, min, max)
+}
+
 /// Check that `value` is finite and inside `[min, max]`; the error names `field` and the range.
 pub fn in_range(field: &str, value: f64, min: f64, max: f64) -> Result<f64> {
     finite(field, value)?;

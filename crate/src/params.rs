@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use crate::error::{in_range, Error, Result};
+use crate::error::{in_range, in_range_with, Error, Result};
 
 /// Whether a parameter belongs to the construction of the drive or to how it is operated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -329,7 +329,7 @@ impl ParamSet {
                     ),
                 }
             })?;
-            in_range(&format!("{owner}.{key}"), *value, spec.min, spec.max)?;
+            in_range_with(|| format!("{owner}.{key}"), *value, spec.min, spec.max)?;
             set.values.insert(spec.key, *value);
         }
         Ok(set)

@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::analysis::assignment::assign;
 use crate::analysis::{no_count, Counter};
-use crate::error::{in_range, Error, Result};
+use crate::error::{in_range_with, Error, Result};
 use crate::lti::linalg::eigenvalues;
 use crate::lti::ComplexPair;
 use crate::lti::StateSpace;
@@ -97,7 +97,7 @@ fn trace(
         });
     }
     for (i, v) in values.iter().enumerate() {
-        in_range(&format!("values[{i}]"), *v, -f64::MAX, f64::MAX)?;
+        in_range_with(|| format!("values[{i}]"), *v, -f64::MAX, f64::MAX)?;
     }
     let mut out_values = vec![values[0]];
     let mut sets = vec![poles_at(values[0])?];

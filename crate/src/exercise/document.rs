@@ -47,7 +47,7 @@ use crate::control::design::{design_keys, design_param_spec, effective_value, wi
 use crate::control::laws::{Controller, LawKind};
 use crate::control::metrics::comparison_grid;
 use crate::control::request::LoopRequest;
-use crate::error::{in_range, Error, Result};
+use crate::error::{in_range, in_range_with, Error, Result};
 use crate::lti::time_grid::TimeGrid;
 use crate::params::ParamSpec;
 
@@ -382,10 +382,15 @@ impl Exercise {
         for (i, h) in doc.hints.iter().enumerate() {
             check_text(&format!("hints[{i}].text"), &h.text, 1000)?;
             if let Some(a) = h.after_attempts {
-                in_range(&format!("hints[{i}].after_attempts"), a.into(), 0.0, 1000.0)?;
+                in_range_with(
+                    || format!("hints[{i}].after_attempts"),
+                    a.into(),
+                    0.0,
+                    1000.0,
+                )?;
             }
             if let Some(s) = h.after_seconds {
-                in_range(&format!("hints[{i}].after_seconds"), s, 0.0, 86_400.0)?;
+                in_range_with(|| format!("hints[{i}].after_seconds"), s, 0.0, 86_400.0)?;
             }
         }
         Ok(Self {
@@ -411,8 +416,8 @@ impl Exercise {
         };
         let lower = p.lower.unwrap_or(spec.min);
         let upper = p.upper.unwrap_or(spec.max);
-        in_range(&format!("{field}.lower"), lower, spec.min, spec.max)?;
-        in_range(&format!("{field}.upper"), upper, spec.min, spec.max)?;
+        in_range_with(|| format!("{field}.lower"), lower, spec.min, spec.max)?;
+        in_range_with(|| format!("{field}.upper"), upper, spec.min, spec.max)?;
         if upper <= lower {
             return Err(invalid(format!(
                 "{field}: upper = {upper} must exceed lower = {lower}"

@@ -241,7 +241,7 @@ fn shifted_schur(a: &DMatrix<f64>) -> Result<ShiftedSchur> {
                 unit,
             })
         })
-        .ok_or(Error::NoConvergence {
+        .ok_or_else(|| Error::NoConvergence {
             what: format!("the eigenvalue iteration (Schur decomposition) of a {n}×{n} matrix"),
         })
 }

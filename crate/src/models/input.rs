@@ -7,7 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{in_range, Result};
+use crate::error::{in_range_with, Result};
 use crate::params::{ParamSpec, Quantity};
 
 /// Longest time (s) an input may reference.
@@ -209,12 +209,13 @@ impl InputSignal {
     /// that must be positive: `rise_time`, `width`, `stroke_time`, `return_time`). Errors name
     /// the field as `input.<field>`.
     pub fn validate(&self, max_value: f64) -> Result<()> {
-        let value = |f: &str, v: f64| in_range(&format!("input.{f}"), v, -max_value, max_value);
+        let value =
+            |f: &str, v: f64| in_range_with(|| format!("input.{f}"), v, -max_value, max_value);
         let (base, amplitude, _) = self.levels();
         value("base", base)?;
         value("amplitude", amplitude)?;
         for (spec, v) in self.kind().params().iter().zip(self.times()) {
-            in_range(&format!("input.{}", spec.key), v, spec.min, spec.max)?;
+            in_range_with(|| format!("input.{}", spec.key), v, spec.min, spec.max)?;
         }
         Ok(())
     }

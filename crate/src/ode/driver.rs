@@ -4,7 +4,7 @@ use std::cell::Cell;
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::error::{all_finite, in_range, Error, Result};
+use crate::error::{all_finite, in_range, in_range_with, Error, Result};
 use crate::ode::controller::{
     error_norm, starting_step, trial_step, PiController, PredictiveController, Tolerance,
 };
@@ -108,7 +108,7 @@ fn validate(n: usize, t0: f64, x0: &DVector<f64>, t_end: f64, o: &Options) -> Re
             });
         }
         for (i, a) in o.state_atol.iter().enumerate() {
-            in_range(&format!("state_atol[{i}]"), *a, 1e-300, 1e6)?;
+            in_range_with(|| format!("state_atol[{i}]"), *a, 1e-300, 1e6)?;
         }
     }
     in_range("h_min", o.h_min, 1e-300, t_end - t0)?;

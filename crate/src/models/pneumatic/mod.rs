@@ -43,7 +43,7 @@ use std::collections::BTreeMap;
 use nalgebra::{DMatrix, DVector, RowDVector};
 use serde::{Deserialize, Serialize};
 
-use crate::error::{in_range, Result};
+use crate::error::{in_range_with, Result};
 use crate::lti::{StateSpace, TransferFunction};
 use crate::params::{ParamKind, ParamSet, ParamSpec, Quantity};
 
@@ -250,7 +250,7 @@ impl Lpm {
             self.stroke,
         ];
         for (spec, value) in PARAMS.iter().zip(values) {
-            in_range(&format!("lpm.{}", spec.key), value, spec.min, spec.max)?;
+            in_range_with(|| format!("lpm.{}", spec.key), value, spec.min, spec.max)?;
         }
         Ok(())
     }
