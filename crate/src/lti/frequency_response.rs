@@ -510,6 +510,8 @@ pub fn auto_frequencies(sys: &StateSpace) -> Result<Vec<f64>> {
     log_frequencies(lo, hi, AUTO_FREQUENCIES)
 }
 
+/// Refuse frequencies `w` (rad/s) that are empty, too many, not finite, not in
+/// `(0, MAX_FREQUENCY]` or not strictly ascending; the error names the first bad one.
 pub(crate) fn check_frequencies(w: &[f64]) -> Result<()> {
     if w.is_empty() {
         return Err(Error::Empty { field: "w".into() });
@@ -521,6 +523,16 @@ pub(crate) fn check_frequencies(w: &[f64]) -> Result<()> {
             min: 1.0,
             max: MAX_FREQUENCIES as f64,
         });
+    }
+    // One pass for a good grid (positive, strictly ascending, at most MAX_FREQUENCY, so
+    // finite); only a refused one goes through the checks below, which name its first fault.
+    let mut prev = 0.0;
+    if w.iter().all(|&wi| {
+        let good = wi > prev && wi <= MAX_FREQUENCY;
+        prev = wi;
+        good
+    }) {
+        return Ok(());
     }
     all_finite("w", w)?;
     for (i, wi) in w.iter().enumerate() {
