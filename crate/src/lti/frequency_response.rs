@@ -157,9 +157,13 @@ impl FrequencyEvaluator {
         s: Complex64,
         x: &mut Vec<Complex64>,
     ) -> Option<Complex64> {
-        x.clear();
-        x.extend(self.b[..n].iter().map(|v| Complex64::new(*v, 0.0)));
-        self.solve_in(n, s, &mut x[..n])?;
+        // Sized once for a sweep (a no-op after its first point), then overwritten.
+        x.resize(n, Complex64::new(0.0, 0.0));
+        let x = &mut x[..n];
+        for (xi, bi) in x.iter_mut().zip(&self.b[..n]) {
+            *xi = Complex64::new(*bi, 0.0);
+        }
+        self.solve_in(n, s, x)?;
         let g = dot(&self.c[..n], x) + self.d;
         g.is_finite().then_some(g)
     }
