@@ -149,6 +149,21 @@ impl FrequencyEvaluator {
         crate::lti::linalg::with_order!(self.b.len(), |n| self.rational_of_order(n, s, x))
     }
 
+    /// [`Self::rational`] at the points `s(0)`, …, `s(count − 1)`, in order: the order is
+    /// dispatched once for the sweep (see [`crate::lti::linalg::with_order`]), not per point.
+    pub(crate) fn rationals(
+        &self,
+        count: usize,
+        s: impl Fn(usize) -> Complex64,
+    ) -> Vec<Option<Complex64>> {
+        let mut x = Vec::new();
+        crate::lti::linalg::with_order!(self.b.len(), |n| {
+            (0..count)
+                .map(|k| self.rational_of_order(n, s(k), &mut x))
+                .collect()
+        })
+    }
+
     /// [`Self::rational_in`] for the order `n` (a constant where the caller specialises it).
     #[inline(always)]
     fn rational_of_order(
@@ -372,11 +387,7 @@ fn response_of(
     eval: &FrequencyEvaluator,
     w: &[f64],
 ) -> Result<FrequencyResponse> {
-    let mut x = Vec::new();
-    let mut g = Vec::with_capacity(w.len());
-    for wi in w {
-        g.push(eval.rational_in(Complex64::new(0.0, *wi), &mut x));
-    }
+    let g = eval.rationals(w.len(), |k| Complex64::new(0.0, w[k]));
     if g.iter().all(|v| *v == Some(Complex64::new(0.0, 0.0))) {
         // G ≡ 0 (a zero gain, a set-point weight b = 0, a pilot past its stop): a valid
         // system whose magnitude is 0 (−∞ dB) everywhere, so its Bode plot has no point.

@@ -285,9 +285,9 @@ pub fn nyquist_response_of(
     let eval = forms.evaluator()?;
     let mut re = Vec::with_capacity(contour.len());
     let mut im = Vec::with_capacity(contour.len());
-    let mut scratch = Vec::new();
-    for s in &contour {
-        let rational = eval.rational_in(*s, &mut scratch).ok_or_else(|| Error::Invalid {
+    let rationals = eval.rationals(contour.len(), |k| contour[k]);
+    for (s, rational) in contour.iter().zip(rationals) {
+        let rational = rational.ok_or_else(|| Error::Invalid {
             what: format!(
                 "the Nyquist contour passes through a pole at s = {s}; use a different indent_radius"
             ),
