@@ -394,9 +394,15 @@ fn response_of(
         return Ok(FrequencyResponse::empty());
     }
     let mut kept = Vec::with_capacity(w.len());
+    // |G| once a point: `magnitude` is positive and finite exactly where `hypot` is (it is
+    // `hypot` wherever |G|² is not a normal number).
+    let mut mag = Vec::with_capacity(w.len());
     for (i, (wi, v)) in w.iter().zip(g).enumerate() {
-        match v {
-            Some(v) if v.norm() > 0.0 && v.norm().is_finite() => kept.push(v),
+        match v.map(|v| (v, magnitude(v))) {
+            Some((v, m)) if m > 0.0 && m.is_finite() => {
+                kept.push(v);
+                mag.push(m);
+            }
             _ => {
                 return Err(Error::Invalid {
                     what: format!(
@@ -433,7 +439,6 @@ fn response_of(
         }
         *p -= lag;
     }
-    let mag: Vec<f64> = g.iter().copied().map(magnitude).collect();
     let rot: Vec<Complex64> = if sys.delay == 0.0 {
         g
     } else {
