@@ -420,7 +420,15 @@ fn response_of(
     let mut prev = if first > 0.0 { first - 360.0 } else { first };
     for gi in &g {
         let raw = gi.arg().to_degrees();
-        let next = raw + 360.0 * ((prev - raw) / 360.0).round();
+        let turns = (prev - raw) / 360.0;
+        // Within half a turn (every point of a smooth curve) the rounding is ±0 with the
+        // sign of `turns`, as `round` gives it, without its call.
+        let whole = if turns.abs() < 0.5 {
+            0f64.copysign(turns)
+        } else {
+            turns.round()
+        };
+        let next = raw + 360.0 * whole;
         phase_deg.push(next);
         prev = next;
     }
