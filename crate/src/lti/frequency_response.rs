@@ -1,8 +1,11 @@
 //! Frequency response `G(jω)`: magnitude (absolute and dB), unwrapped phase with exact dead time.
 
+#[cfg(feature = "lab")]
 use std::cell::RefCell;
 
-use nalgebra::{gauss_step, gauss_step_swap, DMatrix, DVector};
+#[cfg(feature = "lab")]
+use nalgebra::{gauss_step, gauss_step_swap};
+use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -41,12 +44,14 @@ pub struct FrequencyEvaluator {
     /// The balanced realisation `(A, B, C)` (for [`Self::precise`]).
     balanced: (DMatrix<f64>, Vec<f64>, Vec<f64>),
     /// [`Self::precise`]'s matrices, reused from one frequency to the next.
+    #[cfg(feature = "lab")]
     work: RefCell<PreciseWork>,
 }
 
 /// The scratch space of one exact evaluation: `jωI − A` and then its LU factors in place, the
 /// row swaps of the partial pivoting, and the two right-hand sides. Allocated at the first
 /// evaluation of an order, then refilled: a frame's ≈ 40 refinements allocate nothing.
+#[cfg(feature = "lab")]
 #[derive(Debug, Clone)]
 struct PreciseWork {
     lu: DMatrix<Complex64>,
@@ -55,6 +60,7 @@ struct PreciseWork {
     x2: DVector<Complex64>,
 }
 
+#[cfg(feature = "lab")]
 impl PreciseWork {
     fn new() -> Self {
         Self {
@@ -113,6 +119,7 @@ impl FrequencyEvaluator {
             d: sys.d,
             delay: sys.delay,
             balanced: (DMatrix::zeros(0, 0), Vec::new(), Vec::new()),
+            #[cfg(feature = "lab")]
             work: RefCell::new(PreciseWork::new()),
         };
         if n == 0 {
@@ -149,19 +156,20 @@ impl FrequencyEvaluator {
         crate::lti::linalg::with_order!(self.b.len(), |n| self.rational_of_order(n, s, x))
     }
 
-    /// [`Self::rational`] at the points `s(0)`, …, `s(count − 1)`, in order: the order is
-    /// dispatched once for the sweep (see [`crate::lti::linalg::with_order`]), not per point.
-    pub(crate) fn rationals(
-        &self,
-        count: usize,
-        s: impl Fn(usize) -> Complex64,
-    ) -> Vec<Option<Complex64>> {
+    /// [`Self::rational`] at each of the points `s`, in order. With the `lab` feature the order
+    /// is dispatched once for the sweep (see [`crate::lti::linalg::with_order`]) and the solve
+    /// inlined into it; the first screen's module keeps its one copy of the solve
+    /// ([`Self::rational_in`], called per point). The same values either way.
+    pub(crate) fn rationals(&self, s: &[Complex64]) -> Vec<Option<Complex64>> {
         let mut x = Vec::new();
-        crate::lti::linalg::with_order!(self.b.len(), |n| {
-            (0..count)
-                .map(|k| self.rational_of_order(n, s(k), &mut x))
+        #[cfg(feature = "lab")]
+        return crate::lti::linalg::with_order!(self.b.len(), |n| {
+            s.iter()
+                .map(|s| self.rational_of_order(n, *s, &mut x))
                 .collect()
-        })
+        });
+        #[cfg(not(feature = "lab"))]
+        s.iter().map(|s| self.rational_in(*s, &mut x)).collect()
     }
 
     /// [`Self::rational_in`] for the order `n` (a constant where the caller specialises it).
@@ -225,10 +233,9 @@ impl FrequencyEvaluator {
     /// (deep in a roll-off whose leading terms cancel) has a phase made of rounding. `None` at
     /// a pole.
     pub fn precise(&self, w: f64) -> Option<(Complex64, Complex64, f64)> {
-        let (a, b, c) = &self.balanced;
+        let n = self.balanced.1.len();
         let e = self.delay_factor(w);
         let j = Complex64::new(0.0, 1.0);
-        let n = b.len();
         let (r, dr, size) = if n == 0 {
             (
                 Complex64::new(self.d, 0.0),
@@ -236,48 +243,87 @@ impl FrequencyEvaluator {
                 self.d.abs(),
             )
         } else {
-            let s = Complex64::new(0.0, w);
-            // A fresh workspace only if this were ever re-entered (it is not: no callbacks).
-            let mut shared = self.work.try_borrow_mut().ok();
-            let mut fresh = PreciseWork::new();
-            let work = shared.as_deref_mut().unwrap_or(&mut fresh);
-            if work.lu.shape() != (n, n) {
-                work.lu = DMatrix::zeros(n, n);
-                work.x = DVector::zeros(n);
-                work.x2 = DVector::zeros(n);
-            }
-            for k in 0..n {
-                for i in 0..n {
-                    work.lu[(i, k)] = if i == k {
-                        s - a[(i, k)]
-                    } else {
-                        Complex64::new(-a[(i, k)], 0.0)
-                    };
-                }
-                work.x[k] = Complex64::new(b[k], 0.0);
-            }
-            work.factor();
-            let PreciseWork { lu, swaps, x, x2 } = work;
-            if !PreciseWork::solve(lu, swaps, x) {
-                return None;
-            }
-            x2.copy_from(x);
-            if !PreciseWork::solve(lu, swaps, x2) {
-                return None;
-            }
-            let (x, x2) = (&*x, &*x2);
-            let dot = |v: &DVector<Complex64>| -> Complex64 {
-                c.iter().zip(v.iter()).map(|(c, v)| v * c).sum()
-            };
-            let size = c
-                .iter()
-                .zip(x.iter())
-                .map(|(c, x)| (x * c).norm())
-                .sum::<f64>();
-            (dot(x) + self.d, -dot(x2), size + self.d.abs())
+            self.solved(Complex64::new(0.0, w))?
         };
         let (g, dg) = (r * e, j * (dr - self.delay * r) * e);
         (g.is_finite() && dg.is_finite()).then_some((g, dg, size))
+    }
+
+    /// `(C·x + D, −C·x₂, Σ|c_i·x_i| + |D|)` with `x = (sI − A)⁻¹·B` and `x₂ = (sI − A)⁻¹·x`
+    /// (balanced `A`, `B`, `C`), by nalgebra's LU with partial pivoting; `None` where it is
+    /// singular. With the `lab` feature in one workspace reused from call to call (nalgebra's
+    /// own LU steps on it, the same bits); the first screen's module, built for size, allocates
+    /// as nalgebra's `LU` does (+0.36 kB gzip otherwise).
+    #[cfg(feature = "lab")]
+    fn solved(&self, s: Complex64) -> Option<(Complex64, Complex64, f64)> {
+        let (a, b, _) = &self.balanced;
+        let n = b.len();
+        // A fresh workspace only if this were ever re-entered (it is not: no callbacks).
+        let mut shared = self.work.try_borrow_mut().ok();
+        let mut fresh = PreciseWork::new();
+        let work = shared.as_deref_mut().unwrap_or(&mut fresh);
+        if work.lu.shape() != (n, n) {
+            work.lu = DMatrix::zeros(n, n);
+            work.x = DVector::zeros(n);
+            work.x2 = DVector::zeros(n);
+        }
+        for k in 0..n {
+            for i in 0..n {
+                work.lu[(i, k)] = if i == k {
+                    s - a[(i, k)]
+                } else {
+                    Complex64::new(-a[(i, k)], 0.0)
+                };
+            }
+            work.x[k] = Complex64::new(b[k], 0.0);
+        }
+        work.factor();
+        let PreciseWork { lu, swaps, x, x2 } = work;
+        if !PreciseWork::solve(lu, swaps, x) {
+            return None;
+        }
+        x2.copy_from(x);
+        if !PreciseWork::solve(lu, swaps, x2) {
+            return None;
+        }
+        Some(self.outputs(x, x2))
+    }
+
+    /// [`Self::solved`] without the workspace (the first screen's module).
+    #[cfg(not(feature = "lab"))]
+    fn solved(&self, s: Complex64) -> Option<(Complex64, Complex64, f64)> {
+        let (a, b, _) = &self.balanced;
+        let n = b.len();
+        let m = DMatrix::from_fn(n, n, |i, k| {
+            if i == k {
+                s - a[(i, k)]
+            } else {
+                Complex64::new(-a[(i, k)], 0.0)
+            }
+        });
+        let lu = m.lu();
+        let rhs = DVector::from_iterator(n, b.iter().map(|v| Complex64::new(*v, 0.0)));
+        let x = lu.solve(&rhs)?;
+        let x2 = lu.solve(&x)?;
+        Some(self.outputs(&x, &x2))
+    }
+
+    /// The outputs of [`Self::solved`] from its two solutions.
+    fn outputs(
+        &self,
+        x: &DVector<Complex64>,
+        x2: &DVector<Complex64>,
+    ) -> (Complex64, Complex64, f64) {
+        let c = &self.balanced.2;
+        let dot = |v: &DVector<Complex64>| -> Complex64 {
+            c.iter().zip(v.iter()).map(|(c, v)| v * c).sum()
+        };
+        let size = c
+            .iter()
+            .zip(x.iter())
+            .map(|(c, x)| (x * c).norm())
+            .sum::<f64>();
+        (dot(x) + self.d, -dot(x2), size + self.d.abs())
     }
 
     /// `G(jω)` including the dead time; `None` at a pole on the imaginary axis.
@@ -387,7 +433,8 @@ fn response_of(
     eval: &FrequencyEvaluator,
     w: &[f64],
 ) -> Result<FrequencyResponse> {
-    let g = eval.rationals(w.len(), |k| Complex64::new(0.0, w[k]));
+    let s: Vec<Complex64> = w.iter().map(|w| Complex64::new(0.0, *w)).collect();
+    let g = eval.rationals(&s);
     if g.iter().all(|v| *v == Some(Complex64::new(0.0, 0.0))) {
         // G ≡ 0 (a zero gain, a set-point weight b = 0, a pilot past its stop): a valid
         // system whose magnitude is 0 (−∞ dB) everywhere, so its Bode plot has no point.

@@ -285,7 +285,7 @@ pub fn nyquist_response_of(
     let eval = forms.evaluator()?;
     let mut re = Vec::with_capacity(contour.len());
     let mut im = Vec::with_capacity(contour.len());
-    let rationals = eval.rationals(contour.len(), |k| contour[k]);
+    let rationals = eval.rationals(&contour);
     for (s, rational) in contour.iter().zip(rationals) {
         let rational = rational.ok_or_else(|| Error::Invalid {
             what: format!(
