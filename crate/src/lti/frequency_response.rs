@@ -1,5 +1,10 @@
 //! Frequency response `G(jω)`: magnitude (absolute and dB), unwrapped phase with exact dead time.
 
+#[cfg(feature = "lab")]
+use std::cell::RefCell;
+
+#[cfg(feature = "lab")]
+use nalgebra::{gauss_step, gauss_step_swap};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
@@ -38,6 +43,69 @@ pub struct FrequencyEvaluator {
     delay: f64,
     /// The balanced realisation `(A, B, C)` (for [`Self::precise`]).
     balanced: (DMatrix<f64>, Vec<f64>, Vec<f64>),
+    /// [`Self::precise`]'s matrices, reused from one frequency to the next.
+    #[cfg(feature = "lab")]
+    work: RefCell<PreciseWork>,
+}
+
+/// The scratch space of one exact evaluation: `jωI − A` and then its LU factors in place, the
+/// row swaps of the partial pivoting, and the two right-hand sides. Allocated at the first
+/// evaluation of an order, then refilled: a frame's ≈ 40 refinements allocate nothing.
+#[cfg(feature = "lab")]
+#[derive(Debug, Clone)]
+struct PreciseWork {
+    lu: DMatrix<Complex64>,
+    swaps: Vec<(usize, usize)>,
+    x: DVector<Complex64>,
+    x2: DVector<Complex64>,
+}
+
+#[cfg(feature = "lab")]
+impl PreciseWork {
+    fn new() -> Self {
+        Self {
+            lu: DMatrix::zeros(0, 0),
+            swaps: Vec::new(),
+            x: DVector::zeros(0),
+            x2: DVector::zeros(0),
+        }
+    }
+
+    /// Factor `lu` in place with partial pivoting: nalgebra's `LU::new` step by step (its own
+    /// pivot choice and elimination steps, so the same factors to the bit) without the
+    /// matrix and permutation it allocates.
+    fn factor(&mut self) {
+        self.swaps.clear();
+        let m = &mut self.lu;
+        for i in 0..m.nrows().min(m.ncols()) {
+            let piv = m.view_range(i.., i).icamax() + i;
+            let diag = m[(piv, i)];
+            if diag == Complex64::new(0.0, 0.0) {
+                continue;
+            }
+            if piv != i {
+                self.swaps.push((i, piv));
+                m.columns_range_mut(..i).swap_rows(i, piv);
+                gauss_step_swap(m, diag, i, piv);
+            } else {
+                gauss_step(m, diag, i);
+            }
+        }
+    }
+
+    /// Overwrite `b` with the solution of `LU·x = b` (nalgebra's `LU::solve_mut`); `false`
+    /// when a pivot is zero.
+    fn solve(
+        lu: &DMatrix<Complex64>,
+        swaps: &[(usize, usize)],
+        b: &mut DVector<Complex64>,
+    ) -> bool {
+        for &(i, piv) in swaps {
+            b.swap_rows(i, piv);
+        }
+        let _ = lu.solve_lower_triangular_with_diag_mut(b, Complex64::new(1.0, 0.0));
+        lu.solve_upper_triangular_mut(b)
+    }
 }
 
 impl FrequencyEvaluator {
@@ -51,6 +119,8 @@ impl FrequencyEvaluator {
             d: sys.d,
             delay: sys.delay,
             balanced: (DMatrix::zeros(0, 0), Vec::new(), Vec::new()),
+            #[cfg(feature = "lab")]
+            work: RefCell::new(PreciseWork::new()),
         };
         if n == 0 {
             return Ok(eval);
@@ -86,6 +156,22 @@ impl FrequencyEvaluator {
         crate::lti::linalg::with_order!(self.b.len(), |n| self.rational_of_order(n, s, x))
     }
 
+    /// [`Self::rational`] at each of the points `s`, in order. With the `lab` feature the order
+    /// is dispatched once for the sweep (see [`crate::lti::linalg::with_order`]) and the solve
+    /// inlined into it; the first screen's module keeps its one copy of the solve
+    /// ([`Self::rational_in`], called per point). The same values either way.
+    pub(crate) fn rationals(&self, s: &[Complex64]) -> Vec<Option<Complex64>> {
+        let mut x = Vec::new();
+        #[cfg(feature = "lab")]
+        return crate::lti::linalg::with_order!(self.b.len(), |n| {
+            s.iter()
+                .map(|s| self.rational_of_order(n, *s, &mut x))
+                .collect()
+        });
+        #[cfg(not(feature = "lab"))]
+        s.iter().map(|s| self.rational_in(*s, &mut x)).collect()
+    }
+
     /// [`Self::rational_in`] for the order `n` (a constant where the caller specialises it).
     #[inline(always)]
     fn rational_of_order(
@@ -94,9 +180,13 @@ impl FrequencyEvaluator {
         s: Complex64,
         x: &mut Vec<Complex64>,
     ) -> Option<Complex64> {
-        x.clear();
-        x.extend(self.b[..n].iter().map(|v| Complex64::new(*v, 0.0)));
-        self.solve_in(n, s, &mut x[..n])?;
+        // Sized once for a sweep (a no-op after its first point), then overwritten.
+        x.resize(n, Complex64::new(0.0, 0.0));
+        let x = &mut x[..n];
+        for (xi, bi) in x.iter_mut().zip(&self.b[..n]) {
+            *xi = Complex64::new(*bi, 0.0);
+        }
+        self.solve_in(n, s, x)?;
         let g = dot(&self.c[..n], x) + self.d;
         g.is_finite().then_some(g)
     }
@@ -143,10 +233,9 @@ impl FrequencyEvaluator {
     /// (deep in a roll-off whose leading terms cancel) has a phase made of rounding. `None` at
     /// a pole.
     pub fn precise(&self, w: f64) -> Option<(Complex64, Complex64, f64)> {
-        let (a, b, c) = &self.balanced;
+        let n = self.balanced.1.len();
         let e = self.delay_factor(w);
         let j = Complex64::new(0.0, 1.0);
-        let n = b.len();
         let (r, dr, size) = if n == 0 {
             (
                 Complex64::new(self.d, 0.0),
@@ -154,30 +243,87 @@ impl FrequencyEvaluator {
                 self.d.abs(),
             )
         } else {
-            let s = Complex64::new(0.0, w);
-            let m = DMatrix::from_fn(n, n, |i, k| {
-                if i == k {
-                    s - a[(i, k)]
-                } else {
-                    Complex64::new(-a[(i, k)], 0.0)
-                }
-            });
-            let lu = m.lu();
-            let rhs = DVector::from_iterator(n, b.iter().map(|v| Complex64::new(*v, 0.0)));
-            let x = lu.solve(&rhs)?;
-            let x2 = lu.solve(&x)?;
-            let dot = |v: &DVector<Complex64>| -> Complex64 {
-                c.iter().zip(v.iter()).map(|(c, v)| v * c).sum()
-            };
-            let size = c
-                .iter()
-                .zip(x.iter())
-                .map(|(c, x)| (x * c).norm())
-                .sum::<f64>();
-            (dot(&x) + self.d, -dot(&x2), size + self.d.abs())
+            self.solved(Complex64::new(0.0, w))?
         };
         let (g, dg) = (r * e, j * (dr - self.delay * r) * e);
         (g.is_finite() && dg.is_finite()).then_some((g, dg, size))
+    }
+
+    /// `(C·x + D, −C·x₂, Σ|c_i·x_i| + |D|)` with `x = (sI − A)⁻¹·B` and `x₂ = (sI − A)⁻¹·x`
+    /// (balanced `A`, `B`, `C`), by nalgebra's LU with partial pivoting; `None` where it is
+    /// singular. With the `lab` feature in one workspace reused from call to call (nalgebra's
+    /// own LU steps on it, the same bits); the first screen's module, built for size, allocates
+    /// as nalgebra's `LU` does (+0.36 kB gzip otherwise).
+    #[cfg(feature = "lab")]
+    fn solved(&self, s: Complex64) -> Option<(Complex64, Complex64, f64)> {
+        let (a, b, _) = &self.balanced;
+        let n = b.len();
+        // A fresh workspace only if this were ever re-entered (it is not: no callbacks).
+        let mut shared = self.work.try_borrow_mut().ok();
+        let mut fresh = PreciseWork::new();
+        let work = shared.as_deref_mut().unwrap_or(&mut fresh);
+        if work.lu.shape() != (n, n) {
+            work.lu = DMatrix::zeros(n, n);
+            work.x = DVector::zeros(n);
+            work.x2 = DVector::zeros(n);
+        }
+        for k in 0..n {
+            for i in 0..n {
+                work.lu[(i, k)] = if i == k {
+                    s - a[(i, k)]
+                } else {
+                    Complex64::new(-a[(i, k)], 0.0)
+                };
+            }
+            work.x[k] = Complex64::new(b[k], 0.0);
+        }
+        work.factor();
+        let PreciseWork { lu, swaps, x, x2 } = work;
+        if !PreciseWork::solve(lu, swaps, x) {
+            return None;
+        }
+        x2.copy_from(x);
+        if !PreciseWork::solve(lu, swaps, x2) {
+            return None;
+        }
+        Some(self.outputs(x, x2))
+    }
+
+    /// [`Self::solved`] without the workspace (the first screen's module).
+    #[cfg(not(feature = "lab"))]
+    fn solved(&self, s: Complex64) -> Option<(Complex64, Complex64, f64)> {
+        let (a, b, _) = &self.balanced;
+        let n = b.len();
+        let m = DMatrix::from_fn(n, n, |i, k| {
+            if i == k {
+                s - a[(i, k)]
+            } else {
+                Complex64::new(-a[(i, k)], 0.0)
+            }
+        });
+        let lu = m.lu();
+        let rhs = DVector::from_iterator(n, b.iter().map(|v| Complex64::new(*v, 0.0)));
+        let x = lu.solve(&rhs)?;
+        let x2 = lu.solve(&x)?;
+        Some(self.outputs(&x, &x2))
+    }
+
+    /// The outputs of [`Self::solved`] from its two solutions.
+    fn outputs(
+        &self,
+        x: &DVector<Complex64>,
+        x2: &DVector<Complex64>,
+    ) -> (Complex64, Complex64, f64) {
+        let c = &self.balanced.2;
+        let dot = |v: &DVector<Complex64>| -> Complex64 {
+            c.iter().zip(v.iter()).map(|(c, v)| v * c).sum()
+        };
+        let size = c
+            .iter()
+            .zip(x.iter())
+            .map(|(c, x)| (x * c).norm())
+            .sum::<f64>();
+        (dot(x) + self.d, -dot(x2), size + self.d.abs())
     }
 
     /// `G(jω)` including the dead time; `None` at a pole on the imaginary axis.
@@ -287,20 +433,23 @@ fn response_of(
     eval: &FrequencyEvaluator,
     w: &[f64],
 ) -> Result<FrequencyResponse> {
-    let mut x = Vec::new();
-    let mut g = Vec::with_capacity(w.len());
-    for wi in w {
-        g.push(eval.rational_in(Complex64::new(0.0, *wi), &mut x));
-    }
+    let s: Vec<Complex64> = w.iter().map(|w| Complex64::new(0.0, *w)).collect();
+    let g = eval.rationals(&s);
     if g.iter().all(|v| *v == Some(Complex64::new(0.0, 0.0))) {
         // G ≡ 0 (a zero gain, a set-point weight b = 0, a pilot past its stop): a valid
         // system whose magnitude is 0 (−∞ dB) everywhere, so its Bode plot has no point.
         return Ok(FrequencyResponse::empty());
     }
     let mut kept = Vec::with_capacity(w.len());
+    // |G| once a point: `magnitude` is positive and finite exactly where `hypot` is (it is
+    // `hypot` wherever |G|² is not a normal number).
+    let mut mag = Vec::with_capacity(w.len());
     for (i, (wi, v)) in w.iter().zip(g).enumerate() {
-        match v {
-            Some(v) if v.norm() > 0.0 && v.norm().is_finite() => kept.push(v),
+        match v.map(|v| (v, magnitude(v))) {
+            Some((v, m)) if m > 0.0 && m.is_finite() => {
+                kept.push(v);
+                mag.push(m);
+            }
             _ => {
                 return Err(Error::Invalid {
                     what: format!(
@@ -318,7 +467,15 @@ fn response_of(
     let mut prev = if first > 0.0 { first - 360.0 } else { first };
     for gi in &g {
         let raw = gi.arg().to_degrees();
-        let next = raw + 360.0 * ((prev - raw) / 360.0).round();
+        let turns = (prev - raw) / 360.0;
+        // Within half a turn (every point of a smooth curve) the rounding is ±0 with the
+        // sign of `turns`, as `round` gives it, without its call.
+        let whole = if turns.abs() < 0.5 {
+            0f64.copysign(turns)
+        } else {
+            turns.round()
+        };
+        let next = raw + 360.0 * whole;
         phase_deg.push(next);
         prev = next;
     }
@@ -337,7 +494,6 @@ fn response_of(
         }
         *p -= lag;
     }
-    let mag: Vec<f64> = g.iter().copied().map(magnitude).collect();
     let rot: Vec<Complex64> = if sys.delay == 0.0 {
         g
     } else {
@@ -429,6 +585,8 @@ pub fn auto_frequencies(sys: &StateSpace) -> Result<Vec<f64>> {
     log_frequencies(lo, hi, AUTO_FREQUENCIES)
 }
 
+/// Refuse frequencies `w` (rad/s) that are empty, too many, not finite, not in
+/// `(0, MAX_FREQUENCY]` or not strictly ascending; the error names the first bad one.
 pub(crate) fn check_frequencies(w: &[f64]) -> Result<()> {
     if w.is_empty() {
         return Err(Error::Empty { field: "w".into() });
@@ -440,6 +598,16 @@ pub(crate) fn check_frequencies(w: &[f64]) -> Result<()> {
             min: 1.0,
             max: MAX_FREQUENCIES as f64,
         });
+    }
+    // One pass for a good grid (positive, strictly ascending, at most MAX_FREQUENCY, so
+    // finite); only a refused one goes through the checks below, which name its first fault.
+    let mut prev = 0.0;
+    if w.iter().all(|&wi| {
+        let good = wi > prev && wi <= MAX_FREQUENCY;
+        prev = wi;
+        good
+    }) {
+        return Ok(());
     }
     all_finite("w", w)?;
     for (i, wi) in w.iter().enumerate() {
