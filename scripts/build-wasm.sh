@@ -31,14 +31,16 @@ build() {
     --strip-debug --strip-producers --strip-target-features \
     "$out/servodyn_bg.wasm" -o "$out/servodyn_bg.wasm"
 }
-# -ocimfs 100: a function is inlined into its only caller only when it is small (≤ 100 bytes).
+# -ocimfs 40: a function is inlined into its only caller only when it is small (≤ 40 bytes).
 # By default wasm-opt inlines any size, which folded the whole frame pipeline into one 83 kB
 # function (the `frame` export's) that V8 compiles whole at the page's first call, on the main
 # thread, branches the first frame never takes included; with a limit the first frame compiles
 # only what it runs. 300 made the module 1.7 kB gzip smaller than no limit, 100 another 11 kB
-# (227.4 → 216.3 kB) with the frame's core call unchanged; 0 is 6 kB smaller still but ≈ 4 %
-# slower per frame (README, "Weight and load time").
-build www/pkg web-small "-Oz -ocimfs 100" --no-default-features
+# (227.4 → 216.3 kB); 40 another 5.5 kB (217.3 → 211.7 kB, session 9), its frames ≈ 5 % slower
+# back to back (0.565 → 0.595 ms) and the page's first frame and figures no slower cold (their
+# calls compile less): this module answers the frames only until the full one is on the page,
+# the first seconds of a visit (the embedded panel keeps it; README, "Weight and load time").
+build www/pkg web-small "-Oz -ocimfs 40" --no-default-features
 build www/pkg-lab release -O3
 # The first module has no `catalogue` export: the full one gives the pages its JSON.
 node scripts/write-catalogue.mjs

@@ -94,19 +94,18 @@ export function frameModule(): CoreKind {
   return fullFrame ? 'lab' : 'core';
 }
 
-/** The frame boot.ts's warm-up computed for `request`, when it did and the page's calls so
- *  far asked only its requests (the same instance answered them: the same numbers); each is
- *  taken once, and the first other request drops them all. Marks
+/** The frame boot.ts's warm-up computed for `request`, when the page's calls so far asked
+ *  exactly its requests, in its order (the page's first frame, then its figures; the same
+ *  instance answered them: the same numbers); the first other request drops them. Marks
  *  `servodyn:warm-frame-taken` for each taken (scripts/bench-load.mjs counts them). */
 function warmFrame(request: FrameRequest): Frame | undefined {
-  const warm = globalThis.servodynWarmFrames;
-  if (!warm) return undefined;
-  const key = JSON.stringify(request);
-  const i = warm.findIndex((w) => w.request === key);
-  const taken = i < 0 ? undefined : warm.splice(i, 1)[0];
-  if (!taken || warm.length === 0) globalThis.servodynWarmFrames = undefined;
-  if (taken) performance.mark('servodyn:warm-frame-taken');
-  return taken?.frame as Frame | undefined;
+  const next = globalThis.servodynWarmFrames?.shift();
+  if (next?.request === JSON.stringify(request)) {
+    performance.mark('servodyn:warm-frame-taken');
+    return next.frame as Frame;
+  }
+  globalThis.servodynWarmFrames = undefined;
+  return undefined;
 }
 
 /** Instantiate the core from an already compiled `module` (once per realm); its functions,
