@@ -44,14 +44,15 @@ export const BUDGETS = {
  * one-caller inlining limited to 100 bytes (−11.1 kB); 297.3 kB on the merged tree of session 5
  * (the module 222.6 kB: margins from polynomial roots, the frame's families, the drawing's
  * changes); 299.4 kB on the merged tree of session 7 (the frame's arrays refilled, the core's
- * lighter horizon search, boot.ts's warm-up: +2.0 kB). A check fails above its ceiling, so
+ * lighter horizon search, boot.ts's warm-up: +2.0 kB); 294.5 kB on the merged tree of session 9
+ * (the first module with wasm-opt's one-caller inlining limited to 40 bytes: −5.5 kB). A check fails above its ceiling, so
  * nothing grows further; above the budget it prints `OVER`, so the distance to the budget is in
  * every run. The first screen's ceiling stays up to 1 kB above today's size and below the
  * budget (0.5 kB above since session 7), so that a merge that adds bytes is seen; the
  * standalone file is within its budget, so its ceilings are the budgets.
  */
 export const CEILINGS = {
-  firstScreen: 299_900,
+  firstScreen: 295_300,
   standalone: BUDGETS.standalone,
   wasmCopies: 1,
 };
