@@ -141,6 +141,17 @@ try {
     // The frame is measured on the front panel with its four plot views on screen (issue 11).
     assert(frame.views_visible === 4, `plot views visible in the bench panel's 1366 × 768 box: ${frame.views_visible} (want 4)`);
     console.log(`       ${frame.name}: median ${frame.median_ms.toFixed(3)} ms, ${frame.wasm_calls_per_frame} call into WebAssembly per frame, ${frame.fps.toFixed(1)} fps with ${frame.views_visible} views visible`);
+    // The frame's floor on this machine (www/src/bench/floor.ts): the drag's own frames drawn by
+    // bare uPlot charts and bare canvases, at the panel's plot sizes, and the memory probe.
+    const floor = frame.floor;
+    assert(floor && floor.plots === 6, `floor: ${JSON.stringify(floor)} (want six plots: z, ż, z̈, |G|, ∠G, Nyquist)`);
+    // 3 × the time grid's 1001 samples, 2 × the Bode grid's 500, and the Nyquist contour.
+    assert(floor.samples > 3 * 1001 + 2 * 500, `floor draws ${floor.samples} samples a frame`);
+    for (const [key, ms] of [['uplot_redraw_ms', floor.uplot_redraw_ms], ['canvas_stroke_ms', floor.canvas_stroke_ms],
+      ['memory_probe.back_to_back_ms', floor.memory_probe?.back_to_back_ms], ['memory_probe.per_frame_ms', floor.memory_probe?.per_frame_ms]]) {
+      assert(Number.isFinite(ms) && ms > 0, `floor ${key}: ${ms}`);
+    }
+    console.log(`       floor: bare uPlot ${floor.uplot_redraw_ms.toFixed(3)} ms, bare canvas ${floor.canvas_stroke_ms.toFixed(3)} ms, memory probe ${floor.memory_probe.back_to_back_ms.toFixed(3)} → ${floor.memory_probe.per_frame_ms.toFixed(3)} ms once per frame`);
   });
 
   await noProblems(problems);

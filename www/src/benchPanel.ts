@@ -5,7 +5,8 @@
 // The app's styles, so the panel lays out and draws as it does on the instrument's page.
 import 'uplot/dist/uPlot.min.css';
 import './styles.css';
-import { coreCalls, frame as firstScreenFrame, frameModule, loadCore, type CoreKind, type FrameRequest } from './core';
+import { frameFloor, type FrameFloor, type PlotSize } from './bench/floor';
+import { coreCalls, frame as firstScreenFrame, frameModule, loadCore, type CoreKind, type Frame, type FrameRequest } from './core';
 import { catalogue } from './state/catalogue';
 import { lastFrameParts, type FrameParts } from './instrument/frameParts';
 import { FRAME_VIEWS, panelFrameRequest } from './instrument/panelRequest';
@@ -43,6 +44,9 @@ export interface PanelFrameResult {
   /** Plot views drawn inside the panel's box at a non-trivial size while the slider moved
    *  (the front panel's four: time, Bode, Nyquist, root plane). */
   views_visible: number;
+  /** What the drag's frames cost this machine to draw with nothing of the instrument around
+   *  them (bench/floor.ts): with `core_spaced_median_ms`, the floor of a frame here. */
+  floor: FrameFloor;
 }
 
 /** The panel's box: the front panel of a 1366 × 768 screen. */
@@ -59,6 +63,17 @@ function visibleViews(root: HTMLElement): number {
     const plots = [...view.querySelectorAll('.u-over, canvas.xy-canvas')].map((p) => p.getBoundingClientRect());
     return plots.length > 0 && plots.every((r) => inside(r) && r.width >= MIN_PLOT.width && r.height >= MIN_PLOT.height);
   }).length;
+}
+
+/** Sizes (CSS px) of the panel's plots in the order the floor draws them: its five line charts
+ *  (z, ż, z̈, |G|, ∠G) and its Nyquist plot. */
+function plotSizes(root: HTMLElement): PlotSize[] {
+  const size = (e: Element): PlotSize => {
+    const r = e.getBoundingClientRect();
+    return { width: Math.round(r.width), height: Math.round(r.height) };
+  };
+  const nyquist = root.querySelector('.plot-grid > .view canvas.xy-canvas');
+  return [...[...root.querySelectorAll('.uplot')].slice(0, 5).map(size), ...(nyquist ? [size(nyquist)] : [])];
 }
 
 /** Move `slider` to the drag's `k`-th position (the area over its range, back and forth). */
@@ -129,11 +144,15 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     const s = panel.getState();
     return panelFrameRequest(catalogue, s, s, FRAME_VIEWS);
   };
-  /** One `core.frame` call's time (ms). */
-  const timed = (request: FrameRequest): number => {
+  /** The frames the drag's designs gave (sent alone), drawn again for the floor. */
+  const draggedFrames: Frame[] = [];
+  /** One `core.frame` call's time (ms); `keep`: the frame goes to draggedFrames. */
+  const timed = (request: FrameRequest, keep = false): number => {
     const start = performance.now();
-    core.frame(request);
-    return performance.now() - start;
+    const frame = core.frame(request);
+    const time = performance.now() - start;
+    if (keep) draggedFrames.push(frame);
+    return time;
   };
   const request = requestNow();
   const alone = times.map(() => timed(request));
@@ -146,11 +165,13 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
   // moved without waiting for a frame, the panel's state read back, one call timed.
   const dragged = times.map((_, k) => {
     dragTo(slider, k);
-    return timed(requestNow());
+    return timed(requestNow(), true);
   });
   // The same request answered by the first screen's module and by the module answering frames.
   const agree = JSON.stringify(firstScreenFrame(request)) === JSON.stringify(core.frame(request));
+  const sizes = plotSizes(root);
   root.remove();
+  const floor = await frameFloor(draggedFrames, sizes);
   const partMedian = (k: keyof FrameParts): number => median(parts.map((p) => p[k]));
   return {
     name: 'panel_frame_lpm_pid_slider',
@@ -168,5 +189,6 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     parts_median_ms: { core: partMedian('core'), time: partMedian('time'), bode: partMedian('bode'), nyquist: partMedian('nyquist'), roots: partMedian('roots'), text: partMedian('text') },
     fps,
     views_visible: visible,
+    floor,
   };
 }
