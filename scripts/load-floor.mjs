@@ -2,7 +2,7 @@
 // long headless Chromium takes here, from the local server (scripts/serve.mjs, gzip), to paint
 // pages that do a part of what the instrument's first screen does and nothing else, timed as
 // the instrument is (navigation start → performance.mark('servodyn:first-figures') set after the
-// frame that painted them, scripts/first-figures.mjs). Three pages, written into a temporary
+// frame that painted them, scripts/first-figures.mjs). Four pages, written into a temporary
 // folder:
 // - `empty`: an HTML page and one module script that marks its first painted frame;
 // - `charts`: the charting library (uPlot, minified, and its style from node_modules) and five line
@@ -15,8 +15,9 @@
 //   five charts: the first plots and figures with nothing of the panel around them.
 // Each cold (a fresh browser context per load, the pages in turn) and warm (reloads answered
 // by a service worker that cached the page's files). The instrument's first figures need all
-// of `charts+core` and more (the core instantiated and its first frame computed, the panel,
-// its figures and text), so its medians stand against these. Prints JSON.
+// of `first-frame` and more (the panel, its figures and text); it is loaded in the same rounds
+// (`instrument`, SITE's index.html, the pages in turn) so that its medians stand against these.
+// Prints JSON.
 //
 //   node scripts/load-floor.mjs [LOADS=10] [SITE=www/dist]
 import { copyFileSync, cpSync, mkdtempSync, readdirSync, rmSync, statSync, writeFileSync } from 'node:fs';
@@ -118,33 +119,42 @@ async function writePages() {
   const head = '<link rel="stylesheet" href="uPlot.min.css"><script defer src="uPlot.min.js"></script>';
   page('charts', head, `${CHARTS_SCRIPT}\nmark();`);
   page('core', head, `await WebAssembly.compileStreaming(fetch('core.wasm'));\n${CHARTS_SCRIPT}\nmark();`);
+  // Building the charts while the module compiles, then giving them the frame's data, was no
+  // faster here (cold 302 against 300 ms, warm 126 against 127 ms, 12 loads each).
   page('first-frame', head, `${FIRST_FRAME_SCRIPT(await firstFrameRequests())}\nmark();`);
   return dir;
 }
 
-const PAGES = { empty: 'empty.html', charts: 'charts.html', 'charts+core': 'core.html', 'first-frame': 'first-frame.html' };
-
 const dir = await writePages();
 const server = await serve(dir);
+const siteServer = await serve(site);
+/** The floor pages, and the instrument itself (SITE's index.html) in the same rounds. */
+const PAGES = {
+  empty: `${server.url}empty.html`,
+  charts: `${server.url}charts.html`,
+  'charts+core': `${server.url}core.html`,
+  'first-frame': `${server.url}first-frame.html`,
+  instrument: `${siteServer.url}index.html`,
+};
 const browser = await launch();
 const loadBefore = loadavg()[0];
 try {
   const cold = Object.fromEntries(Object.keys(PAGES).map((k) => [k, []]));
   for (let k = 0; k < loads; k++) {
-    for (const [name, file] of Object.entries(PAGES)) {
+    for (const [name, url] of Object.entries(PAGES)) {
       const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
       await context.addInitScript(announceMark, MARK);
       const page = await context.newPage();
-      cold[name].push((await firstFigures(page, () => page.goto(`${server.url}${file}`))).ms);
+      cold[name].push((await firstFigures(page, () => page.goto(url))).ms);
       await context.close();
     }
   }
   const warm = {};
-  for (const [name, file] of Object.entries(PAGES)) {
+  for (const [name, url] of Object.entries(PAGES)) {
     const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     await context.addInitScript(announceMark, MARK);
     const page = await context.newPage();
-    await firstFigures(page, () => page.goto(`${server.url}${file}`));
+    await firstFigures(page, () => page.goto(url));
     await page.waitForFunction(() => navigator.serviceWorker.controller !== null, null, { timeout: 30000 });
     // One reload fills the cache; the timed ones are answered from it.
     await firstFigures(page, () => page.reload());
@@ -168,5 +178,6 @@ try {
 } finally {
   await browser.close();
   await server.close();
+  await siteServer.close();
   rmSync(dir, { recursive: true, force: true });
 }
