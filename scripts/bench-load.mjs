@@ -31,6 +31,7 @@ import { fileURLToPath } from 'node:url';
 import { launch } from './browser.mjs';
 import { announceMark, firstFigures, MARK } from './first-figures.mjs';
 import { serve } from './serve.mjs';
+import { median } from './stats.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const loads = Number(process.argv[2] ?? 10);
@@ -40,11 +41,6 @@ const FRAMES = 60;
 /** Quiet time after which a page counts as idle (no request in flight), ms. */
 const IDLE_MS = 1500;
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const mid = s.length >> 1;
-  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
-};
 const round = (x, digits = 1) => Number(x.toFixed(digits));
 
 /** Counts the page's compilations and instantiations of WebAssembly (runs before any script). */

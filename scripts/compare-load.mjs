@@ -15,17 +15,13 @@ import { loadavg } from 'node:os';
 import { launch } from './browser.mjs';
 import { announceMark, firstFigures, MARK } from './first-figures.mjs';
 import { serve } from './serve.mjs';
+import { median } from './stats.mjs';
 
 const [a, b, pairsArg] = process.argv.slice(2).filter((arg) => !arg.startsWith('--'));
 const warm = process.argv.includes('--warm');
 if (!a || !b) throw new Error('usage: node scripts/compare-load.mjs A_DIR B_DIR [PAIRS=20] [--warm]');
 const pairs = Number(pairsArg ?? 20);
 
-const median = (xs) => {
-  const s = [...xs].sort((x, y) => x - y);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-};
 
 const servers = [await serve(a), await serve(b)];
 const browser = await launch();

@@ -30,16 +30,12 @@ import { runnerImport } from 'vite';
 import { launch } from './browser.mjs';
 import { announceMark, firstFigures, MARK } from './first-figures.mjs';
 import { serve } from './serve.mjs';
+import { median } from './stats.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const loads = Number(process.argv[2] ?? 10);
 const site = process.argv[3] ?? join(root, 'www', 'dist');
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const mid = s.length >> 1;
-  return s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2;
-};
 const round = (x) => Number(x.toFixed(1));
 
 /** The first screen's module: the smaller of the site's two (the full one is the lab's). */

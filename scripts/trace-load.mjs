@@ -15,6 +15,7 @@ import { fileURLToPath } from 'node:url';
 import { launch } from './browser.mjs';
 import { announceMark, firstFigures, MARK } from './first-figures.mjs';
 import { serve } from './serve.mjs';
+import { median } from './stats.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const args = process.argv.slice(2).filter((a) => !a.startsWith('--'));
@@ -73,11 +74,6 @@ function tasks(events, from, to) {
   });
 }
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-};
 
 const server = await serve(site);
 const browser = await launch();

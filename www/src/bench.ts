@@ -3,6 +3,7 @@
 // the full module (the first screen's has no step, Bode, poles, influence or locus door); the
 // panel's frame runs on the first screen's module, as on the instrument (benchPanel.ts).
 import { runPeer } from './bench/peer';
+import { median } from './bench/stats';
 import { errorMessage, loadLabCore } from './core';
 import type { Description, LabCore, LocusRequest } from './core';
 import { benchPanelFrame } from './benchPanel';
@@ -56,13 +57,6 @@ const P_LOOP_LOCUS: LocusRequest = {
   parameter: 'b1.T',
   values: { kind: 'linear', from: 0.01, to: 0.1, n: 500 },
 };
-
-/** Median of a non-empty list. */
-function median(values: number[]): number {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  return sorted.length % 2 ? (sorted[mid] as number) : ((sorted[mid - 1] as number) + (sorted[mid] as number)) / 2;
-}
 
 /** Warm-up time (ms): lets the engine tier the WebAssembly up to its optimising compiler. */
 const WARM_UP_MS = 300;

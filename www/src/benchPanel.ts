@@ -6,6 +6,7 @@
 import 'uplot/dist/uPlot.min.css';
 import './styles.css';
 import { frameFloor, type FrameFloor, type PlotSize } from './bench/floor';
+import { median, nextFrame } from './bench/stats';
 import { coreCalls, frame as firstScreenFrame, frameModule, loadCore, type CoreKind, type Frame, type FrameRequest } from './core';
 import { catalogue } from './state/catalogue';
 import { lastFrameParts, type FrameParts } from './instrument/frameParts';
@@ -87,14 +88,6 @@ const WARM_UP_FRAMES = 30;
 
 /** Animation frames with one lone core call each (`core_spaced_median_ms`). */
 const SPACED_CALLS = 60;
-
-const nextFrame = (): Promise<number> => new Promise((resolve) => requestAnimationFrame(resolve));
-
-function median(values: number[]): number {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  return sorted.length % 2 ? (sorted[mid] as number) : ((sorted[mid - 1] as number) + (sorted[mid] as number)) / 2;
-}
 
 /** Mount the panel below the results in a 1366 × 768 box laid out as the instrument's page (all
  *  four plot views on screen), wait for its first frame, then drag the area slider over

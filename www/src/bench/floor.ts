@@ -13,6 +13,7 @@
 // animation frame (between frames the caches lose what the last frame read).
 import uPlot from 'uplot';
 import type { Frame } from '../core';
+import { median, nextFrame } from './stats';
 
 /** What one redraw of the drag's frames costs with nothing of the instrument around it. */
 export interface FrameFloor {
@@ -91,14 +92,6 @@ function seriesOf(frame: Frame): Series[] {
   const n = frame.nyquist;
   if (n) out.push({ x: n.response.re, y: n.response.im, logX: false, xy: true });
   return out;
-}
-
-const nextFrame = (): Promise<number> => new Promise((resolve) => requestAnimationFrame(resolve));
-
-function median(values: number[]): number {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  return sorted.length % 2 ? (sorted[mid] as number) : ((sorted[mid - 1] as number) + (sorted[mid] as number)) / 2;
 }
 
 /** Median over FLOOR_FRAMES animation frames of `draw(k)` (the k-th frame's redraw), timed to
