@@ -89,6 +89,9 @@ const WARM_UP_FRAMES = 30;
 /** Animation frames with one lone core call each (`core_spaced_median_ms`). */
 const SPACED_CALLS = 60;
 
+/** Designs of the drag the floor draws in turn: more than one period of `dragTo` (≈ 31 frames). */
+const FLOOR_DESIGNS = 40;
+
 /** Mount the panel below the results in a 1366 × 768 box laid out as the instrument's page (all
  *  four plot views on screen), wait for its first frame, then drag the area slider over
  *  `frames` animation frames. */
@@ -137,14 +140,14 @@ export async function benchPanelFrame(frames: number): Promise<PanelFrameResult>
     const s = panel.getState();
     return panelFrameRequest(catalogue, s, s, FRAME_VIEWS);
   };
-  /** The frames the drag's designs gave (sent alone), drawn again for the floor. */
+  /** The frames of the drag's first FLOOR_DESIGNS designs (sent alone), drawn again for the floor. */
   const draggedFrames: Frame[] = [];
   /** One `core.frame` call's time (ms); `keep`: the frame goes to draggedFrames. */
   const timed = (request: FrameRequest, keep = false): number => {
     const start = performance.now();
     const frame = core.frame(request);
     const time = performance.now() - start;
-    if (keep) draggedFrames.push(frame);
+    if (keep && draggedFrames.length < FLOOR_DESIGNS) draggedFrames.push(frame);
     return time;
   };
   const request = requestNow();
