@@ -148,9 +148,11 @@ try {
     // 3 × the time grid's 1001 samples, 2 × the Bode grid's 500, and the Nyquist contour.
     assert(floor.samples > 3 * 1001 + 2 * 500, `floor draws ${floor.samples} samples a frame`);
     for (const [key, ms] of [['uplot_redraw_ms', floor.uplot_redraw_ms], ['canvas_stroke_ms', floor.canvas_stroke_ms],
-      ['memory_probe.back_to_back_ms', floor.memory_probe?.back_to_back_ms], ['memory_probe.per_frame_ms', floor.memory_probe?.per_frame_ms]]) {
+      ['memory_probe.back_to_back_ms', floor.memory_probe?.back_to_back_ms]]) {
       assert(Number.isFinite(ms) && ms > 0, `floor ${key}: ${ms}`);
     }
+    // One pass once per frame may read 0 at this page's timer resolution (0.1 ms, not isolated).
+    assert(Number.isFinite(floor.memory_probe.per_frame_ms) && floor.memory_probe.per_frame_ms >= 0, `floor memory_probe.per_frame_ms: ${floor.memory_probe.per_frame_ms}`);
     console.log(`       floor: bare uPlot ${floor.uplot_redraw_ms.toFixed(3)} ms, bare canvas ${floor.canvas_stroke_ms.toFixed(3)} ms, memory probe ${floor.memory_probe.back_to_back_ms.toFixed(3)} → ${floor.memory_probe.per_frame_ms.toFixed(3)} ms once per frame`);
   });
 

@@ -27,7 +27,8 @@ export interface FrameFloor {
   samples: number;
   /** Animation frames timed for each floor. */
   frames: number;
-  /** PROBE_READS random reads of a 1 MiB array (ms, median): back to back and once per frame. */
+  /** PROBE_READS random reads of a 1 MiB array (ms): back to back (the mean of a loop's passes)
+   *  and once per animation frame (the median). */
   memory_probe: { back_to_back_ms: number; per_frame_ms: number };
 }
 
@@ -48,14 +49,18 @@ async function memoryProbe(): Promise<FrameFloor['memory_probe']> {
     return time;
   };
   for (let k = 0; k < FLOOR_WARM_UP; k++) read();
-  const loop = Array.from({ length: FLOOR_FRAMES }, read);
+  // Back to back, the mean of FLOOR_FRAMES passes timed together: one pass is below the timer's
+  // resolution on a page that is not cross-origin isolated (0.1 ms).
+  const start = performance.now();
+  for (let k = 0; k < FLOOR_FRAMES; k++) read();
+  const loop = (performance.now() - start) / FLOOR_FRAMES;
   const spaced: number[] = [];
   for (let k = 0; k < FLOOR_FRAMES; k++) {
     await nextFrame();
     spaced.push(read());
   }
   if (sink < 0) throw new Error('unreachable: the probe reads non-negative values');
-  return { back_to_back_ms: median(loop), per_frame_ms: median(spaced) };
+  return { back_to_back_ms: loop, per_frame_ms: median(spaced) };
 }
 
 /** One plot of a frame: x and y samples, on a logarithmic x axis or not; `xy`: a curve in
