@@ -32,37 +32,6 @@ export interface FrameFloor {
   memory_probe: { back_to_back_ms: number; per_frame_ms: number };
 }
 
-/** Random reads of the memory probe (cache lines of its 1 MiB array, once hot in a loop). */
-const PROBE_READS = 20_000;
-
-/** The memory probe: the same reads timed in a loop and once per animation frame. */
-async function memoryProbe(): Promise<FrameFloor['memory_probe']> {
-  const values = new Float64Array(1 << 17).map((_, i) => i);
-  const at = Uint32Array.from({ length: PROBE_READS }, (_, i) => (i * 40503 + 17) % values.length);
-  let sink = 0;
-  const read = (): number => {
-    const start = performance.now();
-    let sum = 0;
-    for (let i = 0; i < at.length; i++) sum += values[at[i] as number] as number;
-    const time = performance.now() - start;
-    sink += sum;
-    return time;
-  };
-  for (let k = 0; k < FLOOR_WARM_UP; k++) read();
-  // Back to back, the mean of FLOOR_FRAMES passes timed together: one pass is below the timer's
-  // resolution on a page that is not cross-origin isolated (0.1 ms).
-  const start = performance.now();
-  for (let k = 0; k < FLOOR_FRAMES; k++) read();
-  const loop = (performance.now() - start) / FLOOR_FRAMES;
-  const spaced: number[] = [];
-  for (let k = 0; k < FLOOR_FRAMES; k++) {
-    await nextFrame();
-    spaced.push(read());
-  }
-  if (sink < 0) throw new Error('unreachable: the probe reads non-negative values');
-  return { back_to_back_ms: loop, per_frame_ms: median(spaced) };
-}
-
 /** One plot of a frame: x and y samples, on a logarithmic x axis or not; `xy`: a curve in
  *  the plane (x not increasing), as the Nyquist plot's. */
 interface Series {
@@ -196,6 +165,37 @@ async function canvasFloor(host: HTMLElement, plots: Series[][], sizes: PlotSize
       ctx.stroke();
     });
   });
+}
+
+/** Random reads of the memory probe (cache lines of its 1 MiB array, once hot in a loop). */
+const PROBE_READS = 20_000;
+
+/** The memory probe: the same reads timed in a loop and once per animation frame. */
+async function memoryProbe(): Promise<FrameFloor['memory_probe']> {
+  const values = new Float64Array(1 << 17).map((_, i) => i);
+  const at = Uint32Array.from({ length: PROBE_READS }, (_, i) => (i * 40503 + 17) % values.length);
+  let sink = 0;
+  const read = (): number => {
+    const start = performance.now();
+    let sum = 0;
+    for (let i = 0; i < at.length; i++) sum += values[at[i] as number] as number;
+    const time = performance.now() - start;
+    sink += sum;
+    return time;
+  };
+  for (let k = 0; k < FLOOR_WARM_UP; k++) read();
+  // Back to back, the mean of FLOOR_FRAMES passes timed together: one pass is below the timer's
+  // resolution on a page that is not cross-origin isolated (0.1 ms).
+  const start = performance.now();
+  for (let k = 0; k < FLOOR_FRAMES; k++) read();
+  const loop = (performance.now() - start) / FLOOR_FRAMES;
+  const spaced: number[] = [];
+  for (let k = 0; k < FLOOR_FRAMES; k++) {
+    await nextFrame();
+    spaced.push(read());
+  }
+  if (sink < 0) throw new Error('unreachable: the probe reads non-negative values');
+  return { back_to_back_ms: loop, per_frame_ms: median(spaced) };
 }
 
 /** The floors of redrawing `frames` (a drag's frames, drawn in turn) at the panel's plot
