@@ -49,7 +49,7 @@ function firstScreenModule() {
   return modules[0].path;
 }
 
-/** Marks the first frame painted after `after` settles, as the instrument marks its figures
+/** `mark()`: marks the next frame painted, as the instrument marks its figures
  *  (platform/firstFigures.ts: a task queued from the animation frame runs after its paint). */
 const MARK_SCRIPT = `const mark = () => requestAnimationFrame(() => { const c = new MessageChannel(); c.port1.onmessage = () => performance.mark('${MARK}'); c.port2.postMessage(null); });`;
 
@@ -103,7 +103,8 @@ async function writePages() {
   copyFileSync(join(root, 'node_modules', 'uplot', 'dist', 'uPlot.iife.min.js'), join(dir, 'uPlot.min.js'));
   copyFileSync(join(root, 'node_modules', 'uplot', 'dist', 'uPlot.min.css'), join(dir, 'uPlot.min.css'));
   copyFileSync(firstScreenModule(), join(dir, 'core.wasm'));
-  // The first screen's glue as wasm-bindgen wrote it (the site bundles the same code).
+  // The first screen's glue as wasm-bindgen wrote it (the site bundles the same code; SITE must
+  // be built from this tree for the two to match).
   cpSync(join(root, 'www', 'pkg'), join(dir, 'glue'), { recursive: true, filter: (f) => !f.endsWith('.wasm') && !f.endsWith('.d.ts') });
   writeFileSync(join(dir, 'sw.js'), SW);
   const page = (name, head, script) => {
