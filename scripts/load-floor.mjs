@@ -34,6 +34,10 @@ import { median } from './stats.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const loads = Number(process.argv[2] ?? 10);
+if (!Number.isInteger(loads) || loads < 1 || loads > 100) {
+  console.error(`load-floor: LOADS must be a whole number from 1 to 100, got ${JSON.stringify(process.argv[2])}`);
+  process.exit(2);
+}
 const site = process.argv[3] ?? join(root, 'www', 'dist');
 
 const round = (x) => Number(x.toFixed(1));
